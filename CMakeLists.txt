@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(leosim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LEOSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LEOSIM_BUILD_TESTS "Build the test suite" ON)
+option(LEOSIM_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+
+include(cmake/warnings.cmake)
+include(cmake/version.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+
+# Versions recorded in `leosim --version` and every run manifest.
+set(LEOSIM_DEPENDENCY_VERSIONS "")
+foreach(dep IN ITEMS Eigen3 yaml-cpp fmt spdlog nlohmann_json CLI11 TBB OpenCV)
+  if(DEFINED ${dep}_VERSION)
+    list(APPEND LEOSIM_DEPENDENCY_VERSIONS "${dep}=${${dep}_VERSION}")
+  endif()
+endforeach()
+string(REPLACE ";" "\\;" LEOSIM_DEPENDENCY_VERSIONS_ESCAPED "${LEOSIM_DEPENDENCY_VERSIONS}")
+
+add_subdirectory(core)
+add_subdirectory(render)
+add_subdirectory(detect)
+add_subdirectory(sim)
+add_subdirectory(tools)
+
+if(LEOSIM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,7 @@
+# What the README runs: an oblique approach from 1.0 m to 0.45 m.
+extends: ../../scenes/leo_bench.yaml
+name: default
+seed: 1
+trajectory:
+  generator: approach
+  approach: {from_range_m: 1.0, to_range_m: 0.45, duration_s: 8.0, yaw_deg: 15.0, tilt_deg: 10.0, steps: 12}

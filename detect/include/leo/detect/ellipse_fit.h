@@ -1,0 +1,17 @@
+#pragma once
+// Direct least-squares ellipse fit (Fitzgibbon, Pilu & Fisher 1999) in the numerically stable form of
+// Halíř & Flusser (1998), on centroid/scale-normalised points. OpenCV's fitEllipseDirect does the same
+// but takes float points and returns a RotatedRect with its own angle convention; ground truth and
+// RANSAC need double precision and the conic itself, so this is written here.
+#include <optional>
+#include <vector>
+
+#include "leo/detect/conic.h"
+
+namespace leo::detect {
+
+// nullopt when fewer than 6 points or the points admit no ellipse.
+std::optional<Conic> fitEllipseConic(const std::vector<Eigen::Vector2d>& points);
+std::optional<Ellipse> fitEllipse(const std::vector<Eigen::Vector2d>& points);
+
+}  // namespace leo::detect

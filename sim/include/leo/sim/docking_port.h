@@ -1,0 +1,27 @@
+#pragma once
+// The docking port's reflective features (scaled Lockheed Martin MAP). These numbers are the single
+// source for both the mesh generator and the ground truth: neither keeps its own copy.
+// Ring frame: origin at the ring centre, z along the port's outward normal, x towards marker 0's
+// reference direction; the ring lies in z = 0.
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+namespace leo::sim {
+
+struct DockingPortGeometry {
+  double ring_radius_m = 0.10;  // centre line (REFERENCE.md defaults; MAP dimensions are not public)
+  double ring_width_m = 0.012;
+  double marker_length_m = 0.030;  // along the tangent
+  double marker_width_m = 0.015;   // along the radius
+  double marker_radius_m = 0.14;   // marker centres
+  std::array<double, 3> marker_angles_deg{{90.0, 210.0, 330.0}};  // 120° apart
+
+  void check() const;
+  double innerRadius() const { return ring_radius_m - 0.5 * ring_width_m; }
+  double outerRadius() const { return ring_radius_m + 0.5 * ring_width_m; }
+  // Corners of marker i in the ring frame (z = 0), counter-clockwise seen from +z.
+  std::array<Eigen::Vector3d, 4> markerCorners(int i) const;
+};
+
+}  // namespace leo::sim

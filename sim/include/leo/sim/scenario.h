@@ -1,0 +1,35 @@
+#pragma once
+// A scenario: the bench (camera, robot, mock-up, port), the trajectory and the seed, loaded from a
+// YAML file and the files it extends. Loading validates everything, including the trajectory against
+// the joint limits, so `leosim check` catches every mistake before any work starts.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "leo/sim/bench_geometry.h"
+#include "leo/sim/config/config_node.h"
+#include "leo/sim/joint_trajectory.h"
+#include "leo/sim/trajectory_spec.h"
+
+namespace leo::sim {
+
+struct Scenario {
+  std::filesystem::path source_file;
+  std::string name;
+  std::uint64_t seed = 1;
+  BenchGeometry bench;
+  std::string trajectory_kind;  // "none", "waypoints", or a generator name
+  std::optional<JointTrajectory> trajectory;
+  ConfigNodePtr resolved;  // the merged document, for manifests
+
+  // The trajectory, or a robot holding still at home when the file has none (a bench on its own).
+  Eigen::Isometry3d camFromRingAt(double t_s) const;
+  double startTime() const { return trajectory ? trajectory->startTime() : 0.0; }
+  double endTime() const { return trajectory ? trajectory->endTime() : 0.0; }
+};
+
+// Throws ConfigError (file:line:column: key '...': expected ..., got ...) on any bad input.
+Scenario loadScenario(const std::filesystem::path& file);
+
+}  // namespace leo::sim

@@ -1,0 +1,198 @@
+#include "leo/sim/config/config_node.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace leo::sim {
+namespace fs = std::filesystem;
+
+std::string SourceLocation::str() const {
+  if (line <= 0) return file;
+  return file + ":" + std::to_string(line) + ":" + std::to_string(column);
+}
+
+const ConfigNode::Entry* ConfigNode::find(const std::string& key) const {
+  for (const auto& e : entries)
+    if (e.key == key) return &e;
+  return nullptr;
+}
+
+std::string ConfigNode::describe() const {
+  switch (kind) {
+    case Kind::kNull: return "nothing";
+    case Kind::kScalar: return scalar.empty() ? "''" : scalar;
+    case Kind::kSequence: return "a list of " + std::to_string(items.size()) + " items";
+    case Kind::kMap: return "a map";
+  }
+  return "?";
+}
+
+namespace {
+
+SourceLocation locationOf(const YAML::Mark& mark, const std::string& file) {
+  return {file, mark.line + 1, mark.column + 1};
+}
+
+ConfigNodePtr convert(const YAML::Node& yaml, const std::string& file) {
+  auto node = std::make_shared<ConfigNode>();
+  node->where = locationOf(yaml.Mark(), file);
+  switch (yaml.Type()) {
+    case YAML::NodeType::Undefined:
+    case YAML::NodeType::Null: node->kind = ConfigNode::Kind::kNull; break;
+    case YAML::NodeType::Scalar:
+      node->kind = ConfigNode::Kind::kScalar;
+      node->scalar = yaml.Scalar();
+      break;
+    case YAML::NodeType::Sequence:
+      node->kind = ConfigNode::Kind::kSequence;
+      for (const auto& item : yaml) node->items.push_back(convert(item, file));
+      break;
+    case YAML::NodeType::Map:
+      node->kind = ConfigNode::Kind::kMap;
+      for (const auto& kv : yaml) {
+        const SourceLocation key_where = locationOf(kv.first.Mark(), file);
+        if (!kv.first.IsScalar()) throw ConfigError(key_where, "map keys must be plain names");
+        const std::string key = kv.first.Scalar();
+        if (node->find(key)) throw ConfigError(key_where, "key '" + key + "' appears twice");
+        node->entries.push_back({key, key_where, convert(kv.second, file)});
+      }
+      break;
+  }
+  return node;
+}
+
+// Deep merge: overlay's map keys replace or merge into base's; the result shares subtrees.
+ConfigNodePtr merge(const ConfigNodePtr& base, const ConfigNodePtr& overlay) {
+  if (!base || base->kind != ConfigNode::Kind::kMap || overlay->kind != ConfigNode::Kind::kMap)
+    return overlay;
+  auto merged = std::make_shared<ConfigNode>(*base);
+  merged->where = overlay->where;
+  for (const auto& e : overlay->entries) {
+    auto it = std::find_if(merged->entries.begin(), merged->entries.end(),
+                           [&](const ConfigNode::Entry& m) { return m.key == e.key; });
+    if (it == merged->entries.end()) {
+      merged->entries.push_back(e);
+    } else {
+      it->value = merge(it->value, e.value);
+      it->key_where = e.key_where;
+    }
+  }
+  return merged;
+}
+
+std::string displayName(const fs::path& path) { return path.lexically_normal().string(); }
+
+ConfigNodePtr parseText(const std::string& text, const std::string& file) {
+  YAML::Node yaml;
+  try {
+    yaml = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(locationOf(e.mark, file), "malformed YAML: " + e.msg);
+  }
+  auto root = convert(yaml, file);
+  if (root->kind == ConfigNode::Kind::kNull) {  // an empty file is an empty map
+    root->kind = ConfigNode::Kind::kMap;
+    root->where = {file, 1, 1};
+  }
+  if (root->kind != ConfigNode::Kind::kMap)
+    throw ConfigError(root->where, "expected a map of settings at the top of the file, got " + root->describe());
+  return root;
+}
+
+ConfigNodePtr load(const fs::path& path, const SourceLocation* named_at, std::vector<fs::path>& chain);
+
+ConfigNodePtr resolveExtends(const ConfigNodePtr& root, const fs::path& path, std::vector<fs::path>& chain) {
+  const ConfigNode::Entry* ext = root->find("extends");
+  if (!ext) return root;
+  std::vector<ConfigNodePtr> names;
+  if (ext->value->kind == ConfigNode::Kind::kScalar) names.push_back(ext->value);
+  else if (ext->value->kind == ConfigNode::Kind::kSequence) names = ext->value->items;
+  else
+    throw ConfigError(ext->value->where, "key 'extends': expected a file name or a list of file names, got " +
+                                             ext->value->describe());
+  ConfigNodePtr base;
+  for (const auto& name : names) {
+    if (name->kind != ConfigNode::Kind::kScalar || name->scalar.empty())
+      throw ConfigError(name->where, "key 'extends': expected a file name, got " + name->describe());
+    const fs::path target = path.parent_path() / name->scalar;
+    auto included = load(target, &name->where, chain);
+    base = base ? merge(base, included) : included;
+  }
+  auto own = std::make_shared<ConfigNode>(*root);
+  own->entries.erase(std::remove_if(own->entries.begin(), own->entries.end(),
+                                    [](const ConfigNode::Entry& e) { return e.key == "extends"; }),
+                     own->entries.end());
+  return base ? merge(base, own) : own;
+}
+
+ConfigNodePtr load(const fs::path& path, const SourceLocation* named_at, std::vector<fs::path>& chain) {
+  const std::string file = displayName(path);
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(path, ec);
+  for (const auto& p : chain)
+    if (p == canonical) {
+      std::string cycle;
+      for (const auto& q : chain) cycle += q.filename().string() + " -> ";
+      throw ConfigError(named_at ? *named_at : SourceLocation{file},
+                        "key 'extends': include cycle " + cycle + canonical.filename().string());
+    }
+  std::ifstream in(path, std::ios::binary);
+  if (!in || fs::is_directory(path)) {
+    const std::string why = fs::exists(path) ? "cannot read" : "no such file";
+    if (named_at)
+      throw ConfigError(*named_at, "key 'extends': cannot open '" + file + "' (" + why + ")");
+    throw ConfigError(SourceLocation{file}, "cannot open config file (" + why + ")");
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  chain.push_back(canonical);
+  auto root = resolveExtends(parseText(buffer.str(), file), path, chain);
+  chain.pop_back();
+  return root;
+}
+
+void collectUnused(const ConfigNode& node, const std::string& prefix, std::vector<std::pair<SourceLocation, std::string>>& out) {
+  if (node.kind == ConfigNode::Kind::kMap) {
+    for (const auto& e : node.entries) {
+      const std::string path = prefix.empty() ? e.key : prefix + "." + e.key;
+      if (!e.value->used) {
+        std::string msg = "key '" + path + "': unknown key";
+        if (!node.known_keys.empty()) {
+          std::set<std::string> known(node.known_keys.begin(), node.known_keys.end());
+          msg += " (expected one of:";
+          for (const auto& k : known) msg += " " + k;
+          msg += ")";
+        }
+        out.emplace_back(e.key_where, msg);
+      } else {
+        collectUnused(*e.value, path, out);
+      }
+    }
+  } else if (node.kind == ConfigNode::Kind::kSequence) {
+    for (size_t i = 0; i < node.items.size(); ++i)
+      collectUnused(*node.items[i], prefix + "[" + std::to_string(i) + "]", out);
+  }
+}
+
+}  // namespace
+
+ConfigNodePtr loadConfigFile(const fs::path& path) {
+  std::vector<fs::path> chain;
+  return load(path, nullptr, chain);
+}
+
+ConfigNodePtr parseConfigText(const std::string& text, const std::string& file_name) {
+  return parseText(text, file_name);
+}
+
+void rejectUnusedKeys(const ConfigNode& root) {
+  std::vector<std::pair<SourceLocation, std::string>> unused;
+  collectUnused(root, "", unused);
+  if (!unused.empty()) throw ConfigError(unused.front().first, unused.front().second);
+}
+
+}  // namespace leo::sim

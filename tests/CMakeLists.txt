@@ -1,0 +1,50 @@
+# One GoogleTest executable per module, every TEST registered with CTest under its own name
+# (leo_<module>_tests: Suite.Case), so `ctest -R sim` runs one module.
+include(GoogleTest)
+
+function(leo_add_test_suite name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main leo_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_definitions(${name} PRIVATE
+    LEOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LEOSIM_CLI_PATH="$<TARGET_FILE:leosim>")
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60)
+endfunction()
+
+leo_add_test_suite(leo_core_tests
+  core/atomic_file_test.cpp
+  core/progress_test.cpp
+  core/rng_test.cpp
+)
+target_link_libraries(leo_core_tests PRIVATE leo_core)
+
+leo_add_test_suite(leo_render_tests
+  render/camera_model_test.cpp
+)
+target_link_libraries(leo_render_tests PRIVATE leo_camera)
+
+leo_add_test_suite(leo_detect_tests
+  detect/conic_test.cpp
+)
+target_link_libraries(leo_detect_tests PRIVATE leo_detect)
+
+leo_add_test_suite(leo_sim_tests
+  sim/config_test.cpp
+  sim/joint_trajectory_test.cpp
+  sim/labels_csv_test.cpp
+  sim/ring_truth_test.cpp
+  sim/scenario_test.cpp
+  sim/ur5e_test.cpp
+)
+target_link_libraries(leo_sim_tests PRIVATE leo_sim)
+
+leo_add_test_suite(leo_cli_tests
+  cli/cli_test.cpp
+)
+add_dependencies(leo_cli_tests leosim)
+target_link_libraries(leo_cli_tests PRIVATE leo_core)
+
+if(LEOSIM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,4 @@
+find_package(benchmark REQUIRED)
+add_executable(leo_benchmarks ground_truth_bench.cpp)
+target_link_libraries(leo_benchmarks PRIVATE leo_sim benchmark::benchmark benchmark::benchmark_main leo_warnings)
+target_compile_definitions(leo_benchmarks PRIVATE LEOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,97 @@
+// The CLI's contract: exit 0 on success, 2 with one line on bad input, --help everywhere.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+#include "leo/core/atomic_file.h"
+#include "temp_dir.h"
+
+namespace {
+using leo::testing::TempDir;
+
+struct Result {
+  int rc;
+  std::string output;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(LEOSIM_CLI_PATH) + " " + args + " 2>&1";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  return {WEXITSTATUS(status), out};
+}
+
+const std::string kSource = LEOSIM_SOURCE_DIR;
+
+TEST(Cli, VersionNamesGitHashAndDependencies) {
+  const Result r = run("--version");
+  EXPECT_EQ(r.rc, 0);
+  EXPECT_EQ(r.output.rfind("leosim 0.", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("git "), std::string::npos);
+  EXPECT_NE(r.output.find("Eigen3 3."), std::string::npos);
+  EXPECT_NE(r.output.find("OpenCV 4."), std::string::npos);
+}
+
+TEST(Cli, HelpOnEveryLevel) {
+  for (const char* args : {"--help", "check --help", "truth --help"}) {
+    const Result r = run(args);
+    EXPECT_EQ(r.rc, 0) << args;
+    EXPECT_NE(r.output.find("Usage"), std::string::npos) << args;
+  }
+}
+
+TEST(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(run("").rc, 2);
+  EXPECT_EQ(run("frobnicate").rc, 2);
+  EXPECT_EQ(run("truth").rc, 2);  // missing SCENARIO
+}
+
+TEST(Cli, CheckAcceptsShippedScenario) {
+  const Result r = run("check " + kSource + "/configs/scenarios/default.yaml");
+  EXPECT_EQ(r.rc, 0) << r.output;
+  EXPECT_NE(r.output.find(": ok (scenario 'default', trajectory approach"), std::string::npos) << r.output;
+}
+
+TEST(Cli, BadConfigIsOneLineAndExitTwo) {
+  TempDir dir;
+  const auto f = dir.write("bad.yaml", "camera:\n  f_number: -5\n");
+  const Result r = run("check " + f.string());
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.output, "leosim: error: " + f.string() + ":2:13: key 'camera.f_number': expected a number in [0.5, 64], got -5\n");
+}
+
+TEST(Cli, BadFlagValueIsOneLineAndExitTwo) {
+  TempDir dir;
+  const Result r = run("truth " + kSource + "/configs/scenarios/default.yaml --out " + dir.path().string() + " --times 1:0:0.1");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.output, "leosim: error: --times: expected START:STOP:STEP with STOP >= START and STEP > 0, got '1:0:0.1'\n");
+}
+
+TEST(Cli, TruthWritesLabelsMasksAndManifest) {
+  TempDir dir;
+  const Result r = run("truth " + kSource + "/configs/scenarios/default.yaml --out " + dir.path().string() + " --times 0,4,8 --masks");
+  ASSERT_EQ(r.rc, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "labels.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "masks/ring_000002.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "masks/markers_000000.png"));
+  const std::string manifest = leo::testing::readFile(dir.path() / "manifest.json");
+  EXPECT_NE(manifest.find("\"git_hash\""), std::string::npos);
+  EXPECT_NE(manifest.find("\"finished_utc\": \"20"), std::string::npos);
+  EXPECT_NE(manifest.find("\"from_range_m\": 1.0"), std::string::npos);  // config as resolved
+}
+
+TEST(Cli, FailedRunKeepsWhatWasAlreadyWritten) {
+  TempDir dir;
+  leo::writeFileAtomically(dir.path() / "labels.csv", "earlier results\n");
+  const auto f = dir.write("bad.yaml", "seed: -1\n");
+  const Result r = run("truth " + f.string() + " --out " + dir.path().string());
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(leo::testing::readFile(dir.path() / "labels.csv"), "earlier results\n");
+}
+
+}  // namespace

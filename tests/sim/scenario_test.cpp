@@ -1,0 +1,94 @@
+#include "leo/sim/ring_truth.h"
+#include "leo/sim/scenario.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "temp_dir.h"
+
+namespace leo::sim {
+namespace {
+namespace fs = std::filesystem;
+using leo::testing::TempDir;
+
+std::vector<fs::path> shippedConfigs() {
+  std::vector<fs::path> files;
+  for (const char* dir : {"scenes", "configs"})
+    for (const auto& e : fs::recursive_directory_iterator(fs::path(LEOSIM_SOURCE_DIR) / dir))
+      if (e.path().extension() == ".yaml") files.push_back(e.path());
+  return files;
+}
+
+TEST(Scenario, EveryShippedConfigLoads) {
+  const auto files = shippedConfigs();
+  EXPECT_FALSE(files.empty());
+  for (const auto& f : files) EXPECT_NO_THROW(loadScenario(f)) << f;
+}
+
+TEST(Scenario, DefaultScenarioKeepsTheRingInViewAndFollowsThePath) {
+  const Scenario s = loadScenario(fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/default.yaml");
+  ASSERT_TRUE(s.trajectory);
+  const render::CameraModel cam(s.bench.camera);
+  // The generator's poses are reproduced by IK + FK: start at 1.0 m, end at 0.45 m.
+  EXPECT_NEAR(s.camFromRingAt(s.startTime()).translation().z(), 1.0, 1e-9);
+  EXPECT_NEAR(s.camFromRingAt(s.endTime()).translation().z(), 0.45, 1e-9);
+  for (double t = s.startTime(); t <= s.endTime(); t += 0.1) {
+    const RingTruth truth = computeRingTruth(cam, s.camFromRingAt(t), s.bench.port);
+    EXPECT_TRUE(truth.visible) << "t = " << t;
+  }
+}
+
+TEST(Scenario, WaypointTrajectoryInCameraAndJointForms) {
+  TempDir dir;
+  const auto bench = fs::path(LEOSIM_SOURCE_DIR) / "scenes/leo_bench.yaml";
+  const auto f = dir.write("s.yaml", "extends: " + bench.string() +
+                                          "\ntrajectory:\n  waypoints:\n"
+                                          "    - ring_in_camera: {translation_m: [0.0, 0.0, 0.7]}\n      time_s: 0\n"
+                                          "    - ring_in_camera: {translation_m: [0.05, 0.0, 0.6], rotation: {rpy_deg: [170, 10, 0]}}\n"
+                                          "      time_s: 3\n      pause_s: 1\n");
+  const Scenario s = loadScenario(f);
+  EXPECT_EQ(s.trajectory_kind, "waypoints");
+  EXPECT_DOUBLE_EQ(s.endTime(), 4.0);
+  EXPECT_LT((s.camFromRingAt(0.0).translation() - Eigen::Vector3d(0, 0, 0.7)).norm(), 1e-9);
+  EXPECT_LT((s.camFromRingAt(3.5).translation() - Eigen::Vector3d(0.05, 0, 0.6)).norm(), 1e-9);
+}
+
+TEST(Scenario, TrajectoryErrorsPointAtTheWaypoint) {
+  TempDir dir;
+  const auto bench = fs::path(LEOSIM_SOURCE_DIR) / "scenes/leo_bench.yaml";
+  const auto f = dir.write("s.yaml", "extends: " + bench.string() +
+                                          "\ntrajectory:\n  waypoints:\n"
+                                          "    - joints_deg: [0, -90, 90, 0, 90, 0]\n      time_s: 0\n"
+                                          "    - joints_deg: [0, -90, 90, 0, 90, 300]\n      time_s: 2.5\n");
+  try {
+    loadScenario(f);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), f.lexically_normal().string() +
+                                         ":6:7: key 'trajectory.waypoints[1]': expected joint 6 (wrist_3) speed within 180 deg/s "
+                                         "on the way here, got 225 deg/s at t = 1.25 s");
+  }
+  const auto g = dir.write("t.yaml", "extends: " + bench.string() +
+                                          "\ntrajectory:\n  waypoints:\n    - ring_in_camera: {translation_m: [0.0, 0.0, 3.0]}\n");
+  try {
+    loadScenario(g);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), g.lexically_normal().string() +
+                                         ":4:7: key 'trajectory.waypoints[0]': expected a pose within the UR5e's reach and joint limits, "
+                                         "got ring at [0, 0, 3] m in the camera frame");
+  }
+  const auto h = dir.write("u.yaml", "extends: " + bench.string() + "\ntrajectory:\n  generator: approach\n  approach: {from_range_m: 2.5}\n");
+  try {
+    loadScenario(h);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), h.lexically_normal().string() +
+                                         ":4:13: key 'trajectory.approach (pose 1 of 12)': expected a pose within the UR5e's reach and joint "
+                                         "limits, got ring at [0, 0, 2.5] m in the camera frame");
+  }
+}
+
+}  // namespace
+}  // namespace leo::sim

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs everything leosim's build, tests and benchmarks need, from Debian 12 packages only.
+# Idempotent: apt-get skips what is already installed. Run as root.
+set -euo pipefail
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps.sh: must run as root (it calls apt-get)" >&2
+  exit 2
+fi
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config git
+  # render
+  libembree-dev libopenimageio-dev libopenexr-dev libtinygltf-dev libeigen3-dev libtbb-dev
+  # detect (ximgproc lives in contrib); libopenblas0-pthread keeps LibTorch off the reference BLAS
+  libopencv-dev libopencv-contrib-dev libtorch-dev libopenblas0-pthread
+  # sim, config, CLI, infrastructure
+  libyaml-cpp-dev libcli11-dev librandom123-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
+  # event files
+  libhdf5-dev libflatbuffers-dev flatbuffers-compiler liblz4-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+export DEBIAN_FRONTEND=noninteractive
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps.sh: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+echo "install-deps.sh: installing ${#missing[@]} packages: ${missing[*]}"
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}"

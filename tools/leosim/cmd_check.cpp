@@ -1,0 +1,23 @@
+#include <fmt/format.h>
+
+#include <memory>
+
+#include "commands.h"
+#include "leo/sim/scenario.h"
+
+namespace leo::cli {
+
+void addCheckCommand(CLI::App& app, Action& action) {
+  auto* cmd = app.add_subcommand("check", "Validate a scenario, bench or preset file (and everything it extends) without running it");
+  auto file = std::make_shared<std::string>();
+  cmd->add_option("CONFIG", *file, "YAML file")->required();
+  cmd->callback([&action, file] {
+    action = [file] {
+      const sim::Scenario s = sim::loadScenario(*file);
+      fmt::print("{}: ok (scenario '{}', trajectory {}, {:.3g} s)\n", *file, s.name, s.trajectory_kind, s.endTime() - s.startTime());
+      return 0;
+    };
+  });
+}
+
+}  // namespace leo::cli

@@ -1,0 +1,14 @@
+#pragma once
+// Each subcommand registers itself on the app and leaves the work to run after parsing in `action`,
+// so main() is the one place that turns exceptions into exit codes (0 ok, 2 bad input, 1 internal).
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace leo::cli {
+
+using Action = std::function<int()>;
+
+void addCheckCommand(CLI::App& app, Action& action);
+void addTruthCommand(CLI::App& app, Action& action);
+
+}  // namespace leo::cli

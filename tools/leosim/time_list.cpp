@@ -1,0 +1,48 @@
+#include "time_list.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "leo/core/error.h"
+
+namespace leo::cli {
+namespace {
+double parseNumber(const std::string& flag, const std::string& text, const std::string& item) {
+  char* end = nullptr;
+  const double v = std::strtod(item.c_str(), &end);
+  if (item.empty() || *end != '\0' || !std::isfinite(v))
+    throw InputError(flag + ": expected START:STOP:STEP or a comma-separated list of times in seconds, got '" + text + "'");
+  return v;
+}
+}  // namespace
+
+std::vector<double> parseTimeList(const std::string& flag, const std::string& text) {
+  std::vector<std::string> parts;
+  const char sep = text.find(':') != std::string::npos ? ':' : ',';
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, sep);) parts.push_back(item);
+  std::vector<double> values;
+  for (const auto& p : parts) values.push_back(parseNumber(flag, text, p));
+  if (sep == ',') {
+    if (values.empty()) parseNumber(flag, text, "");
+    return values;
+  }
+  if (values.size() != 3 || !(values[2] > 0.0) || values[1] < values[0])
+    throw InputError(flag + ": expected START:STOP:STEP with STOP >= START and STEP > 0, got '" + text + "'");
+  const auto n = static_cast<long>(std::floor((values[1] - values[0]) / values[2] + 1e-9));
+  if (n > 10'000'000) throw InputError(flag + ": more than 10^7 times in '" + text + "'");
+  std::vector<double> times;
+  for (long i = 0; i <= n; ++i) times.push_back(values[0] + static_cast<double>(i) * values[2]);
+  return times;
+}
+
+std::vector<double> timesAtRate(double start_s, double end_s, double rate_hz) {
+  if (!(rate_hz > 0.0)) throw InputError("--rate-hz: expected a number > 0, got " + std::to_string(rate_hz));
+  std::vector<double> times;
+  const auto n = static_cast<long>(std::floor((end_s - start_s) * rate_hz + 1e-9));
+  for (long i = 0; i <= n; ++i) times.push_back(start_s + static_cast<double>(i) / rate_hz);
+  return times;
+}
+
+}  // namespace leo::cli
