@@ -136,7 +136,8 @@ TrajectorySpec generateTiltSweep(const TiltSweepOptions& o) {
   TrajectorySpec spec;
   for (int i = 0; i < o.steps; ++i) {
     const double s = static_cast<double>(i) / (o.steps - 1);
-    const double tilt = o.amplitude_deg * kRad * std::sin(2.0 * M_PI * o.cycles * s);
+    // -A → +A → -A per cycle, starting and ending at rest (a sine would start at full rate).
+    const double tilt = -o.amplitude_deg * kRad * std::cos(2.0 * M_PI * o.cycles * s);
     spec.waypoints.push_back(ringWaypoint(ringPoseInCamera({0.0, 0.0, o.range_m}, o.yaw_deg * kRad, tilt), s * o.duration_s,
                                           fmt::format("tilt_sweep (pose {} of {})", i + 1, o.steps)));
   }

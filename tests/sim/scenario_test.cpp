@@ -39,6 +39,17 @@ TEST(Scenario, DefaultScenarioKeepsTheRingInViewAndFollowsThePath) {
   }
 }
 
+TEST(Scenario, SlowDriftMovesAtOnePointFiveMillimetresPerSecond) {
+  const Scenario s = loadScenario(fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/slow_drift.yaml");
+  for (double t = 3.0; t <= 7.0; t += 0.5) {
+    const Scenario::Twist v = s.ringVelocityInCamera(t);
+    EXPECT_NEAR(v.linear_m_s.norm(), 1.5e-3, 0.05 * 1.5e-3) << "t = " << t;
+    EXPECT_LT(v.angular_rad_s.norm(), 1e-3);
+  }
+  const Scenario::Twist rest = s.ringVelocityInCamera(s.endTime() + 1.0);
+  EXPECT_EQ(rest.linear_m_s.norm(), 0.0);
+}
+
 TEST(Scenario, WaypointTrajectoryInCameraAndJointForms) {
   TempDir dir;
   const auto bench = fs::path(LEOSIM_SOURCE_DIR) / "scenes/leo_bench.yaml";

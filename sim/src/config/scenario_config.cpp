@@ -160,6 +160,16 @@ Eigen::Isometry3d Scenario::camFromRingAt(double t_s) const {
   return bench.camFromRing(trajectory ? trajectory->position(t_s) : bench.home_q);
 }
 
+Scenario::Twist Scenario::ringVelocityInCamera(double t_s) const {
+  constexpr double h = 1e-4;  // trajectories are quintic in time: O(h²) error is ~1e-9 relative
+  const Eigen::Isometry3d a = camFromRingAt(t_s - h), b = camFromRingAt(t_s + h);
+  Twist v;
+  v.linear_m_s = (b.translation() - a.translation()) / (2 * h);
+  const Eigen::AngleAxisd delta(b.linear() * a.linear().transpose());
+  v.angular_rad_s = delta.axis() * delta.angle() / (2 * h);
+  return v;
+}
+
 Scenario loadScenario(const std::filesystem::path& file) {
   Scenario s;
   s.source_file = file;

@@ -25,6 +25,13 @@ struct Scenario {
 
   // The trajectory, or a robot holding still at home when the file has none (a bench on its own).
   Eigen::Isometry3d camFromRingAt(double t_s) const;
+  // Velocity of the ring in the camera frame at t: of its centre (m/s) and its angular velocity
+  // (rad/s), by central differences of the exact pose (the sampler uses it to pace renders).
+  struct Twist {
+    Eigen::Vector3d linear_m_s = Eigen::Vector3d::Zero();
+    Eigen::Vector3d angular_rad_s = Eigen::Vector3d::Zero();
+  };
+  Twist ringVelocityInCamera(double t_s) const;
   double startTime() const { return trajectory ? trajectory->startTime() : 0.0; }
   double endTime() const { return trajectory ? trajectory->endTime() : 0.0; }
 };

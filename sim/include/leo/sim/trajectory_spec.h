@@ -56,7 +56,7 @@ struct FlyAroundOptions {  // orbit the port at constant range (camera's view of
   int steps = 16;
   void check() const;
 };
-struct TiltSweepOptions {  // tilt about the camera's horizontal axis, back and forth
+struct TiltSweepOptions {  // tilt about the camera's horizontal axis from -amplitude to +amplitude and back
   double range_m = 0.6, amplitude_deg = 35.0, cycles = 1.0, yaw_deg = 0.0, duration_s = 8.0;
   int steps = 24;
   void check() const;
