@@ -24,10 +24,12 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(embree 3 REQUIRED)
+find_package(OpenImageIO REQUIRED)
 
 # Versions recorded in `leosim --version` and every run manifest.
 set(LEOSIM_DEPENDENCY_VERSIONS "")
-foreach(dep IN ITEMS Eigen3 yaml-cpp fmt spdlog nlohmann_json CLI11 TBB OpenCV)
+foreach(dep IN ITEMS Eigen3 yaml-cpp fmt spdlog nlohmann_json CLI11 TBB OpenCV embree OpenImageIO)
   if(DEFINED ${dep}_VERSION)
     list(APPEND LEOSIM_DEPENDENCY_VERSIONS "${dep}=${${dep}_VERSION}")
   endif()

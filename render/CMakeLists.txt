@@ -3,3 +3,17 @@
 add_library(leo_camera camera/src/camera_model.cpp)
 target_include_directories(leo_camera PUBLIC camera/include)
 target_link_libraries(leo_camera PUBLIC Eigen3::Eigen leo_core PRIVATE leo_warnings)
+
+# leo_render: the photometric Embree path tracer.
+add_library(leo_render
+  src/color.cpp
+  src/frame.cpp
+  src/lights/light.cpp
+  src/materials/material.cpp
+  src/path_tracer.cpp
+  src/sampling.cpp
+  src/scene.cpp
+  src/scene_description.cpp
+)
+target_include_directories(leo_render PUBLIC include)
+target_link_libraries(leo_render PUBLIC leo_camera leo_core embree TBB::tbb PRIVATE OpenImageIO::OpenImageIO leo_warnings)

@@ -20,9 +20,13 @@ leo_add_test_suite(leo_core_tests
 target_link_libraries(leo_core_tests PRIVATE leo_core)
 
 leo_add_test_suite(leo_render_tests
+  render/bsdf_sampling_test.cpp
   render/camera_model_test.cpp
+  render/frame_io_test.cpp
+  render/light_test.cpp
+  render/path_tracer_test.cpp
 )
-target_link_libraries(leo_render_tests PRIVATE leo_camera)
+target_link_libraries(leo_render_tests PRIVATE leo_render)
 
 leo_add_test_suite(leo_detect_tests
   detect/conic_test.cpp

@@ -1,0 +1,28 @@
+#pragma once
+// A rendered frame: linear RGB radiance in photometric units (its luminance Y is in cd/m²) and AOVs.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace leo::render {
+
+struct Frame {
+  int width = 0, height = 0;
+  std::vector<float> rgb;             // 3 per pixel, row-major; 32-bit: glints reach 1e9 cd/m²
+  std::vector<float> luminance;       // cd/m²
+  std::vector<float> depth_m;         // camera-frame z of the first hit through the pixel centre; 0 = none
+  std::vector<float> normal;          // 3 per pixel, world frame, of the first hit
+  std::vector<std::uint32_t> object_id;  // of the first hit; 0 = background
+
+  Frame() = default;
+  Frame(int w, int h);
+  size_t index(int x, int y) const { return static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x); }
+};
+
+// 32-bit float OpenEXR with channels R, G, B, Y, depth.Z, N.X, N.Y, N.Z, objectId (as float).
+void writeFrameExr(const std::string& path, const Frame& frame);
+Frame readFrameExr(const std::string& path);  // throws InputError for missing or malformed files
+// An 8-bit preview: luminance scaled so that `white_cd_m2` maps to 1, then sRGB-encoded.
+void writePreviewPng(const std::string& path, const Frame& frame, double white_cd_m2);
+
+}  // namespace leo::render

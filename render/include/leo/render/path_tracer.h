@@ -1,0 +1,31 @@
+#pragma once
+// Unidirectional path tracing with next-event estimation and BSDF sampling of every light, combined by
+// multiple importance sampling (power heuristic); lights picked in proportion to their power; unbiased
+// Russian roulette. Each pixel's samples are keyed by (seed, pixel, sample): the same pixel gets the
+// same sequence in every frame and the output is bit-identical for any number of threads.
+#include <Eigen/Geometry>
+#include <cstdint>
+
+#include "leo/render/camera_model.h"
+#include "leo/render/frame.h"
+#include "leo/render/scene.h"
+
+namespace leo::render {
+
+struct RenderOptions {
+  int samples_per_pixel = 64;
+  int max_depth = 6;            // path vertices after the camera
+  int roulette_start_depth = 3;
+  std::uint64_t seed = 1;
+  int threads = 0;              // 0: all cores
+  void check() const;
+};
+
+Frame renderFrame(const SceneInstant& scene, const CameraModel& camera, const Eigen::Isometry3d& world_from_cam,
+                  const RenderOptions& options);
+
+// One path's radiance estimate along a world ray (exposed for analytic tests).
+Rgb tracePath(const SceneInstant& scene, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+              const RenderOptions& options, std::uint64_t pixel_index, std::uint64_t sample_index);
+
+}  // namespace leo::render

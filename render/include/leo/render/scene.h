@@ -1,0 +1,81 @@
+#pragma once
+// The built scene: Embree geometry for every rigid group (committed once), materials and lights.
+// Moving groups are Embree instances: one instant of the scene (SceneInstant) is a tiny top-level
+// scene of instances with the groups' poses, so a new robot pose never rebuilds a mesh BVH.
+#include <embree3/rtcore.h>
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "leo/render/scene_description.h"
+
+namespace leo::render {
+
+struct SurfaceHit {
+  Eigen::Vector3d p;           // world
+  Eigen::Vector3d ng;          // geometric normal, world, unit, facing the incoming ray
+  Eigen::Vector3d ns;          // shading normal, world, unit, same side as ng
+  double t;                    // ray parameter (m for unit directions)
+  int shape = -1;              // index into the description's shapes, or -1 for a light
+  int light = -1;              // index into Scene::lights() for emitter hits
+};
+
+using GroupPoses = std::map<std::string, Eigen::Isometry3d>;  // world_from_group; missing = identity
+
+class SceneInstant;
+
+class Scene {
+ public:
+  explicit Scene(SceneDescription description);
+  ~Scene();
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+
+  const SceneDescription& description() const { return desc_; }
+  const std::vector<std::unique_ptr<Light>>& lights() const { return lights_; }
+  const std::vector<double>& lightSelectionPmf() const { return light_pmf_; }
+  const Material& material(int shape) const { return *materials_[static_cast<size_t>(desc_.shapes[static_cast<size_t>(shape)].material)]; }
+  double radius() const { return radius_; }  // bounds the scene, for the sun's power
+  std::vector<std::string> groups() const;
+
+  std::unique_ptr<SceneInstant> at(const GroupPoses& world_from_group) const;
+
+ private:
+  friend class SceneInstant;
+  struct Group {
+    RTCScene scene = nullptr;
+    std::vector<int> geometry_to_shape;  // geomID → shape index, or -(light + 2) for emitters
+  };
+  SceneDescription desc_;
+  RTCDevice device_ = nullptr;
+  std::vector<std::string> group_names_;
+  std::vector<Group> groups_;
+  std::vector<std::unique_ptr<Material>> materials_;
+  std::vector<std::unique_ptr<Light>> lights_;
+  std::vector<double> light_pmf_;
+  double radius_ = 1.0;
+};
+
+class SceneInstant {
+ public:
+  SceneInstant(const Scene& scene, const GroupPoses& poses);
+  ~SceneInstant();
+  SceneInstant(const SceneInstant&) = delete;
+  SceneInstant& operator=(const SceneInstant&) = delete;
+
+  const Scene& scene() const { return scene_; }
+  std::optional<SurfaceHit> intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max) const;
+  bool occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max) const;
+  // Raw Embree traversal of a batch of rays (for the benchmark's ratio): number of hits.
+  std::size_t rawIntersectCount(const std::vector<Eigen::Vector3f>& origins, const std::vector<Eigen::Vector3f>& directions) const;
+
+ private:
+  const Scene& scene_;
+  RTCScene top_ = nullptr;
+  std::vector<Eigen::Isometry3d> world_from_instance_;
+};
+
+}  // namespace leo::render

@@ -1,0 +1,83 @@
+#include "leo/render/frame.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "leo/core/error.h"
+
+namespace leo::render {
+namespace {
+const std::vector<std::string> kChannels{"R", "G", "B", "Y", "depth.Z", "N.X", "N.Y", "N.Z", "objectId"};
+}
+
+Frame::Frame(int w, int h)
+    : width(w), height(h), rgb(static_cast<size_t>(w) * static_cast<size_t>(h) * 3, 0.0f), luminance(static_cast<size_t>(w) * static_cast<size_t>(h), 0.0f),
+      depth_m(luminance.size(), 0.0f), normal(rgb.size(), 0.0f), object_id(luminance.size(), 0) {}
+
+void writeFrameExr(const std::string& path, const Frame& f) {
+  const size_t n = static_cast<size_t>(f.width) * static_cast<size_t>(f.height);
+  const size_t nc = kChannels.size();
+  std::vector<float> pixels(n * nc);
+  for (size_t i = 0; i < n; ++i) {
+    float* p = &pixels[i * nc];
+    p[0] = f.rgb[3 * i], p[1] = f.rgb[3 * i + 1], p[2] = f.rgb[3 * i + 2], p[3] = f.luminance[i], p[4] = f.depth_m[i];
+    p[5] = f.normal[3 * i], p[6] = f.normal[3 * i + 1], p[7] = f.normal[3 * i + 2];
+    p[8] = static_cast<float>(f.object_id[i]);  // exact below 2^24
+  }
+  OIIO::ImageSpec spec(f.width, f.height, static_cast<int>(nc), OIIO::TypeDesc::FLOAT);
+  spec.channelnames = kChannels;
+  spec.attribute("compression", "zip");
+  // Temporary + rename, so a killed render never leaves a truncated EXR behind.
+  const std::filesystem::path target(path);
+  const std::filesystem::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp.exr");
+  auto out = OIIO::ImageOutput::create(tmp.string());
+  if (!out || !out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close())
+    throw InputError(path + ": cannot write EXR: " + (out ? out->geterror() : OIIO::geterror()));
+  std::filesystem::rename(tmp, target);
+}
+
+Frame readFrameExr(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw InputError(path + ": cannot read EXR: " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  // OpenEXR stores channels in its own order: find ours by name.
+  std::vector<size_t> where;
+  for (const auto& name : kChannels) {
+    const auto it = std::find(spec.channelnames.begin(), spec.channelnames.end(), name);
+    if (it == spec.channelnames.end())
+      throw InputError(path + ": expected a leosim frame with channels R G B Y depth.Z N.X N.Y N.Z objectId, missing " + name);
+    where.push_back(static_cast<size_t>(it - spec.channelnames.begin()));
+  }
+  Frame f(spec.width, spec.height);
+  const size_t n = static_cast<size_t>(spec.width) * static_cast<size_t>(spec.height), nc = static_cast<size_t>(spec.nchannels);
+  std::vector<float> pixels(n * nc);
+  if (!in->read_image(0, 0, 0, static_cast<int>(nc), OIIO::TypeDesc::FLOAT, pixels.data()))
+    throw InputError(path + ": truncated or corrupt EXR: " + in->geterror());
+  for (size_t i = 0; i < n; ++i) {
+    float p[9];
+    for (size_t c = 0; c < 9; ++c) p[c] = pixels[i * nc + where[c]];
+    f.rgb[3 * i] = p[0], f.rgb[3 * i + 1] = p[1], f.rgb[3 * i + 2] = p[2], f.luminance[i] = p[3], f.depth_m[i] = p[4];
+    f.normal[3 * i] = p[5], f.normal[3 * i + 1] = p[6], f.normal[3 * i + 2] = p[7];
+    f.object_id[i] = static_cast<std::uint32_t>(p[8]);
+  }
+  return f;
+}
+
+void writePreviewPng(const std::string& path, const Frame& f, double white_cd_m2) {
+  const size_t n = static_cast<size_t>(f.width) * static_cast<size_t>(f.height);
+  std::vector<unsigned char> pixels(n * 3);
+  for (size_t i = 0; i < 3 * n; ++i) {
+    const double v = std::clamp(static_cast<double>(f.rgb[i]) / white_cd_m2, 0.0, 1.0);
+    const double s = v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
+    pixels[i] = static_cast<unsigned char>(std::lround(255.0 * s));
+  }
+  OIIO::ImageSpec spec(f.width, f.height, 3, OIIO::TypeDesc::UINT8);
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out || !out->open(path, spec) || !out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) || !out->close())
+    throw InputError(path + ": cannot write PNG: " + (out ? out->geterror() : OIIO::geterror()));
+}
+
+}  // namespace leo::render

@@ -1,0 +1,187 @@
+#include "leo/render/lights/light.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+#include "leo/core/error.h"
+#include "leo/render/sampling.h"
+
+namespace leo::render {
+namespace {
+
+std::string num(double v) { return fmt::format("{}", v); }
+
+class Sun final : public Light {
+ public:
+  explicit Sun(const SunDesc& d) : dir_(d.direction_to_sun_world.normalized()), frame_(Frame3::fromNormal(dir_)) {
+    const double half = 0.5 * d.angular_diameter_deg * M_PI / 180.0;
+    delta_ = half == 0.0;
+    // 1 - cos θ as 2 sin²(θ/2): exact in double where the subtraction would keep ~5 digits.
+    one_minus_cos_ = 2.0 * std::pow(std::sin(0.5 * half), 2);
+    cos_max_ = std::cos(half);
+    const double sin2 = std::pow(std::sin(half), 2);
+    // E = ∫cone L cos θ dω = L π sin² θmax for a source centred on the normal.
+    const Rgb tint = unitLuminanceTint(d.tint);
+    radiance_ = delta_ ? Rgb(d.illuminance_lux * tint) : Rgb(d.illuminance_lux / (M_PI * sin2) * tint);
+    illuminance_ = d.illuminance_lux;
+  }
+  std::optional<LightSample> sample(const Eigen::Vector3d&, double u1, double u2) const override {
+    if (delta_) return LightSample{dir_, std::numeric_limits<double>::infinity(), radiance_, 1.0, true};
+    const Eigen::Vector3d wi = frame_.toWorld(sampleUniformCone(u1, u2, one_minus_cos_));
+    return LightSample{wi, std::numeric_limits<double>::infinity(), radiance_, uniformConePdf(one_minus_cos_)};
+  }
+  double pdf(const Eigen::Vector3d&, const Eigen::Vector3d& wi, const Eigen::Vector3d&) const override {
+    return !delta_ && inCone(wi) ? uniformConePdf(one_minus_cos_) : 0.0;
+  }
+  Rgb radiance(const Eigen::Vector3d& wi, const Eigen::Vector3d&) const override {
+    return !delta_ && inCone(wi) ? radiance_ : Rgb::Zero();
+  }
+  double power(double r) const override { return illuminance_ * M_PI * r * r; }
+  bool isSun() const override { return true; }
+
+ private:
+  bool inCone(const Eigen::Vector3d& wi) const {
+    // Compare 1 - cos via the chord, which keeps precision for tiny cones.
+    return (wi.normalized() - dir_).squaredNorm() * 0.5 <= one_minus_cos_;
+  }
+  Eigen::Vector3d dir_;
+  Frame3 frame_;
+  bool delta_;
+  double one_minus_cos_, cos_max_, illuminance_;
+  Rgb radiance_;
+};
+
+// A one-sided emitting rectangle; subclasses say how radiance depends on the emission angle.
+class RectLight : public Light {
+ public:
+  RectLight(const Eigen::Isometry3d& world_from_light, double w, double h) {
+    centre_ = world_from_light.translation();
+    half_x_ = world_from_light.linear().col(0) * (0.5 * w);
+    half_y_ = world_from_light.linear().col(1) * (0.5 * h);
+    normal_ = world_from_light.linear().col(2).normalized();
+    area_ = w * h;
+  }
+  std::optional<LightSample> sample(const Eigen::Vector3d& p, double u1, double u2) const override {
+    const Eigen::Vector3d q = centre_ + (2 * u1 - 1) * half_x_ + (2 * u2 - 1) * half_y_;
+    const Eigen::Vector3d d = q - p;
+    const double dist2 = d.squaredNorm(), dist = std::sqrt(dist2);
+    const Eigen::Vector3d wi = d / dist;
+    const double cos_l = -wi.dot(normal_);
+    if (cos_l <= 0.0) return std::nullopt;
+    const Rgb l = emitted(cos_l);
+    if ((l <= 0.0).all()) return std::nullopt;
+    return LightSample{wi, dist, l, dist2 / (cos_l * area_)};
+  }
+  double pdf(const Eigen::Vector3d& p, const Eigen::Vector3d& wi, const Eigen::Vector3d& hit) const override {
+    const double cos_l = -wi.dot(normal_);
+    if (cos_l <= 0.0) return 0.0;
+    return (hit - p).squaredNorm() / (cos_l * area_);
+  }
+  Rgb radiance(const Eigen::Vector3d& wi, const Eigen::Vector3d&) const override {
+    const double cos_l = -wi.dot(normal_);
+    return cos_l > 0.0 ? emitted(cos_l) : Rgb::Zero();
+  }
+  bool rectangle(Eigen::Vector3d& c, Eigen::Vector3d& hx, Eigen::Vector3d& hy) const override {
+    c = centre_, hx = half_x_, hy = half_y_;
+    return true;
+  }
+
+ protected:
+  virtual Rgb emitted(double cos_l) const = 0;
+  Eigen::Vector3d centre_, half_x_, half_y_, normal_;
+  double area_;
+};
+
+class Panel final : public RectLight {
+ public:
+  explicit Panel(const PanelDesc& d) : RectLight(d.world_from_light, d.width_m, d.height_m), l_(d.luminance_cd_m2 * unitLuminanceTint(d.tint)) {}
+  double power(double) const override { return M_PI * luminance(l_) * area_; }
+
+ private:
+  Rgb emitted(double) const override { return l_; }
+  Rgb l_;
+};
+
+class Spot final : public RectLight {
+ public:
+  explicit Spot(const SpotDesc& d)
+      : RectLight(d.world_from_light, d.width_m, d.height_m),
+        intensity_(d.intensity_cd * unitLuminanceTint(d.tint)),
+        cos_beam_(std::cos(0.5 * d.beam_angle_deg * M_PI / 180.0)),
+        beam_half_(0.5 * d.beam_angle_deg * M_PI / 180.0) {}
+  double power(double) const override { return luminance(intensity_) * 2.0 * M_PI * (1.0 - std::cos(beam_half_)); }
+
+ private:
+  // Constant intensity I inside the beam: L = I / (A cos θ), so L A cos θ = I.
+  Rgb emitted(double cos_l) const override { return cos_l >= cos_beam_ ? Rgb(intensity_ / (area_ * cos_l)) : Rgb::Zero(); }
+  Rgb intensity_;
+  double cos_beam_, beam_half_;
+};
+
+void checkTint(const Rgb& tint) { (void)unitLuminanceTint(tint); }
+
+}  // namespace
+
+void SunDesc::check() const {
+  if (!(illuminance_lux > 0.0)) throw OptionError("illuminance_lux", "a number > 0", num(illuminance_lux));
+  if (!(angular_diameter_deg >= 0.0 && angular_diameter_deg < 90.0)) throw OptionError("angular_diameter_deg", "an angle in [0, 90)", num(angular_diameter_deg));
+  if (!(direction_to_sun_world.norm() > 0.0)) throw OptionError("direction_to_sun", "a non-zero vector", "[0, 0, 0]");
+  checkTint(tint);
+}
+void PanelDesc::check() const {
+  if (!(width_m > 0.0)) throw OptionError("width_m", "a number > 0", num(width_m));
+  if (!(height_m > 0.0)) throw OptionError("height_m", "a number > 0", num(height_m));
+  if (!(luminance_cd_m2 >= 0.0)) throw OptionError("luminance_cd_m2", "a number >= 0", num(luminance_cd_m2));
+  checkTint(tint);
+}
+void SpotDesc::check() const {
+  if (!(width_m > 0.0)) throw OptionError("width_m", "a number > 0", num(width_m));
+  if (!(height_m > 0.0)) throw OptionError("height_m", "a number > 0", num(height_m));
+  if (!(intensity_cd >= 0.0)) throw OptionError("intensity_cd", "a number >= 0", num(intensity_cd));
+  if (!(beam_angle_deg > 0.0 && beam_angle_deg < 180.0)) throw OptionError("beam_angle_deg", "an angle in (0, 180)", num(beam_angle_deg));
+  checkTint(tint);
+}
+
+double panelLuminanceFromFlux(double flux_lm, double width_m, double height_m) { return flux_lm / (M_PI * width_m * height_m); }
+
+double panelLuminanceForIlluminance(const PanelDesc& panel, const Eigen::Vector3d& point, const Eigen::Vector3d& normal,
+                                    double illuminance_lux) {
+  // Midpoint quadrature of E = L ∫ cos θp cos θl / r² dA for L = 1; 256² cells are exact to well
+  // under 0.1 % at bench distances (the panel subtends tens of degrees at most).
+  constexpr int kCells = 256;
+  const Eigen::Vector3d n_light = panel.world_from_light.linear().col(2).normalized();
+  const Eigen::Vector3d n = normal.normalized();
+  const double cell = panel.width_m * panel.height_m / (kCells * kCells);
+  double e_unit = 0.0;
+  for (int i = 0; i < kCells; ++i)
+    for (int j = 0; j < kCells; ++j) {
+      const Eigen::Vector3d q = panel.world_from_light * Eigen::Vector3d(((i + 0.5) / kCells - 0.5) * panel.width_m, ((j + 0.5) / kCells - 0.5) * panel.height_m, 0.0);
+      const Eigen::Vector3d d = q - point;
+      const double r2 = d.squaredNorm();
+      const Eigen::Vector3d w = d / std::sqrt(r2);
+      e_unit += std::max(0.0, w.dot(n)) * std::max(0.0, -w.dot(n_light)) / r2 * cell;
+    }
+  if (!(e_unit > 0.0)) throw OptionError("illuminance_lux", "a point the panel lights (in front of it, facing it)", "a point in its shadow side");
+  return illuminance_lux / e_unit;
+}
+
+double spotIntensityFromFlux(double flux_lm, double beam_angle_deg) {
+  return flux_lm / (2.0 * M_PI * (1.0 - std::cos(0.5 * beam_angle_deg * M_PI / 180.0)));
+}
+
+std::unique_ptr<Light> createSun(const SunDesc& d) {
+  d.check();
+  return std::make_unique<Sun>(d);
+}
+std::unique_ptr<Light> createPanel(const PanelDesc& d) {
+  d.check();
+  return std::make_unique<Panel>(d);
+}
+std::unique_ptr<Light> createSpot(const SpotDesc& d) {
+  d.check();
+  return std::make_unique<Spot>(d);
+}
+
+}  // namespace leo::render

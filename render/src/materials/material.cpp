@@ -1,0 +1,235 @@
+#include "leo/render/materials/material.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <complex>
+
+#include "leo/core/error.h"
+#include "leo/render/sampling.h"
+
+namespace leo::render {
+namespace {
+
+class Lambertian final : public Material {
+ public:
+  explicit Lambertian(const Rgb& albedo) : albedo_(albedo) {}
+  Rgb eval(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const override {
+    return wo.z() > 0 && wi.z() > 0 ? Rgb(albedo_ / M_PI) : Rgb::Zero();
+  }
+  double pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const override {
+    return wo.z() > 0 ? cosineHemispherePdf(wi.z()) : 0.0;
+  }
+  std::optional<BsdfSample> sample(const Eigen::Vector3d& wo, const Eigen::Vector3d& u) const override {
+    if (wo.z() <= 0) return std::nullopt;
+    const Eigen::Vector3d wi = sampleCosineHemisphere(u[1], u[2]);
+    if (wi.z() <= 0) return std::nullopt;
+    return BsdfSample{wi, albedo_ / M_PI, cosineHemispherePdf(wi.z())};
+  }
+
+ private:
+  Rgb albedo_;
+};
+
+// Trowbridge–Reitz (GGX) microfacets with anisotropic roughness and visible-normal sampling
+// (Heitz 2018, "Sampling the GGX Distribution of Visible Normals").
+class Ggx {
+ public:
+  Ggx(double ax, double ay) : ax_(std::max(ax, 1e-4)), ay_(std::max(ay, 1e-4)) {}
+  bool effectivelySmooth() const { return std::max(ax_, ay_) < 1e-3; }
+  double D(const Eigen::Vector3d& wm) const {
+    const double c2 = wm.z() * wm.z();
+    if (c2 <= 0.0) return 0.0;
+    const double e = (wm.x() * wm.x()) / (ax_ * ax_) + (wm.y() * wm.y()) / (ay_ * ay_) + c2;
+    return 1.0 / (M_PI * ax_ * ay_ * e * e);
+  }
+  double lambda(const Eigen::Vector3d& w) const {
+    const double c2 = w.z() * w.z();
+    const double s2 = std::max(0.0, 1.0 - c2);
+    if (s2 == 0.0) return 0.0;
+    const double a2_tan2 = (w.x() * w.x() * ax_ * ax_ + w.y() * w.y() * ay_ * ay_) / c2;
+    return 0.5 * (std::sqrt(1.0 + a2_tan2) - 1.0);
+  }
+  double G1(const Eigen::Vector3d& w) const { return 1.0 / (1.0 + lambda(w)); }
+  double G(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const { return 1.0 / (1.0 + lambda(wo) + lambda(wi)); }
+  double visibleNormalPdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wm) const {
+    return G1(wo) * std::max(0.0, wo.dot(wm)) * D(wm) / wo.z();
+  }
+  Eigen::Vector3d sampleVisibleNormal(const Eigen::Vector3d& wo, double u1, double u2) const {
+    const Eigen::Vector3d vh = Eigen::Vector3d(ax_ * wo.x(), ay_ * wo.y(), wo.z()).normalized();
+    const double lensq = vh.x() * vh.x() + vh.y() * vh.y();
+    const Eigen::Vector3d t1 = lensq > 0 ? Eigen::Vector3d(-vh.y(), vh.x(), 0) / std::sqrt(lensq) : Eigen::Vector3d(1, 0, 0);
+    const Eigen::Vector3d t2 = vh.cross(t1);
+    const double r = std::sqrt(u1), phi = 2.0 * M_PI * u2;
+    const double p1 = r * std::cos(phi);
+    const double s = 0.5 * (1.0 + vh.z());
+    const double p2 = (1.0 - s) * std::sqrt(std::max(0.0, 1.0 - p1 * p1)) + s * r * std::sin(phi);
+    const Eigen::Vector3d nh = p1 * t1 + p2 * t2 + std::sqrt(std::max(0.0, 1.0 - p1 * p1 - p2 * p2)) * vh;
+    return Eigen::Vector3d(ax_ * nh.x(), ay_ * nh.y(), std::max(1e-12, nh.z())).normalized();
+  }
+
+ private:
+  double ax_, ay_;
+};
+
+Eigen::Vector3d reflect(const Eigen::Vector3d& wo, const Eigen::Vector3d& n) { return -wo + 2.0 * wo.dot(n) * n; }
+
+class Conductor final : public Material {
+ public:
+  Conductor(const Rgb& n, const Rgb& k, double ax, double ay) : n_(n), k_(k), ggx_(ax, ay) {}
+  bool isDelta() const override { return ggx_.effectivelySmooth(); }
+  Rgb eval(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const override {
+    if (isDelta() || wo.z() <= 0 || wi.z() <= 0) return Rgb::Zero();
+    const Eigen::Vector3d wm = (wo + wi).normalized();
+    return ggx_.D(wm) * ggx_.G(wo, wi) * fresnelConductor(wo.dot(wm), n_, k_) / (4.0 * wo.z() * wi.z());
+  }
+  double pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const override {
+    if (isDelta() || wo.z() <= 0 || wi.z() <= 0) return 0.0;
+    const Eigen::Vector3d wm = (wo + wi).normalized();
+    return ggx_.visibleNormalPdf(wo, wm) / (4.0 * wo.dot(wm));
+  }
+  std::optional<BsdfSample> sample(const Eigen::Vector3d& wo, const Eigen::Vector3d& u) const override {
+    if (wo.z() <= 0) return std::nullopt;
+    if (isDelta()) {
+      const Eigen::Vector3d wi(-wo.x(), -wo.y(), wo.z());
+      return BsdfSample{wi, fresnelConductor(wi.z(), n_, k_) / wi.z(), 1.0, true};
+    }
+    const Eigen::Vector3d wm = ggx_.sampleVisibleNormal(wo, u[1], u[2]);
+    const Eigen::Vector3d wi = reflect(wo, wm);
+    if (wi.z() <= 0) return std::nullopt;
+    const double p = ggx_.visibleNormalPdf(wo, wm) / (4.0 * wo.dot(wm));
+    if (!(p > 0)) return std::nullopt;
+    return BsdfSample{wi, eval(wo, wi), p};
+  }
+
+ private:
+  Rgb n_, k_;
+  Ggx ggx_;
+};
+
+// Retroreflective sheeting: a lobe of width retro_lobe_deg around the direction light came from
+// (a normalised Phong lobe about wo, so it integrates to at most retro_reflectance), under a glossy
+// clear coat (GGX with Schlick Fresnel).
+class Retroreflector final : public Material {
+ public:
+  explicit Retroreflector(const MaterialDesc& d)
+      : rho_(d.retro_reflectance), f0_(d.specular_reflectance), coat_(d.specular_roughness, d.specular_roughness) {
+    // Half-maximum of cos^e at the lobe half-width: cos(w)^e = 1/2.
+    exponent_ = std::log(0.5) / std::log(std::cos(d.retro_lobe_deg * M_PI / 180.0));
+    coat_weight_ = f0_ / (f0_ + rho_ + 1e-12);
+  }
+  Rgb eval(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const override {
+    if (wo.z() <= 0 || wi.z() <= 0) return Rgb::Zero();
+    return Rgb::Constant(retroValue(wo, wi) + coatValue(wo, wi));
+  }
+  double pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const override {
+    if (wo.z() <= 0 || wi.z() <= 0) return 0.0;
+    return (1.0 - coat_weight_) * lobePdf(wo, wi) + coat_weight_ * coatPdf(wo, wi);
+  }
+  std::optional<BsdfSample> sample(const Eigen::Vector3d& wo, const Eigen::Vector3d& u) const override {
+    if (wo.z() <= 0) return std::nullopt;
+    Eigen::Vector3d wi;
+    if (u[0] < coat_weight_) {
+      wi = reflect(wo, coat_.sampleVisibleNormal(wo, u[1], u[2]));
+    } else {
+      wi = Frame3::fromNormal(wo).toWorld(samplePhong(u[1], u[2]));
+    }
+    if (wi.z() <= 0) return std::nullopt;
+    const double p = pdf(wo, wi);
+    if (!(p > 0)) return std::nullopt;
+    return BsdfSample{wi, eval(wo, wi), p};
+  }
+
+ private:
+  Eigen::Vector3d samplePhong(double u1, double u2) const {
+    const double c = std::pow(u1, 1.0 / (exponent_ + 1.0));
+    const double s = std::sqrt(std::max(0.0, 1.0 - c * c)), phi = 2.0 * M_PI * u2;
+    return {s * std::cos(phi), s * std::sin(phi), c};
+  }
+  double lobePdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const {
+    const double c = wo.dot(wi);
+    return c > 0 ? (exponent_ + 1.0) / (2.0 * M_PI) * std::pow(c, exponent_) : 0.0;
+  }
+  double retroValue(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const {
+    // Reciprocal (symmetric in wo, wi); f cos θi integrates to ≤ rho over the hemisphere.
+    return rho_ * lobePdf(wo, wi) / std::max(wi.z(), wo.z());
+  }
+  double coatValue(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const {
+    const Eigen::Vector3d wm = (wo + wi).normalized();
+    const double c = std::max(0.0, wo.dot(wm));
+    const double fresnel = f0_ + (1.0 - f0_) * std::pow(1.0 - c, 5.0);
+    return coat_.D(wm) * coat_.G(wo, wi) * fresnel / (4.0 * wo.z() * wi.z());
+  }
+  double coatPdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const {
+    const Eigen::Vector3d wm = (wo + wi).normalized();
+    const double c = wo.dot(wm);
+    return c > 0 ? coat_.visibleNormalPdf(wo, wm) / (4.0 * c) : 0.0;
+  }
+  double rho_, f0_, exponent_, coat_weight_;
+  Ggx coat_;
+};
+
+std::string num(double v) { return fmt::format("{}", v); }
+
+}  // namespace
+
+Rgb fresnelConductor(double cos_theta_i, const Rgb& n, const Rgb& k) {
+  const double c = std::clamp(cos_theta_i, 0.0, 1.0);
+  const double s2 = 1.0 - c * c;
+  Rgb out;
+  for (int i = 0; i < 3; ++i) {
+    const std::complex<double> eta(n[i], k[i]);
+    const std::complex<double> cos_t = std::sqrt(1.0 - s2 / (eta * eta));
+    const std::complex<double> r_parallel = (eta * c - cos_t) / (eta * c + cos_t);
+    const std::complex<double> r_perpendicular = (c - eta * cos_t) / (c + eta * cos_t);
+    out[i] = 0.5 * (std::norm(r_parallel) + std::norm(r_perpendicular));
+  }
+  return out;
+}
+
+void metalIndex(const std::string& metal, Rgb& n, Rgb& k) {
+  // Complex index at 650 / 550 / 450 nm (R, G, B). Al: Rakić 1998; Au and Ag: Johnson & Christy 1972.
+  if (metal == "Al") {
+    n << 1.49, 0.96, 0.62;
+    k << 7.82, 6.69, 5.47;
+  } else if (metal == "Au") {
+    n << 0.166, 0.43, 1.38;
+    k << 3.15, 2.46, 1.92;
+  } else if (metal == "Ag") {
+    n << 0.14, 0.12, 0.13;
+    k << 4.15, 3.34, 2.49;
+  } else {
+    throw OptionError("metal", "one of Al, Au, Ag", metal);
+  }
+}
+
+void MaterialDesc::check() const {
+  if ((albedo < 0.0).any() || (albedo > 1.0).any()) throw OptionError("albedo_rgb", "values in [0, 1]", "a value outside");
+  if (!(roughness_u >= 0.0 && roughness_u <= 1.0)) throw OptionError("roughness_u", "a number in [0, 1]", num(roughness_u));
+  if (!(roughness_v >= 0.0 && roughness_v <= 1.0)) throw OptionError("roughness_v", "a number in [0, 1]", num(roughness_v));
+  if (!(retro_reflectance >= 0.0 && retro_reflectance <= 1.0)) throw OptionError("retro_reflectance", "a number in [0, 1]", num(retro_reflectance));
+  if (!(retro_lobe_deg > 0.0 && retro_lobe_deg < 45.0)) throw OptionError("retro_lobe_deg", "an angle in (0, 45)", num(retro_lobe_deg));
+  if (!(specular_reflectance >= 0.0 && specular_reflectance + retro_reflectance <= 1.0))
+    throw OptionError("specular_reflectance", "a number >= 0 with specular + retro reflectance <= 1", num(specular_reflectance));
+  if (!(specular_roughness > 0.0 && specular_roughness <= 1.0)) throw OptionError("specular_roughness", "a number in (0, 1]", num(specular_roughness));
+  if (kind == Kind::kConductor) {
+    Rgb n, k;
+    metalIndex(metal, n, k);
+  }
+}
+
+std::unique_ptr<Material> createMaterial(const MaterialDesc& d) {
+  d.check();
+  switch (d.kind) {
+    case MaterialDesc::Kind::kLambertian: return std::make_unique<Lambertian>(d.albedo);
+    case MaterialDesc::Kind::kConductor: {
+      Rgb n, k;
+      metalIndex(d.metal, n, k);
+      return std::make_unique<Conductor>(n, k, d.roughness_u, d.roughness_v);
+    }
+    case MaterialDesc::Kind::kRetroreflector: return std::make_unique<Retroreflector>(d);
+  }
+  return nullptr;
+}
+
+}  // namespace leo::render

@@ -1,0 +1,190 @@
+#include "leo/render/path_tracer.h"
+
+#include <fmt/format.h>
+#include <tbb/blocked_range2d.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <cmath>
+#include <limits>
+
+#include "leo/core/error.h"
+#include "leo/core/rng.h"
+#include "leo/render/sampling.h"
+
+namespace leo::render {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Offsets a new ray's origin off the surface: Embree hits are float, ~1e-7 relative.
+Eigen::Vector3d offsetOrigin(const SurfaceHit& hit) {
+  return hit.p + hit.ng * (1e-5 * std::max(1.0, hit.p.cwiseAbs().maxCoeff()));
+}
+
+int pickLight(const std::vector<double>& pmf, double u) {
+  double acc = 0.0;
+  for (size_t i = 0; i < pmf.size(); ++i) {
+    acc += pmf[i];
+    if (u < acc) return static_cast<int>(i);
+  }
+  for (size_t i = pmf.size(); i-- > 0;)
+    if (pmf[i] > 0.0) return static_cast<int>(i);
+  return -1;
+}
+
+}  // namespace
+
+void RenderOptions::check() const {
+  if (samples_per_pixel < 1 || samples_per_pixel > 1 << 20)
+    throw OptionError("samples_per_pixel", "an integer in 1..1048576", std::to_string(samples_per_pixel));
+  if (max_depth < 1 || max_depth > 1000) throw OptionError("max_depth", "an integer in 1..1000", std::to_string(max_depth));
+  if (roulette_start_depth < 1) throw OptionError("roulette_start_depth", "an integer >= 1", std::to_string(roulette_start_depth));
+  if (threads < 0) throw OptionError("threads", "an integer >= 0 (0: all cores)", std::to_string(threads));
+}
+
+Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+              const RenderOptions& options, std::uint64_t pixel_index, std::uint64_t sample_index) {
+  const Scene& scene = instant.scene();
+  const auto& lights = scene.lights();
+  const auto& pmf = scene.lightSelectionPmf();
+  RandomSequence rng(options.seed, RngStream::kRender, pixel_index, sample_index);
+
+  Rgb radiance = Rgb::Zero(), beta = Rgb::Ones();
+  Eigen::Vector3d o = origin, d = direction.normalized(), prev_p = origin;
+  double prev_pdf = 0.0;
+  bool prev_delta = true;  // the camera ray: emission seen directly counts in full
+
+  // MIS weight of emission found by a BSDF-sampled ray.
+  auto emissionWeight = [&](int light, const Eigen::Vector3d& hit_on_light) {
+    if (prev_delta) return 1.0;
+    return powerHeuristic(prev_pdf, pmf[static_cast<size_t>(light)] * lights[static_cast<size_t>(light)]->pdf(prev_p, d, hit_on_light));
+  };
+
+  for (int depth = 0;; ++depth) {
+    const auto hit = instant.intersect(o, d, kInfinity);
+    if (!hit) {
+      for (size_t li = 0; li < lights.size(); ++li)
+        if (lights[li]->isSun()) {
+          const Rgb le = lights[li]->radiance(d, Eigen::Vector3d::Zero());
+          if ((le > 0.0).any()) radiance += beta * le * emissionWeight(static_cast<int>(li), Eigen::Vector3d::Zero());
+        }
+      break;
+    }
+    if (hit->light >= 0) {  // lights are black apart from what they emit
+      radiance += beta * lights[static_cast<size_t>(hit->light)]->radiance(d, hit->p) * emissionWeight(hit->light, hit->p);
+      break;
+    }
+    if (depth >= options.max_depth) break;
+
+    const Material& material = scene.material(hit->shape);
+    // Keep the shading frame consistent with what the viewer sees: an interpolated normal that
+    // faces away from the viewer falls back to the geometric one.
+    Frame3 frame = Frame3::fromNormal(hit->ns);
+    Eigen::Vector3d wo = frame.toLocal(-d);
+    if (wo.z() <= 0.0) {
+      frame = Frame3::fromNormal(hit->ng);
+      wo = frame.toLocal(-d);
+    }
+    const Eigen::Vector3d p_out = offsetOrigin(*hit);
+
+    // Next-event estimation.
+    const double u_light = rng.uniform(), u1 = rng.uniform(), u2 = rng.uniform();
+    if (!material.isDelta() && !lights.empty()) {
+      const int li = pickLight(pmf, u_light);
+      if (li >= 0) {
+        const Light& light = *lights[static_cast<size_t>(li)];
+        const auto ls = light.sample(hit->p, u1, u2);
+        if (ls && ls->wi.dot(hit->ng) > 0.0) {
+          const Eigen::Vector3d wi = frame.toLocal(ls->wi);
+          const Rgb f = material.eval(wo, wi) * std::abs(wi.z());
+          if ((f > 0.0).any()) {
+            // The shadow ray starts at the offset origin and stops just short of the light's own
+            // rectangle, which is in the scene.
+            bool visible;
+            if (std::isfinite(ls->distance)) {
+              const Eigen::Vector3d to_light = hit->p + ls->wi * ls->distance - p_out;
+              const double dist = to_light.norm();
+              visible = !instant.occluded(p_out, to_light / dist, dist * (1.0 - 1e-4));
+            } else {
+              visible = !instant.occluded(p_out, ls->wi, kInfinity);
+            }
+            if (visible) {
+              const double light_pdf = pmf[static_cast<size_t>(li)] * ls->pdf;
+              const double w = ls->delta ? 1.0 : powerHeuristic(light_pdf, material.pdf(wo, wi));
+              radiance += beta * f * ls->radiance * (w / light_pdf);
+            }
+          }
+        }
+      }
+    }
+
+    // BSDF sampling continues the path.
+    const Eigen::Vector3d u(rng.uniform(), rng.uniform(), rng.uniform());
+    const auto bs = material.sample(wo, u);
+    if (!bs) break;
+    const Eigen::Vector3d wi_world = frame.toWorld(bs->wi);
+    if (wi_world.dot(hit->ng) <= 0.0) break;  // reflection only: no light passes through surfaces
+    beta *= bs->f * (std::abs(bs->wi.z()) / bs->pdf);
+    prev_pdf = bs->pdf;
+    prev_delta = bs->delta;
+    prev_p = hit->p;
+    o = p_out;
+    d = wi_world.normalized();
+
+    if (depth + 1 >= options.roulette_start_depth) {
+      const double survive = std::min(1.0, beta.maxCoeff());
+      if (!(rng.uniform() < survive)) break;
+      beta /= survive;
+    }
+  }
+  return radiance;
+}
+
+Frame renderFrame(const SceneInstant& instant, const CameraModel& camera, const Eigen::Isometry3d& world_from_cam,
+                  const RenderOptions& options) {
+  options.check();
+  Frame frame(camera.width(), camera.height());
+  const int spp = options.samples_per_pixel;
+  const int strata_x = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(spp))));
+  const int strata_y = (spp + strata_x - 1) / strata_x;
+  const Eigen::Vector3d origin = world_from_cam.translation();
+  const Eigen::Matrix3d world_from_cam_rot = world_from_cam.linear();
+  const Eigen::Isometry3d cam_from_world = world_from_cam.inverse();
+
+  auto renderTile = [&](const tbb::blocked_range2d<int>& tile) {
+    for (int y = tile.rows().begin(); y < tile.rows().end(); ++y)
+      for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) {
+        const size_t i = frame.index(x, y);
+        // Stratified jitter, warped through the tent filter (exact importance sampling, weight 1).
+        RandomSequence jitter(options.seed, RngStream::kRender, i, std::uint64_t{1} << 40);
+        Rgb sum = Rgb::Zero();
+        for (int s = 0; s < spp; ++s) {
+          const double ux = ((s % strata_x) + jitter.uniform()) / strata_x;
+          const double uy = ((s / strata_x) + jitter.uniform()) / strata_y;
+          const Eigen::Vector2d px(x + sampleTent(ux), y + sampleTent(std::min(uy, 1.0 - 1e-12)));
+          sum += tracePath(instant, origin, world_from_cam_rot * camera.rayDirection(px), options, i, static_cast<std::uint64_t>(s));
+        }
+        const Rgb mean = sum / spp;
+        for (int c = 0; c < 3; ++c) frame.rgb[3 * i + static_cast<size_t>(c)] = static_cast<float>(mean[c]);
+        frame.luminance[i] = static_cast<float>(luminance(mean));
+        // AOVs from the ray through the pixel centre.
+        const Eigen::Vector3d d = world_from_cam_rot * camera.rayDirection({x, y});
+        if (const auto hit = instant.intersect(origin, d, kInfinity)) {
+          frame.depth_m[i] = static_cast<float>((cam_from_world * hit->p).z());
+          for (int c = 0; c < 3; ++c) frame.normal[3 * i + static_cast<size_t>(c)] = static_cast<float>(hit->ns[c]);
+          frame.object_id[i] = hit->shape >= 0 ? instant.scene().description().shapes[static_cast<size_t>(hit->shape)].object_id : 0;
+        }
+      }
+  };
+  const tbb::blocked_range2d<int> all(0, camera.height(), 16, 0, camera.width(), 16);
+  if (options.threads > 0) {
+    tbb::task_arena arena(options.threads);
+    arena.execute([&] { tbb::parallel_for(all, renderTile); });
+  } else {
+    tbb::parallel_for(all, renderTile);
+  }
+  return frame;
+}
+
+}  // namespace leo::render

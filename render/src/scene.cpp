@@ -1,0 +1,185 @@
+#include "leo/render/scene.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace leo::render {
+namespace {
+
+// Embree calls this from C; it must not throw. An Embree error is an internal failure, reported
+// and then caught by the checks on what Embree returns.
+void embreeError(void*, RTCError code, const char* message) {
+  std::fprintf(stderr, "leosim: Embree error %d: %s\n", static_cast<int>(code), message ? message : "");
+}
+
+void attachMesh(RTCDevice device, RTCScene scene, const TriangleMesh& mesh, unsigned geom_id) {
+  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positions.size()));
+  for (size_t i = 0; i < mesh.positions.size(); ++i)
+    for (int k = 0; k < 3; ++k) v[3 * i + static_cast<size_t>(k)] = mesh.positions[i][k];
+  auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.triangles.size()));
+  for (size_t i = 0; i < mesh.triangles.size(); ++i)
+    for (int k = 0; k < 3; ++k) idx[3 * i + static_cast<size_t>(k)] = mesh.triangles[i][static_cast<size_t>(k)];
+  rtcCommitGeometry(g);
+  rtcAttachGeometryByID(scene, g, geom_id);
+  rtcReleaseGeometry(g);
+}
+
+RTCRayHit makeRay(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_max) {
+  RTCRayHit rh{};
+  rh.ray.org_x = static_cast<float>(o.x()), rh.ray.org_y = static_cast<float>(o.y()), rh.ray.org_z = static_cast<float>(o.z());
+  rh.ray.dir_x = static_cast<float>(d.x()), rh.ray.dir_y = static_cast<float>(d.y()), rh.ray.dir_z = static_cast<float>(d.z());
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar = std::isfinite(t_max) ? static_cast<float>(t_max) : std::numeric_limits<float>::infinity();
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
+}  // namespace
+
+Scene::Scene(SceneDescription description) : desc_(std::move(description)) {
+  for (const auto& m : desc_.materials) materials_.push_back(createMaterial(m));
+  for (const auto& s : desc_.suns) lights_.push_back(createSun(s));
+  for (const auto& p : desc_.panels) lights_.push_back(createPanel(p));
+  for (const auto& s : desc_.spots) lights_.push_back(createSpot(s));
+  for (const auto& s : desc_.shapes)
+    if (s.material < 0 || static_cast<size_t>(s.material) >= materials_.size())
+      throw std::invalid_argument("shape '" + s.name + "' names material " + std::to_string(s.material) + " that does not exist");
+
+  device_ = rtcNewDevice("threads=1");  // traversal runs on the caller's (TBB) threads
+  if (!device_) throw std::runtime_error("cannot create an Embree device");
+  rtcSetDeviceErrorFunction(device_, embreeError, nullptr);
+
+  group_names_.push_back("");
+  for (const auto& s : desc_.shapes)
+    if (std::find(group_names_.begin(), group_names_.end(), s.group) == group_names_.end()) group_names_.push_back(s.group);
+  groups_.resize(group_names_.size());
+  for (auto& g : groups_) g.scene = rtcNewScene(device_);
+
+  Eigen::AlignedBox3d bounds;
+  for (size_t i = 0; i < desc_.shapes.size(); ++i) {
+    const ShapeDesc& s = desc_.shapes[i];
+    const size_t gi = static_cast<size_t>(std::find(group_names_.begin(), group_names_.end(), s.group) - group_names_.begin());
+    Group& g = groups_[gi];
+    attachMesh(device_, g.scene, s.mesh, static_cast<unsigned>(g.geometry_to_shape.size()));
+    g.geometry_to_shape.push_back(static_cast<int>(i));
+    for (const auto& p : s.mesh.positions) bounds.extend(p.cast<double>());
+  }
+  // Area lights are static rectangles in group "", so BSDF-sampled rays can hit them.
+  for (size_t li = 0; li < lights_.size(); ++li) {
+    Eigen::Vector3d c, hx, hy;
+    if (!lights_[li]->rectangle(c, hx, hy)) continue;
+    TriangleMesh rect;
+    for (const Eigen::Vector3d& q : std::array<Eigen::Vector3d, 4>{c - hx - hy, c + hx - hy, c + hx + hy, c - hx + hy}) {
+      rect.positions.push_back(q.cast<float>());
+      bounds.extend(q);
+    }
+    rect.triangles = {{0, 1, 2}, {0, 2, 3}};
+    attachMesh(device_, groups_[0].scene, rect, static_cast<unsigned>(groups_[0].geometry_to_shape.size()));
+    groups_[0].geometry_to_shape.push_back(-(static_cast<int>(li) + 2));
+  }
+  for (auto& g : groups_) rtcCommitScene(g.scene);
+  radius_ = bounds.isEmpty() ? 1.0 : std::max(1.0, 0.5 * bounds.diagonal().norm() + 2.0);  // moving groups roam
+
+  double total = 0.0;
+  for (const auto& l : lights_) total += l->power(radius_);
+  for (const auto& l : lights_) light_pmf_.push_back(total > 0.0 ? l->power(radius_) / total : 0.0);
+}
+
+Scene::~Scene() {
+  for (auto& g : groups_) rtcReleaseScene(g.scene);
+  if (device_) rtcReleaseDevice(device_);
+}
+
+std::vector<std::string> Scene::groups() const { return group_names_; }
+
+std::unique_ptr<SceneInstant> Scene::at(const GroupPoses& poses) const { return std::make_unique<SceneInstant>(*this, poses); }
+
+SceneInstant::SceneInstant(const Scene& scene, const GroupPoses& poses) : scene_(scene) {
+  for (const auto& [name, pose] : poses)
+    if (std::find(scene.group_names_.begin(), scene.group_names_.end(), name) == scene.group_names_.end())
+      throw std::invalid_argument("pose given for group '" + name + "' that the scene does not have");
+  top_ = rtcNewScene(scene.device_);
+  for (size_t gi = 0; gi < scene.groups_.size(); ++gi) {
+    auto it = poses.find(scene.group_names_[gi]);
+    const Eigen::Isometry3d world_from_group = it == poses.end() ? Eigen::Isometry3d::Identity() : it->second;
+    world_from_instance_.push_back(world_from_group);
+    RTCGeometry inst = rtcNewGeometry(scene.device_, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(inst, scene.groups_[gi].scene);
+    const Eigen::Matrix<float, 3, 4> m = world_from_group.matrix().topRows<3>().cast<float>();
+    rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, m.data());
+    rtcCommitGeometry(inst);
+    rtcAttachGeometryByID(top_, inst, static_cast<unsigned>(gi));
+    rtcReleaseGeometry(inst);
+  }
+  rtcCommitScene(top_);
+}
+
+SceneInstant::~SceneInstant() { rtcReleaseScene(top_); }
+
+std::optional<SurfaceHit> SceneInstant::intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_max) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRayHit rh = makeRay(o, d, t_max);
+  rtcIntersect1(top_, &ctx, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+  const unsigned gi = rh.hit.instID[0];
+  const Scene::Group& group = scene_.groups_[gi];
+  const Eigen::Isometry3d& world_from_group = world_from_instance_[gi];
+  SurfaceHit hit;
+  hit.t = rh.ray.tfar;
+  // Recompute the point in double from the ray (Embree's float t is precise enough for 1e-6 m).
+  hit.p = o + hit.t * d;
+  const Eigen::Vector3d ng_local(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+  Eigen::Vector3d ng = (world_from_group.linear() * ng_local).normalized();
+  const int code = group.geometry_to_shape[rh.hit.geomID];
+  Eigen::Vector3d ns = ng;
+  if (code >= 0) {
+    hit.shape = code;
+    const TriangleMesh& mesh = scene_.desc_.shapes[static_cast<size_t>(code)].mesh;
+    if (!mesh.normals.empty()) {
+      const auto& tri = mesh.triangles[rh.hit.primID];
+      const float u = rh.hit.u, v = rh.hit.v;
+      const Eigen::Vector3f n = (1 - u - v) * mesh.normals[tri[0]] + u * mesh.normals[tri[1]] + v * mesh.normals[tri[2]];
+      if (n.squaredNorm() > 0) ns = (world_from_group.linear() * n.cast<double>()).normalized();
+    }
+  } else {
+    hit.light = -code - 2;
+  }
+  // Both normals face the side the ray came from; the shading normal is flipped with the geometric
+  // one so a two-sided surface shades consistently.
+  if (ng.dot(d) > 0) ng = -ng;
+  if (ns.dot(ng) < 0) ns = -ns;
+  hit.ng = ng;
+  hit.ns = ns;
+  return hit;
+}
+
+bool SceneInstant::occluded(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_max) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRay ray = makeRay(o, d, t_max).ray;
+  rtcOccluded1(top_, &ctx, &ray);
+  return ray.tfar < 0.0f;
+}
+
+std::size_t SceneInstant::rawIntersectCount(const std::vector<Eigen::Vector3f>& origins, const std::vector<Eigen::Vector3f>& directions) const {
+  std::size_t hits = 0;
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  for (size_t i = 0; i < origins.size(); ++i) {
+    RTCRayHit rh = makeRay(origins[i].cast<double>(), directions[i].cast<double>(), std::numeric_limits<double>::infinity());
+    rtcIntersect1(top_, &ctx, &rh);
+    hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+  }
+  return hits;
+}
+
+}  // namespace leo::render

@@ -1,0 +1,46 @@
+#include <gtest/gtest.h>
+
+#include "leo/core/error.h"
+#include "leo/render/frame.h"
+#include "temp_dir.h"
+
+namespace leo::render {
+namespace {
+using leo::testing::TempDir;
+
+TEST(FrameExr, RoundTripsFloat32IncludingGlints) {
+  TempDir dir;
+  Frame f(7, 5);
+  for (size_t i = 0; i < f.luminance.size(); ++i) {
+    f.rgb[3 * i] = 1.9e9f * static_cast<float>(i), f.rgb[3 * i + 1] = 0.001f * static_cast<float>(i), f.rgb[3 * i + 2] = 65504.5f;
+    f.luminance[i] = 1.5e9f;  // far above half-float's 65504
+    f.depth_m[i] = 0.6f + static_cast<float>(i) * 1e-4f;
+    f.normal[3 * i + 2] = 1.0f;
+    f.object_id[i] = static_cast<std::uint32_t>(i % 4);
+  }
+  const std::string path = (dir.path() / "frame.exr").string();
+  writeFrameExr(path, f);
+  const Frame g = readFrameExr(path);
+  EXPECT_EQ(g.width, 7);
+  EXPECT_EQ(g.rgb, f.rgb);
+  EXPECT_EQ(g.luminance, f.luminance);
+  EXPECT_EQ(g.depth_m, f.depth_m);
+  EXPECT_EQ(g.normal, f.normal);
+  EXPECT_EQ(g.object_id, f.object_id);
+}
+
+TEST(FrameExr, MissingOrCorruptFilesAreInputErrors) {
+  TempDir dir;
+  EXPECT_THROW(readFrameExr((dir.path() / "none.exr").string()), InputError);
+  const auto bad = dir.write("bad.exr", "not an exr at all");
+  EXPECT_THROW(readFrameExr(bad.string()), InputError);
+  Frame f(16, 16);
+  const std::string path = (dir.path() / "t.exr").string();
+  writeFrameExr(path, f);
+  const std::string bytes = leo::testing::readFile(path);
+  const auto cut = dir.write("cut.exr", bytes.substr(0, bytes.size() / 2));
+  EXPECT_THROW(readFrameExr(cut.string()), InputError);
+}
+
+}  // namespace
+}  // namespace leo::render

@@ -1,0 +1,65 @@
+#include "leo/render/lights/light.h"
+
+#include <gtest/gtest.h>
+
+#include "leo/core/error.h"
+
+namespace leo::render {
+namespace {
+
+TEST(Lights, TintsKeepTheirLuminance) {
+  EXPECT_NEAR(luminance(unitLuminanceTint(Rgb(0.2, 0.5, 1.0))), 1.0, 1e-12);
+  const Rgb d65ish = blackbodyTint(6500.0);
+  EXPECT_NEAR(luminance(d65ish), 1.0, 1e-12);
+  EXPECT_NEAR(d65ish[0] / d65ish[2], 1.0, 0.12);  // 6500 K is near white in Rec.709
+  const Rgb tungsten = blackbodyTint(2700.0);
+  EXPECT_GT(tungsten[0], 2.0 * tungsten[2]);
+  EXPECT_THROW(blackbodyTint(100.0), OptionError);
+  EXPECT_THROW(unitLuminanceTint(Rgb::Zero()), OptionError);
+}
+
+TEST(Lights, PhotometricConversions) {
+  EXPECT_NEAR(panelLuminanceFromFlux(M_PI * 0.25, 0.5, 0.5), 1.0, 1e-12);  // Φ = π L A
+  EXPECT_NEAR(spotIntensityFromFlux(2 * M_PI, 180.0 - 1e-9), 1.0, 1e-6);  // hemisphere
+  // A panel far away acts like a point: E ≈ L A / d² on axis.
+  PanelDesc p;
+  p.world_from_light.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  p.world_from_light.translation() = Eigen::Vector3d(0, 0, 10.0);
+  p.width_m = p.height_m = 0.1;
+  const double l = panelLuminanceForIlluminance(p, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 1.0);
+  EXPECT_NEAR(l * 0.01 / 100.0, 1.0, 1e-3);
+  EXPECT_THROW(panelLuminanceForIlluminance(p, Eigen::Vector3d(0, 0, 20), Eigen::Vector3d::UnitZ(), 1.0), OptionError);
+}
+
+TEST(Lights, SunConeSamplesStayInTheDiskAndCarryItsRadiance) {
+  SunDesc s;
+  s.direction_to_sun_world = Eigen::Vector3d(0.1, 0.2, 1.0);
+  const auto sun = createSun(s);
+  const double half = 0.5 * 0.533 * M_PI / 180.0;
+  for (double u : {0.0, 0.3, 0.999999}) {
+    const auto ls = sun->sample(Eigen::Vector3d::Zero(), u, 0.7);
+    ASSERT_TRUE(ls);
+    EXPECT_LE(std::acos(std::min(1.0, ls->wi.dot(s.direction_to_sun_world.normalized()))), half * (1 + 1e-6));
+    EXPECT_NEAR(luminance(ls->radiance), 1.91e9, 0.01e9);  // REFERENCE.md disk luminance at 130 klx
+  }
+  const double omega = 2 * M_PI * (1 - std::cos(half));
+  EXPECT_NEAR(sun->pdf({}, s.direction_to_sun_world.normalized(), {}), 1.0 / omega, 1e-6 / omega);
+  EXPECT_EQ(sun->pdf({}, Eigen::Vector3d::UnitX(), {}), 0.0);
+}
+
+TEST(Lights, BadDescriptionsNameTheField) {
+  SunDesc s;
+  s.illuminance_lux = -5;
+  try {
+    createSun(s);
+    FAIL();
+  } catch (const OptionError& e) {
+    EXPECT_STREQ(e.what(), "key 'illuminance_lux': expected a number > 0, got -5");
+  }
+  SpotDesc spot;
+  spot.beam_angle_deg = 200;
+  EXPECT_THROW(createSpot(spot), OptionError);
+}
+
+}  // namespace
+}  // namespace leo::render
