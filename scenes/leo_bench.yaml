@@ -29,3 +29,35 @@ mockup:
     marker_width_m: 0.015
     marker_radius_m: 0.14
     marker_angles_deg: [90.0, 210.0, 330.0]
+  look:
+    bus_size_m: [0.5, 0.5, 0.3]    # front face 0.5 × 0.5 m
+    mylar_roughness_u: 0.06        # crinkled MLI: anisotropic GGX until the normal-mapped asset lands
+    mylar_roughness_v: 0.12
+    port_body_albedo: 0.08
+
+room:
+  wall_albedo: 0.04                # black lab paint
+
+lights:
+  work_area_world_m: [0.6, 0.0, 0.35]   # where the ring sits at 0.6 m from the camera
+  sun:                             # Aputure LS1200D + parabolic reflector: 130 klx at the work area
+    enabled: true
+    illuminance_lux: 130000
+    angular_diameter_deg: 0.533    # the real sun's; the lamp's residual divergence is similar
+    direction_to_sun_world: [-0.5, 0.85, 0.25]
+    distance_m: 1.8
+    aperture_radius_m: 0.30
+    cct_k: 5600
+  earthshine:                      # three P60C panels with diffusers: 8178 lx in all, blue-tinted
+    panels:
+      below: {position_world_m: [0.35, 0.0, -0.05], width_m: 0.3, height_m: 0.3, illuminance_lux: 2726, tint_rgb: [0.55, 0.72, 1.0]}
+      left:  {position_world_m: [0.15, 0.75, 0.2], width_m: 0.3, height_m: 0.3, illuminance_lux: 2726, tint_rgb: [0.55, 0.72, 1.0]}
+      right: {position_world_m: [0.15, -0.75, 0.2], width_m: 0.3, height_m: 0.3, illuminance_lux: 2726, tint_rgb: [0.55, 0.72, 1.0]}
+  colocated:                       # Aputure MC beside the camera (the spacecraft's own light)
+    enabled: true
+    offset_from_cam_m: [0.08, 0.0, 0.0]
+    width_m: 0.07
+    height_m: 0.04
+    intensity_cd: 300              # assumption: ~830 lx at 0.6 m
+    beam_angle_deg: 60
+    cct_k: 5600

@@ -1,6 +1,7 @@
 # leo_sim: configs, the UR5e, trajectories, the bench, ground truth, runs and evaluation. It joins
 # the other modules; nothing depends on it but the CLI.
 add_library(leo_sim
+  src/bench_scene.cpp
   src/config/config_node.cpp
   src/config/config_reader.cpp
   src/config/scenario_config.cpp
@@ -14,6 +15,6 @@ add_library(leo_sim
 )
 target_include_directories(leo_sim PUBLIC include)
 target_link_libraries(leo_sim
-  PUBLIC leo_core leo_camera leo_detect Eigen3::Eigen nlohmann_json::nlohmann_json ${OpenCV_LIBS}
+  PUBLIC leo_core leo_camera leo_render leo_detect Eigen3::Eigen nlohmann_json::nlohmann_json ${OpenCV_LIBS}
   PRIVATE yaml-cpp leo_warnings)
 target_include_directories(leo_sim SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -1,5 +1,6 @@
-# What the README runs: an oblique approach from 1.0 m to 0.45 m.
-extends: ../../scenes/leo_bench.yaml
+# What the README runs: an oblique approach from 1.0 m to 0.45 m under full sun, Earthshine and the
+# light beside the camera.
+extends: [../../scenes/leo_bench.yaml, ../presets/lighting/colocated_sun.yaml]
 name: default
 seed: 1
 trajectory:

@@ -65,7 +65,7 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
     const auto hit = instant.intersect(o, d, kInfinity);
     if (!hit) {
       for (size_t li = 0; li < lights.size(); ++li)
-        if (lights[li]->isSun()) {
+        if (lights[li]->atInfinity()) {
           const Rgb le = lights[li]->radiance(d, Eigen::Vector3d::Zero());
           if ((le > 0.0).any()) radiance += beta * le * emissionWeight(static_cast<int>(li), Eigen::Vector3d::Zero());
         }

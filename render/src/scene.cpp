@@ -72,17 +72,18 @@ Scene::Scene(SceneDescription description) : desc_(std::move(description)) {
     g.geometry_to_shape.push_back(static_cast<int>(i));
     for (const auto& p : s.mesh.positions) bounds.extend(p.cast<double>());
   }
-  // Area lights are static rectangles in group "", so BSDF-sampled rays can hit them.
+  // Emitting surfaces (panels, lamp apertures) are static geometry in group "", so BSDF-sampled
+  // rays can hit them.
   for (size_t li = 0; li < lights_.size(); ++li) {
-    Eigen::Vector3d c, hx, hy;
-    if (!lights_[li]->rectangle(c, hx, hy)) continue;
-    TriangleMesh rect;
-    for (const Eigen::Vector3d& q : std::array<Eigen::Vector3d, 4>{c - hx - hy, c + hx - hy, c + hx + hy, c - hx + hy}) {
-      rect.positions.push_back(q.cast<float>());
+    const std::vector<Eigen::Vector3d> polygon = lights_[li]->emitterPolygon();
+    if (polygon.empty()) continue;
+    TriangleMesh fan;  // convex polygon as a fan
+    for (const Eigen::Vector3d& q : polygon) {
+      fan.positions.push_back(q.cast<float>());
       bounds.extend(q);
     }
-    rect.triangles = {{0, 1, 2}, {0, 2, 3}};
-    attachMesh(device_, groups_[0].scene, rect, static_cast<unsigned>(groups_[0].geometry_to_shape.size()));
+    for (std::uint32_t i = 1; i + 1 < polygon.size(); ++i) fan.triangles.push_back({0, i, i + 1});
+    attachMesh(device_, groups_[0].scene, fan, static_cast<unsigned>(groups_[0].geometry_to_shape.size()));
     groups_[0].geometry_to_shape.push_back(-(static_cast<int>(li) + 2));
   }
   for (auto& g : groups_) rtcCommitScene(g.scene);

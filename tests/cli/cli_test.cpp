@@ -38,7 +38,7 @@ TEST(Cli, VersionNamesGitHashAndDependencies) {
 }
 
 TEST(Cli, HelpOnEveryLevel) {
-  for (const char* args : {"--help", "check --help", "truth --help"}) {
+  for (const char* args : {"--help", "check --help", "truth --help", "render --help"}) {
     const Result r = run(args);
     EXPECT_EQ(r.rc, 0) << args;
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << args;
@@ -83,6 +83,19 @@ TEST(Cli, TruthWritesLabelsMasksAndManifest) {
   EXPECT_NE(manifest.find("\"git_hash\""), std::string::npos);
   EXPECT_NE(manifest.find("\"finished_utc\": \"20"), std::string::npos);
   EXPECT_NE(manifest.find("\"from_range_m\": 1.0"), std::string::npos);  // config as resolved
+}
+
+TEST(Cli, RenderWritesAFloatExrAndPreview) {
+  TempDir dir;
+  const auto exr = dir.path() / "f.exr";
+  const Result r = run("render " + kSource + "/configs/scenarios/default.yaml --time 2 --spp 1 --out " + exr.string() + " --preview " +
+                       (dir.path() / "f.png").string());
+  ASSERT_EQ(r.rc, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(exr));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "f.png"));
+  const Result bad = run("render " + kSource + "/configs/scenarios/default.yaml --spp 0 --out " + exr.string());
+  EXPECT_EQ(bad.rc, 2);
+  EXPECT_EQ(bad.output, "leosim: error: --spp: expected an integer in 1..1048576, got 0\n");
 }
 
 TEST(Cli, FailedRunKeepsWhatWasAlreadyWritten) {

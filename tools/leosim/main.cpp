@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   leo::cli::Action action;
   leo::cli::addCheckCommand(app, action);
   leo::cli::addTruthCommand(app, action);
+  leo::cli::addRenderCommand(app, action);
 
   try {
     app.parse(argc, argv);

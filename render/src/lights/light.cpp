@@ -26,11 +26,32 @@ class Sun final : public Light {
     const Rgb tint = unitLuminanceTint(d.tint);
     radiance_ = delta_ ? Rgb(d.illuminance_lux * tint) : Rgb(d.illuminance_lux / (M_PI * sin2) * tint);
     illuminance_ = d.illuminance_lux;
+    aperture_radius_ = d.aperture_radius_m;
+    aperture_centre_ = d.aperture_target + d.aperture_distance_m * dir_;
   }
-  std::optional<LightSample> sample(const Eigen::Vector3d&, double u1, double u2) const override {
-    if (delta_) return LightSample{dir_, std::numeric_limits<double>::infinity(), radiance_, 1.0, true};
-    const Eigen::Vector3d wi = frame_.toWorld(sampleUniformCone(u1, u2, one_minus_cos_));
-    return LightSample{wi, std::numeric_limits<double>::infinity(), radiance_, uniformConePdf(one_minus_cos_)};
+  std::optional<LightSample> sample(const Eigen::Vector3d& p, double u1, double u2) const override {
+    const Eigen::Vector3d wi = delta_ ? dir_ : frame_.toWorld(sampleUniformCone(u1, u2, one_minus_cos_));
+    double distance = std::numeric_limits<double>::infinity();
+    if (aperture_radius_ > 0.0) {
+      // The beam only exists where the direction, followed back, passes through the aperture.
+      const double along = wi.dot(dir_);
+      distance = (aperture_centre_ - p).dot(dir_) / along;
+      if (!(distance > 0.0) || (p + distance * wi - aperture_centre_).norm() > aperture_radius_) return std::nullopt;
+    }
+    return LightSample{wi, distance, radiance_, delta_ ? 1.0 : uniformConePdf(one_minus_cos_), delta_};
+  }
+  bool atInfinity() const override { return aperture_radius_ == 0.0; }
+  std::vector<Eigen::Vector3d> emitterPolygon() const override {
+    std::vector<Eigen::Vector3d> disc;
+    if (aperture_radius_ == 0.0) return disc;
+    constexpr int kSides = 128;
+    // Circumscribed polygon, so the analytic disc used by sample() lies inside what rays can hit.
+    const double r = aperture_radius_ / std::cos(M_PI / kSides);
+    for (int i = 0; i < kSides; ++i) {
+      const double a = 2.0 * M_PI * i / kSides;
+      disc.push_back(aperture_centre_ + r * (std::cos(a) * frame_.t + std::sin(a) * frame_.b));
+    }
+    return disc;
   }
   double pdf(const Eigen::Vector3d&, const Eigen::Vector3d& wi, const Eigen::Vector3d&) const override {
     return !delta_ && inCone(wi) ? uniformConePdf(one_minus_cos_) : 0.0;
@@ -38,8 +59,10 @@ class Sun final : public Light {
   Rgb radiance(const Eigen::Vector3d& wi, const Eigen::Vector3d&) const override {
     return !delta_ && inCone(wi) ? radiance_ : Rgb::Zero();
   }
-  double power(double r) const override { return illuminance_ * M_PI * r * r; }
-  bool isSun() const override { return true; }
+  double power(double r) const override {
+    const double beam = aperture_radius_ > 0.0 ? std::min(r, aperture_radius_) : r;
+    return illuminance_ * M_PI * beam * beam;
+  }
 
  private:
   bool inCone(const Eigen::Vector3d& wi) const {
@@ -49,7 +72,8 @@ class Sun final : public Light {
   Eigen::Vector3d dir_;
   Frame3 frame_;
   bool delta_;
-  double one_minus_cos_, cos_max_, illuminance_;
+  double one_minus_cos_, cos_max_, illuminance_, aperture_radius_;
+  Eigen::Vector3d aperture_centre_;
   Rgb radiance_;
 };
 
@@ -83,9 +107,8 @@ class RectLight : public Light {
     const double cos_l = -wi.dot(normal_);
     return cos_l > 0.0 ? emitted(cos_l) : Rgb::Zero();
   }
-  bool rectangle(Eigen::Vector3d& c, Eigen::Vector3d& hx, Eigen::Vector3d& hy) const override {
-    c = centre_, hx = half_x_, hy = half_y_;
-    return true;
+  std::vector<Eigen::Vector3d> emitterPolygon() const override {
+    return {centre_ - half_x_ - half_y_, centre_ + half_x_ - half_y_, centre_ + half_x_ + half_y_, centre_ - half_x_ + half_y_};
   }
 
  protected:
@@ -127,7 +150,9 @@ void checkTint(const Rgb& tint) { (void)unitLuminanceTint(tint); }
 void SunDesc::check() const {
   if (!(illuminance_lux > 0.0)) throw OptionError("illuminance_lux", "a number > 0", num(illuminance_lux));
   if (!(angular_diameter_deg >= 0.0 && angular_diameter_deg < 90.0)) throw OptionError("angular_diameter_deg", "an angle in [0, 90)", num(angular_diameter_deg));
-  if (!(direction_to_sun_world.norm() > 0.0)) throw OptionError("direction_to_sun", "a non-zero vector", "[0, 0, 0]");
+  if (!(direction_to_sun_world.norm() > 0.0)) throw OptionError("direction_to_sun_world", "a non-zero vector", "[0, 0, 0]");
+  if (!(aperture_radius_m >= 0.0)) throw OptionError("aperture_radius_m", "a number >= 0", num(aperture_radius_m));
+  if (aperture_radius_m > 0.0 && !(aperture_distance_m > 0.0)) throw OptionError("distance_m", "a number > 0 for a lamp with an aperture", num(aperture_distance_m));
   checkTint(tint);
 }
 void PanelDesc::check() const {

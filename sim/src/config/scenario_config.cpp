@@ -1,6 +1,7 @@
 // YAML → Scenario. Each section's keys, defaults and units are documented in configs/README.md.
 #include <cmath>
 
+#include "leo/render/color.h"
 #include "leo/sim/config/config_reader.h"
 #include "leo/sim/scenario.h"
 
@@ -156,9 +157,124 @@ TrajectorySpec readGenerator(ConfigReader& r, const std::string& generator) {
 
 }  // namespace
 
-Eigen::Isometry3d Scenario::camFromRingAt(double t_s) const {
-  return bench.camFromRing(trajectory ? trajectory->position(t_s) : bench.home_q);
+namespace {
+
+// Lights: see configs/README.md. Photometric values are converted to radiance here, at creation.
+render::Rgb readTint(ConfigReader& r) {
+  if (r.has("tint_rgb") && r.has("cct_k")) r.fail("cct_k", "either tint_rgb or cct_k, not both");
+  try {
+    if (r.has("cct_k")) return render::blackbodyTint(r.number("cct_k", 5600.0));
+    const Eigen::Vector3d t = r.vector<3>("tint_rgb", Eigen::Vector3d::Ones());
+    return render::unitLuminanceTint(t.array());
+  } catch (const OptionError& e) {
+    r.failAtField(e.field() == "cct_k" ? "cct_k" : "tint_rgb", e.expected(), e.got());
+  }
 }
+
+// A rotation whose z axis points from `from` towards `to` (x kept horizontal where possible).
+Eigen::Matrix3d aimZ(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+  const Eigen::Vector3d z = (to - from).normalized();
+  const Eigen::Vector3d up = std::abs(z.z()) < 0.99 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d x = up.cross(z).normalized();
+  Eigen::Matrix3d r;
+  r << x, z.cross(x), z;
+  return r;
+}
+
+BenchLighting readLighting(ConfigReader r, const BenchGeometry& bench) {
+  BenchLighting l;
+  l.work_area_world = r.vector<3>("work_area_world_m", l.work_area_world);
+  const Eigen::Vector3d cam = bench.world_from_cam.translation();
+
+  // Disabled lights are still read and checked, so a preset that switches one off neither hides
+  // its mistakes nor leaves its keys unread.
+  ConfigReader sun = r.section("sun");
+  const bool sun_enabled = sun.boolean("enabled", true);
+  {
+    render::SunDesc s;
+    s.illuminance_lux = sun.number("illuminance_lux", s.illuminance_lux);
+    s.angular_diameter_deg = sun.number("angular_diameter_deg", s.angular_diameter_deg);
+    s.direction_to_sun_world = sun.vector<3>("direction_to_sun_world", Eigen::Vector3d(-0.5, 0.85, 0.2));
+    s.tint = readTint(sun);
+    // The LS1200D with its parabolic reflector sits 1.8 m from the work area (REFERENCE.md).
+    s.aperture_radius_m = sun.number("aperture_radius_m", 0.30);
+    s.aperture_distance_m = sun.number("distance_m", 1.8);
+    s.aperture_target = l.work_area_world;
+    sun.check(s);
+    if (sun_enabled) l.sun = s;
+  }
+
+  ConfigReader es = r.section("earthshine");
+  // Each panel's illuminance_lux is what it gives on a probe at the work area facing probe_normal
+  // (default: towards the camera, as the mock-up's front face), so the panels' lux add up.
+  const Eigen::Vector3d probe_normal = es.vector<3>("probe_normal_world", (cam - l.work_area_world).normalized());
+  for (auto& [name, p] : es.namedSections("panels")) {
+    const bool enabled = p.boolean("enabled", true);
+    NamedPanel np{name, {}, 0.0};
+    render::PanelDesc& panel = np.panel;
+    const Eigen::Vector3d position = p.vector<3>("position_world_m", Eigen::Vector3d(0.6, -0.8, 0.0));
+    panel.world_from_light = Eigen::Isometry3d::Identity();
+    panel.world_from_light.translation() = position;
+    panel.world_from_light.linear() = aimZ(position, l.work_area_world);
+    panel.width_m = p.number("width_m", 0.3);
+    panel.height_m = p.number("height_m", 0.3);
+    panel.tint = readTint(p);
+    const int given = int(p.has("illuminance_lux")) + int(p.has("luminance_cd_m2")) + int(p.has("flux_lm"));
+    if (given != 1) p.fail("illuminance_lux", "exactly one of illuminance_lux, luminance_cd_m2, flux_lm");
+    panel.luminance_cd_m2 = 1.0;
+    p.check(panel);
+    if (p.has("illuminance_lux")) {
+      np.illuminance_lux = p.number("illuminance_lux", 0.0);
+      if (!(np.illuminance_lux > 0.0)) p.fail("illuminance_lux", "a number > 0");
+      try {
+        panel.luminance_cd_m2 = render::panelLuminanceForIlluminance(panel, l.work_area_world, probe_normal, np.illuminance_lux);
+      } catch (const OptionError&) {
+        p.failAtField("position_world_m", "a panel position in front of the work-area probe", "one behind it");
+      }
+    } else if (p.has("flux_lm")) {
+      panel.luminance_cd_m2 = render::panelLuminanceFromFlux(p.number("flux_lm", 0.0), panel.width_m, panel.height_m);
+    } else {
+      panel.luminance_cd_m2 = p.number("luminance_cd_m2", 0.0);
+    }
+    p.check(panel);
+    if (enabled) l.earthshine.push_back(np);
+  }
+
+  ConfigReader co = r.section("colocated");
+  const bool co_enabled = co.boolean("enabled", true);
+  {
+    render::SpotDesc s;
+    const Eigen::Vector3d offset_cam = co.vector<3>("offset_from_cam_m", Eigen::Vector3d(0.08, 0.0, 0.0));
+    const Eigen::Vector3d position = bench.world_from_cam * offset_cam;
+    s.world_from_light = Eigen::Isometry3d::Identity();
+    s.world_from_light.translation() = position;
+    s.world_from_light.linear() = aimZ(position, l.work_area_world);
+    s.width_m = co.number("width_m", 0.05);
+    s.height_m = co.number("height_m", 0.05);
+    s.beam_angle_deg = co.number("beam_angle_deg", 60.0);
+    s.tint = readTint(co);
+    if (co.has("intensity_cd") && co.has("flux_lm")) co.fail("flux_lm", "either intensity_cd or flux_lm, not both");
+    s.intensity_cd = co.has("flux_lm") ? render::spotIntensityFromFlux(co.number("flux_lm", 0.0), s.beam_angle_deg)
+                                       : co.number("intensity_cd", 300.0);
+    co.check(s);
+    if (co_enabled) l.colocated = s;
+  }
+  return l;
+}
+
+MockupLook readMockupLook(ConfigReader r, ConfigReader room) {
+  MockupLook look;
+  look.bus_size_m = r.vector<3>("bus_size_m", look.bus_size_m);
+  look.mylar_roughness_u = r.number("mylar_roughness_u", look.mylar_roughness_u);
+  look.mylar_roughness_v = r.number("mylar_roughness_v", look.mylar_roughness_v);
+  look.port_body_albedo = r.number("port_body_albedo", look.port_body_albedo);
+  look.wall_albedo = room.number("wall_albedo", look.wall_albedo);
+  if ((look.bus_size_m.array() <= 0.0).any()) r.fail("bus_size_m", "three sizes > 0");
+  if (!(look.wall_albedo >= 0.0 && look.wall_albedo <= 1.0)) room.fail("wall_albedo", "a number in [0, 1]");
+  return look;
+}
+
+}  // namespace
 
 Scenario::Twist Scenario::ringVelocityInCamera(double t_s) const {
   constexpr double h = 1e-4;  // trajectories are quintic in time: O(h²) error is ~1e-9 relative
@@ -195,6 +311,9 @@ Scenario loadScenario(const std::filesystem::path& file) {
   ConfigReader ring_pose = mockup.section("mockup_from_ring");
   s.bench.mockup_from_ring = readTransform(ring_pose, s.bench.mockup_from_ring);
   s.bench.port = readPort(mockup.section("port"));
+
+  s.look = readMockupLook(mockup.section("look"), root.section("room"));
+  s.lighting = readLighting(root.section("lights"), s.bench);
 
   if (root.has("trajectory")) {
     ConfigReader tr = root.section("trajectory");

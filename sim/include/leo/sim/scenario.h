@@ -8,6 +8,7 @@
 #include <string>
 
 #include "leo/sim/bench_geometry.h"
+#include "leo/sim/bench_scene.h"
 #include "leo/sim/config/config_node.h"
 #include "leo/sim/joint_trajectory.h"
 #include "leo/sim/trajectory_spec.h"
@@ -19,12 +20,16 @@ struct Scenario {
   std::string name;
   std::uint64_t seed = 1;
   BenchGeometry bench;
+  BenchLighting lighting;
+  MockupLook look;
   std::string trajectory_kind;  // "none", "waypoints", or a generator name
   std::optional<JointTrajectory> trajectory;
   ConfigNodePtr resolved;  // the merged document, for manifests
 
   // The trajectory, or a robot holding still at home when the file has none (a bench on its own).
-  Eigen::Isometry3d camFromRingAt(double t_s) const;
+  Joints jointsAt(double t_s) const { return trajectory ? trajectory->position(t_s) : bench.home_q; }
+  Eigen::Isometry3d camFromRingAt(double t_s) const { return bench.camFromRing(jointsAt(t_s)); }
+  Eigen::Isometry3d worldFromMockupAt(double t_s) const { return bench.worldFromMockup(jointsAt(t_s)); }
   // Velocity of the ring in the camera frame at t: of its centre (m/s) and its angular velocity
   // (rad/s), by central differences of the exact pose (the sampler uses it to pace renders).
   struct Twist {

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "leo/render/color.h"
 
@@ -19,6 +20,11 @@ struct SunDesc {
   double illuminance_lux = 130000.0;
   double angular_diameter_deg = 0.533;
   Rgb tint = Rgb::Ones();  // scaled to unit luminance
+  // A lab sun is a collimated lamp inside the room: its beam leaves a disc-shaped aperture of this
+  // radius, this far from `aperture_target` along the sun direction. 0: a true sun at infinity.
+  double aperture_radius_m = 0.0;
+  double aperture_distance_m = 0.0;
+  Eigen::Vector3d aperture_target = Eigen::Vector3d::Zero();
   void check() const;
 };
 
@@ -67,9 +73,11 @@ class Light {
   virtual Rgb radiance(const Eigen::Vector3d& wi, const Eigen::Vector3d& hit_on_light) const = 0;
   // Luminous power estimate for light selection (scene_radius bounds the sun's footprint).
   virtual double power(double scene_radius_m) const = 0;
-  virtual bool isSun() const { return false; }
-  // Rectangle geometry for area lights (so BSDF-sampled rays can hit them).
-  virtual bool rectangle(Eigen::Vector3d& centre, Eigen::Vector3d& half_x, Eigen::Vector3d& half_y) const { (void)centre, (void)half_x, (void)half_y; return false; }
+  // True for a sun at infinity: found by rays that leave the scene.
+  virtual bool atInfinity() const { return false; }
+  // The emitting surface in world coordinates (rectangles, a lamp's aperture), added to the scene so
+  // BSDF-sampled rays can hit it; empty for lights at infinity.
+  virtual std::vector<Eigen::Vector3d> emitterPolygon() const { return {}; }
 };
 
 std::unique_ptr<Light> createSun(const SunDesc& d);

@@ -1,0 +1,40 @@
+#pragma once
+// The bench as a render scene: the black room and optical table (static), the mock-up with its
+// port, ring and markers (the "mockup" group, moved by the arm), and the lights. Geometry is
+// procedural from the bench's numbers (the ring and markers from DockingPortGeometry, the one
+// source the ground truth also reads) until the glTF assets replace the room and the mock-up.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "leo/render/scene_description.h"
+#include "leo/sim/bench_geometry.h"
+
+namespace leo::sim {
+
+// Object ids in the object-id AOV: the ring and marker masks come from these.
+enum ObjectId : std::uint32_t { kBackground = 0, kRoom = 1, kTable = 2, kMockupBody = 3, kPortBody = 4, kRing = 5, kMarkers = 6 };
+
+struct NamedPanel {
+  std::string name;
+  render::PanelDesc panel;         // luminance already converted from what the config stated
+  double illuminance_lux = 0.0;    // as stated at the work area (0 when given as luminance)
+};
+
+struct BenchLighting {
+  std::optional<render::SunDesc> sun;  // absent when disabled
+  std::vector<NamedPanel> earthshine;
+  std::optional<render::SpotDesc> colocated;
+  Eigen::Vector3d work_area_world = Eigen::Vector3d(0.6, 0.0, 0.35);
+};
+
+struct MockupLook {
+  Eigen::Vector3d bus_size_m{0.5, 0.5, 0.3};  // front face width × height, depth behind it
+  double mylar_roughness_u = 0.06, mylar_roughness_v = 0.12;  // crinkled MLI, anisotropic
+  double wall_albedo = 0.04;                  // black lab paint
+  double port_body_albedo = 0.08;
+};
+
+render::SceneDescription buildBenchScene(const BenchGeometry& bench, const BenchLighting& lighting, const MockupLook& look);
+
+}  // namespace leo::sim

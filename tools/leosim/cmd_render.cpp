@@ -1,0 +1,76 @@
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <memory>
+
+#include "commands.h"
+#include "leo/core/error.h"
+#include "leo/render/path_tracer.h"
+#include "leo/sim/bench_scene.h"
+#include "leo/sim/scenario.h"
+
+namespace leo::cli {
+namespace {
+
+struct RenderArgs {
+  std::string scenario, out, preview;
+  double time_s = 0.0;
+  int spp = 64, max_depth = 6, threads = 0;
+  double white_cd_m2 = 0.0;
+};
+
+// A preview exposure that keeps most of the image readable: the 99th percentile of luminance.
+double autoWhite(const render::Frame& f) {
+  std::vector<float> l(f.luminance);
+  std::sort(l.begin(), l.end());
+  const double p99 = l.empty() ? 1.0 : static_cast<double>(l[static_cast<size_t>(0.99 * static_cast<double>(l.size() - 1))]);
+  return p99 > 0.0 ? p99 : 1.0;
+}
+
+int runRender(const RenderArgs& a) {
+  const sim::Scenario s = sim::loadScenario(a.scenario);
+  render::RenderOptions opts;
+  opts.samples_per_pixel = a.spp;
+  opts.max_depth = a.max_depth;
+  opts.threads = a.threads;
+  opts.seed = s.seed;
+  try {
+    opts.check();
+  } catch (const OptionError& e) {
+    const std::string flag = e.field() == "samples_per_pixel" ? "spp" : e.field() == "max_depth" ? "max-depth" : e.field();
+    throw InputError("--" + flag + ": expected " + e.expected() + ", got " + e.got());
+  }
+  if (!(std::filesystem::path(a.out).extension() == ".exr")) throw InputError("--out: expected a file name ending in .exr, got '" + a.out + "'");
+  const auto t0 = std::chrono::steady_clock::now();
+  const render::Scene scene(sim::buildBenchScene(s.bench, s.lighting, s.look));
+  const auto instant = scene.at({{"mockup", s.worldFromMockupAt(a.time_s)}});
+  const render::CameraModel camera(s.bench.camera);
+  const render::Frame frame = render::renderFrame(*instant, camera, s.bench.world_from_cam, opts);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!std::filesystem::path(a.out).parent_path().empty()) std::filesystem::create_directories(std::filesystem::path(a.out).parent_path());
+  render::writeFrameExr(a.out, frame);
+  if (!a.preview.empty()) render::writePreviewPng(a.preview, frame, a.white_cd_m2 > 0.0 ? a.white_cd_m2 : autoWhite(frame));
+  const float peak = *std::max_element(frame.luminance.begin(), frame.luminance.end());
+  fmt::print("{}: t = {} s, {} spp, {:.1f} s; peak luminance {:.4g} cd/m²; wrote {}\n", s.name, a.time_s, a.spp, seconds, peak, a.out);
+  return 0;
+}
+
+}  // namespace
+
+void addRenderCommand(CLI::App& app, Action& action) {
+  auto* cmd = app.add_subcommand("render", "Render one photometric frame (32-bit EXR: RGB in cd/m² units, Y, depth, normal, object id)");
+  auto a = std::make_shared<RenderArgs>();
+  cmd->add_option("SCENARIO", a->scenario, "Scenario or bench YAML")->required();
+  cmd->add_option("-o,--out", a->out, "Output .exr")->required();
+  cmd->add_option("--time", a->time_s, "Trajectory time in seconds (default 0)");
+  cmd->add_option("--spp", a->spp, "Samples per pixel (default 64)");
+  cmd->add_option("--max-depth", a->max_depth, "Path length (default 6)");
+  cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)");
+  cmd->add_option("--preview", a->preview, "Also write a tone-mapped PNG preview here");
+  cmd->add_option("--white-cd-m2", a->white_cd_m2, "Preview luminance shown as white (default: 99th percentile)");
+  cmd->callback([&action, a] { action = [a] { return runRender(*a); }; });
+}
+
+}  // namespace leo::cli
