@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(leosim VERSION 0.1.0 LANGUAGES CXX)
+project(leosim VERSION 0.1.0 LANGUAGES C CXX)  # C: FindHDF5 probes with a C compile
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -26,10 +26,11 @@ find_package(TBB REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(embree 3 REQUIRED)
 find_package(OpenImageIO REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
 
 # Versions recorded in `leosim --version` and every run manifest.
 set(LEOSIM_DEPENDENCY_VERSIONS "")
-foreach(dep IN ITEMS Eigen3 yaml-cpp fmt spdlog nlohmann_json CLI11 TBB OpenCV embree OpenImageIO)
+foreach(dep IN ITEMS Eigen3 yaml-cpp fmt spdlog nlohmann_json CLI11 TBB OpenCV embree OpenImageIO HDF5)
   if(DEFINED ${dep}_VERSION)
     list(APPEND LEOSIM_DEPENDENCY_VERSIONS "${dep}=${${dep}_VERSION}")
   endif()
@@ -38,6 +39,7 @@ string(REPLACE ";" "\\;" LEOSIM_DEPENDENCY_VERSIONS_ESCAPED "${LEOSIM_DEPENDENCY
 
 add_subdirectory(core)
 add_subdirectory(render)
+add_subdirectory(eventcam)
 add_subdirectory(detect)
 add_subdirectory(sim)
 add_subdirectory(tools)

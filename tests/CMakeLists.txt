@@ -28,6 +28,12 @@ leo_add_test_suite(leo_render_tests
 )
 target_link_libraries(leo_render_tests PRIVATE leo_render)
 
+leo_add_test_suite(leo_eventcam_tests
+  eventcam/dvs_test.cpp
+  eventcam/event_files_test.cpp
+)
+target_link_libraries(leo_eventcam_tests PRIVATE leo_eventcam)
+
 leo_add_test_suite(leo_detect_tests
   detect/conic_test.cpp
 )

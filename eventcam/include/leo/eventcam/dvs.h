@@ -1,0 +1,81 @@
+#pragma once
+// The DVS pixel array of a DAVIS 346: log photoreceptor with a linear–log transition, an optional
+// first-order low-pass whose cutoff scales with the pixel's linear illuminance (updated with the exact
+// exponential solution), per-pixel ON/OFF thresholds, refractory period, leak, shot noise, hot and
+// dead pixels, latency and jitter. Input: sensor-plane illuminance frames with timestamps. Between
+// two frames the log intensity is interpolated linearly in time and cut into sub-steps of at most
+// max_step_fraction of a threshold; every crossing gets its own interpolated timestamp (no shared
+// per-frame "pillars", v2e's fault). Deterministic for a seed whatever the thread count.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "leo/eventcam/event.h"
+
+namespace leo::eventcam {
+
+struct DvsOptions {
+  int width = 346, height = 260;
+  double threshold_on = 0.2, threshold_off = 0.2;  // natural-log contrast (v2e defaults)
+  double threshold_sigma = 0.03;                   // per-pixel mismatch, drawn once
+  double reset_noise_sigma = 0.0;                  // added to the reference at each event
+  double refractory_s = 0.5e-3;
+  bool lowpass = true;
+  double cutoff_hz = 300.0;                 // at and above reference_illuminance_lux
+  double min_cutoff_hz = 1.0;               // the photoreceptor never freezes completely
+  double reference_illuminance_lux = 1000.0;  // sensor-plane lux at which the cutoff saturates
+  double dark_illuminance_lux = 0.05;       // linear below, log above (dark-current equivalent)
+  double leak_rate_hz = 0.01, leak_rate_sigma = 0.5;  // log-normal per pixel, mean leak_rate_hz
+  double shot_noise_rate_hz = 0.001;        // per pixel in the dark; falls as E_ref / (E + E_ref)
+  double hot_pixel_fraction = 0.0, hot_pixel_rate_hz = 200.0;
+  double dead_pixel_fraction = 0.0;
+  double latency_s = 0.0, jitter_s = 0.0;
+  double max_step_fraction = 0.2;           // of the smaller threshold, per sub-step
+  std::uint64_t seed = 1;
+  int threads = 0;                          // 0: all cores
+  void check() const;
+};
+
+// The photoreceptor's log response (lin-log), continuous with its first derivative.
+double photoreceptorLog(double illuminance_lux, double dark_illuminance_lux);
+double lowpassCutoffHz(double illuminance_lux, const DvsOptions& o);
+double shotNoiseRateHz(double illuminance_lux, const DvsOptions& o);
+
+class DvsEmulator {
+ public:
+  explicit DvsEmulator(const DvsOptions& options);
+
+  // Feeds the next frame of sensor-plane illuminance (width × height, lux) at t_ns; the first frame
+  // only initialises the pixels. Times must increase.
+  void addFrame(const std::vector<float>& illuminance_lux, std::int64_t t_ns);
+  // The events since the last call, sorted by time (then row, column).
+  EventStream takeEvents();
+
+  const DvsOptions& options() const { return options_; }
+  double thresholdOn(int x, int y) const { return pixels_[index(x, y)].threshold_on; }
+  double thresholdOff(int x, int y) const { return pixels_[index(x, y)].threshold_off; }
+  double filteredLog(int x, int y) const { return pixels_[index(x, y)].y; }
+
+ private:
+  struct Pixel {
+    double x = 0.0;      // input log intensity at the last frame
+    double y = 0.0;      // photoreceptor output (low-passed log)
+    double ref = 0.0;    // memorised reference of the change detector
+    double threshold_on = 0.2, threshold_off = 0.2, leak_rate_hz = 0.0;
+    std::int64_t ready_ns = 0;  // end of the refractory period
+    bool reset_pending = false; // the reference is re-memorised when the pixel becomes ready
+    bool hot = false, dead = false;
+  };
+  std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width) + static_cast<std::size_t>(x); }
+  void simulatePixel(std::size_t i, double x1, double e0, double e1, std::int64_t t0_ns, std::int64_t t1_ns, std::vector<Event>& out);
+
+  DvsOptions options_;
+  std::vector<Pixel> pixels_;
+  std::vector<float> last_frame_;
+  std::int64_t last_t_ns_ = 0;
+  std::uint64_t interval_ = 0;
+  bool initialised_ = false;
+  EventStream pending_;
+};
+
+}  // namespace leo::eventcam

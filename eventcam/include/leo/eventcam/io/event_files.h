@@ -1,0 +1,34 @@
+#pragma once
+// Event files. Every writer is atomic (temporary + rename) and every reader rejects truncated or
+// corrupt input with the file name and what was wrong.
+//   .h5   HDF5 in v2e's layout: dataset "events", N × 4 integers (t_us, x, y, p) with p 1 = ON, 0 = OFF;
+//         int64 rather than v2e's uint32 so recordings past 71 minutes do not wrap.
+//   .txt  "t x y p" per line, t in seconds with microsecond resolution (rpg / ESIM convention), p 1/0.
+//   .npy  NumPy structured array (t_ns <i8, x <u2, y <u2, p i1, label u1): exact, labels included.
+// The sensor size is stored where the format has room (HDF5 attributes, a text comment line).
+#include <filesystem>
+#include <string>
+
+#include "leo/eventcam/event.h"
+
+namespace leo::eventcam {
+
+struct EventFileInfo {
+  int width = 346, height = 260;
+};
+
+enum class EventFormat { kHdf5, kText, kNpy };
+// By extension: .h5/.hdf5, .txt, .npy; throws InputError otherwise.
+EventFormat eventFormatForPath(const std::filesystem::path& path);
+
+void writeEvents(const std::filesystem::path& path, const EventStream& events, const EventFileInfo& info);
+EventStream readEvents(const std::filesystem::path& path, EventFileInfo* info = nullptr);
+
+void writeEventsHdf5(const std::filesystem::path& path, const EventStream& events, const EventFileInfo& info);
+EventStream readEventsHdf5(const std::filesystem::path& path, EventFileInfo* info);
+void writeEventsText(const std::filesystem::path& path, const EventStream& events, const EventFileInfo& info);
+EventStream readEventsText(const std::filesystem::path& path, EventFileInfo* info);
+void writeEventsNpy(const std::filesystem::path& path, const EventStream& events);
+EventStream readEventsNpy(const std::filesystem::path& path);
+
+}  // namespace leo::eventcam

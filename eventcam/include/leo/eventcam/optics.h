@@ -1,0 +1,23 @@
+#pragma once
+// Scene luminance → sensor-plane illuminance through the lens: E = π L T / (4 N²) · cos⁴ θ
+// (the camera equation for an object far beyond the focal length; θ the off-axis angle).
+#include <vector>
+
+namespace leo::eventcam {
+
+struct OpticsOptions {
+  double f_number = 1.4;
+  double transmission = 0.9;    // lens transmission T
+  bool cos4_falloff = true;
+  void check() const;
+};
+
+double sensorIlluminanceLux(double luminance_cd_m2, double f_number, double transmission, double cos_theta);
+
+// Per-pixel cos θ of the chief ray, for a pinhole with focal length f_px and principal point (cx, cy).
+std::vector<float> chiefRayCosines(int width, int height, double f_px, double cx, double cy);
+
+// Converts a luminance image (cd/m²) into sensor illuminance (lux) in place.
+void applyOptics(std::vector<float>& luminance_to_lux, const std::vector<float>& cos_theta, const OpticsOptions& o);
+
+}  // namespace leo::eventcam

@@ -1,0 +1,222 @@
+#include "leo/eventcam/dvs.h"
+
+#include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "leo/core/error.h"
+#include "leo/core/rng.h"
+
+namespace leo::eventcam {
+namespace {
+
+std::string num(double v) { return fmt::format("{}", v); }
+
+double inversePhotoreceptor(double x, double dark) {
+  const double log_dark = std::log(dark);
+  return x >= log_dark ? std::exp(x) : dark * (1.0 + x - log_dark);
+}
+
+}  // namespace
+
+void DvsOptions::check() const {
+  if (width <= 0 || height <= 0 || width > 65535 || height > 65535)
+    throw OptionError("width", "a sensor size in 1..65535 pixels", fmt::format("{} x {}", width, height));
+  if (!(threshold_on > 0.0)) throw OptionError("threshold_on", "a number > 0", num(threshold_on));
+  if (!(threshold_off > 0.0)) throw OptionError("threshold_off", "a number > 0", num(threshold_off));
+  if (!(threshold_sigma >= 0.0)) throw OptionError("threshold_sigma", "a number >= 0", num(threshold_sigma));
+  if (!(reset_noise_sigma >= 0.0)) throw OptionError("reset_noise_sigma", "a number >= 0", num(reset_noise_sigma));
+  if (!(refractory_s >= 0.0)) throw OptionError("refractory_s", "a number >= 0", num(refractory_s));
+  if (!(cutoff_hz > 0.0)) throw OptionError("cutoff_hz", "a number > 0", num(cutoff_hz));
+  if (!(min_cutoff_hz > 0.0 && min_cutoff_hz <= cutoff_hz)) throw OptionError("min_cutoff_hz", "a number in (0, cutoff_hz]", num(min_cutoff_hz));
+  if (!(reference_illuminance_lux > 0.0)) throw OptionError("reference_illuminance_lux", "a number > 0", num(reference_illuminance_lux));
+  if (!(dark_illuminance_lux > 0.0)) throw OptionError("dark_illuminance_lux", "a number > 0", num(dark_illuminance_lux));
+  if (!(leak_rate_hz >= 0.0)) throw OptionError("leak_rate_hz", "a number >= 0", num(leak_rate_hz));
+  if (!(leak_rate_sigma >= 0.0)) throw OptionError("leak_rate_sigma", "a number >= 0", num(leak_rate_sigma));
+  if (!(shot_noise_rate_hz >= 0.0)) throw OptionError("shot_noise_rate_hz", "a number >= 0", num(shot_noise_rate_hz));
+  if (!(hot_pixel_fraction >= 0.0 && hot_pixel_fraction <= 1.0)) throw OptionError("hot_pixel_fraction", "a number in [0, 1]", num(hot_pixel_fraction));
+  if (!(hot_pixel_rate_hz >= 0.0)) throw OptionError("hot_pixel_rate_hz", "a number >= 0", num(hot_pixel_rate_hz));
+  if (!(dead_pixel_fraction >= 0.0 && dead_pixel_fraction <= 1.0)) throw OptionError("dead_pixel_fraction", "a number in [0, 1]", num(dead_pixel_fraction));
+  if (!(latency_s >= 0.0)) throw OptionError("latency_s", "a number >= 0", num(latency_s));
+  if (!(jitter_s >= 0.0)) throw OptionError("jitter_s", "a number >= 0", num(jitter_s));
+  if (!(max_step_fraction > 0.0 && max_step_fraction <= 1.0)) throw OptionError("max_step_fraction", "a number in (0, 1]", num(max_step_fraction));
+  if (threads < 0) throw OptionError("threads", "an integer >= 0", std::to_string(threads));
+}
+
+double photoreceptorLog(double e, double dark) {
+  // Log above the dark-current equivalent, its tangent line below: continuous in value and slope,
+  // so a pixel in the dark responds linearly instead of diverging to -∞.
+  return e >= dark ? std::log(e) : std::log(dark) + (e - dark) / dark;
+}
+
+double lowpassCutoffHz(double e, const DvsOptions& o) {
+  return std::clamp(o.cutoff_hz * e / o.reference_illuminance_lux, o.min_cutoff_hz, o.cutoff_hz);
+}
+
+double shotNoiseRateHz(double e, const DvsOptions& o) {
+  return o.shot_noise_rate_hz * o.reference_illuminance_lux / (std::max(e, 0.0) + o.reference_illuminance_lux);
+}
+
+DvsEmulator::DvsEmulator(const DvsOptions& options) : options_(options) {
+  options_.check();
+  pixels_.resize(static_cast<size_t>(options_.width) * static_cast<size_t>(options_.height));
+  for (size_t i = 0; i < pixels_.size(); ++i) {
+    RandomSequence rng(options_.seed, RngStream::kDvsPixelParams, i);
+    Pixel& p = pixels_[i];
+    p.threshold_on = std::max(0.01, rng.normal(options_.threshold_on, options_.threshold_sigma));
+    p.threshold_off = std::max(0.01, rng.normal(options_.threshold_off, options_.threshold_sigma));
+    const double s = options_.leak_rate_sigma;
+    p.leak_rate_hz = options_.leak_rate_hz * std::exp(s * rng.normal() - 0.5 * s * s);  // mean-preserving log-normal
+    p.hot = rng.uniform() < options_.hot_pixel_fraction;
+    p.dead = rng.uniform() < options_.dead_pixel_fraction;
+  }
+}
+
+void DvsEmulator::simulatePixel(size_t i, double x1, double e0, double e1, std::int64_t t0_ns, std::int64_t t1_ns,
+                                std::vector<Event>& out) {
+  Pixel& p = pixels_[i];  // each pixel is touched by exactly one thread
+  const DvsOptions& o = options_;
+  const auto px = static_cast<std::uint16_t>(i % static_cast<size_t>(o.width));
+  const auto py = static_cast<std::uint16_t>(i / static_cast<size_t>(o.width));
+  RandomSequence rng(o.seed, RngStream::kDvsNoise, i, interval_);
+  const double span_ns = static_cast<double>(t1_ns - t0_ns);
+  const double h_total = span_ns * 1e-9;
+  auto emit = [&](double t_ns, int polarity, EventLabel label) {
+    double t = t_ns + o.latency_s * 1e9;
+    if (o.jitter_s > 0.0) t += rng.normal(0.0, o.jitter_s * 1e9);
+    out.push_back({std::max<std::int64_t>(0, std::llround(t)), px, py, static_cast<std::int8_t>(polarity), label});
+  };
+
+  if (p.dead) {
+    p.x = p.y = p.ref = x1;
+    return;
+  }
+  const double x0 = p.x;
+  const double th_min = std::min(p.threshold_on, p.threshold_off);
+  // Sub-steps: neither the input nor the low-pass output (which can travel up to |x - y|) moves by
+  // more than max_step_fraction of a threshold in one step.
+  const double travel = std::max(std::abs(x1 - x0), o.lowpass ? std::abs(x0 - p.y) + std::abs(x1 - x0) : 0.0);
+  const int steps = static_cast<int>(std::clamp(std::ceil(travel / (o.max_step_fraction * th_min)), 1.0, 1e6));
+  const double drift_per_step = p.threshold_on * p.leak_rate_hz * h_total / steps;
+
+  for (int k = 0; k < steps; ++k) {
+    const double fa = static_cast<double>(k) / steps, fb = static_cast<double>(k + 1) / steps;
+    const double ta = static_cast<double>(t0_ns) + fa * span_ns, tb = static_cast<double>(t0_ns) + fb * span_ns;
+    const double xa = x0 + fa * (x1 - x0), xb = x0 + fb * (x1 - x0);
+    const double h = (tb - ta) * 1e-9;
+    const double ya = p.y;
+    double yb = xb;
+    if (o.lowpass) {
+      // Exact solution of τ y' = x - y for x linear over the step, τ from the linear illuminance
+      // at the step's middle.
+      const double tau = 1.0 / (2.0 * M_PI * lowpassCutoffHz(inversePhotoreceptor(0.5 * (xa + xb), o.dark_illuminance_lux), o));
+      const double slope = (xb - xa) / h;
+      yb = xb - slope * tau + (ya - xa + slope * tau) * std::exp(-h / tau);
+    }
+    // d(f) = y(f) - ref(f), linear over the step; leak drifts the reference down (towards ON).
+    double ref_a = p.ref;
+    const double dslope = (yb - ya) + drift_per_step;
+    const bool input_static = std::abs(yb - ya) < 1e-12;
+    double f_lo = 0.0;
+    for (;;) {
+      if (p.reset_pending) {
+        const double f_ready = (static_cast<double>(p.ready_ns) - ta) / (tb - ta);
+        if (f_ready > 1.0) break;  // still refractory for the whole step: no events
+        // Ready again: re-memorise the reference at that instant.
+        const double f_r = std::max(f_lo, f_ready);
+        ref_a = ya + f_r * (yb - ya) + f_r * drift_per_step;
+        p.reset_pending = false;
+        f_lo = f_r;
+      }
+      const double d_a = ya - ref_a;  // d at f = 0 for the current reference
+      const double d_end = d_a + dslope;
+      int polarity = 0;
+      double f_c = 0.0;
+      if (d_end >= p.threshold_on) {
+        polarity = 1;
+        f_c = dslope > 0.0 ? (p.threshold_on - d_a) / dslope : f_lo;
+      } else if (d_end <= -p.threshold_off) {
+        polarity = -1;
+        f_c = dslope < 0.0 ? (-p.threshold_off - d_a) / dslope : f_lo;
+      } else {
+        break;
+      }
+      f_c = std::clamp(f_c, f_lo, 1.0);
+      const double t_c = ta + f_c * (tb - ta);
+      emit(t_c, polarity, input_static && drift_per_step > 0.0 ? EventLabel::kLeak : EventLabel::kSignal);
+      ref_a += polarity > 0 ? p.threshold_on : -p.threshold_off;
+      if (o.reset_noise_sigma > 0.0) ref_a += rng.normal(0.0, o.reset_noise_sigma);
+      if (o.refractory_s > 0.0) {
+        p.ready_ns = std::llround(t_c + o.refractory_s * 1e9);
+        p.reset_pending = true;
+      }
+      f_lo = f_c;
+    }
+    p.ref = ref_a - drift_per_step;
+    p.y = yb;
+  }
+  p.x = x1;
+
+  // Shot noise: a Poisson process whose rate depends on illuminance; several events per interval.
+  const double e_mid = 0.5 * (e0 + e1);
+  const std::uint64_t shots = rng.poisson(shotNoiseRateHz(e_mid, o) * h_total);
+  for (std::uint64_t s = 0; s < shots; ++s) emit(static_cast<double>(t0_ns) + rng.uniform() * span_ns, rng.uniform() < 0.5 ? 1 : -1, EventLabel::kShot);
+  if (p.hot) {
+    const std::uint64_t n = rng.poisson(o.hot_pixel_rate_hz * h_total);
+    for (std::uint64_t s = 0; s < n; ++s) emit(static_cast<double>(t0_ns) + rng.uniform() * span_ns, 1, EventLabel::kHot);
+  }
+}
+
+void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
+  if (lux.size() != pixels_.size())
+    throw InputError(fmt::format("frame has {} pixels, the sensor {} x {}", lux.size(), options_.width, options_.height));
+  if (!initialised_) {
+    for (size_t i = 0; i < pixels_.size(); ++i) {
+      Pixel& p = pixels_[i];
+      p.x = p.y = photoreceptorLog(static_cast<double>(lux[i]), options_.dark_illuminance_lux);
+      // A random initial leak phase: the reference sits anywhere in the leak cycle.
+      RandomSequence rng(options_.seed, RngStream::kDvsPixelParams, i, 1);
+      p.ref = p.leak_rate_hz > 0.0 ? p.y - rng.uniform() * p.threshold_on : p.y;
+    }
+    last_frame_ = lux;
+    last_t_ns_ = t_ns;
+    initialised_ = true;
+    return;
+  }
+  if (t_ns <= last_t_ns_) throw InputError(fmt::format("frame time {} ns is not after the previous frame's {} ns", t_ns, last_t_ns_));
+  const int rows = options_.height;
+  std::vector<std::vector<Event>> per_row(static_cast<size_t>(rows));
+  auto work = [&](const tbb::blocked_range<int>& r) {
+    for (int y = r.begin(); y < r.end(); ++y)
+      for (int x = 0; x < options_.width; ++x) {
+        const size_t i = index(x, y);
+        simulatePixel(i, photoreceptorLog(static_cast<double>(lux[i]), options_.dark_illuminance_lux), last_frame_[i], lux[i], last_t_ns_, t_ns,
+                      per_row[static_cast<size_t>(y)]);
+      }
+  };
+  if (options_.threads > 0) {
+    tbb::task_arena arena(options_.threads);
+    arena.execute([&] { tbb::parallel_for(tbb::blocked_range<int>(0, rows, 4), work); });
+  } else {
+    tbb::parallel_for(tbb::blocked_range<int>(0, rows, 4), work);
+  }
+  const size_t first_new = pending_.size();
+  for (auto& row : per_row) pending_.insert(pending_.end(), row.begin(), row.end());
+  std::sort(pending_.begin() + static_cast<std::ptrdiff_t>(first_new), pending_.end(), eventBefore);
+  std::inplace_merge(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(first_new), pending_.end(), eventBefore);
+  last_frame_ = lux;
+  last_t_ns_ = t_ns;
+  ++interval_;
+}
+
+EventStream DvsEmulator::takeEvents() {
+  EventStream out;
+  out.swap(pending_);
+  return out;
+}
+
+}  // namespace leo::eventcam
