@@ -9,12 +9,13 @@ add_library(leo_sim
   src/joint_trajectory.cpp
   src/labels_csv.cpp
   src/ring_truth.cpp
+  src/run.cpp
   src/run_manifest.cpp
   src/trajectory_spec.cpp
   src/ur5e.cpp
 )
 target_include_directories(leo_sim PUBLIC include)
 target_link_libraries(leo_sim
-  PUBLIC leo_core leo_camera leo_render leo_detect Eigen3::Eigen nlohmann_json::nlohmann_json ${OpenCV_LIBS}
+  PUBLIC leo_core leo_camera leo_render leo_eventcam leo_detect Eigen3::Eigen nlohmann_json::nlohmann_json ${OpenCV_LIBS}
   PRIVATE yaml-cpp leo_warnings)
 target_include_directories(leo_sim SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

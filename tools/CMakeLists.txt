@@ -3,6 +3,7 @@ add_executable(leosim
   leosim/main.cpp
   leosim/cmd_check.cpp
   leosim/cmd_render.cpp
+  leosim/cmd_run.cpp
   leosim/cmd_truth.cpp
   leosim/time_list.cpp
 )

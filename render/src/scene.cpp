@@ -53,7 +53,9 @@ Scene::Scene(SceneDescription description) : desc_(std::move(description)) {
     if (s.material < 0 || static_cast<size_t>(s.material) >= materials_.size())
       throw std::invalid_argument("shape '" + s.name + "' names material " + std::to_string(s.material) + " that does not exist");
 
-  device_ = rtcNewDevice("threads=1");  // traversal runs on the caller's (TBB) threads
+  // Default config: with "threads=N" Embree installs a TBB global_control that would cap the whole
+  // process, renderer included, at N threads.
+  device_ = rtcNewDevice(nullptr);
   if (!device_) throw std::runtime_error("cannot create an Embree device");
   rtcSetDeviceErrorFunction(device_, embreeError, nullptr);
 

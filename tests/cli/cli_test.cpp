@@ -38,7 +38,7 @@ TEST(Cli, VersionNamesGitHashAndDependencies) {
 }
 
 TEST(Cli, HelpOnEveryLevel) {
-  for (const char* args : {"--help", "check --help", "truth --help", "render --help"}) {
+  for (const char* args : {"--help", "check --help", "truth --help", "render --help", "run --help"}) {
     const Result r = run(args);
     EXPECT_EQ(r.rc, 0) << args;
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << args;
@@ -96,6 +96,21 @@ TEST(Cli, RenderWritesAFloatExrAndPreview) {
   const Result bad = run("render " + kSource + "/configs/scenarios/default.yaml --spp 0 --out " + exr.string());
   EXPECT_EQ(bad.rc, 2);
   EXPECT_EQ(bad.output, "leosim: error: --spp: expected an integer in 1..1048576, got 0\n");
+}
+
+TEST(Cli, RunWritesEventsLabelsSummaryAndManifest) {
+  TempDir dir;
+  const auto scenario = dir.write("short.yaml", "extends: " + kSource + "/configs/scenarios/default.yaml\n" +
+                                                    "run: {end_s: 0.02, render_rate_hz: 100, samples_per_pixel: 1, max_depth: 2}\n");
+  const Result r = run("run " + scenario.string() + " --out " + (dir.path() / "out").string());
+  ASSERT_EQ(r.rc, 0) << r.output;
+  for (const char* f : {"events.h5", "labels.csv", "summary.json", "manifest.json"}) EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / f)) << f;
+  const std::string summary = leo::testing::readFile(dir.path() / "out/summary.json");
+  EXPECT_NE(summary.find("\"frames\": 3"), std::string::npos) << summary;
+  const auto bad = dir.write("bad.yaml", "extends: " + kSource + "/configs/scenarios/default.yaml\nrun: {render_rate_hz: 0}\n");
+  const Result b = run("run " + bad.string() + " --out " + (dir.path() / "out2").string());
+  EXPECT_EQ(b.rc, 2);
+  EXPECT_EQ(b.output, "leosim: error: " + bad.string() + ":2:23: key 'run.render_rate_hz': expected a number in (0, 1e6], got 0\n");
 }
 
 TEST(Cli, FailedRunKeepsWhatWasAlreadyWritten) {

@@ -11,5 +11,6 @@ using Action = std::function<int()>;
 void addCheckCommand(CLI::App& app, Action& action);
 void addTruthCommand(CLI::App& app, Action& action);
 void addRenderCommand(CLI::App& app, Action& action);
+void addRunCommand(CLI::App& app, Action& action);
 
 }  // namespace leo::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   leo::cli::addCheckCommand(app, action);
   leo::cli::addTruthCommand(app, action);
   leo::cli::addRenderCommand(app, action);
+  leo::cli::addRunCommand(app, action);
 
   try {
     app.parse(argc, argv);

@@ -274,6 +274,42 @@ MockupLook readMockupLook(ConfigReader r, ConfigReader room) {
   return look;
 }
 
+eventcam::DvsOptions readDvs(ConfigReader r, const render::CameraIntrinsics& camera, std::uint64_t seed) {
+  eventcam::DvsOptions d;
+  d.width = camera.width_px, d.height = camera.height_px;
+  d.seed = seed;
+  d.threshold_on = r.number("threshold_on", d.threshold_on);
+  d.threshold_off = r.number("threshold_off", d.threshold_off);
+  d.threshold_sigma = r.number("threshold_sigma", d.threshold_sigma);
+  d.reset_noise_sigma = r.number("reset_noise_sigma", d.reset_noise_sigma);
+  d.refractory_s = r.number("refractory_s", d.refractory_s);
+  d.lowpass = r.boolean("lowpass", d.lowpass);
+  d.cutoff_hz = r.number("cutoff_hz", d.cutoff_hz);
+  d.min_cutoff_hz = r.number("min_cutoff_hz", d.min_cutoff_hz);
+  d.reference_illuminance_lux = r.number("reference_illuminance_lux", d.reference_illuminance_lux);
+  d.dark_illuminance_lux = r.number("dark_illuminance_lux", d.dark_illuminance_lux);
+  d.leak_rate_hz = r.number("leak_rate_hz", d.leak_rate_hz);
+  d.leak_rate_sigma = r.number("leak_rate_sigma", d.leak_rate_sigma);
+  d.shot_noise_rate_hz = r.number("shot_noise_rate_hz", d.shot_noise_rate_hz);
+  d.hot_pixel_fraction = r.number("hot_pixel_fraction", d.hot_pixel_fraction);
+  d.hot_pixel_rate_hz = r.number("hot_pixel_rate_hz", d.hot_pixel_rate_hz);
+  d.dead_pixel_fraction = r.number("dead_pixel_fraction", d.dead_pixel_fraction);
+  d.latency_s = r.number("latency_s", d.latency_s);
+  d.jitter_s = r.number("jitter_s", d.jitter_s);
+  d.max_step_fraction = r.number("max_step_fraction", d.max_step_fraction);
+  r.check(d);
+  return d;
+}
+
+eventcam::OpticsOptions readOptics(ConfigReader r, const render::CameraIntrinsics& camera) {
+  eventcam::OpticsOptions o;
+  o.f_number = camera.f_number;
+  o.transmission = r.number("transmission", o.transmission);
+  o.cos4_falloff = r.boolean("cos4_falloff", o.cos4_falloff);
+  r.check(o);
+  return o;
+}
+
 }  // namespace
 
 Scenario::Twist Scenario::ringVelocityInCamera(double t_s) const {
@@ -314,6 +350,23 @@ Scenario loadScenario(const std::filesystem::path& file) {
 
   s.look = readMockupLook(mockup.section("look"), root.section("room"));
   s.lighting = readLighting(root.section("lights"), s.bench);
+  ConfigReader sensor = root.section("sensor");
+  s.optics = readOptics(sensor.section("optics"), s.bench.camera);
+  s.dvs = readDvs(sensor.section("dvs"), s.bench.camera, s.seed);
+  {
+    ConfigReader run = root.section("run");
+    s.run.start_s = run.number("start_s", s.run.start_s);
+    s.run.end_s = run.number("end_s", s.run.end_s);
+    s.run.render_rate_hz = run.number("render_rate_hz", s.run.render_rate_hz);
+    s.run.samples_per_pixel = run.integer("samples_per_pixel", s.run.samples_per_pixel);
+    s.run.max_depth = run.integer("max_depth", s.run.max_depth);
+    s.run.write_frames = run.boolean("write_frames", s.run.write_frames);
+    try {
+      s.run.check();
+    } catch (const OptionError& e) {
+      run.failAtField(e.field() == "rate_hz" ? "render_rate_hz" : e.field(), e.expected(), e.got());
+    }
+  }
 
   if (root.has("trajectory")) {
     ConfigReader tr = root.section("trajectory");

@@ -7,10 +7,13 @@
 #include <optional>
 #include <string>
 
+#include "leo/eventcam/dvs.h"
+#include "leo/eventcam/optics.h"
 #include "leo/sim/bench_geometry.h"
 #include "leo/sim/bench_scene.h"
 #include "leo/sim/config/config_node.h"
 #include "leo/sim/joint_trajectory.h"
+#include "leo/sim/run_options.h"
 #include "leo/sim/trajectory_spec.h"
 
 namespace leo::sim {
@@ -22,6 +25,9 @@ struct Scenario {
   BenchGeometry bench;
   BenchLighting lighting;
   MockupLook look;
+  eventcam::OpticsOptions optics;  // f_number comes from the camera
+  eventcam::DvsOptions dvs;        // size and seed come from the camera and the scenario
+  RunOptions run;
   std::string trajectory_kind;  // "none", "waypoints", or a generator name
   std::optional<JointTrajectory> trajectory;
   ConfigNodePtr resolved;  // the merged document, for manifests

@@ -1,0 +1,19 @@
+#pragma once
+// `leosim run`: trajectory → photometric frames → lens → DVS events, with the ring ground truth at
+// every render time. Frames are rendered at a fixed rate for now (the ESIM-style adaptive sampler
+// and detection join in later stages); everything is written into one run folder.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "leo/sim/run_options.h"
+#include "leo/sim/scenario.h"
+
+namespace leo::sim {
+
+struct RunSummary {
+  nlohmann::json json;  // the summary.json document
+};
+
+RunSummary runScenario(const Scenario& scenario, const RunOptions& options, const std::filesystem::path& out_dir);
+
+}  // namespace leo::sim
