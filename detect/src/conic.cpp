@@ -98,4 +98,12 @@ double geometricDistance(const Ellipse& e, const Eigen::Vector2d& p) {
   return std::hypot(a * std::cos(t) - qx, b * std::sin(t) - qy);
 }
 
+double signedGeometricDistance(const Ellipse& e, const Eigen::Vector2d& p) {
+  const double c = std::cos(e.angle_rad), s = std::sin(e.angle_rad);
+  const Eigen::Vector2d d = p - e.centre_px;
+  const double u = (c * d.x() + s * d.y()) / e.semi_major_px, v = (-s * d.x() + c * d.y()) / e.semi_minor_px;
+  const double dist = geometricDistance(e, p);
+  return u * u + v * v >= 1.0 ? dist : -dist;
+}
+
 }  // namespace leo::detect

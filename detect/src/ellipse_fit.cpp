@@ -60,4 +60,64 @@ std::optional<Ellipse> fitEllipse(const std::vector<Eigen::Vector2d>& points) {
   return ellipseFromConic(*c);
 }
 
+Ellipse refineEllipseGeometric(const Ellipse& start, const std::vector<Eigen::Vector2d>& points, int iterations) {
+  using Vec5 = Eigen::Matrix<double, 5, 1>;
+  auto toEllipse = [](const Vec5& x) {
+    Ellipse e;
+    e.centre_px = {x[0], x[1]};
+    e.semi_major_px = std::abs(x[2]);
+    e.semi_minor_px = std::abs(x[3]);
+    e.angle_rad = x[4];
+    return e;
+  };
+  auto residuals = [&](const Vec5& x) {
+    const Ellipse e = toEllipse(x);
+    Eigen::VectorXd r(static_cast<Eigen::Index>(points.size()));
+    for (size_t i = 0; i < points.size(); ++i) r[static_cast<Eigen::Index>(i)] = signedGeometricDistance(e, points[i]);
+    return r;
+  };
+  if (points.size() < 6) return start;
+  Vec5 x;
+  x << start.centre_px.x(), start.centre_px.y(), start.semi_major_px, start.semi_minor_px, start.angle_rad;
+  Eigen::VectorXd r = residuals(x);
+  double cost = r.squaredNorm(), lambda = 1e-3;
+  for (int it = 0; it < iterations; ++it) {
+    Eigen::MatrixXd J(r.size(), 5);
+    for (int k = 0; k < 5; ++k) {
+      Vec5 xp = x;
+      const double h = 1e-6 * std::max(1.0, std::abs(x[k]));
+      xp[k] += h;
+      J.col(k) = (residuals(xp) - r) / h;
+    }
+    const Eigen::Matrix<double, 5, 5> JtJ = J.transpose() * J;
+    const Vec5 g = J.transpose() * r;
+    bool accepted = false, converged = false;
+    for (int tries = 0; tries < 10; ++tries) {
+      Eigen::Matrix<double, 5, 5> A = JtJ;
+      A.diagonal() *= 1.0 + lambda;
+      const Vec5 xn = x + A.ldlt().solve(-g);
+      const Eigen::VectorXd rn = residuals(xn);
+      const double cn = rn.squaredNorm();
+      if (cn < cost) {
+        converged = cost - cn < 1e-12 * cost;
+        x = xn, r = rn, cost = cn;
+        lambda = std::max(1e-9, lambda * 0.3);
+        accepted = true;
+        break;
+      }
+      lambda *= 10.0;
+    }
+    if (!accepted || converged) break;
+  }
+  Ellipse e = toEllipse(x);
+  // Keep the convention a >= b, angle in [0, π).
+  if (e.semi_minor_px > e.semi_major_px) {
+    std::swap(e.semi_major_px, e.semi_minor_px);
+    e.angle_rad += M_PI / 2;
+  }
+  e.angle_rad = std::fmod(e.angle_rad, M_PI);
+  if (e.angle_rad < 0.0) e.angle_rad += M_PI;
+  return e;
+}
+
 }  // namespace leo::detect

@@ -68,7 +68,9 @@ TEST(AtomicFile, ProcessKilledMidWriteLeavesNoPartialFile) {
   EXPECT_EQ(readFile(p), "complete old contents");
   // The half-written temporary is hidden and pid-tagged; it never carries the target's name.
   for (const auto& e : fs::directory_iterator(dir.path())) {
-    if (e.path() != p) EXPECT_EQ(e.path().filename().string().rfind(".data.bin.tmp-", 0), 0u) << e.path();
+    if (e.path() != p) {
+      EXPECT_EQ(e.path().filename().string().rfind(".data.bin.tmp-", 0), 0u) << e.path();
+    }
   }
   ::close(pipe_fds[0]);
   ::close(pipe_fds[1]);

@@ -31,5 +31,7 @@ Conic transformConic(const Conic& c, const Eigen::Matrix3d& T);
 double sampsonDistance(const Conic& c, const Eigen::Vector2d& p);
 // Distance to the nearest point of the ellipse (Newton on the parametric form; exact to ~1e-9 px).
 double geometricDistance(const Ellipse& e, const Eigen::Vector2d& p);
+// The same, positive outside the ellipse and negative inside.
+double signedGeometricDistance(const Ellipse& e, const Eigen::Vector2d& p);
 
 }  // namespace leo::detect

@@ -14,4 +14,9 @@ namespace leo::detect {
 std::optional<Conic> fitEllipseConic(const std::vector<Eigen::Vector2d>& points);
 std::optional<Ellipse> fitEllipse(const std::vector<Eigen::Vector2d>& points);
 
+// Orthogonal-distance refinement (Levenberg–Marquardt over centre, axes and angle, numeric Jacobian):
+// the algebraic fit is biased under noise; this is the maximum-likelihood ellipse for Gaussian
+// pixel noise. Returns the start when it cannot improve.
+Ellipse refineEllipseGeometric(const Ellipse& start, const std::vector<Eigen::Vector2d>& points, int iterations = 20);
+
 }  // namespace leo::detect

@@ -1,0 +1,39 @@
+#pragma once
+// RANSAC ellipse detection on skeleton pixels (seed paper, Algorithm 1, step 4), made robust:
+// coordinates are normalised (centroid, scale) so the 5-point linear solve with F = 1 is well
+// conditioned; non-ellipses, thin ellipses (axis ratio below γ_A) and implausible sizes are rejected;
+// inliers are counted by Sampson distance (first-order geometric, in pixels), not the algebraic
+// residual; the best model is refitted on its inliers by direct least squares and locally refined
+// (refit ↔ re-select inliers until stable). Seeded, so a run is reproducible.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "leo/detect/conic.h"
+
+namespace leo::detect {
+
+struct RansacEllipseOptions {
+  int max_iterations = 2000;
+  double confidence = 0.999;           // adaptive stop: enough iterations to draw one clean sample
+  double inlier_threshold_px = 1.5;    // Sampson distance
+  int min_inliers = 30;                // γ_I
+  double min_inlier_fraction = 0.0;    // of all points, on top of min_inliers
+  double min_axis_ratio = 0.15;        // γ_A: minor / major
+  double min_semi_minor_px = 3.0, max_semi_major_px = 400.0;
+  int refinement_rounds = 5;
+  std::uint64_t seed = 1;
+  void check() const;  // throws OptionError naming the field
+};
+
+struct EllipseDetection {
+  Ellipse ellipse;
+  Conic conic;
+  int inliers = 0;
+  int iterations = 0;
+  std::vector<int> inlier_indices;
+};
+
+std::optional<EllipseDetection> ransacEllipse(const std::vector<Eigen::Vector2d>& points, const RansacEllipseOptions& options);
+
+}  // namespace leo::detect

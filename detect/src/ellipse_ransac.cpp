@@ -1,0 +1,143 @@
+#include "leo/detect/ellipse_ransac.h"
+
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "leo/core/error.h"
+#include "leo/core/rng.h"
+#include "leo/detect/ellipse_fit.h"
+
+namespace leo::detect {
+namespace {
+
+std::string num(double v) { return fmt::format("{}", v); }
+
+bool plausible(const Ellipse& e, const RansacEllipseOptions& o) {
+  return e.semi_minor_px >= o.min_semi_minor_px && e.semi_major_px <= o.max_semi_major_px &&
+         e.semi_minor_px >= o.min_axis_ratio * e.semi_major_px;
+}
+
+std::vector<int> inliersOf(const Conic& c, const std::vector<Eigen::Vector2d>& points, double threshold) {
+  std::vector<int> in;
+  for (size_t i = 0; i < points.size(); ++i)
+    if (sampsonDistance(c, points[i]) < threshold) in.push_back(static_cast<int>(i));
+  return in;
+}
+
+}  // namespace
+
+void RansacEllipseOptions::check() const {
+  if (max_iterations < 1) throw OptionError("max_iterations", "an integer >= 1", std::to_string(max_iterations));
+  if (!(confidence > 0.0 && confidence < 1.0)) throw OptionError("confidence", "a number in (0, 1)", num(confidence));
+  if (!(inlier_threshold_px > 0.0)) throw OptionError("inlier_threshold_px", "a number > 0", num(inlier_threshold_px));
+  if (min_inliers < 6) throw OptionError("min_inliers", "an integer >= 6 (a conic needs 5 points, a check one more)", std::to_string(min_inliers));
+  if (!(min_inlier_fraction >= 0.0 && min_inlier_fraction <= 1.0)) throw OptionError("min_inlier_fraction", "a number in [0, 1]", num(min_inlier_fraction));
+  if (!(min_axis_ratio > 0.0 && min_axis_ratio <= 1.0)) throw OptionError("min_axis_ratio", "a number in (0, 1]", num(min_axis_ratio));
+  if (!(min_semi_minor_px > 0.0)) throw OptionError("min_semi_minor_px", "a number > 0", num(min_semi_minor_px));
+  if (!(max_semi_major_px > min_semi_minor_px)) throw OptionError("max_semi_major_px", "a number > min_semi_minor_px", num(max_semi_major_px));
+  if (refinement_rounds < 0) throw OptionError("refinement_rounds", "an integer >= 0", std::to_string(refinement_rounds));
+}
+
+std::optional<EllipseDetection> ransacEllipse(const std::vector<Eigen::Vector2d>& points, const RansacEllipseOptions& o) {
+  o.check();
+  const size_t n = points.size();
+  if (n < static_cast<size_t>(o.min_inliers) || n < 6) return std::nullopt;
+
+  // Normalise: centroid to the origin, mean distance √2.
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : points) mean += p;
+  mean /= static_cast<double>(n);
+  double spread = 0.0;
+  for (const auto& p : points) spread += (p - mean).norm();
+  spread /= static_cast<double>(n);
+  if (!(spread > 0.0)) return std::nullopt;
+  const double k = std::sqrt(2.0) / spread;
+  std::vector<Eigen::Vector2d> q(n);
+  for (size_t i = 0; i < n; ++i) q[i] = (points[i] - mean) * k;
+  Eigen::Matrix3d N = Eigen::Matrix3d::Identity();  // pixel → normalised
+  N(0, 0) = N(1, 1) = k;
+  N(0, 2) = -k * mean.x();
+  N(1, 2) = -k * mean.y();
+
+  const size_t needed = std::max<size_t>(static_cast<size_t>(o.min_inliers), static_cast<size_t>(std::ceil(o.min_inlier_fraction * static_cast<double>(n))));
+  RandomSequence rng(o.seed, RngStream::kRansac, n);
+  std::optional<EllipseDetection> best;
+  int iteration_budget = o.max_iterations;
+  int it = 0;
+  for (; it < iteration_budget; ++it) {
+    int idx[5];
+    for (int s = 0; s < 5; ++s) {
+      bool fresh;
+      do {
+        idx[s] = static_cast<int>(rng.uniformInt(n));
+        fresh = std::find(idx, idx + s, idx[s]) == idx + s;
+      } while (!fresh);
+    }
+    // A x² + B xy + C y² + D x + E y = -1 (F = 1, safe: the origin is the data's centroid, inside
+    // any ellipse the data lie on, so F ≠ 0).
+    Eigen::Matrix<double, 5, 5> A;
+    Eigen::Matrix<double, 5, 1> b = -Eigen::Matrix<double, 5, 1>::Ones();
+    for (int s = 0; s < 5; ++s) {
+      const Eigen::Vector2d& p = q[static_cast<size_t>(idx[s])];
+      A.row(s) << p.x() * p.x(), p.x() * p.y(), p.y() * p.y(), p.x(), p.y();
+    }
+    const Eigen::FullPivLU<Eigen::Matrix<double, 5, 5>> lu(A);
+    if (!lu.isInvertible()) continue;
+    const Eigen::Matrix<double, 5, 1> x = lu.solve(b);
+    if (x[1] * x[1] - 4.0 * x[0] * x[2] >= 0.0) continue;  // not an ellipse
+    const Conic c = N.transpose() * conicFromCoefficients(x[0], x[1], x[2], x[3], x[4], 1.0) * N;
+    const auto e = ellipseFromConic(c);
+    if (!e || !plausible(*e, o)) continue;
+    std::vector<int> in = inliersOf(c, points, o.inlier_threshold_px);
+    if (in.size() < needed || (best && in.size() <= static_cast<size_t>(best->inliers))) continue;
+
+    // Refit on the inliers, then alternate refit and inlier selection while the set grows.
+    EllipseDetection d{*e, c, static_cast<int>(in.size()), 0, in};
+    for (int round = 0; round < o.refinement_rounds; ++round) {
+      std::vector<Eigen::Vector2d> sel;
+      sel.reserve(d.inlier_indices.size());
+      for (int i : d.inlier_indices) sel.push_back(points[static_cast<size_t>(i)]);
+      const auto refit = fitEllipseConic(sel);
+      if (!refit) break;
+      const auto re = ellipseFromConic(*refit);
+      if (!re || !plausible(*re, o)) break;
+      std::vector<int> re_in = inliersOf(*refit, points, o.inlier_threshold_px);
+      if (re_in.size() < d.inlier_indices.size()) break;
+      const bool same = re_in == d.inlier_indices;
+      d = {*re, *refit, static_cast<int>(re_in.size()), 0, std::move(re_in)};
+      if (same) break;
+    }
+    best = std::move(d);
+    // Adaptive stop: iterations for `confidence` of one all-inlier 5-sample at this inlier ratio.
+    const double w = static_cast<double>(best->inliers) / static_cast<double>(n);
+    if (best->inliers == static_cast<int>(n)) break;
+    const double denom = std::log(1.0 - std::pow(w, 5.0));
+    if (denom < 0.0) iteration_budget = std::min(o.max_iterations, static_cast<int>(std::ceil(std::log(1.0 - o.confidence) / denom)));
+  }
+  if (!best) return best;
+  best->iterations = std::min(it + 1, iteration_budget);
+  // Final maximum-likelihood step: orthogonal-distance refinement on the inliers, which removes the
+  // algebraic fit's bias, then inliers re-selected by true geometric distance.
+  for (int round = 0; round < 2; ++round) {
+    std::vector<Eigen::Vector2d> sel;
+    for (int i : best->inlier_indices) sel.push_back(points[static_cast<size_t>(i)]);
+    const Ellipse refined = refineEllipseGeometric(best->ellipse, sel);
+    if (!plausible(refined, o)) break;
+    std::vector<int> in;
+    for (size_t i = 0; i < n; ++i)
+      if (geometricDistance(refined, points[i]) < o.inlier_threshold_px) in.push_back(static_cast<int>(i));
+    if (in.size() < needed) break;
+    best->ellipse = refined;
+    best->conic = conicFromEllipse(refined);
+    best->inliers = static_cast<int>(in.size());
+    const bool same = in == best->inlier_indices;
+    best->inlier_indices = std::move(in);
+    if (same) break;
+  }
+  return best;
+}
+
+}  // namespace leo::detect
