@@ -3,7 +3,11 @@ add_library(leo_detect
   src/conic.cpp
   src/ellipse_fit.cpp
   src/ellipse_ransac.cpp
+  src/event_window.cpp
+  src/ring_filter.cpp
   src/ring_pose.cpp
+  src/skeleton.cpp
 )
 target_include_directories(leo_detect PUBLIC include)
-target_link_libraries(leo_detect PUBLIC leo_core leo_camera Eigen3::Eigen PRIVATE leo_warnings)
+target_link_libraries(leo_detect PUBLIC leo_core leo_camera leo_eventcam Eigen3::Eigen PRIVATE ${OpenCV_LIBS} ${TORCH_LIBRARIES} fmt::fmt leo_warnings)
+target_include_directories(leo_detect SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -37,6 +37,7 @@ target_link_libraries(leo_eventcam_tests PRIVATE leo_eventcam)
 leo_add_test_suite(leo_detect_tests
   detect/conic_test.cpp
   detect/ellipse_ransac_test.cpp
+  detect/ring_filter_test.cpp
   detect/ring_pose_test.cpp
 )
 target_link_libraries(leo_detect_tests PRIVATE leo_detect)

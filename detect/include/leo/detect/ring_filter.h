@@ -1,0 +1,76 @@
+#pragma once
+// The ring filter (seed paper, Algorithm 1, step 2): a small U-Net-like CNN that maps an event
+// histogram to the probability that each pixel lies on the docking ring. Three conv + ReLU +
+// max-pool stages down, three transposed-conv + ReLU stages up (with skip connections), a sigmoid
+// output of the input's size, no fully connected layer, so it only ever sees local structure and
+// cannot learn where the port sits on one mock-up. LibTorch stays behind this header (pimpl).
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace leo::detect {
+
+struct RingFilterOptions {
+  int base_channels = 16;   // 16 → 32 → 64 down the encoder
+  bool skip_connections = true;
+  int input_channels = 1;   // 1: all events; 2: ON and OFF planes
+  void check() const;
+};
+
+struct TrainingSample {
+  int width = 0, height = 0;
+  std::vector<float> histogram;       // input_channels × height × width event counts
+  std::vector<std::uint8_t> label;    // height × width, 1 on the ring label (3 px thick)
+  std::string sequence;               // train/validation split is by sequence, never within one
+};
+
+struct TrainingOptions {
+  int epochs = 10;
+  int batch_size = 8;
+  double learning_rate = 1e-3;
+  double dice_weight = 0.5;           // loss = BCE + dice_weight · (1 - Dice)
+  double validation_fraction = 0.2;   // of sequences
+  std::uint64_t seed = 1;
+  int threads = 0;
+  void check() const;
+};
+
+struct EpochReport {
+  int epoch = 0;
+  double train_loss = 0.0, validation_loss = 0.0, validation_iou = 0.0;
+};
+
+class RingFilter {
+ public:
+  explicit RingFilter(const RingFilterOptions& options = {}, std::uint64_t seed = 1);
+  ~RingFilter();
+  RingFilter(RingFilter&&) noexcept;
+  RingFilter& operator=(RingFilter&&) noexcept;
+
+  static RingFilter load(const std::filesystem::path& path);  // throws InputError
+  void save(const std::filesystem::path& path) const;         // atomic
+
+  const RingFilterOptions& options() const;
+  std::int64_t parameterCount() const;
+  // Probability map (height × width in [0, 1]) for one histogram; padded to a multiple of 8 inside.
+  std::vector<float> apply(const std::vector<float>& histogram, int width, int height) const;
+
+  // Adam on BCE + Dice; checkpoints after every epoch into checkpoint_dir (when not empty) and
+  // resumes from the last one there. on_epoch is called after each epoch (logging, progress).
+  std::vector<EpochReport> train(const std::vector<TrainingSample>& samples, const TrainingOptions& options,
+                                 const std::filesystem::path& checkpoint_dir, const std::function<void(const EpochReport&)>& on_epoch = {});
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The network's input from raw counts: log(1 + n) scaled by its window maximum, so windows of
+// 20 k and 35 k events look alike.
+std::vector<float> normaliseHistogram(const std::vector<float>& counts);
+double intersectionOverUnion(const std::vector<float>& probability, const std::vector<std::uint8_t>& label, float threshold);
+
+}  // namespace leo::detect

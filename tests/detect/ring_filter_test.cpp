@@ -1,0 +1,89 @@
+#include "leo/detect/ring_filter.h"
+
+#include <gtest/gtest.h>
+
+#include "leo/core/error.h"
+#include "synthetic_histograms.h"
+#include "temp_dir.h"
+
+namespace leo::detect {
+namespace {
+using leo::testing::TempDir;
+using testing::syntheticSample;
+
+std::vector<TrainingSample> syntheticSet(std::uint64_t seed, int sequences, int per_sequence) {
+  std::vector<TrainingSample> set;
+  for (int q = 0; q < sequences; ++q)
+    for (int k = 0; k < per_sequence; ++k)
+      set.push_back(syntheticSample(seed, static_cast<std::uint64_t>(q * per_sequence + k), 64, 48, "seq" + std::to_string(q)));
+  return set;
+}
+
+TEST(RingFilter, ArchitectureIsFullyConvolutionalAndCounted) {
+  const RingFilter f(RingFilterOptions{16, true, 1});
+  // conv 1→16, 16→32, 32→64 (3×3), deconv 64→64, 128→32, 64→16 (2×2), head 32→1 (1×1), with biases.
+  EXPECT_EQ(f.parameterCount(), (9 * 16 + 16) + (9 * 16 * 32 + 32) + (9 * 32 * 64 + 64) + (4 * 64 * 64 + 64) + (4 * 128 * 32 + 32) +
+                                    (4 * 64 * 16 + 16) + (32 + 1));
+  // Any size works: padded to a multiple of 8 inside, cropped back.
+  const std::vector<float> out = f.apply(std::vector<float>(37 * 29, 1.0f), 37, 29);
+  EXPECT_EQ(out.size(), 37u * 29u);
+  for (float p : out) EXPECT_TRUE(p >= 0.0f && p <= 1.0f);
+}
+
+TEST(RingFilter, TrainingReducesValidationLossAndFindsHeldOutRings) {
+  RingFilter f(RingFilterOptions{8, true, 1}, 3);
+  TrainingOptions o;
+  o.epochs = 8;
+  o.batch_size = 8;
+  o.learning_rate = 3e-3;
+  o.seed = 3;
+  const auto reports = f.train(syntheticSet(1, 20, 10), o, {});
+  ASSERT_EQ(reports.size(), 8u);
+  EXPECT_LT(reports.back().validation_loss, 0.7 * reports.front().validation_loss);
+  double iou = 0.0;
+  const int held_out = 20;
+  for (int i = 0; i < held_out; ++i) {
+    const TrainingSample s = syntheticSample(999, static_cast<std::uint64_t>(i), 64, 48, "new");
+    iou += intersectionOverUnion(f.apply(s.histogram, s.width, s.height), s.label, 0.5f);
+  }
+  EXPECT_GT(iou / held_out, 0.5) << "mean IoU on held-out samples";
+}
+
+TEST(RingFilter, SaveLoadGivesIdenticalOutputsAndTrainingResumes) {
+  TempDir dir;
+  RingFilter f(RingFilterOptions{4, true, 1}, 5);
+  TrainingOptions o;
+  o.epochs = 2;
+  o.seed = 5;
+  const auto set = syntheticSet(2, 4, 4);
+  f.train(set, o, dir.path() / "ckpt");
+  f.save(dir.path() / "model.pt");
+  const RingFilter g = RingFilter::load(dir.path() / "model.pt");
+  const TrainingSample s = syntheticSample(7, 0, 64, 48, "x");
+  EXPECT_EQ(f.apply(s.histogram, 64, 48), g.apply(s.histogram, 64, 48));
+  // Resuming from the checkpoint runs only the epochs that are left.
+  RingFilter h(RingFilterOptions{4, true, 1}, 5);
+  o.epochs = 3;
+  const auto resumed = h.train(set, o, dir.path() / "ckpt");
+  ASSERT_EQ(resumed.size(), 1u);
+  EXPECT_EQ(resumed.front().epoch, 3);
+}
+
+TEST(RingFilter, BadModelFilesAndOptionsFailClearly) {
+  TempDir dir;
+  EXPECT_THROW(RingFilter::load(dir.path() / "none.pt"), InputError);
+  const auto junk = dir.write("junk.pt", "not a model");
+  try {
+    RingFilter::load(junk);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), junk.string() + ": not a leosim ring-filter model (truncated or corrupt)");
+  }
+  EXPECT_THROW(RingFilter(RingFilterOptions{0, true, 1}), OptionError);
+  TrainingOptions o;
+  o.epochs = 0;
+  EXPECT_THROW(o.check(), OptionError);
+}
+
+}  // namespace
+}  // namespace leo::detect
