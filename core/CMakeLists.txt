@@ -6,6 +6,7 @@ configure_file(src/build_info_generated.h.in ${CMAKE_CURRENT_BINARY_DIR}/generat
 
 add_library(leo_core
   src/atomic_file.cpp
+  src/csv_row.cpp
   src/build_info.cpp
   src/log.cpp
   src/progress.cpp

@@ -3,9 +3,12 @@
 add_library(leo_sim
   src/bench_scene.cpp
   src/config/config_node.cpp
+  src/dataset.cpp
   src/config/config_reader.cpp
+  src/config/run_options_config.cpp
   src/config/scenario_config.cpp
   src/docking_port.cpp
+  src/evaluation.cpp
   src/joint_trajectory.cpp
   src/labels_csv.cpp
   src/ring_truth.cpp

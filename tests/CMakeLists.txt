@@ -37,6 +37,7 @@ target_link_libraries(leo_eventcam_tests PRIVATE leo_eventcam)
 leo_add_test_suite(leo_detect_tests
   detect/conic_test.cpp
   detect/ellipse_ransac_test.cpp
+  detect/pipeline_test.cpp
   detect/ring_filter_test.cpp
   detect/ring_pose_test.cpp
 )
@@ -45,6 +46,7 @@ target_link_libraries(leo_detect_tests PRIVATE leo_detect)
 leo_add_test_suite(leo_sim_tests
   sim/bench_scene_test.cpp
   sim/config_test.cpp
+  sim/evaluation_test.cpp
   sim/joint_trajectory_test.cpp
   sim/labels_csv_test.cpp
   sim/ring_truth_test.cpp

@@ -2,6 +2,9 @@
 add_executable(leosim
   leosim/main.cpp
   leosim/cmd_check.cpp
+  leosim/cmd_dataset.cpp
+  leosim/cmd_detect.cpp
+  leosim/cmd_train.cpp
   leosim/cmd_render.cpp
   leosim/cmd_run.cpp
   leosim/cmd_truth.cpp

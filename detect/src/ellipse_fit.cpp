@@ -6,22 +6,34 @@
 
 namespace leo::detect {
 
+std::optional<PointNormalisation> normalisePoints(const std::vector<Eigen::Vector2d>& points) {
+  if (points.empty()) return std::nullopt;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  double spread = 0.0;
+  for (const auto& p : points) spread += (p - mean).norm();
+  spread /= static_cast<double>(points.size());
+  if (!(spread > 0.0)) return std::nullopt;
+  const double k = std::sqrt(2.0) / spread;
+  PointNormalisation n{Eigen::Matrix3d::Identity(), {}};
+  n.pixel_to_normalised(0, 0) = n.pixel_to_normalised(1, 1) = k;
+  n.pixel_to_normalised(0, 2) = -k * mean.x();
+  n.pixel_to_normalised(1, 2) = -k * mean.y();
+  n.points.reserve(points.size());
+  for (const auto& p : points) n.points.push_back((p - mean) * k);
+  return n;
+}
+
 std::optional<Conic> fitEllipseConic(const std::vector<Eigen::Vector2d>& points) {
   const size_t n = points.size();
   if (n < 6) return std::nullopt;
-  // Normalise: centroid to the origin, mean distance √2, so the scatter matrix is well conditioned.
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& p : points) mean += p;
-  mean /= static_cast<double>(n);
-  double spread = 0.0;
-  for (const auto& p : points) spread += (p - mean).norm();
-  spread /= static_cast<double>(n);
-  if (!(spread > 0.0)) return std::nullopt;
-  const double k = std::sqrt(2.0) / spread;
-
+  // Normalised points keep the scatter matrix well conditioned.
+  const auto norm = normalisePoints(points);
+  if (!norm) return std::nullopt;
   Eigen::MatrixXd D1(n, 3), D2(n, 3);
   for (size_t i = 0; i < n; ++i) {
-    const double x = (points[i].x() - mean.x()) * k, y = (points[i].y() - mean.y()) * k;
+    const double x = norm->points[i].x(), y = norm->points[i].y();
     const auto r = static_cast<Eigen::Index>(i);
     D1.row(r) << x * x, x * y, y * y;
     D2.row(r) << x, y, 1.0;
@@ -46,10 +58,7 @@ std::optional<Conic> fitEllipseConic(const std::vector<Eigen::Vector2d>& points)
   const Eigen::Vector3d a1 = eig.eigenvectors().col(best).real();
   const Eigen::Vector3d a2 = T * a1;
   const Conic normalised = conicFromCoefficients(a1[0], a1[1], a1[2], a2[0], a2[1], a2[2]);
-  Eigen::Matrix3d N = Eigen::Matrix3d::Identity();  // pixel → normalised
-  N(0, 0) = N(1, 1) = k;
-  N(0, 2) = -k * mean.x();
-  N(1, 2) = -k * mean.y();
+  const Eigen::Matrix3d& N = norm->pixel_to_normalised;
   const Conic c = N.transpose() * normalised * N;
   return c / c.norm();
 }

@@ -46,21 +46,10 @@ std::optional<EllipseDetection> ransacEllipse(const std::vector<Eigen::Vector2d>
   const size_t n = points.size();
   if (n < static_cast<size_t>(o.min_inliers) || n < 6) return std::nullopt;
 
-  // Normalise: centroid to the origin, mean distance √2.
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& p : points) mean += p;
-  mean /= static_cast<double>(n);
-  double spread = 0.0;
-  for (const auto& p : points) spread += (p - mean).norm();
-  spread /= static_cast<double>(n);
-  if (!(spread > 0.0)) return std::nullopt;
-  const double k = std::sqrt(2.0) / spread;
-  std::vector<Eigen::Vector2d> q(n);
-  for (size_t i = 0; i < n; ++i) q[i] = (points[i] - mean) * k;
-  Eigen::Matrix3d N = Eigen::Matrix3d::Identity();  // pixel → normalised
-  N(0, 0) = N(1, 1) = k;
-  N(0, 2) = -k * mean.x();
-  N(1, 2) = -k * mean.y();
+  const auto norm = normalisePoints(points);
+  if (!norm) return std::nullopt;
+  const std::vector<Eigen::Vector2d>& q = norm->points;
+  const Eigen::Matrix3d& N = norm->pixel_to_normalised;
 
   const size_t needed = std::max<size_t>(static_cast<size_t>(o.min_inliers), static_cast<size_t>(std::ceil(o.min_inlier_fraction * static_cast<double>(n))));
   RandomSequence rng(o.seed, RngStream::kRansac, n);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "leo/core/atomic_file.h"
+#include "leo/core/csv_row.h"
 #include "leo/core/error.h"
 
 namespace leo::sim {
@@ -48,18 +49,7 @@ std::vector<LabelRow> readLabelsCsv(const std::filesystem::path& path) {
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty()) continue;
-    std::vector<double> v;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) {
-      char* end = nullptr;
-      const double d = std::strtod(cell.c_str(), &end);
-      if (cell.empty() || *end != '\0')
-        throw InputError(fmt::format("{}:{}: column {}: expected a number, got '{}'", path.string(), line_no, v.size() + 1, cell));
-      v.push_back(d);
-    }
-    if (v.size() != kColumns)
-      throw InputError(fmt::format("{}:{}: expected {} columns, got {}", path.string(), line_no, kColumns, v.size()));
+    const std::vector<double> v = parseNumericCsvRow(path.string(), line_no, line, kColumns);
     LabelRow r;
     r.t_s = v[0];
     RingTruth& g = r.truth;

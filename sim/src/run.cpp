@@ -10,6 +10,8 @@
 #include "leo/core/progress.h"
 #include "leo/eventcam/io/event_files.h"
 #include "leo/render/path_tracer.h"
+#include "leo/detect/detections_csv.h"
+#include "leo/sim/evaluation.h"
 #include "leo/sim/labels_csv.h"
 #include "leo/sim/run_manifest.h"
 
@@ -17,7 +19,7 @@ namespace leo::sim {
 namespace fs = std::filesystem;
 
 void RunOptions::check() const {
-  if (!(render_rate_hz > 0.0 && render_rate_hz <= 1e6)) throw OptionError("rate_hz", "a number in (0, 1e6]", fmt::format("{}", render_rate_hz));
+  if (!(render_rate_hz > 0.0 && render_rate_hz <= 1e6)) throw OptionError("render_rate_hz", "a number in (0, 1e6]", fmt::format("{}", render_rate_hz));
   if (samples_per_pixel < 1) throw OptionError("samples_per_pixel", "an integer >= 1", std::to_string(samples_per_pixel));
   if (max_depth < 1) throw OptionError("max_depth", "an integer >= 1", std::to_string(max_depth));
   if (end_s >= 0.0 && !(end_s > start_s)) throw OptionError("end_s", fmt::format("a time after start_s = {}", start_s), fmt::format("{}", end_s));
@@ -75,6 +77,20 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
   eventcam::writeEvents(out / "events.h5", events, {camera.width(), camera.height()});
   writeLabelsCsv(out / "labels.csv", labels);
 
+  // Detection on the event stream, scored against the ground truth at each window's mid time.
+  nlohmann::json detection = nullptr;
+  double detect_s = 0.0;
+  if (s.model) {
+    const auto d0 = Clock::now();
+    const detect::RingFilter filter = detect::RingFilter::load(*s.model);
+    const auto detections = detect::DetectionPipeline(filter, camera, s.detection).run(events);
+    detect_s = std::chrono::duration<double>(Clock::now() - d0).count();
+    detect::writeDetectionsCsv(out / "detections.csv", detections);
+    const Evaluation ev = evaluateDetections(detections, labels);
+    plotCentreErrors(out / "plots" / "centre_error.png", ev);
+    detection = ev.json();
+  }
+
   std::size_t on = 0, noise = 0;
   for (const auto& e : events) {
     on += e.polarity > 0;
@@ -90,10 +106,12 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
       {"render", {{"frames", frames}, {"rate_hz", o.render_rate_hz}, {"samples_per_pixel", o.samples_per_pixel},
                   {"why", "fixed rate: the adaptive sampler is not built yet"}}},
       {"simulated_s", span},
-      {"timing", {{"render_s", render_s}, {"sensor_s", sensor_s},
+      {"detection", detection},
+      {"timing", {{"render_s", render_s}, {"sensor_s", sensor_s}, {"detect_s", detect_s},
                   {"total_s", std::chrono::duration<double>(Clock::now() - t_begin).count()}}}};
   writeFileAtomically(out / "summary.json", summary.json.dump(2) + "\n");
   manifest.set("outputs", {{"events", "events.h5"}, {"labels", "labels.csv"}, {"summary", "summary.json"},
+                           {"detections", s.model ? nlohmann::json("detections.csv") : nlohmann::json(nullptr)},
                            {"frames", o.write_frames ? nlohmann::json("frames/") : nlohmann::json(nullptr)}});
   manifest.write(out, true);
   return summary;

@@ -1,3 +1,4 @@
+#include "leo/sim/dataset.h"
 #include "leo/sim/ring_truth.h"
 #include "leo/sim/scenario.h"
 
@@ -23,7 +24,13 @@ std::vector<fs::path> shippedConfigs() {
 TEST(Scenario, EveryShippedConfigLoads) {
   const auto files = shippedConfigs();
   EXPECT_FALSE(files.empty());
-  for (const auto& f : files) EXPECT_NO_THROW(loadScenario(f)) << f;
+  for (const auto& f : files) {
+    if (f.parent_path().filename() == "datasets") {
+      EXPECT_NO_THROW(loadDatasetConfig(f)) << f;
+    } else {
+      EXPECT_NO_THROW(loadScenario(f)) << f;
+    }
+  }
 }
 
 TEST(Scenario, DefaultScenarioKeepsTheRingInViewAndFollowsThePath) {

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "leo/sim/dataset.h"
 #include "leo/sim/scenario.h"
 
 namespace leo::cli {
@@ -13,6 +14,12 @@ void addCheckCommand(CLI::App& app, Action& action) {
   cmd->add_option("CONFIG", *file, "YAML file")->required();
   cmd->callback([&action, file] {
     action = [file] {
+      // A dataset file is told apart by its top-level `dataset:` section.
+      if (sim::loadConfigFile(*file)->find("dataset")) {
+        const sim::DatasetConfig d = sim::loadDatasetConfig(*file);
+        fmt::print("{}: ok (dataset, {} sequences)\n", *file, d.sequences.size());
+        return 0;
+      }
       const sim::Scenario s = sim::loadScenario(*file);
       fmt::print("{}: ok (scenario '{}', trajectory {}, {:.3g} s)\n", *file, s.name, s.trajectory_kind, s.endTime() - s.startTime());
       return 0;

@@ -12,5 +12,9 @@ void addCheckCommand(CLI::App& app, Action& action);
 void addTruthCommand(CLI::App& app, Action& action);
 void addRenderCommand(CLI::App& app, Action& action);
 void addRunCommand(CLI::App& app, Action& action);
+void addDatasetCommand(CLI::App& app, Action& action);
+void addTrainCommand(CLI::App& app, Action& action);
+void addDetectCommand(CLI::App& app, Action& action);
+void addEvalCommand(CLI::App& app, Action& action);
 
 }  // namespace leo::cli

@@ -19,6 +19,10 @@ int main(int argc, char** argv) {
   leo::cli::addTruthCommand(app, action);
   leo::cli::addRenderCommand(app, action);
   leo::cli::addRunCommand(app, action);
+  leo::cli::addDatasetCommand(app, action);
+  leo::cli::addTrainCommand(app, action);
+  leo::cli::addDetectCommand(app, action);
+  leo::cli::addEvalCommand(app, action);
 
   try {
     app.parse(argc, argv);

@@ -3,6 +3,7 @@
 
 #include "leo/render/color.h"
 #include "leo/sim/config/config_reader.h"
+#include "leo/sim/config/run_options_config.h"
 #include "leo/sim/scenario.h"
 
 namespace leo::sim {
@@ -354,18 +355,36 @@ Scenario loadScenario(const std::filesystem::path& file) {
   s.optics = readOptics(sensor.section("optics"), s.bench.camera);
   s.dvs = readDvs(sensor.section("dvs"), s.bench.camera, s.seed);
   {
-    ConfigReader run = root.section("run");
-    s.run.start_s = run.number("start_s", s.run.start_s);
-    s.run.end_s = run.number("end_s", s.run.end_s);
-    s.run.render_rate_hz = run.number("render_rate_hz", s.run.render_rate_hz);
-    s.run.samples_per_pixel = run.integer("samples_per_pixel", s.run.samples_per_pixel);
-    s.run.max_depth = run.integer("max_depth", s.run.max_depth);
-    s.run.write_frames = run.boolean("write_frames", s.run.write_frames);
-    try {
-      s.run.check();
-    } catch (const OptionError& e) {
-      run.failAtField(e.field() == "rate_hz" ? "render_rate_hz" : e.field(), e.expected(), e.got());
+    ConfigReader det = root.section("detect");
+    detect::DetectionOptions& d = s.detection;
+    d.ring_radius_m = s.bench.port.ring_radius_m;
+    if (det.has("model")) {
+      const std::filesystem::path model = file.parent_path() / det.requiredString("model");
+      if (!std::filesystem::is_regular_file(model)) det.fail("model", "an existing ring-filter model file (" + model.lexically_normal().string() + " is missing)");
+      s.model = model;
     }
+    d.window.events_per_window = det.integer("events_per_window", d.window.events_per_window);
+    d.skeleton.binarise_threshold = static_cast<float>(det.number("binarise_threshold", d.skeleton.binarise_threshold));
+    d.skeleton.min_pixels = det.integer("min_skeleton_px", d.skeleton.min_pixels);
+    ConfigReader ransac = det.section("ransac");
+    d.ransac.max_iterations = ransac.integer("max_iterations", d.ransac.max_iterations);
+    d.ransac.inlier_threshold_px = ransac.number("inlier_threshold_px", d.ransac.inlier_threshold_px);
+    d.ransac.min_inliers = ransac.integer("min_inliers", d.ransac.min_inliers);
+    d.ransac.min_axis_ratio = ransac.number("min_axis_ratio", d.ransac.min_axis_ratio);
+    d.ransac.min_semi_minor_px = ransac.number("min_semi_minor_px", d.ransac.min_semi_minor_px);
+    d.ransac.max_semi_major_px = ransac.number("max_semi_major_px", d.ransac.max_semi_major_px);
+    d.ransac.seed = s.seed;
+    try {
+      d.window.check();
+      d.skeleton.check();
+    } catch (const OptionError& e) {
+      det.failAtField(e.field() == "min_pixels" ? "min_skeleton_px" : e.field(), e.expected(), e.got());
+    }
+    ransac.check(d.ransac);
+  }
+  {
+    ConfigReader run = root.section("run");
+    readRunOptions(run, s.run);
   }
 
   if (root.has("trajectory")) {

@@ -10,6 +10,14 @@
 
 namespace leo::detect {
 
+// Isotropic normalisation (Hartley): centroid to the origin, mean distance √2. pixel_to_normalised
+// maps homogeneous pixels to the normalised frame; a conic C_n found there is N^T C_n N in pixels.
+struct PointNormalisation {
+  Eigen::Matrix3d pixel_to_normalised;
+  std::vector<Eigen::Vector2d> points;
+};
+std::optional<PointNormalisation> normalisePoints(const std::vector<Eigen::Vector2d>& points);
+
 // nullopt when fewer than 6 points or the points admit no ellipse.
 std::optional<Conic> fitEllipseConic(const std::vector<Eigen::Vector2d>& points);
 std::optional<Ellipse> fitEllipse(const std::vector<Eigen::Vector2d>& points);

@@ -11,9 +11,9 @@
 namespace leo::detect {
 
 struct CirclePose {
-  Eigen::Vector3d centre_cam;   // m
-  Eigen::Vector3d normal_cam;   // unit, pointing towards the camera
-  Eigen::Vector2d centre_px;    // projection of centre_cam
+  Eigen::Vector3d centre_cam = Eigen::Vector3d::Zero();  // m
+  Eigen::Vector3d normal_cam = Eigen::Vector3d::Zero();  // unit, pointing towards the camera
+  Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();   // projection of centre_cam
 };
 
 // conic_px: the ellipse as a conic in undistorted pixel coordinates; K the camera matrix.

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "leo/detect/pipeline.h"
 #include "leo/eventcam/dvs.h"
 #include "leo/eventcam/optics.h"
 #include "leo/sim/bench_geometry.h"
@@ -28,6 +29,8 @@ struct Scenario {
   eventcam::OpticsOptions optics;  // f_number comes from the camera
   eventcam::DvsOptions dvs;        // size and seed come from the camera and the scenario
   RunOptions run;
+  detect::DetectionOptions detection;          // ring radius from the bench's port
+  std::optional<std::filesystem::path> model;  // the ring filter; detection runs when given
   std::string trajectory_kind;  // "none", "waypoints", or a generator name
   std::optional<JointTrajectory> trajectory;
   ConfigNodePtr resolved;  // the merged document, for manifests

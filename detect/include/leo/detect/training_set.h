@@ -1,0 +1,22 @@
+#pragma once
+// A ring-filter training set on disk: DIR/samples.csv (sample, sequence, width, height, t_start_s,
+// t_end_s) and DIR/samples/NNNNNN.npy, each a float32 array of shape (2, height, width): the event
+// histogram, then the 0/1 ring label. NumPy-readable, so users can inspect or extend it.
+#include <filesystem>
+#include <vector>
+
+#include "leo/detect/ring_filter.h"
+
+namespace leo::detect {
+
+struct TrainingSampleInfo {
+  std::string sequence;
+  double t_start_s = 0.0, t_end_s = 0.0;
+};
+
+void writeTrainingSample(const std::filesystem::path& dir, int index, const TrainingSample& sample);
+void writeTrainingIndex(const std::filesystem::path& dir, const std::vector<TrainingSampleInfo>& infos, int width, int height);
+// Throws InputError naming the file and line for anything malformed.
+std::vector<TrainingSample> readTrainingSet(const std::filesystem::path& dir);
+
+}  // namespace leo::detect

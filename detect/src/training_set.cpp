@@ -1,0 +1,87 @@
+#include "leo/detect/training_set.h"
+
+#include <fmt/format.h>
+
+#include <cstring>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "leo/core/atomic_file.h"
+#include "leo/core/error.h"
+
+namespace leo::detect {
+namespace fs = std::filesystem;
+
+namespace {
+fs::path samplePath(const fs::path& dir, int index) { return dir / "samples" / fmt::format("{:06d}.npy", index); }
+}  // namespace
+
+void writeTrainingSample(const fs::path& dir, int index, const TrainingSample& s) {
+  std::string header = fmt::format("{{'descr': '<f4', 'fortran_order': False, 'shape': (2, {}, {}), }}", s.height, s.width);
+  header.append(64 - (10 + header.size() + 1) % 64, ' ');
+  header += '\n';
+  writeFileAtomically(samplePath(dir, index), [&](std::ostream& out) {
+    out.write("\x93NUMPY\x01\x00", 8);
+    const auto len = static_cast<std::uint16_t>(header.size());
+    out.put(static_cast<char>(len & 0xFF));
+    out.put(static_cast<char>(len >> 8));
+    out << header;
+    out.write(reinterpret_cast<const char*>(s.histogram.data()), static_cast<std::streamsize>(s.histogram.size() * sizeof(float)));
+    for (std::uint8_t v : s.label) {
+      const float f = v ? 1.0f : 0.0f;
+      out.write(reinterpret_cast<const char*>(&f), sizeof f);
+    }
+  });
+}
+
+void writeTrainingIndex(const fs::path& dir, const std::vector<TrainingSampleInfo>& infos, int width, int height) {
+  std::ostringstream csv;
+  csv << "sample,sequence,width,height,t_start_s,t_end_s\n";
+  for (size_t i = 0; i < infos.size(); ++i)
+    csv << fmt::format("{},{},{},{},{:.9f},{:.9f}\n", i, infos[i].sequence, width, height, infos[i].t_start_s, infos[i].t_end_s);
+  writeFileAtomically(dir / "samples.csv", csv.str());
+}
+
+std::vector<TrainingSample> readTrainingSet(const fs::path& dir) {
+  const fs::path index = dir / "samples.csv";
+  std::ifstream in(index);
+  if (!in) throw InputError(index.string() + ": cannot open the training-set index (is " + dir.string() + " a leosim dataset?)");
+  std::string line;
+  std::getline(in, line);
+  if (line != "sample,sequence,width,height,t_start_s,t_end_s") throw InputError(index.string() + ":1: not a leosim training-set index");
+  std::vector<TrainingSample> samples;
+  int line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    std::smatch m;
+    if (!std::regex_match(line, m, std::regex(R"((\d+),([^,]+),(\d+),(\d+),([-0-9.eE]+),([-0-9.eE]+))")))
+      throw InputError(fmt::format("{}:{}: expected sample,sequence,width,height,t_start_s,t_end_s, got '{}'", index.string(), line_no, line));
+    TrainingSample s;
+    s.sequence = m[2].str();
+    s.width = std::stoi(m[3].str());
+    s.height = std::stoi(m[4].str());
+    const fs::path file = samplePath(dir, std::stoi(m[1].str()));
+    std::ifstream f(file, std::ios::binary);
+    char head[10];
+    f.read(head, 10);
+    if (!f || std::memcmp(head, "\x93NUMPY", 6) != 0) throw InputError(file.string() + ": missing or not a .npy file");
+    const size_t hlen = static_cast<unsigned char>(head[8]) | (static_cast<size_t>(static_cast<unsigned char>(head[9])) << 8);
+    std::string header(hlen, '\0');
+    f.read(header.data(), static_cast<std::streamsize>(hlen));
+    if (header.find(fmt::format("'shape': (2, {}, {})", s.height, s.width)) == std::string::npos || header.find("'<f4'") == std::string::npos)
+      throw InputError(fmt::format("{}: expected float32 of shape (2, {}, {}) as samples.csv says", file.string(), s.height, s.width));
+    const size_t plane = static_cast<size_t>(s.width) * s.height;
+    std::vector<float> data(2 * plane);
+    f.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size() * sizeof(float)));
+    if (static_cast<size_t>(f.gcount()) != data.size() * sizeof(float)) throw InputError(file.string() + ": truncated sample");
+    s.histogram.assign(data.begin(), data.begin() + static_cast<std::ptrdiff_t>(plane));
+    s.label.resize(plane);
+    for (size_t i = 0; i < plane; ++i) s.label[i] = data[plane + i] > 0.5f ? 1 : 0;
+    samples.push_back(std::move(s));
+  }
+  return samples;
+}
+
+}  // namespace leo::detect

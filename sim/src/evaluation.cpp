@@ -1,0 +1,121 @@
+#include "leo/sim/evaluation.h"
+
+#include <fmt/format.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "leo/core/atomic_file.h"
+#include "leo/core/error.h"
+
+namespace leo::sim {
+
+nlohmann::json ErrorStats::json() const {
+  if (count == 0) return {{"count", 0}, {"mean", nullptr}, {"median", nullptr}, {"p95", nullptr}, {"max", nullptr}};
+  return {{"count", count}, {"mean", mean}, {"median", median}, {"p95", p95}, {"max", max}};
+}
+
+ErrorStats errorStats(std::vector<double> v) {
+  ErrorStats s;
+  s.count = v.size();
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  s.mean = sum / static_cast<double>(v.size());
+  auto quantile = [&](double q) {
+    const double pos = q * static_cast<double>(v.size() - 1);
+    const auto lo = static_cast<size_t>(std::floor(pos));
+    const size_t hi = std::min(lo + 1, v.size() - 1);
+    return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+  };
+  s.median = quantile(0.5);
+  s.p95 = quantile(0.95);
+  s.max = v.back();
+  return s;
+}
+
+Evaluation evaluateDetections(const std::vector<detect::WindowDetection>& detections, const std::vector<LabelRow>& labels) {
+  if (labels.empty()) throw InputError("labels: no ground-truth rows to evaluate against");
+  Evaluation ev;
+  std::vector<double> centre, ellipse_centre, position, normal;
+  for (const auto& d : detections) {
+    const double t_mid = 0.5 * static_cast<double>(d.window.t_start_ns + d.window.t_end_ns) * 1e-9;
+    const auto it = std::min_element(labels.begin(), labels.end(), [&](const LabelRow& a, const LabelRow& b) {
+      return std::abs(a.t_s - t_mid) < std::abs(b.t_s - t_mid);
+    });
+    const RingTruth& g = it->truth;
+    WindowScore s;
+    s.t_mid_s = t_mid;
+    s.visible = g.visible;
+    s.found = d.found;
+    if (g.visible) {
+      ++ev.visible;
+      if (d.found) {
+        ++ev.detected_visible;
+        s.centre_error_px = (d.pose.centre_px - g.centre_px).norm();
+        s.ellipse_centre_error_px = (d.ellipse.centre_px - g.ellipse.centre_px).norm();
+        s.position_error_m = (d.pose.centre_cam - g.cam_from_ring.translation()).norm();
+        const Eigen::Vector3d n_true = g.cam_from_ring.linear().col(2);
+        s.normal_error_deg = std::acos(std::clamp(d.pose.normal_cam.dot(n_true), -1.0, 1.0)) * 180.0 / M_PI;
+        centre.push_back(s.centre_error_px);
+        ellipse_centre.push_back(s.ellipse_centre_error_px);
+        position.push_back(s.position_error_m);
+        normal.push_back(s.normal_error_deg);
+      }
+    } else {
+      ++ev.not_visible;
+      ev.false_positives += d.found ? 1 : 0;
+    }
+    ev.windows.push_back(s);
+  }
+  ev.centre_px = errorStats(centre);
+  ev.ellipse_centre_px = errorStats(ellipse_centre);
+  ev.position_m = errorStats(position);
+  ev.normal_deg = errorStats(normal);
+  return ev;
+}
+
+nlohmann::json Evaluation::json() const {
+  return {{"windows", windows.size()},
+          {"visible_windows", visible},
+          {"rate_visible", visible ? nlohmann::json(detectionRate()) : nlohmann::json(nullptr)},
+          {"false_positive_rate", not_visible ? nlohmann::json(falsePositiveRate()) : nlohmann::json(nullptr)},
+          {"centre_error_px", centre_px.json()},
+          {"ellipse_centre_error_px", ellipse_centre_px.json()},
+          {"position_error_m", position_m.json()},
+          {"normal_error_deg", normal_deg.json()}};
+}
+
+void plotCentreErrors(const std::filesystem::path& png, const Evaluation& ev) {
+  constexpr int W = 720, H = 360, L = 60, R = 20, T = 30, B = 50;
+  cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
+  double t0 = ev.windows.empty() ? 0.0 : ev.windows.front().t_mid_s, t1 = ev.windows.empty() ? 1.0 : ev.windows.back().t_mid_s;
+  if (t1 <= t0) t1 = t0 + 1.0;
+  double ymax = 1.0;
+  for (const auto& w : ev.windows) ymax = std::max({ymax, w.centre_error_px * 1.1, w.ellipse_centre_error_px * 1.1});
+  auto px = [&](double t, double e) {
+    return cv::Point(L + static_cast<int>((t - t0) / (t1 - t0) * (W - L - R)), H - B - static_cast<int>(e / ymax * (H - T - B)));
+  };
+  cv::rectangle(img, {L, T}, {W - R, H - B}, cv::Scalar(0, 0, 0));
+  for (int k = 0; k <= 4; ++k) {
+    const double e = ymax * k / 4;
+    cv::putText(img, fmt::format("{:.1f}", e), {5, px(t0, e).y + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0));
+  }
+  cv::putText(img, fmt::format("{:.2f} s", t0), {L - 10, H - B + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0));
+  cv::putText(img, fmt::format("{:.2f} s", t1), {W - R - 50, H - B + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0));
+  cv::putText(img, "centre error (px) per event window: blue = projected ring centre, orange = ellipse centre, red = missed", {L, 18},
+              cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0));
+  for (const auto& w : ev.windows) {
+    if (w.visible && !w.found) cv::drawMarker(img, px(w.t_mid_s, 0.0), cv::Scalar(0, 0, 220), cv::MARKER_TILTED_CROSS, 8);
+    if (w.centre_error_px >= 0) cv::circle(img, px(w.t_mid_s, w.centre_error_px), 3, cv::Scalar(200, 80, 0), cv::FILLED);
+    if (w.ellipse_centre_error_px >= 0) cv::circle(img, px(w.t_mid_s, w.ellipse_centre_error_px), 2, cv::Scalar(0, 140, 255), cv::FILLED);
+  }
+  std::vector<uchar> bytes;
+  cv::imencode(".png", img, bytes);
+  writeFileAtomically(png, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+
+}  // namespace leo::sim

@@ -1,0 +1,38 @@
+// DVS emulator throughput on 346 × 260 frames with all noise on, in frames/s and events/s.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "leo/eventcam/dvs.h"
+
+namespace {
+
+void BM_DvsFrames(benchmark::State& state) {
+  leo::eventcam::DvsOptions o;
+  o.threads = static_cast<int>(state.range(0));
+  o.hot_pixel_fraction = 0.001;
+  o.shot_noise_rate_hz = 1.0;
+  o.leak_rate_hz = 0.1;
+  o.reset_noise_sigma = 0.01;
+  o.jitter_s = 1e-5;
+  leo::eventcam::DvsEmulator dvs(o);
+  const size_t n = 346 * 260;
+  std::vector<float> frame(n);
+  std::int64_t t = 0;
+  int f = 0;
+  std::size_t events = 0;
+  dvs.addFrame(std::vector<float>(n, 100.0f), t);
+  for (auto _ : state) {
+    // A moving sinusoidal pattern: every pixel changes, about a threshold per frame at the peaks.
+    for (size_t i = 0; i < n; ++i) frame[i] = static_cast<float>(200.0 * (1.2 + std::sin(0.05 * static_cast<double>(i % 346) + 0.3 * f)));
+    t += 1'000'000;
+    ++f;
+    dvs.addFrame(frame, t);
+    events += dvs.takeEvents().size();
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["events_per_s"] = benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_DvsFrames)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace

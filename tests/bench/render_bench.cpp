@@ -1,0 +1,49 @@
+// Path-tracer throughput on the bench scene, as camera samples (paths) per second, and raw Embree
+// rtcIntersect1 throughput on the same scene and camera rays.
+#include <benchmark/benchmark.h>
+
+#include "leo/core/rng.h"
+#include "leo/render/path_tracer.h"
+#include "leo/sim/bench_scene.h"
+#include "leo/sim/scenario.h"
+
+namespace {
+
+struct Bench {
+  leo::sim::Scenario s = leo::sim::loadScenario(std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml");
+  leo::render::Scene scene{leo::sim::buildBenchScene(s.bench, s.lighting, s.look)};
+  leo::render::CameraModel camera{s.bench.camera};
+  std::unique_ptr<leo::render::SceneInstant> instant = scene.at({{"mockup", s.worldFromMockupAt(4.0)}});
+};
+Bench& bench() {
+  static Bench b;
+  return b;
+}
+
+void BM_PathTracerFrame(benchmark::State& state) {
+  Bench& b = bench();
+  leo::render::RenderOptions o;
+  o.samples_per_pixel = 4;
+  o.max_depth = 4;
+  o.threads = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(leo::render::renderFrame(*b.instant, b.camera, b.s.bench.world_from_cam, o));
+  state.counters["camera_samples_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 346 * 260 * o.samples_per_pixel, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PathTracerFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_RawEmbreeCameraRays(benchmark::State& state) {
+  Bench& b = bench();
+  std::vector<Eigen::Vector3f> o, d;
+  leo::RandomSequence rng(1, leo::RngStream::kTest);
+  for (int y = 0; y < 260; ++y)
+    for (int x = 0; x < 346; ++x) {
+      o.push_back(b.s.bench.world_from_cam.translation().cast<float>());
+      d.push_back((b.s.bench.world_from_cam.linear() * b.camera.rayDirection({x + rng.uniform(-0.5, 0.5), y + rng.uniform(-0.5, 0.5)})).cast<float>());
+    }
+  for (auto _ : state) benchmark::DoNotOptimize(b.instant->rawIntersectCount(o, d));
+  state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(state.iterations() * o.size()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RawEmbreeCameraRays)->Unit(benchmark::kMillisecond);
+
+}  // namespace

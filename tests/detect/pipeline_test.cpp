@@ -1,0 +1,92 @@
+// The whole detector on synthetic event windows: a ring among crease-like edges and speckle.
+#include "leo/detect/pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include "leo/core/error.h"
+#include "leo/detect/detections_csv.h"
+#include "synthetic_histograms.h"
+#include "temp_dir.h"
+
+namespace leo::detect {
+namespace {
+using testing::syntheticSample;
+
+eventcam::EventStream eventsFromCounts(const TrainingSample& s) {
+  eventcam::EventStream ev;
+  std::int64_t t = 0;
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x)
+      for (int k = 0; k < static_cast<int>(s.histogram[static_cast<size_t>(y) * s.width + x]); ++k)
+        ev.push_back({t += 1000, static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), 1, eventcam::EventLabel::kSignal});
+  return ev;
+}
+
+Ellipse truthOf(std::uint64_t seed, std::uint64_t index, int w, int h) {
+  // Recreate the generator's ellipse: the first draws of the same keyed sequence.
+  RandomSequence rng(seed, RngStream::kTest, index);
+  Ellipse e;
+  e.centre_px = {rng.uniform(0.35 * w, 0.65 * w), rng.uniform(0.35 * h, 0.65 * h)};
+  e.semi_major_px = rng.uniform(0.15, 0.3) * std::min(w, h);
+  return e;
+}
+
+TEST(DetectionPipeline, FindsSyntheticRingsAndTimesEveryStage) {
+  RingFilter filter(RingFilterOptions{8, true, 1}, 3);
+  std::vector<TrainingSample> train;
+  for (int q = 0; q < 20; ++q)
+    for (int k = 0; k < 10; ++k) train.push_back(syntheticSample(1, static_cast<std::uint64_t>(q * 10 + k), 64, 48, "s" + std::to_string(q)));
+  TrainingOptions to;
+  to.epochs = 8;
+  to.learning_rate = 3e-3;
+  to.seed = 3;
+  filter.train(train, to, {});
+
+  render::CameraIntrinsics ci;
+  ci.width_px = 64, ci.height_px = 48, ci.focal_length_mm = 1.0;
+  const render::CameraModel camera(ci);
+  DetectionOptions o;
+  o.skeleton.min_pixels = 20;
+  o.ransac.min_inliers = 20;
+  o.ransac.min_semi_minor_px = 2.0;
+  const DetectionPipeline pipeline(filter, camera, o);
+  int good = 0;
+  for (std::uint64_t i = 0; i < 10; ++i) {
+    const TrainingSample s = syntheticSample(4242, i, 64, 48, "held_out");
+    const eventcam::EventStream ev = eventsFromCounts(s);
+    const EventWindow w{0, ev.size(), ev.front().t_ns, ev.back().t_ns};
+    const WindowDetection d = pipeline.detect(ev, w, nullptr);
+    EXPECT_GT(d.timing.total_ms, 0.0);
+    EXPECT_GE(d.timing.total_ms, d.timing.filter_ms);
+    if (d.found && (d.ellipse.centre_px - truthOf(4242, i, 64, 48).centre_px).norm() < 1.5) ++good;
+  }
+  EXPECT_GE(good, 8);
+}
+
+TEST(DetectionsCsv, RoundTripsAndRejectsMalformedRows) {
+  leo::testing::TempDir dir;
+  WindowDetection d;
+  d.window = {0, 10, 1'000'000'000, 1'250'000'000};
+  d.found = true;
+  d.ellipse.centre_px = {101.25, 77.5};
+  d.ellipse.semi_major_px = 40.125, d.ellipse.semi_minor_px = 30.5, d.ellipse.angle_rad = 0.5;
+  d.inliers = 123, d.skeleton_pixels = 150;
+  d.pose.centre_cam = {0.01, -0.02, 0.6};
+  d.pose.normal_cam = {0, 0, -1};
+  d.pose.centre_px = {176.5, 121.0};
+  d.timing.total_ms = 4.5;
+  writeDetectionsCsv(dir.path() / "d.csv", {d, WindowDetection{}});
+  const auto back = readDetectionsCsv(dir.path() / "d.csv");
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].ellipse.centre_px, d.ellipse.centre_px);
+  EXPECT_EQ(back[0].pose.centre_cam, d.pose.centre_cam);
+  EXPECT_EQ(back[0].window.t_end_ns, d.window.t_end_ns);
+  EXPECT_NEAR(back[0].ellipse.angle_rad, 0.5, 1e-15);
+  EXPECT_FALSE(back[1].found);
+  const std::string text = leo::testing::readFile(dir.path() / "d.csv");
+  dir.write("bad.csv", text.substr(0, text.find('\n') + 1) + "0,1,2\n");
+  EXPECT_THROW(readDetectionsCsv(dir.path() / "bad.csv"), InputError);
+}
+
+}  // namespace
+}  // namespace leo::detect

@@ -1,0 +1,60 @@
+#include "leo/sim/evaluation.h"
+
+#include <gtest/gtest.h>
+
+#include "leo/sim/trajectory_spec.h"
+#include "temp_dir.h"
+
+namespace leo::sim {
+namespace {
+
+TEST(Evaluation, ErrorStatsAreTheUsualOnes) {
+  const ErrorStats s = errorStats({4, 1, 3, 2, 10});
+  EXPECT_DOUBLE_EQ(s.mean, 4.0);
+  EXPECT_DOUBLE_EQ(s.median, 3.0);
+  EXPECT_DOUBLE_EQ(s.max, 10.0);
+  EXPECT_DOUBLE_EQ(s.p95, 10.0 - 0.2 * 6.0);  // linear interpolation between 4 and 10
+}
+
+TEST(Evaluation, ScoresBothCentreDefinitionsRatesAndPose) {
+  const render::CameraModel cam(render::davis346WithLens("4.5mm"));
+  std::vector<LabelRow> labels;
+  for (int i = 0; i <= 10; ++i) labels.push_back({0.1 * i, computeRingTruth(cam, ringPoseInCamera({0, 0, 0.6}, 0.0, 0.5), DockingPortGeometry{})});
+  labels[8].truth.visible = labels[9].truth.visible = labels[10].truth.visible = false;
+  std::vector<detect::WindowDetection> dets;
+  auto window = [](double a, double b) { return detect::EventWindow{0, 1, std::llround(a * 1e9), std::llround(b * 1e9)}; };
+  for (int i = 0; i < 4; ++i) {  // four visible windows, detections 2 px off in u, 1 px in v for the ellipse
+    detect::WindowDetection d;
+    d.window = window(0.1 * i, 0.1 * i + 0.02);
+    d.found = i != 3;  // one miss
+    const RingTruth& g = labels[static_cast<size_t>(i)].truth;
+    d.pose.centre_px = g.centre_px + Eigen::Vector2d(2.0, 0.0);
+    d.ellipse.centre_px = g.ellipse.centre_px + Eigen::Vector2d(0.0, 1.0);
+    d.pose.centre_cam = g.cam_from_ring.translation() + Eigen::Vector3d(0.01, 0, 0);
+    d.pose.normal_cam = g.cam_from_ring.linear().col(2);
+    dets.push_back(d);
+  }
+  detect::WindowDetection fp;  // a detection where the ring is out of view
+  fp.window = window(0.88, 0.92);
+  fp.found = true;
+  dets.push_back(fp);
+  detect::WindowDetection tn;
+  tn.window = window(0.98, 1.0);
+  dets.push_back(tn);
+  const Evaluation ev = evaluateDetections(dets, labels);
+  EXPECT_EQ(ev.visible, 4u);
+  EXPECT_DOUBLE_EQ(ev.detectionRate(), 0.75);
+  EXPECT_DOUBLE_EQ(ev.falsePositiveRate(), 0.5);
+  EXPECT_NEAR(ev.centre_px.mean, 2.0, 1e-9);
+  EXPECT_NEAR(ev.ellipse_centre_px.max, 1.0, 1e-9);
+  EXPECT_NEAR(ev.position_m.median, 0.01, 1e-9);
+  EXPECT_NEAR(ev.normal_deg.max, 0.0, 1e-6);
+  const auto j = ev.json();
+  EXPECT_EQ(j["centre_error_px"]["count"], 3);
+  leo::testing::TempDir dir;
+  plotCentreErrors(dir.path() / "p.png", ev);
+  EXPECT_GT(std::filesystem::file_size(dir.path() / "p.png"), 1000u);
+}
+
+}  // namespace
+}  // namespace leo::sim
