@@ -12,3 +12,6 @@ run:                 # the first 1.5 s of the approach, 200 frames/s at 4 sample
   render_rate_hz: 200
   samples_per_pixel: 4
   max_depth: 4
+detect:              # the committed model (assets/models/README.md says how it was made)
+  model: ../../assets/models/ring_filter.pt
+  events_per_window: 20000
