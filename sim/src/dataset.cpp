@@ -30,7 +30,7 @@ DatasetConfig loadDatasetConfig(const fs::path& file) {
   for (auto s : items) {
     DatasetSequence seq;
     seq.name = s.requiredString("name");
-    const fs::path scenario = file.parent_path() / s.requiredString("scenario");
+    const fs::path scenario = s.requiredPath("scenario");
     seq.scenario = scenario;
     // The scenario's own run settings are the starting point; loading it also validates it.
     seq.run = loadScenario(scenario).run;

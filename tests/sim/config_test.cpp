@@ -97,6 +97,20 @@ TEST(ConfigMerge, LaterFilesOverrideEarlierOnesKeyByKey) {
   EXPECT_DOUBLE_EQ(s.bench.camera.f_number, 4.0);         // preset over base
 }
 
+TEST(ConfigMerge, FileNamesResolveAgainstTheFileTheyAreWrittenIn) {
+  TempDir dir;
+  dir.write("bench/models/m.pt", "x");
+  dir.write("bench/base.yaml", "detect: {model: models/m.pt}\n");
+  const auto f = dir.write("scenarios/deep/s.yaml", "extends: ../../bench/base.yaml\n");
+  const Scenario s = loadScenario(f);
+  ASSERT_TRUE(s.model);
+  EXPECT_TRUE(std::filesystem::equivalent(*s.model, dir.path() / "bench/models/m.pt"));
+  const auto g = dir.write("scenarios/t.yaml", "detect: {model: models/m.pt}\n");
+  const auto norm = [&](const char* p) { return (dir.path() / p).lexically_normal().string(); };
+  EXPECT_EQ(loadError(g), norm("scenarios/t.yaml") + ":1:17: key 'detect.model': expected an existing ring-filter model file (" +
+                              norm("scenarios/models/m.pt") + " is missing), got models/m.pt");
+}
+
 TEST(ConfigReader, ReadsTypedValuesAndTransforms) {
   const auto root = parseConfigText(
       "n: 2.5\ni: 7\nb: true\ns: hi\nv: [1, 2, 3]\n"

@@ -145,6 +145,12 @@ std::string ConfigReader::requiredString(const std::string& key) {
   return v->scalar;
 }
 
+std::filesystem::path ConfigReader::requiredPath(const std::string& key) {
+  const std::string name = requiredString(key);
+  const std::filesystem::path written_in(node_->find(key)->value->where.file);
+  return (written_in.parent_path() / name).lexically_normal();
+}
+
 std::string ConfigReader::choice(const std::string& key, const std::string& fallback,
                                  const std::vector<std::string>& choices) {
   const std::string s = string(key, fallback);

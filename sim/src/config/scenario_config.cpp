@@ -359,8 +359,8 @@ Scenario loadScenario(const std::filesystem::path& file) {
     detect::DetectionOptions& d = s.detection;
     d.ring_radius_m = s.bench.port.ring_radius_m;
     if (det.has("model")) {
-      const std::filesystem::path model = file.parent_path() / det.requiredString("model");
-      if (!std::filesystem::is_regular_file(model)) det.fail("model", "an existing ring-filter model file (" + model.lexically_normal().string() + " is missing)");
+      const std::filesystem::path model = det.requiredPath("model");
+      if (!std::filesystem::is_regular_file(model)) det.fail("model", "an existing ring-filter model file (" + model.string() + " is missing)");
       s.model = model;
     }
     d.window.events_per_window = det.integer("events_per_window", d.window.events_per_window);

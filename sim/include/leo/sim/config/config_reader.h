@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,6 +37,9 @@ class ConfigReader {
   bool boolean(const std::string& key, bool fallback);
   std::string string(const std::string& key, const std::string& fallback);
   std::string requiredString(const std::string& key);
+  // A file name, resolved against the directory of the file it was written in (which, through
+  // `extends`, need not be the file that was loaded).
+  std::filesystem::path requiredPath(const std::string& key);
   // One of `choices`; the message lists them.
   std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices);
   template <int N>
