@@ -151,12 +151,20 @@ SceneDescription smallBench() {
   return d;
 }
 
-TEST(PathTracer, SameSeedIsBitIdenticalForOneOrTwoThreadsAndAcrossRenders) {
-  const Scene scene(smallBench());
+// A 48 × 36 crop of the DAVIS with its 4.5 mm lens, and a camera above the scene looking down.
+CameraModel smallCamera() {
   CameraIntrinsics ci = davis346WithLens("4.5mm");
   ci.width_px = 48, ci.height_px = 36;
-  const CameraModel cam(ci);
-  const Eigen::Isometry3d world_from_cam = poseAt({0, 0, 1.2}, Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix());
+  return CameraModel(ci);
+}
+Eigen::Isometry3d lookingDown(double height_m) {
+  return poseAt({0, 0, height_m}, Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix());
+}
+
+TEST(PathTracer, SameSeedIsBitIdenticalForOneOrTwoThreadsAndAcrossRenders) {
+  const Scene scene(smallBench());
+  const CameraModel cam = smallCamera();
+  const Eigen::Isometry3d world_from_cam = lookingDown(1.2);
   RenderOptions o;
   o.samples_per_pixel = 4;
   o.threads = 1;
@@ -175,10 +183,8 @@ TEST(PathTracer, SameSeedIsBitIdenticalForOneOrTwoThreadsAndAcrossRenders) {
 
 TEST(PathTracer, MovingAGroupMovesItsImage) {
   const Scene scene(smallBench());
-  CameraIntrinsics ci = davis346WithLens("4.5mm");
-  ci.width_px = 48, ci.height_px = 36;
-  const CameraModel cam(ci);
-  const Eigen::Isometry3d world_from_cam = poseAt({0, 0, 1.2}, Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix());
+  const CameraModel cam = smallCamera();
+  const Eigen::Isometry3d world_from_cam = lookingDown(1.2);
   RenderOptions o;
   o.samples_per_pixel = 1;
   const Frame a = renderFrame(*scene.at({}), cam, world_from_cam, o);
