@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -44,7 +45,7 @@ void RenderOptions::check() const {
 }
 
 Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-              const RenderOptions& options, std::uint64_t pixel_index, std::uint64_t sample_index) {
+              const RenderOptions& options, std::uint64_t pixel_index, std::uint64_t sample_index, std::uint64_t* rays_traced) {
   const Scene& scene = instant.scene();
   const auto& lights = scene.lights();
   const auto& pmf = scene.lightSelectionPmf();
@@ -61,7 +62,9 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
     return powerHeuristic(prev_pdf, pmf[static_cast<size_t>(light)] * lights[static_cast<size_t>(light)]->pdf(prev_p, d, hit_on_light));
   };
 
+  std::uint64_t rays = 0;
   for (int depth = 0;; ++depth) {
+    ++rays;
     const auto hit = instant.intersect(o, d, kInfinity);
     if (!hit) {
       for (size_t li = 0; li < lights.size(); ++li)
@@ -102,6 +105,7 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
             // The shadow ray starts at the offset origin and stops just short of the light's own
             // rectangle, which is in the scene.
             bool visible;
+            ++rays;
             if (std::isfinite(ls->distance)) {
               const Eigen::Vector3d to_light = hit->p + ls->wi * ls->distance - p_out;
               const double dist = to_light.norm();
@@ -138,6 +142,7 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
       beta /= survive;
     }
   }
+  if (rays_traced) *rays_traced += rays;
   return radiance;
 }
 
@@ -152,7 +157,9 @@ Frame renderFrame(const SceneInstant& instant, const CameraModel& camera, const 
   const Eigen::Matrix3d world_from_cam_rot = world_from_cam.linear();
   const Eigen::Isometry3d cam_from_world = world_from_cam.inverse();
 
+  std::atomic<std::uint64_t> rays_total{0};
   auto renderTile = [&](const tbb::blocked_range2d<int>& tile) {
+    std::uint64_t rays = 0;
     for (int y = tile.rows().begin(); y < tile.rows().end(); ++y)
       for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) {
         const size_t i = frame.index(x, y);
@@ -163,19 +170,21 @@ Frame renderFrame(const SceneInstant& instant, const CameraModel& camera, const 
           const double ux = ((s % strata_x) + jitter.uniform()) / strata_x;
           const double uy = ((s / strata_x) + jitter.uniform()) / strata_y;
           const Eigen::Vector2d px(x + sampleTent(ux), y + sampleTent(std::min(uy, 1.0 - 1e-12)));
-          sum += tracePath(instant, origin, world_from_cam_rot * camera.rayDirection(px), options, i, static_cast<std::uint64_t>(s));
+          sum += tracePath(instant, origin, world_from_cam_rot * camera.rayDirection(px), options, i, static_cast<std::uint64_t>(s), &rays);
         }
         const Rgb mean = sum / spp;
         for (int c = 0; c < 3; ++c) frame.rgb[3 * i + static_cast<size_t>(c)] = static_cast<float>(mean[c]);
         frame.luminance[i] = static_cast<float>(luminance(mean));
         // AOVs from the ray through the pixel centre.
         const Eigen::Vector3d d = world_from_cam_rot * camera.rayDirection({x, y});
+        ++rays;
         if (const auto hit = instant.intersect(origin, d, kInfinity)) {
           frame.depth_m[i] = static_cast<float>((cam_from_world * hit->p).z());
           for (int c = 0; c < 3; ++c) frame.normal[3 * i + static_cast<size_t>(c)] = static_cast<float>(hit->ns[c]);
           frame.object_id[i] = hit->shape >= 0 ? instant.scene().description().shapes[static_cast<size_t>(hit->shape)].object_id : 0;
         }
       }
+    rays_total += rays;
   };
   const tbb::blocked_range2d<int> all(0, camera.height(), 16, 0, camera.width(), 16);
   if (options.threads > 0) {
@@ -184,6 +193,7 @@ Frame renderFrame(const SceneInstant& instant, const CameraModel& camera, const 
   } else {
     tbb::parallel_for(all, renderTile);
   }
+  frame.rays_traced = rays_total.load();
   return frame;
 }
 

@@ -1,5 +1,5 @@
-// Path-tracer throughput on the bench scene, as camera samples (paths) per second, and raw Embree
-// rtcIntersect1 throughput on the same scene and camera rays.
+// Path-tracer throughput on the bench scene (every ray it casts: camera, bounce, shadow), and raw
+// Embree rtcIntersect1 throughput on the same scene and camera rays, for the ratio.
 #include <benchmark/benchmark.h>
 
 #include "leo/core/rng.h"
@@ -26,7 +26,9 @@ void BM_PathTracerFrame(benchmark::State& state) {
   o.samples_per_pixel = 4;
   o.max_depth = 4;
   o.threads = static_cast<int>(state.range(0));
-  for (auto _ : state) benchmark::DoNotOptimize(leo::render::renderFrame(*b.instant, b.camera, b.s.bench.world_from_cam, o));
+  std::uint64_t rays = 0;
+  for (auto _ : state) rays += leo::render::renderFrame(*b.instant, b.camera, b.s.bench.world_from_cam, o).rays_traced;
+  state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(rays), benchmark::Counter::kIsRate);
   state.counters["camera_samples_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * 346 * 260 * o.samples_per_pixel, benchmark::Counter::kIsRate);
 }

@@ -13,6 +13,7 @@ struct Frame {
   std::vector<float> depth_m;         // camera-frame z of the first hit through the pixel centre; 0 = none
   std::vector<float> normal;          // 3 per pixel, world frame, of the first hit
   std::vector<std::uint32_t> object_id;  // of the first hit; 0 = background
+  std::uint64_t rays_traced = 0;         // every ray cast: camera, bounce and shadow rays, AOV rays
 
   Frame() = default;
   Frame(int w, int h);

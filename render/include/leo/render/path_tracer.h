@@ -26,6 +26,7 @@ Frame renderFrame(const SceneInstant& scene, const CameraModel& camera, const Ei
 
 // One path's radiance estimate along a world ray (exposed for analytic tests).
 Rgb tracePath(const SceneInstant& scene, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-              const RenderOptions& options, std::uint64_t pixel_index, std::uint64_t sample_index);
+              const RenderOptions& options, std::uint64_t pixel_index, std::uint64_t sample_index,
+              std::uint64_t* rays_traced = nullptr);
 
 }  // namespace leo::render
