@@ -100,8 +100,18 @@ void DvsEmulator::simulatePixel(size_t i, double x1, double e0, double e1, std::
   // Sub-steps: neither the input nor the low-pass output (which can travel up to |x - y|) moves by
   // more than max_step_fraction of a threshold in one step.
   const double travel = std::max(std::abs(x1 - x0), o.lowpass ? std::abs(x0 - p.y) + std::abs(x1 - x0) : 0.0);
-  const int steps = static_cast<int>(std::clamp(std::ceil(travel / (o.max_step_fraction * th_min)), 1.0, 1e6));
-  const double drift_per_step = p.threshold_on * p.leak_rate_hz * h_total / steps;
+  int steps = static_cast<int>(std::clamp(std::ceil(travel / (o.max_step_fraction * th_min)), 1.0, 1e6));
+  // Most pixels of a bench frame cannot fire: the low-pass output stays inside the hull of its
+  // start and the input, so when that hull (plus the leak drift) keeps the change detector inside
+  // both thresholds, fine sub-steps would only refine the photoreceptor state. Step then by a
+  // quarter log unit, enough for the illuminance-dependent time constant.
+  const double drift_total = p.threshold_on * p.leak_rate_hz * h_total;
+  if (!p.reset_pending) {
+    const double y_lo = std::min({x0, x1, p.y}), y_hi = std::max({x0, x1, p.y});
+    if (y_hi - p.ref + drift_total < p.threshold_on && y_lo - p.ref > -p.threshold_off)
+      steps = static_cast<int>(std::clamp(std::ceil(std::abs(x1 - x0) / 0.25), 1.0, static_cast<double>(steps)));
+  }
+  const double drift_per_step = drift_total / steps;
 
   for (int k = 0; k < steps; ++k) {
     const double fa = static_cast<double>(k) / steps, fb = static_cast<double>(k + 1) / steps;

@@ -36,3 +36,40 @@ void BM_DvsFrames(benchmark::State& state) {
 BENCHMARK(BM_DvsFrames)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
+
+namespace {
+
+// A bench-like input: a bright ring sweeping across a dark frame, so a few per cent of the pixels
+// change in any frame (what rendered docking sequences look like).
+void BM_DvsMovingRing(benchmark::State& state) {
+  leo::eventcam::DvsOptions o;
+  o.threads = static_cast<int>(state.range(0));
+  o.shot_noise_rate_hz = 1.0;
+  o.leak_rate_hz = 0.1;
+  o.hot_pixel_fraction = 0.001;
+  leo::eventcam::DvsEmulator dvs(o);
+  std::vector<float> frame(346 * 260);
+  std::int64_t t = 0;
+  int f = 0;
+  std::size_t events = 0;
+  auto draw = [&](double cx) {
+    for (int y = 0; y < 260; ++y)
+      for (int x = 0; x < 346; ++x) {
+        const double r = std::hypot(x - cx, y - 130.0);
+        frame[static_cast<size_t>(y) * 346 + static_cast<size_t>(x)] = static_cast<float>(std::abs(r - 40.0) < 3.0 ? 5000.0 : 20.0);
+      }
+  };
+  draw(100.0);
+  dvs.addFrame(frame, t);
+  for (auto _ : state) {
+    draw(100.0 + 0.5 * (++f % 300));
+    t += 1'000'000;
+    dvs.addFrame(frame, t);
+    events += dvs.takeEvents().size();
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["events_per_s"] = benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_DvsMovingRing)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
