@@ -14,7 +14,6 @@ option(LEOSIM_BUILD_TESTS "Build the test suite" ON)
 option(LEOSIM_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 
 include(cmake/warnings.cmake)
-include(cmake/version.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

@@ -4,6 +4,12 @@ find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
 
 configure_file(src/build_info_generated.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info_generated.h @ONLY)
 
+add_custom_target(leo_git_hash
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/git_hash.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/write_git_hash.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/git_hash.h
+  COMMENT "Recording the git commit")
+
 add_library(leo_core
   src/atomic_file.cpp
   src/csv_row.cpp
@@ -14,3 +20,4 @@ add_library(leo_core
 target_include_directories(leo_core PUBLIC include ${RANDOM123_INCLUDE_DIR}
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(leo_core PUBLIC spdlog::spdlog fmt::fmt PRIVATE leo_warnings)
+add_dependencies(leo_core leo_git_hash)

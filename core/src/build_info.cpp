@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "build_info_generated.h"
+#include "git_hash.h"
 
 namespace leo {
 
