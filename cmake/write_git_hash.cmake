@@ -1,3 +1,4 @@
+cmake_minimum_required(VERSION 3.25)
 # Run at every build (not only at configure time), so `leosim --version` and run manifests name the
 # commit that was actually built. configure_file leaves the header untouched when the hash is the
 # same, so nothing recompiles needlessly.
