@@ -59,7 +59,7 @@ leo_add_test_suite(leo_cli_tests
   cli/cli_test.cpp
 )
 add_dependencies(leo_cli_tests leosim)
-target_link_libraries(leo_cli_tests PRIVATE leo_core)
+target_link_libraries(leo_cli_tests PRIVATE leo_core leo_render)
 
 if(LEOSIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)

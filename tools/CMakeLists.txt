@@ -4,6 +4,7 @@ add_executable(leosim
   leosim/cmd_check.cpp
   leosim/cmd_dataset.cpp
   leosim/cmd_detect.cpp
+  leosim/cmd_events.cpp
   leosim/cmd_train.cpp
   leosim/cmd_render.cpp
   leosim/cmd_run.cpp

@@ -33,6 +33,7 @@ void writeFrameExr(const std::string& path, const Frame& f) {
   // Temporary + rename, so a killed render never leaves a truncated EXR behind.
   const std::filesystem::path target(path);
   const std::filesystem::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp.exr");
+  if (!target.parent_path().empty()) std::filesystem::create_directories(target.parent_path());
   auto out = OIIO::ImageOutput::create(tmp.string());
   if (!out || !out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close())
     throw InputError(path + ": cannot write EXR: " + (out ? out->geterror() : OIIO::geterror()));

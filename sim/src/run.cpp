@@ -59,7 +59,6 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
     const render::Frame frame = render::renderFrame(*instant, camera, s.bench.world_from_cam, ro);
     const auto r1 = Clock::now();
     if (o.write_frames) {
-      fs::create_directories(out / "frames");
       render::writeFrameExr((out / "frames" / fmt::format("{:06d}.exr", i)).string(), frame);
     }
     std::vector<float> lux = frame.luminance;

@@ -1,11 +1,14 @@
 // The CLI's contract: exit 0 on success, 2 with one line on bad input, --help everywhere.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "leo/core/atomic_file.h"
+#include "leo/render/frame.h"
 #include "temp_dir.h"
 
 namespace {
@@ -111,6 +114,31 @@ TEST(Cli, RunWritesEventsLabelsSummaryAndManifest) {
   const Result b = run("run " + bad.string() + " --out " + (dir.path() / "out2").string());
   EXPECT_EQ(b.rc, 2);
   EXPECT_EQ(b.output, "leosim: error: " + bad.string() + ":2:23: key 'run.render_rate_hz': expected a number in (0, 1e6], got 0\n");
+}
+
+TEST(Cli, EventsFromAFramesFolderLikeV2e) {
+  TempDir dir;
+  const auto sensor = dir.write("sensor.yaml", "camera: {width_px: 8, height_px: 6}\nsensor: {dvs: {shot_noise_rate_hz: 0, leak_rate_hz: 0}}\n");
+  std::string index = "file,t_s\n";
+  for (int i = 0; i < 5; ++i) {
+    leo::render::Frame f(8, 6);
+    for (auto& y : f.luminance) y = static_cast<float>(100.0 * std::exp(0.5 * i));  // +0.5 log units per frame
+    leo::render::writeFrameExr((dir.path() / "frames" / ("f" + std::to_string(i) + ".exr")).string(), f);
+    index += "f" + std::to_string(i) + ".exr," + std::to_string(0.01 * i) + "\n";
+  }
+  dir.write("frames/timestamps.csv", index);
+  const Result r = run("events --frames " + (dir.path() / "frames").string() + " --sensor " + sensor.string() + " --out " + (dir.path() / "e.txt").string());
+  ASSERT_EQ(r.rc, 0) << r.output;
+  EXPECT_NE(r.output.find("5 frames over 0.04 s"), std::string::npos) << r.output;
+  // 2 log units over the sequence at θ = 0.2 ± 0.03: about 10 ON events per pixel, 48 pixels.
+  const std::string text = leo::testing::readFile(dir.path() / "e.txt");
+  const auto lines = std::count(text.begin(), text.end(), '\n') - 1;
+  EXPECT_GT(lines, 48 * 7);
+  EXPECT_LT(lines, 48 * 13);
+  dir.write("frames/timestamps.csv", "file,t_s\nf0.exr,0.0\nf1.exr,0.0\n");
+  const Result bad = run("events --frames " + (dir.path() / "frames").string() + " --sensor " + sensor.string() + " --out " + (dir.path() / "e2.txt").string());
+  EXPECT_EQ(bad.rc, 2);
+  EXPECT_EQ(bad.output, "leosim: error: " + (dir.path() / "frames/timestamps.csv").string() + ":3: t_s 0 is not after the previous frame's 0\n");
 }
 
 TEST(Cli, FailedRunKeepsWhatWasAlreadyWritten) {

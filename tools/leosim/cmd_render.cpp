@@ -49,7 +49,6 @@ int runRender(const RenderArgs& a) {
   const render::CameraModel camera(s.bench.camera);
   const render::Frame frame = render::renderFrame(*instant, camera, s.bench.world_from_cam, opts);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!std::filesystem::path(a.out).parent_path().empty()) std::filesystem::create_directories(std::filesystem::path(a.out).parent_path());
   render::writeFrameExr(a.out, frame);
   if (!a.preview.empty()) render::writePreviewPng(a.preview, frame, a.white_cd_m2 > 0.0 ? a.white_cd_m2 : autoWhite(frame));
   const float peak = *std::max_element(frame.luminance.begin(), frame.luminance.end());

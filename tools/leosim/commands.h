@@ -16,5 +16,6 @@ void addDatasetCommand(CLI::App& app, Action& action);
 void addTrainCommand(CLI::App& app, Action& action);
 void addDetectCommand(CLI::App& app, Action& action);
 void addEvalCommand(CLI::App& app, Action& action);
+void addEventsCommand(CLI::App& app, Action& action);
 
 }  // namespace leo::cli

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   leo::cli::addTrainCommand(app, action);
   leo::cli::addDetectCommand(app, action);
   leo::cli::addEvalCommand(app, action);
+  leo::cli::addEventsCommand(app, action);
 
   try {
     app.parse(argc, argv);
