@@ -120,7 +120,7 @@ void DvsEmulator::simulatePixel(size_t i, double x1, double e0, double e1, std::
     const double h = (tb - ta) * 1e-9;
     const double ya = p.y;
     double yb = xb;
-    if (o.lowpass) {
+    if (o.lowpass && !(xa == xb && ya == xa)) {  // a settled photoreceptor on a static input stays put
       // Exact solution of τ y' = x - y for x linear over the step, τ from the linear illuminance
       // at the step's middle.
       const double tau = 1.0 / (2.0 * M_PI * lowpassCutoffHz(inversePhotoreceptor(0.5 * (xa + xb), o.dark_illuminance_lux), o));
@@ -171,13 +171,21 @@ void DvsEmulator::simulatePixel(size_t i, double x1, double e0, double e1, std::
   }
   p.x = x1;
 
-  // Shot noise: a Poisson process whose rate depends on illuminance; several events per interval.
-  const double e_mid = 0.5 * (e0 + e1);
-  const std::uint64_t shots = rng.poisson(shotNoiseRateHz(e_mid, o) * h_total);
-  for (std::uint64_t s = 0; s < shots; ++s) emit(static_cast<double>(t0_ns) + rng.uniform() * span_ns, rng.uniform() < 0.5 ? 1 : -1, EventLabel::kShot);
-  if (p.hot) {
-    const std::uint64_t n = rng.poisson(o.hot_pixel_rate_hz * h_total);
-    for (std::uint64_t s = 0; s < n; ++s) emit(static_cast<double>(t0_ns) + rng.uniform() * span_ns, 1, EventLabel::kHot);
+  // Shot noise: a Poisson process whose rate depends on illuminance (several events per interval
+  // allowed), drawn by thinning a process at the dark rate; hot pixels fire at their own rate.
+  const double rate_max = shotNoiseRateHz(0.0, o);
+  while (rate_max > 0.0 && p.next_shot_ns <= t1_ns) {
+    RandomSequence draw(o.seed, RngStream::kDvsNoise, i, (std::uint64_t{1} << 62) + p.shot_draws++);
+    const double f = std::clamp(static_cast<double>(p.next_shot_ns - t0_ns) / span_ns, 0.0, 1.0);
+    const double e = e0 + f * (e1 - e0);
+    if (p.next_shot_ns > t0_ns && draw.uniform() * rate_max < shotNoiseRateHz(e, o))
+      emit(static_cast<double>(p.next_shot_ns), draw.uniform() < 0.5 ? 1 : -1, EventLabel::kShot);
+    p.next_shot_ns += std::max<std::int64_t>(1, std::llround(draw.exponential(rate_max) * 1e9));
+  }
+  while (p.hot && o.hot_pixel_rate_hz > 0.0 && p.next_hot_ns <= t1_ns) {
+    RandomSequence draw(o.seed, RngStream::kDvsNoise, i, (std::uint64_t{1} << 63) + p.hot_draws++);
+    if (p.next_hot_ns > t0_ns) emit(static_cast<double>(p.next_hot_ns), 1, EventLabel::kHot);
+    p.next_hot_ns += std::max<std::int64_t>(1, std::llround(draw.exponential(o.hot_pixel_rate_hz) * 1e9));
   }
 }
 
@@ -191,6 +199,10 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
       // A random initial leak phase: the reference sits anywhere in the leak cycle.
       RandomSequence rng(options_.seed, RngStream::kDvsPixelParams, i, 1);
       p.ref = p.leak_rate_hz > 0.0 ? p.y - rng.uniform() * p.threshold_on : p.y;
+      // First scheduled noise events, counted from the first frame.
+      const double shot_rate = shotNoiseRateHz(0.0, options_);
+      p.next_shot_ns = shot_rate > 0.0 ? t_ns + std::max<std::int64_t>(1, std::llround(rng.exponential(shot_rate) * 1e9)) : t_ns;
+      p.next_hot_ns = options_.hot_pixel_rate_hz > 0.0 ? t_ns + std::max<std::int64_t>(1, std::llround(rng.exponential(options_.hot_pixel_rate_hz) * 1e9)) : t_ns;
     }
     last_frame_ = lux;
     last_t_ns_ = t_ns;

@@ -17,17 +17,18 @@ void BM_DvsFrames(benchmark::State& state) {
   o.jitter_s = 1e-5;
   leo::eventcam::DvsEmulator dvs(o);
   const size_t n = 346 * 260;
-  std::vector<float> frame(n);
+  // A moving sinusoidal pattern: every pixel changes, about a threshold per frame at the peaks.
+  // Frames are made before timing so only the emulator is measured.
+  std::vector<std::vector<float>> frames(64, std::vector<float>(n));
+  for (int f = 0; f < 64; ++f)
+    for (size_t i = 0; i < n; ++i) frames[static_cast<size_t>(f)][i] = static_cast<float>(200.0 * (1.2 + std::sin(0.05 * static_cast<double>(i % 346) + 0.3 * f)));
   std::int64_t t = 0;
   int f = 0;
   std::size_t events = 0;
-  dvs.addFrame(std::vector<float>(n, 100.0f), t);
+  dvs.addFrame(frames[0], t);
   for (auto _ : state) {
-    // A moving sinusoidal pattern: every pixel changes, about a threshold per frame at the peaks.
-    for (size_t i = 0; i < n; ++i) frame[i] = static_cast<float>(200.0 * (1.2 + std::sin(0.05 * static_cast<double>(i % 346) + 0.3 * f)));
     t += 1'000'000;
-    ++f;
-    dvs.addFrame(frame, t);
+    dvs.addFrame(frames[static_cast<size_t>(++f % 64)], t);
     events += dvs.takeEvents().size();
   }
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -48,23 +49,22 @@ void BM_DvsMovingRing(benchmark::State& state) {
   o.leak_rate_hz = 0.1;
   o.hot_pixel_fraction = 0.001;
   leo::eventcam::DvsEmulator dvs(o);
-  std::vector<float> frame(346 * 260);
+  // 64 frames of a ring moving right by 0.5 px per frame (then back), made before timing.
+  std::vector<std::vector<float>> frames(128, std::vector<float>(346 * 260));
+  for (int f = 0; f < 128; ++f) {
+    const double cx = 120.0 + 0.5 * (f < 64 ? f : 127 - f);
+    for (int y = 0; y < 260; ++y)
+      for (int x = 0; x < 346; ++x)
+        frames[static_cast<size_t>(f)][static_cast<size_t>(y) * 346 + static_cast<size_t>(x)] =
+            static_cast<float>(std::abs(std::hypot(x - cx, y - 130.0) - 40.0) < 3.0 ? 5000.0 : 20.0);
+  }
   std::int64_t t = 0;
   int f = 0;
   std::size_t events = 0;
-  auto draw = [&](double cx) {
-    for (int y = 0; y < 260; ++y)
-      for (int x = 0; x < 346; ++x) {
-        const double r = std::hypot(x - cx, y - 130.0);
-        frame[static_cast<size_t>(y) * 346 + static_cast<size_t>(x)] = static_cast<float>(std::abs(r - 40.0) < 3.0 ? 5000.0 : 20.0);
-      }
-  };
-  draw(100.0);
-  dvs.addFrame(frame, t);
+  dvs.addFrame(frames[0], t);
   for (auto _ : state) {
-    draw(100.0 + 0.5 * (++f % 300));
     t += 1'000'000;
-    dvs.addFrame(frame, t);
+    dvs.addFrame(frames[static_cast<size_t>(++f % 128)], t);
     events += dvs.takeEvents().size();
   }
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);

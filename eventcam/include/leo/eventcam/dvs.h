@@ -65,6 +65,10 @@ class DvsEmulator {
     std::int64_t ready_ns = 0;  // end of the refractory period
     bool reset_pending = false; // the reference is re-memorised when the pixel becomes ready
     bool hot = false, dead = false;
+    // Shot and hot-pixel events are scheduled ahead (shot noise by thinning at its dark rate), so a
+    // quiet pixel costs no random draw per frame and the noise does not depend on frame timing.
+    std::int64_t next_shot_ns = 0, next_hot_ns = 0;
+    std::uint64_t shot_draws = 0, hot_draws = 0;
   };
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width) + static_cast<std::size_t>(x); }
   void simulatePixel(std::size_t i, double x1, double e0, double e1, std::int64_t t0_ns, std::int64_t t1_ns, std::vector<Event>& out);
