@@ -7,6 +7,21 @@
 
 namespace {
 
+// Feeds pre-made frames 1 ms apart, cycling, and reports frames/s and events/s.
+void timeFrames(benchmark::State& state, leo::eventcam::DvsEmulator& dvs, const std::vector<std::vector<float>>& frames) {
+  std::int64_t t = 0;
+  size_t f = 0;
+  std::size_t events = 0;
+  dvs.addFrame(frames[0], t);
+  for (auto _ : state) {
+    t += 1'000'000;
+    dvs.addFrame(frames[++f % frames.size()], t);
+    events += dvs.takeEvents().size();
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["events_per_s"] = benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
+}
+
 void BM_DvsFrames(benchmark::State& state) {
   leo::eventcam::DvsOptions o;
   o.threads = static_cast<int>(state.range(0));
@@ -22,23 +37,9 @@ void BM_DvsFrames(benchmark::State& state) {
   std::vector<std::vector<float>> frames(64, std::vector<float>(n));
   for (int f = 0; f < 64; ++f)
     for (size_t i = 0; i < n; ++i) frames[static_cast<size_t>(f)][i] = static_cast<float>(200.0 * (1.2 + std::sin(0.05 * static_cast<double>(i % 346) + 0.3 * f)));
-  std::int64_t t = 0;
-  int f = 0;
-  std::size_t events = 0;
-  dvs.addFrame(frames[0], t);
-  for (auto _ : state) {
-    t += 1'000'000;
-    dvs.addFrame(frames[static_cast<size_t>(++f % 64)], t);
-    events += dvs.takeEvents().size();
-  }
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.counters["events_per_s"] = benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
+  timeFrames(state, dvs, frames);
 }
 BENCHMARK(BM_DvsFrames)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-
-}  // namespace
-
-namespace {
 
 // A bench-like input: a bright ring sweeping across a dark frame, so a few per cent of the pixels
 // change in any frame (what rendered docking sequences look like).
@@ -58,17 +59,7 @@ void BM_DvsMovingRing(benchmark::State& state) {
         frames[static_cast<size_t>(f)][static_cast<size_t>(y) * 346 + static_cast<size_t>(x)] =
             static_cast<float>(std::abs(std::hypot(x - cx, y - 130.0) - 40.0) < 3.0 ? 5000.0 : 20.0);
   }
-  std::int64_t t = 0;
-  int f = 0;
-  std::size_t events = 0;
-  dvs.addFrame(frames[0], t);
-  for (auto _ : state) {
-    t += 1'000'000;
-    dvs.addFrame(frames[static_cast<size_t>(++f % 128)], t);
-    events += dvs.takeEvents().size();
-  }
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.counters["events_per_s"] = benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
+  timeFrames(state, dvs, frames);
 }
 BENCHMARK(BM_DvsMovingRing)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
