@@ -9,6 +9,7 @@
 #include <fstream>
 #include <set>
 
+#include "leo/core/atomic_file.h"
 #include "leo/core/error.h"
 #include "leo/core/rng.h"
 
@@ -50,22 +51,40 @@ TORCH_MODULE(UNet);
 
 int padTo8(int n) { return (n + 7) / 8 * 8; }
 
-// samples → a padded N × C × H' × W' input and N × 1 × H' × W' target.
-std::pair<torch::Tensor, torch::Tensor> batchTensors(const std::vector<const TrainingSample*>& batch, int channels) {
-  const int w = batch.front()->width, h = batch.front()->height, pw = padTo8(w), ph = padTo8(h);
-  auto x = torch::zeros({static_cast<long>(batch.size()), channels, ph, pw});
-  auto y = torch::zeros({static_cast<long>(batch.size()), 1, ph, pw});
-  for (size_t b = 0; b < batch.size(); ++b) {
-    const std::vector<float> in = normaliseHistogram(batch[b]->histogram);
-    auto xa = x.accessor<float, 4>();
-    auto ya = y.accessor<float, 4>();
+// Histograms → a zero-padded N × C × H' × W' network input.
+torch::Tensor inputTensor(const std::vector<const std::vector<float>*>& histograms, int channels, int w, int h) {
+  auto x = torch::zeros({static_cast<long>(histograms.size()), channels, padTo8(h), padTo8(w)});
+  auto xa = x.accessor<float, 4>();
+  for (size_t b = 0; b < histograms.size(); ++b) {
+    const std::vector<float> in = normaliseHistogram(*histograms[b]);
     for (int c = 0; c < channels; ++c)
       for (int r = 0; r < h; ++r)
         for (int q = 0; q < w; ++q) xa[static_cast<long>(b)][c][r][q] = in[(static_cast<size_t>(c) * h + r) * w + q];
+  }
+  return x;
+}
+
+// Samples → their input and the padded N × 1 × H' × W' 0/1 target.
+std::pair<torch::Tensor, torch::Tensor> batchTensors(const std::vector<const TrainingSample*>& batch, int channels) {
+  const int w = batch.front()->width, h = batch.front()->height;
+  std::vector<const std::vector<float>*> histograms;
+  for (const TrainingSample* s : batch) histograms.push_back(&s->histogram);
+  auto y = torch::zeros({static_cast<long>(batch.size()), 1, padTo8(h), padTo8(w)});
+  auto ya = y.accessor<float, 4>();
+  for (size_t b = 0; b < batch.size(); ++b)
     for (int r = 0; r < h; ++r)
       for (int q = 0; q < w; ++q) ya[static_cast<long>(b)][0][r][q] = batch[b]->label[static_cast<size_t>(r) * w + q] ? 1.0f : 0.0f;
-  }
-  return {x, y};
+  return {inputTensor(histograms, channels, w, h), y};
+}
+
+// The top-left width × height of a network output (sigmoid already applied), as a flat map.
+std::vector<float> croppedProbability(const torch::Tensor& probability, int width, int height) {
+  const auto p = probability.contiguous();
+  auto pa = p.accessor<float, 4>();
+  std::vector<float> out(static_cast<size_t>(width) * height);
+  for (int r = 0; r < height; ++r)
+    for (int q = 0; q < width; ++q) out[static_cast<size_t>(r) * width + q] = pa[0][0][r][q];
+  return out;
 }
 
 torch::Tensor lossOf(const torch::Tensor& logits, const torch::Tensor& target, double dice_weight) {
@@ -124,7 +143,8 @@ void RingFilter::save(const std::filesystem::path& path) const {
   archive.write("leosim_base_channels", torch::tensor(static_cast<std::int64_t>(impl_->options.base_channels)));
   archive.write("leosim_skip_connections", torch::tensor(static_cast<std::int64_t>(impl_->options.skip_connections)));
   archive.write("leosim_input_channels", torch::tensor(static_cast<std::int64_t>(impl_->options.input_channels)));
-  const std::filesystem::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp");
+  // LibTorch writes the file itself, so the atomic write is done here with core's temporary name.
+  const std::filesystem::path tmp = temporaryPathFor(path);
   if (!path.parent_path().empty()) std::filesystem::create_directories(path.parent_path());
   archive.save_to(tmp.string());
   std::filesystem::rename(tmp, path);
@@ -163,14 +183,8 @@ std::vector<float> normaliseHistogram(const std::vector<float>& counts) {
 std::vector<float> RingFilter::apply(const std::vector<float>& histogram, int width, int height) const {
   torch::NoGradGuard no_grad;
   impl_->net->eval();
-  TrainingSample s{width, height, histogram, std::vector<std::uint8_t>(static_cast<size_t>(width) * height, 0), ""};
-  const auto [x, y] = batchTensors({&s}, impl_->options.input_channels);
-  const auto p = torch::sigmoid(impl_->net->forward(x)).contiguous();
-  auto pa = p.accessor<float, 4>();
-  std::vector<float> out(static_cast<size_t>(width) * height);
-  for (int r = 0; r < height; ++r)
-    for (int q = 0; q < width; ++q) out[static_cast<size_t>(r) * width + q] = pa[0][0][r][q];
-  return out;
+  const torch::Tensor x = inputTensor({&histogram}, impl_->options.input_channels, width, height);
+  return croppedProbability(torch::sigmoid(impl_->net->forward(x)), width, height);
 }
 
 double intersectionOverUnion(const std::vector<float>& probability, const std::vector<std::uint8_t>& label, float threshold) {
@@ -245,7 +259,7 @@ std::vector<EpochReport> RingFilter::train(const std::vector<TrainingSample>& sa
         const auto [x, y] = batchTensors({s}, impl_->options.input_channels);
         const auto logits = impl_->net->forward(x);
         report.validation_loss += lossOf(logits, y, o.dice_weight).item<double>();
-        iou += intersectionOverUnion(apply(s->histogram, s->width, s->height), s->label, 0.5f);
+        iou += intersectionOverUnion(croppedProbability(torch::sigmoid(logits), s->width, s->height), s->label, 0.5f);
       }
       report.validation_loss /= static_cast<double>(val_set.size());
       report.validation_iou = iou / static_cast<double>(val_set.size());

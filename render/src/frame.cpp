@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "leo/core/atomic_file.h"
 #include "leo/core/error.h"
 
 namespace leo::render {
@@ -32,11 +33,16 @@ void writeFrameExr(const std::string& path, const Frame& f) {
   spec.attribute("compression", "zip");
   // Temporary + rename, so a killed render never leaves a truncated EXR behind.
   const std::filesystem::path target(path);
-  const std::filesystem::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp.exr");
+  // OpenImageIO writes the file itself, so the atomic write is done here with core's temporary
+  // name; the format is named explicitly because that name does not end in .exr.
+  const std::filesystem::path tmp = temporaryPathFor(target);
   if (!target.parent_path().empty()) std::filesystem::create_directories(target.parent_path());
-  auto out = OIIO::ImageOutput::create(tmp.string());
-  if (!out || !out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close())
+  auto out = OIIO::ImageOutput::create("openexr");
+  if (!out || !out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close()) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
     throw InputError(path + ": cannot write EXR: " + (out ? out->geterror() : OIIO::geterror()));
+  }
   std::filesystem::rename(tmp, target);
 }
 

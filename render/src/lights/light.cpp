@@ -20,7 +20,6 @@ class Sun final : public Light {
     delta_ = half == 0.0;
     // 1 - cos θ as 2 sin²(θ/2): exact in double where the subtraction would keep ~5 digits.
     one_minus_cos_ = 2.0 * std::pow(std::sin(0.5 * half), 2);
-    cos_max_ = std::cos(half);
     const double sin2 = std::pow(std::sin(half), 2);
     // E = ∫cone L cos θ dω = L π sin² θmax for a source centred on the normal.
     const Rgb tint = unitLuminanceTint(d.tint);
@@ -72,7 +71,7 @@ class Sun final : public Light {
   Eigen::Vector3d dir_;
   Frame3 frame_;
   bool delta_;
-  double one_minus_cos_, cos_max_, illuminance_, aperture_radius_;
+  double one_minus_cos_, illuminance_, aperture_radius_;
   Eigen::Vector3d aperture_centre_;
   Rgb radiance_;
 };
