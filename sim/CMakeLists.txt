@@ -11,6 +11,7 @@ add_library(leo_sim
   src/evaluation.cpp
   src/joint_trajectory.cpp
   src/labels_csv.cpp
+  src/png_file.cpp
   src/ring_truth.cpp
   src/run.cpp
   src/run_manifest.cpp

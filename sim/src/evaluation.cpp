@@ -1,14 +1,13 @@
 #include "leo/sim/evaluation.h"
 
 #include <fmt/format.h>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
 
-#include "leo/core/atomic_file.h"
 #include "leo/core/error.h"
+#include "leo/sim/png_file.h"
 
 namespace leo::sim {
 
@@ -113,9 +112,7 @@ void plotCentreErrors(const std::filesystem::path& png, const Evaluation& ev) {
     if (w.centre_error_px >= 0) cv::circle(img, px(w.t_mid_s, w.centre_error_px), 3, cv::Scalar(200, 80, 0), cv::FILLED);
     if (w.ellipse_centre_error_px >= 0) cv::circle(img, px(w.t_mid_s, w.ellipse_centre_error_px), 2, cv::Scalar(0, 140, 255), cv::FILLED);
   }
-  std::vector<uchar> bytes;
-  cv::imencode(".png", img, bytes);
-  writeFileAtomically(png, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  writePngAtomically(png, img);
 }
 
 }  // namespace leo::sim

@@ -1,14 +1,13 @@
 #include <fmt/format.h>
-#include <opencv2/imgcodecs.hpp>
 
 #include <filesystem>
 #include <memory>
 
 #include "commands.h"
-#include "leo/core/atomic_file.h"
 #include "leo/core/error.h"
 #include "leo/core/progress.h"
 #include "leo/sim/labels_csv.h"
+#include "leo/sim/png_file.h"
 #include "leo/sim/run_manifest.h"
 #include "leo/sim/scenario.h"
 #include "time_list.h"
@@ -23,13 +22,6 @@ struct TruthArgs {
   bool masks = false;
   int thickness_px = 3;
 };
-
-void writePng(const fs::path& path, const cv::Mat& image) {
-  // Encode in memory, then write atomically: a killed run never leaves a half PNG behind.
-  std::vector<uchar> bytes;
-  if (!cv::imencode(".png", image, bytes)) throw std::runtime_error("PNG encoding failed for " + path.string());
-  writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
-}
 
 int runTruth(const TruthArgs& a) {
   const sim::Scenario s = sim::loadScenario(a.scenario);
@@ -48,8 +40,8 @@ int runTruth(const TruthArgs& a) {
     const Eigen::Isometry3d cam_from_ring = s.camFromRingAt(times[i]);
     rows.push_back({times[i], sim::computeRingTruth(camera, cam_from_ring, s.bench.port)});
     if (a.masks) {
-      writePng(out / "masks" / fmt::format("ring_{:06d}.png", i), sim::drawRingLabel(camera, cam_from_ring, s.bench.port, a.thickness_px));
-      writePng(out / "masks" / fmt::format("markers_{:06d}.png", i), sim::drawMarkerLabel(camera, cam_from_ring, s.bench.port));
+      sim::writePngAtomically(out / "masks" / fmt::format("ring_{:06d}.png", i), sim::drawRingLabel(camera, cam_from_ring, s.bench.port, a.thickness_px));
+      sim::writePngAtomically(out / "masks" / fmt::format("markers_{:06d}.png", i), sim::drawMarkerLabel(camera, cam_from_ring, s.bench.port));
     }
     progress.advance();
   }
