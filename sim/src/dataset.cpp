@@ -30,10 +30,8 @@ DatasetConfig loadDatasetConfig(const fs::path& file) {
   for (auto s : items) {
     DatasetSequence seq;
     seq.name = s.requiredString("name");
-    const fs::path scenario = s.requiredPath("scenario");
-    seq.scenario = scenario;
-    // The scenario's own run settings are the starting point; loading it also validates it.
-    seq.run = loadScenario(scenario).run;
+    seq.scenario = std::make_shared<const Scenario>(loadScenario(s.requiredPath("scenario")));
+    seq.run = seq.scenario->run;  // the starting point the dataset's keys override
     readRunOptions(s, seq.run);
     for (const auto& other : c.sequences)
       if (other.name == seq.name) s.fail("name", "a name no other sequence uses");
@@ -47,7 +45,7 @@ int buildDataset(const DatasetConfig& config, const fs::path& out, int threads) 
   std::vector<detect::TrainingSampleInfo> infos;
   int index = 0, width = 0, height = 0;
   for (const DatasetSequence& seq : config.sequences) {
-    const Scenario s = loadScenario(seq.scenario);
+    const Scenario& s = *seq.scenario;
     const fs::path run_dir = out / "sequences" / seq.name;
     if (!fs::exists(run_dir / "summary.json")) {
       RunOptions o = seq.run;

@@ -3,16 +3,17 @@
 // over a time span) is run (render → lens → DVS); its events are cut into windows of N events; each
 // window gives one sample: the event histogram and the ring label (3 px) at the window's mid time.
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "leo/sim/run_options.h"
+#include "leo/sim/scenario.h"
 
 namespace leo::sim {
 
 struct DatasetSequence {
   std::string name;
-  std::filesystem::path scenario;
+  std::shared_ptr<const Scenario> scenario;  // loaded (and so checked) with the dataset file
   RunOptions run;  // the scenario's own run settings, overridden where the dataset says
 };
 
