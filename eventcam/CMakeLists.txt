@@ -1,13 +1,30 @@
 # leo_eventcam: DAVIS-346 sensor physics (optics, DVS, APS) and event files. Knows nothing of how the
 # frames were made.
+find_package(FlatBuffers CONFIG REQUIRED)
+find_program(FLATC flatc REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+
+# The AEDAT 4 flatbuffer schemas, compiled by flatc into the build tree.
+set(AEDAT4_SCHEMAS ${CMAKE_CURRENT_SOURCE_DIR}/schemas/aedat4_ioheader.fbs ${CMAKE_CURRENT_SOURCE_DIR}/schemas/aedat4_events.fbs)
+set(AEDAT4_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated/aedat4_ioheader_generated.h ${CMAKE_CURRENT_BINARY_DIR}/generated/aedat4_events_generated.h)
+add_custom_command(OUTPUT ${AEDAT4_GENERATED}
+  COMMAND ${FLATC} --cpp --scoped-enums -o ${CMAKE_CURRENT_BINARY_DIR}/generated ${AEDAT4_SCHEMAS}
+  DEPENDS ${AEDAT4_SCHEMAS}
+  COMMENT "flatc: AEDAT 4 schemas")
+
 add_library(leo_eventcam
+  src/aps.cpp
   src/dvs.cpp
+  src/io/aedat4_events.cpp
+  src/io/aps_files.cpp
   src/io/event_files.cpp
   src/io/frame_sequence.cpp
   src/io/hdf5_events.cpp
   src/io/npy_events.cpp
   src/io/text_events.cpp
   src/optics.cpp
+  ${AEDAT4_GENERATED}
 )
-target_include_directories(leo_eventcam PUBLIC include)
-target_link_libraries(leo_eventcam PUBLIC leo_core TBB::tbb PRIVATE HDF5::HDF5 OpenImageIO::OpenImageIO fmt::fmt leo_warnings)
+target_include_directories(leo_eventcam PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(leo_eventcam PUBLIC leo_core TBB::tbb PRIVATE HDF5::HDF5 OpenImageIO::OpenImageIO fmt::fmt flatbuffers::flatbuffers_shared PkgConfig::LZ4 leo_warnings)

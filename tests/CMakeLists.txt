@@ -29,6 +29,7 @@ leo_add_test_suite(leo_render_tests
 target_link_libraries(leo_render_tests PRIVATE leo_render)
 
 leo_add_test_suite(leo_eventcam_tests
+  eventcam/aps_test.cpp
   eventcam/dvs_test.cpp
   eventcam/event_files_test.cpp
 )

@@ -30,7 +30,7 @@ EventStream millionEvents(bool with_labels) {
 
 TEST(EventFiles, EveryFormatRoundTripsAMillionEventsExactly) {
   TempDir dir;
-  for (const char* name : {"e.h5", "e.txt", "e.npy"}) {
+  for (const char* name : {"e.h5", "e.txt", "e.npy", "e.aedat4"}) {
     const bool labels = std::string(name) == "e.npy";
     const EventStream ev = millionEvents(labels);
     const auto path = dir.path() / name;
@@ -62,7 +62,7 @@ TEST(EventFiles, TruncatedOrCorruptFilesFailClearly) {
   TempDir dir;
   const EventStream ev = millionEvents(false);
   EventStream small(ev.begin(), ev.begin() + 1000);
-  for (const char* name : {"t.h5", "t.npy"}) {
+  for (const char* name : {"t.h5", "t.npy", "t.aedat4"}) {
     const auto path = dir.path() / name;
     writeEvents(path, small, {});
     const std::string bytes = leo::testing::readFile(path);
@@ -85,6 +85,36 @@ TEST(EventFiles, TruncatedOrCorruptFilesFailClearly) {
     EXPECT_EQ(std::string(e.what()), (dir.path() / "x.aedat").string() + ": no such event file");
   }
   EXPECT_THROW(eventFormatForPath("x.aedat"), InputError);
+}
+
+TEST(EventFiles, Aedat4KeepsTheTrueSensorSizeAndNamesWhatIsWrong) {
+  TempDir dir;
+  const EventStream ev{{1'000, 345, 259, 1, EventLabel::kSignal}, {2'000, 0, 0, -1, EventLabel::kSignal}};
+  const auto path = dir.path() / "a.aedat4";
+  writeEvents(path, ev, {346, 260});
+  EventFileInfo info{0, 0};
+  EXPECT_TRUE(readEvents(path, &info) == ev);
+  EXPECT_EQ(info.width, 346);
+  EXPECT_EQ(info.height, 260);
+  const std::string bytes = leo::testing::readFile(path);
+  EXPECT_EQ(bytes.substr(0, 14), "#!AER-DAT4.0\r\n");
+  EXPECT_NE(bytes.find("<attr key=\"sizeX\" type=\"int\">346</attr>"), std::string::npos);
+  const auto junk = dir.write("junk.aedat4", "#!AER-DAT3.1\r\nnot this version");
+  try {
+    readEvents(junk);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), junk.string() + ": not an AEDAT4 file (expected the magic '#!AER-DAT4.0')");
+  }
+  // The last packet's body cut short.
+  const auto cut = dir.write("cut.aedat4", bytes.substr(0, bytes.size() - 5));
+  try {
+    readEvents(cut);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cut.aedat4: packet 0 at byte"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("truncated packet"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

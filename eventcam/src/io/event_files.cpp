@@ -13,7 +13,8 @@ EventFormat eventFormatForPath(const std::filesystem::path& path) {
   if (ext == ".h5" || ext == ".hdf5") return EventFormat::kHdf5;
   if (ext == ".txt") return EventFormat::kText;
   if (ext == ".npy") return EventFormat::kNpy;
-  throw InputError(path.string() + ": unknown event file type '" + ext + "' (expected .h5, .hdf5, .txt or .npy)");
+  if (ext == ".aedat4") return EventFormat::kAedat4;
+  throw InputError(path.string() + ": unknown event file type '" + ext + "' (expected .h5, .hdf5, .txt, .npy or .aedat4)");
 }
 
 void writeEvents(const std::filesystem::path& path, const EventStream& events, const EventFileInfo& info) {
@@ -21,6 +22,7 @@ void writeEvents(const std::filesystem::path& path, const EventStream& events, c
     case EventFormat::kHdf5: return writeEventsHdf5(path, events, info);
     case EventFormat::kText: return writeEventsText(path, events, info);
     case EventFormat::kNpy: return writeEventsNpy(path, events);
+    case EventFormat::kAedat4: return writeEventsAedat4(path, events, info);
   }
 }
 
@@ -30,6 +32,7 @@ EventStream readEvents(const std::filesystem::path& path, EventFileInfo* info) {
     case EventFormat::kHdf5: return readEventsHdf5(path, info);
     case EventFormat::kText: return readEventsText(path, info);
     case EventFormat::kNpy: return readEventsNpy(path);
+    case EventFormat::kAedat4: return readEventsAedat4(path, info);
   }
   return {};
 }

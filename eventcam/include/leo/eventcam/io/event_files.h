@@ -5,6 +5,8 @@
 //         int64 rather than v2e's uint32 so recordings past 71 minutes do not wrap.
 //   .txt  "t x y p" per line, t in seconds with microsecond resolution (rpg / ESIM convention), p 1/0.
 //   .npy  NumPy structured array (t_ns <i8, x <u2, y <u2, p i1, label u1): exact, labels included.
+//   .aedat4  iniVation DV's AEDAT 4: LZ4-compressed flatbuffer event packets, t in µs, the true
+//         sensor size in the header's XML (v2e's writer hard-codes 640 × 480).
 // The sensor size is stored where the format has room (HDF5 attributes, a text comment line).
 #include <filesystem>
 #include <string>
@@ -17,8 +19,8 @@ struct EventFileInfo {
   int width = 346, height = 260;
 };
 
-enum class EventFormat { kHdf5, kText, kNpy };
-// By extension: .h5/.hdf5, .txt, .npy; throws InputError otherwise.
+enum class EventFormat { kHdf5, kText, kNpy, kAedat4 };
+// By extension: .h5/.hdf5, .txt, .npy, .aedat4; throws InputError otherwise.
 EventFormat eventFormatForPath(const std::filesystem::path& path);
 
 void writeEvents(const std::filesystem::path& path, const EventStream& events, const EventFileInfo& info);
@@ -30,5 +32,7 @@ void writeEventsText(const std::filesystem::path& path, const EventStream& event
 EventStream readEventsText(const std::filesystem::path& path, EventFileInfo* info);
 void writeEventsNpy(const std::filesystem::path& path, const EventStream& events);
 EventStream readEventsNpy(const std::filesystem::path& path);
+void writeEventsAedat4(const std::filesystem::path& path, const EventStream& events, const EventFileInfo& info);
+EventStream readEventsAedat4(const std::filesystem::path& path, EventFileInfo* info);
 
 }  // namespace leo::eventcam

@@ -1,0 +1,94 @@
+#pragma once
+// The DAVIS 346 APS (frame) readout: global shutter, an exposure that integrates sensor-plane
+// illuminance over [t_start, t_start + exposure_s] from several rendered sub-frames (so fast motion
+// blurs), photon shot noise, dark current, PRNU/DSNU, full well, conversion gain, read noise and a
+// 10-bit ADC. Colour is modelled per pixel as three filtered channels (the DAVIS 346 colour's
+// demosaiced output); a pixel is saturated when any of its channels clips.
+//
+// Photometric approximation: the renderer's channels are photometric (Y in cd/m², so R = G = B = 1
+// is a white of 1 cd/m²), and a lux at the sensor is converted to photons as if all light were at
+// 555 nm: 1 lx = 1/683 W/m², i.e. 4.09e15 photons/(s·m²). Per-channel quantum efficiencies absorb the
+// spectral mismatch; good enough for "where does the frame saturate", not for colour science.
+#include <cstdint>
+#include <vector>
+
+namespace leo::eventcam {
+
+struct ApsOptions {
+  int width = 346, height = 260;
+  bool colour = true;
+  double exposure_s = 0.5e-3;
+  double frame_rate_hz = 20.0;
+  double pixel_pitch_m = 18.5e-6;
+  double fill_factor = 0.22;
+  // Mono uses quantum_efficiency; colour multiplies it by each filter's transmission.
+  double quantum_efficiency = 0.3;
+  double filter_r = 0.8, filter_g = 0.9, filter_b = 0.7;
+  double full_well_e = 20000.0;
+  double conversion_gain_dn_per_e = 0.05;  // a full well lands at 1016 DN with the black level: the well clips first
+  double black_level_dn = 16.0;
+  double read_noise_e = 32.0;       // full well / read noise ≈ 56 dB, the DAVIS 346's stated APS range
+  double dark_current_e_per_s = 50.0;
+  double prnu_sigma = 0.01;         // gain mismatch, relative
+  double dsnu_e_per_s = 10.0;       // dark-current mismatch, σ
+  int adc_bits = 10;
+  std::uint64_t seed = 1;
+  void check() const;
+  int channels() const { return colour ? 3 : 1; }
+  double framePeriodS() const { return 1.0 / frame_rate_hz; }
+};
+
+// Photons per second reaching one pixel's photodiode per lux of sensor-plane illuminance.
+double photonsPerLuxSecond(const ApsOptions& o);
+
+struct ApsFrame {
+  int width = 0, height = 0, channels = 1;
+  std::int64_t t_start_ns = 0, t_end_ns = 0;
+  std::vector<std::uint16_t> dn;       // width × height × channels, interleaved, 0 .. 2^bits − 1
+  std::vector<std::uint8_t> saturated; // width × height: 1 when any channel clipped (full well or ADC)
+  // Percentage of saturated pixels, over the whole frame or over the pixels where mask is non-zero
+  // (0 when the mask is empty).
+  double saturatedPercent() const;
+  double saturatedPercent(const std::vector<std::uint8_t>& mask) const;
+};
+
+// Integrates sensor-plane illuminance over an exposure from sub-frames given at increasing times,
+// treating the illuminance as linear in time between sub-frames (the same assumption the DVS makes).
+// Each sub-frame is width × height × channels lux; mono uses one channel (luminance).
+class ExposureIntegrator {
+ public:
+  ExposureIntegrator(std::int64_t t_start_ns, std::int64_t t_end_ns, std::size_t values);
+  // Adds the sub-frame at t_ns. Times must increase; sub-frames outside the exposure only bound it.
+  void add(const std::vector<float>& lux, std::int64_t t_ns);
+  // True once a sub-frame at or after the exposure's end has arrived.
+  bool complete() const { return have_last_ && last_t_ns_ >= t_end_ns_; }
+  // The exposure's mean illuminance per value (lux). Requires complete() and a sub-frame at or
+  // before the start.
+  std::vector<float> meanLux() const;
+  std::int64_t startNs() const { return t_start_ns_; }
+  std::int64_t endNs() const { return t_end_ns_; }
+
+ private:
+  std::int64_t t_start_ns_, t_end_ns_;
+  std::vector<double> lux_seconds_;
+  std::vector<float> last_;
+  std::int64_t last_t_ns_ = 0;
+  bool have_last_ = false, started_ = false;
+};
+
+class ApsSensor {
+ public:
+  explicit ApsSensor(const ApsOptions& options);
+  // Reads out an exposure from its mean sensor-plane illuminance (width × height × channels lux).
+  // Noise is drawn from (seed, frame_index, pixel), so a frame is the same whatever the thread count
+  // or the order frames are read in.
+  ApsFrame readOut(const std::vector<float>& mean_lux, std::int64_t t_start_ns, std::uint64_t frame_index) const;
+  const ApsOptions& options() const { return options_; }
+
+ private:
+  ApsOptions options_;
+  std::vector<float> gain_;         // per pixel, 1 + PRNU
+  std::vector<float> dark_e_per_s_; // per pixel, dark current + DSNU
+};
+
+}  // namespace leo::eventcam

@@ -1,0 +1,156 @@
+#include "leo/eventcam/aps.h"
+
+#include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "leo/core/error.h"
+#include "leo/core/rng.h"
+
+namespace leo::eventcam {
+namespace {
+
+std::string num(double v) { return fmt::format("{}", v); }
+
+// 1 lx = 1/683 W/m² at 555 nm, where a photon carries h c / λ.
+constexpr double kPhotonsPerLumenSecond = 1.0 / (683.0 * 6.62607015e-34 * 299792458.0 / 555e-9);
+
+}  // namespace
+
+void ApsOptions::check() const {
+  if (width <= 0 || height <= 0) throw OptionError("width", "a sensor size > 0", fmt::format("{} x {}", width, height));
+  if (!(exposure_s > 0.0)) throw OptionError("exposure_s", "a number > 0", num(exposure_s));
+  if (!(frame_rate_hz > 0.0)) throw OptionError("frame_rate_hz", "a number > 0", num(frame_rate_hz));
+  if (exposure_s > 1.0 / frame_rate_hz)
+    throw OptionError("exposure_s", fmt::format("at most the frame period 1/frame_rate_hz = {} s", 1.0 / frame_rate_hz), num(exposure_s));
+  if (!(pixel_pitch_m > 0.0)) throw OptionError("pixel_pitch_m", "a number > 0", num(pixel_pitch_m));
+  if (!(fill_factor > 0.0 && fill_factor <= 1.0)) throw OptionError("fill_factor", "a number in (0, 1]", num(fill_factor));
+  if (!(quantum_efficiency > 0.0 && quantum_efficiency <= 1.0)) throw OptionError("quantum_efficiency", "a number in (0, 1]", num(quantum_efficiency));
+  for (auto [name, v] : {std::pair{"filter_r", filter_r}, {"filter_g", filter_g}, {"filter_b", filter_b}})
+    if (!(v > 0.0 && v <= 1.0)) throw OptionError(name, "a number in (0, 1]", num(v));
+  if (!(full_well_e > 0.0)) throw OptionError("full_well_e", "a number > 0", num(full_well_e));
+  if (!(conversion_gain_dn_per_e > 0.0)) throw OptionError("conversion_gain_dn_per_e", "a number > 0", num(conversion_gain_dn_per_e));
+  if (adc_bits < 1 || adc_bits > 16) throw OptionError("adc_bits", "an integer in 1..16", std::to_string(adc_bits));
+  if (!(black_level_dn >= 0.0 && black_level_dn < std::ldexp(1.0, adc_bits) - 1.0))
+    throw OptionError("black_level_dn", "a number in [0, 2^adc_bits - 1)", num(black_level_dn));
+  if (!(read_noise_e >= 0.0)) throw OptionError("read_noise_e", "a number >= 0", num(read_noise_e));
+  if (!(dark_current_e_per_s >= 0.0)) throw OptionError("dark_current_e_per_s", "a number >= 0", num(dark_current_e_per_s));
+  if (!(prnu_sigma >= 0.0 && prnu_sigma < 0.5)) throw OptionError("prnu_sigma", "a number in [0, 0.5)", num(prnu_sigma));
+  if (!(dsnu_e_per_s >= 0.0)) throw OptionError("dsnu_e_per_s", "a number >= 0", num(dsnu_e_per_s));
+}
+
+double photonsPerLuxSecond(const ApsOptions& o) {
+  return kPhotonsPerLumenSecond * o.pixel_pitch_m * o.pixel_pitch_m * o.fill_factor;
+}
+
+double ApsFrame::saturatedPercent() const {
+  if (saturated.empty()) return 0.0;
+  const auto n = std::count(saturated.begin(), saturated.end(), std::uint8_t{1});
+  return 100.0 * static_cast<double>(n) / static_cast<double>(saturated.size());
+}
+
+double ApsFrame::saturatedPercent(const std::vector<std::uint8_t>& mask) const {
+  if (mask.size() != saturated.size()) throw InputError(fmt::format("mask has {} pixels, the APS frame {}", mask.size(), saturated.size()));
+  std::size_t in = 0, sat = 0;
+  for (std::size_t i = 0; i < mask.size(); ++i)
+    if (mask[i]) {
+      ++in;
+      sat += saturated[i];
+    }
+  return in ? 100.0 * static_cast<double>(sat) / static_cast<double>(in) : 0.0;
+}
+
+ExposureIntegrator::ExposureIntegrator(std::int64_t t_start_ns, std::int64_t t_end_ns, std::size_t values)
+    : t_start_ns_(t_start_ns), t_end_ns_(t_end_ns), lux_seconds_(values, 0.0) {
+  if (t_end_ns <= t_start_ns) throw InputError(fmt::format("exposure [{}, {}] ns is empty", t_start_ns, t_end_ns));
+}
+
+void ExposureIntegrator::add(const std::vector<float>& lux, std::int64_t t_ns) {
+  if (lux.size() != lux_seconds_.size()) throw InputError(fmt::format("sub-frame has {} values, the exposure {}", lux.size(), lux_seconds_.size()));
+  if (have_last_ && t_ns <= last_t_ns_) throw InputError(fmt::format("sub-frame time {} ns is not after the previous one's {} ns", t_ns, last_t_ns_));
+  if (t_ns <= t_start_ns_) started_ = true;
+  if (have_last_) {
+    // The overlap of [last, t] with the exposure, integrated exactly for a linear ramp.
+    const std::int64_t a = std::max(last_t_ns_, t_start_ns_), b = std::min(t_ns, t_end_ns_);
+    if (b > a) {
+      const double span = static_cast<double>(t_ns - last_t_ns_);
+      const double fa = static_cast<double>(a - last_t_ns_) / span, fb = static_cast<double>(b - last_t_ns_) / span;
+      const double w = static_cast<double>(b - a) * 1e-9;
+      for (std::size_t i = 0; i < lux.size(); ++i) {
+        const double v0 = last_[i], v1 = lux[i];
+        lux_seconds_[i] += 0.5 * w * ((v0 + fa * (v1 - v0)) + (v0 + fb * (v1 - v0)));
+      }
+    }
+  }
+  last_ = lux;
+  last_t_ns_ = t_ns;
+  have_last_ = true;
+}
+
+std::vector<float> ExposureIntegrator::meanLux() const {
+  if (!started_) throw InputError(fmt::format("exposure starting at {} ns has no sub-frame at or before its start", t_start_ns_));
+  if (!complete()) throw InputError(fmt::format("exposure ending at {} ns has no sub-frame at or after its end", t_end_ns_));
+  const double inv = 1.0 / (static_cast<double>(t_end_ns_ - t_start_ns_) * 1e-9);
+  std::vector<float> mean(lux_seconds_.size());
+  for (std::size_t i = 0; i < mean.size(); ++i) mean[i] = static_cast<float>(lux_seconds_[i] * inv);
+  return mean;
+}
+
+ApsSensor::ApsSensor(const ApsOptions& options) : options_(options) {
+  options_.check();
+  const std::size_t n = static_cast<std::size_t>(options_.width) * static_cast<std::size_t>(options_.height);
+  gain_.resize(n);
+  dark_e_per_s_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    // Fixed-pattern noise is drawn once per pixel, so it repeats from frame to frame.
+    RandomSequence rng(options_.seed, RngStream::kApsNoise, i, 0, 0);
+    gain_[i] = static_cast<float>(std::max(0.0, 1.0 + rng.normal(0.0, options_.prnu_sigma)));
+    dark_e_per_s_[i] = static_cast<float>(std::max(0.0, options_.dark_current_e_per_s + rng.normal(0.0, options_.dsnu_e_per_s)));
+  }
+}
+
+ApsFrame ApsSensor::readOut(const std::vector<float>& mean_lux, std::int64_t t_start_ns, std::uint64_t frame_index) const {
+  const ApsOptions& o = options_;
+  const int ch = o.channels();
+  const std::size_t n = gain_.size();
+  if (mean_lux.size() != n * static_cast<std::size_t>(ch))
+    throw InputError(fmt::format("APS input has {} values, expected {} x {} x {}", mean_lux.size(), o.width, o.height, ch));
+  ApsFrame f;
+  f.width = o.width;
+  f.height = o.height;
+  f.channels = ch;
+  f.t_start_ns = t_start_ns;
+  f.t_end_ns = t_start_ns + std::llround(o.exposure_s * 1e9);
+  f.dn.resize(mean_lux.size());
+  f.saturated.assign(n, 0);
+  const double photons_per_lux = photonsPerLuxSecond(o) * o.exposure_s;
+  const double filters[3] = {o.filter_r, o.filter_g, o.filter_b};
+  const double adc_max = std::ldexp(1.0, o.adc_bits) - 1.0;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 2048), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      RandomSequence rng(o.seed, RngStream::kApsNoise, i, frame_index + 1, 1);
+      bool clipped = false;
+      for (int c = 0; c < ch; ++c) {
+        const std::size_t k = i * static_cast<std::size_t>(ch) + static_cast<std::size_t>(c);
+        const double qe = o.quantum_efficiency * (ch == 3 ? filters[c] : 1.0);
+        const double mean_e = std::max(0.0, static_cast<double>(mean_lux[k])) * photons_per_lux * qe * static_cast<double>(gain_[i]) + static_cast<double>(dark_e_per_s_[i]) * o.exposure_s;
+        // Photon and dark shot noise (Poisson), the well clips, then the readout adds its noise.
+        double e = static_cast<double>(rng.poisson(mean_e));
+        bool sat = e >= o.full_well_e;
+        e = std::min(e, o.full_well_e);
+        double v = std::floor(o.black_level_dn + o.conversion_gain_dn_per_e * (e + rng.normal(0.0, o.read_noise_e)) + 0.5);
+        if (v >= adc_max) sat = true;
+        v = std::clamp(v, 0.0, adc_max);
+        f.dn[k] = static_cast<std::uint16_t>(v);
+        clipped = clipped || sat;
+      }
+      f.saturated[i] = clipped ? 1 : 0;
+    }
+  });
+  return f;
+}
+
+}  // namespace leo::eventcam

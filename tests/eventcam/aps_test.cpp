@@ -1,0 +1,155 @@
+#include "leo/eventcam/aps.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "leo/core/error.h"
+#include "leo/eventcam/io/aps_files.h"
+#include "temp_dir.h"
+
+namespace leo::eventcam {
+namespace {
+
+// A small noiseless-FPN mono sensor, so each test controls the one effect it checks.
+ApsOptions quietMono() {
+  ApsOptions o;
+  o.width = 64;
+  o.height = 48;
+  o.colour = false;
+  o.prnu_sigma = 0.0;
+  o.dsnu_e_per_s = 0.0;
+  o.dark_current_e_per_s = 0.0;
+  return o;
+}
+
+// The sensor-plane illuminance that collects `electrons` in one exposure.
+double luxFor(double electrons, const ApsOptions& o) { return electrons / (photonsPerLuxSecond(o) * o.quantum_efficiency * o.exposure_s); }
+
+TEST(Aps, UniformFieldJustBelowAndAboveFullWellSaturatesNoneOrAll) {
+  const ApsOptions o = quietMono();
+  const ApsSensor aps(o);
+  const size_t n = static_cast<size_t>(o.width * o.height);
+  // 3 % either side: twenty standard deviations of the shot noise and the read noise together.
+  const ApsFrame below = aps.readOut(std::vector<float>(n, static_cast<float>(luxFor(0.97 * o.full_well_e, o))), 0, 0);
+  const ApsFrame above = aps.readOut(std::vector<float>(n, static_cast<float>(luxFor(1.03 * o.full_well_e, o))), 0, 1);
+  EXPECT_EQ(below.saturatedPercent(), 0.0);
+  EXPECT_EQ(above.saturatedPercent(), 100.0);
+  // A clipped well reads the same code everywhere but for read noise.
+  const auto [lo, hi] = std::minmax_element(above.dn.begin(), above.dn.end());
+  EXPECT_LE(*hi - *lo, 20);
+}
+
+TEST(Aps, ShotNoiseVarianceEqualsItsMean) {
+  ApsOptions o = quietMono();
+  o.width = 300;
+  o.height = 300;
+  o.read_noise_e = 0.0;
+  o.conversion_gain_dn_per_e = 1.0;  // one DN per electron: the frame counts electrons
+  o.black_level_dn = 0.0;
+  o.full_well_e = 1000.0;
+  const ApsSensor aps(o);
+  const size_t n = static_cast<size_t>(o.width * o.height);
+  for (double mean_e : {20.0, 400.0}) {  // both sides of the Poisson sampler's switch to its normal limit
+    const ApsFrame f = aps.readOut(std::vector<float>(n, static_cast<float>(luxFor(mean_e, o))), 0, 7);
+    double sum = 0, sq = 0;
+    for (auto d : f.dn) sum += d;
+    const double mean = sum / static_cast<double>(n);
+    for (auto d : f.dn) sq += (d - mean) * (d - mean);
+    const double var = sq / static_cast<double>(n - 1);
+    EXPECT_NEAR(mean, mean_e, 0.01 * mean_e);
+    // Rounding to whole DN adds 1/12 of a DN².
+    EXPECT_NEAR(var - 1.0 / 12.0, mean_e, 0.05 * mean_e) << mean_e;
+  }
+}
+
+TEST(Aps, ColourPixelSaturatesWhenAnyChannelClips) {
+  ApsOptions o = quietMono();
+  o.colour = true;
+  const ApsSensor aps(o);
+  const size_t n = static_cast<size_t>(o.width * o.height);
+  std::vector<float> rgb(3 * n);
+  const double blue_full = luxFor(o.full_well_e, o) / o.filter_b;
+  for (size_t i = 0; i < n; ++i) {
+    rgb[3 * i] = rgb[3 * i + 1] = static_cast<float>(0.01 * blue_full);
+    rgb[3 * i + 2] = static_cast<float>(i < n / 4 ? 2.0 * blue_full : 0.5 * blue_full);  // blue clips in a quarter
+  }
+  const ApsFrame f = aps.readOut(rgb, 0, 0);
+  EXPECT_EQ(f.channels, 3);
+  EXPECT_NEAR(f.saturatedPercent(), 25.0, 1e-9);
+  std::vector<std::uint8_t> roi(n, 0);
+  for (size_t i = 0; i < n / 2; ++i) roi[i] = 1;
+  EXPECT_NEAR(f.saturatedPercent(roi), 50.0, 1e-9);
+  EXPECT_EQ(f.saturatedPercent(std::vector<std::uint8_t>(n, 0)), 0.0);
+}
+
+TEST(Aps, FixedPatternRepeatsAndTemporalNoiseDoesNot) {
+  ApsOptions o = quietMono();
+  o.prnu_sigma = 0.05;
+  const ApsSensor a(o), b(o);
+  const size_t n = static_cast<size_t>(o.width * o.height);
+  const std::vector<float> field(n, static_cast<float>(luxFor(5000.0, o)));
+  EXPECT_EQ(a.readOut(field, 0, 3).dn, b.readOut(field, 0, 3).dn);   // same seed, same frame: identical
+  EXPECT_NE(a.readOut(field, 0, 3).dn, a.readOut(field, 0, 4).dn);   // next frame: new shot noise
+}
+
+TEST(Aps, ExposureIntegratesSubFramesExactlyForLinearRamps) {
+  // Illuminance rising linearly 0 → 100 lx over 0..10 ms, sampled at uneven times; the mean over
+  // [2, 6] ms is 40 lx exactly.
+  ExposureIntegrator ex(2'000'000, 6'000'000, 2);
+  for (std::int64_t t : {0, 1'500'000, 2'500'000, 3'000'000, 7'000'000}) {
+    const float v = static_cast<float>(100.0 * static_cast<double>(t) / 10e6);
+    ex.add({v, 5.0f}, t);
+  }
+  ASSERT_TRUE(ex.complete());
+  const auto mean = ex.meanLux();
+  EXPECT_NEAR(mean[0], 40.0, 1e-4);
+  EXPECT_NEAR(mean[1], 5.0, 1e-6);
+  ExposureIntegrator late(2'000'000, 6'000'000, 1);
+  late.add({1.0f}, 3'000'000);
+  late.add({1.0f}, 7'000'000);
+  try {
+    late.meanLux();
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "exposure starting at 2000000 ns has no sub-frame at or before its start");
+  }
+}
+
+TEST(Aps, OptionsCheckNamesTheBadValue) {
+  ApsOptions o;
+  o.exposure_s = 0.1;
+  o.frame_rate_hz = 20.0;
+  try {
+    o.check();
+    FAIL();
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "exposure_s");
+  }
+  o = ApsOptions{};
+  o.fill_factor = 1.5;
+  EXPECT_THROW(o.check(), OptionError);
+}
+
+TEST(ApsFiles, PngAndExrRoundTrip) {
+  leo::testing::TempDir dir;
+  ApsOptions o = quietMono();
+  o.colour = true;
+  const ApsSensor aps(o);
+  const size_t n = static_cast<size_t>(o.width * o.height);
+  std::vector<float> rgb(3 * n);
+  for (size_t i = 0; i < rgb.size(); ++i) rgb[i] = static_cast<float>(luxFor(30.0 * static_cast<double>(i % 1000), o));
+  const ApsFrame f = aps.readOut(rgb, 0, 0);
+  writeApsPng(dir.path() / "a.png", f, o.adc_bits);
+  EXPECT_EQ(readApsPng(dir.path() / "a.png", o.adc_bits).dn, f.dn);
+  writeApsExr(dir.path() / "a.exr", f);
+  const ApsFrame back = readApsExr(dir.path() / "a.exr");
+  EXPECT_EQ(back.dn, f.dn);
+  EXPECT_EQ(back.saturated, f.saturated);
+  const auto junk = dir.write("junk.png", "not a png");
+  EXPECT_THROW(readApsPng(junk, 10), InputError);
+}
+
+}  // namespace
+}  // namespace leo::eventcam
