@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "leo/core/error.h"
 #include "leo/core/rng.h"
@@ -63,6 +64,8 @@ double shotNoiseRateHz(double e, const DvsOptions& o) {
 
 DvsEmulator::DvsEmulator(const DvsOptions& options) : options_(options) {
   options_.check();
+  log_reference_ = std::log(options_.reference_illuminance_lux);
+  fast_tau_s_ = 1.0 / (2.0 * M_PI * options_.cutoff_hz);
   pixels_.resize(static_cast<size_t>(options_.width) * static_cast<size_t>(options_.height));
   for (size_t i = 0; i < pixels_.size(); ++i) {
     RandomSequence rng(options_.seed, RngStream::kDvsPixelParams, i);
@@ -93,13 +96,20 @@ void DvsEmulator::simulatePixel(size_t i, double x1, double e0, double e1, std::
 
   if (p.dead) {
     p.x = p.y = p.ref = x1;
+    p.ref_t_ns = t1_ns;
     return;
   }
+  // The leak's drift since the reference was last brought forward (skipped frames).
+  p.ref -= p.threshold_on * p.leak_rate_hz * static_cast<double>(t0_ns - p.ref_t_ns) * 1e-9;
   const double x0 = p.x;
   const double th_min = std::min(p.threshold_on, p.threshold_off);
-  // Sub-steps: neither the input nor the low-pass output (which can travel up to |x - y|) moves by
-  // more than max_step_fraction of a threshold in one step.
-  const double travel = std::max(std::abs(x1 - x0), o.lowpass ? std::abs(x0 - p.y) + std::abs(x1 - x0) : 0.0);
+  // Sub-steps: neither the input nor the low-pass output moves by more than max_step_fraction of a
+  // threshold in one step. The gap |x - y| never exceeds G = |x0 - y0| + |x1 - x0| during the frame,
+  // so y moves by at most G · min(1, h / τ_min), τ_min from the brightest end of the frame: a dim
+  // pixel slowly settling after a glint needs a few steps per frame, not G / step.
+  const double gap = std::abs(x0 - p.y) + std::abs(x1 - x0);
+  const double y_travel = o.lowpass ? gap * std::min(1.0, h_total * 2.0 * M_PI * lowpassCutoffHz(std::max(e0, e1), o)) : 0.0;
+  const double travel = std::max(std::abs(x1 - x0), y_travel);
   int steps = static_cast<int>(std::clamp(std::ceil(travel / (o.max_step_fraction * th_min)), 1.0, 1e6));
   // Most pixels of a bench frame cannot fire: the low-pass output stays inside the hull of its
   // start and the input, so when that hull (plus the leak drift) keeps the change detector inside
@@ -112,9 +122,21 @@ void DvsEmulator::simulatePixel(size_t i, double x1, double e0, double e1, std::
       steps = static_cast<int>(std::clamp(std::ceil(std::abs(x1 - x0) / 0.25), 1.0, static_cast<double>(steps)));
   }
   const double drift_per_step = drift_total / steps;
+  double fast_decay = -1.0;  // exp(-h / fast_tau_s_) for this frame's step length, once needed
 
-  for (int k = 0; k < steps; ++k) {
-    const double fa = static_cast<double>(k) / steps, fb = static_cast<double>(k + 1) / steps;
+  // While the pixel is refractory it cannot fire, so the sub-steps wholly inside the refractory
+  // period are merged into one (the low-pass solution is exact for a linear input over any span),
+  // as long as the input moves by at most a quarter log unit in it, enough for τ(E).
+  const double dx_step = std::abs(x1 - x0) / steps;
+  const int max_merge = dx_step > 0.0 ? static_cast<int>(std::clamp(std::floor(0.25 / dx_step), 1.0, static_cast<double>(steps))) : steps;
+  for (int k = 0; k < steps;) {
+    int m = 1;
+    if (p.reset_pending && max_merge > 1) {
+      const double k_ready = std::floor((static_cast<double>(p.ready_ns) - static_cast<double>(t0_ns)) / span_ns * steps);
+      m = static_cast<int>(std::clamp(k_ready - k, 1.0, static_cast<double>(std::min(max_merge, steps - k))));
+    }
+    const double drift_step = drift_per_step * m;
+    const double fa = static_cast<double>(k) / steps, fb = static_cast<double>(k + m) / steps;
     const double ta = static_cast<double>(t0_ns) + fa * span_ns, tb = static_cast<double>(t0_ns) + fb * span_ns;
     const double xa = x0 + fa * (x1 - x0), xb = x0 + fb * (x1 - x0);
     const double h = (tb - ta) * 1e-9;
@@ -123,13 +145,24 @@ void DvsEmulator::simulatePixel(size_t i, double x1, double e0, double e1, std::
     if (o.lowpass && !(xa == xb && ya == xa)) {  // a settled photoreceptor on a static input stays put
       // Exact solution of τ y' = x - y for x linear over the step, τ from the linear illuminance
       // at the step's middle.
-      const double tau = 1.0 / (2.0 * M_PI * lowpassCutoffHz(inversePhotoreceptor(0.5 * (xa + xb), o.dark_illuminance_lux), o));
+      // Above the reference illuminance the cutoff is at its maximum and, steps being equal, so is
+      // the decay over a step: computed once per frame instead of twice per step.
+      const double x_mid = 0.5 * (xa + xb);
+      double tau, decay;
+      if (x_mid >= log_reference_ && m == 1) {
+        if (fast_decay < 0.0) fast_decay = std::exp(-h / fast_tau_s_);
+        tau = fast_tau_s_;
+        decay = fast_decay;
+      } else {
+        tau = 1.0 / (2.0 * M_PI * lowpassCutoffHz(inversePhotoreceptor(x_mid, o.dark_illuminance_lux), o));
+        decay = std::exp(-h / tau);
+      }
       const double slope = (xb - xa) / h;
-      yb = xb - slope * tau + (ya - xa + slope * tau) * std::exp(-h / tau);
+      yb = xb - slope * tau + (ya - xa + slope * tau) * decay;
     }
     // d(f) = y(f) - ref(f), linear over the step; leak drifts the reference down (towards ON).
     double ref_a = p.ref;
-    const double dslope = (yb - ya) + drift_per_step;
+    const double dslope = (yb - ya) + drift_step;
     const bool input_static = std::abs(yb - ya) < 1e-12;
     double f_lo = 0.0;
     for (;;) {
@@ -138,7 +171,7 @@ void DvsEmulator::simulatePixel(size_t i, double x1, double e0, double e1, std::
         if (f_ready > 1.0) break;  // still refractory for the whole step: no events
         // Ready again: re-memorise the reference at that instant.
         const double f_r = std::max(f_lo, f_ready);
-        ref_a = ya + f_r * (yb - ya) + f_r * drift_per_step;
+        ref_a = ya + f_r * (yb - ya) + f_r * drift_step;
         p.reset_pending = false;
         f_lo = f_r;
       }
@@ -157,7 +190,7 @@ void DvsEmulator::simulatePixel(size_t i, double x1, double e0, double e1, std::
       }
       f_c = std::clamp(f_c, f_lo, 1.0);
       const double t_c = ta + f_c * (tb - ta);
-      emit(t_c, polarity, input_static && drift_per_step > 0.0 ? EventLabel::kLeak : EventLabel::kSignal);
+      emit(t_c, polarity, input_static && drift_step > 0.0 ? EventLabel::kLeak : EventLabel::kSignal);
       ref_a += polarity > 0 ? p.threshold_on : -p.threshold_off;
       if (o.reset_noise_sigma > 0.0) ref_a += rng.normal(0.0, o.reset_noise_sigma);
       if (o.refractory_s > 0.0) {
@@ -166,10 +199,16 @@ void DvsEmulator::simulatePixel(size_t i, double x1, double e0, double e1, std::
       }
       f_lo = f_c;
     }
-    p.ref = ref_a - drift_per_step;
+    p.ref = ref_a - drift_step;
     p.y = yb;
+    k += m;
   }
   p.x = x1;
+  p.ref_t_ns = t1_ns;
+  // A photoreceptor within 1e-9 log units of its input is at rest: the difference is far below
+  // anything a threshold can resolve, and resting lets unchanged frames skip the pixel.
+  if (!p.reset_pending && std::abs(p.y - p.x) < 1e-9) p.y = p.x;
+  p.settled = !p.reset_pending && p.y == p.x;
 
   // Shot noise: a Poisson process whose rate depends on illuminance (several events per interval
   // allowed), drawn by thinning a process at the dark rate; hot pixels fire at their own rate.
@@ -187,6 +226,21 @@ void DvsEmulator::simulatePixel(size_t i, double x1, double e0, double e1, std::
     if (p.next_hot_ns > t0_ns) emit(static_cast<double>(p.next_hot_ns), 1, EventLabel::kHot);
     p.next_hot_ns += std::max<std::int64_t>(1, std::llround(draw.exponential(o.hot_pixel_rate_hz) * 1e9));
   }
+  if (p.settled) {
+    // The earliest instant anything can happen on an unchanged input: the leak reaching the ON
+    // threshold, or the next scheduled noise event (both strictly after t1).
+    std::int64_t wake = std::numeric_limits<std::int64_t>::max();
+    if (rate_max > 0.0) wake = std::min(wake, p.next_shot_ns);
+    if (p.hot && o.hot_pixel_rate_hz > 0.0) wake = std::min(wake, p.next_hot_ns);
+    const double drift_rate = p.threshold_on * p.leak_rate_hz;  // per second
+    if (drift_rate > 0.0) {
+      const double to_threshold_s = (p.threshold_on - (p.y - p.ref)) / drift_rate;
+      // Woken a little early (1 µs) so rounding can never skip past the crossing.
+      const double leak_ns = static_cast<double>(t1_ns) + std::max(0.0, to_threshold_s * 1e9 - 1e3);
+      if (leak_ns < 9e18) wake = std::min(wake, static_cast<std::int64_t>(leak_ns));
+    }
+    p.wake_ns = wake;
+  }
 }
 
 void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
@@ -203,6 +257,7 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
       const double shot_rate = shotNoiseRateHz(0.0, options_);
       p.next_shot_ns = shot_rate > 0.0 ? t_ns + std::max<std::int64_t>(1, std::llround(rng.exponential(shot_rate) * 1e9)) : t_ns;
       p.next_hot_ns = options_.hot_pixel_rate_hz > 0.0 ? t_ns + std::max<std::int64_t>(1, std::llround(rng.exponential(options_.hot_pixel_rate_hz) * 1e9)) : t_ns;
+      p.ref_t_ns = t_ns;
     }
     last_frame_ = lux;
     last_t_ns_ = t_ns;
@@ -211,14 +266,18 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
   }
   if (t_ns <= last_t_ns_) throw InputError(fmt::format("frame time {} ns is not after the previous frame's {} ns", t_ns, last_t_ns_));
   const int rows = options_.height;
-  std::vector<std::vector<Event>> per_row(static_cast<size_t>(rows));
+  row_events_.resize(static_cast<size_t>(rows));
   auto work = [&](const tbb::blocked_range<int>& r) {
-    for (int y = r.begin(); y < r.end(); ++y)
+    for (int y = r.begin(); y < r.end(); ++y) {
+      auto& out = row_events_[static_cast<size_t>(y)];
+      out.clear();
       for (int x = 0; x < options_.width; ++x) {
         const size_t i = index(x, y);
-        simulatePixel(i, photoreceptorLog(static_cast<double>(lux[i]), options_.dark_illuminance_lux), last_frame_[i], lux[i], last_t_ns_, t_ns,
-                      per_row[static_cast<size_t>(y)]);
+        const Pixel& p = pixels_[i];
+        if (p.settled && lux[i] == last_frame_[i] && t_ns < p.wake_ns) continue;  // nothing can happen
+        simulatePixel(i, photoreceptorLog(static_cast<double>(lux[i]), options_.dark_illuminance_lux), last_frame_[i], lux[i], last_t_ns_, t_ns, out);
       }
+    }
   };
   if (options_.threads > 0) {
     tbb::task_arena arena(options_.threads);
@@ -227,7 +286,7 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
     tbb::parallel_for(tbb::blocked_range<int>(0, rows, 4), work);
   }
   const size_t first_new = pending_.size();
-  for (auto& row : per_row) pending_.insert(pending_.end(), row.begin(), row.end());
+  for (auto& row : row_events_) pending_.insert(pending_.end(), row.begin(), row.end());
   std::sort(pending_.begin() + static_cast<std::ptrdiff_t>(first_new), pending_.end(), eventBefore);
   std::inplace_merge(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(first_new), pending_.end(), eventBefore);
   last_frame_ = lux;

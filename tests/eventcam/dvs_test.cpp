@@ -111,6 +111,31 @@ TEST(Dvs, LeakAndShotRatesOnALongStaticSequenceMatchTheConfiguredHz) {
   EXPECT_EQ(count[EventLabel::kSignal], 0.0);
 }
 
+TEST(Dvs, NoiseOnAStaticInputDoesNotDependOnTheFrameRate) {
+  // Settled pixels on an unchanged input are skipped until their next leak crossing or scheduled
+  // noise event; feeding the same 2 s at 1 kHz or at 10 Hz must give the same events.
+  DvsOptions o = noiseless(30, 20);
+  o.leak_rate_hz = 3.0;
+  o.shot_noise_rate_hz = 2.0;
+  o.hot_pixel_fraction = 0.02;
+  o.hot_pixel_rate_hz = 50.0;
+  o.refractory_s = 1e-3;
+  auto run = [&](std::int64_t step_ns) {
+    DvsEmulator dvs(o);
+    for (std::int64_t t = 0; t <= 2 * kSecond; t += step_ns) dvs.addFrame(uniform(o, 300.0), t);
+    return dvs.takeEvents();
+  };
+  const EventStream fine = run(1'000'000), coarse = run(100'000'000);
+  ASSERT_GT(fine.size(), 1000u);
+  ASSERT_EQ(fine.size(), coarse.size());
+  for (size_t i = 0; i < fine.size(); ++i) {
+    EXPECT_NEAR(static_cast<double>(fine[i].t_ns), static_cast<double>(coarse[i].t_ns), 2.0) << i;
+    EXPECT_EQ(fine[i].x, coarse[i].x);
+    EXPECT_EQ(fine[i].y, coarse[i].y);
+    EXPECT_EQ(fine[i].label, coarse[i].label);
+  }
+}
+
 TEST(Dvs, StaticNoiselessSceneGivesNoEvents) {
   DvsOptions o = noiseless(40, 30);
   o.lowpass = true;

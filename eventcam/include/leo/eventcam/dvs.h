@@ -69,17 +69,25 @@ class DvsEmulator {
     // quiet pixel costs no random draw per frame and the noise does not depend on frame timing.
     std::int64_t next_shot_ns = 0, next_hot_ns = 0;
     std::uint64_t shot_draws = 0, hot_draws = 0;
+    // The leak drifts the reference continuously; `ref` holds its value at ref_t_ns and is brought
+    // forward when the pixel is next simulated. A settled pixel (photoreceptor at its input, not
+    // refractory) on an unchanged input does nothing until wake_ns (its next leak crossing or
+    // scheduled noise event), so it is skipped without a single transcendental call.
+    std::int64_t ref_t_ns = 0, wake_ns = 0;
+    bool settled = false;
   };
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width) + static_cast<std::size_t>(x); }
   void simulatePixel(std::size_t i, double x1, double e0, double e1, std::int64_t t0_ns, std::int64_t t1_ns, std::vector<Event>& out);
 
   DvsOptions options_;
+  double log_reference_ = 0.0, fast_tau_s_ = 0.0;  // log E_ref; τ at the maximum cutoff
   std::vector<Pixel> pixels_;
   std::vector<float> last_frame_;
   std::int64_t last_t_ns_ = 0;
   std::uint64_t interval_ = 0;
   bool initialised_ = false;
   EventStream pending_;
+  std::vector<std::vector<Event>> row_events_;  // per row, reused between frames
 };
 
 }  // namespace leo::eventcam
