@@ -15,6 +15,7 @@ add_library(leo_sim
   src/ring_truth.cpp
   src/run.cpp
   src/run_manifest.cpp
+  src/time_series_plot.cpp
   src/trajectory_spec.cpp
   src/ur5e.cpp
 )

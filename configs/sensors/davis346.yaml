@@ -11,6 +11,7 @@ sensor:
     reset_noise_sigma: 0.0
     refractory_s: 0.0005           # v2e default 0.5 ms
     lowpass: true
+    lowpass_order: 1               # 2: two equal stages in cascade (a slower, smoother photoreceptor)
     cutoff_hz: 300                 # v2e CLI default at full intensity
     min_cutoff_hz: 1.0
     reference_illuminance_lux: 1000   # assumption: sensor-plane lux at which the photoreceptor is fastest
@@ -24,3 +25,23 @@ sensor:
     latency_s: 0.0                 # the DAVIS's ≈20 µs is available; 0 keeps ground truth aligned
     jitter_s: 0.0
     max_step_fraction: 0.2
+  aps:
+    enabled: true
+    colour: true                   # the DAVIS 346 colour's RGB frames; false: mono (luminance)
+    exposure_s: 0.0005             # set for the Earthshine-lit mock-up; the sun and its glints clip
+    frame_rate_hz: 20
+    sub_frames_per_exposure: 4     # rendered instants per exposure, for motion blur
+    pixel_pitch_m: 18.5e-6         # iniVation DAVIS346 user guide
+    fill_factor: 0.22              # assumption: DAVIS pixels share their area with the DVS circuit
+    quantum_efficiency: 0.3        # assumption, photometric approximation (555 nm)
+    filter_r: 0.8                  # assumption: colour filter transmissions
+    filter_g: 0.9
+    filter_b: 0.7
+    full_well_e: 20000             # assumption
+    conversion_gain_dn_per_e: 0.05 # full well at 1016 DN with the black level: the well clips first
+    black_level_dn: 16
+    read_noise_e: 32               # full well / read noise = 56 dB (libcaer davis_common.h)
+    dark_current_e_per_s: 50       # assumption
+    prnu_sigma: 0.01
+    dsnu_e_per_s: 10
+    adc_bits: 10                   # libcaer davis_common.h

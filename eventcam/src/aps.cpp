@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
+#include "leo/core/binary_state.h"
 #include "leo/core/error.h"
 #include "leo/core/rng.h"
 
@@ -39,6 +41,8 @@ void ApsOptions::check() const {
   if (!(read_noise_e >= 0.0)) throw OptionError("read_noise_e", "a number >= 0", num(read_noise_e));
   if (!(dark_current_e_per_s >= 0.0)) throw OptionError("dark_current_e_per_s", "a number >= 0", num(dark_current_e_per_s));
   if (!(prnu_sigma >= 0.0 && prnu_sigma < 0.5)) throw OptionError("prnu_sigma", "a number in [0, 0.5)", num(prnu_sigma));
+  if (sub_frames_per_exposure < 1 || sub_frames_per_exposure > 1000)
+    throw OptionError("sub_frames_per_exposure", "an integer in 1..1000", std::to_string(sub_frames_per_exposure));
   if (!(dsnu_e_per_s >= 0.0)) throw OptionError("dsnu_e_per_s", "a number >= 0", num(dsnu_e_per_s));
 }
 
@@ -151,6 +155,78 @@ ApsFrame ApsSensor::readOut(const std::vector<float>& mean_lux, std::int64_t t_s
     }
   });
   return f;
+}
+
+ApsRecorder::ApsRecorder(const ApsOptions& options, std::int64_t first_exposure_ns) : sensor_(options), first_ns_(first_exposure_ns) {}
+
+std::int64_t ApsRecorder::exposureStartNs(std::uint64_t k) const {
+  return first_ns_ + std::llround(static_cast<double>(k) * 1e9 / sensor_.options().frame_rate_hz);
+}
+
+std::vector<std::int64_t> ApsRecorder::subFrameTimes(std::int64_t from_ns, std::int64_t to_ns) const {
+  std::vector<std::int64_t> times;
+  const int n = sensor_.options().sub_frames_per_exposure;
+  for (std::uint64_t k = 0;; ++k) {
+    const std::int64_t a = exposureStartNs(k), b = exposureEndNs(k);
+    if (a > to_ns) break;
+    for (int j = 0; j <= n; ++j) {
+      const std::int64_t t = a + (b - a) * j / n;
+      if (t >= from_ns && t <= to_ns) times.push_back(t);
+    }
+  }
+  return times;
+}
+
+void ApsRecorder::addSubFrame(const std::vector<float>& lux, std::int64_t t_ns) {
+  if (have_last_ && t_ns <= last_t_ns_) throw InputError(fmt::format("APS sub-frame time {} ns is not after the previous one's {} ns", t_ns, last_t_ns_));
+  for (;;) {
+    if (!open_) {
+      const std::int64_t start = exposureStartNs(next_);
+      if (t_ns < start) break;  // before the next exposure: nothing to integrate yet
+      open_ = std::make_unique<ExposureIntegrator>(start, exposureEndNs(next_), lux.size());
+      // The exposure opens between the previous sub-frame and this one: the previous one bounds
+      // its start (a stream that begins after an exposure's start cannot read that exposure out).
+      if (have_last_) open_->add(last_, last_t_ns_);
+    }
+    open_->add(lux, t_ns);
+    if (!open_->complete()) break;
+    done_.push_back(sensor_.readOut(open_->meanLux(), open_->startNs(), next_));
+    open_.reset();
+    ++next_;
+  }
+  last_ = lux;
+  last_t_ns_ = t_ns;
+  have_last_ = true;
+}
+
+void ApsRecorder::writeState(std::ostream& out) const {
+  if (open_ || !done_.empty()) throw std::logic_error("ApsRecorder::writeState inside an exposure or with frames not yet taken");
+  StateWriter w(out);
+  w.tag("LEOAPS01");
+  w.value(first_ns_);
+  w.value(next_);
+  w.value(have_last_);
+  w.value(last_t_ns_);
+  w.value<std::uint64_t>(last_.size());
+  w.vector(last_);
+}
+
+void ApsRecorder::readState(std::istream& in, const std::string& what) {
+  StateReader r(in, what);
+  r.tag("LEOAPS01");
+  if (r.value<std::int64_t>() != first_ns_) r.fail("the first exposure differs");
+  next_ = r.value<std::uint64_t>();
+  have_last_ = r.value<bool>();
+  last_t_ns_ = r.value<std::int64_t>();
+  last_ = r.vector<float>(r.value<std::uint64_t>());
+  open_.reset();
+  done_.clear();
+}
+
+std::vector<ApsFrame> ApsRecorder::takeFrames() {
+  std::vector<ApsFrame> out;
+  out.swap(done_);
+  return out;
 }
 
 }  // namespace leo::eventcam

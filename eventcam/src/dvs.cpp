@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
+#include "leo/core/binary_state.h"
 #include "leo/core/error.h"
 #include "leo/core/rng.h"
 
@@ -32,6 +34,7 @@ void DvsOptions::check() const {
   if (!(threshold_sigma >= 0.0)) throw OptionError("threshold_sigma", "a number >= 0", num(threshold_sigma));
   if (!(reset_noise_sigma >= 0.0)) throw OptionError("reset_noise_sigma", "a number >= 0", num(reset_noise_sigma));
   if (!(refractory_s >= 0.0)) throw OptionError("refractory_s", "a number >= 0", num(refractory_s));
+  if (lowpass_order != 1 && lowpass_order != 2) throw OptionError("lowpass_order", "1 or 2", std::to_string(lowpass_order));
   if (!(cutoff_hz > 0.0)) throw OptionError("cutoff_hz", "a number > 0", num(cutoff_hz));
   if (!(min_cutoff_hz > 0.0 && min_cutoff_hz <= cutoff_hz)) throw OptionError("min_cutoff_hz", "a number in (0, cutoff_hz]", num(min_cutoff_hz));
   if (!(reference_illuminance_lux > 0.0)) throw OptionError("reference_illuminance_lux", "a number > 0", num(reference_illuminance_lux));
@@ -95,19 +98,20 @@ void DvsEmulator::simulatePixel(size_t i, double x1, double e0, double e1, std::
   };
 
   if (p.dead) {
-    p.x = p.y = p.ref = x1;
+    p.x = p.y = p.y1 = p.ref = x1;
     p.ref_t_ns = t1_ns;
     return;
   }
   // The leak's drift since the reference was last brought forward (skipped frames).
   p.ref -= p.threshold_on * p.leak_rate_hz * static_cast<double>(t0_ns - p.ref_t_ns) * 1e-9;
   const double x0 = p.x;
+  const bool second_order = o.lowpass && o.lowpass_order == 2;
   const double th_min = std::min(p.threshold_on, p.threshold_off);
   // Sub-steps: neither the input nor the low-pass output moves by more than max_step_fraction of a
   // threshold in one step. The gap |x - y| never exceeds G = |x0 - y0| + |x1 - x0| during the frame,
   // so y moves by at most G · min(1, h / τ_min), τ_min from the brightest end of the frame: a dim
   // pixel slowly settling after a glint needs a few steps per frame, not G / step.
-  const double gap = std::abs(x0 - p.y) + std::abs(x1 - x0);
+  const double gap = std::abs(x0 - p.y) + (second_order ? std::abs(x0 - p.y1) : 0.0) + std::abs(x1 - x0);
   const double y_travel = o.lowpass ? gap * std::min(1.0, h_total * 2.0 * M_PI * lowpassCutoffHz(std::max(e0, e1), o)) : 0.0;
   const double travel = std::max(std::abs(x1 - x0), y_travel);
   int steps = static_cast<int>(std::clamp(std::ceil(travel / (o.max_step_fraction * th_min)), 1.0, 1e6));
@@ -142,7 +146,7 @@ void DvsEmulator::simulatePixel(size_t i, double x1, double e0, double e1, std::
     const double h = (tb - ta) * 1e-9;
     const double ya = p.y;
     double yb = xb;
-    if (o.lowpass && !(xa == xb && ya == xa)) {  // a settled photoreceptor on a static input stays put
+    if (o.lowpass && !(xa == xb && ya == xa && p.y1 == xa)) {  // a settled photoreceptor on a static input stays put
       // Exact solution of τ y' = x - y for x linear over the step, τ from the linear illuminance
       // at the step's middle.
       // Above the reference illuminance the cutoff is at its maximum and, steps being equal, so is
@@ -158,7 +162,15 @@ void DvsEmulator::simulatePixel(size_t i, double x1, double e0, double e1, std::
         decay = std::exp(-h / tau);
       }
       const double slope = (xb - xa) / h;
-      yb = xb - slope * tau + (ya - xa + slope * tau) * decay;
+      if (!second_order) {
+        yb = xb - slope * tau + (ya - xa + slope * tau) * decay;
+      } else {
+        // Two equal stages in cascade: the first as above; the second driven by it, whose
+        // exponential term is resonant and brings the (h / τ) e^(-h/τ) term.
+        const double c1 = p.y1 - xa + slope * tau;
+        p.y1 = xb - slope * tau + c1 * decay;
+        yb = xb - 2.0 * slope * tau + (c1 * h / tau + (ya - xa + 2.0 * slope * tau)) * decay;
+      }
     }
     // d(f) = y(f) - ref(f), linear over the step; leak drifts the reference down (towards ON).
     double ref_a = p.ref;
@@ -207,7 +219,8 @@ void DvsEmulator::simulatePixel(size_t i, double x1, double e0, double e1, std::
   p.ref_t_ns = t1_ns;
   // A photoreceptor within 1e-9 log units of its input is at rest: the difference is far below
   // anything a threshold can resolve, and resting lets unchanged frames skip the pixel.
-  if (!p.reset_pending && std::abs(p.y - p.x) < 1e-9) p.y = p.x;
+  if (!second_order) p.y1 = p.y;
+  if (!p.reset_pending && std::abs(p.y - p.x) < 1e-9 && std::abs(p.y1 - p.x) < 1e-9) p.y = p.y1 = p.x;
   p.settled = !p.reset_pending && p.y == p.x;
 
   // Shot noise: a Poisson process whose rate depends on illuminance (several events per interval
@@ -249,7 +262,7 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
   if (!initialised_) {
     for (size_t i = 0; i < pixels_.size(); ++i) {
       Pixel& p = pixels_[i];
-      p.x = p.y = photoreceptorLog(static_cast<double>(lux[i]), options_.dark_illuminance_lux);
+      p.x = p.y = p.y1 = photoreceptorLog(static_cast<double>(lux[i]), options_.dark_illuminance_lux);
       // A random initial leak phase: the reference sits anywhere in the leak cycle.
       RandomSequence rng(options_.seed, RngStream::kDvsPixelParams, i, 1);
       p.ref = p.leak_rate_hz > 0.0 ? p.y - rng.uniform() * p.threshold_on : p.y;
@@ -292,6 +305,28 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
   last_frame_ = lux;
   last_t_ns_ = t_ns;
   ++interval_;
+}
+
+void DvsEmulator::writeState(std::ostream& out) const {
+  if (!pending_.empty()) throw std::logic_error("DvsEmulator::writeState with events not yet taken");
+  StateWriter w(out);
+  w.tag("LEODVS01");
+  w.value(initialised_);
+  w.value(last_t_ns_);
+  w.value(interval_);
+  w.vector(last_frame_);
+  w.vector(pixels_);
+}
+
+void DvsEmulator::readState(std::istream& in, const std::string& what) {
+  StateReader r(in, what);
+  r.tag("LEODVS01");
+  initialised_ = r.value<bool>();
+  last_t_ns_ = r.value<std::int64_t>();
+  interval_ = r.value<std::uint64_t>();
+  last_frame_ = r.vector<float>(initialised_ ? pixels_.size() : 0);
+  pixels_ = r.vector<Pixel>(pixels_.size());
+  pending_.clear();
 }
 
 EventStream DvsEmulator::takeEvents() {

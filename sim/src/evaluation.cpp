@@ -88,31 +88,20 @@ nlohmann::json Evaluation::json() const {
           {"normal_error_deg", normal_deg.json()}};
 }
 
-void plotCentreErrors(const std::filesystem::path& png, const Evaluation& ev) {
-  constexpr int W = 720, H = 360, L = 60, R = 20, T = 30, B = 50;
-  cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
-  double t0 = ev.windows.empty() ? 0.0 : ev.windows.front().t_mid_s, t1 = ev.windows.empty() ? 1.0 : ev.windows.back().t_mid_s;
-  if (t1 <= t0) t1 = t0 + 1.0;
-  double ymax = 1.0;
-  for (const auto& w : ev.windows) ymax = std::max({ymax, w.centre_error_px * 1.1, w.ellipse_centre_error_px * 1.1});
-  auto px = [&](double t, double e) {
-    return cv::Point(L + static_cast<int>((t - t0) / (t1 - t0) * (W - L - R)), H - B - static_cast<int>(e / ymax * (H - T - B)));
-  };
-  cv::rectangle(img, {L, T}, {W - R, H - B}, cv::Scalar(0, 0, 0));
-  for (int k = 0; k <= 4; ++k) {
-    const double e = ymax * k / 4;
-    cv::putText(img, fmt::format("{:.1f}", e), {5, px(t0, e).y + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0));
-  }
-  cv::putText(img, fmt::format("{:.2f} s", t0), {L - 10, H - B + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0));
-  cv::putText(img, fmt::format("{:.2f} s", t1), {W - R - 50, H - B + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0));
-  cv::putText(img, "centre error (px) per event window: blue = projected ring centre, orange = ellipse centre, red = missed", {L, 18},
-              cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0));
+PlotPanel centreErrorPanel(const Evaluation& ev) {
+  PlotPanel p{"centre error per event window", "px", {}, 0.0, -1.0};
+  PlotSeries ring{"projected ring centre", cv::Scalar(200, 80, 0), PlotSeries::Style::kDots, {}};
+  PlotSeries ellipse{"ellipse centre", cv::Scalar(0, 140, 255), PlotSeries::Style::kDots, {}};
+  PlotSeries missed{"missed (ring visible)", cv::Scalar(0, 0, 220), PlotSeries::Style::kCrosses, {}};
   for (const auto& w : ev.windows) {
-    if (w.visible && !w.found) cv::drawMarker(img, px(w.t_mid_s, 0.0), cv::Scalar(0, 0, 220), cv::MARKER_TILTED_CROSS, 8);
-    if (w.centre_error_px >= 0) cv::circle(img, px(w.t_mid_s, w.centre_error_px), 3, cv::Scalar(200, 80, 0), cv::FILLED);
-    if (w.ellipse_centre_error_px >= 0) cv::circle(img, px(w.t_mid_s, w.ellipse_centre_error_px), 2, cv::Scalar(0, 140, 255), cv::FILLED);
+    if (w.visible && !w.found) missed.points.emplace_back(w.t_mid_s, 0.0);
+    if (w.centre_error_px >= 0) ring.points.emplace_back(w.t_mid_s, w.centre_error_px);
+    if (w.ellipse_centre_error_px >= 0) ellipse.points.emplace_back(w.t_mid_s, w.ellipse_centre_error_px);
   }
-  writePngAtomically(png, img);
+  p.series = {ring, ellipse, missed};
+  return p;
 }
+
+void plotCentreErrors(const std::filesystem::path& png, const Evaluation& ev) { writeTimeSeriesPlot(png, {centreErrorPanel(ev)}); }
 
 }  // namespace leo::sim

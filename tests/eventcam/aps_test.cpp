@@ -153,3 +153,39 @@ TEST(ApsFiles, PngAndExrRoundTrip) {
 
 }  // namespace
 }  // namespace leo::eventcam
+
+namespace leo::eventcam {
+namespace {
+
+TEST(ApsRecorder, ReadsOutEachExposureOnceItsEndHasArrived) {
+  ApsOptions o = quietMono();
+  o.frame_rate_hz = 100.0;
+  o.exposure_s = 2e-3;
+  o.sub_frames_per_exposure = 2;
+  ApsRecorder rec(o, 5'000'000);
+  const auto times = rec.subFrameTimes(0, 30'000'000);
+  // Exposures at 5, 15, 25 ms, each sampled at start, middle and end.
+  EXPECT_EQ(times, (std::vector<std::int64_t>{5'000'000, 6'000'000, 7'000'000, 15'000'000, 16'000'000, 17'000'000, 25'000'000, 26'000'000, 27'000'000}));
+  const size_t n = static_cast<size_t>(o.width * o.height);
+  // A brightness ramp sampled every 4 ms (not aligned with the exposures): each exposure reads the
+  // ramp's mean over its own 2 ms.
+  const double lux_per_s = luxFor(10000.0, o) / 0.03;
+  std::vector<ApsFrame> frames;
+  for (std::int64_t t = 0; t <= 32'000'000; t += 4'000'000) {
+    rec.addSubFrame(std::vector<float>(n, static_cast<float>(lux_per_s * static_cast<double>(t) * 1e-9)), t);
+    for (auto& f : rec.takeFrames()) frames.push_back(std::move(f));
+  }
+  ASSERT_EQ(frames.size(), 3u);
+  for (size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(frames[k].t_start_ns, 5'000'000 + static_cast<std::int64_t>(k) * 10'000'000);
+    EXPECT_EQ(frames[k].t_end_ns, frames[k].t_start_ns + 2'000'000);
+    double mean = 0;
+    for (auto d : frames[k].dn) mean += d;
+    mean /= static_cast<double>(n);
+    const double expected_e = 10000.0 * (static_cast<double>(frames[k].t_start_ns) * 1e-9 + 1e-3) / 0.03;
+    EXPECT_NEAR(mean, o.black_level_dn + o.conversion_gain_dn_per_e * expected_e, 0.5) << k;
+  }
+}
+
+}  // namespace
+}  // namespace leo::eventcam

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <map>
+#include <sstream>
 
 #include "leo/core/error.h"
 #include "leo/core/rng.h"
@@ -68,6 +69,28 @@ TEST(Dvs, LowpassStepResponseHasTheConfiguredTimeConstantAtTwoIlluminances) {
   DvsOptions o;
   EXPECT_NEAR(1.0 / (2 * M_PI * lowpassCutoffHz(5000.0, o)), 1.0 / (2 * M_PI * 300.0), 1e-12);
   EXPECT_NEAR(lowpassCutoffHz(100.0, o), 30.0, 1e-12);  // linear in illuminance below the reference
+}
+
+TEST(Dvs, SecondOrderLowpassFollowsTheCascadeStepResponse) {
+  // Two equal stages: a unit step reaches 1 - (1 + t/τ) e^(-t/τ); frames at several times, each
+  // a separate exact update, must land on the curve.
+  const double e = 2000.0;
+  DvsOptions o = noiseless(1, 1);
+  o.lowpass = true;
+  o.lowpass_order = 2;
+  o.threshold_on = o.threshold_off = 100.0;
+  DvsEmulator dvs(o);
+  const double tau = 1.0 / (2.0 * M_PI * lowpassCutoffHz(e, o)), step = 0.01;
+  dvs.addFrame(uniform(o, e), 0);
+  dvs.addFrame(uniform(o, e * std::exp(step)), 10);
+  for (double k : {0.5, 1.0, 2.0, 4.0}) {
+    const std::int64_t t = 10 + static_cast<std::int64_t>(k * tau * 1e9);
+    dvs.addFrame(uniform(o, e * std::exp(step)), t);
+    const double s = static_cast<double>(t - 10) * 1e-9 / tau;
+    EXPECT_NEAR((dvs.filteredLog(0, 0) - std::log(e)) / step, 1.0 - (1.0 + s) * std::exp(-s), 0.003) << k;
+  }
+  o.lowpass_order = 3;
+  EXPECT_THROW(o.check(), OptionError);
 }
 
 TEST(Dvs, NoTwoEventsOfAPixelCloserThanTheRefractoryPeriod) {
@@ -134,6 +157,38 @@ TEST(Dvs, NoiseOnAStaticInputDoesNotDependOnTheFrameRate) {
     EXPECT_EQ(fine[i].y, coarse[i].y);
     EXPECT_EQ(fine[i].label, coarse[i].label);
   }
+}
+
+TEST(Dvs, ResumingFromASavedStateGivesTheSameEvents) {
+  DvsOptions o = noiseless(20, 10);
+  o.lowpass = true;
+  o.leak_rate_hz = 2.0;
+  o.shot_noise_rate_hz = 1.0;
+  o.refractory_s = 1e-3;
+  o.reset_noise_sigma = 0.01;
+  auto frame = [&](int k) {
+    std::vector<float> f = uniform(o, 1.0);
+    for (size_t i = 0; i < f.size(); ++i) f[i] = static_cast<float>(100.0 * (1.5 + std::sin(0.3 * static_cast<double>(i) + 0.7 * k)));
+    return f;
+  };
+  DvsEmulator whole(o), first(o), second(o);
+  EventStream a, b;
+  for (int k = 0; k < 20; ++k) {
+    whole.addFrame(frame(k), k * 5'000'000);
+    if (k < 10) first.addFrame(frame(k), k * 5'000'000);
+  }
+  a = whole.takeEvents();
+  b = first.takeEvents();
+  std::stringstream state;
+  first.writeState(state);
+  second.readState(state, "state");
+  for (int k = 10; k < 20; ++k) second.addFrame(frame(k), k * 5'000'000);
+  const EventStream rest = second.takeEvents();
+  b.insert(b.end(), rest.begin(), rest.end());
+  ASSERT_GT(a.size(), 100u);
+  EXPECT_TRUE(a == b);
+  std::stringstream junk("not a state");
+  EXPECT_THROW(second.readState(junk, "junk"), InputError);
 }
 
 TEST(Dvs, StaticNoiselessSceneGivesNoEvents) {

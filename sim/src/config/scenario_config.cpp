@@ -285,6 +285,7 @@ eventcam::DvsOptions readDvs(ConfigReader r, const render::CameraIntrinsics& cam
   d.reset_noise_sigma = r.number("reset_noise_sigma", d.reset_noise_sigma);
   d.refractory_s = r.number("refractory_s", d.refractory_s);
   d.lowpass = r.boolean("lowpass", d.lowpass);
+  d.lowpass_order = r.integer("lowpass_order", d.lowpass_order);
   d.cutoff_hz = r.number("cutoff_hz", d.cutoff_hz);
   d.min_cutoff_hz = r.number("min_cutoff_hz", d.min_cutoff_hz);
   d.reference_illuminance_lux = r.number("reference_illuminance_lux", d.reference_illuminance_lux);
@@ -300,6 +301,32 @@ eventcam::DvsOptions readDvs(ConfigReader r, const render::CameraIntrinsics& cam
   d.max_step_fraction = r.number("max_step_fraction", d.max_step_fraction);
   r.check(d);
   return d;
+}
+
+eventcam::ApsOptions readAps(ConfigReader r, const render::CameraIntrinsics& camera, std::uint64_t seed) {
+  eventcam::ApsOptions a;
+  a.width = camera.width_px, a.height = camera.height_px;
+  a.seed = seed;
+  a.colour = r.boolean("colour", a.colour);
+  a.exposure_s = r.number("exposure_s", a.exposure_s);
+  a.frame_rate_hz = r.number("frame_rate_hz", a.frame_rate_hz);
+  a.sub_frames_per_exposure = r.integer("sub_frames_per_exposure", a.sub_frames_per_exposure);
+  a.pixel_pitch_m = r.number("pixel_pitch_m", a.pixel_pitch_m);
+  a.fill_factor = r.number("fill_factor", a.fill_factor);
+  a.quantum_efficiency = r.number("quantum_efficiency", a.quantum_efficiency);
+  a.filter_r = r.number("filter_r", a.filter_r);
+  a.filter_g = r.number("filter_g", a.filter_g);
+  a.filter_b = r.number("filter_b", a.filter_b);
+  a.full_well_e = r.number("full_well_e", a.full_well_e);
+  a.conversion_gain_dn_per_e = r.number("conversion_gain_dn_per_e", a.conversion_gain_dn_per_e);
+  a.black_level_dn = r.number("black_level_dn", a.black_level_dn);
+  a.read_noise_e = r.number("read_noise_e", a.read_noise_e);
+  a.dark_current_e_per_s = r.number("dark_current_e_per_s", a.dark_current_e_per_s);
+  a.prnu_sigma = r.number("prnu_sigma", a.prnu_sigma);
+  a.dsnu_e_per_s = r.number("dsnu_e_per_s", a.dsnu_e_per_s);
+  a.adc_bits = r.integer("adc_bits", a.adc_bits);
+  r.check(a);
+  return a;
 }
 
 eventcam::OpticsOptions readOptics(ConfigReader r, const render::CameraIntrinsics& camera) {
@@ -354,6 +381,11 @@ Scenario loadScenario(const std::filesystem::path& file) {
   ConfigReader sensor = root.section("sensor");
   s.optics = readOptics(sensor.section("optics"), s.bench.camera);
   s.dvs = readDvs(sensor.section("dvs"), s.bench.camera, s.seed);
+  {
+    ConfigReader aps = sensor.section("aps");
+    s.aps_enabled = aps.boolean("enabled", s.aps_enabled);
+    s.aps = readAps(aps, s.bench.camera, s.seed);
+  }
   {
     ConfigReader det = root.section("detect");
     detect::DetectionOptions& d = s.detection;

@@ -9,7 +9,12 @@
 // is a white of 1 cd/m²), and a lux at the sensor is converted to photons as if all light were at
 // 555 nm: 1 lx = 1/683 W/m², i.e. 4.09e15 photons/(s·m²). Per-channel quantum efficiencies absorb the
 // spectral mismatch; good enough for "where does the frame saturate", not for colour science.
+#include <cmath>
 #include <cstdint>
+#include <istream>
+#include <ostream>
+#include <string>
+#include <memory>
 #include <vector>
 
 namespace leo::eventcam {
@@ -32,6 +37,7 @@ struct ApsOptions {
   double prnu_sigma = 0.01;         // gain mismatch, relative
   double dsnu_e_per_s = 10.0;       // dark-current mismatch, σ
   int adc_bits = 10;
+  int sub_frames_per_exposure = 4;  // rendered instants inside one exposure (motion blur)
   std::uint64_t seed = 1;
   void check() const;
   int channels() const { return colour ? 3 : 1; }
@@ -89,6 +95,39 @@ class ApsSensor {
   ApsOptions options_;
   std::vector<float> gain_;         // per pixel, 1 + PRNU
   std::vector<float> dark_e_per_s_; // per pixel, dark current + DSNU
+};
+
+}  // namespace leo::eventcam
+
+namespace leo::eventcam {
+
+// Global-shutter frames at a fixed rate from a time-ordered stream of sub-frames: exposure k covers
+// [first_ns + k / frame_rate_hz, + exposure_s]. Every sub-frame is offered; an exposure is read out
+// as soon as a sub-frame at or after its end arrives.
+class ApsRecorder {
+ public:
+  ApsRecorder(const ApsOptions& options, std::int64_t first_exposure_ns);
+  void addSubFrame(const std::vector<float>& lux, std::int64_t t_ns);
+  std::vector<ApsFrame> takeFrames();
+  // The sub-frame times exposures in [from_ns, to_ns] need: each start and end, and
+  // sub_frames_per_exposure - 1 evenly between (so motion blurs), sorted.
+  std::vector<std::int64_t> subFrameTimes(std::int64_t from_ns, std::int64_t to_ns) const;
+  std::int64_t exposureStartNs(std::uint64_t k) const;
+  std::int64_t exposureEndNs(std::uint64_t k) const { return exposureStartNs(k) + std::llround(sensor_.options().exposure_s * 1e9); }
+  std::uint64_t nextFrameIndex() const { return next_; }
+  // For resuming between exposures (no exposure open, every frame taken).
+  void writeState(std::ostream& out) const;
+  void readState(std::istream& in, const std::string& what);
+
+ private:
+  ApsSensor sensor_;
+  std::int64_t first_ns_;
+  std::uint64_t next_ = 0;  // the exposure being (or next to be) integrated
+  std::unique_ptr<ExposureIntegrator> open_;
+  std::vector<float> last_;
+  std::int64_t last_t_ns_ = 0;
+  bool have_last_ = false;
+  std::vector<ApsFrame> done_;
 };
 
 }  // namespace leo::eventcam

@@ -1,13 +1,16 @@
 #pragma once
 // The DVS pixel array of a DAVIS 346: log photoreceptor with a linear–log transition, an optional
 // first-order low-pass whose cutoff scales with the pixel's linear illuminance (updated with the exact
-// exponential solution), per-pixel ON/OFF thresholds, refractory period, leak, shot noise, hot and
+// exponential solution; optionally two stages in cascade), per-pixel ON/OFF thresholds, refractory period, leak, shot noise, hot and
 // dead pixels, latency and jitter. Input: sensor-plane illuminance frames with timestamps. Between
 // two frames the log intensity is interpolated linearly in time and cut into sub-steps of at most
 // max_step_fraction of a threshold; every crossing gets its own interpolated timestamp (no shared
 // per-frame "pillars", v2e's fault). Deterministic for a seed whatever the thread count.
 #include <cstddef>
 #include <cstdint>
+#include <istream>
+#include <ostream>
+#include <string>
 #include <vector>
 
 #include "leo/eventcam/event.h"
@@ -21,6 +24,7 @@ struct DvsOptions {
   double reset_noise_sigma = 0.0;                  // added to the reference at each event
   double refractory_s = 0.5e-3;
   bool lowpass = true;
+  int lowpass_order = 1;                    // 2: two equal first-order stages in cascade
   double cutoff_hz = 300.0;                 // at and above reference_illuminance_lux
   double min_cutoff_hz = 1.0;               // the photoreceptor never freezes completely
   double reference_illuminance_lux = 1000.0;  // sensor-plane lux at which the cutoff saturates
@@ -50,6 +54,11 @@ class DvsEmulator {
   void addFrame(const std::vector<float>& illuminance_lux, std::int64_t t_ns);
   // The events since the last call, sorted by time (then row, column).
   EventStream takeEvents();
+  // Every pixel's state, for resuming: read back into an emulator made with the same options, the
+  // next frames give exactly the events an uninterrupted emulator would. Pending events must have
+  // been taken.
+  void writeState(std::ostream& out) const;
+  void readState(std::istream& in, const std::string& what);
 
   const DvsOptions& options() const { return options_; }
   double thresholdOn(int x, int y) const { return pixels_[index(x, y)].threshold_on; }
@@ -60,6 +69,7 @@ class DvsEmulator {
   struct Pixel {
     double x = 0.0;      // input log intensity at the last frame
     double y = 0.0;      // photoreceptor output (low-passed log)
+    double y1 = 0.0;     // first stage of a second-order low-pass (= y for first order)
     double ref = 0.0;    // memorised reference of the change detector
     double threshold_on = 0.2, threshold_off = 0.2, leak_rate_hz = 0.0;
     std::int64_t ready_ns = 0;  // end of the refractory period

@@ -9,6 +9,7 @@
 
 #include "leo/detect/pipeline.h"
 #include "leo/sim/labels_csv.h"
+#include "leo/sim/time_series_plot.h"
 
 namespace leo::sim {
 
@@ -37,7 +38,8 @@ struct Evaluation {
 
 Evaluation evaluateDetections(const std::vector<detect::WindowDetection>& detections, const std::vector<LabelRow>& labels);
 
-// Pixel error against time (the seed paper's Fig. 6), as a PNG.
+// Pixel error against time (the seed paper's Fig. 6): as a plot panel, and alone as a PNG.
+PlotPanel centreErrorPanel(const Evaluation& evaluation);
 void plotCentreErrors(const std::filesystem::path& png, const Evaluation& evaluation);
 
 }  // namespace leo::sim

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "leo/detect/pipeline.h"
+#include "leo/eventcam/aps.h"
 #include "leo/eventcam/dvs.h"
 #include "leo/eventcam/optics.h"
 #include "leo/sim/bench_geometry.h"
@@ -28,6 +29,8 @@ struct Scenario {
   MockupLook look;
   eventcam::OpticsOptions optics;  // f_number comes from the camera
   eventcam::DvsOptions dvs;        // size and seed come from the camera and the scenario
+  eventcam::ApsOptions aps;        // likewise
+  bool aps_enabled = true;
   RunOptions run;
   detect::DetectionOptions detection;          // ring radius from the bench's port
   std::optional<std::filesystem::path> model;  // the ring filter; detection runs when given
