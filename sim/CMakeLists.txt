@@ -13,7 +13,11 @@ add_library(leo_sim
   src/labels_csv.cpp
   src/png_file.cpp
   src/ring_truth.cpp
+  src/render_schedule.cpp
   src/run.cpp
+  src/run_checkpoint.cpp
+  src/run_plots.cpp
+  src/saturation_csv.cpp
   src/run_manifest.cpp
   src/time_series_plot.cpp
   src/trajectory_spec.cpp

@@ -58,6 +58,7 @@ target_link_libraries(leo_sim_tests PRIVATE leo_sim)
 
 leo_add_test_suite(leo_cli_tests
   cli/cli_test.cpp
+  cli/resume_test.cpp
 )
 add_dependencies(leo_cli_tests leosim)
 target_link_libraries(leo_cli_tests PRIVATE leo_core leo_render)

@@ -126,6 +126,7 @@ ApsFrame ApsSensor::readOut(const std::vector<float>& mean_lux, std::int64_t t_s
   f.width = o.width;
   f.height = o.height;
   f.channels = ch;
+  f.index = frame_index;
   f.t_start_ns = t_start_ns;
   f.t_end_ns = t_start_ns + std::llround(o.exposure_s * 1e9);
   f.dn.resize(mean_lux.size());
@@ -199,8 +200,36 @@ void ApsRecorder::addSubFrame(const std::vector<float>& lux, std::int64_t t_ns) 
   have_last_ = true;
 }
 
+void ExposureIntegrator::writeState(std::ostream& out) const {
+  StateWriter w(out);
+  w.tag("LEOEXP01");
+  w.value(t_start_ns_);
+  w.value(t_end_ns_);
+  w.value(last_t_ns_);
+  w.value(have_last_);
+  w.value(started_);
+  w.value<std::uint64_t>(lux_seconds_.size());
+  w.vector(lux_seconds_);
+  w.value<std::uint64_t>(last_.size());
+  w.vector(last_);
+}
+
+ExposureIntegrator ExposureIntegrator::readState(std::istream& in, const std::string& what) {
+  StateReader r(in, what);
+  r.tag("LEOEXP01");
+  const auto start = r.value<std::int64_t>(), end = r.value<std::int64_t>();
+  if (end <= start) r.fail("empty exposure");
+  ExposureIntegrator e(start, end, 0);
+  e.last_t_ns_ = r.value<std::int64_t>();
+  e.have_last_ = r.value<bool>();
+  e.started_ = r.value<bool>();
+  e.lux_seconds_ = r.vector<double>(r.value<std::uint64_t>());
+  e.last_ = r.vector<float>(r.value<std::uint64_t>());
+  return e;
+}
+
 void ApsRecorder::writeState(std::ostream& out) const {
-  if (open_ || !done_.empty()) throw std::logic_error("ApsRecorder::writeState inside an exposure or with frames not yet taken");
+  if (!done_.empty()) throw std::logic_error("ApsRecorder::writeState with frames not yet taken");
   StateWriter w(out);
   w.tag("LEOAPS01");
   w.value(first_ns_);
@@ -209,6 +238,8 @@ void ApsRecorder::writeState(std::ostream& out) const {
   w.value(last_t_ns_);
   w.value<std::uint64_t>(last_.size());
   w.vector(last_);
+  w.value(static_cast<bool>(open_));
+  if (open_) open_->writeState(out);
 }
 
 void ApsRecorder::readState(std::istream& in, const std::string& what) {
@@ -220,6 +251,7 @@ void ApsRecorder::readState(std::istream& in, const std::string& what) {
   last_t_ns_ = r.value<std::int64_t>();
   last_ = r.vector<float>(r.value<std::uint64_t>());
   open_.reset();
+  if (r.value<bool>()) open_ = std::make_unique<ExposureIntegrator>(ExposureIntegrator::readState(in, what));
   done_.clear();
 }
 

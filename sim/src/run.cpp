@@ -1,41 +1,145 @@
 #include "leo/sim/run.h"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 
 #include "leo/core/atomic_file.h"
+#include "leo/core/binary_state.h"
+#include "leo/core/build_info.h"
 #include "leo/core/error.h"
 #include "leo/core/progress.h"
+#include "leo/detect/detections_csv.h"
+#include "leo/eventcam/io/aps_files.h"
 #include "leo/eventcam/io/event_files.h"
 #include "leo/render/path_tracer.h"
-#include "leo/detect/detections_csv.h"
 #include "leo/sim/evaluation.h"
 #include "leo/sim/labels_csv.h"
+#include "leo/sim/run_checkpoint.h"
 #include "leo/sim/run_manifest.h"
+#include "leo/sim/run_plots.h"
 
 namespace leo::sim {
 namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
 
 void RunOptions::check() const {
-  if (!(render_rate_hz > 0.0 && render_rate_hz <= 1e6)) throw OptionError("render_rate_hz", "a number in (0, 1e6]", fmt::format("{}", render_rate_hz));
+  sampling.check();
   if (samples_per_pixel < 1) throw OptionError("samples_per_pixel", "an integer >= 1", std::to_string(samples_per_pixel));
   if (max_depth < 1) throw OptionError("max_depth", "an integer >= 1", std::to_string(max_depth));
   if (end_s >= 0.0 && !(end_s > start_s)) throw OptionError("end_s", fmt::format("a time after start_s = {}", start_s), fmt::format("{}", end_s));
+  if (!(segment_s > 0.0)) throw OptionError("segment_s", "a number > 0", fmt::format("{}", segment_s));
 }
+
+namespace {
+
+std::int64_t toNs(double t_s) { return std::llround(t_s * 1e9); }
+double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+nlohmann::json runOptionsJson(const RunOptions& o) {
+  return {{"start_s", o.start_s},
+          {"end_s", o.end_s},
+          {"time_sampling", o.sampling.adaptive ? "adaptive" : "fixed"},
+          {"render_rate_hz", o.sampling.rate_hz},
+          {"min_rate_hz", o.sampling.min_rate_hz},
+          {"max_rate_hz", o.sampling.max_rate_hz},
+          {"max_log_change", o.sampling.max_log_change},
+          {"change_quantile", o.sampling.quantile},
+          {"samples_per_pixel", o.samples_per_pixel},
+          {"max_depth", o.max_depth},
+          {"write_frames", o.write_frames},
+          {"event_formats", o.event_formats},
+          {"write_animation", o.write_animation},
+          {"segment_s", o.segment_s}};
+}
+
+// The mock-up as the camera sees it: the APS region of interest.
+std::vector<std::uint8_t> mockupMask(const render::Frame& f) {
+  std::vector<std::uint8_t> m(f.object_id.size());
+  for (size_t i = 0; i < m.size(); ++i) {
+    const auto id = f.object_id[i];
+    m[i] = id == kMockupBody || id == kPortBody || id == kRing || id == kMarkers;
+  }
+  return m;
+}
+
+// Segment ends: whole numbers of APS frames (at an exposure's end, so no exposure is open across a
+// checkpoint), or plain times without APS; the last one is the run's end.
+std::vector<std::int64_t> segmentEnds(const RunOptions& o, const eventcam::ApsRecorder* aps, std::int64_t start_ns, std::int64_t end_ns) {
+  std::vector<std::int64_t> ends;
+  if (aps) {
+    const auto per_segment = static_cast<std::uint64_t>(std::max(1.0, std::round(o.segment_s * aps->options().frame_rate_hz)));
+    for (std::uint64_t k = per_segment - 1;; k += per_segment) {
+      const std::int64_t t = aps->exposureEndNs(k);
+      if (t >= end_ns) break;
+      ends.push_back(t);
+    }
+  } else {
+    for (int j = 1;; ++j) {
+      const std::int64_t t = start_ns + toNs(j * o.segment_s);
+      if (t >= end_ns) break;
+      ends.push_back(t);
+    }
+  }
+  ends.push_back(end_ns);
+  return ends;
+}
+
+// Everything the loop carries from one frame to the next besides the DVS and APS state.
+struct LoopState {
+  std::int64_t t_ns = 0;          // the last rendered time
+  double log_rate_per_s = 0.0;    // predicted log-intensity change rate after it
+  std::uint64_t frames = 0;       // rendered so far
+  std::vector<float> lux;         // its sensor-plane illuminance (the adaptive sampler's reference)
+};
+
+void writeLoopState(StateWriter& w, const LoopState& s) {
+  w.tag("LEORUN01");
+  w.value(s.t_ns);
+  w.value(s.log_rate_per_s);
+  w.value(s.frames);
+  w.value<std::uint64_t>(s.lux.size());
+  w.vector(s.lux);
+}
+
+LoopState readLoopState(StateReader& r) {
+  r.tag("LEORUN01");
+  LoopState s;
+  s.t_ns = r.value<std::int64_t>();
+  s.log_rate_per_s = r.value<double>();
+  s.frames = r.value<std::uint64_t>();
+  s.lux = r.vector<float>(r.value<std::uint64_t>());
+  return s;
+}
+
+}  // namespace
 
 RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& out) {
   o.check();
-  using Clock = std::chrono::steady_clock;
   const auto t_begin = Clock::now();
+  const nlohmann::json key = {{"config", s.resolved ? configToJson(*s.resolved) : nlohmann::json(nullptr)},
+                              {"seed", s.seed},
+                              {"run_options", runOptionsJson(o)},
+                              {"git_hash", buildInfo().git_hash}};
+  // A finished run of the same settings is not redone.
+  if (fs::exists(out / "summary.json") && fs::exists(out / "manifest.json") && !fs::exists(out / ".resume")) {
+    std::ifstream m(out / "manifest.json"), j(out / "summary.json");
+    const auto manifest = nlohmann::json::parse(m, nullptr, false), summary = nlohmann::json::parse(j, nullptr, false);
+    if (!manifest.is_discarded() && !summary.is_discarded() && manifest.value("resume_key", nlohmann::json()) == key) {
+      spdlog::info("{}: already finished with these settings; nothing to do", out.string());
+      return {summary};
+    }
+  }
+  const RunCheckpoint checkpoint(out, key);
   RunManifest manifest("run", s.source_file, s.resolved.get(), s.seed);
-  manifest.set("run_options", {{"start_s", o.start_s}, {"end_s", o.end_s}, {"render_rate_hz", o.render_rate_hz},
-                               {"samples_per_pixel", o.samples_per_pixel}, {"max_depth", o.max_depth}});
+  manifest.set("run_options", runOptionsJson(o));
+  manifest.set("resume_key", key);
   manifest.write(out, false);
 
-  const double end = o.end_s >= 0.0 ? o.end_s : s.endTime();
-  const auto frames = static_cast<long>(std::floor((end - o.start_s) * o.render_rate_hz + 1e-9)) + 1;
+  const std::int64_t start_ns = toNs(o.start_s), end_ns = toNs(o.end_s >= 0.0 ? o.end_s : s.endTime());
   const render::Scene scene(buildBenchScene(s.bench, s.lighting, s.look));
   const render::CameraModel camera(s.bench.camera);
   render::RenderOptions ro;
@@ -46,73 +150,199 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
   eventcam::DvsOptions dvs_options = s.dvs;
   dvs_options.threads = o.threads;
   eventcam::DvsEmulator dvs(dvs_options);
-  const std::vector<float> cosines = eventcam::chiefRayCosines(camera.width(), camera.height(), camera.fx(), camera.principalPoint().x(),
-                                                               camera.principalPoint().y());
-  std::vector<LabelRow> labels;
-  eventcam::EventStream events;
-  double render_s = 0.0, sensor_s = 0.0;
-  Progress progress("run " + s.name, static_cast<std::uint64_t>(frames), "frames");
-  for (long i = 0; i < frames; ++i) {
-    const double t = o.start_s + static_cast<double>(i) / o.render_rate_hz;
-    const auto r0 = Clock::now();
-    const auto instant = scene.at({{"mockup", s.worldFromMockupAt(t)}});
-    const render::Frame frame = render::renderFrame(*instant, camera, s.bench.world_from_cam, ro);
-    const auto r1 = Clock::now();
-    if (o.write_frames) {
-      render::writeFrameExr((out / "frames" / fmt::format("{:06d}.exr", i)).string(), frame);
+  std::unique_ptr<eventcam::ApsRecorder> aps;
+  if (s.aps_enabled) aps = std::make_unique<eventcam::ApsRecorder>(s.aps, start_ns);
+  const std::vector<float> cosines =
+      eventcam::chiefRayCosines(camera.width(), camera.height(), camera.fx(), camera.principalPoint().x(), camera.principalPoint().y());
+
+  const std::vector<std::int64_t> ends = segmentEnds(o, aps.get(), start_ns, end_ns);
+  std::vector<std::int64_t> forced = ends;
+  if (aps) {
+    const auto sub = aps->subFrameTimes(start_ns, end_ns);
+    forced.insert(forced.end(), sub.begin(), sub.end());
+  }
+  const RenderSchedule schedule(o.sampling, start_ns, end_ns, forced);
+
+  LoopState loop;
+  const int resumed = checkpoint.finishedSegments();
+  if (resumed > 0) {
+    checkpoint.readState(resumed - 1, [&](std::istream& in, const std::string& what) {
+      StateReader r(in, what);
+      loop = readLoopState(r);
+      dvs.readState(in, what);
+      if (aps) aps->readState(in, what);
+    });
+    spdlog::info("{}: resuming after {} finished segment(s) of {}", out.string(), resumed, ends.size());
+  }
+
+  // Frames still to render, estimated from the fixed rate or the adaptive minimum, for progress.
+  const double rate_guess = o.sampling.adaptive ? o.sampling.min_rate_hz : o.sampling.rate_hz;
+  Progress progress("run " + s.name, static_cast<std::uint64_t>(static_cast<double>(end_ns - (resumed ? loop.t_ns : start_ns)) * 1e-9 * rate_guess) + 1, "frames");
+  for (int seg = resumed; seg < static_cast<int>(ends.size()); ++seg) {
+    RunSegment segment;
+    RenderReasonCounts reasons;
+    double render_s = 0.0, sensor_s = 0.0;
+    bool first = loop.frames == 0;
+    for (;;) {
+      std::int64_t t_ns = start_ns;
+      RenderReason why = RenderReason::kStart;
+      if (!first && !schedule.next(loop.t_ns, loop.log_rate_per_s, t_ns, why)) break;
+      if (!first && t_ns > ends[static_cast<size_t>(seg)]) break;
+      first = false;
+      const double t = static_cast<double>(t_ns) * 1e-9;
+      const auto r0 = Clock::now();
+      const auto instant = scene.at({{"mockup", s.worldFromMockupAt(t)}});
+      const render::Frame frame = render::renderFrame(*instant, camera, s.bench.world_from_cam, ro);
+      const auto r1 = Clock::now();
+      if (o.write_frames) render::writeFrameExr((out / "frames" / fmt::format("{:06d}.exr", loop.frames)).string(), frame);
+
+      std::vector<float> lux = frame.luminance;
+      eventcam::applyOptics(lux, cosines, s.optics);
+      dvs.addFrame(lux, t_ns);
+      eventcam::EventStream batch = dvs.takeEvents();
+      segment.events.insert(segment.events.end(), batch.begin(), batch.end());
+      if (aps) {
+        std::vector<float> aps_lux;
+        if (s.aps.colour) {
+          aps_lux = frame.rgb;
+          std::vector<float> cos3(aps_lux.size());
+          for (size_t i = 0; i < cos3.size(); ++i) cos3[i] = cosines[i / 3];
+          eventcam::applyOptics(aps_lux, cos3, s.optics);
+        } else {
+          aps_lux = lux;
+        }
+        aps->addSubFrame(aps_lux, t_ns);
+        for (const eventcam::ApsFrame& f : aps->takeFrames()) {
+          const std::uint64_t k = f.index;
+          eventcam::writeApsPng(out / "aps" / fmt::format("{:06d}.png", k), f, s.aps.adc_bits);
+          eventcam::writeApsExr(out / "aps" / fmt::format("{:06d}.exr", k), f);
+          const std::vector<std::uint8_t> roi = mockupMask(frame);
+          const auto roi_pixels = static_cast<std::uint64_t>(std::count(roi.begin(), roi.end(), std::uint8_t{1}));
+          SaturationRow row{k, static_cast<double>(f.t_start_ns) * 1e-9, static_cast<double>(f.t_end_ns) * 1e-9, f.saturatedPercent(), std::nullopt, roi_pixels};
+          if (roi_pixels > 0) row.roi_saturated_percent = f.saturatedPercent(roi);
+          segment.saturation.push_back(row);
+        }
+      }
+      if (loop.frames > 0 && o.sampling.adaptive)
+        loop.log_rate_per_s = logChangeRatePerS(loop.lux, lux, static_cast<double>(t_ns - loop.t_ns) * 1e-9, s.dvs.dark_illuminance_lux, o.sampling.quantile);
+      const auto r2 = Clock::now();
+      render_s += seconds(r1 - r0);
+      sensor_s += seconds(r2 - r1);
+      segment.labels.push_back({t, computeRingTruth(camera, s.camFromRingAt(t), s.bench.port)});
+      ++reasons[renderReasonName(why)];
+      loop.t_ns = t_ns;
+      loop.lux = std::move(lux);
+      ++loop.frames;
+      progress.advance();
+      if (t_ns == ends[static_cast<size_t>(seg)]) break;
     }
-    std::vector<float> lux = frame.luminance;
-    eventcam::applyOptics(lux, cosines, s.optics);
-    dvs.addFrame(lux, std::llround(t * 1e9));
-    const eventcam::EventStream batch = dvs.takeEvents();
-    events.insert(events.end(), batch.begin(), batch.end());
-    const auto r2 = Clock::now();
-    render_s += std::chrono::duration<double>(r1 - r0).count();
-    sensor_s += std::chrono::duration<double>(r2 - r1).count();
-    labels.push_back({t, computeRingTruth(camera, s.camFromRingAt(t), s.bench.port)});
-    progress.advance();
+    segment.info = {{"render_s", render_s}, {"sensor_s", sensor_s}, {"frames_by_reason", reasons}};
+    checkpoint.writeSegment(seg, segment, [&](std::ostream& state) {
+      StateWriter w(state);
+      writeLoopState(w, loop);
+      dvs.writeState(state);
+      if (aps) aps->writeState(state);
+    });
   }
   progress.finish();
-  eventcam::writeEvents(out / "events.h5", events, {camera.width(), camera.height()});
+
+  // Assemble the segments into the run's files.
+  eventcam::EventStream events;
+  std::vector<LabelRow> labels;
+  std::vector<SaturationRow> saturation;
+  double render_s = 0.0, sensor_s = 0.0;
+  RenderReasonCounts reasons;
+  for (int seg = 0; seg < static_cast<int>(ends.size()); ++seg) {
+    RunSegment part = checkpoint.readSegment(seg);
+    events.insert(events.end(), part.events.begin(), part.events.end());
+    labels.insert(labels.end(), part.labels.begin(), part.labels.end());
+    saturation.insert(saturation.end(), part.saturation.begin(), part.saturation.end());
+    render_s += part.info.value("render_s", 0.0);
+    sensor_s += part.info.value("sensor_s", 0.0);
+    for (const auto& [why, n] : part.info["frames_by_reason"].items()) reasons[why] += n.get<long>();
+  }
+  const eventcam::EventFileInfo size{camera.width(), camera.height()};
+  nlohmann::json outputs = {{"events", {"events.h5"}}, {"labels", "labels.csv"}, {"summary", "summary.json"}};
+  eventcam::writeEvents(out / "events.h5", events, size);
+  for (const auto& format : o.event_formats) {
+    eventcam::writeEvents(out / ("events." + format), events, size);
+    outputs["events"].push_back("events." + format);
+  }
   writeLabelsCsv(out / "labels.csv", labels);
+  if (aps) {
+    writeSaturationCsv(out / "saturation.csv", saturation);
+    plotSaturation(out / "plots" / "saturation.png", saturation);
+    outputs["aps"] = "aps/";
+    outputs["saturation"] = "saturation.csv";
+  }
 
   // Detection on the event stream, scored against the ground truth at each window's mid time.
   nlohmann::json detection = nullptr;
   double detect_s = 0.0;
+  std::vector<detect::WindowDetection> detections;
+  std::optional<Evaluation> evaluation;
   if (s.model) {
     const auto d0 = Clock::now();
     const detect::RingFilter filter = detect::RingFilter::load(*s.model);
-    const auto detections = detect::DetectionPipeline(filter, camera, s.detection).run(events);
-    detect_s = std::chrono::duration<double>(Clock::now() - d0).count();
+    detections = detect::DetectionPipeline(filter, camera, s.detection).run(events);
+    detect_s = seconds(Clock::now() - d0);
     detect::writeDetectionsCsv(out / "detections.csv", detections);
-    const Evaluation ev = evaluateDetections(detections, labels);
-    plotCentreErrors(out / "plots" / "centre_error.png", ev);
-    detection = ev.json();
+    evaluation = evaluateDetections(detections, labels);
+    plotCentreErrors(out / "plots" / "centre_error.png", *evaluation);
+    detection = evaluation->json();
+    outputs["detections"] = "detections.csv";
   }
+  if (aps) plotDetectionAndSaturation(out / "plots" / "detection.png", evaluation ? &*evaluation : nullptr, saturation);
+  if (o.write_animation && writeEventAnimation(out / "plots" / "event_frames.avi", events, camera.width(), camera.height(),
+                                                s.model ? &detections : nullptr, labels, AnimationOptions{}))
+    outputs["animation"] = "plots/event_frames.avi";
+  outputs["plots"] = "plots/";
+  if (o.write_frames) outputs["frames"] = "frames/";
 
   std::size_t on = 0, noise = 0;
   for (const auto& e : events) {
     on += e.polarity > 0;
     noise += e.label != eventcam::EventLabel::kSignal;
   }
-  const double span = end - o.start_s;
+  const double span = static_cast<double>(end_ns - start_ns) * 1e-9;
+  nlohmann::json sat = nullptr;
+  if (aps) {
+    double mean = 0.0, max = 0.0, whole = 0.0;
+    std::size_t n = 0;
+    for (const auto& r : saturation) {
+      whole += r.saturated_percent;
+      if (!r.roi_saturated_percent) continue;
+      mean += *r.roi_saturated_percent, max = std::max(max, *r.roi_saturated_percent), ++n;
+    }
+    sat = {{"frames", saturation.size()},
+           {"rgb_roi_percent", n ? nlohmann::json{{"mean", mean / static_cast<double>(n)}, {"max", max}} : nlohmann::json(nullptr)},
+           {"whole_frame_percent_mean", saturation.empty() ? 0.0 : whole / static_cast<double>(saturation.size())},
+           {"exposure_s", s.aps.exposure_s},
+           {"colour", s.aps.colour}};
+  }
+  long frames = 0;
+  for (const auto& [why, n] : reasons) frames += n;
   RunSummary summary;
   summary.json = {
       {"scenario", s.name},
+      {"simulated_s", span},
       {"events", {{"count", events.size()}, {"rate_hz", span > 0 ? static_cast<double>(events.size()) / span : 0.0},
                   {"on_fraction", events.empty() ? 0.0 : static_cast<double>(on) / static_cast<double>(events.size())},
                   {"noise_fraction", events.empty() ? 0.0 : static_cast<double>(noise) / static_cast<double>(events.size())}}},
-      {"render", {{"frames", frames}, {"rate_hz", o.render_rate_hz}, {"samples_per_pixel", o.samples_per_pixel},
-                  {"why", "fixed rate: the adaptive sampler is not built yet"}}},
-      {"simulated_s", span},
+      {"render", {{"frames", frames}, {"frames_by_reason", reasons}, {"time_sampling", o.sampling.adaptive ? "adaptive" : "fixed"},
+                  {"samples_per_pixel", o.samples_per_pixel},
+                  {"why", o.sampling.adaptive ? fmt::format("adaptive: next frame when the predicted log change reaches {} (quantile {} of pixels), "
+                                                            "between {} and {} frames/s; plus every APS sub-frame and checkpoint",
+                                                            o.sampling.max_log_change, o.sampling.quantile, o.sampling.min_rate_hz, o.sampling.max_rate_hz)
+                                              : fmt::format("fixed rate {} frames/s, plus every APS sub-frame and checkpoint", o.sampling.rate_hz)}}},
       {"detection", detection},
+      {"saturation", sat},
       {"timing", {{"render_s", render_s}, {"sensor_s", sensor_s}, {"detect_s", detect_s},
-                  {"total_s", std::chrono::duration<double>(Clock::now() - t_begin).count()}}}};
+                  {"total_s", seconds(Clock::now() - t_begin)}, {"resumed_after_segments", resumed}}}};
   writeFileAtomically(out / "summary.json", summary.json.dump(2) + "\n");
-  manifest.set("outputs", {{"events", "events.h5"}, {"labels", "labels.csv"}, {"summary", "summary.json"},
-                           {"detections", s.model ? nlohmann::json("detections.csv") : nlohmann::json(nullptr)},
-                           {"frames", o.write_frames ? nlohmann::json("frames/") : nlohmann::json(nullptr)}});
+  manifest.set("outputs", outputs);
   manifest.write(out, true);
+  checkpoint.remove();
   return summary;
 }
 

@@ -169,6 +169,18 @@ std::vector<double> ConfigReader::numbers(const std::string& key, const std::vec
   return out;
 }
 
+std::vector<std::string> ConfigReader::strings(const std::string& key, const std::vector<std::string>& fallback) {
+  const ConfigNode* v = value(key);
+  if (!v) return fallback;
+  if (v->kind != ConfigNode::Kind::kSequence) fail(key, "a list of strings");
+  std::vector<std::string> out;
+  for (const auto& item : v->items) {
+    if (item->kind != ConfigNode::Kind::kScalar) fail(key, "a list of strings");
+    out.push_back(item->scalar);
+  }
+  return out;
+}
+
 ConfigReader ConfigReader::section(const std::string& key) {
   const ConfigNode* v = value(key);
   if (!v) return ConfigReader(emptyMap(), keyPath(key));

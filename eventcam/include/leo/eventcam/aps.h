@@ -49,6 +49,7 @@ double photonsPerLuxSecond(const ApsOptions& o);
 
 struct ApsFrame {
   int width = 0, height = 0, channels = 1;
+  std::uint64_t index = 0;             // the frame_index it was read out as
   std::int64_t t_start_ns = 0, t_end_ns = 0;
   std::vector<std::uint16_t> dn;       // width × height × channels, interleaved, 0 .. 2^bits − 1
   std::vector<std::uint8_t> saturated; // width × height: 1 when any channel clipped (full well or ADC)
@@ -73,6 +74,8 @@ class ExposureIntegrator {
   std::vector<float> meanLux() const;
   std::int64_t startNs() const { return t_start_ns_; }
   std::int64_t endNs() const { return t_end_ns_; }
+  void writeState(std::ostream& out) const;
+  static ExposureIntegrator readState(std::istream& in, const std::string& what);
 
  private:
   std::int64_t t_start_ns_, t_end_ns_;
@@ -115,7 +118,8 @@ class ApsRecorder {
   std::int64_t exposureStartNs(std::uint64_t k) const;
   std::int64_t exposureEndNs(std::uint64_t k) const { return exposureStartNs(k) + std::llround(sensor_.options().exposure_s * 1e9); }
   std::uint64_t nextFrameIndex() const { return next_; }
-  // For resuming between exposures (no exposure open, every frame taken).
+  const ApsOptions& options() const { return sensor_.options(); }
+  // For resuming (every finished frame taken; an open exposure is saved with its partial sums).
   void writeState(std::ostream& out) const;
   void readState(std::istream& in, const std::string& what);
 

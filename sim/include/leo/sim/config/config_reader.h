@@ -45,6 +45,7 @@ class ConfigReader {
   template <int N>
   Eigen::Matrix<double, N, 1> vector(const std::string& key, const Eigen::Matrix<double, N, 1>& fallback);
   std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback);
+  std::vector<std::string> strings(const std::string& key, const std::vector<std::string>& fallback);
 
   // A nested map; an absent key gives an empty map (so every field keeps its default).
   ConfigReader section(const std::string& key);

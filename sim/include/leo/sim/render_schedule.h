@@ -1,0 +1,50 @@
+#pragma once
+// When `leosim run` renders. Fixed: at a constant rate. Adaptive (ESIM's rule): the next render
+// comes after dt = max_log_change / r, r the predicted rate of log-illuminance change (a high
+// quantile over pixels of |Δ log E| / Δt between the last two frames), clamped to
+// [1 / max_rate_hz, 1 / min_rate_hz]. Either way, forced times (APS exposure sub-frames, resume
+// checkpoints, the end) are always rendered, and each render records why it was made.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace leo::sim {
+
+struct TimeSamplingOptions {
+  bool adaptive = false;
+  double rate_hz = 200.0;          // fixed mode
+  double min_rate_hz = 50.0;       // adaptive mode bounds
+  double max_rate_hz = 1000.0;
+  double max_log_change = 0.1;     // per rendered frame, natural-log units (half a DVS threshold)
+  double quantile = 0.999;         // of per-pixel change rates: a few glint pixels do not set the pace
+  void check() const;
+};
+
+// The quantile of |log E1 − log E0| / dt over pixels, with the photoreceptor's lin-log response
+// (so pixels darker than dark_lux do not turn noise into huge log changes).
+double logChangeRatePerS(const std::vector<float>& lux0, const std::vector<float>& lux1, double dt_s, double dark_lux, double quantile);
+
+enum class RenderReason { kStart, kRate, kAdaptive, kMinRate, kMaxRate, kForced };
+const char* renderReasonName(RenderReason r);
+
+class RenderSchedule {
+ public:
+  // forced_ns: times that must be rendered (any order, duplicates allowed), within [start, end].
+  RenderSchedule(const TimeSamplingOptions& options, std::int64_t start_ns, std::int64_t end_ns, std::vector<std::int64_t> forced_ns);
+  // The render after t_ns (given the predicted log-change rate, used in adaptive mode); returns
+  // false after the end.
+  bool next(std::int64_t t_ns, double log_rate_per_s, std::int64_t& next_ns, RenderReason& why) const;
+  std::int64_t startNs() const { return start_ns_; }
+  std::int64_t endNs() const { return end_ns_; }
+
+ private:
+  TimeSamplingOptions o_;
+  std::int64_t start_ns_, end_ns_;
+  std::vector<std::int64_t> forced_;  // sorted, unique
+};
+
+// Counts of frames by reason, for summary.json.
+using RenderReasonCounts = std::map<std::string, long>;
+
+}  // namespace leo::sim
