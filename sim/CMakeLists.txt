@@ -9,6 +9,7 @@ add_library(leo_sim
   src/config/scenario_config.cpp
   src/docking_port.cpp
   src/evaluation.cpp
+  src/expectations.cpp
   src/joint_trajectory.cpp
   src/labels_csv.cpp
   src/png_file.cpp

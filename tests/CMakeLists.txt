@@ -47,7 +47,9 @@ target_link_libraries(leo_detect_tests PRIVATE leo_detect)
 leo_add_test_suite(leo_sim_tests
   sim/bench_scene_test.cpp
   sim/config_test.cpp
+  sim/dataset_test.cpp
   sim/evaluation_test.cpp
+  sim/expectations_test.cpp
   sim/joint_trajectory_test.cpp
   sim/labels_csv_test.cpp
   sim/ring_truth_test.cpp

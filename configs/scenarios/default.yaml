@@ -6,10 +6,13 @@ seed: 1
 trajectory:
   generator: approach
   approach: {from_range_m: 1.0, to_range_m: 0.45, duration_s: 8.0, yaw_deg: 15.0, tilt_deg: 10.0, steps: 12}
-run:                 # the first 1.5 s of the approach, 200 frames/s at 4 samples per pixel
+run:                 # the first 1.5 s of the approach at 4 samples per pixel
   start_s: 0.0
   end_s: 1.5
-  render_rate_hz: 200
+  time_sampling: adaptive   # render when the predicted log change reaches max_log_change (ESIM)
+  min_rate_hz: 100
+  max_rate_hz: 400
+  max_log_change: 0.1
   samples_per_pixel: 4
   max_depth: 4
 detect:              # the committed model (assets/models/README.md says how it was made)

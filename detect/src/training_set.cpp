@@ -14,14 +14,16 @@ namespace leo::detect {
 namespace fs = std::filesystem;
 
 namespace {
-fs::path samplePath(const fs::path& dir, int index) { return dir / "samples" / fmt::format("{:06d}.npy", index); }
+constexpr const char* kIndexHeader = "sample,file,sequence,width,height,t_start_s,t_end_s";
 }  // namespace
 
-void writeTrainingSample(const fs::path& dir, int index, const TrainingSample& s) {
+std::string trainingSampleFile(const std::string& sequence, int index) { return fmt::format("samples/{}/{:06d}.npy", sequence, index); }
+
+void writeTrainingSample(const fs::path& dir, const std::string& file, const TrainingSample& s) {
   std::string header = fmt::format("{{'descr': '<f4', 'fortran_order': False, 'shape': (2, {}, {}), }}", s.height, s.width);
   header.append(64 - (10 + header.size() + 1) % 64, ' ');
   header += '\n';
-  writeFileAtomically(samplePath(dir, index), [&](std::ostream& out) {
+  writeFileAtomically(dir / file, [&](std::ostream& out) {
     out.write("\x93NUMPY\x01\x00", 8);
     const auto len = static_cast<std::uint16_t>(header.size());
     out.put(static_cast<char>(len & 0xFF));
@@ -37,32 +39,43 @@ void writeTrainingSample(const fs::path& dir, int index, const TrainingSample& s
 
 void writeTrainingIndex(const fs::path& dir, const std::vector<TrainingSampleInfo>& infos, int width, int height) {
   std::ostringstream csv;
-  csv << "sample,sequence,width,height,t_start_s,t_end_s\n";
+  csv << kIndexHeader << "\n";
   for (size_t i = 0; i < infos.size(); ++i)
-    csv << fmt::format("{},{},{},{},{:.9f},{:.9f}\n", i, infos[i].sequence, width, height, infos[i].t_start_s, infos[i].t_end_s);
+    csv << fmt::format("{},{},{},{},{},{:.9f},{:.9f}\n", i, infos[i].file, infos[i].sequence, width, height, infos[i].t_start_s, infos[i].t_end_s);
   writeFileAtomically(dir / "samples.csv", csv.str());
 }
 
-std::vector<TrainingSample> readTrainingSet(const fs::path& dir) {
-  const fs::path index = dir / "samples.csv";
+std::vector<TrainingSampleInfo> readTrainingIndex(const fs::path& index, int* width, int* height) {
   std::ifstream in(index);
-  if (!in) throw InputError(index.string() + ": cannot open the training-set index (is " + dir.string() + " a leosim dataset?)");
+  if (!in) throw InputError(index.string() + ": cannot open the training-set index (is " + index.parent_path().string() + " a leosim dataset?)");
   std::string line;
   std::getline(in, line);
-  if (line != "sample,sequence,width,height,t_start_s,t_end_s") throw InputError(index.string() + ":1: not a leosim training-set index");
-  std::vector<TrainingSample> samples;
-  int line_no = 1;
-  while (std::getline(in, line)) {
-    ++line_no;
+  if (line != kIndexHeader) throw InputError(index.string() + ":1: not a leosim training-set index (expected the header '" + kIndexHeader + "')");
+  std::vector<TrainingSampleInfo> infos;
+  const std::regex row(R"((\d+),([^,]+),([^,]+),(\d+),(\d+),([-0-9.eE]+),([-0-9.eE]+))");
+  for (int line_no = 2; std::getline(in, line); ++line_no) {
     if (line.empty()) continue;
     std::smatch m;
-    if (!std::regex_match(line, m, std::regex(R"((\d+),([^,]+),(\d+),(\d+),([-0-9.eE]+),([-0-9.eE]+))")))
-      throw InputError(fmt::format("{}:{}: expected sample,sequence,width,height,t_start_s,t_end_s, got '{}'", index.string(), line_no, line));
+    if (!std::regex_match(line, m, row)) throw InputError(fmt::format("{}:{}: expected {}, got '{}'", index.string(), line_no, kIndexHeader, line));
+    const int w = std::stoi(m[4].str()), h = std::stoi(m[5].str());
+    if (!infos.empty() && (w != *width || h != *height))
+      throw InputError(fmt::format("{}:{}: sample is {} x {}, the others {} x {}", index.string(), line_no, w, h, *width, *height));
+    *width = w, *height = h;
+    infos.push_back({m[2].str(), m[3].str(), std::stod(m[6].str()), std::stod(m[7].str())});
+  }
+  return infos;
+}
+
+std::vector<TrainingSample> readTrainingSet(const fs::path& dir) {
+  int width = 0, height = 0;
+  const std::vector<TrainingSampleInfo> infos = readTrainingIndex(dir / "samples.csv", &width, &height);
+  std::vector<TrainingSample> samples;
+  for (const auto& info : infos) {
     TrainingSample s;
-    s.sequence = m[2].str();
-    s.width = std::stoi(m[3].str());
-    s.height = std::stoi(m[4].str());
-    const fs::path file = samplePath(dir, std::stoi(m[1].str()));
+    s.sequence = info.sequence;
+    s.width = width;
+    s.height = height;
+    const fs::path file = dir / info.file;
     std::ifstream f(file, std::ios::binary);
     char head[10];
     f.read(head, 10);
@@ -72,7 +85,7 @@ std::vector<TrainingSample> readTrainingSet(const fs::path& dir) {
     f.read(header.data(), static_cast<std::streamsize>(hlen));
     if (header.find(fmt::format("'shape': (2, {}, {})", s.height, s.width)) == std::string::npos || header.find("'<f4'") == std::string::npos)
       throw InputError(fmt::format("{}: expected float32 of shape (2, {}, {}) as samples.csv says", file.string(), s.height, s.width));
-    const size_t plane = static_cast<size_t>(s.width) * s.height;
+    const size_t plane = static_cast<size_t>(s.width) * static_cast<size_t>(s.height);
     std::vector<float> data(2 * plane);
     f.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size() * sizeof(float)));
     if (static_cast<size_t>(f.gcount()) != data.size() * sizeof(float)) throw InputError(file.string() + ": truncated sample");

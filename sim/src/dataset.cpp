@@ -41,36 +41,73 @@ DatasetConfig loadDatasetConfig(const fs::path& file) {
   return c;
 }
 
-int buildDataset(const DatasetConfig& config, const fs::path& out, int threads) {
-  std::vector<detect::TrainingSampleInfo> infos;
-  int index = 0, width = 0, height = 0;
-  for (const DatasetSequence& seq : config.sequences) {
-    const Scenario& s = *seq.scenario;
+void DatasetShard::check() const {
+  if (count < 1 || index < 0 || index >= count) throw InputError(fmt::format("--shard: expected i/n with 0 <= i < n, got {}/{}", index, count));
+}
+
+DatasetShard parseShard(const std::string& text) {
+  DatasetShard s;
+  char slash = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &s.index, &slash, &s.count, &extra) != 3 || slash != '/')
+    throw InputError("--shard: expected i/n (for example 0/4), got '" + text + "'");
+  s.check();
+  return s;
+}
+
+DatasetBuildResult buildDataset(const DatasetConfig& config, const fs::path& out, int threads, const DatasetShard& shard) {
+  shard.check();
+  DatasetBuildResult result;
+  for (size_t k = 0; k < config.sequences.size(); ++k) {
+    const DatasetSequence& seq = config.sequences[k];
+    const fs::path part = out / "parts" / (seq.name + ".csv");
+    if (static_cast<int>(k % static_cast<size_t>(shard.count)) != shard.index || fs::exists(part)) continue;
+    // Training data is events only: no APS frames, no animation.
+    Scenario s = *seq.scenario;
+    s.aps_enabled = false;
     const fs::path run_dir = out / "sequences" / seq.name;
-    if (!fs::exists(run_dir / "summary.json")) {
-      RunOptions o = seq.run;
-      o.threads = threads;
-      runScenario(s, o, run_dir);
-    } else {
-      spdlog::info("{}: already run, reusing {}", seq.name, run_dir.string());
-    }
+    RunOptions o = seq.run;
+    o.threads = threads;
+    o.write_animation = false;
+    runScenario(s, o, run_dir);  // resumes an interrupted sequence, returns at once for a finished one
     const eventcam::EventStream events = eventcam::readEvents(run_dir / "events.h5");
     const render::CameraModel camera(s.bench.camera);
-    width = camera.width(), height = camera.height();
     detect::EventWindowOptions wo;
     wo.events_per_window = config.events_per_window;
+    std::vector<detect::TrainingSampleInfo> infos;
     for (const auto& w : detect::splitIntoWindows(events, wo)) {
       const double t_mid = 0.5 * static_cast<double>(w.t_start_ns + w.t_end_ns) * 1e-9;
       const cv::Mat label = drawRingLabel(camera, s.camFromRingAt(t_mid), s.bench.port, config.label_thickness_px);
-      detect::TrainingSample sample{width, height, detect::eventHistogram(events, w, width, height), {}, seq.name};
+      detect::TrainingSample sample{camera.width(), camera.height(), detect::eventHistogram(events, w, camera.width(), camera.height()), {}, seq.name};
       sample.label.assign(label.datastart, label.dataend);
       for (auto& v : sample.label) v = v ? 1 : 0;
-      detect::writeTrainingSample(out, index++, sample);
-      infos.push_back({seq.name, static_cast<double>(w.t_start_ns) * 1e-9, static_cast<double>(w.t_end_ns) * 1e-9});
+      const std::string file = detect::trainingSampleFile(seq.name, static_cast<int>(infos.size()));
+      detect::writeTrainingSample(out, file, sample);
+      infos.push_back({file, seq.name, static_cast<double>(w.t_start_ns) * 1e-9, static_cast<double>(w.t_end_ns) * 1e-9});
     }
+    // The part file comes last: a sequence counts as done only once all its samples are written.
+    detect::writeTrainingIndex(out / "parts" / seq.name, infos, camera.width(), camera.height());
+    fs::rename(out / "parts" / seq.name / "samples.csv", part);
+    fs::remove(out / "parts" / seq.name);
+    ++result.sequences_built;
   }
-  detect::writeTrainingIndex(out, infos, width, height);
-  return index;
+  // The index lists every sequence whose part is present, in the config's order, so shards built into
+  // one folder give exactly the index one build would.
+  std::vector<detect::TrainingSampleInfo> all;
+  int width = 0, height = 0;
+  for (const DatasetSequence& seq : config.sequences) {
+    const fs::path part = out / "parts" / (seq.name + ".csv");
+    if (!fs::exists(part)) {
+      result.missing.push_back(seq.name);
+      continue;
+    }
+    int w = 0, h = 0;
+    const auto infos = detect::readTrainingIndex(part, &w, &h);
+    if (!infos.empty()) width = w, height = h;
+    all.insert(all.end(), infos.begin(), infos.end());
+  }
+  detect::writeTrainingIndex(out, all, width, height);
+  result.samples = static_cast<int>(all.size());
+  return result;
 }
 
 }  // namespace leo::sim

@@ -121,6 +121,22 @@ TEST(Cli, RunWritesEventsLabelsSummaryAndManifest) {
   EXPECT_EQ(b.output, "leosim: error: " + bad.string() + ":2:23: key 'run.render_rate_hz': expected a number in (0, 1e6], got 0\n");
 }
 
+TEST(Cli, EvalExpectExitsThreeWhenAThresholdFails) {
+  TempDir dir;
+  const auto summary = dir.write("summary.json", R"({"detection": {"rate_visible": 0.9, "centre_error_px": {"mean": 1.5}}})");
+  const auto loose = dir.write("loose.yaml", "expect:\n  detection.rate_visible: {min: 0.8}\n  detection.centre_error_px.mean: {max: 2}\n");
+  const auto tight = dir.write("tight.yaml", "expect:\n  detection.rate_visible: {min: 0.95}\n");
+  const Result ok = run("eval --summary " + summary.string() + " --expect " + loose.string());
+  EXPECT_EQ(ok.rc, 0) << ok.output;
+  EXPECT_NE(ok.output.find("PASS detection.centre_error_px.mean = 1.5 (max 2)"), std::string::npos) << ok.output;
+  const Result bad = run("eval --summary " + summary.string() + " --expect " + tight.string());
+  EXPECT_EQ(bad.rc, 3) << bad.output;
+  EXPECT_NE(bad.output.find("FAIL detection.rate_visible = 0.9 (min 0.95)"), std::string::npos) << bad.output;
+  const Result missing = run("eval --summary " + summary.string());
+  EXPECT_EQ(missing.rc, 2);
+  EXPECT_EQ(missing.output, "leosim: error: --summary: needs --expect (there is nothing to compute from a summary alone)\n");
+}
+
 TEST(Cli, EventsFromAFramesFolderLikeV2e) {
   TempDir dir;
   const auto sensor = dir.write("sensor.yaml", "camera: {width_px: 8, height_px: 6}\nsensor: {dvs: {shot_noise_rate_hz: 0, leak_rate_hz: 0}}\n");

@@ -11,19 +11,23 @@ namespace leo::cli {
 void addDatasetCommand(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("dataset", "Make ring-filter training data (histogram + 3 px ring label per event window) with leosim's own chain");
   struct Args {
-    std::string config, out;
+    std::string config, out, shard = "0/1";
     int threads = 0;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("CONFIG", a->config, "Dataset YAML (configs/datasets/)")->required();
   cmd->add_option("-o,--out", a->out, "Dataset folder")->required();
   cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)");
+  cmd->add_option("--shard", a->shard, "i/n: build only sequences k with k mod n = i (shards into one folder equal one build)");
   cmd->callback([&action, a] {
     action = [a] {
       if (a->threads < 0) throw InputError("--threads: expected an integer >= 0, got " + std::to_string(a->threads));
+      const sim::DatasetShard shard = sim::parseShard(a->shard);
       const sim::DatasetConfig c = sim::loadDatasetConfig(a->config);
-      const int n = sim::buildDataset(c, a->out, a->threads);
-      fmt::print("{}: {} samples from {} sequences; wrote {}/samples.csv\n", a->config, n, c.sequences.size(), a->out);
+      const sim::DatasetBuildResult r = sim::buildDataset(c, a->out, a->threads, shard);
+      fmt::print("{}: shard {}/{} built {} sequence(s); {}/samples.csv lists {} samples from {} of {} sequences{}\n", a->config, shard.index, shard.count,
+                 r.sequences_built, a->out, r.samples, c.sequences.size() - r.missing.size(), c.sequences.size(),
+                 r.missing.empty() ? "" : fmt::format(" (still missing: {})", fmt::join(r.missing, ", ")));
       return 0;
     };
   });

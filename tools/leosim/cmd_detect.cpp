@@ -1,8 +1,10 @@
 #include <fmt/format.h>
 
+#include <fstream>
 #include <memory>
 
 #include "commands.h"
+#include "leo/sim/expectations.h"
 #include "leo/core/atomic_file.h"
 #include "leo/core/error.h"
 #include "leo/detect/detections_csv.h"
@@ -53,24 +55,53 @@ void addDetectCommand(CLI::App& app, Action& action) {
 }
 
 void addEvalCommand(CLI::App& app, Action& action) {
-  auto* cmd = app.add_subcommand("eval", "Score detections against ground truth: centre errors (both definitions), detection and false-positive rates, pose errors");
+  auto* cmd = app.add_subcommand("eval",
+                                 "Score detections against ground truth (centre errors by both definitions, detection and false-positive rates, pose "
+                                 "errors), or check a run's summary.json against regression thresholds (--expect; exit 3 when one fails)");
   struct Args {
-    std::string detections, labels, out;
+    std::string detections, labels, summary, out, expect;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("--detections", a->detections, "detections.csv")->required();
-  cmd->add_option("--labels", a->labels, "labels.csv")->required();
-  cmd->add_option("-o,--out", a->out, "Folder for evaluation.json and centre_error.png")->required();
+  cmd->add_option("--detections", a->detections, "detections.csv");
+  cmd->add_option("--labels", a->labels, "labels.csv");
+  cmd->add_option("--summary", a->summary, "A run's summary.json, instead of --detections and --labels");
+  cmd->add_option("-o,--out", a->out, "Folder for evaluation.json and centre_error.png");
+  cmd->add_option("--expect", a->expect, "YAML thresholds on summary keys (expect: {key: {min, max}})");
   cmd->callback([&action, a] {
     action = [a] {
-      const sim::Evaluation ev = sim::evaluateDetections(detect::readDetectionsCsv(a->detections), sim::readLabelsCsv(a->labels));
-      const std::filesystem::path out(a->out);
-      writeFileAtomically(out / "evaluation.json", ev.json().dump(2) + "\n");
-      sim::plotCentreErrors(out / "centre_error.png", ev);
-      fmt::print("{}\n", ev.json().dump(2));
-      return 0;
+      nlohmann::json doc;
+      if (!a->summary.empty()) {
+        if (!a->detections.empty() || !a->labels.empty()) throw InputError("--summary: give either --summary or --detections with --labels, not both");
+        if (a->expect.empty()) throw InputError("--summary: needs --expect (there is nothing to compute from a summary alone)");
+        std::ifstream in(a->summary);
+        if (!in) throw InputError(a->summary + ": cannot open summary");
+        doc = nlohmann::json::parse(in, nullptr, false);
+        if (doc.is_discarded() || !doc.is_object()) throw InputError(a->summary + ": not a JSON summary");
+      } else {
+        if (a->detections.empty() || a->labels.empty()) throw InputError("--detections and --labels: both needed (or --summary with --expect)");
+        const sim::Evaluation ev = sim::evaluateDetections(detect::readDetectionsCsv(a->detections), sim::readLabelsCsv(a->labels));
+        doc = {{"detection", ev.json()}};
+        if (!a->out.empty()) {
+          const std::filesystem::path out(a->out);
+          writeFileAtomically(out / "evaluation.json", ev.json().dump(2) + "\n");
+          sim::plotCentreErrors(out / "centre_error.png", ev);
+        }
+        if (a->expect.empty()) fmt::print("{}\n", ev.json().dump(2));
+      }
+      return a->expect.empty() ? 0 : reportExpectations(doc, a->expect);
     };
   });
+}
+
+int reportExpectations(const nlohmann::json& summary, const std::string& expect_file) {
+  const auto results = sim::checkExpectations(summary, sim::loadExpectations(expect_file));
+  int failed = 0;
+  for (const auto& r : results) {
+    fmt::print("{}\n", r.describe());
+    failed += r.passed ? 0 : 1;
+  }
+  fmt::print("{}: {} of {} expectations met\n", expect_file, results.size() - static_cast<size_t>(failed), results.size());
+  return failed ? sim::kExpectationFailedExit : 0;
 }
 
 }  // namespace leo::cli

@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "leo/core/error.h"
+#include "leo/sim/expectations.h"
 #include "leo/sim/run.h"
 #include "leo/sim/scenario.h"
 
@@ -11,22 +12,33 @@ namespace leo::cli {
 namespace {
 
 struct RunArgs {
-  std::string scenario, out;
+  std::string scenario, out, expect;
   int threads = 0;
 };
 
 int runRun(const RunArgs& a) {
   const sim::Scenario s = sim::loadScenario(a.scenario);
+  if (!a.expect.empty()) sim::loadExpectations(a.expect);  // a bad thresholds file fails before the run, not after
   if (a.threads < 0) throw InputError("--threads: expected an integer >= 0 (0: all cores), got " + std::to_string(a.threads));
   sim::RunOptions o = s.run;
   o.threads = a.threads;
   const sim::RunSummary summary = sim::runScenario(s, o, a.out);
   const auto& j = summary.json;
-  fmt::print("{}: {} frames over {:.3g} s → {} events ({:.3g} Mev/s, {:.1f} % noise); render {:.1f} s, sensor {:.1f} s; wrote {}\n", s.name,
+  fmt::print("{}: {} frames over {:.3g} s → {} events ({:.3g} Mev/s, {:.1f} % noise); render {:.1f} s, sensor {:.1f} s, detect {:.1f} s\n", s.name,
              j["render"]["frames"].get<long>(), j["simulated_s"].get<double>(), j["events"]["count"].get<std::size_t>(),
              j["events"]["rate_hz"].get<double>() * 1e-6, 100.0 * j["events"]["noise_fraction"].get<double>(), j["timing"]["render_s"].get<double>(),
-             j["timing"]["sensor_s"].get<double>(), a.out);
-  return 0;
+             j["timing"]["sensor_s"].get<double>(), j["timing"]["detect_s"].get<double>());
+  if (const auto& d = j["detection"]; !d.is_null()) {
+    const auto& c = d["centre_error_px"];
+    fmt::print("  detection: {} windows, {} with the ring visible, found in {}; centre error mean {} px, max {} px\n", d["windows"].get<long>(),
+               d["visible_windows"].get<long>(), d["rate_visible"].is_null() ? "-" : fmt::format("{:.0f} %", 100.0 * d["rate_visible"].get<double>()),
+               c["mean"].is_null() ? "-" : fmt::format("{:.2f}", c["mean"].get<double>()), c["max"].is_null() ? "-" : fmt::format("{:.2f}", c["max"].get<double>()));
+  }
+  if (const auto& sat = j["saturation"]; !sat.is_null() && !sat["rgb_roi_percent"].is_null())
+    fmt::print("  APS: {} frames, mock-up saturated {:.1f} % on average (max {:.1f} %)\n", sat["frames"].get<long>(), sat["rgb_roi_percent"]["mean"].get<double>(),
+               sat["rgb_roi_percent"]["max"].get<double>());
+  fmt::print("  wrote {}\n", a.out);
+  return a.expect.empty() ? 0 : reportExpectations(j, a.expect);
 }
 
 }  // namespace
@@ -37,6 +49,7 @@ void addRunCommand(CLI::App& app, Action& action) {
   cmd->add_option("SCENARIO", a->scenario, "Scenario YAML")->required();
   cmd->add_option("-o,--out", a->out, "Run folder")->required();
   cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)");
+  cmd->add_option("--expect", a->expect, "YAML regression thresholds on summary.json keys; exit 3 when one is not met");
   cmd->callback([&action, a] { action = [a] { return runRun(*a); }; });
 }
 

@@ -1,8 +1,11 @@
 #pragma once
 // Each subcommand registers itself on the app and leaves the work to run after parsing in `action`,
-// so main() is the one place that turns exceptions into exit codes (0 ok, 2 bad input, 1 internal).
+// so main() is the one place that turns exceptions into exit codes (0 ok, 2 bad input, 1 internal;
+// 3 when --expect thresholds are not met).
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
 
 namespace leo::cli {
 
@@ -17,5 +20,8 @@ void addTrainCommand(CLI::App& app, Action& action);
 void addDetectCommand(CLI::App& app, Action& action);
 void addEvalCommand(CLI::App& app, Action& action);
 void addEventsCommand(CLI::App& app, Action& action);
+
+// Prints one PASS/FAIL line per threshold of expect_file; returns 0, or 3 when any failed.
+int reportExpectations(const nlohmann::json& summary, const std::string& expect_file);
 
 }  // namespace leo::cli

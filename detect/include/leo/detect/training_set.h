@@ -1,7 +1,8 @@
 #pragma once
-// A ring-filter training set on disk: DIR/samples.csv (sample, sequence, width, height, t_start_s,
-// t_end_s) and DIR/samples/NNNNNN.npy, each a float32 array of shape (2, height, width): the event
-// histogram, then the 0/1 ring label. NumPy-readable, so users can inspect or extend it.
+// A ring-filter training set on disk: DIR/samples.csv (sample, file, sequence, width, height,
+// t_start_s, t_end_s) and the files it names (DIR/samples/SEQUENCE/NNNNNN.npy), each a float32 array
+// of shape (2, height, width): the event histogram, then the 0/1 ring label. NumPy-readable, so users
+// can inspect or extend it; files are named per sequence so shards built apart never collide.
 #include <filesystem>
 #include <vector>
 
@@ -10,13 +11,17 @@
 namespace leo::detect {
 
 struct TrainingSampleInfo {
+  std::string file;  // relative to the dataset folder
   std::string sequence;
   double t_start_s = 0.0, t_end_s = 0.0;
 };
 
-void writeTrainingSample(const std::filesystem::path& dir, int index, const TrainingSample& sample);
+// The file a sequence's index-th sample goes to, relative to the dataset folder.
+std::string trainingSampleFile(const std::string& sequence, int index);
+void writeTrainingSample(const std::filesystem::path& dir, const std::string& file, const TrainingSample& sample);
 void writeTrainingIndex(const std::filesystem::path& dir, const std::vector<TrainingSampleInfo>& infos, int width, int height);
 // Throws InputError naming the file and line for anything malformed.
+std::vector<TrainingSampleInfo> readTrainingIndex(const std::filesystem::path& csv, int* width, int* height);
 std::vector<TrainingSample> readTrainingSet(const std::filesystem::path& dir);
 
 }  // namespace leo::detect

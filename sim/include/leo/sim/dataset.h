@@ -2,6 +2,7 @@
 // `leosim dataset`: ring-filter training data made by leosim's own chain. Each sequence (a scenario
 // over a time span) is run (render → lens → DVS); its events are cut into windows of N events; each
 // window gives one sample: the event histogram and the ring label (3 px) at the window's mid time.
+// DIR/sequences/NAME/ keeps each run (events, labels, summary) for inspection.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -25,8 +26,23 @@ struct DatasetConfig {
 };
 
 DatasetConfig loadDatasetConfig(const std::filesystem::path& file);  // throws ConfigError
-// Returns the number of samples written. Sequences already run (their summary.json exists) are not
-// run again, so an interrupted dataset resumes.
-int buildDataset(const DatasetConfig& config, const std::filesystem::path& out_dir, int threads);
+// Shard i of n builds the sequences k with k mod n = i. Shards are disjoint and deterministic: built
+// into one folder (shared or copied together), they give byte for byte what one build gives.
+struct DatasetShard {
+  int index = 0, count = 1;
+  void check() const;
+};
+DatasetShard parseShard(const std::string& text);  // "i/n"; throws InputError
+
+struct DatasetBuildResult {
+  int sequences_built = 0;             // by this call
+  int samples = 0;                     // in samples.csv, over every sequence present
+  std::vector<std::string> missing;    // sequences no shard has built yet
+};
+
+// Builds this shard's sequences (each a resumable run, then its samples and DIR/parts/NAME.csv),
+// then rewrites DIR/samples.csv from every part present. A sequence whose part exists is skipped,
+// so an interrupted build resumes.
+DatasetBuildResult buildDataset(const DatasetConfig& config, const std::filesystem::path& out_dir, int threads, const DatasetShard& shard = {});
 
 }  // namespace leo::sim
