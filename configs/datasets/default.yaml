@@ -1,16 +1,25 @@
 # Training data for the default ring-filter model (assets/models/ring_filter.pt): the shipped motions
-# under full sun, Earthshine and the light beside the camera, rendered at 100 frames/s with 2 samples
-# per pixel, cut into windows of 20,000 events.
+# under four lighting presets (configs/scenarios/matrix/), 2 s each, rendered at a fixed 100 frames/s with
+# 2 samples per pixel and cut into windows of 20,000 events. APS frames are not made for datasets.
 dataset:
   events_per_window: 20000
   label_thickness_px: 3
   sequences:
-    - {name: approach_sun, scenario: ../scenarios/default.yaml, start_s: 0.0, end_s: 2.5, render_rate_hz: 100, samples_per_pixel: 2}
-    - {name: approach_mid, scenario: ../scenarios/default.yaml, start_s: 2.5, end_s: 4.0, render_rate_hz: 100, samples_per_pixel: 2}
-    - {name: approach_late, scenario: ../scenarios/default.yaml, start_s: 4.0, end_s: 6.5, render_rate_hz: 100, samples_per_pixel: 2}
-    - {name: fly_around, scenario: ../scenarios/fly_around.yaml, start_s: 1.0, end_s: 3.5, render_rate_hz: 100, samples_per_pixel: 2}
-    - {name: fly_around_late, scenario: ../scenarios/fly_around.yaml, start_s: 5.0, end_s: 7.5, render_rate_hz: 100, samples_per_pixel: 2}
-    - {name: tilt_sweep, scenario: ../scenarios/tilt_sweep.yaml, start_s: 1.0, end_s: 3.5, render_rate_hz: 100, samples_per_pixel: 2}
-    - {name: tilt_sweep_late, scenario: ../scenarios/tilt_sweep.yaml, start_s: 4.5, end_s: 7.0, render_rate_hz: 100, samples_per_pixel: 2}
-    - {name: random_smooth, scenario: ../scenarios/random_smooth.yaml, start_s: 0.0, end_s: 2.5, render_rate_hz: 100, samples_per_pixel: 2}
-    - {name: random_smooth_late, scenario: ../scenarios/random_smooth.yaml, start_s: 6.0, end_s: 8.5, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: approach_colocated_sun_0, scenario: ../scenarios/matrix/approach__colocated_sun.yaml, start_s: 0, end_s: 2, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: approach_sun_only_2, scenario: ../scenarios/matrix/approach__sun_only.yaml, start_s: 2, end_s: 4, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: approach_colocated_only_4, scenario: ../scenarios/matrix/approach__colocated_only.yaml, start_s: 4, end_s: 6, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: approach_colocated_earthshine_7, scenario: ../scenarios/matrix/approach__colocated_earthshine.yaml, start_s: 7, end_s: 9, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: fly_around_sun_only_0, scenario: ../scenarios/matrix/fly_around__sun_only.yaml, start_s: 0, end_s: 2, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: fly_around_colocated_sun_2.5, scenario: ../scenarios/matrix/fly_around__colocated_sun.yaml, start_s: 2.5, end_s: 4.5, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: fly_around_colocated_only_5, scenario: ../scenarios/matrix/fly_around__colocated_only.yaml, start_s: 5, end_s: 7, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: fly_around_colocated_earthshine_7.5, scenario: ../scenarios/matrix/fly_around__colocated_earthshine.yaml, start_s: 7.5, end_s: 9.5, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: tilt_sweep_colocated_earthshine_0, scenario: ../scenarios/matrix/tilt_sweep__colocated_earthshine.yaml, start_s: 0, end_s: 2, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: tilt_sweep_colocated_sun_2, scenario: ../scenarios/matrix/tilt_sweep__colocated_sun.yaml, start_s: 2, end_s: 4, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: tilt_sweep_sun_only_4, scenario: ../scenarios/matrix/tilt_sweep__sun_only.yaml, start_s: 4, end_s: 6, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: tilt_sweep_colocated_only_6, scenario: ../scenarios/matrix/tilt_sweep__colocated_only.yaml, start_s: 6, end_s: 8, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: random_smooth_colocated_only_0, scenario: ../scenarios/matrix/random_smooth__colocated_only.yaml, start_s: 0, end_s: 2, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: random_smooth_colocated_sun_3, scenario: ../scenarios/matrix/random_smooth__colocated_sun.yaml, start_s: 3, end_s: 5, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: random_smooth_colocated_earthshine_6, scenario: ../scenarios/matrix/random_smooth__colocated_earthshine.yaml, start_s: 6, end_s: 8, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: full_reflect_colocated_sun_2, scenario: ../scenarios/matrix/full_reflect__colocated_sun.yaml, start_s: 2, end_s: 4, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: full_reflect_sun_only_4, scenario: ../scenarios/matrix/full_reflect__sun_only.yaml, start_s: 4, end_s: 6, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: full_reflect_colocated_earthshine_5, scenario: ../scenarios/matrix/full_reflect__colocated_earthshine.yaml, start_s: 5, end_s: 7, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}

@@ -139,18 +139,25 @@ TEST(Cli, EvalExpectExitsThreeWhenAThresholdFails) {
 
 TEST(Cli, EventsFromAFramesFolderLikeV2e) {
   TempDir dir;
-  const auto sensor = dir.write("sensor.yaml", "camera: {width_px: 8, height_px: 6}\nsensor: {dvs: {shot_noise_rate_hz: 0, leak_rate_hz: 0}}\n");
+  const auto sensor = dir.write("sensor.yaml", "camera: {width_px: 8, height_px: 6}\n"
+                                               "sensor: {dvs: {shot_noise_rate_hz: 0, leak_rate_hz: 0}, aps: {frame_rate_hz: 100, exposure_s: 0.001}}\n");
   std::string index = "file,t_s\n";
   for (int i = 0; i < 5; ++i) {
     leo::render::Frame f(8, 6);
     for (auto& y : f.luminance) y = static_cast<float>(100.0 * std::exp(0.5 * i));  // +0.5 log units per frame
+    for (size_t k = 0; k < f.rgb.size(); ++k) f.rgb[k] = f.luminance[k / 3];
     leo::render::writeFrameExr((dir.path() / "frames" / ("f" + std::to_string(i) + ".exr")).string(), f);
     index += "f" + std::to_string(i) + ".exr," + std::to_string(0.01 * i) + "\n";
   }
   dir.write("frames/timestamps.csv", index);
-  const Result r = run("events --frames " + (dir.path() / "frames").string() + " --sensor " + sensor.string() + " --out " + (dir.path() / "e.txt").string());
+  const Result r = run("events --frames " + (dir.path() / "frames").string() + " --sensor " + sensor.string() + " --out " + (dir.path() / "e.txt").string() +
+                       " --aps-out " + (dir.path() / "aps").string());
   ASSERT_EQ(r.rc, 0) << r.output;
   EXPECT_NE(r.output.find("5 frames over 0.04 s"), std::string::npos) << r.output;
+  // Exposures at 0, 10, 20 and 30 ms; the one at 40 ms has no frame after its end.
+  EXPECT_NE(r.output.find("APS: 4 frames at 100 Hz"), std::string::npos) << r.output;
+  for (const char* f : {"000000.png", "000003.exr", "saturation.csv"}) EXPECT_TRUE(std::filesystem::exists(dir.path() / "aps" / f)) << f;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "aps/000004.png"));
   // 2 log units over the sequence at θ = 0.2 ± 0.03: about 10 ON events per pixel, 48 pixels.
   const std::string text = leo::testing::readFile(dir.path() / "e.txt");
   const auto lines = std::count(text.begin(), text.end(), '\n') - 1;

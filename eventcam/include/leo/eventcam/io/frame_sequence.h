@@ -17,5 +17,8 @@ struct FrameEntry {
 std::vector<FrameEntry> readFrameIndex(const std::filesystem::path& dir);
 // Luminance in cd/m², width × height; throws InputError for unreadable files or a size mismatch.
 std::vector<float> readLuminanceFrame(const std::filesystem::path& file, int width, int height, double png_cd_m2_per_count);
+// Linear RGB in photometric units (3 per pixel), for colour APS frames; a one-channel (or Y-only)
+// image gives R = G = B = its luminance.
+std::vector<float> readColourFrame(const std::filesystem::path& file, int width, int height, double png_cd_m2_per_count);
 
 }  // namespace leo::eventcam
