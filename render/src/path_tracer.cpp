@@ -182,6 +182,15 @@ Frame renderFrame(const SceneInstant& instant, const CameraModel& camera, const 
           frame.depth_m[i] = static_cast<float>((cam_from_world * hit->p).z());
           for (int c = 0; c < 3; ++c) frame.normal[3 * i + static_cast<size_t>(c)] = static_cast<float>(hit->ns[c]);
           frame.object_id[i] = hit->shape >= 0 ? instant.scene().description().shapes[static_cast<size_t>(hit->shape)].object_id : 0;
+          if (instant.hasMotion()) {
+            // Screen-space velocity: the hit point carried by its group, projected now and dt later.
+            const Eigen::Vector3d now_cam = cam_from_world * hit->p, later_cam = cam_from_world * instant.pointLater(*hit);
+            if (now_cam.z() > 0.0 && later_cam.z() > 0.0) {
+              const Eigen::Vector2d v = (camera.project(later_cam) - camera.project(now_cam)) / instant.motionDtS();
+              frame.motion_px_s[2 * i] = static_cast<float>(v.x());
+              frame.motion_px_s[2 * i + 1] = static_cast<float>(v.y());
+            }
+          }
         }
       }
     rays_total += rays;

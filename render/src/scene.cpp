@@ -105,6 +105,28 @@ std::vector<std::string> Scene::groups() const { return group_names_; }
 
 std::unique_ptr<SceneInstant> Scene::at(const GroupPoses& poses) const { return std::make_unique<SceneInstant>(*this, poses); }
 
+std::unique_ptr<SceneInstant> Scene::at(const GroupPoses& poses, const GroupPoses& later, double dt_s) const {
+  auto instant = std::make_unique<SceneInstant>(*this, poses);
+  instant->setMotion(later, dt_s);
+  return instant;
+}
+
+void SceneInstant::setMotion(const GroupPoses& later, double dt_s) {
+  if (!(dt_s > 0.0)) throw std::invalid_argument("motion needs dt_s > 0");
+  later_from_now_.clear();
+  for (size_t gi = 0; gi < scene_.groups_.size(); ++gi) {
+    auto it = later.find(scene_.group_names_[gi]);
+    const Eigen::Isometry3d world_from_group_later = it == later.end() ? Eigen::Isometry3d::Identity() : it->second;
+    later_from_now_.push_back(world_from_group_later * world_from_instance_[gi].inverse());
+  }
+  dt_s_ = dt_s;
+}
+
+Eigen::Vector3d SceneInstant::pointLater(const SurfaceHit& hit) const {
+  if (!hasMotion() || hit.instance < 0) return hit.p;
+  return later_from_now_[static_cast<size_t>(hit.instance)] * hit.p;
+}
+
 SceneInstant::SceneInstant(const Scene& scene, const GroupPoses& poses) : scene_(scene) {
   for (const auto& [name, pose] : poses)
     if (std::find(scene.group_names_.begin(), scene.group_names_.end(), name) == scene.group_names_.end())
@@ -137,6 +159,7 @@ std::optional<SurfaceHit> SceneInstant::intersect(const Eigen::Vector3d& o, cons
   const Scene::Group& group = scene_.groups_[gi];
   const Eigen::Isometry3d& world_from_group = world_from_instance_[gi];
   SurfaceHit hit;
+  hit.instance = static_cast<int>(gi);
   hit.t = rh.ray.tfar;
   // Recompute the point in double from the ray (Embree's float t is precise enough for 1e-6 m).
   hit.p = o + hit.t * d;

@@ -1,5 +1,7 @@
 #include "leo/sim/bench_scene.h"
 
+#include <algorithm>
+
 #include <Eigen/Geometry>
 
 namespace leo::sim {
@@ -71,6 +73,17 @@ render::SceneDescription buildBenchScene(const BenchGeometry& bench, const Bench
   for (const auto& p : lighting.earthshine) d.panels.push_back(p.panel);
   if (lighting.colocated) d.spots.push_back(*lighting.colocated);
   return d;
+}
+
+void addBenchMasks(render::Frame& frame) {
+  auto mask = [&](std::initializer_list<std::uint32_t> ids) {
+    std::vector<std::uint8_t> m(frame.object_id.size());
+    for (size_t i = 0; i < m.size(); ++i) m[i] = std::find(ids.begin(), ids.end(), frame.object_id[i]) != ids.end();
+    return m;
+  };
+  frame.masks.emplace_back("ring", mask({kRing}));
+  frame.masks.emplace_back("markers", mask({kMarkers}));
+  frame.masks.emplace_back("mockup", mask({kMockupBody, kPortBody, kRing, kMarkers}));
 }
 
 }  // namespace leo::sim

@@ -28,6 +28,32 @@ double logChangeRatePerS(const std::vector<float>& lux0, const std::vector<float
   return rate[static_cast<size_t>(k)];
 }
 
+namespace {
+double quantileOf(std::vector<float>& v, double q) {
+  if (v.empty()) return 0.0;
+  const auto k = static_cast<std::ptrdiff_t>(std::floor(q * static_cast<double>(v.size() - 1)));
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  return v[static_cast<size_t>(k)];
+}
+}  // namespace
+
+double motionLogChangeRatePerS(const std::vector<float>& lux, const std::vector<float>& motion, int w, int h, double dark_lux, double quantile) {
+  const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
+  if (lux.size() != n || motion.size() != 2 * n || w < 3 || h < 3) return 0.0;
+  std::vector<float> log_e(n);
+  for (size_t i = 0; i < n; ++i) log_e[i] = static_cast<float>(eventcam::photoreceptorLog(lux[i], dark_lux));
+  std::vector<float> rate;
+  rate.reserve(n);
+  for (int y = 1; y + 1 < h; ++y)
+    for (int x = 1; x + 1 < w; ++x) {
+      const size_t i = static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x);
+      const double gx = 0.5 * static_cast<double>(log_e[i + 1] - log_e[i - 1]);
+      const double gy = 0.5 * static_cast<double>(log_e[i + static_cast<size_t>(w)] - log_e[i - static_cast<size_t>(w)]);
+      rate.push_back(static_cast<float>(std::abs(gx * static_cast<double>(motion[2 * i]) + gy * static_cast<double>(motion[2 * i + 1]))));
+    }
+  return quantileOf(rate, quantile);
+}
+
 const char* renderReasonName(RenderReason r) {
   switch (r) {
     case RenderReason::kStart: return "start";

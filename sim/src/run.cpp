@@ -16,6 +16,7 @@
 #include "leo/eventcam/io/aps_files.h"
 #include "leo/eventcam/io/event_files.h"
 #include "leo/render/path_tracer.h"
+#include "leo/sim/bench_scene.h"
 #include "leo/sim/evaluation.h"
 #include "leo/sim/labels_csv.h"
 #include "leo/sim/run_checkpoint.h"
@@ -191,10 +192,13 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
       first = false;
       const double t = static_cast<double>(t_ns) * 1e-9;
       const auto r0 = Clock::now();
-      const auto instant = scene.at({{"mockup", s.worldFromMockupAt(t)}});
-      const render::Frame frame = render::renderFrame(*instant, camera, s.bench.world_from_cam, ro);
+      const auto instant = scene.at({{"mockup", s.worldFromMockupAt(t)}}, {{"mockup", s.worldFromMockupAt(t + kMotionAovDtS)}}, kMotionAovDtS);
+      render::Frame frame = render::renderFrame(*instant, camera, s.bench.world_from_cam, ro);
       const auto r1 = Clock::now();
-      if (o.write_frames) render::writeFrameExr((out / "frames" / fmt::format("{:06d}.exr", loop.frames)).string(), frame);
+      if (o.write_frames) {
+        addBenchMasks(frame);
+        render::writeFrameExr((out / "frames" / fmt::format("{:06d}.exr", loop.frames)).string(), frame);
+      }
 
       std::vector<float> lux = frame.luminance;
       eventcam::applyOptics(lux, cosines, s.optics);
@@ -223,8 +227,15 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
           segment.saturation.push_back(row);
         }
       }
-      if (loop.frames > 0 && o.sampling.adaptive)
-        loop.log_rate_per_s = logChangeRatePerS(loop.lux, lux, static_cast<double>(t_ns - loop.t_ns) * 1e-9, s.dvs.dark_illuminance_lux, o.sampling.quantile);
+      if (o.sampling.adaptive) {
+        // ESIM's prediction from the motion AOV (∇log E · v), and what the last two frames show
+        // (lighting changes, glints the motion cannot predict): the larger sets the pace.
+        const double from_motion = motionLogChangeRatePerS(lux, frame.motion_px_s, camera.width(), camera.height(), s.dvs.dark_illuminance_lux, o.sampling.quantile);
+        const double from_frames = loop.frames > 0 ? logChangeRatePerS(loop.lux, lux, static_cast<double>(t_ns - loop.t_ns) * 1e-9, s.dvs.dark_illuminance_lux,
+                                                                      o.sampling.quantile)
+                                                   : 0.0;
+        loop.log_rate_per_s = std::max(from_motion, from_frames);
+      }
       const auto r2 = Clock::now();
       render_s += seconds(r1 - r0);
       sensor_s += seconds(r2 - r1);

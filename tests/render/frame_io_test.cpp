@@ -17,7 +17,10 @@ TEST(FrameExr, RoundTripsFloat32IncludingGlints) {
     f.depth_m[i] = 0.6f + static_cast<float>(i) * 1e-4f;
     f.normal[3 * i + 2] = 1.0f;
     f.object_id[i] = static_cast<std::uint32_t>(i % 4);
+    f.motion_px_s[2 * i] = 120.5f * static_cast<float>(i), f.motion_px_s[2 * i + 1] = -3.25f;
   }
+  f.masks.emplace_back("ring", std::vector<std::uint8_t>(f.luminance.size(), 0));
+  f.masks.back().second[3] = 1;
   const std::string path = (dir.path() / "frame.exr").string();
   writeFrameExr(path, f);
   const Frame g = readFrameExr(path);
@@ -27,6 +30,10 @@ TEST(FrameExr, RoundTripsFloat32IncludingGlints) {
   EXPECT_EQ(g.depth_m, f.depth_m);
   EXPECT_EQ(g.normal, f.normal);
   EXPECT_EQ(g.object_id, f.object_id);
+  EXPECT_EQ(g.motion_px_s, f.motion_px_s);
+  ASSERT_EQ(g.masks.size(), 1u);
+  EXPECT_EQ(g.masks[0].first, "ring");
+  EXPECT_EQ(g.masks[0].second, f.masks[0].second);
 }
 
 TEST(FrameExr, MissingOrCorruptFilesAreInputErrors) {

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <Eigen/Geometry>
 
 #include "render_scene_helpers.h"
@@ -179,6 +181,35 @@ TEST(PathTracer, SameSeedIsBitIdenticalForOneOrTwoThreadsAndAcrossRenders) {
   // The ring (id 3) and the box (id 2) are seen.
   EXPECT_NE(std::count(one.object_id.begin(), one.object_id.end(), 3u), 0);
   EXPECT_NE(std::count(one.object_id.begin(), one.object_id.end(), 2u), 0);
+}
+
+TEST(PathTracer, MotionAovIsTheProjectedVelocityOfWhatThePixelSees) {
+  // The mock-up slides along world x at 0.2 m/s under a camera looking straight down: its image
+  // moves at f · v / z px/s along u (camera x = world x here); the static floor does not move.
+  const Scene scene(smallBench());
+  const CameraModel cam = smallCamera();
+  const Eigen::Isometry3d world_from_cam = lookingDown(1.2);
+  RenderOptions o;
+  o.samples_per_pixel = 1;
+  const double dt = 1e-3, v = 0.2;
+  const Frame f = renderFrame(*scene.at({}, {{"mockup", poseAt({v * dt, 0, 0})}}, dt), cam, world_from_cam, o);
+  int mockup_pixels = 0;
+  for (int y = 12; y < 24; ++y)
+    for (int x = 16; x < 32; ++x) {
+      const size_t i = f.index(x, y);
+      if (f.object_id[i] == 1) {
+        EXPECT_EQ(f.motion_px_s[2 * i], 0.0f);
+        continue;
+      }
+      ++mockup_pixels;
+      const double expected = cam.fx() * v / static_cast<double>(f.depth_m[i]);
+      EXPECT_NEAR(f.motion_px_s[2 * i], expected, 0.02 * expected) << x << "," << y;
+      EXPECT_NEAR(f.motion_px_s[2 * i + 1], 0.0, 0.02 * expected);
+    }
+  EXPECT_GT(mockup_pixels, 20);
+  // Without motion the AOV is zero.
+  const Frame still = renderFrame(*scene.at({}), cam, world_from_cam, o);
+  EXPECT_TRUE(std::all_of(still.motion_px_s.begin(), still.motion_px_s.end(), [](float m) { return m == 0.0f; }));
 }
 
 TEST(PathTracer, MovingAGroupMovesItsImage) {

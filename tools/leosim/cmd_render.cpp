@@ -45,9 +45,10 @@ int runRender(const RenderArgs& a) {
   if (!(std::filesystem::path(a.out).extension() == ".exr")) throw InputError("--out: expected a file name ending in .exr, got '" + a.out + "'");
   const auto t0 = std::chrono::steady_clock::now();
   const render::Scene scene(sim::buildBenchScene(s.bench, s.lighting, s.look));
-  const auto instant = scene.at({{"mockup", s.worldFromMockupAt(a.time_s)}});
+  const auto instant = scene.at({{"mockup", s.worldFromMockupAt(a.time_s)}}, {{"mockup", s.worldFromMockupAt(a.time_s + sim::kMotionAovDtS)}}, sim::kMotionAovDtS);
   const render::CameraModel camera(s.bench.camera);
-  const render::Frame frame = render::renderFrame(*instant, camera, s.bench.world_from_cam, opts);
+  render::Frame frame = render::renderFrame(*instant, camera, s.bench.world_from_cam, opts);
+  sim::addBenchMasks(frame);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   render::writeFrameExr(a.out, frame);
   if (!a.preview.empty()) render::writePreviewPng(a.preview, frame, a.white_cd_m2 > 0.0 ? a.white_cd_m2 : autoWhite(frame));

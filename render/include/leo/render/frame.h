@@ -2,6 +2,7 @@
 // A rendered frame: linear RGB radiance in photometric units (its luminance Y is in cd/m²) and AOVs.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace leo::render {
@@ -13,6 +14,9 @@ struct Frame {
   std::vector<float> depth_m;         // camera-frame z of the first hit through the pixel centre; 0 = none
   std::vector<float> normal;          // 3 per pixel, world frame, of the first hit
   std::vector<std::uint32_t> object_id;  // of the first hit; 0 = background
+  std::vector<float> motion_px_s;        // 2 per pixel: screen-space velocity of the first hit (0 without motion)
+  // Named 0/1 masks (ring, markers, ...), made by whoever knows what the object ids mean.
+  std::vector<std::pair<std::string, std::vector<std::uint8_t>>> masks;
   std::uint64_t rays_traced = 0;         // every ray cast: camera, bounce and shadow rays, AOV rays
 
   Frame() = default;
@@ -20,7 +24,8 @@ struct Frame {
   size_t index(int x, int y) const { return static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x); }
 };
 
-// 32-bit float OpenEXR with channels R, G, B, Y, depth.Z, N.X, N.Y, N.Z, objectId (as float).
+// 32-bit float OpenEXR with channels R, G, B, Y, depth.Z, N.X, N.Y, N.Z, objectId (as float),
+// motion.U, motion.V (px/s) and one mask.NAME per mask.
 void writeFrameExr(const std::string& path, const Frame& frame);
 Frame readFrameExr(const std::string& path);  // throws InputError for missing or malformed files
 // An 8-bit preview: luminance scaled so that `white_cd_m2` maps to 1, then sRGB-encoded.

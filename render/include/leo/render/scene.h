@@ -21,6 +21,7 @@ struct SurfaceHit {
   double t;                    // ray parameter (m for unit directions)
   int shape = -1;              // index into the description's shapes, or -1 for a light
   int light = -1;              // index into Scene::lights() for emitter hits
+  int instance = -1;           // the group instance that was hit
 };
 
 using GroupPoses = std::map<std::string, Eigen::Isometry3d>;  // world_from_group; missing = identity
@@ -42,6 +43,8 @@ class Scene {
   std::vector<std::string> groups() const;
 
   std::unique_ptr<SceneInstant> at(const GroupPoses& world_from_group) const;
+  // An instant that also knows where every group is dt_s later, for the screen-space motion AOV.
+  std::unique_ptr<SceneInstant> at(const GroupPoses& world_from_group, const GroupPoses& world_from_group_later, double dt_s) const;
 
  private:
   friend class SceneInstant;
@@ -69,6 +72,11 @@ class SceneInstant {
   const Scene& scene() const { return scene_; }
   std::optional<SurfaceHit> intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max) const;
   bool occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max) const;
+  bool hasMotion() const { return dt_s_ > 0.0; }
+  double motionDtS() const { return dt_s_; }
+  // Where the surface point of a hit is dt_s later, carried by its group (the point itself without motion).
+  Eigen::Vector3d pointLater(const SurfaceHit& hit) const;
+  void setMotion(const GroupPoses& world_from_group_later, double dt_s);
   // Raw Embree traversal of a batch of rays (for the benchmark's ratio): number of hits.
   std::size_t rawIntersectCount(const std::vector<Eigen::Vector3f>& origins, const std::vector<Eigen::Vector3f>& directions) const;
 
@@ -76,6 +84,8 @@ class SceneInstant {
   const Scene& scene_;
   RTCScene top_ = nullptr;
   std::vector<Eigen::Isometry3d> world_from_instance_;
+  std::vector<Eigen::Isometry3d> later_from_now_;  // per instance: world_later_from_group · group_from_world
+  double dt_s_ = 0.0;
 };
 
 }  // namespace leo::render

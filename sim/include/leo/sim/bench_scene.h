@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "leo/render/scene_description.h"
+#include "leo/render/frame.h"
 #include "leo/sim/bench_geometry.h"
 
 namespace leo::sim {
@@ -36,5 +37,11 @@ struct MockupLook {
 };
 
 render::SceneDescription buildBenchScene(const BenchGeometry& bench, const BenchLighting& lighting, const MockupLook& look);
+
+// Adds the ring, markers and mock-up masks (from the object ids) to a rendered frame.
+void addBenchMasks(render::Frame& frame);
+
+// How long after t the motion AOV looks: short enough that the pose changes linearly.
+constexpr double kMotionAovDtS = 1e-3;
 
 }  // namespace leo::sim

@@ -25,6 +25,10 @@ struct TimeSamplingOptions {
 // (so pixels darker than dark_lux do not turn noise into huge log changes).
 double logChangeRatePerS(const std::vector<float>& lux0, const std::vector<float>& lux1, double dt_s, double dark_lux, double quantile);
 
+// The same quantile predicted from one frame and its motion AOV: |∇ log E · v| per pixel, with
+// central differences (ESIM's rule, which sees a moving edge before it has moved).
+double motionLogChangeRatePerS(const std::vector<float>& lux, const std::vector<float>& motion_px_s, int width, int height, double dark_lux, double quantile);
+
 enum class RenderReason { kStart, kRate, kAdaptive, kMinRate, kMaxRate, kForced };
 const char* renderReasonName(RenderReason r);
 
