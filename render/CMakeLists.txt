@@ -5,7 +5,10 @@ target_include_directories(leo_camera PUBLIC camera/include)
 target_link_libraries(leo_camera PUBLIC Eigen3::Eigen leo_core PRIVATE leo_warnings)
 
 # leo_render: the photometric Embree path tracer.
+find_package(TinyGLTF REQUIRED)
+
 add_library(leo_render
+  src/assets/gltf_mesh.cpp
   src/color.cpp
   src/frame.cpp
   src/lights/light.cpp
@@ -16,4 +19,4 @@ add_library(leo_render
   src/scene_description.cpp
 )
 target_include_directories(leo_render PUBLIC include)
-target_link_libraries(leo_render PUBLIC leo_camera leo_core embree TBB::tbb PRIVATE OpenImageIO::OpenImageIO leo_warnings)
+target_link_libraries(leo_render PUBLIC leo_camera leo_core embree TBB::tbb PRIVATE OpenImageIO::OpenImageIO TinyGLTF::TinyGLTF fmt::fmt leo_warnings)

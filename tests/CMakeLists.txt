@@ -23,6 +23,7 @@ leo_add_test_suite(leo_render_tests
   render/bsdf_sampling_test.cpp
   render/camera_model_test.cpp
   render/frame_io_test.cpp
+  render/gltf_mesh_test.cpp
   render/light_test.cpp
   render/path_tracer_test.cpp
 )

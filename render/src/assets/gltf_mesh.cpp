@@ -1,0 +1,247 @@
+#include "leo/render/assets/gltf_mesh.h"
+
+#include <fmt/format.h>
+#include <tiny_gltf.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cstring>
+#include <limits>
+#include <map>
+
+#include "leo/core/atomic_file.h"
+#include "leo/core/error.h"
+
+namespace leo::render {
+namespace {
+
+// glTF nodes carry either a matrix or translation · rotation · scale.
+Eigen::Matrix4d localTransform(const tinygltf::Node& n) {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  if (n.matrix.size() == 16) {
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) m(r, c) = n.matrix[static_cast<size_t>(4 * c + r)];
+    return m;
+  }
+  Eigen::Affine3d t = Eigen::Affine3d::Identity();
+  if (n.translation.size() == 3) t.translate(Eigen::Vector3d(n.translation[0], n.translation[1], n.translation[2]));
+  if (n.rotation.size() == 4) t.rotate(Eigen::Quaterniond(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]).normalized());
+  if (n.scale.size() == 3) t.scale(Eigen::Vector3d(n.scale[0], n.scale[1], n.scale[2]));
+  return t.matrix();
+}
+
+class Reader {
+ public:
+  Reader(const tinygltf::Model& model, std::string file) : model_(model), file_(std::move(file)) {}
+
+  std::vector<Eigen::Vector3f> vec3(int accessor_index, const std::string& what) const {
+    const auto& a = accessor(accessor_index, what);
+    if (a.type != TINYGLTF_TYPE_VEC3 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+      fail(fmt::format("{} must be float VEC3", what));
+    std::vector<Eigen::Vector3f> out(a.count);
+    forEach(a, 12, [&](size_t i, const unsigned char* p) { std::memcpy(out[i].data(), p, 12); });
+    return out;
+  }
+
+  std::vector<std::uint32_t> indices(int accessor_index) const {
+    const auto& a = accessor(accessor_index, "indices");
+    if (a.type != TINYGLTF_TYPE_SCALAR) fail("indices must be SCALAR");
+    const size_t size = a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 1
+                        : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
+                        : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT   ? 4
+                                                                                    : 0;
+    if (!size) fail("indices must be unsigned 8, 16 or 32-bit integers");
+    std::vector<std::uint32_t> out(a.count);
+    forEach(a, size, [&](size_t i, const unsigned char* p) {
+      std::uint32_t v = 0;
+      std::memcpy(&v, p, size);  // little-endian, as glTF requires
+      out[i] = v;
+    });
+    return out;
+  }
+
+  [[noreturn]] void fail(const std::string& why) const { throw InputError(file_ + ": " + why); }
+
+ private:
+  const tinygltf::Accessor& accessor(int index, const std::string& what) const {
+    if (index < 0 || static_cast<size_t>(index) >= model_.accessors.size()) fail(fmt::format("{} names accessor {} that does not exist", what, index));
+    return model_.accessors[static_cast<size_t>(index)];
+  }
+
+  template <class F>
+  void forEach(const tinygltf::Accessor& a, size_t element_size, F&& f) const {
+    if (a.bufferView < 0 || static_cast<size_t>(a.bufferView) >= model_.bufferViews.size()) fail("an accessor has no buffer view (sparse accessors are not supported)");
+    const auto& view = model_.bufferViews[static_cast<size_t>(a.bufferView)];
+    if (view.buffer < 0 || static_cast<size_t>(view.buffer) >= model_.buffers.size()) fail("a buffer view names a missing buffer");
+    const auto& buffer = model_.buffers[static_cast<size_t>(view.buffer)].data;
+    const size_t stride = view.byteStride ? view.byteStride : element_size;
+    const size_t begin = view.byteOffset + a.byteOffset;
+    if (a.count > 0 && (begin + (a.count - 1) * stride + element_size > buffer.size() || begin + (a.count - 1) * stride + element_size > view.byteOffset + view.byteLength))
+      fail("an accessor runs past the end of its buffer");
+    for (size_t i = 0; i < a.count; ++i) f(i, buffer.data() + begin + i * stride);
+  }
+
+  const tinygltf::Model& model_;
+  std::string file_;
+};
+
+void collect(const tinygltf::Model& model, const Reader& reader, int node_index, const Eigen::Matrix4d& parent, int depth,
+             std::vector<GltfPrimitive>& out) {
+  if (depth > 64) reader.fail("the node hierarchy is deeper than 64 (a cycle?)");
+  if (node_index < 0 || static_cast<size_t>(node_index) >= model.nodes.size()) reader.fail(fmt::format("node {} does not exist", node_index));
+  const tinygltf::Node& node = model.nodes[static_cast<size_t>(node_index)];
+  const Eigen::Matrix4d world = parent * localTransform(node);
+  if (node.mesh >= 0) {
+    if (static_cast<size_t>(node.mesh) >= model.meshes.size()) reader.fail(fmt::format("node {} names mesh {} that does not exist", node_index, node.mesh));
+    const Eigen::Matrix3d normal_from = world.topLeftCorner<3, 3>().inverse().transpose();
+    for (const auto& prim : model.meshes[static_cast<size_t>(node.mesh)].primitives) {
+      if (prim.mode != TINYGLTF_MODE_TRIANGLES) reader.fail(fmt::format("mesh {} has a primitive that is not TRIANGLES (mode {})", node.mesh, prim.mode));
+      const auto pos = prim.attributes.find("POSITION");
+      if (pos == prim.attributes.end()) reader.fail(fmt::format("mesh {} has a primitive without POSITION", node.mesh));
+      GltfPrimitive g;
+      g.node = node.name.empty() ? fmt::format("node{}", node_index) : node.name;
+      if (prim.material >= 0 && static_cast<size_t>(prim.material) < model.materials.size()) g.material = model.materials[static_cast<size_t>(prim.material)].name;
+      for (const auto& p : reader.vec3(pos->second, "POSITION")) g.mesh.positions.push_back((world * p.cast<double>().homogeneous()).head<3>().cast<float>());
+      if (const auto n = prim.attributes.find("NORMAL"); n != prim.attributes.end()) {
+        for (const auto& v : reader.vec3(n->second, "NORMAL")) g.mesh.normals.push_back((normal_from * v.cast<double>()).normalized().cast<float>());
+        if (g.mesh.normals.size() != g.mesh.positions.size()) reader.fail(fmt::format("mesh {}: NORMAL and POSITION counts differ", node.mesh));
+      }
+      std::vector<std::uint32_t> idx;
+      if (prim.indices >= 0) {
+        idx = reader.indices(prim.indices);
+      } else {
+        idx.resize(g.mesh.positions.size());
+        for (size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<std::uint32_t>(i);
+      }
+      if (idx.size() % 3 != 0) reader.fail(fmt::format("mesh {}: {} indices is not a whole number of triangles", node.mesh, idx.size()));
+      // A mirroring transform flips the winding; keep triangles facing the way their normals do.
+      const bool flip = world.topLeftCorner<3, 3>().determinant() < 0.0;
+      for (size_t i = 0; i < idx.size(); i += 3) {
+        for (size_t k = 0; k < 3; ++k)
+          if (idx[i + k] >= g.mesh.positions.size()) reader.fail(fmt::format("mesh {}: index {} is past its {} vertices", node.mesh, idx[i + k], g.mesh.positions.size()));
+        g.mesh.triangles.push_back(flip ? std::array<std::uint32_t, 3>{idx[i], idx[i + 2], idx[i + 1]} : std::array<std::uint32_t, 3>{idx[i], idx[i + 1], idx[i + 2]});
+      }
+      out.push_back(std::move(g));
+    }
+  }
+  for (int child : node.children) collect(model, reader, child, world, depth + 1, out);
+}
+
+}  // namespace
+
+std::vector<GltfPrimitive> loadGltfMeshes(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  if (!std::filesystem::is_regular_file(path)) throw InputError(file + ": no such glTF asset");
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model model;
+  std::string err, warn;
+  const bool binary = path.extension() == ".glb";
+  const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, file) : loader.LoadASCIIFromFile(&model, &err, &warn, file);
+  if (!ok) {
+    std::string why = err.empty() ? "unreadable" : err;
+    while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
+    std::replace(why.begin(), why.end(), '\n', ' ');
+    throw InputError(file + ": not a valid glTF 2.0 " + (binary ? "binary" : "file") + " (" + why + ")");
+  }
+  const Reader reader(model, file);
+  std::vector<GltfPrimitive> out;
+  const int scene = model.defaultScene >= 0 ? model.defaultScene : 0;
+  if (model.scenes.empty()) {
+    for (size_t n = 0; n < model.nodes.size(); ++n) collect(model, reader, static_cast<int>(n), Eigen::Matrix4d::Identity(), 0, out);
+  } else {
+    if (static_cast<size_t>(scene) >= model.scenes.size()) reader.fail(fmt::format("default scene {} does not exist", scene));
+    for (int n : model.scenes[static_cast<size_t>(scene)].nodes) collect(model, reader, n, Eigen::Matrix4d::Identity(), 0, out);
+  }
+  if (out.empty()) reader.fail("has no triangle meshes");
+  return out;
+}
+
+void writeGltfMeshes(const std::filesystem::path& path, const std::vector<GltfPrimitive>& primitives) {
+  tinygltf::Model model;
+  model.asset.version = "2.0";
+  model.asset.generator = "leosim";
+  tinygltf::Buffer buffer;
+  std::map<std::string, int> material_index;
+  tinygltf::Scene scene;
+  auto append = [&](const void* data, size_t bytes) {
+    const size_t offset = buffer.data.size();
+    buffer.data.resize(offset + bytes);
+    std::memcpy(buffer.data.data() + offset, data, bytes);
+    while (buffer.data.size() % 4) buffer.data.push_back(0);  // keep every view 4-byte aligned
+    return offset;
+  };
+  auto addAccessor = [&](size_t offset, size_t bytes, int target, int component, int type, size_t count) {
+    tinygltf::BufferView view;
+    view.buffer = 0;
+    view.byteOffset = offset;
+    view.byteLength = bytes;
+    view.target = target;
+    model.bufferViews.push_back(view);
+    tinygltf::Accessor a;
+    a.bufferView = static_cast<int>(model.bufferViews.size() - 1);
+    a.componentType = component;
+    a.type = type;
+    a.count = count;
+    model.accessors.push_back(a);
+    return static_cast<int>(model.accessors.size() - 1);
+  };
+  for (const auto& p : primitives) {
+    tinygltf::Primitive prim;
+    prim.mode = TINYGLTF_MODE_TRIANGLES;
+    const size_t nv = p.mesh.positions.size();
+    std::vector<float> pos(3 * nv);
+    for (size_t i = 0; i < nv; ++i) std::memcpy(&pos[3 * i], p.mesh.positions[i].data(), 12);
+    const int pos_acc = addAccessor(append(pos.data(), pos.size() * 4), pos.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                    TINYGLTF_TYPE_VEC3, nv);
+    // glTF requires POSITION bounds.
+    Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max()), hi = -lo;
+    for (const auto& v : p.mesh.positions) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+    model.accessors[static_cast<size_t>(pos_acc)].minValues = {lo.x(), lo.y(), lo.z()};
+    model.accessors[static_cast<size_t>(pos_acc)].maxValues = {hi.x(), hi.y(), hi.z()};
+    prim.attributes["POSITION"] = pos_acc;
+    if (p.mesh.normals.size() == nv) {
+      std::vector<float> nor(3 * nv);
+      for (size_t i = 0; i < nv; ++i) std::memcpy(&nor[3 * i], p.mesh.normals[i].data(), 12);
+      prim.attributes["NORMAL"] = addAccessor(append(nor.data(), nor.size() * 4), nor.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER,
+                                              TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, nv);
+    }
+    std::vector<std::uint32_t> idx;
+    for (const auto& t : p.mesh.triangles) idx.insert(idx.end(), t.begin(), t.end());
+    prim.indices = addAccessor(append(idx.data(), idx.size() * 4), idx.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER,
+                               TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, idx.size());
+    if (!p.material.empty()) {
+      auto [it, added] = material_index.emplace(p.material, static_cast<int>(model.materials.size()));
+      if (added) {
+        tinygltf::Material m;
+        m.name = p.material;
+        model.materials.push_back(m);
+      }
+      prim.material = it->second;
+    }
+    tinygltf::Mesh mesh;
+    mesh.name = p.node;
+    mesh.primitives.push_back(prim);
+    model.meshes.push_back(mesh);
+    tinygltf::Node node;
+    node.name = p.node;
+    node.mesh = static_cast<int>(model.meshes.size() - 1);
+    model.nodes.push_back(node);
+    scene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));
+  }
+  model.buffers.push_back(buffer);
+  model.scenes.push_back(scene);
+  model.defaultScene = 0;
+  const bool binary = path.extension() == ".glb";
+  const std::filesystem::path tmp = temporaryPathFor(path);
+  if (!path.parent_path().empty()) std::filesystem::create_directories(path.parent_path());
+  tinygltf::TinyGLTF writer;
+  // Buffers are embedded (in the .glb's binary chunk, or as a data URI) so the asset is one file.
+  if (!writer.WriteGltfSceneToFile(&model, tmp.string(), true, true, !binary, binary)) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw InputError(path.string() + ": cannot write glTF");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace leo::render
