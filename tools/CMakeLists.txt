@@ -1,6 +1,7 @@
 # The leosim CLI: argument parsing, progress and calls into the libraries; no physics here.
 add_executable(leosim
   leosim/main.cpp
+  leosim/cmd_assets.cpp
   leosim/cmd_check.cpp
   leosim/cmd_dataset.cpp
   leosim/cmd_detect.cpp

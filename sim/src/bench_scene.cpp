@@ -23,6 +23,11 @@ Eigen::Isometry3d translation(const Eigen::Vector3d& t) {
 
 }  // namespace
 
+const std::vector<std::string>& benchMaterialNames() {
+  static const std::vector<std::string> names{"black_wall", "port_body", "mylar", "retroreflective_tape", "aluminium", "white_paint"};
+  return names;
+}
+
 render::SceneDescription buildBenchScene(const BenchGeometry& bench, const BenchLighting& lighting, const MockupLook& look) {
   using render::makeBox;
   using render::makeRectangle;
@@ -40,6 +45,11 @@ render::SceneDescription buildBenchScene(const BenchGeometry& bench, const Bench
   retro.name = "retroreflective_tape";
   retro.kind = render::MaterialDesc::Kind::kRetroreflector;
   d.materials.push_back(retro);
+  render::MaterialDesc aluminium = mylar;                                     // 4: bare panels
+  aluminium.name = "aluminium";
+  aluminium.roughness_u = aluminium.roughness_v = 0.02;
+  d.materials.push_back(aluminium);
+  d.materials.push_back(lambert("white_paint", 0.8));                         // 5
 
   // Room: a 6 × 6 × 3 m black box around the bench, and the optical table under the camera.
   const Eigen::Vector3d room_centre(0.8, 0.0, 1.3);
@@ -48,8 +58,16 @@ render::SceneDescription buildBenchScene(const BenchGeometry& bench, const Bench
   d.shapes.push_back({"optical_table", transformed(makeBox({0.9, 0.9, 0.1}), translation({cam.x() - 0.2, cam.y(), cam.z() - 0.25})), 0, kTable, ""});
 
   // Mock-up frame: origin at the front-face centre, z out of the face.
-  const Eigen::Vector3d bus = look.bus_size_m;
-  d.shapes.push_back({"bus", transformed(makeBox(bus), translation({0, 0, -0.5 * bus.z()})), 2, kMockupBody, "mockup"});
+  if (look.model) {
+    for (const auto& p : *look.model) {
+      const auto& names = benchMaterialNames();
+      const auto it = std::find(names.begin(), names.end(), look.model_materials.at(p.material));
+      d.shapes.push_back({p.node, p.mesh, static_cast<int>(it - names.begin()), kMockupBody, "mockup"});
+    }
+  } else {
+    const Eigen::Vector3d bus = look.bus_size_m;
+    d.shapes.push_back({"bus", transformed(makeBox(bus), translation({0, 0, -0.5 * bus.z()})), 2, kMockupBody, "mockup"});
+  }
   const DockingPortGeometry& port = bench.port;
   const Eigen::Isometry3d& mockup_from_ring = bench.mockup_from_ring;
   // The port body fills the ring's inside, standing proud of the face up to the ring plane.

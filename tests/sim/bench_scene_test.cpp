@@ -8,6 +8,7 @@
 #include <set>
 
 #include "leo/render/path_tracer.h"
+#include "leo/sim/ring_truth.h"
 #include "leo/sim/scenario.h"
 
 namespace leo::sim {
@@ -61,6 +62,39 @@ TEST(BenchScene, PresetsSwitchLightsAndEveryPartIsThere) {
   std::set<std::uint32_t> ids;
   for (const auto& shape : d.shapes) ids.insert(shape.object_id);
   for (std::uint32_t id : {kRoom, kTable, kMockupBody, kPortBody, kRing, kMarkers}) EXPECT_TRUE(ids.count(id)) << id;
+}
+
+TEST(BenchScene, RingMeshProjectsOntoTheGroundTruthAnnulus) {
+  // The ring in the rendered object ids against the analytic image of the annulus between the
+  // port's inner and outer radii (the ground truth's parameters), at the fly-around's 0.6 m.
+  const Scenario s = loadScenario(fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/fly_around.yaml");
+  const double t = 3.0;
+  const Eigen::Isometry3d cam_from_ring = s.camFromRingAt(t);
+  ASSERT_NEAR(cam_from_ring.translation().norm(), 0.6, 0.05);
+  const render::Scene scene(buildBenchScene(s.bench, s.lighting, s.look));
+  const render::CameraModel camera(s.bench.camera);
+  render::RenderOptions o;
+  o.samples_per_pixel = 1;
+  o.max_depth = 1;
+  const render::Frame f = render::renderFrame(*scene.at({{"mockup", s.worldFromMockupAt(t)}}), camera, s.bench.world_from_cam, o);
+  const detect::Conic outer = circleImageConic(camera.K(), cam_from_ring, s.bench.port.outerRadius());
+  const detect::Conic inner = circleImageConic(camera.K(), cam_from_ring, s.bench.port.innerRadius());
+  auto inside = [](const detect::Conic& c, const Eigen::Vector2d& p) {
+    const Eigen::Vector3d h(p.x(), p.y(), 1.0);
+    const Eigen::Vector3d centre_h = c.inverse().col(2);  // the pole of the line at infinity: the centre
+    return (h.dot(c * h) > 0) == (centre_h.dot(c * centre_h) / (centre_h.z() * centre_h.z()) > 0);
+  };
+  int both = 0, either = 0;
+  for (int y = 0; y < f.height; ++y)
+    for (int x = 0; x < f.width; ++x) {
+      const Eigen::Vector2d p = camera.undistortPixel({x, y});
+      const bool analytic = inside(outer, p) && !inside(inner, p);
+      const bool rendered = f.object_id[f.index(x, y)] == kRing;
+      both += analytic && rendered;
+      either += analytic || rendered;
+    }
+  ASSERT_GT(either, 50);
+  EXPECT_GT(static_cast<double>(both) / either, 0.9) << both << " / " << either;
 }
 
 }  // namespace

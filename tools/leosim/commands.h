@@ -11,6 +11,7 @@ namespace leo::cli {
 
 using Action = std::function<int()>;
 
+void addAssetsCommand(CLI::App& app, Action& action);
 void addCheckCommand(CLI::App& app, Action& action);
 void addTruthCommand(CLI::App& app, Action& action);
 void addRenderCommand(CLI::App& app, Action& action);

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", [] { return leo::versionText(); });
 
   leo::cli::Action action;
+  leo::cli::addAssetsCommand(app, action);
   leo::cli::addCheckCommand(app, action);
   leo::cli::addTruthCommand(app, action);
   leo::cli::addRenderCommand(app, action);

@@ -1,4 +1,6 @@
 // YAML → Scenario. Each section's keys, defaults and units are documented in configs/README.md.
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "leo/render/color.h"
@@ -271,6 +273,23 @@ MockupLook readMockupLook(ConfigReader r, ConfigReader room) {
   look.port_body_albedo = r.number("port_body_albedo", look.port_body_albedo);
   look.wall_albedo = room.number("wall_albedo", look.wall_albedo);
   if ((look.bus_size_m.array() <= 0.0).any()) r.fail("bus_size_m", "three sizes > 0");
+  if (r.has("model")) {
+    look.model_file = r.requiredPath("model");
+    try {
+      look.model = std::make_shared<const std::vector<render::GltfPrimitive>>(render::loadGltfMeshes(look.model_file));
+    } catch (const InputError& e) {
+      r.fail("model", std::string("a readable glTF 2.0 mock-up (") + e.what() + ")");
+    }
+    ConfigReader materials = r.section("materials");
+    std::string known;
+    for (const auto& n : benchMaterialNames()) known += (known.empty() ? "" : ", ") + n;
+    for (const auto& p : *look.model) {
+      if (look.model_materials.count(p.material)) continue;
+      const std::string key = p.material.empty() ? "unnamed" : p.material;
+      if (!materials.has(key)) r.fail("materials", fmt::format("a bench material for the glTF material '{}' of {} (one of {})", key, look.model_file.string(), known));
+      look.model_materials[p.material] = materials.choice(key, "", benchMaterialNames());
+    }
+  }
   if (!(look.wall_albedo >= 0.0 && look.wall_albedo <= 1.0)) room.fail("wall_albedo", "a number in [0, 1]");
   return look;
 }

@@ -8,6 +8,11 @@
 #include <vector>
 
 #include "leo/render/scene_description.h"
+#include <filesystem>
+#include <map>
+#include <memory>
+
+#include "leo/render/assets/gltf_mesh.h"
 #include "leo/render/frame.h"
 #include "leo/sim/bench_geometry.h"
 
@@ -29,8 +34,17 @@ struct BenchLighting {
   Eigen::Vector3d work_area_world = Eigen::Vector3d(0.6, 0.0, 0.35);
 };
 
+// The bench's materials, by the names a mock-up asset's materials are mapped to.
+const std::vector<std::string>& benchMaterialNames();
+
 struct MockupLook {
   Eigen::Vector3d bus_size_m{0.5, 0.5, 0.3};  // front face width × height, depth behind it
+  // A user's (or a generated) glTF mock-up instead of the box: its meshes in the mock-up frame
+  // (origin at the front-face centre, z out of the face), each glTF material mapped to a bench
+  // material. The port, ring and markers are still placed by mockup_from_ring.
+  std::filesystem::path model_file;
+  std::shared_ptr<const std::vector<render::GltfPrimitive>> model;
+  std::map<std::string, std::string> model_materials;  // glTF material name → bench material name
   double mylar_roughness_u = 0.06, mylar_roughness_v = 0.12;  // crinkled MLI, anisotropic
   double wall_albedo = 0.04;                  // black lab paint
   double port_body_albedo = 0.08;
