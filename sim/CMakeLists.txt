@@ -12,6 +12,7 @@ add_library(leo_sim
   src/expectations.cpp
   src/joint_trajectory.cpp
   src/labels_csv.cpp
+  src/lighting_study.cpp
   src/mockup_asset.cpp
   src/png_file.cpp
   src/ring_truth.cpp

@@ -123,6 +123,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
   const auto t_begin = Clock::now();
   const nlohmann::json key = {{"config", s.resolved ? configToJson(*s.resolved) : nlohmann::json(nullptr)},
                               {"seed", s.seed},
+                              {"variant", s.variant},
                               {"run_options", runOptionsJson(o)},
                               {"git_hash", buildInfo().git_hash}};
   // A finished run of the same settings is not redone.
@@ -137,6 +138,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
   const RunCheckpoint checkpoint(out, key);
   RunManifest manifest("run", s.source_file, s.resolved.get(), s.seed);
   manifest.set("run_options", runOptionsJson(o));
+  if (!s.variant.empty()) manifest.set("variant", s.variant);
   manifest.set("resume_key", key);
   manifest.write(out, false);
 

@@ -41,8 +41,8 @@ void writeTimeSeriesPlot(const std::filesystem::path& png, const std::vector<Plo
       cv::line(img, q, {W - R, q.y}, cv::Scalar(225, 225, 225));
       cv::putText(img, fmt::format("{:.3g}", v), {6, q.y + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.38, black);
     }
-    cv::putText(img, fmt::format("{:.3g} s", t0), {L - 8, top + panel_h - B + 16}, cv::FONT_HERSHEY_SIMPLEX, 0.38, black);
-    cv::putText(img, fmt::format("{:.3g} s", t1), {W - R - 48, top + panel_h - B + 16}, cv::FONT_HERSHEY_SIMPLEX, 0.38, black);
+    cv::putText(img, fmt::format("{:.3g} {}", t0, p.x_unit), {L - 8, top + panel_h - B + 16}, cv::FONT_HERSHEY_SIMPLEX, 0.38, black);
+    cv::putText(img, fmt::format("{:.3g} {}", t1, p.x_unit), {W - R - 48, top + panel_h - B + 16}, cv::FONT_HERSHEY_SIMPLEX, 0.38, black);
     int legend_x = L + 6;
     for (const auto& s : p.series) {
       for (size_t i = 0; i < s.points.size(); ++i) {

@@ -21,6 +21,7 @@ void addTrainCommand(CLI::App& app, Action& action);
 void addDetectCommand(CLI::App& app, Action& action);
 void addEvalCommand(CLI::App& app, Action& action);
 void addEventsCommand(CLI::App& app, Action& action);
+void addStudyCommand(CLI::App& app, Action& action);
 
 // Prints one PASS/FAIL line per threshold of expect_file; returns 0, or 3 when any failed.
 int reportExpectations(const nlohmann::json& summary, const std::string& expect_file);

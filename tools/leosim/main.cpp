@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   leo::cli::addDetectCommand(app, action);
   leo::cli::addEvalCommand(app, action);
   leo::cli::addEventsCommand(app, action);
+  leo::cli::addStudyCommand(app, action);
 
   try {
     app.parse(argc, argv);

@@ -37,6 +37,8 @@ struct Scenario {
   std::string trajectory_kind;  // "none", "waypoints", or a generator name
   std::optional<JointTrajectory> trajectory;
   ConfigNodePtr resolved;  // the merged document, for manifests
+  // Changes made in code after loading (a lighting study's setting): part of a run's identity.
+  std::string variant;
 
   // The trajectory, or a robot holding still at home when the file has none (a bench on its own).
   Joints jointsAt(double t_s) const { return trajectory ? trajectory->position(t_s) : bench.home_q; }

@@ -13,7 +13,7 @@ struct PlotSeries {
   std::string name;
   cv::Scalar colour_bgr;
   enum class Style { kLine, kDots, kCrosses } style = Style::kLine;
-  std::vector<cv::Point2d> points;  // (t_s, value)
+  std::vector<cv::Point2d> points;  // (x, value); x is time in s unless the panel says otherwise
 };
 
 struct PlotPanel {
@@ -21,6 +21,7 @@ struct PlotPanel {
   std::vector<PlotSeries> series;
   double y_min = 0.0;
   double y_max = -1.0;  // below y_min: fitted to the data
+  std::string x_unit = "s";
 };
 
 void writeTimeSeriesPlot(const std::filesystem::path& png, const std::vector<PlotPanel>& panels);

@@ -1,0 +1,58 @@
+#include "leo/sim/lighting_study.h"
+
+#include <gtest/gtest.h>
+
+#include "leo/core/error.h"
+#include "temp_dir.h"
+
+namespace leo::sim {
+namespace {
+using leo::testing::TempDir;
+
+std::string studyText(const std::string& grid) {
+  return "study:\n  scenario: " + std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml\n" +
+         "  run: {start_s: 0.0, end_s: 0.01, samples_per_pixel: 1, max_depth: 1}\n" + grid;
+}
+
+TEST(LightingStudy, GridAppliesEachSettingAndTabulatesEveryRun) {
+  TempDir dir;
+  const auto file = dir.write("s.yaml", studyText("  sun_azimuth_deg: [90, 180]\n  sun_elevation_deg: [30]\n  earthshine_scale: [0.5]\n  colocated: [false]\n"));
+  const LightingStudy study = loadLightingStudy(file);
+  ASSERT_EQ(study.settings.size(), 2u);
+  EXPECT_EQ(study.settings[1].name, "sun_az180_el30_earthshine0.5_colocatedoff");
+  const Scenario s = applyLightingSetting(*study.scenario, study.settings[1]);
+  ASSERT_TRUE(s.lighting.sun);
+  EXPECT_TRUE(s.lighting.sun->direction_to_sun_world.isApprox(Eigen::Vector3d(-std::cos(M_PI / 6), 0.0, 0.5), 1e-12));
+  EXPECT_FALSE(s.lighting.colocated);
+  ASSERT_EQ(s.lighting.earthshine.size(), study.scenario->lighting.earthshine.size());
+  EXPECT_DOUBLE_EQ(s.lighting.earthshine[0].panel.luminance_cd_m2, 0.5 * study.scenario->lighting.earthshine[0].panel.luminance_cd_m2);
+  EXPECT_NE(s.variant, "");
+
+  const auto rows = runLightingStudy(study, dir.path() / "out", 2);
+  ASSERT_EQ(rows.size(), 2u);
+  for (const auto& r : rows) {
+    ASSERT_TRUE(r.roi_saturation_mean_percent);
+    EXPECT_GE(*r.roi_saturation_mean_percent, 0.0);
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / "out/settings" / r.setting.name / "summary.json"));
+  }
+  const std::string csv = leo::testing::readFile(dir.path() / "out/study.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "out/plots/lighting_study.png"));
+}
+
+TEST(LightingStudy, BadGridsNameTheKey) {
+  TempDir dir;
+  const auto lone = dir.write("lone.yaml", studyText("  sun_azimuth_deg: [90]\n"));
+  try {
+    loadLightingStudy(lone);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'study.sun_elevation_deg': expected a list of angles (azimuth and elevation come together)"), std::string::npos)
+        << e.what();
+  }
+  const auto co = dir.write("co.yaml", studyText("  colocated: [maybe]\n"));
+  EXPECT_THROW(loadLightingStudy(co), InputError);
+}
+
+}  // namespace
+}  // namespace leo::sim
