@@ -1,5 +1,7 @@
 #include "leo/sim/bench_scene.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 #include <Eigen/Geometry>
@@ -21,7 +23,49 @@ Eigen::Isometry3d translation(const Eigen::Vector3d& t) {
   return x;
 }
 
+// A box of square cross-section `thickness` from a to b (the simplified shape of a link segment).
+render::TriangleMesh segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double thickness) {
+  const Eigen::Vector3d d = b - a;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), d.normalized()).toRotationMatrix();
+  pose.translation() = 0.5 * (a + b);
+  return render::transformed(render::makeBox({d.norm() + thickness, thickness, thickness}), pose);
+}
+
+std::string linkGroup(int i) { return "ur5e_link" + std::to_string(i); }
+
+// The UR5e's links as boxes along the DH chain, each in its own link frame: link i joins frame i-1
+// to frame i, which in frame i-1 turned by θi is the fixed path (0,0,0) → (0,0,di) → (ai,0,di).
+void addRobot(render::SceneDescription& d, const BenchGeometry& bench, int material) {
+  const auto& dh = Ur5e::dh();
+  for (int i = 1; i <= 6; ++i) {
+    const DhRow& r = dh[static_cast<size_t>(i - 1)];
+    Eigen::Isometry3d turned_from_link = Eigen::Isometry3d::Identity();  // Tz(d) · Tx(a) · Rx(α)
+    turned_from_link.translation() = Eigen::Vector3d(r.a_m, 0.0, r.d_m);
+    turned_from_link.linear() = Eigen::AngleAxisd(r.alpha_rad, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const Eigen::Isometry3d link_from_turned = turned_from_link.inverse();
+    const double t = i <= 3 ? 0.09 : 0.075;  // upper arm and forearm are stouter than the wrist
+    std::vector<render::TriangleMesh> parts;
+    const Eigen::Vector3d knee(0.0, 0.0, r.d_m), end(r.a_m, 0.0, r.d_m);
+    if (std::abs(r.d_m) > 1e-6) parts.push_back(render::transformed(segment(Eigen::Vector3d::Zero(), knee, t), link_from_turned));
+    if (std::abs(r.a_m) > 1e-6) parts.push_back(render::transformed(segment(knee, end, t), link_from_turned));
+    // The joint housing: a short block around the joint's axis (z of frame i-1, so z here too).
+    parts.push_back(render::transformed(segment({0.0, 0.0, -0.06}, {0.0, 0.0, 0.06}, t + 0.01), link_from_turned));
+    for (size_t k = 0; k < parts.size(); ++k)
+      d.shapes.push_back({fmt::format("{}_{}", linkGroup(i), k), parts[k], material, kRobot, linkGroup(i)});
+  }
+  // The base: static, on the table, around joint 1's axis.
+  d.shapes.push_back({"ur5e_base", render::transformed(segment({0.0, 0.0, 0.0}, {0.0, 0.0, 0.09}, 0.15), bench.world_from_base), material, kRobot, ""});
+}
+
 }  // namespace
+
+render::GroupPoses benchGroupPoses(const BenchGeometry& bench, const Joints& q) {
+  render::GroupPoses poses{{"mockup", bench.worldFromMockup(q)}};
+  const auto links = Ur5e::baseFromLinks(q);
+  for (int i = 1; i <= 6; ++i) poses[linkGroup(i)] = bench.world_from_base * links[static_cast<size_t>(i)];
+  return poses;
+}
 
 const std::vector<std::string>& benchMaterialNames() {
   static const std::vector<std::string> names{"black_wall", "port_body", "mylar", "retroreflective_tape", "aluminium", "white_paint"};
@@ -50,6 +94,7 @@ render::SceneDescription buildBenchScene(const BenchGeometry& bench, const Bench
   aluminium.roughness_u = aluminium.roughness_v = 0.02;
   d.materials.push_back(aluminium);
   d.materials.push_back(lambert("white_paint", 0.8));                         // 5
+  d.materials.push_back(lambert("robot_paint", look.robot_albedo));           // 6
 
   // Room: a 6 × 6 × 3 m black box around the bench, and the optical table under the camera.
   const Eigen::Vector3d room_centre(0.8, 0.0, 1.3);
@@ -86,6 +131,8 @@ render::SceneDescription buildBenchScene(const BenchGeometry& bench, const Bench
     quad.triangles = {{0, 1, 2}, {0, 2, 3}};
     d.shapes.push_back({"marker_" + std::to_string(i), quad, 3, kMarkers, "mockup"});
   }
+
+  if (look.render_robot) addRobot(d, bench, 6);
 
   if (lighting.sun) d.suns.push_back(*lighting.sun);
   for (const auto& p : lighting.earthshine) d.panels.push_back(p.panel);

@@ -194,7 +194,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
       first = false;
       const double t = static_cast<double>(t_ns) * 1e-9;
       const auto r0 = Clock::now();
-      const auto instant = scene.at({{"mockup", s.worldFromMockupAt(t)}}, {{"mockup", s.worldFromMockupAt(t + kMotionAovDtS)}}, kMotionAovDtS);
+      const auto instant = scene.at(s.groupPosesAt(t), s.groupPosesAt(t + kMotionAovDtS), kMotionAovDtS);
       render::Frame frame = render::renderFrame(*instant, camera, s.bench.world_from_cam, ro);
       const auto r1 = Clock::now();
       if (o.write_frames) {

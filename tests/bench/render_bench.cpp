@@ -13,7 +13,7 @@ struct Bench {
   leo::sim::Scenario s = leo::sim::loadScenario(std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml");
   leo::render::Scene scene{leo::sim::buildBenchScene(s.bench, s.lighting, s.look)};
   leo::render::CameraModel camera{s.bench.camera};
-  std::unique_ptr<leo::render::SceneInstant> instant = scene.at({{"mockup", s.worldFromMockupAt(4.0)}});
+  std::unique_ptr<leo::render::SceneInstant> instant = scene.at(s.groupPosesAt(4.0));
 };
 Bench& bench() {
   static Bench b;

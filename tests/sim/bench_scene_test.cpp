@@ -27,7 +27,10 @@ double probeIlluminance(const Scenario& s, const Eigen::Vector3d& normal_world, 
   const render::Scene scene(std::move(d));
   Eigen::Isometry3d away = Eigen::Isometry3d::Identity();
   away.translation() = Eigen::Vector3d(2.5, 2.5, 2.0);  // the mock-up parked in a corner
-  const auto instant = scene.at({{"mockup", away}});
+  render::GroupPoses parked;  // the mock-up and the arm that holds it, all out of the way
+  for (const auto& g : scene.groups())
+    if (!g.empty()) parked[g] = away;  // "" is the static room, probe included
+  const auto instant = scene.at(parked);
   const Eigen::Vector3d eye = s.lighting.work_area_world + 0.05 * normal_world.normalized() + Eigen::Vector3d(0.0, 0.0, 0.01);
   render::RenderOptions o;
   render::Rgb sum = render::Rgb::Zero();
@@ -61,7 +64,33 @@ TEST(BenchScene, PresetsSwitchLightsAndEveryPartIsThere) {
   const render::SceneDescription d = buildBenchScene(none.bench, none.lighting, none.look);
   std::set<std::uint32_t> ids;
   for (const auto& shape : d.shapes) ids.insert(shape.object_id);
-  for (std::uint32_t id : {kRoom, kTable, kMockupBody, kPortBody, kRing, kMarkers}) EXPECT_TRUE(ids.count(id)) << id;
+  for (std::uint32_t id : {kRoom, kTable, kMockupBody, kPortBody, kRing, kMarkers, kRobot}) EXPECT_TRUE(ids.count(id)) << id;
+}
+
+TEST(BenchScene, ArmLinksJoinTheForwardKinematicsJointFrames) {
+  // Each link's boxes, placed by benchGroupPoses, reach from joint frame i-1 to joint frame i.
+  const Scenario s = loadScenario(fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/fly_around.yaml");
+  const Joints q = s.jointsAt(2.0);
+  const render::SceneDescription d = buildBenchScene(s.bench, s.lighting, s.look);
+  const render::GroupPoses poses = benchGroupPoses(s.bench, q);
+  const auto links = Ur5e::baseFromLinks(q);
+  for (int i = 1; i <= 6; ++i) {
+    const std::string group = "ur5e_link" + std::to_string(i);
+    const Eigen::Vector3d from = (s.bench.world_from_base * links[static_cast<size_t>(i - 1)]).translation();
+    const Eigen::Vector3d to = (s.bench.world_from_base * links[static_cast<size_t>(i)]).translation();
+    double near_from = 1e9, near_to = 1e9;
+    for (const auto& shape : d.shapes) {
+      if (shape.group != group) continue;
+      for (const auto& v : shape.mesh.positions) {
+        const Eigen::Vector3d w = poses.at(group) * v.cast<double>();
+        near_from = std::min(near_from, (w - from).norm());
+        near_to = std::min(near_to, (w - to).norm());
+      }
+    }
+    // Box corners sit within √3 · half the thickness (≤ 0.087 m) of a segment's end.
+    EXPECT_LT(near_from, 0.09) << group;
+    EXPECT_LT(near_to, 0.09) << group;
+  }
 }
 
 TEST(BenchScene, RingMeshProjectsOntoTheGroundTruthAnnulus) {
@@ -76,7 +105,7 @@ TEST(BenchScene, RingMeshProjectsOntoTheGroundTruthAnnulus) {
   render::RenderOptions o;
   o.samples_per_pixel = 1;
   o.max_depth = 1;
-  const render::Frame f = render::renderFrame(*scene.at({{"mockup", s.worldFromMockupAt(t)}}), camera, s.bench.world_from_cam, o);
+  const render::Frame f = render::renderFrame(*scene.at(s.groupPosesAt(t)), camera, s.bench.world_from_cam, o);
   const detect::Conic outer = circleImageConic(camera.K(), cam_from_ring, s.bench.port.outerRadius());
   const detect::Conic inner = circleImageConic(camera.K(), cam_from_ring, s.bench.port.innerRadius());
   auto inside = [](const detect::Conic& c, const Eigen::Vector2d& p) {

@@ -45,7 +45,7 @@ int runRender(const RenderArgs& a) {
   if (!(std::filesystem::path(a.out).extension() == ".exr")) throw InputError("--out: expected a file name ending in .exr, got '" + a.out + "'");
   const auto t0 = std::chrono::steady_clock::now();
   const render::Scene scene(sim::buildBenchScene(s.bench, s.lighting, s.look));
-  const auto instant = scene.at({{"mockup", s.worldFromMockupAt(a.time_s)}}, {{"mockup", s.worldFromMockupAt(a.time_s + sim::kMotionAovDtS)}}, sim::kMotionAovDtS);
+  const auto instant = scene.at(s.groupPosesAt(a.time_s), s.groupPosesAt(a.time_s + sim::kMotionAovDtS), sim::kMotionAovDtS);
   const render::CameraModel camera(s.bench.camera);
   render::Frame frame = render::renderFrame(*instant, camera, s.bench.world_from_cam, opts);
   sim::addBenchMasks(frame);

@@ -396,6 +396,9 @@ Scenario loadScenario(const std::filesystem::path& file) {
   s.bench.port = readPort(mockup.section("port"));
 
   s.look = readMockupLook(mockup.section("look"), root.section("room"));
+  s.look.render_robot = robot.boolean("render", s.look.render_robot);
+  s.look.robot_albedo = robot.number("albedo", s.look.robot_albedo);
+  if (!(s.look.robot_albedo >= 0.0 && s.look.robot_albedo <= 1.0)) robot.fail("albedo", "a number in [0, 1]");
   s.lighting = readLighting(root.section("lights"), s.bench);
   ConfigReader sensor = root.section("sensor");
   s.optics = readOptics(sensor.section("optics"), s.bench.camera);

@@ -14,12 +14,13 @@
 
 #include "leo/render/assets/gltf_mesh.h"
 #include "leo/render/frame.h"
+#include "leo/render/scene.h"
 #include "leo/sim/bench_geometry.h"
 
 namespace leo::sim {
 
 // Object ids in the object-id AOV: the ring and marker masks come from these.
-enum ObjectId : std::uint32_t { kBackground = 0, kRoom = 1, kTable = 2, kMockupBody = 3, kPortBody = 4, kRing = 5, kMarkers = 6 };
+enum ObjectId : std::uint32_t { kBackground = 0, kRoom = 1, kTable = 2, kMockupBody = 3, kPortBody = 4, kRing = 5, kMarkers = 6, kRobot = 7 };
 
 struct NamedPanel {
   std::string name;
@@ -48,9 +49,14 @@ struct MockupLook {
   double mylar_roughness_u = 0.06, mylar_roughness_v = 0.12;  // crinkled MLI, anisotropic
   double wall_albedo = 0.04;                  // black lab paint
   double port_body_albedo = 0.08;
+  bool render_robot = true;                   // the UR5e's links (they shadow and reflect)
+  double robot_albedo = 0.55;                 // UR grey-white paint
 };
 
 render::SceneDescription buildBenchScene(const BenchGeometry& bench, const BenchLighting& lighting, const MockupLook& look);
+
+// Where every moving group is for joint angles q: the mock-up and the UR5e's six links.
+render::GroupPoses benchGroupPoses(const BenchGeometry& bench, const Joints& q);
 
 // Adds the ring, markers and mock-up masks (from the object ids) to a rendered frame.
 void addBenchMasks(render::Frame& frame);
