@@ -61,3 +61,6 @@ lights:
     intensity_cd: 300              # assumption: ~830 lx at 0.6 m
     beam_angle_deg: 60
     cct_k: 5600
+detect:
+  ransac:
+    min_axis_ratio: 0.45           # γ_A: the port faces the camera within about ±63° on this bench

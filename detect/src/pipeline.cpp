@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <algorithm>
+#include <cmath>
 #include <optional>
 
 #include "leo/core/error.h"
@@ -18,6 +20,8 @@ void DetectionOptions::check() const {
   skeleton.check();
   ransac.check();
   if (!(ring_radius_m > 0.0)) throw OptionError("ring_radius_m", "a number > 0", fmt::format("{}", ring_radius_m));
+  if (!(roi_scale >= 1.0)) throw OptionError("roi_scale", "a number >= 1", fmt::format("{}", roi_scale));
+  if (roi_margin_px < 0) throw OptionError("roi_margin_px", "an integer >= 0", std::to_string(roi_margin_px));
 }
 
 DetectionPipeline::DetectionPipeline(const RingFilter& filter, const render::CameraModel& camera, const DetectionOptions& options)
@@ -25,56 +29,104 @@ DetectionPipeline::DetectionPipeline(const RingFilter& filter, const render::Cam
   options_.check();
 }
 
-WindowDetection DetectionPipeline::detect(const eventcam::EventStream& events, const EventWindow& window, const Eigen::Vector3d* previous_normal) const {
+bool DetectionPipeline::detectIn(const std::vector<float>& histogram, float peak, const Region& roi, const WindowDetection* previous,
+                                 WindowDetection& d) const {
+  const int w = camera_.width(), h = camera_.height();
+  // The filter sees the region plus a context border (its receptive field), with the crop's origin on
+  // the network's 8-pixel pooling grid: inside the region it then computes what it would on the
+  // whole frame. Only skeleton points inside the region count.
+  constexpr int kContext = 32;
+  Region r;
+  r.x0 = std::max(0, roi.x0 - kContext) / 8 * 8, r.y0 = std::max(0, roi.y0 - kContext) / 8 * 8;
+  r.width = std::min(w, roi.x0 + roi.width + kContext) - r.x0;
+  r.height = std::min(h, roi.y0 + roi.height + kContext) - r.y0;
+  std::vector<float> crop(static_cast<size_t>(r.width) * static_cast<size_t>(r.height));
+  for (int y = 0; y < r.height; ++y)
+    std::copy_n(histogram.begin() + static_cast<std::ptrdiff_t>((static_cast<size_t>(y + r.y0) * static_cast<size_t>(w)) + static_cast<size_t>(r.x0)), r.width,
+                crop.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y) * static_cast<size_t>(r.width)));
+  auto t = Clock::now();
+  const std::vector<float> probability = filter_.applyWithPeak(crop, r.width, r.height, peak);
+  d.timing.filter_ms += msSince(t);
+  t = Clock::now();
+  std::vector<Eigen::Vector2d> points;
+  for (const auto& q : skeletonPoints(probability, r.width, r.height, options_.skeleton)) {
+    const Eigen::Vector2d p = q + Eigen::Vector2d(r.x0, r.y0);
+    if (p.x() < roi.x0 || p.y() < roi.y0 || p.x() >= roi.x0 + roi.width || p.y() >= roi.y0 + roi.height) continue;
+    // RANSAC works on the pinhole image, where a circle's image is exactly a conic.
+    points.push_back(camera_.hasDistortion() ? camera_.undistortPixel(p) : p);
+  }
+  d.skeleton_pixels = static_cast<int>(points.size());
+  d.timing.skeleton_ms += msSince(t);
+  if (points.empty()) return false;
+  t = Clock::now();
+  RansacEllipseOptions ransac = options_.ransac;
+  if (previous && previous->found) {
+    // The ring's image changes little between windows: its axes stay within ±20 % (and 3 px).
+    ransac.max_semi_major_px = std::min(ransac.max_semi_major_px, 1.2 * previous->ellipse.semi_major_px + 3.0);
+    ransac.min_semi_minor_px = std::max(ransac.min_semi_minor_px, std::min(0.8 * previous->ellipse.semi_minor_px - 3.0, ransac.max_semi_major_px - 1.0));
+  }
+  const auto e = ransacEllipse(points, ransac);
+  d.timing.ransac_ms += msSince(t);
+  if (!e) return false;
+  t = Clock::now();
+  try {
+    auto poses = circlePosesFromConic(e->conic, camera_.K(), options_.ring_radius_m);
+    // Two circle sections fit the cone: keep the one that continues the previous normal, or
+    // the more frontal one on the first window.
+    const Eigen::Vector3d* previous_normal = previous && previous->found ? &previous->pose.normal_cam : nullptr;
+    auto score = [&](const CirclePose& p) { return previous_normal ? p.normal_cam.dot(*previous_normal) : -p.normal_cam.z(); };
+    if (score(poses[1]) > score(poses[0])) std::swap(poses[0], poses[1]);
+    d.pose = poses[0];
+    d.alternative = poses[1];
+    d.ellipse = e->ellipse;
+    d.inliers = e->inliers;
+    d.timing.pose_ms += msSince(t);
+    return true;
+  } catch (const std::invalid_argument&) {
+    d.timing.pose_ms += msSince(t);
+    return false;
+  }
+}
+
+WindowDetection DetectionPipeline::detect(const eventcam::EventStream& events, const EventWindow& window, const WindowDetection* previous) const {
   WindowDetection d;
   d.window = window;
   const auto t0 = Clock::now();
   const int w = camera_.width(), h = camera_.height();
   const std::vector<float> histogram = eventHistogram(events, window, w, h, filter_.options().input_channels);
+  float peak = 0.0f;
+  for (float v : histogram) peak = std::max(peak, v);
   d.timing.histogram_ms = msSince(t0);
-  auto t = Clock::now();
-  const std::vector<float> probability = filter_.apply(histogram, w, h);
-  d.timing.filter_ms = msSince(t);
-  t = Clock::now();
-  std::vector<Eigen::Vector2d> points = skeletonPoints(probability, w, h, options_.skeleton);
-  d.skeleton_pixels = static_cast<int>(points.size());
-  // RANSAC works on the pinhole image, where a circle's image is exactly a conic.
-  if (camera_.hasDistortion())
-    for (auto& p : points) p = camera_.undistortPixel(p);
-  d.timing.skeleton_ms = msSince(t);
-  if (!points.empty()) {
-    t = Clock::now();
-    const auto e = ransacEllipse(points, options_.ransac);
-    d.timing.ransac_ms = msSince(t);
-    if (e) {
-      t = Clock::now();
-      try {
-        auto poses = circlePosesFromConic(e->conic, camera_.K(), options_.ring_radius_m);
-        // Two circle sections fit the cone: keep the one that continues the previous normal, or
-        // the more frontal one on the first window.
-        auto score = [&](const CirclePose& p) { return previous_normal ? p.normal_cam.dot(*previous_normal) : -p.normal_cam.z(); };
-        if (score(poses[1]) > score(poses[0])) std::swap(poses[0], poses[1]);
-        d.pose = poses[0];
-        d.alternative = poses[1];
-        d.found = true;
-        d.ellipse = e->ellipse;
-        d.inliers = e->inliers;
-      } catch (const std::invalid_argument&) {
-        d.found = false;
-      }
-      d.timing.pose_ms = msSince(t);
-    }
+  const Region whole{0, 0, w, h};
+  if (options_.track_roi && previous && previous->found && filter_.options().input_channels == 1) {
+    const Ellipse& e = previous->ellipse;
+    const int half = static_cast<int>(std::ceil(options_.roi_scale * e.semi_major_px)) + options_.roi_margin_px;
+    Region r;
+    r.x0 = std::clamp(static_cast<int>(std::lround(e.centre_px.x())) - half, 0, w - 1);
+    r.y0 = std::clamp(static_cast<int>(std::lround(e.centre_px.y())) - half, 0, h - 1);
+    r.width = std::min(w, static_cast<int>(std::lround(e.centre_px.x())) + half + 1) - r.x0;
+    r.height = std::min(h, static_cast<int>(std::lround(e.centre_px.y())) + half + 1) - r.y0;
+    if (r.width >= 16 && r.height >= 16 && (r.width < w || r.height < h)) d.found = d.used_roi = detectIn(histogram, peak, r, previous, d);
   }
+  if (!d.found) d.found = detectIn(histogram, peak, whole, previous, d);
   d.timing.total_ms = msSince(t0);
   return d;
 }
 
 std::vector<WindowDetection> DetectionPipeline::run(const eventcam::EventStream& events) const {
   std::vector<WindowDetection> out;
-  std::optional<Eigen::Vector3d> last_normal;
+  // The last detection guides the next window; two misses in a row and the search starts afresh
+  // (so a wrong lock cannot hold).
+  std::optional<WindowDetection> last_found;
+  int misses = 0;
   for (const auto& w : splitIntoWindows(events, options_.window)) {
-    out.push_back(detect(events, w, last_normal ? &*last_normal : nullptr));
-    if (out.back().found) last_normal = out.back().pose.normal_cam;
+    out.push_back(detect(events, w, last_found ? &*last_found : nullptr));
+    if (out.back().found) {
+      last_found = out.back();
+      misses = 0;
+    } else if (++misses >= 2) {
+      last_found.reset();
+    }
   }
   return out;
 }

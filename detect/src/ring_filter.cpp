@@ -52,11 +52,11 @@ TORCH_MODULE(UNet);
 int padTo8(int n) { return (n + 7) / 8 * 8; }
 
 // Histograms → a zero-padded N × C × H' × W' network input.
-torch::Tensor inputTensor(const std::vector<const std::vector<float>*>& histograms, int channels, int w, int h) {
+torch::Tensor inputTensor(const std::vector<const std::vector<float>*>& histograms, int channels, int w, int h, float peak = -1.0f) {
   auto x = torch::zeros({static_cast<long>(histograms.size()), channels, padTo8(h), padTo8(w)});
   auto xa = x.accessor<float, 4>();
   for (size_t b = 0; b < histograms.size(); ++b) {
-    const std::vector<float> in = normaliseHistogram(*histograms[b]);
+    const std::vector<float> in = peak >= 0.0f ? normaliseHistogram(*histograms[b], peak) : normaliseHistogram(*histograms[b]);
     for (int c = 0; c < channels; ++c)
       for (int r = 0; r < h; ++r)
         for (int q = 0; q < w; ++q) xa[static_cast<long>(b)][c][r][q] = in[(static_cast<size_t>(c) * h + r) * w + q];
@@ -174,6 +174,10 @@ RingFilter RingFilter::load(const std::filesystem::path& path) {
 std::vector<float> normaliseHistogram(const std::vector<float>& counts) {
   float peak = 0.0f;
   for (float v : counts) peak = std::max(peak, v);
+  return normaliseHistogram(counts, peak);
+}
+
+std::vector<float> normaliseHistogram(const std::vector<float>& counts, float peak) {
   std::vector<float> out(counts.size());
   const float scale = peak > 0.0f ? 1.0f / std::log1p(peak) : 0.0f;
   for (size_t i = 0; i < counts.size(); ++i) out[i] = std::log1p(counts[i]) * scale;
@@ -184,6 +188,13 @@ std::vector<float> RingFilter::apply(const std::vector<float>& histogram, int wi
   torch::NoGradGuard no_grad;
   impl_->net->eval();
   const torch::Tensor x = inputTensor({&histogram}, impl_->options.input_channels, width, height);
+  return croppedProbability(torch::sigmoid(impl_->net->forward(x)), width, height);
+}
+
+std::vector<float> RingFilter::applyWithPeak(const std::vector<float>& histogram, int width, int height, float peak) const {
+  torch::NoGradGuard no_grad;
+  impl_->net->eval();
+  const torch::Tensor x = inputTensor({&histogram}, impl_->options.input_channels, width, height, peak);
   return croppedProbability(torch::sigmoid(impl_->net->forward(x)), width, height);
 }
 

@@ -420,6 +420,9 @@ Scenario loadScenario(const std::filesystem::path& file) {
     d.window.events_per_window = det.integer("events_per_window", d.window.events_per_window);
     d.skeleton.binarise_threshold = static_cast<float>(det.number("binarise_threshold", d.skeleton.binarise_threshold));
     d.skeleton.min_pixels = det.integer("min_skeleton_px", d.skeleton.min_pixels);
+    d.track_roi = det.boolean("track_roi", d.track_roi);
+    d.roi_scale = det.number("roi_scale", d.roi_scale);
+    d.roi_margin_px = det.integer("roi_margin_px", d.roi_margin_px);
     ConfigReader ransac = det.section("ransac");
     d.ransac.max_iterations = ransac.integer("max_iterations", d.ransac.max_iterations);
     d.ransac.inlier_threshold_px = ransac.number("inlier_threshold_px", d.ransac.inlier_threshold_px);
@@ -435,6 +438,8 @@ Scenario loadScenario(const std::filesystem::path& file) {
       det.failAtField(e.field() == "min_pixels" ? "min_skeleton_px" : e.field(), e.expected(), e.got());
     }
     ransac.check(d.ransac);
+    if (!(d.roi_scale >= 1.0)) det.fail("roi_scale", "a number >= 1");
+    if (d.roi_margin_px < 0) det.fail("roi_margin_px", "an integer >= 0");
   }
   {
     ConfigReader run = root.section("run");

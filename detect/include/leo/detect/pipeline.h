@@ -17,6 +17,13 @@ struct DetectionOptions {
   SkeletonOptions skeleton;
   RansacEllipseOptions ransac;
   double ring_radius_m = 0.10;  // from the bench's DockingPortGeometry
+  // Tracking: after a detection, the next window's filter and RANSAC look only at a square around
+  // the last ellipse (roi_scale × its semi-major axis + roi_margin_px on each side), falling back to
+  // the whole frame when the ring is not found there, and RANSAC keeps the axes within ±20 % of the
+  // last ones. Faster, and clutter far from the ring cannot win RANSAC.
+  bool track_roi = true;
+  double roi_scale = 1.6;
+  int roi_margin_px = 24;
   void check() const;
 };
 
@@ -30,6 +37,7 @@ struct WindowDetection {
   Ellipse ellipse;                // undistorted pixel coordinates
   int inliers = 0, skeleton_pixels = 0;
   CirclePose pose, alternative;   // the two circle poses; `pose` keeps the normal closest to the last one
+  bool used_roi = false;          // found inside the tracking square (false: the whole frame was searched)
   StageTimings timing;
 };
 
@@ -37,9 +45,15 @@ class DetectionPipeline {
  public:
   DetectionPipeline(const RingFilter& filter, const render::CameraModel& camera, const DetectionOptions& options);
   std::vector<WindowDetection> run(const eventcam::EventStream& events) const;
-  WindowDetection detect(const eventcam::EventStream& events, const EventWindow& window, const Eigen::Vector3d* previous_normal) const;
+  // previous: the last window's detection, for the pose choice and the tracking square (nullptr: none).
+  WindowDetection detect(const eventcam::EventStream& events, const EventWindow& window, const WindowDetection* previous) const;
 
  private:
+  struct Region {
+    int x0 = 0, y0 = 0, width = 0, height = 0;
+  };
+  // Filter → skeleton → RANSAC → pose over one region of the histogram.
+  bool detectIn(const std::vector<float>& histogram, float peak, const Region& region, const WindowDetection* previous, WindowDetection& d) const;
   const RingFilter& filter_;
   const render::CameraModel& camera_;
   DetectionOptions options_;

@@ -57,6 +57,9 @@ class RingFilter {
   std::int64_t parameterCount() const;
   // Probability map (height × width in [0, 1]) for one histogram; padded to a multiple of 8 inside.
   std::vector<float> apply(const std::vector<float>& histogram, int width, int height) const;
+  // The same on a crop of a larger histogram, normalised by the whole histogram's peak (so a crop
+  // sees the counts as the full frame would).
+  std::vector<float> applyWithPeak(const std::vector<float>& histogram, int width, int height, float peak) const;
 
   // Adam on BCE + Dice; checkpoints after every epoch into checkpoint_dir (when not empty) and
   // resumes from the last one there. on_epoch is called after each epoch (logging, progress).
@@ -71,6 +74,7 @@ class RingFilter {
 // The network's input from raw counts: log(1 + n) scaled by its window maximum, so windows of
 // 20 k and 35 k events look alike.
 std::vector<float> normaliseHistogram(const std::vector<float>& counts);
+std::vector<float> normaliseHistogram(const std::vector<float>& counts, float peak);
 double intersectionOverUnion(const std::vector<float>& probability, const std::vector<std::uint8_t>& label, float threshold);
 
 }  // namespace leo::detect
