@@ -59,6 +59,18 @@ TEST(DetectionPipeline, FindsSyntheticRingsAndTimesEveryStage) {
     EXPECT_GT(d.timing.total_ms, 0.0);
     EXPECT_GE(d.timing.total_ms, d.timing.filter_ms);
     if (d.found && (d.ellipse.centre_px - truthOf(4242, i, 64, 48).centre_px).norm() < 1.5) ++good;
+    if (!d.found) continue;
+    // Tracking: guided by its own detection the next window finds the same ring; guided by a
+    // detection twice its size, the ±20 % gate refuses it rather than accept a different ellipse.
+    const WindowDetection again = pipeline.detect(ev, w, &d);
+    ASSERT_TRUE(again.found);
+    EXPECT_LT((again.ellipse.centre_px - d.ellipse.centre_px).norm(), 0.5);
+    WindowDetection bigger = d;
+    bigger.ellipse.semi_major_px *= 2.0, bigger.ellipse.semi_minor_px *= 2.0;
+    const WindowDetection gated = pipeline.detect(ev, w, &bigger);
+    if (gated.found) {
+      EXPECT_GE(gated.ellipse.semi_minor_px, 0.8 * bigger.ellipse.semi_minor_px - 3.0 - 1e-9);
+    }
   }
   EXPECT_GE(good, 8);
 }
