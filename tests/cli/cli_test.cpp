@@ -104,7 +104,7 @@ TEST(Cli, RenderWritesAFloatExrAndPreview) {
 TEST(Cli, RunWritesEventsLabelsSummaryAndManifest) {
   TempDir dir;
   const auto scenario = dir.write("short.yaml", "extends: " + kSource + "/configs/scenarios/default.yaml\n" +
-                                                    "run: {end_s: 0.02, render_rate_hz: 100, samples_per_pixel: 1, max_depth: 2}\n");
+                                                    "run: {end_s: 0.02, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 1, max_depth: 2}\n");
   const Result r = run("run " + scenario.string() + " --out " + (dir.path() / "out").string());
   ASSERT_EQ(r.rc, 0) << r.output;
   for (const char* f : {"events.h5", "labels.csv", "summary.json", "manifest.json", "detections.csv", "saturation.csv", "aps/000000.png",
@@ -112,8 +112,8 @@ TEST(Cli, RunWritesEventsLabelsSummaryAndManifest) {
     EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / f)) << f;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "out/.resume"));
   const std::string summary = leo::testing::readFile(dir.path() / "out/summary.json");
-  // 0, 10 and 20 ms at the fixed rate, and the APS exposure's sub-frames at 0.125 .. 0.5 ms.
-  EXPECT_NE(summary.find("\"frames\": 7"), std::string::npos) << summary;
+  // 0, 10 and 20 ms at the fixed rate, and the end of the APS exposure that starts at 0 (0.5 ms).
+  EXPECT_NE(summary.find("\"frames\": 4"), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"rgb_roi_percent\""), std::string::npos) << summary;
   const auto bad = dir.write("bad.yaml", "extends: " + kSource + "/configs/scenarios/default.yaml\nrun: {render_rate_hz: 0}\n");
   const Result b = run("run " + bad.string() + " --out " + (dir.path() / "out2").string());

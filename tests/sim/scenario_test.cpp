@@ -1,4 +1,5 @@
 #include "leo/sim/dataset.h"
+#include "leo/sim/lighting_study.h"
 #include "leo/sim/ring_truth.h"
 #include "leo/sim/scenario.h"
 
@@ -27,6 +28,8 @@ TEST(Scenario, EveryShippedConfigLoads) {
   for (const auto& f : files) {
     if (f.parent_path().filename() == "datasets") {
       EXPECT_NO_THROW(loadDatasetConfig(f)) << f;
+    } else if (f.parent_path().filename() == "studies") {
+      EXPECT_NO_THROW(loadLightingStudy(f)) << f;
     } else {
       EXPECT_NO_THROW(loadScenario(f)) << f;
     }
