@@ -113,3 +113,28 @@ TEST(Scenario, TrajectoryErrorsPointAtTheWaypoint) {
 
 }  // namespace
 }  // namespace leo::sim
+
+namespace leo::sim {
+namespace {
+
+TEST(Scenario, DetectionWindowPresetsSetCountOrTimeWindows) {
+  leo::testing::TempDir dir;
+  const std::string src = LEOSIM_SOURCE_DIR;
+  const auto big = dir.write("big.yaml", "extends: [" + src + "/configs/scenarios/default.yaml, " + src + "/configs/presets/detection/window_35k.yaml]\n");
+  EXPECT_EQ(loadScenario(big).detection.window.events_per_window, 35000);
+  const auto timed = dir.write("timed.yaml", "extends: [" + src + "/configs/scenarios/default.yaml, " + src + "/configs/presets/detection/window_10ms.yaml]\n");
+  const Scenario t = loadScenario(timed);
+  EXPECT_EQ(t.detection.window.mode, detect::EventWindowOptions::Mode::kTime);
+  EXPECT_DOUBLE_EQ(t.detection.window.window_s, 0.01);
+  EXPECT_EQ(t.detection.window.min_events, 5000);
+  const auto bad = dir.write("bad.yaml", "detect: {window: frames}\n");
+  try {
+    loadScenario(bad);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), bad.string() + ":1:18: key 'detect.window': expected one of events, time, got frames");
+  }
+}
+
+}  // namespace
+}  // namespace leo::sim

@@ -417,7 +417,11 @@ Scenario loadScenario(const std::filesystem::path& file) {
       if (!std::filesystem::is_regular_file(model)) det.fail("model", "an existing ring-filter model file (" + model.string() + " is missing)");
       s.model = model;
     }
+    const std::string mode = det.choice("window", "events", {"events", "time"});
+    d.window.mode = mode == "time" ? detect::EventWindowOptions::Mode::kTime : detect::EventWindowOptions::Mode::kCount;
     d.window.events_per_window = det.integer("events_per_window", d.window.events_per_window);
+    d.window.window_s = det.number("window_s", d.window.window_s);
+    d.window.min_events = det.integer("min_events", d.window.min_events);
     d.skeleton.binarise_threshold = static_cast<float>(det.number("binarise_threshold", d.skeleton.binarise_threshold));
     d.skeleton.min_pixels = det.integer("min_skeleton_px", d.skeleton.min_pixels);
     d.track_roi = det.boolean("track_roi", d.track_roi);
