@@ -70,6 +70,7 @@ DvsEmulator::DvsEmulator(const DvsOptions& options) : options_(options) {
   log_reference_ = std::log(options_.reference_illuminance_lux);
   fast_tau_s_ = 1.0 / (2.0 * M_PI * options_.cutoff_hz);
   pixels_.resize(static_cast<size_t>(options_.width) * static_cast<size_t>(options_.height));
+  skip_until_ns_.assign(pixels_.size(), std::numeric_limits<std::int64_t>::min());
   for (size_t i = 0; i < pixels_.size(); ++i) {
     RandomSequence rng(options_.seed, RngStream::kDvsPixelParams, i);
     Pixel& p = pixels_[i];
@@ -217,11 +218,12 @@ void DvsEmulator::simulatePixel(size_t i, double x1, double e0, double e1, std::
   }
   p.x = x1;
   p.ref_t_ns = t1_ns;
-  // A photoreceptor within 1e-9 log units of its input is at rest: the difference is far below
-  // anything a threshold can resolve, and resting lets unchanged frames skip the pixel.
+  // A photoreceptor within 1e-6 log units of its input is at rest: 5e-6 of a threshold, far below
+  // what moves a crossing by a nanosecond, and resting lets unchanged frames skip the pixel.
   if (!second_order) p.y1 = p.y;
-  if (!p.reset_pending && std::abs(p.y - p.x) < 1e-9 && std::abs(p.y1 - p.x) < 1e-9) p.y = p.y1 = p.x;
-  p.settled = !p.reset_pending && p.y == p.x;
+  if (!p.reset_pending && std::abs(p.y - p.x) < 1e-6 && std::abs(p.y1 - p.x) < 1e-6) p.y = p.y1 = p.x;
+  const bool settled = !p.reset_pending && p.y == p.x;
+  skip_until_ns_[i] = std::numeric_limits<std::int64_t>::min();
 
   // Shot noise: a Poisson process whose rate depends on illuminance (several events per interval
   // allowed), drawn by thinning a process at the dark rate; hot pixels fire at their own rate.
@@ -239,7 +241,7 @@ void DvsEmulator::simulatePixel(size_t i, double x1, double e0, double e1, std::
     if (p.next_hot_ns > t0_ns) emit(static_cast<double>(p.next_hot_ns), 1, EventLabel::kHot);
     p.next_hot_ns += std::max<std::int64_t>(1, std::llround(draw.exponential(o.hot_pixel_rate_hz) * 1e9));
   }
-  if (p.settled) {
+  if (settled) {
     // The earliest instant anything can happen on an unchanged input: the leak reaching the ON
     // threshold, or the next scheduled noise event (both strictly after t1).
     std::int64_t wake = std::numeric_limits<std::int64_t>::max();
@@ -252,7 +254,7 @@ void DvsEmulator::simulatePixel(size_t i, double x1, double e0, double e1, std::
       const double leak_ns = static_cast<double>(t1_ns) + std::max(0.0, to_threshold_s * 1e9 - 1e3);
       if (leak_ns < 9e18) wake = std::min(wake, static_cast<std::int64_t>(leak_ns));
     }
-    p.wake_ns = wake;
+    skip_until_ns_[i] = wake;
   }
 }
 
@@ -286,8 +288,7 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
       out.clear();
       for (int x = 0; x < options_.width; ++x) {
         const size_t i = index(x, y);
-        const Pixel& p = pixels_[i];
-        if (p.settled && lux[i] == last_frame_[i] && t_ns < p.wake_ns) continue;  // nothing can happen
+        if (t_ns < skip_until_ns_[i] && lux[i] == last_frame_[i]) continue;  // nothing can happen
         simulatePixel(i, photoreceptorLog(static_cast<double>(lux[i]), options_.dark_illuminance_lux), last_frame_[i], lux[i], last_t_ns_, t_ns, out);
       }
     }
@@ -310,22 +311,24 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
 void DvsEmulator::writeState(std::ostream& out) const {
   if (!pending_.empty()) throw std::logic_error("DvsEmulator::writeState with events not yet taken");
   StateWriter w(out);
-  w.tag("LEODVS01");
+  w.tag("LEODVS02");
   w.value(initialised_);
   w.value(last_t_ns_);
   w.value(interval_);
   w.vector(last_frame_);
   w.vector(pixels_);
+  w.vector(skip_until_ns_);
 }
 
 void DvsEmulator::readState(std::istream& in, const std::string& what) {
   StateReader r(in, what);
-  r.tag("LEODVS01");
+  r.tag("LEODVS02");
   initialised_ = r.value<bool>();
   last_t_ns_ = r.value<std::int64_t>();
   interval_ = r.value<std::uint64_t>();
   last_frame_ = r.vector<float>(initialised_ ? pixels_.size() : 0);
   pixels_ = r.vector<Pixel>(pixels_.size());
+  skip_until_ns_ = r.vector<std::int64_t>(pixels_.size());
   pending_.clear();
 }
 

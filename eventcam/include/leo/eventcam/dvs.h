@@ -80,11 +80,8 @@ class DvsEmulator {
     std::int64_t next_shot_ns = 0, next_hot_ns = 0;
     std::uint64_t shot_draws = 0, hot_draws = 0;
     // The leak drifts the reference continuously; `ref` holds its value at ref_t_ns and is brought
-    // forward when the pixel is next simulated. A settled pixel (photoreceptor at its input, not
-    // refractory) on an unchanged input does nothing until wake_ns (its next leak crossing or
-    // scheduled noise event), so it is skipped without a single transcendental call.
-    std::int64_t ref_t_ns = 0, wake_ns = 0;
-    bool settled = false;
+    // forward when the pixel is next simulated.
+    std::int64_t ref_t_ns = 0;
   };
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width) + static_cast<std::size_t>(x); }
   void simulatePixel(std::size_t i, double x1, double e0, double e1, std::int64_t t0_ns, std::int64_t t1_ns, std::vector<Event>& out);
@@ -92,6 +89,11 @@ class DvsEmulator {
   DvsOptions options_;
   double log_reference_ = 0.0, fast_tau_s_ = 0.0;  // log E_ref; τ at the maximum cutoff
   std::vector<Pixel> pixels_;
+  // A settled pixel (photoreceptor at its input, not refractory) on an unchanged input does nothing
+  // until its next leak crossing or scheduled noise event: skip_until_ns_ holds that time (the
+  // smallest int64 when the pixel is not settled). Kept apart from Pixel so the per-frame scan over
+  // all pixels reads 8 bytes each, not the whole state.
+  std::vector<std::int64_t> skip_until_ns_;
   std::vector<float> last_frame_;
   std::int64_t last_t_ns_ = 0;
   std::uint64_t interval_ = 0;
