@@ -115,21 +115,23 @@ render::SceneDescription buildBenchScene(const BenchGeometry& bench, const Bench
   }
   const DockingPortGeometry& port = bench.port;
   const Eigen::Isometry3d& mockup_from_ring = bench.mockup_from_ring;
-  // The port body fills the ring's inside, standing proud of the face up to the ring plane.
-  const double proud = std::max(1e-3, mockup_from_ring.translation().z());
-  d.shapes.push_back({"port_body",
-                      transformed(makeBox({1.6 * port.innerRadius(), 1.6 * port.innerRadius(), proud}),
-                                  mockup_from_ring * translation({0, 0, -0.5 * proud - 1e-4})),
-                      1, kPortBody, "mockup"});
-  d.shapes.push_back({"ring", transformed(render::makeAnnulus(port.innerRadius(), port.outerRadius(), 256), mockup_from_ring * translation({0, 0, 1e-4})),
-                      3, kRing, "mockup"});
-  for (int i = 0; i < 3; ++i) {
-    const auto c = port.markerCorners(i);
-    render::TriangleMesh quad;
-    for (const auto& p : c) quad.positions.push_back((mockup_from_ring * (p + Eigen::Vector3d(0, 0, 1e-4))).cast<float>());
-    quad.normals.assign(4, (mockup_from_ring.linear() * Eigen::Vector3d::UnitZ()).cast<float>());
-    quad.triangles = {{0, 1, 2}, {0, 2, 3}};
-    d.shapes.push_back({"marker_" + std::to_string(i), quad, 3, kMarkers, "mockup"});
+  if (port.present) {
+    // The port body fills the ring's inside, standing proud of the face up to the ring plane.
+    const double proud = std::max(1e-3, mockup_from_ring.translation().z());
+    d.shapes.push_back({"port_body",
+                        transformed(makeBox({1.6 * port.innerRadius(), 1.6 * port.innerRadius(), proud}),
+                                    mockup_from_ring * translation({0, 0, -0.5 * proud - 1e-4})),
+                        1, kPortBody, "mockup"});
+    d.shapes.push_back({"ring", transformed(render::makeAnnulus(port.innerRadius(), port.outerRadius(), 256), mockup_from_ring * translation({0, 0, 1e-4})),
+                        3, kRing, "mockup"});
+    for (int i = 0; i < 3; ++i) {
+      const auto c = port.markerCorners(i);
+      render::TriangleMesh quad;
+      for (const auto& p : c) quad.positions.push_back((mockup_from_ring * (p + Eigen::Vector3d(0, 0, 1e-4))).cast<float>());
+      quad.normals.assign(4, (mockup_from_ring.linear() * Eigen::Vector3d::UnitZ()).cast<float>());
+      quad.triangles = {{0, 1, 2}, {0, 2, 3}};
+      d.shapes.push_back({"marker_" + std::to_string(i), quad, 3, kMarkers, "mockup"});
+    }
   }
 
   if (look.render_robot) addRobot(d, bench, 6);

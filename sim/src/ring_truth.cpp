@@ -53,10 +53,10 @@ RingTruth computeRingTruth(const render::CameraModel& camera, const Eigen::Isome
     inside += camera.inImage(px) ? 1 : 0;
   }
   truth.fraction_in_image = static_cast<double>(inside) / kCurveSamples;
-  truth.visible = truth.in_front && truth.facing && truth.fraction_in_image >= 0.5;
+  truth.visible = port.present && truth.in_front && truth.facing && truth.fraction_in_image >= 0.5;
   if (t.z() > 0.0) truth.centre_px = camera.project(t);
 
-  if (!truth.in_front) return truth;
+  if (!truth.in_front || !port.present) return truth;
   if (!camera.hasDistortion()) {
     if (const auto e = detect::ellipseFromConic(circleImageConic(camera.K(), cam_from_ring, port.ring_radius_m))) {
       truth.ellipse = *e;
@@ -112,6 +112,7 @@ void fillConvexQuad(cv::Mat& label, const std::array<Eigen::Vector2d, 4>& quad) 
 cv::Mat drawRingLabel(const render::CameraModel& camera, const Eigen::Isometry3d& cam_from_ring,
                       const DockingPortGeometry& port, int thickness_px) {
   cv::Mat label = cv::Mat::zeros(camera.height(), camera.width(), CV_8U);
+  if (!port.present) return label;
   const auto points = circlePointsCam(cam_from_ring, port.ring_radius_m, kCurveSamples);
   const double radius = 0.5 * thickness_px;
   for (size_t i = 0; i < points.size(); ++i) {
@@ -128,6 +129,7 @@ cv::Mat drawRingLabel(const render::CameraModel& camera, const Eigen::Isometry3d
 cv::Mat drawMarkerLabel(const render::CameraModel& camera, const Eigen::Isometry3d& cam_from_ring,
                         const DockingPortGeometry& port) {
   cv::Mat label = cv::Mat::zeros(camera.height(), camera.width(), CV_8U);
+  if (!port.present) return label;
   for (int i = 0; i < 3; ++i) {
     std::array<Eigen::Vector2d, 4> quad;
     bool in_front = true;

@@ -67,6 +67,21 @@ TEST(BenchScene, PresetsSwitchLightsAndEveryPartIsThere) {
   for (std::uint32_t id : {kRoom, kTable, kMockupBody, kPortBody, kRing, kMarkers, kRobot}) EXPECT_TRUE(ids.count(id)) << id;
 }
 
+TEST(BenchScene, MockupWithoutThePortHasNoRingAndItsTruthSaysSo) {
+  const Scenario s = loadScenario(fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/no_port.yaml");
+  EXPECT_FALSE(s.bench.port.present);
+  std::set<std::uint32_t> ids;
+  for (const auto& shape : buildBenchScene(s.bench, s.lighting, s.look).shapes) ids.insert(shape.object_id);
+  for (std::uint32_t id : {kPortBody, kRing, kMarkers}) EXPECT_FALSE(ids.count(id)) << id;
+  EXPECT_TRUE(ids.count(kMockupBody));
+  const render::CameraModel camera(s.bench.camera);
+  const RingTruth truth = computeRingTruth(camera, s.camFromRingAt(0.5), s.bench.port);
+  EXPECT_FALSE(truth.visible);
+  EXPECT_FALSE(truth.ellipse_valid);
+  EXPECT_EQ(cv::countNonZero(drawRingLabel(camera, s.camFromRingAt(0.5), s.bench.port, 3)), 0);
+  EXPECT_EQ(cv::countNonZero(drawMarkerLabel(camera, s.camFromRingAt(0.5), s.bench.port)), 0);
+}
+
 TEST(BenchScene, ArmLinksJoinTheForwardKinematicsJointFrames) {
   // Each link's boxes, placed by benchGroupPoses, reach from joint frame i-1 to joint frame i.
   const Scenario s = loadScenario(fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/fly_around.yaml");

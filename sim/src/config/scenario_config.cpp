@@ -38,6 +38,7 @@ Ur5eLimits readLimits(ConfigReader r) {
 
 DockingPortGeometry readPort(ConfigReader r) {
   DockingPortGeometry p;
+  p.present = r.boolean("present", p.present);
   p.ring_radius_m = r.number("ring_radius_m", p.ring_radius_m);
   p.ring_width_m = r.number("ring_width_m", p.ring_width_m);
   p.marker_length_m = r.number("marker_length_m", p.marker_length_m);

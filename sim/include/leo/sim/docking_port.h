@@ -10,6 +10,9 @@
 namespace leo::sim {
 
 struct DockingPortGeometry {
+  // false: the mock-up without a port (no body, ring or markers; the ground truth says "not
+  // visible" and labels are empty), for negatives in training data and false-positive rates.
+  bool present = true;
   double ring_radius_m = 0.10;  // centre line (REFERENCE.md defaults; MAP dimensions are not public)
   double ring_width_m = 0.012;
   double marker_length_m = 0.030;  // along the tangent
