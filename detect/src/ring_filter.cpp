@@ -185,10 +185,7 @@ std::vector<float> normaliseHistogram(const std::vector<float>& counts, float pe
 }
 
 std::vector<float> RingFilter::apply(const std::vector<float>& histogram, int width, int height) const {
-  torch::NoGradGuard no_grad;
-  impl_->net->eval();
-  const torch::Tensor x = inputTensor({&histogram}, impl_->options.input_channels, width, height);
-  return croppedProbability(torch::sigmoid(impl_->net->forward(x)), width, height);
+  return applyWithPeak(histogram, width, height, histogram.empty() ? 0.0f : *std::max_element(histogram.begin(), histogram.end()));
 }
 
 std::vector<float> RingFilter::applyWithPeak(const std::vector<float>& histogram, int width, int height, float peak) const {

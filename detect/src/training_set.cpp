@@ -37,12 +37,12 @@ void writeTrainingSample(const fs::path& dir, const std::string& file, const Tra
   });
 }
 
-void writeTrainingIndex(const fs::path& dir, const std::vector<TrainingSampleInfo>& infos, int width, int height) {
+void writeTrainingIndex(const fs::path& csv_path, const std::vector<TrainingSampleInfo>& infos, int width, int height) {
   std::ostringstream csv;
   csv << kIndexHeader << "\n";
   for (size_t i = 0; i < infos.size(); ++i)
     csv << fmt::format("{},{},{},{},{},{:.9f},{:.9f}\n", i, infos[i].file, infos[i].sequence, width, height, infos[i].t_start_s, infos[i].t_end_s);
-  writeFileAtomically(dir / "samples.csv", csv.str());
+  writeFileAtomically(csv_path, csv.str());
 }
 
 std::vector<TrainingSampleInfo> readTrainingIndex(const fs::path& index, int* width, int* height) {

@@ -28,10 +28,11 @@ std::vector<float> chiefRayCosines(int width, int height, double f_px, double cx
   return c;
 }
 
-void applyOptics(std::vector<float>& image, const std::vector<float>& cos_theta, const OpticsOptions& o) {
+void applyOptics(std::vector<float>& image, const std::vector<float>& cos_theta, const OpticsOptions& o, int channels) {
   o.check();
+  const auto c = static_cast<size_t>(channels);
   for (size_t i = 0; i < image.size(); ++i)
-    image[i] = static_cast<float>(sensorIlluminanceLux(image[i], o.f_number, o.transmission, o.cos4_falloff ? static_cast<double>(cos_theta[i]) : 1.0));
+    image[i] = static_cast<float>(sensorIlluminanceLux(image[i], o.f_number, o.transmission, o.cos4_falloff ? static_cast<double>(cos_theta[i / c]) : 1.0));
 }
 
 }  // namespace leo::eventcam

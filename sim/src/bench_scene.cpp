@@ -142,15 +142,20 @@ render::SceneDescription buildBenchScene(const BenchGeometry& bench, const Bench
   return d;
 }
 
+namespace {
+std::vector<std::uint8_t> objectMask(const render::Frame& frame, std::initializer_list<std::uint32_t> ids) {
+  std::vector<std::uint8_t> m(frame.object_id.size());
+  for (size_t i = 0; i < m.size(); ++i) m[i] = std::find(ids.begin(), ids.end(), frame.object_id[i]) != ids.end();
+  return m;
+}
+}  // namespace
+
+std::vector<std::uint8_t> mockupMask(const render::Frame& frame) { return objectMask(frame, {kMockupBody, kPortBody, kRing, kMarkers}); }
+
 void addBenchMasks(render::Frame& frame) {
-  auto mask = [&](std::initializer_list<std::uint32_t> ids) {
-    std::vector<std::uint8_t> m(frame.object_id.size());
-    for (size_t i = 0; i < m.size(); ++i) m[i] = std::find(ids.begin(), ids.end(), frame.object_id[i]) != ids.end();
-    return m;
-  };
-  frame.masks.emplace_back("ring", mask({kRing}));
-  frame.masks.emplace_back("markers", mask({kMarkers}));
-  frame.masks.emplace_back("mockup", mask({kMockupBody, kPortBody, kRing, kMarkers}));
+  frame.masks.emplace_back("ring", objectMask(frame, {kRing}));
+  frame.masks.emplace_back("markers", objectMask(frame, {kMarkers}));
+  frame.masks.emplace_back("mockup", mockupMask(frame));
 }
 
 }  // namespace leo::sim

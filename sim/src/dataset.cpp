@@ -85,9 +85,7 @@ DatasetBuildResult buildDataset(const DatasetConfig& config, const fs::path& out
       infos.push_back({file, seq.name, static_cast<double>(w.t_start_ns) * 1e-9, static_cast<double>(w.t_end_ns) * 1e-9});
     }
     // The part file comes last: a sequence counts as done only once all its samples are written.
-    detect::writeTrainingIndex(out / "parts" / seq.name, infos, camera.width(), camera.height());
-    fs::rename(out / "parts" / seq.name / "samples.csv", part);
-    fs::remove(out / "parts" / seq.name);
+    detect::writeTrainingIndex(part, infos, camera.width(), camera.height());
     ++result.sequences_built;
   }
   // The index lists every sequence whose part is present, in the config's order, so shards built into
@@ -105,7 +103,7 @@ DatasetBuildResult buildDataset(const DatasetConfig& config, const fs::path& out
     if (!infos.empty()) width = w, height = h;
     all.insert(all.end(), infos.begin(), infos.end());
   }
-  detect::writeTrainingIndex(out, all, width, height);
+  detect::writeTrainingIndex(out / "samples.csv", all, width, height);
   result.samples = static_cast<int>(all.size());
   return result;
 }

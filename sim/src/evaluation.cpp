@@ -1,13 +1,11 @@
 #include "leo/sim/evaluation.h"
 
 #include <fmt/format.h>
-#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
 
 #include "leo/core/error.h"
-#include "leo/sim/png_file.h"
 
 namespace leo::sim {
 

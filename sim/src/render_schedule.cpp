@@ -18,16 +18,6 @@ void TimeSamplingOptions::check() const {
   if (!(quantile > 0.0 && quantile <= 1.0)) throw OptionError("change_quantile", "a number in (0, 1]", fmt::format("{}", quantile));
 }
 
-double logChangeRatePerS(const std::vector<float>& lux0, const std::vector<float>& lux1, double dt_s, double dark_lux, double quantile) {
-  if (lux0.size() != lux1.size() || lux0.empty() || !(dt_s > 0.0)) return 0.0;
-  std::vector<float> rate(lux0.size());
-  for (size_t i = 0; i < rate.size(); ++i)
-    rate[i] = static_cast<float>(std::abs(eventcam::photoreceptorLog(lux1[i], dark_lux) - eventcam::photoreceptorLog(lux0[i], dark_lux)) / dt_s);
-  const auto k = static_cast<std::ptrdiff_t>(std::min<double>(static_cast<double>(rate.size() - 1), std::floor(quantile * static_cast<double>(rate.size() - 1))));
-  std::nth_element(rate.begin(), rate.begin() + k, rate.end());
-  return rate[static_cast<size_t>(k)];
-}
-
 namespace {
 double quantileOf(std::vector<float>& v, double q) {
   if (v.empty()) return 0.0;
@@ -36,6 +26,14 @@ double quantileOf(std::vector<float>& v, double q) {
   return v[static_cast<size_t>(k)];
 }
 }  // namespace
+
+double logChangeRatePerS(const std::vector<float>& lux0, const std::vector<float>& lux1, double dt_s, double dark_lux, double quantile) {
+  if (lux0.size() != lux1.size() || lux0.empty() || !(dt_s > 0.0)) return 0.0;
+  std::vector<float> rate(lux0.size());
+  for (size_t i = 0; i < rate.size(); ++i)
+    rate[i] = static_cast<float>(std::abs(eventcam::photoreceptorLog(lux1[i], dark_lux) - eventcam::photoreceptorLog(lux0[i], dark_lux)) / dt_s);
+  return quantileOf(rate, quantile);
+}
 
 double motionLogChangeRatePerS(const std::vector<float>& lux, const std::vector<float>& motion, int w, int h, double dark_lux, double quantile) {
   const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);

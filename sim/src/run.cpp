@@ -57,16 +57,6 @@ nlohmann::json runOptionsJson(const RunOptions& o) {
           {"segment_s", o.segment_s}};
 }
 
-// The mock-up as the camera sees it: the APS region of interest.
-std::vector<std::uint8_t> mockupMask(const render::Frame& f) {
-  std::vector<std::uint8_t> m(f.object_id.size());
-  for (size_t i = 0; i < m.size(); ++i) {
-    const auto id = f.object_id[i];
-    m[i] = id == kMockupBody || id == kPortBody || id == kRing || id == kMarkers;
-  }
-  return m;
-}
-
 // Segment ends: whole numbers of APS frames (at an exposure's end, so no exposure is open across a
 // checkpoint), or plain times without APS; the last one is the run's end.
 std::vector<std::int64_t> segmentEnds(const RunOptions& o, const eventcam::ApsRecorder* aps, std::int64_t start_ns, std::int64_t end_ns) {
@@ -211,9 +201,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
         std::vector<float> aps_lux;
         if (s.aps.colour) {
           aps_lux = frame.rgb;
-          std::vector<float> cos3(aps_lux.size());
-          for (size_t i = 0; i < cos3.size(); ++i) cos3[i] = cosines[i / 3];
-          eventcam::applyOptics(aps_lux, cos3, s.optics);
+          eventcam::applyOptics(aps_lux, cosines, s.optics, 3);
         } else {
           aps_lux = lux;
         }

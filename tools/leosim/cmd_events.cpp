@@ -41,7 +41,6 @@ void addEventsCommand(CLI::App& app, Action& action) {
       eventcam::EventStream events;
       std::unique_ptr<eventcam::ApsRecorder> aps;
       std::vector<sim::SaturationRow> saturation;
-      std::vector<float> cos3;
       if (!a->aps_out.empty()) aps = std::make_unique<eventcam::ApsRecorder>(s.aps, std::llround(frames.front().t_s * 1e9));
       Progress progress("events", frames.size(), "frames");
       for (const auto& f : frames) {
@@ -55,9 +54,7 @@ void addEventsCommand(CLI::App& app, Action& action) {
           std::vector<float> aps_lux = lux;
           if (s.aps.colour) {
             aps_lux = eventcam::readColourFrame(f.file, camera.width(), camera.height(), a->png_cd_m2_per_count);
-            if (cos3.empty())
-              for (float c : cosines) cos3.insert(cos3.end(), {c, c, c});
-            eventcam::applyOptics(aps_lux, cos3, s.optics);
+            eventcam::applyOptics(aps_lux, cosines, s.optics, 3);
           }
           aps->addSubFrame(aps_lux, t_ns);
           for (const auto& frame : aps->takeFrames()) {

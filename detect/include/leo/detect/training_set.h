@@ -19,7 +19,8 @@ struct TrainingSampleInfo {
 // The file a sequence's index-th sample goes to, relative to the dataset folder.
 std::string trainingSampleFile(const std::string& sequence, int index);
 void writeTrainingSample(const std::filesystem::path& dir, const std::string& file, const TrainingSample& sample);
-void writeTrainingIndex(const std::filesystem::path& dir, const std::vector<TrainingSampleInfo>& infos, int width, int height);
+// The index file (DIR/samples.csv, or a partial index of the same form).
+void writeTrainingIndex(const std::filesystem::path& csv, const std::vector<TrainingSampleInfo>& infos, int width, int height);
 // Throws InputError naming the file and line for anything malformed.
 std::vector<TrainingSampleInfo> readTrainingIndex(const std::filesystem::path& csv, int* width, int* height);
 std::vector<TrainingSample> readTrainingSet(const std::filesystem::path& dir);

@@ -17,7 +17,8 @@ double sensorIlluminanceLux(double luminance_cd_m2, double f_number, double tran
 // Per-pixel cos θ of the chief ray, for a pinhole with focal length f_px and principal point (cx, cy).
 std::vector<float> chiefRayCosines(int width, int height, double f_px, double cx, double cy);
 
-// Converts a luminance image (cd/m²) into sensor illuminance (lux) in place.
-void applyOptics(std::vector<float>& luminance_to_lux, const std::vector<float>& cos_theta, const OpticsOptions& o);
+// Converts an image of `channels` interleaved values per pixel (luminance, or photometric RGB, in
+// cd/m²) into sensor illuminance (lux) in place; cos_theta has one value per pixel.
+void applyOptics(std::vector<float>& luminance_to_lux, const std::vector<float>& cos_theta, const OpticsOptions& o, int channels = 1);
 
 }  // namespace leo::eventcam

@@ -58,6 +58,8 @@ render::SceneDescription buildBenchScene(const BenchGeometry& bench, const Bench
 // Where every moving group is for joint angles q: the mock-up and the UR5e's six links.
 render::GroupPoses benchGroupPoses(const BenchGeometry& bench, const Joints& q);
 
+// The mock-up (bus, port, ring, markers) in a rendered frame's object ids: the APS region of interest.
+std::vector<std::uint8_t> mockupMask(const render::Frame& frame);
 // Adds the ring, markers and mock-up masks (from the object ids) to a rendered frame.
 void addBenchMasks(render::Frame& frame);
 
