@@ -9,6 +9,7 @@ add_library(leo_detect
   src/ring_filter.cpp
   src/ring_pose.cpp
   src/skeleton.cpp
+  src/trace_image.cpp
   src/training_set.cpp
 )
 target_include_directories(leo_detect PUBLIC include)

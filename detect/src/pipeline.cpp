@@ -30,7 +30,7 @@ DetectionPipeline::DetectionPipeline(const RingFilter& filter, const render::Cam
 }
 
 bool DetectionPipeline::detectIn(const std::vector<float>& histogram, float peak, const Region& roi, const WindowDetection* previous,
-                                 WindowDetection& d) const {
+                                 WindowDetection& d, DetectionTrace* trace) const {
   const int w = camera_.width(), h = camera_.height();
   // The filter sees the region plus a context border (its receptive field), with the crop's origin on
   // the network's 8-pixel pooling grid: inside the region it then computes what it would on the
@@ -47,6 +47,13 @@ bool DetectionPipeline::detectIn(const std::vector<float>& histogram, float peak
   auto t = Clock::now();
   const std::vector<float> probability = filter_.applyWithPeak(crop, r.width, r.height, peak);
   d.timing.filter_ms += msSince(t);
+  if (trace) {
+    trace->skeleton.clear(), trace->inliers.clear();
+    for (int y = 0; y < r.height; ++y)
+      for (int x = 0; x < r.width; ++x)
+        trace->probability[static_cast<size_t>(y + r.y0) * static_cast<size_t>(w) + static_cast<size_t>(x + r.x0)] =
+            probability[static_cast<size_t>(y) * static_cast<size_t>(r.width) + static_cast<size_t>(x)];
+  }
   t = Clock::now();
   std::vector<Eigen::Vector2d> points;
   for (const auto& q : skeletonPoints(probability, r.width, r.height, options_.skeleton)) {
@@ -57,6 +64,7 @@ bool DetectionPipeline::detectIn(const std::vector<float>& histogram, float peak
   }
   d.skeleton_pixels = static_cast<int>(points.size());
   d.timing.skeleton_ms += msSince(t);
+  if (trace) trace->skeleton = points;
   if (points.empty()) return false;
   t = Clock::now();
   RansacEllipseOptions ransac = options_.ransac;
@@ -68,6 +76,8 @@ bool DetectionPipeline::detectIn(const std::vector<float>& histogram, float peak
   const auto e = ransacEllipse(points, ransac);
   d.timing.ransac_ms += msSince(t);
   if (!e) return false;
+  if (trace)
+    for (int i : e->inlier_indices) trace->inliers.push_back(points[static_cast<size_t>(i)]);
   t = Clock::now();
   try {
     auto poses = circlePosesFromConic(e->conic, camera_.K(), options_.ring_radius_m);
@@ -88,7 +98,8 @@ bool DetectionPipeline::detectIn(const std::vector<float>& histogram, float peak
   }
 }
 
-WindowDetection DetectionPipeline::detect(const eventcam::EventStream& events, const EventWindow& window, const WindowDetection* previous) const {
+WindowDetection DetectionPipeline::detect(const eventcam::EventStream& events, const EventWindow& window, const WindowDetection* previous,
+                                          DetectionTrace* trace) const {
   WindowDetection d;
   d.window = window;
   const auto t0 = Clock::now();
@@ -97,6 +108,15 @@ WindowDetection DetectionPipeline::detect(const eventcam::EventStream& events, c
   float peak = 0.0f;
   for (float v : histogram) peak = std::max(peak, v);
   d.timing.histogram_ms = msSince(t0);
+  if (trace) {
+    trace->width = w, trace->height = h;
+    trace->histogram.assign(static_cast<size_t>(w) * static_cast<size_t>(h), 0.0f);
+    // A multi-channel histogram is shown as the sum of its channels.
+    const size_t plane = trace->histogram.size();
+    for (size_t c = 0; c * plane < histogram.size(); ++c)
+      for (size_t i = 0; i < plane; ++i) trace->histogram[i] += histogram[c * plane + i];
+    trace->probability.assign(plane, 0.0f);
+  }
   const Region whole{0, 0, w, h};
   if (options_.track_roi && previous && previous->found && filter_.options().input_channels == 1) {
     const Ellipse& e = previous->ellipse;
@@ -106,21 +126,24 @@ WindowDetection DetectionPipeline::detect(const eventcam::EventStream& events, c
     r.y0 = std::clamp(static_cast<int>(std::lround(e.centre_px.y())) - half, 0, h - 1);
     r.width = std::min(w, static_cast<int>(std::lround(e.centre_px.x())) + half + 1) - r.x0;
     r.height = std::min(h, static_cast<int>(std::lround(e.centre_px.y())) + half + 1) - r.y0;
-    if (r.width >= 16 && r.height >= 16 && (r.width < w || r.height < h)) d.found = d.used_roi = detectIn(histogram, peak, r, previous, d);
+    if (r.width >= 16 && r.height >= 16 && (r.width < w || r.height < h)) d.found = d.used_roi = detectIn(histogram, peak, r, previous, d, trace);
   }
-  if (!d.found) d.found = detectIn(histogram, peak, whole, previous, d);
+  if (!d.found) d.found = detectIn(histogram, peak, whole, previous, d, trace);
   d.timing.total_ms = msSince(t0);
   return d;
 }
 
-std::vector<WindowDetection> DetectionPipeline::run(const eventcam::EventStream& events) const {
+std::vector<WindowDetection> DetectionPipeline::run(const eventcam::EventStream& events) const { return run(events, nullptr); }
+
+std::vector<WindowDetection> DetectionPipeline::run(const eventcam::EventStream& events, std::vector<DetectionTrace>* traces) const {
   std::vector<WindowDetection> out;
   // The last detection guides the next window; two misses in a row and the search starts afresh
   // (so a wrong lock cannot hold).
   std::optional<WindowDetection> last_found;
   int misses = 0;
   for (const auto& w : splitIntoWindows(events, options_.window)) {
-    out.push_back(detect(events, w, last_found ? &*last_found : nullptr));
+    DetectionTrace* trace = traces ? &traces->emplace_back() : nullptr;
+    out.push_back(detect(events, w, last_found ? &*last_found : nullptr, trace));
     if (out.back().found) {
       last_found = out.back();
       misses = 0;

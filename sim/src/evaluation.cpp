@@ -34,16 +34,21 @@ ErrorStats errorStats(std::vector<double> v) {
   return s;
 }
 
+double windowMidS(const detect::EventWindow& w) { return 0.5 * static_cast<double>(w.t_start_ns + w.t_end_ns) * 1e-9; }
+
+const LabelRow& nearestLabel(const std::vector<LabelRow>& labels, double t_s) {
+  if (labels.empty()) throw InputError("labels: no ground-truth rows to evaluate against");
+  return *std::min_element(labels.begin(), labels.end(),
+                           [&](const LabelRow& a, const LabelRow& b) { return std::abs(a.t_s - t_s) < std::abs(b.t_s - t_s); });
+}
+
 Evaluation evaluateDetections(const std::vector<detect::WindowDetection>& detections, const std::vector<LabelRow>& labels) {
   if (labels.empty()) throw InputError("labels: no ground-truth rows to evaluate against");
   Evaluation ev;
   std::vector<double> centre, ellipse_centre, position, normal;
   for (const auto& d : detections) {
-    const double t_mid = 0.5 * static_cast<double>(d.window.t_start_ns + d.window.t_end_ns) * 1e-9;
-    const auto it = std::min_element(labels.begin(), labels.end(), [&](const LabelRow& a, const LabelRow& b) {
-      return std::abs(a.t_s - t_mid) < std::abs(b.t_s - t_mid);
-    });
-    const RingTruth& g = it->truth;
+    const double t_mid = windowMidS(d.window);
+    const RingTruth& g = nearestLabel(labels, t_mid).truth;
     WindowScore s;
     s.t_mid_s = t_mid;
     s.visible = g.visible;

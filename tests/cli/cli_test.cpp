@@ -119,6 +119,14 @@ TEST(Cli, RunWritesEventsLabelsSummaryAndManifest) {
   const Result b = run("run " + bad.string() + " --out " + (dir.path() / "out2").string());
   EXPECT_EQ(b.rc, 2);
   EXPECT_EQ(b.output, "leosim: error: " + bad.string() + ":2:23: key 'run.render_rate_hz': expected a number in (0, 1e6], got 0\n");
+  const std::string out = (dir.path() / "out").string();
+  const Result traced = run("detect --events " + out + "/events.h5 --scenario " + scenario.string() + " --out " + out +
+                            "/again.csv --trace-dir " + out + "/trace --labels " + out + "/labels.csv");
+  EXPECT_EQ(traced.rc, 0) << traced.output;
+  const Result no_dir = run("detect --events " + out + "/events.h5 --scenario " + scenario.string() + " --out " + out + "/again.csv --labels " + out +
+                            "/labels.csv");
+  EXPECT_EQ(no_dir.rc, 2);
+  EXPECT_EQ(no_dir.output, "leosim: error: --labels: only used with --trace-dir\n");
 }
 
 TEST(Cli, EvalExpectExitsThreeWhenAThresholdFails) {

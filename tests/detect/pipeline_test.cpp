@@ -5,6 +5,9 @@
 
 #include "leo/core/error.h"
 #include "leo/detect/detections_csv.h"
+#include "leo/detect/trace_image.h"
+
+#include <algorithm>
 #include "synthetic_histograms.h"
 #include "temp_dir.h"
 
@@ -60,6 +63,21 @@ TEST(DetectionPipeline, FindsSyntheticRingsAndTimesEveryStage) {
     EXPECT_GE(d.timing.total_ms, d.timing.filter_ms);
     if (d.found && (d.ellipse.centre_px - truthOf(4242, i, 64, 48).centre_px).norm() < 1.5) ++good;
     if (!d.found) continue;
+    if (i == 0) {
+      // The trace shows what each stage saw: the same detection, its histogram, and inliers
+      // drawn from the skeleton; and it draws as a three-panel picture.
+      DetectionTrace trace;
+      const WindowDetection traced = pipeline.detect(ev, w, nullptr, &trace);
+      EXPECT_EQ(traced.ellipse.centre_px, d.ellipse.centre_px);
+      ASSERT_EQ(trace.histogram.size(), 64u * 48u);
+      EXPECT_EQ(trace.histogram, s.histogram);
+      EXPECT_EQ(static_cast<int>(trace.skeleton.size()), d.skeleton_pixels);
+      EXPECT_EQ(static_cast<int>(trace.inliers.size()), d.inliers);
+      for (const auto& p : trace.inliers) EXPECT_NE(std::find(trace.skeleton.begin(), trace.skeleton.end(), p), trace.skeleton.end());
+      leo::testing::TempDir dir;
+      writeTraceImage(dir.path() / "w.png", trace, traced, truthOf(4242, i, 64, 48));
+      EXPECT_GT(std::filesystem::file_size(dir.path() / "w.png"), 100u);
+    }
     // Tracking: guided by its own detection the next window finds the same ring; guided by a
     // detection twice its size, the ±20 % gate refuses it rather than accept a different ellipse.
     const WindowDetection again = pipeline.detect(ev, w, &d);

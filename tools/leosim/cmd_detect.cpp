@@ -8,6 +8,7 @@
 #include "leo/core/atomic_file.h"
 #include "leo/core/error.h"
 #include "leo/detect/detections_csv.h"
+#include "leo/detect/trace_image.h"
 #include "leo/eventcam/io/event_files.h"
 #include "leo/sim/evaluation.h"
 #include "leo/sim/scenario.h"
@@ -17,7 +18,7 @@ namespace leo::cli {
 void addDetectCommand(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("detect", "Detect the docking ring in an event file: histogram → CNN → skeleton → RANSAC ellipse → pose");
   struct Args {
-    std::string events, model, scenario, out;
+    std::string events, model, scenario, out, trace_dir, labels;
     int window_events = 0;
   };
   auto a = std::make_shared<Args>();
@@ -26,8 +27,11 @@ void addDetectCommand(CLI::App& app, Action& action) {
   cmd->add_option("--model", a->model, "Ring-filter model (default: the scenario's detect.model)");
   cmd->add_option("--window-events", a->window_events, "Events per window (default: the scenario's, 20000)");
   cmd->add_option("-o,--out", a->out, "detections.csv")->required();
+  cmd->add_option("--trace-dir", a->trace_dir, "Folder for one PNG per window: histogram | filter output | skeleton, inliers and ellipse");
+  cmd->add_option("--labels", a->labels, "labels.csv of the run the events came from: the true ellipse is drawn in the traces");
   cmd->callback([&action, a] {
     action = [a] {
+      if (!a->labels.empty() && a->trace_dir.empty()) throw InputError("--labels: only used with --trace-dir");
       const sim::Scenario s = sim::loadScenario(a->scenario);
       detect::DetectionOptions o = s.detection;
       if (a->window_events != 0) {
@@ -42,8 +46,18 @@ void addDetectCommand(CLI::App& app, Action& action) {
       const detect::RingFilter filter = detect::RingFilter::load(a->model.empty() ? *s.model : std::filesystem::path(a->model));
       const eventcam::EventStream events = eventcam::readEvents(a->events);
       const render::CameraModel camera(s.bench.camera);
-      const auto detections = detect::DetectionPipeline(filter, camera, o).run(events);
+      const std::vector<sim::LabelRow> labels = a->labels.empty() ? std::vector<sim::LabelRow>{} : sim::readLabelsCsv(a->labels);
+      std::vector<detect::DetectionTrace> traces;
+      const auto detections = detect::DetectionPipeline(filter, camera, o).run(events, a->trace_dir.empty() ? nullptr : &traces);
       detect::writeDetectionsCsv(a->out, detections);
+      for (size_t i = 0; i < traces.size(); ++i) {
+        std::optional<detect::Ellipse> truth;
+        if (!labels.empty()) {
+          const sim::RingTruth& g = sim::nearestLabel(labels, sim::windowMidS(detections[i].window)).truth;
+          if (g.visible && g.ellipse_valid) truth = g.ellipse;
+        }
+        detect::writeTraceImage(std::filesystem::path(a->trace_dir) / fmt::format("window_{:05d}.png", i), traces[i], detections[i], truth);
+      }
       std::size_t found = 0;
       double total_ms = 0.0;
       for (const auto& d : detections) found += d.found, total_ms += d.timing.total_ms;

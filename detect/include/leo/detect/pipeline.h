@@ -41,19 +41,33 @@ struct WindowDetection {
   StageTimings timing;
 };
 
+// What each stage saw and produced in one window, for looking at why a detection went wrong
+// (leosim detect --trace-dir). Whole-frame images, row-major; the probability is 0 outside the
+// region the filter ran on.
+struct DetectionTrace {
+  int width = 0, height = 0;
+  std::vector<float> histogram, probability;
+  std::vector<Eigen::Vector2d> skeleton, inliers;  // undistorted pixels, as RANSAC saw them
+};
+
 class DetectionPipeline {
  public:
   DetectionPipeline(const RingFilter& filter, const render::CameraModel& camera, const DetectionOptions& options);
   std::vector<WindowDetection> run(const eventcam::EventStream& events) const;
   // previous: the last window's detection, for the pose choice and the tracking square (nullptr: none).
-  WindowDetection detect(const eventcam::EventStream& events, const EventWindow& window, const WindowDetection* previous) const;
+  // trace: when given, filled with the stages' images and points.
+  WindowDetection detect(const eventcam::EventStream& events, const EventWindow& window, const WindowDetection* previous,
+                         DetectionTrace* trace = nullptr) const;
+  // One trace per window when traces is given.
+  std::vector<WindowDetection> run(const eventcam::EventStream& events, std::vector<DetectionTrace>* traces) const;
 
  private:
   struct Region {
     int x0 = 0, y0 = 0, width = 0, height = 0;
   };
   // Filter → skeleton → RANSAC → pose over one region of the histogram.
-  bool detectIn(const std::vector<float>& histogram, float peak, const Region& region, const WindowDetection* previous, WindowDetection& d) const;
+  bool detectIn(const std::vector<float>& histogram, float peak, const Region& region, const WindowDetection* previous, WindowDetection& d,
+                DetectionTrace* trace) const;
   const RingFilter& filter_;
   const render::CameraModel& camera_;
   DetectionOptions options_;

@@ -36,6 +36,10 @@ struct Evaluation {
   nlohmann::json json() const;  // the summary.json "detection" block
 };
 
+double windowMidS(const detect::EventWindow& window);
+// The labels.csv row nearest to t_s (InputError when there are none).
+const LabelRow& nearestLabel(const std::vector<LabelRow>& labels, double t_s);
+
 Evaluation evaluateDetections(const std::vector<detect::WindowDetection>& detections, const std::vector<LabelRow>& labels);
 
 // Pixel error against time (the seed paper's Fig. 6): as a plot panel, and alone as a PNG.
