@@ -1,5 +1,5 @@
 # leo_core: infrastructure every module shares (errors, counter-based RNG, atomic writes, logging,
-# progress, build info). It knows no physics.
+# progress, build info, atomic image writes). It knows no physics.
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
 
 configure_file(src/build_info_generated.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info_generated.h @ONLY)
@@ -13,11 +13,12 @@ add_custom_target(leo_git_hash
 add_library(leo_core
   src/atomic_file.cpp
   src/csv_row.cpp
+  src/image_file.cpp
   src/build_info.cpp
   src/log.cpp
   src/progress.cpp
 )
 target_include_directories(leo_core PUBLIC include ${RANDOM123_INCLUDE_DIR}
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(leo_core PUBLIC spdlog::spdlog fmt::fmt PRIVATE leo_warnings)
+target_link_libraries(leo_core PUBLIC spdlog::spdlog fmt::fmt PRIVATE OpenImageIO::OpenImageIO leo_warnings)
 add_dependencies(leo_core leo_git_hash)

@@ -17,6 +17,7 @@ add_library(leo_render
   src/sampling.cpp
   src/scene.cpp
   src/scene_description.cpp
+  src/textures/texture_library.cpp
 )
 target_include_directories(leo_render PUBLIC include)
 target_link_libraries(leo_render PUBLIC leo_camera leo_core embree TBB::tbb PRIVATE OpenImageIO::OpenImageIO TinyGLTF::TinyGLTF fmt::fmt leo_warnings)

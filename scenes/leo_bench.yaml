@@ -34,6 +34,18 @@ mockup:
     mylar_roughness_u: 0.06        # crinkled MLI: anisotropic GGX until the normal-mapped asset lands
     mylar_roughness_v: 0.12
     port_body_albedo: 0.08
+  augmentation:                # "physical augmentation" panels; images made by `leosim assets`
+    panel: none                # none, or one of the panels below
+    placement: around_port     # around_port: three square patches between the markers; replace_mylar: instead of the foil
+    patch_size_m: 0.08
+    patch_radius_m: 0.19
+    panels:
+      printed_checker: {kind: lambertian, albedo_texture: ../assets/textures/printed_checker.png}
+      white_paint: {kind: lambertian, albedo_texture: ../assets/textures/white_paint.png}
+      kapton_tape: {kind: lambertian, albedo_texture: ../assets/textures/kapton_tape.png, uv_scale: 2}
+      fabric: {kind: lambertian, albedo_texture: ../assets/textures/fabric.png, normal_texture: ../assets/textures/fabric_normal.png}
+      gold_foil: {kind: conductor, metal: Au, roughness: 0.08, normal_texture: ../assets/textures/gold_foil_normal.png}
+      noise: {kind: lambertian, albedo_texture: ../assets/textures/noise.png}
 
 room:
   wall_albedo: 0.04                # black lab paint

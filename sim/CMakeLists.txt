@@ -1,6 +1,7 @@
 # leo_sim: configs, the UR5e, trajectories, the bench, ground truth, runs and evaluation. It joins
 # the other modules; nothing depends on it but the CLI.
 add_library(leo_sim
+  src/augmentation_textures.cpp
   src/bench_scene.cpp
   src/config/config_node.cpp
   src/dataset.cpp
@@ -8,6 +9,7 @@ add_library(leo_sim
   src/config/run_options_config.cpp
   src/config/scenario_config.cpp
   src/docking_port.cpp
+  src/docking_port_mesh.cpp
   src/evaluation.cpp
   src/expectations.cpp
   src/joint_trajectory.cpp

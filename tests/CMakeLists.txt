@@ -26,6 +26,7 @@ leo_add_test_suite(leo_render_tests
   render/gltf_mesh_test.cpp
   render/light_test.cpp
   render/path_tracer_test.cpp
+  render/texture_test.cpp
 )
 target_link_libraries(leo_render_tests PRIVATE leo_render)
 

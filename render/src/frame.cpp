@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "leo/core/atomic_file.h"
+#include "leo/core/image_file.h"
 #include "leo/core/error.h"
 
 namespace leo::render {
@@ -36,22 +36,7 @@ void writeFrameExr(const std::string& path, const Frame& f) {
     p[9] = f.motion_px_s[2 * i], p[10] = f.motion_px_s[2 * i + 1];
     for (size_t m = 0; m < f.masks.size(); ++m) p[kChannels.size() + m] = static_cast<float>(f.masks[m].second[i]);
   }
-  OIIO::ImageSpec spec(f.width, f.height, static_cast<int>(nc), OIIO::TypeDesc::FLOAT);
-  spec.channelnames = names;
-  spec.attribute("compression", "zip");
-  // Temporary + rename, so a killed render never leaves a truncated EXR behind.
-  const std::filesystem::path target(path);
-  // OpenImageIO writes the file itself, so the atomic write is done here with core's temporary
-  // name; the format is named explicitly because that name does not end in .exr.
-  const std::filesystem::path tmp = temporaryPathFor(target);
-  if (!target.parent_path().empty()) std::filesystem::create_directories(target.parent_path());
-  auto out = OIIO::ImageOutput::create("openexr");
-  if (!out || !out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close()) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw InputError(path + ": cannot write EXR: " + (out ? out->geterror() : OIIO::geterror()));
-  }
-  std::filesystem::rename(tmp, target);
+  writeImageAtomically(path, {f.width, f.height, static_cast<int>(nc), PixelType::kFloat, names, true}, pixels.data());
 }
 
 Frame readFrameExr(const std::string& path) {
@@ -97,10 +82,7 @@ void writePreviewPng(const std::string& path, const Frame& f, double white_cd_m2
     const double s = v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
     pixels[i] = static_cast<unsigned char>(std::lround(255.0 * s));
   }
-  OIIO::ImageSpec spec(f.width, f.height, 3, OIIO::TypeDesc::UINT8);
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out || !out->open(path, spec) || !out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) || !out->close())
-    throw InputError(path + ": cannot write PNG: " + (out ? out->geterror() : OIIO::geterror()));
+  writeImageAtomically(path, {f.width, f.height, 3, PixelType::kUint8, {}, false}, pixels.data());
 }
 
 }  // namespace leo::render

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 #include "leo/core/error.h"
 #include "leo/core/rng.h"
@@ -45,7 +46,7 @@ void RenderOptions::check() const {
 }
 
 Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-              const RenderOptions& options, std::uint64_t pixel_index, std::uint64_t sample_index, std::uint64_t* rays_traced) {
+              const RenderOptions& options, std::uint64_t pixel_index, std::uint64_t sample_index, std::uint64_t* rays_traced, double time) {
   const Scene& scene = instant.scene();
   const auto& lights = scene.lights();
   const auto& pmf = scene.lightSelectionPmf();
@@ -65,7 +66,7 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
   std::uint64_t rays = 0;
   for (int depth = 0;; ++depth) {
     ++rays;
-    const auto hit = instant.intersect(o, d, kInfinity);
+    const auto hit = instant.intersect(o, d, kInfinity, time);
     if (!hit) {
       for (size_t li = 0; li < lights.size(); ++li)
         if (lights[li]->atInfinity()) {
@@ -83,10 +84,13 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
     const Material& material = scene.material(hit->shape);
     // Keep the shading frame consistent with what the viewer sees: an interpolated normal that
     // faces away from the viewer falls back to the geometric one.
-    Frame3 frame = Frame3::fromNormal(hit->ns);
+    // The mesh's tangent orients anisotropic roughness; without one any frame around the normal does.
+    const bool has_tangent = hit->tangent.squaredNorm() > 0.0;
+    auto frameAround = [&](const Eigen::Vector3d& n) { return has_tangent ? Frame3::fromNormalTangent(n, hit->tangent) : Frame3::fromNormal(n); };
+    Frame3 frame = frameAround(hit->ns);
     Eigen::Vector3d wo = frame.toLocal(-d);
     if (wo.z() <= 0.0) {
-      frame = Frame3::fromNormal(hit->ng);
+      frame = frameAround(hit->ng);
       wo = frame.toLocal(-d);
     }
     const Eigen::Vector3d p_out = offsetOrigin(*hit);
@@ -100,7 +104,7 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
         const auto ls = light.sample(hit->p, u1, u2);
         if (ls && ls->wi.dot(hit->ng) > 0.0) {
           const Eigen::Vector3d wi = frame.toLocal(ls->wi);
-          const Rgb f = material.eval(wo, wi) * std::abs(wi.z());
+          const Rgb f = hit->tint * material.eval(wo, wi) * std::abs(wi.z());
           if ((f > 0.0).any()) {
             // The shadow ray starts at the offset origin and stops just short of the light's own
             // rectangle, which is in the scene.
@@ -109,9 +113,9 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
             if (std::isfinite(ls->distance)) {
               const Eigen::Vector3d to_light = hit->p + ls->wi * ls->distance - p_out;
               const double dist = to_light.norm();
-              visible = !instant.occluded(p_out, to_light / dist, dist * (1.0 - 1e-4));
+              visible = !instant.occluded(p_out, to_light / dist, dist * (1.0 - 1e-4), time);
             } else {
-              visible = !instant.occluded(p_out, ls->wi, kInfinity);
+              visible = !instant.occluded(p_out, ls->wi, kInfinity, time);
             }
             if (visible) {
               const double light_pdf = pmf[static_cast<size_t>(li)] * ls->pdf;
@@ -129,7 +133,7 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
     if (!bs) break;
     const Eigen::Vector3d wi_world = frame.toWorld(bs->wi);
     if (wi_world.dot(hit->ng) <= 0.0) break;  // reflection only: no light passes through surfaces
-    beta *= bs->f * (std::abs(bs->wi.z()) / bs->pdf);
+    beta *= hit->tint * bs->f * (std::abs(bs->wi.z()) / bs->pdf);
     prev_pdf = bs->pdf;
     prev_delta = bs->delta;
     prev_p = hit->p;
@@ -157,6 +161,10 @@ Frame renderFrame(const SceneInstant& instant, const CameraModel& camera, const 
   const Eigen::Matrix3d world_from_cam_rot = world_from_cam.linear();
   const Eigen::Isometry3d cam_from_world = world_from_cam.inverse();
 
+  const bool shutter = instant.hasShutter();
+  // A stride coprime with spp visits every time stratum once.
+  std::uint64_t time_stride = static_cast<std::uint64_t>(spp) / 2 + 1;
+  while (std::gcd(time_stride, static_cast<std::uint64_t>(spp)) != 1) ++time_stride;
   std::atomic<std::uint64_t> rays_total{0};
   auto renderTile = [&](const tbb::blocked_range2d<int>& tile) {
     std::uint64_t rays = 0;
@@ -170,7 +178,11 @@ Frame renderFrame(const SceneInstant& instant, const CameraModel& camera, const 
           const double ux = ((s % strata_x) + jitter.uniform()) / strata_x;
           const double uy = ((s / strata_x) + jitter.uniform()) / strata_y;
           const Eigen::Vector2d px(x + sampleTent(ux), y + sampleTent(std::min(uy, 1.0 - 1e-12)));
-          sum += tracePath(instant, origin, world_from_cam_rot * camera.rayDirection(px), options, i, static_cast<std::uint64_t>(s), &rays);
+          // Shutter times: one stratum per sample, in an order decorrelated from the pixel strata
+          // (a fixed odd stride through the strata) so position and time do not alias.
+          double time = 0.0;
+          if (shutter) time = ((static_cast<std::uint64_t>(s) * time_stride % static_cast<std::uint64_t>(spp)) + jitter.uniform()) / spp;
+          sum += tracePath(instant, origin, world_from_cam_rot * camera.rayDirection(px), options, i, static_cast<std::uint64_t>(s), &rays, time);
         }
         const Rgb mean = sum / spp;
         for (int c = 0; c < 3; ++c) frame.rgb[3 * i + static_cast<size_t>(c)] = static_cast<float>(mean[c]);

@@ -1,5 +1,6 @@
 #include "leo/render/scene.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -49,9 +50,26 @@ Scene::Scene(SceneDescription description) : desc_(std::move(description)) {
   for (const auto& s : desc_.suns) lights_.push_back(createSun(s));
   for (const auto& p : desc_.panels) lights_.push_back(createPanel(p));
   for (const auto& s : desc_.spots) lights_.push_back(createSpot(s));
-  for (const auto& s : desc_.shapes)
+  for (const auto& m : desc_.materials) {
+    MaterialTextures t;
+    if (!m.albedo_texture.empty()) t.albedo = textures_.add(m.albedo_texture, m.albedo_texture_srgb);
+    if (!m.normal_texture.empty()) t.normal = textures_.add(m.normal_texture, false);
+    t.uv_scale = m.uv_scale, t.normal_scale = m.normal_scale;
+    material_textures_.push_back(t);
+  }
+  for (auto& s : desc_.shapes) {
     if (s.material < 0 || static_cast<size_t>(s.material) >= materials_.size())
       throw std::invalid_argument("shape '" + s.name + "' names material " + std::to_string(s.material) + " that does not exist");
+    const size_t nv = s.mesh.positions.size();
+    if ((!s.mesh.normals.empty() && s.mesh.normals.size() != nv) || (!s.mesh.uvs.empty() && s.mesh.uvs.size() != nv) ||
+        (!s.mesh.tangents.empty() && s.mesh.tangents.size() != nv))
+      throw std::invalid_argument("shape '" + s.name + "': normals, uvs and tangents must each be empty or one per vertex");
+    if (desc_.materials[static_cast<size_t>(s.material)].hasTextures() && s.mesh.uvs.empty())
+      throw std::invalid_argument("shape '" + s.name + "' has a textured material ('" + desc_.materials[static_cast<size_t>(s.material)].name +
+                                  "') but no texture coordinates");
+    // A normal map needs a tangent frame; glTF allows leaving it to the renderer.
+    if (!desc_.materials[static_cast<size_t>(s.material)].normal_texture.empty() && s.mesh.tangents.empty()) computeTangents(s.mesh);
+  }
 
   // Default config: with "threads=N" Embree installs a TBB global_control that would cap the whole
   // process, renderer included, at N threads.
@@ -111,6 +129,10 @@ std::unique_ptr<SceneInstant> Scene::at(const GroupPoses& poses, const GroupPose
   return instant;
 }
 
+std::unique_ptr<SceneInstant> Scene::during(const GroupPoses& open, const GroupPoses& close, double shutter_s) const {
+  return std::make_unique<SceneInstant>(*this, open, close, shutter_s);
+}
+
 void SceneInstant::setMotion(const GroupPoses& later, double dt_s) {
   if (!(dt_s > 0.0)) throw std::invalid_argument("motion needs dt_s > 0");
   later_from_now_.clear();
@@ -127,19 +149,56 @@ Eigen::Vector3d SceneInstant::pointLater(const SurfaceHit& hit) const {
   return later_from_now_[static_cast<size_t>(hit.instance)] * hit.p;
 }
 
-SceneInstant::SceneInstant(const Scene& scene, const GroupPoses& poses) : scene_(scene) {
-  for (const auto& [name, pose] : poses)
-    if (std::find(scene.group_names_.begin(), scene.group_names_.end(), name) == scene.group_names_.end())
-      throw std::invalid_argument("pose given for group '" + name + "' that the scene does not have");
+SceneInstant::SceneInstant(const Scene& scene, const GroupPoses& poses) : scene_(scene) { build(poses, nullptr); }
+
+SceneInstant::SceneInstant(const Scene& scene, const GroupPoses& open, const GroupPoses& close, double shutter_s) : scene_(scene) {
+  if (!(shutter_s > 0.0)) throw std::invalid_argument("a shutter needs shutter_s > 0");
+  build(open, &close);
+  setMotion(close, shutter_s);
+}
+
+namespace {
+RTCQuaternionDecomposition decomposition(const Eigen::Isometry3d& x) {
+  RTCQuaternionDecomposition qd;
+  rtcInitQuaternionDecomposition(&qd);
+  const Eigen::Quaterniond q(x.linear());
+  qd.quaternion_r = static_cast<float>(q.w()), qd.quaternion_i = static_cast<float>(q.x());
+  qd.quaternion_j = static_cast<float>(q.y()), qd.quaternion_k = static_cast<float>(q.z());
+  qd.translation_x = static_cast<float>(x.translation().x()), qd.translation_y = static_cast<float>(x.translation().y());
+  qd.translation_z = static_cast<float>(x.translation().z());
+  return qd;
+}
+}  // namespace
+
+void SceneInstant::build(const GroupPoses& open, const GroupPoses* close) {
+  const Scene& scene = scene_;
+  auto poseOf = [&](const GroupPoses& poses, size_t gi) {
+    auto it = poses.find(scene.group_names_[gi]);
+    return it == poses.end() ? Eigen::Isometry3d::Identity() : it->second;
+  };
+  for (const GroupPoses* poses : {&open, close})
+    if (poses)
+      for (const auto& [name, pose] : *poses)
+        if (std::find(scene.group_names_.begin(), scene.group_names_.end(), name) == scene.group_names_.end())
+          throw std::invalid_argument("pose given for group '" + name + "' that the scene does not have");
+  shutter_ = close != nullptr;
   top_ = rtcNewScene(scene.device_);
   for (size_t gi = 0; gi < scene.groups_.size(); ++gi) {
-    auto it = poses.find(scene.group_names_[gi]);
-    const Eigen::Isometry3d world_from_group = it == poses.end() ? Eigen::Isometry3d::Identity() : it->second;
+    const Eigen::Isometry3d world_from_group = poseOf(open, gi);
     world_from_instance_.push_back(world_from_group);
     RTCGeometry inst = rtcNewGeometry(scene.device_, RTC_GEOMETRY_TYPE_INSTANCE);
     rtcSetGeometryInstancedScene(inst, scene.groups_[gi].scene);
-    const Eigen::Matrix<float, 3, 4> m = world_from_group.matrix().topRows<3>().cast<float>();
-    rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, m.data());
+    if (close) {
+      // Two time steps, rotation interpolated by slerp (as worldFromInstance does for the normals).
+      world_from_instance_close_.push_back(poseOf(*close, gi));
+      rtcSetGeometryTimeStepCount(inst, 2);
+      const RTCQuaternionDecomposition a = decomposition(world_from_group), b = decomposition(world_from_instance_close_.back());
+      rtcSetGeometryTransformQuaternion(inst, 0, &a);
+      rtcSetGeometryTransformQuaternion(inst, 1, &b);
+    } else {
+      const Eigen::Matrix<float, 3, 4> m = world_from_group.matrix().topRows<3>().cast<float>();
+      rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, m.data());
+    }
     rtcCommitGeometry(inst);
     rtcAttachGeometryByID(top_, inst, static_cast<unsigned>(gi));
     rtcReleaseGeometry(inst);
@@ -147,17 +206,27 @@ SceneInstant::SceneInstant(const Scene& scene, const GroupPoses& poses) : scene_
   rtcCommitScene(top_);
 }
 
+Eigen::Isometry3d SceneInstant::worldFromInstance(size_t gi, double time) const {
+  if (!shutter_) return world_from_instance_[gi];
+  const Eigen::Isometry3d &a = world_from_instance_[gi], &b = world_from_instance_close_[gi];
+  Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+  x.linear() = Eigen::Quaterniond(a.linear()).slerp(time, Eigen::Quaterniond(b.linear())).toRotationMatrix();
+  x.translation() = (1.0 - time) * a.translation() + time * b.translation();
+  return x;
+}
+
 SceneInstant::~SceneInstant() { rtcReleaseScene(top_); }
 
-std::optional<SurfaceHit> SceneInstant::intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_max) const {
+std::optional<SurfaceHit> SceneInstant::intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_max, double time) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRayHit rh = makeRay(o, d, t_max);
+  rh.ray.time = static_cast<float>(time);
   rtcIntersect1(top_, &ctx, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   const unsigned gi = rh.hit.instID[0];
   const Scene::Group& group = scene_.groups_[gi];
-  const Eigen::Isometry3d& world_from_group = world_from_instance_[gi];
+  const Eigen::Isometry3d world_from_group = worldFromInstance(gi, time);
   SurfaceHit hit;
   hit.instance = static_cast<int>(gi);
   hit.t = rh.ray.tfar;
@@ -169,12 +238,30 @@ std::optional<SurfaceHit> SceneInstant::intersect(const Eigen::Vector3d& o, cons
   Eigen::Vector3d ns = ng;
   if (code >= 0) {
     hit.shape = code;
-    const TriangleMesh& mesh = scene_.desc_.shapes[static_cast<size_t>(code)].mesh;
+    const ShapeDesc& shape = scene_.desc_.shapes[static_cast<size_t>(code)];
+    const TriangleMesh& mesh = shape.mesh;
+    const auto& tri = mesh.triangles[rh.hit.primID];
+    const float u = rh.hit.u, v = rh.hit.v;
+    auto lerp = [&](const auto& values) { return (1 - u - v) * values[tri[0]] + u * values[tri[1]] + v * values[tri[2]]; };
     if (!mesh.normals.empty()) {
-      const auto& tri = mesh.triangles[rh.hit.primID];
-      const float u = rh.hit.u, v = rh.hit.v;
-      const Eigen::Vector3f n = (1 - u - v) * mesh.normals[tri[0]] + u * mesh.normals[tri[1]] + v * mesh.normals[tri[2]];
+      const Eigen::Vector3f n = lerp(mesh.normals);
       if (n.squaredNorm() > 0) ns = (world_from_group.linear() * n.cast<double>()).normalized();
+    }
+    if (!mesh.uvs.empty()) hit.uv = lerp(mesh.uvs).cast<double>();
+    double bitangent_sign = 1.0;
+    if (!mesh.tangents.empty()) {
+      const Eigen::Vector4f t = lerp(mesh.tangents);
+      hit.tangent = world_from_group.linear() * t.head<3>().cast<double>();
+      bitangent_sign = mesh.tangents[tri[0]].w() < 0.0f ? -1.0 : 1.0;
+    }
+    const Scene::MaterialTextures& tex = scene_.material_textures_[static_cast<size_t>(shape.material)];
+    if (tex.albedo >= 0) hit.tint = scene_.textures_.lookup(tex.albedo, hit.uv * tex.uv_scale).cwiseMax(0.0).cwiseMin(1.0).array();
+    if (tex.normal >= 0) {
+      // Tangent-space normal: x along the tangent, y along the bitangent, z along the normal.
+      const Eigen::Vector3d t_ts = 2.0 * scene_.textures_.lookup(tex.normal, hit.uv * tex.uv_scale) - Eigen::Vector3d::Ones();
+      const Eigen::Vector3d T = (hit.tangent - ns * ns.dot(hit.tangent)).normalized(), B = bitangent_sign * ns.cross(T);
+      const Eigen::Vector3d mapped = tex.normal_scale * (t_ts.x() * T + t_ts.y() * B) + std::max(0.0, t_ts.z()) * ns;
+      if (mapped.squaredNorm() > 1e-12 && T.allFinite()) ns = mapped.normalized();
     }
   } else {
     hit.light = -code - 2;
@@ -183,15 +270,19 @@ std::optional<SurfaceHit> SceneInstant::intersect(const Eigen::Vector3d& o, cons
   // one so a two-sided surface shades consistently.
   if (ng.dot(d) > 0) ng = -ng;
   if (ns.dot(ng) < 0) ns = -ns;
+  // A normal map may tilt the shading normal down to the surface; keep it a little above so the
+  // shading frame stays on the lit side of the geometry.
+  if (constexpr double kMinCos = 0.01; ns.dot(ng) < kMinCos) ns = (ns + (kMinCos - ns.dot(ng)) * ng).normalized();
   hit.ng = ng;
   hit.ns = ns;
   return hit;
 }
 
-bool SceneInstant::occluded(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_max) const {
+bool SceneInstant::occluded(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_max, double time) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRay ray = makeRay(o, d, t_max).ray;
+  ray.time = static_cast<float>(time);
   rtcOccluded1(top_, &ctx, &ray);
   return ray.tfar < 0.0f;
 }

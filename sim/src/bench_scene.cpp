@@ -1,5 +1,7 @@
 #include "leo/sim/bench_scene.h"
 
+#include "leo/sim/docking_port_mesh.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -58,6 +60,29 @@ void addRobot(render::SceneDescription& d, const BenchGeometry& bench, int mater
   d.shapes.push_back({"ur5e_base", render::transformed(segment({0.0, 0.0, 0.0}, {0.0, 0.0, 0.09}, 0.15), bench.world_from_base), material, kRobot, ""});
 }
 
+// What the camera can see of the lights besides their emitting faces: the sun lamp's body behind
+// its aperture and each Earthshine panel's housing, whose 3 cm rim frames the diffuser. Black
+// anodised (the wall material); just behind the emitters, so no light leaves through them.
+void addLampHousings(render::SceneDescription& d, const BenchLighting& lighting) {
+  if (lighting.sun && lighting.sun->aperture_radius_m > 0.0) {
+    const render::SunDesc& sun = *lighting.sun;
+    const Eigen::Vector3d to_sun = sun.direction_to_sun_world.normalized();
+    Eigen::Isometry3d world_from_body = Eigen::Isometry3d::Identity();
+    world_from_body.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), to_sun).toRotationMatrix();
+    const double depth = 0.5;
+    world_from_body.translation() = sun.aperture_target + to_sun * (sun.aperture_distance_m + 0.01 + 0.5 * depth);
+    const double side = 2.4 * sun.aperture_radius_m;
+    d.shapes.push_back({"sun_lamp_body", render::transformed(render::makeBox({side, side, depth}), world_from_body), 0, kLampHousing, ""});
+  }
+  for (size_t i = 0; i < lighting.earthshine.size(); ++i) {
+    const render::PanelDesc& p = lighting.earthshine[i].panel;
+    const double depth = 0.05, rim = 0.03;
+    const Eigen::Isometry3d world_from_housing = p.world_from_light * translation({0.0, 0.0, -0.005 - 0.5 * depth});
+    d.shapes.push_back({"earthshine_housing_" + lighting.earthshine[i].name,
+                        render::transformed(render::makeBox({p.width_m + 2 * rim, p.height_m + 2 * rim, depth}), world_from_housing), 0, kLampHousing, ""});
+  }
+}
+
 }  // namespace
 
 render::GroupPoses benchGroupPoses(const BenchGeometry& bench, const Joints& q) {
@@ -65,6 +90,13 @@ render::GroupPoses benchGroupPoses(const BenchGeometry& bench, const Joints& q) 
   const auto links = Ur5e::baseFromLinks(q);
   for (int i = 1; i <= 6; ++i) poses[linkGroup(i)] = bench.world_from_base * links[static_cast<size_t>(i)];
   return poses;
+}
+
+std::uint32_t mockupObjectId(const std::string& node) {
+  if (node == "ring") return kRing;
+  if (node == "port_body") return kPortBody;
+  if (node.rfind("marker_", 0) == 0) return kMarkers;
+  return kMockupBody;
 }
 
 const std::vector<std::string>& benchMaterialNames() {
@@ -95,6 +127,7 @@ render::SceneDescription buildBenchScene(const BenchGeometry& bench, const Bench
   d.materials.push_back(aluminium);
   d.materials.push_back(lambert("white_paint", 0.8));                         // 5
   d.materials.push_back(lambert("robot_paint", look.robot_albedo));           // 6
+  const int kRobotPaint = 6;
 
   // Room: a 6 × 6 × 3 m black box around the bench, and the optical table under the camera.
   const Eigen::Vector3d room_centre(0.8, 0.0, 1.3);
@@ -102,40 +135,49 @@ render::SceneDescription buildBenchScene(const BenchGeometry& bench, const Bench
   const Eigen::Vector3d cam = bench.world_from_cam.translation();
   d.shapes.push_back({"optical_table", transformed(makeBox({0.9, 0.9, 0.1}), translation({cam.x() - 0.2, cam.y(), cam.z() - 0.25})), 0, kTable, ""});
 
-  // Mock-up frame: origin at the front-face centre, z out of the face.
+  // Mock-up frame: origin at the front-face centre, z out of the face. A model that carries its own
+  // port (a "ring" node, as the generated asset does) replaces the procedural one; the port's
+  // nodes are dropped for the port-less variant.
+  const auto& names = benchMaterialNames();
+  auto addMockupPrimitive = [&](const render::GltfPrimitive& p, const std::string& bench_material) {
+    if (isPortNode(p.node) && !bench.port.present) return;
+    const auto it = std::find(names.begin(), names.end(), bench_material);
+    d.shapes.push_back({p.node, p.mesh, static_cast<int>(it - names.begin()), mockupObjectId(p.node), "mockup"});
+  };
+  bool model_has_port = false;
   if (look.model) {
     for (const auto& p : *look.model) {
-      const auto& names = benchMaterialNames();
-      const auto it = std::find(names.begin(), names.end(), look.model_materials.at(p.material));
-      d.shapes.push_back({p.node, p.mesh, static_cast<int>(it - names.begin()), kMockupBody, "mockup"});
+      addMockupPrimitive(p, look.model_materials.at(p.material));
+      model_has_port = model_has_port || p.node == "ring";
     }
   } else {
     const Eigen::Vector3d bus = look.bus_size_m;
-    d.shapes.push_back({"bus", transformed(makeBox(bus), translation({0, 0, -0.5 * bus.z()})), 2, kMockupBody, "mockup"});
+    addMockupPrimitive({"bus", "mylar", transformed(makeBox(bus), translation({0, 0, -0.5 * bus.z()}))}, "mylar");
   }
-  const DockingPortGeometry& port = bench.port;
-  const Eigen::Isometry3d& mockup_from_ring = bench.mockup_from_ring;
-  if (port.present) {
-    // The port body fills the ring's inside, standing proud of the face up to the ring plane.
-    const double proud = std::max(1e-3, mockup_from_ring.translation().z());
-    d.shapes.push_back({"port_body",
-                        transformed(makeBox({1.6 * port.innerRadius(), 1.6 * port.innerRadius(), proud}),
-                                    mockup_from_ring * translation({0, 0, -0.5 * proud - 1e-4})),
-                        1, kPortBody, "mockup"});
-    d.shapes.push_back({"ring", transformed(render::makeAnnulus(port.innerRadius(), port.outerRadius(), 256), mockup_from_ring * translation({0, 0, 1e-4})),
-                        3, kRing, "mockup"});
+  if (!model_has_port)
+    for (const auto& p : makeDockingPortPrimitives(bench.port, bench.mockup_from_ring)) addMockupPrimitive(p, p.material);
+
+  const Augmentation& aug = look.augmentation;
+  if (aug.placement == Augmentation::Placement::kReplaceMylar) {
+    d.materials[2] = aug.material;  // every surface mapped to mylar now wears the panel
+  } else if (aug.placement == Augmentation::Placement::kAroundPort) {
+    d.materials.push_back(aug.material);
+    const int material = static_cast<int>(d.materials.size() - 1);
     for (int i = 0; i < 3; ++i) {
-      const auto c = port.markerCorners(i);
-      render::TriangleMesh quad;
-      for (const auto& p : c) quad.positions.push_back((mockup_from_ring * (p + Eigen::Vector3d(0, 0, 1e-4))).cast<float>());
-      quad.normals.assign(4, (mockup_from_ring.linear() * Eigen::Vector3d::UnitZ()).cast<float>());
-      quad.triangles = {{0, 1, 2}, {0, 2, 3}};
-      d.shapes.push_back({"marker_" + std::to_string(i), quad, 3, kMarkers, "mockup"});
+      // Midway between markers i and i+1, flat on the face, 4 mm proud so no Mylar fold pokes through.
+      const double a = (bench.port.marker_angles_deg[static_cast<size_t>(i)] + 60.0) * M_PI / 180.0;
+      Eigen::Isometry3d mockup_from_patch = Eigen::Isometry3d::Identity();
+      mockup_from_patch.linear() = bench.mockup_from_ring.linear() * Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      const Eigen::Vector3d centre = bench.mockup_from_ring * Eigen::Vector3d(aug.patch_radius_m * std::cos(a), aug.patch_radius_m * std::sin(a), 0.0);
+      mockup_from_patch.translation() = Eigen::Vector3d(centre.x(), centre.y(), 0.004);
+      d.shapes.push_back({"augmentation_" + std::to_string(i), transformed(makeRectangle(aug.patch_size_m, aug.patch_size_m), mockup_from_patch), material,
+                          kMockupBody, "mockup"});
     }
   }
 
-  if (look.render_robot) addRobot(d, bench, 6);
+  if (look.render_robot) addRobot(d, bench, kRobotPaint);
 
+  addLampHousings(d, lighting);
   if (lighting.sun) d.suns.push_back(*lighting.sun);
   for (const auto& p : lighting.earthshine) d.panels.push_back(p.panel);
   if (lighting.colocated) d.spots.push_back(*lighting.colocated);

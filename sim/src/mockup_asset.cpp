@@ -1,5 +1,7 @@
 #include "leo/sim/mockup_asset.h"
 
+#include "leo/sim/docking_port_mesh.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -23,6 +25,7 @@ render::TriangleMesh merged(const std::vector<render::TriangleMesh>& parts) {
     const auto base = static_cast<std::uint32_t>(out.positions.size());
     out.positions.insert(out.positions.end(), m.positions.begin(), m.positions.end());
     out.normals.insert(out.normals.end(), m.normals.begin(), m.normals.end());
+    out.uvs.insert(out.uvs.end(), m.uvs.begin(), m.uvs.end());
     for (const auto& t : m.triangles) out.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
   }
   return out;
@@ -37,6 +40,7 @@ void MylarMockupOptions::check() const {
   if (!(crease_depth_m >= 0.0 && crease_depth_m < 0.01)) throw OptionError("crease_depth_m", "a number in [0, 0.01)", fmt::format("{}", crease_depth_m));
   if (!(crease_width_min_m > 0.0 && crease_width_max_m >= crease_width_min_m))
     throw OptionError("crease_width_max_m", "widths with 0 < min <= max", fmt::format("{}", crease_width_max_m));
+  port.check();
 }
 
 std::vector<render::GltfPrimitive> makeMylarMockup(const MylarMockupOptions& o) {
@@ -67,6 +71,8 @@ std::vector<render::GltfPrimitive> makeMylarMockup(const MylarMockupOptions& o) 
       const double edge = std::min({q.x() + 0.5 * w, 0.5 * w - q.x(), q.y() + 0.5 * h, 0.5 * h - q.y()});
       z *= std::clamp(edge / 0.02, 0.0, 1.0) * std::clamp((q.norm() - o.port_clearance_m) / 0.02, 0.0, 1.0);
       front.positions.emplace_back(static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(std::clamp(z, -2.0 * o.crease_depth_m, 2.0 * o.crease_depth_m)));
+      // The face as one texture, upright seen from the front (augmentation panels that replace the foil).
+      front.uvs.emplace_back(static_cast<float>(i) / static_cast<float>(n), static_cast<float>(n - j) / static_cast<float>(n));
     }
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
@@ -87,12 +93,15 @@ std::vector<render::GltfPrimitive> makeMylarMockup(const MylarMockupOptions& o) 
     for (auto idx : t) {
       tri.positions.push_back(box.positions[idx]);
       if (!box.normals.empty()) tri.normals.push_back(box.normals[idx]);
+      if (!box.uvs.empty()) tri.uvs.push_back(box.uvs[idx]);
     }
     tri.triangles = {{0, 1, 2}};
     target = merged({target, tri});
   }
   const render::TriangleMesh bracket = translated(render::makeBox({0.12, 0.12, 0.08}), {0.0f, 0.0f, static_cast<float>(-depth - 0.04)});
-  return {{"bus_front", "mylar", front}, {"bus_sides", "mylar", sides}, {"bus_back", "aluminium", back}, {"bracket", "aluminium", bracket}};
+  std::vector<render::GltfPrimitive> out{{"bus_front", "mylar", front}, {"bus_sides", "mylar", sides}, {"bus_back", "aluminium", back}, {"bracket", "aluminium", bracket}};
+  for (auto& p : makeDockingPortPrimitives(o.port, o.mockup_from_ring)) out.push_back(std::move(p));
+  return out;
 }
 
 }  // namespace leo::sim

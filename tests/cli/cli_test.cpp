@@ -99,6 +99,13 @@ TEST(Cli, RenderWritesAFloatExrAndPreview) {
   const Result bad = run("render " + kSource + "/configs/scenarios/default.yaml --spp 0 --out " + exr.string());
   EXPECT_EQ(bad.rc, 2);
   EXPECT_EQ(bad.output, "leosim: error: --spp: expected an integer in 1..1048576, got 0\n");
+  const auto blurred = dir.path() / "blur.exr";
+  const Result shutter = run("render " + kSource + "/configs/scenarios/default.yaml --time 2 --spp 1 --shutter-s 0.02 --out " + blurred.string());
+  ASSERT_EQ(shutter.rc, 0) << shutter.output;
+  EXPECT_TRUE(std::filesystem::exists(blurred));
+  const Result bad_shutter = run("render " + kSource + "/configs/scenarios/default.yaml --shutter-s -1 --out " + blurred.string());
+  EXPECT_EQ(bad_shutter.rc, 2);
+  EXPECT_EQ(bad_shutter.output, "leosim: error: --shutter-s: expected a duration in [0, 10] s, got -1\n");
 }
 
 TEST(Cli, RunWritesEventsLabelsSummaryAndManifest) {

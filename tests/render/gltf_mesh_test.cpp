@@ -13,6 +13,8 @@ GltfPrimitive triangle(const std::string& node, const std::string& material, con
   GltfPrimitive p{node, material, {}};
   p.mesh.positions = {offset, offset + Eigen::Vector3f(1, 0, 0), offset + Eigen::Vector3f(0, 1, 0)};
   p.mesh.normals.assign(3, Eigen::Vector3f::UnitZ());
+  p.mesh.uvs = {{0.0f, 1.0f}, {1.0f, 1.0f}, {0.0f, 0.0f}};
+  p.mesh.tangents.assign(3, Eigen::Vector4f(1, 0, 0, 1));
   p.mesh.triangles = {{0, 1, 2}};
   return p;
 }
@@ -30,6 +32,8 @@ TEST(Gltf, BinaryAndTextRoundTripPositionsNormalsAndMaterialNames) {
       EXPECT_EQ(out[k].material, in[k].material);
       EXPECT_EQ(out[k].mesh.positions, in[k].mesh.positions);
       EXPECT_EQ(out[k].mesh.normals, in[k].mesh.normals);
+      EXPECT_EQ(out[k].mesh.uvs, in[k].mesh.uvs);
+      EXPECT_EQ(out[k].mesh.tangents, in[k].mesh.tangents);
       EXPECT_EQ(out[k].mesh.triangles, in[k].mesh.triangles);
     }
   }
@@ -64,6 +68,22 @@ TEST(Gltf, NodeTransformsAreAppliedDownTheHierarchy) {
   EXPECT_TRUE(out[0].mesh.positions[2].isApprox(Eigen::Vector3f(-1, 0, 0), 1e-6f));
   EXPECT_TRUE(out[0].mesh.normals[0].isApprox(Eigen::Vector3f(0, 0, 1), 1e-6f));
   ASSERT_EQ(out[0].mesh.triangles.size(), 1u);
+}
+
+TEST(Gltf, TangentsFromUvsFollowTheTextureAndGltfHandedness) {
+  // The rectangle's own tangents are +x with the bitangent up the image (+y, where v decreases).
+  TriangleMesh m = makeRectangle(2.0, 1.0);
+  const auto given = m.tangents;
+  m.tangents.clear();
+  computeTangents(m);
+  ASSERT_EQ(m.tangents.size(), 4u);
+  for (size_t i = 0; i < 4; ++i) EXPECT_TRUE(m.tangents[i].isApprox(given[i], 1e-6f)) << i << ": " << m.tangents[i].transpose();
+  // Mirrored texture (u runs along -x): the tangent turns round and the handedness flips with it.
+  for (auto& uv : m.uvs) uv.x() = 1.0f - uv.x();
+  computeTangents(m);
+  for (const auto& t : m.tangents) EXPECT_TRUE(t.isApprox(Eigen::Vector4f(-1, 0, 0, -1), 1e-6f)) << t.transpose();
+  TriangleMesh no_uv = makeAnnulus(0.1, 0.2, 8);
+  EXPECT_THROW(computeTangents(no_uv), std::invalid_argument);
 }
 
 TEST(Gltf, MissingAndMalformedAssetsNameTheFile) {

@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <unistd.h>
 #include <set>
 
+#include "leo/core/error.h"
 #include "leo/render/path_tracer.h"
 #include "leo/sim/ring_truth.h"
 #include "leo/sim/scenario.h"
@@ -67,6 +70,23 @@ TEST(BenchScene, PresetsSwitchLightsAndEveryPartIsThere) {
   for (std::uint32_t id : {kRoom, kTable, kMockupBody, kPortBody, kRing, kMarkers, kRobot}) EXPECT_TRUE(ids.count(id)) << id;
 }
 
+TEST(BenchScene, LampBodiesAndPanelHousingsSitBehindTheirEmitters) {
+  const Scenario s = loadScenario(fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/default.yaml");
+  const render::SceneDescription d = buildBenchScene(s.bench, s.lighting, s.look);
+  std::vector<const render::ShapeDesc*> housings;
+  for (const auto& shape : d.shapes)
+    if (shape.object_id == kLampHousing) housings.push_back(&shape);
+  ASSERT_EQ(housings.size(), 1 + s.lighting.earthshine.size());
+  // Every housing vertex is on the far side of its emitter's plane, seen from the work area.
+  const render::SunDesc& sun = *s.lighting.sun;
+  const Eigen::Vector3d to_sun = sun.direction_to_sun_world.normalized();
+  for (const auto& v : housings[0]->mesh.positions) EXPECT_GT((v.cast<double>() - sun.aperture_target).dot(to_sun), sun.aperture_distance_m);
+  for (size_t i = 0; i < s.lighting.earthshine.size(); ++i) {
+    const render::PanelDesc& p = s.lighting.earthshine[i].panel;
+    for (const auto& v : housings[1 + i]->mesh.positions) EXPECT_LT((p.world_from_light.inverse() * v.cast<double>()).z(), 0.0);
+  }
+}
+
 TEST(BenchScene, MockupWithoutThePortHasNoRingAndItsTruthSaysSo) {
   const Scenario s = loadScenario(fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/no_port.yaml");
   EXPECT_FALSE(s.bench.port.present);
@@ -80,6 +100,87 @@ TEST(BenchScene, MockupWithoutThePortHasNoRingAndItsTruthSaysSo) {
   EXPECT_FALSE(truth.ellipse_valid);
   EXPECT_EQ(cv::countNonZero(drawRingLabel(camera, s.camFromRingAt(0.5), s.bench.port, 3)), 0);
   EXPECT_EQ(cv::countNonZero(drawMarkerLabel(camera, s.camFromRingAt(0.5), s.bench.port)), 0);
+}
+
+TEST(BenchScene, AssetWithItsOwnPortReplacesTheProceduralOneAndPortlessDropsIt) {
+  const Scenario s = loadScenario(fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/crinkled_mylar.yaml");
+  int rings = 0, markers = 0;
+  for (const auto& shape : buildBenchScene(s.bench, s.lighting, s.look).shapes) {
+    rings += shape.object_id == kRing;
+    markers += shape.object_id == kMarkers;
+  }
+  EXPECT_EQ(rings, 1);
+  EXPECT_EQ(markers, 3);
+  Scenario portless = s;
+  portless.bench.port.present = false;
+  for (const auto& shape : buildBenchScene(portless.bench, portless.lighting, portless.look).shapes)
+    EXPECT_TRUE(shape.object_id != kRing && shape.object_id != kMarkers && shape.object_id != kPortBody) << shape.name;
+}
+
+TEST(BenchScene, AugmentationPanelsGoAroundThePortOrReplaceTheMylar) {
+  const fs::path presets = fs::path(LEOSIM_SOURCE_DIR) / "configs/presets/augmentation";
+  int files = 0;
+  const fs::path combined = fs::temp_directory_path() / ("leosim-aug-" + std::to_string(::getpid()) + ".yaml");
+  for (const auto& e : fs::directory_iterator(presets)) {
+    ++files;
+    std::ofstream(combined) << "extends: [" << (fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/default.yaml").string() << ", " << e.path().string() << "]\n";
+    const Scenario s = loadScenario(combined);
+    EXPECT_TRUE(s.lighting.sun) << "the scenario's lighting survives the preset";
+    const render::SceneDescription d = buildBenchScene(s.bench, s.lighting, s.look);
+    const Augmentation& a = s.look.augmentation;
+    EXPECT_EQ(a.panel, e.path().stem().string());
+    std::vector<const render::ShapeDesc*> patches;
+    for (const auto& shape : d.shapes)
+      if (shape.name.rfind("augmentation_", 0) == 0) patches.push_back(&shape);
+    if (a.placement == Augmentation::Placement::kAroundPort) {
+      // Three patches on the mock-up (its RoI), between the markers, clear of the ring.
+      ASSERT_EQ(patches.size(), 3u) << a.panel;
+      for (const auto* p : patches) {
+        EXPECT_EQ(p->object_id, kMockupBody);
+        EXPECT_EQ(p->group, "mockup");
+        EXPECT_EQ(d.materials[static_cast<size_t>(p->material)].name, a.panel);
+        Eigen::Vector3f c = Eigen::Vector3f::Zero();
+        for (const auto& v : p->mesh.positions) c += v / 4.0f;
+        EXPECT_NEAR(c.head<2>().norm(), a.patch_radius_m, 1e-5);
+        EXPECT_GT(static_cast<double>(c.head<2>().norm()) - 0.5 * std::sqrt(2.0) * a.patch_size_m, s.bench.port.outerRadius());
+      }
+    } else {
+      EXPECT_TRUE(patches.empty());
+      EXPECT_EQ(d.materials[2].name, a.panel);  // where the foil was
+    }
+    EXPECT_TRUE(d.materials[2].hasTextures() || a.placement == Augmentation::Placement::kAroundPort);
+    // The textures load and the scene builds.
+    EXPECT_NO_THROW(render::Scene{buildBenchScene(s.bench, s.lighting, s.look)}) << a.panel;
+  }
+  EXPECT_EQ(files, 6);
+  fs::remove(combined);
+}
+
+TEST(BenchScene, UnknownPanelsAndMissingTexturesFailAtTheirLine) {
+  const fs::path dir = fs::temp_directory_path() / ("leosim-aug-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string base = "extends: " + std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml\n";
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return dir / name;
+  };
+  const auto unknown = write("unknown.yaml", base + "mockup:\n  augmentation: {panel: tinfoil}\n");
+  try {
+    loadScenario(unknown);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), unknown.string() + ":3:25: key 'mockup.augmentation.panel': expected one of none, printed_checker, white_paint, "
+                                                        "kapton_tape, fabric, gold_foil, noise, got tinfoil");
+  }
+  const auto missing = write("missing.yaml", base + "mockup:\n  augmentation:\n    panels:\n      mine: {albedo_texture: nowhere.png}\n");
+  try {
+    loadScenario(missing);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), missing.string() + ":5:30: key 'mockup.augmentation.panels.mine.albedo_texture': expected an image file (" +
+                                         (dir / "nowhere.png").string() + " does not exist; `leosim assets` makes the shipped ones), got nowhere.png");
+  }
+  fs::remove_all(dir);
 }
 
 TEST(BenchScene, ArmLinksJoinTheForwardKinematicsJointFrames) {
@@ -108,10 +209,9 @@ TEST(BenchScene, ArmLinksJoinTheForwardKinematicsJointFrames) {
   }
 }
 
-TEST(BenchScene, RingMeshProjectsOntoTheGroundTruthAnnulus) {
-  // The ring in the rendered object ids against the analytic image of the annulus between the
-  // port's inner and outer radii (the ground truth's parameters), at the fly-around's 0.6 m.
-  const Scenario s = loadScenario(fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/fly_around.yaml");
+// The ring in the rendered object ids against the analytic image of the annulus between the port's
+// inner and outer radii (the ground truth's parameters), at the fly-around's 0.6 m.
+void expectRingMatchesTruth(const Scenario& s) {
   const double t = 3.0;
   const Eigen::Isometry3d cam_from_ring = s.camFromRingAt(t);
   ASSERT_NEAR(cam_from_ring.translation().norm(), 0.6, 0.05);
@@ -139,6 +239,16 @@ TEST(BenchScene, RingMeshProjectsOntoTheGroundTruthAnnulus) {
     }
   ASSERT_GT(either, 50);
   EXPECT_GT(static_cast<double>(both) / either, 0.9) << both << " / " << either;
+}
+
+TEST(BenchScene, RingMeshProjectsOntoTheGroundTruthAnnulus) {
+  // The procedural port, and the one inside the generated .glb.
+  const Scenario s = loadScenario(fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/fly_around.yaml");
+  expectRingMatchesTruth(s);
+  Scenario with_asset = s;
+  with_asset.look = loadScenario(fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/crinkled_mylar.yaml").look;
+  ASSERT_TRUE(with_asset.look.model);
+  expectRingMatchesTruth(with_asset);
 }
 
 }  // namespace

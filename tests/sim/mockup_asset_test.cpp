@@ -1,5 +1,8 @@
 #include "leo/sim/mockup_asset.h"
 
+#include "leo/sim/augmentation_textures.h"
+#include "leo/sim/docking_port_mesh.h"
+
 #include <gtest/gtest.h>
 
 #include "leo/core/error.h"
@@ -11,9 +14,18 @@ namespace {
 namespace fs = std::filesystem;
 using leo::testing::TempDir;
 
+// The generator's options as `leosim assets` sets them: the port from the bench scene.
+MylarMockupOptions benchMockupOptions() {
+  const Scenario bench = loadScenario(fs::path(LEOSIM_SOURCE_DIR) / "scenes/leo_bench.yaml");
+  MylarMockupOptions o;
+  o.port = bench.bench.port;
+  o.mockup_from_ring = bench.bench.mockup_from_ring;
+  return o;
+}
+
 TEST(MockupAsset, SameSeedSameBytesAndTheCommittedAssetIsWhatTheGeneratorMakes) {
   TempDir dir;
-  MylarMockupOptions o;
+  MylarMockupOptions o = benchMockupOptions();
   render::writeGltfMeshes(dir.path() / "a.glb", makeMylarMockup(o));
   render::writeGltfMeshes(dir.path() / "b.glb", makeMylarMockup(o));
   const std::string a = leo::testing::readFile(dir.path() / "a.glb");
@@ -23,6 +35,44 @@ TEST(MockupAsset, SameSeedSameBytesAndTheCommittedAssetIsWhatTheGeneratorMakes) 
   o.seed = 8;
   render::writeGltfMeshes(dir.path() / "c.glb", makeMylarMockup(o));
   EXPECT_FALSE(a == leo::testing::readFile(dir.path() / "c.glb"));
+}
+
+TEST(MockupAsset, CarriesThePortTheBenchDescribesAndUvsOverTheFace) {
+  const MylarMockupOptions o = benchMockupOptions();
+  const auto prims = makeMylarMockup(o);
+  std::vector<std::string> nodes;
+  for (const auto& p : prims) nodes.push_back(p.node);
+  EXPECT_EQ(nodes, (std::vector<std::string>{"bus_front", "bus_sides", "bus_back", "bracket", "port_body", "ring", "marker_0", "marker_1", "marker_2"}));
+  const auto port = makeDockingPortPrimitives(o.port, o.mockup_from_ring);
+  for (size_t k = 0; k < port.size(); ++k) EXPECT_EQ(prims[4 + k].mesh.positions, port[k].mesh.positions) << port[k].node;
+  // The front face's uvs span [0, 1]² with v = 0 at the top edge (+y).
+  const auto& front = prims[0].mesh;
+  ASSERT_EQ(front.uvs.size(), front.positions.size());
+  for (size_t i = 0; i < front.uvs.size(); ++i) {
+    EXPECT_NEAR(front.uvs[i].x(), front.positions[i].x() / 0.5f + 0.5f, 1e-5f);
+    EXPECT_NEAR(front.uvs[i].y(), 0.5f - front.positions[i].y() / 0.5f, 1e-5f);
+  }
+}
+
+TEST(MockupAsset, AugmentationTexturesAreSeededAndTheCommittedOnesAreWhatTheGeneratorMakes) {
+  TempDir dir;
+  const auto a = makeAugmentationTextures(11), b = makeAugmentationTextures(11), c = makeAugmentationTextures(12);
+  std::vector<std::string> names;
+  for (const auto& t : a) names.push_back(t.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"printed_checker", "white_paint", "kapton_tape", "fabric", "fabric_normal", "gold_foil_normal", "noise"}));
+  for (size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].values, b[k].values) << a[k].name;
+    for (float v : a[k].values) ASSERT_TRUE(v >= 0.0f && v <= 1.0f) << a[k].name;
+    writeTexturePng(dir.path() / (a[k].name + ".png"), a[k]);
+    EXPECT_TRUE(leo::testing::readFile(dir.path() / (a[k].name + ".png")) ==
+                leo::testing::readFile(fs::path(LEOSIM_SOURCE_DIR) / "assets/textures" / (a[k].name + ".png")))
+        << "assets/textures/" << a[k].name << ".png is stale: regenerate it with `leosim assets`";
+  }
+  // Seeded images change with the seed; the checkerboard has no randomness.
+  EXPECT_EQ(a[0].values, c[0].values);
+  EXPECT_NE(a[1].values, c[1].values);
+  // Normal maps are unit normals around +z: their blue channel stays above the middle.
+  for (size_t i = 2; i < a[5].values.size(); i += 3) ASSERT_GT(a[5].values[i], 0.5f);
 }
 
 TEST(MockupAsset, FoldsStayShallowAndTheFaceStaysFlatUnderThePort) {
@@ -67,7 +117,19 @@ TEST(MockupAsset, ScenesNamingAMissingAssetOrAnUnmappedMaterialFailAtTheirLine) 
   EXPECT_THROW(loadScenario(wrong), InputError);
   const Scenario ok = loadScenario(fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/crinkled_mylar.yaml");
   ASSERT_TRUE(ok.look.model);
-  EXPECT_EQ(ok.look.model->size(), 4u);
+  EXPECT_EQ(ok.look.model->size(), 9u);
+  // An asset whose ring is not the one the ground truth describes is refused at the model key.
+  const auto other_ring = dir.write("other_ring.yaml", "extends: " + std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/crinkled_mylar.yaml\n" +
+                                                           "mockup:\n  port:\n    ring_radius_m: 0.12\n");
+  try {
+    loadScenario(other_ring);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'mockup.look.model': expected a ring node matching mockup.port and mockup_from_ring (radii 0.1140–0.1260 m "
+                                         "in z = 0), but " + asset + " has radii 0.0940–0.1060 m"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <unistd.h>
+
 #include <filesystem>
 
 #include "temp_dir.h"
@@ -26,7 +29,13 @@ TEST(Scenario, EveryShippedConfigLoads) {
   const auto files = shippedConfigs();
   EXPECT_FALSE(files.empty());
   for (const auto& f : files) {
-    if (f.parent_path().filename() == "datasets") {
+    if (f.parent_path().filename() == "augmentation") {
+      // Augmentation presets only choose a panel: they load on top of a scenario.
+      const fs::path combined = fs::temp_directory_path() / ("leosim-combined-" + std::to_string(::getpid()) + ".yaml");
+      std::ofstream(combined) << "extends: [" << (fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/default.yaml").string() << ", " << f.string() << "]\n";
+      EXPECT_NO_THROW(loadScenario(combined)) << f;
+      fs::remove(combined);
+    } else if (f.parent_path().filename() == "datasets") {
       EXPECT_NO_THROW(loadDatasetConfig(f)) << f;
     } else if (f.parent_path().filename() == "studies") {
       EXPECT_NO_THROW(loadLightingStudy(f)) << f;

@@ -19,6 +19,7 @@ struct RenderArgs {
   double time_s = 0.0;
   int spp = 64, max_depth = 6, threads = 0;
   double white_cd_m2 = 0.0;
+  double shutter_s = 0.0;
 };
 
 // A preview exposure that keeps most of the image readable: the 99th percentile of luminance.
@@ -45,7 +46,10 @@ int runRender(const RenderArgs& a) {
   if (!(std::filesystem::path(a.out).extension() == ".exr")) throw InputError("--out: expected a file name ending in .exr, got '" + a.out + "'");
   const auto t0 = std::chrono::steady_clock::now();
   const render::Scene scene(sim::buildBenchScene(s.bench, s.lighting, s.look));
-  const auto instant = scene.at(s.groupPosesAt(a.time_s), s.groupPosesAt(a.time_s + sim::kMotionAovDtS), sim::kMotionAovDtS);
+  if (!(a.shutter_s >= 0.0 && a.shutter_s <= 10.0)) throw InputError(fmt::format("--shutter-s: expected a duration in [0, 10] s, got {}", a.shutter_s));
+  // An open shutter averages the frame over [t, t + shutter] (motion blur); otherwise an instant.
+  const auto instant = a.shutter_s > 0.0 ? scene.during(s.groupPosesAt(a.time_s), s.groupPosesAt(a.time_s + a.shutter_s), a.shutter_s)
+                                         : scene.at(s.groupPosesAt(a.time_s), s.groupPosesAt(a.time_s + sim::kMotionAovDtS), sim::kMotionAovDtS);
   const render::CameraModel camera(s.bench.camera);
   render::Frame frame = render::renderFrame(*instant, camera, s.bench.world_from_cam, opts);
   sim::addBenchMasks(frame);
@@ -66,6 +70,7 @@ void addRenderCommand(CLI::App& app, Action& action) {
   cmd->add_option("-o,--out", a->out, "Output .exr")->required();
   cmd->add_option("--time", a->time_s, "Trajectory time in seconds (default 0)");
   cmd->add_option("--spp", a->spp, "Samples per pixel (default 64)");
+  cmd->add_option("--shutter-s", a->shutter_s, "Keep the shutter open this long from --time: the frame averages the motion (default 0: an instant)");
   cmd->add_option("--max-depth", a->max_depth, "Path length (default 6)");
   cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)");
   cmd->add_option("--preview", a->preview, "Also write a tone-mapped PNG preview here");

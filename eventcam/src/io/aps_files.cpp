@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "leo/core/atomic_file.h"
+#include "leo/core/image_file.h"
 #include "leo/core/error.h"
 
 namespace leo::eventcam {
@@ -18,18 +18,6 @@ std::vector<std::string> colourNames(int channels) {
 
 // OpenImageIO writes files itself, so the atomic write goes through core's temporary name with the
 // format named explicitly (that name has no image extension).
-void writeImage(const fs::path& path, const char* format, const OIIO::ImageSpec& spec, OIIO::TypeDesc type, const void* data) {
-  const fs::path tmp = temporaryPathFor(path);
-  if (!path.parent_path().empty()) fs::create_directories(path.parent_path());
-  auto out = OIIO::ImageOutput::create(format);
-  if (!out || !out->open(tmp.string(), spec) || !out->write_image(type, data) || !out->close()) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw InputError(path.string() + ": cannot write image: " + (out ? out->geterror() : OIIO::geterror()));
-  }
-  fs::rename(tmp, path);
-}
-
 std::unique_ptr<OIIO::ImageInput> openImage(const fs::path& path) {
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) throw InputError(path.string() + ": cannot read APS frame: " + OIIO::geterror());
@@ -39,11 +27,10 @@ std::unique_ptr<OIIO::ImageInput> openImage(const fs::path& path) {
 }  // namespace
 
 void writeApsPng(const fs::path& path, const ApsFrame& frame, int adc_bits) {
-  OIIO::ImageSpec spec(frame.width, frame.height, frame.channels, OIIO::TypeDesc::UINT16);
   const int shift = 16 - adc_bits;
   std::vector<std::uint16_t> v(frame.dn.size());
   std::transform(frame.dn.begin(), frame.dn.end(), v.begin(), [shift](std::uint16_t d) { return static_cast<std::uint16_t>(d << shift); });
-  writeImage(path, "png", spec, OIIO::TypeDesc::UINT16, v.data());
+  writeImageAtomically(path, {frame.width, frame.height, frame.channels, PixelType::kUint16, {}, false}, v.data());
 }
 
 ApsFrame readApsPng(const fs::path& path, int adc_bits) {
@@ -64,17 +51,15 @@ ApsFrame readApsPng(const fs::path& path, int adc_bits) {
 
 void writeApsExr(const fs::path& path, const ApsFrame& frame) {
   const int nc = frame.channels + 1;
-  OIIO::ImageSpec spec(frame.width, frame.height, nc, OIIO::TypeDesc::FLOAT);
-  spec.channelnames = colourNames(frame.channels);
-  spec.channelnames.push_back("saturated");
-  spec.attribute("compression", "zip");
+  std::vector<std::string> names = colourNames(frame.channels);
+  names.push_back("saturated");
   const size_t n = frame.saturated.size(), c = static_cast<size_t>(frame.channels);
   std::vector<float> px(n * static_cast<size_t>(nc));
   for (size_t i = 0; i < n; ++i) {
     for (size_t k = 0; k < c; ++k) px[i * (c + 1) + k] = static_cast<float>(frame.dn[i * c + k]);
     px[i * (c + 1) + c] = static_cast<float>(frame.saturated[i]);
   }
-  writeImage(path, "openexr", spec, OIIO::TypeDesc::FLOAT, px.data());
+  writeImageAtomically(path, {frame.width, frame.height, nc, PixelType::kFloat, names, true}, px.data());
 }
 
 ApsFrame readApsExr(const fs::path& path) {

@@ -43,6 +43,32 @@ class Reader {
     return out;
   }
 
+  // Floats, or unsigned bytes/shorts normalised to [0, 1] (glTF allows both for TEXCOORD_n).
+  template <int N>
+  std::vector<Eigen::Matrix<float, N, 1>> floats(int accessor_index, int type, const std::string& what) const {
+    const auto& a = accessor(accessor_index, what);
+    const int c = a.componentType;
+    const size_t size = c == TINYGLTF_COMPONENT_TYPE_FLOAT ? 4 : (c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT && a.normalized) ? 2
+                        : (c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && a.normalized)                                       ? 1
+                                                                                                                              : 0;
+    if (a.type != type || !size) fail(fmt::format("{} must be float VEC{} (or normalised unsigned byte/short)", what, N));
+    std::vector<Eigen::Matrix<float, N, 1>> out(a.count);
+    forEach(a, N * size, [&](size_t i, const unsigned char* p) {
+      for (int k = 0; k < N; ++k) {
+        if (size == 4) {
+          std::memcpy(&out[i][k], p + 4 * k, 4);
+        } else if (size == 2) {
+          std::uint16_t v;
+          std::memcpy(&v, p + 2 * k, 2);
+          out[i][k] = static_cast<float>(v) / 65535.0f;
+        } else {
+          out[i][k] = static_cast<float>(p[k]) / 255.0f;
+        }
+      }
+    });
+    return out;
+  }
+
   std::vector<std::uint32_t> indices(int accessor_index) const {
     const auto& a = accessor(accessor_index, "indices");
     if (a.type != TINYGLTF_TYPE_SCALAR) fail("indices must be SCALAR");
@@ -105,6 +131,21 @@ void collect(const tinygltf::Model& model, const Reader& reader, int node_index,
       if (const auto n = prim.attributes.find("NORMAL"); n != prim.attributes.end()) {
         for (const auto& v : reader.vec3(n->second, "NORMAL")) g.mesh.normals.push_back((normal_from * v.cast<double>()).normalized().cast<float>());
         if (g.mesh.normals.size() != g.mesh.positions.size()) reader.fail(fmt::format("mesh {}: NORMAL and POSITION counts differ", node.mesh));
+      }
+      if (const auto t = prim.attributes.find("TEXCOORD_0"); t != prim.attributes.end()) {
+        g.mesh.uvs = reader.floats<2>(t->second, TINYGLTF_TYPE_VEC2, "TEXCOORD_0");
+        if (g.mesh.uvs.size() != g.mesh.positions.size()) reader.fail(fmt::format("mesh {}: TEXCOORD_0 and POSITION counts differ", node.mesh));
+      }
+      if (const auto t = prim.attributes.find("TANGENT"); t != prim.attributes.end()) {
+        // Tangents are directions in the surface: they go with the linear part, and a mirroring
+        // transform flips the bitangent's handedness.
+        const double handedness = world.topLeftCorner<3, 3>().determinant() < 0.0 ? -1.0 : 1.0;
+        for (const auto& v : reader.floats<4>(t->second, TINYGLTF_TYPE_VEC4, "TANGENT")) {
+          const Eigen::Vector3d dir = (world.topLeftCorner<3, 3>() * v.head<3>().cast<double>()).normalized();
+          g.mesh.tangents.emplace_back(static_cast<float>(dir.x()), static_cast<float>(dir.y()), static_cast<float>(dir.z()),
+                                       static_cast<float>(handedness * (v.w() < 0.0f ? -1.0 : 1.0)));
+        }
+        if (g.mesh.tangents.size() != g.mesh.positions.size()) reader.fail(fmt::format("mesh {}: TANGENT and POSITION counts differ", node.mesh));
       }
       std::vector<std::uint32_t> idx;
       if (prim.indices >= 0) {
@@ -204,6 +245,18 @@ void writeGltfMeshes(const std::filesystem::path& path, const std::vector<GltfPr
       for (size_t i = 0; i < nv; ++i) std::memcpy(&nor[3 * i], p.mesh.normals[i].data(), 12);
       prim.attributes["NORMAL"] = addAccessor(append(nor.data(), nor.size() * 4), nor.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER,
                                               TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, nv);
+    }
+    if (p.mesh.uvs.size() == nv) {
+      std::vector<float> uv(2 * nv);
+      for (size_t i = 0; i < nv; ++i) std::memcpy(&uv[2 * i], p.mesh.uvs[i].data(), 8);
+      prim.attributes["TEXCOORD_0"] = addAccessor(append(uv.data(), uv.size() * 4), uv.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER,
+                                                  TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, nv);
+    }
+    if (p.mesh.tangents.size() == nv) {
+      std::vector<float> tan(4 * nv);
+      for (size_t i = 0; i < nv; ++i) std::memcpy(&tan[4 * i], p.mesh.tangents[i].data(), 16);
+      prim.attributes["TANGENT"] = addAccessor(append(tan.data(), tan.size() * 4), tan.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER,
+                                               TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, nv);
     }
     std::vector<std::uint32_t> idx;
     for (const auto& t : p.mesh.triangles) idx.insert(idx.end(), t.begin(), t.end());

@@ -216,6 +216,8 @@ void MaterialDesc::check() const {
     Rgb n, k;
     metalIndex(metal, n, k);
   }
+  if (!(normal_scale >= 0.0 && normal_scale <= 10.0)) throw OptionError("normal_scale", "a number in [0, 10]", num(normal_scale));
+  if (!(uv_scale > 0.0 && uv_scale <= 1e4)) throw OptionError("uv_scale", "a number in (0, 1e4]", num(uv_scale));
 }
 
 std::unique_ptr<Material> createMaterial(const MaterialDesc& d) {

@@ -2,6 +2,8 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
+#include <map>
 
 #include "leo/render/color.h"
 #include "leo/sim/config/config_reader.h"
@@ -266,7 +268,72 @@ BenchLighting readLighting(ConfigReader r, const BenchGeometry& bench) {
   return l;
 }
 
-MockupLook readMockupLook(ConfigReader r, ConfigReader room) {
+// A model that brings its own port must bring the port the ground truth describes.
+void checkModelPort(ConfigReader& r, const MockupLook& look, const BenchGeometry& bench) {
+  for (const auto& p : *look.model) {
+    if (p.node != "ring") continue;
+    const Eigen::Isometry3d ring_from_mockup = bench.mockup_from_ring.inverse();
+    double r_min = 1e9, r_max = 0.0, z_max = 0.0;
+    for (const auto& v : p.mesh.positions) {
+      const Eigen::Vector3d q = ring_from_mockup * v.cast<double>();
+      r_min = std::min(r_min, q.head<2>().norm()), r_max = std::max(r_max, q.head<2>().norm()), z_max = std::max(z_max, std::abs(q.z()));
+    }
+    // 0.5 mm: well under a pixel at the bench's ranges, well over float round-off.
+    constexpr double kTolerance = 5e-4;
+    if (std::abs(r_min - bench.port.innerRadius()) > kTolerance || std::abs(r_max - bench.port.outerRadius()) > kTolerance || z_max > kTolerance)
+      r.fail("model", fmt::format("a ring node matching mockup.port and mockup_from_ring (radii {:.4f}–{:.4f} m in z = 0), but {} has radii "
+                                  "{:.4f}–{:.4f} m, {:.4f} m off the plane (regenerate it with `leosim assets`)",
+                                  bench.port.innerRadius(), bench.port.outerRadius(), look.model_file.string(), r_min, r_max, z_max));
+  }
+}
+
+// A panel's material: Lambertian or conductor, with the textures it wears.
+render::MaterialDesc readPanelMaterial(ConfigReader r, const std::string& name) {
+  render::MaterialDesc m;
+  m.name = name;
+  const std::string kind = r.choice("kind", "lambertian", {"lambertian", "conductor"});
+  m.kind = kind == "conductor" ? render::MaterialDesc::Kind::kConductor : render::MaterialDesc::Kind::kLambertian;
+  m.albedo = r.vector<3>("albedo_rgb", Eigen::Vector3d::Ones()).array();
+  m.metal = r.string("metal", m.metal);
+  m.roughness_u = m.roughness_v = r.number("roughness", 0.1);
+  auto texture = [&](const std::string& key) -> std::string {
+    if (!r.has(key)) return "";
+    const std::filesystem::path p = r.requiredPath(key);
+    if (!std::filesystem::is_regular_file(p)) r.fail(key, "an image file (" + p.string() + " does not exist; `leosim assets` makes the shipped ones)");
+    return p.string();
+  };
+  m.albedo_texture = texture("albedo_texture");
+  m.albedo_texture_srgb = r.boolean("albedo_texture_srgb", m.albedo_texture_srgb);
+  m.normal_texture = texture("normal_texture");
+  m.normal_scale = r.number("normal_scale", m.normal_scale);
+  m.uv_scale = r.number("uv_scale", m.uv_scale);
+  r.check(m);
+  return m;
+}
+
+Augmentation readAugmentation(ConfigReader r) {
+  Augmentation a;
+  // Every listed panel is read (and its files checked) whether or not it is chosen.
+  std::vector<std::string> names{"none"};
+  std::map<std::string, render::MaterialDesc> panels;
+  for (auto& [name, panel] : r.namedSections("panels")) {
+    panels[name] = readPanelMaterial(panel, name);
+    names.push_back(name);
+  }
+  a.panel = r.choice("panel", "none", names);
+  const std::string placement = r.choice("placement", "around_port", {"around_port", "replace_mylar"});
+  a.patch_size_m = r.number("patch_size_m", a.patch_size_m);
+  a.patch_radius_m = r.number("patch_radius_m", a.patch_radius_m);
+  if (!(a.patch_size_m > 0.0 && a.patch_size_m <= 0.3)) r.fail("patch_size_m", "a size in (0, 0.3] m");
+  if (!(a.patch_radius_m >= 0.0 && a.patch_radius_m <= 1.0)) r.fail("patch_radius_m", "a distance in [0, 1] m");
+  if (a.panel != "none") {
+    a.material = panels.at(a.panel);
+    a.placement = placement == "replace_mylar" ? Augmentation::Placement::kReplaceMylar : Augmentation::Placement::kAroundPort;
+  }
+  return a;
+}
+
+MockupLook readMockupLook(ConfigReader r, ConfigReader room, const BenchGeometry& bench) {
   MockupLook look;
   look.bus_size_m = r.vector<3>("bus_size_m", look.bus_size_m);
   look.mylar_roughness_u = r.number("mylar_roughness_u", look.mylar_roughness_u);
@@ -290,6 +357,7 @@ MockupLook readMockupLook(ConfigReader r, ConfigReader room) {
       if (!materials.has(key)) r.fail("materials", fmt::format("a bench material for the glTF material '{}' of {} (one of {})", key, look.model_file.string(), known));
       look.model_materials[p.material] = materials.choice(key, "", benchMaterialNames());
     }
+    checkModelPort(r, look, bench);
   }
   if (!(look.wall_albedo >= 0.0 && look.wall_albedo <= 1.0)) room.fail("wall_albedo", "a number in [0, 1]");
   return look;
@@ -396,7 +464,8 @@ Scenario loadScenario(const std::filesystem::path& file) {
   s.bench.mockup_from_ring = readTransform(ring_pose, s.bench.mockup_from_ring);
   s.bench.port = readPort(mockup.section("port"));
 
-  s.look = readMockupLook(mockup.section("look"), root.section("room"));
+  s.look = readMockupLook(mockup.section("look"), root.section("room"), s.bench);
+  s.look.augmentation = readAugmentation(mockup.section("augmentation"));
   s.look.render_robot = robot.boolean("render", s.look.render_robot);
   s.look.robot_albedo = robot.number("albedo", s.look.robot_albedo);
   if (!(s.look.robot_albedo >= 0.0 && s.look.robot_albedo <= 1.0)) robot.fail("albedo", "a number in [0, 1]");

@@ -21,12 +21,15 @@ struct RenderOptions {
   void check() const;
 };
 
+// With a shutter (Scene::during), each sample's path has its own time, stratified over the shutter
+// like the pixel position, so the frame is the exposure's average; the AOVs are at the opening.
 Frame renderFrame(const SceneInstant& scene, const CameraModel& camera, const Eigen::Isometry3d& world_from_cam,
                   const RenderOptions& options);
 
 // One path's radiance estimate along a world ray (exposed for analytic tests).
+// time: the path's moment in an open shutter, in [0, 1] (SceneInstant::hasShutter).
 Rgb tracePath(const SceneInstant& scene, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
               const RenderOptions& options, std::uint64_t pixel_index, std::uint64_t sample_index,
-              std::uint64_t* rays_traced = nullptr);
+              std::uint64_t* rays_traced = nullptr, double time = 0.0);
 
 }  // namespace leo::render

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "leo/render/scene_description.h"
+#include "leo/render/textures/texture_library.h"
 
 namespace leo::render {
 
@@ -19,6 +20,9 @@ struct SurfaceHit {
   Eigen::Vector3d ng;          // geometric normal, world, unit, facing the incoming ray
   Eigen::Vector3d ns;          // shading normal, world, unit, same side as ng
   double t;                    // ray parameter (m for unit directions)
+  Eigen::Vector2d uv = Eigen::Vector2d::Zero();       // texture coordinates (zero when the mesh has none)
+  Eigen::Vector3d tangent = Eigen::Vector3d::Zero();  // world, along +u; zero when the mesh has none
+  Rgb tint = Rgb::Ones();      // the albedo texture's factor on the material's reflectance
   int shape = -1;              // index into the description's shapes, or -1 for a light
   int light = -1;              // index into Scene::lights() for emitter hits
   int instance = -1;           // the group instance that was hit
@@ -45,6 +49,12 @@ class Scene {
   std::unique_ptr<SceneInstant> at(const GroupPoses& world_from_group) const;
   // An instant that also knows where every group is dt_s later, for the screen-space motion AOV.
   std::unique_ptr<SceneInstant> at(const GroupPoses& world_from_group, const GroupPoses& world_from_group_later, double dt_s) const;
+  // An open shutter: every group moves from its pose at `open` to its pose at `close` (translation
+  // linear, rotation by slerp) over shutter_s, and rays carry a time in [0, 1] across it (Embree
+  // motion blur), so one rendered frame is the exposure's time average. The motion AOV uses the same
+  // two poses.
+  std::unique_ptr<SceneInstant> during(const GroupPoses& open, const GroupPoses& close, double shutter_s) const;
+  const TextureLibrary& textures() const { return textures_; }
 
  private:
   friend class SceneInstant;
@@ -57,6 +67,12 @@ class Scene {
   std::vector<std::string> group_names_;
   std::vector<Group> groups_;
   std::vector<std::unique_ptr<Material>> materials_;
+  struct MaterialTextures {
+    int albedo = -1, normal = -1;  // TextureLibrary ids
+    double uv_scale = 1.0, normal_scale = 1.0;
+  };
+  std::vector<MaterialTextures> material_textures_;
+  TextureLibrary textures_;
   std::vector<std::unique_ptr<Light>> lights_;
   std::vector<double> light_pmf_;
   double radius_ = 1.0;
@@ -65,13 +81,17 @@ class Scene {
 class SceneInstant {
  public:
   SceneInstant(const Scene& scene, const GroupPoses& poses);
+  // With a shutter: poses at its opening and closing (see Scene::during).
+  SceneInstant(const Scene& scene, const GroupPoses& open, const GroupPoses& close, double shutter_s);
   ~SceneInstant();
   SceneInstant(const SceneInstant&) = delete;
   SceneInstant& operator=(const SceneInstant&) = delete;
 
   const Scene& scene() const { return scene_; }
-  std::optional<SurfaceHit> intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max) const;
-  bool occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max) const;
+  // time: where in the open shutter the ray is, in [0, 1] (ignored without a shutter).
+  std::optional<SurfaceHit> intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max, double time = 0.0) const;
+  bool occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max, double time = 0.0) const;
+  bool hasShutter() const { return shutter_; }
   bool hasMotion() const { return dt_s_ > 0.0; }
   double motionDtS() const { return dt_s_; }
   // Where the surface point of a hit is dt_s later, carried by its group (the point itself without motion).
@@ -81,9 +101,13 @@ class SceneInstant {
   std::size_t rawIntersectCount(const std::vector<Eigen::Vector3f>& origins, const std::vector<Eigen::Vector3f>& directions) const;
 
  private:
+  void build(const GroupPoses& open, const GroupPoses* close);
+  Eigen::Isometry3d worldFromInstance(size_t instance, double time) const;
+
   const Scene& scene_;
   RTCScene top_ = nullptr;
-  std::vector<Eigen::Isometry3d> world_from_instance_;
+  bool shutter_ = false;
+  std::vector<Eigen::Isometry3d> world_from_instance_, world_from_instance_close_;
   std::vector<Eigen::Isometry3d> later_from_now_;  // per instance: world_later_from_group · group_from_world
   double dt_s_ = 0.0;
 };

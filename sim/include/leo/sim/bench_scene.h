@@ -20,7 +20,7 @@
 namespace leo::sim {
 
 // Object ids in the object-id AOV: the ring and marker masks come from these.
-enum ObjectId : std::uint32_t { kBackground = 0, kRoom = 1, kTable = 2, kMockupBody = 3, kPortBody = 4, kRing = 5, kMarkers = 6, kRobot = 7 };
+enum ObjectId : std::uint32_t { kBackground = 0, kRoom = 1, kTable = 2, kMockupBody = 3, kPortBody = 4, kRing = 5, kMarkers = 6, kRobot = 7, kLampHousing = 8 };
 
 struct NamedPanel {
   std::string name;
@@ -35,14 +35,29 @@ struct BenchLighting {
   Eigen::Vector3d work_area_world = Eigen::Vector3d(0.6, 0.0, 0.35);
 };
 
+// A mock-up node's object id: ring, port_body and marker_* are the port's parts, the rest is the bus.
+std::uint32_t mockupObjectId(const std::string& node);
+
 // The bench's materials, by the names a mock-up asset's materials are mapped to.
 const std::vector<std::string>& benchMaterialNames();
+
+// "Physical augmentation" (seed paper): a textured panel material stuck on the mock-up, either as
+// three square patches around the port (between the markers) or in place of the Mylar foil.
+struct Augmentation {
+  enum class Placement { kNone, kAroundPort, kReplaceMylar };
+  Placement placement = Placement::kNone;
+  std::string panel;                 // its name in mockup.augmentation.panels
+  render::MaterialDesc material;
+  double patch_size_m = 0.08;        // side of each square patch
+  double patch_radius_m = 0.19;      // patch centres from the ring centre
+};
 
 struct MockupLook {
   Eigen::Vector3d bus_size_m{0.5, 0.5, 0.3};  // front face width × height, depth behind it
   // A user's (or a generated) glTF mock-up instead of the box: its meshes in the mock-up frame
   // (origin at the front-face centre, z out of the face), each glTF material mapped to a bench
-  // material. The port, ring and markers are still placed by mockup_from_ring.
+  // material. Unless the model has its own port (nodes ring, port_body, marker_*: checked against
+  // DockingPortGeometry when the scenario loads), the port is added from mockup_from_ring.
   std::filesystem::path model_file;
   std::shared_ptr<const std::vector<render::GltfPrimitive>> model;
   std::map<std::string, std::string> model_materials;  // glTF material name → bench material name
@@ -51,6 +66,7 @@ struct MockupLook {
   double port_body_albedo = 0.08;
   bool render_robot = true;                   // the UR5e's links (they shadow and reflect)
   double robot_albedo = 0.55;                 // UR grey-white paint
+  Augmentation augmentation;
 };
 
 render::SceneDescription buildBenchScene(const BenchGeometry& bench, const BenchLighting& lighting, const MockupLook& look);

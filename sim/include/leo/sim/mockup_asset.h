@@ -10,6 +10,9 @@
 #include <Eigen/Core>
 
 #include "leo/render/assets/gltf_mesh.h"
+#include "leo/sim/docking_port.h"
+
+#include <Eigen/Geometry>
 
 namespace leo::sim {
 
@@ -21,10 +24,15 @@ struct MylarMockupOptions {
   double crease_width_min_m = 4e-3, crease_width_max_m = 30e-3;
   double port_clearance_m = 0.14;   // flat disc under the port (the port body covers it)
   std::uint64_t seed = 7;
+  // The port it carries: leosim assets reads these from the bench scene, so the asset's ring is the
+  // one the ground truth describes (a scenario checks that when it loads the asset).
+  DockingPortGeometry port;
+  Eigen::Isometry3d mockup_from_ring = Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, 0.005));
   void check() const;
 };
 
-// Primitives named bus_front, bus_sides, bus_back, bracket with materials mylar / aluminium.
+// Primitives named bus_front (with uvs over the face), bus_sides, bus_back, bracket with materials
+// mylar / aluminium, then the port's (makeDockingPortPrimitives).
 std::vector<render::GltfPrimitive> makeMylarMockup(const MylarMockupOptions& options);
 
 }  // namespace leo::sim

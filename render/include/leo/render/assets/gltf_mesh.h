@@ -1,7 +1,8 @@
 #pragma once
 // Triangle meshes from glTF 2.0 files (.gltf or .glb) through tinygltf: every triangle primitive of
 // the default scene, with the node hierarchy's transforms applied (so the result is in the asset's
-// root frame), its normals, and the name of its material so a scene can map it to a leosim material.
+// root frame), its normals, texture coordinates (TEXCOORD_0) and tangents, and the name of its
+// material so a scene can map it to a leosim material.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -21,7 +22,7 @@ struct GltfPrimitive {
 std::vector<GltfPrimitive> loadGltfMeshes(const std::filesystem::path& path);
 
 // Writes primitives as one glTF 2.0 asset (binary when the name ends in .glb): one node per
-// primitive (named by `node`), materials by name, positions, normals and 32-bit indices. The bytes
+// primitive (named by `node`), materials by name, positions, normals, uvs, tangents and 32-bit indices. The bytes
 // depend only on the input, so generated assets are reproducible. Written atomically.
 void writeGltfMeshes(const std::filesystem::path& path, const std::vector<GltfPrimitive>& primitives);
 

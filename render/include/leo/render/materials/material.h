@@ -36,6 +36,17 @@ struct MaterialDesc {
   double roughness_u = 0.1, roughness_v = 0.1;  // GGX α along the tangent and bitangent
   // Retroreflector: the share and width of the retro lobe, and a clear-coat specular on top.
   double retro_reflectance = 0.6, retro_lobe_deg = 2.0, specular_reflectance = 0.04, specular_roughness = 0.05;
+  // Textures, looked up at the mesh's uv × uv_scale (repeating). The albedo texture multiplies the
+  // material's reflectance (any kind; values are clamped to [0, 1] so nothing gains energy); an
+  // 8-bit or 16-bit file is sRGB-encoded unless albedo_texture_srgb is false, a float file linear.
+  // The normal map is tangent-space as in glTF (red along +u, green up the image, blue out of the
+  // surface; linear), its xy scaled by normal_scale.
+  std::string albedo_texture;
+  bool albedo_texture_srgb = true;
+  std::string normal_texture;
+  double normal_scale = 1.0;
+  double uv_scale = 1.0;
+  bool hasTextures() const { return !albedo_texture.empty() || !normal_texture.empty(); }
   void check() const;
 };
 
