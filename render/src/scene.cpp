@@ -43,6 +43,13 @@ RTCRayHit makeRay(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_m
   return rh;
 }
 
+void logRay(RayLog& log, const RTCRay& r, bool shadow) {
+  log.origins.emplace_back(r.org_x, r.org_y, r.org_z);
+  log.directions.emplace_back(r.dir_x, r.dir_y, r.dir_z);
+  log.t_max.push_back(r.tfar);
+  log.shadow.push_back(shadow ? 1 : 0);
+}
+
 }  // namespace
 
 Scene::Scene(SceneDescription description) : desc_(std::move(description)) {
@@ -222,11 +229,13 @@ std::optional<SurfaceHit> SceneInstant::intersect(const Eigen::Vector3d& o, cons
   rtcInitIntersectContext(&ctx);
   RTCRayHit rh = makeRay(o, d, t_max);
   rh.ray.time = static_cast<float>(time);
+  if (ray_log_) logRay(*ray_log_, rh.ray, false);
   rtcIntersect1(top_, &ctx, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   const unsigned gi = rh.hit.instID[0];
   const Scene::Group& group = scene_.groups_[gi];
-  const Eigen::Isometry3d world_from_group = worldFromInstance(gi, time);
+  Eigen::Isometry3d blurred;  // only with an open shutter: the pose at the ray's time
+  const Eigen::Isometry3d& world_from_group = shutter_ ? (blurred = worldFromInstance(gi, time)) : world_from_instance_[gi];
   SurfaceHit hit;
   hit.instance = static_cast<int>(gi);
   hit.t = rh.ray.tfar;
@@ -283,6 +292,7 @@ bool SceneInstant::occluded(const Eigen::Vector3d& o, const Eigen::Vector3d& d, 
   rtcInitIntersectContext(&ctx);
   RTCRay ray = makeRay(o, d, t_max).ray;
   ray.time = static_cast<float>(time);
+  if (ray_log_) logRay(*ray_log_, ray, true);
   rtcOccluded1(top_, &ctx, &ray);
   return ray.tfar < 0.0f;
 }
@@ -295,6 +305,23 @@ std::size_t SceneInstant::rawIntersectCount(const std::vector<Eigen::Vector3f>& 
     RTCRayHit rh = makeRay(origins[i].cast<double>(), directions[i].cast<double>(), std::numeric_limits<double>::infinity());
     rtcIntersect1(top_, &ctx, &rh);
     hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+  }
+  return hits;
+}
+
+std::size_t SceneInstant::rawTrace(const RayLog& rays) const {
+  std::size_t hits = 0;
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  for (size_t i = 0; i < rays.origins.size(); ++i) {
+    RTCRayHit rh = makeRay(rays.origins[i].cast<double>(), rays.directions[i].cast<double>(), rays.t_max[i]);
+    if (rays.shadow[i]) {
+      rtcOccluded1(top_, &ctx, &rh.ray);
+      hits += rh.ray.tfar < 0.0f;
+    } else {
+      rtcIntersect1(top_, &ctx, &rh);
+      hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+    }
   }
   return hits;
 }

@@ -48,4 +48,24 @@ void BM_RawEmbreeCameraRays(benchmark::State& state) {
 }
 BENCHMARK(BM_RawEmbreeCameraRays)->Unit(benchmark::kMillisecond);
 
+// The ratio's denominator: exactly the rays one path-traced frame casts (camera, bounce and shadow,
+// incoherent as they are), replayed through bare rtcIntersect1 / rtcOccluded1.
+void BM_RawEmbreePathTracerRays(benchmark::State& state) {
+  Bench& b = bench();
+  static const leo::render::RayLog log = [&] {
+    leo::render::RayLog l;
+    leo::render::RenderOptions o;
+    o.samples_per_pixel = 4;
+    o.max_depth = 4;
+    o.threads = 1;
+    b.instant->recordRays(&l);
+    leo::render::renderFrame(*b.instant, b.camera, b.s.bench.world_from_cam, o);
+    b.instant->recordRays(nullptr);
+    return l;
+  }();
+  for (auto _ : state) benchmark::DoNotOptimize(b.instant->rawTrace(log));
+  state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(state.iterations() * log.origins.size()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RawEmbreePathTracerRays)->Unit(benchmark::kMillisecond);
+
 }  // namespace

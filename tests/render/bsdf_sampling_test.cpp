@@ -2,6 +2,8 @@
 // bsdfs_test style), and against energy conservation.
 #include <gtest/gtest.h>
 
+#include <complex>
+
 #include <cmath>
 
 #include "leo/core/error.h"
@@ -140,6 +142,20 @@ TEST(BsdfSampling, ConductorMatchesFresnelAndSmoothLimitIsAMirror) {
   metalIndex("Al", n, k);
   EXPECT_NEAR(luminance(fresnelConductor(1.0, n, k)), 0.92, 0.01);  // REFERENCE.md
   EXPECT_NEAR(fresnelConductor(0.0, n, k).maxCoeff(), 1.0, 1e-9);   // grazing
+  // The real-arithmetic form equals the textbook complex Fresnel equations for every metal and angle.
+  for (const char* metal : {"Al", "Au", "Ag"}) {
+    metalIndex(metal, n, k);
+    for (double c = 0.0; c <= 1.0; c += 1.0 / 64) {
+      const Rgb r = fresnelConductor(c, n, k);
+      for (int i = 0; i < 3; ++i) {
+        const std::complex<double> eta(n[i], k[i]);
+        const std::complex<double> cos_t = std::sqrt(1.0 - (1.0 - c * c) / (eta * eta));
+        const double rp = std::norm((eta * c - cos_t) / (eta * c + cos_t)), rs = std::norm((c - eta * cos_t) / (c + eta * cos_t));
+        EXPECT_NEAR(r[i], 0.5 * (rp + rs), 1e-12) << metal << " cos " << c;
+      }
+    }
+  }
+  metalIndex("Al", n, k);
   MaterialDesc mirror;
   mirror.kind = MaterialDesc::Kind::kConductor;
   mirror.roughness_u = mirror.roughness_v = 0.0;

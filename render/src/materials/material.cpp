@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <complex>
 
 #include "leo/core/error.h"
 #include "leo/render/sampling.h"
@@ -174,17 +173,19 @@ std::string num(double v) { return fmt::format("{}", v); }
 }  // namespace
 
 Rgb fresnelConductor(double cos_theta_i, const Rgb& n, const Rgb& k) {
-  const double c = std::clamp(cos_theta_i, 0.0, 1.0);
-  const double s2 = 1.0 - c * c;
-  Rgb out;
-  for (int i = 0; i < 3; ++i) {
-    const std::complex<double> eta(n[i], k[i]);
-    const std::complex<double> cos_t = std::sqrt(1.0 - s2 / (eta * eta));
-    const std::complex<double> r_parallel = (eta * c - cos_t) / (eta * c + cos_t);
-    const std::complex<double> r_perpendicular = (c - eta * cos_t) / (c + eta * cos_t);
-    out[i] = 0.5 * (std::norm(r_parallel) + std::norm(r_perpendicular));
-  }
-  return out;
+  // The exact unpolarised reflectance from air, in real arithmetic (the complex-valued form costs
+  // several complex divisions and square roots per channel on every glossy bounce). With
+  // a² + b² = |η² − sin²θ| and a = Re √(η² − sin²θ):
+  const double c = std::clamp(cos_theta_i, 0.0, 1.0), cos2 = c * c, sin2 = 1.0 - cos2;
+  const Rgb n2 = n * n, k2 = k * k;
+  const Rgb t0 = n2 - k2 - sin2;
+  const Rgb a2b2 = (t0 * t0 + 4.0 * n2 * k2).sqrt();
+  const Rgb a = (0.5 * (a2b2 + t0)).max(0.0).sqrt();
+  const Rgb t1 = a2b2 + cos2, t2 = 2.0 * c * a;
+  const Rgb r_s = (t1 - t2) / (t1 + t2);
+  const Rgb t3 = cos2 * a2b2 + sin2 * sin2, t4 = t2 * sin2;
+  const Rgb r_p = r_s * (t3 - t4) / (t3 + t4);
+  return 0.5 * (r_s + r_p);
 }
 
 void metalIndex(const std::string& metal, Rgb& n, Rgb& k) {

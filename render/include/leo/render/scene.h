@@ -32,6 +32,14 @@ using GroupPoses = std::map<std::string, Eigen::Isometry3d>;  // world_from_grou
 
 class SceneInstant;
 
+// Every ray a SceneInstant traced, for the benchmark that replays exactly the path tracer's rays
+// through raw Embree. Recording is for single-threaded use only.
+struct RayLog {
+  std::vector<Eigen::Vector3f> origins, directions;
+  std::vector<float> t_max;
+  std::vector<std::uint8_t> shadow;  // 1: an occlusion query, 0: a closest-hit query
+};
+
 class Scene {
  public:
   explicit Scene(SceneDescription description);
@@ -99,6 +107,10 @@ class SceneInstant {
   void setMotion(const GroupPoses& world_from_group_later, double dt_s);
   // Raw Embree traversal of a batch of rays (for the benchmark's ratio): number of hits.
   std::size_t rawIntersectCount(const std::vector<Eigen::Vector3f>& origins, const std::vector<Eigen::Vector3f>& directions) const;
+  // Raw rtcIntersect1 / rtcOccluded1 over logged rays: number of hits or occlusions.
+  std::size_t rawTrace(const RayLog& rays) const;
+  // While set, every intersect and occluded call appends its ray (nullptr: stop).
+  void recordRays(RayLog* log) const { ray_log_ = log; }
 
  private:
   void build(const GroupPoses& open, const GroupPoses* close);
@@ -110,6 +122,7 @@ class SceneInstant {
   std::vector<Eigen::Isometry3d> world_from_instance_, world_from_instance_close_;
   std::vector<Eigen::Isometry3d> later_from_now_;  // per instance: world_later_from_group · group_from_world
   double dt_s_ = 0.0;
+  mutable RayLog* ray_log_ = nullptr;
 };
 
 }  // namespace leo::render
