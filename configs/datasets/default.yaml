@@ -1,6 +1,8 @@
 # Training data for the default ring-filter model (assets/models/ring_filter.pt): the shipped motions
 # under four lighting presets (configs/scenarios/matrix/), 2 s each, rendered at a fixed 100 frames/s with
 # 2 samples per pixel and cut into windows of 20,000 events. APS frames are not made for datasets.
+# Physical augmentation (the seed paper's trick against learning the foil alone): six sequences wear
+# a panel around the port or instead of the Mylar, and two have no port at all (negatives).
 dataset:
   events_per_window: 20000
   label_thickness_px: 3
@@ -23,3 +25,11 @@ dataset:
     - {name: full_reflect_colocated_sun_2, scenario: ../scenarios/matrix/full_reflect__colocated_sun.yaml, start_s: 2, end_s: 4, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
     - {name: full_reflect_sun_only_4, scenario: ../scenarios/matrix/full_reflect__sun_only.yaml, start_s: 4, end_s: 6, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
     - {name: full_reflect_colocated_earthshine_5, scenario: ../scenarios/matrix/full_reflect__colocated_earthshine.yaml, start_s: 5, end_s: 7, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: approach_colocated_sun_checker_1, scenario: ../scenarios/matrix/approach__colocated_sun.yaml, start_s: 1, end_s: 3, augmentation: printed_checker, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: fly_around_colocated_sun_gold_foil_1, scenario: ../scenarios/matrix/fly_around__colocated_sun.yaml, start_s: 1, end_s: 3, augmentation: gold_foil, augmentation_placement: replace_mylar, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: tilt_sweep_colocated_earthshine_kapton_3, scenario: ../scenarios/matrix/tilt_sweep__colocated_earthshine.yaml, start_s: 3, end_s: 5, augmentation: kapton_tape, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: random_smooth_sun_only_fabric_1, scenario: ../scenarios/matrix/random_smooth__sun_only.yaml, start_s: 1, end_s: 3, augmentation: fabric, augmentation_placement: replace_mylar, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: full_reflect_colocated_sun_noise_0, scenario: ../scenarios/matrix/full_reflect__colocated_sun.yaml, start_s: 0, end_s: 2, augmentation: noise, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: approach_colocated_earthshine_paint_3, scenario: ../scenarios/matrix/approach__colocated_earthshine.yaml, start_s: 3, end_s: 5, augmentation: white_paint, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: fly_around_colocated_sun_no_port_4, scenario: ../scenarios/matrix/fly_around__colocated_sun.yaml, start_s: 4, end_s: 6, port: false, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}
+    - {name: tilt_sweep_sun_only_no_port_1, scenario: ../scenarios/matrix/tilt_sweep__sun_only.yaml, start_s: 1, end_s: 3, port: false, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 2}

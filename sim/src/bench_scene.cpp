@@ -92,6 +92,17 @@ render::GroupPoses benchGroupPoses(const BenchGeometry& bench, const Joints& q) 
   return poses;
 }
 
+bool Augmentation::choose(const std::string& name, Placement where) {
+  if (name == "none") {
+    panel = name, placement = Placement::kNone;
+    return true;
+  }
+  const auto it = panels.find(name);
+  if (it == panels.end()) return false;
+  panel = name, material = it->second, placement = where;
+  return true;
+}
+
 std::uint32_t mockupObjectId(const std::string& node) {
   if (node == "ring") return kRing;
   if (node == "port_body") return kPortBody;

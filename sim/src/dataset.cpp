@@ -30,7 +30,22 @@ DatasetConfig loadDatasetConfig(const fs::path& file) {
   for (auto s : items) {
     DatasetSequence seq;
     seq.name = s.requiredString("name");
-    seq.scenario = std::make_shared<const Scenario>(loadScenario(s.requiredPath("scenario")));
+    Scenario scenario = loadScenario(s.requiredPath("scenario"));
+    // Variety on top of the scenario: an augmentation panel, and negatives without the port.
+    if (s.has("augmentation")) {
+      std::vector<std::string> names{"none"};
+      for (const auto& [name, material] : scenario.look.augmentation.panels) names.push_back(name);
+      const std::string panel = s.choice("augmentation", "none", names);
+      const std::string where = s.choice("augmentation_placement", "around_port", {"around_port", "replace_mylar"});
+      scenario.look.augmentation.choose(panel, where == "replace_mylar" ? Augmentation::Placement::kReplaceMylar : Augmentation::Placement::kAroundPort);
+    }
+    scenario.bench.port.present = s.boolean("port", scenario.bench.port.present);
+    // The run's manifest and resume key say what the dataset changed.
+    if (s.has("augmentation") || s.has("port"))
+      scenario.variant = fmt::format("dataset: augmentation {} ({}), port {}", scenario.look.augmentation.panel,
+                                     scenario.look.augmentation.placement == Augmentation::Placement::kReplaceMylar ? "replace_mylar" : "around_port",
+                                     scenario.bench.port.present ? "present" : "absent");
+    seq.scenario = std::make_shared<const Scenario>(std::move(scenario));
     seq.run = seq.scenario->run;  // the starting point the dataset's keys override
     readRunOptions(s, seq.run);
     for (const auto& other : c.sequences)
@@ -76,13 +91,24 @@ DatasetBuildResult buildDataset(const DatasetConfig& config, const fs::path& out
     std::vector<detect::TrainingSampleInfo> infos;
     for (const auto& w : detect::splitIntoWindows(events, wo)) {
       const double t_mid = 0.5 * static_cast<double>(w.t_start_ns + w.t_end_ns) * 1e-9;
-      const cv::Mat label = drawRingLabel(camera, s.camFromRingAt(t_mid), s.bench.port, config.label_thickness_px);
-      detect::TrainingSample sample{camera.width(), camera.height(), detect::eventHistogram(events, w, camera.width(), camera.height()), {}, seq.name};
+      const Eigen::Isometry3d cam_from_ring = s.camFromRingAt(t_mid);
+      const cv::Mat label = drawRingLabel(camera, cam_from_ring, s.bench.port, config.label_thickness_px);
+      const cv::Mat markers = drawMarkerLabel(camera, cam_from_ring, s.bench.port);
+      detect::TrainingSample sample{camera.width(), camera.height(), detect::eventHistogram(events, w, camera.width(), camera.height()), {}, {}, seq.name};
       sample.label.assign(label.datastart, label.dataend);
-      for (auto& v : sample.label) v = v ? 1 : 0;
+      sample.marker_label.assign(markers.datastart, markers.dataend);
+      for (auto* mask : {&sample.label, &sample.marker_label})
+        for (auto& v : *mask) v = v ? 1 : 0;
       const std::string file = detect::trainingSampleFile(seq.name, static_cast<int>(infos.size()));
       detect::writeTrainingSample(out, file, sample);
-      infos.push_back({file, seq.name, static_cast<double>(w.t_start_ns) * 1e-9, static_cast<double>(w.t_end_ns) * 1e-9});
+      const RingTruth truth = computeRingTruth(camera, cam_from_ring, s.bench.port);
+      detect::SampleTruth g;
+      g.visible = truth.visible;
+      g.t_m = cam_from_ring.translation();
+      g.q = Eigen::Quaterniond(cam_from_ring.linear());
+      g.ellipse_valid = truth.ellipse_valid;
+      g.ellipse = truth.ellipse;
+      infos.push_back({file, seq.name, static_cast<double>(w.t_start_ns) * 1e-9, static_cast<double>(w.t_end_ns) * 1e-9, g});
     }
     // The part file comes last: a sequence counts as done only once all its samples are written.
     detect::writeTrainingIndex(part, infos, camera.width(), camera.height());

@@ -12,7 +12,7 @@ namespace leo::detect::testing {
 
 inline TrainingSample syntheticSample(std::uint64_t seed, std::uint64_t index, int w, int h, const std::string& sequence) {
   RandomSequence rng(seed, RngStream::kTest, index);
-  TrainingSample s{w, h, std::vector<float>(static_cast<size_t>(w) * h, 0.0f), std::vector<std::uint8_t>(static_cast<size_t>(w) * h, 0), sequence};
+  TrainingSample s{w, h, std::vector<float>(static_cast<size_t>(w) * h, 0.0f), std::vector<std::uint8_t>(static_cast<size_t>(w) * h, 0), {}, sequence};
   Ellipse e;
   e.centre_px = {rng.uniform(0.35 * w, 0.65 * w), rng.uniform(0.35 * h, 0.65 * h)};
   e.semi_major_px = rng.uniform(0.15, 0.3) * std::min(w, h);

@@ -5,6 +5,7 @@
 
 #include "leo/core/error.h"
 #include "leo/detect/training_set.h"
+#include "leo/sim/ring_truth.h"
 #include "temp_dir.h"
 
 namespace leo::sim {
@@ -18,7 +19,8 @@ fs::path writeConfig(TempDir& dir) {
   const std::string run = "render_rate_hz: 100, time_sampling: fixed, samples_per_pixel: 1, max_depth: 1";
   return dir.write("dataset.yaml", "dataset:\n  events_per_window: 200\n  sequences:\n"
                                    "    - {name: early, scenario: " + scenario + ", start_s: 1.0, end_s: 1.04, " + run + "}\n"
-                                   "    - {name: late, scenario: " + scenario + ", start_s: 3.0, end_s: 3.04, " + run + "}\n");
+                                   "    - {name: late, scenario: " + scenario + ", start_s: 3.0, end_s: 3.04, " + run + "}\n"
+                                   "    - {name: portless, scenario: " + scenario + ", start_s: 1.0, end_s: 1.04, port: false, augmentation: printed_checker, " + run + "}\n");
 }
 
 std::vector<std::string> filesUnder(const fs::path& root) {
@@ -34,15 +36,15 @@ TEST(Dataset, TwoShardsIntoOneFolderEqualOneBuild) {
   const DatasetConfig config = loadDatasetConfig(writeConfig(dir));
   const fs::path whole = dir.path() / "whole", sharded = dir.path() / "sharded";
   const DatasetBuildResult one = buildDataset(config, whole, 2);
-  EXPECT_EQ(one.sequences_built, 2);
+  EXPECT_EQ(one.sequences_built, 3);
   EXPECT_TRUE(one.missing.empty());
   ASSERT_GT(one.samples, 1);
 
   const DatasetBuildResult second = buildDataset(config, sharded, 2, {1, 2});
   EXPECT_EQ(second.sequences_built, 1);
-  EXPECT_EQ(second.missing, std::vector<std::string>{"early"});
+  EXPECT_EQ(second.missing, (std::vector<std::string>{"early", "portless"}));
   const DatasetBuildResult first = buildDataset(config, sharded, 1, {0, 2});
-  EXPECT_EQ(first.sequences_built, 1);
+  EXPECT_EQ(first.sequences_built, 2);
   EXPECT_TRUE(first.missing.empty());
   EXPECT_EQ(first.samples, one.samples);
 
@@ -50,23 +52,86 @@ TEST(Dataset, TwoShardsIntoOneFolderEqualOneBuild) {
   ASSERT_EQ(filesUnder(sharded), filesUnder(whole));
   for (const auto& f : filesUnder(whole)) EXPECT_TRUE(leo::testing::readFile(sharded / f) == leo::testing::readFile(whole / f)) << f;
 
-  // Every sample is a histogram with events and a ring label, from the sequence the index names.
+  // Every sample is a histogram with events, a ring label and a marker label, from the sequence the
+  // index names, with the truth at its mid time; the port-less sequence has empty labels.
   const auto samples = detect::readTrainingSet(whole);
+  int width = 0, height = 0;
+  const auto infos = detect::readTrainingIndex(whole / "samples.csv", &width, &height);
   ASSERT_EQ(static_cast<int>(samples.size()), one.samples);
-  for (const auto& s : samples) {
-    double events = 0, label = 0;
+  ASSERT_EQ(infos.size(), samples.size());
+  const render::CameraModel camera(config.sequences[0].scenario->bench.camera);
+  for (size_t k = 0; k < samples.size(); ++k) {
+    const auto& s = samples[k];
+    double events = 0, label = 0, markers = 0;
     for (float v : s.histogram) events += static_cast<double>(v);
     for (auto v : s.label) label += v;
+    for (auto v : s.marker_label) markers += v;
     EXPECT_NEAR(events, 200.0, 1e-3);
+    ASSERT_EQ(s.marker_label.size(), s.label.size());
+    const detect::SampleTruth& g = infos[k].truth;
+    const Scenario& scenario = *config.sequences[s.sequence == "early" ? 0 : s.sequence == "late" ? 1 : 2].scenario;
+    const RingTruth truth = computeRingTruth(camera, scenario.camFromRingAt(0.5 * (infos[k].t_start_s + infos[k].t_end_s)), scenario.bench.port);
+    if (s.sequence == "portless") {
+      EXPECT_EQ(label, 0.0);
+      EXPECT_EQ(markers, 0.0);
+      EXPECT_FALSE(g.visible);
+      EXPECT_FALSE(g.ellipse_valid);
+      continue;
+    }
     EXPECT_GT(label, 50.0);
+    EXPECT_GT(markers, 10.0);
+    EXPECT_TRUE(g.visible);
+    ASSERT_TRUE(g.ellipse_valid);
+    EXPECT_NEAR(g.q.norm(), 1.0, 1e-12);
+    // Written at the mid time (9 decimals of the window's ends), so within a microsecond's motion.
+    EXPECT_LT((g.ellipse.centre_px - truth.ellipse.centre_px).norm(), 1e-3);
+    EXPECT_NEAR(g.ellipse.semi_major_px, truth.ellipse.semi_major_px, 1e-3);
   }
   EXPECT_EQ(samples.front().sequence, "early");
-  EXPECT_EQ(samples.back().sequence, "late");
+  EXPECT_EQ(samples.back().sequence, "portless");
+  EXPECT_EQ(config.sequences[2].scenario->look.augmentation.panel, "printed_checker");
+  const std::string manifest = leo::testing::readFile(whole / "sequences/portless/manifest.json");
+  EXPECT_NE(manifest.find("dataset: augmentation printed_checker (around_port), port absent"), std::string::npos);
 
   // Built again: nothing to do, same index.
   EXPECT_EQ(buildDataset(config, whole, 2).sequences_built, 0);
   EXPECT_THROW(parseShard("2/2"), InputError);
   EXPECT_THROW(parseShard("1-2"), InputError);
+}
+
+TEST(Dataset, IndexRoundTripsTheTruthAndReadsOlderIndexes) {
+  TempDir dir;
+  detect::TrainingSampleInfo a{"samples/s/000000.npy", "s", 0.1, 0.2, {}};
+  a.truth.visible = true;
+  a.truth.t_m = {0.01, -0.02, 0.6};
+  a.truth.q = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
+  a.truth.ellipse_valid = true;
+  a.truth.ellipse.centre_px = {170.25, 131.5};
+  a.truth.ellipse.semi_major_px = 25.125, a.truth.ellipse.semi_minor_px = 23.0, a.truth.ellipse.angle_rad = 0.7;
+  detect::TrainingSampleInfo b{"samples/s/000001.npy", "s", 0.2, 0.3, {}};  // not visible, no ellipse
+  const auto csv = dir.path() / "samples.csv";
+  detect::writeTrainingIndex(csv, {a, b}, 346, 260);
+  int w = 0, h = 0;
+  const auto back = detect::readTrainingIndex(csv, &w, &h);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].truth.t_m, a.truth.t_m);
+  EXPECT_EQ(back[0].truth.q.coeffs(), a.truth.q.coeffs());
+  EXPECT_EQ(back[0].truth.ellipse.centre_px, a.truth.ellipse.centre_px);
+  EXPECT_NEAR(back[0].truth.ellipse.angle_rad, 0.7, 1e-15);
+  EXPECT_FALSE(back[1].truth.visible);
+  EXPECT_FALSE(back[1].truth.ellipse_valid);
+  // Sets made before the truth columns still read (without truth).
+  const auto legacy = dir.write("legacy.csv", "sample,file,sequence,width,height,t_start_s,t_end_s\n0,samples/s/000000.npy,s,346,260,0.1,0.2\n");
+  EXPECT_EQ(detect::readTrainingIndex(legacy, &w, &h).size(), 1u);
+  std::string text = leo::testing::readFile(csv);
+  text.replace(text.find(",1,0.01,"), 8, ",1,x.01,");
+  const auto bad = dir.write("bad.csv", text);
+  try {
+    detect::readTrainingIndex(bad, &w, &h);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), bad.string() + ":2: column 9: expected a number, got 'x.01'");
+  }
 }
 
 }  // namespace

@@ -326,10 +326,8 @@ Augmentation readAugmentation(ConfigReader r) {
   a.patch_radius_m = r.number("patch_radius_m", a.patch_radius_m);
   if (!(a.patch_size_m > 0.0 && a.patch_size_m <= 0.3)) r.fail("patch_size_m", "a size in (0, 0.3] m");
   if (!(a.patch_radius_m >= 0.0 && a.patch_radius_m <= 1.0)) r.fail("patch_radius_m", "a distance in [0, 1] m");
-  if (a.panel != "none") {
-    a.material = panels.at(a.panel);
-    a.placement = placement == "replace_mylar" ? Augmentation::Placement::kReplaceMylar : Augmentation::Placement::kAroundPort;
-  }
+  a.panels = panels;
+  a.choose(a.panel, placement == "replace_mylar" ? Augmentation::Placement::kReplaceMylar : Augmentation::Placement::kAroundPort);
   return a;
 }
 

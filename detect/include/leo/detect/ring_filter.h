@@ -24,6 +24,7 @@ struct TrainingSample {
   int width = 0, height = 0;
   std::vector<float> histogram;       // input_channels × height × width event counts
   std::vector<std::uint8_t> label;    // height × width, 1 on the ring label (3 px thick)
+  std::vector<std::uint8_t> marker_label;  // height × width, 1 on the markers; empty when not made
   std::string sequence;               // train/validation split is by sequence, never within one
 };
 

@@ -1,19 +1,35 @@
 #pragma once
 // A ring-filter training set on disk: DIR/samples.csv (sample, file, sequence, width, height,
-// t_start_s, t_end_s) and the files it names (DIR/samples/SEQUENCE/NNNNNN.npy), each a float32 array
-// of shape (2, height, width): the event histogram, then the 0/1 ring label. NumPy-readable, so users
-// can inspect or extend it; files are named per sequence so shards built apart never collide.
+// t_start_s, t_end_s, then the ground truth at the window's mid time: visible, the ring pose in the
+// camera tx_m..qz, the ring's image ellipse, empty where there is none) and the files it names
+// (DIR/samples/SEQUENCE/NNNNNN.npy), each a float32 array of shape (3, height, width): the event
+// histogram, the 0/1 ring label, the 0/1 marker label (older sets: (2, ...) without markers).
+// NumPy-readable, so users can inspect or extend it; files are named per sequence so shards built
+// apart never collide.
 #include <filesystem>
 #include <vector>
 
+#include <Eigen/Geometry>
+
+#include "leo/detect/conic.h"
 #include "leo/detect/ring_filter.h"
 
 namespace leo::detect {
+
+// The ring's ground truth for a sample (what samples.csv carries besides the file).
+struct SampleTruth {
+  bool visible = false;
+  Eigen::Vector3d t_m = Eigen::Vector3d::Zero();             // cam_from_ring translation
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();     // cam_from_ring rotation
+  bool ellipse_valid = false;
+  Ellipse ellipse;                                           // the ring's centre line in the image
+};
 
 struct TrainingSampleInfo {
   std::string file;  // relative to the dataset folder
   std::string sequence;
   double t_start_s = 0.0, t_end_s = 0.0;
+  SampleTruth truth;
 };
 
 // The file a sequence's index-th sample goes to, relative to the dataset folder.

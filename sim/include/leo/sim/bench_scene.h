@@ -50,6 +50,9 @@ struct Augmentation {
   render::MaterialDesc material;
   double patch_size_m = 0.08;        // side of each square patch
   double patch_radius_m = 0.19;      // patch centres from the ring centre
+  std::map<std::string, render::MaterialDesc> panels;  // every panel the scene describes, by name
+  // Chooses one of `panels` (or "none"); false when the name is not among them.
+  bool choose(const std::string& name, Placement where);
 };
 
 struct MockupLook {
