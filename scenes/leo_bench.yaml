@@ -31,7 +31,7 @@ mockup:
     marker_angles_deg: [90.0, 210.0, 330.0]
   look:
     bus_size_m: [0.5, 0.5, 0.3]    # front face 0.5 × 0.5 m
-    mylar_roughness_u: 0.06        # crinkled MLI: anisotropic GGX until the normal-mapped asset lands
+    mylar_roughness_u: 0.06        # crinkled MLI as anisotropic GGX along the face (the generated asset has real folds)
     mylar_roughness_v: 0.12
     port_body_albedo: 0.08
   augmentation:                # "physical augmentation" panels; images made by `leosim assets`

@@ -165,10 +165,13 @@ SceneInstant::SceneInstant(const Scene& scene, const GroupPoses& open, const Gro
 }
 
 namespace {
-RTCQuaternionDecomposition decomposition(const Eigen::Isometry3d& x) {
+// `hemisphere`: q and -q are the same rotation, but slerp between two of them takes the short way
+// only when they lie on the same side, so the closing pose's quaternion is flipped to the opening's.
+RTCQuaternionDecomposition decomposition(const Eigen::Isometry3d& x, const Eigen::Quaterniond& hemisphere) {
   RTCQuaternionDecomposition qd;
   rtcInitQuaternionDecomposition(&qd);
-  const Eigen::Quaterniond q(x.linear());
+  Eigen::Quaterniond q(x.linear());
+  if (q.dot(hemisphere) < 0.0) q.coeffs() = -q.coeffs();
   qd.quaternion_r = static_cast<float>(q.w()), qd.quaternion_i = static_cast<float>(q.x());
   qd.quaternion_j = static_cast<float>(q.y()), qd.quaternion_k = static_cast<float>(q.z());
   qd.translation_x = static_cast<float>(x.translation().x()), qd.translation_y = static_cast<float>(x.translation().y());
@@ -199,7 +202,8 @@ void SceneInstant::build(const GroupPoses& open, const GroupPoses* close) {
       // Two time steps, rotation interpolated by slerp (as worldFromInstance does for the normals).
       world_from_instance_close_.push_back(poseOf(*close, gi));
       rtcSetGeometryTimeStepCount(inst, 2);
-      const RTCQuaternionDecomposition a = decomposition(world_from_group), b = decomposition(world_from_instance_close_.back());
+      const Eigen::Quaterniond q_open(world_from_group.linear());
+      const RTCQuaternionDecomposition a = decomposition(world_from_group, q_open), b = decomposition(world_from_instance_close_.back(), q_open);
       rtcSetGeometryTransformQuaternion(inst, 0, &a);
       rtcSetGeometryTransformQuaternion(inst, 1, &b);
     } else {

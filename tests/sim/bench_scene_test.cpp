@@ -172,6 +172,15 @@ TEST(BenchScene, UnknownPanelsAndMissingTexturesFailAtTheirLine) {
     EXPECT_EQ(std::string(e.what()), unknown.string() + ":3:25: key 'mockup.augmentation.panel': expected one of none, printed_checker, white_paint, "
                                                         "kapton_tape, fabric, gold_foil, noise, got tinfoil");
   }
+  const auto alone = write("alone.yaml", "mockup:\n  augmentation: {panel: noise}\n");
+  try {
+    loadScenario(alone);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), alone.string() + ":2:25: key 'mockup.augmentation.panel': expected a panel described under "
+                                                      "mockup.augmentation.panels, and none is (an augmentation preset goes on top of a "
+                                                      "scenario: extends: [scenario.yaml, preset.yaml]), got noise");
+  }
   const auto missing = write("missing.yaml", base + "mockup:\n  augmentation:\n    panels:\n      mine: {albedo_texture: nowhere.png}\n");
   try {
     loadScenario(missing);

@@ -320,6 +320,9 @@ Augmentation readAugmentation(ConfigReader r) {
     panels[name] = readPanelMaterial(panel, name);
     names.push_back(name);
   }
+  if (panels.empty() && r.string("panel", "none") != "none")
+    r.fail("panel", "a panel described under mockup.augmentation.panels, and none is (an augmentation preset goes on top of a scenario: "
+                    "extends: [scenario.yaml, preset.yaml])");
   a.panel = r.choice("panel", "none", names);
   const std::string placement = r.choice("placement", "around_port", {"around_port", "replace_mylar"});
   a.patch_size_m = r.number("patch_size_m", a.patch_size_m);
