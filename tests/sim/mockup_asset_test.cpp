@@ -2,6 +2,7 @@
 
 #include "leo/sim/augmentation_textures.h"
 #include "leo/sim/docking_port_mesh.h"
+#include "leo/render/textures/texture_library.h"
 
 #include <gtest/gtest.h>
 
@@ -67,6 +68,21 @@ TEST(MockupAsset, AugmentationTexturesAreSeededAndTheCommittedOnesAreWhatTheGene
     EXPECT_TRUE(leo::testing::readFile(dir.path() / (a[k].name + ".png")) ==
                 leo::testing::readFile(fs::path(LEOSIM_SOURCE_DIR) / "assets/textures" / (a[k].name + ".png")))
         << "assets/textures/" << a[k].name << ".png is stale: regenerate it with `leosim assets`";
+  }
+  // Written and read back through the renderer's texture library: the same linear values at texel
+  // centres, to the 8-bit quantisation (in sRGB for albedo, linear for normal maps).
+  render::TextureLibrary library;
+  for (const size_t k : {size_t{1}, size_t{5}}) {
+    const auto& t = a[k];
+    const int id = library.add((dir.path() / (t.name + ".png")).string(), t.srgb);
+    for (int y = 0; y < t.height; y += 37)
+      for (int x = 0; x < t.width; x += 41) {
+        const Eigen::Vector3d v = library.lookup(id, {(x + 0.5) / t.width, (y + 0.5) / t.height});
+        for (int ch = 0; ch < 3; ++ch) {
+          const double expected = t.values[static_cast<size_t>(3 * (y * t.width + x) + ch)];
+          EXPECT_NEAR(v[ch], expected, t.srgb ? 0.004 : 0.5 / 255 + 1e-6) << t.name << " " << x << "," << y;
+        }
+      }
   }
   // Seeded images change with the seed; the checkerboard has no randomness.
   EXPECT_EQ(a[0].values, c[0].values);
