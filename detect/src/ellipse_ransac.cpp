@@ -27,6 +27,22 @@ std::vector<int> inliersOf(const Conic& c, const std::vector<Eigen::Vector2d>& p
   return in;
 }
 
+// The fraction of `sectors` equal sectors of eccentric angle that hold at least one inlier.
+double coverage(const Ellipse& e, const std::vector<Eigen::Vector2d>& points, const std::vector<int>& inliers, int sectors) {
+  if (sectors <= 0) return 1.0;
+  const double ca = std::cos(e.angle_rad), sa = std::sin(e.angle_rad);
+  std::vector<char> hit(static_cast<size_t>(sectors), 0);
+  for (int i : inliers) {
+    const Eigen::Vector2d d = points[static_cast<size_t>(i)] - e.centre_px;
+    const double u = (ca * d.x() + sa * d.y()) / e.semi_major_px, v = (-sa * d.x() + ca * d.y()) / e.semi_minor_px;
+    const double t = (std::atan2(v, u) + M_PI) / (2.0 * M_PI);
+    hit[static_cast<size_t>(std::clamp(static_cast<int>(t * sectors), 0, sectors - 1))] = 1;
+  }
+  return static_cast<double>(std::count(hit.begin(), hit.end(), 1)) / sectors;
+}
+
+double score(const EllipseDetection& d) { return d.inliers * d.coverage * d.coverage; }
+
 }  // namespace
 
 void RansacEllipseOptions::check() const {
@@ -39,6 +55,7 @@ void RansacEllipseOptions::check() const {
   if (!(min_semi_minor_px > 0.0)) throw OptionError("min_semi_minor_px", "a number > 0", num(min_semi_minor_px));
   if (!(max_semi_major_px > min_semi_minor_px)) throw OptionError("max_semi_major_px", "a number > min_semi_minor_px", num(max_semi_major_px));
   if (refinement_rounds < 0) throw OptionError("refinement_rounds", "an integer >= 0", std::to_string(refinement_rounds));
+  if (coverage_sectors < 0 || coverage_sectors > 360) throw OptionError("coverage_sectors", "an integer in 0..360", std::to_string(coverage_sectors));
 }
 
 std::optional<EllipseDetection> ransacEllipse(const std::vector<Eigen::Vector2d>& points, const RansacEllipseOptions& o) {
@@ -81,10 +98,12 @@ std::optional<EllipseDetection> ransacEllipse(const std::vector<Eigen::Vector2d>
     const auto e = ellipseFromConic(c);
     if (!e || !plausible(*e, o)) continue;
     std::vector<int> in = inliersOf(c, points, o.inlier_threshold_px);
-    if (in.size() < needed || (best && in.size() <= static_cast<size_t>(best->inliers))) continue;
+    if (in.size() < needed) continue;
+    const double cov = coverage(*e, points, in, o.coverage_sectors);
+    if (best && static_cast<double>(in.size()) * cov * cov <= score(*best)) continue;
 
     // Refit on the inliers, then alternate refit and inlier selection while the set grows.
-    EllipseDetection d{*e, c, static_cast<int>(in.size()), 0, in};
+    EllipseDetection d{*e, c, static_cast<int>(in.size()), cov, 0, in};
     for (int round = 0; round < o.refinement_rounds; ++round) {
       std::vector<Eigen::Vector2d> sel;
       sel.reserve(d.inlier_indices.size());
@@ -95,16 +114,21 @@ std::optional<EllipseDetection> ransacEllipse(const std::vector<Eigen::Vector2d>
       if (!re || !plausible(*re, o)) break;
       std::vector<int> re_in = inliersOf(*refit, points, o.inlier_threshold_px);
       if (re_in.size() < d.inlier_indices.size()) break;
+      const double re_cov = coverage(*re, points, re_in, o.coverage_sectors);
+      if (static_cast<double>(re_in.size()) * re_cov * re_cov < score(d)) break;
       const bool same = re_in == d.inlier_indices;
-      d = {*re, *refit, static_cast<int>(re_in.size()), 0, std::move(re_in)};
+      d = {*re, *refit, static_cast<int>(re_in.size()), re_cov, 0, std::move(re_in)};
       if (same) break;
     }
     best = std::move(d);
-    // Adaptive stop: iterations for `confidence` of one all-inlier 5-sample at this inlier ratio.
-    const double w = static_cast<double>(best->inliers) / static_cast<double>(n);
-    if (best->inliers == static_cast<int>(n)) break;
+    // Adaptive stop: iterations for `confidence` of one all-inlier 5-sample.
+    // A hypothesis beats the best only with more inliers than the best's score (its own coverage is
+    // at most 1), so that share of inliers is what one clean sample must be drawn from.
+    const double w = std::min(1.0, score(*best) / static_cast<double>(n));
+    if (best->inliers == static_cast<int>(n) && best->coverage == 1.0) break;
     const double denom = std::log(1.0 - std::pow(w, 5.0));
-    if (denom < 0.0) iteration_budget = std::min(o.max_iterations, static_cast<int>(std::ceil(std::log(1.0 - o.confidence) / denom)));
+    // Clamped in double: for a small share the count exceeds any int.
+    if (denom < 0.0) iteration_budget = static_cast<int>(std::min<double>(o.max_iterations, std::ceil(std::log(1.0 - o.confidence) / denom)));
   }
   if (!best) return best;
   best->iterations = std::min(it + 1, iteration_budget);
@@ -119,6 +143,7 @@ std::optional<EllipseDetection> ransacEllipse(const std::vector<Eigen::Vector2d>
     for (size_t i = 0; i < n; ++i)
       if (geometricDistance(refined, points[i]) < o.inlier_threshold_px) in.push_back(static_cast<int>(i));
     if (in.size() < needed) break;
+    best->coverage = coverage(refined, points, in, o.coverage_sectors);
     best->ellipse = refined;
     best->conic = conicFromEllipse(refined);
     best->inliers = static_cast<int>(in.size());

@@ -34,6 +34,37 @@ TEST(EllipseRansac, HalfOutliersAndHalfPixelNoise) {
   EXPECT_GE(good, 990) << good << " of " << kTrials;
 }
 
+TEST(EllipseRansac, AnEllipseSupportedAllRoundBeatsALongerOneSidedArc) {
+  // The ring seen on 60 % of its circumference (≈ 94 skeleton pixels), and beside it a glint's edge:
+  // 110 pixels along 35 % of a larger ellipse. By raw inlier count an ellipse through the arc and a
+  // piece of the ring wins; weighted by the share of the perimeter it covers, the ring does. Over
+  // many seeds and noise draws.
+  int ring_with = 0, ring_without = 0;
+  constexpr int kTrials = 50;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    RandomSequence rng(7, RngStream::kTest, static_cast<std::uint64_t>(trial));
+    Ellipse ring, arc;
+    ring.centre_px = {120, 110}, ring.semi_major_px = 25, ring.semi_minor_px = 24, ring.angle_rad = 0.3;
+    arc.centre_px = {190, 150}, arc.semi_major_px = 60, arc.semi_minor_px = 40, arc.angle_rad = 1.2;
+    std::vector<Eigen::Vector2d> pts;
+    const auto noise = [&] { return Eigen::Vector2d(rng.normal(0, 0.4), rng.normal(0, 0.4)); };
+    for (int i = 0; i < 94; ++i) pts.push_back(ring.pointAt(2 * M_PI * (0.6 * i / 94.0)) + noise());
+    for (int i = 0; i < 110; ++i) pts.push_back(arc.pointAt(2 * M_PI * (0.5 + 0.35 * i / 110.0)) + noise());
+    RansacEllipseOptions o;
+    o.seed = static_cast<std::uint64_t>(trial);
+    const auto d = ransacEllipse(pts, o);
+    ring_with += d && (d->ellipse.centre_px - ring.centre_px).norm() < 1.0;
+    if (d) {
+      EXPECT_GT(d->coverage, 0.5) << d->ellipse.centre_px.transpose() << " a " << d->ellipse.semi_major_px << " in " << d->inliers;
+    }
+    o.coverage_sectors = 0;
+    const auto plain = ransacEllipse(pts, o);
+    ring_without += plain && (plain->ellipse.centre_px - ring.centre_px).norm() < 1.0;
+  }
+  EXPECT_GE(ring_with, kTrials - 1);
+  EXPECT_LE(ring_without, 2);  // what coverage is for
+}
+
 TEST(EllipseRansac, PureClutterGivesNoDetection) {
   int found = 0;
   for (int trial = 0; trial < 100; ++trial) {

@@ -505,6 +505,7 @@ Scenario loadScenario(const std::filesystem::path& file) {
     d.ransac.min_axis_ratio = ransac.number("min_axis_ratio", d.ransac.min_axis_ratio);
     d.ransac.min_semi_minor_px = ransac.number("min_semi_minor_px", d.ransac.min_semi_minor_px);
     d.ransac.max_semi_major_px = ransac.number("max_semi_major_px", d.ransac.max_semi_major_px);
+    d.ransac.coverage_sectors = ransac.integer("coverage_sectors", d.ransac.coverage_sectors);
     d.ransac.seed = s.seed;
     try {
       d.window.check();

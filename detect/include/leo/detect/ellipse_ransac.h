@@ -22,6 +22,11 @@ struct RansacEllipseOptions {
   double min_axis_ratio = 0.15;        // γ_A: minor / major
   double min_semi_minor_px = 3.0, max_semi_major_px = 400.0;
   int refinement_rounds = 5;
+  // Hypotheses are ranked by inliers × coverage², coverage being the fraction of this many equal
+  // sectors of eccentric angle that hold an inlier: an ellipse drawn through one arc of the ring and
+  // a glint's edge beside it, supported on under half its length, loses to the ring seen most of
+  // the way round even with more inliers. 0: rank by inlier count alone.
+  int coverage_sectors = 24;
   std::uint64_t seed = 1;
   void check() const;  // throws OptionError naming the field
 };
@@ -30,6 +35,7 @@ struct EllipseDetection {
   Ellipse ellipse;
   Conic conic;
   int inliers = 0;
+  double coverage = 1.0;  // fraction of the sectors holding an inlier (1 when not measured)
   int iterations = 0;
   std::vector<int> inlier_indices;
 };
