@@ -1,5 +1,6 @@
-# What assets/models/ring_filter.pt was trained on (session 1; fixed-rate sampling, DVS of that time).
-# Training data for the default ring-filter model (assets/models/ring_filter.pt): the shipped motions
+# What the session-1 ring filter (v1, replaced in session 3; see assets/models/README.md) was trained on
+# (fixed-rate sampling, DVS of that time).
+# The shipped motions
 # under full sun, Earthshine and the light beside the camera, rendered at 100 frames/s with 2 samples
 # per pixel, cut into windows of 20,000 events.
 dataset:
