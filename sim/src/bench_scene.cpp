@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 #include <Eigen/Geometry>
 
@@ -92,15 +93,14 @@ render::GroupPoses benchGroupPoses(const BenchGeometry& bench, const Joints& q) 
   return poses;
 }
 
-bool Augmentation::choose(const std::string& name, Placement where) {
+void Augmentation::choose(const std::string& name, Placement where) {
   if (name == "none") {
     panel = name, placement = Placement::kNone;
-    return true;
+    return;
   }
   const auto it = panels.find(name);
-  if (it == panels.end()) return false;
+  if (it == panels.end()) throw std::invalid_argument("augmentation panel '" + name + "' is not described");
   panel = name, material = it->second, placement = where;
-  return true;
 }
 
 std::uint32_t mockupObjectId(const std::string& node) {

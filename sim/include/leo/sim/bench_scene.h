@@ -51,8 +51,9 @@ struct Augmentation {
   double patch_size_m = 0.08;        // side of each square patch
   double patch_radius_m = 0.19;      // patch centres from the ring centre
   std::map<std::string, render::MaterialDesc> panels;  // every panel the scene describes, by name
-  // Chooses one of `panels` (or "none"); false when the name is not among them.
-  bool choose(const std::string& name, Placement where);
+  // Chooses one of `panels` (or "none"); callers check the name against `panels` first (with the
+  // config's location), so an unknown one is a programming error (std::invalid_argument).
+  void choose(const std::string& name, Placement where);
 };
 
 struct MockupLook {
