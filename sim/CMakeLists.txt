@@ -5,6 +5,7 @@ add_library(leo_sim
   src/bench_scene.cpp
   src/config/config_node.cpp
   src/dataset.cpp
+  src/config/augmentation_config.cpp
   src/config/config_reader.cpp
   src/config/run_options_config.cpp
   src/config/scenario_config.cpp

@@ -41,7 +41,9 @@ double coverage(const Ellipse& e, const std::vector<Eigen::Vector2d>& points, co
   return static_cast<double>(std::count(hit.begin(), hit.end(), 1)) / sectors;
 }
 
-double score(const EllipseDetection& d) { return d.inliers * d.coverage * d.coverage; }
+// The ranking: inliers × coverage² (RansacEllipseOptions::coverage_sectors).
+double score(std::size_t inliers, double coverage) { return static_cast<double>(inliers) * coverage * coverage; }
+double score(const EllipseDetection& d) { return score(static_cast<std::size_t>(d.inliers), d.coverage); }
 
 }  // namespace
 
@@ -100,7 +102,7 @@ std::optional<EllipseDetection> ransacEllipse(const std::vector<Eigen::Vector2d>
     std::vector<int> in = inliersOf(c, points, o.inlier_threshold_px);
     if (in.size() < needed) continue;
     const double cov = coverage(*e, points, in, o.coverage_sectors);
-    if (best && static_cast<double>(in.size()) * cov * cov <= score(*best)) continue;
+    if (best && score(in.size(), cov) <= score(*best)) continue;
 
     // Refit on the inliers, then alternate refit and inlier selection while the set grows.
     EllipseDetection d{*e, c, static_cast<int>(in.size()), cov, 0, in};
@@ -115,7 +117,7 @@ std::optional<EllipseDetection> ransacEllipse(const std::vector<Eigen::Vector2d>
       std::vector<int> re_in = inliersOf(*refit, points, o.inlier_threshold_px);
       if (re_in.size() < d.inlier_indices.size()) break;
       const double re_cov = coverage(*re, points, re_in, o.coverage_sectors);
-      if (static_cast<double>(re_in.size()) * re_cov * re_cov < score(d)) break;
+      if (score(re_in.size(), re_cov) < score(d)) break;
       const bool same = re_in == d.inlier_indices;
       d = {*re, *refit, static_cast<int>(re_in.size()), re_cov, 0, std::move(re_in)};
       if (same) break;

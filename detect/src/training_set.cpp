@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "leo/core/atomic_file.h"
+#include "leo/core/csv_row.h"
 #include "leo/core/error.h"
 
 namespace leo::detect {
@@ -19,18 +20,6 @@ constexpr const char* kLegacyIndexHeader = "sample,file,sequence,width,height,t_
 constexpr const char* kIndexHeader =
     "sample,file,sequence,width,height,t_start_s,t_end_s,visible,tx_m,ty_m,tz_m,qw,qx,qy,qz,ellipse_cx_px,ellipse_cy_px,ellipse_a_px,ellipse_b_px,"
     "ellipse_angle_deg";
-
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> out(1);
-  for (char c : line) {
-    if (c == ',') {
-      out.emplace_back();
-    } else {
-      out.back().push_back(c);
-    }
-  }
-  return out;
-}
 }  // namespace
 
 std::string trainingSampleFile(const std::string& sequence, int index) { return fmt::format("samples/{}/{:06d}.npy", sequence, index); }
@@ -97,17 +86,9 @@ std::vector<TrainingSampleInfo> readTrainingIndex(const fs::path& index, int* wi
     *width = w, *height = h;
     TrainingSampleInfo info{m[2].str(), m[3].str(), std::stod(m[6].str()), std::stod(m[7].str()), {}};
     if (!legacy) {
-      const std::vector<std::string> f = splitCsv(m[8].str().substr(1));
+      const std::vector<std::string> f = splitCsvRow(m[8].str().substr(1));
       if (f.size() != 13) throw InputError(fmt::format("{}:{}: expected 20 columns ({}), got {}", index.string(), line_no, expected, 7 + f.size()));
-      auto number = [&](size_t k) {
-        try {
-          size_t used = 0;
-          const double v = std::stod(f[k], &used);
-          if (used == f[k].size()) return v;
-        } catch (const std::exception&) {
-        }
-        throw InputError(fmt::format("{}:{}: column {}: expected a number, got '{}'", index.string(), line_no, 8 + k, f[k]));
-      };
+      auto number = [&](size_t k) { return parseCsvNumber(index.string(), line_no, 8 + k, f[k]); };
       SampleTruth& g = info.truth;
       if (f[0] != "0" && f[0] != "1") throw InputError(fmt::format("{}:{}: column 8 (visible): expected 0 or 1, got '{}'", index.string(), line_no, f[0]));
       g.visible = f[0] == "1";

@@ -47,6 +47,7 @@ void logRay(RayLog& log, const RTCRay& r, bool shadow) {
   log.origins.emplace_back(r.org_x, r.org_y, r.org_z);
   log.directions.emplace_back(r.dir_x, r.dir_y, r.dir_z);
   log.t_max.push_back(r.tfar);
+  log.time.push_back(r.time);
   log.shadow.push_back(shadow ? 1 : 0);
 }
 
@@ -301,24 +302,13 @@ bool SceneInstant::occluded(const Eigen::Vector3d& o, const Eigen::Vector3d& d, 
   return ray.tfar < 0.0f;
 }
 
-std::size_t SceneInstant::rawIntersectCount(const std::vector<Eigen::Vector3f>& origins, const std::vector<Eigen::Vector3f>& directions) const {
-  std::size_t hits = 0;
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
-  for (size_t i = 0; i < origins.size(); ++i) {
-    RTCRayHit rh = makeRay(origins[i].cast<double>(), directions[i].cast<double>(), std::numeric_limits<double>::infinity());
-    rtcIntersect1(top_, &ctx, &rh);
-    hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
-  }
-  return hits;
-}
-
 std::size_t SceneInstant::rawTrace(const RayLog& rays) const {
   std::size_t hits = 0;
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   for (size_t i = 0; i < rays.origins.size(); ++i) {
     RTCRayHit rh = makeRay(rays.origins[i].cast<double>(), rays.directions[i].cast<double>(), rays.t_max[i]);
+    rh.ray.time = rays.time[i];
     if (rays.shadow[i]) {
       rtcOccluded1(top_, &ctx, &rh.ray);
       hits += rh.ray.tfar < 0.0f;

@@ -98,9 +98,13 @@ void Augmentation::choose(const std::string& name, Placement where) {
     panel = name, placement = Placement::kNone;
     return;
   }
-  const auto it = panels.find(name);
+  const auto it = std::find_if(panels.begin(), panels.end(), [&](const auto& p) { return p.first == name; });
   if (it == panels.end()) throw std::invalid_argument("augmentation panel '" + name + "' is not described");
   panel = name, material = it->second, placement = where;
+}
+
+std::string Augmentation::placementName() const {
+  return placement == Placement::kReplaceMylar ? "replace_mylar" : placement == Placement::kAroundPort ? "around_port" : "none";
 }
 
 std::uint32_t mockupObjectId(const std::string& node) {

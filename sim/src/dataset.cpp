@@ -6,6 +6,7 @@
 #include "leo/detect/event_window.h"
 #include "leo/detect/training_set.h"
 #include "leo/eventcam/io/event_files.h"
+#include "leo/sim/config/augmentation_config.h"
 #include "leo/sim/config/config_reader.h"
 #include "leo/sim/config/run_options_config.h"
 #include "leo/sim/ring_truth.h"
@@ -32,18 +33,11 @@ DatasetConfig loadDatasetConfig(const fs::path& file) {
     seq.name = s.requiredString("name");
     Scenario scenario = loadScenario(s.requiredPath("scenario"));
     // Variety on top of the scenario: an augmentation panel, and negatives without the port.
-    if (s.has("augmentation")) {
-      std::vector<std::string> names{"none"};
-      for (const auto& [name, material] : scenario.look.augmentation.panels) names.push_back(name);
-      const std::string panel = s.choice("augmentation", "none", names);
-      const std::string where = s.choice("augmentation_placement", "around_port", {"around_port", "replace_mylar"});
-      scenario.look.augmentation.choose(panel, where == "replace_mylar" ? Augmentation::Placement::kReplaceMylar : Augmentation::Placement::kAroundPort);
-    }
+    if (s.has("augmentation")) readAugmentationChoice(s, "augmentation", "augmentation_placement", scenario.look.augmentation);
     scenario.bench.port.present = s.boolean("port", scenario.bench.port.present);
     // The run's manifest and resume key say what the dataset changed.
     if (s.has("augmentation") || s.has("port"))
-      scenario.variant = fmt::format("dataset: augmentation {} ({}), port {}", scenario.look.augmentation.panel,
-                                     scenario.look.augmentation.placement == Augmentation::Placement::kReplaceMylar ? "replace_mylar" : "around_port",
+      scenario.variant = fmt::format("dataset: augmentation {} ({}), port {}", scenario.look.augmentation.panel, scenario.look.augmentation.placementName(),
                                      scenario.bench.port.present ? "present" : "absent");
     seq.scenario = std::make_shared<const Scenario>(std::move(scenario));
     seq.run = seq.scenario->run;  // the starting point the dataset's keys override

@@ -2,6 +2,8 @@
 // Embree rtcIntersect1 throughput on the same scene and camera rays, for the ratio.
 #include <benchmark/benchmark.h>
 
+#include <limits>
+
 #include "leo/core/rng.h"
 #include "leo/render/path_tracer.h"
 #include "leo/sim/bench_scene.h"
@@ -36,15 +38,18 @@ BENCHMARK(BM_PathTracerFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Us
 
 void BM_RawEmbreeCameraRays(benchmark::State& state) {
   Bench& b = bench();
-  std::vector<Eigen::Vector3f> o, d;
+  leo::render::RayLog log;
   leo::RandomSequence rng(1, leo::RngStream::kTest);
   for (int y = 0; y < 260; ++y)
     for (int x = 0; x < 346; ++x) {
-      o.push_back(b.s.bench.world_from_cam.translation().cast<float>());
-      d.push_back((b.s.bench.world_from_cam.linear() * b.camera.rayDirection({x + rng.uniform(-0.5, 0.5), y + rng.uniform(-0.5, 0.5)})).cast<float>());
+      log.origins.push_back(b.s.bench.world_from_cam.translation().cast<float>());
+      log.directions.push_back((b.s.bench.world_from_cam.linear() * b.camera.rayDirection({x + rng.uniform(-0.5, 0.5), y + rng.uniform(-0.5, 0.5)})).cast<float>());
+      log.t_max.push_back(std::numeric_limits<float>::infinity());
+      log.time.push_back(0.0f);
+      log.shadow.push_back(0);
     }
-  for (auto _ : state) benchmark::DoNotOptimize(b.instant->rawIntersectCount(o, d));
-  state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(state.iterations() * o.size()), benchmark::Counter::kIsRate);
+  for (auto _ : state) benchmark::DoNotOptimize(b.instant->rawTrace(log));
+  state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(state.iterations() * log.origins.size()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RawEmbreeCameraRays)->Unit(benchmark::kMillisecond);
 

@@ -3,9 +3,9 @@
 
 #include <cmath>
 #include <filesystem>
-#include <map>
 
 #include "leo/render/color.h"
+#include "leo/sim/config/augmentation_config.h"
 #include "leo/sim/config/config_reader.h"
 #include "leo/sim/config/run_options_config.h"
 #include "leo/sim/scenario.h"
@@ -285,53 +285,6 @@ void checkModelPort(ConfigReader& r, const MockupLook& look, const BenchGeometry
                                   "{:.4f}–{:.4f} m, {:.4f} m off the plane (regenerate it with `leosim assets`)",
                                   bench.port.innerRadius(), bench.port.outerRadius(), look.model_file.string(), r_min, r_max, z_max));
   }
-}
-
-// A panel's material: Lambertian or conductor, with the textures it wears.
-render::MaterialDesc readPanelMaterial(ConfigReader r, const std::string& name) {
-  render::MaterialDesc m;
-  m.name = name;
-  const std::string kind = r.choice("kind", "lambertian", {"lambertian", "conductor"});
-  m.kind = kind == "conductor" ? render::MaterialDesc::Kind::kConductor : render::MaterialDesc::Kind::kLambertian;
-  m.albedo = r.vector<3>("albedo_rgb", Eigen::Vector3d::Ones()).array();
-  m.metal = r.string("metal", m.metal);
-  m.roughness_u = m.roughness_v = r.number("roughness", 0.1);
-  auto texture = [&](const std::string& key) -> std::string {
-    if (!r.has(key)) return "";
-    const std::filesystem::path p = r.requiredPath(key);
-    if (!std::filesystem::is_regular_file(p)) r.fail(key, "an image file (" + p.string() + " does not exist; `leosim assets` makes the shipped ones)");
-    return p.string();
-  };
-  m.albedo_texture = texture("albedo_texture");
-  m.albedo_texture_srgb = r.boolean("albedo_texture_srgb", m.albedo_texture_srgb);
-  m.normal_texture = texture("normal_texture");
-  m.normal_scale = r.number("normal_scale", m.normal_scale);
-  m.uv_scale = r.number("uv_scale", m.uv_scale);
-  r.check(m);
-  return m;
-}
-
-Augmentation readAugmentation(ConfigReader r) {
-  Augmentation a;
-  // Every listed panel is read (and its files checked) whether or not it is chosen.
-  std::vector<std::string> names{"none"};
-  std::map<std::string, render::MaterialDesc> panels;
-  for (auto& [name, panel] : r.namedSections("panels")) {
-    panels[name] = readPanelMaterial(panel, name);
-    names.push_back(name);
-  }
-  if (panels.empty() && r.string("panel", "none") != "none")
-    r.fail("panel", "a panel described under mockup.augmentation.panels, and none is (an augmentation preset goes on top of a scenario: "
-                    "extends: [scenario.yaml, preset.yaml])");
-  a.panel = r.choice("panel", "none", names);
-  const std::string placement = r.choice("placement", "around_port", {"around_port", "replace_mylar"});
-  a.patch_size_m = r.number("patch_size_m", a.patch_size_m);
-  a.patch_radius_m = r.number("patch_radius_m", a.patch_radius_m);
-  if (!(a.patch_size_m > 0.0 && a.patch_size_m <= 0.3)) r.fail("patch_size_m", "a size in (0, 0.3] m");
-  if (!(a.patch_radius_m >= 0.0 && a.patch_radius_m <= 1.0)) r.fail("patch_radius_m", "a distance in [0, 1] m");
-  a.panels = panels;
-  a.choose(a.panel, placement == "replace_mylar" ? Augmentation::Placement::kReplaceMylar : Augmentation::Placement::kAroundPort);
-  return a;
 }
 
 MockupLook readMockupLook(ConfigReader r, ConfigReader room, const BenchGeometry& bench) {

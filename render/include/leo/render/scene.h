@@ -36,7 +36,7 @@ class SceneInstant;
 // through raw Embree. Recording is for single-threaded use only.
 struct RayLog {
   std::vector<Eigen::Vector3f> origins, directions;
-  std::vector<float> t_max;
+  std::vector<float> t_max, time;
   std::vector<std::uint8_t> shadow;  // 1: an occlusion query, 0: a closest-hit query
 };
 
@@ -105,9 +105,8 @@ class SceneInstant {
   // Where the surface point of a hit is dt_s later, carried by its group (the point itself without motion).
   Eigen::Vector3d pointLater(const SurfaceHit& hit) const;
   void setMotion(const GroupPoses& world_from_group_later, double dt_s);
-  // Raw Embree traversal of a batch of rays (for the benchmark's ratio): number of hits.
-  std::size_t rawIntersectCount(const std::vector<Eigen::Vector3f>& origins, const std::vector<Eigen::Vector3f>& directions) const;
-  // Raw rtcIntersect1 / rtcOccluded1 over logged rays: number of hits or occlusions.
+  // Raw rtcIntersect1 / rtcOccluded1 over logged rays (for the benchmark's ratio): number of hits
+  // or occlusions.
   std::size_t rawTrace(const RayLog& rays) const;
   // While set, every intersect and occluded call appends its ray (nullptr: stop).
   void recordRays(RayLog* log) const { ray_log_ = log; }

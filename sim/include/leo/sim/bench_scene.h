@@ -50,7 +50,8 @@ struct Augmentation {
   render::MaterialDesc material;
   double patch_size_m = 0.08;        // side of each square patch
   double patch_radius_m = 0.19;      // patch centres from the ring centre
-  std::map<std::string, render::MaterialDesc> panels;  // every panel the scene describes, by name
+  std::vector<std::pair<std::string, render::MaterialDesc>> panels;  // every panel the scene describes, in its order
+  std::string placementName() const;  // around_port, replace_mylar (none when nothing is worn)
   // Chooses one of `panels` (or "none"); callers check the name against `panels` first (with the
   // config's location), so an unknown one is a programming error (std::invalid_argument).
   void choose(const std::string& name, Placement where);
