@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <type_traits>
 
 #include "leo/core/atomic_file.h"
 #include "leo/core/error.h"
@@ -226,38 +227,28 @@ void writeGltfMeshes(const std::filesystem::path& path, const std::vector<GltfPr
     model.accessors.push_back(a);
     return static_cast<int>(model.accessors.size() - 1);
   };
+  // A float vertex attribute (VEC2/3/4 of Eigen fixed-size vectors) as its own view and accessor.
+  auto addFloatAttribute = [&](const auto& values, int type) {
+    constexpr size_t kComponents = std::decay_t<decltype(values)>::value_type::SizeAtCompileTime;
+    std::vector<float> flat(kComponents * values.size());
+    for (size_t i = 0; i < values.size(); ++i) std::memcpy(&flat[kComponents * i], values[i].data(), kComponents * 4);
+    return addAccessor(append(flat.data(), flat.size() * 4), flat.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER, TINYGLTF_COMPONENT_TYPE_FLOAT, type,
+                       values.size());
+  };
   for (const auto& p : primitives) {
     tinygltf::Primitive prim;
     prim.mode = TINYGLTF_MODE_TRIANGLES;
     const size_t nv = p.mesh.positions.size();
-    std::vector<float> pos(3 * nv);
-    for (size_t i = 0; i < nv; ++i) std::memcpy(&pos[3 * i], p.mesh.positions[i].data(), 12);
-    const int pos_acc = addAccessor(append(pos.data(), pos.size() * 4), pos.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER, TINYGLTF_COMPONENT_TYPE_FLOAT,
-                                    TINYGLTF_TYPE_VEC3, nv);
+    const int pos_acc = addFloatAttribute(p.mesh.positions, TINYGLTF_TYPE_VEC3);
     // glTF requires POSITION bounds.
     Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max()), hi = -lo;
     for (const auto& v : p.mesh.positions) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
     model.accessors[static_cast<size_t>(pos_acc)].minValues = {lo.x(), lo.y(), lo.z()};
     model.accessors[static_cast<size_t>(pos_acc)].maxValues = {hi.x(), hi.y(), hi.z()};
     prim.attributes["POSITION"] = pos_acc;
-    if (p.mesh.normals.size() == nv) {
-      std::vector<float> nor(3 * nv);
-      for (size_t i = 0; i < nv; ++i) std::memcpy(&nor[3 * i], p.mesh.normals[i].data(), 12);
-      prim.attributes["NORMAL"] = addAccessor(append(nor.data(), nor.size() * 4), nor.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER,
-                                              TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, nv);
-    }
-    if (p.mesh.uvs.size() == nv) {
-      std::vector<float> uv(2 * nv);
-      for (size_t i = 0; i < nv; ++i) std::memcpy(&uv[2 * i], p.mesh.uvs[i].data(), 8);
-      prim.attributes["TEXCOORD_0"] = addAccessor(append(uv.data(), uv.size() * 4), uv.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER,
-                                                  TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, nv);
-    }
-    if (p.mesh.tangents.size() == nv) {
-      std::vector<float> tan(4 * nv);
-      for (size_t i = 0; i < nv; ++i) std::memcpy(&tan[4 * i], p.mesh.tangents[i].data(), 16);
-      prim.attributes["TANGENT"] = addAccessor(append(tan.data(), tan.size() * 4), tan.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER,
-                                               TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, nv);
-    }
+    if (p.mesh.normals.size() == nv) prim.attributes["NORMAL"] = addFloatAttribute(p.mesh.normals, TINYGLTF_TYPE_VEC3);
+    if (p.mesh.uvs.size() == nv) prim.attributes["TEXCOORD_0"] = addFloatAttribute(p.mesh.uvs, TINYGLTF_TYPE_VEC2);
+    if (p.mesh.tangents.size() == nv) prim.attributes["TANGENT"] = addFloatAttribute(p.mesh.tangents, TINYGLTF_TYPE_VEC4);
     std::vector<std::uint32_t> idx;
     for (const auto& t : p.mesh.triangles) idx.insert(idx.end(), t.begin(), t.end());
     prim.indices = addAccessor(append(idx.data(), idx.size() * 4), idx.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER,
