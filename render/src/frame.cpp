@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "leo/core/image_file.h"
+#include "leo/render/color.h"
 #include "leo/core/error.h"
 
 namespace leo::render {
@@ -79,8 +80,7 @@ void writePreviewPng(const std::string& path, const Frame& f, double white_cd_m2
   std::vector<unsigned char> pixels(n * 3);
   for (size_t i = 0; i < 3 * n; ++i) {
     const double v = std::clamp(static_cast<double>(f.rgb[i]) / white_cd_m2, 0.0, 1.0);
-    const double s = v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
-    pixels[i] = static_cast<unsigned char>(std::lround(255.0 * s));
+    pixels[i] = static_cast<unsigned char>(std::lround(255.0 * linearToSrgb(v)));
   }
   writeImageAtomically(path, {f.width, f.height, 3, PixelType::kUint8, {}, false}, pixels.data());
 }

@@ -72,11 +72,11 @@ Scene::Scene(SceneDescription description) : desc_(std::move(description)) {
     if ((!s.mesh.normals.empty() && s.mesh.normals.size() != nv) || (!s.mesh.uvs.empty() && s.mesh.uvs.size() != nv) ||
         (!s.mesh.tangents.empty() && s.mesh.tangents.size() != nv))
       throw std::invalid_argument("shape '" + s.name + "': normals, uvs and tangents must each be empty or one per vertex");
-    if (desc_.materials[static_cast<size_t>(s.material)].hasTextures() && s.mesh.uvs.empty())
-      throw std::invalid_argument("shape '" + s.name + "' has a textured material ('" + desc_.materials[static_cast<size_t>(s.material)].name +
-                                  "') but no texture coordinates");
+    const MaterialDesc& m = desc_.materials[static_cast<size_t>(s.material)];
+    if (m.hasTextures() && s.mesh.uvs.empty())
+      throw std::invalid_argument("shape '" + s.name + "' has a textured material ('" + m.name + "') but no texture coordinates");
     // A normal map needs a tangent frame; glTF allows leaving it to the renderer.
-    if (!desc_.materials[static_cast<size_t>(s.material)].normal_texture.empty() && s.mesh.tangents.empty()) computeTangents(s.mesh);
+    if (!m.normal_texture.empty() && s.mesh.tangents.empty()) computeTangents(s.mesh);
   }
 
   // Default config: with "threads=N" Embree installs a TBB global_control that would cap the whole

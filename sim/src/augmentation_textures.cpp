@@ -7,6 +7,7 @@
 
 #include "leo/core/image_file.h"
 #include "leo/core/rng.h"
+#include "leo/render/color.h"
 
 namespace leo::sim {
 namespace {
@@ -141,7 +142,7 @@ void writeTexturePng(const std::filesystem::path& path, const TextureImage& t) {
   std::vector<unsigned char> bytes(t.values.size());
   for (size_t i = 0; i < bytes.size(); ++i) {
     const double v = std::clamp(static_cast<double>(t.values[i]), 0.0, 1.0);
-    const double e = !t.srgb ? v : v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
+    const double e = t.srgb ? render::linearToSrgb(v) : v;
     bytes[i] = static_cast<unsigned char>(std::lround(255.0 * e));
   }
   writeImageAtomically(path, {t.width, t.height, t.channels, PixelType::kUint8, {}, false}, bytes.data());

@@ -5,6 +5,7 @@
 
 #include "leo/core/error.h"
 #include "leo/core/image_file.h"
+#include "leo/render/color.h"
 #include "leo/render/textures/texture_library.h"
 #include "render_scene_helpers.h"
 #include "temp_dir.h"

@@ -8,10 +8,9 @@
 #include <vector>
 
 #include "leo/core/error.h"
+#include "leo/render/color.h"
 
 namespace leo::render {
-
-double srgbToLinear(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
 
 struct TextureLibrary::Impl {
   std::vector<std::unique_ptr<OIIO::ImageBuf>> images;  // float, linear, 3 channels

@@ -15,4 +15,8 @@ Rgb unitLuminanceTint(const Rgb& tint);
 // CIE 1931 observer, in the multi-lobe Gaussian fit of Wyman, Sloan & Shirley 2013).
 Rgb blackbodyTint(double kelvin);
 
+// The sRGB transfer function (IEC 61966-2-1), on values in [0, 1]: for 8-bit textures and previews.
+double srgbToLinear(double encoded);
+double linearToSrgb(double linear);
+
 }  // namespace leo::render

@@ -27,6 +27,4 @@ class TextureLibrary {
   std::unique_ptr<Impl> impl_;
 };
 
-double srgbToLinear(double encoded);
-
 }  // namespace leo::render
