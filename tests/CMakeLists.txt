@@ -32,10 +32,13 @@ target_link_libraries(leo_render_tests PRIVATE leo_render)
 
 leo_add_test_suite(leo_eventcam_tests
   eventcam/aps_test.cpp
+  eventcam/dvs_kernels_test.cpp
   eventcam/dvs_test.cpp
   eventcam/event_files_test.cpp
 )
 target_link_libraries(leo_eventcam_tests PRIVATE leo_eventcam)
+# The kernel tests reach the emulator's internal headers.
+target_include_directories(leo_eventcam_tests PRIVATE ${PROJECT_SOURCE_DIR}/eventcam/src)
 
 leo_add_test_suite(leo_detect_tests
   detect/conic_test.cpp

@@ -24,7 +24,7 @@ sensor:
     dead_pixel_fraction: 0.0
     latency_s: 0.0                 # the DAVIS's ≈20 µs is available; 0 keeps ground truth aligned
     jitter_s: 0.0
-    max_step_fraction: 0.2
+    max_step_fraction: 0.2         # sub-step size for lowpass_order 2 (first order is solved exactly)
   aps:
     enabled: true
     colour: true                   # the DAVIS 346 colour's RGB frames; false: mono (luminance)

@@ -13,14 +13,15 @@
 #include "leo/core/binary_state.h"
 #include "leo/core/error.h"
 #include "leo/core/rng.h"
+#include "dvs_quiet_pixels.h"
+#include "first_order_crossings.h"
 
 namespace leo::eventcam {
 namespace {
 
 std::string num(double v) { return fmt::format("{}", v); }
 
-double inversePhotoreceptor(double x, double dark) {
-  const double log_dark = std::log(dark);
+double inversePhotoreceptor(double x, double dark, double log_dark) {  // E from the lin-log response
   return x >= log_dark ? std::exp(x) : dark * (1.0 + x - log_dark);
 }
 
@@ -53,8 +54,9 @@ void DvsOptions::check() const {
 
 double photoreceptorLog(double e, double dark) {
   // Log above the dark-current equivalent, its tangent line below: continuous in value and slope,
-  // so a pixel in the dark responds linearly instead of diverging to -∞.
-  return e >= dark ? std::log(e) : std::log(dark) + (e - dark) / dark;
+  // so a pixel in the dark responds linearly instead of diverging to -∞. The same arithmetic as the
+  // emulator's fast path.
+  return photoreceptorLogFast(e, dark, e >= dark ? 0.0 : std::log(dark));  // log dark only where it is used
 }
 
 double lowpassCutoffHz(double e, const DvsOptions& o) {
@@ -68,162 +70,217 @@ double shotNoiseRateHz(double e, const DvsOptions& o) {
 DvsEmulator::DvsEmulator(const DvsOptions& options) : options_(options) {
   options_.check();
   log_reference_ = std::log(options_.reference_illuminance_lux);
+  log_dark_ = std::log(options_.dark_illuminance_lux);
   fast_tau_s_ = 1.0 / (2.0 * M_PI * options_.cutoff_hz);
-  pixels_.resize(static_cast<size_t>(options_.width) * static_cast<size_t>(options_.height));
-  skip_until_ns_.assign(pixels_.size(), std::numeric_limits<std::int64_t>::min());
-  for (size_t i = 0; i < pixels_.size(); ++i) {
+  const size_t n = static_cast<size_t>(options_.width) * static_cast<size_t>(options_.height);
+  pixels_.resize(n);
+  for (auto* v : {&y_, &ref_, &ref_time_ns_, &due_ns_}) v->assign(n, 0.0);
+  for (auto* v : {&threshold_on_, &threshold_off_, &leak_per_ns_}) v->assign(n, 0.0f);
+  for (size_t i = 0; i < n; ++i) {
     RandomSequence rng(options_.seed, RngStream::kDvsPixelParams, i);
-    Pixel& p = pixels_[i];
-    p.threshold_on = std::max(0.01, rng.normal(options_.threshold_on, options_.threshold_sigma));
-    p.threshold_off = std::max(0.01, rng.normal(options_.threshold_off, options_.threshold_sigma));
+    PixelState& p = pixels_[i];
+    threshold_on_[i] = static_cast<float>(std::max(0.01, rng.normal(options_.threshold_on, options_.threshold_sigma)));
+    threshold_off_[i] = static_cast<float>(std::max(0.01, rng.normal(options_.threshold_off, options_.threshold_sigma)));
     const double s = options_.leak_rate_sigma;
-    p.leak_rate_hz = options_.leak_rate_hz * std::exp(s * rng.normal() - 0.5 * s * s);  // mean-preserving log-normal
+    const double leak_rate_hz = options_.leak_rate_hz * std::exp(s * rng.normal() - 0.5 * s * s);  // mean-preserving log-normal
+    // The leak moves the reference by one ON threshold per leak period.
+    leak_per_ns_[i] = static_cast<float>(static_cast<double>(threshold_on_[i]) * leak_rate_hz * 1e-9);
     p.hot = rng.uniform() < options_.hot_pixel_fraction;
     p.dead = rng.uniform() < options_.dead_pixel_fraction;
   }
 }
 
-void DvsEmulator::simulatePixel(size_t i, double x1, double e0, double e1, std::int64_t t0_ns, std::int64_t t1_ns,
+double DvsEmulator::dueNs(size_t i) const {
+  const PixelState& p = pixels_[i];
+  if (p.dead || p.reset_pending || (options_.lowpass && options_.lowpass_order == 2)) return -std::numeric_limits<double>::infinity();
+  double due = std::numeric_limits<double>::infinity();
+  if (shotNoiseRateHz(0.0, options_) > 0.0) due = std::min(due, static_cast<double>(p.next_shot_ns));
+  if (p.hot && options_.hot_pixel_rate_hz > 0.0) due = std::min(due, static_cast<double>(p.next_hot_ns));
+  return due;
+}
+
+void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, double e1, std::int64_t t0_ns, std::int64_t t1_ns,
                                 std::vector<Event>& out) {
-  Pixel& p = pixels_[i];  // each pixel is touched by exactly one thread
+  // Each pixel is touched by exactly one thread.
+  PixelState& p = pixels_[i];
+  double &y = y_[i], &ref = ref_[i];
+  const double threshold_on = threshold_on_[i], threshold_off = threshold_off_[i];
+  const double leak_per_ns = leak_per_ns_[i];
   const DvsOptions& o = options_;
   const auto px = static_cast<std::uint16_t>(i % static_cast<size_t>(o.width));
   const auto py = static_cast<std::uint16_t>(i / static_cast<size_t>(o.width));
   RandomSequence rng(o.seed, RngStream::kDvsNoise, i, interval_);
   const double span_ns = static_cast<double>(t1_ns - t0_ns);
   const double h_total = span_ns * 1e-9;
-  auto emit = [&](double t_ns, int polarity, EventLabel label) {
+  // unit_jitter: a standard normal for the timing jitter (drawn here when not given).
+  auto emit = [&](double t_ns, int polarity, EventLabel label, double unit_jitter = NAN) {
     double t = t_ns + o.latency_s * 1e9;
-    if (o.jitter_s > 0.0) t += rng.normal(0.0, o.jitter_s * 1e9);
+    if (o.jitter_s > 0.0) t += (std::isnan(unit_jitter) ? rng.normal() : unit_jitter) * o.jitter_s * 1e9;
     out.push_back({std::max<std::int64_t>(0, std::llround(t)), px, py, static_cast<std::int8_t>(polarity), label});
   };
 
   if (p.dead) {
-    p.x = p.y = p.y1 = p.ref = x1;
-    p.ref_t_ns = t1_ns;
+    y = p.y1 = ref = x1;
+    ref_time_ns_[i] = static_cast<double>(t1_ns);
     return;
   }
-  // The leak's drift since the reference was last brought forward (skipped frames).
-  p.ref -= p.threshold_on * p.leak_rate_hz * static_cast<double>(t0_ns - p.ref_t_ns) * 1e-9;
-  const double x0 = p.x;
+  // The leak's drift since the reference was last brought forward.
+  ref -= leak_per_ns * (static_cast<double>(t0_ns) - ref_time_ns_[i]);
   const bool second_order = o.lowpass && o.lowpass_order == 2;
-  const double th_min = std::min(p.threshold_on, p.threshold_off);
-  // Sub-steps: neither the input nor the low-pass output moves by more than max_step_fraction of a
-  // threshold in one step. The gap |x - y| never exceeds G = |x0 - y0| + |x1 - x0| during the frame,
-  // so y moves by at most G · min(1, h / τ_min), τ_min from the brightest end of the frame: a dim
-  // pixel slowly settling after a glint needs a few steps per frame, not G / step.
-  const double gap = std::abs(x0 - p.y) + (second_order ? std::abs(x0 - p.y1) : 0.0) + std::abs(x1 - x0);
-  const double y_travel = o.lowpass ? gap * std::min(1.0, h_total * 2.0 * M_PI * lowpassCutoffHz(std::max(e0, e1), o)) : 0.0;
-  const double travel = std::max(std::abs(x1 - x0), y_travel);
-  int steps = static_cast<int>(std::clamp(std::ceil(travel / (o.max_step_fraction * th_min)), 1.0, 1e6));
-  // Most pixels of a bench frame cannot fire: the low-pass output stays inside the hull of its
-  // start and the input, so when that hull (plus the leak drift) keeps the change detector inside
-  // both thresholds, fine sub-steps would only refine the photoreceptor state. Step then by a
-  // quarter log unit, enough for the illuminance-dependent time constant.
-  const double drift_total = p.threshold_on * p.leak_rate_hz * h_total;
-  if (!p.reset_pending) {
-    const double y_lo = std::min({x0, x1, p.y}), y_hi = std::max({x0, x1, p.y});
-    if (y_hi - p.ref + drift_total < p.threshold_on && y_lo - p.ref > -p.threshold_off)
-      steps = static_cast<int>(std::clamp(std::ceil(std::abs(x1 - x0) / 0.25), 1.0, static_cast<double>(steps)));
-  }
-  const double drift_per_step = drift_total / steps;
-  double fast_decay = -1.0;  // exp(-h / fast_tau_s_) for this frame's step length, once needed
+  if (!second_order) p.y1 = y;  // the fast path moves y alone
+  const double drift_per_s = leak_per_ns * 1e9;
+  if (!second_order) {
+    // Exact crossings (first_order_crossings.h) over sub-intervals in which the input moves by at
+    // most a quarter log unit, each with the time constant of its middle illuminance.
+    const int pieces = static_cast<int>(std::clamp(std::ceil(std::abs(x1 - x0) / 0.25), 1.0, 1e6));
+    const bool leak_only = x1 == x0 && y == x0 && drift_per_s > 0.0;  // nothing but the leak moves d
+    DetectorState st{y, ref, p.reset_pending, p.ready_ns};
+    for (int k = 0; k < pieces; ++k) {
+      const double fa = static_cast<double>(k) / pieces, fb = static_cast<double>(k + 1) / pieces;
+      const double ta = static_cast<double>(t0_ns) + fa * span_ns, tb = static_cast<double>(t0_ns) + fb * span_ns;
+      FirstOrderInterval piece;
+      piece.start_ns = ta;
+      piece.duration_s = (tb - ta) * 1e-9;
+      piece.x_start = x0 + fa * (x1 - x0);
+      piece.x_end = x0 + fb * (x1 - x0);
+      piece.drift_per_s = drift_per_s;
+      if (o.lowpass) {
+        const double x_mid = 0.5 * (piece.x_start + piece.x_end);
+        piece.tau_s = x_mid >= log_reference_ ? fast_tau_s_
+                                              : 1.0 / (2.0 * M_PI * lowpassCutoffHz(inversePhotoreceptor(x_mid, o.dark_illuminance_lux, log_dark_), o));
+      }
+      advanceFirstOrder(piece, threshold_on, threshold_off, o.refractory_s, st, [&](double u_s, int polarity) {
+        // One Box–Muller pair serves the event's jitter and its reset noise when both are on.
+        double unit_jitter = NAN, unit_reset = NAN;
+        if (o.jitter_s > 0.0 && o.reset_noise_sigma > 0.0) rng.normalPair(unit_jitter, unit_reset);
+        emit(ta + u_s * 1e9, polarity, leak_only ? EventLabel::kLeak : EventLabel::kSignal, unit_jitter);
+        double jump = polarity > 0 ? threshold_on : -threshold_off;
+        if (o.reset_noise_sigma > 0.0) jump += (std::isnan(unit_reset) ? rng.normal() : unit_reset) * o.reset_noise_sigma;
+        return jump;
+      });
+    }
+    y = st.y;
+    ref = st.ref;
+    p.reset_pending = st.reset_pending;
+    p.ready_ns = st.ready_ns;
+  } else {
+    // Two stages in cascade have no closed-form crossings: sub-steps, the crossing interpolated
+    // linearly inside each.
+    const double th_min = std::min(threshold_on, threshold_off);
+    // Sub-steps: neither the input nor the low-pass output moves by more than max_step_fraction of a
+    // threshold in one step. The gap |x - y| never exceeds G = |x0 - y0| + |x1 - x0| during the frame,
+    // so y moves by at most G · min(1, h / τ_min), τ_min from the brightest end of the frame: a dim
+    // pixel slowly settling after a glint needs a few steps per frame, not G / step.
+    const double gap = std::abs(x0 - y) + (second_order ? std::abs(x0 - p.y1) : 0.0) + std::abs(x1 - x0);
+    const double y_travel = o.lowpass ? gap * std::min(1.0, h_total * 2.0 * M_PI * lowpassCutoffHz(std::max(e0, e1), o)) : 0.0;
+    const double travel = std::max(std::abs(x1 - x0), y_travel);
+    int steps = static_cast<int>(std::clamp(std::ceil(travel / (o.max_step_fraction * th_min)), 1.0, 1e6));
+    // Most pixels of a bench frame cannot fire: the low-pass output stays inside the hull of its
+    // start and the input, so when that hull (plus the leak drift) keeps the change detector inside
+    // both thresholds, fine sub-steps would only refine the photoreceptor state. Step then by a
+    // quarter log unit, enough for the illuminance-dependent time constant.
+    const double drift_total = leak_per_ns * span_ns;
+    if (!p.reset_pending) {
+      const double y_lo = std::min({x0, x1, y}), y_hi = std::max({x0, x1, y});
+      if (y_hi - ref + drift_total < threshold_on && y_lo - ref > -threshold_off)
+        steps = static_cast<int>(std::clamp(std::ceil(std::abs(x1 - x0) / 0.25), 1.0, static_cast<double>(steps)));
+    }
+    const double drift_per_step = drift_total / steps;
+    double fast_decay = -1.0;  // exp(-h / fast_tau_s_) for this frame's step length, once needed
 
-  // While the pixel is refractory it cannot fire, so the sub-steps wholly inside the refractory
-  // period are merged into one (the low-pass solution is exact for a linear input over any span),
-  // as long as the input moves by at most a quarter log unit in it, enough for τ(E).
-  const double dx_step = std::abs(x1 - x0) / steps;
-  const int max_merge = dx_step > 0.0 ? static_cast<int>(std::clamp(std::floor(0.25 / dx_step), 1.0, static_cast<double>(steps))) : steps;
-  for (int k = 0; k < steps;) {
-    int m = 1;
-    if (p.reset_pending && max_merge > 1) {
-      const double k_ready = std::floor((static_cast<double>(p.ready_ns) - static_cast<double>(t0_ns)) / span_ns * steps);
-      m = static_cast<int>(std::clamp(k_ready - k, 1.0, static_cast<double>(std::min(max_merge, steps - k))));
+    // While the pixel is refractory it cannot fire, so the sub-steps wholly inside the refractory
+    // period are merged into one (the low-pass solution is exact for a linear input over any span),
+    // as long as the input moves by at most a quarter log unit in it, enough for τ(E).
+    const double dx_step = std::abs(x1 - x0) / steps;
+    const int max_merge = dx_step > 0.0 ? static_cast<int>(std::clamp(std::floor(0.25 / dx_step), 1.0, static_cast<double>(steps))) : steps;
+    for (int k = 0; k < steps;) {
+      int m = 1;
+      if (p.reset_pending && max_merge > 1) {
+        const double k_ready = std::floor((static_cast<double>(p.ready_ns) - static_cast<double>(t0_ns)) / span_ns * steps);
+        m = static_cast<int>(std::clamp(k_ready - k, 1.0, static_cast<double>(std::min(max_merge, steps - k))));
+      }
+      const double drift_step = drift_per_step * m;
+      const double fa = static_cast<double>(k) / steps, fb = static_cast<double>(k + m) / steps;
+      const double ta = static_cast<double>(t0_ns) + fa * span_ns, tb = static_cast<double>(t0_ns) + fb * span_ns;
+      const double xa = x0 + fa * (x1 - x0), xb = x0 + fb * (x1 - x0);
+      const double h = (tb - ta) * 1e-9;
+      const double ya = y;
+      double yb = xb;
+      if (o.lowpass && !(xa == xb && ya == xa && p.y1 == xa)) {  // a settled photoreceptor on a static input stays put
+        // Exact solution of τ y' = x - y for x linear over the step, τ from the linear illuminance
+        // at the step's middle.
+        // Above the reference illuminance the cutoff is at its maximum and, steps being equal, so is
+        // the decay over a step: computed once per frame instead of twice per step.
+        const double x_mid = 0.5 * (xa + xb);
+        double tau, decay;
+        if (x_mid >= log_reference_ && m == 1) {
+          if (fast_decay < 0.0) fast_decay = std::exp(-h / fast_tau_s_);
+          tau = fast_tau_s_;
+          decay = fast_decay;
+        } else {
+          tau = 1.0 / (2.0 * M_PI * lowpassCutoffHz(inversePhotoreceptor(x_mid, o.dark_illuminance_lux, log_dark_), o));
+          decay = std::exp(-h / tau);
+        }
+        const double slope = (xb - xa) / h;
+        if (!second_order) {
+          yb = xb - slope * tau + (ya - xa + slope * tau) * decay;
+        } else {
+          // Two equal stages in cascade: the first as above; the second driven by it, whose
+          // exponential term is resonant and brings the (h / τ) e^(-h/τ) term.
+          const double c1 = p.y1 - xa + slope * tau;
+          p.y1 = xb - slope * tau + c1 * decay;
+          yb = xb - 2.0 * slope * tau + (c1 * h / tau + (ya - xa + 2.0 * slope * tau)) * decay;
+        }
+      }
+      // d(f) = y(f) - ref(f), linear over the step; leak drifts the reference down (towards ON).
+      double ref_a = ref;
+      const double dslope = (yb - ya) + drift_step;
+      const bool input_static = std::abs(yb - ya) < 1e-12;
+      double f_lo = 0.0;
+      for (;;) {
+        if (p.reset_pending) {
+          const double f_ready = (static_cast<double>(p.ready_ns) - ta) / (tb - ta);
+          if (f_ready > 1.0) break;  // still refractory for the whole step: no events
+          // Ready again: re-memorise the reference at that instant.
+          const double f_r = std::max(f_lo, f_ready);
+          ref_a = ya + f_r * (yb - ya) + f_r * drift_step;
+          p.reset_pending = false;
+          f_lo = f_r;
+        }
+        const double d_a = ya - ref_a;  // d at f = 0 for the current reference
+        const double d_end = d_a + dslope;
+        int polarity = 0;
+        double f_c = 0.0;
+        if (d_end >= threshold_on) {
+          polarity = 1;
+          f_c = dslope > 0.0 ? (threshold_on - d_a) / dslope : f_lo;
+        } else if (d_end <= -threshold_off) {
+          polarity = -1;
+          f_c = dslope < 0.0 ? (-threshold_off - d_a) / dslope : f_lo;
+        } else {
+          break;
+        }
+        f_c = std::clamp(f_c, f_lo, 1.0);
+        const double t_c = ta + f_c * (tb - ta);
+        emit(t_c, polarity, input_static && drift_step > 0.0 ? EventLabel::kLeak : EventLabel::kSignal);
+        ref_a += polarity > 0 ? threshold_on : -threshold_off;
+        if (o.reset_noise_sigma > 0.0) ref_a += rng.normal(0.0, o.reset_noise_sigma);
+        if (o.refractory_s > 0.0) {
+          p.ready_ns = std::llround(t_c + o.refractory_s * 1e9);
+          p.reset_pending = true;
+        }
+        f_lo = f_c;
+      }
+      ref = ref_a - drift_step;
+      y = yb;
+      k += m;
     }
-    const double drift_step = drift_per_step * m;
-    const double fa = static_cast<double>(k) / steps, fb = static_cast<double>(k + m) / steps;
-    const double ta = static_cast<double>(t0_ns) + fa * span_ns, tb = static_cast<double>(t0_ns) + fb * span_ns;
-    const double xa = x0 + fa * (x1 - x0), xb = x0 + fb * (x1 - x0);
-    const double h = (tb - ta) * 1e-9;
-    const double ya = p.y;
-    double yb = xb;
-    if (o.lowpass && !(xa == xb && ya == xa && p.y1 == xa)) {  // a settled photoreceptor on a static input stays put
-      // Exact solution of τ y' = x - y for x linear over the step, τ from the linear illuminance
-      // at the step's middle.
-      // Above the reference illuminance the cutoff is at its maximum and, steps being equal, so is
-      // the decay over a step: computed once per frame instead of twice per step.
-      const double x_mid = 0.5 * (xa + xb);
-      double tau, decay;
-      if (x_mid >= log_reference_ && m == 1) {
-        if (fast_decay < 0.0) fast_decay = std::exp(-h / fast_tau_s_);
-        tau = fast_tau_s_;
-        decay = fast_decay;
-      } else {
-        tau = 1.0 / (2.0 * M_PI * lowpassCutoffHz(inversePhotoreceptor(x_mid, o.dark_illuminance_lux), o));
-        decay = std::exp(-h / tau);
-      }
-      const double slope = (xb - xa) / h;
-      if (!second_order) {
-        yb = xb - slope * tau + (ya - xa + slope * tau) * decay;
-      } else {
-        // Two equal stages in cascade: the first as above; the second driven by it, whose
-        // exponential term is resonant and brings the (h / τ) e^(-h/τ) term.
-        const double c1 = p.y1 - xa + slope * tau;
-        p.y1 = xb - slope * tau + c1 * decay;
-        yb = xb - 2.0 * slope * tau + (c1 * h / tau + (ya - xa + 2.0 * slope * tau)) * decay;
-      }
-    }
-    // d(f) = y(f) - ref(f), linear over the step; leak drifts the reference down (towards ON).
-    double ref_a = p.ref;
-    const double dslope = (yb - ya) + drift_step;
-    const bool input_static = std::abs(yb - ya) < 1e-12;
-    double f_lo = 0.0;
-    for (;;) {
-      if (p.reset_pending) {
-        const double f_ready = (static_cast<double>(p.ready_ns) - ta) / (tb - ta);
-        if (f_ready > 1.0) break;  // still refractory for the whole step: no events
-        // Ready again: re-memorise the reference at that instant.
-        const double f_r = std::max(f_lo, f_ready);
-        ref_a = ya + f_r * (yb - ya) + f_r * drift_step;
-        p.reset_pending = false;
-        f_lo = f_r;
-      }
-      const double d_a = ya - ref_a;  // d at f = 0 for the current reference
-      const double d_end = d_a + dslope;
-      int polarity = 0;
-      double f_c = 0.0;
-      if (d_end >= p.threshold_on) {
-        polarity = 1;
-        f_c = dslope > 0.0 ? (p.threshold_on - d_a) / dslope : f_lo;
-      } else if (d_end <= -p.threshold_off) {
-        polarity = -1;
-        f_c = dslope < 0.0 ? (-p.threshold_off - d_a) / dslope : f_lo;
-      } else {
-        break;
-      }
-      f_c = std::clamp(f_c, f_lo, 1.0);
-      const double t_c = ta + f_c * (tb - ta);
-      emit(t_c, polarity, input_static && drift_step > 0.0 ? EventLabel::kLeak : EventLabel::kSignal);
-      ref_a += polarity > 0 ? p.threshold_on : -p.threshold_off;
-      if (o.reset_noise_sigma > 0.0) ref_a += rng.normal(0.0, o.reset_noise_sigma);
-      if (o.refractory_s > 0.0) {
-        p.ready_ns = std::llround(t_c + o.refractory_s * 1e9);
-        p.reset_pending = true;
-      }
-      f_lo = f_c;
-    }
-    p.ref = ref_a - drift_step;
-    p.y = yb;
-    k += m;
   }
-  p.x = x1;
-  p.ref_t_ns = t1_ns;
+  ref_time_ns_[i] = static_cast<double>(t1_ns);
   // A photoreceptor within 1e-6 log units of its input is at rest: 5e-6 of a threshold, far below
-  // what moves a crossing by a nanosecond, and resting lets unchanged frames skip the pixel.
-  if (!second_order) p.y1 = p.y;
-  if (!p.reset_pending && std::abs(p.y - p.x) < 1e-6 && std::abs(p.y1 - p.x) < 1e-6) p.y = p.y1 = p.x;
-  const bool settled = !p.reset_pending && p.y == p.x;
-  skip_until_ns_[i] = std::numeric_limits<std::int64_t>::min();
+  // what moves a crossing by a nanosecond.
+  if (!second_order) p.y1 = y;
+  if (!p.reset_pending && std::abs(y - x1) < 1e-6 && std::abs(p.y1 - x1) < 1e-6) y = p.y1 = x1;
 
   // Shot noise: a Poisson process whose rate depends on illuminance (several events per interval
   // allowed), drawn by thinning a process at the dark rate; hot pixels fire at their own rate.
@@ -241,21 +298,7 @@ void DvsEmulator::simulatePixel(size_t i, double x1, double e0, double e1, std::
     if (p.next_hot_ns > t0_ns) emit(static_cast<double>(p.next_hot_ns), 1, EventLabel::kHot);
     p.next_hot_ns += std::max<std::int64_t>(1, std::llround(draw.exponential(o.hot_pixel_rate_hz) * 1e9));
   }
-  if (settled) {
-    // The earliest instant anything can happen on an unchanged input: the leak reaching the ON
-    // threshold, or the next scheduled noise event (both strictly after t1).
-    std::int64_t wake = std::numeric_limits<std::int64_t>::max();
-    if (rate_max > 0.0) wake = std::min(wake, p.next_shot_ns);
-    if (p.hot && o.hot_pixel_rate_hz > 0.0) wake = std::min(wake, p.next_hot_ns);
-    const double drift_rate = p.threshold_on * p.leak_rate_hz;  // per second
-    if (drift_rate > 0.0) {
-      const double to_threshold_s = (p.threshold_on - (p.y - p.ref)) / drift_rate;
-      // Woken a little early (1 µs) so rounding can never skip past the crossing.
-      const double leak_ns = static_cast<double>(t1_ns) + std::max(0.0, to_threshold_s * 1e9 - 1e3);
-      if (leak_ns < 9e18) wake = std::min(wake, static_cast<std::int64_t>(leak_ns));
-    }
-    skip_until_ns_[i] = wake;
-  }
+  due_ns_[i] = dueNs(i);
 }
 
 void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
@@ -263,16 +306,17 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
     throw InputError(fmt::format("frame has {} pixels, the sensor {} x {}", lux.size(), options_.width, options_.height));
   if (!initialised_) {
     for (size_t i = 0; i < pixels_.size(); ++i) {
-      Pixel& p = pixels_[i];
-      p.x = p.y = p.y1 = photoreceptorLog(static_cast<double>(lux[i]), options_.dark_illuminance_lux);
+      PixelState& p = pixels_[i];
+      y_[i] = p.y1 = photoreceptorLogFast(static_cast<double>(lux[i]), options_.dark_illuminance_lux, log_dark_);
       // A random initial leak phase: the reference sits anywhere in the leak cycle.
       RandomSequence rng(options_.seed, RngStream::kDvsPixelParams, i, 1);
-      p.ref = p.leak_rate_hz > 0.0 ? p.y - rng.uniform() * p.threshold_on : p.y;
+      ref_[i] = leak_per_ns_[i] > 0.0f ? y_[i] - rng.uniform() * static_cast<double>(threshold_on_[i]) : y_[i];
       // First scheduled noise events, counted from the first frame.
       const double shot_rate = shotNoiseRateHz(0.0, options_);
       p.next_shot_ns = shot_rate > 0.0 ? t_ns + std::max<std::int64_t>(1, std::llround(rng.exponential(shot_rate) * 1e9)) : t_ns;
       p.next_hot_ns = options_.hot_pixel_rate_hz > 0.0 ? t_ns + std::max<std::int64_t>(1, std::llround(rng.exponential(options_.hot_pixel_rate_hz) * 1e9)) : t_ns;
-      p.ref_t_ns = t_ns;
+      ref_time_ns_[i] = static_cast<double>(t_ns);
+      due_ns_[i] = dueNs(i);
     }
     last_frame_ = lux;
     last_t_ns_ = t_ns;
@@ -280,17 +324,46 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
     return;
   }
   if (t_ns <= last_t_ns_) throw InputError(fmt::format("frame time {} ns is not after the previous frame's {} ns", t_ns, last_t_ns_));
-  const int rows = options_.height;
+  const int rows = options_.height, width = options_.width;
   row_events_.resize(static_cast<size_t>(rows));
+  QuietFrame frame;
+  frame.t0_ns = static_cast<double>(last_t_ns_);
+  frame.t1_ns = static_cast<double>(t_ns);
+  frame.dark_lux = options_.dark_illuminance_lux;
+  frame.log_dark = log_dark_;
+  frame.lowpass = options_.lowpass;
+  frame.rate_per_lux = 2.0 * M_PI * options_.cutoff_hz / options_.reference_illuminance_lux;
+  frame.min_rate = 2.0 * M_PI * options_.min_cutoff_hz;
+  frame.max_rate = 2.0 * M_PI * options_.cutoff_hz;
   auto work = [&](const tbb::blocked_range<int>& r) {
-    for (int y = r.begin(); y < r.end(); ++y) {
-      auto& out = row_events_[static_cast<size_t>(y)];
+    std::vector<double> x0(static_cast<size_t>(width)), x1(static_cast<size_t>(width));
+    std::vector<std::int64_t> needs_exact(static_cast<size_t>(width));
+    for (int row = r.begin(); row < r.end(); ++row) {
+      auto& out = row_events_[static_cast<size_t>(row)];
       out.clear();
-      for (int x = 0; x < options_.width; ++x) {
-        const size_t i = index(x, y);
-        if (t_ns < skip_until_ns_[i] && lux[i] == last_frame_[i]) continue;  // nothing can happen
-        simulatePixel(i, photoreceptorLog(static_cast<double>(lux[i]), options_.dark_illuminance_lux), last_frame_[i], lux[i], last_t_ns_, t_ns, out);
-      }
+      const size_t i0 = index(0, row);
+      QuietRun run;
+      run.lux = lux.data() + i0;
+      run.last_lux = last_frame_.data() + i0;
+      run.y = y_.data() + i0;
+      run.ref = ref_.data() + i0;
+      run.ref_time_ns = ref_time_ns_.data() + i0;
+      run.threshold_on = threshold_on_.data() + i0;
+      run.threshold_off = threshold_off_.data() + i0;
+      run.leak_per_ns = leak_per_ns_.data() + i0;
+      run.due_ns = due_ns_.data() + i0;
+      run.x0 = x0.data();
+      run.x1 = x1.data();
+      run.needs_exact = needs_exact.data();
+      if (advanceQuietPixels(frame, run, width) == 0) continue;
+      // The exact path's first touch of a pixel's PixelState is a cache miss (they are scattered
+      // through a 5 MB array); fetching the row's flagged ones first overlaps the misses.
+      for (int col = 0; col < width; ++col)
+        if (needs_exact[static_cast<size_t>(col)]) __builtin_prefetch(&pixels_[i0 + static_cast<size_t>(col)]);
+      for (int col = 0; col < width; ++col)
+        if (needs_exact[static_cast<size_t>(col)])
+          simulatePixel(i0 + static_cast<size_t>(col), x0[static_cast<size_t>(col)], x1[static_cast<size_t>(col)], last_frame_[i0 + static_cast<size_t>(col)],
+                        lux[i0 + static_cast<size_t>(col)], last_t_ns_, t_ns, out);
     }
   };
   if (options_.threads > 0) {
@@ -311,24 +384,24 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
 void DvsEmulator::writeState(std::ostream& out) const {
   if (!pending_.empty()) throw std::logic_error("DvsEmulator::writeState with events not yet taken");
   StateWriter w(out);
-  w.tag("LEODVS02");
+  w.tag("LEODVS03");
   w.value(initialised_);
   w.value(last_t_ns_);
   w.value(interval_);
   w.vector(last_frame_);
   w.vector(pixels_);
-  w.vector(skip_until_ns_);
+  for (const auto* v : {&y_, &ref_, &ref_time_ns_, &due_ns_}) w.vector(*v);
 }
 
 void DvsEmulator::readState(std::istream& in, const std::string& what) {
   StateReader r(in, what);
-  r.tag("LEODVS02");
+  r.tag("LEODVS03");
   initialised_ = r.value<bool>();
   last_t_ns_ = r.value<std::int64_t>();
   interval_ = r.value<std::uint64_t>();
   last_frame_ = r.vector<float>(initialised_ ? pixels_.size() : 0);
-  pixels_ = r.vector<Pixel>(pixels_.size());
-  skip_until_ns_ = r.vector<std::int64_t>(pixels_.size());
+  pixels_ = r.vector<PixelState>(pixels_.size());
+  for (auto* v : {&y_, &ref_, &ref_time_ns_, &due_ns_}) *v = r.vector<double>(pixels_.size());
   pending_.clear();
 }
 

@@ -2,6 +2,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <random>
 
 #include "leo/eventcam/dvs.h"
 
@@ -62,5 +63,33 @@ void BM_DvsMovingRing(benchmark::State& state) {
   timeFrames(state, dvs, frames);
 }
 BENCHMARK(BM_DvsMovingRing)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// What `leosim run` feeds the sensor: every pixel changes every frame (path-tracing noise, here 5 %
+// log-normal, fresh per frame, over a smooth background from 2 to 2000 lux) while a bright ring
+// moves, so the fast path sees all pixels and the exact path the ring's edges and the noisiest ones.
+void BM_DvsRenderedLike(benchmark::State& state) {
+  leo::eventcam::DvsOptions o;
+  o.threads = static_cast<int>(state.range(0));
+  o.shot_noise_rate_hz = 1.0;
+  o.leak_rate_hz = 0.1;
+  o.hot_pixel_fraction = 0.001;
+  o.reset_noise_sigma = 0.01;
+  o.jitter_s = 1e-5;
+  leo::eventcam::DvsEmulator dvs(o);
+  std::vector<std::vector<float>> frames(128, std::vector<float>(346 * 260));
+  std::mt19937_64 noise(7);
+  std::normal_distribution<double> unit;
+  for (int f = 0; f < 128; ++f) {
+    const double cx = 120.0 + 0.5 * (f < 64 ? f : 127 - f);
+    for (int y = 0; y < 260; ++y)
+      for (int x = 0; x < 346; ++x) {
+        const double background = 2.0 * std::pow(1000.0, 0.5 + 0.5 * std::sin(0.03 * x) * std::cos(0.05 * y));
+        const double lit = std::abs(std::hypot(x - cx, y - 130.0) - 40.0) < 3.0 ? 5000.0 : background;
+        frames[static_cast<size_t>(f)][static_cast<size_t>(y) * 346 + static_cast<size_t>(x)] = static_cast<float>(lit * std::exp(0.05 * unit(noise)));
+      }
+  }
+  timeFrames(state, dvs, frames);
+}
+BENCHMARK(BM_DvsRenderedLike)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

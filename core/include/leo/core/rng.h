@@ -51,6 +51,13 @@ class RandomSequence {
     return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
   }
   double normal(double mean, double sigma) { return mean + sigma * normal(); }
+  // Two independent standard normals from one Box–Muller draw (half the cost of two normal()s).
+  void normalPair(double& a, double& b) {
+    const double u1 = uniformPositive(), u2 = uniform();
+    const double r = std::sqrt(-2.0 * std::log(u1));
+    a = r * std::cos(2.0 * M_PI * u2);
+    b = r * std::sin(2.0 * M_PI * u2);
+  }
   double exponential(double rate) { return -std::log(uniformPositive()) / rate; }
   // Poisson by inversion for small means, normal approximation with continuity correction above 50
   // (the error there is far below any photon- or event-count statistic we test).

@@ -1,11 +1,15 @@
 #pragma once
 // The DVS pixel array of a DAVIS 346: log photoreceptor with a linear–log transition, an optional
 // first-order low-pass whose cutoff scales with the pixel's linear illuminance (updated with the exact
-// exponential solution; optionally two stages in cascade), per-pixel ON/OFF thresholds, refractory period, leak, shot noise, hot and
-// dead pixels, latency and jitter. Input: sensor-plane illuminance frames with timestamps. Between
-// two frames the log intensity is interpolated linearly in time and cut into sub-steps of at most
-// max_step_fraction of a threshold; every crossing gets its own interpolated timestamp (no shared
-// per-frame "pillars", v2e's fault). Deterministic for a seed whatever the thread count.
+// exponential solution; optionally two stages in cascade), per-pixel ON/OFF thresholds, refractory
+// period, leak, shot noise, hot and dead pixels, latency and jitter. Input: sensor-plane illuminance
+// frames with timestamps. Between two frames the log intensity is interpolated linearly in time, and
+// every crossing gets its own timestamp (no shared per-frame "pillars", v2e's fault): for the
+// first-order photoreceptor the crossing of the exact exponential solution itself
+// (src/first_order_crossings.h), for the cascade the linear interpolation inside sub-steps of at most
+// max_step_fraction of a threshold. Pixels that provably cannot fire in a frame take one vectorised
+// exact low-pass step instead (src/dvs_quiet_pixels.h). Deterministic for a seed whatever the thread
+// count.
 #include <cstddef>
 #include <cstdint>
 #include <istream>
@@ -34,7 +38,7 @@ struct DvsOptions {
   double hot_pixel_fraction = 0.0, hot_pixel_rate_hz = 200.0;
   double dead_pixel_fraction = 0.0;
   double latency_s = 0.0, jitter_s = 0.0;
-  double max_step_fraction = 0.2;           // of the smaller threshold, per sub-step
+  double max_step_fraction = 0.2;           // of the smaller threshold, per sub-step (second order)
   std::uint64_t seed = 1;
   int threads = 0;                          // 0: all cores
   void check() const;
@@ -61,17 +65,14 @@ class DvsEmulator {
   void readState(std::istream& in, const std::string& what);
 
   const DvsOptions& options() const { return options_; }
-  double thresholdOn(int x, int y) const { return pixels_[index(x, y)].threshold_on; }
-  double thresholdOff(int x, int y) const { return pixels_[index(x, y)].threshold_off; }
-  double filteredLog(int x, int y) const { return pixels_[index(x, y)].y; }
+  double thresholdOn(int x, int y) const { return threshold_on_[index(x, y)]; }
+  double thresholdOff(int x, int y) const { return threshold_off_[index(x, y)]; }
+  double filteredLog(int x, int y) const { return y_[index(x, y)]; }
 
  private:
-  struct Pixel {
-    double x = 0.0;      // input log intensity at the last frame
-    double y = 0.0;      // photoreceptor output (low-passed log)
+  // What only the exact per-pixel path reads (the fast path's state is in the arrays below).
+  struct alignas(64) PixelState {  // one cache line: the exact path's first touch is a miss
     double y1 = 0.0;     // first stage of a second-order low-pass (= y for first order)
-    double ref = 0.0;    // memorised reference of the change detector
-    double threshold_on = 0.2, threshold_off = 0.2, leak_rate_hz = 0.0;
     std::int64_t ready_ns = 0;  // end of the refractory period
     bool reset_pending = false; // the reference is re-memorised when the pixel becomes ready
     bool hot = false, dead = false;
@@ -79,21 +80,23 @@ class DvsEmulator {
     // quiet pixel costs no random draw per frame and the noise does not depend on frame timing.
     std::int64_t next_shot_ns = 0, next_hot_ns = 0;
     std::uint64_t shot_draws = 0, hot_draws = 0;
-    // The leak drifts the reference continuously; `ref` holds its value at ref_t_ns and is brought
-    // forward when the pixel is next simulated.
-    std::int64_t ref_t_ns = 0;
   };
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width) + static_cast<std::size_t>(x); }
-  void simulatePixel(std::size_t i, double x1, double e0, double e1, std::int64_t t0_ns, std::int64_t t1_ns, std::vector<Event>& out);
+  void simulatePixel(std::size_t i, double x0, double x1, double e0, double e1, std::int64_t t0_ns, std::int64_t t1_ns, std::vector<Event>& out);
+  // The earliest frame end at which pixel i needs the exact path whatever its input: a scheduled
+  // noise event, the end of a refractory period, or always (dead, second-order low-pass).
+  double dueNs(std::size_t i) const;
 
   DvsOptions options_;
   double log_reference_ = 0.0, fast_tau_s_ = 0.0;  // log E_ref; τ at the maximum cutoff
-  std::vector<Pixel> pixels_;
-  // A settled pixel (photoreceptor at its input, not refractory) on an unchanged input does nothing
-  // until its next leak crossing or scheduled noise event: skip_until_ns_ holds that time (the
-  // smallest int64 when the pixel is not settled). Kept apart from Pixel so the per-frame scan over
-  // all pixels reads 8 bytes each, not the whole state.
-  std::vector<std::int64_t> skip_until_ns_;
+  double log_dark_ = 0.0;
+  // Per-pixel state as separate arrays, so the quiet-pixel fast path (dvs_quiet_pixels.h) runs
+  // through them in vectors. The leak drifts the reference continuously; ref_ holds its value at
+  // ref_time_ns_ and is brought forward when it is needed. The input log is not kept: it is the
+  // lin-log response to last_frame_.
+  std::vector<double> y_, ref_, ref_time_ns_, due_ns_;
+  std::vector<float> threshold_on_, threshold_off_, leak_per_ns_;
+  std::vector<PixelState> pixels_;
   std::vector<float> last_frame_;
   std::int64_t last_t_ns_ = 0;
   std::uint64_t interval_ = 0;

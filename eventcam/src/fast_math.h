@@ -1,0 +1,71 @@
+#pragma once
+// Branch-free exp and log in double precision, written so that a loop calling them vectorises (glibc's
+// scalar exp/log stop GCC from vectorising the DVS quiet-pixel loop, and its vector variants, libmvec,
+// are only declared to the compiler under -ffast-math, which would also loosen the rest of the
+// emulator). Both are within 2 ulp of the correctly rounded result on their domains (tested).
+#include <cstdint>
+#include <cstring>
+
+namespace leo::eventcam::fast_math {
+
+[[gnu::always_inline]] inline std::uint64_t bitsOf(double v) {
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+[[gnu::always_inline]] inline double fromBits(std::uint64_t b) {
+  double v;
+  std::memcpy(&v, &b, sizeof v);
+  return v;
+}
+
+// e^x for x in [-708, 709]: x = n ln2 + r with |r| <= ln2 / 2, 2^n built in the exponent bits, e^r by
+// its Taylor series to r^13 (remainder < 1e-17 relative) evaluated by Estrin's scheme.
+[[gnu::always_inline]] inline double exp(double x) {
+  constexpr double kShifter = 6755399441055744.0;  // 1.5 · 2^52: adding it rounds to an integer
+  constexpr double kLog2e = 1.4426950408889634;
+  constexpr double kLn2Hi = 6.93147180369123816490e-01, kLn2Lo = 1.90821492927058770002e-10;
+  const double t = x * kLog2e + kShifter;
+  const double n = t - kShifter;
+  const double r = (x - n * kLn2Hi) - n * kLn2Lo;
+  // Estrin's scheme: the same polynomial as Horner's but 5 multiply-adds deep instead of 14, so a
+  // vector loop is not stalled on one long chain.
+  const double r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+  const double p01 = 1.0 + r, p23 = 0.5 + r * (1.0 / 6.0), p45 = 1.0 / 24.0 + r * (1.0 / 120.0);
+  const double p67 = 1.0 / 720.0 + r * (1.0 / 5040.0), p89 = 1.0 / 40320.0 + r * (1.0 / 362880.0);
+  const double p1011 = 1.0 / 3628800.0 + r * (1.0 / 39916800.0), p1213 = 1.0 / 479001600.0 + r * (1.0 / 6227020800.0);
+  const double p0_3 = p01 + r2 * p23, p4_7 = p45 + r2 * p67, p8_11 = p89 + r2 * p1011;
+  const double p0_7 = p0_3 + r4 * p4_7, p8_13 = p8_11 + r4 * p1213;
+  const double p = p0_7 + r8 * p8_13;
+  // t's low mantissa bits hold n (two's complement); shifted into the exponent field with the bias.
+  const double scale = fromBits((bitsOf(t) + 1023u) << 52);
+  return p * scale;
+}
+
+// ln x for positive normal x: x = 2^k m with m in [√½, √2), ln m = 2 atanh(s) with s = (m-1)/(m+1),
+// |s| <= 0.1716, by its series to s^19 (remainder < 1e-16 relative).
+[[gnu::always_inline]] inline double log(double x) {
+  constexpr double kSqrt2 = 1.4142135623730951;
+  constexpr double kShifter = 4503599627370496.0;  // 2^52
+  constexpr double kLn2Hi = 6.93147180369123816490e-01, kLn2Lo = 1.90821492927058770002e-10;
+  const std::uint64_t b = bitsOf(x);
+  double m = fromBits((b & 0x000FFFFFFFFFFFFFu) | 0x3FF0000000000000u);  // in [1, 2)
+  // The biased exponent as a double without an int64 conversion (none in AVX2): 2^52 + e, minus 2^52.
+  double k = fromBits((b >> 52) | 0x4330000000000000u) - kShifter - 1023.0;
+  // m > √2 moves to m/2 and k + 1, by arithmetic on the comparison (a select here keeps GCC 12 from
+  // vectorising the loop).
+  const double high = static_cast<double>(m > kSqrt2);
+  m *= 1.0 - 0.5 * high;
+  k += high;
+  const double s = (m - 1.0) / (m + 1.0), z = s * s;
+  // 1/3 + z/5 + ... + z^8/19 by Estrin's scheme (4 multiply-adds deep instead of 9).
+  const double z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
+  const double q01 = 1.0 / 3.0 + z * (1.0 / 5.0), q23 = 1.0 / 7.0 + z * (1.0 / 9.0);
+  const double q45 = 1.0 / 11.0 + z * (1.0 / 13.0), q67 = 1.0 / 15.0 + z * (1.0 / 17.0);
+  const double q0_3 = q01 + z2 * q23, q4_7 = q45 + z2 * q67;
+  const double p = (q0_3 + z4 * q4_7) + z8 * (1.0 / 19.0);
+  const double ln_m = 2.0 * s + 2.0 * s * z * p;
+  return k * kLn2Hi + (ln_m + k * kLn2Lo);
+}
+
+}  // namespace leo::eventcam::fast_math

@@ -1,0 +1,119 @@
+#pragma once
+// Exact threshold crossings of a first-order photoreceptor over an interval with linear input.
+//
+// With x(u) = xa + s u and a constant time constant τ, τ y' = x - y has the solution
+//   y(u) = xa + s u - s τ + (ya - xa + s τ) e^(-u/τ),
+// and with the leak lowering the reference at r per second the change detector sees
+//   d(u) = y(u) - ref(u) = α + β u + γ e^(-u/τ),   β = s + r,
+// convex or concave in u (the sign of γ), so [u_lo, H] splits at d's one stationary point into at
+// most two monotone pieces and the first crossing of +θ_on or -θ_off is found by a safeguarded Newton
+// iteration on the first piece that reaches a threshold. No sub-steps, and every timestamp is the
+// crossing of the exponential itself (to 1e-12 s), not of a piecewise-linear approximation of it.
+// Without a low-pass (τ = 0) y follows x and d is linear.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace leo::eventcam {
+
+struct FirstOrderInterval {
+  double start_ns = 0.0;  // absolute, for the refractory period's end
+  double duration_s = 0.0;
+  double x_start = 0.0, x_end = 0.0;  // input log intensity at the ends (linear between)
+  double tau_s = 0.0;                 // 0: no low-pass
+  double drift_per_s = 0.0;           // leak: the reference falls at this rate (log units / s)
+};
+
+// The change detector's state, carried from interval to interval.
+struct DetectorState {
+  double y = 0.0;             // photoreceptor output
+  double ref = 0.0;           // reference, at the interval's start on entry and its end on return
+  bool reset_pending = false;  // refractory: the reference is re-memorised at ready_ns
+  // In whole nanoseconds, as stored between frames, so that where frames fall cannot move it.
+  std::int64_t ready_ns = 0;
+};
+
+namespace detail {
+
+struct Trajectory {
+  double xa, s, tau, gamma;  // y(u) = xa + s u - s τ + γ e^(-u/τ)
+  double y(double u) const { return tau > 0.0 ? xa + s * (u - tau) + gamma * std::exp(-u / tau) : xa + s * u; }
+  double slope(double u) const { return tau > 0.0 ? s - gamma / tau * std::exp(-u / tau) : s; }
+};
+
+// The root of f(u) = level on [a, b], where f is monotone and f(a), f(b) bracket the level: Newton
+// steps kept inside the shrinking bracket (bisection when one would leave it), until a step moves
+// the estimate by under 1e-13 s. f is smooth and convex or concave, so that takes a few steps.
+template <typename F, typename DF>
+double monotoneRoot(F f, DF df, double level, double a, double b) {
+  const bool rising = f(b) > f(a);
+  double u = 0.5 * (a + b);
+  for (int it = 0; it < 100; ++it) {
+    const double fu = f(u) - level;
+    if (fu == 0.0) return u;
+    if ((fu < 0.0) == rising) a = u; else b = u;
+    const double d = df(u);
+    double next = d != 0.0 ? u - fu / d : 0.5 * (a + b);
+    if (!(next > a && next < b)) next = 0.5 * (a + b);
+    if (std::abs(next - u) < 1e-13 || b - a < 1e-13) return next;
+    u = next;
+  }
+  return u;
+}
+
+}  // namespace detail
+
+// Advances the detector over one interval; on_event(u_s, polarity) is called for every crossing in
+// time order and returns the reference's jump (the polarity's threshold, plus any reset noise).
+template <typename OnEvent>
+void advanceFirstOrder(const FirstOrderInterval& in, double threshold_on, double threshold_off, double refractory_s,
+                       DetectorState& st, OnEvent&& on_event) {
+  const double H = in.duration_s, r = in.drift_per_s;
+  const double s = H > 0.0 ? (in.x_end - in.x_start) / H : 0.0;
+  const detail::Trajectory y{in.x_start, s, in.tau_s, in.tau_s > 0.0 ? st.y - in.x_start + s * in.tau_s : 0.0};
+  // The reference as (value at u_ref) falling at r.
+  double ref_at = st.ref, u_ref = 0.0, u_lo = 0.0;
+  auto d = [&](double u) { return y.y(u) - (ref_at - r * (u - u_ref)); };
+  auto dd = [&](double u) { return y.slope(u) + r; };
+  // d's stationary point, where y' = -r: e^(-u/τ) = (s + r) τ / γ.
+  double u_star = -1.0;
+  if (y.tau > 0.0 && y.gamma != 0.0) {
+    const double q = (s + r) * y.tau / y.gamma;
+    if (q > 0.0) u_star = -y.tau * std::log(q);
+  }
+  for (int guard = 0; guard < 1000000; ++guard) {
+    if (st.reset_pending) {
+      const double ready_s = (static_cast<double>(st.ready_ns) - in.start_ns) * 1e-9;
+      if (ready_s > H) break;  // refractory for the rest of the interval
+      u_lo = std::max(u_lo, ready_s);
+      ref_at = y.y(u_lo), u_ref = u_lo;  // re-memorised when ready: d = 0
+      st.reset_pending = false;
+    }
+    // The first piece (u_lo..u_star, u_star..H) on which d reaches a threshold.
+    double u_c = -1.0;
+    int polarity = 0;
+    double a = u_lo;
+    double da = d(a);
+    if (da >= threshold_on) u_c = a, polarity = 1;
+    else if (da <= -threshold_off) u_c = a, polarity = -1;
+    for (int piece = 0; piece < 2 && polarity == 0; ++piece) {
+      const double b = piece == 0 && u_star > a && u_star < H ? u_star : H;
+      const double db = d(b);
+      if (db >= threshold_on) {
+        u_c = detail::monotoneRoot(d, dd, threshold_on, a, b), polarity = 1;
+      } else if (db <= -threshold_off) {
+        u_c = detail::monotoneRoot(d, dd, -threshold_off, a, b), polarity = -1;
+      }
+      if (b >= H) break;
+      a = b;
+    }
+    if (polarity == 0) break;
+    const double ref_c = ref_at - r * (u_c - u_ref);
+    ref_at = ref_c + on_event(u_c, polarity), u_ref = u_c, u_lo = u_c;
+    if (refractory_s > 0.0) st.reset_pending = true, st.ready_ns = std::llround(in.start_ns + (u_c + refractory_s) * 1e9);
+  }
+  st.ref = ref_at - r * (H - u_ref);
+  st.y = y.y(H);
+}
+
+}  // namespace leo::eventcam

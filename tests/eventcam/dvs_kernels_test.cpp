@@ -1,0 +1,144 @@
+// The DVS emulator's internal kernels against their definitions: the vectorisable exp/log against
+// libm, the first-order crossing solver against the closed-form crossings of an exponential, and
+// the quiet-pixel fast path against the exact path it stands in for.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "dvs_quiet_pixels.h"
+#include "fast_math.h"
+#include "first_order_crossings.h"
+#include "leo/core/rng.h"
+#include "leo/eventcam/dvs.h"
+
+namespace leo::eventcam {
+namespace {
+
+double ulps(double got, double want) {
+  return std::abs(got - want) / (std::nextafter(std::abs(want), INFINITY) - std::abs(want));
+}
+
+TEST(FastMath, ExpAndLogAreWithinTwoUlpOfLibm) {
+  RandomSequence rng(3, RngStream::kTest);
+  double worst_exp = 0.0, worst_log = 0.0;
+  for (int k = 0; k < 200000; ++k) {
+    const double x = rng.uniform(-708.0, 709.0);
+    worst_exp = std::max(worst_exp, ulps(fast_math::exp(x), std::exp(x)));
+    const double y = std::exp(rng.uniform(-700.0, 700.0));
+    if (std::abs(y - 1.0) > 1e-3) worst_log = std::max(worst_log, ulps(fast_math::log(y), std::log(y)));
+  }
+  EXPECT_LE(worst_exp, 2.0);
+  EXPECT_LE(worst_log, 2.0);
+  // Near 1, log's relative error stays small too (the atanh series has no cancellation).
+  for (const double y : {1.0 + 1e-7, 1.0 - 1e-7, 0.7071067811865476, 1.4142135623730951})
+    EXPECT_NEAR(fast_math::log(y), std::log(y), 4e-16 * std::max(1.0, std::abs(std::log(y)))) << y;
+  EXPECT_EQ(fast_math::log(1.0), 0.0);
+  EXPECT_EQ(fast_math::exp(0.0), 1.0);
+}
+
+TEST(FirstOrderCrossings, ExponentialDecayCrossesEveryOffThresholdAtItsClosedFormTime) {
+  // A photoreceptor at y0 whose input drops to x at u = 0 relaxes as y = x + (y0 - x) e^(-u/τ); with
+  // no refractory period and no leak the n-th OFF event is where y has fallen by n θ.
+  const double x = 3.0, y0 = 8.5, tau = 0.026, theta = 0.2;
+  FirstOrderInterval in;
+  in.duration_s = 0.2;
+  in.x_start = in.x_end = x;
+  in.tau_s = tau;
+  DetectorState st{y0, y0, false, 0};
+  std::vector<double> times;
+  advanceFirstOrder(in, theta, theta, 0.0, st, [&](double u, int polarity) {
+    EXPECT_EQ(polarity, -1);
+    times.push_back(u);
+    return -theta;
+  });
+  const int expected = static_cast<int>(std::floor((y0 - x) * (1.0 - std::exp(-0.2 / tau)) / theta));
+  ASSERT_EQ(static_cast<int>(times.size()), expected);
+  for (size_t n = 0; n < times.size(); ++n)
+    EXPECT_NEAR(times[n], -tau * std::log(1.0 - (static_cast<double>(n) + 1.0) * theta / (y0 - x)), 1e-12) << n;
+  EXPECT_NEAR(st.y, x + (y0 - x) * std::exp(-0.2 / tau), 1e-12);
+}
+
+TEST(FirstOrderCrossings, SplittingTheIntervalDoesNotMoveAnyCrossing) {
+  // A ramp with a turning point inside (y starts above a rising input, falls, then follows it), with
+  // leak and a refractory period: one interval or 7 pieces must give the same events.
+  const double tau = 0.01, theta = 0.15, refractory = 2e-3, drift = 0.4;
+  auto run = [&](int pieces) {
+    DetectorState st{2.0, 1.9, false, 0};
+    std::vector<std::pair<double, int>> events;
+    for (int k = 0; k < pieces; ++k) {
+      FirstOrderInterval in;
+      in.start_ns = 1e9 * 0.1 * k / pieces;
+      in.duration_s = 0.1 / pieces;
+      in.x_start = 1.0 + 12.0 * 0.1 * k / pieces;
+      in.x_end = 1.0 + 12.0 * 0.1 * (k + 1) / pieces;
+      in.tau_s = tau;
+      in.drift_per_s = drift;
+      advanceFirstOrder(in, theta, theta, refractory, st, [&](double u, int polarity) {
+        events.push_back({in.start_ns * 1e-9 + u, polarity});
+        return polarity > 0 ? theta : -theta;
+      });
+    }
+    return events;
+  };
+  const auto one = run(1), seven = run(7);
+  ASSERT_GT(one.size(), 5u);
+  ASSERT_EQ(one.size(), seven.size());
+  bool saw_off = false, saw_on = false;
+  for (size_t n = 0; n < one.size(); ++n) {
+    EXPECT_NEAR(one[n].first, seven[n].first, 2e-9) << n;  // ready times are whole nanoseconds
+    EXPECT_EQ(one[n].second, seven[n].second) << n;
+    saw_off |= one[n].second < 0, saw_on |= one[n].second > 0;
+    if (n > 0) {
+      EXPECT_GE(one[n].first - one[n - 1].first, refractory - 1e-9) << n;
+    }
+  }
+  EXPECT_TRUE(saw_off && saw_on);
+}
+
+TEST(DvsFastPath, QuietPixelsMatchTheExactPathTheyStandIn) {
+  // The same noisy, mostly sub-threshold sequence through the emulator (fast path for quiet
+  // pixels) and through the exact solver run pixel by pixel: the same photoreceptor outputs.
+  DvsOptions o;
+  o.width = 64, o.height = 8;
+  o.shot_noise_rate_hz = 0.0, o.leak_rate_hz = 0.0, o.threshold_sigma = 0.0, o.refractory_s = 0.0;
+  o.threshold_on = o.threshold_off = 50.0;  // nothing fires: every step is a quiet one
+  DvsEmulator dvs(o);
+  RandomSequence rng(5, RngStream::kTest);
+  const size_t n = 64 * 8;
+  std::vector<float> frame(n);
+  std::vector<double> y(n), x(n);
+  const double log_dark = std::log(o.dark_illuminance_lux);
+  for (int f = 0; f < 40; ++f) {
+    for (size_t i = 0; i < n; ++i)
+      frame[i] = static_cast<float>((i % 3 == 0 ? 0.02 : 5.0 + 3000.0 * static_cast<double>(i) / n) * std::exp(0.05 * rng.normal()));
+    const std::int64_t t_ns = 1'000'000LL * f;
+    dvs.addFrame(frame, t_ns);
+    for (size_t i = 0; i < n; ++i) {
+      const double x1 = photoreceptorLogFast(frame[i], o.dark_illuminance_lux, log_dark);
+      if (f > 0) {
+        // As the emulator does it: pieces of at most a quarter log unit, τ from each one's middle.
+        const int pieces = static_cast<int>(std::max(1.0, std::ceil(std::abs(x1 - x[i]) / 0.25)));
+        DetectorState st{y[i], y[i], false, 0};
+        for (int k = 0; k < pieces; ++k) {
+          FirstOrderInterval in;
+          in.duration_s = 1e-3 / pieces;
+          in.x_start = x[i] + (x1 - x[i]) * k / pieces, in.x_end = x[i] + (x1 - x[i]) * (k + 1) / pieces;
+          const double x_mid = (in.x_start + in.x_end) / 2;
+          const double e_mid = x_mid >= log_dark ? std::exp(x_mid) : o.dark_illuminance_lux * (1.0 + x_mid - log_dark);
+          in.tau_s = 1.0 / (2.0 * M_PI * lowpassCutoffHz(e_mid, o));
+          advanceFirstOrder(in, 50.0, 50.0, 0.0, st, [](double, int) { return 0.0; });
+        }
+        y[i] = std::abs(st.y - x1) < 1e-6 ? x1 : st.y;
+      } else {
+        y[i] = x1;
+      }
+      x[i] = x1;
+    }
+  }
+  for (size_t i = 0; i < n; ++i) EXPECT_NEAR(dvs.filteredLog(static_cast<int>(i % 64), static_cast<int>(i / 64)), y[i], 1e-9) << i;
+  EXPECT_TRUE(dvs.takeEvents().empty());
+}
+
+}  // namespace
+}  // namespace leo::eventcam
