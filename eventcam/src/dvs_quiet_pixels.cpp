@@ -58,8 +58,9 @@ namespace {
   for (int k = 0; k < m; ++k) {
     const double e0 = last_lux[k], e1 = lux[k];
     const double x0 = x0s[k], x1 = x1s[k], y0 = ys[k];
-    const double ref0 = ref[k] - leak_per_ns[k] * (t0_ns - ref_time_ns[k]);
-    const double drift = leak_per_ns[k] * span_ns;
+    const double leak = leak_per_ns[k], on = threshold_on[k], off = threshold_off[k];
+    const double ref0 = ref[k] - leak * (t0_ns - ref_time_ns[k]);
+    const double drift = leak * span_ns;
     // y' = (x - y) / τ is monotone in time for linear x, so when it has one sign at both ends y is
     // monotone and its range is exactly [y0, y1] (1e-6 covers the snap to rest); otherwise y turns
     // once inside, within both bounds above.
@@ -70,7 +71,7 @@ namespace {
     const double hi = monotone ? std::max(y0, y1) + 1e-6 : std::min(std::max(std::max(x0, x1), y0), y0 + travel);
     // Bitwise & keeps the test free of branches. Both ends on the same branch of the lin-log curve.
     const bool quiet = (due_ns[k] > t1_ns) & (std::abs(x1 - x0) <= 0.25) & ((e0 < dark) == (e1 < dark)) &
-                       (hi - ref0 + drift < threshold_on[k]) & (lo - ref0 > -threshold_off[k]);
+                       (hi - ref0 + drift < on) & (lo - ref0 > -off);
     ys[k] = quiet ? y_new[k] : y0;
     needs_exact[k] = quiet ? 0 : 1;
     flagged += quiet ? 0 : 1;

@@ -35,31 +35,40 @@ struct DetectorState {
 
 namespace detail {
 
-struct Trajectory {
-  double xa, s, tau, gamma;  // y(u) = xa + s u - s τ + γ e^(-u/τ)
-  double y(double u) const { return tau > 0.0 ? xa + s * (u - tau) + gamma * std::exp(-u / tau) : xa + s * u; }
-  double slope(double u) const { return tau > 0.0 ? s - gamma / tau * std::exp(-u / tau) : s; }
-};
-
-// The root of f(u) = level on [a, b], where f is monotone and f(a), f(b) bracket the level: Newton
-// steps kept inside the shrinking bracket (bisection when one would leave it), until a step moves
-// the estimate by under 1e-13 s. f is smooth and convex or concave, so that takes a few steps.
-template <typename F, typename DF>
-double monotoneRoot(F f, DF df, double level, double a, double b) {
-  const bool rising = f(b) > f(a);
-  double u = 0.5 * (a + b);
-  for (int it = 0; it < 100; ++it) {
-    const double fu = f(u) - level;
-    if (fu == 0.0) return u;
-    if ((fu < 0.0) == rising) a = u; else b = u;
-    const double d = df(u);
-    double next = d != 0.0 ? u - fu / d : 0.5 * (a + b);
-    if (!(next > a && next < b)) next = 0.5 * (a + b);
-    if (std::abs(next - u) < 1e-13 || b - a < 1e-13) return next;
-    u = next;
+// d(u) = α + β u + γ e^(-u/τ) (γ = 0 without a low-pass), with its slope from the same exponential.
+struct DetectorCurve {
+  double alpha, beta, gamma, tau;
+  double value(double u) const { return tau > 0.0 ? alpha + beta * u + gamma * std::exp(-u / tau) : alpha + beta * u; }
+  void valueAndSlope(double u, double& v, double& dv) const {
+    const double e = tau > 0.0 ? std::exp(-u / tau) : 0.0;
+    v = alpha + beta * u + gamma * e;
+    dv = tau > 0.0 ? beta - gamma / tau * e : beta;
   }
-  return u;
-}
+  // Where d = level on [a, b], d monotone there and d(a), d(b) on either side of the level: Newton
+  // from the root of the exponential term alone (exact for a static input without leak), kept inside
+  // the shrinking bracket (bisection when a step would leave it), until a step is under 1e-13 s.
+  double root(double level, double a, double b, bool rising) const {
+    double u = 0.5 * (a + b);
+    if (tau > 0.0 && gamma != 0.0) {
+      const double q = (level - alpha - beta * u) / gamma;
+      if (q > 0.0) u = std::clamp(-tau * std::log(q), a, b);
+    } else if (beta != 0.0) {
+      return std::clamp((level - alpha) / beta, a, b);  // linear: exact
+    }
+    for (int it = 0; it < 100; ++it) {
+      double f, df;
+      valueAndSlope(u, f, df);
+      f -= level;
+      if (f == 0.0) return u;
+      if ((f < 0.0) == rising) a = u; else b = u;
+      double next = df != 0.0 ? u - f / df : 0.5 * (a + b);
+      if (!(next >= a && next <= b)) next = 0.5 * (a + b);
+      if (std::abs(next - u) < 1e-13 || b - a < 1e-13) return next;
+      u = next;
+    }
+    return u;
+  }
+};
 
 }  // namespace detail
 
@@ -68,41 +77,42 @@ double monotoneRoot(F f, DF df, double level, double a, double b) {
 template <typename OnEvent>
 void advanceFirstOrder(const FirstOrderInterval& in, double threshold_on, double threshold_off, double refractory_s,
                        DetectorState& st, OnEvent&& on_event) {
-  const double H = in.duration_s, r = in.drift_per_s;
-  const double s = H > 0.0 ? (in.x_end - in.x_start) / H : 0.0;
-  const detail::Trajectory y{in.x_start, s, in.tau_s, in.tau_s > 0.0 ? st.y - in.x_start + s * in.tau_s : 0.0};
-  // The reference as (value at u_ref) falling at r.
+  const double H = in.duration_s, r = in.drift_per_s, tau = in.tau_s, xa = in.x_start;
+  const double s = H > 0.0 ? (in.x_end - xa) / H : 0.0;
+  // y(u) = xa + s (u - τ) + γ e^(-u/τ); the reference falls at r from its value ref_at at u_ref.
+  const double gamma = tau > 0.0 ? st.y - xa + s * tau : 0.0;
+  auto y = [&](double u) { return tau > 0.0 ? xa + s * (u - tau) + gamma * std::exp(-u / tau) : xa + s * u; };
   double ref_at = st.ref, u_ref = 0.0, u_lo = 0.0;
-  auto d = [&](double u) { return y.y(u) - (ref_at - r * (u - u_ref)); };
-  auto dd = [&](double u) { return y.slope(u) + r; };
-  // d's stationary point, where y' = -r: e^(-u/τ) = (s + r) τ / γ.
+  auto curve = [&] { return detail::DetectorCurve{xa - (tau > 0.0 ? s * tau : 0.0) - ref_at - r * u_ref, s + r, gamma, tau}; };
+  // d's stationary point, where y' = -r: e^(-u/τ) = (s + r) τ / γ (the same for every reference).
   double u_star = -1.0;
-  if (y.tau > 0.0 && y.gamma != 0.0) {
-    const double q = (s + r) * y.tau / y.gamma;
-    if (q > 0.0) u_star = -y.tau * std::log(q);
+  if (tau > 0.0 && gamma != 0.0) {
+    const double q = (s + r) * tau / gamma;
+    if (q > 0.0) u_star = -tau * std::log(q);
   }
   for (int guard = 0; guard < 1000000; ++guard) {
     if (st.reset_pending) {
       const double ready_s = (static_cast<double>(st.ready_ns) - in.start_ns) * 1e-9;
       if (ready_s > H) break;  // refractory for the rest of the interval
       u_lo = std::max(u_lo, ready_s);
-      ref_at = y.y(u_lo), u_ref = u_lo;  // re-memorised when ready: d = 0
+      ref_at = y(u_lo), u_ref = u_lo;  // re-memorised when ready: d = 0
       st.reset_pending = false;
     }
+    const detail::DetectorCurve d = curve();
     // The first piece (u_lo..u_star, u_star..H) on which d reaches a threshold.
     double u_c = -1.0;
     int polarity = 0;
     double a = u_lo;
-    double da = d(a);
+    const double da = d.value(a);
     if (da >= threshold_on) u_c = a, polarity = 1;
     else if (da <= -threshold_off) u_c = a, polarity = -1;
     for (int piece = 0; piece < 2 && polarity == 0; ++piece) {
       const double b = piece == 0 && u_star > a && u_star < H ? u_star : H;
-      const double db = d(b);
+      const double db = d.value(b);
       if (db >= threshold_on) {
-        u_c = detail::monotoneRoot(d, dd, threshold_on, a, b), polarity = 1;
+        u_c = d.root(threshold_on, a, b, true), polarity = 1;
       } else if (db <= -threshold_off) {
-        u_c = detail::monotoneRoot(d, dd, -threshold_off, a, b), polarity = -1;
+        u_c = d.root(-threshold_off, a, b, false), polarity = -1;
       }
       if (b >= H) break;
       a = b;
@@ -113,7 +123,7 @@ void advanceFirstOrder(const FirstOrderInterval& in, double threshold_on, double
     if (refractory_s > 0.0) st.reset_pending = true, st.ready_ns = std::llround(in.start_ns + (u_c + refractory_s) * 1e9);
   }
   st.ref = ref_at - r * (H - u_ref);
-  st.y = y.y(H);
+  st.y = y(H);
 }
 
 }  // namespace leo::eventcam
