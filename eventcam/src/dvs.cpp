@@ -367,8 +367,9 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
     }
   };
   if (options_.threads > 0) {
-    tbb::task_arena arena(options_.threads);
-    arena.execute([&] { tbb::parallel_for(tbb::blocked_range<int>(0, rows, 4), work); });
+    // One arena for the emulator's life: making one per frame costs more than a quiet frame.
+    if (!arena_) arena_ = std::make_unique<tbb::task_arena>(options_.threads);
+    arena_->execute([&] { tbb::parallel_for(tbb::blocked_range<int>(0, rows, 4), work); });
   } else {
     tbb::parallel_for(tbb::blocked_range<int>(0, rows, 4), work);
   }

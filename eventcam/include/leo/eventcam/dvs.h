@@ -13,9 +13,12 @@
 #include <cstddef>
 #include <cstdint>
 #include <istream>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
+
+#include <tbb/task_arena.h>
 
 #include "leo/eventcam/event.h"
 
@@ -103,6 +106,7 @@ class DvsEmulator {
   bool initialised_ = false;
   EventStream pending_;
   std::vector<std::vector<Event>> row_events_;  // per row, reused between frames
+  std::shared_ptr<tbb::task_arena> arena_;       // when options_.threads > 0; made on first use (copies share it)
 };
 
 }  // namespace leo::eventcam
