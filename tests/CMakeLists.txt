@@ -43,6 +43,7 @@ target_include_directories(leo_eventcam_tests PRIVATE ${PROJECT_SOURCE_DIR}/even
 leo_add_test_suite(leo_detect_tests
   detect/conic_test.cpp
   detect/ellipse_ransac_test.cpp
+  detect/ellipse_refine_test.cpp
   detect/pipeline_test.cpp
   detect/ring_filter_test.cpp
   detect/ring_pose_test.cpp

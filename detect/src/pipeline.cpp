@@ -19,6 +19,7 @@ void DetectionOptions::check() const {
   window.check();
   skeleton.check();
   ransac.check();
+  refine.check();
   if (!(ring_radius_m > 0.0)) throw OptionError("ring_radius_m", "a number > 0", fmt::format("{}", ring_radius_m));
   if (!(roi_scale >= 1.0)) throw OptionError("roi_scale", "a number >= 1", fmt::format("{}", roi_scale));
   if (roi_margin_px < 0) throw OptionError("roi_margin_px", "an integer >= 0", std::to_string(roi_margin_px));
@@ -78,9 +79,24 @@ bool DetectionPipeline::detectIn(const std::vector<float>& histogram, float peak
   if (!e) return false;
   if (trace)
     for (int i : e->inlier_indices) trace->inliers.push_back(points[static_cast<size_t>(i)]);
+  Ellipse ellipse = e->ellipse;
+  Conic conic = e->conic;
+  if (options_.refine.enabled) {
+    t = Clock::now();
+    ProbabilityImage image;
+    image.values = &probability;
+    image.width = r.width, image.height = r.height;
+    const Eigen::Vector2d offset(r.x0, r.y0);
+    image.to_image = [&](const Eigen::Vector2d& p) -> Eigen::Vector2d { return (camera_.hasDistortion() ? camera_.distortPixel(p) : p) - offset; };
+    EllipseRefineOptions refine = options_.refine;
+    refine.min_semi_minor_px = ransac.min_semi_minor_px, refine.max_semi_major_px = ransac.max_semi_major_px;
+    const RefinedEllipse refined = refineEllipseOnProbability(image, ellipse, refine);
+    if (refined.support > refined.start_support) ellipse = refined.ellipse, conic = conicFromEllipse(ellipse);
+    d.timing.refine_ms += msSince(t);
+  }
   t = Clock::now();
   try {
-    auto poses = circlePosesFromConic(e->conic, camera_.K(), options_.ring_radius_m);
+    auto poses = circlePosesFromConic(conic, camera_.K(), options_.ring_radius_m);
     // Two circle sections fit the cone: keep the one that continues the previous normal, or
     // the more frontal one on the first window.
     const Eigen::Vector3d* previous_normal = previous && previous->found ? &previous->pose.normal_cam : nullptr;
@@ -88,7 +104,8 @@ bool DetectionPipeline::detectIn(const std::vector<float>& histogram, float peak
     if (score(poses[1]) > score(poses[0])) std::swap(poses[0], poses[1]);
     d.pose = poses[0];
     d.alternative = poses[1];
-    d.ellipse = e->ellipse;
+    d.ellipse = ellipse;
+    d.ransac_ellipse = e->ellipse;
     d.inliers = e->inliers;
     d.timing.pose_ms += msSince(t);
     return true;

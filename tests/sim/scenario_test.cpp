@@ -145,5 +145,21 @@ TEST(Scenario, DetectionWindowPresetsSetCountOrTimeWindows) {
   }
 }
 
+TEST(Scenario, EllipseRefinementIsConfigurableAndBadValuesAreNamed) {
+  leo::testing::TempDir dir;
+  const auto off = dir.write("off.yaml", "detect: {refine: {enabled: false, perimeter_samples: 48}}\n");
+  const Scenario s = loadScenario(off);
+  EXPECT_FALSE(s.detection.refine.enabled);
+  EXPECT_EQ(s.detection.refine.perimeter_samples, 48);
+  EXPECT_TRUE(loadScenario(dir.write("default.yaml", "name: x\n")).detection.refine.enabled);
+  const auto bad = dir.write("bad.yaml", "detect:\n  refine:\n    perimeter_samples: 3\n");
+  try {
+    loadScenario(bad);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), bad.string() + ":3:24: key 'detect.refine.perimeter_samples': expected an integer >= 8, got 3");
+  }
+}
+
 }  // namespace
 }  // namespace leo::sim

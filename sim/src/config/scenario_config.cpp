@@ -460,6 +460,14 @@ Scenario loadScenario(const std::filesystem::path& file) {
     d.ransac.max_semi_major_px = ransac.number("max_semi_major_px", d.ransac.max_semi_major_px);
     d.ransac.coverage_sectors = ransac.integer("coverage_sectors", d.ransac.coverage_sectors);
     d.ransac.seed = s.seed;
+    ConfigReader refine = det.section("refine");
+    d.refine.enabled = refine.boolean("enabled", d.refine.enabled);
+    d.refine.perimeter_samples = refine.integer("perimeter_samples", d.refine.perimeter_samples);
+    d.refine.blur_sigma_px = refine.number("blur_sigma_px", d.refine.blur_sigma_px);
+    d.refine.max_axis_change = refine.number("max_axis_change", d.refine.max_axis_change);
+    d.refine.max_centre_shift_px = refine.number("max_centre_shift_px", d.refine.max_centre_shift_px);
+    d.refine.initial_step_px = refine.number("initial_step_px", d.refine.initial_step_px);
+    refine.check(d.refine);
     try {
       d.window.check();
       d.skeleton.check();

@@ -1,9 +1,11 @@
 #pragma once
 // The docking-port detector (seed paper, Algorithm 1): event window → histogram → CNN ring filter →
-// binarise (γ_F) → skeleton (abort under γ_S) → RANSAC ellipse → ring pose. Each stage is timed.
+// binarise (γ_F) → skeleton (abort under γ_S) → RANSAC ellipse → refinement on the filter's output
+// (ellipse_refine.h) → ring pose. Each stage is timed.
 #include <array>
 
 #include "leo/detect/ellipse_ransac.h"
+#include "leo/detect/ellipse_refine.h"
 #include "leo/detect/event_window.h"
 #include "leo/detect/ring_filter.h"
 #include "leo/detect/ring_pose.h"
@@ -16,6 +18,7 @@ struct DetectionOptions {
   EventWindowOptions window;
   SkeletonOptions skeleton;
   RansacEllipseOptions ransac;
+  EllipseRefineOptions refine;
   double ring_radius_m = 0.10;  // from the bench's DockingPortGeometry
   // Tracking: after a detection, the next window's filter and RANSAC look only at a square around
   // the last ellipse (roi_scale × its semi-major axis + roi_margin_px on each side), falling back to
@@ -28,13 +31,14 @@ struct DetectionOptions {
 };
 
 struct StageTimings {
-  double histogram_ms = 0, filter_ms = 0, skeleton_ms = 0, ransac_ms = 0, pose_ms = 0, total_ms = 0;
+  double histogram_ms = 0, filter_ms = 0, skeleton_ms = 0, ransac_ms = 0, refine_ms = 0, pose_ms = 0, total_ms = 0;
 };
 
 struct WindowDetection {
   EventWindow window;
   bool found = false;
-  Ellipse ellipse;                // undistorted pixel coordinates
+  Ellipse ellipse;                // undistorted pixel coordinates (refined when refine.enabled)
+  Ellipse ransac_ellipse;         // RANSAC's, before refinement
   int inliers = 0, skeleton_pixels = 0;
   CirclePose pose, alternative;   // the two circle poses; `pose` keeps the normal closest to the last one
   bool used_roi = false;          // found inside the tracking square (false: the whole frame was searched)

@@ -1,0 +1,117 @@
+#include "leo/detect/ellipse_refine.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/core.hpp>
+#include <opencv2/core/optim.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "leo/core/error.h"
+
+namespace leo::detect {
+
+void EllipseRefineOptions::check() const {
+  if (perimeter_samples < 8) throw OptionError("perimeter_samples", "an integer >= 8", std::to_string(perimeter_samples));
+  if (!(blur_sigma_px >= 0.0)) throw OptionError("blur_sigma_px", "a number >= 0", fmt::format("{}", blur_sigma_px));
+  if (!(max_axis_change > 0.0 && max_axis_change < 1.0))
+    throw OptionError("max_axis_change", "a number in (0, 1)", fmt::format("{}", max_axis_change));
+  if (!(initial_step_px > 0.0)) throw OptionError("initial_step_px", "a number > 0", fmt::format("{}", initial_step_px));
+  if (!(max_centre_shift_px > 0.0)) throw OptionError("max_centre_shift_px", "a number > 0", fmt::format("{}", max_centre_shift_px));
+}
+
+namespace {
+
+// x = (cx, cy, a, b, angle): -support, and +1 (worse than any support) outside the allowed box.
+class NegativeSupport : public cv::MinProblemSolver::Function {
+ public:
+  NegativeSupport(const cv::Mat& blurred, const ProbabilityImage& image, const Ellipse& start, const EllipseRefineOptions& o)
+      : blurred_(blurred), image_(image), start_(start), o_(o) {}
+  int getDims() const override { return 5; }
+  double calc(const double* x) const override {
+    const Ellipse e = ellipseOf(x);
+    const double a0 = start_.semi_major_px, b0 = start_.semi_minor_px;
+    if ((e.centre_px - start_.centre_px).norm() > o_.max_centre_shift_px) return 1.0;
+    if (std::abs(x[2] - a0) > o_.max_axis_change * a0 || std::abs(x[3] - b0) > o_.max_axis_change * b0) return 1.0;
+    if (std::min(x[2], x[3]) < o_.min_semi_minor_px || std::max(x[2], x[3]) > o_.max_semi_major_px) return 1.0;
+    return -support(e);
+  }
+  double support(const Ellipse& e) const {
+    double sum = 0.0;
+    for (int i = 0; i < o_.perimeter_samples; ++i) {
+      const Eigen::Vector2d p = e.pointAt(2.0 * M_PI * i / o_.perimeter_samples);
+      sum += lookup(image_.to_image ? image_.to_image(p) : p);
+    }
+    return sum / o_.perimeter_samples;
+  }
+  static Ellipse ellipseOf(const double* x) {
+    Ellipse e;
+    e.centre_px = {x[0], x[1]};
+    e.semi_major_px = x[2], e.semi_minor_px = x[3], e.angle_rad = x[4];
+    return e;
+  }
+
+ private:
+  double lookup(const Eigen::Vector2d& q) const {  // bilinear, 0 outside
+    const double fx = std::floor(q.x()), fy = std::floor(q.y());
+    const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
+    if (x0 < 0 || y0 < 0 || x0 + 1 >= blurred_.cols || y0 + 1 >= blurred_.rows) return 0.0;
+    const double tx = q.x() - fx, ty = q.y() - fy;
+    const float* r0 = blurred_.ptr<float>(y0);
+    const float* r1 = blurred_.ptr<float>(y0 + 1);
+    const double p00 = r0[x0], p01 = r0[x0 + 1], p10 = r1[x0], p11 = r1[x0 + 1];
+    return (1 - ty) * ((1 - tx) * p00 + tx * p01) + ty * ((1 - tx) * p10 + tx * p11);
+  }
+  const cv::Mat& blurred_;
+  const ProbabilityImage& image_;
+  Ellipse start_;
+  EllipseRefineOptions o_;
+};
+
+// The ellipse with a >= b and the angle in [0, π).
+Ellipse normalised(Ellipse e) {
+  if (e.semi_minor_px > e.semi_major_px) std::swap(e.semi_major_px, e.semi_minor_px), e.angle_rad += M_PI / 2;
+  e.angle_rad = std::fmod(std::fmod(e.angle_rad, M_PI) + M_PI, M_PI);
+  return e;
+}
+
+}  // namespace
+
+RefinedEllipse refineEllipseOnProbability(const ProbabilityImage& image, const Ellipse& start, const EllipseRefineOptions& o) {
+  o.check();
+  cv::Mat p(image.height, image.width, CV_32F, const_cast<float*>(image.values->data()));
+  cv::Mat blurred;
+  if (o.blur_sigma_px > 0.0)
+    cv::GaussianBlur(p, blurred, cv::Size(0, 0), o.blur_sigma_px);
+  else
+    blurred = p;
+  cv::Ptr<NegativeSupport> f = cv::makePtr<NegativeSupport>(blurred, image, start, o);
+  RefinedEllipse out;
+  out.ellipse = start;
+  out.start_support = out.support = f->support(start);
+  // Two starts: RANSAC's ellipse, and the circle of its mean radius at its centre. A skeleton that
+  // followed one arc of the ring and then a clutter edge gives a squashed ellipse whose own basin
+  // can hold the simplex; the circle lies in the ring's basin when the ring is near frontal. (A
+  // coarse search over centres and scales as further starts did worse on the shipped runs: it is
+  // drawn to clutter the filter rates as highly as the ring.)
+  Ellipse circle = start;
+  circle.semi_major_px = circle.semi_minor_px = 0.5 * (start.semi_major_px + start.semi_minor_px);
+  const std::vector<Ellipse> starts{start, circle};
+  for (const Ellipse& from : starts) {
+    cv::Ptr<cv::DownhillSolver> solver = cv::DownhillSolver::create();
+    solver->setFunction(f);
+    const cv::Mat step = (cv::Mat_<double>(1, 5) << o.initial_step_px, o.initial_step_px, o.initial_step_px, o.initial_step_px, 0.2);
+    solver->setInitStep(step);
+    solver->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 600, 1e-6));
+    cv::Mat x = (cv::Mat_<double>(1, 5) << from.centre_px.x(), from.centre_px.y(), from.semi_major_px, from.semi_minor_px, from.angle_rad);
+    const double found = -solver->minimize(x);
+    if (found > out.support) {
+      out.ellipse = normalised(NegativeSupport::ellipseOf(x.ptr<double>()));
+      out.support = found;
+    }
+  }
+  return out;
+}
+
+}  // namespace leo::detect
