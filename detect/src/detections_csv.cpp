@@ -16,12 +16,15 @@ const char* const kHeader =
     "window,t_start_s,t_end_s,found,ellipse_cx_px,ellipse_cy_px,ellipse_a_px,ellipse_b_px,ellipse_angle_deg,inliers,skeleton_px,"
     "centre_u_px,centre_v_px,tx_m,ty_m,tz_m,nx,ny,nz,alt_tx_m,alt_ty_m,alt_tz_m,alt_nx,alt_ny,alt_nz,"
     "histogram_ms,filter_ms,skeleton_ms,ransac_ms,pose_ms,total_ms";
-constexpr size_t kColumns = 31;
+constexpr size_t kLegacyColumns = 31;
+// Added in session 4 after the legacy columns, so older files still read.
+const char* const kRefineColumns = ",refine_ms,support";
+constexpr size_t kColumns = 33;
 }  // namespace
 
 void writeDetectionsCsv(const std::filesystem::path& path, const std::vector<WindowDetection>& detections) {
   std::ostringstream out;
-  out << kHeader << '\n';
+  out << kHeader << kRefineColumns << '\n';
   for (size_t i = 0; i < detections.size(); ++i) {
     const WindowDetection& d = detections[i];
     const auto& e = d.ellipse;
@@ -29,12 +32,12 @@ void writeDetectionsCsv(const std::filesystem::path& path, const std::vector<Win
     const auto& q = d.alternative;
     const auto& t = d.timing;
     out << fmt::format("{},{:.9f},{:.9f},{:d},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
-                       "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n",
+                       "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.17g}\n",
                        i, static_cast<double>(d.window.t_start_ns) * 1e-9, static_cast<double>(d.window.t_end_ns) * 1e-9, d.found, e.centre_px.x(),
                        e.centre_px.y(), e.semi_major_px, e.semi_minor_px, e.angle_rad * 180.0 / M_PI, d.inliers, d.skeleton_pixels, p.centre_px.x(),
                        p.centre_px.y(), p.centre_cam.x(), p.centre_cam.y(), p.centre_cam.z(), p.normal_cam.x(), p.normal_cam.y(), p.normal_cam.z(),
                        q.centre_cam.x(), q.centre_cam.y(), q.centre_cam.z(), q.normal_cam.x(), q.normal_cam.y(), q.normal_cam.z(), t.histogram_ms,
-                       t.filter_ms, t.skeleton_ms, t.ransac_ms, t.pose_ms, t.total_ms);
+                       t.filter_ms, t.skeleton_ms, t.ransac_ms, t.pose_ms, t.total_ms, t.refine_ms, d.support);
   }
   writeFileAtomically(path, out.str());
 }
@@ -43,13 +46,15 @@ std::vector<WindowDetection> readDetectionsCsv(const std::filesystem::path& path
   std::ifstream in(path);
   if (!in) throw InputError(path.string() + ": cannot open detections file");
   std::string line;
-  if (!std::getline(in, line) || line != kHeader) throw InputError(path.string() + ":1: expected the detections.csv header");
+  if (!std::getline(in, line) || (line != kHeader && line != std::string(kHeader) + kRefineColumns))
+    throw InputError(path.string() + ":1: expected the detections.csv header");
+  const size_t columns = line == kHeader ? kLegacyColumns : kColumns;
   std::vector<WindowDetection> out;
   int line_no = 1;
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty()) continue;
-    const std::vector<double> v = parseNumericCsvRow(path.string(), line_no, line, kColumns);
+    const std::vector<double> v = parseNumericCsvRow(path.string(), line_no, line, columns);
     WindowDetection d;
     d.window.t_start_ns = std::llround(v[1] * 1e9);
     d.window.t_end_ns = std::llround(v[2] * 1e9);
@@ -62,7 +67,9 @@ std::vector<WindowDetection> readDetectionsCsv(const std::filesystem::path& path
     d.pose.normal_cam = {v[16], v[17], v[18]};
     d.alternative.centre_cam = {v[19], v[20], v[21]};
     d.alternative.normal_cam = {v[22], v[23], v[24]};
-    d.timing = {v[25], v[26], v[27], v[28], v[29], v[30]};
+    d.timing.histogram_ms = v[25], d.timing.filter_ms = v[26], d.timing.skeleton_ms = v[27];
+    d.timing.ransac_ms = v[28], d.timing.pose_ms = v[29], d.timing.total_ms = v[30];
+    if (columns == kColumns) d.timing.refine_ms = v[31], d.support = v[32];
     out.push_back(d);
   }
   return out;

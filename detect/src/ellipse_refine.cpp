@@ -17,6 +17,7 @@ void EllipseRefineOptions::check() const {
   if (!(blur_sigma_px >= 0.0)) throw OptionError("blur_sigma_px", "a number >= 0", fmt::format("{}", blur_sigma_px));
   if (!(max_axis_change > 0.0 && max_axis_change < 1.0))
     throw OptionError("max_axis_change", "a number in (0, 1)", fmt::format("{}", max_axis_change));
+  if (!(min_support >= 0.0 && min_support < 1.0)) throw OptionError("min_support", "a number in [0, 1)", fmt::format("{}", min_support));
   if (!(initial_step_px > 0.0)) throw OptionError("initial_step_px", "a number > 0", fmt::format("{}", initial_step_px));
   if (!(max_centre_shift_px > 0.0)) throw OptionError("max_centre_shift_px", "a number > 0", fmt::format("{}", max_centre_shift_px));
 }

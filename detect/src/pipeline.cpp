@@ -92,7 +92,9 @@ bool DetectionPipeline::detectIn(const std::vector<float>& histogram, float peak
     refine.min_semi_minor_px = ransac.min_semi_minor_px, refine.max_semi_major_px = ransac.max_semi_major_px;
     const RefinedEllipse refined = refineEllipseOnProbability(image, ellipse, refine);
     if (refined.support > refined.start_support) ellipse = refined.ellipse, conic = conicFromEllipse(ellipse);
+    d.support = refined.support;
     d.timing.refine_ms += msSince(t);
+    if (refined.support < options_.refine.min_support) return false;
   }
   t = Clock::now();
   try {

@@ -23,7 +23,9 @@ void timeFrames(benchmark::State& state, leo::eventcam::DvsEmulator& dvs, const 
   state.counters["events_per_s"] = benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
 }
 
-void BM_DvsFrames(benchmark::State& state) {
+// Every noise source on, at rates that make each one show: hot pixels, shot noise, leak, reset
+// noise and timing jitter.
+leo::eventcam::DvsOptions allNoiseOn(const benchmark::State& state) {
   leo::eventcam::DvsOptions o;
   o.threads = static_cast<int>(state.range(0));
   o.hot_pixel_fraction = 0.001;
@@ -31,7 +33,11 @@ void BM_DvsFrames(benchmark::State& state) {
   o.leak_rate_hz = 0.1;
   o.reset_noise_sigma = 0.01;
   o.jitter_s = 1e-5;
-  leo::eventcam::DvsEmulator dvs(o);
+  return o;
+}
+
+void BM_DvsFrames(benchmark::State& state) {
+  leo::eventcam::DvsEmulator dvs(allNoiseOn(state));
   const size_t n = 346 * 260;
   // A moving sinusoidal pattern: every pixel changes, about a threshold per frame at the peaks.
   // Frames are made before timing so only the emulator is measured.
@@ -45,12 +51,7 @@ BENCHMARK(BM_DvsFrames)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealT
 // A bench-like input: a bright ring sweeping across a dark frame, so a few per cent of the pixels
 // change in any frame (what rendered docking sequences look like).
 void BM_DvsMovingRing(benchmark::State& state) {
-  leo::eventcam::DvsOptions o;
-  o.threads = static_cast<int>(state.range(0));
-  o.shot_noise_rate_hz = 1.0;
-  o.leak_rate_hz = 0.1;
-  o.hot_pixel_fraction = 0.001;
-  leo::eventcam::DvsEmulator dvs(o);
+  leo::eventcam::DvsEmulator dvs(allNoiseOn(state));
   // 64 frames of a ring moving right by 0.5 px per frame (then back), made before timing.
   std::vector<std::vector<float>> frames(128, std::vector<float>(346 * 260));
   for (int f = 0; f < 128; ++f) {
@@ -68,14 +69,7 @@ BENCHMARK(BM_DvsMovingRing)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseR
 // log-normal, fresh per frame, over a smooth background from 2 to 2000 lux) while a bright ring
 // moves, so the fast path sees all pixels and the exact path the ring's edges and the noisiest ones.
 void BM_DvsRenderedLike(benchmark::State& state) {
-  leo::eventcam::DvsOptions o;
-  o.threads = static_cast<int>(state.range(0));
-  o.shot_noise_rate_hz = 1.0;
-  o.leak_rate_hz = 0.1;
-  o.hot_pixel_fraction = 0.001;
-  o.reset_noise_sigma = 0.01;
-  o.jitter_s = 1e-5;
-  leo::eventcam::DvsEmulator dvs(o);
+  leo::eventcam::DvsEmulator dvs(allNoiseOn(state));
   std::vector<std::vector<float>> frames(128, std::vector<float>(346 * 260));
   std::mt19937_64 noise(7);
   std::normal_distribution<double> unit;

@@ -104,7 +104,8 @@ TEST(DetectionsCsv, RoundTripsAndRejectsMalformedRows) {
   d.pose.centre_cam = {0.01, -0.02, 0.6};
   d.pose.normal_cam = {0, 0, -1};
   d.pose.centre_px = {176.5, 121.0};
-  d.timing.total_ms = 4.5;
+  d.timing.total_ms = 4.5, d.timing.pose_ms = 0.25, d.timing.refine_ms = 1.5;
+  d.support = 0.6180339887498949;
   writeDetectionsCsv(dir.path() / "d.csv", {d, WindowDetection{}});
   const auto back = readDetectionsCsv(dir.path() / "d.csv");
   ASSERT_EQ(back.size(), 2u);
@@ -112,8 +113,24 @@ TEST(DetectionsCsv, RoundTripsAndRejectsMalformedRows) {
   EXPECT_EQ(back[0].pose.centre_cam, d.pose.centre_cam);
   EXPECT_EQ(back[0].window.t_end_ns, d.window.t_end_ns);
   EXPECT_NEAR(back[0].ellipse.angle_rad, 0.5, 1e-15);
+  EXPECT_EQ(back[0].support, d.support);
+  EXPECT_DOUBLE_EQ(back[0].timing.pose_ms, 0.25);
+  EXPECT_DOUBLE_EQ(back[0].timing.refine_ms, 1.5);
+  EXPECT_DOUBLE_EQ(back[0].timing.total_ms, 4.5);
   EXPECT_FALSE(back[1].found);
+  EXPECT_TRUE(std::isnan(back[1].support));
   const std::string text = leo::testing::readFile(dir.path() / "d.csv");
+  // A file from before the refinement columns still reads.
+  const std::string header = text.substr(0, text.find('\n'));
+  const std::string legacy_header = header.substr(0, header.rfind(",refine_ms"));
+  const std::string row = text.substr(text.find('\n') + 1, text.find('\n', text.find('\n') + 1) - text.find('\n') - 1);
+  const std::string legacy_row = row.substr(0, row.rfind(',', row.rfind(',') - 1));
+  dir.write("old.csv", legacy_header + "\n" + legacy_row + "\n");
+  const auto old = readDetectionsCsv(dir.path() / "old.csv");
+  ASSERT_EQ(old.size(), 1u);
+  EXPECT_EQ(old[0].ellipse.centre_px, d.ellipse.centre_px);
+  EXPECT_DOUBLE_EQ(old[0].timing.total_ms, 4.5);
+  EXPECT_TRUE(std::isnan(old[0].support));
   dir.write("bad.csv", text.substr(0, text.find('\n') + 1) + "0,1,2\n");
   EXPECT_THROW(readDetectionsCsv(dir.path() / "bad.csv"), InputError);
 }

@@ -467,6 +467,7 @@ Scenario loadScenario(const std::filesystem::path& file) {
     d.refine.max_axis_change = refine.number("max_axis_change", d.refine.max_axis_change);
     d.refine.max_centre_shift_px = refine.number("max_centre_shift_px", d.refine.max_centre_shift_px);
     d.refine.initial_step_px = refine.number("initial_step_px", d.refine.initial_step_px);
+    d.refine.min_support = refine.number("min_support", d.refine.min_support);
     refine.check(d.refine);
     try {
       d.window.check();

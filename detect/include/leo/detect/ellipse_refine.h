@@ -24,6 +24,10 @@ struct EllipseRefineOptions {
   // Absolute bounds on the axes besides max_axis_change (the pipeline passes RANSAC's, which carry
   // the tracking gate).
   double min_semi_minor_px = 1.0, max_semi_major_px = 1e9;
+  // A detection whose refined support is below this is dropped: on the shipped runs the ring's
+  // windows score 0.39–0.66 where the ellipse is right, the port-less mock-up's false rings
+  // 0.24–0.34 and the ellipses drawn through clutter 0.07–0.28.
+  double min_support = 0.35;
   void check() const;  // throws OptionError naming the field
 };
 

@@ -3,6 +3,7 @@
 // binarise (γ_F) → skeleton (abort under γ_S) → RANSAC ellipse → refinement on the filter's output
 // (ellipse_refine.h) → ring pose. Each stage is timed.
 #include <array>
+#include <cmath>
 
 #include "leo/detect/ellipse_ransac.h"
 #include "leo/detect/ellipse_refine.h"
@@ -40,6 +41,9 @@ struct WindowDetection {
   Ellipse ellipse;                // undistorted pixel coordinates (refined when refine.enabled)
   Ellipse ransac_ellipse;         // RANSAC's, before refinement
   int inliers = 0, skeleton_pixels = 0;
+  // Mean filter probability along the found ellipse's perimeter (ellipse_refine.h), in [0, 1]:
+  // how much of the ring the filter saw. NaN when not measured.
+  double support = std::nan("");
   CirclePose pose, alternative;   // the two circle poses; `pose` keeps the normal closest to the last one
   bool used_roi = false;          // found inside the tracking square (false: the whole frame was searched)
   StageTimings timing;
