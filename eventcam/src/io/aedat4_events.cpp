@@ -10,6 +10,7 @@
 
 #include <cstring>
 #include <fstream>
+#include <vector>
 
 #include "aedat4_events_generated.h"
 #include "aedat4_ioheader_generated.h"
@@ -127,9 +128,12 @@ EventStream readEventsAedat4(const std::filesystem::path& path, EventFileInfo* i
   const std::int32_t header_size = getInt32(data + pos);
   pos += 4;
   if (header_size <= 0 || pos + static_cast<std::size_t>(header_size) > bytes.size()) throw InputError(file + ": truncated AEDAT4 header");
-  flatbuffers::Verifier header_check(data + pos, static_cast<std::size_t>(header_size));
+  // The header starts 18 bytes into the file; flatbuffers reads 4-byte fields in place, so it is
+  // copied to an aligned buffer first (UBSan: misaligned loads otherwise).
+  const std::vector<std::uint8_t> header_bytes(data + pos, data + pos + header_size);
+  flatbuffers::Verifier header_check(header_bytes.data(), header_bytes.size());
   if (!header_check.VerifyBuffer<aedat4::IOHeader>(nullptr)) throw InputError(file + ": corrupt AEDAT4 header");
-  const auto* header = flatbuffers::GetRoot<aedat4::IOHeader>(data + pos);
+  const auto* header = flatbuffers::GetRoot<aedat4::IOHeader>(header_bytes.data());
   pos += static_cast<std::size_t>(header_size);
   const auto compression = header->compression();
   if (compression != aedat4::CompressionType::NONE && compression != aedat4::CompressionType::LZ4 && compression != aedat4::CompressionType::LZ4_HIGH)
