@@ -127,7 +127,6 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
   // The leak's drift since the reference was last brought forward.
   ref -= leak_per_ns * (static_cast<double>(t0_ns) - ref_time_ns_[i]);
   const bool second_order = o.lowpass && o.lowpass_order == 2;
-  if (!second_order) p.y1 = y;  // the fast path moves y alone
   const double drift_per_s = leak_per_ns * 1e9;
   if (!second_order) {
     // Exact crossings (first_order_crossings.h) over sub-intervals in which the input moves by at
@@ -171,8 +170,8 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
     // threshold in one step. The gap |x - y| never exceeds G = |x0 - y0| + |x1 - x0| during the frame,
     // so y moves by at most G · min(1, h / τ_min), τ_min from the brightest end of the frame: a dim
     // pixel slowly settling after a glint needs a few steps per frame, not G / step.
-    const double gap = std::abs(x0 - y) + (second_order ? std::abs(x0 - p.y1) : 0.0) + std::abs(x1 - x0);
-    const double y_travel = o.lowpass ? gap * std::min(1.0, h_total * 2.0 * M_PI * lowpassCutoffHz(std::max(e0, e1), o)) : 0.0;
+    const double gap = std::abs(x0 - y) + std::abs(x0 - p.y1) + std::abs(x1 - x0);
+    const double y_travel = gap * std::min(1.0, h_total * 2.0 * M_PI * lowpassCutoffHz(std::max(e0, e1), o));
     const double travel = std::max(std::abs(x1 - x0), y_travel);
     int steps = static_cast<int>(std::clamp(std::ceil(travel / (o.max_step_fraction * th_min)), 1.0, 1e6));
     // Most pixels of a bench frame cannot fire: the low-pass output stays inside the hull of its
@@ -206,7 +205,7 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
       const double h = (tb - ta) * 1e-9;
       const double ya = y;
       double yb = xb;
-      if (o.lowpass && !(xa == xb && ya == xa && p.y1 == xa)) {  // a settled photoreceptor on a static input stays put
+      if (!(xa == xb && ya == xa && p.y1 == xa)) {  // a settled photoreceptor on a static input stays put
         // Exact solution of τ y' = x - y for x linear over the step, τ from the linear illuminance
         // at the step's middle.
         // Above the reference illuminance the cutoff is at its maximum and, steps being equal, so is
@@ -222,15 +221,11 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
           decay = std::exp(-h / tau);
         }
         const double slope = (xb - xa) / h;
-        if (!second_order) {
-          yb = xb - slope * tau + (ya - xa + slope * tau) * decay;
-        } else {
-          // Two equal stages in cascade: the first as above; the second driven by it, whose
-          // exponential term is resonant and brings the (h / τ) e^(-h/τ) term.
-          const double c1 = p.y1 - xa + slope * tau;
-          p.y1 = xb - slope * tau + c1 * decay;
-          yb = xb - 2.0 * slope * tau + (c1 * h / tau + (ya - xa + 2.0 * slope * tau)) * decay;
-        }
+        // Two equal stages in cascade: the first the exact first-order step; the second driven by
+        // it, whose exponential term is resonant and brings the (h / τ) e^(-h/τ) term.
+        const double c1 = p.y1 - xa + slope * tau;
+        p.y1 = xb - slope * tau + c1 * decay;
+        yb = xb - 2.0 * slope * tau + (c1 * h / tau + (ya - xa + 2.0 * slope * tau)) * decay;
       }
       // d(f) = y(f) - ref(f), linear over the step; leak drifts the reference down (towards ON).
       double ref_a = ref;
@@ -385,24 +380,25 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
 void DvsEmulator::writeState(std::ostream& out) const {
   if (!pending_.empty()) throw std::logic_error("DvsEmulator::writeState with events not yet taken");
   StateWriter w(out);
-  w.tag("LEODVS03");
+  w.tag("LEODVS04");
   w.value(initialised_);
   w.value(last_t_ns_);
   w.value(interval_);
   w.vector(last_frame_);
   w.vector(pixels_);
-  for (const auto* v : {&y_, &ref_, &ref_time_ns_, &due_ns_}) w.vector(*v);
+  for (const auto* v : {&y_, &ref_, &ref_time_ns_}) w.vector(*v);
 }
 
 void DvsEmulator::readState(std::istream& in, const std::string& what) {
   StateReader r(in, what);
-  r.tag("LEODVS03");
+  r.tag("LEODVS04");
   initialised_ = r.value<bool>();
   last_t_ns_ = r.value<std::int64_t>();
   interval_ = r.value<std::uint64_t>();
   last_frame_ = r.vector<float>(initialised_ ? pixels_.size() : 0);
   pixels_ = r.vector<PixelState>(pixels_.size());
-  for (auto* v : {&y_, &ref_, &ref_time_ns_, &due_ns_}) *v = r.vector<double>(pixels_.size());
+  for (auto* v : {&y_, &ref_, &ref_time_ns_}) *v = r.vector<double>(pixels_.size());
+  for (size_t i = 0; i < pixels_.size(); ++i) due_ns_[i] = dueNs(i);  // derived from the pixel state
   pending_.clear();
 }
 
