@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <utility>
 
 namespace leo::detect {
 
@@ -19,6 +20,17 @@ std::vector<Eigen::Vector2d> Ellipse::sample(int count) const {
 }
 
 double Ellipse::area() const { return M_PI * semi_major_px * semi_minor_px; }
+
+Ellipse Ellipse::canonical() const {
+  Ellipse e = *this;
+  if (e.semi_minor_px > e.semi_major_px) {
+    std::swap(e.semi_major_px, e.semi_minor_px);
+    e.angle_rad += M_PI / 2;
+  }
+  e.angle_rad = std::fmod(e.angle_rad, M_PI);
+  if (e.angle_rad < 0.0) e.angle_rad += M_PI;
+  return e;
+}
 
 Conic conicFromCoefficients(double A, double B, double C, double D, double E, double F) {
   Conic c;

@@ -118,15 +118,7 @@ Ellipse refineEllipseGeometric(const Ellipse& start, const std::vector<Eigen::Ve
     }
     if (!accepted || converged) break;
   }
-  Ellipse e = toEllipse(x);
-  // Keep the convention a >= b, angle in [0, π).
-  if (e.semi_minor_px > e.semi_major_px) {
-    std::swap(e.semi_major_px, e.semi_minor_px);
-    e.angle_rad += M_PI / 2;
-  }
-  e.angle_rad = std::fmod(e.angle_rad, M_PI);
-  if (e.angle_rad < 0.0) e.angle_rad += M_PI;
-  return e;
+  return toEllipse(x).canonical();
 }
 
 }  // namespace leo::detect

@@ -70,13 +70,6 @@ class NegativeSupport : public cv::MinProblemSolver::Function {
   EllipseRefineOptions o_;
 };
 
-// The ellipse with a >= b and the angle in [0, π).
-Ellipse normalised(Ellipse e) {
-  if (e.semi_minor_px > e.semi_major_px) std::swap(e.semi_major_px, e.semi_minor_px), e.angle_rad += M_PI / 2;
-  e.angle_rad = std::fmod(std::fmod(e.angle_rad, M_PI) + M_PI, M_PI);
-  return e;
-}
-
 }  // namespace
 
 RefinedEllipse refineEllipseOnProbability(const ProbabilityImage& image, const Ellipse& start, const EllipseRefineOptions& o) {
@@ -108,7 +101,7 @@ RefinedEllipse refineEllipseOnProbability(const ProbabilityImage& image, const E
     cv::Mat x = (cv::Mat_<double>(1, 5) << from.centre_px.x(), from.centre_px.y(), from.semi_major_px, from.semi_minor_px, from.angle_rad);
     const double found = -solver->minimize(x);
     if (found > out.support) {
-      out.ellipse = normalised(NegativeSupport::ellipseOf(x.ptr<double>()));
+      out.ellipse = NegativeSupport::ellipseOf(x.ptr<double>()).canonical();
       out.support = found;
     }
   }

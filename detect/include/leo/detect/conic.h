@@ -17,6 +17,8 @@ struct Ellipse {
   Eigen::Vector2d pointAt(double phase_rad) const;
   std::vector<Eigen::Vector2d> sample(int count) const;
   double area() const;
+  // The same ellipse in the convention above (a >= b, angle in [0, π)), from any axes and angle.
+  Ellipse canonical() const;
 };
 
 using Conic = Eigen::Matrix3d;
