@@ -107,7 +107,6 @@ bool DetectionPipeline::detectIn(const std::vector<float>& histogram, float peak
     d.pose = poses[0];
     d.alternative = poses[1];
     d.ellipse = ellipse;
-    d.ransac_ellipse = e->ellipse;
     d.inliers = e->inliers;
     d.timing.pose_ms += msSince(t);
     return true;

@@ -39,7 +39,6 @@ struct WindowDetection {
   EventWindow window;
   bool found = false;
   Ellipse ellipse;                // undistorted pixel coordinates (refined when refine.enabled)
-  Ellipse ransac_ellipse;         // RANSAC's, before refinement
   int inliers = 0, skeleton_pixels = 0;
   // Mean filter probability along the found ellipse's perimeter (ellipse_refine.h), in [0, 1]:
   // how much of the ring the filter saw. NaN when not measured.
