@@ -28,7 +28,8 @@ add_library(leo_eventcam
   ${AEDAT4_GENERATED}
 )
 # The quiet-pixel loop vectorises only when comparisons may not trap and sqrt need not set errno;
-# neither changes a result (the emulator neither reads FP exceptions nor errno).
-set_source_files_properties(src/dvs_quiet_pixels.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+# neither changes a result (the emulator neither reads FP exceptions nor errno). -fopenmp-simd honours
+# its `omp simd` pragmas without OpenMP itself.
+set_source_files_properties(src/dvs_quiet_pixels.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-fopenmp-simd")
 target_include_directories(leo_eventcam PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(leo_eventcam PUBLIC leo_core TBB::tbb PRIVATE HDF5::HDF5 OpenImageIO::OpenImageIO fmt::fmt flatbuffers::flatbuffers_shared PkgConfig::LZ4 leo_warnings)

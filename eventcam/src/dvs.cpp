@@ -74,8 +74,8 @@ DvsEmulator::DvsEmulator(const DvsOptions& options) : options_(options) {
   fast_tau_s_ = 1.0 / (2.0 * M_PI * options_.cutoff_hz);
   const size_t n = static_cast<size_t>(options_.width) * static_cast<size_t>(options_.height);
   pixels_.resize(n);
-  for (auto* v : {&y_, &ref_, &ref_time_ns_, &due_ns_}) v->assign(n, 0.0);
-  for (auto* v : {&threshold_on_, &threshold_off_, &leak_per_ns_}) v->assign(n, 0.0f);
+  for (auto* v : {&ref_, &ref_time_ns_, &due_ns_}) v->assign(n, 0.0);
+  for (auto* v : {&y_, &threshold_on_, &threshold_off_, &leak_per_ns_}) v->assign(n, 0.0f);
   for (size_t i = 0; i < n; ++i) {
     RandomSequence rng(options_.seed, RngStream::kDvsPixelParams, i);
     PixelState& p = pixels_[i];
@@ -103,7 +103,8 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
                                 std::vector<Event>& out) {
   // Each pixel is touched by exactly one thread.
   PixelState& p = pixels_[i];
-  double &y = y_[i], &ref = ref_[i];
+  double y = y_[i];
+  double& ref = ref_[i];
   const double threshold_on = threshold_on_[i], threshold_off = threshold_off_[i];
   const double leak_per_ns = leak_per_ns_[i];
   const DvsOptions& o = options_;
@@ -120,7 +121,8 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
   };
 
   if (p.dead) {
-    y = p.y1 = ref = x1;
+    y_[i] = static_cast<float>(x1);
+    p.y1 = ref = x1;
     ref_time_ns_[i] = static_cast<double>(t1_ns);
     return;
   }
@@ -276,6 +278,7 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
   // what moves a crossing by a nanosecond.
   if (!second_order) p.y1 = y;
   if (!p.reset_pending && std::abs(y - x1) < 1e-6 && std::abs(p.y1 - x1) < 1e-6) y = p.y1 = x1;
+  y_[i] = static_cast<float>(y);
 
   // Shot noise: a Poisson process whose rate depends on illuminance (several events per interval
   // allowed), drawn by thinning a process at the dark rate; hot pixels fire at their own rate.
@@ -302,10 +305,12 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
   if (!initialised_) {
     for (size_t i = 0; i < pixels_.size(); ++i) {
       PixelState& p = pixels_[i];
-      y_[i] = p.y1 = photoreceptorLogFast(static_cast<double>(lux[i]), options_.dark_illuminance_lux, log_dark_);
+      y_[i] = photoreceptorLogFloat(lux[i], static_cast<float>(options_.dark_illuminance_lux), static_cast<float>(log_dark_));
+      p.y1 = y_[i];
       // A random initial leak phase: the reference sits anywhere in the leak cycle.
       RandomSequence rng(options_.seed, RngStream::kDvsPixelParams, i, 1);
-      ref_[i] = leak_per_ns_[i] > 0.0f ? y_[i] - rng.uniform() * static_cast<double>(threshold_on_[i]) : y_[i];
+      const double y0 = y_[i];
+      ref_[i] = leak_per_ns_[i] > 0.0f ? y0 - rng.uniform() * static_cast<double>(threshold_on_[i]) : y0;
       // First scheduled noise events, counted from the first frame.
       const double shot_rate = shotNoiseRateHz(0.0, options_);
       p.next_shot_ns = shot_rate > 0.0 ? t_ns + std::max<std::int64_t>(1, std::llround(rng.exponential(shot_rate) * 1e9)) : t_ns;
@@ -324,15 +329,15 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
   QuietFrame frame;
   frame.t0_ns = static_cast<double>(last_t_ns_);
   frame.t1_ns = static_cast<double>(t_ns);
-  frame.dark_lux = options_.dark_illuminance_lux;
-  frame.log_dark = log_dark_;
+  frame.dark_lux = static_cast<float>(options_.dark_illuminance_lux);
+  frame.log_dark = static_cast<float>(log_dark_);
   frame.lowpass = options_.lowpass;
-  frame.rate_per_lux = 2.0 * M_PI * options_.cutoff_hz / options_.reference_illuminance_lux;
-  frame.min_rate = 2.0 * M_PI * options_.min_cutoff_hz;
-  frame.max_rate = 2.0 * M_PI * options_.cutoff_hz;
+  frame.rate_per_lux = static_cast<float>(2.0 * M_PI * options_.cutoff_hz / options_.reference_illuminance_lux);
+  frame.min_rate = static_cast<float>(2.0 * M_PI * options_.min_cutoff_hz);
+  frame.max_rate = static_cast<float>(2.0 * M_PI * options_.cutoff_hz);
   auto work = [&](const tbb::blocked_range<int>& r) {
-    std::vector<double> x0(static_cast<size_t>(width)), x1(static_cast<size_t>(width));
-    std::vector<std::int64_t> needs_exact(static_cast<size_t>(width));
+    std::vector<float> x0(static_cast<size_t>(width)), x1(static_cast<size_t>(width));
+    std::vector<int> flagged(static_cast<size_t>(width));
     for (int row = r.begin(); row < r.end(); ++row) {
       auto& out = row_events_[static_cast<size_t>(row)];
       out.clear();
@@ -349,16 +354,15 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
       run.due_ns = due_ns_.data() + i0;
       run.x0 = x0.data();
       run.x1 = x1.data();
-      run.needs_exact = needs_exact.data();
-      if (advanceQuietPixels(frame, run, width) == 0) continue;
+      run.flagged = flagged.data();
+      const int n_flagged = advanceQuietPixels(frame, run, width);
       // The exact path's first touch of a pixel's PixelState is a cache miss (they are scattered
       // through a 5 MB array); fetching the row's flagged ones first overlaps the misses.
-      for (int col = 0; col < width; ++col)
-        if (needs_exact[static_cast<size_t>(col)]) __builtin_prefetch(&pixels_[i0 + static_cast<size_t>(col)]);
-      for (int col = 0; col < width; ++col)
-        if (needs_exact[static_cast<size_t>(col)])
-          simulatePixel(i0 + static_cast<size_t>(col), x0[static_cast<size_t>(col)], x1[static_cast<size_t>(col)], last_frame_[i0 + static_cast<size_t>(col)],
-                        lux[i0 + static_cast<size_t>(col)], last_t_ns_, t_ns, out);
+      for (int k = 0; k < n_flagged; ++k) __builtin_prefetch(&pixels_[i0 + static_cast<size_t>(flagged[static_cast<size_t>(k)])]);
+      for (int k = 0; k < n_flagged; ++k) {
+        const auto col = static_cast<size_t>(flagged[static_cast<size_t>(k)]);
+        simulatePixel(i0 + col, x0[col], x1[col], last_frame_[i0 + col], lux[i0 + col], last_t_ns_, t_ns, out);
+      }
     }
   };
   if (options_.threads > 0) {
@@ -380,24 +384,26 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
 void DvsEmulator::writeState(std::ostream& out) const {
   if (!pending_.empty()) throw std::logic_error("DvsEmulator::writeState with events not yet taken");
   StateWriter w(out);
-  w.tag("LEODVS04");
+  w.tag("LEODVS05");
   w.value(initialised_);
   w.value(last_t_ns_);
   w.value(interval_);
   w.vector(last_frame_);
   w.vector(pixels_);
-  for (const auto* v : {&y_, &ref_, &ref_time_ns_}) w.vector(*v);
+  w.vector(y_);
+  for (const auto* v : {&ref_, &ref_time_ns_}) w.vector(*v);
 }
 
 void DvsEmulator::readState(std::istream& in, const std::string& what) {
   StateReader r(in, what);
-  r.tag("LEODVS04");
+  r.tag("LEODVS05");
   initialised_ = r.value<bool>();
   last_t_ns_ = r.value<std::int64_t>();
   interval_ = r.value<std::uint64_t>();
   last_frame_ = r.vector<float>(initialised_ ? pixels_.size() : 0);
   pixels_ = r.vector<PixelState>(pixels_.size());
-  for (auto* v : {&y_, &ref_, &ref_time_ns_}) *v = r.vector<double>(pixels_.size());
+  y_ = r.vector<float>(pixels_.size());
+  for (auto* v : {&ref_, &ref_time_ns_}) *v = r.vector<double>(pixels_.size());
   for (size_t i = 0; i < pixels_.size(); ++i) due_ns_[i] = dueNs(i);  // derived from the pixel state
   pending_.clear();
 }

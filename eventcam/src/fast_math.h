@@ -1,8 +1,8 @@
 #pragma once
-// Branch-free exp and log in double precision, written so that a loop calling them vectorises (glibc's
-// scalar exp/log stop GCC from vectorising the DVS quiet-pixel loop, and its vector variants, libmvec,
-// are only declared to the compiler under -ffast-math, which would also loosen the rest of the
-// emulator). Both are within 2 ulp of the correctly rounded result on their domains (tested).
+// Branch-free exp and log in double and single precision, written so that a loop calling them
+// vectorises (glibc's scalar exp/log stop GCC from vectorising the DVS quiet-pixel loop, and its vector
+// variants, libmvec, are only declared to the compiler under -ffast-math, which would also loosen the
+// rest of the emulator). Each is within 2 ulp of the correctly rounded result on its domain (tested).
 #include <cstdint>
 #include <cstring>
 
@@ -15,6 +15,16 @@ namespace leo::eventcam::fast_math {
 }
 [[gnu::always_inline]] inline double fromBits(std::uint64_t b) {
   double v;
+  std::memcpy(&v, &b, sizeof v);
+  return v;
+}
+[[gnu::always_inline]] inline std::uint32_t bitsOf(float v) {
+  std::uint32_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+[[gnu::always_inline]] inline float fromBits(std::uint32_t b) {
+  float v;
   std::memcpy(&v, &b, sizeof v);
   return v;
 }
@@ -66,6 +76,36 @@ namespace leo::eventcam::fast_math {
   const double p = (q0_3 + z4 * q4_7) + z8 * (1.0 / 19.0);
   const double ln_m = 2.0 * s + 2.0 * s * z * p;
   return k * kLn2Hi + (ln_m + k * kLn2Lo);
+}
+
+// The same two in single precision, for the fast path's 16-lane loops: e^x for x in [-87, 88] with
+// e^r to r^7 (remainder < 6e-9 relative), ln x for positive normal x with the atanh series to s^9
+// (remainder < 3e-9 relative); ln 2's high part has 16 significant bits, so k · ln2_hi is exact.
+[[gnu::always_inline]] inline float exp(float x) {
+  constexpr float kShifter = 12582912.0f;  // 1.5 · 2^23
+  constexpr float kLn2Hi = 0.693145752f, kLn2Lo = 1.42860677e-6f;
+  const float t = x * 1.44269504f + kShifter;
+  const float n = t - kShifter;
+  const float r = (x - n * kLn2Hi) - n * kLn2Lo;
+  const float r2 = r * r, r4 = r2 * r2;
+  const float p01 = 1.0f + r, p23 = 0.5f + r * (1.0f / 6.0f), p45 = 1.0f / 24.0f + r * (1.0f / 120.0f);
+  const float p67 = 1.0f / 720.0f + r * (1.0f / 5040.0f);
+  const float p = (p01 + r2 * p23) + r4 * (p45 + r2 * p67);
+  return p * fromBits((bitsOf(t) + 127u) << 23);
+}
+
+[[gnu::always_inline]] inline float log(float x) {
+  constexpr float kSqrt2 = 1.41421356f, kShifter = 8388608.0f;  // 2^23
+  constexpr float kLn2Hi = 0.693145752f, kLn2Lo = 1.42860677e-6f;
+  const std::uint32_t b = bitsOf(x);
+  float m = fromBits((b & 0x007FFFFFu) | 0x3F800000u);  // in [1, 2)
+  float k = fromBits((b >> 23) | 0x4B000000u) - kShifter - 127.0f;
+  const float high = static_cast<float>(m > kSqrt2);
+  m *= 1.0f - 0.5f * high;
+  k += high;
+  const float s = (m - 1.0f) / (m + 1.0f), z = s * s;
+  const float p = (1.0f / 3.0f + z * (1.0f / 5.0f)) + z * z * (1.0f / 7.0f + z * (1.0f / 9.0f));
+  return k * kLn2Hi + ((2.0f * s + 2.0f * s * z * p) + k * kLn2Lo);
 }
 
 }  // namespace leo::eventcam::fast_math

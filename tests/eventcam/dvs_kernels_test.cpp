@@ -37,6 +37,28 @@ TEST(FastMath, ExpAndLogAreWithinTwoUlpOfLibm) {
   EXPECT_EQ(fast_math::exp(0.0), 1.0);
 }
 
+double ulpsOfFloat(float got, double want) {
+  const float w = static_cast<float>(want);
+  return std::abs(static_cast<double>(got) - want) / static_cast<double>(std::nextafter(std::abs(w), INFINITY) - std::abs(w));
+}
+
+TEST(FastMath, SinglePrecisionExpAndLogAreWithinTwoUlpOfTheirCorrectlyRoundedValues) {
+  RandomSequence rng(4, RngStream::kTest);
+  double worst_exp = 0.0, worst_log = 0.0;
+  for (int k = 0; k < 200000; ++k) {
+    const auto x = static_cast<float>(rng.uniform(-87.0, 88.0));
+    worst_exp = std::max(worst_exp, ulpsOfFloat(fast_math::exp(x), std::exp(static_cast<double>(x))));
+    const auto y = static_cast<float>(std::exp(rng.uniform(-87.0, 88.0)));
+    if (std::abs(y - 1.0f) > 1e-3f) worst_log = std::max(worst_log, ulpsOfFloat(fast_math::log(y), std::log(static_cast<double>(y))));
+  }
+  EXPECT_LE(worst_exp, 2.0);
+  EXPECT_LE(worst_log, 2.0);
+  for (const float y : {1.0f + 1e-6f, 1.0f - 1e-6f, 0.70710678f, 1.41421356f})
+    EXPECT_NEAR(fast_math::log(y), std::log(static_cast<double>(y)), 3e-7 * std::max(1.0, std::abs(std::log(static_cast<double>(y))))) << y;
+  EXPECT_EQ(fast_math::log(1.0f), 0.0f);
+  EXPECT_EQ(fast_math::exp(0.0f), 1.0f);
+}
+
 TEST(FirstOrderCrossings, ExponentialDecayCrossesEveryOffThresholdAtItsClosedFormTime) {
   // A photoreceptor at y0 whose input drops to x at u = 0 relaxes as y = x + (y0 - x) e^(-u/τ); with
   // no refractory period and no leak the n-th OFF event is where y has fallen by n θ.
@@ -98,7 +120,8 @@ TEST(FirstOrderCrossings, SplittingTheIntervalDoesNotMoveAnyCrossing) {
 
 TEST(DvsFastPath, QuietPixelsMatchTheExactPathTheyStandIn) {
   // The same noisy, mostly sub-threshold sequence through the emulator (fast path for quiet
-  // pixels) and through the exact solver run pixel by pixel: the same photoreceptor outputs.
+  // pixels, in single precision) and through the exact solver run pixel by pixel in double: the same
+  // photoreceptor outputs, to float rounding.
   DvsOptions o;
   o.width = 64, o.height = 8;
   o.shot_noise_rate_hz = 0.0, o.leak_rate_hz = 0.0, o.threshold_sigma = 0.0, o.refractory_s = 0.0;
@@ -115,7 +138,7 @@ TEST(DvsFastPath, QuietPixelsMatchTheExactPathTheyStandIn) {
     const std::int64_t t_ns = 1'000'000LL * f;
     dvs.addFrame(frame, t_ns);
     for (size_t i = 0; i < n; ++i) {
-      const double x1 = photoreceptorLogFast(frame[i], o.dark_illuminance_lux, log_dark);
+      const double x1 = photoreceptorLogFloat(frame[i], static_cast<float>(o.dark_illuminance_lux), static_cast<float>(log_dark));
       if (f > 0) {
         // As the emulator does it: pieces of at most a quarter log unit, τ from each one's middle.
         const int pieces = static_cast<int>(std::max(1.0, std::ceil(std::abs(x1 - x[i]) / 0.25)));
@@ -129,14 +152,14 @@ TEST(DvsFastPath, QuietPixelsMatchTheExactPathTheyStandIn) {
           in.tau_s = 1.0 / (2.0 * M_PI * lowpassCutoffHz(e_mid, o));
           advanceFirstOrder(in, 50.0, 50.0, 0.0, st, [](double, int) { return 0.0; });
         }
-        y[i] = std::abs(st.y - x1) < 1e-6 ? x1 : st.y;
+        y[i] = static_cast<float>(std::abs(st.y - x1) < 1e-6 ? x1 : st.y);  // the emulator keeps y in float
       } else {
         y[i] = x1;
       }
       x[i] = x1;
     }
   }
-  for (size_t i = 0; i < n; ++i) EXPECT_NEAR(dvs.filteredLog(static_cast<int>(i % 64), static_cast<int>(i / 64)), y[i], 1e-9) << i;
+  for (size_t i = 0; i < n; ++i) EXPECT_NEAR(dvs.filteredLog(static_cast<int>(i % 64), static_cast<int>(i / 64)), y[i], 2e-6 * std::max(1.0, std::abs(y[i]))) << i;
   EXPECT_TRUE(dvs.takeEvents().empty());
 }
 

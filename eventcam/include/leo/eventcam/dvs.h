@@ -97,7 +97,9 @@ class DvsEmulator {
   // through them in vectors. The leak drifts the reference continuously; ref_ holds its value at
   // ref_time_ns_ and is brought forward when it is needed. The input log is not kept: it is the
   // lin-log response to last_frame_.
-  std::vector<double> y_, ref_, ref_time_ns_, due_ns_;
+  // The photoreceptor output is single precision (dvs_quiet_pixels.h says why), the reference double.
+  std::vector<float> y_;
+  std::vector<double> ref_, ref_time_ns_, due_ns_;
   std::vector<float> threshold_on_, threshold_off_, leak_per_ns_;
   std::vector<PixelState> pixels_;
   std::vector<float> last_frame_;
