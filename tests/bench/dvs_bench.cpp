@@ -5,28 +5,33 @@
 #include <random>
 
 #include "leo/eventcam/dvs.h"
+#include "leo/eventcam/optics.h"
+#include "leo/render/path_tracer.h"
+#include "leo/sim/bench_scene.h"
+#include "leo/sim/scenario.h"
 
 namespace {
 
-// Feeds pre-made frames 1 ms apart, cycling, and reports frames/s and events/s.
-void timeFrames(benchmark::State& state, leo::eventcam::DvsEmulator& dvs, const std::vector<std::vector<float>>& frames) {
+// Feeds pre-made frames frame_ns apart, cycling, and reports frames/s, events/s and events per frame.
+void timeFrames(benchmark::State& state, leo::eventcam::DvsEmulator& dvs, const std::vector<std::vector<float>>& frames,
+                std::int64_t frame_ns = 1'000'000) {
   std::int64_t t = 0;
   size_t f = 0;
   std::size_t events = 0;
   dvs.addFrame(frames[0], t);
   for (auto _ : state) {
-    t += 1'000'000;
+    t += frame_ns;
     dvs.addFrame(frames[++f % frames.size()], t);
     events += dvs.takeEvents().size();
   }
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["events_per_s"] = benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
+  state.counters["events_per_frame"] = static_cast<double>(events) / static_cast<double>(state.iterations());
 }
 
 // Every noise source on, at rates that make each one show: hot pixels, shot noise, leak, reset
 // noise and timing jitter.
-leo::eventcam::DvsOptions allNoiseOn(const benchmark::State& state) {
-  leo::eventcam::DvsOptions o;
+leo::eventcam::DvsOptions allNoiseOn(const benchmark::State& state, leo::eventcam::DvsOptions o = {}) {
   o.threads = static_cast<int>(state.range(0));
   o.hot_pixel_fraction = 0.001;
   o.shot_noise_rate_hz = 1.0;
@@ -85,5 +90,40 @@ void BM_DvsRenderedLike(benchmark::State& state) {
   timeFrames(state, dvs, frames);
 }
 BENCHMARK(BM_DvsRenderedLike)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The bench itself: the default scenario's first 60 ms rendered as `leosim run` renders them (its
+// samples per pixel, seed and lens) at 400 Hz, the adaptive sampler's cap, and fed forwards then
+// backwards so that the cycle has no jump. Rendering them takes about 10 s before the first timing.
+struct RenderedBench {
+  leo::sim::Scenario scenario = leo::sim::loadScenario(std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml");
+  std::vector<std::vector<float>> frames;
+  RenderedBench() {
+    const leo::sim::Scenario& s = scenario;
+    const leo::render::Scene scene(leo::sim::buildBenchScene(s.bench, s.lighting, s.look));
+    const leo::render::CameraModel camera(s.bench.camera);
+    leo::render::RenderOptions ro;
+    ro.samples_per_pixel = s.run.samples_per_pixel;
+    ro.max_depth = s.run.max_depth;
+    ro.seed = s.seed;
+    const std::vector<float> cosines =
+        leo::eventcam::chiefRayCosines(camera.width(), camera.height(), camera.fx(), camera.principalPoint().x(), camera.principalPoint().y());
+    for (int k = 0; k < kFrames; ++k) {
+      const auto instant = scene.at(s.groupPosesAt(s.run.start_s + k * kFrameS));
+      std::vector<float> lux = leo::render::renderFrame(*instant, camera, s.bench.world_from_cam, ro).luminance;
+      leo::eventcam::applyOptics(lux, cosines, s.optics);
+      frames.push_back(std::move(lux));
+    }
+    for (int k = kFrames - 2; k > 0; --k) frames.push_back(frames[static_cast<size_t>(k)]);
+  }
+  static constexpr int kFrames = 24;
+  static constexpr double kFrameS = 2.5e-3;
+};
+
+void BM_DvsBenchFrames(benchmark::State& state) {
+  static const RenderedBench bench;
+  leo::eventcam::DvsEmulator dvs(allNoiseOn(state, bench.scenario.dvs));
+  timeFrames(state, dvs, bench.frames, static_cast<std::int64_t>(RenderedBench::kFrameS * 1e9));
+}
+BENCHMARK(BM_DvsBenchFrames)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
