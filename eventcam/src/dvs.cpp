@@ -72,6 +72,7 @@ DvsEmulator::DvsEmulator(const DvsOptions& options) : options_(options) {
   log_reference_ = std::log(options_.reference_illuminance_lux);
   log_dark_ = std::log(options_.dark_illuminance_lux);
   fast_tau_s_ = 1.0 / (2.0 * M_PI * options_.cutoff_hz);
+  log_slowest_ = photoreceptorLog(options_.reference_illuminance_lux * options_.min_cutoff_hz / options_.cutoff_hz, options_.dark_illuminance_lux);
   const size_t n = static_cast<size_t>(options_.width) * static_cast<size_t>(options_.height);
   pixels_.resize(n);
   for (auto* v : {&ref_, &ref_time_ns_, &due_ns_}) v->assign(n, 0.0);
@@ -136,8 +137,18 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
     const int pieces = static_cast<int>(std::clamp(std::ceil(std::abs(x1 - x0) / 0.25), 1.0, 1e6));
     const bool leak_only = x1 == x0 && y == x0 && drift_per_s > 0.0;  // nothing but the leak moves d
     DetectorState st{y, ref, p.reset_pending, p.ready_ns};
-    for (int k = 0; k < pieces; ++k) {
-      const double fa = static_cast<double>(k) / pieces, fb = static_cast<double>(k + 1) / pieces;
+    // Where the cutoff is clamped (at or above the reference illuminance, or at or below the one
+    // giving min_cutoff_hz) τ is constant, and consecutive pieces there are one exact piece: a glint's
+    // edge rising 5 log units in a frame needs the quarter-unit pieces only where τ changes.
+    auto zone = [&](int k) {
+      const double xa = x0 + static_cast<double>(k) / pieces * (x1 - x0), xb = x0 + static_cast<double>(k + 1) / pieces * (x1 - x0);
+      if (!o.lowpass || std::min(xa, xb) >= log_reference_) return 1;
+      return std::max(xa, xb) <= log_slowest_ ? -1 : 0;
+    };
+    for (int k = 0, k_next = 1; k < pieces; k = k_next, k_next = k + 1) {
+      if (const int z = pieces > 1 ? zone(k) : 0; z != 0)
+        while (k_next < pieces && zone(k_next) == z) ++k_next;
+      const double fa = static_cast<double>(k) / pieces, fb = static_cast<double>(k_next) / pieces;
       const double ta = static_cast<double>(t0_ns) + fa * span_ns, tb = static_cast<double>(t0_ns) + fb * span_ns;
       FirstOrderInterval piece;
       piece.start_ns = ta;

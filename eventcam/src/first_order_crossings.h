@@ -39,6 +39,8 @@ namespace detail {
 struct DetectorCurve {
   double alpha, beta, gamma, tau;
   double value(double u) const { return tau > 0.0 ? alpha + beta * u + gamma * std::exp(-u / tau) : alpha + beta * u; }
+  // d(u) where e^(-u/τ) is already known.
+  double value(double u, double decay) const { return alpha + beta * u + gamma * decay; }
   void valueAndSlope(double u, double& v, double& dv) const {
     const double e = tau > 0.0 ? std::exp(-u / tau) : 0.0;
     v = alpha + beta * u + gamma * e;
@@ -85,11 +87,20 @@ void advanceFirstOrder(const FirstOrderInterval& in, double threshold_on, double
   double ref_at = st.ref, u_ref = 0.0, u_lo = 0.0;
   auto curve = [&] { return detail::DetectorCurve{xa - (tau > 0.0 ? s * tau : 0.0) - ref_at - r * u_ref, s + r, gamma, tau}; };
   // d's stationary point, where y' = -r: e^(-u/τ) = (s + r) τ / γ (the same for every reference).
-  double u_star = -1.0;
+  double u_star = -1.0, decay_star = 0.0;
   if (tau > 0.0 && gamma != 0.0) {
     const double q = (s + r) * tau / gamma;
-    if (q > 0.0) u_star = -tau * std::log(q);
+    if (q > 0.0) u_star = -tau * std::log(q), decay_star = q;
   }
+  // e^(-u/τ) at the points where it is known without an exp: the start, the stationary point, the end.
+  const double decay_end = tau > 0.0 ? std::exp(-H / tau) : 0.0;
+  auto valueAt = [&](const detail::DetectorCurve& d, double u) {
+    if (tau <= 0.0) return d.value(u, 0.0);
+    if (u == 0.0) return d.value(u, 1.0);
+    if (u == H) return d.value(u, decay_end);
+    if (u == u_star) return d.value(u, decay_star);
+    return d.value(u);
+  };
   for (int guard = 0; guard < 1000000; ++guard) {
     if (st.reset_pending) {
       const double ready_s = (static_cast<double>(st.ready_ns) - in.start_ns) * 1e-9;
@@ -103,12 +114,12 @@ void advanceFirstOrder(const FirstOrderInterval& in, double threshold_on, double
     double u_c = -1.0;
     int polarity = 0;
     double a = u_lo;
-    const double da = d.value(a);
+    const double da = valueAt(d, a);
     if (da >= threshold_on) u_c = a, polarity = 1;
     else if (da <= -threshold_off) u_c = a, polarity = -1;
     for (int piece = 0; piece < 2 && polarity == 0; ++piece) {
       const double b = piece == 0 && u_star > a && u_star < H ? u_star : H;
-      const double db = d.value(b);
+      const double db = valueAt(d, b);
       if (db >= threshold_on) {
         u_c = d.root(threshold_on, a, b, true), polarity = 1;
       } else if (db <= -threshold_off) {
@@ -123,7 +134,7 @@ void advanceFirstOrder(const FirstOrderInterval& in, double threshold_on, double
     if (refractory_s > 0.0) st.reset_pending = true, st.ready_ns = std::llround(in.start_ns + (u_c + refractory_s) * 1e9);
   }
   st.ref = ref_at - r * (H - u_ref);
-  st.y = y(H);
+  st.y = tau > 0.0 ? xa + s * (H - tau) + gamma * decay_end : xa + s * H;
 }
 
 }  // namespace leo::eventcam

@@ -92,6 +92,7 @@ class DvsEmulator {
 
   DvsOptions options_;
   double log_reference_ = 0.0, fast_tau_s_ = 0.0;  // log E_ref; τ at the maximum cutoff
+  double log_slowest_ = 0.0;                        // the input log at and below which the cutoff is at its minimum
   double log_dark_ = 0.0;
   // Per-pixel state as separate arrays, so the quiet-pixel fast path (dvs_quiet_pixels.h) runs
   // through them in vectors. The leak drifts the reference continuously; ref_ holds its value at
