@@ -76,7 +76,7 @@ DvsEmulator::DvsEmulator(const DvsOptions& options) : options_(options) {
   const size_t n = static_cast<size_t>(options_.width) * static_cast<size_t>(options_.height);
   pixels_.resize(n);
   for (auto* v : {&ref_, &ref_time_ns_, &due_ns_}) v->assign(n, 0.0);
-  for (auto* v : {&y_, &threshold_on_, &threshold_off_, &leak_per_ns_}) v->assign(n, 0.0f);
+  for (auto* v : {&x_, &y_, &threshold_on_, &threshold_off_, &leak_per_ns_}) v->assign(n, 0.0f);
   for (size_t i = 0; i < n; ++i) {
     RandomSequence rng(options_.seed, RngStream::kDvsPixelParams, i);
     PixelState& p = pixels_[i];
@@ -316,7 +316,7 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
   if (!initialised_) {
     for (size_t i = 0; i < pixels_.size(); ++i) {
       PixelState& p = pixels_[i];
-      y_[i] = photoreceptorLogFloat(lux[i], static_cast<float>(options_.dark_illuminance_lux), static_cast<float>(log_dark_));
+      x_[i] = y_[i] = photoreceptorLogFloat(lux[i], static_cast<float>(options_.dark_illuminance_lux), static_cast<float>(log_dark_));
       p.y1 = y_[i];
       // A random initial leak phase: the reference sits anywhere in the leak cycle.
       RandomSequence rng(options_.seed, RngStream::kDvsPixelParams, i, 1);
@@ -347,7 +347,7 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
   frame.min_rate = static_cast<float>(2.0 * M_PI * options_.min_cutoff_hz);
   frame.max_rate = static_cast<float>(2.0 * M_PI * options_.cutoff_hz);
   auto work = [&](const tbb::blocked_range<int>& r) {
-    std::vector<float> x0(static_cast<size_t>(width)), x1(static_cast<size_t>(width));
+    std::vector<float> x1(static_cast<size_t>(width));
     std::vector<int> flagged(static_cast<size_t>(width));
     for (int row = r.begin(); row < r.end(); ++row) {
       auto& out = row_events_[static_cast<size_t>(row)];
@@ -363,7 +363,7 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
       run.threshold_off = threshold_off_.data() + i0;
       run.leak_per_ns = leak_per_ns_.data() + i0;
       run.due_ns = due_ns_.data() + i0;
-      run.x0 = x0.data();
+      run.x0 = x_.data() + i0;
       run.x1 = x1.data();
       run.flagged = flagged.data();
       const int n_flagged = advanceQuietPixels(frame, run, width);
@@ -372,8 +372,9 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
       for (int k = 0; k < n_flagged; ++k) __builtin_prefetch(&pixels_[i0 + static_cast<size_t>(flagged[static_cast<size_t>(k)])]);
       for (int k = 0; k < n_flagged; ++k) {
         const auto col = static_cast<size_t>(flagged[static_cast<size_t>(k)]);
-        simulatePixel(i0 + col, x0[col], x1[col], last_frame_[i0 + col], lux[i0 + col], last_t_ns_, t_ns, out);
+        simulatePixel(i0 + col, x_[i0 + col], x1[col], last_frame_[i0 + col], lux[i0 + col], last_t_ns_, t_ns, out);
       }
+      std::copy(x1.begin(), x1.end(), x_.begin() + static_cast<std::ptrdiff_t>(i0));
     }
   };
   if (options_.threads > 0) {
@@ -415,7 +416,12 @@ void DvsEmulator::readState(std::istream& in, const std::string& what) {
   pixels_ = r.vector<PixelState>(pixels_.size());
   y_ = r.vector<float>(pixels_.size());
   for (auto* v : {&ref_, &ref_time_ns_}) *v = r.vector<double>(pixels_.size());
-  for (size_t i = 0; i < pixels_.size(); ++i) due_ns_[i] = dueNs(i);  // derived from the pixel state
+  // Derived from the pixel state and the last frame.
+  const auto dark = static_cast<float>(options_.dark_illuminance_lux), log_dark = static_cast<float>(log_dark_);
+  for (size_t i = 0; i < pixels_.size(); ++i) {
+    due_ns_[i] = dueNs(i);
+    x_[i] = initialised_ ? photoreceptorLogFloat(last_frame_[i], dark, log_dark) : 0.0f;
+  }
   pending_.clear();
 }
 

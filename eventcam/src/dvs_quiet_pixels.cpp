@@ -67,54 +67,82 @@ template <bool kLowpass>
   return quiet;
 }
 
-// Clones for the x86-64 v4 (AVX-512) and v3 (AVX2, FMA) levels, chosen at load time by CPU features;
-// the default clone keeps the library runnable anywhere. Each machine always runs the same clone, so
-// results stay deterministic there. `omp simd` (-fopenmp-simd: the pragma only, no OpenMP runtime)
-// because GCC 12's cost model otherwise keeps the single-precision loops scalar.
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-int advance(const QuietFrame& f, const QuietRun& r, int n) {
-  const float* __restrict lux = r.lux;
-  const float* __restrict last_lux = r.last_lux;
-  float* __restrict x0s = r.x0;
-  float* __restrict x1s = r.x1;
-  float* __restrict ys = r.y;
-  const double* __restrict ref = r.ref;
-  const double* __restrict ref_time_ns = r.ref_time_ns;
-  const float* __restrict threshold_on = r.threshold_on;
-  const float* __restrict threshold_off = r.threshold_off;
-  const float* __restrict leak_per_ns = r.leak_per_ns;
-  const double* __restrict due_ns = r.due_ns;
-  const float dark = f.dark_lux, log_dark = f.log_dark, rate_per_lux = f.rate_per_lux, min_rate = f.min_rate, max_rate = f.max_rate;
-  const double t0_ns = f.t0_ns, t1_ns = f.t1_ns;
-  const float h_s = static_cast<float>((t1_ns - t0_ns) * 1e-9), span_ns = static_cast<float>(t1_ns - t0_ns);
-  // Separate loops (through a short buffer) because GCC 12 vectorises each but not their fusion.
-  constexpr int kChunk = 512;
-  alignas(64) std::int32_t quiet[kChunk];
-  int flagged = 0;
-  for (int j0 = 0; j0 < n; j0 += kChunk) {
-    const int m = lesser(kChunk, n - j0);
+// The quiet test of a pixel at rest on a static input (y = x0 = x1): its output stays put and only
+// the leak moves the change detector.
+[[gnu::always_inline]] inline bool restingQuiet(float y, double ref_at_t0, float on, float off, float drift, bool due) {
+  const float d = y - static_cast<float>(ref_at_t0);
+  return !due & (d + drift < on - kThresholdMargin) & (d > kThresholdMargin - off);
+}
+
+struct Kernel {
+  const QuietFrame& f;
+  const QuietRun& r;
+  float dark, log_dark, rate_per_lux, min_rate, max_rate, h_s, span_ns;
+
+  // One block of m pixels from j0. Called with m = kBlock for all but a row's last block, so that
+  // every loop below is a few full vectors with no remainder. 32 pixels: with 16 the per-block
+  // overhead ate a third of the time of a moving block, with 64 fewer blocks are wholly static.
+  template <bool kLowpass>
+  [[gnu::always_inline]] inline int block(int j0, int m, int* __restrict flagged_out) const {
+    const float *__restrict e0 = r.last_lux + j0, *__restrict e1 = r.lux + j0, *__restrict x0 = r.x0 + j0;
+    const float *__restrict on = r.threshold_on + j0, *__restrict off = r.threshold_off + j0, *__restrict leak = r.leak_per_ns + j0;
+    const double *__restrict ref = r.ref + j0, *__restrict ref_time = r.ref_time_ns + j0, *__restrict due = r.due_ns + j0;
+    float *__restrict y = r.y + j0, *__restrict x1 = r.x1 + j0;
+    const double t0_ns = f.t0_ns, t1_ns = f.t1_ns;
+    std::int32_t quiet[kBlock];
+    // Most of a bench frame is black room whose pixels render the same value frame after frame and
+    // whose photoreceptors have long settled: for a block of those there is no log, no exp and no
+    // low-pass step to take.
+    std::int32_t moving = 0;
+#pragma omp simd reduction(| : moving)
+    for (int k = 0; k < m; ++k) moving |= static_cast<std::int32_t>((e1[k] != e0[k]) | (y[k] != x0[k]));
+    if (moving) {
 #pragma omp simd
-    for (int j = j0; j < j0 + m; ++j) x0s[j] = linLog(last_lux[j], dark, log_dark), x1s[j] = linLog(lux[j], dark, log_dark);
-    auto step = [&, j0](auto lowpass_on) {
-      const float *__restrict e0s = last_lux + j0, *__restrict e1s = lux + j0, *__restrict xa = x0s + j0, *__restrict xb = x1s + j0;
-      const float *__restrict on = threshold_on + j0, *__restrict off = threshold_off + j0, *__restrict leak = leak_per_ns + j0;
-      const double *__restrict refs = ref + j0, *__restrict ref_ts = ref_time_ns + j0, *__restrict due = due_ns + j0;
-      float* __restrict y = ys + j0;
+      for (int k = 0; k < m; ++k) x1[k] = linLog(e1[k], dark, log_dark);
 #pragma omp simd
       for (int k = 0; k < m; ++k) {
-        const double ref_at_t0 = refs[k] - static_cast<double>(leak[k]) * (t0_ns - ref_ts[k]);
-        quiet[k] = quietStep<decltype(lowpass_on)::value>(e0s[k], e1s[k], xa[k], xb[k], y[k], ref_at_t0, on[k], off[k], leak[k] * span_ns,
-                                                          due[k] <= t1_ns, h_s, dark, log_dark, rate_per_lux, min_rate, max_rate);
+        const double ref_at_t0 = ref[k] - static_cast<double>(leak[k]) * (t0_ns - ref_time[k]);
+        quiet[k] = quietStep<kLowpass>(e0[k], e1[k], x0[k], x1[k], y[k], ref_at_t0, on[k], off[k], leak[k] * span_ns, due[k] <= t1_ns, h_s, dark,
+                                       log_dark, rate_per_lux, min_rate, max_rate);
       }
-    };
-    if (f.lowpass)
-      step(std::true_type{});
-    else
-      step(std::false_type{});
-    // Branch-free compaction: about one pixel in twenty is flagged, at random.
-    for (int k = 0; k < m; ++k) r.flagged[flagged] = j0 + k, flagged += 1 - quiet[k];
+    } else {
+#pragma omp simd
+      for (int k = 0; k < m; ++k) {
+        x1[k] = x0[k];
+        const double ref_at_t0 = ref[k] - static_cast<double>(leak[k]) * (t0_ns - ref_time[k]);
+        quiet[k] = restingQuiet(y[k], ref_at_t0, on[k], off[k], leak[k] * span_ns, due[k] <= t1_ns);
+      }
+    }
+    std::int32_t any_flagged = 0;
+#pragma omp simd reduction(| : any_flagged)
+    for (int k = 0; k < m; ++k) any_flagged |= 1 - quiet[k];
+    if (!any_flagged) return 0;
+    // Branch-free compaction of the block's flagged pixels.
+    int count = 0;
+    for (int k = 0; k < m; ++k) flagged_out[count] = j0 + k, count += 1 - quiet[k];
+    return count;
   }
+  static constexpr int kBlock = 32;
+};
+
+template <bool kLowpass>
+[[gnu::always_inline]] inline int advanceRun(const Kernel& kernel, int n) {
+  int flagged = 0, j0 = 0;
+  for (; j0 + Kernel::kBlock <= n; j0 += Kernel::kBlock) flagged += kernel.block<kLowpass>(j0, Kernel::kBlock, kernel.r.flagged + flagged);
+  if (j0 < n) flagged += kernel.block<kLowpass>(j0, n - j0, kernel.r.flagged + flagged);
   return flagged;
+}
+
+// Clones for the x86-64 v4 (AVX-512) and v3 (AVX2, FMA) levels, chosen at load time by CPU features;
+// the default clone keeps the library runnable anywhere. Each machine always runs the same clone, so
+// results stay deterministic there. Everything it calls is inlined into it (a lambda would be
+// compiled for the default level only). `omp simd` (-fopenmp-simd: the pragma only, no OpenMP
+// runtime) because GCC 12's cost model otherwise keeps the single-precision loops scalar.
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+int advance(const QuietFrame& f, const QuietRun& r, int n) {
+  const Kernel kernel{f, r, f.dark_lux, f.log_dark, f.rate_per_lux, f.min_rate, f.max_rate, static_cast<float>((f.t1_ns - f.t0_ns) * 1e-9),
+                      static_cast<float>(f.t1_ns - f.t0_ns)};
+  return f.lowpass ? advanceRun<true>(kernel, n) : advanceRun<false>(kernel, n);
 }
 
 }  // namespace

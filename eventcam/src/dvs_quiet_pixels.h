@@ -34,10 +34,8 @@ struct QuietRun {
   const float* threshold_off = nullptr;
   const float* leak_per_ns = nullptr;   // reference drift towards ON, log units per ns
   const double* due_ns = nullptr;       // the pixel needs the exact path for any interval ending at or after this
-  // Out: the input log intensity at both ends, for the exact path. Recomputed from the frames
-  // rather than kept per pixel: two logs cost less than streaming another array through memory.
-  float* x0 = nullptr;
-  float* x1 = nullptr;
+  const float* x0 = nullptr;       // the input log intensity at t0 (the lin-log response to last_lux)
+  float* x1 = nullptr;             // out: the input log intensity at t1, for every pixel of the run
   // Out: the offsets (from the run's start) of the pixels the exact path must run, in order.
   int* flagged = nullptr;
 };

@@ -96,10 +96,10 @@ class DvsEmulator {
   double log_dark_ = 0.0;
   // Per-pixel state as separate arrays, so the quiet-pixel fast path (dvs_quiet_pixels.h) runs
   // through them in vectors. The leak drifts the reference continuously; ref_ holds its value at
-  // ref_time_ns_ and is brought forward when it is needed. The input log is not kept: it is the
-  // lin-log response to last_frame_.
+  // ref_time_ns_ and is brought forward when it is needed. x_ is the input log at the last frame (its
+  // lin-log response), kept so that a static pixel costs no log.
   // The photoreceptor output is single precision (dvs_quiet_pixels.h says why), the reference double.
-  std::vector<float> y_;
+  std::vector<float> x_, y_;
   std::vector<double> ref_, ref_time_ns_, due_ns_;
   std::vector<float> threshold_on_, threshold_off_, leak_per_ns_;
   std::vector<PixelState> pixels_;
