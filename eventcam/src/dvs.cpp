@@ -375,6 +375,8 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
         simulatePixel(i0 + col, x_[i0 + col], x1[col], last_frame_[i0 + col], lux[i0 + col], last_t_ns_, t_ns, out);
       }
       std::copy(x1.begin(), x1.end(), x_.begin() + static_cast<std::ptrdiff_t>(i0));
+      // The row's part of the frame becomes the last frame here, spread over the threads.
+      std::copy(run.lux, run.lux + width, last_frame_.begin() + static_cast<std::ptrdiff_t>(i0));
     }
   };
   if (options_.threads > 0) {
@@ -386,9 +388,10 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
   }
   const size_t first_new = pending_.size();
   for (auto& row : row_events_) pending_.insert(pending_.end(), row.begin(), row.end());
-  std::sort(pending_.begin() + static_cast<std::ptrdiff_t>(first_new), pending_.end(), eventBefore);
-  std::inplace_merge(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(first_new), pending_.end(), eventBefore);
-  last_frame_ = lux;
+  // A lambda, not the function itself, so that the sort inlines the comparison.
+  const auto before = [](const Event& a, const Event& b) { return eventBefore(a, b); };
+  std::sort(pending_.begin() + static_cast<std::ptrdiff_t>(first_new), pending_.end(), before);
+  std::inplace_merge(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(first_new), pending_.end(), before);
   last_t_ns_ = t_ns;
   ++interval_;
 }
