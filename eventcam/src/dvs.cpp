@@ -109,17 +109,9 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
   const double threshold_on = threshold_on_[i], threshold_off = threshold_off_[i];
   const double leak_per_ns = leak_per_ns_[i];
   const DvsOptions& o = options_;
-  const auto px = static_cast<std::uint16_t>(i % static_cast<size_t>(o.width));
-  const auto py = static_cast<std::uint16_t>(i / static_cast<size_t>(o.width));
   RandomSequence rng(o.seed, RngStream::kDvsNoise, i, interval_);
   const double span_ns = static_cast<double>(t1_ns - t0_ns);
   const double h_total = span_ns * 1e-9;
-  // unit_jitter: a standard normal for the timing jitter (drawn here when not given).
-  auto emit = [&](double t_ns, int polarity, EventLabel label, double unit_jitter = NAN) {
-    double t = t_ns + o.latency_s * 1e9;
-    if (o.jitter_s > 0.0) t += (std::isnan(unit_jitter) ? rng.normal() : unit_jitter) * o.jitter_s * 1e9;
-    out.push_back({std::max<std::int64_t>(0, std::llround(t)), px, py, static_cast<std::int8_t>(polarity), label});
-  };
 
   if (p.dead) {
     y_[i] = static_cast<float>(x1);
@@ -165,7 +157,7 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
         // One Box–Muller pair serves the event's jitter and its reset noise when both are on.
         double unit_jitter = NAN, unit_reset = NAN;
         if (o.jitter_s > 0.0 && o.reset_noise_sigma > 0.0) rng.normalPair(unit_jitter, unit_reset);
-        emit(ta + u_s * 1e9, polarity, leak_only ? EventLabel::kLeak : EventLabel::kSignal, unit_jitter);
+        emit(i, ta + u_s * 1e9, polarity, leak_only ? EventLabel::kLeak : EventLabel::kSignal, rng, out, unit_jitter);
         double jump = polarity > 0 ? threshold_on : -threshold_off;
         if (o.reset_noise_sigma > 0.0) jump += (std::isnan(unit_reset) ? rng.normal() : unit_reset) * o.reset_noise_sigma;
         return jump;
@@ -270,7 +262,7 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
         }
         f_c = std::clamp(f_c, f_lo, 1.0);
         const double t_c = ta + f_c * (tb - ta);
-        emit(t_c, polarity, input_static && drift_step > 0.0 ? EventLabel::kLeak : EventLabel::kSignal);
+        emit(i, t_c, polarity, input_static && drift_step > 0.0 ? EventLabel::kLeak : EventLabel::kSignal, rng, out);
         ref_a += polarity > 0 ? threshold_on : -threshold_off;
         if (o.reset_noise_sigma > 0.0) ref_a += rng.normal(0.0, o.reset_noise_sigma);
         if (o.refractory_s > 0.0) {
@@ -291,6 +283,23 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
   if (!p.reset_pending && std::abs(y - x1) < 1e-6 && std::abs(p.y1 - x1) < 1e-6) y = p.y1 = x1;
   y_[i] = static_cast<float>(y);
 
+  emitScheduledNoise(i, e0, e1, t0_ns, t1_ns, rng, out);
+}
+
+void DvsEmulator::emit(size_t i, double t_ns, int polarity, EventLabel label, RandomSequence& rng, std::vector<Event>& out,
+                       double unit_jitter) const {
+  const DvsOptions& o = options_;
+  double t = t_ns + o.latency_s * 1e9;
+  if (o.jitter_s > 0.0) t += (std::isnan(unit_jitter) ? rng.normal() : unit_jitter) * o.jitter_s * 1e9;
+  out.push_back({std::max<std::int64_t>(0, std::llround(t)), static_cast<std::uint16_t>(i % static_cast<size_t>(o.width)),
+                 static_cast<std::uint16_t>(i / static_cast<size_t>(o.width)), static_cast<std::int8_t>(polarity), label});
+}
+
+void DvsEmulator::emitScheduledNoise(size_t i, double e0, double e1, std::int64_t t0_ns, std::int64_t t1_ns, RandomSequence& rng,
+                                     std::vector<Event>& out) {
+  PixelState& p = pixels_[i];
+  const DvsOptions& o = options_;
+  const double span_ns = static_cast<double>(t1_ns - t0_ns);
   // Shot noise: a Poisson process whose rate depends on illuminance (several events per interval
   // allowed), drawn by thinning a process at the dark rate; hot pixels fire at their own rate.
   const double rate_max = shotNoiseRateHz(0.0, o);
@@ -299,12 +308,12 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
     const double f = std::clamp(static_cast<double>(p.next_shot_ns - t0_ns) / span_ns, 0.0, 1.0);
     const double e = e0 + f * (e1 - e0);
     if (p.next_shot_ns > t0_ns && draw.uniform() * rate_max < shotNoiseRateHz(e, o))
-      emit(static_cast<double>(p.next_shot_ns), draw.uniform() < 0.5 ? 1 : -1, EventLabel::kShot);
+      emit(i, static_cast<double>(p.next_shot_ns), draw.uniform() < 0.5 ? 1 : -1, EventLabel::kShot, rng, out);
     p.next_shot_ns += std::max<std::int64_t>(1, std::llround(draw.exponential(rate_max) * 1e9));
   }
   while (p.hot && o.hot_pixel_rate_hz > 0.0 && p.next_hot_ns <= t1_ns) {
     RandomSequence draw(o.seed, RngStream::kDvsNoise, i, (std::uint64_t{1} << 63) + p.hot_draws++);
-    if (p.next_hot_ns > t0_ns) emit(static_cast<double>(p.next_hot_ns), 1, EventLabel::kHot);
+    if (p.next_hot_ns > t0_ns) emit(i, static_cast<double>(p.next_hot_ns), 1, EventLabel::kHot, rng, out);
     p.next_hot_ns += std::max<std::int64_t>(1, std::llround(draw.exponential(o.hot_pixel_rate_hz) * 1e9));
   }
   due_ns_[i] = dueNs(i);
@@ -348,7 +357,7 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
   frame.max_rate = static_cast<float>(2.0 * M_PI * options_.cutoff_hz);
   auto work = [&](const tbb::blocked_range<int>& r) {
     std::vector<float> x1(static_cast<size_t>(width));
-    std::vector<int> flagged(static_cast<size_t>(width));
+    std::vector<int> flagged(static_cast<size_t>(width)), noisy(static_cast<size_t>(width));
     for (int row = r.begin(); row < r.end(); ++row) {
       auto& out = row_events_[static_cast<size_t>(row)];
       out.clear();
@@ -366,13 +375,20 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
       run.x0 = x_.data() + i0;
       run.x1 = x1.data();
       run.flagged = flagged.data();
-      const int n_flagged = advanceQuietPixels(frame, run, width);
+      run.noisy = noisy.data();
+      const QuietCounts listed = advanceQuietPixels(frame, run, width);
       // The exact path's first touch of a pixel's PixelState is a cache miss (they are scattered
-      // through a 5 MB array); fetching the row's flagged ones first overlaps the misses.
-      for (int k = 0; k < n_flagged; ++k) __builtin_prefetch(&pixels_[i0 + static_cast<size_t>(flagged[static_cast<size_t>(k)])]);
-      for (int k = 0; k < n_flagged; ++k) {
+      // through a 5 MB array); fetching the row's listed ones first overlaps the misses.
+      for (int k = 0; k < listed.flagged; ++k) __builtin_prefetch(&pixels_[i0 + static_cast<size_t>(flagged[static_cast<size_t>(k)])]);
+      for (int k = 0; k < listed.noisy; ++k) __builtin_prefetch(&pixels_[i0 + static_cast<size_t>(noisy[static_cast<size_t>(k)])]);
+      for (int k = 0; k < listed.flagged; ++k) {
         const auto col = static_cast<size_t>(flagged[static_cast<size_t>(k)]);
         simulatePixel(i0 + col, x_[i0 + col], x1[col], last_frame_[i0 + col], lux[i0 + col], last_t_ns_, t_ns, out);
+      }
+      for (int k = 0; k < listed.noisy; ++k) {
+        const size_t pixel = i0 + static_cast<size_t>(noisy[static_cast<size_t>(k)]);
+        RandomSequence rng(options_.seed, RngStream::kDvsNoise, pixel, interval_);  // as simulatePixel's for a quiet interval
+        emitScheduledNoise(pixel, last_frame_[pixel], lux[pixel], last_t_ns_, t_ns, rng, out);
       }
       std::copy(x1.begin(), x1.end(), x_.begin() + static_cast<std::ptrdiff_t>(i0));
       // The row's part of the frame becomes the last frame here, spread over the threads.

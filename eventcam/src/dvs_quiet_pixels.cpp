@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include "fast_math.h"
@@ -38,7 +39,7 @@ constexpr float kThresholdMargin = 1e-5f;
 // then writes its new output).
 template <bool kLowpass>
 [[gnu::always_inline]] inline bool quietStep(float e0, float e1, float x0, float x1, float& y, double ref_at_t0, float on, float off,
-                                             float drift, bool due, float h_s, float dark, float log_dark,
+                                             float drift, bool exact_only, float h_s, float dark, float log_dark,
                                              float rate_per_lux, float min_rate, float max_rate) {
   const float y0 = y;
   float y1 = x1, reach = 1.0f;
@@ -61,7 +62,7 @@ template <bool kLowpass>
   const float hi = monotone ? greater(y0, y1) : lesser(greater(greater(x0, x1), y0), y0 + travel);
   const float ref0 = static_cast<float>(ref_at_t0);
   // Bitwise & keeps the test free of branches. Both ends on the same branch of the lin-log curve.
-  const bool quiet = !due & (std::abs(x1 - x0) <= 0.25f) & ((e0 < dark) == (e1 < dark)) &
+  const bool quiet = !exact_only & (std::abs(x1 - x0) <= 0.25f) & ((e0 < dark) == (e1 < dark)) &
                      (hi - ref0 + drift < on - kThresholdMargin) & (lo - ref0 > kThresholdMargin - off);
   y = quiet ? y1 : y0;
   return quiet;
@@ -69,9 +70,9 @@ template <bool kLowpass>
 
 // The quiet test of a pixel at rest on a static input (y = x0 = x1): its output stays put and only
 // the leak moves the change detector.
-[[gnu::always_inline]] inline bool restingQuiet(float y, double ref_at_t0, float on, float off, float drift, bool due) {
+[[gnu::always_inline]] inline bool restingQuiet(float y, double ref_at_t0, float on, float off, float drift, bool exact_only) {
   const float d = y - static_cast<float>(ref_at_t0);
-  return !due & (d + drift < on - kThresholdMargin) & (d > kThresholdMargin - off);
+  return !exact_only & (d + drift < on - kThresholdMargin) & (d > kThresholdMargin - off);
 }
 
 struct Kernel {
@@ -83,12 +84,13 @@ struct Kernel {
   // every loop below is a few full vectors with no remainder. 32 pixels: with 16 the per-block
   // overhead ate a third of the time of a moving block, with 64 fewer blocks are wholly static.
   template <bool kLowpass>
-  [[gnu::always_inline]] inline int block(int j0, int m, int* __restrict flagged_out) const {
+  [[gnu::always_inline]] inline QuietCounts block(int j0, int m, int* __restrict flagged_out, int* __restrict noisy_out) const {
     const float *__restrict e0 = r.last_lux + j0, *__restrict e1 = r.lux + j0, *__restrict x0 = r.x0 + j0;
     const float *__restrict on = r.threshold_on + j0, *__restrict off = r.threshold_off + j0, *__restrict leak = r.leak_per_ns + j0;
     const double *__restrict ref = r.ref + j0, *__restrict ref_time = r.ref_time_ns + j0, *__restrict due = r.due_ns + j0;
     float *__restrict y = r.y + j0, *__restrict x1 = r.x1 + j0;
     const double t0_ns = f.t0_ns, t1_ns = f.t1_ns;
+    constexpr double kAlways = -std::numeric_limits<double>::infinity();
     std::int32_t quiet[kBlock];
     // Most of a bench frame is black room whose pixels render the same value frame after frame and
     // whose photoreceptors have long settled: for a block of those there is no log, no exp and no
@@ -102,35 +104,43 @@ struct Kernel {
 #pragma omp simd
       for (int k = 0; k < m; ++k) {
         const double ref_at_t0 = ref[k] - static_cast<double>(leak[k]) * (t0_ns - ref_time[k]);
-        quiet[k] = quietStep<kLowpass>(e0[k], e1[k], x0[k], x1[k], y[k], ref_at_t0, on[k], off[k], leak[k] * span_ns, due[k] <= t1_ns, h_s, dark,
-                                       log_dark, rate_per_lux, min_rate, max_rate);
+        quiet[k] = quietStep<kLowpass>(e0[k], e1[k], x0[k], x1[k], y[k], ref_at_t0, on[k], off[k], leak[k] * span_ns, due[k] == kAlways, h_s,
+                                       dark, log_dark, rate_per_lux, min_rate, max_rate);
       }
     } else {
 #pragma omp simd
       for (int k = 0; k < m; ++k) {
         x1[k] = x0[k];
         const double ref_at_t0 = ref[k] - static_cast<double>(leak[k]) * (t0_ns - ref_time[k]);
-        quiet[k] = restingQuiet(y[k], ref_at_t0, on[k], off[k], leak[k] * span_ns, due[k] <= t1_ns);
+        quiet[k] = restingQuiet(y[k], ref_at_t0, on[k], off[k], leak[k] * span_ns, due[k] == kAlways);
       }
     }
-    std::int32_t any_flagged = 0;
-#pragma omp simd reduction(| : any_flagged)
-    for (int k = 0; k < m; ++k) any_flagged |= 1 - quiet[k];
-    if (!any_flagged) return 0;
-    // Branch-free compaction of the block's flagged pixels.
-    int count = 0;
-    for (int k = 0; k < m; ++k) flagged_out[count] = j0 + k, count += 1 - quiet[k];
-    return count;
+    std::int32_t any_listed = 0;
+#pragma omp simd reduction(| : any_listed)
+    for (int k = 0; k < m; ++k) any_listed |= (1 - quiet[k]) | static_cast<std::int32_t>(due[k] <= t1_ns);
+    if (!any_listed) return {};
+    // Branch-free compaction of the block's listed pixels.
+    QuietCounts counts;
+    for (int k = 0; k < m; ++k) {
+      flagged_out[counts.flagged] = noisy_out[counts.noisy] = j0 + k;
+      counts.flagged += 1 - quiet[k];
+      counts.noisy += quiet[k] & static_cast<std::int32_t>(due[k] <= t1_ns);
+    }
+    return counts;
   }
   static constexpr int kBlock = 32;
 };
 
 template <bool kLowpass>
-[[gnu::always_inline]] inline int advanceRun(const Kernel& kernel, int n) {
-  int flagged = 0, j0 = 0;
-  for (; j0 + Kernel::kBlock <= n; j0 += Kernel::kBlock) flagged += kernel.block<kLowpass>(j0, Kernel::kBlock, kernel.r.flagged + flagged);
-  if (j0 < n) flagged += kernel.block<kLowpass>(j0, n - j0, kernel.r.flagged + flagged);
-  return flagged;
+[[gnu::always_inline]] inline QuietCounts advanceRun(const Kernel& kernel, int n) {
+  QuietCounts total;
+  for (int j0 = 0; j0 < n; j0 += Kernel::kBlock) {
+    // All blocks but a row's last with the constant width, so that it is what the loops see.
+    const QuietCounts c = j0 + Kernel::kBlock <= n ? kernel.block<kLowpass>(j0, Kernel::kBlock, kernel.r.flagged + total.flagged, kernel.r.noisy + total.noisy)
+                                                   : kernel.block<kLowpass>(j0, n - j0, kernel.r.flagged + total.flagged, kernel.r.noisy + total.noisy);
+    total.flagged += c.flagged, total.noisy += c.noisy;
+  }
+  return total;
 }
 
 // Clones for the x86-64 v4 (AVX-512) and v3 (AVX2, FMA) levels, chosen at load time by CPU features;
@@ -139,7 +149,7 @@ template <bool kLowpass>
 // compiled for the default level only). `omp simd` (-fopenmp-simd: the pragma only, no OpenMP
 // runtime) because GCC 12's cost model otherwise keeps the single-precision loops scalar.
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-int advance(const QuietFrame& f, const QuietRun& r, int n) {
+QuietCounts advance(const QuietFrame& f, const QuietRun& r, int n) {
   const Kernel kernel{f, r, f.dark_lux, f.log_dark, f.rate_per_lux, f.min_rate, f.max_rate, static_cast<float>((f.t1_ns - f.t0_ns) * 1e-9),
                       static_cast<float>(f.t1_ns - f.t0_ns)};
   return f.lowpass ? advanceRun<true>(kernel, n) : advanceRun<false>(kernel, n);
@@ -147,7 +157,7 @@ int advance(const QuietFrame& f, const QuietRun& r, int n) {
 
 }  // namespace
 
-int advanceQuietPixels(const QuietFrame& frame, const QuietRun& run, int n) { return advance(frame, run, n); }
+QuietCounts advanceQuietPixels(const QuietFrame& frame, const QuietRun& run, int n) { return advance(frame, run, n); }
 
 float photoreceptorLogFloat(float e, float dark, float log_dark) { return linLog(e, dark, log_dark); }
 

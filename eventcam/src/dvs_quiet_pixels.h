@@ -3,8 +3,10 @@
 // pixels of a rendered sequence change a little every frame (Monte Carlo noise, slow motion) yet stay
 // inside both thresholds; for them the interval is one exact low-pass step with no events, no random
 // draws and no sub-steps, done over structure-of-arrays state in a loop the compiler vectorises. A
-// pixel that might fire, is refractory, has noise due, or moves by more than a quarter log unit is
-// flagged for the exact per-pixel path instead, which gives the same events for a quiet pixel.
+// pixel that might fire, is refractory, or moves by more than a quarter log unit is flagged for the
+// exact per-pixel path instead, which gives the same events for a quiet pixel. A quiet pixel with a
+// shot or hot-pixel event due is listed too: those events move neither its photoreceptor nor its
+// reference, so it needs only the noise schedule, not the exact path.
 //
 // The photoreceptor's input and output are single precision here and in the emulator's state: 16
 // pixels per AVX-512 vector instead of 8, and half the memory to stream. A log intensity of 10 is then
@@ -33,15 +35,23 @@ struct QuietRun {
   const float* threshold_on = nullptr;
   const float* threshold_off = nullptr;
   const float* leak_per_ns = nullptr;   // reference drift towards ON, log units per ns
-  const double* due_ns = nullptr;       // the pixel needs the exact path for any interval ending at or after this
+  // The next scheduled noise event (listed in `noisy` for an interval ending at or after it); -inf:
+  // the pixel always takes the exact path (refractory, dead, second-order low-pass).
+  const double* due_ns = nullptr;
   const float* x0 = nullptr;       // the input log intensity at t0 (the lin-log response to last_lux)
   float* x1 = nullptr;             // out: the input log intensity at t1, for every pixel of the run
-  // Out: the offsets (from the run's start) of the pixels the exact path must run, in order.
+  // Out: the offsets (from the run's start) of the pixels the exact path must run, and of the quiet
+  // ones with noise due, in order.
   int* flagged = nullptr;
+  int* noisy = nullptr;
 };
 
-// Advances the quiet pixels of the run over [t0, t1] and lists the rest. Returns how many it listed.
-int advanceQuietPixels(const QuietFrame& frame, const QuietRun& run, int n);
+struct QuietCounts {
+  int flagged = 0, noisy = 0;
+};
+
+// Advances the quiet pixels of the run over [t0, t1] and lists the rest and the noisy ones.
+QuietCounts advanceQuietPixels(const QuietFrame& frame, const QuietRun& run, int n);
 
 // The photoreceptor's lin-log response computed with the same arithmetic as the fast path, so that a
 // pixel's input log is identical whichever path computed it.

@@ -91,9 +91,10 @@ void BM_DvsRenderedLike(benchmark::State& state) {
 }
 BENCHMARK(BM_DvsRenderedLike)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The bench itself: the default scenario's first 60 ms rendered as `leosim run` renders them (its
-// samples per pixel, seed and lens) at 400 Hz, the adaptive sampler's cap, and fed forwards then
-// backwards so that the cycle has no jump. Rendering them takes about 10 s before the first timing.
+// The bench itself: 60 ms from the middle of the default scenario's run (the approach under way; its
+// first frames barely move), rendered as `leosim run` renders them (its samples per pixel, seed and
+// lens) at 400 Hz, the adaptive sampler's cap, and fed forwards then backwards so that the cycle has
+// no jump. Rendering them takes about 10 s before the first timing.
 struct RenderedBench {
   leo::sim::Scenario scenario = leo::sim::loadScenario(std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml");
   std::vector<std::vector<float>> frames;
@@ -107,8 +108,9 @@ struct RenderedBench {
     ro.seed = s.seed;
     const std::vector<float> cosines =
         leo::eventcam::chiefRayCosines(camera.width(), camera.height(), camera.fx(), camera.principalPoint().x(), camera.principalPoint().y());
+    const double end_s = s.run.end_s >= 0.0 ? s.run.end_s : s.endTime();
     for (int k = 0; k < kFrames; ++k) {
-      const auto instant = scene.at(s.groupPosesAt(s.run.start_s + k * kFrameS));
+      const auto instant = scene.at(s.groupPosesAt(0.5 * (s.run.start_s + end_s) + k * kFrameS));
       std::vector<float> lux = leo::render::renderFrame(*instant, camera, s.bench.world_from_cam, ro).luminance;
       leo::eventcam::applyOptics(lux, cosines, s.optics);
       frames.push_back(std::move(lux));

@@ -10,6 +10,7 @@
 // max_step_fraction of a threshold. Pixels that provably cannot fire in a frame take one vectorised
 // exact low-pass step instead (src/dvs_quiet_pixels.h). Deterministic for a seed whatever the thread
 // count.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <istream>
@@ -21,6 +22,10 @@
 #include <tbb/task_arena.h>
 
 #include "leo/eventcam/event.h"
+
+namespace leo {
+class RandomSequence;
+}
 
 namespace leo::eventcam {
 
@@ -86,8 +91,13 @@ class DvsEmulator {
   };
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width) + static_cast<std::size_t>(x); }
   void simulatePixel(std::size_t i, double x0, double x1, double e0, double e1, std::int64_t t0_ns, std::int64_t t1_ns, std::vector<Event>& out);
-  // The earliest frame end at which pixel i needs the exact path whatever its input: a scheduled
-  // noise event, the end of a refractory period, or always (dead, second-order low-pass).
+  // Pixel i's scheduled shot and hot-pixel events in (t0, t1], and the next ones scheduled. They move
+  // neither the photoreceptor nor the reference, so a quiet pixel with noise due needs only this.
+  void emitScheduledNoise(std::size_t i, double e0, double e1, std::int64_t t0_ns, std::int64_t t1_ns, RandomSequence& rng, std::vector<Event>& out);
+  // unit_jitter: a standard normal for the timing jitter (drawn from rng when not given).
+  void emit(std::size_t i, double t_ns, int polarity, EventLabel label, RandomSequence& rng, std::vector<Event>& out, double unit_jitter = NAN) const;
+  // Pixel i's next scheduled noise event, or -inf where it needs the exact path whatever its input
+  // (refractory, dead, second-order low-pass).
   double dueNs(std::size_t i) const;
 
   DvsOptions options_;
