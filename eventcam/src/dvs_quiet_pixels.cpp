@@ -95,10 +95,13 @@ struct Kernel {
     // Most of a bench frame is black room whose pixels render the same value frame after frame and
     // whose photoreceptors have long settled: for a block of those there is no log, no exp and no
     // low-pass step to take.
-    std::int32_t moving = 0;
-#pragma omp simd reduction(| : moving)
-    for (int k = 0; k < m; ++k) moving |= static_cast<std::int32_t>((e1[k] != e0[k]) | (y[k] != x0[k]));
-    if (moving) {
+    std::int32_t moving[kBlock], n_moving = 0;
+#pragma omp simd reduction(+ : n_moving)
+    for (int k = 0; k < m; ++k) {
+      moving[k] = static_cast<std::int32_t>((e1[k] != e0[k]) | (y[k] != x0[k]));
+      n_moving += moving[k];
+    }
+    if (n_moving > kSparse) {
 #pragma omp simd
       for (int k = 0; k < m; ++k) x1[k] = linLog(e1[k], dark, log_dark);
 #pragma omp simd
@@ -113,6 +116,16 @@ struct Kernel {
         x1[k] = x0[k];
         const double ref_at_t0 = ref[k] - static_cast<double>(leak[k]) * (t0_ns - ref_time[k]);
         quiet[k] = restingQuiet(y[k], ref_at_t0, on[k], off[k], leak[k] * span_ns, due[k] == kAlways);
+      }
+      // A lone changing pixel (a sixth of the default run's blocks have one) is cheaper one by one
+      // than a whole block of vectors.
+      for (int k = 0; n_moving > 0 && k < m; ++k) {
+        if (!moving[k]) continue;
+        --n_moving;
+        x1[k] = linLog(e1[k], dark, log_dark);
+        const double ref_at_t0 = ref[k] - static_cast<double>(leak[k]) * (t0_ns - ref_time[k]);
+        quiet[k] = quietStep<kLowpass>(e0[k], e1[k], x0[k], x1[k], y[k], ref_at_t0, on[k], off[k], leak[k] * span_ns, due[k] == kAlways, h_s,
+                                       dark, log_dark, rate_per_lux, min_rate, max_rate);
       }
     }
     std::int32_t any_listed = 0;
@@ -129,6 +142,7 @@ struct Kernel {
     return counts;
   }
   static constexpr int kBlock = 32;
+  static constexpr int kSparse = 2;  // at most this many changing pixels: those one by one
 };
 
 template <bool kLowpass>

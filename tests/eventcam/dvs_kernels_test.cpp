@@ -132,12 +132,14 @@ TEST(DvsFastPath, QuietPixelsMatchTheExactPathTheyStandIn) {
   std::vector<float> frame(n);
   std::vector<double> y(n), x(n);
   const double log_dark = std::log(o.dark_illuminance_lux);
-  for (int f = 0; f < 40; ++f) {
-    // Each run of 32 pixels changes in one frame of five and repeats its values in between, so that
-    // bright runs settle and take the fast path's shortcut for static, resting blocks.
+  for (int f = 0; f < 60; ++f) {
+    // Each run of 32 pixels changes in one frame of twenty and repeats its values in between but for
+    // one pixel now and then, so that the bright runs settle and take the fast path's shortcuts for
+    // static, resting blocks and for blocks with a lone changing pixel. The first two rows mix in
+    // dark pixels, which never settle.
     for (size_t i = 0; i < n; ++i)
-      if (f == 0 || (f + static_cast<int>(i / 32)) % 5 == 0)
-        frame[i] = static_cast<float>((i % 3 == 0 ? 0.02 : 5.0 + 3000.0 * static_cast<double>(i) / n) * std::exp(0.05 * rng.normal()));
+      if (f == 0 || (f + static_cast<int>(i / 32)) % 20 == 0 || (f % 10 == 5 && static_cast<int>(i % 32) == f % 32))
+        frame[i] = static_cast<float>((i < 128 && i % 3 == 0 ? 0.02 : 5.0 + 3000.0 * static_cast<double>(i) / n) * std::exp(0.05 * rng.normal()));
     const std::int64_t t_ns = 1'000'000LL * f;
     dvs.addFrame(frame, t_ns);
     for (size_t i = 0; i < n; ++i) {
