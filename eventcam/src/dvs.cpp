@@ -21,6 +21,8 @@ namespace {
 
 std::string num(double v) { return fmt::format("{}", v); }
 
+constexpr double kNoReset = -std::numeric_limits<double>::infinity();
+
 double inversePhotoreceptor(double x, double dark, double log_dark) {  // E from the lin-log response
   return x >= log_dark ? std::exp(x) : dark * (1.0 + x - log_dark);
 }
@@ -76,6 +78,7 @@ DvsEmulator::DvsEmulator(const DvsOptions& options) : options_(options) {
   const size_t n = static_cast<size_t>(options_.width) * static_cast<size_t>(options_.height);
   pixels_.resize(n);
   for (auto* v : {&ref_, &ref_time_ns_, &due_ns_}) v->assign(n, 0.0);
+  ready_ns_.assign(n, kNoReset);
   for (auto* v : {&x_, &y_, &threshold_on_, &threshold_off_, &leak_per_ns_}) v->assign(n, 0.0f);
   for (size_t i = 0; i < n; ++i) {
     RandomSequence rng(options_.seed, RngStream::kDvsPixelParams, i);
@@ -93,7 +96,7 @@ DvsEmulator::DvsEmulator(const DvsOptions& options) : options_(options) {
 
 double DvsEmulator::dueNs(size_t i) const {
   const PixelState& p = pixels_[i];
-  if (p.dead || p.reset_pending || (options_.lowpass && options_.lowpass_order == 2)) return -std::numeric_limits<double>::infinity();
+  if (p.dead || (options_.lowpass && options_.lowpass_order == 2)) return -std::numeric_limits<double>::infinity();
   double due = std::numeric_limits<double>::infinity();
   if (shotNoiseRateHz(0.0, options_) > 0.0) due = std::min(due, static_cast<double>(p.next_shot_ns));
   if (p.hot && options_.hot_pixel_rate_hz > 0.0) due = std::min(due, static_cast<double>(p.next_hot_ns));
@@ -110,6 +113,8 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
   const double leak_per_ns = leak_per_ns_[i];
   const DvsOptions& o = options_;
   RandomSequence rng(o.seed, RngStream::kDvsNoise, i, interval_);
+  bool reset_pending = ready_ns_[i] != kNoReset;
+  std::int64_t ready_ns = reset_pending ? static_cast<std::int64_t>(ready_ns_[i]) : 0;
   const double span_ns = static_cast<double>(t1_ns - t0_ns);
   const double h_total = span_ns * 1e-9;
 
@@ -128,7 +133,7 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
     // most a quarter log unit, each with the time constant of its middle illuminance.
     const int pieces = static_cast<int>(std::clamp(std::ceil(std::abs(x1 - x0) / 0.25), 1.0, 1e6));
     const bool leak_only = x1 == x0 && y == x0 && drift_per_s > 0.0;  // nothing but the leak moves d
-    DetectorState st{y, ref, p.reset_pending, p.ready_ns};
+    DetectorState st{y, ref, reset_pending, ready_ns};
     // Where the cutoff is clamped (at or above the reference illuminance, or at or below the one
     // giving min_cutoff_hz) τ is constant, and consecutive pieces there are one exact piece: a glint's
     // edge rising 5 log units in a frame needs the quarter-unit pieces only where τ changes.
@@ -165,8 +170,8 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
     }
     y = st.y;
     ref = st.ref;
-    p.reset_pending = st.reset_pending;
-    p.ready_ns = st.ready_ns;
+    reset_pending = st.reset_pending;
+    ready_ns = st.ready_ns;
   } else {
     // Two stages in cascade have no closed-form crossings: sub-steps, the crossing interpolated
     // linearly inside each.
@@ -184,7 +189,7 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
     // both thresholds, fine sub-steps would only refine the photoreceptor state. Step then by a
     // quarter log unit, enough for the illuminance-dependent time constant.
     const double drift_total = leak_per_ns * span_ns;
-    if (!p.reset_pending) {
+    if (!reset_pending) {
       const double y_lo = std::min({x0, x1, y}), y_hi = std::max({x0, x1, y});
       if (y_hi - ref + drift_total < threshold_on && y_lo - ref > -threshold_off)
         steps = static_cast<int>(std::clamp(std::ceil(std::abs(x1 - x0) / 0.25), 1.0, static_cast<double>(steps)));
@@ -199,8 +204,8 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
     const int max_merge = dx_step > 0.0 ? static_cast<int>(std::clamp(std::floor(0.25 / dx_step), 1.0, static_cast<double>(steps))) : steps;
     for (int k = 0; k < steps;) {
       int m = 1;
-      if (p.reset_pending && max_merge > 1) {
-        const double k_ready = std::floor((static_cast<double>(p.ready_ns) - static_cast<double>(t0_ns)) / span_ns * steps);
+      if (reset_pending && max_merge > 1) {
+        const double k_ready = std::floor((static_cast<double>(ready_ns) - static_cast<double>(t0_ns)) / span_ns * steps);
         m = static_cast<int>(std::clamp(k_ready - k, 1.0, static_cast<double>(std::min(max_merge, steps - k))));
       }
       const double drift_step = drift_per_step * m;
@@ -238,13 +243,13 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
       const bool input_static = std::abs(yb - ya) < 1e-12;
       double f_lo = 0.0;
       for (;;) {
-        if (p.reset_pending) {
-          const double f_ready = (static_cast<double>(p.ready_ns) - ta) / (tb - ta);
+        if (reset_pending) {
+          const double f_ready = (static_cast<double>(ready_ns) - ta) / (tb - ta);
           if (f_ready > 1.0) break;  // still refractory for the whole step: no events
           // Ready again: re-memorise the reference at that instant.
           const double f_r = std::max(f_lo, f_ready);
           ref_a = ya + f_r * (yb - ya) + f_r * drift_step;
-          p.reset_pending = false;
+          reset_pending = false;
           f_lo = f_r;
         }
         const double d_a = ya - ref_a;  // d at f = 0 for the current reference
@@ -266,8 +271,8 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
         ref_a += polarity > 0 ? threshold_on : -threshold_off;
         if (o.reset_noise_sigma > 0.0) ref_a += rng.normal(0.0, o.reset_noise_sigma);
         if (o.refractory_s > 0.0) {
-          p.ready_ns = std::llround(t_c + o.refractory_s * 1e9);
-          p.reset_pending = true;
+          ready_ns = std::llround(t_c + o.refractory_s * 1e9);
+          reset_pending = true;
         }
         f_lo = f_c;
       }
@@ -280,8 +285,9 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
   // A photoreceptor within 1e-6 log units of its input is at rest: 5e-6 of a threshold, far below
   // what moves a crossing by a nanosecond.
   if (!second_order) p.y1 = y;
-  if (!p.reset_pending && std::abs(y - x1) < 1e-6 && std::abs(p.y1 - x1) < 1e-6) y = p.y1 = x1;
+  if (!reset_pending && std::abs(y - x1) < 1e-6 && std::abs(p.y1 - x1) < 1e-6) y = p.y1 = x1;
   y_[i] = static_cast<float>(y);
+  ready_ns_[i] = reset_pending ? static_cast<double>(ready_ns) : kNoReset;
 
   emitScheduledNoise(i, e0, e1, t0_ns, t1_ns, rng, out);
 }
@@ -368,6 +374,7 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
       run.y = y_.data() + i0;
       run.ref = ref_.data() + i0;
       run.ref_time_ns = ref_time_ns_.data() + i0;
+      run.ready_ns = ready_ns_.data() + i0;
       run.threshold_on = threshold_on_.data() + i0;
       run.threshold_off = threshold_off_.data() + i0;
       run.leak_per_ns = leak_per_ns_.data() + i0;
@@ -415,26 +422,26 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
 void DvsEmulator::writeState(std::ostream& out) const {
   if (!pending_.empty()) throw std::logic_error("DvsEmulator::writeState with events not yet taken");
   StateWriter w(out);
-  w.tag("LEODVS05");
+  w.tag("LEODVS06");
   w.value(initialised_);
   w.value(last_t_ns_);
   w.value(interval_);
   w.vector(last_frame_);
   w.vector(pixels_);
   w.vector(y_);
-  for (const auto* v : {&ref_, &ref_time_ns_}) w.vector(*v);
+  for (const auto* v : {&ref_, &ref_time_ns_, &ready_ns_}) w.vector(*v);
 }
 
 void DvsEmulator::readState(std::istream& in, const std::string& what) {
   StateReader r(in, what);
-  r.tag("LEODVS05");
+  r.tag("LEODVS06");
   initialised_ = r.value<bool>();
   last_t_ns_ = r.value<std::int64_t>();
   interval_ = r.value<std::uint64_t>();
   last_frame_ = r.vector<float>(initialised_ ? pixels_.size() : 0);
   pixels_ = r.vector<PixelState>(pixels_.size());
   y_ = r.vector<float>(pixels_.size());
-  for (auto* v : {&ref_, &ref_time_ns_}) *v = r.vector<double>(pixels_.size());
+  for (auto* v : {&ref_, &ref_time_ns_, &ready_ns_}) *v = r.vector<double>(pixels_.size());
   // Derived from the pixel state and the last frame.
   const auto dark = static_cast<float>(options_.dark_illuminance_lux), log_dark = static_cast<float>(log_dark_);
   for (size_t i = 0; i < pixels_.size(); ++i) {

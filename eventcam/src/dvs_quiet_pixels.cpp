@@ -28,6 +28,14 @@ template <typename T>
 // the float rounding of the low-pass step and of the reference (1e-6 at a log of 10) several times.
 constexpr float kThresholdMargin = 1e-5f;
 
+// What every pixel of the frame shares.
+struct FrameConstants {
+  double t0_ns, t1_ns;
+  float h_s, span_ns, dark, log_dark, rate_per_lux, min_rate, max_rate;
+};
+
+constexpr double kNone = -std::numeric_limits<double>::infinity();  // no reset pending; or: always exact
+
 // One pixel's interval. The photoreceptor: exact solution of τ y' = x - y for x linear over the
 // interval, τ from the linear illuminance at its middle (exp of the mid log = √(E0 E1) on the log
 // branch). The change detector: the reference at t0 is the stored one drifted by the leak since it
@@ -35,109 +43,139 @@ constexpr float kThresholdMargin = 1e-5f;
 // G · min(1, h / τ) of its start (|y'| = |x - y| / τ <= G / τ, G = |x0 - y0| + |x1 - x0|); if the range
 // of y over the interval (with the interval's drift) keeps it inside both thresholds the pixel cannot
 // fire. The reach bound keeps a dim, slow pixel under path-tracing noise on this path, the monotone
-// case a pixel settling after a glint between its events. Returns whether the pixel was quiet (and
-// then writes its new output).
-template <bool kLowpass>
-[[gnu::always_inline]] inline bool quietStep(float e0, float e1, float x0, float x1, float& y, double ref_at_t0, float on, float off,
-                                             float drift, bool exact_only, float h_s, float dark, float log_dark,
-                                             float rate_per_lux, float min_rate, float max_rate) {
+// case a pixel settling after a glint between its events. A pixel refractory for the whole interval
+// cannot fire at all; one that becomes ready inside it (kResets) re-memorises its reference there,
+// y(t_ready), and is quiet if y's range stays inside the thresholds around that. Returns whether the
+// pixel was quiet, and then writes its new state.
+template <bool kLowpass, bool kResets>
+[[gnu::always_inline]] inline bool quietStep(const FrameConstants& c, float e0, float e1, float x0, float x1, float& y, double& ref,
+                                             double& ref_time_ns, double& ready_ns, float on, float off, float leak_per_ns, bool exact_only) {
   const float y0 = y;
-  float y1 = x1, reach = 1.0f;
+  float y1 = x1, reach = 1.0f, rate = 0.0f, slope_tau = 0.0f;
   if constexpr (kLowpass) {
-    const float e_linear = dark * (1.0f + 0.5f * (x0 + x1) - log_dark), e_log = std::sqrt(e0 * e1);
-    const float e_mid = e1 < dark ? e_linear : e_log;
-    const float rate = lesser(greater(rate_per_lux * e_mid, min_rate), max_rate);
-    const float decay = fast_math::exp(greater(-h_s * rate, -80.0f));
-    reach = lesser(1.0f, h_s * rate);
-    const float slope_tau = (x1 - x0) / (h_s * rate);
+    const float e_linear = c.dark * (1.0f + 0.5f * (x0 + x1) - c.log_dark), e_log = std::sqrt(e0 * e1);
+    const float e_mid = e1 < c.dark ? e_linear : e_log;
+    rate = lesser(greater(c.rate_per_lux * e_mid, c.min_rate), c.max_rate);
+    const float decay = fast_math::exp(greater(-c.h_s * rate, -80.0f));
+    reach = lesser(1.0f, c.h_s * rate);
+    slope_tau = (x1 - x0) / (c.h_s * rate);
     y1 = x1 - slope_tau + (y0 - x0 + slope_tau) * decay;
-    // Within 1e-6 log units of its input the photoreceptor is at rest (as on the exact path).
-    y1 = std::abs(y1 - x1) < 1e-6f ? x1 : y1;
   }
+  const bool refractory_throughout = kResets && ready_ns > c.t1_ns;
+  const bool resets = kResets & (ready_ns > c.t0_ns) & (ready_ns <= c.t1_ns);
+  // Within 1e-6 log units of its input the photoreceptor is at rest (as on the exact path, which
+  // leaves a refractory pixel be).
+  if constexpr (kLowpass) y1 = (std::abs(y1 - x1) < 1e-6f) & !refractory_throughout ? x1 : y1;
   // y' = (x - y) / τ is monotone in time for linear x, so when it has one sign at both ends y is
   // monotone and its range is exactly [y0, y1]; otherwise y turns once inside, within both bounds.
   const bool monotone = (x0 - y0) * (x1 - y1) >= 0.0f;
   const float travel = (std::abs(x0 - y0) + std::abs(x1 - x0)) * reach;
   const float lo = monotone ? lesser(y0, y1) : greater(lesser(lesser(x0, x1), y0), y0 - travel);
   const float hi = monotone ? greater(y0, y1) : lesser(greater(greater(x0, x1), y0), y0 + travel);
-  const float ref0 = static_cast<float>(ref_at_t0);
+  float ref0 = static_cast<float>(ref - static_cast<double>(leak_per_ns) * (c.t0_ns - ref_time_ns));
+  float y_ready = 0.0f;
+  if constexpr (kResets) {
+    const float u_s = static_cast<float>((ready_ns - c.t0_ns) * 1e-9);
+    y_ready = x0 + (x1 - x0) * (u_s / c.h_s);
+    if constexpr (kLowpass) y_ready += (y0 - x0 + slope_tau) * fast_math::exp(greater(-u_s * rate, -80.0f)) - slope_tau;
+    ref0 = resets ? y_ready : ref0;
+  }
   // Bitwise & keeps the test free of branches. Both ends on the same branch of the lin-log curve.
-  const bool quiet = !exact_only & (std::abs(x1 - x0) <= 0.25f) & ((e0 < dark) == (e1 < dark)) &
-                     (hi - ref0 + drift < on - kThresholdMargin) & (lo - ref0 > kThresholdMargin - off);
+  const float drift = leak_per_ns * c.span_ns;
+  const bool inside = (hi - ref0 + drift < on - kThresholdMargin) & (lo - ref0 > kThresholdMargin - off);
+  const bool quiet = !exact_only & (std::abs(x1 - x0) <= 0.25f) & ((e0 < c.dark) == (e1 < c.dark)) & (refractory_throughout | inside);
   y = quiet ? y1 : y0;
+  if constexpr (kResets) {
+    const bool write = quiet & resets;
+    ref = write ? static_cast<double>(y_ready) : ref;
+    ref_time_ns = write ? ready_ns : ref_time_ns;
+    ready_ns = write ? kNone : ready_ns;
+  }
   return quiet;
 }
 
-// The quiet test of a pixel at rest on a static input (y = x0 = x1): its output stays put and only
-// the leak moves the change detector.
-[[gnu::always_inline]] inline bool restingQuiet(float y, double ref_at_t0, float on, float off, float drift, bool exact_only) {
-  const float d = y - static_cast<float>(ref_at_t0);
-  return !exact_only & (d + drift < on - kThresholdMargin) & (d > kThresholdMargin - off);
+// The quiet test of a pixel at rest on a static input (y = x0 = x1), with no reset pending: its
+// output stays put and only the leak moves the change detector.
+[[gnu::always_inline]] inline bool restingQuiet(const FrameConstants& c, float y, double ref, double ref_time_ns, float on, float off,
+                                                float leak_per_ns, bool exact_only) {
+  const float d = y - static_cast<float>(ref - static_cast<double>(leak_per_ns) * (c.t0_ns - ref_time_ns));
+  const float drift = leak_per_ns * c.span_ns;
+  return (!exact_only) & (d + drift < on - kThresholdMargin) & (d > kThresholdMargin - off);
 }
 
 struct Kernel {
-  const QuietFrame& f;
   const QuietRun& r;
-  float dark, log_dark, rate_per_lux, min_rate, max_rate, h_s, span_ns;
+  FrameConstants c;
 
   // One block of m pixels from j0. Called with m = kBlock for all but a row's last block, so that
   // every loop below is a few full vectors with no remainder. 32 pixels: with 16 the per-block
   // overhead ate a third of the time of a moving block, with 64 fewer blocks are wholly static.
+  // Every pixel of the block through the whole step (a member, not a lambda: a lambda would be
+  // compiled for the default target only, outside the clones).
+  template <bool kLowpass, bool kResets>
+  [[gnu::always_inline]] inline void fullStep(int j0, int m, std::int32_t* __restrict quiet) const {
+    const float *__restrict e0 = r.last_lux + j0, *__restrict e1 = r.lux + j0, *__restrict x0 = r.x0 + j0;
+    const float *__restrict on = r.threshold_on + j0, *__restrict off = r.threshold_off + j0, *__restrict leak = r.leak_per_ns + j0;
+    const double* __restrict due = r.due_ns + j0;
+    double *__restrict ref = r.ref + j0, *__restrict ref_time = r.ref_time_ns + j0, *__restrict ready = r.ready_ns + j0;
+    float *__restrict y = r.y + j0, *__restrict x1 = r.x1 + j0;
+#pragma omp simd
+    for (int k = 0; k < m; ++k) x1[k] = linLog(e1[k], c.dark, c.log_dark);
+#pragma omp simd
+    for (int k = 0; k < m; ++k)
+      quiet[k] = quietStep<kLowpass, kResets>(c, e0[k], e1[k], x0[k], x1[k], y[k], ref[k], ref_time[k], ready[k], on[k], off[k], leak[k],
+                                              due[k] == kNone);
+  }
+
   template <bool kLowpass>
   [[gnu::always_inline]] inline QuietCounts block(int j0, int m, int* __restrict flagged_out, int* __restrict noisy_out) const {
     const float *__restrict e0 = r.last_lux + j0, *__restrict e1 = r.lux + j0, *__restrict x0 = r.x0 + j0;
     const float *__restrict on = r.threshold_on + j0, *__restrict off = r.threshold_off + j0, *__restrict leak = r.leak_per_ns + j0;
-    const double *__restrict ref = r.ref + j0, *__restrict ref_time = r.ref_time_ns + j0, *__restrict due = r.due_ns + j0;
+    const double* __restrict due = r.due_ns + j0;
+    double *__restrict ref = r.ref + j0, *__restrict ref_time = r.ref_time_ns + j0, *__restrict ready = r.ready_ns + j0;
     float *__restrict y = r.y + j0, *__restrict x1 = r.x1 + j0;
-    const double t0_ns = f.t0_ns, t1_ns = f.t1_ns;
-    constexpr double kAlways = -std::numeric_limits<double>::infinity();
     std::int32_t quiet[kBlock];
     // Most of a bench frame is black room whose pixels render the same value frame after frame and
     // whose photoreceptors have long settled: for a block of those there is no log, no exp and no
     // low-pass step to take.
-    std::int32_t moving[kBlock], n_moving = 0;
-#pragma omp simd reduction(+ : n_moving)
+    std::int32_t moving[kBlock], n_moving = 0, pending = 0;
+#pragma omp simd reduction(+ : n_moving) reduction(| : pending)
     for (int k = 0; k < m; ++k) {
       moving[k] = static_cast<std::int32_t>((e1[k] != e0[k]) | (y[k] != x0[k]));
       n_moving += moving[k];
+      pending |= static_cast<std::int32_t>(ready[k] != kNone);
     }
-    if (n_moving > kSparse) {
-#pragma omp simd
-      for (int k = 0; k < m; ++k) x1[k] = linLog(e1[k], dark, log_dark);
-#pragma omp simd
-      for (int k = 0; k < m; ++k) {
-        const double ref_at_t0 = ref[k] - static_cast<double>(leak[k]) * (t0_ns - ref_time[k]);
-        quiet[k] = quietStep<kLowpass>(e0[k], e1[k], x0[k], x1[k], y[k], ref_at_t0, on[k], off[k], leak[k] * span_ns, due[k] == kAlways, h_s,
-                                       dark, log_dark, rate_per_lux, min_rate, max_rate);
-      }
+    if (pending) {
+      // Refractory pixels (an event in the last frame or so) cost one more exp: only where there are some.
+      fullStep<kLowpass, true>(j0, m, quiet);
+    } else if (n_moving > kSparse) {
+      fullStep<kLowpass, false>(j0, m, quiet);
     } else {
 #pragma omp simd
       for (int k = 0; k < m; ++k) {
         x1[k] = x0[k];
-        const double ref_at_t0 = ref[k] - static_cast<double>(leak[k]) * (t0_ns - ref_time[k]);
-        quiet[k] = restingQuiet(y[k], ref_at_t0, on[k], off[k], leak[k] * span_ns, due[k] == kAlways);
+        quiet[k] = restingQuiet(c, y[k], ref[k], ref_time[k], on[k], off[k], leak[k], due[k] == kNone);
       }
       // A lone changing pixel (a sixth of the default run's blocks have one) is cheaper one by one
-      // than a whole block of vectors.
+      // than a whole block of vectors; the resting test wrote nothing, so it starts from its state.
       for (int k = 0; n_moving > 0 && k < m; ++k) {
         if (!moving[k]) continue;
         --n_moving;
-        x1[k] = linLog(e1[k], dark, log_dark);
-        const double ref_at_t0 = ref[k] - static_cast<double>(leak[k]) * (t0_ns - ref_time[k]);
-        quiet[k] = quietStep<kLowpass>(e0[k], e1[k], x0[k], x1[k], y[k], ref_at_t0, on[k], off[k], leak[k] * span_ns, due[k] == kAlways, h_s,
-                                       dark, log_dark, rate_per_lux, min_rate, max_rate);
+        x1[k] = linLog(e1[k], c.dark, c.log_dark);
+        quiet[k] = quietStep<kLowpass, false>(c, e0[k], e1[k], x0[k], x1[k], y[k], ref[k], ref_time[k], ready[k], on[k], off[k], leak[k],
+                                              due[k] == kNone);
       }
     }
     std::int32_t any_listed = 0;
 #pragma omp simd reduction(| : any_listed)
-    for (int k = 0; k < m; ++k) any_listed |= (1 - quiet[k]) | static_cast<std::int32_t>(due[k] <= t1_ns);
+    for (int k = 0; k < m; ++k) any_listed |= (1 - quiet[k]) | static_cast<std::int32_t>(due[k] <= c.t1_ns);
     if (!any_listed) return {};
     // Branch-free compaction of the block's listed pixels.
     QuietCounts counts;
     for (int k = 0; k < m; ++k) {
       flagged_out[counts.flagged] = noisy_out[counts.noisy] = j0 + k;
       counts.flagged += 1 - quiet[k];
-      counts.noisy += quiet[k] & static_cast<std::int32_t>(due[k] <= t1_ns);
+      counts.noisy += quiet[k] & static_cast<std::int32_t>(due[k] <= c.t1_ns);
     }
     return counts;
   }
@@ -164,8 +202,8 @@ template <bool kLowpass>
 // runtime) because GCC 12's cost model otherwise keeps the single-precision loops scalar.
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 QuietCounts advance(const QuietFrame& f, const QuietRun& r, int n) {
-  const Kernel kernel{f, r, f.dark_lux, f.log_dark, f.rate_per_lux, f.min_rate, f.max_rate, static_cast<float>((f.t1_ns - f.t0_ns) * 1e-9),
-                      static_cast<float>(f.t1_ns - f.t0_ns)};
+  const Kernel kernel{r, {f.t0_ns, f.t1_ns, static_cast<float>((f.t1_ns - f.t0_ns) * 1e-9), static_cast<float>(f.t1_ns - f.t0_ns), f.dark_lux,
+                         f.log_dark, f.rate_per_lux, f.min_rate, f.max_rate}};
   return f.lowpass ? advanceRun<true>(kernel, n) : advanceRun<false>(kernel, n);
 }
 

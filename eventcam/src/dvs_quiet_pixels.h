@@ -3,8 +3,8 @@
 // pixels of a rendered sequence change a little every frame (Monte Carlo noise, slow motion) yet stay
 // inside both thresholds; for them the interval is one exact low-pass step with no events, no random
 // draws and no sub-steps, done over structure-of-arrays state in a loop the compiler vectorises. A
-// pixel that might fire, is refractory, or moves by more than a quarter log unit is flagged for the
-// exact per-pixel path instead, which gives the same events for a quiet pixel. A quiet pixel with a
+// pixel that might fire or moves by more than a quarter log unit is flagged for the exact per-pixel
+// path instead, which gives the same events for a quiet pixel. A quiet pixel with a
 // shot or hot-pixel event due is listed too: those events move neither its photoreceptor nor its
 // reference, so it needs only the noise schedule, not the exact path.
 //
@@ -30,13 +30,16 @@ struct QuietRun {
   const float* lux = nullptr;       // this frame (sensor-plane lux)
   const float* last_lux = nullptr;  // the previous frame
   float* y = nullptr;               // photoreceptor output (updated when quiet)
-  const double* ref = nullptr;      // change-detector reference at ref_time_ns
-  const double* ref_time_ns = nullptr;
+  // The change-detector reference at ref_time_ns, and when a reset is pending the end of the
+  // refractory period (-inf: none): re-memorised here when the pixel becomes ready in a quiet interval.
+  double* ref = nullptr;
+  double* ref_time_ns = nullptr;
+  double* ready_ns = nullptr;
   const float* threshold_on = nullptr;
   const float* threshold_off = nullptr;
   const float* leak_per_ns = nullptr;   // reference drift towards ON, log units per ns
   // The next scheduled noise event (listed in `noisy` for an interval ending at or after it); -inf:
-  // the pixel always takes the exact path (refractory, dead, second-order low-pass).
+  // the pixel always takes the exact path (dead, second-order low-pass).
   const double* due_ns = nullptr;
   const float* x0 = nullptr;       // the input log intensity at t0 (the lin-log response to last_lux)
   float* x1 = nullptr;             // out: the input log intensity at t1, for every pixel of the run

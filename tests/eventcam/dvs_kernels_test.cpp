@@ -168,5 +168,72 @@ TEST(DvsFastPath, QuietPixelsMatchTheExactPathTheyStandIn) {
   EXPECT_TRUE(dvs.takeEvents().empty());
 }
 
+TEST(DvsFastPath, FiringPixelsGiveTheExactSolversEvents) {
+  // Jumps of 0.45 log units fire a pixel once or twice, its photoreceptor lags behind, and its
+  // refractory period ends one frame later, in an interval the fast path takes (re-memorising the
+  // reference there). The emulator against the exact solver run pixel by pixel in double, keeping y
+  // in float as the emulator does: the same events, at the same times.
+  DvsOptions o;
+  o.width = 64, o.height = 4;
+  o.shot_noise_rate_hz = 0.0, o.leak_rate_hz = 0.0, o.threshold_sigma = 0.0;
+  const double theta = 0.2, refractory_s = 0.5e-3;
+  o.threshold_on = o.threshold_off = theta;
+  o.refractory_s = refractory_s;
+  DvsEmulator dvs(o);
+  const size_t n = 64 * 4;
+  const double log_dark = std::log(o.dark_illuminance_lux);
+  struct Reference {
+    DetectorState st;
+    double x = 0.0;
+    std::vector<std::pair<double, int>> events;
+  };
+  std::vector<Reference> reference(n);
+  std::vector<std::vector<std::pair<double, int>>> emulated(n);
+  std::vector<float> frame(n);
+  std::vector<int> level(n, 0);
+  for (int f = 0; f < 40; ++f) {
+    for (size_t i = 0; i < n; ++i) {
+      if (f > 0 && (f + static_cast<int>(i % 7)) % 6 == 0) level[i] += (f / 6 + static_cast<int>(i)) % 2 == 0 ? 1 : -1;
+      frame[i] = static_cast<float>((300.0 + 40.0 * static_cast<double>(i % 64)) * std::exp(0.45 * level[i]));
+    }
+    const std::int64_t t0_ns = 1'000'000LL * (f - 1), t1_ns = 1'000'000LL * f;
+    dvs.addFrame(frame, t1_ns);
+    for (const Event& e : dvs.takeEvents()) emulated[static_cast<size_t>(e.y) * 64 + e.x].push_back({static_cast<double>(e.t_ns) * 1e-9, e.polarity});
+    for (size_t i = 0; i < n; ++i) {
+      Reference& r = reference[i];
+      const double x1 = photoreceptorLogFloat(frame[i], static_cast<float>(o.dark_illuminance_lux), static_cast<float>(log_dark));
+      if (f == 0) {
+        r.st = {x1, x1, false, 0};
+      } else {
+        const int pieces = static_cast<int>(std::max(1.0, std::ceil(std::abs(x1 - r.x) / 0.25)));
+        for (int k = 0; k < pieces; ++k) {
+          FirstOrderInterval in;
+          in.start_ns = static_cast<double>(t0_ns) + 1e6 * k / pieces;
+          in.duration_s = 1e-3 / pieces;
+          in.x_start = r.x + (x1 - r.x) * k / pieces, in.x_end = r.x + (x1 - r.x) * (k + 1) / pieces;
+          in.tau_s = 1.0 / (2.0 * M_PI * lowpassCutoffHz(std::exp((in.x_start + in.x_end) / 2), o));
+          advanceFirstOrder(in, theta, theta, refractory_s, r.st, [&](double u, int polarity) {
+            r.events.push_back({in.start_ns * 1e-9 + u, polarity});
+            return polarity * theta;
+          });
+        }
+        if (!r.st.reset_pending && std::abs(r.st.y - x1) < 1e-6) r.st.y = x1;
+        r.st.y = static_cast<float>(r.st.y);
+      }
+      r.x = x1;
+    }
+  }
+  size_t total = 0;
+  for (size_t i = 0; i < n; ++i) {
+    ASSERT_EQ(emulated[i].size(), reference[i].events.size()) << "pixel " << i;
+    for (size_t k = 0; k < emulated[i].size(); ++k) {
+      EXPECT_EQ(emulated[i][k].second, reference[i].events[k].second) << i << " " << k;
+      EXPECT_NEAR(emulated[i][k].first, reference[i].events[k].first, 1e-6) << i << " " << k;
+    }
+    total += emulated[i].size();
+  }
+  EXPECT_GT(total, 5 * n);  // every pixel fired repeatedly
+}
+
 }  // namespace
 }  // namespace leo::eventcam

@@ -81,8 +81,6 @@ class DvsEmulator {
   // What only the exact per-pixel path reads (the fast path's state is in the arrays below).
   struct alignas(64) PixelState {  // one cache line: the exact path's first touch is a miss
     double y1 = 0.0;     // first stage of a second-order low-pass (= y for first order)
-    std::int64_t ready_ns = 0;  // end of the refractory period
-    bool reset_pending = false; // the reference is re-memorised when the pixel becomes ready
     bool hot = false, dead = false;
     // Shot and hot-pixel events are scheduled ahead (shot noise by thinning at its dark rate), so a
     // quiet pixel costs no random draw per frame and the noise does not depend on frame timing.
@@ -110,7 +108,8 @@ class DvsEmulator {
   // lin-log response), kept so that a static pixel costs no log.
   // The photoreceptor output is single precision (dvs_quiet_pixels.h says why), the reference double.
   std::vector<float> x_, y_;
-  std::vector<double> ref_, ref_time_ns_, due_ns_;
+  // ready_ns_: while a reset is pending (refractory), when the reference is re-memorised; -inf else.
+  std::vector<double> ref_, ref_time_ns_, ready_ns_, due_ns_;
   std::vector<float> threshold_on_, threshold_off_, leak_per_ns_;
   std::vector<PixelState> pixels_;
   std::vector<float> last_frame_;
