@@ -8,25 +8,13 @@
 
 namespace leo::eventcam::fast_math {
 
-[[gnu::always_inline]] inline std::uint64_t bitsOf(double v) {
-  std::uint64_t b;
+// The same bits as another type of the same size (C++20's std::bit_cast).
+template <typename To, typename From>
+[[gnu::always_inline]] inline To bitCast(From v) {
+  static_assert(sizeof(To) == sizeof(From));
+  To b;
   std::memcpy(&b, &v, sizeof b);
   return b;
-}
-[[gnu::always_inline]] inline double fromBits(std::uint64_t b) {
-  double v;
-  std::memcpy(&v, &b, sizeof v);
-  return v;
-}
-[[gnu::always_inline]] inline std::uint32_t bitsOf(float v) {
-  std::uint32_t b;
-  std::memcpy(&b, &v, sizeof b);
-  return b;
-}
-[[gnu::always_inline]] inline float fromBits(std::uint32_t b) {
-  float v;
-  std::memcpy(&v, &b, sizeof v);
-  return v;
 }
 
 // e^x for x in [-708, 709]: x = n ln2 + r with |r| <= ln2 / 2, 2^n built in the exponent bits, e^r by
@@ -48,7 +36,7 @@ namespace leo::eventcam::fast_math {
   const double p0_7 = p0_3 + r4 * p4_7, p8_13 = p8_11 + r4 * p1213;
   const double p = p0_7 + r8 * p8_13;
   // t's low mantissa bits hold n (two's complement); shifted into the exponent field with the bias.
-  const double scale = fromBits((bitsOf(t) + 1023u) << 52);
+  const double scale = bitCast<double>((bitCast<std::uint64_t>(t) + 1023u) << 52);
   return p * scale;
 }
 
@@ -58,10 +46,10 @@ namespace leo::eventcam::fast_math {
   constexpr double kSqrt2 = 1.4142135623730951;
   constexpr double kShifter = 4503599627370496.0;  // 2^52
   constexpr double kLn2Hi = 6.93147180369123816490e-01, kLn2Lo = 1.90821492927058770002e-10;
-  const std::uint64_t b = bitsOf(x);
-  double m = fromBits((b & 0x000FFFFFFFFFFFFFu) | 0x3FF0000000000000u);  // in [1, 2)
+  const auto b = bitCast<std::uint64_t>(x);
+  double m = bitCast<double>((b & 0x000FFFFFFFFFFFFFu) | 0x3FF0000000000000u);  // in [1, 2)
   // The biased exponent as a double without an int64 conversion (none in AVX2): 2^52 + e, minus 2^52.
-  double k = fromBits((b >> 52) | 0x4330000000000000u) - kShifter - 1023.0;
+  double k = bitCast<double>((b >> 52) | 0x4330000000000000u) - kShifter - 1023.0;
   // m > √2 moves to m/2 and k + 1, by arithmetic on the comparison (a select here keeps GCC 12 from
   // vectorising the loop).
   const double high = static_cast<double>(m > kSqrt2);
@@ -91,15 +79,15 @@ namespace leo::eventcam::fast_math {
   const float p01 = 1.0f + r, p23 = 0.5f + r * (1.0f / 6.0f), p45 = 1.0f / 24.0f + r * (1.0f / 120.0f);
   const float p67 = 1.0f / 720.0f + r * (1.0f / 5040.0f);
   const float p = (p01 + r2 * p23) + r4 * (p45 + r2 * p67);
-  return p * fromBits((bitsOf(t) + 127u) << 23);
+  return p * bitCast<float>((bitCast<std::uint32_t>(t) + 127u) << 23);
 }
 
 [[gnu::always_inline]] inline float log(float x) {
   constexpr float kSqrt2 = 1.41421356f, kShifter = 8388608.0f;  // 2^23
   constexpr float kLn2Hi = 0.693145752f, kLn2Lo = 1.42860677e-6f;
-  const std::uint32_t b = bitsOf(x);
-  float m = fromBits((b & 0x007FFFFFu) | 0x3F800000u);  // in [1, 2)
-  float k = fromBits((b >> 23) | 0x4B000000u) - kShifter - 127.0f;
+  const auto b = bitCast<std::uint32_t>(x);
+  float m = bitCast<float>((b & 0x007FFFFFu) | 0x3F800000u);  // in [1, 2)
+  float k = bitCast<float>((b >> 23) | 0x4B000000u) - kShifter - 127.0f;
   const float high = static_cast<float>(m > kSqrt2);
   m *= 1.0f - 0.5f * high;
   k += high;
