@@ -361,9 +361,10 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
   frame.rate_per_lux = static_cast<float>(2.0 * M_PI * options_.cutoff_hz / options_.reference_illuminance_lux);
   frame.min_rate = static_cast<float>(2.0 * M_PI * options_.min_cutoff_hz);
   frame.max_rate = static_cast<float>(2.0 * M_PI * options_.cutoff_hz);
+  x1_.resize(pixels_.size());
+  flagged_.resize(pixels_.size());
+  noisy_.resize(pixels_.size());
   auto work = [&](const tbb::blocked_range<int>& r) {
-    std::vector<float> x1(static_cast<size_t>(width));
-    std::vector<int> flagged(static_cast<size_t>(width)), noisy(static_cast<size_t>(width));
     for (int row = r.begin(); row < r.end(); ++row) {
       auto& out = row_events_[static_cast<size_t>(row)];
       out.clear();
@@ -380,24 +381,25 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
       run.leak_per_ns = leak_per_ns_.data() + i0;
       run.due_ns = due_ns_.data() + i0;
       run.x0 = x_.data() + i0;
-      run.x1 = x1.data();
-      run.flagged = flagged.data();
-      run.noisy = noisy.data();
+      run.x1 = x1_.data() + i0;
+      int* const flagged = flagged_.data() + i0;
+      int* const noisy = noisy_.data() + i0;
+      run.flagged = flagged;
+      run.noisy = noisy;
       const QuietCounts listed = advanceQuietPixels(frame, run, width);
       // The exact path's first touch of a pixel's PixelState is a cache miss (they are scattered
       // through a 5 MB array); fetching the row's listed ones first overlaps the misses.
-      for (int k = 0; k < listed.flagged; ++k) __builtin_prefetch(&pixels_[i0 + static_cast<size_t>(flagged[static_cast<size_t>(k)])]);
-      for (int k = 0; k < listed.noisy; ++k) __builtin_prefetch(&pixels_[i0 + static_cast<size_t>(noisy[static_cast<size_t>(k)])]);
+      for (int k = 0; k < listed.flagged; ++k) __builtin_prefetch(&pixels_[i0 + static_cast<size_t>(flagged[k])]);
+      for (int k = 0; k < listed.noisy; ++k) __builtin_prefetch(&pixels_[i0 + static_cast<size_t>(noisy[k])]);
       for (int k = 0; k < listed.flagged; ++k) {
-        const auto col = static_cast<size_t>(flagged[static_cast<size_t>(k)]);
-        simulatePixel(i0 + col, x_[i0 + col], x1[col], last_frame_[i0 + col], lux[i0 + col], last_t_ns_, t_ns, out);
+        const auto col = static_cast<size_t>(flagged[k]);
+        simulatePixel(i0 + col, x_[i0 + col], x1_[i0 + col], last_frame_[i0 + col], lux[i0 + col], last_t_ns_, t_ns, out);
       }
       for (int k = 0; k < listed.noisy; ++k) {
-        const size_t pixel = i0 + static_cast<size_t>(noisy[static_cast<size_t>(k)]);
+        const size_t pixel = i0 + static_cast<size_t>(noisy[k]);
         RandomSequence rng(options_.seed, RngStream::kDvsNoise, pixel, interval_);  // as simulatePixel's for a quiet interval
         emitScheduledNoise(pixel, last_frame_[pixel], lux[pixel], last_t_ns_, t_ns, rng, out);
       }
-      std::copy(x1.begin(), x1.end(), x_.begin() + static_cast<std::ptrdiff_t>(i0));
       // The row's part of the frame becomes the last frame here, spread over the threads.
       std::copy(run.lux, run.lux + width, last_frame_.begin() + static_cast<std::ptrdiff_t>(i0));
     }
@@ -415,6 +417,7 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
   const auto before = [](const Event& a, const Event& b) { return eventBefore(a, b); };
   std::sort(pending_.begin() + static_cast<std::ptrdiff_t>(first_new), pending_.end(), before);
   std::inplace_merge(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(first_new), pending_.end(), before);
+  x_.swap(x1_);  // the new input log becomes the last one
   last_t_ns_ = t_ns;
   ++interval_;
 }

@@ -118,6 +118,10 @@ class DvsEmulator {
   bool initialised_ = false;
   EventStream pending_;
   std::vector<std::vector<Event>> row_events_;  // per row, reused between frames
+  // Per frame, reused: the input log at the frame's end (swapped into x_), and per row the pixels
+  // the fast path lists for the exact path and for their noise.
+  std::vector<float> x1_;
+  std::vector<int> flagged_, noisy_;
   std::shared_ptr<tbb::task_arena> arena_;       // when options_.threads > 0; made on first use (copies share it)
 };
 
