@@ -34,7 +34,8 @@ struct FrameConstants {
   float h_s, span_ns, dark, log_dark, rate_per_lux, min_rate, max_rate;
 };
 
-constexpr double kNone = -std::numeric_limits<double>::infinity();  // no reset pending; or: always exact
+constexpr double kNoReset = -std::numeric_limits<double>::infinity();      // ready_ns of a pixel with no reset pending
+constexpr double kAlwaysExact = -std::numeric_limits<double>::infinity();  // due_ns of one the fast path never takes
 
 // One pixel's interval. The photoreceptor: exact solution of τ y' = x - y for x linear over the
 // interval, τ from the linear illuminance at its middle (exp of the mid log = √(E0 E1) on the log
@@ -75,7 +76,8 @@ template <bool kLowpass, bool kResets>
   float ref0 = static_cast<float>(ref - static_cast<double>(leak_per_ns) * (c.t0_ns - ref_time_ns));
   float y_ready = 0.0f;
   if constexpr (kResets) {
-    const float u_s = static_cast<float>((ready_ns - c.t0_ns) * 1e-9);
+    // Clamped so that a lane without a reset computes with finite numbers too.
+    const float u_s = lesser(greater(static_cast<float>((ready_ns - c.t0_ns) * 1e-9), 0.0f), c.h_s);
     y_ready = x0 + (x1 - x0) * (u_s / c.h_s);
     if constexpr (kLowpass) y_ready += (y0 - x0 + slope_tau) * fast_math::exp(greater(-u_s * rate, -80.0f)) - slope_tau;
     ref0 = resets ? y_ready : ref0;
@@ -89,7 +91,7 @@ template <bool kLowpass, bool kResets>
     const bool write = quiet & resets;
     ref = write ? static_cast<double>(y_ready) : ref;
     ref_time_ns = write ? ready_ns : ref_time_ns;
-    ready_ns = write ? kNone : ready_ns;
+    ready_ns = write ? kNoReset : ready_ns;
   }
   return quiet;
 }
@@ -107,9 +109,6 @@ struct Kernel {
   const QuietRun& r;
   FrameConstants c;
 
-  // One block of m pixels from j0. Called with m = kBlock for all but a row's last block, so that
-  // every loop below is a few full vectors with no remainder. 32 pixels: with 16 the per-block
-  // overhead ate a third of the time of a moving block, with 64 fewer blocks are wholly static.
   // Every pixel of the block through the whole step (a member, not a lambda: a lambda would be
   // compiled for the default target only, outside the clones).
   template <bool kLowpass, bool kResets>
@@ -124,9 +123,12 @@ struct Kernel {
 #pragma omp simd
     for (int k = 0; k < m; ++k)
       quiet[k] = quietStep<kLowpass, kResets>(c, e0[k], e1[k], x0[k], x1[k], y[k], ref[k], ref_time[k], ready[k], on[k], off[k], leak[k],
-                                              due[k] == kNone);
+                                              due[k] == kAlwaysExact);
   }
 
+  // One block of m pixels from j0, listing its flagged and noisy ones. Called with m = kBlock for all
+  // but a row's last block, so that every loop is a few full vectors with no remainder. 32 pixels:
+  // with 8 or 16 the per-block overhead costs more than the wholly static blocks save.
   template <bool kLowpass>
   [[gnu::always_inline]] inline QuietCounts block(int j0, int m, int* __restrict flagged_out, int* __restrict noisy_out) const {
     const float *__restrict e0 = r.last_lux + j0, *__restrict e1 = r.lux + j0, *__restrict x0 = r.x0 + j0;
@@ -143,7 +145,7 @@ struct Kernel {
     for (int k = 0; k < m; ++k) {
       moving[k] = static_cast<std::int32_t>((e1[k] != e0[k]) | (y[k] != x0[k]));
       n_moving += moving[k];
-      pending |= static_cast<std::int32_t>(ready[k] != kNone);
+      pending |= static_cast<std::int32_t>(ready[k] != kNoReset);
     }
     if (pending) {
       // Refractory pixels (an event in the last frame or so) cost one more exp: only where there are some.
@@ -154,7 +156,7 @@ struct Kernel {
 #pragma omp simd
       for (int k = 0; k < m; ++k) {
         x1[k] = x0[k];
-        quiet[k] = restingQuiet(c, y[k], ref[k], ref_time[k], on[k], off[k], leak[k], due[k] == kNone);
+        quiet[k] = restingQuiet(c, y[k], ref[k], ref_time[k], on[k], off[k], leak[k], due[k] == kAlwaysExact);
       }
       // A lone changing pixel (a sixth of the default run's blocks have one) is cheaper one by one
       // than a whole block of vectors; the resting test wrote nothing, so it starts from its state.
@@ -163,7 +165,7 @@ struct Kernel {
         --n_moving;
         x1[k] = linLog(e1[k], c.dark, c.log_dark);
         quiet[k] = quietStep<kLowpass, false>(c, e0[k], e1[k], x0[k], x1[k], y[k], ref[k], ref_time[k], ready[k], on[k], off[k], leak[k],
-                                              due[k] == kNone);
+                                              due[k] == kAlwaysExact);
       }
     }
     std::int32_t any_listed = 0;
