@@ -3,10 +3,13 @@
 // pixels of a rendered sequence change a little every frame (Monte Carlo noise, slow motion) yet stay
 // inside both thresholds; for them the interval is one exact low-pass step with no events, no random
 // draws and no sub-steps, done over structure-of-arrays state in a loop the compiler vectorises. A
-// pixel that might fire or moves by more than a quarter log unit is flagged for the exact per-pixel
-// path instead, which gives the same events for a quiet pixel. A quiet pixel with a
-// shot or hot-pixel event due is listed too: those events move neither its photoreceptor nor its
-// reference, so it needs only the noise schedule, not the exact path.
+// refractory pixel is quiet until it becomes ready, and where that falls in a quiet interval its
+// reference is re-memorised here. A pixel that might fire or moves by more than a quarter log unit is
+// flagged for the exact per-pixel path instead, which gives the same events for a quiet pixel. A
+// quiet pixel with a shot or hot-pixel event due is listed too: those events move neither its
+// photoreceptor nor its reference, so it needs only the noise schedule, not the exact path. Blocks of
+// pixels whose input repeats the last frame's and whose photoreceptors have settled (most of a bench
+// frame: the black room renders the same values frame after frame) take no log, exp or low-pass step.
 //
 // The photoreceptor's input and output are single precision here and in the emulator's state: 16
 // pixels per AVX-512 vector instead of 8, and half the memory to stream. A log intensity of 10 is then
