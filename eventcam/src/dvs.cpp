@@ -412,6 +412,9 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
     tbb::parallel_for(tbb::blocked_range<int>(0, rows, 4), work);
   }
   const size_t first_new = pending_.size();
+  size_t frame_events = 0;
+  for (const auto& row : row_events_) frame_events += row.size();
+  pending_.reserve(first_new + frame_events);  // one allocation (takeEvents hands the buffer away)
   for (auto& row : row_events_) pending_.insert(pending_.end(), row.begin(), row.end());
   // A lambda, not the function itself, so that the sort inlines the comparison.
   const auto before = [](const Event& a, const Event& b) { return eventBefore(a, b); };
