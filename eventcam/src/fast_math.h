@@ -17,6 +17,38 @@ template <typename To, typename From>
   return b;
 }
 
+// The IEEE layout of each precision, for the range reductions below.
+template <typename Real>
+struct Layout;
+template <>
+struct Layout<double> {
+  using Bits = std::uint64_t;
+  static constexpr int kMantissaBits = 52, kBias = 1023;
+  static constexpr Bits kMantissaMask = 0x000FFFFFFFFFFFFFu, kOne = 0x3FF0000000000000u, kShifterBits = 0x4330000000000000u;
+  static constexpr double kShifter = 4503599627370496.0;  // 2^52
+};
+template <>
+struct Layout<float> {
+  using Bits = std::uint32_t;
+  static constexpr int kMantissaBits = 23, kBias = 127;
+  static constexpr Bits kMantissaMask = 0x007FFFFFu, kOne = 0x3F800000u, kShifterBits = 0x4B000000u;
+  static constexpr float kShifter = 8388608.0f;  // 2^23
+};
+
+// x = 2^k m with m in [√½, √2), for positive normal x. The biased exponent becomes a floating-point
+// number without an integer conversion (none for int64 in AVX2): 2^p + e, minus 2^p. m > √2 moves to
+// m/2 and k + 1 by arithmetic on the comparison (a select here keeps GCC 12 from vectorising a loop).
+template <typename Real>
+[[gnu::always_inline]] inline void splitExponent(Real x, Real& m, Real& k) {
+  using L = Layout<Real>;
+  const auto b = bitCast<typename L::Bits>(x);
+  m = bitCast<Real>((b & L::kMantissaMask) | L::kOne);  // in [1, 2)
+  k = bitCast<Real>((b >> L::kMantissaBits) | L::kShifterBits) - L::kShifter - Real(L::kBias);
+  const auto high = static_cast<Real>(m > Real(1.4142135623730951));
+  m *= Real(1) - Real(0.5) * high;
+  k += high;
+}
+
 // e^x for x in [-708, 709]: x = n ln2 + r with |r| <= ln2 / 2, 2^n built in the exponent bits, e^r by
 // its Taylor series to r^13 (remainder < 1e-17 relative) evaluated by Estrin's scheme.
 [[gnu::always_inline]] inline double exp(double x) {
@@ -43,18 +75,9 @@ template <typename To, typename From>
 // ln x for positive normal x: x = 2^k m with m in [√½, √2), ln m = 2 atanh(s) with s = (m-1)/(m+1),
 // |s| <= 0.1716, by its series to s^19 (remainder < 1e-16 relative).
 [[gnu::always_inline]] inline double log(double x) {
-  constexpr double kSqrt2 = 1.4142135623730951;
-  constexpr double kShifter = 4503599627370496.0;  // 2^52
   constexpr double kLn2Hi = 6.93147180369123816490e-01, kLn2Lo = 1.90821492927058770002e-10;
-  const auto b = bitCast<std::uint64_t>(x);
-  double m = bitCast<double>((b & 0x000FFFFFFFFFFFFFu) | 0x3FF0000000000000u);  // in [1, 2)
-  // The biased exponent as a double without an int64 conversion (none in AVX2): 2^52 + e, minus 2^52.
-  double k = bitCast<double>((b >> 52) | 0x4330000000000000u) - kShifter - 1023.0;
-  // m > √2 moves to m/2 and k + 1, by arithmetic on the comparison (a select here keeps GCC 12 from
-  // vectorising the loop).
-  const double high = static_cast<double>(m > kSqrt2);
-  m *= 1.0 - 0.5 * high;
-  k += high;
+  double m, k;
+  splitExponent(x, m, k);
   const double s = (m - 1.0) / (m + 1.0), z = s * s;
   // 1/3 + z/5 + ... + z^8/19 by Estrin's scheme (4 multiply-adds deep instead of 9).
   const double z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
@@ -83,14 +106,9 @@ template <typename To, typename From>
 }
 
 [[gnu::always_inline]] inline float log(float x) {
-  constexpr float kSqrt2 = 1.41421356f, kShifter = 8388608.0f;  // 2^23
   constexpr float kLn2Hi = 0.693145752f, kLn2Lo = 1.42860677e-6f;
-  const auto b = bitCast<std::uint32_t>(x);
-  float m = bitCast<float>((b & 0x007FFFFFu) | 0x3F800000u);  // in [1, 2)
-  float k = bitCast<float>((b >> 23) | 0x4B000000u) - kShifter - 127.0f;
-  const float high = static_cast<float>(m > kSqrt2);
-  m *= 1.0f - 0.5f * high;
-  k += high;
+  float m, k;
+  splitExponent(x, m, k);
   const float s = (m - 1.0f) / (m + 1.0f), z = s * s;
   const float p = (1.0f / 3.0f + z * (1.0f / 5.0f)) + z * z * (1.0f / 7.0f + z * (1.0f / 9.0f));
   return k * kLn2Hi + ((2.0f * s + 2.0f * s * z * p) + k * kLn2Lo);
