@@ -1,8 +1,10 @@
 #pragma once
-// Branch-free exp and log in double and single precision, written so that a loop calling them
-// vectorises (glibc's scalar exp/log stop GCC from vectorising the DVS quiet-pixel loop, and its vector
-// variants, libmvec, are only declared to the compiler under -ffast-math, which would also loosen the
-// rest of the emulator). Each is within 2 ulp of the correctly rounded result on its domain (tested).
+// Branch-free log in double and single precision and exp in single, written so that a loop calling
+// them vectorises (glibc's scalar exp/log stop GCC from vectorising the DVS quiet-pixel loop, and its
+// vector variants, libmvec, are only declared to the compiler under -ffast-math, which would also
+// loosen the rest of the emulator). The fast path works in float; the double log serves
+// photoreceptorLog, which the adaptive render sampler calls. Each is within 2 ulp of the correctly
+// rounded result on its domain (tested).
 #include <cstdint>
 #include <cstring>
 
@@ -47,29 +49,6 @@ template <typename Real>
   const auto high = static_cast<Real>(m > Real(1.4142135623730951));
   m *= Real(1) - Real(0.5) * high;
   k += high;
-}
-
-// e^x for x in [-708, 709]: x = n ln2 + r with |r| <= ln2 / 2, 2^n built in the exponent bits, e^r by
-// its Taylor series to r^13 (remainder < 1e-17 relative) evaluated by Estrin's scheme.
-[[gnu::always_inline]] inline double exp(double x) {
-  constexpr double kShifter = 6755399441055744.0;  // 1.5 · 2^52: adding it rounds to an integer
-  constexpr double kLog2e = 1.4426950408889634;
-  constexpr double kLn2Hi = 6.93147180369123816490e-01, kLn2Lo = 1.90821492927058770002e-10;
-  const double t = x * kLog2e + kShifter;
-  const double n = t - kShifter;
-  const double r = (x - n * kLn2Hi) - n * kLn2Lo;
-  // Estrin's scheme: the same polynomial as Horner's but 5 multiply-adds deep instead of 14, so a
-  // vector loop is not stalled on one long chain.
-  const double r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
-  const double p01 = 1.0 + r, p23 = 0.5 + r * (1.0 / 6.0), p45 = 1.0 / 24.0 + r * (1.0 / 120.0);
-  const double p67 = 1.0 / 720.0 + r * (1.0 / 5040.0), p89 = 1.0 / 40320.0 + r * (1.0 / 362880.0);
-  const double p1011 = 1.0 / 3628800.0 + r * (1.0 / 39916800.0), p1213 = 1.0 / 479001600.0 + r * (1.0 / 6227020800.0);
-  const double p0_3 = p01 + r2 * p23, p4_7 = p45 + r2 * p67, p8_11 = p89 + r2 * p1011;
-  const double p0_7 = p0_3 + r4 * p4_7, p8_13 = p8_11 + r4 * p1213;
-  const double p = p0_7 + r8 * p8_13;
-  // t's low mantissa bits hold n (two's complement); shifted into the exponent field with the bias.
-  const double scale = bitCast<double>((bitCast<std::uint64_t>(t) + 1023u) << 52);
-  return p * scale;
 }
 
 // ln x for positive normal x: x = 2^k m with m in [√½, √2), ln m = 2 atanh(s) with s = (m-1)/(m+1),

@@ -19,22 +19,18 @@ double ulps(double got, double want) {
   return std::abs(got - want) / (std::nextafter(std::abs(want), INFINITY) - std::abs(want));
 }
 
-TEST(FastMath, ExpAndLogAreWithinTwoUlpOfLibm) {
+TEST(FastMath, DoubleLogIsWithinTwoUlpOfLibm) {
   RandomSequence rng(3, RngStream::kTest);
-  double worst_exp = 0.0, worst_log = 0.0;
+  double worst_log = 0.0;
   for (int k = 0; k < 200000; ++k) {
-    const double x = rng.uniform(-708.0, 709.0);
-    worst_exp = std::max(worst_exp, ulps(fast_math::exp(x), std::exp(x)));
     const double y = std::exp(rng.uniform(-700.0, 700.0));
     if (std::abs(y - 1.0) > 1e-3) worst_log = std::max(worst_log, ulps(fast_math::log(y), std::log(y)));
   }
-  EXPECT_LE(worst_exp, 2.0);
   EXPECT_LE(worst_log, 2.0);
   // Near 1, log's relative error stays small too (the atanh series has no cancellation).
   for (const double y : {1.0 + 1e-7, 1.0 - 1e-7, 0.7071067811865476, 1.4142135623730951})
     EXPECT_NEAR(fast_math::log(y), std::log(y), 4e-16 * std::max(1.0, std::abs(std::log(y)))) << y;
   EXPECT_EQ(fast_math::log(1.0), 0.0);
-  EXPECT_EQ(fast_math::exp(0.0), 1.0);
 }
 
 double ulpsOfFloat(float got, double want) {
