@@ -56,8 +56,8 @@ void DvsOptions::check() const {
 
 double photoreceptorLog(double e, double dark) {
   // Log above the dark-current equivalent, its tangent line below: continuous in value and slope,
-  // so a pixel in the dark responds linearly instead of diverging to -∞. The same arithmetic as the
-  // emulator's fast path.
+  // so a pixel in the dark responds linearly instead of diverging to -∞. The double-precision twin of
+  // the emulator's own single-precision response (photoreceptorLogFloat).
   return photoreceptorLogFast(e, dark, e >= dark ? 0.0 : std::log(dark));  // log dark only where it is used
 }
 

@@ -95,7 +95,7 @@ class DvsEmulator {
   // unit_jitter: a standard normal for the timing jitter (drawn from rng when not given).
   void emit(std::size_t i, double t_ns, int polarity, EventLabel label, RandomSequence& rng, std::vector<Event>& out, double unit_jitter = NAN) const;
   // Pixel i's next scheduled noise event, or -inf where it needs the exact path whatever its input
-  // (refractory, dead, second-order low-pass).
+  // (dead, second-order low-pass).
   double dueNs(std::size_t i) const;
 
   DvsOptions options_;
