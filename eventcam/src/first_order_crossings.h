@@ -38,9 +38,9 @@ namespace detail {
 // d(u) = α + β u + γ e^(-u/τ) (γ = 0 without a low-pass), with its slope from the same exponential.
 struct DetectorCurve {
   double alpha, beta, gamma, tau;
-  double value(double u) const { return tau > 0.0 ? alpha + beta * u + gamma * std::exp(-u / tau) : alpha + beta * u; }
   // d(u) where e^(-u/τ) is already known.
   double value(double u, double decay) const { return alpha + beta * u + gamma * decay; }
+  double value(double u) const { return tau > 0.0 ? value(u, std::exp(-u / tau)) : alpha + beta * u; }
   void valueAndSlope(double u, double& v, double& dv) const {
     const double e = tau > 0.0 ? std::exp(-u / tau) : 0.0;
     v = alpha + beta * u + gamma * e;
@@ -83,7 +83,7 @@ void advanceFirstOrder(const FirstOrderInterval& in, double threshold_on, double
   const double s = H > 0.0 ? (in.x_end - xa) / H : 0.0;
   // y(u) = xa + s (u - τ) + γ e^(-u/τ); the reference falls at r from its value ref_at at u_ref.
   const double gamma = tau > 0.0 ? st.y - xa + s * tau : 0.0;
-  auto y = [&](double u) { return tau > 0.0 ? xa + s * (u - tau) + gamma * std::exp(-u / tau) : xa + s * u; };
+  auto y = [&](double u, double decay) { return tau > 0.0 ? xa + s * (u - tau) + gamma * decay : xa + s * u; };  // decay = e^(-u/τ)
   double ref_at = st.ref, u_ref = 0.0, u_lo = 0.0;
   auto curve = [&] { return detail::DetectorCurve{xa - (tau > 0.0 ? s * tau : 0.0) - ref_at - r * u_ref, s + r, gamma, tau}; };
   // d's stationary point, where y' = -r: e^(-u/τ) = (s + r) τ / γ (the same for every reference).
@@ -106,7 +106,7 @@ void advanceFirstOrder(const FirstOrderInterval& in, double threshold_on, double
       const double ready_s = (static_cast<double>(st.ready_ns) - in.start_ns) * 1e-9;
       if (ready_s > H) break;  // refractory for the rest of the interval
       u_lo = std::max(u_lo, ready_s);
-      ref_at = y(u_lo), u_ref = u_lo;  // re-memorised when ready: d = 0
+      ref_at = y(u_lo, tau > 0.0 ? std::exp(-u_lo / tau) : 0.0), u_ref = u_lo;  // re-memorised when ready: d = 0
       st.reset_pending = false;
     }
     const detail::DetectorCurve d = curve();
@@ -134,7 +134,7 @@ void advanceFirstOrder(const FirstOrderInterval& in, double threshold_on, double
     if (refractory_s > 0.0) st.reset_pending = true, st.ready_ns = std::llround(in.start_ns + (u_c + refractory_s) * 1e9);
   }
   st.ref = ref_at - r * (H - u_ref);
-  st.y = tau > 0.0 ? xa + s * (H - tau) + gamma * decay_end : xa + s * H;
+  st.y = y(H, decay_end);
 }
 
 }  // namespace leo::eventcam
