@@ -109,21 +109,35 @@ struct Kernel {
   const QuietRun& r;
   FrameConstants c;
 
-  // Every pixel of the block through the whole step (a member, not a lambda: a lambda would be
-  // compiled for the default target only, outside the clones).
+  // Pixel i of the run through the whole step, its input log already in x1 (members, not lambdas: a
+  // lambda would be compiled for the default target only, outside the clones).
+  template <bool kLowpass, bool kResets>
+  [[gnu::always_inline]] inline std::int32_t pixelStep(int i) const {
+    return quietStep<kLowpass, kResets>(c, r.last_lux[i], r.lux[i], r.x0[i], r.x1[i], r.y[i], r.ref[i], r.ref_time_ns[i], r.ready_ns[i],
+                                        r.threshold_on[i], r.threshold_off[i], r.leak_per_ns[i], r.due_ns[i] == kAlwaysExact);
+  }
+
+  // Every pixel of the block through the whole step.
   template <bool kLowpass, bool kResets>
   [[gnu::always_inline]] inline void fullStep(int j0, int m, std::int32_t* __restrict quiet) const {
-    const float *__restrict e0 = r.last_lux + j0, *__restrict e1 = r.lux + j0, *__restrict x0 = r.x0 + j0;
-    const float *__restrict on = r.threshold_on + j0, *__restrict off = r.threshold_off + j0, *__restrict leak = r.leak_per_ns + j0;
-    const double* __restrict due = r.due_ns + j0;
-    double *__restrict ref = r.ref + j0, *__restrict ref_time = r.ref_time_ns + j0, *__restrict ready = r.ready_ns + j0;
-    float *__restrict y = r.y + j0, *__restrict x1 = r.x1 + j0;
+    const float* __restrict e1 = r.lux + j0;
+    float* __restrict x1 = r.x1 + j0;
 #pragma omp simd
     for (int k = 0; k < m; ++k) x1[k] = linLog(e1[k], c.dark, c.log_dark);
+    // Each pixel's step is one long chain of dependent operations (square root, exp, division, the
+    // range tests); two pixels half a block apart in each iteration let the core overlap two chains,
+    // 4-6 % faster on the bench's frames than one (four, over 64-pixel blocks, was slower).
+    if (m == kBlock) {
+      constexpr int kHalf = kBlock / 2;
 #pragma omp simd
-    for (int k = 0; k < m; ++k)
-      quiet[k] = quietStep<kLowpass, kResets>(c, e0[k], e1[k], x0[k], x1[k], y[k], ref[k], ref_time[k], ready[k], on[k], off[k], leak[k],
-                                              due[k] == kAlwaysExact);
+      for (int k = 0; k < kHalf; ++k) {
+        quiet[k] = pixelStep<kLowpass, kResets>(j0 + k);
+        quiet[k + kHalf] = pixelStep<kLowpass, kResets>(j0 + k + kHalf);
+      }
+    } else {
+#pragma omp simd
+      for (int k = 0; k < m; ++k) quiet[k] = pixelStep<kLowpass, kResets>(j0 + k);
+    }
   }
 
   // One block of m pixels from j0, listing its flagged and noisy ones. Called with m = kBlock for all
@@ -164,8 +178,7 @@ struct Kernel {
         if (!moving[k]) continue;
         --n_moving;
         x1[k] = linLog(e1[k], c.dark, c.log_dark);
-        quiet[k] = quietStep<kLowpass, false>(c, e0[k], e1[k], x0[k], x1[k], y[k], ref[k], ref_time[k], ready[k], on[k], off[k], leak[k],
-                                              due[k] == kAlwaysExact);
+        quiet[k] = pixelStep<kLowpass, false>(j0 + k);
       }
     }
     std::int32_t any_listed = 0;

@@ -119,12 +119,12 @@ TEST(DvsFastPath, QuietPixelsMatchTheExactPathTheyStandIn) {
   // pixels, in single precision) and through the exact solver run pixel by pixel in double: the same
   // photoreceptor outputs, to float rounding.
   DvsOptions o;
-  o.width = 64, o.height = 8;
+  o.width = 80, o.height = 8;  // two whole 32-pixel blocks and a shorter one per row
   o.shot_noise_rate_hz = 0.0, o.leak_rate_hz = 0.0, o.threshold_sigma = 0.0, o.refractory_s = 0.0;
   o.threshold_on = o.threshold_off = 50.0;  // nothing fires: every step is a quiet one
   DvsEmulator dvs(o);
   RandomSequence rng(5, RngStream::kTest);
-  const size_t n = 64 * 8;
+  const size_t width = 80, n = width * 8;
   std::vector<float> frame(n);
   std::vector<double> y(n), x(n);
   const double log_dark = std::log(o.dark_illuminance_lux);
@@ -133,9 +133,11 @@ TEST(DvsFastPath, QuietPixelsMatchTheExactPathTheyStandIn) {
     // one pixel now and then, so that the bright runs settle and take the fast path's shortcuts for
     // static, resting blocks and for blocks with a lone changing pixel. The first two rows mix in
     // dark pixels, which never settle.
-    for (size_t i = 0; i < n; ++i)
-      if (f == 0 || (f + static_cast<int>(i / 32)) % 20 == 0 || (f % 10 == 5 && static_cast<int>(i % 32) == f % 32))
-        frame[i] = static_cast<float>((i < 128 && i % 3 == 0 ? 0.02 : 5.0 + 3000.0 * static_cast<double>(i) / n) * std::exp(0.05 * rng.normal()));
+    for (size_t i = 0; i < n; ++i) {
+      const auto run = static_cast<int>((i / width) * 3 + i % width / 32), offset = static_cast<int>(i % width % 32);
+      if (f == 0 || (f + run) % 20 == 0 || (f % 10 == 5 && offset == f % 32))
+        frame[i] = static_cast<float>((i < 2 * width && i % 3 == 0 ? 0.02 : 5.0 + 3000.0 * static_cast<double>(i) / n) * std::exp(0.05 * rng.normal()));
+    }
     const std::int64_t t_ns = 1'000'000LL * f;
     dvs.addFrame(frame, t_ns);
     for (size_t i = 0; i < n; ++i) {
@@ -160,7 +162,8 @@ TEST(DvsFastPath, QuietPixelsMatchTheExactPathTheyStandIn) {
       x[i] = x1;
     }
   }
-  for (size_t i = 0; i < n; ++i) EXPECT_NEAR(dvs.filteredLog(static_cast<int>(i % 64), static_cast<int>(i / 64)), y[i], 2e-6 * std::max(1.0, std::abs(y[i]))) << i;
+  for (size_t i = 0; i < n; ++i)
+    EXPECT_NEAR(dvs.filteredLog(static_cast<int>(i % width), static_cast<int>(i / width)), y[i], 2e-6 * std::max(1.0, std::abs(y[i]))) << i;
   EXPECT_TRUE(dvs.takeEvents().empty());
 }
 
@@ -170,13 +173,13 @@ TEST(DvsFastPath, FiringPixelsGiveTheExactSolversEvents) {
   // reference there). The emulator against the exact solver run pixel by pixel in double, keeping y
   // in float as the emulator does: the same events, at the same times.
   DvsOptions o;
-  o.width = 64, o.height = 4;
+  o.width = 80, o.height = 4;  // two whole 32-pixel blocks and a shorter one per row
   o.shot_noise_rate_hz = 0.0, o.leak_rate_hz = 0.0, o.threshold_sigma = 0.0;
   const double theta = 0.2, refractory_s = 0.5e-3;
   o.threshold_on = o.threshold_off = theta;
   o.refractory_s = refractory_s;
   DvsEmulator dvs(o);
-  const size_t n = 64 * 4;
+  const size_t width = 80, n = width * 4;
   const double log_dark = std::log(o.dark_illuminance_lux);
   struct Reference {
     DetectorState st;
@@ -190,11 +193,11 @@ TEST(DvsFastPath, FiringPixelsGiveTheExactSolversEvents) {
   for (int f = 0; f < 40; ++f) {
     for (size_t i = 0; i < n; ++i) {
       if (f > 0 && (f + static_cast<int>(i % 7)) % 6 == 0) level[i] += (f / 6 + static_cast<int>(i)) % 2 == 0 ? 1 : -1;
-      frame[i] = static_cast<float>((300.0 + 40.0 * static_cast<double>(i % 64)) * std::exp(0.45 * level[i]));
+      frame[i] = static_cast<float>((300.0 + 40.0 * static_cast<double>(i % width)) * std::exp(0.45 * level[i]));
     }
     const std::int64_t t0_ns = 1'000'000LL * (f - 1), t1_ns = 1'000'000LL * f;
     dvs.addFrame(frame, t1_ns);
-    for (const Event& e : dvs.takeEvents()) emulated[static_cast<size_t>(e.y) * 64 + e.x].push_back({static_cast<double>(e.t_ns) * 1e-9, e.polarity});
+    for (const Event& e : dvs.takeEvents()) emulated[static_cast<size_t>(e.y) * width + e.x].push_back({static_cast<double>(e.t_ns) * 1e-9, e.polarity});
     for (size_t i = 0; i < n; ++i) {
       Reference& r = reference[i];
       const double x1 = photoreceptorLogFloat(frame[i], static_cast<float>(o.dark_illuminance_lux), static_cast<float>(log_dark));
