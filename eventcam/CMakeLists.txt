@@ -17,6 +17,7 @@ add_library(leo_eventcam
   src/aps.cpp
   src/dvs.cpp
   src/dvs_quiet_pixels.cpp
+  src/event_sort.cpp
   src/io/aedat4_events.cpp
   src/io/aps_files.cpp
   src/io/event_files.cpp

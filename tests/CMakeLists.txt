@@ -35,6 +35,7 @@ leo_add_test_suite(leo_eventcam_tests
   eventcam/dvs_kernels_test.cpp
   eventcam/dvs_test.cpp
   eventcam/event_files_test.cpp
+  eventcam/event_sort_test.cpp
 )
 target_link_libraries(leo_eventcam_tests PRIVATE leo_eventcam)
 # The kernel tests reach the emulator's internal headers.

@@ -416,10 +416,8 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
   for (const auto& row : row_events_) frame_events += row.size();
   pending_.reserve(first_new + frame_events);  // one allocation (takeEvents hands the buffer away)
   for (auto& row : row_events_) pending_.insert(pending_.end(), row.begin(), row.end());
-  // A lambda, not the function itself, so that the sort inlines the comparison.
-  const auto before = [](const Event& a, const Event& b) { return eventBefore(a, b); };
-  std::sort(pending_.begin() + static_cast<std::ptrdiff_t>(first_new), pending_.end(), before);
-  std::inplace_merge(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(first_new), pending_.end(), before);
+  sorter_.sort(pending_.data() + first_new, pending_.data() + pending_.size(), options_.width, options_.height);
+  std::inplace_merge(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(first_new), pending_.end(), eventBefore);
   x_.swap(x1_);  // the new input log becomes the last one
   last_t_ns_ = t_ns;
   ++interval_;

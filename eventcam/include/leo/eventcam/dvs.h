@@ -22,6 +22,7 @@
 #include <tbb/task_arena.h>
 
 #include "leo/eventcam/event.h"
+#include "leo/eventcam/event_sort.h"
 
 namespace leo {
 class RandomSequence;
@@ -122,6 +123,7 @@ class DvsEmulator {
   // the fast path lists for the exact path and for their noise.
   std::vector<float> x1_;
   std::vector<int> flagged_, noisy_;
+  EventSorter sorter_;
   std::shared_ptr<tbb::task_arena> arena_;       // when options_.threads > 0; made on first use (copies share it)
 };
 
