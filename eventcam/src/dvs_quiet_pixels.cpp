@@ -126,7 +126,8 @@ struct Kernel {
     for (int k = 0; k < m; ++k) x1[k] = linLog(e1[k], c.dark, c.log_dark);
     // Each pixel's step is one long chain of dependent operations (square root, exp, division, the
     // range tests); two pixels half a block apart in each iteration let the core overlap two chains,
-    // 4-6 % faster on the bench's frames than one (four, over 64-pixel blocks, was slower).
+    // about 5 % faster on the bench's frames at one thread than one (four, over 64-pixel blocks, was
+    // slower).
     if (m == kBlock) {
       constexpr int kHalf = kBlock / 2;
 #pragma omp simd
