@@ -5,6 +5,7 @@
 
 #include "leo/core/error.h"
 #include "leo/core/rng.h"
+#include "option_error.h"
 
 namespace leo::detect {
 namespace {
@@ -94,12 +95,7 @@ TEST(EllipseRansac, SeededRunsRepeat) {
 TEST(EllipseRansac, OptionsCheckNamesTheBadGamma) {
   RansacEllipseOptions o;
   o.min_axis_ratio = 1.5;
-  try {
-    o.check();
-    FAIL();
-  } catch (const OptionError& e) {
-    EXPECT_STREQ(e.what(), "key 'min_axis_ratio': expected a number in (0, 1], got 1.5");
-  }
+  EXPECT_STREQ(leo::testing::optionErrorFrom([&] { o.check(); }).what(), "key 'min_axis_ratio': expected a number in (0, 1], got 1.5");
   o = {};
   o.min_inliers = 3;
   EXPECT_THROW(o.check(), OptionError);

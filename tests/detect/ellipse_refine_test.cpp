@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "leo/core/error.h"
+#include "option_error.h"
 
 namespace leo::detect {
 namespace {
@@ -78,12 +79,7 @@ TEST(EllipseRefine, MapsThroughTheImageTransform) {
 TEST(EllipseRefine, BadOptionsAreNamed) {
   EllipseRefineOptions o;
   o.perimeter_samples = 3;
-  try {
-    o.check();
-    FAIL();
-  } catch (const OptionError& e) {
-    EXPECT_EQ(e.field(), "perimeter_samples");
-  }
+  EXPECT_EQ(leo::testing::optionErrorFrom([&] { o.check(); }).field(), "perimeter_samples");
   o = {};
   o.max_axis_change = 1.5;
   EXPECT_THROW(o.check(), OptionError);

@@ -8,6 +8,7 @@
 #include "leo/core/error.h"
 #include "leo/eventcam/io/aps_files.h"
 #include "temp_dir.h"
+#include "option_error.h"
 
 namespace leo::eventcam {
 namespace {
@@ -121,12 +122,7 @@ TEST(Aps, OptionsCheckNamesTheBadValue) {
   ApsOptions o;
   o.exposure_s = 0.1;
   o.frame_rate_hz = 20.0;
-  try {
-    o.check();
-    FAIL();
-  } catch (const OptionError& e) {
-    EXPECT_EQ(e.field(), "exposure_s");
-  }
+  EXPECT_EQ(leo::testing::optionErrorFrom([&] { o.check(); }).field(), "exposure_s");
   o = ApsOptions{};
   o.fill_factor = 1.5;
   EXPECT_THROW(o.check(), OptionError);

@@ -9,6 +9,7 @@
 
 #include "leo/core/error.h"
 #include "leo/core/rng.h"
+#include "option_error.h"
 
 namespace leo::eventcam {
 namespace {
@@ -242,12 +243,7 @@ TEST(Dvs, DeterministicForASeedWhateverTheThreadCount) {
 TEST(Dvs, BadInputIsNamed) {
   DvsOptions o;
   o.threshold_on = -0.1;
-  try {
-    DvsEmulator dvs(o);
-    FAIL();
-  } catch (const OptionError& e) {
-    EXPECT_STREQ(e.what(), "key 'threshold_on': expected a number > 0, got -0.1");
-  }
+  EXPECT_STREQ(leo::testing::optionErrorFrom([&] { DvsEmulator rejected(o); }).what(), "key 'threshold_on': expected a number > 0, got -0.1");
   DvsEmulator dvs(noiseless(2, 2));
   EXPECT_THROW(dvs.addFrame(std::vector<float>(3, 1.0f), 0), InputError);
   dvs.addFrame(std::vector<float>(4, 1.0f), 100);

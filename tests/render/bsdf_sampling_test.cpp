@@ -9,6 +9,7 @@
 #include "leo/core/error.h"
 #include "leo/core/rng.h"
 #include "leo/render/materials/material.h"
+#include "option_error.h"
 
 namespace leo::render {
 namespace {
@@ -181,12 +182,7 @@ TEST(Materials, BadParametersAreNamed) {
   MaterialDesc m;
   m.kind = MaterialDesc::Kind::kConductor;
   m.metal = "Cu";
-  try {
-    createMaterial(m);
-    FAIL();
-  } catch (const OptionError& e) {
-    EXPECT_STREQ(e.what(), "key 'metal': expected one of Al, Au, Ag, got Cu");
-  }
+  EXPECT_STREQ(leo::testing::optionErrorFrom([&] { createMaterial(m); }).what(), "key 'metal': expected one of Al, Au, Ag, got Cu");
   m.metal = "Al";
   m.roughness_u = 2.0;
   EXPECT_THROW(createMaterial(m), OptionError);

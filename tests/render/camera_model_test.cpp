@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "leo/core/error.h"
+#include "option_error.h"
 
 namespace leo::render {
 namespace {
@@ -63,21 +64,12 @@ TEST(CameraModel, NoDistortionIsThePinhole) {
 TEST(CameraModel, CheckNamesTheBadField) {
   CameraIntrinsics c;
   c.f_number = -2;
-  try {
-    c.check();
-    FAIL();
-  } catch (const OptionError& e) {
-    EXPECT_EQ(e.field(), "f_number");
-    EXPECT_STREQ(e.what(), "key 'f_number': expected a number in [0.5, 64], got -2");
-  }
+  const OptionError e = leo::testing::optionErrorFrom([&] { c.check(); });
+  EXPECT_EQ(e.field(), "f_number");
+  EXPECT_STREQ(e.what(), "key 'f_number': expected a number in [0.5, 64], got -2");
   c = CameraIntrinsics{};
   c.distortion.k2 = 40;
-  try {
-    c.check();
-    FAIL();
-  } catch (const OptionError& e) {
-    EXPECT_EQ(e.field(), "distortion.k2");
-  }
+  EXPECT_EQ(leo::testing::optionErrorFrom([&] { c.check(); }).field(), "distortion.k2");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "leo/core/error.h"
+#include "option_error.h"
 
 namespace leo::render {
 namespace {
@@ -50,12 +51,7 @@ TEST(Lights, SunConeSamplesStayInTheDiskAndCarryItsRadiance) {
 TEST(Lights, BadDescriptionsNameTheField) {
   SunDesc s;
   s.illuminance_lux = -5;
-  try {
-    createSun(s);
-    FAIL();
-  } catch (const OptionError& e) {
-    EXPECT_STREQ(e.what(), "key 'illuminance_lux': expected a number > 0, got -5");
-  }
+  EXPECT_STREQ(leo::testing::optionErrorFrom([&] { createSun(s); }).what(), "key 'illuminance_lux': expected a number > 0, got -5");
   SpotDesc spot;
   spot.beam_angle_deg = 200;
   EXPECT_THROW(createSpot(spot), OptionError);

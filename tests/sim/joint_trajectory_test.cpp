@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "leo/core/error.h"
+#include "option_error.h"
 
 namespace leo::sim {
 namespace {
@@ -62,39 +63,29 @@ TEST(JointTrajectory, DerivedTimesRespectTheLimits) {
 }
 
 TEST(JointTrajectory, SpeedViolationNamesWaypointAndJoint) {
-  try {
+  const OptionError e = leo::testing::optionErrorFrom([] {
     JointTrajectory::fromWaypoints({wp({0, -90, 90, 0, 90, 0}, 0.0, 0, "waypoints[0]"), wp({0, -90, 90, 0, 90, 300}, 2.5, 0, "waypoints[1]")},
                                    Ur5eLimits{});
-    FAIL() << "expected a limit violation";
-  } catch (const OptionError& e) {
-    EXPECT_EQ(e.field(), "waypoints[1]");
-    // 300° in 2.5 s rest-to-rest peaks at 1.875 × 120 = 225°/s at mid-segment, while its peak
-    // acceleration 5.77 × 300 / 2.5² = 277°/s² stays inside the 400°/s² limit.
-    EXPECT_STREQ(e.what(), "key 'waypoints[1]': expected joint 6 (wrist_3) speed within 180 deg/s on the way here, got 225 deg/s at t = 1.25 s");
-  }
+  });
+  EXPECT_EQ(e.field(), "waypoints[1]");
+  // 300° in 2.5 s rest-to-rest peaks at 1.875 × 120 = 225°/s at mid-segment, while its peak
+  // acceleration 5.77 × 300 / 2.5² = 277°/s² stays inside the 400°/s² limit.
+  EXPECT_STREQ(e.what(), "key 'waypoints[1]': expected joint 6 (wrist_3) speed within 180 deg/s on the way here, got 225 deg/s at t = 1.25 s");
 }
 
 TEST(JointTrajectory, PositionAndTimeErrors) {
-  try {
-    JointTrajectory::fromWaypoints({wp({0, 0, 400, 0, 0, 0}, 0.0, 0, "waypoints[0]")}, Ur5eLimits{});
-    FAIL();
-  } catch (const OptionError& e) {
-    EXPECT_STREQ(e.what(), "key 'waypoints[0]': expected joint 3 (elbow) within ±360 deg, got 400 deg");
-  }
-  try {
-    JointTrajectory::fromWaypoints({wp({0, 0, 0, 0, 0, 0}, 2.0), wp({1, 0, 0, 0, 0, 0}, 1.5, 0, "waypoints[1]")}, Ur5eLimits{});
-    FAIL();
-  } catch (const OptionError& e) {
-    EXPECT_STREQ(e.what(), "key 'waypoints[1].time_s': expected a time after the previous waypoint's 2 s, got 1.5");
-  }
+  EXPECT_STREQ(leo::testing::optionErrorFrom([] { JointTrajectory::fromWaypoints({wp({0, 0, 400, 0, 0, 0}, 0.0, 0, "waypoints[0]")}, Ur5eLimits{}); }).what(),
+               "key 'waypoints[0]': expected joint 3 (elbow) within ±360 deg, got 400 deg");
+  EXPECT_STREQ(leo::testing::optionErrorFrom([] {
+                 JointTrajectory::fromWaypoints({wp({0, 0, 0, 0, 0, 0}, 2.0), wp({1, 0, 0, 0, 0, 0}, 1.5, 0, "waypoints[1]")}, Ur5eLimits{});
+               }).what(),
+               "key 'waypoints[1].time_s': expected a time after the previous waypoint's 2 s, got 1.5");
   Ur5eLimits slow;
   slow.acceleration_rad_s2 = 10 * kDeg;
-  try {
-    JointTrajectory::fromWaypoints({wp({0, 0, 0, 0, 0, 0}, 0.0), wp({0, 30, 0, 0, 0, 0}, 1.0, 0, "waypoints[1]")}, slow);
-    FAIL();
-  } catch (const OptionError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("key 'waypoints[1]': expected joint 2 (shoulder) acceleration within 10 deg/s^2", 0), 0u) << e.what();
-  }
+  const std::string too_fast =
+      leo::testing::optionErrorFrom([&] { JointTrajectory::fromWaypoints({wp({0, 0, 0, 0, 0, 0}, 0.0), wp({0, 30, 0, 0, 0, 0}, 1.0, 0, "waypoints[1]")}, slow); })
+          .what();
+  EXPECT_EQ(too_fast.rfind("key 'waypoints[1]': expected joint 2 (shoulder) acceleration within 10 deg/s^2", 0), 0u) << too_fast;
 }
 
 }  // namespace
