@@ -83,6 +83,7 @@ void addEvalCommand(CLI::App& app, Action& action) {
   cmd->add_option("--expect", a->expect, "YAML thresholds on summary keys (expect: {key: {min, max}})");
   cmd->callback([&action, a] {
     action = [a] {
+      const std::vector<sim::Expectation> expectations = a->expect.empty() ? std::vector<sim::Expectation>{} : sim::loadExpectations(a->expect);
       nlohmann::json doc;
       if (!a->summary.empty()) {
         if (!a->detections.empty() || !a->labels.empty()) throw InputError("--summary: give either --summary or --detections with --labels, not both");
@@ -102,13 +103,13 @@ void addEvalCommand(CLI::App& app, Action& action) {
         }
         if (a->expect.empty()) fmt::print("{}\n", ev.json().dump(2));
       }
-      return a->expect.empty() ? 0 : reportExpectations(doc, a->expect);
+      return a->expect.empty() ? 0 : reportExpectations(doc, expectations, a->expect);
     };
   });
 }
 
-int reportExpectations(const nlohmann::json& summary, const std::string& expect_file) {
-  const auto results = sim::checkExpectations(summary, sim::loadExpectations(expect_file));
+int reportExpectations(const nlohmann::json& summary, const std::vector<sim::Expectation>& expectations, const std::string& expect_file) {
+  const auto results = sim::checkExpectations(summary, expectations);
   int failed = 0;
   for (const auto& r : results) {
     fmt::print("{}\n", r.describe());

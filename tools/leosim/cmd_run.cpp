@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include <memory>
+#include <vector>
 
 #include "commands.h"
 #include "leo/core/error.h"
@@ -18,7 +19,8 @@ struct RunArgs {
 
 int runRun(const RunArgs& a) {
   const sim::Scenario s = sim::loadScenario(a.scenario);
-  if (!a.expect.empty()) sim::loadExpectations(a.expect);  // a bad thresholds file fails before the run, not after
+  // Read before the run: a bad thresholds file fails then, not after it.
+  const std::vector<sim::Expectation> expectations = a.expect.empty() ? std::vector<sim::Expectation>{} : sim::loadExpectations(a.expect);
   if (a.threads < 0) throw InputError("--threads: expected an integer >= 0 (0: all cores), got " + std::to_string(a.threads));
   sim::RunOptions o = s.run;
   o.threads = a.threads;
@@ -38,7 +40,7 @@ int runRun(const RunArgs& a) {
     fmt::print("  APS: {} frames, mock-up saturated {:.1f} % on average (max {:.1f} %)\n", sat["frames"].get<long>(), sat["rgb_roi_percent"]["mean"].get<double>(),
                sat["rgb_roi_percent"]["max"].get<double>());
   fmt::print("  wrote {}\n", a.out);
-  return a.expect.empty() ? 0 : reportExpectations(j, a.expect);
+  return a.expect.empty() ? 0 : reportExpectations(j, expectations, a.expect);
 }
 
 }  // namespace

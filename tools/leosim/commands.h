@@ -6,6 +6,9 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
+
+#include "leo/sim/expectations.h"
 
 namespace leo::cli {
 
@@ -23,7 +26,7 @@ void addEvalCommand(CLI::App& app, Action& action);
 void addEventsCommand(CLI::App& app, Action& action);
 void addStudyCommand(CLI::App& app, Action& action);
 
-// Prints one PASS/FAIL line per threshold of expect_file; returns 0, or 3 when any failed.
-int reportExpectations(const nlohmann::json& summary, const std::string& expect_file);
+// Prints one PASS/FAIL line per threshold read from expect_file; returns 0, or 3 when any failed.
+int reportExpectations(const nlohmann::json& summary, const std::vector<sim::Expectation>& expectations, const std::string& expect_file);
 
 }  // namespace leo::cli
