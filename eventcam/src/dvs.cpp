@@ -21,8 +21,6 @@ namespace {
 
 std::string num(double v) { return fmt::format("{}", v); }
 
-constexpr double kNoReset = -std::numeric_limits<double>::infinity();
-
 double inversePhotoreceptor(double x, double dark, double log_dark) {  // E from the lin-log response
   return x >= log_dark ? std::exp(x) : dark * (1.0 + x - log_dark);
 }
@@ -96,7 +94,7 @@ DvsEmulator::DvsEmulator(const DvsOptions& options) : options_(options) {
 
 double DvsEmulator::dueNs(size_t i) const {
   const PixelState& p = pixels_[i];
-  if (p.dead || (options_.lowpass && options_.lowpass_order == 2)) return -std::numeric_limits<double>::infinity();
+  if (p.dead || (options_.lowpass && options_.lowpass_order == 2)) return kAlwaysExact;
   double due = std::numeric_limits<double>::infinity();
   if (shotNoiseRateHz(0.0, options_) > 0.0) due = std::min(due, static_cast<double>(p.next_shot_ns));
   if (p.hot && options_.hot_pixel_rate_hz > 0.0) due = std::min(due, static_cast<double>(p.next_hot_ns));

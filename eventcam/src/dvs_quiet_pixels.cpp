@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <type_traits>
 
 #include "fast_math.h"
 
@@ -34,9 +32,6 @@ struct FrameConstants {
   float h_s, span_ns, dark, log_dark, rate_per_lux, min_rate, max_rate;
 };
 
-constexpr double kNoReset = -std::numeric_limits<double>::infinity();      // ready_ns of a pixel with no reset pending
-constexpr double kAlwaysExact = -std::numeric_limits<double>::infinity();  // due_ns of one the fast path never takes
-
 // One pixel's interval. The photoreceptor: exact solution of τ y' = x - y for x linear over the
 // interval, τ from the linear illuminance at its middle (exp of the mid log = √(E0 E1) on the log
 // branch). The change detector: the reference at t0 is the stored one drifted by the leak since it
@@ -48,6 +43,18 @@ constexpr double kAlwaysExact = -std::numeric_limits<double>::infinity();  // du
 // cannot fire at all; one that becomes ready inside it (kResets) re-memorises its reference there,
 // y(t_ready), and is quiet if y's range stays inside the thresholds around that. Returns whether the
 // pixel was quiet, and then writes its new state.
+// The reference at t0: the stored one drifted by the leak since it was written.
+[[gnu::always_inline]] inline float referenceAtStart(const FrameConstants& c, double ref, double ref_time_ns, float leak_per_ns) {
+  return static_cast<float>(ref - static_cast<double>(leak_per_ns) * (c.t0_ns - ref_time_ns));
+}
+
+// Whether an output ranging over [lo, hi], against the reference ref0 drifting towards ON over the
+// interval, stays inside both thresholds by the margin. Bitwise & keeps the test free of branches.
+[[gnu::always_inline]] inline bool insideThresholds(const FrameConstants& c, float lo, float hi, float ref0, float on, float off, float leak_per_ns) {
+  const float drift = leak_per_ns * c.span_ns;
+  return (hi - ref0 + drift < on - kThresholdMargin) & (lo - ref0 > kThresholdMargin - off);
+}
+
 template <bool kLowpass, bool kResets>
 [[gnu::always_inline]] inline bool quietStep(const FrameConstants& c, float e0, float e1, float x0, float x1, float& y, double& ref,
                                              double& ref_time_ns, double& ready_ns, float on, float off, float leak_per_ns, bool exact_only) {
@@ -73,7 +80,7 @@ template <bool kLowpass, bool kResets>
   const float travel = (std::abs(x0 - y0) + std::abs(x1 - x0)) * reach;
   const float lo = monotone ? lesser(y0, y1) : greater(lesser(lesser(x0, x1), y0), y0 - travel);
   const float hi = monotone ? greater(y0, y1) : lesser(greater(greater(x0, x1), y0), y0 + travel);
-  float ref0 = static_cast<float>(ref - static_cast<double>(leak_per_ns) * (c.t0_ns - ref_time_ns));
+  float ref0 = referenceAtStart(c, ref, ref_time_ns, leak_per_ns);
   float y_ready = 0.0f;
   if constexpr (kResets) {
     // Clamped so that a lane without a reset computes with finite numbers too.
@@ -82,9 +89,8 @@ template <bool kLowpass, bool kResets>
     if constexpr (kLowpass) y_ready += (y0 - x0 + slope_tau) * fast_math::exp(greater(-u_s * rate, -80.0f)) - slope_tau;
     ref0 = resets ? y_ready : ref0;
   }
-  // Bitwise & keeps the test free of branches. Both ends on the same branch of the lin-log curve.
-  const float drift = leak_per_ns * c.span_ns;
-  const bool inside = (hi - ref0 + drift < on - kThresholdMargin) & (lo - ref0 > kThresholdMargin - off);
+  // Both ends on the same branch of the lin-log curve.
+  const bool inside = insideThresholds(c, lo, hi, ref0, on, off, leak_per_ns);
   const bool quiet = !exact_only & (std::abs(x1 - x0) <= 0.25f) & ((e0 < c.dark) == (e1 < c.dark)) & (refractory_throughout | inside);
   y = quiet ? y1 : y0;
   if constexpr (kResets) {
@@ -100,9 +106,7 @@ template <bool kLowpass, bool kResets>
 // output stays put and only the leak moves the change detector.
 [[gnu::always_inline]] inline bool restingQuiet(const FrameConstants& c, float y, double ref, double ref_time_ns, float on, float off,
                                                 float leak_per_ns, bool exact_only) {
-  const float d = y - static_cast<float>(ref - static_cast<double>(leak_per_ns) * (c.t0_ns - ref_time_ns));
-  const float drift = leak_per_ns * c.span_ns;
-  return (!exact_only) & (d + drift < on - kThresholdMargin) & (d > kThresholdMargin - off);
+  return (!exact_only) & insideThresholds(c, y, y, referenceAtStart(c, ref, ref_time_ns, leak_per_ns), on, off, leak_per_ns);
 }
 
 struct Kernel {

@@ -17,8 +17,13 @@
 // leak and every event's jump, stays double. Where float rounding could matter, a pixel within 1e-5
 // of a threshold, the exact path decides.
 #include <cstdint>
+#include <limits>
 
 namespace leo::eventcam {
+
+// The emulator's per-pixel sentinels, shared by both paths.
+constexpr double kNoReset = -std::numeric_limits<double>::infinity();      // ready_ns of a pixel with no reset pending
+constexpr double kAlwaysExact = -std::numeric_limits<double>::infinity();  // due_ns of one the fast path never takes
 
 struct QuietFrame {
   double t0_ns = 0.0, t1_ns = 0.0;  // the interval (ns as doubles: exact below 2^53 ns, 104 days)

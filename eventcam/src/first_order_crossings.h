@@ -43,7 +43,7 @@ struct DetectorCurve {
   double value(double u) const { return tau > 0.0 ? value(u, std::exp(-u / tau)) : alpha + beta * u; }
   void valueAndSlope(double u, double& v, double& dv) const {
     const double e = tau > 0.0 ? std::exp(-u / tau) : 0.0;
-    v = alpha + beta * u + gamma * e;
+    v = value(u, e);
     dv = tau > 0.0 ? beta - gamma / tau * e : beta;
   }
   // Where d = level on [a, b], d monotone there and d(a), d(b) on either side of the level: Newton
