@@ -77,6 +77,10 @@ DvsEmulator::DvsEmulator(const DvsOptions& options) : options_(options) {
   pixels_.resize(n);
   for (auto* v : {&ref_, &ref_time_ns_, &due_ns_}) v->assign(n, 0.0);
   ready_ns_.assign(n, kNoReset);
+  settled_until_ns_.assign(n, kNotSettled);
+  const auto blocks = static_cast<size_t>(options_.height) * static_cast<size_t>((options_.width + kQuietBlock - 1) / kQuietBlock);
+  block_settled_until_ns_.assign(blocks, kNotSettled);
+  block_bounds_known_.assign(blocks, 0);
   for (auto* v : {&x_, &y_, &threshold_on_, &threshold_off_, &leak_per_ns_}) v->assign(n, 0.0f);
   for (size_t i = 0; i < n; ++i) {
     RandomSequence rng(options_.seed, RngStream::kDvsPixelParams, i);
@@ -359,9 +363,9 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
   frame.rate_per_lux = static_cast<float>(2.0 * M_PI * options_.cutoff_hz / options_.reference_illuminance_lux);
   frame.min_rate = static_cast<float>(2.0 * M_PI * options_.min_cutoff_hz);
   frame.max_rate = static_cast<float>(2.0 * M_PI * options_.cutoff_hz);
-  x1_.resize(pixels_.size());
-  flagged_.resize(pixels_.size());
-  noisy_.resize(pixels_.size());
+  for (auto* v : {&flagged_, &noisy_}) v->resize(pixels_.size());
+  for (auto* v : {&flagged_e0_, &flagged_x0_, &noisy_e0_}) v->resize(pixels_.size());
+  const auto blocks_per_row = block_bounds_known_.size() / static_cast<size_t>(rows);
   auto work = [&](const tbb::blocked_range<int>& r) {
     for (int row = r.begin(); row < r.end(); ++row) {
       auto& out = row_events_[static_cast<size_t>(row)];
@@ -378,12 +382,18 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
       run.threshold_off = threshold_off_.data() + i0;
       run.leak_per_ns = leak_per_ns_.data() + i0;
       run.due_ns = due_ns_.data() + i0;
-      run.x0 = x_.data() + i0;
-      run.x1 = x1_.data() + i0;
+      run.settled_until_ns = settled_until_ns_.data() + i0;
+      run.block_settled_until_ns = block_settled_until_ns_.data() + static_cast<size_t>(row) * blocks_per_row;
+      run.block_bounds_known = block_bounds_known_.data() + static_cast<size_t>(row) * blocks_per_row;
+      run.x = x_.data() + i0;
       int* const flagged = flagged_.data() + i0;
       int* const noisy = noisy_.data() + i0;
       run.flagged = flagged;
+      run.flagged_e0 = flagged_e0_.data() + i0;
+      run.flagged_x0 = flagged_x0_.data() + i0;
       run.noisy = noisy;
+      run.noisy_e0 = noisy_e0_.data() + i0;
+      // The row's part of the frame becomes the last frame here, spread over the threads.
       const QuietCounts listed = advanceQuietPixels(frame, run, width);
       // The exact path's first touch of a pixel's PixelState is a cache miss (they are scattered
       // through a 5 MB array); fetching the row's listed ones first overlaps the misses.
@@ -391,15 +401,13 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
       for (int k = 0; k < listed.noisy; ++k) __builtin_prefetch(&pixels_[i0 + static_cast<size_t>(noisy[k])]);
       for (int k = 0; k < listed.flagged; ++k) {
         const auto col = static_cast<size_t>(flagged[k]);
-        simulatePixel(i0 + col, x_[i0 + col], x1_[i0 + col], last_frame_[i0 + col], lux[i0 + col], last_t_ns_, t_ns, out);
+        simulatePixel(i0 + col, run.flagged_x0[k], x_[i0 + col], run.flagged_e0[k], lux[i0 + col], last_t_ns_, t_ns, out);
       }
       for (int k = 0; k < listed.noisy; ++k) {
         const size_t pixel = i0 + static_cast<size_t>(noisy[k]);
         RandomSequence rng(options_.seed, RngStream::kDvsNoise, pixel, interval_);  // as simulatePixel's for a quiet interval
-        emitScheduledNoise(pixel, last_frame_[pixel], lux[pixel], last_t_ns_, t_ns, rng, out);
+        emitScheduledNoise(pixel, run.noisy_e0[k], lux[pixel], last_t_ns_, t_ns, rng, out);
       }
-      // The row's part of the frame becomes the last frame here, spread over the threads.
-      std::copy(run.lux, run.lux + width, last_frame_.begin() + static_cast<std::ptrdiff_t>(i0));
     }
   };
   if (options_.threads > 0) {
@@ -416,7 +424,6 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
   for (auto& row : row_events_) pending_.insert(pending_.end(), row.begin(), row.end());
   sorter_.sort(pending_.data() + first_new, pending_.data() + pending_.size(), options_.width, options_.height);
   std::inplace_merge(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(first_new), pending_.end(), eventBefore);
-  x_.swap(x1_);  // the new input log becomes the last one
   last_t_ns_ = t_ns;
   ++interval_;
 }
@@ -444,6 +451,9 @@ void DvsEmulator::readState(std::istream& in, const std::string& what) {
   pixels_ = r.vector<PixelState>(pixels_.size());
   y_ = r.vector<float>(pixels_.size());
   for (auto* v : {&ref_, &ref_time_ns_, &ready_ns_}) *v = r.vector<double>(pixels_.size());
+  // The fast path's bounds are derived again.
+  block_settled_until_ns_.assign(block_settled_until_ns_.size(), kNotSettled);
+  block_bounds_known_.assign(block_bounds_known_.size(), 0);
   // Derived from the pixel state and the last frame.
   const auto dark = static_cast<float>(options_.dark_illuminance_lux), log_dark = static_cast<float>(log_dark_);
   for (size_t i = 0; i < pixels_.size(); ++i) {

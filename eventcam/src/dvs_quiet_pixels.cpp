@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "fast_math.h"
 
@@ -113,19 +114,20 @@ struct Kernel {
   const QuietRun& r;
   FrameConstants c;
 
-  // Pixel i of the run through the whole step, its input log already in x1 (members, not lambdas: a
-  // lambda would be compiled for the default target only, outside the clones).
+  // Pixel i of the run through the whole step from illuminance e0 and input log x0 to x1, which the
+  // block passes because it writes them (members, not lambdas: a lambda would be compiled for the
+  // default target only, outside the clones).
   template <bool kLowpass, bool kResets>
-  [[gnu::always_inline]] inline std::int32_t pixelStep(int i) const {
-    return quietStep<kLowpass, kResets>(c, r.last_lux[i], r.lux[i], r.x0[i], r.x1[i], r.y[i], r.ref[i], r.ref_time_ns[i], r.ready_ns[i],
+  [[gnu::always_inline]] inline std::int32_t pixelStep(int i, float e0, float x0, float x1) const {
+    return quietStep<kLowpass, kResets>(c, e0, r.lux[i], x0, x1, r.y[i], r.ref[i], r.ref_time_ns[i], r.ready_ns[i],
                                         r.threshold_on[i], r.threshold_off[i], r.leak_per_ns[i], r.due_ns[i] == kAlwaysExact);
   }
 
   // Every pixel of the block through the whole step.
   template <bool kLowpass, bool kResets>
-  [[gnu::always_inline]] inline void fullStep(int j0, int m, std::int32_t* __restrict quiet) const {
+  [[gnu::always_inline]] inline void fullStep(int j0, int m, const float* __restrict e0, const float* __restrict x0, float* __restrict x1,
+                                              std::int32_t* __restrict quiet) const {
     const float* __restrict e1 = r.lux + j0;
-    float* __restrict x1 = r.x1 + j0;
 #pragma omp simd
     for (int k = 0; k < m; ++k) x1[k] = linLog(e1[k], c.dark, c.log_dark);
     // Each pixel's step is one long chain of dependent operations (square root, exp, division, the
@@ -136,46 +138,102 @@ struct Kernel {
       constexpr int kHalf = kBlock / 2;
 #pragma omp simd
       for (int k = 0; k < kHalf; ++k) {
-        quiet[k] = pixelStep<kLowpass, kResets>(j0 + k);
-        quiet[k + kHalf] = pixelStep<kLowpass, kResets>(j0 + k + kHalf);
+        quiet[k] = pixelStep<kLowpass, kResets>(j0 + k, e0[k], x0[k], x1[k]);
+        quiet[k + kHalf] = pixelStep<kLowpass, kResets>(j0 + k + kHalf, e0[k + kHalf], x0[k + kHalf], x1[k + kHalf]);
       }
     } else {
 #pragma omp simd
-      for (int k = 0; k < m; ++k) quiet[k] = pixelStep<kLowpass, kResets>(j0 + k);
+      for (int k = 0; k < m; ++k) quiet[k] = pixelStep<kLowpass, kResets>(j0 + k, e0[k], x0[k], x1[k]);
     }
   }
 
-  // One block of m pixels from j0, listing its flagged and noisy ones. Called with m = kBlock for all
-  // but a row's last block, so that every loop is a few full vectors with no remainder. 32 pixels:
-  // with 8 or 16 the per-block overhead costs more than the wholly static blocks save.
+  // The settled bound of a pixel at rest at t1 (output on its input y, no reset pending): the leak only
+  // raises d = y - ref, so it stays clear of the OFF threshold from here on if it is now, and of the ON
+  // one until the drift has used up the gap. In double precision and with the margin, so that the
+  // exact path, deciding in double, could not fire it before then.
+  [[gnu::always_inline]] inline double settledUntil(float y, double ref, double ref_time_ns, float on, float off, float leak_per_ns) const {
+    const double d = static_cast<double>(y) - (ref - static_cast<double>(leak_per_ns) * (c.t1_ns - ref_time_ns));
+    const double gap_on = static_cast<double>(on) - static_cast<double>(kThresholdMargin) - d;
+    const bool inside = (gap_on > 0.0) & (d > static_cast<double>(kThresholdMargin) - static_cast<double>(off));
+    return inside ? c.t1_ns + gap_on / static_cast<double>(leak_per_ns) : kNotSettled;  // no leak: +inf
+  }
+
+  // The pixels of an idle block with noise due, listed as noisy.
+  [[gnu::always_inline]] inline QuietCounts listNoisy(int j0, int m, QuietCounts at) const {
+    const double* __restrict due = r.due_ns + j0;
+    std::int32_t any_due = 0;
+#pragma omp simd reduction(| : any_due)
+    for (int k = 0; k < m; ++k) any_due |= static_cast<std::int32_t>(due[k] <= c.t1_ns);
+    QuietCounts counts;
+    for (int k = 0; any_due && k < m; ++k) {
+      r.noisy[at.noisy + counts.noisy] = j0 + k;
+      r.noisy_e0[at.noisy + counts.noisy] = r.last_lux[j0 + k];  // an idle block writes nothing
+      counts.noisy += static_cast<std::int32_t>(due[k] <= c.t1_ns);
+    }
+    return counts;
+  }
+
+  // One block of m pixels from j0, listing its flagged and noisy ones after those listed so far (at).
+  // Called with m = kBlock for all but a row's last block, so that every loop is a few full vectors
+  // with no remainder. 32 pixels: with 8 or 16 the per-block overhead costs more than the wholly
+  // static blocks save.
   template <bool kLowpass>
-  [[gnu::always_inline]] inline QuietCounts block(int j0, int m, int* __restrict flagged_out, int* __restrict noisy_out) const {
-    const float *__restrict e0 = r.last_lux + j0, *__restrict e1 = r.lux + j0, *__restrict x0 = r.x0 + j0;
+  [[gnu::always_inline]] inline QuietCounts block(int j0, int m, QuietCounts at) const {
+    float *__restrict e0 = r.last_lux + j0, *__restrict x0 = r.x + j0;  // read and written through these alone
+    const float* __restrict e1 = r.lux + j0;
     const float *__restrict on = r.threshold_on + j0, *__restrict off = r.threshold_off + j0, *__restrict leak = r.leak_per_ns + j0;
     const double* __restrict due = r.due_ns + j0;
     double *__restrict ref = r.ref + j0, *__restrict ref_time = r.ref_time_ns + j0, *__restrict ready = r.ready_ns + j0;
-    float *__restrict y = r.y + j0, *__restrict x1 = r.x1 + j0;
+    double* __restrict settled = r.settled_until_ns + j0;
+    float* __restrict y = r.y + j0;
+    double& block_settled_until = r.block_settled_until_ns[j0 / kBlock];
+    std::uint8_t& bounds_known = r.block_bounds_known[j0 / kBlock];
+    // Most of a bench frame is black room whose pixels render the same values frame after frame and
+    // whose photoreceptors have long settled, their next leak event seconds away: for a block of those
+    // there is nothing to step and nothing to write, and only the input to read.
+    if (block_settled_until > c.t1_ns) {
+      std::int32_t same = 1;
+#pragma omp simd reduction(& : same)
+      for (int k = 0; k < m; ++k) same &= static_cast<std::int32_t>(e1[k] == e0[k]);
+      if (same) return listNoisy(j0, m, at);
+    }
+
+    float x1[kBlock];
     std::int32_t quiet[kBlock];
-    // Most of a bench frame is black room whose pixels render the same value frame after frame and
-    // whose photoreceptors have long settled: for a block of those there is no log, no exp and no
-    // low-pass step to take.
-    std::int32_t moving[kBlock], n_moving = 0, pending = 0;
-#pragma omp simd reduction(+ : n_moving) reduction(| : pending)
+    std::int32_t moving[kBlock], n_moving = 0, pending = 0, changed = 0;
+#pragma omp simd reduction(+ : n_moving) reduction(| : pending, changed)
     for (int k = 0; k < m; ++k) {
-      moving[k] = static_cast<std::int32_t>((e1[k] != e0[k]) | (y[k] != x0[k]));
+      const auto differs = static_cast<std::int32_t>(e1[k] != e0[k]);
+      moving[k] = differs | static_cast<std::int32_t>(y[k] != x0[k]);
       n_moving += moving[k];
+      changed |= differs;
       pending |= static_cast<std::int32_t>(ready[k] != kNoReset);
     }
+    const bool full = pending | (n_moving > kSparse);
+    int movers[kSparse], n_movers = 0;
     if (pending) {
       // Refractory pixels (an event in the last frame or so) cost one more exp: only where there are some.
-      fullStep<kLowpass, true>(j0, m, quiet);
-    } else if (n_moving > kSparse) {
-      fullStep<kLowpass, false>(j0, m, quiet);
+      fullStep<kLowpass, true>(j0, m, e0, x0, x1, quiet);
+      block_settled_until = kNotSettled, bounds_known = 0;  // which pixels came to rest: a later frame's resting test
+    } else if (full) {
+      fullStep<kLowpass, false>(j0, m, e0, x0, x1, quiet);
+      block_settled_until = kNotSettled, bounds_known = 0;
     } else {
+      // The resting test needs the reference only where the settled bounds do not already cover the
+      // interval (a leak event near, or the block just come to rest), and renews them.
+      std::int32_t covered = bounds_known;
+#pragma omp simd reduction(& : covered)
+      for (int k = 0; k < m; ++k) covered &= moving[k] | static_cast<std::int32_t>(settled[k] > c.t1_ns);
+      if (covered) {
 #pragma omp simd
-      for (int k = 0; k < m; ++k) {
-        x1[k] = x0[k];
-        quiet[k] = restingQuiet(c, y[k], ref[k], ref_time[k], on[k], off[k], leak[k], due[k] == kAlwaysExact);
+        for (int k = 0; k < m; ++k) quiet[k] = 1;
+      } else {
+#pragma omp simd
+        for (int k = 0; k < m; ++k) {
+          quiet[k] = restingQuiet(c, y[k], ref[k], ref_time[k], on[k], off[k], leak[k], due[k] == kAlwaysExact);
+          // A flagged pixel's state is the exact path's to change: not settled.
+          settled[k] = quiet[k] & !moving[k] ? settledUntil(y[k], ref[k], ref_time[k], on[k], off[k], leak[k]) : kNotSettled;
+        }
       }
       // A lone changing pixel (a sixth of the default run's blocks have one) is cheaper one by one
       // than a whole block of vectors; the resting test wrote nothing, so it starts from its state.
@@ -183,23 +241,55 @@ struct Kernel {
         if (!moving[k]) continue;
         --n_moving;
         x1[k] = linLog(e1[k], c.dark, c.log_dark);
-        quiet[k] = pixelStep<kLowpass, false>(j0 + k);
+        quiet[k] = pixelStep<kLowpass, false>(j0 + k, e0[k], x0[k], x1[k]);
+        settled[k] = kNotSettled;
+        movers[n_movers++] = k;
+      }
+      if (covered) {
+        block_settled_until = kNotSettled;  // a block covered but not idle has a changing pixel
+      } else {
+        double least = std::numeric_limits<double>::infinity();
+#pragma omp simd reduction(min : least)
+        for (int k = 0; k < m; ++k) least = lesser(least, settled[k]);
+        block_settled_until = least, bounds_known = 1;
       }
     }
+    QuietCounts counts;
     std::int32_t any_listed = 0;
 #pragma omp simd reduction(| : any_listed)
     for (int k = 0; k < m; ++k) any_listed |= (1 - quiet[k]) | static_cast<std::int32_t>(due[k] <= c.t1_ns);
-    if (!any_listed) return {};
-    // Branch-free compaction of the block's listed pixels.
-    QuietCounts counts;
-    for (int k = 0; k < m; ++k) {
-      flagged_out[counts.flagged] = noisy_out[counts.noisy] = j0 + k;
-      counts.flagged += 1 - quiet[k];
-      counts.noisy += quiet[k] & static_cast<std::int32_t>(due[k] <= c.t1_ns);
+    if (any_listed) {
+      // Branch-free compaction of the block's listed pixels, then their input at t0, which the update
+      // below overwrites.
+      int *__restrict flagged = r.flagged + at.flagged, *__restrict noisy = r.noisy + at.noisy;
+      for (int k = 0; k < m; ++k) {
+        flagged[counts.flagged] = noisy[counts.noisy] = j0 + k;
+        counts.flagged += 1 - quiet[k];
+        counts.noisy += quiet[k] & static_cast<std::int32_t>(due[k] <= c.t1_ns);
+      }
+      for (int q = 0; q < counts.flagged; ++q) {
+        r.flagged_e0[at.flagged + q] = e0[flagged[q] - j0];
+        r.flagged_x0[at.flagged + q] = x0[flagged[q] - j0];
+      }
+      for (int q = 0; q < counts.noisy; ++q) r.noisy_e0[at.noisy + q] = e0[noisy[q] - j0];
+    }
+    // The frame's input becomes the last one, where the block stepped it: every pixel after a full
+    // step (which takes the input log afresh from the illuminance, and that may differ in the last bit
+    // from the value the emulator started with, photoreceptorLogFloat being outside these clones), the
+    // lone changing ones else.
+    if (full) {
+      if (changed) {
+#pragma omp simd
+        for (int k = 0; k < m; ++k) e0[k] = e1[k];
+      }
+#pragma omp simd
+      for (int k = 0; k < m; ++k) x0[k] = x1[k];
+    } else {
+      for (int q = 0; q < n_movers; ++q) e0[movers[q]] = e1[movers[q]], x0[movers[q]] = x1[movers[q]];
     }
     return counts;
   }
-  static constexpr int kBlock = 32;
+  static constexpr int kBlock = kQuietBlock;
   static constexpr int kSparse = 2;  // at most this many changing pixels: those one by one
 };
 
@@ -208,8 +298,7 @@ template <bool kLowpass>
   QuietCounts total;
   for (int j0 = 0; j0 < n; j0 += Kernel::kBlock) {
     // All blocks but a row's last with the constant width, so that it is what the loops see.
-    const QuietCounts c = j0 + Kernel::kBlock <= n ? kernel.block<kLowpass>(j0, Kernel::kBlock, kernel.r.flagged + total.flagged, kernel.r.noisy + total.noisy)
-                                                   : kernel.block<kLowpass>(j0, n - j0, kernel.r.flagged + total.flagged, kernel.r.noisy + total.noisy);
+    const QuietCounts c = j0 + Kernel::kBlock <= n ? kernel.block<kLowpass>(j0, Kernel::kBlock, total) : kernel.block<kLowpass>(j0, n - j0, total);
     total.flagged += c.flagged, total.noisy += c.noisy;
   }
   return total;

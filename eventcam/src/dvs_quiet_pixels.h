@@ -8,8 +8,11 @@
 // flagged for the exact per-pixel path instead, which gives the same events for a quiet pixel. A
 // quiet pixel with a shot or hot-pixel event due is listed too: those events move neither its
 // photoreceptor nor its reference, so it needs only the noise schedule, not the exact path. Blocks of
-// pixels whose input repeats the last frame's and whose photoreceptors have settled (most of a bench
-// frame: the black room renders the same values frame after frame) take no log, exp or low-pass step.
+// pixels whose input repeats the last frame's and whose photoreceptors have settled (a quarter of a
+// bench frame: the black room renders the same values frame after frame) take no log, exp or
+// low-pass step; a settled pixel also keeps a bound on when the leak can next fire it, so that a
+// block of them is skipped, reading only its input, until its earliest leak event comes within the
+// interval.
 //
 // The photoreceptor's input and output are single precision here and in the emulator's state: 16
 // pixels per AVX-512 vector instead of 8, and half the memory to stream. A log intensity of 10 is then
@@ -24,6 +27,10 @@ namespace leo::eventcam {
 // The emulator's per-pixel sentinels, shared by both paths.
 constexpr double kNoReset = -std::numeric_limits<double>::infinity();      // ready_ns of a pixel with no reset pending
 constexpr double kAlwaysExact = -std::numeric_limits<double>::infinity();  // due_ns of one the fast path never takes
+constexpr double kNotSettled = -std::numeric_limits<double>::infinity();   // settled_until_ns of one not known to be at rest
+
+// The fast path takes pixels in blocks of this many along a row (a row's last block may be shorter).
+constexpr int kQuietBlock = 32;
 
 struct QuietFrame {
   double t0_ns = 0.0, t1_ns = 0.0;  // the interval (ns as doubles: exact below 2^53 ns, 104 days)
@@ -35,9 +42,12 @@ struct QuietFrame {
 
 // One run of n consecutive pixels; every pointer is offset to the run's first pixel.
 struct QuietRun {
-  const float* lux = nullptr;       // this frame (sensor-plane lux)
-  const float* last_lux = nullptr;  // the previous frame
-  float* y = nullptr;               // photoreceptor output (updated when quiet)
+  const float* lux = nullptr;  // this frame (sensor-plane lux)
+  // The previous frame, and the input log intensity at t0 (the lin-log response to it): both brought
+  // forward to this frame's here, in place, so that a block whose input repeats costs no writes.
+  float* last_lux = nullptr;
+  float* x = nullptr;
+  float* y = nullptr;          // photoreceptor output (updated when quiet)
   // The change-detector reference at ref_time_ns, and when a reset is pending the end of the
   // refractory period (-inf: none): re-memorised here when the pixel becomes ready in a quiet interval.
   double* ref = nullptr;
@@ -49,12 +59,23 @@ struct QuietRun {
   // The next scheduled noise event (listed in `noisy` for an interval ending at or after it); -inf:
   // the pixel always takes the exact path (dead, second-order low-pass).
   const double* due_ns = nullptr;
-  const float* x0 = nullptr;       // the input log intensity at t0 (the lin-log response to last_lux)
-  float* x1 = nullptr;             // out: the input log intensity at t1, for every pixel of the run
-  // Out: the offsets (from the run's start) of the pixels the exact path must run, and of the quiet
-  // ones with noise due, in order.
+  // Until when a pixel at rest (output on its input, no reset pending) stays inside both thresholds
+  // on an unchanged input, the leak drifting its reference; kNotSettled: not at rest. Kept here, and
+  // up to date in a block whose bounds are known.
+  double* settled_until_ns = nullptr;
+  // Per block of the run: the least of its pixels' settled bounds, and whether they are up to date
+  // (not after a full step), so that a block of settled pixels on an unchanged input costs no more
+  // than reading that input.
+  double* block_settled_until_ns = nullptr;
+  std::uint8_t* block_bounds_known = nullptr;
+  // Out: the offsets (from the run's start) of the pixels the exact path must run, in order, with
+  // their illuminance and input log at t0; and of the quiet ones with noise due, with their
+  // illuminance at t0. (Their values at t1 are in lux and x on return.)
   int* flagged = nullptr;
+  float* flagged_e0 = nullptr;
+  float* flagged_x0 = nullptr;
   int* noisy = nullptr;
+  float* noisy_e0 = nullptr;
 };
 
 struct QuietCounts {

@@ -138,7 +138,7 @@ TEST(Dvs, LeakAndShotRatesOnALongStaticSequenceMatchTheConfiguredHz) {
 TEST(Dvs, NoiseOnAStaticInputDoesNotDependOnTheFrameRate) {
   // Settled pixels on an unchanged input are skipped until their next leak crossing or scheduled
   // noise event; feeding the same 2 s at 1 kHz or at 10 Hz must give the same events.
-  DvsOptions o = noiseless(30, 20);
+  DvsOptions o = noiseless(80, 8);  // two whole 32-pixel blocks and a shorter one per row
   o.leak_rate_hz = 3.0;
   o.shot_noise_rate_hz = 2.0;
   o.hot_pixel_fraction = 0.02;
@@ -157,6 +157,34 @@ TEST(Dvs, NoiseOnAStaticInputDoesNotDependOnTheFrameRate) {
     EXPECT_EQ(fine[i].x, coarse[i].x);
     EXPECT_EQ(fine[i].y, coarse[i].y);
     EXPECT_EQ(fine[i].label, coarse[i].label);
+  }
+}
+
+TEST(Dvs, LeakEventsOfASettledPixelComeExactlyOneLeakPeriodApart) {
+  // A static input at 1 kHz: after the first frames every block of pixels is settled and skipped until
+  // its earliest leak crossing. With no mismatch, reset noise or refractory period, the leak moves the
+  // reference by exactly one ON threshold per period, so a pixel woken late (its crossing already
+  // past when it is next stepped) would show as one gap shorter or longer than the period.
+  DvsOptions o = noiseless(80, 4);  // two whole 32-pixel blocks and a shorter one per row
+  o.lowpass = true;
+  o.leak_rate_hz = 5.0;
+  o.leak_rate_sigma = 0.0;
+  DvsEmulator dvs(o);
+  for (std::int64_t t = 0; t <= 2 * kSecond; t += 1'000'000) dvs.addFrame(uniform(o, 300.0), t);
+  std::vector<std::vector<std::int64_t>> times(80 * 4);
+  for (const Event& e : dvs.takeEvents()) {
+    EXPECT_EQ(e.label, EventLabel::kLeak);
+    EXPECT_EQ(e.polarity, 1);
+    times[static_cast<size_t>(e.y) * 80 + e.x].push_back(e.t_ns);
+  }
+  for (size_t i = 0; i < times.size(); ++i) {
+    ASSERT_GE(times[i].size(), 9u) << i;  // 2 s at 5 Hz from a random phase: 9 or 10
+    ASSERT_LE(times[i].size(), 10u) << i;
+    EXPECT_GT(times[i][0], 0) << i;
+    EXPECT_LE(times[i][0], 200'000'000) << i;
+    // Within 50 ns: the leak's drift per ns is kept in single precision (a relative 6e-8, 12 ns of a
+    // period); a late wake would be off by up to a frame, 1 ms.
+    for (size_t k = 1; k < times[i].size(); ++k) EXPECT_NEAR(static_cast<double>(times[i][k] - times[i][k - 1]), 2e8, 50.0) << i << " " << k;
   }
 }
 

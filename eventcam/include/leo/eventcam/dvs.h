@@ -111,6 +111,10 @@ class DvsEmulator {
   std::vector<float> x_, y_;
   // ready_ns_: while a reset is pending (refractory), when the reference is re-memorised; -inf else.
   std::vector<double> ref_, ref_time_ns_, ready_ns_, due_ns_;
+  // The fast path's own: until when a pixel at rest cannot fire on an unchanged input, and per block
+  // of pixels whether those bounds are up to date and their least.
+  std::vector<double> settled_until_ns_, block_settled_until_ns_;
+  std::vector<std::uint8_t> block_bounds_known_;
   std::vector<float> threshold_on_, threshold_off_, leak_per_ns_;
   std::vector<PixelState> pixels_;
   std::vector<float> last_frame_;
@@ -119,10 +123,10 @@ class DvsEmulator {
   bool initialised_ = false;
   EventStream pending_;
   std::vector<std::vector<Event>> row_events_;  // per row, reused between frames
-  // Per frame, reused: the input log at the frame's end (swapped into x_), and per row the pixels
-  // the fast path lists for the exact path and for their noise.
-  std::vector<float> x1_;
+  // Per frame, reused: per row the pixels the fast path lists for the exact path and for their noise,
+  // with their values at the frame's start.
   std::vector<int> flagged_, noisy_;
+  std::vector<float> flagged_e0_, flagged_x0_, noisy_e0_;
   EventSorter sorter_;
   std::shared_ptr<tbb::task_arena> arena_;       // when options_.threads > 0; made on first use (copies share it)
 };
