@@ -81,6 +81,7 @@ DvsEmulator::DvsEmulator(const DvsOptions& options) : options_(options) {
   const auto blocks = static_cast<size_t>(options_.height) * static_cast<size_t>((options_.width + kQuietBlock - 1) / kQuietBlock);
   block_settled_until_ns_.assign(blocks, kNotSettled);
   block_bounds_known_.assign(blocks, 0);
+  block_due_ns_.assign(blocks, -std::numeric_limits<double>::infinity());
   for (auto* v : {&x_, &y_, &threshold_on_, &threshold_off_, &leak_per_ns_}) v->assign(n, 0.0f);
   for (size_t i = 0; i < n; ++i) {
     RandomSequence rng(options_.seed, RngStream::kDvsPixelParams, i);
@@ -385,6 +386,7 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
       run.settled_until_ns = settled_until_ns_.data() + i0;
       run.block_settled_until_ns = block_settled_until_ns_.data() + static_cast<size_t>(row) * blocks_per_row;
       run.block_bounds_known = block_bounds_known_.data() + static_cast<size_t>(row) * blocks_per_row;
+      run.block_due_ns = block_due_ns_.data() + static_cast<size_t>(row) * blocks_per_row;
       run.x = x_.data() + i0;
       int* const flagged = flagged_.data() + i0;
       int* const noisy = noisy_.data() + i0;
@@ -399,14 +401,21 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
       // through a 5 MB array); fetching the row's listed ones first overlaps the misses.
       for (int k = 0; k < listed.flagged; ++k) __builtin_prefetch(&pixels_[i0 + static_cast<size_t>(flagged[k])]);
       for (int k = 0; k < listed.noisy; ++k) __builtin_prefetch(&pixels_[i0 + static_cast<size_t>(noisy[k])]);
+      // Both move a pixel's noise schedule on; its block's earliest-due bound follows.
+      auto lowerBlockDue = [&](int col) {
+        double& due = run.block_due_ns[col / kQuietBlock];
+        due = std::min(due, due_ns_[i0 + static_cast<size_t>(col)]);
+      };
       for (int k = 0; k < listed.flagged; ++k) {
         const auto col = static_cast<size_t>(flagged[k]);
         simulatePixel(i0 + col, run.flagged_x0[k], x_[i0 + col], run.flagged_e0[k], lux[i0 + col], last_t_ns_, t_ns, out);
+        lowerBlockDue(flagged[k]);
       }
       for (int k = 0; k < listed.noisy; ++k) {
         const size_t pixel = i0 + static_cast<size_t>(noisy[k]);
         RandomSequence rng(options_.seed, RngStream::kDvsNoise, pixel, interval_);  // as simulatePixel's for a quiet interval
         emitScheduledNoise(pixel, run.noisy_e0[k], lux[pixel], last_t_ns_, t_ns, rng, out);
+        lowerBlockDue(noisy[k]);
       }
     }
   };
@@ -454,6 +463,7 @@ void DvsEmulator::readState(std::istream& in, const std::string& what) {
   // The fast path's bounds are derived again.
   block_settled_until_ns_.assign(block_settled_until_ns_.size(), kNotSettled);
   block_bounds_known_.assign(block_bounds_known_.size(), 0);
+  block_due_ns_.assign(block_due_ns_.size(), -std::numeric_limits<double>::infinity());
   // Derived from the pixel state and the last frame.
   const auto dark = static_cast<float>(options_.dark_illuminance_lux), log_dark = static_cast<float>(log_dark_);
   for (size_t i = 0; i < pixels_.size(); ++i) {

@@ -158,19 +158,36 @@ struct Kernel {
     return inside ? c.t1_ns + gap_on / static_cast<double>(leak_per_ns) : kNotSettled;  // no leak: +inf
   }
 
-  // The pixels of an idle block with noise due, listed as noisy.
-  [[gnu::always_inline]] inline QuietCounts listNoisy(int j0, int m, QuietCounts at) const {
+  // Which of the block's pixels have noise due in the interval, as bits, where its earliest-due bound
+  // says some may; the bound is renewed from the pixels not due (the caller lowers it again for the
+  // listed ones, whose schedules move on).
+  [[gnu::always_inline]] inline std::uint32_t dueBits(int j0, int m, double& block_due) const {
+    if (block_due > c.t1_ns) return 0;
     const double* __restrict due = r.due_ns + j0;
-    std::int32_t any_due = 0;
-#pragma omp simd reduction(| : any_due)
-    for (int k = 0; k < m; ++k) any_due |= static_cast<std::int32_t>(due[k] <= c.t1_ns);
-    QuietCounts counts;
-    for (int k = 0; any_due && k < m; ++k) {
-      r.noisy[at.noisy + counts.noisy] = j0 + k;
-      r.noisy_e0[at.noisy + counts.noisy] = r.last_lux[j0 + k];  // an idle block writes nothing
-      counts.noisy += static_cast<std::int32_t>(due[k] <= c.t1_ns);
+    std::uint32_t bits = 0;
+    double next = std::numeric_limits<double>::infinity();
+#pragma omp simd reduction(| : bits) reduction(min : next)
+    for (int k = 0; k < m; ++k) {
+      const bool now = due[k] <= c.t1_ns;
+      bits |= static_cast<std::uint32_t>(now) << k;
+      next = lesser(next, now ? std::numeric_limits<double>::infinity() : due[k]);
     }
-    return counts;
+    block_due = next;
+    return bits;
+  }
+
+  // Lists the block's pixels whose bits are set (ascending), with their illuminance and, where asked,
+  // input log at t0.
+  [[gnu::always_inline]] inline static int list(int j0, std::uint32_t bits, const float* __restrict e0, const float* __restrict x0, int* __restrict out,
+                                                float* __restrict e0_out, float* __restrict x0_out) {
+    int n = 0;
+    for (; bits != 0; bits &= bits - 1, ++n) {
+      const int k = __builtin_ctz(bits);
+      out[n] = j0 + k;
+      e0_out[n] = e0[k];
+      if (x0_out) x0_out[n] = x0[k];
+    }
+    return n;
   }
 
   // One block of m pixels from j0, listing its flagged and noisy ones after those listed so far (at).
@@ -188,6 +205,7 @@ struct Kernel {
     float* __restrict y = r.y + j0;
     double& block_settled_until = r.block_settled_until_ns[j0 / kBlock];
     std::uint8_t& bounds_known = r.block_bounds_known[j0 / kBlock];
+    double& block_due = r.block_due_ns[j0 / kBlock];
     // Most of a bench frame is black room whose pixels render the same values frame after frame and
     // whose photoreceptors have long settled, their next leak event seconds away: for a block of those
     // there is nothing to step and nothing to write, and only the input to read.
@@ -195,22 +213,22 @@ struct Kernel {
       std::int32_t same = 1;
 #pragma omp simd reduction(& : same)
       for (int k = 0; k < m; ++k) same &= static_cast<std::int32_t>(e1[k] == e0[k]);
-      if (same) return listNoisy(j0, m, at);
+      if (same) return {0, list(j0, dueBits(j0, m, block_due), e0, x0, r.noisy + at.noisy, r.noisy_e0 + at.noisy, nullptr)};
     }
 
     float x1[kBlock];
     std::int32_t quiet[kBlock];
-    std::int32_t moving[kBlock], n_moving = 0, pending = 0, changed = 0;
-#pragma omp simd reduction(+ : n_moving) reduction(| : pending, changed)
+    std::int32_t moving[kBlock], pending = 0, changed = 0;
+    std::uint32_t moving_bits = 0;
+#pragma omp simd reduction(| : pending, changed, moving_bits)
     for (int k = 0; k < m; ++k) {
       const auto differs = static_cast<std::int32_t>(e1[k] != e0[k]);
       moving[k] = differs | static_cast<std::int32_t>(y[k] != x0[k]);
-      n_moving += moving[k];
+      moving_bits |= static_cast<std::uint32_t>(moving[k]) << k;
       changed |= differs;
       pending |= static_cast<std::int32_t>(ready[k] != kNoReset);
     }
-    const bool full = pending | (n_moving > kSparse);
-    int movers[kSparse], n_movers = 0;
+    const bool full = pending | (__builtin_popcount(moving_bits) > kSparse);
     if (pending) {
       // Refractory pixels (an event in the last frame or so) cost one more exp: only where there are some.
       fullStep<kLowpass, true>(j0, m, e0, x0, x1, quiet);
@@ -237,13 +255,11 @@ struct Kernel {
       }
       // A lone changing pixel (a sixth of the default run's blocks have one) is cheaper one by one
       // than a whole block of vectors; the resting test wrote nothing, so it starts from its state.
-      for (int k = 0; n_moving > 0 && k < m; ++k) {
-        if (!moving[k]) continue;
-        --n_moving;
+      for (std::uint32_t bits = moving_bits; bits != 0; bits &= bits - 1) {
+        const int k = __builtin_ctz(bits);
         x1[k] = linLog(e1[k], c.dark, c.log_dark);
         quiet[k] = pixelStep<kLowpass, false>(j0 + k, e0[k], x0[k], x1[k]);
         settled[k] = kNotSettled;
-        movers[n_movers++] = k;
       }
       if (covered) {
         block_settled_until = kNotSettled;  // a block covered but not idle has a changing pixel
@@ -254,25 +270,12 @@ struct Kernel {
         block_settled_until = least, bounds_known = 1;
       }
     }
-    QuietCounts counts;
-    std::int32_t any_listed = 0;
-#pragma omp simd reduction(| : any_listed)
-    for (int k = 0; k < m; ++k) any_listed |= (1 - quiet[k]) | static_cast<std::int32_t>(due[k] <= c.t1_ns);
-    if (any_listed) {
-      // Branch-free compaction of the block's listed pixels, then their input at t0, which the update
-      // below overwrites.
-      int *__restrict flagged = r.flagged + at.flagged, *__restrict noisy = r.noisy + at.noisy;
-      for (int k = 0; k < m; ++k) {
-        flagged[counts.flagged] = noisy[counts.noisy] = j0 + k;
-        counts.flagged += 1 - quiet[k];
-        counts.noisy += quiet[k] & static_cast<std::int32_t>(due[k] <= c.t1_ns);
-      }
-      for (int q = 0; q < counts.flagged; ++q) {
-        r.flagged_e0[at.flagged + q] = e0[flagged[q] - j0];
-        r.flagged_x0[at.flagged + q] = x0[flagged[q] - j0];
-      }
-      for (int q = 0; q < counts.noisy; ++q) r.noisy_e0[at.noisy + q] = e0[noisy[q] - j0];
-    }
+    // The listed pixels, with their input at t0, which the update below overwrites.
+    std::uint32_t flag_bits = 0;
+#pragma omp simd reduction(| : flag_bits)
+    for (int k = 0; k < m; ++k) flag_bits |= static_cast<std::uint32_t>(1 - quiet[k]) << k;
+    const QuietCounts counts{list(j0, flag_bits, e0, x0, r.flagged + at.flagged, r.flagged_e0 + at.flagged, r.flagged_x0 + at.flagged),
+                             list(j0, dueBits(j0, m, block_due) & ~flag_bits, e0, x0, r.noisy + at.noisy, r.noisy_e0 + at.noisy, nullptr)};
     // The frame's input becomes the last one, where the block stepped it: every pixel after a full
     // step (which takes the input log afresh from the illuminance, and that may differ in the last bit
     // from the value the emulator started with, photoreceptorLogFloat being outside these clones), the
@@ -285,11 +288,15 @@ struct Kernel {
 #pragma omp simd
       for (int k = 0; k < m; ++k) x0[k] = x1[k];
     } else {
-      for (int q = 0; q < n_movers; ++q) e0[movers[q]] = e1[movers[q]], x0[movers[q]] = x1[movers[q]];
+      for (std::uint32_t bits = moving_bits; bits != 0; bits &= bits - 1) {
+        const int k = __builtin_ctz(bits);
+        e0[k] = e1[k], x0[k] = x1[k];
+      }
     }
     return counts;
   }
   static constexpr int kBlock = kQuietBlock;
+  static_assert(kBlock <= 32, "a block's listed pixels are bits of a 32-bit word");
   static constexpr int kSparse = 2;  // at most this many changing pixels: those one by one
 };
 

@@ -68,6 +68,9 @@ struct QuietRun {
   // than reading that input.
   double* block_settled_until_ns = nullptr;
   std::uint8_t* block_bounds_known = nullptr;
+  // Per block: no pixel of it has noise due before this (renewed here whenever the block's schedules
+  // are read; the caller lowers it to the new due time of each pixel it runs).
+  double* block_due_ns = nullptr;
   // Out: the offsets (from the run's start) of the pixels the exact path must run, in order, with
   // their illuminance and input log at t0; and of the quiet ones with noise due, with their
   // illuminance at t0. (Their values at t1 are in lux and x on return.)

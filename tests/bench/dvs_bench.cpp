@@ -121,11 +121,27 @@ struct RenderedBench {
   static constexpr double kFrameS = 2.5e-3;
 };
 
-void BM_DvsBenchFrames(benchmark::State& state) {
+// Rendered once for every benchmark that uses it.
+const RenderedBench& renderedBench() {
   static const RenderedBench bench;
+  return bench;
+}
+
+void BM_DvsBenchFrames(benchmark::State& state) {
+  const RenderedBench& bench = renderedBench();
   leo::eventcam::DvsEmulator dvs(allNoiseOn(state, bench.scenario.dvs));
   timeFrames(state, dvs, bench.frames, static_cast<std::int64_t>(RenderedBench::kFrameS * 1e9));
 }
 BENCHMARK(BM_DvsBenchFrames)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One of those frames held: a still input (a synthetic sequence's static stretch, a paused arm fed
+// without fresh render noise), where only shot noise, hot pixels and the leak make events.
+void BM_DvsStillFrame(benchmark::State& state) {
+  const RenderedBench& bench = renderedBench();
+  leo::eventcam::DvsEmulator dvs(allNoiseOn(state, bench.scenario.dvs));
+  const std::vector<std::vector<float>> still(1, bench.frames[RenderedBench::kFrames / 2]);
+  timeFrames(state, dvs, still, static_cast<std::int64_t>(RenderedBench::kFrameS * 1e9));
+}
+BENCHMARK(BM_DvsStillFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -112,8 +112,8 @@ class DvsEmulator {
   // ready_ns_: while a reset is pending (refractory), when the reference is re-memorised; -inf else.
   std::vector<double> ref_, ref_time_ns_, ready_ns_, due_ns_;
   // The fast path's own: until when a pixel at rest cannot fire on an unchanged input, and per block
-  // of pixels whether those bounds are up to date and their least.
-  std::vector<double> settled_until_ns_, block_settled_until_ns_;
+  // of pixels whether those bounds are up to date, their least, and a bound on its earliest noise.
+  std::vector<double> settled_until_ns_, block_settled_until_ns_, block_due_ns_;
   std::vector<std::uint8_t> block_bounds_known_;
   std::vector<float> threshold_on_, threshold_off_, leak_per_ns_;
   std::vector<PixelState> pixels_;
