@@ -189,29 +189,32 @@ TEST(Dvs, LeakEventsOfASettledPixelComeExactlyOneLeakPeriodApart) {
 }
 
 TEST(Dvs, ResumingFromASavedStateGivesTheSameEvents) {
-  DvsOptions o = noiseless(20, 10);
+  DvsOptions o = noiseless(80, 10);  // two whole 32-pixel blocks and a shorter one per row
   o.lowpass = true;
   o.leak_rate_hz = 2.0;
   o.shot_noise_rate_hz = 1.0;
   o.refractory_s = 1e-3;
   o.reset_noise_sigma = 0.01;
+  // Moving for 12 frames, then still: the state is saved while blocks of settled pixels are being
+  // skipped until their leak events, which the resumed emulator must find again.
   auto frame = [&](int k) {
     std::vector<float> f = uniform(o, 1.0);
-    for (size_t i = 0; i < f.size(); ++i) f[i] = static_cast<float>(100.0 * (1.5 + std::sin(0.3 * static_cast<double>(i) + 0.7 * k)));
+    for (size_t i = 0; i < f.size(); ++i) f[i] = static_cast<float>(100.0 * (1.5 + std::sin(0.3 * static_cast<double>(i) + 0.7 * std::min(k, 12))));
     return f;
   };
+  constexpr int kFrames = 200, kSaved = 100;
   DvsEmulator whole(o), first(o), second(o);
   EventStream a, b;
-  for (int k = 0; k < 20; ++k) {
+  for (int k = 0; k < kFrames; ++k) {
     whole.addFrame(frame(k), k * 5'000'000);
-    if (k < 10) first.addFrame(frame(k), k * 5'000'000);
+    if (k < kSaved) first.addFrame(frame(k), k * 5'000'000);
   }
   a = whole.takeEvents();
   b = first.takeEvents();
   std::stringstream state;
   first.writeState(state);
   second.readState(state, "state");
-  for (int k = 10; k < 20; ++k) second.addFrame(frame(k), k * 5'000'000);
+  for (int k = kSaved; k < kFrames; ++k) second.addFrame(frame(k), k * 5'000'000);
   const EventStream rest = second.takeEvents();
   b.insert(b.end(), rest.begin(), rest.end());
   ASSERT_GT(a.size(), 100u);
