@@ -15,6 +15,26 @@
 namespace leo::eventcam {
 namespace {
 
+// One frame of one pixel through the exact solver as the emulator runs it: pieces of at most a
+// quarter log unit, each with τ from its middle illuminance on the lin-log curve. on_event(t_s,
+// polarity) returns the reference's jump.
+template <typename OnEvent>
+void exactFrame(const DvsOptions& o, double t0_ns, double frame_s, double x0, double x1, double theta, double refractory_s, DetectorState& st,
+                OnEvent&& on_event) {
+  const double log_dark = std::log(o.dark_illuminance_lux);
+  const int pieces = static_cast<int>(std::max(1.0, std::ceil(std::abs(x1 - x0) / 0.25)));
+  for (int k = 0; k < pieces; ++k) {
+    FirstOrderInterval in;
+    in.start_ns = t0_ns + frame_s * 1e9 * k / pieces;
+    in.duration_s = frame_s / pieces;
+    in.x_start = x0 + (x1 - x0) * k / pieces, in.x_end = x0 + (x1 - x0) * (k + 1) / pieces;
+    const double x_mid = (in.x_start + in.x_end) / 2;
+    const double e_mid = x_mid >= log_dark ? std::exp(x_mid) : o.dark_illuminance_lux * (1.0 + x_mid - log_dark);
+    in.tau_s = 1.0 / (2.0 * M_PI * lowpassCutoffHz(e_mid, o));
+    advanceFirstOrder(in, theta, theta, refractory_s, st, [&](double u, int polarity) { return on_event(in.start_ns * 1e-9 + u, polarity); });
+  }
+}
+
 double ulps(double got, double want) {
   return std::abs(got - want) / (std::nextafter(std::abs(want), INFINITY) - std::abs(want));
 }
@@ -143,18 +163,8 @@ TEST(DvsFastPath, QuietPixelsMatchTheExactPathTheyStandIn) {
     for (size_t i = 0; i < n; ++i) {
       const double x1 = photoreceptorLogFloat(frame[i], static_cast<float>(o.dark_illuminance_lux), static_cast<float>(log_dark));
       if (f > 0) {
-        // As the emulator does it: pieces of at most a quarter log unit, τ from each one's middle.
-        const int pieces = static_cast<int>(std::max(1.0, std::ceil(std::abs(x1 - x[i]) / 0.25)));
         DetectorState st{y[i], y[i], false, 0};
-        for (int k = 0; k < pieces; ++k) {
-          FirstOrderInterval in;
-          in.duration_s = 1e-3 / pieces;
-          in.x_start = x[i] + (x1 - x[i]) * k / pieces, in.x_end = x[i] + (x1 - x[i]) * (k + 1) / pieces;
-          const double x_mid = (in.x_start + in.x_end) / 2;
-          const double e_mid = x_mid >= log_dark ? std::exp(x_mid) : o.dark_illuminance_lux * (1.0 + x_mid - log_dark);
-          in.tau_s = 1.0 / (2.0 * M_PI * lowpassCutoffHz(e_mid, o));
-          advanceFirstOrder(in, 50.0, 50.0, 0.0, st, [](double, int) { return 0.0; });
-        }
+        exactFrame(o, 0.0, 1e-3, x[i], x1, 50.0, 0.0, st, [](double, int) { return 0.0; });
         y[i] = static_cast<float>(std::abs(st.y - x1) < 1e-6 ? x1 : st.y);  // the emulator keeps y in float
       } else {
         y[i] = x1;
@@ -204,18 +214,10 @@ TEST(DvsFastPath, FiringPixelsGiveTheExactSolversEvents) {
       if (f == 0) {
         r.st = {x1, x1, false, 0};
       } else {
-        const int pieces = static_cast<int>(std::max(1.0, std::ceil(std::abs(x1 - r.x) / 0.25)));
-        for (int k = 0; k < pieces; ++k) {
-          FirstOrderInterval in;
-          in.start_ns = static_cast<double>(t0_ns) + 1e6 * k / pieces;
-          in.duration_s = 1e-3 / pieces;
-          in.x_start = r.x + (x1 - r.x) * k / pieces, in.x_end = r.x + (x1 - r.x) * (k + 1) / pieces;
-          in.tau_s = 1.0 / (2.0 * M_PI * lowpassCutoffHz(std::exp((in.x_start + in.x_end) / 2), o));
-          advanceFirstOrder(in, theta, theta, refractory_s, r.st, [&](double u, int polarity) {
-            r.events.push_back({in.start_ns * 1e-9 + u, polarity});
-            return polarity * theta;
-          });
-        }
+        exactFrame(o, static_cast<double>(t0_ns), 1e-3, r.x, x1, theta, refractory_s, r.st, [&](double t_s, int polarity) {
+          r.events.push_back({t_s, polarity});
+          return polarity * theta;
+        });
         if (!r.st.reset_pending && std::abs(r.st.y - x1) < 1e-6) r.st.y = x1;
         r.st.y = static_cast<float>(r.st.y);
       }
