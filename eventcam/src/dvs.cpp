@@ -78,10 +78,7 @@ DvsEmulator::DvsEmulator(const DvsOptions& options) : options_(options) {
   for (auto* v : {&ref_, &ref_time_ns_, &due_ns_}) v->assign(n, 0.0);
   ready_ns_.assign(n, kNoReset);
   settled_until_ns_.assign(n, kNotSettled);
-  const auto blocks = static_cast<size_t>(options_.height) * static_cast<size_t>((options_.width + kQuietBlock - 1) / kQuietBlock);
-  block_settled_until_ns_.assign(blocks, kNotSettled);
-  block_bounds_known_.assign(blocks, 0);
-  block_due_ns_.assign(blocks, -std::numeric_limits<double>::infinity());
+  forgetFastPathBounds();
   for (auto* v : {&x_, &y_, &threshold_on_, &threshold_off_, &leak_per_ns_}) v->assign(n, 0.0f);
   for (size_t i = 0; i < n; ++i) {
     RandomSequence rng(options_.seed, RngStream::kDvsPixelParams, i);
@@ -104,6 +101,15 @@ double DvsEmulator::dueNs(size_t i) const {
   if (shotNoiseRateHz(0.0, options_) > 0.0) due = std::min(due, static_cast<double>(p.next_shot_ns));
   if (p.hot && options_.hot_pixel_rate_hz > 0.0) due = std::min(due, static_cast<double>(p.next_hot_ns));
   return due;
+}
+
+void DvsEmulator::forgetFastPathBounds() {
+  // Unknown per-block bounds make the fast path read every block's state and derive them anew; the
+  // per-pixel settled bounds count only in blocks whose bounds are known.
+  const auto blocks = static_cast<size_t>(options_.height) * static_cast<size_t>((options_.width + kQuietBlock - 1) / kQuietBlock);
+  block_settled_until_ns_.assign(blocks, kNotSettled);
+  block_bounds_known_.assign(blocks, 0);
+  block_due_ns_.assign(blocks, kDueUnknown);
 }
 
 void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, double e1, std::int64_t t0_ns, std::int64_t t1_ns,
@@ -395,7 +401,7 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
       run.flagged_x0 = flagged_x0_.data() + i0;
       run.noisy = noisy;
       run.noisy_e0 = noisy_e0_.data() + i0;
-      // The row's part of the frame becomes the last frame here, spread over the threads.
+      // The kernel also brings the row's last frame and input log forward, spread over the threads.
       const QuietCounts listed = advanceQuietPixels(frame, run, width);
       // The exact path's first touch of a pixel's PixelState is a cache miss (they are scattered
       // through a 5 MB array); fetching the row's listed ones first overlaps the misses.
@@ -460,10 +466,7 @@ void DvsEmulator::readState(std::istream& in, const std::string& what) {
   pixels_ = r.vector<PixelState>(pixels_.size());
   y_ = r.vector<float>(pixels_.size());
   for (auto* v : {&ref_, &ref_time_ns_, &ready_ns_}) *v = r.vector<double>(pixels_.size());
-  // The fast path's bounds are derived again.
-  block_settled_until_ns_.assign(block_settled_until_ns_.size(), kNotSettled);
-  block_bounds_known_.assign(block_bounds_known_.size(), 0);
-  block_due_ns_.assign(block_due_ns_.size(), -std::numeric_limits<double>::infinity());
+  forgetFastPathBounds();  // derived again from the state just read
   // Derived from the pixel state and the last frame.
   const auto dark = static_cast<float>(options_.dark_illuminance_lux), log_dark = static_cast<float>(log_dark_);
   for (size_t i = 0; i < pixels_.size(); ++i) {

@@ -28,6 +28,7 @@ namespace leo::eventcam {
 constexpr double kNoReset = -std::numeric_limits<double>::infinity();      // ready_ns of a pixel with no reset pending
 constexpr double kAlwaysExact = -std::numeric_limits<double>::infinity();  // due_ns of one the fast path never takes
 constexpr double kNotSettled = -std::numeric_limits<double>::infinity();   // settled_until_ns of one not known to be at rest
+constexpr double kDueUnknown = -std::numeric_limits<double>::infinity();   // block_due_ns of a block whose schedules must be read
 
 // The fast path takes pixels in blocks of this many along a row (a row's last block may be shorter).
 constexpr int kQuietBlock = 32;

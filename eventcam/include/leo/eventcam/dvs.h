@@ -98,6 +98,8 @@ class DvsEmulator {
   // Pixel i's next scheduled noise event, or -inf where it needs the exact path whatever its input
   // (dead, second-order low-pass).
   double dueNs(std::size_t i) const;
+  // Marks the fast path's per-block bounds unknown (a new or restored state).
+  void forgetFastPathBounds();
 
   DvsOptions options_;
   double log_reference_ = 0.0, fast_tau_s_ = 0.0;  // log E_ref; τ at the maximum cutoff
