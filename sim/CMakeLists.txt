@@ -20,7 +20,11 @@ add_library(leo_sim
   src/png_file.cpp
   src/ring_truth.cpp
   src/render_schedule.cpp
+  src/render_quality.cpp
   src/run.cpp
+  src/studies/convergence_metrics.cpp
+  src/studies/convergence_report.cpp
+  src/studies/convergence_study.cpp
   src/run_checkpoint.cpp
   src/run_plots.cpp
   src/saturation_csv.cpp

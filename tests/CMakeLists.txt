@@ -25,6 +25,8 @@ leo_add_test_suite(leo_render_tests
   render/frame_io_test.cpp
   render/gltf_mesh_test.cpp
   render/light_test.cpp
+  render/adaptive_sampling_test.cpp
+  render/path_sampler_test.cpp
   render/path_tracer_test.cpp
   render/texture_test.cpp
 )
@@ -54,6 +56,7 @@ target_link_libraries(leo_detect_tests PRIVATE leo_detect)
 leo_add_test_suite(leo_sim_tests
   sim/bench_scene_test.cpp
   sim/config_test.cpp
+  sim/convergence_study_test.cpp
   sim/dataset_test.cpp
   sim/evaluation_test.cpp
   sim/expectations_test.cpp

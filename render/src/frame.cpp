@@ -23,6 +23,9 @@ Frame::Frame(int w, int h)
 void writeFrameExr(const std::string& path, const Frame& f) {
   const size_t n = static_cast<size_t>(f.width) * static_cast<size_t>(f.height);
   std::vector<std::string> names = kChannels;
+  const bool with_samples = f.samples.size() == n;
+  if (with_samples) names.push_back("spp");
+  const size_t first_mask = names.size();
   for (const auto& [name, mask] : f.masks) {
     if (mask.size() != n) throw std::invalid_argument("mask '" + name + "' does not match the frame size");
     names.push_back("mask." + name);
@@ -35,7 +38,8 @@ void writeFrameExr(const std::string& path, const Frame& f) {
     p[5] = f.normal[3 * i], p[6] = f.normal[3 * i + 1], p[7] = f.normal[3 * i + 2];
     p[8] = static_cast<float>(f.object_id[i]);  // exact below 2^24
     p[9] = f.motion_px_s[2 * i], p[10] = f.motion_px_s[2 * i + 1];
-    for (size_t m = 0; m < f.masks.size(); ++m) p[kChannels.size() + m] = static_cast<float>(f.masks[m].second[i]);
+    if (with_samples) p[kChannels.size()] = static_cast<float>(f.samples[i]);  // exact below 2^24
+    for (size_t m = 0; m < f.masks.size(); ++m) p[first_mask + m] = static_cast<float>(f.masks[m].second[i]);
   }
   writeImageAtomically(path, {f.width, f.height, static_cast<int>(nc), PixelType::kFloat, names, true}, pixels.data());
 }
@@ -67,6 +71,10 @@ Frame readFrameExr(const std::string& path) {
   }
   for (size_t c = 0; c < spec.channelnames.size(); ++c) {
     const std::string& name = spec.channelnames[c];
+    if (name == "spp") {
+      f.samples.resize(n);
+      for (size_t i = 0; i < n; ++i) f.samples[i] = static_cast<std::uint32_t>(std::max(0.0f, pixels[i * nc + c]));
+    }
     if (name.rfind("mask.", 0) != 0) continue;
     std::vector<std::uint8_t> mask(n);
     for (size_t i = 0; i < n; ++i) mask[i] = pixels[i * nc + c] > 0.5f ? 1 : 0;

@@ -37,7 +37,19 @@ int pickLight(const std::vector<double>& pmf, double u) {
 
 }  // namespace
 
+void AdaptiveSamplingOptions::check() const {
+  if (!enabled) return;
+  if (min_samples_per_pixel < 1 || min_samples_per_pixel > 1 << 20)
+    throw OptionError("min_samples_per_pixel", "an integer in 1..1048576", std::to_string(min_samples_per_pixel));
+  if (max_samples_per_pixel < min_samples_per_pixel || max_samples_per_pixel > 1 << 20)
+    throw OptionError("max_samples_per_pixel", fmt::format("an integer in {}..1048576 (at least min_samples_per_pixel)", min_samples_per_pixel),
+                      std::to_string(max_samples_per_pixel));
+  if (!(target_log_error > 0.0 && target_log_error <= 10.0)) throw OptionError("target_log_error", "a number in (0, 10]", fmt::format("{}", target_log_error));
+  if (!(log_floor_cd_m2 > 0.0 && std::isfinite(log_floor_cd_m2))) throw OptionError("log_floor_cd_m2", "a number > 0", fmt::format("{}", log_floor_cd_m2));
+}
+
 void RenderOptions::check() const {
+  adaptive.check();
   if (samples_per_pixel < 1 || samples_per_pixel > 1 << 20)
     throw OptionError("samples_per_pixel", "an integer in 1..1048576", std::to_string(samples_per_pixel));
   if (max_depth < 1 || max_depth > 1000) throw OptionError("max_depth", "an integer in 1..1000", std::to_string(max_depth));
@@ -47,10 +59,15 @@ void RenderOptions::check() const {
 
 Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
               const RenderOptions& options, std::uint64_t pixel_index, std::uint64_t sample_index, std::uint64_t* rays_traced, double time) {
+  PathSampler sampler(options.sampler, options.seed, pixel_index, sample_index);
+  return tracePath(instant, origin, direction, options, sampler, rays_traced, time);
+}
+
+Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+              const RenderOptions& options, PathSampler& sampler, std::uint64_t* rays_traced, double time) {
   const Scene& scene = instant.scene();
   const auto& lights = scene.lights();
   const auto& pmf = scene.lightSelectionPmf();
-  RandomSequence rng(options.seed, RngStream::kRender, pixel_index, sample_index);
 
   Rgb radiance = Rgb::Zero(), beta = Rgb::Ones();
   Eigen::Vector3d o = origin, d = direction.normalized(), prev_p = origin;
@@ -96,12 +113,15 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
     const Eigen::Vector3d p_out = offsetOrigin(*hit);
 
     // Next-event estimation.
-    const double u_light = rng.uniform(), u1 = rng.uniform(), u2 = rng.uniform();
+    // The independent sampler draws these in the order they are asked for, as before there was a
+    // choice of samplers, so its frames are unchanged.
+    const double u_light = sampler.get1D();
+    const Eigen::Vector2d u_on_light = sampler.get2D();
     if (!material.isDelta() && !lights.empty()) {
       const int li = pickLight(pmf, u_light);
       if (li >= 0) {
         const Light& light = *lights[static_cast<size_t>(li)];
-        const auto ls = light.sample(hit->p, u1, u2);
+        const auto ls = light.sample(hit->p, u_on_light.x(), u_on_light.y());
         if (ls && ls->wi.dot(hit->ng) > 0.0) {
           const Eigen::Vector3d wi = frame.toLocal(ls->wi);
           const Rgb f = hit->tint * material.eval(wo, wi) * std::abs(wi.z());
@@ -128,8 +148,19 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
     }
 
     // BSDF sampling continues the path.
-    const Eigen::Vector3d u(rng.uniform(), rng.uniform(), rng.uniform());
-    const auto bs = material.sample(wo, u);
+    double u_lobe;
+    Eigen::Vector2d u_dir;
+    if (sampler.kind() == SamplerKind::kIndependent) {
+      // The order GCC drew these in before the samplers were split out (function arguments right
+      // to left), kept so that independent-sampler frames stay bit-identical to earlier builds'.
+      const double u2 = sampler.get1D(), u1 = sampler.get1D();
+      u_lobe = sampler.get1D();
+      u_dir = {u1, u2};
+    } else {
+      u_lobe = sampler.get1D();
+      u_dir = sampler.get2D();
+    }
+    const auto bs = material.sample(wo, Eigen::Vector3d(u_lobe, u_dir.x(), u_dir.y()));
     if (!bs) break;
     const Eigen::Vector3d wi_world = frame.toWorld(bs->wi);
     if (wi_world.dot(hit->ng) <= 0.0) break;  // reflection only: no light passes through surfaces
@@ -142,7 +173,7 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
 
     if (depth + 1 >= options.roulette_start_depth) {
       const double survive = std::min(1.0, beta.maxCoeff());
-      if (!(rng.uniform() < survive)) break;
+      if (!(sampler.get1D() < survive)) break;
       beta /= survive;
     }
   }
@@ -150,13 +181,84 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
   return radiance;
 }
 
+namespace {
+
+// Welford's running mean and variance of a pixel's sample luminances, for the adaptive stop.
+struct LuminanceMoments {
+  std::uint64_t n = 0;
+  double mean = 0.0, m2 = 0.0;
+  void add(double y) {
+    ++n;
+    const double d = y - mean;
+    mean += d / static_cast<double>(n);
+    m2 += d * (y - mean);
+  }
+  // Standard error of ln(Y + floor) by the delta method: σ_mean / (mean + floor).
+  double logStandardError(double floor) const {
+    if (n < 2) return std::numeric_limits<double>::infinity();
+    const double var_mean = m2 / static_cast<double>(n - 1) / static_cast<double>(n);
+    return std::sqrt(std::max(0.0, var_mean)) / (std::max(0.0, mean) + floor);
+  }
+};
+
+
+// The AOVs from the ray through the pixel centre; returns the rays it cast.
+std::uint64_t writeAovs(const SceneInstant& instant, const CameraModel& camera, const Eigen::Vector3d& origin, const Eigen::Matrix3d& world_from_cam_rot,
+                        const Eigen::Isometry3d& cam_from_world, int x, int y, Frame& frame) {
+  const size_t i = frame.index(x, y);
+  const Eigen::Vector3d d = world_from_cam_rot * camera.rayDirection({x, y});
+  const auto hit = instant.intersect(origin, d, kInfinity);
+  if (!hit) return 1;
+  frame.depth_m[i] = static_cast<float>((cam_from_world * hit->p).z());
+  for (int c = 0; c < 3; ++c) frame.normal[3 * i + static_cast<size_t>(c)] = static_cast<float>(hit->ns[c]);
+  frame.object_id[i] = hit->shape >= 0 ? instant.scene().description().shapes[static_cast<size_t>(hit->shape)].object_id : 0;
+  if (instant.hasMotion()) {
+    // Screen-space velocity: the hit point carried by its group, projected now and dt later.
+    const Eigen::Vector3d now_cam = cam_from_world * hit->p, later_cam = cam_from_world * instant.pointLater(*hit);
+    if (now_cam.z() > 0.0 && later_cam.z() > 0.0) {
+      const Eigen::Vector2d v = (camera.project(later_cam) - camera.project(now_cam)) / instant.motionDtS();
+      frame.motion_px_s[2 * i] = static_cast<float>(v.x());
+      frame.motion_px_s[2 * i + 1] = static_cast<float>(v.y());
+    }
+  }
+  return 1;
+}
+
+// After a round that brought every active pixel to `taken` samples: a pixel goes on when the
+// largest log standard error in its 3 × 3 neighbourhood is above the target. Returns whether any does.
+template <class Accumulators>
+bool markNoisyPixels(const Accumulators& acc, int width, int height, const AdaptiveSamplingOptions& o, int taken, std::vector<std::uint8_t>& active) {
+  std::vector<float> error(acc.size());
+  for (size_t i = 0; i < acc.size(); ++i) error[i] = static_cast<float>(acc[i].moments.logStandardError(o.log_floor_cd_m2));
+  bool any = false;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const size_t i = static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x);
+      float worst = 0.0f;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int u = x + dx, v = y + dy;
+          if (u >= 0 && v >= 0 && u < width && v < height) worst = std::max(worst, error[static_cast<size_t>(v) * static_cast<size_t>(width) + static_cast<size_t>(u)]);
+        }
+      active[i] = acc[i].taken >= taken && acc[i].taken < o.max_samples_per_pixel && static_cast<double>(worst) > o.target_log_error;
+      any = any || active[i];
+    }
+  return any;
+}
+
+}  // namespace
+
 Frame renderFrame(const SceneInstant& instant, const CameraModel& camera, const Eigen::Isometry3d& world_from_cam,
                   const RenderOptions& options) {
   options.check();
   Frame frame(camera.width(), camera.height());
-  const int spp = options.samples_per_pixel;
-  const int strata_x = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(spp))));
-  const int strata_y = (spp + strata_x - 1) / strata_x;
+  const AdaptiveSamplingOptions& adaptive = options.adaptive;
+  const int spp = adaptive.enabled ? adaptive.max_samples_per_pixel : options.samples_per_pixel;
+  // Independent samples are stratified over a grid of the fixed count; Sobol' points stratify
+  // every power-of-two prefix by themselves, and an adaptive count has no grid to stratify over.
+  const bool grid = options.sampler == SamplerKind::kIndependent && !adaptive.enabled;
+  const int strata_x = grid ? std::max(1, static_cast<int>(std::sqrt(static_cast<double>(spp)))) : 1;
+  const int strata_y = grid ? (spp + strata_x - 1) / strata_x : 1;
   const Eigen::Vector3d origin = world_from_cam.translation();
   const Eigen::Matrix3d world_from_cam_rot = world_from_cam.linear();
   const Eigen::Isometry3d cam_from_world = world_from_cam.inverse();
@@ -165,54 +267,78 @@ Frame renderFrame(const SceneInstant& instant, const CameraModel& camera, const 
   // A stride coprime with spp visits every time stratum once.
   std::uint64_t time_stride = static_cast<std::uint64_t>(spp) / 2 + 1;
   while (std::gcd(time_stride, static_cast<std::uint64_t>(spp)) != 1) ++time_stride;
-  std::atomic<std::uint64_t> rays_total{0};
-  auto renderTile = [&](const tbb::blocked_range2d<int>& tile) {
-    std::uint64_t rays = 0;
-    for (int y = tile.rows().begin(); y < tile.rows().end(); ++y)
-      for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) {
-        const size_t i = frame.index(x, y);
-        // Stratified jitter, warped through the tent filter (exact importance sampling, weight 1).
-        RandomSequence jitter(options.seed, RngStream::kRender, i, std::uint64_t{1} << 40);
-        Rgb sum = Rgb::Zero();
-        for (int s = 0; s < spp; ++s) {
-          const double ux = ((s % strata_x) + jitter.uniform()) / strata_x;
-          const double uy = ((s / strata_x) + jitter.uniform()) / strata_y;
-          const Eigen::Vector2d px(x + sampleTent(ux), y + sampleTent(std::min(uy, 1.0 - 1e-12)));
-          // Shutter times: one stratum per sample, in an order decorrelated from the pixel strata
-          // (a fixed odd stride through the strata) so position and time do not alias.
-          double time = 0.0;
-          if (shutter) time = ((static_cast<std::uint64_t>(s) * time_stride % static_cast<std::uint64_t>(spp)) + jitter.uniform()) / spp;
-          sum += tracePath(instant, origin, world_from_cam_rot * camera.rayDirection(px), options, i, static_cast<std::uint64_t>(s), &rays, time);
-        }
-        const Rgb mean = sum / spp;
-        for (int c = 0; c < 3; ++c) frame.rgb[3 * i + static_cast<size_t>(c)] = static_cast<float>(mean[c]);
-        frame.luminance[i] = static_cast<float>(luminance(mean));
-        // AOVs from the ray through the pixel centre.
-        const Eigen::Vector3d d = world_from_cam_rot * camera.rayDirection({x, y});
-        ++rays;
-        if (const auto hit = instant.intersect(origin, d, kInfinity)) {
-          frame.depth_m[i] = static_cast<float>((cam_from_world * hit->p).z());
-          for (int c = 0; c < 3; ++c) frame.normal[3 * i + static_cast<size_t>(c)] = static_cast<float>(hit->ns[c]);
-          frame.object_id[i] = hit->shape >= 0 ? instant.scene().description().shapes[static_cast<size_t>(hit->shape)].object_id : 0;
-          if (instant.hasMotion()) {
-            // Screen-space velocity: the hit point carried by its group, projected now and dt later.
-            const Eigen::Vector3d now_cam = cam_from_world * hit->p, later_cam = cam_from_world * instant.pointLater(*hit);
-            if (now_cam.z() > 0.0 && later_cam.z() > 0.0) {
-              const Eigen::Vector2d v = (camera.project(later_cam) - camera.project(now_cam)) / instant.motionDtS();
-              frame.motion_px_s[2 * i] = static_cast<float>(v.x());
-              frame.motion_px_s[2 * i + 1] = static_cast<float>(v.y());
-            }
-          }
-        }
-      }
-    rays_total += rays;
+
+  const size_t n = frame.luminance.size();
+  struct PixelAccumulator {
+    Rgb sum = Rgb::Zero();
+    LuminanceMoments moments;
+    int taken = 0;
   };
-  const tbb::blocked_range2d<int> all(0, camera.height(), 16, 0, camera.width(), 16);
-  if (options.threads > 0) {
-    tbb::task_arena arena(options.threads);
-    arena.execute([&] { tbb::parallel_for(all, renderTile); });
-  } else {
-    tbb::parallel_for(all, renderTile);
+  std::vector<PixelAccumulator> acc(n);
+  // Adaptive sampling goes in rounds over the whole frame, so that whether a pixel goes on depends
+  // on its neighbours' noise too: a pixel whose few samples all missed a rare bright path (a glint,
+  // the sun seen through a crease) has a variance estimate of zero, but its neighbours caught some.
+  // Each round's decisions depend only on the last round's complete results: the frame is the
+  // same for any thread count.
+  std::vector<std::uint8_t> active(n, 1);
+  std::atomic<std::uint64_t> rays_total{0};
+  int target = adaptive.enabled ? adaptive.min_samples_per_pixel : spp;
+  for (bool first_round = true;; first_round = false) {
+    auto renderTile = [&](const tbb::blocked_range2d<int>& tile) {
+      std::uint64_t rays = 0;
+      for (int y = tile.rows().begin(); y < tile.rows().end(); ++y)
+        for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) {
+          const size_t i = frame.index(x, y);
+          if (!active[i]) continue;
+          // The fixed grid draws its jitter in sequence (as it always has); an adaptive pixel's
+          // samples come in rounds, so each takes its jitter from its own key.
+          RandomSequence jitter(options.seed, RngStream::kRender, i, std::uint64_t{1} << 40);
+          auto samplePath = [&](int s) -> Rgb {
+            PathSampler sampler(options.sampler, options.seed, i, static_cast<std::uint64_t>(s));
+            double ux, uy, ut = 0.0;
+            if (options.sampler == SamplerKind::kIndependent) {
+              if (!grid) jitter = RandomSequence(options.seed, RngStream::kRender, i, (std::uint64_t{1} << 40) + static_cast<std::uint64_t>(s));
+              // Stratified jitter, warped through the tent filter (exact importance sampling, weight 1).
+              ux = ((s % strata_x) + jitter.uniform()) / strata_x;
+              uy = ((s / strata_x) + jitter.uniform()) / strata_y;
+              // Shutter times: one stratum per sample, in an order decorrelated from the pixel strata
+              // (a fixed odd stride through the strata) so position and time do not alias.
+              if (shutter) ut = ((static_cast<std::uint64_t>(s) * time_stride % static_cast<std::uint64_t>(spp)) + jitter.uniform()) / spp;
+            } else {
+              const Eigen::Vector2d u = sampler.get2D();
+              ux = u.x(), uy = u.y();
+              if (shutter) ut = sampler.get1D();
+            }
+            const Eigen::Vector2d px(x + sampleTent(ux), y + sampleTent(std::min(uy, 1.0 - 1e-12)));
+            return tracePath(instant, origin, world_from_cam_rot * camera.rayDirection(px), options, sampler, &rays, ut);
+          };
+          PixelAccumulator& a = acc[i];
+          for (; a.taken < target; ++a.taken) {
+            const Rgb l = samplePath(a.taken);
+            a.sum += l;
+            if (adaptive.enabled) a.moments.add(luminance(l));
+          }
+          if (first_round) rays += writeAovs(instant, camera, origin, world_from_cam_rot, cam_from_world, x, y, frame);
+        }
+      rays_total += rays;
+    };
+    const tbb::blocked_range2d<int> all(0, camera.height(), 16, 0, camera.width(), 16);
+    if (options.threads > 0) {
+      tbb::task_arena arena(options.threads);
+      arena.execute([&] { tbb::parallel_for(all, renderTile); });
+    } else {
+      tbb::parallel_for(all, renderTile);
+    }
+    if (!adaptive.enabled || target >= adaptive.max_samples_per_pixel) break;
+    if (!markNoisyPixels(acc, frame.width, frame.height, adaptive, target, active)) break;
+    target = std::min(2 * target, adaptive.max_samples_per_pixel);
+  }
+  frame.samples.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Rgb mean = acc[i].sum / acc[i].taken;
+    for (int c = 0; c < 3; ++c) frame.rgb[3 * i + static_cast<size_t>(c)] = static_cast<float>(mean[c]);
+    frame.luminance[i] = static_cast<float>(luminance(mean));
+    frame.samples[i] = static_cast<std::uint32_t>(acc[i].taken);
   }
   frame.rays_traced = rays_total.load();
   return frame;

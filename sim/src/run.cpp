@@ -19,6 +19,7 @@
 #include "leo/sim/bench_scene.h"
 #include "leo/sim/evaluation.h"
 #include "leo/sim/labels_csv.h"
+#include "leo/sim/render_quality.h"
 #include "leo/sim/run_checkpoint.h"
 #include "leo/sim/run_manifest.h"
 #include "leo/sim/run_plots.h"
@@ -30,6 +31,15 @@ using Clock = std::chrono::steady_clock;
 void RunOptions::check() const {
   sampling.check();
   if (samples_per_pixel < 1) throw OptionError("samples_per_pixel", "an integer >= 1", std::to_string(samples_per_pixel));
+  if (adaptive_sampling.enabled) {
+    render::AdaptiveSamplingOptions a = adaptive_sampling;
+    if (a.log_floor_cd_m2 == 0.0) a.log_floor_cd_m2 = 1.0;  // 0 stands for the sensor's dark level, resolved later
+    try {
+      a.check();
+    } catch (const OptionError& e) {
+      throw OptionError("adaptive_sampling." + e.field(), e.expected(), e.got());
+    }
+  }
   if (max_depth < 1) throw OptionError("max_depth", "an integer >= 1", std::to_string(max_depth));
   if (end_s >= 0.0 && !(end_s > start_s)) throw OptionError("end_s", fmt::format("a time after start_s = {}", start_s), fmt::format("{}", end_s));
   if (!(segment_s > 0.0)) throw OptionError("segment_s", "a number > 0", fmt::format("{}", segment_s));
@@ -39,6 +49,12 @@ namespace {
 
 std::int64_t toNs(double t_s) { return std::llround(t_s * 1e9); }
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+double meanSamplesPerPixel(const render::Frame& f) {
+  double sum = 0.0;
+  for (std::uint32_t n : f.samples) sum += n;
+  return f.samples.empty() ? 0.0 : sum / static_cast<double>(f.samples.size());
+}
 
 nlohmann::json runOptionsJson(const RunOptions& o) {
   return {{"start_s", o.start_s},
@@ -51,6 +67,7 @@ nlohmann::json runOptionsJson(const RunOptions& o) {
           {"change_quantile", o.sampling.quantile},
           {"samples_per_pixel", o.samples_per_pixel},
           {"max_depth", o.max_depth},
+          {"quality", renderQualityJson(o)},
           {"write_frames", o.write_frames},
           {"event_formats", o.event_formats},
           {"write_animation", o.write_animation},
@@ -135,11 +152,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
   const std::int64_t start_ns = toNs(o.start_s), end_ns = toNs(o.end_s >= 0.0 ? o.end_s : s.endTime());
   const render::Scene scene(buildBenchScene(s.bench, s.lighting, s.look));
   const render::CameraModel camera(s.bench.camera);
-  render::RenderOptions ro;
-  ro.samples_per_pixel = o.samples_per_pixel;
-  ro.max_depth = o.max_depth;
-  ro.seed = s.seed;
-  ro.threads = o.threads;
+  const render::RenderOptions ro = renderOptionsFor(s, o);
   eventcam::DvsOptions dvs_options = s.dvs;
   dvs_options.threads = o.threads;
   eventcam::DvsEmulator dvs(dvs_options);
@@ -174,7 +187,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
   for (int seg = resumed; seg < static_cast<int>(ends.size()); ++seg) {
     RunSegment segment;
     RenderReasonCounts reasons;
-    double render_s = 0.0, sensor_s = 0.0;
+    double render_s = 0.0, sensor_s = 0.0, mean_spp_sum = 0.0;
     bool first = loop.frames == 0;
     for (;;) {
       std::int64_t t_ns = start_ns;
@@ -187,6 +200,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
       const auto instant = scene.at(s.groupPosesAt(t), s.groupPosesAt(t + kMotionAovDtS), kMotionAovDtS);
       render::Frame frame = render::renderFrame(*instant, camera, s.bench.world_from_cam, ro);
       const auto r1 = Clock::now();
+      mean_spp_sum += meanSamplesPerPixel(frame);
       if (o.write_frames) {
         addBenchMasks(frame);
         render::writeFrameExr((out / "frames" / fmt::format("{:06d}.exr", loop.frames)).string(), frame);
@@ -237,7 +251,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
       progress.advance();
       if (t_ns == ends[static_cast<size_t>(seg)]) break;
     }
-    segment.info = {{"render_s", render_s}, {"sensor_s", sensor_s}, {"frames_by_reason", reasons}};
+    segment.info = {{"render_s", render_s}, {"sensor_s", sensor_s}, {"mean_spp_sum", mean_spp_sum}, {"frames_by_reason", reasons}};
     checkpoint.writeSegment(seg, segment, [&](std::ostream& state) {
       StateWriter w(state);
       writeLoopState(w, loop);
@@ -251,7 +265,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
   eventcam::EventStream events;
   std::vector<LabelRow> labels;
   std::vector<SaturationRow> saturation;
-  double render_s = 0.0, sensor_s = 0.0;
+  double render_s = 0.0, sensor_s = 0.0, mean_spp_sum = 0.0;
   RenderReasonCounts reasons;
   for (int seg = 0; seg < static_cast<int>(ends.size()); ++seg) {
     RunSegment part = checkpoint.readSegment(seg);
@@ -260,6 +274,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
     saturation.insert(saturation.end(), part.saturation.begin(), part.saturation.end());
     render_s += part.info.value("render_s", 0.0);
     sensor_s += part.info.value("sensor_s", 0.0);
+    mean_spp_sum += part.info.value("mean_spp_sum", 0.0);
     for (const auto& [why, n] : part.info["frames_by_reason"].items()) reasons[why] += n.get<long>();
   }
   const eventcam::EventFileInfo size{camera.width(), camera.height()};
@@ -332,6 +347,8 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
                   {"noise_fraction", events.empty() ? 0.0 : static_cast<double>(noise) / static_cast<double>(events.size())}}},
       {"render", {{"frames", frames}, {"frames_by_reason", reasons}, {"time_sampling", o.sampling.adaptive ? "adaptive" : "fixed"},
                   {"samples_per_pixel", o.samples_per_pixel},
+                  {"quality", renderQualityJson(o)},
+                  {"samples_per_pixel_mean", frames > 0 ? mean_spp_sum / static_cast<double>(frames) : 0.0},
                   {"why", o.sampling.adaptive ? fmt::format("adaptive: next frame when the predicted log change reaches {} (quantile {} of pixels), "
                                                             "between {} and {} frames/s; plus every APS sub-frame and checkpoint",
                                                             o.sampling.max_log_change, o.sampling.quantile, o.sampling.min_rate_hz, o.sampling.max_rate_hz)

@@ -5,8 +5,78 @@
 #include "commands.h"
 #include "leo/core/error.h"
 #include "leo/sim/lighting_study.h"
+#include "leo/sim/scenario.h"
+#include "leo/sim/studies/convergence_study.h"
 
 namespace leo::cli {
+
+namespace {
+
+std::vector<int> parseSppList(const std::string& text) {
+  std::vector<int> out;
+  size_t pos = 0;
+  while (pos <= text.size() && !text.empty()) {
+    const size_t comma = text.find(',', pos);
+    const std::string item = text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+    size_t used = 0;
+    int v = 0;
+    try {
+      v = std::stoi(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || item.empty() || v < 1 || v > 1 << 20)
+      throw InputError("--spp: expected a comma-separated list of sample counts in 1..1048576, got '" + text + "'");
+    out.push_back(v);
+    if (comma == std::string::npos) break;
+    pos = comma + 1;
+  }
+  return out;
+}
+
+void addConvergenceCommand(CLI::App& study, Action& action) {
+  auto* cmd = study.add_subcommand("convergence",
+                                   "Render one window at several qualities and a reference, sense each with the scenario's DVS, and tabulate "
+                                   "how far each one's events and sensor input are from the reference's");
+  struct Args {
+    std::string scenario, out, spp = "4,16,64", qualities;
+    double start_s = 0.5, end_s = 0.7, rate_hz = 400.0;
+    int reference_spp = 256, threads = 0;
+    bool reuse_frames = false;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("SCENARIO", a->scenario, "Scenario YAML")->required();
+  cmd->add_option("-o,--out", a->out, "Study folder (convergence.csv, convergence.md, plots/, frames/ cache)")->required();
+  cmd->add_option("--start-s", a->start_s, "Window start (default 0.5 s)");
+  cmd->add_option("--end-s", a->end_s, "Window end (default 0.7 s)");
+  cmd->add_option("--rate-hz", a->rate_hz, "Fixed render rate over the window (default 400 frames/s)");
+  cmd->add_option("--spp", a->spp, "Fixed sample counts to compare, besides the scenario's own quality (default 4,16,64)");
+  cmd->add_option("--reference-spp", a->reference_spp, "Samples per pixel of the reference (default 256)");
+  cmd->add_option("--qualities", a->qualities, "YAML with `qualities: {NAME: {run keys}}` (and optionally `reference:`) instead of --spp");
+  cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)");
+  cmd->add_flag("--reuse-frames", a->reuse_frames, "Reuse frames cached in OUT/frames by another leosim build (same scenario and quality)");
+  cmd->callback([&action, a] {
+    action = [a] {
+      if (a->threads < 0) throw InputError("--threads: expected an integer >= 0, got " + std::to_string(a->threads));
+      if (a->reference_spp < 1 || a->reference_spp > 1 << 20)
+        throw InputError("--reference-spp: expected an integer in 1..1048576, got " + std::to_string(a->reference_spp));
+      const sim::Scenario s = sim::loadScenario(a->scenario);
+      sim::ConvergenceStudyOptions o = sim::defaultConvergenceStudy(s, parseSppList(a->spp), a->reference_spp);
+      if (!a->qualities.empty()) sim::readQualitiesFile(a->qualities, s, o);
+      o.start_s = a->start_s, o.end_s = a->end_s, o.rate_hz = a->rate_hz, o.threads = a->threads;
+      o.reuse_frames_from_other_builds = a->reuse_frames;
+      const auto rows = sim::runConvergenceStudy(s, o, a->out);
+      fmt::print("{:<18} {:>8} {:>7} {:>9} {:>9} {:>12} {:>9} {:>10}\n", "quality", "events", "ON", "corr", "corr 4x4", "chg p99/thr", "mean spp", "s per s");
+      for (const auto& r : rows)
+        fmt::print("{:<18} {:>8} {:>7.3f} {:>9.3f} {:>9.3f} {:>12.3f} {:>9.1f} {:>10.1f}\n", r.name, r.events.events, r.events.onShare(), r.count_correlation,
+                   r.count_correlation_4x4, r.log_error.change_p99 / r.threshold, r.mean_spp, r.wallPerSimulated());
+      fmt::print("wrote {}/convergence.md\n", a->out);
+      return 0;
+    };
+  });
+}
+
+}  // namespace
 
 void addStudyCommand(CLI::App& app, Action& action) {
   auto* study = app.add_subcommand("study", "Sweep a scenario over settings and tabulate what changes");
@@ -34,6 +104,7 @@ void addStudyCommand(CLI::App& app, Action& action) {
       return 0;
     };
   });
+  addConvergenceCommand(*study, action);
 }
 
 }  // namespace leo::cli

@@ -13,6 +13,18 @@ void readRunOptions(ConfigReader& r, RunOptions& o) {
   o.sampling.max_log_change = r.number("max_log_change", o.sampling.max_log_change);
   o.sampling.quantile = r.number("change_quantile", o.sampling.quantile);
   o.samples_per_pixel = r.integer("samples_per_pixel", o.samples_per_pixel);
+  const std::string sampler = r.choice("sampler", o.sampler == render::SamplerKind::kSobol ? "sobol" : "independent", {"independent", "sobol"});
+  o.sampler = sampler == "sobol" ? render::SamplerKind::kSobol : render::SamplerKind::kIndependent;
+  if (r.has("adaptive_sampling")) {
+    ConfigReader a = r.section("adaptive_sampling");
+    render::AdaptiveSamplingOptions& ad = o.adaptive_sampling;
+    ad.enabled = a.boolean("enabled", true);
+    ad.min_samples_per_pixel = a.integer("min_samples_per_pixel", ad.min_samples_per_pixel);
+    ad.max_samples_per_pixel = a.integer("max_samples_per_pixel", ad.max_samples_per_pixel);
+    ad.target_log_error = a.number("target_log_error", ad.target_log_error);
+    ad.log_floor_cd_m2 = a.number("log_floor_cd_m2", ad.log_floor_cd_m2);
+    if (a.has("log_floor_cd_m2") && !(ad.log_floor_cd_m2 > 0.0)) a.fail("log_floor_cd_m2", "a luminance > 0 (leave it out to take the DVS's dark level)");
+  }
   o.max_depth = r.integer("max_depth", o.max_depth);
   o.write_frames = r.boolean("write_frames", o.write_frames);
   o.write_animation = r.boolean("write_animation", o.write_animation);

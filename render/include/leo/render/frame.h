@@ -15,6 +15,7 @@ struct Frame {
   std::vector<float> normal;          // 3 per pixel, world frame, of the first hit
   std::vector<std::uint32_t> object_id;  // of the first hit; 0 = background
   std::vector<float> motion_px_s;        // 2 per pixel: screen-space velocity of the first hit (0 without motion)
+  std::vector<std::uint32_t> samples;    // paths averaged per pixel (adaptive sampling varies it); empty: unknown
   // Named 0/1 masks (ring, markers, ...), made by whoever knows what the object ids mean.
   std::vector<std::pair<std::string, std::vector<std::uint8_t>>> masks;
   std::uint64_t rays_traced = 0;         // every ray cast: camera, bounce and shadow rays, AOV rays
@@ -25,7 +26,7 @@ struct Frame {
 };
 
 // 32-bit float OpenEXR with channels R, G, B, Y, depth.Z, N.X, N.Y, N.Z, objectId (as float),
-// motion.U, motion.V (px/s) and one mask.NAME per mask.
+// motion.U, motion.V (px/s), spp (samples per pixel, when known) and one mask.NAME per mask.
 void writeFrameExr(const std::string& path, const Frame& frame);
 Frame readFrameExr(const std::string& path);  // throws InputError for missing or malformed files
 // An 8-bit preview: luminance scaled so that `white_cd_m2` maps to 1, then sRGB-encoded.

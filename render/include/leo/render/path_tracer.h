@@ -8,12 +8,29 @@
 
 #include "leo/render/camera_model.h"
 #include "leo/render/frame.h"
+#include "leo/render/path_sampler.h"
 #include "leo/render/scene.h"
 
 namespace leo::render {
 
+// Per-pixel adaptive sampling: a pixel takes min_samples_per_pixel samples, then doubles its count
+// until the standard error of ln(Y + log_floor_cd_m2) over its samples is at most target_log_error,
+// or max_samples_per_pixel is reached. A log-intensity sensor sees relative noise, so a black wall
+// stops early only where its absolute noise is small too; the floor keeps pixels far below what the
+// sensor resolves from asking for samples nobody sees.
+struct AdaptiveSamplingOptions {
+  bool enabled = false;
+  int min_samples_per_pixel = 4;
+  int max_samples_per_pixel = 256;
+  double target_log_error = 0.02;   // natural-log units, as the DVS thresholds
+  double log_floor_cd_m2 = 0.1;
+  void check() const;
+};
+
 struct RenderOptions {
-  int samples_per_pixel = 64;
+  int samples_per_pixel = 64;   // every pixel's count, unless adaptive sampling is enabled
+  AdaptiveSamplingOptions adaptive;
+  SamplerKind sampler = SamplerKind::kIndependent;
   int max_depth = 6;            // path vertices after the camera
   int roulette_start_depth = 3;
   std::uint64_t seed = 1;
@@ -26,8 +43,12 @@ struct RenderOptions {
 Frame renderFrame(const SceneInstant& scene, const CameraModel& camera, const Eigen::Isometry3d& world_from_cam,
                   const RenderOptions& options);
 
-// One path's radiance estimate along a world ray (exposed for analytic tests).
-// time: the path's moment in an open shutter, in [0, 1] (SceneInstant::hasShutter).
+// One path's radiance estimate along a world ray, drawing its numbers from `sampler` (after the
+// camera's own dimensions). time: the path's moment in an open shutter, in [0, 1]
+// (SceneInstant::hasShutter).
+Rgb tracePath(const SceneInstant& scene, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+              const RenderOptions& options, PathSampler& sampler, std::uint64_t* rays_traced = nullptr, double time = 0.0);
+// The same with the options' sampler keyed by (pixel, sample) (exposed for analytic tests).
 Rgb tracePath(const SceneInstant& scene, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
               const RenderOptions& options, std::uint64_t pixel_index, std::uint64_t sample_index,
               std::uint64_t* rays_traced = nullptr, double time = 0.0);

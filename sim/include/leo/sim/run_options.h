@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "leo/render/path_tracer.h"
 #include "leo/sim/render_schedule.h"
 
 namespace leo::sim {
@@ -12,7 +13,12 @@ struct RunOptions {
   double start_s = 0.0;
   double end_s = -1.0;          // < 0: the trajectory's end
   TimeSamplingOptions sampling;
-  int samples_per_pixel = 4;
+  int samples_per_pixel = 4;   // every pixel's count without adaptive sampling
+  render::SamplerKind sampler = render::SamplerKind::kIndependent;
+  // Per-pixel adaptive sampling (render/path_tracer.h). Its log floor is left at 0 here to mean
+  // "the DVS's dark illuminance seen through the lens", the level below which the sensor's log
+  // response flattens and render noise cannot become events.
+  render::AdaptiveSamplingOptions adaptive_sampling{false, 4, 64, 0.02, 0.0};
   int max_depth = 4;
   bool write_frames = false;    // frames/NNNNNN.exr
   std::vector<std::string> event_formats;  // besides events.h5: any of txt, npy, aedat4

@@ -1,0 +1,35 @@
+#pragma once
+// How far a render quality's events and sensor input are from a reference quality's, on the same
+// window of the same scenario: the numbers `leosim study convergence` tabulates. Pure functions of
+// events and frames, so they are tested on data made to have known answers.
+#include <cstddef>
+#include <vector>
+
+#include "leo/eventcam/event.h"
+
+namespace leo::sim {
+
+struct EventCountStats {
+  std::size_t events = 0, on = 0, pixels_with_events = 0;
+  double onShare() const { return events ? static_cast<double>(on) / static_cast<double>(events) : 0.0; }
+};
+EventCountStats eventCountStats(const eventcam::EventStream& events, int width, int height);
+
+// Events per pixel (both polarities), summed over block × block tiles (1: per pixel; edge tiles
+// are partial).
+std::vector<double> eventCountsPerTile(const eventcam::EventStream& events, int width, int height, int block);
+
+// Pearson correlation; 0 when either side has no variance.
+double pearsonCorrelation(const std::vector<double>& a, const std::vector<double>& b);
+
+// The error of a frame sequence's log sensor input, ln(E + E_dark), against the reference's at the
+// same times: over all pixels and frames its RMS and 99th percentile of |error|, and the same of its
+// change from one frame to the next, which is what the DVS turns into events.
+struct LogInputError {
+  double rms = 0.0, p99 = 0.0;
+  double change_rms = 0.0, change_p99 = 0.0;
+};
+LogInputError logInputError(const std::vector<std::vector<float>>& lux, const std::vector<std::vector<float>>& reference_lux,
+                            double dark_lux);
+
+}  // namespace leo::sim

@@ -1,0 +1,272 @@
+#include "leo/sim/studies/convergence_study.h"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+
+#include "leo/core/atomic_file.h"
+#include "leo/core/binary_state.h"
+#include "leo/core/build_info.h"
+#include "leo/core/error.h"
+#include "leo/core/progress.h"
+#include "leo/eventcam/dvs.h"
+#include "leo/eventcam/optics.h"
+#include "leo/render/path_tracer.h"
+#include "leo/sim/bench_scene.h"
+#include "leo/sim/config/config_reader.h"
+#include "leo/sim/config/run_options_config.h"
+#include "leo/sim/render_quality.h"
+#include "leo/sim/run_manifest.h"
+#include "leo/sim/studies/convergence_report.h"
+
+namespace leo::sim {
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string RenderQuality::describe() const {
+  const RunOptions& o = run;
+  std::string d;
+  if (o.adaptive_sampling.enabled) {
+    const auto& a = o.adaptive_sampling;
+    d = fmt::format("adaptive {}-{} spp to {} log error", a.min_samples_per_pixel, a.max_samples_per_pixel, a.target_log_error);
+  } else {
+    d = fmt::format("{} spp", o.samples_per_pixel);
+  }
+  return d + fmt::format(", {}, depth {}", samplerName(o.sampler), o.max_depth);
+}
+
+void ConvergenceStudyOptions::check() const {
+  if (!(std::isfinite(start_s) && end_s > start_s)) throw InputError(fmt::format("study window: expected start < end, got {} .. {} s", start_s, end_s));
+  if (!(rate_hz > 0.0 && rate_hz <= 1e5)) throw InputError(fmt::format("--rate-hz: expected a rate in (0, 100000] frames/s, got {}", rate_hz));
+  const double frames = (end_s - start_s) * rate_hz;
+  if (frames < 2.0 || frames > 1e5) throw InputError(fmt::format("study window: expected 2 to 100000 frames, got {:.0f} ({} s at {} Hz)", frames, end_s - start_s, rate_hz));
+  if (qualities.empty()) throw InputError("study: expected at least one quality to compare with the reference");
+  for (const auto& q : qualities) q.run.check();
+  reference.run.check();
+}
+
+namespace {
+
+struct QualityFrames {
+  std::vector<std::vector<float>> lux;  // sensor-plane illuminance, per frame
+  double render_s = 0.0, mean_spp = 0.0;
+};
+
+struct CachedFrame {
+  std::vector<float> luminance;
+  std::vector<std::uint32_t> samples;
+  double render_s = 0.0;
+};
+
+void writeString(StateWriter& w, const std::string& s) { w.vector(std::vector<char>(s.begin(), s.end())); }
+
+std::optional<std::string> readString(StateReader& r, std::istream& in) {
+  // The length comes first, so the reader's size check cannot be used for a string of any length.
+  const auto n = r.value<std::uint64_t>();
+  const auto element = r.value<std::uint64_t>();
+  if (element != 1 || n > (1u << 24)) return std::nullopt;
+  std::string s(n, '\0');
+  if (!in.read(s.data(), static_cast<std::streamsize>(n))) return std::nullopt;
+  return s;
+}
+
+void writeCachedFrame(const fs::path& file, const std::string& key, const CachedFrame& f) {
+  writeFileAtomically(file, [&](std::ostream& out) {
+    StateWriter w(out);
+    w.tag("LEOCFR01");
+    writeString(w, key);
+    writeString(w, buildInfo().git_hash);
+    w.value(f.render_s);
+    w.value<std::uint64_t>(f.luminance.size());
+    w.vector(f.luminance);
+    w.vector(f.samples);
+  });
+}
+
+// The cached frame when it was made with this key (and by this build, unless any_build), else
+// nothing: it is then rendered again.
+std::optional<CachedFrame> readCachedFrame(const fs::path& file, const std::string& key, bool any_build) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return std::nullopt;
+  try {
+    StateReader r(in, file.string());
+    r.tag("LEOCFR01");
+    const auto stored_key = readString(r, in);
+    if (!stored_key || *stored_key != key) return std::nullopt;
+    const auto stored_build = readString(r, in);
+    if (!stored_build || (!any_build && *stored_build != buildInfo().git_hash)) return std::nullopt;
+    CachedFrame f;
+    f.render_s = r.value<double>();
+    const auto pixels = r.value<std::uint64_t>();
+    f.luminance = r.vector<float>(pixels);
+    f.samples = r.vector<std::uint32_t>(pixels);
+    return f;
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
+std::vector<std::int64_t> windowTimesNs(const ConvergenceStudyOptions& o) {
+  std::vector<std::int64_t> t;
+  const auto n = static_cast<std::int64_t>(std::floor((o.end_s - o.start_s) * o.rate_hz + 1e-9));
+  for (std::int64_t k = 0; k <= n; ++k) t.push_back(std::llround((o.start_s + static_cast<double>(k) / o.rate_hz) * 1e9));
+  return t;
+}
+
+QualityFrames renderQuality(const Scenario& s, const render::Scene& scene, const RenderQuality& q, const std::vector<std::int64_t>& times_ns,
+                            const ConvergenceStudyOptions& o, const fs::path& folder) {
+  const int threads = o.threads;
+  RunOptions run = q.run;
+  run.threads = threads;
+  const render::RenderOptions ro = renderOptionsFor(s, run);
+  const render::CameraModel camera(s.bench.camera);
+  const std::vector<float> cosines =
+      eventcam::chiefRayCosines(camera.width(), camera.height(), camera.fx(), camera.principalPoint().x(), camera.principalPoint().y());
+  const std::string base_key = nlohmann::json{{"config", s.resolved ? configToJson(*s.resolved) : nlohmann::json(nullptr)},
+                                              {"seed", s.seed},
+                                              {"variant", s.variant},
+                                              {"quality", renderQualityJson(run)}}
+                                   .dump();
+  QualityFrames out;
+  Progress progress("render " + q.name, times_ns.size(), "frames");
+  double spp_sum = 0.0;
+  for (size_t k = 0; k < times_ns.size(); ++k) {
+    const fs::path file = folder / fmt::format("{:06d}.bin", k);
+    const std::string key = base_key + fmt::format("@{}", times_ns[k]);
+    std::optional<CachedFrame> frame = readCachedFrame(file, key, o.reuse_frames_from_other_builds);
+    if (!frame) {
+      const double t = static_cast<double>(times_ns[k]) * 1e-9;
+      const auto t0 = Clock::now();
+      const auto instant = scene.at(s.groupPosesAt(t));
+      render::Frame f = render::renderFrame(*instant, camera, s.bench.world_from_cam, ro);
+      frame = CachedFrame{std::move(f.luminance), std::move(f.samples), std::chrono::duration<double>(Clock::now() - t0).count()};
+      writeCachedFrame(file, key, *frame);
+    }
+    out.render_s += frame->render_s;
+    double n = 0.0;
+    for (std::uint32_t c : frame->samples) n += c;
+    spp_sum += frame->samples.empty() ? 0.0 : n / static_cast<double>(frame->samples.size());
+    eventcam::applyOptics(frame->luminance, cosines, s.optics);
+    out.lux.push_back(std::move(frame->luminance));
+    progress.advance();
+  }
+  progress.finish();
+  out.mean_spp = spp_sum / static_cast<double>(times_ns.size());
+  return out;
+}
+
+eventcam::EventStream sense(const Scenario& s, const QualityFrames& frames, const std::vector<std::int64_t>& times_ns, int threads, double& sensor_s) {
+  eventcam::DvsOptions o = s.dvs;
+  o.threads = threads;
+  eventcam::DvsEmulator dvs(o);
+  eventcam::EventStream events;
+  const auto t0 = Clock::now();
+  for (size_t k = 0; k < times_ns.size(); ++k) {
+    dvs.addFrame(frames.lux[k], times_ns[k]);
+    const eventcam::EventStream batch = dvs.takeEvents();
+    events.insert(events.end(), batch.begin(), batch.end());
+  }
+  sensor_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  return events;
+}
+
+}  // namespace
+
+ConvergenceStudyOptions defaultConvergenceStudy(const Scenario& s, const std::vector<int>& fixed_spp, int reference_spp) {
+  ConvergenceStudyOptions o;
+  o.qualities.push_back({"scenario", s.run});
+  for (int spp : fixed_spp) {
+    RenderQuality q{fmt::format("spp{}", spp), s.run};
+    q.run.samples_per_pixel = spp;
+    q.run.sampler = render::SamplerKind::kIndependent;
+    q.run.adaptive_sampling.enabled = false;
+    o.qualities.push_back(q);
+  }
+  // The reference uses the long-standing independent sampler, so a fault in a newer sampler
+  // cannot hide in its own reference.
+  o.reference = {fmt::format("reference_spp{}", reference_spp), s.run};
+  o.reference.run.samples_per_pixel = reference_spp;
+  o.reference.run.sampler = render::SamplerKind::kIndependent;
+  o.reference.run.adaptive_sampling.enabled = false;
+  return o;
+}
+
+std::vector<ConvergenceRow> runConvergenceStudy(const Scenario& s, const ConvergenceStudyOptions& o, const fs::path& out) {
+  o.check();
+  RunManifest manifest("study convergence", s.source_file, s.resolved.get(), s.seed);
+  nlohmann::json qualities = nlohmann::json::object();
+  for (const auto& q : o.qualities) qualities[q.name] = renderQualityJson(q.run);
+  manifest.set("study", {{"start_s", o.start_s}, {"end_s", o.end_s}, {"rate_hz", o.rate_hz}, {"reference", {{o.reference.name, renderQualityJson(o.reference.run)}}},
+                         {"qualities", qualities}});
+  manifest.write(out, false);
+
+  const std::vector<std::int64_t> times = windowTimesNs(o);
+  const render::Scene scene(buildBenchScene(s.bench, s.lighting, s.look));
+  const double simulated_s = static_cast<double>(times.back() - times.front()) * 1e-9;
+  const double threshold = 0.5 * (s.dvs.threshold_on + s.dvs.threshold_off);
+  const int width = s.bench.camera.width_px, height = s.bench.camera.height_px;
+
+  auto row = [&](const RenderQuality& q, const QualityFrames& frames, bool is_reference, double sensor_s, const eventcam::EventStream& events) {
+    ConvergenceRow r;
+    r.name = q.name;
+    r.quality = q.describe();
+    r.is_reference = is_reference;
+    r.events = eventCountStats(events, width, height);
+    r.threshold = threshold;
+    r.mean_spp = frames.mean_spp;
+    r.render_s = frames.render_s;
+    r.sensor_s = sensor_s;
+    r.simulated_s = simulated_s;
+    return r;
+  };
+
+  spdlog::info("study convergence: {} frames of {} s .. {} s at {} Hz, reference {} ({})", times.size(), o.start_s, o.end_s, o.rate_hz, o.reference.name,
+               o.reference.describe());
+  const QualityFrames ref_frames = renderQuality(s, scene, o.reference, times, o, out / "frames" / o.reference.name);
+  double ref_sensor_s = 0.0;
+  const eventcam::EventStream ref_events = sense(s, ref_frames, times, o.threads, ref_sensor_s);
+  const std::vector<double> ref_counts = eventCountsPerTile(ref_events, width, height, 1), ref_counts4 = eventCountsPerTile(ref_events, width, height, 4);
+  std::vector<ConvergenceRow> rows{row(o.reference, ref_frames, true, ref_sensor_s, ref_events)};
+
+  for (const auto& q : o.qualities) {
+    const QualityFrames frames = renderQuality(s, scene, q, times, o, out / "frames" / q.name);
+    double sensor_s = 0.0;
+    const eventcam::EventStream events = sense(s, frames, times, o.threads, sensor_s);
+    ConvergenceRow r = row(q, frames, false, sensor_s, events);
+    r.count_correlation = pearsonCorrelation(eventCountsPerTile(events, width, height, 1), ref_counts);
+    r.count_correlation_4x4 = pearsonCorrelation(eventCountsPerTile(events, width, height, 4), ref_counts4);
+    r.log_error = logInputError(frames.lux, ref_frames.lux, s.dvs.dark_illuminance_lux);
+    rows.push_back(r);
+  }
+  writeConvergenceReport(out, rows, o);
+  manifest.set("outputs", {{"table", "convergence.csv"}, {"report", "convergence.md"}, {"plot", "plots/convergence.png"}, {"frames", "frames/"}});
+  manifest.write(out, true);
+  return rows;
+}
+
+}  // namespace leo::sim
+
+namespace leo::sim {
+
+void readQualitiesFile(const fs::path& file, const Scenario& s, ConvergenceStudyOptions& o) {
+  const ConfigNodePtr root_node = loadConfigFile(file);
+  ConfigReader root(*root_node, "");
+  o.qualities.clear();
+  for (auto& [name, reader] : root.namedSections("qualities")) {
+    RenderQuality q{name, s.run};
+    readRunOptions(reader, q.run);
+    o.qualities.push_back(q);
+  }
+  if (o.qualities.empty()) root.fail("qualities", "a map of at least one named quality ({NAME: {samples_per_pixel: 16}, ...})");
+  if (root.has("reference")) {
+    ConfigReader ref = root.section("reference");
+    readRunOptions(ref, o.reference.run);
+    o.reference.name = "reference";
+  }
+  rejectUnusedKeys(*root_node);
+}
+
+}  // namespace leo::sim

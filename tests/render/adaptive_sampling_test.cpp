@@ -1,0 +1,124 @@
+// Per-pixel adaptive sampling and the Sobol' sampler in whole frames: unbiased against many
+// independent samples, more samples only where the estimate is noisy, and the same bits for any
+// thread count.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "leo/render/path_tracer.h"
+#include "leo/core/error.h"
+#include "render_scene_helpers.h"
+
+namespace leo::render {
+namespace {
+using testing::lambert;
+using testing::lookingDown;
+using testing::poseAt;
+using testing::smallBench;
+using testing::smallCamera;
+
+double meanLuminance(const Frame& f) { return std::accumulate(f.luminance.begin(), f.luminance.end(), 0.0) / static_cast<double>(f.luminance.size()); }
+
+RenderOptions adaptiveOptions() {
+  RenderOptions o;
+  o.sampler = SamplerKind::kSobol;
+  o.adaptive.enabled = true;
+  o.adaptive.min_samples_per_pixel = 4;
+  o.adaptive.max_samples_per_pixel = 64;
+  o.adaptive.target_log_error = 0.05;
+  o.adaptive.log_floor_cd_m2 = 1.0;
+  return o;
+}
+
+TEST(AdaptiveSampling, AnEvenlyLitWallStopsAtTheMinimum) {
+  // A panel seen directly fills the view: every sample returns its luminance, the variance is zero.
+  SceneDescription d;
+  d.materials.push_back(lambert(0.5));
+  PanelDesc panel;
+  panel.world_from_light = poseAt({0, 0, -1.0});
+  panel.width_m = panel.height_m = 20.0;
+  panel.luminance_cd_m2 = 500.0;
+  d.panels.push_back(panel);
+  const Scene scene(d);
+  const Frame f = renderFrame(*scene.at({}), smallCamera(), poseAt({0, 0, 0}, Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix()),
+                              adaptiveOptions());
+  ASSERT_EQ(f.samples.size(), f.luminance.size());
+  EXPECT_TRUE(std::all_of(f.samples.begin(), f.samples.end(), [](std::uint32_t n) { return n == 4; }));
+  for (float l : f.luminance) ASSERT_NEAR(l, 500.0, 1e-3);
+}
+
+TEST(AdaptiveSampling, NoisyPixelsGetMoreSamplesAndTheFrameStaysUnbiased) {
+  const Scene scene(smallBench());
+  const CameraModel cam = smallCamera();
+  const auto instant = scene.at({{"mockup", poseAt({0.02, 0, 0}, Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()).toRotationMatrix())}});
+  const RenderOptions adaptive = adaptiveOptions();
+  const Frame a = renderFrame(*instant, cam, lookingDown(1.2), adaptive);
+  const auto [lo, hi] = std::minmax_element(a.samples.begin(), a.samples.end());
+  EXPECT_EQ(*lo, 4u);
+  EXPECT_EQ(*hi, 64u);
+  // Counts are 4 · 2^k, capped.
+  for (std::uint32_t n : a.samples) ASSERT_TRUE(n == 4 || n == 8 || n == 16 || n == 32 || n == 64) << n;
+
+  RenderOptions many;
+  many.samples_per_pixel = 1024;
+  const Frame ref = renderFrame(*instant, cam, lookingDown(1.2), many);
+  // The whole frame's mean: the adaptive frame's noise is far below 2 % on 1,700 pixels.
+  EXPECT_NEAR(meanLuminance(a) / meanLuminance(ref), 1.0, 0.02);
+  // Where the adaptive stop was reached below the cap, the pixel is within a few standard errors
+  // of the reference (the reference's own error is 1/4 of the 64-spp cap's at most).
+  int reached = 0, within = 0;
+  for (size_t i = 0; i < a.luminance.size(); ++i) {
+    if (a.samples[i] >= 64 || ref.luminance[i] < 5.0f) continue;
+    ++reached;
+    const double err = std::abs(std::log(a.luminance[i] + 1.0) - std::log(ref.luminance[i] + 1.0));
+    within += err < 4.0 * adaptive.adaptive.target_log_error;
+  }
+  ASSERT_GT(reached, 200);
+  EXPECT_GT(static_cast<double>(within) / reached, 0.97);
+}
+
+TEST(AdaptiveSampling, SobolFramesMatchIndependentOnesInTheMean) {
+  const Scene scene(smallBench());
+  const auto instant = scene.at({});
+  RenderOptions sobol, independent;
+  sobol.sampler = SamplerKind::kSobol;
+  sobol.samples_per_pixel = independent.samples_per_pixel = 256;
+  const Frame s = renderFrame(*instant, smallCamera(), lookingDown(1.2), sobol);
+  const Frame i = renderFrame(*instant, smallCamera(), lookingDown(1.2), independent);
+  EXPECT_NEAR(meanLuminance(s) / meanLuminance(i), 1.0, 0.01);
+}
+
+TEST(AdaptiveSampling, FramesAreBitIdenticalForOneOrTwoThreads) {
+  const Scene scene(smallBench());
+  const auto instant = scene.at({{"mockup", poseAt({0.02, 0, 0})}});
+  RenderOptions o = adaptiveOptions();
+  o.threads = 1;
+  const Frame one = renderFrame(*instant, smallCamera(), lookingDown(1.2), o);
+  o.threads = 2;
+  const Frame two = renderFrame(*instant, smallCamera(), lookingDown(1.2), o);
+  EXPECT_EQ(one.rgb, two.rgb);
+  EXPECT_EQ(one.samples, two.samples);
+}
+
+TEST(AdaptiveSampling, BadOptionsNameTheirField) {
+  RenderOptions o = adaptiveOptions();
+  o.adaptive.max_samples_per_pixel = 2;
+  try {
+    o.check();
+    FAIL() << "accepted max below min";
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "max_samples_per_pixel");
+    EXPECT_NE(std::string(e.what()).find("at least min_samples_per_pixel"), std::string::npos) << e.what();
+  }
+  o = adaptiveOptions();
+  o.adaptive.target_log_error = 0.0;
+  EXPECT_THROW(o.check(), OptionError);
+  o = adaptiveOptions();
+  o.adaptive.log_floor_cd_m2 = -1.0;
+  EXPECT_THROW(o.check(), OptionError);
+}
+
+}  // namespace
+}  // namespace leo::render

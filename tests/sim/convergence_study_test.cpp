@@ -1,0 +1,119 @@
+// The convergence study: its metrics on data with known answers, and a whole (tiny) study on the
+// bench, where a quality equal to the reference must agree with it exactly and a cheaper one not.
+#include "leo/sim/studies/convergence_study.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "leo/core/error.h"
+#include "temp_dir.h"
+
+namespace leo::sim {
+namespace {
+using leo::testing::TempDir;
+
+eventcam::Event event(int x, int y, int polarity) {
+  eventcam::Event e;
+  e.x = static_cast<std::uint16_t>(x), e.y = static_cast<std::uint16_t>(y), e.polarity = static_cast<std::int8_t>(polarity);
+  return e;
+}
+
+TEST(ConvergenceMetrics, CountsTilesAndShares) {
+  const eventcam::EventStream ev{event(0, 0, 1), event(0, 0, -1), event(3, 3, 1), event(4, 0, 1), event(9, 5, -1)};
+  const EventCountStats s = eventCountStats(ev, 10, 6);
+  EXPECT_EQ(s.events, 5u);
+  EXPECT_EQ(s.on, 3u);
+  EXPECT_EQ(s.pixels_with_events, 4u);
+  EXPECT_DOUBLE_EQ(s.onShare(), 0.6);
+  const auto tiles = eventCountsPerTile(ev, 10, 6, 4);  // 3 × 2 tiles, the last column and row partial
+  ASSERT_EQ(tiles.size(), 6u);
+  EXPECT_EQ(tiles[0], 3.0);
+  EXPECT_EQ(tiles[1], 1.0);
+  EXPECT_EQ(tiles[5], 1.0);
+}
+
+TEST(ConvergenceMetrics, PearsonCorrelationOfKnownSeries) {
+  EXPECT_NEAR(pearsonCorrelation({1, 2, 3, 4}, {2, 4, 6, 8}), 1.0, 1e-15);
+  EXPECT_NEAR(pearsonCorrelation({1, 2, 3, 4}, {4, 3, 2, 1}), -1.0, 1e-15);
+  EXPECT_NEAR(pearsonCorrelation({1, 0, 1, 0}, {1, 1, 0, 0}), 0.0, 1e-15);
+  EXPECT_EQ(pearsonCorrelation({1, 1, 1}, {1, 2, 3}), 0.0);
+  EXPECT_THROW(pearsonCorrelation({1, 2}, {1}), std::invalid_argument);
+}
+
+TEST(ConvergenceMetrics, LogInputErrorSeparatesABiasFromFlicker) {
+  const double dark = 0.05, d = 0.1;
+  std::vector<std::vector<float>> ref, biased, flicker;
+  for (int k = 0; k < 5; ++k) {
+    ref.push_back(std::vector<float>(100, 10.0f));
+    biased.push_back(std::vector<float>(100, static_cast<float>((10.0 + dark) * std::exp(d) - dark)));
+    flicker.push_back(std::vector<float>(100, static_cast<float>((10.0 + dark) * std::exp(k % 2 ? d : -d) - dark)));
+  }
+  const LogInputError b = logInputError(biased, ref, dark);
+  EXPECT_NEAR(b.rms, d, 1e-6);
+  EXPECT_NEAR(b.change_rms, 0.0, 1e-6);
+  const LogInputError f = logInputError(flicker, ref, dark);
+  EXPECT_NEAR(f.rms, d, 1e-6);
+  EXPECT_NEAR(f.change_rms, 2.0 * d, 1e-6);
+  EXPECT_NEAR(f.change_p99, 2.0 * d, 1e-6);
+}
+
+TEST(ConvergenceStudy, AQualityEqualToTheReferenceAgreesExactlyAndACheaperOneDoesNot) {
+  TempDir dir;
+  const auto file = dir.write("s.yaml", "extends: [" + std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml]\n" +
+                                            "run: {samples_per_pixel: 1, max_depth: 2}\nsensor: {aps: {enabled: false}}\n");
+  const Scenario s = loadScenario(file);
+  ConvergenceStudyOptions o = defaultConvergenceStudy(s, {2}, 4);
+  o.start_s = 0.5, o.end_s = 0.51, o.rate_hz = 300.0;  // 4 frames
+  o.reference.run.max_depth = 2;
+  RenderQuality same{"same_as_reference", o.reference.run};
+  o.qualities.push_back(same);
+  const auto rows = runConvergenceStudy(s, o, dir.path() / "out");
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_TRUE(rows[0].is_reference);
+  EXPECT_GT(rows[0].events.events, 100u);
+  const ConvergenceRow& copy = rows[3];
+  EXPECT_EQ(copy.events.events, rows[0].events.events);
+  EXPECT_DOUBLE_EQ(copy.count_correlation, 1.0);
+  EXPECT_EQ(copy.log_error.rms, 0.0);
+  const ConvergenceRow& one_spp = rows[1];  // the scenario's own quality
+  EXPECT_EQ(one_spp.mean_spp, 1.0);
+  EXPECT_LT(one_spp.count_correlation, 1.0);
+  EXPECT_GT(one_spp.log_error.change_rms, 0.0);
+  EXPECT_GT(one_spp.render_s, 0.0);
+  for (const char* f : {"convergence.csv", "convergence.md", "plots/convergence.png", "manifest.json"}) EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / f)) << f;
+  const std::string csv = leo::testing::readFile(dir.path() / "out/convergence.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
+
+  // Again: every frame comes from the cache, with the render time it took when it was made.
+  const auto again = runConvergenceStudy(s, o, dir.path() / "out");
+  EXPECT_EQ(again[1].render_s, one_spp.render_s);
+  EXPECT_EQ(again[1].events.events, one_spp.events.events);
+}
+
+TEST(ConvergenceStudy, BadWindowsAndQualityFilesSayWhatIsWrong) {
+  TempDir dir;
+  const Scenario s = loadScenario(std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml");
+  ConvergenceStudyOptions o = defaultConvergenceStudy(s, {2}, 4);
+  o.start_s = 0.5, o.end_s = 0.5;
+  try {
+    o.check();
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected start < end"), std::string::npos) << e.what();
+  }
+  const auto bad = dir.write("q.yaml", "qualities:\n  fast: {samples_per_pixel: 0}\n");
+  try {
+    readQualitiesFile(bad, s, o);
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("q.yaml:2"), std::string::npos) << m;
+    EXPECT_NE(m.find("samples_per_pixel"), std::string::npos) << m;
+  }
+  const auto typo = dir.write("t.yaml", "qualities:\n  fast: {samples_per_pixl: 2}\n");
+  EXPECT_THROW(readQualitiesFile(typo, s, o), InputError);
+}
+
+}  // namespace
+}  // namespace leo::sim
