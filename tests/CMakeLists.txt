@@ -25,7 +25,7 @@ leo_add_test_suite(leo_render_tests
   render/frame_io_test.cpp
   render/gltf_mesh_test.cpp
   render/light_test.cpp
-  render/adaptive_sampling_test.cpp
+  render/sampling_strategies_test.cpp
   render/path_sampler_test.cpp
   render/path_tracer_test.cpp
   render/texture_test.cpp

@@ -74,10 +74,13 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
   double prev_pdf = 0.0;
   bool prev_delta = true;  // the camera ray: emission seen directly counts in full
 
+  // Whether the vertex a BSDF-sampled ray left from sampled every light (its MIS weights need it).
+  bool prev_all_lights = false;
   // MIS weight of emission found by a BSDF-sampled ray.
   auto emissionWeight = [&](int light, const Eigen::Vector3d& hit_on_light) {
     if (prev_delta) return 1.0;
-    return powerHeuristic(prev_pdf, pmf[static_cast<size_t>(light)] * lights[static_cast<size_t>(light)]->pdf(prev_p, d, hit_on_light));
+    const double pick = prev_all_lights ? 1.0 : pmf[static_cast<size_t>(light)];
+    return powerHeuristic(prev_pdf, pick * lights[static_cast<size_t>(light)]->pdf(prev_p, d, hit_on_light));
   };
 
   std::uint64_t rays = 0;
@@ -112,38 +115,42 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
     }
     const Eigen::Vector3d p_out = offsetOrigin(*hit);
 
-    // Next-event estimation.
+    // Next-event estimation: one light picked by power, or every light (LightSampling::kAll).
     // The independent sampler draws these in the order they are asked for, as before there was a
     // choice of samplers, so its frames are unchanged.
-    const double u_light = sampler.get1D();
-    const Eigen::Vector2d u_on_light = sampler.get2D();
-    if (!material.isDelta() && !lights.empty()) {
-      const int li = pickLight(pmf, u_light);
-      if (li >= 0) {
-        const Light& light = *lights[static_cast<size_t>(li)];
-        const auto ls = light.sample(hit->p, u_on_light.x(), u_on_light.y());
-        if (ls && ls->wi.dot(hit->ng) > 0.0) {
-          const Eigen::Vector3d wi = frame.toLocal(ls->wi);
-          const Rgb f = hit->tint * material.eval(wo, wi) * std::abs(wi.z());
-          if ((f > 0.0).any()) {
-            // The shadow ray starts at the offset origin and stops just short of the light's own
-            // rectangle, which is in the scene.
-            bool visible;
-            ++rays;
-            if (std::isfinite(ls->distance)) {
-              const Eigen::Vector3d to_light = hit->p + ls->wi * ls->distance - p_out;
-              const double dist = to_light.norm();
-              visible = !instant.occluded(p_out, to_light / dist, dist * (1.0 - 1e-4), time);
-            } else {
-              visible = !instant.occluded(p_out, ls->wi, kInfinity, time);
-            }
-            if (visible) {
-              const double light_pdf = pmf[static_cast<size_t>(li)] * ls->pdf;
-              const double w = ls->delta ? 1.0 : powerHeuristic(light_pdf, material.pdf(wo, wi));
-              radiance += beta * f * ls->radiance * (w / light_pdf);
-            }
-          }
-        }
+    auto sampleLight = [&](int li, const Eigen::Vector2d& u_on_light, double pick_probability) {
+      const Light& light = *lights[static_cast<size_t>(li)];
+      const auto ls = light.sample(hit->p, u_on_light.x(), u_on_light.y());
+      if (!ls || ls->wi.dot(hit->ng) <= 0.0) return;
+      const Eigen::Vector3d wi = frame.toLocal(ls->wi);
+      const Rgb f = hit->tint * material.eval(wo, wi) * std::abs(wi.z());
+      if (!(f > 0.0).any()) return;
+      // The shadow ray starts at the offset origin and stops just short of the light's own
+      // rectangle, which is in the scene.
+      bool visible;
+      ++rays;
+      if (std::isfinite(ls->distance)) {
+        const Eigen::Vector3d to_light = hit->p + ls->wi * ls->distance - p_out;
+        const double dist = to_light.norm();
+        visible = !instant.occluded(p_out, to_light / dist, dist * (1.0 - 1e-4), time);
+      } else {
+        visible = !instant.occluded(p_out, ls->wi, kInfinity, time);
+      }
+      if (!visible) return;
+      const double light_pdf = pick_probability * ls->pdf;
+      const double w = ls->delta ? 1.0 : powerHeuristic(light_pdf, material.pdf(wo, wi));
+      radiance += beta * f * ls->radiance * (w / light_pdf);
+    };
+    const bool all_lights = options.light_sampling == LightSampling::kAll || (options.light_sampling == LightSampling::kAllAtFirstVertex && depth == 0);
+    if (all_lights) {
+      if (!material.isDelta())
+        for (size_t li = 0; li < lights.size(); ++li) sampleLight(static_cast<int>(li), sampler.get2D(), 1.0);
+    } else {
+      const double u_light = sampler.get1D();
+      const Eigen::Vector2d u_on_light = sampler.get2D();
+      if (!material.isDelta() && !lights.empty()) {
+        const int li = pickLight(pmf, u_light);
+        if (li >= 0) sampleLight(li, u_on_light, pmf[static_cast<size_t>(li)]);
       }
     }
 
@@ -167,6 +174,7 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
     beta *= hit->tint * bs->f * (std::abs(bs->wi.z()) / bs->pdf);
     prev_pdf = bs->pdf;
     prev_delta = bs->delta;
+    prev_all_lights = all_lights;
     prev_p = hit->p;
     o = p_out;
     d = wi_world.normalized();

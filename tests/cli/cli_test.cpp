@@ -194,3 +194,27 @@ TEST(Cli, FailedRunKeepsWhatWasAlreadyWritten) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, StudyConvergenceRejectsBadFlagsWithOneLine) {
+  TempDir dir;
+  const std::string scenario = kSource + "/configs/scenarios/default.yaml", out = " --out " + (dir.path() / "s").string();
+  struct Case {
+    std::string args, message;
+  };
+  for (const Case& c : {Case{"--spp 4,x", "--spp: expected a comma-separated list of sample counts in 1..1048576, got '4,x'"},
+                        Case{"--spp 0", "--spp: expected a comma-separated list"},
+                        Case{"--reference-spp 0", "--reference-spp: expected an integer in 1..1048576, got 0"},
+                        Case{"--start-s 0.7 --end-s 0.5", "study window: expected start < end, got 0.7 .. 0.5 s"},
+                        Case{"--rate-hz 0", "--rate-hz: expected a rate in (0, 100000] frames/s, got 0"},
+                        Case{"--qualities " + (dir.path() / "missing.yaml").string(), "missing.yaml"}}) {
+    const Result r = run("study convergence " + scenario + out + " " + c.args);
+    EXPECT_EQ(r.rc, 2) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "s" / "convergence.csv"));
+}
+
+}  // namespace

@@ -148,3 +148,29 @@ TEST(ConfigReader, IntegerAndBooleanErrors) {
 
 }  // namespace
 }  // namespace leo::sim
+
+namespace leo::sim {
+namespace {
+
+TEST_F(ConfigErrors, RenderQualityKeysAreReadAndCheckedWhereTheyAreWritten) {
+  const auto good = dir.write("q.yaml", "run:\n  sampler: sobol\n  light_sampling: all_at_first_vertex\n  adaptive_sampling: {max_samples_per_pixel: 16}\n");
+  const Scenario s = loadScenario(good);
+  EXPECT_EQ(s.run.sampler, render::SamplerKind::kSobol);
+  EXPECT_EQ(s.run.light_sampling, render::LightSampling::kAllAtFirstVertex);
+  EXPECT_TRUE(s.run.adaptive_sampling.enabled);
+  EXPECT_EQ(s.run.adaptive_sampling.max_samples_per_pixel, 16);
+  EXPECT_EQ(s.run.adaptive_sampling.log_floor_cd_m2, 0.0);  // resolved from the DVS when rendering
+
+  const auto sampler = dir.write("a.yaml", "run:\n  sampler: halton\n");
+  EXPECT_EQ(loadError(sampler), path("a.yaml") + ":2:12: key 'run.sampler': expected one of independent, sobol, got halton");
+  const auto cap = dir.write("b.yaml", "run:\n  adaptive_sampling: {min_samples_per_pixel: 8, max_samples_per_pixel: 4}\n");
+  EXPECT_EQ(loadError(cap).rfind(path("b.yaml") + ":2:", 0), 0u) << loadError(cap);
+  EXPECT_NE(loadError(cap).find("adaptive_sampling.max_samples_per_pixel"), std::string::npos) << loadError(cap);
+  const auto floor = dir.write("c.yaml", "run:\n  adaptive_sampling: {log_floor_cd_m2: -1}\n");
+  EXPECT_NE(loadError(floor).find("log_floor_cd_m2"), std::string::npos) << loadError(floor);
+  const auto typo = dir.write("d.yaml", "run:\n  adaptive_sampling: {target_log_eror: 0.1}\n");
+  EXPECT_NE(loadError(typo).find("unknown key"), std::string::npos) << loadError(typo);
+}
+
+}  // namespace
+}  // namespace leo::sim

@@ -49,13 +49,14 @@ TEST(ConvergenceMetrics, LogInputErrorSeparatesABiasFromFlicker) {
     biased.push_back(std::vector<float>(100, static_cast<float>((10.0 + dark) * std::exp(d) - dark)));
     flicker.push_back(std::vector<float>(100, static_cast<float>((10.0 + dark) * std::exp(k % 2 ? d : -d) - dark)));
   }
-  const LogInputError b = logInputError(biased, ref, dark);
+  const LogInputError b = logInputError(biased, ref, dark, 0.1);
   EXPECT_NEAR(b.rms, d, 1e-6);
   EXPECT_NEAR(b.change_rms, 0.0, 1e-6);
-  const LogInputError f = logInputError(flicker, ref, dark);
+  const LogInputError f = logInputError(flicker, ref, dark, 0.1);
   EXPECT_NEAR(f.rms, d, 1e-6);
   EXPECT_NEAR(f.change_rms, 2.0 * d, 1e-6);
-  EXPECT_NEAR(f.change_p99, 2.0 * d, 1e-6);
+  EXPECT_EQ(f.change_over_limit, 1.0);
+  EXPECT_EQ(b.change_over_limit, 0.0);
 }
 
 TEST(ConvergenceStudy, AQualityEqualToTheReferenceAgreesExactlyAndACheaperOneDoesNot) {
@@ -81,7 +82,7 @@ TEST(ConvergenceStudy, AQualityEqualToTheReferenceAgreesExactlyAndACheaperOneDoe
   EXPECT_LT(one_spp.count_correlation, 1.0);
   EXPECT_GT(one_spp.log_error.change_rms, 0.0);
   EXPECT_GT(one_spp.render_s, 0.0);
-  for (const char* f : {"convergence.csv", "convergence.md", "plots/convergence.png", "manifest.json"}) EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / f)) << f;
+  for (const char* f : {"convergence.csv", "convergence.md", "plots/convergence.png", "manifest.json", "events/reference_spp4.h5", "events/scenario.h5"}) EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / f)) << f;
   const std::string csv = leo::testing::readFile(dir.path() / "out/convergence.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
 

@@ -1,5 +1,6 @@
 #include "leo/sim/dataset.h"
 #include "leo/sim/lighting_study.h"
+#include "leo/sim/studies/convergence_study.h"
 #include "leo/sim/ring_truth.h"
 #include "leo/sim/scenario.h"
 
@@ -37,6 +38,11 @@ TEST(Scenario, EveryShippedConfigLoads) {
       fs::remove(combined);
     } else if (f.parent_path().filename() == "datasets") {
       EXPECT_NO_THROW(loadDatasetConfig(f)) << f;
+    } else if (f.parent_path().filename() == "studies" && f.filename().string().rfind("convergence_", 0) == 0) {
+      // Quality lists for `leosim study convergence`, read over a scenario.
+      ConvergenceStudyOptions o;
+      EXPECT_NO_THROW(readQualitiesFile(f, loadScenario(fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/default.yaml"), o)) << f;
+      EXPECT_FALSE(o.qualities.empty()) << f;
     } else if (f.parent_path().filename() == "studies") {
       EXPECT_NO_THROW(loadLightingStudy(f)) << f;
     } else {

@@ -60,16 +60,22 @@ void addConvergenceCommand(CLI::App& study, Action& action) {
       if (a->threads < 0) throw InputError("--threads: expected an integer >= 0, got " + std::to_string(a->threads));
       if (a->reference_spp < 1 || a->reference_spp > 1 << 20)
         throw InputError("--reference-spp: expected an integer in 1..1048576, got " + std::to_string(a->reference_spp));
+      // Flags first, so a typo is reported before the scenario and its assets are loaded.
+      const std::vector<int> fixed_spp = parseSppList(a->spp);
+      sim::ConvergenceStudyOptions window;
+      window.start_s = a->start_s, window.end_s = a->end_s, window.rate_hz = a->rate_hz;
+      window.qualities.resize(1);
+      window.check();
       const sim::Scenario s = sim::loadScenario(a->scenario);
-      sim::ConvergenceStudyOptions o = sim::defaultConvergenceStudy(s, parseSppList(a->spp), a->reference_spp);
+      sim::ConvergenceStudyOptions o = sim::defaultConvergenceStudy(s, fixed_spp, a->reference_spp);
       if (!a->qualities.empty()) sim::readQualitiesFile(a->qualities, s, o);
       o.start_s = a->start_s, o.end_s = a->end_s, o.rate_hz = a->rate_hz, o.threads = a->threads;
       o.reuse_frames_from_other_builds = a->reuse_frames;
       const auto rows = sim::runConvergenceStudy(s, o, a->out);
-      fmt::print("{:<18} {:>8} {:>7} {:>9} {:>9} {:>12} {:>9} {:>10}\n", "quality", "events", "ON", "corr", "corr 4x4", "chg p99/thr", "mean spp", "s per s");
+      fmt::print("{:<18} {:>8} {:>7} {:>9} {:>9} {:>12} {:>9} {:>10}\n", "quality", "events", "ON", "corr", "corr 4x4", "chg>thr/2", "mean spp", "s per s");
       for (const auto& r : rows)
-        fmt::print("{:<18} {:>8} {:>7.3f} {:>9.3f} {:>9.3f} {:>12.3f} {:>9.1f} {:>10.1f}\n", r.name, r.events.events, r.events.onShare(), r.count_correlation,
-                   r.count_correlation_4x4, r.log_error.change_p99 / r.threshold, r.mean_spp, r.wallPerSimulated());
+        fmt::print("{:<18} {:>8} {:>7.3f} {:>9.3f} {:>9.3f} {:>12.2e} {:>9.1f} {:>10.1f}\n", r.name, r.events.events, r.events.onShare(), r.count_correlation,
+                   r.count_correlation_4x4, r.log_error.change_over_limit, r.mean_spp, r.wallPerSimulated());
       fmt::print("wrote {}/convergence.md\n", a->out);
       return 0;
     };

@@ -1,5 +1,7 @@
 #include "leo/sim/config/run_options_config.h"
 
+#include "leo/sim/render_quality.h"
+
 namespace leo::sim {
 
 void readRunOptions(ConfigReader& r, RunOptions& o) {
@@ -15,6 +17,10 @@ void readRunOptions(ConfigReader& r, RunOptions& o) {
   o.samples_per_pixel = r.integer("samples_per_pixel", o.samples_per_pixel);
   const std::string sampler = r.choice("sampler", o.sampler == render::SamplerKind::kSobol ? "sobol" : "independent", {"independent", "sobol"});
   o.sampler = sampler == "sobol" ? render::SamplerKind::kSobol : render::SamplerKind::kIndependent;
+  const std::string lights = r.choice("light_sampling", lightSamplingName(o.light_sampling), {"power", "all", "all_at_first_vertex"});
+  o.light_sampling = lights == "all" ? render::LightSampling::kAll
+                     : lights == "all_at_first_vertex" ? render::LightSampling::kAllAtFirstVertex
+                                                       : render::LightSampling::kPower;
   if (r.has("adaptive_sampling")) {
     ConfigReader a = r.section("adaptive_sampling");
     render::AdaptiveSamplingOptions& ad = o.adaptive_sampling;

@@ -58,7 +58,8 @@ double rms(const std::vector<double>& v) {
 
 }  // namespace
 
-LogInputError logInputError(const std::vector<std::vector<float>>& lux, const std::vector<std::vector<float>>& reference_lux, double dark_lux) {
+LogInputError logInputError(const std::vector<std::vector<float>>& lux, const std::vector<std::vector<float>>& reference_lux, double dark_lux,
+                            double change_limit) {
   if (lux.size() != reference_lux.size()) throw std::invalid_argument("logInputError: frame counts differ");
   std::vector<double> errors, changes;
   std::vector<double> last;
@@ -77,7 +78,8 @@ LogInputError logInputError(const std::vector<std::vector<float>>& lux, const st
   out.rms = rms(errors);
   out.p99 = percentile(errors, 0.99);
   out.change_rms = rms(changes);
-  out.change_p99 = percentile(changes, 0.99);
+  const auto over = std::count_if(changes.begin(), changes.end(), [&](double c) { return c > change_limit; });
+  out.change_over_limit = changes.empty() ? 0.0 : static_cast<double>(over) / static_cast<double>(changes.size());
   return out;
 }
 

@@ -13,6 +13,7 @@
 #include "leo/core/error.h"
 #include "leo/core/progress.h"
 #include "leo/eventcam/dvs.h"
+#include "leo/eventcam/io/event_files.h"
 #include "leo/eventcam/optics.h"
 #include "leo/render/path_tracer.h"
 #include "leo/sim/bench_scene.h"
@@ -35,7 +36,7 @@ std::string RenderQuality::describe() const {
   } else {
     d = fmt::format("{} spp", o.samples_per_pixel);
   }
-  return d + fmt::format(", {}, depth {}", samplerName(o.sampler), o.max_depth);
+  return d + fmt::format(", {}, lights: {}, depth {}", samplerName(o.sampler), lightSamplingName(o.light_sampling), o.max_depth);
 }
 
 void ConvergenceStudyOptions::check() const {
@@ -182,6 +183,7 @@ ConvergenceStudyOptions defaultConvergenceStudy(const Scenario& s, const std::ve
     RenderQuality q{fmt::format("spp{}", spp), s.run};
     q.run.samples_per_pixel = spp;
     q.run.sampler = render::SamplerKind::kIndependent;
+    q.run.light_sampling = render::LightSampling::kPower;
     q.run.adaptive_sampling.enabled = false;
     o.qualities.push_back(q);
   }
@@ -190,6 +192,7 @@ ConvergenceStudyOptions defaultConvergenceStudy(const Scenario& s, const std::ve
   o.reference = {fmt::format("reference_spp{}", reference_spp), s.run};
   o.reference.run.samples_per_pixel = reference_spp;
   o.reference.run.sampler = render::SamplerKind::kIndependent;
+  o.reference.run.light_sampling = render::LightSampling::kPower;
   o.reference.run.adaptive_sampling.enabled = false;
   return o;
 }
@@ -228,6 +231,9 @@ std::vector<ConvergenceRow> runConvergenceStudy(const Scenario& s, const Converg
   const QualityFrames ref_frames = renderQuality(s, scene, o.reference, times, o, out / "frames" / o.reference.name);
   double ref_sensor_s = 0.0;
   const eventcam::EventStream ref_events = sense(s, ref_frames, times, o.threads, ref_sensor_s);
+  const eventcam::EventFileInfo size{width, height};
+  fs::create_directories(out / "events");
+  eventcam::writeEvents(out / "events" / (o.reference.name + ".h5"), ref_events, size);
   const std::vector<double> ref_counts = eventCountsPerTile(ref_events, width, height, 1), ref_counts4 = eventCountsPerTile(ref_events, width, height, 4);
   std::vector<ConvergenceRow> rows{row(o.reference, ref_frames, true, ref_sensor_s, ref_events)};
 
@@ -235,14 +241,15 @@ std::vector<ConvergenceRow> runConvergenceStudy(const Scenario& s, const Converg
     const QualityFrames frames = renderQuality(s, scene, q, times, o, out / "frames" / q.name);
     double sensor_s = 0.0;
     const eventcam::EventStream events = sense(s, frames, times, o.threads, sensor_s);
+    eventcam::writeEvents(out / "events" / (q.name + ".h5"), events, size);
     ConvergenceRow r = row(q, frames, false, sensor_s, events);
     r.count_correlation = pearsonCorrelation(eventCountsPerTile(events, width, height, 1), ref_counts);
     r.count_correlation_4x4 = pearsonCorrelation(eventCountsPerTile(events, width, height, 4), ref_counts4);
-    r.log_error = logInputError(frames.lux, ref_frames.lux, s.dvs.dark_illuminance_lux);
+    r.log_error = logInputError(frames.lux, ref_frames.lux, s.dvs.dark_illuminance_lux, 0.5 * threshold);
     rows.push_back(r);
   }
   writeConvergenceReport(out, rows, o);
-  manifest.set("outputs", {{"table", "convergence.csv"}, {"report", "convergence.md"}, {"plot", "plots/convergence.png"}, {"frames", "frames/"}});
+  manifest.set("outputs", {{"table", "convergence.csv"}, {"report", "convergence.md"}, {"plot", "plots/convergence.png"}, {"events", "events/"}, {"frames", "frames/"}});
   manifest.write(out, true);
   return rows;
 }

@@ -1,8 +1,10 @@
 #pragma once
 // Unidirectional path tracing with next-event estimation and BSDF sampling of every light, combined by
-// multiple importance sampling (power heuristic); lights picked in proportion to their power; unbiased
-// Russian roulette. Each pixel's samples are keyed by (seed, pixel, sample): the same pixel gets the
-// same sequence in every frame and the output is bit-identical for any number of threads.
+// multiple importance sampling (power heuristic); one light picked in proportion to its power, or
+// every light (LightSampling); unbiased Russian roulette. Each pixel's samples are keyed by (seed,
+// pixel, sample), from independent draws or Owen-scrambled Sobol' points (path_sampler.h): the same
+// pixel gets the same sequence in every frame and the output is bit-identical for any number of
+// threads, with or without per-pixel adaptive sampling.
 #include <Eigen/Geometry>
 #include <cstdint>
 
@@ -27,10 +29,18 @@ struct AdaptiveSamplingOptions {
   void check() const;
 };
 
+// Next-event estimation at each path vertex: one light picked in proportion to its power, or a
+// shadow ray to every light, at every vertex or only where the camera ray lands (deeper vertices
+// pick by power). With a 130 klx sun beside dim panels and a small light by the camera, power picks
+// the sun nine times in ten, and the panels' and the co-located light's reflections in the foil and
+// the ring (what the detector looks at) are left to a few rare samples.
+enum class LightSampling { kPower, kAll, kAllAtFirstVertex };
+
 struct RenderOptions {
   int samples_per_pixel = 64;   // every pixel's count, unless adaptive sampling is enabled
   AdaptiveSamplingOptions adaptive;
   SamplerKind sampler = SamplerKind::kIndependent;
+  LightSampling light_sampling = LightSampling::kPower;
   int max_depth = 6;            // path vertices after the camera
   int roulette_start_depth = 3;
   std::uint64_t seed = 1;

@@ -18,5 +18,6 @@ render::RenderOptions renderOptionsFor(const Scenario& scenario, const RunOption
 // What a manifest, a resume key and a summary record of the quality.
 nlohmann::json renderQualityJson(const RunOptions& run);
 std::string samplerName(render::SamplerKind kind);
+std::string lightSamplingName(render::LightSampling kind);
 
 }  // namespace leo::sim

@@ -15,6 +15,7 @@ struct RunOptions {
   TimeSamplingOptions sampling;
   int samples_per_pixel = 4;   // every pixel's count without adaptive sampling
   render::SamplerKind sampler = render::SamplerKind::kIndependent;
+  render::LightSampling light_sampling = render::LightSampling::kPower;
   // Per-pixel adaptive sampling (render/path_tracer.h). Its log floor is left at 0 here to mean
   // "the DVS's dark illuminance seen through the lens", the level below which the sensor's log
   // response flattens and render noise cannot become events.

@@ -23,13 +23,15 @@ std::vector<double> eventCountsPerTile(const eventcam::EventStream& events, int 
 double pearsonCorrelation(const std::vector<double>& a, const std::vector<double>& b);
 
 // The error of a frame sequence's log sensor input, ln(E + E_dark), against the reference's at the
-// same times: over all pixels and frames its RMS and 99th percentile of |error|, and the same of its
-// change from one frame to the next, which is what the DVS turns into events.
+// same times: over all pixels and frames its RMS and 99th percentile of |error|, and of its change
+// from one frame to the next (what the DVS turns into events) the RMS and the share of pixel-frames
+// where it passes `change_limit` (half a threshold, say: noise alone takes the pixel half-way to an
+// event). A frozen error that never changes makes no events; a flickering one does.
 struct LogInputError {
   double rms = 0.0, p99 = 0.0;
-  double change_rms = 0.0, change_p99 = 0.0;
+  double change_rms = 0.0, change_over_limit = 0.0;
 };
 LogInputError logInputError(const std::vector<std::vector<float>>& lux, const std::vector<std::vector<float>>& reference_lux,
-                            double dark_lux);
+                            double dark_lux, double change_limit);
 
 }  // namespace leo::sim

@@ -1,6 +1,6 @@
-// Per-pixel adaptive sampling and the Sobol' sampler in whole frames: unbiased against many
-// independent samples, more samples only where the estimate is noisy, and the same bits for any
-// thread count.
+// The sampling strategies in whole frames (the Sobol' sampler, next-event estimation to every light,
+// per-pixel adaptive sampling): each unbiased against plain independent samples, adaptive sampling
+// spending samples only where the estimate is noisy, and the same bits for any thread count.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -72,7 +72,7 @@ TEST(AdaptiveSampling, NoisyPixelsGetMoreSamplesAndTheFrameStaysUnbiased) {
   for (size_t i = 0; i < a.luminance.size(); ++i) {
     if (a.samples[i] >= 64 || ref.luminance[i] < 5.0f) continue;
     ++reached;
-    const double err = std::abs(std::log(a.luminance[i] + 1.0) - std::log(ref.luminance[i] + 1.0));
+    const double err = std::abs(std::log(static_cast<double>(a.luminance[i]) + 1.0) - std::log(static_cast<double>(ref.luminance[i]) + 1.0));
     within += err < 4.0 * adaptive.adaptive.target_log_error;
   }
   ASSERT_GT(reached, 200);
@@ -88,6 +88,51 @@ TEST(AdaptiveSampling, SobolFramesMatchIndependentOnesInTheMean) {
   const Frame s = renderFrame(*instant, smallCamera(), lookingDown(1.2), sobol);
   const Frame i = renderFrame(*instant, smallCamera(), lookingDown(1.2), independent);
   EXPECT_NEAR(meanLuminance(s) / meanLuminance(i), 1.0, 0.01);
+}
+
+TEST(LightSampling, EveryLightAtEveryOrTheFirstVertexMatchesPowerPicking) {
+  // Sun, panel and floor: the frame's mean does not depend on how NEE picks its lights.
+  const Scene scene(smallBench());
+  const auto instant = scene.at({});
+  RenderOptions power;
+  power.samples_per_pixel = 256;
+  const double reference = meanLuminance(renderFrame(*instant, smallCamera(), lookingDown(1.2), power));
+  for (LightSampling mode : {LightSampling::kAll, LightSampling::kAllAtFirstVertex}) {
+    RenderOptions o = power;
+    o.light_sampling = mode;
+    EXPECT_NEAR(meanLuminance(renderFrame(*instant, smallCamera(), lookingDown(1.2), o)) / reference, 1.0, 0.01) << static_cast<int>(mode);
+  }
+}
+
+TEST(LightSampling, EveryLightRemovesThePickFromAnEvenlyLitPlane) {
+  // A Lambertian plane under the sun and a panel: with a shadow ray to each light, every sample
+  // of a pixel sees both, so pixels differ only by the panel's own area sampling; picking one
+  // light by power leaves most samples with the sun alone.
+  SceneDescription d;
+  d.materials.push_back(lambert(0.5));
+  d.shapes.push_back({"plane", makeRectangle(20.0, 20.0), 0, 1, ""});
+  SunDesc sun;
+  sun.direction_to_sun_world = Eigen::Vector3d::UnitZ();
+  sun.illuminance_lux = 1000.0;
+  d.suns.push_back(sun);
+  PanelDesc panel;
+  panel.world_from_light = poseAt({0.0, 0.0, 3.0}, Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix());
+  panel.width_m = panel.height_m = 2.0;
+  panel.luminance_cd_m2 = 300.0;
+  d.panels.push_back(panel);
+  const Scene scene(d);
+  auto spread = [&](LightSampling mode) {
+    RenderOptions o;
+    o.samples_per_pixel = 4;
+    o.max_depth = 1;
+    o.light_sampling = mode;
+    const Frame f = renderFrame(*scene.at({}), smallCamera(), lookingDown(1.0), o);
+    const double m = meanLuminance(f);
+    double v = 0.0;
+    for (const double l : f.luminance) v += (l - m) * (l - m);
+    return std::sqrt(v / static_cast<double>(f.luminance.size())) / m;
+  };
+  EXPECT_LT(spread(LightSampling::kAll), 0.5 * spread(LightSampling::kPower));
 }
 
 TEST(AdaptiveSampling, FramesAreBitIdenticalForOneOrTwoThreads) {
