@@ -77,6 +77,14 @@ TEST(ConvergenceStudy, AQualityEqualToTheReferenceAgreesExactlyAndACheaperOneDoe
   EXPECT_EQ(copy.events.events, rows[0].events.events);
   EXPECT_DOUBLE_EQ(copy.count_correlation, 1.0);
   EXPECT_EQ(copy.log_error.rms, 0.0);
+  // The regions split the events, and the mock-up (at 0.5 s, about 0.9 m away) has events of its own.
+  for (const auto& r : rows) {
+    std::size_t sum = 0;
+    for (const auto& g : r.regions) sum += g.events;
+    EXPECT_EQ(sum, r.events.events) << r.name;
+  }
+  EXPECT_GT(rows[0].regions[static_cast<size_t>(ImageRegion::kMockup)].events, 0u);
+  EXPECT_DOUBLE_EQ(copy.regions[static_cast<size_t>(ImageRegion::kPort)].count_correlation, 1.0);
   const ConvergenceRow& one_spp = rows[1];  // the scenario's own quality
   EXPECT_EQ(one_spp.mean_spp, 1.0);
   EXPECT_LT(one_spp.count_correlation, 1.0);

@@ -18,12 +18,17 @@ namespace {
 std::string csv(const std::vector<ConvergenceRow>& rows) {
   std::string s =
       "name,quality,reference,events,on_share,pixels_with_events,count_corr,count_corr_4x4,log_error_rms,log_error_p99,"
-      "log_change_rms,log_change_over_half_threshold,threshold,mean_spp,render_s,sensor_s,simulated_s,wall_s_per_simulated_s\n";
-  for (const auto& r : rows)
+      "log_change_rms,log_change_over_half_threshold,threshold,mean_spp,render_s,sensor_s,simulated_s,wall_s_per_simulated_s,"
+      "room_events,room_count_corr,mockup_events,mockup_count_corr,port_events,port_count_corr\n";
+  for (const auto& r : rows) {
     s += fmt::format("{},\"{}\",{},{},{:.6f},{},{:.6f},{:.6f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.4f},{:.3f},{:.3f},{:.6g},{:.3f}\n", r.name, r.quality,
                      r.is_reference ? 1 : 0, r.events.events, r.events.onShare(), r.events.pixels_with_events, r.count_correlation,
                      r.count_correlation_4x4, r.log_error.rms, r.log_error.p99, r.log_error.change_rms, r.log_error.change_over_limit, r.threshold, r.mean_spp,
                      r.render_s, r.sensor_s, r.simulated_s, r.wallPerSimulated());
+    s.pop_back();
+    for (const auto& g : r.regions) s += fmt::format(",{},{:.6f}", g.events, g.count_correlation);
+    s += "\n";
+  }
   return s;
 }
 
@@ -45,6 +50,18 @@ std::string markdown(const std::vector<ConvergenceRow>& rows, const ConvergenceS
                      r.is_reference ? " (reference)" : "", r.quality, r.events.events, 100.0 * ratio, r.events.onShare(), r.events.pixels_with_events,
                      r.count_correlation, r.count_correlation_4x4, r.log_error.rms, r.log_error.p99, r.log_error.change_rms,
                      r.log_error.change_over_limit, r.mean_spp, r.wallPerSimulated());
+  }
+  s += "\nBy what the pixels see over the window (the port, the rest of the mock-up, the room): events against the reference's, "
+       "and the per-pixel count correlation.\n\n| quality | room events | room corr. | mock-up events | mock-up corr. | port events | port corr. |\n"
+       "|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows) {
+    s += "| " + r.name;
+    for (size_t g = 0; g < r.regions.size(); ++g) {
+      const double ref_events = static_cast<double>(ref.regions[g].events);
+      const double ratio = ref_events > 0 ? static_cast<double>(r.regions[g].events) / ref_events - 1.0 : 0.0;
+      s += fmt::format(" | {} ({:+.0f} %) | {:.3f}", r.regions[g].events, 100.0 * ratio, r.regions[g].count_correlation);
+    }
+    s += " |\n";
   }
   return s;
 }

@@ -27,6 +27,15 @@ namespace leo::sim {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+const char* imageRegionName(ImageRegion r) {
+  switch (r) {
+    case ImageRegion::kPort: return "port";
+    case ImageRegion::kMockup: return "mock-up";
+    case ImageRegion::kRoom: break;
+  }
+  return "room";
+}
+
 std::string RenderQuality::describe() const {
   const RunOptions& o = run;
   std::string d;
@@ -108,6 +117,42 @@ std::optional<CachedFrame> readCachedFrame(const fs::path& file, const std::stri
   } catch (const InputError&) {
     return std::nullopt;
   }
+}
+
+// Each pixel's region over the window, from the object ids of one-sample renders of its first and
+// last frames (a pixel that sees the port or the mock-up in either counts as that).
+std::vector<std::uint8_t> imageRegions(const Scenario& s, const render::Scene& scene, const std::vector<std::int64_t>& times_ns, int threads) {
+  render::RenderOptions ro;
+  ro.samples_per_pixel = 1;
+  ro.max_depth = 1;
+  ro.threads = threads;
+  const render::CameraModel camera(s.bench.camera);
+  std::vector<std::uint8_t> region(static_cast<size_t>(camera.width()) * static_cast<size_t>(camera.height()), 0);
+  for (std::int64_t t_ns : {times_ns.front(), times_ns.back()}) {
+    render::Frame f = render::renderFrame(*scene.at(s.groupPosesAt(static_cast<double>(t_ns) * 1e-9)), camera, s.bench.world_from_cam, ro);
+    addBenchMasks(f);
+    const std::vector<std::uint8_t> mockup = mockupMask(f);
+    for (size_t i = 0; i < region.size(); ++i) {
+      const bool port = f.object_id[i] == kPortBody || f.object_id[i] == kRing || f.object_id[i] == kMarkers;
+      const auto r = static_cast<std::uint8_t>(port ? ImageRegion::kPort : mockup[i] ? ImageRegion::kMockup : ImageRegion::kRoom);
+      region[i] = std::max(region[i], r);
+    }
+  }
+  return region;
+}
+
+std::array<RegionAgreement, kImageRegions> regionAgreement(const std::vector<double>& counts, const std::vector<double>& ref_counts,
+                                                           const std::vector<std::uint8_t>& region) {
+  std::array<RegionAgreement, kImageRegions> out;
+  for (int r = 0; r < kImageRegions; ++r) {
+    std::vector<double> a, b;
+    for (size_t i = 0; i < region.size(); ++i)
+      if (region[i] == r) a.push_back(counts[i]), b.push_back(ref_counts[i]);
+    double n = 0.0;
+    for (double c : a) n += c;
+    out[static_cast<size_t>(r)] = {static_cast<std::size_t>(n), pearsonCorrelation(a, b)};
+  }
+  return out;
 }
 
 std::vector<std::int64_t> windowTimesNs(const ConvergenceStudyOptions& o) {
@@ -235,7 +280,9 @@ std::vector<ConvergenceRow> runConvergenceStudy(const Scenario& s, const Converg
   fs::create_directories(out / "events");
   eventcam::writeEvents(out / "events" / (o.reference.name + ".h5"), ref_events, size);
   const std::vector<double> ref_counts = eventCountsPerTile(ref_events, width, height, 1), ref_counts4 = eventCountsPerTile(ref_events, width, height, 4);
+  const std::vector<std::uint8_t> regions = imageRegions(s, scene, times, o.threads);
   std::vector<ConvergenceRow> rows{row(o.reference, ref_frames, true, ref_sensor_s, ref_events)};
+  rows[0].regions = regionAgreement(ref_counts, ref_counts, regions);
 
   for (const auto& q : o.qualities) {
     const QualityFrames frames = renderQuality(s, scene, q, times, o, out / "frames" / q.name);
@@ -243,7 +290,9 @@ std::vector<ConvergenceRow> runConvergenceStudy(const Scenario& s, const Converg
     const eventcam::EventStream events = sense(s, frames, times, o.threads, sensor_s);
     eventcam::writeEvents(out / "events" / (q.name + ".h5"), events, size);
     ConvergenceRow r = row(q, frames, false, sensor_s, events);
-    r.count_correlation = pearsonCorrelation(eventCountsPerTile(events, width, height, 1), ref_counts);
+    const std::vector<double> counts = eventCountsPerTile(events, width, height, 1);
+    r.count_correlation = pearsonCorrelation(counts, ref_counts);
+    r.regions = regionAgreement(counts, ref_counts, regions);
     r.count_correlation_4x4 = pearsonCorrelation(eventCountsPerTile(events, width, height, 4), ref_counts4);
     r.log_error = logInputError(frames.lux, ref_frames.lux, s.dvs.dark_illuminance_lux, 0.5 * threshold);
     rows.push_back(r);

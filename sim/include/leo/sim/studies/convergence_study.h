@@ -7,6 +7,7 @@
 // Frames are rendered at a fixed rate (the adaptive time sampler would pick other times for each
 // quality) and cached per quality in OUT/frames/NAME/, keyed by the scenario and the quality, so a
 // killed study starts again where it stopped and a new quality beside old ones renders only itself.
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -35,8 +36,21 @@ struct ConvergenceStudyOptions {
   void check() const;
 };
 
+// The image split by what the pixels see over the window (at its first or last frame): the port
+// (its body, the ring and the markers), the rest of the mock-up (the foil), and the room (walls,
+// table, robot), where the events come from the light the moving mock-up throws around.
+enum class ImageRegion { kRoom = 0, kMockup = 1, kPort = 2 };
+constexpr int kImageRegions = 3;
+const char* imageRegionName(ImageRegion r);
+
+struct RegionAgreement {
+  std::size_t events = 0;
+  double count_correlation = 1.0;
+};
+
 struct ConvergenceRow {
   std::string name, quality;
+  std::array<RegionAgreement, kImageRegions> regions;
   bool is_reference = false;
   EventCountStats events;
   double count_correlation = 1.0, count_correlation_4x4 = 1.0;  // against the reference
