@@ -90,7 +90,8 @@ TEST(ConvergenceStudy, AQualityEqualToTheReferenceAgreesExactlyAndACheaperOneDoe
   EXPECT_LT(one_spp.count_correlation, 1.0);
   EXPECT_GT(one_spp.log_error.change_rms, 0.0);
   EXPECT_GT(one_spp.render_s, 0.0);
-  for (const char* f : {"convergence.csv", "convergence.md", "plots/convergence.png", "manifest.json", "events/reference_spp4.h5", "events/scenario.h5"}) EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / f)) << f;
+  for (const char* f : {"convergence.csv", "convergence.md", "plots/convergence.png", "manifest.json", "events/reference_spp4_all_lights.h5", "events/scenario.h5"})
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / f)) << f;
   const std::string csv = leo::testing::readFile(dir.path() / "out/convergence.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
 
@@ -122,6 +123,18 @@ TEST(ConvergenceStudy, BadWindowsAndQualityFilesSayWhatIsWrong) {
   }
   const auto typo = dir.write("t.yaml", "qualities:\n  fast: {samples_per_pixl: 2}\n");
   EXPECT_THROW(readQualitiesFile(typo, s, o), InputError);
+  const auto folder = dir.write("f.yaml", "qualities:\n  ../up: {samples_per_pixel: 2}\n");
+  try {
+    readQualitiesFile(folder, s, o);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("they name folders), got '../up'"), std::string::npos) << e.what();
+  }
+  const auto ref = dir.write("r.yaml", "reference: {name: hq, samples_per_pixel: 64}\nqualities:\n  fast: {samples_per_pixel: 2}\n");
+  readQualitiesFile(ref, s, o);
+  EXPECT_EQ(o.reference.name, "hq");
+  EXPECT_EQ(o.reference.run.samples_per_pixel, 64);
+  ASSERT_EQ(o.qualities.size(), 1u);
 }
 
 }  // namespace

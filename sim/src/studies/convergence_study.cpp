@@ -5,6 +5,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <algorithm>
+#include <cctype>
 #include <fstream>
 
 #include "leo/core/atomic_file.h"
@@ -233,11 +235,12 @@ ConvergenceStudyOptions defaultConvergenceStudy(const Scenario& s, const std::ve
     o.qualities.push_back(q);
   }
   // The reference uses the long-standing independent sampler, so a fault in a newer sampler
-  // cannot hide in its own reference.
-  o.reference = {fmt::format("reference_spp{}", reference_spp), s.run};
+  // cannot hide in its own reference, and a shadow ray to every light: picked by power, the
+  // co-located light that lights the ring gets 0.6 % of the picks, under two a pixel at 256 spp.
+  o.reference = {fmt::format("reference_spp{}_all_lights", reference_spp), s.run};
   o.reference.run.samples_per_pixel = reference_spp;
   o.reference.run.sampler = render::SamplerKind::kIndependent;
-  o.reference.run.light_sampling = render::LightSampling::kPower;
+  o.reference.run.light_sampling = render::LightSampling::kAll;
   o.reference.run.adaptive_sampling.enabled = false;
   return o;
 }
@@ -307,11 +310,22 @@ std::vector<ConvergenceRow> runConvergenceStudy(const Scenario& s, const Converg
 
 namespace leo::sim {
 
+namespace {
+
+// Quality names become folder names under the study's frames/ and events/.
+bool usableName(const std::string& name) {
+  if (name.empty() || name.size() > 100 || name == "." || name == "..") return false;
+  return std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'; });
+}
+
+}  // namespace
+
 void readQualitiesFile(const fs::path& file, const Scenario& s, ConvergenceStudyOptions& o) {
   const ConfigNodePtr root_node = loadConfigFile(file);
   ConfigReader root(*root_node, "");
   o.qualities.clear();
   for (auto& [name, reader] : root.namedSections("qualities")) {
+    if (!usableName(name)) root.fail("qualities", "names of letters, digits, '_', '-' and '.' (they name folders), got '" + name + "'");
     RenderQuality q{name, s.run};
     readRunOptions(reader, q.run);
     o.qualities.push_back(q);
@@ -319,9 +333,13 @@ void readQualitiesFile(const fs::path& file, const Scenario& s, ConvergenceStudy
   if (o.qualities.empty()) root.fail("qualities", "a map of at least one named quality ({NAME: {samples_per_pixel: 16}, ...})");
   if (root.has("reference")) {
     ConfigReader ref = root.section("reference");
+    o.reference.run = s.run;
     readRunOptions(ref, o.reference.run);
-    o.reference.name = "reference";
+    o.reference.name = ref.string("name", "reference");
+    if (!usableName(o.reference.name)) ref.fail("name", "a name of letters, digits, '_', '-' and '.' (it names folders)");
   }
+  for (const auto& q : o.qualities)
+    if (q.name == o.reference.name) root.fail("qualities", "names other than the reference's ('" + o.reference.name + "')");
   rejectUnusedKeys(*root_node);
 }
 
