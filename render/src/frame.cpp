@@ -20,6 +20,12 @@ Frame::Frame(int w, int h)
     : width(w), height(h), rgb(static_cast<size_t>(w) * static_cast<size_t>(h) * 3, 0.0f), luminance(static_cast<size_t>(w) * static_cast<size_t>(h), 0.0f),
       depth_m(luminance.size(), 0.0f), normal(rgb.size(), 0.0f), object_id(luminance.size(), 0), motion_px_s(2 * luminance.size(), 0.0f) {}
 
+double meanSamplesPerPixel(const std::vector<std::uint32_t>& samples) {
+  double sum = 0.0;
+  for (std::uint32_t n : samples) sum += n;
+  return samples.empty() ? 0.0 : sum / static_cast<double>(samples.size());
+}
+
 void writeFrameExr(const std::string& path, const Frame& f) {
   const size_t n = static_cast<size_t>(f.width) * static_cast<size_t>(f.height);
   std::vector<std::string> names = kChannels;

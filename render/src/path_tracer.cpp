@@ -115,7 +115,7 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
     }
     const Eigen::Vector3d p_out = offsetOrigin(*hit);
 
-    // Next-event estimation: one light picked by power, or every light (LightSampling::kAll).
+    // Next-event estimation: one light picked by power, or every light (LightSampling).
     // The independent sampler draws these in the order they are asked for, as before there was a
     // choice of samplers, so its frames are unchanged.
     auto sampleLight = [&](int li, const Eigen::Vector2d& u_on_light, double pick_probability) {
@@ -209,14 +209,13 @@ struct LuminanceMoments {
   }
 };
 
-
-// The AOVs from the ray through the pixel centre; returns the rays it cast.
-std::uint64_t writeAovs(const SceneInstant& instant, const CameraModel& camera, const Eigen::Vector3d& origin, const Eigen::Matrix3d& world_from_cam_rot,
+// The AOVs from the ray through the pixel centre (one ray).
+void writeAovs(const SceneInstant& instant, const CameraModel& camera, const Eigen::Vector3d& origin, const Eigen::Matrix3d& world_from_cam_rot,
                         const Eigen::Isometry3d& cam_from_world, int x, int y, Frame& frame) {
   const size_t i = frame.index(x, y);
   const Eigen::Vector3d d = world_from_cam_rot * camera.rayDirection({x, y});
   const auto hit = instant.intersect(origin, d, kInfinity);
-  if (!hit) return 1;
+  if (!hit) return;
   frame.depth_m[i] = static_cast<float>((cam_from_world * hit->p).z());
   for (int c = 0; c < 3; ++c) frame.normal[3 * i + static_cast<size_t>(c)] = static_cast<float>(hit->ns[c]);
   frame.object_id[i] = hit->shape >= 0 ? instant.scene().description().shapes[static_cast<size_t>(hit->shape)].object_id : 0;
@@ -229,7 +228,6 @@ std::uint64_t writeAovs(const SceneInstant& instant, const CameraModel& camera, 
       frame.motion_px_s[2 * i + 1] = static_cast<float>(v.y());
     }
   }
-  return 1;
 }
 
 // After a round that brought every active pixel to `taken` samples: a pixel goes on when the
@@ -326,7 +324,10 @@ Frame renderFrame(const SceneInstant& instant, const CameraModel& camera, const 
             a.sum += l;
             if (adaptive.enabled) a.moments.add(luminance(l));
           }
-          if (first_round) rays += writeAovs(instant, camera, origin, world_from_cam_rot, cam_from_world, x, y, frame);
+          if (first_round) {
+            writeAovs(instant, camera, origin, world_from_cam_rot, cam_from_world, x, y, frame);
+            ++rays;
+          }
         }
       rays_total += rays;
     };

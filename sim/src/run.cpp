@@ -50,12 +50,6 @@ namespace {
 std::int64_t toNs(double t_s) { return std::llround(t_s * 1e9); }
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
-double meanSamplesPerPixel(const render::Frame& f) {
-  double sum = 0.0;
-  for (std::uint32_t n : f.samples) sum += n;
-  return f.samples.empty() ? 0.0 : sum / static_cast<double>(f.samples.size());
-}
-
 nlohmann::json runOptionsJson(const RunOptions& o) {
   return {{"start_s", o.start_s},
           {"end_s", o.end_s},
@@ -200,7 +194,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
       const auto instant = scene.at(s.groupPosesAt(t), s.groupPosesAt(t + kMotionAovDtS), kMotionAovDtS);
       render::Frame frame = render::renderFrame(*instant, camera, s.bench.world_from_cam, ro);
       const auto r1 = Clock::now();
-      mean_spp_sum += meanSamplesPerPixel(frame);
+      mean_spp_sum += render::meanSamplesPerPixel(frame.samples);
       if (o.write_frames) {
         addBenchMasks(frame);
         render::writeFrameExr((out / "frames" / fmt::format("{:06d}.exr", loop.frames)).string(), frame);

@@ -64,8 +64,7 @@ void addConvergenceCommand(CLI::App& study, Action& action) {
       const std::vector<int> fixed_spp = parseSppList(a->spp);
       sim::ConvergenceStudyOptions window;
       window.start_s = a->start_s, window.end_s = a->end_s, window.rate_hz = a->rate_hz;
-      window.qualities.resize(1);
-      window.check();
+      window.checkWindow();
       const sim::Scenario s = sim::loadScenario(a->scenario);
       sim::ConvergenceStudyOptions o = sim::defaultConvergenceStudy(s, fixed_spp, a->reference_spp);
       if (!a->qualities.empty()) sim::readQualitiesFile(a->qualities, s, o);

@@ -50,11 +50,15 @@ std::string RenderQuality::describe() const {
   return d + fmt::format(", {}, lights: {}, depth {}", samplerName(o.sampler), lightSamplingName(o.light_sampling), o.max_depth);
 }
 
-void ConvergenceStudyOptions::check() const {
+void ConvergenceStudyOptions::checkWindow() const {
   if (!(std::isfinite(start_s) && end_s > start_s)) throw InputError(fmt::format("study window: expected start < end, got {} .. {} s", start_s, end_s));
   if (!(rate_hz > 0.0 && rate_hz <= 1e5)) throw InputError(fmt::format("--rate-hz: expected a rate in (0, 100000] frames/s, got {}", rate_hz));
   const double frames = (end_s - start_s) * rate_hz;
   if (frames < 2.0 || frames > 1e5) throw InputError(fmt::format("study window: expected 2 to 100000 frames, got {:.0f} ({} s at {} Hz)", frames, end_s - start_s, rate_hz));
+}
+
+void ConvergenceStudyOptions::check() const {
+  checkWindow();
   if (qualities.empty()) throw InputError("study: expected at least one quality to compare with the reference");
   for (const auto& q : qualities) q.run.check();
   reference.run.check();
@@ -73,24 +77,12 @@ struct CachedFrame {
   double render_s = 0.0;
 };
 
-void writeString(StateWriter& w, const std::string& s) { w.vector(std::vector<char>(s.begin(), s.end())); }
-
-std::optional<std::string> readString(StateReader& r, std::istream& in) {
-  // The length comes first, so the reader's size check cannot be used for a string of any length.
-  const auto n = r.value<std::uint64_t>();
-  const auto element = r.value<std::uint64_t>();
-  if (element != 1 || n > (1u << 24)) return std::nullopt;
-  std::string s(n, '\0');
-  if (!in.read(s.data(), static_cast<std::streamsize>(n))) return std::nullopt;
-  return s;
-}
-
 void writeCachedFrame(const fs::path& file, const std::string& key, const CachedFrame& f) {
   writeFileAtomically(file, [&](std::ostream& out) {
     StateWriter w(out);
     w.tag("LEOCFR01");
-    writeString(w, key);
-    writeString(w, buildInfo().git_hash);
+    w.text(key);
+    w.text(buildInfo().git_hash);
     w.value(f.render_s);
     w.value<std::uint64_t>(f.luminance.size());
     w.vector(f.luminance);
@@ -106,10 +98,8 @@ std::optional<CachedFrame> readCachedFrame(const fs::path& file, const std::stri
   try {
     StateReader r(in, file.string());
     r.tag("LEOCFR01");
-    const auto stored_key = readString(r, in);
-    if (!stored_key || *stored_key != key) return std::nullopt;
-    const auto stored_build = readString(r, in);
-    if (!stored_build || (!any_build && *stored_build != buildInfo().git_hash)) return std::nullopt;
+    if (r.text(1u << 24) != key) return std::nullopt;
+    if (r.text(1u << 10) != buildInfo().git_hash && !any_build) return std::nullopt;
     CachedFrame f;
     f.render_s = r.value<double>();
     const auto pixels = r.value<std::uint64_t>();
@@ -132,7 +122,6 @@ std::vector<std::uint8_t> imageRegions(const Scenario& s, const render::Scene& s
   std::vector<std::uint8_t> region(static_cast<size_t>(camera.width()) * static_cast<size_t>(camera.height()), 0);
   for (std::int64_t t_ns : {times_ns.front(), times_ns.back()}) {
     render::Frame f = render::renderFrame(*scene.at(s.groupPosesAt(static_cast<double>(t_ns) * 1e-9)), camera, s.bench.world_from_cam, ro);
-    addBenchMasks(f);
     const std::vector<std::uint8_t> mockup = mockupMask(f);
     for (size_t i = 0; i < region.size(); ++i) {
       const bool port = f.object_id[i] == kPortBody || f.object_id[i] == kRing || f.object_id[i] == kMarkers;
@@ -194,9 +183,7 @@ QualityFrames renderQuality(const Scenario& s, const render::Scene& scene, const
       writeCachedFrame(file, key, *frame);
     }
     out.render_s += frame->render_s;
-    double n = 0.0;
-    for (std::uint32_t c : frame->samples) n += c;
-    spp_sum += frame->samples.empty() ? 0.0 : n / static_cast<double>(frame->samples.size());
+    spp_sum += render::meanSamplesPerPixel(frame->samples);
     eventcam::applyOptics(frame->luminance, cosines, s.optics);
     out.lux.push_back(std::move(frame->luminance));
     progress.advance();

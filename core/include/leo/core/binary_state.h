@@ -30,6 +30,8 @@ class StateWriter {
     out_.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
   }
   void tag(const char (&name)[9]) { out_.write(name, 8); }
+  // Laid out as a vector of char, so a reader needs no size known in advance.
+  void text(const std::string& s) { vector(std::vector<char>(s.begin(), s.end())); }
 
  private:
   std::ostream& out_;
@@ -52,6 +54,14 @@ class StateReader {
     std::vector<T> v(n);
     if (!in_.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)))) fail("truncated");
     return v;
+  }
+  // A string written by StateWriter::text, at most max_size bytes.
+  std::string text(std::uint64_t max_size) {
+    const auto n = value<std::uint64_t>(), element = value<std::uint64_t>();
+    if (element != 1 || n > max_size) fail("not a string of at most " + std::to_string(max_size) + " bytes");
+    std::string s(n, '\0');
+    if (!in_.read(s.data(), static_cast<std::streamsize>(n))) fail("truncated");
+    return s;
   }
   void tag(const char (&name)[9]) {
     char got[8];

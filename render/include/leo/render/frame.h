@@ -25,6 +25,9 @@ struct Frame {
   size_t index(int x, int y) const { return static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x); }
 };
 
+// The mean of a frame's per-pixel sample counts (0 when they are unknown).
+double meanSamplesPerPixel(const std::vector<std::uint32_t>& samples);
+
 // 32-bit float OpenEXR with channels R, G, B, Y, depth.Z, N.X, N.Y, N.Z, objectId (as float),
 // motion.U, motion.V (px/s), spp (samples per pixel, when known) and one mask.NAME per mask.
 void writeFrameExr(const std::string& path, const Frame& frame);

@@ -16,8 +16,8 @@
 namespace leo::render {
 
 // Per-pixel adaptive sampling: a pixel takes min_samples_per_pixel samples, then doubles its count
-// until the standard error of ln(Y + log_floor_cd_m2) over its samples is at most target_log_error,
-// or max_samples_per_pixel is reached. A log-intensity sensor sees relative noise, so a black wall
+// while the largest standard error of ln(Y + log_floor_cd_m2) in its 3 × 3 neighbourhood is above
+// target_log_error, up to max_samples_per_pixel. A log-intensity sensor sees relative noise, so a black wall
 // stops early only where its absolute noise is small too; the floor keeps pixels far below what the
 // sensor resolves from asking for samples nobody sees.
 struct AdaptiveSamplingOptions {

@@ -33,6 +33,7 @@ struct ConvergenceStudyOptions {
   // Cached frames are normally reused only by the build that made them (a changed renderer makes
   // other frames); a user who knows the reference's renderer did not change can keep it.
   bool reuse_frames_from_other_builds = false;
+  void checkWindow() const;  // the window and rate alone, so a CLI can check them before loading a scenario
   void check() const;
 };
 
