@@ -17,6 +17,7 @@ add_library(leo_core
   src/build_info.cpp
   src/log.cpp
   src/progress.cpp
+  src/srgb.cpp
 )
 target_include_directories(leo_core PUBLIC include ${RANDOM123_INCLUDE_DIR}
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

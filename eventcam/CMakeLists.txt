@@ -16,12 +16,17 @@ add_custom_command(OUTPUT ${AEDAT4_GENERATED}
 add_library(leo_eventcam
   src/aps.cpp
   src/dvs.cpp
+  src/dvs_presets.cpp
   src/dvs_quiet_pixels.cpp
   src/event_sort.cpp
   src/io/aedat4_events.cpp
   src/io/aps_files.cpp
   src/io/event_files.cpp
+  src/io/frame_image_file.cpp
+  src/io/frame_pixels.cpp
   src/io/frame_sequence.cpp
+  src/io/frame_source.cpp
+  src/io/video_frame_source.cpp
   src/io/hdf5_events.cpp
   src/io/npy_events.cpp
   src/io/text_events.cpp
@@ -33,4 +38,6 @@ add_library(leo_eventcam
 # its `omp simd` pragmas without OpenMP itself.
 set_source_files_properties(src/dvs_quiet_pixels.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-fopenmp-simd")
 target_include_directories(leo_eventcam PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(leo_eventcam PUBLIC leo_core TBB::tbb PRIVATE HDF5::HDF5 OpenImageIO::OpenImageIO fmt::fmt flatbuffers::flatbuffers_shared PkgConfig::LZ4 leo_warnings)
+# OpenCV for video frame sources (videoio) and resizing frames to the sensor (imgproc).
+target_include_directories(leo_eventcam SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(leo_eventcam PUBLIC leo_core TBB::tbb PRIVATE HDF5::HDF5 OpenImageIO::OpenImageIO ${OpenCV_LIBS} fmt::fmt flatbuffers::flatbuffers_shared PkgConfig::LZ4 leo_warnings)

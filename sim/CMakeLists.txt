@@ -12,6 +12,7 @@ add_library(leo_sim
   src/docking_port.cpp
   src/docking_port_mesh.cpp
   src/evaluation.cpp
+  src/frames_to_events.cpp
   src/expectations.cpp
   src/joint_trajectory.cpp
   src/labels_csv.cpp

@@ -39,8 +39,11 @@ leo_add_test_suite(leo_eventcam_tests
   eventcam/dvs_test.cpp
   eventcam/event_files_test.cpp
   eventcam/event_sort_test.cpp
+  eventcam/dvs_presets_test.cpp
+  eventcam/frame_source_test.cpp
 )
-target_link_libraries(leo_eventcam_tests PRIVATE leo_eventcam)
+target_link_libraries(leo_eventcam_tests PRIVATE leo_eventcam ${OpenCV_LIBS})
+target_include_directories(leo_eventcam_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 # The kernel tests reach the emulator's internal headers.
 target_include_directories(leo_eventcam_tests PRIVATE ${PROJECT_SOURCE_DIR}/eventcam/src)
 

@@ -15,6 +15,7 @@
 #include "leo/detect/detections_csv.h"
 #include "leo/eventcam/io/aps_files.h"
 #include "leo/eventcam/io/event_files.h"
+#include "leo/eventcam/io/frame_sequence.h"
 #include "leo/render/path_tracer.h"
 #include "leo/sim/bench_scene.h"
 #include "leo/sim/evaluation.h"
@@ -307,7 +308,13 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
                                                 s.model ? &detections : nullptr, labels, AnimationOptions{}))
     outputs["animation"] = "plots/event_frames.avi";
   outputs["plots"] = "plots/";
-  if (o.write_frames) outputs["frames"] = "frames/";
+  if (o.write_frames) {
+    // The index `leosim events --frames` reads: a run's frames are a frame source as they stand.
+    std::vector<eventcam::FrameEntry> index;
+    for (size_t k = 0; k < labels.size(); ++k) index.push_back({fmt::format("{:06d}.exr", k), labels[k].t_s});
+    eventcam::writeFrameIndex(out / "frames", index);
+    outputs["frames"] = "frames/";
+  }
 
   std::size_t on = 0, noise = 0;
   for (const auto& e : events) {

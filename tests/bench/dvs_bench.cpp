@@ -2,10 +2,13 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <random>
 
 #include "leo/eventcam/dvs.h"
+#include "leo/eventcam/io/frame_source.h"
 #include "leo/eventcam/optics.h"
+#include "leo/render/camera_model.h"
 #include "leo/render/path_tracer.h"
 #include "leo/sim/bench_scene.h"
 #include "leo/sim/scenario.h"
@@ -143,5 +146,48 @@ void BM_DvsStillFrame(benchmark::State& state) {
   timeFrames(state, dvs, still, static_cast<std::int64_t>(RenderedBench::kFrameS * 1e9));
 }
 BENCHMARK(BM_DvsStillFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The frames `leosim events` is measured on (issue 22): the default run's own, written by
+//   leosim run R.yaml --out DIR  with  run: {end_s: 0.3, write_frames: true, time_sampling: fixed,
+//   render_rate_hz: 1000}  (307 EXR frames; tools/bench-events.sh makes them), named by
+// LEOSIM_EVENTS_BENCH_FRAMES=DIR/frames. Decoded and passed through the lens before timing, fed
+// forwards once per pass with the shipped DAVIS-346 noise; a new pass starts a fresh emulator, so
+// every timed frame is one of the run's own intervals.
+void BM_DvsDefaultRunFrames(benchmark::State& state) {
+  const char* dir = std::getenv("LEOSIM_EVENTS_BENCH_FRAMES");
+  if (!dir) {
+    state.SkipWithError("set LEOSIM_EVENTS_BENCH_FRAMES to a run's frames/ (tools/bench-events.sh)");
+    return;
+  }
+  const leo::sim::Scenario s = leo::sim::loadScenario(std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml");
+  const leo::render::CameraModel camera(s.bench.camera);
+  const std::vector<float> cosines =
+      leo::eventcam::chiefRayCosines(camera.width(), camera.height(), camera.fx(), camera.principalPoint().x(), camera.principalPoint().y());
+  leo::eventcam::FrameSourceOptions so;
+  so.width = camera.width(), so.height = camera.height();
+  const auto source = leo::eventcam::openFrameSource(dir, so);
+  std::vector<std::pair<std::int64_t, std::vector<float>>> frames;
+  while (auto f = source->next()) {
+    std::vector<float> lux = f->decode().luminance_cd_m2;
+    leo::eventcam::applyOptics(lux, cosines, s.optics);
+    frames.emplace_back(std::llround(f->t_s * 1e9), std::move(lux));
+  }
+  leo::eventcam::DvsOptions o = s.dvs;
+  o.threads = static_cast<int>(state.range(0));
+  std::size_t events = 0, fed = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    leo::eventcam::DvsEmulator dvs(o);
+    state.ResumeTiming();
+    for (const auto& [t_ns, lux] : frames) {
+      dvs.addFrame(lux, t_ns);
+      events += dvs.takeEvents().size();
+    }
+    fed += frames.size();
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(fed), benchmark::Counter::kIsRate);
+  state.counters["events_per_frame"] = static_cast<double>(events) / static_cast<double>(fed);
+}
+BENCHMARK(BM_DvsDefaultRunFrames)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -136,6 +136,34 @@ TEST(Cli, RunWritesEventsLabelsSummaryAndManifest) {
   EXPECT_EQ(no_dir.output, "leosim: error: --labels: only used with --trace-dir\n");
 }
 
+TEST(Cli, EventsFromARunsOwnFramesEqualTheRunsEvents) {
+  TempDir dir;
+  const auto scenario = dir.write("frames.yaml", "extends: " + kSource + "/configs/scenarios/default.yaml\n" +
+                                                     "run: {start_s: 2, end_s: 2.03, time_sampling: fixed, render_rate_hz: 200, samples_per_pixel: 1, max_depth: 2,\n"
+                                                     "      write_frames: true, event_formats: [txt]}\n");
+  const std::string out = (dir.path() / "out").string();
+  const Result r = run("run " + scenario.string() + " --out " + out);
+  ASSERT_EQ(r.rc, 0) << r.output;
+  const std::string index = leo::testing::readFile(dir.path() / "out/frames/timestamps.csv");
+  EXPECT_EQ(index.rfind("file,t_s\n000000.exr,2\n000001.exr,2.0005\n000002.exr,2.005\n", 0), 0u) << index;
+  // The same lens and sensor on the same frames: the same events, to the nanosecond.
+  const Result e = run("events --frames " + out + "/frames --sensor " + scenario.string() + " --out " + out + "/again.txt --threads 1");
+  ASSERT_EQ(e.rc, 0) << e.output;
+  EXPECT_EQ(leo::testing::readFile(dir.path() / "out/again.txt"), leo::testing::readFile(dir.path() / "out/events.txt"));
+  const Result noisy = run("events -i " + out + "/frames --sensor " + scenario.string() + " --preset v2e-noisy --out " + out + "/noisy.txt");
+  ASSERT_EQ(noisy.rc, 0) << noisy.output;
+  EXPECT_NE(leo::testing::readFile(dir.path() / "out/noisy.txt"), leo::testing::readFile(dir.path() / "out/events.txt"));
+  const Result bad_preset = run("events -i " + out + "/frames --sensor " + scenario.string() + " --preset loud --out " + out + "/x.txt");
+  EXPECT_EQ(bad_preset.rc, 2);
+  EXPECT_NE(bad_preset.output.find("--preset: loud not in {v2e-clean,v2e-noisy}"), std::string::npos) << bad_preset.output;
+  const Result bad_fps = run("events -i " + out + "/frames --sensor " + scenario.string() + " --input-slowmotion-factor -1 --out " + out + "/x.txt");
+  EXPECT_EQ(bad_fps.rc, 2);
+  EXPECT_EQ(bad_fps.output, "leosim: error: --input-slowmotion-factor: expected a number > 0, got -1\n");
+  const Result old_flag = run("events -i " + out + "/frames --sensor " + scenario.string() + " --png-cd-m2-per-count 2 --out " + out + "/old.txt");
+  EXPECT_EQ(old_flag.rc, 0) << old_flag.output;
+  EXPECT_NE(old_flag.output.find("--png-cd-m2-per-count is now --cd-m2-per-count"), std::string::npos) << old_flag.output;
+}
+
 TEST(Cli, EvalExpectExitsThreeWhenAThresholdFails) {
   TempDir dir;
   const auto summary = dir.write("summary.json", R"({"detection": {"rate_visible": 0.9, "centre_error_px": {"mean": 1.5}}})");
@@ -168,7 +196,7 @@ TEST(Cli, EventsFromAFramesFolderLikeV2e) {
   const Result r = run("events --frames " + (dir.path() / "frames").string() + " --sensor " + sensor.string() + " --out " + (dir.path() / "e.txt").string() +
                        " --aps-out " + (dir.path() / "aps").string());
   ASSERT_EQ(r.rc, 0) << r.output;
-  EXPECT_NE(r.output.find("5 frames over 0.04 s"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("5 frames from " + (dir.path() / "frames/timestamps.csv").string() + " over 0.04 s"), std::string::npos) << r.output;
   // Exposures at 0, 10, 20 and 30 ms; the one at 40 ms has no frame after its end.
   EXPECT_NE(r.output.find("APS: 4 frames at 100 Hz"), std::string::npos) << r.output;
   for (const char* f : {"000000.png", "000003.exr", "saturation.csv"}) EXPECT_TRUE(std::filesystem::exists(dir.path() / "aps" / f)) << f;

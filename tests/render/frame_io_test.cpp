@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <OpenImageIO/imageio.h>
+
 #include "leo/core/error.h"
+#include "leo/core/image_file.h"
 #include "leo/render/frame.h"
 #include "temp_dir.h"
 
@@ -34,6 +37,40 @@ TEST(FrameExr, RoundTripsFloat32IncludingGlints) {
   ASSERT_EQ(g.masks.size(), 1u);
   EXPECT_EQ(g.masks[0].first, "ring");
   EXPECT_EQ(g.masks[0].second, f.masks[0].second);
+}
+
+TEST(FrameExr, LuminanceIsAPartOfItsOwn) {
+  TempDir dir;
+  Frame f(6, 4);
+  f.luminance.assign(f.luminance.size(), 42.0f);
+  const std::string path = (dir.path() / "frame.exr").string();
+  writeFrameExr(path, f);
+  auto in = OIIO::ImageInput::open(path);
+  ASSERT_TRUE(in);
+  std::vector<std::string> parts;
+  for (int k = 0; in->seek_subimage(k, 0); ++k) parts.push_back(in->spec().get_string_attribute("oiio:subimagename"));
+  EXPECT_EQ(parts, (std::vector<std::string>{"rgb", "luminance", "aux"}));
+  ASSERT_TRUE(in->seek_subimage(1, 0));
+  EXPECT_EQ(in->spec().channelnames, std::vector<std::string>{"Y"});
+}
+
+TEST(FrameExr, ReadsTheOlderOnePartLayout) {
+  TempDir dir;
+  const std::vector<std::string> names{"R", "G", "B", "Y", "depth.Z", "N.X", "N.Y", "N.Z", "objectId", "motion.U", "motion.V", "spp", "mask.ring"};
+  const size_t n = 3 * 2, nc = names.size();
+  std::vector<float> pixels(n * nc);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t c = 0; c < nc; ++c) pixels[i * nc + c] = c == 12 ? static_cast<float>(i % 2) : static_cast<float>(100 * c + i);
+  const auto path = dir.path() / "old.exr";
+  writeImageAtomically(path, {3, 2, static_cast<int>(nc), PixelType::kFloat, names, true}, pixels.data());
+  const Frame g = readFrameExr(path.string());
+  EXPECT_EQ(g.rgb[3 * 4 + 1], 104.0f);
+  EXPECT_EQ(g.luminance[5], 305.0f);
+  EXPECT_EQ(g.object_id[2], 802u);
+  EXPECT_EQ(g.motion_px_s[2 * 1 + 1], 1001.0f);
+  EXPECT_EQ(g.samples[3], 1103u);
+  ASSERT_EQ(g.masks.size(), 1u);
+  EXPECT_EQ(g.masks[0].second, (std::vector<std::uint8_t>{0, 1, 0, 1, 0, 1}));
 }
 
 TEST(FrameExr, MissingOrCorruptFilesAreInputErrors) {

@@ -1,87 +1,97 @@
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <memory>
 
 #include "commands.h"
 #include "leo/core/error.h"
 #include "leo/core/progress.h"
-#include "leo/eventcam/io/aps_files.h"
+#include "leo/eventcam/dvs_presets.h"
 #include "leo/eventcam/io/event_files.h"
-#include "leo/eventcam/io/frame_sequence.h"
+#include "leo/eventcam/io/frame_source.h"
+#include "leo/render/camera_model.h"
+#include "leo/sim/frames_to_events.h"
 #include "leo/sim/saturation_csv.h"
 #include "leo/sim/scenario.h"
 
 namespace leo::cli {
+namespace {
+
+// The frame source's option names as this command spells them.
+std::string flagFor(const std::string& field) {
+  if (field == "cd_m2_per_count") return "--cd-m2-per-count";
+  if (field == "slowmotion_factor") return "--input-slowmotion-factor";
+  return "--" + field;
+}
+
+}  // namespace
 
 void addEventsCommand(CLI::App& app, Action& action) {
-  auto* cmd = app.add_subcommand("events", "Turn a folder of luminance frames into DAVIS-346 events, like v2e (EXR or 16-bit PNG + timestamps.csv)");
+  auto* cmd = app.add_subcommand("events", "Turn frames into DAVIS-346 events, like v2e: a folder of EXR/PNG/TIFF frames (a run's frames/ as it is) or a video");
   struct Args {
-    std::string frames, sensor, out, aps_out;
-    double png_cd_m2_per_count = 1.0;
+    std::string frames, sensor, out, aps_out, preset;
+    eventcam::FrameSourceOptions source;
+    double old_png_cd_m2_per_count = 0.0;
     int threads = 0;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("--frames", a->frames, "Folder with timestamps.csv ('file,t_s') and the frames")->required();
-  cmd->add_option("--sensor", a->sensor, "Sensor (or scenario) YAML: camera, optics and DVS settings, seed")->required();
+  cmd->add_option("-i,--input,--frames", a->frames,
+                  "Folder of frames (timestamps.csv 'file,t_s', or --fps) or a video file (.mp4 .avi .mov .mkv ...)")
+      ->required();
+  cmd->add_option("--sensor", a->sensor, "Sensor (or scenario) YAML: camera, optics and DVS settings, seed (configs/sensors/davis346.yaml)")->required();
+  cmd->add_option("--preset", a->preset, "v2e's DVS parameters over the sensor file's: v2e-clean or v2e-noisy (its --dvs_params)")
+      ->check(CLI::IsMember(eventcam::dvsPresetNames()));
   cmd->add_option("-o,--out", a->out, "Event file: .h5, .txt, .npy or .aedat4")->required();
   cmd->add_option("--aps-out", a->aps_out, "Folder for APS frames (NNNNNN.png, .exr) and saturation.csv, at the sensor's APS rate");
-  cmd->add_option("--png-cd-m2-per-count", a->png_cd_m2_per_count, "Luminance of one count of a 16-bit PNG (default 1)");
+  cmd->add_option("--channel", a->source.channel, "EXR/TIFF channel holding luminance (default: Y, else from R G B, else the only channel)");
+  cmd->add_option("--cd-m2-per-count", a->source.cd_m2_per_count, "Luminance of one linear count of an integer image or video (default 1)");
+  cmd->add_option("--png-cd-m2-per-count", a->old_png_cd_m2_per_count, "Old name of --cd-m2-per-count")->group("");
+  cmd->add_flag("--linear", a->source.linear, "8-bit images and video hold linear counts (default: sRGB-encoded)");
+  cmd->add_option("--fps", a->source.fps, "Frame rate of a folder without timestamps.csv, or of a video instead of its container times");
+  cmd->add_option("--input-slowmotion-factor", a->source.slowmotion_factor, "The input is slowed down by this factor: its times are divided by it (as v2e)");
+  cmd->add_flag("--resize", a->source.resize, "Resize frames of another size to the sensor's (v2e does so always)");
   cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)");
   cmd->callback([&action, a] {
     action = [a] {
       eventcam::eventFormatForPath(a->out);  // reject a bad extension before any work
-      if (!(a->png_cd_m2_per_count > 0.0)) throw InputError("--png-cd-m2-per-count: expected a number > 0, got " + std::to_string(a->png_cd_m2_per_count));
+      if (a->old_png_cd_m2_per_count != 0.0) {
+        spdlog::warn("--png-cd-m2-per-count is now --cd-m2-per-count (it covers 8-bit images and videos too); the old name still works");
+        a->source.cd_m2_per_count = a->old_png_cd_m2_per_count;
+      }
+      if (a->threads < 0) throw InputError(fmt::format("--threads: expected an integer >= 0, got {}", a->threads));
       const sim::Scenario s = sim::loadScenario(a->sensor);
-      const auto frames = eventcam::readFrameIndex(a->frames);
+      const eventcam::DvsOptions dvs = a->preset.empty() ? s.dvs : eventcam::withDvsPreset(s.dvs, a->preset);
       const render::CameraModel camera(s.bench.camera);
-      eventcam::DvsOptions o = s.dvs;
-      o.threads = a->threads;
-      eventcam::DvsEmulator dvs(o);
-      const auto cosines = eventcam::chiefRayCosines(camera.width(), camera.height(), camera.fx(), camera.principalPoint().x(), camera.principalPoint().y());
-      eventcam::EventStream events;
-      std::unique_ptr<eventcam::ApsRecorder> aps;
-      std::vector<sim::SaturationRow> saturation;
-      if (!a->aps_out.empty()) aps = std::make_unique<eventcam::ApsRecorder>(s.aps, std::llround(frames.front().t_s * 1e9));
-      Progress progress("events", frames.size(), "frames");
-      for (const auto& f : frames) {
-        const std::int64_t t_ns = std::llround(f.t_s * 1e9);
-        std::vector<float> lux = eventcam::readLuminanceFrame(f.file, camera.width(), camera.height(), a->png_cd_m2_per_count);
-        eventcam::applyOptics(lux, cosines, s.optics);
-        dvs.addFrame(lux, t_ns);
-        const auto batch = dvs.takeEvents();
-        events.insert(events.end(), batch.begin(), batch.end());
-        if (aps) {
-          std::vector<float> aps_lux = lux;
-          if (s.aps.colour) {
-            aps_lux = eventcam::readColourFrame(f.file, camera.width(), camera.height(), a->png_cd_m2_per_count);
-            eventcam::applyOptics(aps_lux, cosines, s.optics, 3);
-          }
-          aps->addSubFrame(aps_lux, t_ns);
-          for (const auto& frame : aps->takeFrames()) {
-            const std::filesystem::path dir(a->aps_out);
-            eventcam::writeApsPng(dir / fmt::format("{:06d}.png", frame.index), frame, s.aps.adc_bits);
-            eventcam::writeApsExr(dir / fmt::format("{:06d}.exr", frame.index), frame);
-            saturation.push_back({frame.index, static_cast<double>(frame.t_start_ns) * 1e-9, static_cast<double>(frame.t_end_ns) * 1e-9,
-                                  frame.saturatedPercent(), std::nullopt, 0});
-          }
-        }
-        progress.advance();
+      eventcam::FrameSourceOptions so = a->source;
+      so.width = camera.width(), so.height = camera.height();
+      so.colour = !a->aps_out.empty() && s.aps.colour;
+      std::unique_ptr<eventcam::FrameSource> source;
+      try {
+        source = eventcam::openFrameSource(a->frames, so);
+      } catch (const OptionError& e) {
+        throw InputError(fmt::format("{}: expected {}, got {}", flagFor(e.field()), e.expected(), e.got()));
       }
+      Progress progress("events", source->expectedFrames(), "frames");
+      sim::FramesToEventsOptions fo;
+      fo.aps_out = a->aps_out;
+      fo.threads = a->threads;
+      fo.on_frame = [&progress] { progress.advance(); };
+      const sim::FramesToEventsResult r = sim::framesToEvents(*source, s, dvs, fo);
       progress.finish();
-      if (aps) {
-        sim::writeSaturationCsv(std::filesystem::path(a->aps_out) / "saturation.csv", saturation);
+      if (!a->aps_out.empty()) {
+        sim::writeSaturationCsv(std::filesystem::path(a->aps_out) / "saturation.csv", r.saturation);
         double mean = 0.0;
-        for (const auto& r : saturation) mean += r.saturated_percent;
-        fmt::print("APS: {} frames at {} Hz, {} s exposure; {:.2f} % of pixels saturated on average; wrote {}\n", saturation.size(), s.aps.frame_rate_hz,
-                   s.aps.exposure_s, saturation.empty() ? 0.0 : mean / static_cast<double>(saturation.size()), a->aps_out);
+        for (const auto& row : r.saturation) mean += row.saturated_percent;
+        fmt::print("APS: {} frames at {} Hz, {} s exposure; {:.2f} % of pixels saturated on average; wrote {}\n", r.saturation.size(), s.aps.frame_rate_hz,
+                   s.aps.exposure_s, r.saturation.empty() ? 0.0 : mean / static_cast<double>(r.saturation.size()), a->aps_out);
       }
-      eventcam::writeEvents(a->out, events, {camera.width(), camera.height()});
+      eventcam::writeEvents(a->out, r.events, {camera.width(), camera.height()});
       std::size_t on = 0, noise = 0;
-      for (const auto& e : events) on += e.polarity > 0, noise += e.label != eventcam::EventLabel::kSignal;
-      const double span = frames.back().t_s - frames.front().t_s;
-      fmt::print("{} frames over {:.4g} s → {} events ({:.4g} events/s; ON {}, OFF {}; noise {:.2f} %); wrote {}\n", frames.size(), span, events.size(),
-                 static_cast<double>(events.size()) / span, on, events.size() - on,
-                 events.empty() ? 0.0 : 100.0 * static_cast<double>(noise) / static_cast<double>(events.size()), a->out);
+      for (const auto& e : r.events) on += e.polarity > 0, noise += e.label != eventcam::EventLabel::kSignal;
+      const double span = r.last_t_s - r.first_t_s;
+      fmt::print("{} over {:.4g} s → {} events ({:.4g} events/s; ON {}, OFF {}; noise {:.2f} %); wrote {}\n", source->description(), span, r.events.size(),
+                 static_cast<double>(r.events.size()) / span, on, r.events.size() - on,
+                 r.events.empty() ? 0.0 : 100.0 * static_cast<double>(noise) / static_cast<double>(r.events.size()), a->out);
       return 0;
     };
   });

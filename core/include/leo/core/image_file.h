@@ -21,4 +21,15 @@ struct ImageLayout {
 // parent folder. Throws InputError naming the path when it cannot be written.
 void writeImageAtomically(const std::filesystem::path& path, const ImageLayout& layout, const void* pixels);
 
+// One part of a multi-part OpenEXR file: a reader loads one part without decompressing the others
+// (OpenEXR compresses each part's scanline blocks on their own), so a consumer of one channel of a
+// many-channel frame pays for that channel only.
+struct ImagePart {
+  std::string name;
+  ImageLayout layout;
+  const void* pixels = nullptr;
+};
+// All parts must have the same size; the first is what single-part readers and viewers show.
+void writeImagePartsAtomically(const std::filesystem::path& path, const std::vector<ImagePart>& parts);
+
 }  // namespace leo

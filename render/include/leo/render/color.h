@@ -3,6 +3,8 @@
 // luminance (cd/m²) of a radiance, the illuminance (lux) of an irradiance.
 #include <Eigen/Core>
 
+#include "leo/core/srgb.h"
+
 namespace leo::render {
 
 using Rgb = Eigen::Array3d;
@@ -15,8 +17,7 @@ Rgb unitLuminanceTint(const Rgb& tint);
 // CIE 1931 observer, in the multi-lobe Gaussian fit of Wyman, Sloan & Shirley 2013).
 Rgb blackbodyTint(double kelvin);
 
-// The sRGB transfer function (IEC 61966-2-1), on values in [0, 1]: for 8-bit textures and previews.
-double srgbToLinear(double encoded);
-double linearToSrgb(double linear);
+using leo::linearToSrgb;  // the sRGB transfer function lives in core, shared with eventcam
+using leo::srgbToLinear;
 
 }  // namespace leo::render

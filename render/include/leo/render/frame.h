@@ -28,8 +28,9 @@ struct Frame {
 // The mean of a frame's per-pixel sample counts (0 when they are unknown).
 double meanSamplesPerPixel(const std::vector<std::uint32_t>& samples);
 
-// 32-bit float OpenEXR with channels R, G, B, Y, depth.Z, N.X, N.Y, N.Z, objectId (as float),
-// motion.U, motion.V (px/s), spp (samples per pixel, when known) and one mask.NAME per mask.
+// 32-bit float, ZIP-compressed, three-part OpenEXR: "rgb" (R, G, B), "luminance" (Y) and "aux": depth.Z,
+// N.X, N.Y, N.Z, objectId (as float), motion.U, motion.V (px/s), spp (samples per pixel, when known)
+// and one mask.NAME per mask. readFrameExr also reads the older one-part frames.
 void writeFrameExr(const std::string& path, const Frame& frame);
 Frame readFrameExr(const std::string& path);  // throws InputError for missing or malformed files
 // An 8-bit preview: luminance scaled so that `white_cd_m2` maps to 1, then sRGB-encoded.

@@ -1,7 +1,7 @@
 #pragma once
-// A folder of luminance frames for standalone use (like v2e): DIR/timestamps.csv with a header
-// "file,t_s" and one row per frame, naming EXR files (channel Y, or R G B turned into luminance,
-// in cd/m²) or 16-bit PNGs (counts × png_cd_m2_per_count).
+// The index of a folder of frames: DIR/timestamps.csv with a header "file,t_s" and one row per frame
+// (the file relative to DIR, its time in seconds). `leosim run` writes one beside its frames;
+// frame_source.h reads the folder.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -9,16 +9,13 @@
 namespace leo::eventcam {
 
 struct FrameEntry {
-  std::filesystem::path file;
+  std::filesystem::path file;  // read: DIR / the row's file; written: as given, relative to DIR
   double t_s = 0.0;
 };
 
 // Throws InputError naming timestamps.csv:line for malformed rows and times that do not increase.
 std::vector<FrameEntry> readFrameIndex(const std::filesystem::path& dir);
-// Luminance in cd/m², width × height; throws InputError for unreadable files or a size mismatch.
-std::vector<float> readLuminanceFrame(const std::filesystem::path& file, int width, int height, double png_cd_m2_per_count);
-// Linear RGB in photometric units (3 per pixel), for colour APS frames; a one-channel (or Y-only)
-// image gives R = G = B = its luminance.
-std::vector<float> readColourFrame(const std::filesystem::path& file, int width, int height, double png_cd_m2_per_count);
+// Writes DIR/timestamps.csv atomically, times rounded to the nanosecond (the emulator's clock).
+void writeFrameIndex(const std::filesystem::path& dir, const std::vector<FrameEntry>& frames);
 
 }  // namespace leo::eventcam

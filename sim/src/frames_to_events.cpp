@@ -1,0 +1,88 @@
+#include "leo/sim/frames_to_events.h"
+
+#include <fmt/format.h>
+#include <tbb/parallel_pipeline.h>
+#include <tbb/task_arena.h>
+
+#include <cmath>
+#include <memory>
+#include <thread>
+
+#include "leo/eventcam/aps.h"
+#include "leo/eventcam/io/aps_files.h"
+#include "leo/eventcam/optics.h"
+#include "leo/render/camera_model.h"
+
+namespace leo::sim {
+namespace {
+
+// One frame on its way through the pipeline.
+struct FrameInFlight {
+  eventcam::PendingFrame pending;
+  eventcam::DecodedFrame decoded;  // luminance and RGB turned into sensor-plane lux by the lens
+};
+
+std::int64_t toNs(double t_s) { return std::llround(t_s * 1e9); }
+
+}  // namespace
+
+FramesToEventsResult framesToEvents(eventcam::FrameSource& source, const Scenario& s, const eventcam::DvsOptions& dvs_options,
+                                    const FramesToEventsOptions& o) {
+  const render::CameraModel camera(s.bench.camera);
+  const std::vector<float> cosines =
+      eventcam::chiefRayCosines(camera.width(), camera.height(), camera.fx(), camera.principalPoint().x(), camera.principalPoint().y());
+  eventcam::DvsOptions dvs_in_arena = dvs_options;
+  dvs_in_arena.threads = 0;  // the emulator shares the pipeline's arena
+  eventcam::DvsEmulator dvs(dvs_in_arena);
+  std::unique_ptr<eventcam::ApsRecorder> aps;
+  FramesToEventsResult result;
+
+  auto read = [&](tbb::flow_control& control) -> std::shared_ptr<FrameInFlight> {
+    std::optional<eventcam::PendingFrame> next = source.next();
+    if (!next) {
+      control.stop();
+      return nullptr;
+    }
+    auto f = std::make_shared<FrameInFlight>();
+    f->pending = std::move(*next);
+    return f;
+  };
+  auto decode = [&](std::shared_ptr<FrameInFlight> f) {
+    f->decoded = f->pending.decode();
+    eventcam::applyOptics(f->decoded.luminance_cd_m2, cosines, s.optics);
+    if (!f->decoded.rgb.empty()) eventcam::applyOptics(f->decoded.rgb, cosines, s.optics, 3);
+    return f;
+  };
+  auto sense = [&](std::shared_ptr<FrameInFlight> f) {
+    const std::int64_t t_ns = toNs(f->pending.t_s);
+    if (result.frames == 0) result.first_t_s = f->pending.t_s;
+    result.last_t_s = f->pending.t_s;
+    dvs.addFrame(f->decoded.luminance_cd_m2, t_ns);
+    const eventcam::EventStream batch = dvs.takeEvents();
+    result.events.insert(result.events.end(), batch.begin(), batch.end());
+    if (!o.aps_out.empty()) {
+      if (!aps) aps = std::make_unique<eventcam::ApsRecorder>(s.aps, t_ns);
+      aps->addSubFrame(s.aps.colour ? f->decoded.rgb : f->decoded.luminance_cd_m2, t_ns);
+      for (const auto& frame : aps->takeFrames()) {
+        eventcam::writeApsPng(o.aps_out / fmt::format("{:06d}.png", frame.index), frame, s.aps.adc_bits);
+        eventcam::writeApsExr(o.aps_out / fmt::format("{:06d}.exr", frame.index), frame);
+        result.saturation.push_back({frame.index, static_cast<double>(frame.t_start_ns) * 1e-9, static_cast<double>(frame.t_end_ns) * 1e-9,
+                                     frame.saturatedPercent(), std::nullopt, 0});
+      }
+    }
+    ++result.frames;
+    if (o.on_frame) o.on_frame();
+  };
+
+  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const auto tokens = static_cast<std::size_t>(std::max(2, threads * std::max(1, o.read_ahead_per_thread)));
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_pipeline(tokens, tbb::make_filter<void, std::shared_ptr<FrameInFlight>>(tbb::filter_mode::serial_in_order, read) &
+                                       tbb::make_filter<std::shared_ptr<FrameInFlight>, std::shared_ptr<FrameInFlight>>(tbb::filter_mode::parallel, decode) &
+                                       tbb::make_filter<std::shared_ptr<FrameInFlight>, void>(tbb::filter_mode::serial_in_order, sense));
+  });
+  return result;
+}
+
+}  // namespace leo::sim
