@@ -92,6 +92,12 @@ DvsEmulator::DvsEmulator(const DvsOptions& options) : options_(options) {
     p.hot = rng.uniform() < options_.hot_pixel_fraction;
     p.dead = rng.uniform() < options_.dead_pixel_fraction;
   }
+  // Which blocks hold a pixel the fast path never takes (dueNs: kAlwaysExact), fixed from here on.
+  const auto blocks_per_row = static_cast<size_t>((options_.width + kQuietBlock - 1) / kQuietBlock);
+  block_always_exact_.assign(blocks_per_row * static_cast<size_t>(options_.height), 0);
+  for (size_t i = 0; i < n; ++i)
+    if (dueNs(i) == kAlwaysExact)
+      block_always_exact_[(i / static_cast<size_t>(options_.width)) * blocks_per_row + (i % static_cast<size_t>(options_.width)) / kQuietBlock] = 1;
 }
 
 double DvsEmulator::dueNs(size_t i) const {
@@ -393,6 +399,7 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
       run.block_settled_until_ns = block_settled_until_ns_.data() + static_cast<size_t>(row) * blocks_per_row;
       run.block_bounds_known = block_bounds_known_.data() + static_cast<size_t>(row) * blocks_per_row;
       run.block_due_ns = block_due_ns_.data() + static_cast<size_t>(row) * blocks_per_row;
+      run.block_always_exact = block_always_exact_.data() + static_cast<size_t>(row) * blocks_per_row;
       run.x = x_.data() + i0;
       int* const flagged = flagged_.data() + i0;
       int* const noisy = noisy_.data() + i0;

@@ -117,14 +117,17 @@ struct Kernel {
   // Pixel i of the run through the whole step from illuminance e0 and input log x0 to x1, which the
   // block passes because it writes them (members, not lambdas: a lambda would be compiled for the
   // default target only, outside the clones).
-  template <bool kLowpass, bool kResets>
+  // kAnyExact: the block has a pixel that always takes the exact path, so each pixel's schedule says
+  // whether it is one; without, the 8-byte schedule is not read at all (the kernel is bound by the
+  // bytes it streams, some 60 a pixel).
+  template <bool kLowpass, bool kResets, bool kAnyExact>
   [[gnu::always_inline]] inline std::int32_t pixelStep(int i, float e0, float x0, float x1) const {
     return quietStep<kLowpass, kResets>(c, e0, r.lux[i], x0, x1, r.y[i], r.ref[i], r.ref_time_ns[i], r.ready_ns[i],
-                                        r.threshold_on[i], r.threshold_off[i], r.leak_per_ns[i], r.due_ns[i] == kAlwaysExact);
+                                        r.threshold_on[i], r.threshold_off[i], r.leak_per_ns[i], kAnyExact && r.due_ns[i] == kAlwaysExact);
   }
 
   // Every pixel of the block through the whole step.
-  template <bool kLowpass, bool kResets>
+  template <bool kLowpass, bool kResets, bool kAnyExact>
   [[gnu::always_inline]] inline void fullStep(int j0, int m, const float* __restrict e0, const float* __restrict x0, float* __restrict x1,
                                               std::int32_t* __restrict quiet) const {
     const float* __restrict e1 = r.lux + j0;
@@ -138,12 +141,12 @@ struct Kernel {
       constexpr int kHalf = kBlock / 2;
 #pragma omp simd
       for (int k = 0; k < kHalf; ++k) {
-        quiet[k] = pixelStep<kLowpass, kResets>(j0 + k, e0[k], x0[k], x1[k]);
-        quiet[k + kHalf] = pixelStep<kLowpass, kResets>(j0 + k + kHalf, e0[k + kHalf], x0[k + kHalf], x1[k + kHalf]);
+        quiet[k] = pixelStep<kLowpass, kResets, kAnyExact>(j0 + k, e0[k], x0[k], x1[k]);
+        quiet[k + kHalf] = pixelStep<kLowpass, kResets, kAnyExact>(j0 + k + kHalf, e0[k + kHalf], x0[k + kHalf], x1[k + kHalf]);
       }
     } else {
 #pragma omp simd
-      for (int k = 0; k < m; ++k) quiet[k] = pixelStep<kLowpass, kResets>(j0 + k, e0[k], x0[k], x1[k]);
+      for (int k = 0; k < m; ++k) quiet[k] = pixelStep<kLowpass, kResets, kAnyExact>(j0 + k, e0[k], x0[k], x1[k]);
     }
   }
 
@@ -229,12 +232,15 @@ struct Kernel {
       pending |= static_cast<std::int32_t>(ready[k] != kNoReset);
     }
     const bool full = pending | (__builtin_popcount(moving_bits) > kSparse);
+    const bool any_exact = r.block_always_exact[j0 / kBlock] != 0;
     if (pending) {
       // Refractory pixels (an event in the last frame or so) cost one more exp: only where there are some.
-      fullStep<kLowpass, true>(j0, m, e0, x0, x1, quiet);
+      if (any_exact) fullStep<kLowpass, true, true>(j0, m, e0, x0, x1, quiet);
+      else fullStep<kLowpass, true, false>(j0, m, e0, x0, x1, quiet);
       block_settled_until = kNotSettled, bounds_known = 0;  // which pixels came to rest: a later frame's resting test
     } else if (full) {
-      fullStep<kLowpass, false>(j0, m, e0, x0, x1, quiet);
+      if (any_exact) fullStep<kLowpass, false, true>(j0, m, e0, x0, x1, quiet);
+      else fullStep<kLowpass, false, false>(j0, m, e0, x0, x1, quiet);
       block_settled_until = kNotSettled, bounds_known = 0;
     } else {
       // The resting test needs the reference only where the settled bounds do not already cover the
@@ -258,7 +264,7 @@ struct Kernel {
       for (std::uint32_t bits = moving_bits; bits != 0; bits &= bits - 1) {
         const int k = __builtin_ctz(bits);
         x1[k] = linLog(e1[k], c.dark, c.log_dark);
-        quiet[k] = pixelStep<kLowpass, false>(j0 + k, e0[k], x0[k], x1[k]);
+        quiet[k] = pixelStep<kLowpass, false, true>(j0 + k, e0[k], x0[k], x1[k]);
         settled[k] = kNotSettled;
       }
       if (covered) {

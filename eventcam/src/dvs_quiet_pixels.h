@@ -60,6 +60,9 @@ struct QuietRun {
   // The next scheduled noise event (listed in `noisy` for an interval ending at or after it); -inf:
   // the pixel always takes the exact path (dead, second-order low-pass).
   const double* due_ns = nullptr;
+  // Per block of the run: whether any of its pixels always takes the exact path (fixed for the
+  // emulator's life: dead pixels, or every pixel under a second-order low-pass).
+  const std::uint8_t* block_always_exact = nullptr;
   // Until when a pixel at rest (output on its input, no reset pending) stays inside both thresholds
   // on an unchanged input, the leak drifting its reference; kNotSettled: not at rest. Kept here, and
   // up to date in a block whose bounds are known.

@@ -147,12 +147,10 @@ void BM_DvsStillFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_DvsStillFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The frames `leosim events` is measured on (issue 22): the default run's own, written by
-//   leosim run R.yaml --out DIR  with  run: {end_s: 0.3, write_frames: true, time_sampling: fixed,
-//   render_rate_hz: 1000}  (307 EXR frames; tools/bench-events.sh makes them), named by
-// LEOSIM_EVENTS_BENCH_FRAMES=DIR/frames. Decoded and passed through the lens before timing, fed
-// forwards once per pass with the shipped DAVIS-346 noise; a new pass starts a fresh emulator, so
-// every timed frame is one of the run's own intervals.
+// The frames `leosim events` is measured on: the default run's own, written by
+//   leosim run configs/benchmarks/events_default_run.yaml --out DIR
+// (307 EXR frames; tools/bench-events.sh makes them), named by LEOSIM_EVENTS_BENCH_FRAMES=DIR/frames. Decoded and passed through the lens before timing, fed
+// forwards and backwards with the shipped DAVIS-346 noise.
 void BM_DvsDefaultRunFrames(benchmark::State& state) {
   const char* dir = std::getenv("LEOSIM_EVENTS_BENCH_FRAMES");
   if (!dir) {
@@ -174,16 +172,24 @@ void BM_DvsDefaultRunFrames(benchmark::State& state) {
   }
   leo::eventcam::DvsOptions o = s.dvs;
   o.threads = static_cast<int>(state.range(0));
+  leo::eventcam::DvsEmulator dvs(o);
+  // The run's frames forwards then backwards, over and over (the scene runs back through the same
+  // poses, so there is no jump), each interval as long as the run's own: the emulator at work
+  // rather than its first touch of memory.
+  std::vector<std::int64_t> interval_ns;
+  std::vector<size_t> order;
+  for (size_t k = 1; k < frames.size(); ++k) order.push_back(k), interval_ns.push_back(frames[k].first - frames[k - 1].first);
+  for (size_t k = frames.size() - 1; k-- > 0;) order.push_back(k), interval_ns.push_back(frames[k + 1].first - frames[k].first);
+  std::int64_t t_ns = frames[0].first;
   std::size_t events = 0, fed = 0;
+  dvs.addFrame(frames[0].second, t_ns);
   for (auto _ : state) {
-    state.PauseTiming();
-    leo::eventcam::DvsEmulator dvs(o);
-    state.ResumeTiming();
-    for (const auto& [t_ns, lux] : frames) {
-      dvs.addFrame(lux, t_ns);
+    for (size_t k = 0; k < order.size(); ++k) {
+      t_ns += interval_ns[k];
+      dvs.addFrame(frames[order[k]].second, t_ns);
       events += dvs.takeEvents().size();
     }
-    fed += frames.size();
+    fed += order.size();
   }
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(fed), benchmark::Counter::kIsRate);
   state.counters["events_per_frame"] = static_cast<double>(events) / static_cast<double>(fed);

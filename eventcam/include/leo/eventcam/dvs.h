@@ -116,7 +116,7 @@ class DvsEmulator {
   // The fast path's own: until when a pixel at rest cannot fire on an unchanged input, and per block
   // of pixels whether those bounds are up to date, their least, and a bound on its earliest noise.
   std::vector<double> settled_until_ns_, block_settled_until_ns_, block_due_ns_;
-  std::vector<std::uint8_t> block_bounds_known_;
+  std::vector<std::uint8_t> block_bounds_known_, block_always_exact_;
   std::vector<float> threshold_on_, threshold_off_, leak_per_ns_;
   std::vector<PixelState> pixels_;
   std::vector<float> last_frame_;
