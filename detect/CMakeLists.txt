@@ -10,9 +10,20 @@ add_library(leo_detect
   src/ring_filter.cpp
   src/ring_pose.cpp
   src/skeleton.cpp
+  src/skeleton_options.cpp
   src/trace_image.cpp
   src/training_set.cpp
 )
 target_include_directories(leo_detect PUBLIC include)
-target_link_libraries(leo_detect PUBLIC leo_core leo_camera leo_eventcam Eigen3::Eigen PRIVATE ${OpenCV_LIBS} ${TORCH_LIBRARIES} fmt::fmt leo_warnings)
+# LibTorch's imported targets wrap libtorch_cpu in --no-as-needed, which would load it (0.7 s) into
+# every program linking leo_detect, even one that never runs the filter (leosim's EXR-only front,
+# tools/CMakeLists.txt). The filter references libtorch_cpu itself, so plain linking loads it
+# wherever it is used.
+find_library(LEO_TORCH_LIBRARY torch REQUIRED)
+find_library(LEO_TORCH_CPU_LIBRARY torch_cpu REQUIRED)
+find_library(LEO_C10_LIBRARY c10 REQUIRED)
+target_include_directories(leo_detect SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
+target_compile_options(leo_detect PRIVATE ${TORCH_CXX_FLAGS})
+target_link_libraries(leo_detect PUBLIC leo_core leo_camera leo_eventcam Eigen3::Eigen
+  PRIVATE ${OpenCV_LIBS} ${LEO_TORCH_LIBRARY} ${LEO_TORCH_CPU_LIBRARY} ${LEO_C10_LIBRARY} fmt::fmt leo_warnings)
 target_include_directories(leo_detect SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

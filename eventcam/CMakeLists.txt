@@ -22,12 +22,15 @@ add_library(leo_eventcam
   src/io/aedat4_events.cpp
   src/io/aps_files.cpp
   src/io/event_files.cpp
+  src/io/frame_channel_pick.cpp
+  src/io/frame_exr_file.cpp
   src/io/frame_image_file.cpp
   src/io/frame_pixels.cpp
   src/io/frame_sequence.cpp
   src/io/frame_source.cpp
   src/io/video_frame_source.cpp
   src/io/hdf5_events.cpp
+  src/io/media_codecs.cpp
   src/io/npy_events.cpp
   src/io/text_events.cpp
   src/optics.cpp
@@ -40,4 +43,4 @@ set_source_files_properties(src/dvs_quiet_pixels.cpp PROPERTIES COMPILE_OPTIONS 
 target_include_directories(leo_eventcam PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # OpenCV for video frame sources (videoio) and resizing frames to the sensor (imgproc).
 target_include_directories(leo_eventcam SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(leo_eventcam PUBLIC leo_core TBB::tbb PRIVATE HDF5::HDF5 OpenImageIO::OpenImageIO ${OpenCV_LIBS} fmt::fmt flatbuffers::flatbuffers_shared PkgConfig::LZ4 leo_warnings)
+target_link_libraries(leo_eventcam PUBLIC leo_core TBB::tbb PRIVATE HDF5::HDF5 OpenImageIO::OpenImageIO OpenEXR::OpenEXR ${OpenCV_LIBS} fmt::fmt flatbuffers::flatbuffers_shared PkgConfig::LZ4 leo_warnings)

@@ -22,6 +22,8 @@ add_library(leo_sim
   src/ring_truth.cpp
   src/render_schedule.cpp
   src/render_quality.cpp
+  src/run_options.cpp
+  src/bench_materials.cpp
   src/run.cpp
   src/studies/convergence_metrics.cpp
   src/studies/convergence_report.cpp

@@ -8,12 +8,6 @@
 
 namespace leo::detect {
 
-void SkeletonOptions::check() const {
-  if (!(binarise_threshold > 0.0f && binarise_threshold < 1.0f))
-    throw OptionError("binarise_threshold", "a number in (0, 1)", fmt::format("{}", binarise_threshold));
-  if (min_pixels < 6) throw OptionError("min_pixels", "an integer >= 6", std::to_string(min_pixels));
-}
-
 std::vector<Eigen::Vector2d> skeletonPoints(const std::vector<float>& probability, int width, int height, const SkeletonOptions& o) {
   o.check();
   cv::Mat binary(height, width, CV_8U);

@@ -114,11 +114,6 @@ std::uint32_t mockupObjectId(const std::string& node) {
   return kMockupBody;
 }
 
-const std::vector<std::string>& benchMaterialNames() {
-  static const std::vector<std::string> names{"black_wall", "port_body", "mylar", "retroreflective_tape", "aluminium", "white_paint"};
-  return names;
-}
-
 render::SceneDescription buildBenchScene(const BenchGeometry& bench, const BenchLighting& lighting, const MockupLook& look) {
   using render::makeBox;
   using render::makeRectangle;

@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "leo/eventcam/aps.h"
-#include "leo/eventcam/io/aps_files.h"
+#include "leo/eventcam/io/media_codecs.h"
 #include "leo/eventcam/optics.h"
 #include "leo/render/camera_model.h"
 
@@ -37,6 +37,8 @@ FramesToEventsResult framesToEvents(eventcam::FrameSource& source, const Scenari
   std::unique_ptr<eventcam::ApsRecorder> aps;
   FramesToEventsResult result;
 
+  const auto write_aps_frame = eventcam::mediaCodecs().write_aps_frame;
+  if (!o.aps_out.empty() && !write_aps_frame) throw eventcam::MediaCodecsMissing("--aps-out " + o.aps_out.string());
   auto read = [&](tbb::flow_control& control) -> std::shared_ptr<FrameInFlight> {
     std::optional<eventcam::PendingFrame> next = source.next();
     if (!next) {
@@ -64,8 +66,7 @@ FramesToEventsResult framesToEvents(eventcam::FrameSource& source, const Scenari
       if (!aps) aps = std::make_unique<eventcam::ApsRecorder>(s.aps, t_ns);
       aps->addSubFrame(s.aps.colour ? f->decoded.rgb : f->decoded.luminance_cd_m2, t_ns);
       for (const auto& frame : aps->takeFrames()) {
-        eventcam::writeApsPng(o.aps_out / fmt::format("{:06d}.png", frame.index), frame, s.aps.adc_bits);
-        eventcam::writeApsExr(o.aps_out / fmt::format("{:06d}.exr", frame.index), frame);
+        write_aps_frame(o.aps_out, frame, s.aps.adc_bits);
         result.saturation.push_back({frame.index, static_cast<double>(frame.t_start_ns) * 1e-9, static_cast<double>(frame.t_end_ns) * 1e-9,
                                      frame.saturatedPercent(), std::nullopt, 0});
       }

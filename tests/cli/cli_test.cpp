@@ -8,6 +8,7 @@
 #include <string>
 
 #include "leo/core/atomic_file.h"
+#include "leo/core/image_file.h"
 #include "leo/render/frame.h"
 #include "temp_dir.h"
 
@@ -162,6 +163,34 @@ TEST(Cli, EventsFromARunsOwnFramesEqualTheRunsEvents) {
   const Result old_flag = run("events -i " + out + "/frames --sensor " + scenario.string() + " --png-cd-m2-per-count 2 --out " + out + "/old.txt");
   EXPECT_EQ(old_flag.rc, 0) << old_flag.output;
   EXPECT_NE(old_flag.output.find("--png-cd-m2-per-count is now --cd-m2-per-count"), std::string::npos) << old_flag.output;
+}
+
+TEST(Cli, EventsFromPngsAndTheFrontStaysLean) {
+  // `leosim` runs `events` on EXR frames itself and hands images and videos to leosim-full: the same
+  // command line either way.
+  TempDir dir;
+  const auto sensor = dir.write("sensor.yaml", "camera: {width_px: 8, height_px: 6}\nsensor: {dvs: {shot_noise_rate_hz: 0, leak_rate_hz: 0}}\n");
+  for (int i = 0; i < 4; ++i) {
+    std::vector<std::uint8_t> px(8 * 6, static_cast<std::uint8_t>(40 + 50 * i));
+    leo::writeImageAtomically(dir.path() / "pngs" / ("f" + std::to_string(i) + ".png"), {8, 6, 1, leo::PixelType::kUint8, {}, false}, px.data());
+  }
+  const Result r = run("events -i " + (dir.path() / "pngs").string() + " --fps 100 --sensor " + sensor.string() + " --out " + (dir.path() / "e.txt").string());
+  ASSERT_EQ(r.rc, 0) << r.output;
+  EXPECT_NE(r.output.find("4 images in " + (dir.path() / "pngs").string() + " at 100 frames/s over 0.03 s"), std::string::npos) << r.output;
+  const Result no_fps = run("events -i " + (dir.path() / "pngs").string() + " --sensor " + sensor.string() + " --out " + (dir.path() / "e.txt").string());
+  EXPECT_EQ(no_fps.rc, 2);
+  EXPECT_EQ(no_fps.output, "leosim: error: " + (dir.path() / "pngs").string() +
+                               ": no timestamps.csv ('file,t_s' rows) in this folder; pass --fps to space its images evenly\n");
+  // What keeps `events` fast: the front loads none of the libraries that cost leosim-full its start-up.
+  FILE* pipe = ::popen(("readelf -d " + std::string(LEOSIM_CLI_PATH)).c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string dynamic;
+  std::array<char, 4096> buf{};
+  while (size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) dynamic.append(buf.data(), n);
+  ASSERT_EQ(::pclose(pipe), 0) << "readelf (binutils) is needed for this check";
+  ASSERT_NE(dynamic.find("libOpenEXR"), std::string::npos) << dynamic;
+  for (const char* heavy : {"libtorch", "libOpenImageIO", "libembree", "libopencv_videoio", "libopencv_imgcodecs"})
+    EXPECT_EQ(dynamic.find(heavy), std::string::npos) << heavy << " in\n" << dynamic;
 }
 
 TEST(Cli, EvalExpectExitsThreeWhenAThresholdFails) {

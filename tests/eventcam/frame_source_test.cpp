@@ -11,11 +11,15 @@
 #include "leo/core/srgb.h"
 #include "leo/eventcam/io/frame_sequence.h"
 #include "leo/eventcam/io/frame_source.h"
+#include "leo/eventcam/io/media_codecs.h"
 #include "temp_dir.h"
 
 namespace leo::eventcam {
 namespace {
 using leo::testing::TempDir;
+
+// PNG and video need the media codecs (media_codecs.h); EXR is read without them.
+[[maybe_unused]] const bool kMediaCodecs = (useMediaCodecs(), true);
 
 constexpr int kW = 6, kH = 4;
 constexpr size_t kN = kW * kH;
@@ -94,7 +98,7 @@ TEST(FrameSource, ExrWithoutYGivesLuminanceFromRgbOrTheNamedChannel) {
   o.channel = "L";
   EXPECT_EQ(decodeImageFile(file, o).luminance_cd_m2[7], 5.0f);
   o.channel = "Z";
-  EXPECT_EQ(errorOf([&] { decodeImageFile(file, o); }), file.string() + ": no channel 'Z' (it has: R G B L)");
+  EXPECT_EQ(errorOf([&] { decodeImageFile(file, o); }), file.string() + ": no channel 'Z' (it has: B G L R)");  // OpenEXR keeps channels in name order
 }
 
 TEST(FrameSource, SixteenBitCountsAreLinear) {
@@ -204,6 +208,8 @@ TEST(FrameSource, UnreadableInputsNameThePath) {
   dir.write("f/timestamps.csv", "file,t_s\na.png,0\na.png,1\n");
   const auto source = openFrameSource(dir.path() / "f", sensor());
   EXPECT_NE(errorOf([&] { source->next()->decode(); }).find(bad_png.string() + ": cannot read image"), std::string::npos);
+  const auto bad_exr = dir.write("g/a.exr", "not an exr");
+  EXPECT_EQ(errorOf([&] { decodeImageFile(bad_exr, sensor()); }).rfind(bad_exr.string() + ": cannot read EXR: ", 0), 0u);
   FrameSourceOptions o = sensor();
   o.slowmotion_factor = 0.0;
   EXPECT_EQ(errorOf([&] { openFrameSource(dir.path() / "f", o); }), "key 'slowmotion_factor': expected a number > 0, got 0");

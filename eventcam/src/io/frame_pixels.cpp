@@ -33,6 +33,28 @@ std::vector<float> resizePlane(const std::vector<float>& plane, int w, int h, in
 
 }  // namespace
 
+DecodedFrame assembleFrame(const ChannelPick& lum, const std::vector<float>& lum_values, const ChannelPick& rgb, const std::vector<float>& rgb_values,
+                           std::size_t n, const FrameSourceOptions& o) {
+  DecodedFrame f;
+  f.luminance_cd_m2.resize(n);
+  const auto stride = static_cast<size_t>(lum.count);
+  for (size_t i = 0; i < n; ++i) {
+    const float* p = &lum_values[i * stride];
+    f.luminance_cd_m2[i] = lum.y >= 0 ? p[lum.y] : luminanceOfLinearRgb(p[lum.r], p[lum.g], p[lum.b]);
+  }
+  if (!o.colour) return f;
+  f.rgb.resize(3 * n);
+  for (size_t i = 0; i < n; ++i) {
+    if (rgb_values.empty()) {
+      for (size_t c = 0; c < 3; ++c) f.rgb[3 * i + c] = f.luminance_cd_m2[i];
+      continue;
+    }
+    const float* p = &rgb_values[i * static_cast<size_t>(rgb.count)];
+    f.rgb[3 * i] = p[rgb.r], f.rgb[3 * i + 1] = p[rgb.g], f.rgb[3 * i + 2] = p[rgb.b];
+  }
+  return f;
+}
+
 DecodedFrame fitToSensor(DecodedFrame frame, int w, int h, const FrameSourceOptions& o, const std::string& what) {
   if (w == o.width && h == o.height) return frame;
   if (!o.resize)

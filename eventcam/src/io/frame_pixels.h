@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "frame_channel_pick.h"
 #include "leo/eventcam/io/frame_source.h"
 
 namespace leo::eventcam {
@@ -17,6 +18,11 @@ inline float luminanceOfLinearRgb(float r, float g, float b) { return 0.2126f * 
 // cd/m² of each 8-bit code: sRGB-decoded unless linear, then × cd_m2_per_count (a linear count is
 // 1/255 of white).
 std::vector<float> eightBitTable(const FrameSourceOptions& o);
+
+// The frame from the picked channel ranges' values (cd/m², interleaved per range) of n pixels: the
+// luminance, and with o.colour R G B (a grey frame where rgb_values is empty: R = G = B = luminance).
+DecodedFrame assembleFrame(const ChannelPick& lum, const std::vector<float>& lum_values, const ChannelPick& rgb, const std::vector<float>& rgb_values,
+                           std::size_t n, const FrameSourceOptions& o);
 
 // Planes (luminance and, when o.colour, R G B interleaved) of w × h, resized to the sensor when they
 // are of another size and o.resize allows it; else InputError naming `what`.

@@ -9,7 +9,8 @@
 
 #include "leo/core/error.h"
 #include "leo/eventcam/io/frame_sequence.h"
-#include "video_frame_source.h"
+#include "frame_exr_file.h"
+#include "leo/eventcam/io/media_codecs.h"
 
 namespace leo::eventcam {
 namespace fs = std::filesystem;
@@ -20,6 +21,11 @@ void FrameSourceOptions::check() const {
   if (!(fps >= 0.0) || !std::isfinite(fps)) throw OptionError("fps", "a number >= 0 (0: the source's own times)", fmt::format("{}", fps));
   if (!(slowmotion_factor > 0.0) || !std::isfinite(slowmotion_factor))
     throw OptionError("slowmotion_factor", "a number > 0", fmt::format("{}", slowmotion_factor));
+}
+
+const MediaCodecs& mediaCodecs() {
+  static MediaCodecs table;
+  return table;
 }
 
 namespace {
@@ -94,8 +100,17 @@ std::unique_ptr<FrameSource> openFrameSource(const fs::path& path, const FrameSo
   }
   if (!fs::exists(path, ec)) throw InputError(path.string() + ": no such folder or video file");
   const std::string ext = lower(path.extension().string());
-  if (videoExtensions().count(ext)) return openVideoSource(path, o);
+  if (videoExtensions().count(ext)) {
+    if (!mediaCodecs().open_video) throw MediaCodecsMissing(path.string());
+    return mediaCodecs().open_video(path, o);
+  }
   throw InputError(path.string() + ": expected a folder of frames or a video (.mp4 .avi .mov .mkv .webm .m4v .mpg), got a '" + ext + "' file");
+}
+
+DecodedFrame decodeImageFile(const fs::path& file, const FrameSourceOptions& o) {
+  if (lower(file.extension().string()) == ".exr") return decodeExrFile(file, o);
+  if (!mediaCodecs().decode_image) throw MediaCodecsMissing(file.string());
+  return mediaCodecs().decode_image(file, o);
 }
 
 }  // namespace leo::eventcam

@@ -42,6 +42,7 @@ void writeEventsHdf5(const std::filesystem::path& path, const EventStream& event
     const hsize_t dims[2] = {events.size(), 4};
     Id space{H5Screate_simple(2, dims, nullptr), H5Sclose};
     Id props{H5Pcreate(H5P_DATASET_CREATE), H5Pclose};
+    H5Pset_obj_track_times(props.id, false);  // no creation time in the file: identical events, identical bytes
     if (!events.empty()) {
       const hsize_t chunk[2] = {std::min<hsize_t>(events.size(), 65536), 4};
       H5Pset_chunk(props.id, 2, chunk);

@@ -1,4 +1,4 @@
-#include "video_frame_source.h"
+#include "media_frame_decoders.h"
 
 #include <fmt/format.h>
 

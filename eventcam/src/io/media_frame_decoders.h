@@ -1,4 +1,5 @@
 #pragma once
+// What media_codecs.cpp installs: images through OpenImageIO, videos through OpenCV.
 #include <filesystem>
 #include <memory>
 
@@ -6,8 +7,7 @@
 
 namespace leo::eventcam {
 
-// A video through OpenCV's FFmpeg backend: decoded in order (the serial part), each frame's
-// conversion to the sensor's units left to the decode step.
+DecodedFrame decodeImageWithOiio(const std::filesystem::path& file, const FrameSourceOptions& o);
 std::unique_ptr<FrameSource> openVideoSource(const std::filesystem::path& path, const FrameSourceOptions& o);
 
 }  // namespace leo::eventcam
