@@ -79,7 +79,7 @@ leo_add_test_suite(leo_cli_tests
   cli/resume_test.cpp
 )
 add_dependencies(leo_cli_tests leosim)
-target_link_libraries(leo_cli_tests PRIVATE leo_core leo_render)
+target_link_libraries(leo_cli_tests PRIVATE leo_core leo_render nlohmann_json::nlohmann_json)
 
 if(LEOSIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)

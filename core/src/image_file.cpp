@@ -20,6 +20,9 @@ OIIO::ImageSpec specOf(const ImageLayout& layout) {
   OIIO::ImageSpec spec(layout.width, layout.height, layout.channels, typeOf(layout.type));
   if (!layout.channel_names.empty()) spec.channelnames = layout.channel_names;
   if (layout.zip_compression) spec.attribute("compression", "zip");
+  // OpenImageIO stamps EXR files with the time of writing unless told otherwise (empty: none), so
+  // that two identical runs would differ in every frame; the manifest records when a run ran.
+  spec.attribute("DateTime", "");
   return spec;
 }
 

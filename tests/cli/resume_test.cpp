@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "temp_dir.h"
@@ -80,8 +81,7 @@ TEST(Resume, KilledRunResumesToTheUninterruptedResult) {
 
   ASSERT_EQ(waitExit(spawnLeosim({"run", scenario.string(), "--out", killed.string(), "--threads", "2"}, dir.path() / "resumed.log")), 0)
       << leo::testing::readFile(dir.path() / "resumed.log");
-  // (EXR files carry their write time, so the APS frames are compared as PNG.)
-  for (const char* f : {"events.npy", "labels.csv", "saturation.csv", "aps/000002.png", "aps/000007.png"})
+  for (const char* f : {"events.npy", "labels.csv", "saturation.csv", "aps/000002.png", "aps/000007.png", "aps/000007.exr"})
     EXPECT_TRUE(leo::testing::readFile(killed / f) == leo::testing::readFile(whole / f)) << f;
   EXPECT_EQ(detectionsWithoutTimings(killed / "detections.csv"), detectionsWithoutTimings(whole / "detections.csv"));
   const std::string summary = leo::testing::readFile(killed / "summary.json");
@@ -91,6 +91,40 @@ TEST(Resume, KilledRunResumesToTheUninterruptedResult) {
   // Run once more: finished, nothing redone. With other settings: refused while unfinished.
   ASSERT_EQ(waitExit(spawnLeosim({"run", scenario.string(), "--out", killed.string()}, dir.path() / "again.log")), 0);
   EXPECT_EQ(leo::testing::readFile(killed / "summary.json"), summary);
+}
+
+// summary.json or manifest.json without the fields that say how long and when a run ran.
+std::string withoutTimings(const fs::path& json_file) {
+  nlohmann::json j = nlohmann::json::parse(leo::testing::readFile(json_file));
+  j.erase("timing");
+  j.erase("started_utc");
+  j.erase("finished_utc");
+  if (j.contains("command")) j.erase("command");  // names the output folder
+  return j.dump(1);
+}
+
+TEST(Resume, TwoRunsAreByteIdenticalButForTheirTimingsWhateverTheThreads) {
+  TempDir dir;
+  const auto scenario = dir.write("short.yaml", std::string("extends: ") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml\n" +
+                                                    "run: {start_s: 2, end_s: 2.03, render_rate_hz: 200, samples_per_pixel: 1, max_depth: 2,\n"
+                                                    "      write_frames: true, event_formats: [txt, npy, aedat4]}\n");
+  const fs::path one = dir.path() / "one", two = dir.path() / "two";
+  ASSERT_EQ(waitExit(spawnLeosim({"run", scenario.string(), "--out", one.string(), "--threads", "1"}, dir.path() / "one.log")), 0);
+  ASSERT_EQ(waitExit(spawnLeosim({"run", scenario.string(), "--out", two.string(), "--threads", "2"}, dir.path() / "two.log")), 0);
+  int files = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(one)) {
+    if (!entry.is_regular_file()) continue;
+    const fs::path rel = fs::relative(entry.path(), one);
+    ++files;
+    if (rel == "summary.json" || rel == "manifest.json") {
+      EXPECT_EQ(withoutTimings(one / rel), withoutTimings(two / rel)) << rel;
+    } else if (rel == "detections.csv") {
+      EXPECT_EQ(detectionsWithoutTimings(one / rel), detectionsWithoutTimings(two / rel));
+    } else {
+      EXPECT_TRUE(leo::testing::readFile(one / rel) == leo::testing::readFile(two / rel)) << rel << " differs";
+    }
+  }
+  EXPECT_GT(files, 20);  // events in four formats, labels, frames, APS frames, plots, ...
 }
 
 TEST(Resume, AnUnfinishedRunWithOtherSettingsIsRefused) {
