@@ -17,6 +17,7 @@ leo_add_test_suite(leo_core_tests
   core/binary_state_test.cpp
   core/progress_test.cpp
   core/rng_test.cpp
+  core/time_units_test.cpp
 )
 target_link_libraries(leo_core_tests PRIVATE leo_core)
 

@@ -9,6 +9,7 @@
 #include "leo/core/atomic_file.h"
 #include "leo/core/csv_row.h"
 #include "leo/core/error.h"
+#include "leo/core/time.h"
 
 namespace leo::detect {
 namespace {
@@ -33,7 +34,7 @@ void writeDetectionsCsv(const std::filesystem::path& path, const std::vector<Win
     const auto& t = d.timing;
     out << fmt::format("{},{:.9f},{:.9f},{:d},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
                        "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.17g}\n",
-                       i, static_cast<double>(d.window.t_start_ns) * 1e-9, static_cast<double>(d.window.t_end_ns) * 1e-9, d.found, e.centre_px.x(),
+                       i, static_cast<double>(d.window.t_start_ns) * kSecondsPerNs, static_cast<double>(d.window.t_end_ns) * kSecondsPerNs, d.found, e.centre_px.x(),
                        e.centre_px.y(), e.semi_major_px, e.semi_minor_px, e.angle_rad * 180.0 / M_PI, d.inliers, d.skeleton_pixels, p.centre_px.x(),
                        p.centre_px.y(), p.centre_cam.x(), p.centre_cam.y(), p.centre_cam.z(), p.normal_cam.x(), p.normal_cam.y(), p.normal_cam.z(),
                        q.centre_cam.x(), q.centre_cam.y(), q.centre_cam.z(), q.normal_cam.x(), q.normal_cam.y(), q.normal_cam.z(), t.histogram_ms,
@@ -56,8 +57,8 @@ std::vector<WindowDetection> readDetectionsCsv(const std::filesystem::path& path
     if (line.empty()) continue;
     const std::vector<double> v = parseNumericCsvRow(path.string(), line_no, line, columns);
     WindowDetection d;
-    d.window.t_start_ns = std::llround(v[1] * 1e9);
-    d.window.t_end_ns = std::llround(v[2] * 1e9);
+    d.window.t_start_ns = std::llround(v[1] * kNsPerSecond);
+    d.window.t_end_ns = std::llround(v[2] * kNsPerSecond);
     d.found = v[3] != 0.0;
     d.ellipse.centre_px = {v[4], v[5]};
     d.ellipse.semi_major_px = v[6], d.ellipse.semi_minor_px = v[7], d.ellipse.angle_rad = v[8] * M_PI / 180.0;

@@ -49,9 +49,10 @@ std::optional<Conic> fitEllipseConic(const std::vector<Eigen::Vector2d>& points)
   M.row(2) = M0.row(0) / 2.0;
   Eigen::EigenSolver<Eigen::Matrix3d> eig(M);
   int best = -1;
+  constexpr double kRealTolerance = 1e-9;  // relative: an eigenvalue with more imaginary part is complex
   for (int i = 0; i < 3; ++i) {
     const Eigen::Vector3d v = eig.eigenvectors().col(i).real();
-    if (std::abs(eig.eigenvalues()[i].imag()) > 1e-9 * (1.0 + std::abs(eig.eigenvalues()[i].real()))) continue;
+    if (std::abs(eig.eigenvalues()[i].imag()) > kRealTolerance * (1.0 + std::abs(eig.eigenvalues()[i].real()))) continue;
     if (4.0 * v[0] * v[2] - v[1] * v[1] > 0.0) best = i;
   }
   if (best < 0) return std::nullopt;

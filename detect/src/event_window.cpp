@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "leo/core/error.h"
+#include "leo/core/time.h"
 
 namespace leo::detect {
 
@@ -21,7 +22,7 @@ std::vector<EventWindow> splitIntoWindows(const eventcam::EventStream& events, c
     for (std::size_t b = 0; b + n <= events.size(); b += n) windows.push_back({b, b + n, events[b].t_ns, events[b + n - 1].t_ns});
     return windows;
   }
-  const auto span = static_cast<std::int64_t>(o.window_s * 1e9);
+  const auto span = static_cast<std::int64_t>(o.window_s * kNsPerSecond);
   std::size_t b = 0;
   for (std::int64_t t0 = events.front().t_ns; b < events.size(); t0 += span) {
     std::size_t e = b;

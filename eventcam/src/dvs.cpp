@@ -13,6 +13,7 @@
 #include "leo/core/binary_state.h"
 #include "leo/core/error.h"
 #include "leo/core/rng.h"
+#include "leo/core/time.h"
 #include "dvs_quiet_pixels.h"
 #include "first_order_crossings.h"
 
@@ -88,7 +89,7 @@ DvsEmulator::DvsEmulator(const DvsOptions& options) : options_(options) {
     const double s = options_.leak_rate_sigma;
     const double leak_rate_hz = options_.leak_rate_hz * std::exp(s * rng.normal() - 0.5 * s * s);  // mean-preserving log-normal
     // The leak moves the reference by one ON threshold per leak period.
-    leak_per_ns_[i] = static_cast<float>(static_cast<double>(threshold_on_[i]) * leak_rate_hz * 1e-9);
+    leak_per_ns_[i] = static_cast<float>(static_cast<double>(threshold_on_[i]) * leak_rate_hz * kSecondsPerNs);
     p.hot = rng.uniform() < options_.hot_pixel_fraction;
     p.dead = rng.uniform() < options_.dead_pixel_fraction;
   }
@@ -131,7 +132,7 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
   bool reset_pending = ready_ns_[i] != kNoReset;
   std::int64_t ready_ns = reset_pending ? static_cast<std::int64_t>(ready_ns_[i]) : 0;
   const double span_ns = static_cast<double>(t1_ns - t0_ns);
-  const double h_total = span_ns * 1e-9;
+  const double h_total = span_ns * kSecondsPerNs;
 
   if (p.dead) {
     y_[i] = static_cast<float>(x1);
@@ -142,7 +143,7 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
   // The leak's drift since the reference was last brought forward.
   ref -= leak_per_ns * (static_cast<double>(t0_ns) - ref_time_ns_[i]);
   const bool second_order = o.lowpass && o.lowpass_order == 2;
-  const double drift_per_s = leak_per_ns * 1e9;
+  const double drift_per_s = leak_per_ns * kNsPerSecond;
   if (!second_order) {
     // Exact crossings (first_order_crossings.h) over sub-intervals in which the input moves by at
     // most a quarter log unit, each with the time constant of its middle illuminance.
@@ -164,7 +165,7 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
       const double ta = static_cast<double>(t0_ns) + fa * span_ns, tb = static_cast<double>(t0_ns) + fb * span_ns;
       FirstOrderInterval piece;
       piece.start_ns = ta;
-      piece.duration_s = (tb - ta) * 1e-9;
+      piece.duration_s = (tb - ta) * kSecondsPerNs;
       piece.x_start = x0 + fa * (x1 - x0);
       piece.x_end = x0 + fb * (x1 - x0);
       piece.drift_per_s = drift_per_s;
@@ -177,7 +178,7 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
         // One Box–Muller pair serves the event's jitter and its reset noise when both are on.
         double unit_jitter = NAN, unit_reset = NAN;
         if (o.jitter_s > 0.0 && o.reset_noise_sigma > 0.0) rng.normalPair(unit_jitter, unit_reset);
-        emit(i, ta + u_s * 1e9, polarity, leak_only ? EventLabel::kLeak : EventLabel::kSignal, rng, out, unit_jitter);
+        emit(i, ta + u_s * kNsPerSecond, polarity, leak_only ? EventLabel::kLeak : EventLabel::kSignal, rng, out, unit_jitter);
         double jump = polarity > 0 ? threshold_on : -threshold_off;
         if (o.reset_noise_sigma > 0.0) jump += (std::isnan(unit_reset) ? rng.normal() : unit_reset) * o.reset_noise_sigma;
         return jump;
@@ -227,7 +228,7 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
       const double fa = static_cast<double>(k) / steps, fb = static_cast<double>(k + m) / steps;
       const double ta = static_cast<double>(t0_ns) + fa * span_ns, tb = static_cast<double>(t0_ns) + fb * span_ns;
       const double xa = x0 + fa * (x1 - x0), xb = x0 + fb * (x1 - x0);
-      const double h = (tb - ta) * 1e-9;
+      const double h = (tb - ta) * kSecondsPerNs;
       const double ya = y;
       double yb = xb;
       if (!(xa == xb && ya == xa && p.y1 == xa)) {  // a settled photoreceptor on a static input stays put
@@ -286,7 +287,7 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
         ref_a += polarity > 0 ? threshold_on : -threshold_off;
         if (o.reset_noise_sigma > 0.0) ref_a += rng.normal(0.0, o.reset_noise_sigma);
         if (o.refractory_s > 0.0) {
-          ready_ns = std::llround(t_c + o.refractory_s * 1e9);
+          ready_ns = std::llround(t_c + o.refractory_s * kNsPerSecond);
           reset_pending = true;
         }
         f_lo = f_c;
@@ -310,8 +311,8 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
 void DvsEmulator::emit(size_t i, double t_ns, int polarity, EventLabel label, RandomSequence& rng, std::vector<Event>& out,
                        double unit_jitter) const {
   const DvsOptions& o = options_;
-  double t = t_ns + o.latency_s * 1e9;
-  if (o.jitter_s > 0.0) t += (std::isnan(unit_jitter) ? rng.normal() : unit_jitter) * o.jitter_s * 1e9;
+  double t = t_ns + o.latency_s * kNsPerSecond;
+  if (o.jitter_s > 0.0) t += (std::isnan(unit_jitter) ? rng.normal() : unit_jitter) * o.jitter_s * kNsPerSecond;
   out.push_back({std::max<std::int64_t>(0, std::llround(t)), static_cast<std::uint16_t>(i % static_cast<size_t>(o.width)),
                  static_cast<std::uint16_t>(i / static_cast<size_t>(o.width)), static_cast<std::int8_t>(polarity), label});
 }
@@ -330,12 +331,12 @@ void DvsEmulator::emitScheduledNoise(size_t i, double e0, double e1, std::int64_
     const double e = e0 + f * (e1 - e0);
     if (p.next_shot_ns > t0_ns && draw.uniform() * rate_max < shotNoiseRateHz(e, o))
       emit(i, static_cast<double>(p.next_shot_ns), draw.uniform() < 0.5 ? 1 : -1, EventLabel::kShot, rng, out);
-    p.next_shot_ns += std::max<std::int64_t>(1, std::llround(draw.exponential(rate_max) * 1e9));
+    p.next_shot_ns += std::max<std::int64_t>(1, std::llround(draw.exponential(rate_max) * kNsPerSecond));
   }
   while (p.hot && o.hot_pixel_rate_hz > 0.0 && p.next_hot_ns <= t1_ns) {
     RandomSequence draw(o.seed, RngStream::kDvsNoise, i, (std::uint64_t{1} << 63) + p.hot_draws++);
     if (p.next_hot_ns > t0_ns) emit(i, static_cast<double>(p.next_hot_ns), 1, EventLabel::kHot, rng, out);
-    p.next_hot_ns += std::max<std::int64_t>(1, std::llround(draw.exponential(o.hot_pixel_rate_hz) * 1e9));
+    p.next_hot_ns += std::max<std::int64_t>(1, std::llround(draw.exponential(o.hot_pixel_rate_hz) * kNsPerSecond));
   }
   due_ns_[i] = dueNs(i);
 }
@@ -354,8 +355,8 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
       ref_[i] = leak_per_ns_[i] > 0.0f ? y0 - rng.uniform() * static_cast<double>(threshold_on_[i]) : y0;
       // First scheduled noise events, counted from the first frame.
       const double shot_rate = shotNoiseRateHz(0.0, options_);
-      p.next_shot_ns = shot_rate > 0.0 ? t_ns + std::max<std::int64_t>(1, std::llround(rng.exponential(shot_rate) * 1e9)) : t_ns;
-      p.next_hot_ns = options_.hot_pixel_rate_hz > 0.0 ? t_ns + std::max<std::int64_t>(1, std::llround(rng.exponential(options_.hot_pixel_rate_hz) * 1e9)) : t_ns;
+      p.next_shot_ns = shot_rate > 0.0 ? t_ns + std::max<std::int64_t>(1, std::llround(rng.exponential(shot_rate) * kNsPerSecond)) : t_ns;
+      p.next_hot_ns = options_.hot_pixel_rate_hz > 0.0 ? t_ns + std::max<std::int64_t>(1, std::llround(rng.exponential(options_.hot_pixel_rate_hz) * kNsPerSecond)) : t_ns;
       ref_time_ns_[i] = static_cast<double>(t_ns);
       due_ns_[i] = dueNs(i);
     }

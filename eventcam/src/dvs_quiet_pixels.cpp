@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "fast_math.h"
+#include "leo/core/time.h"
 
 namespace leo::eventcam {
 namespace {
@@ -85,7 +86,7 @@ template <bool kLowpass, bool kResets>
   float y_ready = 0.0f;
   if constexpr (kResets) {
     // Clamped so that a lane without a reset computes with finite numbers too.
-    const float u_s = lesser(greater(static_cast<float>((ready_ns - c.t0_ns) * 1e-9), 0.0f), c.h_s);
+    const float u_s = lesser(greater(static_cast<float>((ready_ns - c.t0_ns) * kSecondsPerNs), 0.0f), c.h_s);
     y_ready = x0 + (x1 - x0) * (u_s / c.h_s);
     if constexpr (kLowpass) y_ready += (y0 - x0 + slope_tau) * fast_math::exp(greater(-u_s * rate, -80.0f)) - slope_tau;
     ref0 = resets ? y_ready : ref0;
@@ -324,7 +325,7 @@ template <bool kLowpass>
 // runtime) because GCC 12's cost model otherwise keeps the single-precision loops scalar.
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 QuietCounts advance(const QuietFrame& f, const QuietRun& r, int n) {
-  const Kernel kernel{r, {f.t0_ns, f.t1_ns, static_cast<float>((f.t1_ns - f.t0_ns) * 1e-9), static_cast<float>(f.t1_ns - f.t0_ns), f.dark_lux,
+  const Kernel kernel{r, {f.t0_ns, f.t1_ns, static_cast<float>((f.t1_ns - f.t0_ns) * kSecondsPerNs), static_cast<float>(f.t1_ns - f.t0_ns), f.dark_lux,
                          f.log_dark, f.rate_per_lux, f.min_rate, f.max_rate}};
   return f.lowpass ? advanceRun<true>(kernel, n) : advanceRun<false>(kernel, n);
 }

@@ -14,6 +14,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "leo/core/time.h"
+
 namespace leo::eventcam {
 
 struct FirstOrderInterval {
@@ -103,7 +105,7 @@ void advanceFirstOrder(const FirstOrderInterval& in, double threshold_on, double
   };
   for (int guard = 0; guard < 1000000; ++guard) {
     if (st.reset_pending) {
-      const double ready_s = (static_cast<double>(st.ready_ns) - in.start_ns) * 1e-9;
+      const double ready_s = (static_cast<double>(st.ready_ns) - in.start_ns) * kSecondsPerNs;
       if (ready_s > H) break;  // refractory for the rest of the interval
       u_lo = std::max(u_lo, ready_s);
       ref_at = y(u_lo, tau > 0.0 ? std::exp(-u_lo / tau) : 0.0), u_ref = u_lo;  // re-memorised when ready: d = 0
@@ -131,7 +133,7 @@ void advanceFirstOrder(const FirstOrderInterval& in, double threshold_on, double
     if (polarity == 0) break;
     const double ref_c = ref_at - r * (u_c - u_ref);
     ref_at = ref_c + on_event(u_c, polarity), u_ref = u_c, u_lo = u_c;
-    if (refractory_s > 0.0) st.reset_pending = true, st.ready_ns = std::llround(in.start_ns + (u_c + refractory_s) * 1e9);
+    if (refractory_s > 0.0) st.reset_pending = true, st.ready_ns = std::llround(in.start_ns + (u_c + refractory_s) * kNsPerSecond);
   }
   st.ref = ref_at - r * (H - u_ref);
   st.y = y(H, decay_end);

@@ -20,8 +20,8 @@ Eigen::Vector3d cmf(double nm) {
 }
 
 double planck(double nm, double kelvin) {
-  constexpr double h = 6.62607015e-34, c = 2.99792458e8, k = 1.380649e-23;
-  const double l = nm * 1e-9;
+  constexpr double h = 6.62607015e-34, c = 2.99792458e8, k = 1.380649e-23, metres_per_nm = 1e-9;
+  const double l = nm * metres_per_nm;
   return 2.0 * h * c * c / (std::pow(l, 5) * (std::exp(h * c / (l * k * kelvin)) - 1.0));
 }
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <thread>
 
+#include "leo/core/time.h"
 #include "leo/eventcam/aps.h"
 #include "leo/eventcam/io/media_codecs.h"
 #include "leo/eventcam/optics.h"
@@ -21,9 +22,6 @@ struct FrameInFlight {
   eventcam::PendingFrame pending;
   eventcam::DecodedFrame decoded;  // luminance and RGB turned into sensor-plane lux by the lens
 };
-
-std::int64_t toNs(double t_s) { return std::llround(t_s * 1e9); }
-
 }  // namespace
 
 FramesToEventsResult framesToEvents(eventcam::FrameSource& source, const Scenario& s, const eventcam::DvsOptions& dvs_options,
@@ -56,7 +54,7 @@ FramesToEventsResult framesToEvents(eventcam::FrameSource& source, const Scenari
     return f;
   };
   auto sense = [&](std::shared_ptr<FrameInFlight> f) {
-    const std::int64_t t_ns = toNs(f->pending.t_s);
+    const std::int64_t t_ns = secondsToNs(f->pending.t_s);
     if (result.frames == 0) result.first_t_s = f->pending.t_s;
     result.last_t_s = f->pending.t_s;
     dvs.addFrame(f->decoded.luminance_cd_m2, t_ns);
@@ -67,7 +65,7 @@ FramesToEventsResult framesToEvents(eventcam::FrameSource& source, const Scenari
       aps->addSubFrame(s.aps.colour ? f->decoded.rgb : f->decoded.luminance_cd_m2, t_ns);
       for (const auto& frame : aps->takeFrames()) {
         write_aps_frame(o.aps_out, frame, s.aps.adc_bits);
-        result.saturation.push_back({frame.index, static_cast<double>(frame.t_start_ns) * 1e-9, static_cast<double>(frame.t_end_ns) * 1e-9,
+        result.saturation.push_back({frame.index, static_cast<double>(frame.t_start_ns) * kSecondsPerNs, static_cast<double>(frame.t_end_ns) * kSecondsPerNs,
                                      frame.saturatedPercent(), std::nullopt, 0});
       }
     }

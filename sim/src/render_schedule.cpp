@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "leo/core/error.h"
+#include "leo/core/time.h"
 #include "leo/eventcam/dvs.h"
 
 namespace leo::sim {
@@ -78,15 +79,15 @@ bool RenderSchedule::next(std::int64_t t_ns, double log_rate_per_s, std::int64_t
   std::int64_t candidate;
   if (!o_.adaptive) {
     // By index from the start, so rounding never accumulates.
-    const double k = std::floor(static_cast<double>(t_ns - start_ns_) * 1e-9 * o_.rate_hz + 1e-6) + 1.0;
-    candidate = start_ns_ + std::llround(k / o_.rate_hz * 1e9);
+    const double k = std::floor(static_cast<double>(t_ns - start_ns_) * kSecondsPerNs * o_.rate_hz + 1e-6) + 1.0;
+    candidate = start_ns_ + std::llround(k / o_.rate_hz * kNsPerSecond);
     why = RenderReason::kRate;
   } else {
     double dt = log_rate_per_s > 0.0 ? o_.max_log_change / log_rate_per_s : 1.0 / o_.min_rate_hz;
     why = RenderReason::kAdaptive;
     if (dt >= 1.0 / o_.min_rate_hz) dt = 1.0 / o_.min_rate_hz, why = RenderReason::kMinRate;
     if (dt <= 1.0 / o_.max_rate_hz) dt = 1.0 / o_.max_rate_hz, why = RenderReason::kMaxRate;
-    candidate = t_ns + std::max<std::int64_t>(1, std::llround(dt * 1e9));
+    candidate = t_ns + std::max<std::int64_t>(1, std::llround(dt * kNsPerSecond));
   }
   const auto f = std::upper_bound(forced_.begin(), forced_.end(), t_ns);
   if (f != forced_.end() && *f <= candidate) {

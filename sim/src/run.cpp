@@ -12,6 +12,7 @@
 #include "leo/core/build_info.h"
 #include "leo/core/error.h"
 #include "leo/core/progress.h"
+#include "leo/core/time.h"
 #include "leo/detect/detections_csv.h"
 #include "leo/eventcam/io/aps_files.h"
 #include "leo/eventcam/io/event_files.h"
@@ -31,7 +32,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-std::int64_t toNs(double t_s) { return std::llround(t_s * 1e9); }
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
 nlohmann::json runOptionsJson(const RunOptions& o) {
@@ -65,7 +65,7 @@ std::vector<std::int64_t> segmentEnds(const RunOptions& o, const eventcam::ApsRe
     }
   } else {
     for (int j = 1;; ++j) {
-      const std::int64_t t = start_ns + toNs(j * o.segment_s);
+      const std::int64_t t = start_ns + secondsToNs(j * o.segment_s);
       if (t >= end_ns) break;
       ends.push_back(t);
     }
@@ -127,7 +127,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
   manifest.set("resume_key", key);
   manifest.write(out, false);
 
-  const std::int64_t start_ns = toNs(o.start_s), end_ns = toNs(o.end_s >= 0.0 ? o.end_s : s.endTime());
+  const std::int64_t start_ns = secondsToNs(o.start_s), end_ns = secondsToNs(o.end_s >= 0.0 ? o.end_s : s.endTime());
   const render::Scene scene(buildBenchScene(s.bench, s.lighting, s.look));
   const render::CameraModel camera(s.bench.camera);
   const render::RenderOptions ro = renderOptionsFor(s, o);
@@ -161,7 +161,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
 
   // Frames still to render, estimated from the fixed rate or the adaptive minimum, for progress.
   const double rate_guess = o.sampling.adaptive ? o.sampling.min_rate_hz : o.sampling.rate_hz;
-  Progress progress("run " + s.name, static_cast<std::uint64_t>(static_cast<double>(end_ns - (resumed ? loop.t_ns : start_ns)) * 1e-9 * rate_guess) + 1, "frames");
+  Progress progress("run " + s.name, static_cast<std::uint64_t>(static_cast<double>(end_ns - (resumed ? loop.t_ns : start_ns)) * kSecondsPerNs * rate_guess) + 1, "frames");
   for (int seg = resumed; seg < static_cast<int>(ends.size()); ++seg) {
     RunSegment segment;
     RenderReasonCounts reasons;
@@ -173,7 +173,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
       if (!first && !schedule.next(loop.t_ns, loop.log_rate_per_s, t_ns, why)) break;
       if (!first && t_ns > ends[static_cast<size_t>(seg)]) break;
       first = false;
-      const double t = static_cast<double>(t_ns) * 1e-9;
+      const double t = static_cast<double>(t_ns) * kSecondsPerNs;
       const auto r0 = Clock::now();
       const auto instant = scene.at(s.groupPosesAt(t), s.groupPosesAt(t + kMotionAovDtS), kMotionAovDtS);
       render::Frame frame = render::renderFrame(*instant, camera, s.bench.world_from_cam, ro);
@@ -204,7 +204,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
           eventcam::writeApsExr(out / "aps" / fmt::format("{:06d}.exr", k), f);
           const std::vector<std::uint8_t> roi = mockupMask(frame);
           const auto roi_pixels = static_cast<std::uint64_t>(std::count(roi.begin(), roi.end(), std::uint8_t{1}));
-          SaturationRow row{k, static_cast<double>(f.t_start_ns) * 1e-9, static_cast<double>(f.t_end_ns) * 1e-9, f.saturatedPercent(), std::nullopt, roi_pixels};
+          SaturationRow row{k, static_cast<double>(f.t_start_ns) * kSecondsPerNs, static_cast<double>(f.t_end_ns) * kSecondsPerNs, f.saturatedPercent(), std::nullopt, roi_pixels};
           if (roi_pixels > 0) row.roi_saturated_percent = f.saturatedPercent(roi);
           segment.saturation.push_back(row);
         }
@@ -213,7 +213,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
         // ESIM's prediction from the motion AOV (∇log E · v), and what the last two frames show
         // (lighting changes, glints the motion cannot predict): the larger sets the pace.
         const double from_motion = motionLogChangeRatePerS(lux, frame.motion_px_s, camera.width(), camera.height(), s.dvs.dark_illuminance_lux, o.sampling.quantile);
-        const double from_frames = loop.frames > 0 ? logChangeRatePerS(loop.lux, lux, static_cast<double>(t_ns - loop.t_ns) * 1e-9, s.dvs.dark_illuminance_lux,
+        const double from_frames = loop.frames > 0 ? logChangeRatePerS(loop.lux, lux, static_cast<double>(t_ns - loop.t_ns) * kSecondsPerNs, s.dvs.dark_illuminance_lux,
                                                                       o.sampling.quantile)
                                                    : 0.0;
         loop.log_rate_per_s = std::max(from_motion, from_frames);
@@ -304,7 +304,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
     on += e.polarity > 0;
     noise += e.label != eventcam::EventLabel::kSignal;
   }
-  const double span = static_cast<double>(end_ns - start_ns) * 1e-9;
+  const double span = static_cast<double>(end_ns - start_ns) * kSecondsPerNs;
   nlohmann::json sat = nullptr;
   if (aps) {
     double mean = 0.0, max = 0.0, whole = 0.0;

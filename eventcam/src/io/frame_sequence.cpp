@@ -8,6 +8,7 @@
 
 #include "leo/core/atomic_file.h"
 #include "leo/core/error.h"
+#include "leo/core/time.h"
 
 namespace leo::eventcam {
 namespace fs = std::filesystem;
@@ -39,7 +40,7 @@ void writeFrameIndex(const fs::path& dir, const std::vector<FrameEntry>& frames)
   std::string text = "file,t_s\n";
   // Times to the nanosecond the emulator keeps, divided rather than multiplied by 1e-9 so that
   // 2.005 s reads "2.005" (the shortest form that reads back to the same nanosecond).
-  for (const auto& f : frames) text += fmt::format("{},{}\n", f.file.string(), static_cast<double>(std::llround(f.t_s * 1e9)) / 1e9);
+  for (const auto& f : frames) text += fmt::format("{},{}\n", f.file.string(), static_cast<double>(std::llround(f.t_s * kNsPerSecond)) / kNsPerSecond);
   writeFileAtomically(dir / "timestamps.csv", text);
 }
 

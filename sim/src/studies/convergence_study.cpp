@@ -14,6 +14,7 @@
 #include "leo/core/build_info.h"
 #include "leo/core/error.h"
 #include "leo/core/progress.h"
+#include "leo/core/time.h"
 #include "leo/eventcam/dvs.h"
 #include "leo/eventcam/io/event_files.h"
 #include "leo/eventcam/optics.h"
@@ -121,7 +122,7 @@ std::vector<std::uint8_t> imageRegions(const Scenario& s, const render::Scene& s
   const render::CameraModel camera(s.bench.camera);
   std::vector<std::uint8_t> region(static_cast<size_t>(camera.width()) * static_cast<size_t>(camera.height()), 0);
   for (std::int64_t t_ns : {times_ns.front(), times_ns.back()}) {
-    render::Frame f = render::renderFrame(*scene.at(s.groupPosesAt(static_cast<double>(t_ns) * 1e-9)), camera, s.bench.world_from_cam, ro);
+    render::Frame f = render::renderFrame(*scene.at(s.groupPosesAt(static_cast<double>(t_ns) * kSecondsPerNs)), camera, s.bench.world_from_cam, ro);
     const std::vector<std::uint8_t> mockup = mockupMask(f);
     for (size_t i = 0; i < region.size(); ++i) {
       const bool port = f.object_id[i] == kPortBody || f.object_id[i] == kRing || f.object_id[i] == kMarkers;
@@ -149,7 +150,7 @@ std::array<RegionAgreement, kImageRegions> regionAgreement(const std::vector<dou
 std::vector<std::int64_t> windowTimesNs(const ConvergenceStudyOptions& o) {
   std::vector<std::int64_t> t;
   const auto n = static_cast<std::int64_t>(std::floor((o.end_s - o.start_s) * o.rate_hz + 1e-9));
-  for (std::int64_t k = 0; k <= n; ++k) t.push_back(std::llround((o.start_s + static_cast<double>(k) / o.rate_hz) * 1e9));
+  for (std::int64_t k = 0; k <= n; ++k) t.push_back(std::llround((o.start_s + static_cast<double>(k) / o.rate_hz) * kNsPerSecond));
   return t;
 }
 
@@ -175,7 +176,7 @@ QualityFrames renderQuality(const Scenario& s, const render::Scene& scene, const
     const std::string key = base_key + fmt::format("@{}", times_ns[k]);
     std::optional<CachedFrame> frame = readCachedFrame(file, key, o.reuse_frames_from_other_builds);
     if (!frame) {
-      const double t = static_cast<double>(times_ns[k]) * 1e-9;
+      const double t = static_cast<double>(times_ns[k]) * kSecondsPerNs;
       const auto t0 = Clock::now();
       const auto instant = scene.at(s.groupPosesAt(t));
       render::Frame f = render::renderFrame(*instant, camera, s.bench.world_from_cam, ro);
@@ -243,7 +244,7 @@ std::vector<ConvergenceRow> runConvergenceStudy(const Scenario& s, const Converg
 
   const std::vector<std::int64_t> times = windowTimesNs(o);
   const render::Scene scene(buildBenchScene(s.bench, s.lighting, s.look));
-  const double simulated_s = static_cast<double>(times.back() - times.front()) * 1e-9;
+  const double simulated_s = static_cast<double>(times.back() - times.front()) * kSecondsPerNs;
   const double threshold = 0.5 * (s.dvs.threshold_on + s.dvs.threshold_off);
   const int width = s.bench.camera.width_px, height = s.bench.camera.height_px;
 
