@@ -34,7 +34,7 @@ void writeDetectionsCsv(const std::filesystem::path& path, const std::vector<Win
     const auto& t = d.timing;
     out << fmt::format("{},{:.9f},{:.9f},{:d},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
                        "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.17g}\n",
-                       i, static_cast<double>(d.window.t_start_ns) * kSecondsPerNs, static_cast<double>(d.window.t_end_ns) * kSecondsPerNs, d.found, e.centre_px.x(),
+                       i, nsToSeconds(d.window.t_start_ns), nsToSeconds(d.window.t_end_ns), d.found, e.centre_px.x(),
                        e.centre_px.y(), e.semi_major_px, e.semi_minor_px, e.angle_rad * 180.0 / M_PI, d.inliers, d.skeleton_pixels, p.centre_px.x(),
                        p.centre_px.y(), p.centre_cam.x(), p.centre_cam.y(), p.centre_cam.z(), p.normal_cam.x(), p.normal_cam.y(), p.normal_cam.z(),
                        q.centre_cam.x(), q.centre_cam.y(), q.centre_cam.z(), q.normal_cam.x(), q.normal_cam.y(), q.normal_cam.z(), t.histogram_ms,

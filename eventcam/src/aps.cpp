@@ -83,7 +83,7 @@ void ExposureIntegrator::add(const std::vector<float>& lux, std::int64_t t_ns) {
     if (b > a) {
       const double span = static_cast<double>(t_ns - last_t_ns_);
       const double fa = static_cast<double>(a - last_t_ns_) / span, fb = static_cast<double>(b - last_t_ns_) / span;
-      const double w = static_cast<double>(b - a) * kSecondsPerNs;
+      const double w = nsToSeconds(b - a);
       for (std::size_t i = 0; i < lux.size(); ++i) {
         const double v0 = last_[i], v1 = lux[i];
         lux_seconds_[i] += 0.5 * w * ((v0 + fa * (v1 - v0)) + (v0 + fb * (v1 - v0)));
@@ -98,7 +98,7 @@ void ExposureIntegrator::add(const std::vector<float>& lux, std::int64_t t_ns) {
 std::vector<float> ExposureIntegrator::meanLux() const {
   if (!started_) throw InputError(fmt::format("exposure starting at {} ns has no sub-frame at or before its start", t_start_ns_));
   if (!complete()) throw InputError(fmt::format("exposure ending at {} ns has no sub-frame at or after its end", t_end_ns_));
-  const double inv = 1.0 / (static_cast<double>(t_end_ns_ - t_start_ns_) * kSecondsPerNs);
+  const double inv = 1.0 / nsToSeconds(t_end_ns_ - t_start_ns_);
   std::vector<float> mean(lux_seconds_.size());
   for (std::size_t i = 0; i < mean.size(); ++i) mean[i] = static_cast<float>(lux_seconds_[i] * inv);
   return mean;
@@ -129,7 +129,7 @@ ApsFrame ApsSensor::readOut(const std::vector<float>& mean_lux, std::int64_t t_s
   f.channels = ch;
   f.index = frame_index;
   f.t_start_ns = t_start_ns;
-  f.t_end_ns = t_start_ns + std::llround(o.exposure_s * kNsPerSecond);
+  f.t_end_ns = t_start_ns + secondsToNs(o.exposure_s);
   f.dn.resize(mean_lux.size());
   f.saturated.assign(n, 0);
   const double photons_per_lux = photonsPerLuxSecond(o) * o.exposure_s;

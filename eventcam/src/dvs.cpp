@@ -331,12 +331,12 @@ void DvsEmulator::emitScheduledNoise(size_t i, double e0, double e1, std::int64_
     const double e = e0 + f * (e1 - e0);
     if (p.next_shot_ns > t0_ns && draw.uniform() * rate_max < shotNoiseRateHz(e, o))
       emit(i, static_cast<double>(p.next_shot_ns), draw.uniform() < 0.5 ? 1 : -1, EventLabel::kShot, rng, out);
-    p.next_shot_ns += std::max<std::int64_t>(1, std::llround(draw.exponential(rate_max) * kNsPerSecond));
+    p.next_shot_ns += std::max<std::int64_t>(1, secondsToNs(draw.exponential(rate_max)));
   }
   while (p.hot && o.hot_pixel_rate_hz > 0.0 && p.next_hot_ns <= t1_ns) {
     RandomSequence draw(o.seed, RngStream::kDvsNoise, i, (std::uint64_t{1} << 63) + p.hot_draws++);
     if (p.next_hot_ns > t0_ns) emit(i, static_cast<double>(p.next_hot_ns), 1, EventLabel::kHot, rng, out);
-    p.next_hot_ns += std::max<std::int64_t>(1, std::llround(draw.exponential(o.hot_pixel_rate_hz) * kNsPerSecond));
+    p.next_hot_ns += std::max<std::int64_t>(1, secondsToNs(draw.exponential(o.hot_pixel_rate_hz)));
   }
   due_ns_[i] = dueNs(i);
 }
@@ -355,8 +355,8 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
       ref_[i] = leak_per_ns_[i] > 0.0f ? y0 - rng.uniform() * static_cast<double>(threshold_on_[i]) : y0;
       // First scheduled noise events, counted from the first frame.
       const double shot_rate = shotNoiseRateHz(0.0, options_);
-      p.next_shot_ns = shot_rate > 0.0 ? t_ns + std::max<std::int64_t>(1, std::llround(rng.exponential(shot_rate) * kNsPerSecond)) : t_ns;
-      p.next_hot_ns = options_.hot_pixel_rate_hz > 0.0 ? t_ns + std::max<std::int64_t>(1, std::llround(rng.exponential(options_.hot_pixel_rate_hz) * kNsPerSecond)) : t_ns;
+      p.next_shot_ns = shot_rate > 0.0 ? t_ns + std::max<std::int64_t>(1, secondsToNs(rng.exponential(shot_rate))) : t_ns;
+      p.next_hot_ns = options_.hot_pixel_rate_hz > 0.0 ? t_ns + std::max<std::int64_t>(1, secondsToNs(rng.exponential(options_.hot_pixel_rate_hz))) : t_ns;
       ref_time_ns_[i] = static_cast<double>(t_ns);
       due_ns_[i] = dueNs(i);
     }

@@ -85,7 +85,7 @@ DatasetBuildResult buildDataset(const DatasetConfig& config, const fs::path& out
     wo.events_per_window = config.events_per_window;
     std::vector<detect::TrainingSampleInfo> infos;
     for (const auto& w : detect::splitIntoWindows(events, wo)) {
-      const double t_mid = 0.5 * static_cast<double>(w.t_start_ns + w.t_end_ns) * kSecondsPerNs;
+      const double t_mid = 0.5 * nsToSeconds(w.t_start_ns + w.t_end_ns);
       const Eigen::Isometry3d cam_from_ring = s.camFromRingAt(t_mid);
       const cv::Mat label = drawRingLabel(camera, cam_from_ring, s.bench.port, config.label_thickness_px);
       const cv::Mat markers = drawMarkerLabel(camera, cam_from_ring, s.bench.port);
@@ -103,7 +103,7 @@ DatasetBuildResult buildDataset(const DatasetConfig& config, const fs::path& out
       g.q = Eigen::Quaterniond(cam_from_ring.linear());
       g.ellipse_valid = truth.ellipse_valid;
       g.ellipse = truth.ellipse;
-      infos.push_back({file, seq.name, static_cast<double>(w.t_start_ns) * kSecondsPerNs, static_cast<double>(w.t_end_ns) * kSecondsPerNs, g});
+      infos.push_back({file, seq.name, nsToSeconds(w.t_start_ns), nsToSeconds(w.t_end_ns), g});
     }
     // The part file comes last: a sequence counts as done only once all its samples are written.
     detect::writeTrainingIndex(part, infos, camera.width(), camera.height());

@@ -35,7 +35,7 @@ ErrorStats errorStats(std::vector<double> v) {
   return s;
 }
 
-double windowMidS(const detect::EventWindow& w) { return 0.5 * static_cast<double>(w.t_start_ns + w.t_end_ns) * kSecondsPerNs; }
+double windowMidS(const detect::EventWindow& w) { return 0.5 * nsToSeconds(w.t_start_ns + w.t_end_ns); }
 
 const LabelRow& nearestLabel(const std::vector<LabelRow>& labels, double t_s) {
   if (labels.empty()) throw InputError("labels: no ground-truth rows to evaluate against");

@@ -65,7 +65,7 @@ FramesToEventsResult framesToEvents(eventcam::FrameSource& source, const Scenari
       aps->addSubFrame(s.aps.colour ? f->decoded.rgb : f->decoded.luminance_cd_m2, t_ns);
       for (const auto& frame : aps->takeFrames()) {
         write_aps_frame(o.aps_out, frame, s.aps.adc_bits);
-        result.saturation.push_back({frame.index, static_cast<double>(frame.t_start_ns) * kSecondsPerNs, static_cast<double>(frame.t_end_ns) * kSecondsPerNs,
+        result.saturation.push_back({frame.index, nsToSeconds(frame.t_start_ns), nsToSeconds(frame.t_end_ns),
                                      frame.saturatedPercent(), std::nullopt, 0});
       }
     }

@@ -79,7 +79,7 @@ bool RenderSchedule::next(std::int64_t t_ns, double log_rate_per_s, std::int64_t
   std::int64_t candidate;
   if (!o_.adaptive) {
     // By index from the start, so rounding never accumulates.
-    const double k = std::floor(static_cast<double>(t_ns - start_ns_) * kSecondsPerNs * o_.rate_hz + 1e-6) + 1.0;
+    const double k = std::floor(nsToSeconds(t_ns - start_ns_) * o_.rate_hz + 1e-6) + 1.0;
     candidate = start_ns_ + std::llround(k / o_.rate_hz * kNsPerSecond);
     why = RenderReason::kRate;
   } else {
@@ -87,7 +87,7 @@ bool RenderSchedule::next(std::int64_t t_ns, double log_rate_per_s, std::int64_t
     why = RenderReason::kAdaptive;
     if (dt >= 1.0 / o_.min_rate_hz) dt = 1.0 / o_.min_rate_hz, why = RenderReason::kMinRate;
     if (dt <= 1.0 / o_.max_rate_hz) dt = 1.0 / o_.max_rate_hz, why = RenderReason::kMaxRate;
-    candidate = t_ns + std::max<std::int64_t>(1, std::llround(dt * kNsPerSecond));
+    candidate = t_ns + std::max<std::int64_t>(1, secondsToNs(dt));
   }
   const auto f = std::upper_bound(forced_.begin(), forced_.end(), t_ns);
   if (f != forced_.end() && *f <= candidate) {

@@ -173,7 +173,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
       if (!first && !schedule.next(loop.t_ns, loop.log_rate_per_s, t_ns, why)) break;
       if (!first && t_ns > ends[static_cast<size_t>(seg)]) break;
       first = false;
-      const double t = static_cast<double>(t_ns) * kSecondsPerNs;
+      const double t = nsToSeconds(t_ns);
       const auto r0 = Clock::now();
       const auto instant = scene.at(s.groupPosesAt(t), s.groupPosesAt(t + kMotionAovDtS), kMotionAovDtS);
       render::Frame frame = render::renderFrame(*instant, camera, s.bench.world_from_cam, ro);
@@ -204,7 +204,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
           eventcam::writeApsExr(out / "aps" / fmt::format("{:06d}.exr", k), f);
           const std::vector<std::uint8_t> roi = mockupMask(frame);
           const auto roi_pixels = static_cast<std::uint64_t>(std::count(roi.begin(), roi.end(), std::uint8_t{1}));
-          SaturationRow row{k, static_cast<double>(f.t_start_ns) * kSecondsPerNs, static_cast<double>(f.t_end_ns) * kSecondsPerNs, f.saturatedPercent(), std::nullopt, roi_pixels};
+          SaturationRow row{k, nsToSeconds(f.t_start_ns), nsToSeconds(f.t_end_ns), f.saturatedPercent(), std::nullopt, roi_pixels};
           if (roi_pixels > 0) row.roi_saturated_percent = f.saturatedPercent(roi);
           segment.saturation.push_back(row);
         }
@@ -213,7 +213,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
         // ESIM's prediction from the motion AOV (∇log E · v), and what the last two frames show
         // (lighting changes, glints the motion cannot predict): the larger sets the pace.
         const double from_motion = motionLogChangeRatePerS(lux, frame.motion_px_s, camera.width(), camera.height(), s.dvs.dark_illuminance_lux, o.sampling.quantile);
-        const double from_frames = loop.frames > 0 ? logChangeRatePerS(loop.lux, lux, static_cast<double>(t_ns - loop.t_ns) * kSecondsPerNs, s.dvs.dark_illuminance_lux,
+        const double from_frames = loop.frames > 0 ? logChangeRatePerS(loop.lux, lux, nsToSeconds(t_ns - loop.t_ns), s.dvs.dark_illuminance_lux,
                                                                       o.sampling.quantile)
                                                    : 0.0;
         loop.log_rate_per_s = std::max(from_motion, from_frames);
@@ -304,7 +304,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
     on += e.polarity > 0;
     noise += e.label != eventcam::EventLabel::kSignal;
   }
-  const double span = static_cast<double>(end_ns - start_ns) * kSecondsPerNs;
+  const double span = nsToSeconds(end_ns - start_ns);
   nlohmann::json sat = nullptr;
   if (aps) {
     double mean = 0.0, max = 0.0, whole = 0.0;

@@ -58,7 +58,7 @@ bool writeEventAnimation(const fs::path& avi, const eventcam::EventStream& event
   const fs::path tmp_avi = tmp.string() + ".avi";
   cv::VideoWriter video(tmp_avi.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), o.playback_fps, cv::Size(width * 2, height * 2));
   if (!video.isOpened()) return false;
-  const std::int64_t step = std::llround(o.frame_interval_s * kNsPerSecond);
+  const std::int64_t step = secondsToNs(o.frame_interval_s);
   std::size_t i = 0, d = 0, l = 0;
   for (std::int64_t t = events.front().t_ns; i < events.size(); t += step) {
     cv::Mat frame(height, width, CV_8UC3, cv::Scalar(0, 0, 0));
@@ -68,14 +68,14 @@ bool writeEventAnimation(const fs::path& avi, const eventcam::EventStream& event
     }
     cv::Mat big;
     cv::resize(frame, big, cv::Size(width * 2, height * 2), 0, 0, cv::INTER_NEAREST);
-    const double t_mid_s = static_cast<double>(t + step / 2) * kSecondsPerNs;
+    const double t_mid_s = nsToSeconds(t + step / 2);
     while (l + 1 < labels.size() && labels[l + 1].t_s <= t_mid_s) ++l;
     if (!labels.empty() && labels[l].truth.ellipse_valid) drawEllipse(big, labels[l].truth.ellipse, cv::Scalar(0, 0, 255));
     if (detections) {
       while (d + 1 < detections->size() && static_cast<double>((*detections)[d + 1].window.t_start_ns) * kSecondsPerNs <= t_mid_s) ++d;
       if (!detections->empty()) {
         const auto& w = (*detections)[d];
-        if (w.found && static_cast<double>(w.window.t_start_ns) * kSecondsPerNs <= t_mid_s)
+        if (w.found && nsToSeconds(w.window.t_start_ns) <= t_mid_s)
           drawEllipse(big, w.ellipse, cv::Scalar(0, 220, 0));
       }
     }

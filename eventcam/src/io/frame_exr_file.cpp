@@ -53,12 +53,7 @@ DecodedFrame decodeExrFile(const std::filesystem::path& file, const FrameSourceO
       if (grey_part < 0 && names.size() == 1) grey_part = k;
       parts.push_back(std::move(names));
     }
-    const ChannelPick lum = pickLuminance(parts, o.channel, grey_part, what);
-    const std::vector<float> lum_values = readRange(in, lum, parts, w, h);
-    const ChannelPick rgb = o.colour ? (lum.y < 0 ? lum : pickRgb(parts)) : ChannelPick{};
-    std::vector<float> rgb_values;
-    if (o.colour && rgb.part >= 0) rgb_values = lum.y < 0 ? lum_values : readRange(in, rgb, parts, w, h);
-    return fitToSensor(assembleFrame(lum, lum_values, rgb, rgb_values, static_cast<size_t>(w) * static_cast<size_t>(h), o), w, h, o, what);
+    return decodePickedChannels(parts, grey_part, w, h, o, what, [&](const ChannelPick& pick) { return readRange(in, pick, parts, w, h); });
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {

@@ -53,12 +53,7 @@ DecodedFrame decodeImageWithOiio(const std::filesystem::path& file, const FrameS
     parts.push_back(spec.channelnames);
     if (grey_part < 0 && (spec.nchannels == 1 || (spec.nchannels == 2 && spec.alpha_channel == 1))) grey_part = part;
   }
-  const ChannelPick lum = pickLuminance(parts, o.channel, grey_part, what);
-  const std::vector<float> lum_values = readRange(*in, lum, o, what);
-  const ChannelPick rgb = o.colour ? (lum.y < 0 ? lum : pickRgb(parts)) : ChannelPick{};
-  std::vector<float> rgb_values;
-  if (o.colour && rgb.part >= 0) rgb_values = lum.y < 0 ? lum_values : readRange(*in, rgb, o, what);
-  return fitToSensor(assembleFrame(lum, lum_values, rgb, rgb_values, static_cast<size_t>(w) * static_cast<size_t>(h), o), w, h, o, what);
+  return decodePickedChannels(parts, grey_part, w, h, o, what, [&](const ChannelPick& pick) { return readRange(*in, pick, o, what); });
 }
 
 }  // namespace leo::eventcam

@@ -31,8 +31,6 @@ std::vector<float> resizePlane(const std::vector<float>& plane, int w, int h, in
   return out;
 }
 
-}  // namespace
-
 DecodedFrame assembleFrame(const ChannelPick& lum, const std::vector<float>& lum_values, const ChannelPick& rgb, const std::vector<float>& rgb_values,
                            std::size_t n, const FrameSourceOptions& o) {
   DecodedFrame f;
@@ -53,6 +51,19 @@ DecodedFrame assembleFrame(const ChannelPick& lum, const std::vector<float>& lum
     f.rgb[3 * i] = p[rgb.r], f.rgb[3 * i + 1] = p[rgb.g], f.rgb[3 * i + 2] = p[rgb.b];
   }
   return f;
+}
+
+}  // namespace
+
+DecodedFrame decodePickedChannels(const std::vector<std::vector<std::string>>& parts, int grey_part, int w, int h, const FrameSourceOptions& o,
+                                  const std::string& what, const std::function<std::vector<float>(const ChannelPick&)>& read) {
+  const ChannelPick lum = pickLuminance(parts, o.channel, grey_part, what);
+  const std::vector<float> lum_values = read(lum);
+  // Luminance from R G B has read them already.
+  const ChannelPick rgb = o.colour ? (lum.y < 0 ? lum : pickRgb(parts)) : ChannelPick{};
+  std::vector<float> rgb_values;
+  if (o.colour && rgb.part >= 0) rgb_values = lum.y < 0 ? lum_values : read(rgb);
+  return fitToSensor(assembleFrame(lum, lum_values, rgb, rgb_values, static_cast<size_t>(w) * static_cast<size_t>(h), o), w, h, o, what);
 }
 
 DecodedFrame fitToSensor(DecodedFrame frame, int w, int h, const FrameSourceOptions& o, const std::string& what) {

@@ -4,6 +4,7 @@
 // folder and the video source so that an 8-bit PNG and the same picture in a video give one input.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,10 +20,13 @@ inline float luminanceOfLinearRgb(float r, float g, float b) { return 0.2126f * 
 // 1/255 of white).
 std::vector<float> eightBitTable(const FrameSourceOptions& o);
 
-// The frame from the picked channel ranges' values (cd/m², interleaved per range) of n pixels: the
-// luminance, and with o.colour R G B (a grey frame where rgb_values is empty: R = G = B = luminance).
-DecodedFrame assembleFrame(const ChannelPick& lum, const std::vector<float>& lum_values, const ChannelPick& rgb, const std::vector<float>& rgb_values,
-                           std::size_t n, const FrameSourceOptions& o);
+// The frame held by an image of w × h with these parts (each part's channel names; grey_part as for
+// pickLuminance): the luminance picked and read by read(pick) (the pick's channel range in cd/m²,
+// interleaved per pixel), with o.colour R G B too (a grey frame without them: R = G = B =
+// luminance), fitted to the sensor. Shared by the OpenEXR and the OpenImageIO readers, which differ
+// only in how they read a range.
+DecodedFrame decodePickedChannels(const std::vector<std::vector<std::string>>& parts, int grey_part, int w, int h, const FrameSourceOptions& o,
+                                  const std::string& what, const std::function<std::vector<float>(const ChannelPick&)>& read);
 
 // Planes (luminance and, when o.colour, R G B interleaved) of w × h, resized to the sensor when they
 // are of another size and o.resize allows it; else InputError naming `what`.

@@ -122,7 +122,7 @@ std::vector<std::uint8_t> imageRegions(const Scenario& s, const render::Scene& s
   const render::CameraModel camera(s.bench.camera);
   std::vector<std::uint8_t> region(static_cast<size_t>(camera.width()) * static_cast<size_t>(camera.height()), 0);
   for (std::int64_t t_ns : {times_ns.front(), times_ns.back()}) {
-    render::Frame f = render::renderFrame(*scene.at(s.groupPosesAt(static_cast<double>(t_ns) * kSecondsPerNs)), camera, s.bench.world_from_cam, ro);
+    render::Frame f = render::renderFrame(*scene.at(s.groupPosesAt(nsToSeconds(t_ns))), camera, s.bench.world_from_cam, ro);
     const std::vector<std::uint8_t> mockup = mockupMask(f);
     for (size_t i = 0; i < region.size(); ++i) {
       const bool port = f.object_id[i] == kPortBody || f.object_id[i] == kRing || f.object_id[i] == kMarkers;
@@ -176,7 +176,7 @@ QualityFrames renderQuality(const Scenario& s, const render::Scene& scene, const
     const std::string key = base_key + fmt::format("@{}", times_ns[k]);
     std::optional<CachedFrame> frame = readCachedFrame(file, key, o.reuse_frames_from_other_builds);
     if (!frame) {
-      const double t = static_cast<double>(times_ns[k]) * kSecondsPerNs;
+      const double t = nsToSeconds(times_ns[k]);
       const auto t0 = Clock::now();
       const auto instant = scene.at(s.groupPosesAt(t));
       render::Frame f = render::renderFrame(*instant, camera, s.bench.world_from_cam, ro);

@@ -118,7 +118,7 @@ class ApsRecorder {
   // sub_frames_per_exposure - 1 evenly between (so motion blurs), sorted.
   std::vector<std::int64_t> subFrameTimes(std::int64_t from_ns, std::int64_t to_ns) const;
   std::int64_t exposureStartNs(std::uint64_t k) const;
-  std::int64_t exposureEndNs(std::uint64_t k) const { return exposureStartNs(k) + std::llround(sensor_.options().exposure_s * kNsPerSecond); }
+  std::int64_t exposureEndNs(std::uint64_t k) const { return exposureStartNs(k) + secondsToNs(sensor_.options().exposure_s); }
   std::uint64_t nextFrameIndex() const { return next_; }
   const ApsOptions& options() const { return sensor_.options(); }
   // For resuming (every finished frame taken; an open exposure is saved with its partial sums).
