@@ -3,6 +3,7 @@ add_library(leo_detect
   src/conic.cpp
   src/detections_csv.cpp
   src/ellipse_fit.cpp
+  src/ellipse_overlap.cpp
   src/ellipse_refine.cpp
   src/ellipse_ransac.cpp
   src/event_window.cpp

@@ -2,6 +2,8 @@
 # the other modules; nothing depends on it but the CLI.
 add_library(leo_sim
   src/augmentation_textures.cpp
+  src/benchmarks/benchmark_report.cpp
+  src/benchmarks/detection_benchmark.cpp
   src/bench_scene.cpp
   src/config/config_node.cpp
   src/dataset.cpp
@@ -31,6 +33,7 @@ add_library(leo_sim
   src/run_checkpoint.cpp
   src/run_plots.cpp
   src/saturation_csv.cpp
+  src/shard.cpp
   src/run_manifest.cpp
   src/time_series_plot.cpp
   src/trajectory_spec.cpp

@@ -50,6 +50,7 @@ target_include_directories(leo_eventcam_tests PRIVATE ${PROJECT_SOURCE_DIR}/even
 
 leo_add_test_suite(leo_detect_tests
   detect/conic_test.cpp
+  detect/ellipse_overlap_test.cpp
   detect/ellipse_ransac_test.cpp
   detect/ellipse_refine_test.cpp
   detect/pipeline_test.cpp
@@ -63,6 +64,7 @@ leo_add_test_suite(leo_sim_tests
   sim/config_test.cpp
   sim/convergence_study_test.cpp
   sim/dataset_test.cpp
+  sim/detection_benchmark_test.cpp
   sim/evaluation_test.cpp
   sim/expectations_test.cpp
   sim/joint_trajectory_test.cpp

@@ -9,6 +9,7 @@ target_include_directories(leosim_cli_common PUBLIC leosim)
 add_executable(leosim_full
   leosim/main.cpp
   leosim/cmd_assets.cpp
+  leosim/cmd_benchmark.cpp
   leosim/cmd_check.cpp
   leosim/cmd_dataset.cpp
   leosim/cmd_detect.cpp

@@ -1,12 +1,14 @@
 #include "leo/detect/ring_filter.h"
 
 #include <fmt/format.h>
+#include <c10/util/hash.h>
 #include <torch/torch.h>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <fstream>
+#include <iterator>
 #include <set>
 
 #include "leo/core/atomic_file.h"
@@ -148,6 +150,13 @@ void RingFilter::save(const std::filesystem::path& path) const {
   if (!path.parent_path().empty()) std::filesystem::create_directories(path.parent_path());
   archive.save_to(tmp.string());
   std::filesystem::rename(tmp, path);
+}
+
+std::string modelFileSha1(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot read the model file");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return c10::sha1(bytes).str();
 }
 
 RingFilter RingFilter::load(const std::filesystem::path& path) {

@@ -7,6 +7,7 @@
 #include "leo/detect/event_window.h"
 #include "leo/detect/training_set.h"
 #include "leo/eventcam/io/event_files.h"
+#include "leo/sim/benchmarks/detection_benchmark.h"
 #include "leo/sim/config/augmentation_config.h"
 #include "leo/sim/config/config_reader.h"
 #include "leo/sim/config/run_options_config.h"
@@ -27,6 +28,15 @@ DatasetConfig loadDatasetConfig(const fs::path& file) {
   if (c.events_per_window < 100) d.fail("events_per_window", "an integer >= 100");
   c.label_thickness_px = d.integer("label_thickness_px", c.label_thickness_px);
   if (c.label_thickness_px < 1 || c.label_thickness_px > 50) d.fail("label_thickness_px", "an integer in 1..50");
+  // The held-out benchmark no training data may touch: by default the one shipped beside the
+  // dataset configs, when it is there; `held_out: none` turns the check off.
+  std::optional<DetectionBenchmarkSuite> held_out;
+  if (d.has("held_out") && d.string("held_out", "") == "none") {
+  } else if (d.has("held_out")) {
+    held_out = loadDetectionBenchmarkSuite(d.requiredPath("held_out"));
+  } else if (const fs::path shipped = file.parent_path() / ".." / "benchmarks" / "detection" / "suite.yaml"; fs::exists(shipped)) {
+    held_out = loadDetectionBenchmarkSuite(shipped);
+  }
   const auto items = d.sectionList("sequences");
   if (items.empty()) d.fail("sequences", "a list of at least one {name, scenario} map");
   for (auto s : items) {
@@ -40,6 +50,10 @@ DatasetConfig loadDatasetConfig(const fs::path& file) {
     if (s.has("augmentation") || s.has("port"))
       scenario.variant = fmt::format("dataset: augmentation {} ({}), port {}", scenario.look.augmentation.panel, scenario.look.augmentation.placementName(),
                                      scenario.bench.port.present ? "present" : "absent");
+    if (held_out)
+      if (const BenchmarkScenario* b = heldOutScenarioAlike(scenario, *held_out))
+        s.failAtField("scenario", fmt::format("a scenario off the held-out detection benchmark ({})", held_out->source_file.lexically_normal().string()),
+                      fmt::format("one that moves along the trajectory of its scenario '{}' ({})", b->name, b->scenario->source_file.lexically_normal().string()));
     seq.scenario = std::make_shared<const Scenario>(std::move(scenario));
     seq.run = seq.scenario->run;  // the starting point the dataset's keys override
     readRunOptions(s, seq.run);
@@ -51,26 +65,13 @@ DatasetConfig loadDatasetConfig(const fs::path& file) {
   return c;
 }
 
-void DatasetShard::check() const {
-  if (count < 1 || index < 0 || index >= count) throw InputError(fmt::format("--shard: expected i/n with 0 <= i < n, got {}/{}", index, count));
-}
-
-DatasetShard parseShard(const std::string& text) {
-  DatasetShard s;
-  char slash = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &s.index, &slash, &s.count, &extra) != 3 || slash != '/')
-    throw InputError("--shard: expected i/n (for example 0/4), got '" + text + "'");
-  s.check();
-  return s;
-}
-
 DatasetBuildResult buildDataset(const DatasetConfig& config, const fs::path& out, int threads, const DatasetShard& shard) {
   shard.check();
   DatasetBuildResult result;
   for (size_t k = 0; k < config.sequences.size(); ++k) {
     const DatasetSequence& seq = config.sequences[k];
     const fs::path part = out / "parts" / (seq.name + ".csv");
-    if (static_cast<int>(k % static_cast<size_t>(shard.count)) != shard.index || fs::exists(part)) continue;
+    if (!shard.owns(k) || fs::exists(part)) continue;
     // Training data is events only: no APS frames, no animation.
     Scenario s = *seq.scenario;
     s.aps_enabled = false;

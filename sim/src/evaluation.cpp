@@ -7,6 +7,7 @@
 
 #include "leo/core/error.h"
 #include "leo/core/time.h"
+#include "leo/detect/ellipse_overlap.h"
 
 namespace leo::sim {
 
@@ -43,37 +44,31 @@ const LabelRow& nearestLabel(const std::vector<LabelRow>& labels, double t_s) {
                            [&](const LabelRow& a, const LabelRow& b) { return std::abs(a.t_s - t_s) < std::abs(b.t_s - t_s); });
 }
 
-Evaluation evaluateDetections(const std::vector<detect::WindowDetection>& detections, const std::vector<LabelRow>& labels) {
-  if (labels.empty()) throw InputError("labels: no ground-truth rows to evaluate against");
+void EvaluationOptions::check() const {
+  if (!(min_ellipse_iou > 0.0 && min_ellipse_iou <= 1.0))
+    throw InputError(fmt::format("--min-ellipse-iou: expected a number in (0, 1], got {}", min_ellipse_iou));
+}
+
+Evaluation tallyWindows(std::vector<WindowScore> windows, const EvaluationOptions& options) {
   Evaluation ev;
+  ev.options = options;
   std::vector<double> centre, ellipse_centre, position, normal;
-  for (const auto& d : detections) {
-    const double t_mid = windowMidS(d.window);
-    const RingTruth& g = nearestLabel(labels, t_mid).truth;
-    WindowScore s;
-    s.t_mid_s = t_mid;
-    s.visible = g.visible;
-    s.found = d.found;
-    if (g.visible) {
+  for (const WindowScore& s : windows) {
+    if (s.visible) {
       ++ev.visible;
-      if (d.found) {
-        ++ev.detected_visible;
-        s.centre_error_px = (d.pose.centre_px - g.centre_px).norm();
-        s.ellipse_centre_error_px = (d.ellipse.centre_px - g.ellipse.centre_px).norm();
-        s.position_error_m = (d.pose.centre_cam - g.cam_from_ring.translation()).norm();
-        const Eigen::Vector3d n_true = g.cam_from_ring.linear().col(2);
-        s.normal_error_deg = std::acos(std::clamp(d.pose.normal_cam.dot(n_true), -1.0, 1.0)) * 180.0 / M_PI;
-        centre.push_back(s.centre_error_px);
-        ellipse_centre.push_back(s.ellipse_centre_error_px);
-        position.push_back(s.position_error_m);
-        normal.push_back(s.normal_error_deg);
-      }
+      ev.false_positives_visible += s.false_positive ? 1 : 0;
     } else {
       ++ev.not_visible;
-      ev.false_positives += d.found ? 1 : 0;
+      ev.false_positives_not_visible += s.false_positive ? 1 : 0;
     }
-    ev.windows.push_back(s);
+    if (!s.true_positive) continue;
+    ++ev.true_positives;
+    centre.push_back(s.centre_error_px);
+    ellipse_centre.push_back(s.ellipse_centre_error_px);
+    position.push_back(s.position_error_m);
+    normal.push_back(s.normal_error_deg);
   }
+  ev.windows = std::move(windows);
   ev.centre_px = errorStats(centre);
   ev.ellipse_centre_px = errorStats(ellipse_centre);
   ev.position_m = errorStats(position);
@@ -81,9 +76,74 @@ Evaluation evaluateDetections(const std::vector<detect::WindowDetection>& detect
   return ev;
 }
 
+nlohmann::json windowScoreJson(const WindowScore& w) {
+  return {{"t_mid_s", w.t_mid_s},
+          {"visible", w.visible},
+          {"found", w.found},
+          {"true_positive", w.true_positive},
+          {"false_positive", w.false_positive},
+          {"ellipse_iou", w.ellipse_iou},
+          {"centre_error_px", w.centre_error_px},
+          {"ellipse_centre_error_px", w.ellipse_centre_error_px},
+          {"position_error_m", w.position_error_m},
+          {"normal_error_deg", w.normal_error_deg}};
+}
+
+WindowScore windowScoreFromJson(const nlohmann::json& j) {
+  WindowScore w;
+  try {
+    w.t_mid_s = j.at("t_mid_s").get<double>();
+    w.visible = j.at("visible").get<bool>();
+    w.found = j.at("found").get<bool>();
+    w.true_positive = j.at("true_positive").get<bool>();
+    w.false_positive = j.at("false_positive").get<bool>();
+    w.ellipse_iou = j.at("ellipse_iou").get<double>();
+    w.centre_error_px = j.at("centre_error_px").get<double>();
+    w.ellipse_centre_error_px = j.at("ellipse_centre_error_px").get<double>();
+    w.position_error_m = j.at("position_error_m").get<double>();
+    w.normal_error_deg = j.at("normal_error_deg").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(std::string("window score: ") + e.what());
+  }
+  return w;
+}
+
+Evaluation evaluateDetections(const std::vector<detect::WindowDetection>& detections, const std::vector<LabelRow>& labels,
+                              const EvaluationOptions& options) {
+  options.check();
+  if (labels.empty()) throw InputError("labels: no ground-truth rows to evaluate against");
+  std::vector<WindowScore> windows;
+  for (const auto& d : detections) {
+    const double t_mid = windowMidS(d.window);
+    const RingTruth& g = nearestLabel(labels, t_mid).truth;
+    WindowScore s;
+    s.t_mid_s = t_mid;
+    s.visible = g.visible;
+    s.found = d.found;
+    if (d.found && g.ellipse_valid) s.ellipse_iou = detect::ellipseIoU(d.ellipse, g.ellipse);
+    s.true_positive = g.visible && d.found && s.ellipse_iou >= options.min_ellipse_iou;
+    s.false_positive = d.found && !s.true_positive;
+    if (s.true_positive) {
+      s.centre_error_px = (d.pose.centre_px - g.centre_px).norm();
+      s.ellipse_centre_error_px = (d.ellipse.centre_px - g.ellipse.centre_px).norm();
+      s.position_error_m = (d.pose.centre_cam - g.cam_from_ring.translation()).norm();
+      const Eigen::Vector3d n_true = g.cam_from_ring.linear().col(2);
+      s.normal_error_deg = std::acos(std::clamp(d.pose.normal_cam.dot(n_true), -1.0, 1.0)) * 180.0 / M_PI;
+    }
+    windows.push_back(s);
+  }
+  return tallyWindows(std::move(windows), options);
+}
+
 nlohmann::json Evaluation::json() const {
   return {{"windows", windows.size()},
           {"visible_windows", visible},
+          {"not_visible_windows", not_visible},
+          {"match", fmt::format("ellipse IoU >= {}", options.min_ellipse_iou)},
+          {"true_positives", true_positives},
+          {"misses", misses()},
+          {"false_positives_visible", false_positives_visible},
+          {"false_positives_not_visible", false_positives_not_visible},
           {"rate_visible", visible ? nlohmann::json(detectionRate()) : nlohmann::json(nullptr)},
           {"false_positive_rate", not_visible ? nlohmann::json(falsePositiveRate()) : nlohmann::json(nullptr)},
           {"centre_error_px", centre_px.json()},
@@ -97,12 +157,14 @@ PlotPanel centreErrorPanel(const Evaluation& ev) {
   PlotSeries ring{"projected ring centre", cv::Scalar(200, 80, 0), PlotSeries::Style::kDots, {}};
   PlotSeries ellipse{"ellipse centre", cv::Scalar(0, 140, 255), PlotSeries::Style::kDots, {}};
   PlotSeries missed{"missed (ring visible)", cv::Scalar(0, 0, 220), PlotSeries::Style::kCrosses, {}};
+  PlotSeries wrong{"false positive (not the ring)", cv::Scalar(160, 0, 160), PlotSeries::Style::kCrosses, {}};
   for (const auto& w : ev.windows) {
-    if (w.visible && !w.found) missed.points.emplace_back(w.t_mid_s, 0.0);
+    if (w.visible && !w.true_positive) missed.points.emplace_back(w.t_mid_s, 0.0);
+    if (w.false_positive) wrong.points.emplace_back(w.t_mid_s, 0.0);
     if (w.centre_error_px >= 0) ring.points.emplace_back(w.t_mid_s, w.centre_error_px);
     if (w.ellipse_centre_error_px >= 0) ellipse.points.emplace_back(w.t_mid_s, w.ellipse_centre_error_px);
   }
-  p.series = {ring, ellipse, missed};
+  p.series = {ring, ellipse, missed, wrong};
   return p;
 }
 

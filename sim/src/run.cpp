@@ -103,14 +103,18 @@ LoopState readLoopState(StateReader& r) {
 
 }  // namespace
 
+nlohmann::json runIdentity(const Scenario& s, const RunOptions& o) {
+  return {{"config", s.resolved ? configToJson(*s.resolved) : nlohmann::json(nullptr)},
+          {"seed", s.seed},
+          {"variant", s.variant},
+          {"run_options", runOptionsJson(o)},
+          {"git_hash", buildInfo().git_hash}};
+}
+
 RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& out) {
   o.check();
   const auto t_begin = Clock::now();
-  const nlohmann::json key = {{"config", s.resolved ? configToJson(*s.resolved) : nlohmann::json(nullptr)},
-                              {"seed", s.seed},
-                              {"variant", s.variant},
-                              {"run_options", runOptionsJson(o)},
-                              {"git_hash", buildInfo().git_hash}};
+  const nlohmann::json key = runIdentity(s, o);
   // A finished run of the same settings is not redone.
   if (fs::exists(out / "summary.json") && fs::exists(out / "manifest.json") && !fs::exists(out / ".resume")) {
     std::ifstream m(out / "manifest.json"), j(out / "summary.json");

@@ -274,4 +274,24 @@ TEST(Cli, StudyConvergenceRejectsBadFlagsWithOneLine) {
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "s" / "convergence.csv"));
 }
 
+TEST(Cli, BenchmarkDetectionRejectsBadInputWithOneLineBeforeAnyWork) {
+  TempDir dir;
+  const std::string suite = kSource + "/configs/benchmarks/detection/suite.yaml", out = " --out " + (dir.path() / "b").string();
+  const std::string junk = dir.write("junk.pt", "not a model").string();
+  struct Case {
+    std::string args, message;
+  };
+  for (const Case& c : {Case{suite + " --shard 3/2", "--shard: expected i/n with 0 <= i < n, got 3/2"},
+                        Case{suite + " --min-ellipse-iou 1.5", "--min-ellipse-iou: expected a number in (0, 1], got 1.5"},
+                        Case{suite + " --threads -1", "--threads: expected an integer >= 0, got -1"},
+                        Case{suite + " --model " + junk, "junk.pt: not a leosim ring-filter model (truncated or corrupt)"},
+                        Case{(dir.path() / "missing.yaml").string(), "missing.yaml"}}) {
+    const Result r = run("benchmark detection " + c.args + out);
+    EXPECT_EQ(r.rc, 2) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "b"));
+}
+
 }  // namespace

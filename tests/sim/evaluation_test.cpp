@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "leo/core/error.h"
 #include "leo/sim/trajectory_spec.h"
 #include "temp_dir.h"
 
@@ -29,7 +30,8 @@ TEST(Evaluation, ScoresBothCentreDefinitionsRatesAndPose) {
     d.found = i != 3;  // one miss
     const RingTruth& g = labels[static_cast<size_t>(i)].truth;
     d.pose.centre_px = g.centre_px + Eigen::Vector2d(2.0, 0.0);
-    d.ellipse.centre_px = g.ellipse.centre_px + Eigen::Vector2d(0.0, 1.0);
+    d.ellipse = g.ellipse;
+    d.ellipse.centre_px += Eigen::Vector2d(0.0, 1.0);
     d.pose.centre_cam = g.cam_from_ring.translation() + Eigen::Vector3d(0.01, 0, 0);
     d.pose.normal_cam = g.cam_from_ring.linear().col(2);
     dets.push_back(d);
@@ -51,9 +53,66 @@ TEST(Evaluation, ScoresBothCentreDefinitionsRatesAndPose) {
   EXPECT_NEAR(ev.normal_deg.max, 0.0, 1e-6);
   const auto j = ev.json();
   EXPECT_EQ(j["centre_error_px"]["count"], 3);
+  EXPECT_EQ(j["true_positives"], 3);
+  EXPECT_EQ(j["misses"], 1);
+  EXPECT_EQ(j["false_positives_visible"], 0);
+  EXPECT_EQ(j["false_positives_not_visible"], 1);
   leo::testing::TempDir dir;
   plotCentreErrors(dir.path() / "p.png", ev);
   EXPECT_GT(std::filesystem::file_size(dir.path() / "p.png"), 1000u);
+}
+
+// The ring is visible in every window; the detector reports the ring (1 px off), a clutter ellipse
+// around the ring at 2.3 times its size (centre right), one off to the side, and nothing.
+TEST(Evaluation, OnlyTheRingsOwnEllipseIsFoundAnythingElseIsAFalsePositive) {
+  const render::CameraModel cam(render::davis346WithLens("4.5mm"));
+  std::vector<LabelRow> labels;
+  for (int i = 0; i < 4; ++i) labels.push_back({0.1 * i, computeRingTruth(cam, ringPoseInCamera({0, 0, 0.6}, 0.0, 0.5), DockingPortGeometry{})});
+  const RingTruth& g = labels[0].truth;
+  ASSERT_TRUE(g.visible && g.ellipse_valid);
+  std::vector<detect::WindowDetection> dets(4);
+  for (int i = 0; i < 4; ++i) {
+    dets[static_cast<size_t>(i)].window = detect::EventWindow{0, 1, 100'000'000LL * i, 100'000'000LL * i + 10'000'000};
+    dets[static_cast<size_t>(i)].found = i < 3;
+    dets[static_cast<size_t>(i)].ellipse = g.ellipse;
+    dets[static_cast<size_t>(i)].pose.centre_px = g.centre_px;
+    dets[static_cast<size_t>(i)].pose.normal_cam = g.cam_from_ring.linear().col(2);
+  }
+  dets[0].ellipse.centre_px.x() += 1.0;
+  dets[1].ellipse.semi_major_px *= 2.3;
+  dets[1].ellipse.semi_minor_px *= 2.3;
+  dets[2].ellipse.centre_px.x() += 3.0 * g.ellipse.semi_major_px;
+  const Evaluation ev = evaluateDetections(dets, labels);
+  EXPECT_TRUE(ev.windows[0].true_positive);
+  EXPECT_GT(ev.windows[0].ellipse_iou, 0.9);
+  EXPECT_NEAR(ev.windows[1].ellipse_iou, 1.0 / (2.3 * 2.3), 1e-3);
+  EXPECT_TRUE(ev.windows[1].false_positive);
+  EXPECT_TRUE(ev.windows[2].false_positive);
+  EXPECT_EQ(ev.windows[2].ellipse_iou, 0.0);
+  EXPECT_FALSE(ev.windows[3].false_positive || ev.windows[3].true_positive);
+  EXPECT_EQ(ev.true_positives, 1u);
+  EXPECT_EQ(ev.misses(), 3u);
+  EXPECT_EQ(ev.false_positives_visible, 2u);
+  EXPECT_DOUBLE_EQ(ev.detectionRate(), 0.25);
+  EXPECT_EQ(ev.ellipse_centre_px.count, 1u);  // errors are over the true positive only
+  EXPECT_NEAR(ev.ellipse_centre_px.max, 1.0, 1e-9);
+  EXPECT_EQ(ev.json()["match"], "ellipse IoU >= 0.6");
+
+  // A looser match takes the clutter ellipse (IoU 0.19) for the ring.
+  const Evaluation loose = evaluateDetections(dets, labels, EvaluationOptions{0.15});
+  EXPECT_EQ(loose.true_positives, 2u);
+  EXPECT_EQ(loose.json()["match"], "ellipse IoU >= 0.15");
+}
+
+TEST(Evaluation, AMatchThresholdOutsideZeroToOneIsRefused) {
+  for (double bad : {0.0, -0.5, 1.5, std::nan("")}) {
+    try {
+      EvaluationOptions{bad}.check();
+      ADD_FAILURE() << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("--min-ellipse-iou: expected a number in (0, 1], got"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

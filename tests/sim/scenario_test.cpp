@@ -1,3 +1,4 @@
+#include "leo/sim/benchmarks/detection_benchmark.h"
 #include "leo/sim/dataset.h"
 #include "leo/sim/lighting_study.h"
 #include "leo/sim/studies/convergence_study.h"
@@ -36,6 +37,8 @@ TEST(Scenario, EveryShippedConfigLoads) {
       std::ofstream(combined) << "extends: [" << (fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/default.yaml").string() << ", " << f.string() << "]\n";
       EXPECT_NO_THROW(loadScenario(combined)) << f;
       fs::remove(combined);
+    } else if (f.filename() == "suite.yaml") {
+      EXPECT_NO_THROW(loadDetectionBenchmarkSuite(f)) << f;
     } else if (f.parent_path().filename() == "datasets") {
       EXPECT_NO_THROW(loadDatasetConfig(f)) << f;
     } else if (f.parent_path().filename() == "studies" && f.filename().string().rfind("convergence_", 0) == 0) {

@@ -74,15 +74,19 @@ void addEvalCommand(CLI::App& app, Action& action) {
                                  "errors), or check a run's summary.json against regression thresholds (--expect; exit 3 when one fails)");
   struct Args {
     std::string detections, labels, summary, out, expect;
+    sim::EvaluationOptions scoring;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--detections", a->detections, "detections.csv");
+  cmd->add_option("--min-ellipse-iou", a->scoring.min_ellipse_iou,
+                  "A detection is the ring when its ellipse and the true one overlap by at least this intersection over union (default 0.6)");
   cmd->add_option("--labels", a->labels, "labels.csv");
   cmd->add_option("--summary", a->summary, "A run's summary.json, instead of --detections and --labels");
   cmd->add_option("-o,--out", a->out, "Folder for evaluation.json and centre_error.png");
   cmd->add_option("--expect", a->expect, "YAML thresholds on summary keys (expect: {key: {min, max}})");
   cmd->callback([&action, a] {
     action = [a] {
+      a->scoring.check();
       const std::vector<sim::Expectation> expectations = a->expect.empty() ? std::vector<sim::Expectation>{} : sim::loadExpectations(a->expect);
       nlohmann::json doc;
       if (!a->summary.empty()) {
@@ -94,7 +98,7 @@ void addEvalCommand(CLI::App& app, Action& action) {
         if (doc.is_discarded() || !doc.is_object()) throw InputError(a->summary + ": not a JSON summary");
       } else {
         if (a->detections.empty() || a->labels.empty()) throw InputError("--detections and --labels: both needed (or --summary with --expect)");
-        const sim::Evaluation ev = sim::evaluateDetections(detect::readDetectionsCsv(a->detections), sim::readLabelsCsv(a->labels));
+        const sim::Evaluation ev = sim::evaluateDetections(detect::readDetectionsCsv(a->detections), sim::readLabelsCsv(a->labels), a->scoring);
         doc = {{"detection", ev.json()}};
         if (!a->out.empty()) {
           const std::filesystem::path out(a->out);

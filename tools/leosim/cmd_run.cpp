@@ -32,8 +32,10 @@ int runRun(const RunArgs& a) {
              j["timing"]["sensor_s"].get<double>(), j["timing"]["detect_s"].get<double>());
   if (const auto& d = j["detection"]; !d.is_null()) {
     const auto& c = d["centre_error_px"];
-    fmt::print("  detection: {} windows, {} with the ring visible, found in {}; centre error mean {} px, max {} px\n", d["windows"].get<long>(),
-               d["visible_windows"].get<long>(), d["rate_visible"].is_null() ? "-" : fmt::format("{:.0f} %", 100.0 * d["rate_visible"].get<double>()),
+    fmt::print("  detection: {} windows, {} with the ring visible, the ring found in {}, {} false positives; centre error mean {} px, max {} px\n",
+               d["windows"].get<long>(), d["visible_windows"].get<long>(),
+               d["rate_visible"].is_null() ? "-" : fmt::format("{:.0f} %", 100.0 * d["rate_visible"].get<double>()),
+               d["false_positives_visible"].get<long>() + d["false_positives_not_visible"].get<long>(),
                c["mean"].is_null() ? "-" : fmt::format("{:.2f}", c["mean"].get<double>()), c["max"].is_null() ? "-" : fmt::format("{:.2f}", c["max"].get<double>()));
   }
   if (const auto& sat = j["saturation"]; !sat.is_null() && !sat["rgb_roi_percent"].is_null())

@@ -17,5 +17,6 @@ int main(int argc, char** argv) {
     leo::cli::addEvalCommand(app, action);
     leo::cli::addEventsCommand(app, action);
     leo::cli::addStudyCommand(app, action);
+    leo::cli::addBenchmarkCommand(app, action);
   });
 }

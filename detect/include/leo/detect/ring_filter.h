@@ -44,6 +44,9 @@ struct EpochReport {
   double train_loss = 0.0, validation_loss = 0.0, validation_iou = 0.0;
 };
 
+// SHA-1 of a model file's bytes, hex: what a score computed with the model is keyed by.
+std::string modelFileSha1(const std::filesystem::path& path);  // throws InputError
+
 class RingFilter {
  public:
   explicit RingFilter(const RingFilterOptions& options = {}, std::uint64_t seed = 1);

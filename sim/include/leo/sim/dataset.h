@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "leo/sim/scenario.h"
+#include "leo/sim/shard.h"
 
 namespace leo::sim {
 
@@ -26,13 +27,8 @@ struct DatasetConfig {
 };
 
 DatasetConfig loadDatasetConfig(const std::filesystem::path& file);  // throws ConfigError
-// Shard i of n builds the sequences k with k mod n = i. Shards are disjoint and deterministic: built
-// into one folder (shared or copied together), they give byte for byte what one build gives.
-struct DatasetShard {
-  int index = 0, count = 1;
-  void check() const;
-};
-DatasetShard parseShard(const std::string& text);  // "i/n"; throws InputError
+// Shard i of n builds the sequences k with k mod n = i (shard.h).
+using DatasetShard = Shard;
 
 struct DatasetBuildResult {
   int sequences_built = 0;             // by this call

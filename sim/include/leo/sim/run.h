@@ -14,6 +14,10 @@ struct RunSummary {
   nlohmann::json json;  // the summary.json document
 };
 
+// What makes two runs the same run (the resolved config, seed, variant, run options and build): a
+// folder holding a finished run of this identity is not redone, and its checkpoints resume only it.
+nlohmann::json runIdentity(const Scenario& scenario, const RunOptions& options);
+
 RunSummary runScenario(const Scenario& scenario, const RunOptions& options, const std::filesystem::path& out_dir);
 
 }  // namespace leo::sim

@@ -1,0 +1,167 @@
+#include "leo/sim/benchmarks/detection_benchmark.h"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <fstream>
+
+#include "leo/core/atomic_file.h"
+#include "leo/core/error.h"
+#include "leo/detect/detections_csv.h"
+#include "leo/detect/pipeline.h"
+#include "leo/detect/ring_filter.h"
+#include "leo/eventcam/io/event_files.h"
+#include "leo/sim/config/config_reader.h"
+#include "leo/sim/config/run_options_config.h"
+#include "leo/sim/labels_csv.h"
+#include "leo/sim/run.h"
+
+namespace leo::sim {
+namespace fs = std::filesystem;
+
+DetectionBenchmarkSuite loadDetectionBenchmarkSuite(const fs::path& file) {
+  DetectionBenchmarkSuite suite;
+  suite.source_file = file;
+  const ConfigNodePtr root_node = loadConfigFile(file);
+  ConfigReader root(*root_node, "");
+  ConfigReader b = root.section("benchmark");
+  suite.name = b.requiredString("name");
+  if (b.has("model")) suite.model = b.requiredPath("model");
+  const auto items = b.sectionList("scenarios");
+  if (items.empty()) b.fail("scenarios", "a list of at least one {name, scenario} map");
+  for (auto s : items) {
+    BenchmarkScenario bs;
+    bs.name = s.requiredString("name");
+    if (bs.name.empty() || bs.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") != std::string::npos ||
+        bs.name[0] == '.')
+      s.fail("name", "a folder name (letters, digits, '_', '-', '.')");
+    for (const auto& other : suite.scenarios)
+      if (other.name == bs.name) s.fail("name", "a name no other scenario uses");
+    bs.scenario = std::make_shared<const Scenario>(loadScenario(s.requiredPath("scenario")));
+    bs.run = bs.scenario->run;
+    readRunOptions(s, bs.run);
+    suite.scenarios.push_back(std::move(bs));
+  }
+  rejectUnusedKeys(*root_node);
+  return suite;
+}
+
+namespace {
+
+bool sameTrajectory(const Scenario& a, const Scenario& b) {
+  if (!a.trajectory || !b.trajectory) return false;
+  const double t0 = std::min(a.startTime(), b.startTime()), t1 = std::max(a.endTime(), b.endTime());
+  constexpr int kSamples = 129;
+  for (int i = 0; i < kSamples; ++i) {
+    const double t = t0 + (t1 - t0) * i / (kSamples - 1);
+    if ((a.jointsAt(t) - b.jointsAt(t)).cwiseAbs().maxCoeff() > 1e-9) return false;
+  }
+  return true;
+}
+
+using Clock = std::chrono::steady_clock;
+
+// The run a benchmark scenario's events come from. It has no model (the events do not depend on
+// it, so every model is scored on the same run), no APS frames and no animation.
+std::pair<Scenario, RunOptions> benchmarkRun(const BenchmarkScenario& bs, int threads) {
+  Scenario s = *bs.scenario;
+  s.model.reset();
+  s.aps_enabled = false;
+  RunOptions o = bs.run;
+  o.threads = threads;
+  o.write_animation = false;
+  return {s, o};
+}
+
+nlohmann::json readJson(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) return nlohmann::json();
+  const auto j = nlohmann::json::parse(in, nullptr, false);
+  return j.is_discarded() ? nlohmann::json() : j;
+}
+
+// The score file of one scenario, if it was made on the events this build's run gives, with this
+// model and match rule.
+std::optional<BenchmarkScenarioScore> readScore(const fs::path& file, const nlohmann::json& run_identity, const std::string& model_sha1,
+                                                const EvaluationOptions& scoring) {
+  const nlohmann::json j = readJson(file);
+  if (!j.is_object() || j.value("model_sha1", "") != model_sha1 || j.value("min_ellipse_iou", -1.0) != scoring.min_ellipse_iou ||
+      j.value("run_identity", nlohmann::json()) != run_identity)
+    return std::nullopt;
+  BenchmarkScenarioScore s;
+  s.name = j.at("scenario").get<std::string>();
+  s.port_present = j.at("port_present").get<bool>();
+  s.detect_s = j.at("timing").at("detect_s").get<double>();
+  std::vector<WindowScore> windows;
+  for (const auto& w : j.at("windows")) windows.push_back(windowScoreFromJson(w));
+  s.evaluation = tallyWindows(std::move(windows), scoring);
+  return s;
+}
+
+}  // namespace
+
+const BenchmarkScenario* heldOutScenarioAlike(const Scenario& s, const DetectionBenchmarkSuite& suite) {
+  for (const BenchmarkScenario& b : suite.scenarios)
+    if (sameTrajectory(s, *b.scenario)) return &b;
+  return nullptr;
+}
+
+DetectionBenchmarkResult runDetectionBenchmark(const DetectionBenchmarkSuite& suite, const fs::path& out, const DetectionBenchmarkOptions& options) {
+  options.shard.check();
+  options.scoring.check();
+  const fs::path model = options.model.empty() ? suite.model.value_or(fs::path()) : options.model;
+  if (model.empty()) throw InputError(suite.source_file.string() + ": the suite names no model (benchmark.model); give --model");
+  // The model is read before any rendering: a bad file fails now, not after an hour of runs.
+  const detect::RingFilter filter = detect::RingFilter::load(model);
+  const std::string model_sha1 = detect::modelFileSha1(model);
+
+  DetectionBenchmarkResult result;
+  for (size_t k = 0; k < suite.scenarios.size(); ++k) {
+    if (!options.shard.owns(k)) continue;
+    const BenchmarkScenario& bs = suite.scenarios[k];
+    const fs::path score_file = out / "scores" / (bs.name + ".json");
+    const auto [s, o] = benchmarkRun(bs, options.threads);
+    const nlohmann::json identity = runIdentity(s, o);
+    if (readScore(score_file, identity, model_sha1, options.scoring)) continue;
+    const fs::path run_dir = out / "runs" / bs.name;
+    spdlog::info("benchmark {}: scenario {} ({} of {})", suite.name, bs.name, k + 1, suite.scenarios.size());
+    runScenario(s, o, run_dir);  // resumes an interrupted run; returns at once for a finished one
+
+    const eventcam::EventStream events = eventcam::readEvents(run_dir / "events.h5");
+    const std::vector<LabelRow> labels = readLabelsCsv(run_dir / "labels.csv");
+    const render::CameraModel camera(s.bench.camera);
+    const auto t0 = Clock::now();
+    const std::vector<detect::WindowDetection> detections = detect::DetectionPipeline(filter, camera, s.detection).run(events);
+    const double detect_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    const Evaluation ev = evaluateDetections(detections, labels, options.scoring);
+    detect::writeDetectionsCsv(out / "scores" / (bs.name + ".detections.csv"), detections);
+    nlohmann::json windows = nlohmann::json::array();
+    for (const WindowScore& w : ev.windows) windows.push_back(windowScoreJson(w));
+    const nlohmann::json score = {{"scenario", bs.name},
+                                  {"scenario_file", bs.scenario->source_file.lexically_normal().generic_string()},
+                                  {"port_present", s.bench.port.present},
+                                  {"model", model.lexically_normal().generic_string()},
+                                  {"model_sha1", model_sha1},
+                                  {"run_identity", identity},
+                                  {"min_ellipse_iou", options.scoring.min_ellipse_iou},
+                                  {"detection", ev.json()},
+                                  {"windows", windows},
+                                  {"timing", {{"detect_s", detect_s}}}};
+    writeFileAtomically(score_file, score.dump(2) + "\n");
+    ++result.scenarios_run;
+  }
+  // The report is rebuilt from the score files alone, so whichever shard finishes last writes
+  // what a single process would.
+  for (const BenchmarkScenario& bs : suite.scenarios) {
+    const auto [s_run, o_run] = benchmarkRun(bs, options.threads);
+    if (auto s = readScore(out / "scores" / (bs.name + ".json"), runIdentity(s_run, o_run), model_sha1, options.scoring))
+      result.scores.push_back(std::move(*s));
+    else
+      result.missing.push_back(bs.name);
+  }
+  writeBenchmarkReport(out, suite.name, fmt::format("{} (SHA-1 {})", model.filename().string(), model_sha1.substr(0, 12)), result.scores, result.missing);
+  return result;
+}
+
+}  // namespace leo::sim

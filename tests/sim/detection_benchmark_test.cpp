@@ -1,0 +1,188 @@
+// The held-out detection benchmark: a suite's scenarios run once, scored per model; shards add up
+// to one run; training data cannot take a benchmark trajectory.
+#include "leo/sim/benchmarks/detection_benchmark.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "leo/core/error.h"
+#include "leo/sim/dataset.h"
+#include "temp_dir.h"
+
+namespace leo::sim {
+namespace {
+namespace fs = std::filesystem;
+using leo::testing::TempDir;
+
+const std::string kSource = LEOSIM_SOURCE_DIR;
+const std::string kModel = kSource + "/assets/models/ring_filter.pt";
+
+// Two 40 ms windows of the fly-around at 1 sample per pixel, cut into 200-event windows, one with
+// the port and one without.
+fs::path writeSuite(TempDir& dir, const std::string& extra_scenario_keys = "") {
+  const std::string scenario = dir.write("fly.yaml", "extends: " + kSource + "/configs/scenarios/fly_around.yaml\ndetect: {events_per_window: 200}\n" + extra_scenario_keys).string();
+  const std::string portless = dir.write("portless.yaml", "extends: fly.yaml\nmockup: {port: {present: false}}\n").string();
+  const std::string run = "render_rate_hz: 100, time_sampling: fixed, samples_per_pixel: 1, max_depth: 1";
+  return dir.write("suite.yaml", "benchmark:\n  name: tiny\n  model: " + kModel + "\n  scenarios:\n"
+                                 "    - {name: with_port, scenario: " + scenario + ", start_s: 1.0, end_s: 1.04, " + run + "}\n"
+                                 "    - {name: without_port, scenario: " + portless + ", start_s: 1.0, end_s: 1.04, " + run + "}\n");
+}
+
+std::string withoutColumn(const std::string& csv, const std::string& column) {
+  std::istringstream in(csv);
+  std::string line, out;
+  int drop = -1;
+  for (bool header = true; std::getline(in, line); header = false) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    if (line.back() == ',') cells.emplace_back();
+    if (header)
+      for (size_t i = 0; i < cells.size(); ++i)
+        if (cells[i] == column) drop = static_cast<int>(i);
+    for (size_t i = 0; i < cells.size(); ++i)
+      if (static_cast<int>(i) != drop) out += cells[i] + ",";
+    out += "\n";
+  }
+  EXPECT_GE(drop, 0) << column;
+  return out;
+}
+
+nlohmann::json scoreWithoutTiming(const fs::path& file) {
+  auto j = nlohmann::json::parse(leo::testing::readFile(file));
+  j.erase("timing");
+  return j;
+}
+
+TEST(DetectionBenchmark, TwoShardsIntoOneFolderEqualOneRunAndAScoredModelIsNotRunAgain) {
+  TempDir dir;
+  const DetectionBenchmarkSuite suite = loadDetectionBenchmarkSuite(writeSuite(dir));
+  ASSERT_EQ(suite.scenarios.size(), 2u);
+  const fs::path whole = dir.path() / "whole", sharded = dir.path() / "sharded";
+  DetectionBenchmarkOptions o;
+  o.threads = 2;
+  const DetectionBenchmarkResult one = runDetectionBenchmark(suite, whole, o);
+  EXPECT_EQ(one.scenarios_run, 2);
+  ASSERT_EQ(one.scores.size(), 2u);
+  EXPECT_TRUE(one.missing.empty());
+  const Evaluation& with_port = one.scores[0].evaluation;
+  ASSERT_GT(with_port.windows.size(), 0u);
+  EXPECT_EQ(with_port.visible, with_port.windows.size());
+  EXPECT_EQ(with_port.true_positives + with_port.misses(), with_port.visible);
+  EXPECT_FALSE(one.scores[1].port_present);
+  EXPECT_EQ(one.scores[1].evaluation.visible, 0u);
+
+  o.shard = {1, 2};
+  const DetectionBenchmarkResult second = runDetectionBenchmark(suite, sharded, o);
+  EXPECT_EQ(second.scenarios_run, 1);
+  EXPECT_EQ(second.missing, std::vector<std::string>{"with_port"});
+  o.shard = {0, 2};
+  o.threads = 1;
+  const DetectionBenchmarkResult first = runDetectionBenchmark(suite, sharded, o);
+  EXPECT_EQ(first.scenarios_run, 1);
+  EXPECT_TRUE(first.missing.empty());
+
+  // Same bytes but for the timing fields: the latency column and each score's timing block.
+  EXPECT_EQ(withoutColumn(leo::testing::readFile(sharded / "benchmark.csv"), "latency_ms_per_window"),
+            withoutColumn(leo::testing::readFile(whole / "benchmark.csv"), "latency_ms_per_window"));
+  for (const char* name : {"with_port", "without_port"}) {
+    EXPECT_EQ(scoreWithoutTiming(sharded / "scores" / (std::string(name) + ".json")), scoreWithoutTiming(whole / "scores" / (std::string(name) + ".json"))) << name;
+    EXPECT_EQ(leo::testing::readFile(sharded / "runs" / name / "events.h5"), leo::testing::readFile(whole / "runs" / name / "events.h5")) << name;
+  }
+  const std::string md = leo::testing::readFile(whole / "benchmark.md");
+  EXPECT_NE(md.find("| **pooled** |"), std::string::npos) << md;
+  EXPECT_NE(md.find("ellipse IoU >= 0.6"), std::string::npos) << md;
+
+  // Scored already with this model and rule: nothing to do. Another rule re-scores the same runs.
+  o.shard = {};
+  EXPECT_EQ(runDetectionBenchmark(suite, whole, o).scenarios_run, 0);
+  const auto events_time = fs::last_write_time(whole / "runs/with_port/events.h5");
+  o.scoring.min_ellipse_iou = 0.3;
+  const DetectionBenchmarkResult loose = runDetectionBenchmark(suite, whole, o);
+  EXPECT_EQ(loose.scenarios_run, 2);
+  EXPECT_GE(loose.scores[0].evaluation.true_positives, with_port.true_positives);
+  EXPECT_EQ(fs::last_write_time(whole / "runs/with_port/events.h5"), events_time);
+}
+
+std::string suiteError(TempDir& dir, const std::string& body) {
+  const fs::path file = dir.write("bad_suite.yaml", body);
+  try {
+    loadDetectionBenchmarkSuite(file);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(DetectionBenchmark, BadSuitesAreRefusedWithTheKeyAndWhere) {
+  TempDir dir;
+  const std::string fly = dir.write("fly.yaml", "extends: " + kSource + "/configs/scenarios/fly_around.yaml\n").string();
+  EXPECT_NE(suiteError(dir, "benchmark: {name: x, scenarios: []}\n").find(":1:33: key 'benchmark.scenarios': expected a list of at least one {name, scenario} map, got a list of 0 items"),
+            std::string::npos);
+  EXPECT_NE(suiteError(dir, "benchmark:\n  name: x\n  scenarios:\n    - {name: a, scenario: " + fly + "}\n    - {name: a, scenario: " + fly + "}\n")
+                .find(":5:14: key 'benchmark.scenarios[1].name': expected a name no other scenario uses, got a"),
+            std::string::npos);
+  EXPECT_NE(suiteError(dir, "benchmark:\n  name: x\n  scenarios:\n    - {name: ../up, scenario: " + fly + "}\n")
+                .find(":4:14: key 'benchmark.scenarios[0].name': expected a folder name (letters, digits, '_', '-', '.'), got ../up"),
+            std::string::npos);
+  EXPECT_NE(suiteError(dir, "benchmark:\n  name: x\n  scenarios:\n    - {name: a, scenario: " + fly + ", spp: 4}\n")
+                .find("key 'benchmark.scenarios[0].spp': unknown key"),
+            std::string::npos);
+  EXPECT_NE(suiteError(dir, "benchmark:\n  scenarios:\n    - {name: a, scenario: " + fly + "}\n").find("key 'benchmark.name'"), std::string::npos);
+
+  // No model in the suite and none given: refused before anything runs.
+  const DetectionBenchmarkSuite no_model = loadDetectionBenchmarkSuite(dir.write("s.yaml", "benchmark:\n  name: x\n  scenarios:\n    - {name: a, scenario: " + fly + "}\n"));
+  try {
+    runDetectionBenchmark(no_model, dir.path() / "out", {});
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("s.yaml: the suite names no model (benchmark.model); give --model"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+  DetectionBenchmarkOptions bad_model;
+  bad_model.model = dir.write("junk.pt", "not a model");
+  EXPECT_THROW(runDetectionBenchmark(no_model, dir.path() / "out", bad_model), InputError);
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+}
+
+TEST(DetectionBenchmark, ADatasetMayNotTrainOnABenchmarkTrajectory) {
+  TempDir dir;
+  const fs::path suite = writeSuite(dir);
+  const std::string run = "render_rate_hz: 100, time_sampling: fixed, samples_per_pixel: 1";
+  // The benchmark's fly-around, reached through another file and another seed, is still refused.
+  const std::string copy = dir.write("copy.yaml", "extends: " + kSource + "/configs/scenarios/fly_around.yaml\nseed: 99\n").string();
+  const fs::path bad = dir.write("dataset.yaml", "dataset:\n  held_out: suite.yaml\n  sequences:\n    - {name: s, scenario: " + copy + ", " + run + "}\n");
+  try {
+    loadDatasetConfig(bad);
+    ADD_FAILURE();
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("dataset.yaml:4:"), std::string::npos) << m;
+    EXPECT_NE(m.find("key 'dataset.sequences[0].scenario': expected a scenario off the held-out detection benchmark ("), std::string::npos) << m;
+    EXPECT_NE(m.find("got one that moves along the trajectory of its scenario 'with_port'"), std::string::npos) << m;
+  }
+  // Another motion is accepted, and `held_out: none` turns the check off.
+  const std::string tilt = kSource + "/configs/scenarios/tilt_sweep.yaml";
+  EXPECT_EQ(loadDatasetConfig(dir.write("ok.yaml", "dataset:\n  held_out: suite.yaml\n  sequences:\n    - {name: s, scenario: " + tilt + ", " + run + "}\n"))
+                .sequences.size(),
+            1u);
+  EXPECT_EQ(loadDatasetConfig(dir.write("off.yaml", "dataset:\n  held_out: none\n  sequences:\n    - {name: s, scenario: " + copy + ", " + run + "}\n"))
+                .sequences.size(),
+            1u);
+}
+
+TEST(DetectionBenchmark, TheShippedSuiteLoadsAndTheShippedDatasetsStayOffIt) {
+  const DetectionBenchmarkSuite suite = loadDetectionBenchmarkSuite(kSource + "/configs/benchmarks/detection/suite.yaml");
+  EXPECT_GE(suite.scenarios.size(), 20u);
+  int negatives = 0;
+  for (const auto& s : suite.scenarios) negatives += s.scenario->bench.port.present ? 0 : 1;
+  EXPECT_GE(negatives, 4);
+  ASSERT_TRUE(suite.model.has_value());
+  EXPECT_TRUE(fs::exists(*suite.model));
+  // Loading a shipped dataset checks it against the suite beside it (and would throw).
+  for (const char* d : {"default.yaml", "ring_filter_v1.yaml"}) EXPECT_NO_THROW(loadDatasetConfig(kSource + "/configs/datasets/" + d)) << d;
+}
+
+}  // namespace
+}  // namespace leo::sim
