@@ -7,6 +7,7 @@ add_library(leo_sim
   src/bench_scene.cpp
   src/config/config_node.cpp
   src/dataset.cpp
+  src/dataset_draws.cpp
   src/config/augmentation_config.cpp
   src/config/config_reader.cpp
   src/config/run_options_config.cpp

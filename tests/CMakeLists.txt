@@ -63,6 +63,7 @@ leo_add_test_suite(leo_sim_tests
   sim/bench_scene_test.cpp
   sim/config_test.cpp
   sim/convergence_study_test.cpp
+  sim/dataset_draws_test.cpp
   sim/dataset_test.cpp
   sim/detection_benchmark_test.cpp
   sim/evaluation_test.cpp

@@ -30,15 +30,17 @@ DatasetConfig loadDatasetConfig(const fs::path& file) {
   if (c.label_thickness_px < 1 || c.label_thickness_px > 50) d.fail("label_thickness_px", "an integer in 1..50");
   // The held-out benchmark no training data may touch: by default the one shipped beside the
   // dataset configs, when it is there; `held_out: none` turns the check off.
-  std::optional<DetectionBenchmarkSuite> held_out;
+  std::shared_ptr<const DetectionBenchmarkSuite> held_out;
   if (d.has("held_out") && d.string("held_out", "") == "none") {
   } else if (d.has("held_out")) {
-    held_out = loadDetectionBenchmarkSuite(d.requiredPath("held_out"));
+    held_out = std::make_shared<const DetectionBenchmarkSuite>(loadDetectionBenchmarkSuite(d.requiredPath("held_out")));
   } else if (const fs::path shipped = file.parent_path() / ".." / "benchmarks" / "detection" / "suite.yaml"; fs::exists(shipped)) {
-    held_out = loadDetectionBenchmarkSuite(shipped);
+    held_out = std::make_shared<const DetectionBenchmarkSuite>(loadDetectionBenchmarkSuite(shipped));
   }
+  c.held_out = held_out;
+  if (d.has("random_sequences")) c.random = readRandomSequences(d.section("random_sequences"));
   const auto items = d.sectionList("sequences");
-  if (items.empty()) d.fail("sequences", "a list of at least one {name, scenario} map");
+  if (items.empty() && !c.random) d.fail("sequences", "a list of at least one {name, scenario} map (or random_sequences)");
   for (auto s : items) {
     DatasetSequence seq;
     seq.name = s.requiredString("name");
@@ -65,13 +67,27 @@ DatasetConfig loadDatasetConfig(const fs::path& file) {
   return c;
 }
 
+std::string DatasetConfig::sequenceName(int k) const {
+  return k < static_cast<int>(sequences.size()) ? sequences[static_cast<size_t>(k)].name : fmt::format("random_{:05d}", k - static_cast<int>(sequences.size()));
+}
+
+DatasetSequence DatasetConfig::sequence(int k) const {
+  if (k < static_cast<int>(sequences.size())) return sequences[static_cast<size_t>(k)];
+  DrawnSequence drawn = drawSequence(*random, k - static_cast<int>(sequences.size()));
+  if (held_out)
+    if (const BenchmarkScenario* b = heldOutScenarioAlike(drawn.scenario, *held_out))
+      throw InputError(fmt::format("{}: random_sequences drew {} along the trajectory of the held-out benchmark scenario '{}' ({}); change random_sequences.seed",
+                                   source_file.string(), drawn.name, b->name, b->scenario->source_file.string()));
+  return {drawn.name, std::make_shared<const Scenario>(std::move(drawn.scenario)), drawn.run, drawn.events_per_window};
+}
+
 DatasetBuildResult buildDataset(const DatasetConfig& config, const fs::path& out, int threads, const DatasetShard& shard) {
   shard.check();
   DatasetBuildResult result;
-  for (size_t k = 0; k < config.sequences.size(); ++k) {
-    const DatasetSequence& seq = config.sequences[k];
-    const fs::path part = out / "parts" / (seq.name + ".csv");
-    if (!shard.owns(k) || fs::exists(part)) continue;
+  for (int k = 0; k < config.sequenceCount(); ++k) {
+    const fs::path part = out / "parts" / (config.sequenceName(k) + ".csv");
+    if (!shard.owns(static_cast<size_t>(k)) || fs::exists(part)) continue;
+    const DatasetSequence seq = config.sequence(k);
     // Training data is events only: no APS frames, no animation.
     Scenario s = *seq.scenario;
     s.aps_enabled = false;
@@ -83,7 +99,7 @@ DatasetBuildResult buildDataset(const DatasetConfig& config, const fs::path& out
     const eventcam::EventStream events = eventcam::readEvents(run_dir / "events.h5");
     const render::CameraModel camera(s.bench.camera);
     detect::EventWindowOptions wo;
-    wo.events_per_window = config.events_per_window;
+    wo.events_per_window = seq.events_per_window > 0 ? seq.events_per_window : config.events_per_window;
     std::vector<detect::TrainingSampleInfo> infos;
     for (const auto& w : detect::splitIntoWindows(events, wo)) {
       const double t_mid = 0.5 * nsToSeconds(w.t_start_ns + w.t_end_ns);
@@ -114,10 +130,10 @@ DatasetBuildResult buildDataset(const DatasetConfig& config, const fs::path& out
   // one folder give exactly the index one build would.
   std::vector<detect::TrainingSampleInfo> all;
   int width = 0, height = 0;
-  for (const DatasetSequence& seq : config.sequences) {
-    const fs::path part = out / "parts" / (seq.name + ".csv");
+  for (int k = 0; k < config.sequenceCount(); ++k) {
+    const fs::path part = out / "parts" / (config.sequenceName(k) + ".csv");
     if (!fs::exists(part)) {
-      result.missing.push_back(seq.name);
+      result.missing.push_back(config.sequenceName(k));
       continue;
     }
     int w = 0, h = 0;

@@ -67,12 +67,14 @@ LightingStudy loadLightingStudy(const fs::path& file) {
   return study;
 }
 
+Eigen::Vector3d sunDirectionWorld(double azimuth_deg, double elevation_deg) {
+  const double az = azimuth_deg * M_PI / 180.0, el = elevation_deg * M_PI / 180.0;
+  return {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
+}
+
 Scenario applyLightingSetting(const Scenario& base, const LightingSetting& setting) {
   Scenario s = base;
-  if (setting.sun_azimuth_deg && s.lighting.sun) {
-    const double az = *setting.sun_azimuth_deg * M_PI / 180.0, el = *setting.sun_elevation_deg * M_PI / 180.0;
-    s.lighting.sun->direction_to_sun_world = Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-  }
+  if (setting.sun_azimuth_deg && s.lighting.sun) s.lighting.sun->direction_to_sun_world = sunDirectionWorld(*setting.sun_azimuth_deg, *setting.sun_elevation_deg);
   for (auto& p : s.lighting.earthshine) p.panel.luminance_cd_m2 *= setting.earthshine_scale;
   s.lighting.earthshine.erase(std::remove_if(s.lighting.earthshine.begin(), s.lighting.earthshine.end(),
                                              [](const NamedPanel& p) { return !(p.panel.luminance_cd_m2 > 0.0); }),

@@ -26,7 +26,7 @@ void addDatasetCommand(CLI::App& app, Action& action) {
       const sim::DatasetConfig c = sim::loadDatasetConfig(a->config);
       const sim::DatasetBuildResult r = sim::buildDataset(c, a->out, a->threads, shard);
       fmt::print("{}: shard {}/{} built {} sequence(s); {}/samples.csv lists {} samples from {} of {} sequences{}\n", a->config, shard.index, shard.count,
-                 r.sequences_built, a->out, r.samples, c.sequences.size() - r.missing.size(), c.sequences.size(),
+                 r.sequences_built, a->out, r.samples, static_cast<size_t>(c.sequenceCount()) - r.missing.size(), c.sequenceCount(),
                  r.missing.empty() ? "" : fmt::format(" (still missing: {})", fmt::join(r.missing, ", ")));
       return 0;
     };

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "leo/sim/benchmarks/detection_benchmark.h"
+#include "leo/sim/dataset_draws.h"
 #include "leo/sim/scenario.h"
 #include "leo/sim/shard.h"
 
@@ -17,13 +19,23 @@ struct DatasetSequence {
   std::string name;
   std::shared_ptr<const Scenario> scenario;  // loaded (and so checked) with the dataset file
   RunOptions run;  // the scenario's own run settings, overridden where the dataset says
+  int events_per_window = 0;  // 0: the dataset's
 };
 
 struct DatasetConfig {
   std::filesystem::path source_file;
   int events_per_window = 20000;
   int label_thickness_px = 3;
-  std::vector<DatasetSequence> sequences;
+  std::vector<DatasetSequence> sequences;  // listed ones
+  // Drawn ones after them (dataset_draws.h): drawn when a build reaches them, so a config of
+  // thousands loads at once.
+  std::optional<RandomSequencesSpec> random;
+  std::shared_ptr<const DetectionBenchmarkSuite> held_out;  // the suite no sequence may come from
+
+  int sequenceCount() const { return static_cast<int>(sequences.size()) + (random ? random->count : 0); }
+  std::string sequenceName(int k) const;
+  // Sequence k: listed, or drawn (InputError when a drawn one follows a held-out trajectory).
+  DatasetSequence sequence(int k) const;
 };
 
 DatasetConfig loadDatasetConfig(const std::filesystem::path& file);  // throws ConfigError

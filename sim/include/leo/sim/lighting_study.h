@@ -37,6 +37,8 @@ struct LightingStudy {
 LightingStudy loadLightingStudy(const std::filesystem::path& file);  // throws ConfigError
 // The scenario with one setting applied (its variant names the setting).
 Scenario applyLightingSetting(const Scenario& base, const LightingSetting& setting);
+// The direction to the sun in the world frame: azimuth about world +z from +x, elevation above xy.
+Eigen::Vector3d sunDirectionWorld(double azimuth_deg, double elevation_deg);
 
 struct LightingStudyRow {
   LightingSetting setting;

@@ -1,0 +1,147 @@
+// Randomised training sequences: pure functions of (seed, index), inside their ranges, reachable,
+// with the stated share of port-less ones, and built in shards like listed ones.
+#include "leo/sim/dataset_draws.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "leo/core/error.h"
+#include "leo/detect/training_set.h"
+#include "leo/sim/dataset.h"
+#include "temp_dir.h"
+
+namespace leo::sim {
+namespace {
+namespace fs = std::filesystem;
+using leo::testing::TempDir;
+
+const std::string kSource = LEOSIM_SOURCE_DIR;
+
+std::string randomBlock(int count, const std::string& extra = "") {
+  return "  random_sequences:\n    count: " + std::to_string(count) + "\n    seed: 5\n    scenario: " + kSource +
+         "/configs/datasets/bases/random.yaml\n    duration_s: 0.04\n    time_sampling: fixed\n    render_rate_hz: 100\n"
+         "    samples_per_pixel: 1\n    max_depth: 1\n    events_per_window: [2000, 3000]\n" + extra;
+}
+
+TEST(DatasetDraws, SequencesArePureFunctionsOfSeedAndIndexAndStayInTheirRanges) {
+  TempDir dir;
+  const DatasetConfig c = loadDatasetConfig(dir.write("d.yaml", "dataset:\n  held_out: none\n" + randomBlock(40, "    port_absent_fraction: 0.2\n")));
+  ASSERT_TRUE(c.random);
+  EXPECT_EQ(c.sequenceCount(), 40);
+  int absent = 0, suns = 0, augmented = 0, crinkled = 0;
+  for (int k = 0; k < c.sequenceCount(); ++k) {
+    const DatasetSequence a = c.sequence(k), b = c.sequence(k);
+    EXPECT_EQ(a.name, c.sequenceName(k));
+    EXPECT_EQ(a.scenario->variant, b.scenario->variant) << k;  // every draw is in it
+    const Scenario& s = *a.scenario;
+    ASSERT_TRUE(s.trajectory);
+    EXPECT_NEAR(a.run.end_s - a.run.start_s, 0.04, 1e-12);
+    EXPECT_GE(a.run.start_s, s.trajectory->startTime());
+    EXPECT_LE(a.run.end_s, s.trajectory->endTime() + 1e-12);
+    EXPECT_GE(a.events_per_window, 2000);
+    EXPECT_LE(a.events_per_window, 3000);
+    EXPECT_GE(s.dvs.threshold_on, 0.15);
+    EXPECT_LE(s.dvs.threshold_off, 0.30);
+    EXPECT_GE(s.dvs.leak_rate_hz, 0.003);
+    EXPECT_LE(s.dvs.shot_noise_rate_hz, 0.005);
+    if (s.lighting.sun) {
+      ++suns;
+      EXPECT_GE(s.lighting.sun->illuminance_lux, 80000.0);
+      EXPECT_LE(s.lighting.sun->illuminance_lux, 140000.0);
+      EXPECT_LE(s.lighting.sun->direction_to_sun_world.z(), std::sin(40.0 * M_PI / 180.0) + 1e-9);
+    }
+    absent += s.bench.port.present ? 0 : 1;
+    augmented += s.look.augmentation.panel.empty() || s.look.augmentation.panel == "none" ? 0 : 1;
+    crinkled += s.look.model ? 1 : 0;
+    // The ring follows the drawn trajectory inside the box the config names.
+    const Eigen::Vector3d t = s.camFromRingAt(0.5 * (a.run.start_s + a.run.end_s)).translation();
+    EXPECT_GT(t.z(), 0.40);
+    EXPECT_LT(t.z(), 0.92);
+  }
+  EXPECT_EQ(absent, 8);  // exactly floor(40 × 0.2)
+  EXPECT_GT(suns, 10);
+  EXPECT_LT(suns, 40);
+  EXPECT_GT(augmented, 4);
+  EXPECT_GT(crinkled, 2);
+  // Another seed, other sequences.
+  const DatasetConfig other = loadDatasetConfig(dir.write("e.yaml", "dataset:\n  held_out: none\n" + [] {
+    std::string b = randomBlock(40);
+    return b.replace(b.find("seed: 5"), 7, "seed: 6");
+  }()));
+  EXPECT_NE(other.sequence(0).scenario->variant, c.sequence(0).scenario->variant);
+}
+
+TEST(DatasetDraws, ADrawnDatasetBuildsInShardsToTheSameBytesAndDrawsItsWindowSizes) {
+  TempDir dir;
+  const DatasetConfig c = loadDatasetConfig(dir.write("d.yaml", "dataset:\n  held_out: none\n" + randomBlock(2)));
+  const fs::path whole = dir.path() / "whole", sharded = dir.path() / "sharded";
+  const DatasetBuildResult one = buildDataset(c, whole, 2);
+  EXPECT_EQ(one.sequences_built, 2);
+  ASSERT_GT(one.samples, 0);
+  buildDataset(c, sharded, 1, {1, 2});
+  const DatasetBuildResult last = buildDataset(c, sharded, 2, {0, 2});
+  EXPECT_TRUE(last.missing.empty());
+  EXPECT_EQ(leo::testing::readFile(sharded / "samples.csv"), leo::testing::readFile(whole / "samples.csv"));
+  // Each window holds the sequence's own drawn number of events.
+  const auto samples = detect::readTrainingSet(whole);
+  for (const auto& s : samples) {
+    double events = 0.0;
+    for (float v : s.histogram) events += static_cast<double>(v);
+    int k = 0;
+    while (c.sequenceName(k) != s.sequence) ++k;
+    EXPECT_NEAR(events, c.sequence(k).events_per_window, 1e-3) << s.sequence;
+  }
+}
+
+std::string drawError(TempDir& dir, const std::string& extra) {
+  try {
+    loadDatasetConfig(dir.write("bad.yaml", "dataset:\n  held_out: none\n" + randomBlock(4, extra)));
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(DatasetDraws, BadRangesAreRefusedWithTheKeyAndWhere) {
+  TempDir dir;
+  struct Case {
+    std::string yaml, message;
+  };
+  for (const Case& c :
+       {Case{"    port_absent_fraction: 1.5\n", "key 'dataset.random_sequences.port_absent_fraction': expected a probability in [0, 1], got 1.5"},
+        Case{"    earthshine_scale: [2, 1]\n", "key 'dataset.random_sequences.earthshine_scale': expected [lo, hi] with 0 <= lo <= hi <= 100"},
+        Case{"    dvs: {threshold: [0.1]}\n", "key 'dataset.random_sequences.dvs.threshold': expected [lo, hi] with 0.01 <= lo <= hi <= 2"},
+        Case{"    augmentation: {panels: [velvet]}\n", "key 'dataset.random_sequences.augmentation.panels': expected panels the base scene describes"},
+        Case{"    augmentation: {placements: [on_top]}\n", "key 'dataset.random_sequences.augmentation.placements': expected a list of around_port, replace_mylar"},
+        Case{"    crinkled_mylar: {seeds: 0}\n", "key 'dataset.random_sequences.crinkled_mylar.seeds': expected an integer in 1..1000"},
+        Case{"    trajectory: {speed_m_s: [0, 0.1]}\n", "key 'dataset.random_sequences.trajectory.speed_m_s': expected [lo, hi] with 0.0001 <= lo"},
+        Case{"    sun: {probablity: 0.5}\n", "key 'dataset.random_sequences.sun.probablity': unknown key"}}) {
+    const std::string m = drawError(dir, c.yaml);
+    EXPECT_NE(m.find("bad.yaml:"), std::string::npos) << m;
+    EXPECT_NE(m.find(c.message), std::string::npos) << c.yaml << m;
+  }
+  const std::string no_count = drawError(dir, "");
+  EXPECT_EQ(no_count, "no error");
+  try {
+    loadDatasetConfig(dir.write("zero.yaml", "dataset:\n  held_out: none\n  random_sequences: {count: 0}\n"));
+    ADD_FAILURE();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'dataset.random_sequences.count': expected an integer in 1..1000000, got 0"), std::string::npos) << e.what();
+  }
+}
+
+TEST(DatasetDraws, TheShippedRandomisedDatasetDrawsQuickly) {
+  const DatasetConfig c = loadDatasetConfig(kSource + "/configs/datasets/randomised.yaml");
+  ASSERT_TRUE(c.random);
+  EXPECT_GE(c.random->count, 1000);
+  EXPECT_TRUE(c.held_out);
+  const auto t0 = std::chrono::steady_clock::now();
+  int absent = 0;
+  for (int k = 0; k < 20; ++k) absent += c.sequence(k).scenario->bench.port.present ? 0 : 1;
+  EXPECT_EQ(absent, 3);  // floor(20 × 0.15)
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 20.0);
+}
+
+}  // namespace
+}  // namespace leo::sim
