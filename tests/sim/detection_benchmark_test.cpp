@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <nlohmann/json.hpp>
 
 #include "leo/core/error.h"
@@ -103,6 +105,22 @@ TEST(DetectionBenchmark, TwoShardsIntoOneFolderEqualOneRunAndAScoredModelIsNotRu
   EXPECT_EQ(loose.scenarios_run, 2);
   EXPECT_GE(loose.scores[0].evaluation.true_positives, with_port.true_positives);
   EXPECT_EQ(fs::last_write_time(whole / "runs/with_port/events.h5"), events_time);
+
+  // Runs another build made: scored as they are with --reuse-runs, made again without it.
+  for (const char* name : {"with_port", "without_port"}) {
+    const fs::path m = whole / "runs" / name / "manifest.json";
+    auto j = nlohmann::json::parse(leo::testing::readFile(m));
+    j["resume_key"]["git_hash"] = "another-build";
+    std::ofstream(m) << j.dump(2);
+  }
+  o.scoring.min_ellipse_iou = 0.5;
+  o.reuse_runs = true;
+  EXPECT_EQ(runDetectionBenchmark(suite, whole, o).scenarios_run, 2);
+  EXPECT_EQ(fs::last_write_time(whole / "runs/with_port/events.h5"), events_time);
+  EXPECT_EQ(runDetectionBenchmark(suite, whole, o).scenarios_run, 0);
+  o.reuse_runs = false;
+  EXPECT_EQ(runDetectionBenchmark(suite, whole, o).scenarios_run, 2);
+  EXPECT_NE(fs::last_write_time(whole / "runs/with_port/events.h5"), events_time);
 }
 
 std::string suiteError(TempDir& dir, const std::string& body) {

@@ -17,6 +17,7 @@ void addDetectionBenchmarkCommand(CLI::App& benchmark, Action& action) {
     std::string suite = "configs/benchmarks/detection/suite.yaml", out, model, shard = "0/1";
     sim::EvaluationOptions scoring;
     int threads = 0;
+    bool reuse_runs = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("SUITE", a->suite, "Benchmark suite YAML (default configs/benchmarks/detection/suite.yaml)");
@@ -25,6 +26,7 @@ void addDetectionBenchmarkCommand(CLI::App& benchmark, Action& action) {
   cmd->add_option("--min-ellipse-iou", a->scoring.min_ellipse_iou, "A detection is the ring when its ellipse overlaps the true one by this IoU (default 0.6)");
   cmd->add_option("--shard", a->shard, "i/n: run only scenarios k with k mod n = i (shards into one folder equal one run)");
   cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)");
+  cmd->add_flag("--reuse-runs", a->reuse_runs, "Score the runs in DIR/runs that another leosim build made of the same scenarios and settings");
   cmd->callback([&action, a] {
     action = [a] {
       if (a->threads < 0) throw InputError("--threads: expected an integer >= 0, got " + std::to_string(a->threads));
@@ -36,6 +38,7 @@ void addDetectionBenchmarkCommand(CLI::App& benchmark, Action& action) {
       o.scoring = a->scoring;
       o.threads = a->threads;
       o.shard = shard;
+      o.reuse_runs = a->reuse_runs;
       const sim::DetectionBenchmarkResult r = sim::runDetectionBenchmark(suite, a->out, o);
       fmt::print("{}: shard {}/{} ran {} scenario(s); {} of {} scored{}; wrote {}/benchmark.csv and benchmark.md\n", suite.name, shard.index, shard.count,
                  r.scenarios_run, r.scores.size(), suite.scenarios.size(),

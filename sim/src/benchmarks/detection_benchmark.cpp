@@ -81,6 +81,20 @@ nlohmann::json readJson(const fs::path& file) {
   return j.is_discarded() ? nlohmann::json() : j;
 }
 
+// The identity of the finished run in `run_dir` when it is the one this build would make, or (with
+// reuse_other_build) the same run made by another leosim build; null otherwise.
+nlohmann::json usableRun(const fs::path& run_dir, const nlohmann::json& identity, bool reuse_other_build) {
+  if (!fs::exists(run_dir / "summary.json") || fs::exists(run_dir / ".resume")) return nullptr;
+  const nlohmann::json manifest = readJson(run_dir / "manifest.json");
+  if (!manifest.is_object()) return nullptr;
+  nlohmann::json key = manifest.value("resume_key", nlohmann::json());
+  if (key == identity) return key;
+  if (!reuse_other_build || !key.is_object()) return nullptr;
+  nlohmann::json a = key, b = identity;
+  a.erase("git_hash"), b.erase("git_hash");
+  return a == b ? key : nlohmann::json();
+}
+
 // The score file of one scenario, if it was made on the events this build's run gives, with this
 // model and match rule.
 std::optional<BenchmarkScenarioScore> readScore(const fs::path& file, const nlohmann::json& run_identity, const std::string& model_sha1,
@@ -122,11 +136,14 @@ DetectionBenchmarkResult runDetectionBenchmark(const DetectionBenchmarkSuite& su
     const BenchmarkScenario& bs = suite.scenarios[k];
     const fs::path score_file = out / "scores" / (bs.name + ".json");
     const auto [s, o] = benchmarkRun(bs, options.threads);
-    const nlohmann::json identity = runIdentity(s, o);
-    if (readScore(score_file, identity, model_sha1, options.scoring)) continue;
     const fs::path run_dir = out / "runs" / bs.name;
-    spdlog::info("benchmark {}: scenario {} ({} of {})", suite.name, bs.name, k + 1, suite.scenarios.size());
-    runScenario(s, o, run_dir);  // resumes an interrupted run; returns at once for a finished one
+    nlohmann::json identity = usableRun(run_dir, runIdentity(s, o), options.reuse_runs);
+    if (!identity.is_null() && readScore(score_file, identity, model_sha1, options.scoring)) continue;
+    if (identity.is_null()) {
+      spdlog::info("benchmark {}: scenario {} ({} of {})", suite.name, bs.name, k + 1, suite.scenarios.size());
+      runScenario(s, o, run_dir);  // resumes an interrupted run
+      identity = runIdentity(s, o);
+    }
 
     const eventcam::EventStream events = eventcam::readEvents(run_dir / "events.h5");
     const std::vector<LabelRow> labels = readLabelsCsv(run_dir / "labels.csv");
@@ -155,7 +172,8 @@ DetectionBenchmarkResult runDetectionBenchmark(const DetectionBenchmarkSuite& su
   // what a single process would.
   for (const BenchmarkScenario& bs : suite.scenarios) {
     const auto [s_run, o_run] = benchmarkRun(bs, options.threads);
-    if (auto s = readScore(out / "scores" / (bs.name + ".json"), runIdentity(s_run, o_run), model_sha1, options.scoring))
+    const nlohmann::json identity = usableRun(out / "runs" / bs.name, runIdentity(s_run, o_run), options.reuse_runs);
+    if (auto s = identity.is_null() ? std::nullopt : readScore(out / "scores" / (bs.name + ".json"), identity, model_sha1, options.scoring))
       result.scores.push_back(std::move(*s));
     else
       result.missing.push_back(bs.name);

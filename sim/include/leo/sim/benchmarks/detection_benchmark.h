@@ -42,6 +42,9 @@ struct DetectionBenchmarkOptions {
   EvaluationOptions scoring;
   int threads = 0;
   Shard shard;
+  // Score runs another leosim build made of the same scenario and settings instead of running them
+  // again (a new model or detector on the same events).
+  bool reuse_runs = false;
 };
 
 struct BenchmarkScenarioScore {
