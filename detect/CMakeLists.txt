@@ -7,6 +7,7 @@ add_library(leo_detect
   src/ellipse_refine.cpp
   src/ellipse_ransac.cpp
   src/event_window.cpp
+  src/marker_fit.cpp
   src/pipeline.cpp
   src/ring_filter.cpp
   src/ring_pose.cpp

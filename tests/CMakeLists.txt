@@ -52,6 +52,7 @@ leo_add_test_suite(leo_detect_tests
   detect/conic_test.cpp
   detect/ellipse_overlap_test.cpp
   detect/ellipse_ransac_test.cpp
+  detect/marker_fit_test.cpp
   detect/ellipse_refine_test.cpp
   detect/pipeline_test.cpp
   detect/ring_filter_test.cpp

@@ -20,12 +20,15 @@ const char* const kHeader =
 constexpr size_t kLegacyColumns = 31;
 // Added in session 4 after the legacy columns, so older files still read.
 const char* const kRefineColumns = ",refine_ms,support";
-constexpr size_t kColumns = 33;
+constexpr size_t kRefineColumnCount = 33;
+// Added with the markers (NaN where they were not found).
+const char* const kMarkerColumns = ",ring_x_x,ring_x_y,ring_x_z,marker_contrast";
+constexpr size_t kColumns = 37;
 }  // namespace
 
 void writeDetectionsCsv(const std::filesystem::path& path, const std::vector<WindowDetection>& detections) {
   std::ostringstream out;
-  out << kHeader << kRefineColumns << '\n';
+  out << kHeader << kRefineColumns << kMarkerColumns << '\n';
   for (size_t i = 0; i < detections.size(); ++i) {
     const WindowDetection& d = detections[i];
     const auto& e = d.ellipse;
@@ -33,12 +36,13 @@ void writeDetectionsCsv(const std::filesystem::path& path, const std::vector<Win
     const auto& q = d.alternative;
     const auto& t = d.timing;
     out << fmt::format("{},{:.9f},{:.9f},{:d},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
-                       "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.17g}\n",
+                       "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
                        i, nsToSeconds(d.window.t_start_ns), nsToSeconds(d.window.t_end_ns), d.found, e.centre_px.x(),
                        e.centre_px.y(), e.semi_major_px, e.semi_minor_px, e.angle_rad * 180.0 / M_PI, d.inliers, d.skeleton_pixels, p.centre_px.x(),
                        p.centre_px.y(), p.centre_cam.x(), p.centre_cam.y(), p.centre_cam.z(), p.normal_cam.x(), p.normal_cam.y(), p.normal_cam.z(),
                        q.centre_cam.x(), q.centre_cam.y(), q.centre_cam.z(), q.normal_cam.x(), q.normal_cam.y(), q.normal_cam.z(), t.histogram_ms,
-                       t.filter_ms, t.skeleton_ms, t.ransac_ms, t.pose_ms, t.total_ms, t.refine_ms, d.support);
+                       t.filter_ms, t.skeleton_ms, t.ransac_ms, t.pose_ms, t.total_ms, t.refine_ms, d.support, d.ring_x_cam.x(), d.ring_x_cam.y(),
+                       d.ring_x_cam.z(), d.marker_contrast);
   }
   writeFileAtomically(path, out.str());
 }
@@ -47,9 +51,10 @@ std::vector<WindowDetection> readDetectionsCsv(const std::filesystem::path& path
   std::ifstream in(path);
   if (!in) throw InputError(path.string() + ": cannot open detections file");
   std::string line;
-  if (!std::getline(in, line) || (line != kHeader && line != std::string(kHeader) + kRefineColumns))
+  const std::string with_refine = std::string(kHeader) + kRefineColumns, with_markers = with_refine + kMarkerColumns;
+  if (!std::getline(in, line) || (line != kHeader && line != with_refine && line != with_markers))
     throw InputError(path.string() + ":1: expected the detections.csv header");
-  const size_t columns = line == kHeader ? kLegacyColumns : kColumns;
+  const size_t columns = line == kHeader ? kLegacyColumns : line == with_refine ? kRefineColumnCount : kColumns;
   std::vector<WindowDetection> out;
   int line_no = 1;
   while (std::getline(in, line)) {
@@ -70,7 +75,8 @@ std::vector<WindowDetection> readDetectionsCsv(const std::filesystem::path& path
     d.alternative.normal_cam = {v[22], v[23], v[24]};
     d.timing.histogram_ms = v[25], d.timing.filter_ms = v[26], d.timing.skeleton_ms = v[27];
     d.timing.ransac_ms = v[28], d.timing.pose_ms = v[29], d.timing.total_ms = v[30];
-    if (columns == kColumns) d.timing.refine_ms = v[31], d.support = v[32];
+    if (columns >= kRefineColumnCount) d.timing.refine_ms = v[31], d.support = v[32];
+    if (columns >= kColumns) d.ring_x_cam = {v[33], v[34], v[35]}, d.marker_contrast = v[36];
     out.push_back(d);
   }
   return out;

@@ -23,6 +23,8 @@ void DetectionOptions::check() const {
   if (!(ring_radius_m > 0.0)) throw OptionError("ring_radius_m", "a number > 0", fmt::format("{}", ring_radius_m));
   if (!(roi_scale >= 1.0)) throw OptionError("roi_scale", "a number >= 1", fmt::format("{}", roi_scale));
   if (roi_margin_px < 0) throw OptionError("roi_margin_px", "an integer >= 0", std::to_string(roi_margin_px));
+  if (!(min_marker_contrast >= 1.0)) throw OptionError("min_marker_contrast", "a number >= 1", fmt::format("{}", min_marker_contrast));
+  if (!(markers.radius_m > 0.0 && markers.length_m > 0.0)) throw OptionError("markers", "a marker radius and length > 0", fmt::format("{}, {}", markers.radius_m, markers.length_m));
 }
 
 DetectionPipeline::DetectionPipeline(const RingFilter& filter, const render::CameraModel& camera, const DetectionOptions& options)
@@ -104,6 +106,17 @@ bool DetectionPipeline::detectIn(const std::vector<float>& histogram, float peak
     const Eigen::Vector3d* previous_normal = previous && previous->found ? &previous->pose.normal_cam : nullptr;
     auto score = [&](const CirclePose& p) { return previous_normal ? p.normal_cam.dot(*previous_normal) : -p.normal_cam.z(); };
     if (score(poses[1]) > score(poses[0])) std::swap(poses[0], poses[1]);
+    if (options_.use_markers) {
+      const size_t plane = static_cast<size_t>(w) * static_cast<size_t>(h);
+      std::vector<float> counts(histogram.begin(), histogram.begin() + static_cast<std::ptrdiff_t>(plane));
+      for (size_t c = 1; c * plane < histogram.size(); ++c)
+        for (size_t i = 0; i < plane; ++i) counts[i] += histogram[c * plane + i];
+      if (const auto m = fitMarkers(counts, w, h, camera_, poses, options_.markers); m && m->contrast >= options_.min_marker_contrast) {
+        if (m->pose == 1) std::swap(poses[0], poses[1]);
+        d.ring_x_cam = m->x_axis_cam;
+        d.marker_contrast = m->contrast;
+      }
+    }
     d.pose = poses[0];
     d.alternative = poses[1];
     d.ellipse = ellipse;

@@ -1,5 +1,6 @@
 #include "leo/sim/evaluation.h"
 
+#include <Eigen/Geometry>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -47,12 +48,14 @@ const LabelRow& nearestLabel(const std::vector<LabelRow>& labels, double t_s) {
 void EvaluationOptions::check() const {
   if (!(min_ellipse_iou > 0.0 && min_ellipse_iou <= 1.0))
     throw InputError(fmt::format("--min-ellipse-iou: expected a number in (0, 1], got {}", min_ellipse_iou));
+  if (!(roll_symmetry_deg > 0.0 && roll_symmetry_deg <= 360.0))
+    throw InputError(fmt::format("roll symmetry: expected an angle in (0, 360] degrees, got {}", roll_symmetry_deg));
 }
 
 Evaluation tallyWindows(std::vector<WindowScore> windows, const EvaluationOptions& options) {
   Evaluation ev;
   ev.options = options;
-  std::vector<double> centre, ellipse_centre, position, normal;
+  std::vector<double> centre, ellipse_centre, position, normal, roll;
   for (const WindowScore& s : windows) {
     if (s.visible) {
       ++ev.visible;
@@ -67,12 +70,14 @@ Evaluation tallyWindows(std::vector<WindowScore> windows, const EvaluationOption
     ellipse_centre.push_back(s.ellipse_centre_error_px);
     position.push_back(s.position_error_m);
     normal.push_back(s.normal_error_deg);
+    if (s.roll_error_deg >= 0.0) roll.push_back(s.roll_error_deg);
   }
   ev.windows = std::move(windows);
   ev.centre_px = errorStats(centre);
   ev.ellipse_centre_px = errorStats(ellipse_centre);
   ev.position_m = errorStats(position);
   ev.normal_deg = errorStats(normal);
+  ev.roll_deg = errorStats(roll);
   return ev;
 }
 
@@ -86,7 +91,8 @@ nlohmann::json windowScoreJson(const WindowScore& w) {
           {"centre_error_px", w.centre_error_px},
           {"ellipse_centre_error_px", w.ellipse_centre_error_px},
           {"position_error_m", w.position_error_m},
-          {"normal_error_deg", w.normal_error_deg}};
+          {"normal_error_deg", w.normal_error_deg},
+          {"roll_error_deg", w.roll_error_deg}};
 }
 
 WindowScore windowScoreFromJson(const nlohmann::json& j) {
@@ -102,6 +108,7 @@ WindowScore windowScoreFromJson(const nlohmann::json& j) {
     w.ellipse_centre_error_px = j.at("ellipse_centre_error_px").get<double>();
     w.position_error_m = j.at("position_error_m").get<double>();
     w.normal_error_deg = j.at("normal_error_deg").get<double>();
+    w.roll_error_deg = j.value("roll_error_deg", -1.0);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(std::string("window score: ") + e.what());
   }
@@ -129,6 +136,15 @@ Evaluation evaluateDetections(const std::vector<detect::WindowDetection>& detect
       s.position_error_m = (d.pose.centre_cam - g.cam_from_ring.translation()).norm();
       const Eigen::Vector3d n_true = g.cam_from_ring.linear().col(2);
       s.normal_error_deg = std::acos(std::clamp(d.pose.normal_cam.dot(n_true), -1.0, 1.0)) * 180.0 / M_PI;
+      if (d.ring_x_cam.allFinite()) {
+        // The detected x axis laid into the true ring plane, against the true x axis, about the
+        // true normal, folded into (-symmetry/2, symmetry/2].
+        const Eigen::Vector3d x_true = g.cam_from_ring.linear().col(0), x_det = d.ring_x_cam - n_true * n_true.dot(d.ring_x_cam);
+        if (x_det.squaredNorm() > 1e-12) {
+          const double angle = std::atan2(x_true.cross(x_det).dot(n_true), x_true.dot(x_det)) * 180.0 / M_PI;
+          s.roll_error_deg = std::abs(std::remainder(angle, options.roll_symmetry_deg));
+        }
+      }
     }
     windows.push_back(s);
   }
@@ -149,7 +165,8 @@ nlohmann::json Evaluation::json() const {
           {"centre_error_px", centre_px.json()},
           {"ellipse_centre_error_px", ellipse_centre_px.json()},
           {"position_error_m", position_m.json()},
-          {"normal_error_deg", normal_deg.json()}};
+          {"normal_error_deg", normal_deg.json()},
+          {"roll_error_deg", roll_deg.json()}};
 }
 
 PlotPanel centreErrorPanel(const Evaluation& ev) {

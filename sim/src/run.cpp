@@ -285,7 +285,9 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
     detections = detect::DetectionPipeline(filter, camera, s.detection).run(events);
     detect_s = seconds(Clock::now() - d0);
     detect::writeDetectionsCsv(out / "detections.csv", detections);
-    evaluation = evaluateDetections(detections, labels);
+    EvaluationOptions scoring;
+    scoring.roll_symmetry_deg = s.detection.markers.symmetryDeg();
+    evaluation = evaluateDetections(detections, labels, scoring);
     plotCentreErrors(out / "plots" / "centre_error.png", *evaluation);
     detection = evaluation->json();
     outputs["detections"] = "detections.csv";

@@ -106,6 +106,8 @@ TEST(DetectionsCsv, RoundTripsAndRejectsMalformedRows) {
   d.pose.centre_px = {176.5, 121.0};
   d.timing.total_ms = 4.5, d.timing.pose_ms = 0.25, d.timing.refine_ms = 1.5;
   d.support = 0.6180339887498949;
+  d.ring_x_cam = {0.6, 0.8, 0.0};
+  d.marker_contrast = 3.25;
   writeDetectionsCsv(dir.path() / "d.csv", {d, WindowDetection{}});
   const auto back = readDetectionsCsv(dir.path() / "d.csv");
   ASSERT_EQ(back.size(), 2u);
@@ -119,18 +121,27 @@ TEST(DetectionsCsv, RoundTripsAndRejectsMalformedRows) {
   EXPECT_DOUBLE_EQ(back[0].timing.total_ms, 4.5);
   EXPECT_FALSE(back[1].found);
   EXPECT_TRUE(std::isnan(back[1].support));
+  EXPECT_EQ(back[0].ring_x_cam, d.ring_x_cam);
+  EXPECT_EQ(back[0].marker_contrast, 3.25);
+  EXPECT_TRUE(std::isnan(back[1].marker_contrast) && std::isnan(back[1].ring_x_cam.x()));
   const std::string text = leo::testing::readFile(dir.path() / "d.csv");
-  // A file from before the refinement columns still reads.
+  // Files from before the refinement columns (31) and before the marker columns (33) still read.
   const std::string header = text.substr(0, text.find('\n'));
-  const std::string legacy_header = header.substr(0, header.rfind(",refine_ms"));
   const std::string row = text.substr(text.find('\n') + 1, text.find('\n', text.find('\n') + 1) - text.find('\n') - 1);
-  const std::string legacy_row = row.substr(0, row.rfind(',', row.rfind(',') - 1));
-  dir.write("old.csv", legacy_header + "\n" + legacy_row + "\n");
-  const auto old = readDetectionsCsv(dir.path() / "old.csv");
-  ASSERT_EQ(old.size(), 1u);
-  EXPECT_EQ(old[0].ellipse.centre_px, d.ellipse.centre_px);
-  EXPECT_DOUBLE_EQ(old[0].timing.total_ms, 4.5);
-  EXPECT_TRUE(std::isnan(old[0].support));
+  auto firstCells = [](const std::string& line, int n) {
+    size_t pos = 0;
+    for (int i = 0; i < n; ++i) pos = line.find(',', pos) + 1;
+    return line.substr(0, pos - 1);
+  };
+  for (int columns : {31, 33}) {
+    dir.write("old.csv", firstCells(header, columns) + "\n" + firstCells(row, columns) + "\n");
+    const auto old = readDetectionsCsv(dir.path() / "old.csv");
+    ASSERT_EQ(old.size(), 1u);
+    EXPECT_EQ(old[0].ellipse.centre_px, d.ellipse.centre_px);
+    EXPECT_DOUBLE_EQ(old[0].timing.total_ms, 4.5);
+    EXPECT_EQ(std::isnan(old[0].support), columns == 31);
+    EXPECT_TRUE(std::isnan(old[0].marker_contrast));
+  }
   dir.write("bad.csv", text.substr(0, text.find('\n') + 1) + "0,1,2\n");
   EXPECT_THROW(readDetectionsCsv(dir.path() / "bad.csv"), InputError);
 }

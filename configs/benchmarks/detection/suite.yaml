@@ -2,7 +2,7 @@
 # data may touch. `leosim dataset` refuses a sequence that moves along one of these trajectories.
 # Every motion family with parameters found nowhere else in the project, each lighting preset that
 # lights the port, the augmentation panels and gold foil, a 1.5 mm/s drift, the sun's mirror angle,
-# ranges 0.4-1.0 m, and four port-less negatives. Each runs a 1 s window at the default run's quality
+# ranges 0.4-1.0 m, and four port-less negatives. Each runs a 1 s window (the two slow drifts 2 s, in 10,000-event windows) at the default run's quality
 # (quality.yaml). The dark preset (no_light) is left out: with every light off only sensor noise
 # fires, far too few events for one 20,000-event window.
 benchmark:

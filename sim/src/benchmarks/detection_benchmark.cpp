@@ -151,7 +151,9 @@ DetectionBenchmarkResult runDetectionBenchmark(const DetectionBenchmarkSuite& su
     const auto t0 = Clock::now();
     const std::vector<detect::WindowDetection> detections = detect::DetectionPipeline(filter, camera, s.detection).run(events);
     const double detect_s = std::chrono::duration<double>(Clock::now() - t0).count();
-    const Evaluation ev = evaluateDetections(detections, labels, options.scoring);
+    EvaluationOptions scoring = options.scoring;
+    scoring.roll_symmetry_deg = s.detection.markers.symmetryDeg();
+    const Evaluation ev = evaluateDetections(detections, labels, scoring);
     detect::writeDetectionsCsv(out / "scores" / (bs.name + ".detections.csv"), detections);
     nlohmann::json windows = nlohmann::json::array();
     for (const WindowScore& w : ev.windows) windows.push_back(windowScoreJson(w));

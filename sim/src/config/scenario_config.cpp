@@ -436,6 +436,11 @@ Scenario loadScenario(const std::filesystem::path& file) {
     ConfigReader det = root.section("detect");
     detect::DetectionOptions& d = s.detection;
     d.ring_radius_m = s.bench.port.ring_radius_m;
+    d.markers.radius_m = s.bench.port.marker_radius_m;
+    d.markers.angles_deg = s.bench.port.marker_angles_deg;
+    d.markers.length_m = s.bench.port.marker_length_m;
+    d.use_markers = det.boolean("use_markers", d.use_markers);
+    d.min_marker_contrast = det.number("min_marker_contrast", d.min_marker_contrast);
     if (det.has("model")) {
       const std::filesystem::path model = det.requiredPath("model");
       if (!std::filesystem::is_regular_file(model)) det.fail("model", "an existing ring-filter model file (" + model.string() + " is missing)");

@@ -9,6 +9,7 @@
 #include "leo/detect/ellipse_refine.h"
 #include "leo/detect/event_window.h"
 #include "leo/detect/ring_filter.h"
+#include "leo/detect/marker_fit.h"
 #include "leo/detect/ring_pose.h"
 #include "leo/detect/skeleton.h"
 #include "leo/render/camera_model.h"
@@ -21,6 +22,12 @@ struct DetectionOptions {
   RansacEllipseOptions ransac;
   EllipseRefineOptions refine;
   double ring_radius_m = 0.10;  // from the bench's DockingPortGeometry
+  // The markers (marker_fit.h; layout from the bench's DockingPortGeometry) pick the circle pose and
+  // give the roll when the best roll's marker evidence is at least min_marker_contrast times the
+  // mean over rolls; otherwise the pose continuing the last normal is kept and there is no roll.
+  bool use_markers = true;
+  MarkerLayout markers;
+  double min_marker_contrast = 2.0;
   // Tracking: after a detection, the next window's filter and RANSAC look only at a square around
   // the last ellipse (roi_scale × its semi-major axis + roi_margin_px on each side), falling back to
   // the whole frame when the ring is not found there, and RANSAC keeps the axes within ±20 % of the
@@ -43,7 +50,11 @@ struct WindowDetection {
   // Mean filter probability along the found ellipse's perimeter (ellipse_refine.h), in [0, 1]:
   // how much of the ring the filter saw. NaN when not measured.
   double support = std::nan("");
-  CirclePose pose, alternative;   // the two circle poses; `pose` keeps the normal closest to the last one
+  CirclePose pose, alternative;   // the two circle poses; `pose` is the markers' choice, or continues the last normal
+  // The ring frame's x axis in the camera frame, from the markers (roll about the normal, modulo
+  // the markers' symmetry); NaN when they were not found.
+  Eigen::Vector3d ring_x_cam = Eigen::Vector3d::Constant(std::nan(""));
+  double marker_contrast = std::nan("");
   bool used_roi = false;          // found inside the tracking square (false: the whole frame was searched)
   StageTimings timing;
 };

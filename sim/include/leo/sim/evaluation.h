@@ -28,6 +28,8 @@ struct EvaluationOptions {
   // 0.6: a ring of 35 px radius matches with its centre up to ~11 px off or its size ~25 % off;
   // a glint's edge or a clutter ellipse twice the ring's size scores 0.25 or less.
   double min_ellipse_iou = 0.6;
+  // Roll about the ring axis is scored modulo the markers' symmetry (three equal markers: 120°).
+  double roll_symmetry_deg = 120.0;
   void check() const;  // InputError unless in (0, 1]
 };
 
@@ -38,6 +40,7 @@ struct WindowScore {
   double ellipse_iou = -1.0;  // -1 when nothing was found or the truth has no ellipse
   double centre_error_px = -1.0, ellipse_centre_error_px = -1.0;  // -1 when not both visible and found
   double position_error_m = -1.0, normal_error_deg = -1.0;
+  double roll_error_deg = -1.0;  // -1 also when the markers gave no roll
 };
 
 struct Evaluation {
@@ -48,7 +51,7 @@ struct Evaluation {
   std::size_t false_positives_visible = 0;        // ... found as something else
   std::size_t false_positives_not_visible = 0;    // windows without a visible ring with a detection
   std::size_t misses() const { return visible - true_positives; }
-  ErrorStats centre_px, ellipse_centre_px, position_m, normal_deg;
+  ErrorStats centre_px, ellipse_centre_px, position_m, normal_deg, roll_deg;
   double detectionRate() const { return visible ? static_cast<double>(true_positives) / static_cast<double>(visible) : 0.0; }
   double falsePositiveRate() const { return not_visible ? static_cast<double>(false_positives_not_visible) / static_cast<double>(not_visible) : 0.0; }
   nlohmann::json json() const;  // the summary.json "detection" block
