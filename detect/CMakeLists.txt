@@ -9,6 +9,7 @@ add_library(leo_detect
   src/event_window.cpp
   src/marker_fit.cpp
   src/pipeline.cpp
+  src/pose_tracker.cpp
   src/ring_filter.cpp
   src/ring_pose.cpp
   src/skeleton.cpp

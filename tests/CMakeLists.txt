@@ -55,6 +55,7 @@ leo_add_test_suite(leo_detect_tests
   detect/marker_fit_test.cpp
   detect/ellipse_refine_test.cpp
   detect/pipeline_test.cpp
+  detect/pose_tracker_test.cpp
   detect/ring_filter_test.cpp
   detect/ring_pose_test.cpp
 )

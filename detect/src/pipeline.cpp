@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "leo/core/error.h"
+#include "leo/detect/pose_tracker.h"
 
 namespace leo::detect {
 namespace {
@@ -23,6 +24,7 @@ void DetectionOptions::check() const {
   if (!(ring_radius_m > 0.0)) throw OptionError("ring_radius_m", "a number > 0", fmt::format("{}", ring_radius_m));
   if (!(roi_scale >= 1.0)) throw OptionError("roi_scale", "a number >= 1", fmt::format("{}", roi_scale));
   if (roi_margin_px < 0) throw OptionError("roi_margin_px", "an integer >= 0", std::to_string(roi_margin_px));
+  tracker.check();
   if (!(min_marker_contrast >= 1.0)) throw OptionError("min_marker_contrast", "a number >= 1", fmt::format("{}", min_marker_contrast));
   if (!(markers.radius_m > 0.0 && markers.length_m > 0.0)) throw OptionError("markers", "a marker radius and length > 0", fmt::format("{}, {}", markers.radius_m, markers.length_m));
 }
@@ -181,6 +183,10 @@ std::vector<WindowDetection> DetectionPipeline::run(const eventcam::EventStream&
     } else if (++misses >= 2) {
       last_found.reset();
     }
+  }
+  if (options_.tracker.enabled) {
+    const std::vector<TrackedPose> tracked = trackPoses(out, options_.tracker, options_.markers.symmetryDeg());
+    for (size_t i = 0; i < out.size(); ++i) out[i].tracked = tracked[i];
   }
   return out;
 }

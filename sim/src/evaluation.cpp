@@ -55,8 +55,13 @@ void EvaluationOptions::check() const {
 Evaluation tallyWindows(std::vector<WindowScore> windows, const EvaluationOptions& options) {
   Evaluation ev;
   ev.options = options;
-  std::vector<double> centre, ellipse_centre, position, normal, roll;
+  std::vector<double> centre, ellipse_centre, position, normal, roll, tracked_position, tracked_normal;
   for (const WindowScore& s : windows) {
+    if (s.visible && s.tracked_position_error_m >= 0.0) {
+      ++ev.tracked_visible;
+      tracked_position.push_back(s.tracked_position_error_m);
+      tracked_normal.push_back(s.tracked_normal_error_deg);
+    }
     if (s.visible) {
       ++ev.visible;
       ev.false_positives_visible += s.false_positive ? 1 : 0;
@@ -78,6 +83,8 @@ Evaluation tallyWindows(std::vector<WindowScore> windows, const EvaluationOption
   ev.position_m = errorStats(position);
   ev.normal_deg = errorStats(normal);
   ev.roll_deg = errorStats(roll);
+  ev.tracked_position_m = errorStats(tracked_position);
+  ev.tracked_normal_deg = errorStats(tracked_normal);
   return ev;
 }
 
@@ -92,7 +99,9 @@ nlohmann::json windowScoreJson(const WindowScore& w) {
           {"ellipse_centre_error_px", w.ellipse_centre_error_px},
           {"position_error_m", w.position_error_m},
           {"normal_error_deg", w.normal_error_deg},
-          {"roll_error_deg", w.roll_error_deg}};
+          {"roll_error_deg", w.roll_error_deg},
+          {"tracked_position_error_m", w.tracked_position_error_m},
+          {"tracked_normal_error_deg", w.tracked_normal_error_deg}};
 }
 
 WindowScore windowScoreFromJson(const nlohmann::json& j) {
@@ -109,6 +118,8 @@ WindowScore windowScoreFromJson(const nlohmann::json& j) {
     w.position_error_m = j.at("position_error_m").get<double>();
     w.normal_error_deg = j.at("normal_error_deg").get<double>();
     w.roll_error_deg = j.value("roll_error_deg", -1.0);
+    w.tracked_position_error_m = j.value("tracked_position_error_m", -1.0);
+    w.tracked_normal_error_deg = j.value("tracked_normal_error_deg", -1.0);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(std::string("window score: ") + e.what());
   }
@@ -146,6 +157,10 @@ Evaluation evaluateDetections(const std::vector<detect::WindowDetection>& detect
         }
       }
     }
+    if (g.visible && d.tracked.valid) {
+      s.tracked_position_error_m = (d.tracked.centre_cam - g.cam_from_ring.translation()).norm();
+      s.tracked_normal_error_deg = std::acos(std::clamp(d.tracked.normal_cam.normalized().dot(g.cam_from_ring.linear().col(2)), -1.0, 1.0)) * 180.0 / M_PI;
+    }
     windows.push_back(s);
   }
   return tallyWindows(std::move(windows), options);
@@ -166,7 +181,10 @@ nlohmann::json Evaluation::json() const {
           {"ellipse_centre_error_px", ellipse_centre_px.json()},
           {"position_error_m", position_m.json()},
           {"normal_error_deg", normal_deg.json()},
-          {"roll_error_deg", roll_deg.json()}};
+          {"roll_error_deg", roll_deg.json()},
+          {"tracked_visible_windows", tracked_visible},
+          {"tracked_position_error_m", tracked_position_m.json()},
+          {"tracked_normal_error_deg", tracked_normal_deg.json()}};
 }
 
 PlotPanel centreErrorPanel(const Evaluation& ev) {

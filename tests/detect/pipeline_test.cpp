@@ -108,6 +108,7 @@ TEST(DetectionsCsv, RoundTripsAndRejectsMalformedRows) {
   d.support = 0.6180339887498949;
   d.ring_x_cam = {0.6, 0.8, 0.0};
   d.marker_contrast = 3.25;
+  d.tracked = TrackedPose{true, false, {0.011, -0.019, 0.61}, {}, {0, 0.6, -0.8}, {}};
   writeDetectionsCsv(dir.path() / "d.csv", {d, WindowDetection{}});
   const auto back = readDetectionsCsv(dir.path() / "d.csv");
   ASSERT_EQ(back.size(), 2u);
@@ -124,6 +125,10 @@ TEST(DetectionsCsv, RoundTripsAndRejectsMalformedRows) {
   EXPECT_EQ(back[0].ring_x_cam, d.ring_x_cam);
   EXPECT_EQ(back[0].marker_contrast, 3.25);
   EXPECT_TRUE(std::isnan(back[1].marker_contrast) && std::isnan(back[1].ring_x_cam.x()));
+  EXPECT_TRUE(back[0].tracked.valid && !back[0].tracked.measured);
+  EXPECT_EQ(back[0].tracked.centre_cam, d.tracked.centre_cam);
+  EXPECT_EQ(back[0].tracked.normal_cam, d.tracked.normal_cam);
+  EXPECT_FALSE(back[1].tracked.valid);
   const std::string text = leo::testing::readFile(dir.path() / "d.csv");
   // Files from before the refinement columns (31) and before the marker columns (33) still read.
   const std::string header = text.substr(0, text.find('\n'));
@@ -133,14 +138,15 @@ TEST(DetectionsCsv, RoundTripsAndRejectsMalformedRows) {
     for (int i = 0; i < n; ++i) pos = line.find(',', pos) + 1;
     return line.substr(0, pos - 1);
   };
-  for (int columns : {31, 33}) {
+  for (int columns : {31, 33, 37}) {
     dir.write("old.csv", firstCells(header, columns) + "\n" + firstCells(row, columns) + "\n");
     const auto old = readDetectionsCsv(dir.path() / "old.csv");
     ASSERT_EQ(old.size(), 1u);
     EXPECT_EQ(old[0].ellipse.centre_px, d.ellipse.centre_px);
     EXPECT_DOUBLE_EQ(old[0].timing.total_ms, 4.5);
     EXPECT_EQ(std::isnan(old[0].support), columns == 31);
-    EXPECT_TRUE(std::isnan(old[0].marker_contrast));
+    EXPECT_EQ(std::isnan(old[0].marker_contrast), columns < 37);
+    EXPECT_FALSE(old[0].tracked.valid);
   }
   dir.write("bad.csv", text.substr(0, text.find('\n') + 1) + "0,1,2\n");
   EXPECT_THROW(readDetectionsCsv(dir.path() / "bad.csv"), InputError);

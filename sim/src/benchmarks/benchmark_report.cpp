@@ -38,6 +38,8 @@ std::vector<std::string> rowCells(const ReportRow& r) {
           cell(e.position_m.count > 0, 100.0 * e.position_m.median, "{:.2f}"),
           cell(e.normal_deg.count > 0, e.normal_deg.median, "{:.2f}"),
           cell(e.roll_deg.count > 0, e.roll_deg.median, "{:.2f}"),
+          cell(e.tracked_position_m.count > 0, 100.0 * e.tracked_position_m.median, "{:.2f}"),
+          cell(e.tracked_normal_deg.count > 0, e.tracked_normal_deg.median, "{:.2f}"),
           cell(windows > 0, 1e3 * r.detect_s / static_cast<double>(windows), "{:.1f}")};
 }
 
@@ -58,6 +60,8 @@ const std::vector<std::string> kColumns = {"scenario",
                                            "position_error_median_cm",
                                            "normal_error_median_deg",
                                            "roll_error_median_deg",
+                                           "tracked_position_error_median_cm",
+                                           "tracked_normal_error_median_deg",
                                            "latency_ms_per_window"};
 
 }  // namespace
@@ -97,10 +101,10 @@ void writeBenchmarkReport(const std::filesystem::path& out, const std::string& s
   md << "Model: " << model_label << ". A detection is the ring when " << pooled.json()["match"].get<std::string>()
      << " against the true image ellipse; anything else found is a false positive. Errors are over true positives;"
         " position, normal and roll errors are medians (roll modulo the markers' symmetry, over windows where the markers were found),"
-        " centre errors mean / max (3D-centre projection and ellipse centre)."
+        " centre errors mean / max (3D-centre projection and ellipse centre); tracked: the temporal filter's pose over visible windows with a track."
         " Latency (ms per window) is the only timing column.\n\n";
-  md << "| scenario | port | windows | visible | found | missed | false pos. (visible / not) | detection | centre err. px | ellipse centre err. px | position cm | normal ° | roll ° | latency ms |\n";
-  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "| scenario | port | windows | visible | found | missed | false pos. (visible / not) | detection | centre err. px | ellipse centre err. px | position cm | normal ° | roll ° | tracked position cm / normal ° | latency ms |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     const auto c = rowCells(r);
     auto pair = [](const std::string& a, const std::string& b) { return a.empty() ? std::string("–") : a + " / " + b; };
@@ -108,7 +112,7 @@ void writeBenchmarkReport(const std::filesystem::path& out, const std::string& s
     md << "| " << (r.name == "pooled" ? "**pooled**" : r.name) << " | " << (r.port.empty() ? "" : r.port) << " | " << c[2] << " | " << c[3] << " | " << c[4]
        << " | " << c[5] << " | " << c[6] << " / " << c[7] << " | " << rate << " | " << pair(c[10], c[11]) << " | " << pair(c[12], c[13]) << " | "
        << (c[14].empty() ? "–" : c[14]) << " | " << (c[15].empty() ? "–" : c[15]) << " | " << (c[16].empty() ? "–" : c[16]) << " | "
-       << (c[17].empty() ? "–" : c[17]) << " |\n";
+       << pair(c[17], c[18]) << " | " << (c[19].empty() ? "–" : c[19]) << " |\n";
   }
   md << "\nPort-less scenarios: " << negative_windows << " windows, " << negative_false_positives << " false positives";
   if (negative_windows > 0) md << fmt::format(" ({:.2f} %)", 100.0 * static_cast<double>(negative_false_positives) / static_cast<double>(negative_windows));

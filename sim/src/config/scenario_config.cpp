@@ -474,6 +474,15 @@ Scenario loadScenario(const std::filesystem::path& file) {
     d.refine.initial_step_px = refine.number("initial_step_px", d.refine.initial_step_px);
     d.refine.min_support = refine.number("min_support", d.refine.min_support);
     refine.check(d.refine);
+    ConfigReader tracker = det.section("tracker");
+    d.tracker.enabled = tracker.boolean("enabled", d.tracker.enabled);
+    d.tracker.gate_position_m = tracker.number("gate_position_m", d.tracker.gate_position_m);
+    d.tracker.max_coast_windows = tracker.integer("max_coast_windows", d.tracker.max_coast_windows);
+    d.tracker.position_gain = tracker.number("position_gain", d.tracker.position_gain);
+    d.tracker.velocity_gain = tracker.number("velocity_gain", d.tracker.velocity_gain);
+    d.tracker.normal_gain = tracker.number("normal_gain", d.tracker.normal_gain);
+    d.tracker.roll_gain = tracker.number("roll_gain", d.tracker.roll_gain);
+    tracker.check(d.tracker);
     try {
       d.window.check();
       d.skeleton.check();

@@ -10,6 +10,7 @@
 #include "leo/detect/event_window.h"
 #include "leo/detect/ring_filter.h"
 #include "leo/detect/marker_fit.h"
+#include "leo/detect/pose_tracker_options.h"
 #include "leo/detect/ring_pose.h"
 #include "leo/detect/skeleton.h"
 #include "leo/render/camera_model.h"
@@ -28,6 +29,7 @@ struct DetectionOptions {
   bool use_markers = true;
   MarkerLayout markers;
   double min_marker_contrast = 2.0;
+  PoseTrackerOptions tracker;  // the temporal filter over the windows' poses (WindowDetection::tracked)
   // Tracking: after a detection, the next window's filter and RANSAC look only at a square around
   // the last ellipse (roi_scale × its semi-major axis + roi_margin_px on each side), falling back to
   // the whole frame when the ring is not found there, and RANSAC keeps the axes within ±20 % of the
@@ -40,6 +42,15 @@ struct DetectionOptions {
 
 struct StageTimings {
   double histogram_ms = 0, filter_ms = 0, skeleton_ms = 0, ransac_ms = 0, refine_ms = 0, pose_ms = 0, total_ms = 0;
+};
+
+// A window's pose after the temporal filter (pose_tracker.h).
+struct TrackedPose {
+  bool valid = false;     // a track exists at this window
+  bool measured = false;  // this window's detection was taken into it (false: predicted only)
+  Eigen::Vector3d centre_cam = Eigen::Vector3d::Zero(), velocity_m_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal_cam = Eigen::Vector3d::Zero();
+  Eigen::Vector3d ring_x_cam = Eigen::Vector3d::Constant(std::nan(""));  // NaN until the markers gave a roll
 };
 
 struct WindowDetection {
@@ -55,6 +66,7 @@ struct WindowDetection {
   // the markers' symmetry); NaN when they were not found.
   Eigen::Vector3d ring_x_cam = Eigen::Vector3d::Constant(std::nan(""));
   double marker_contrast = std::nan("");
+  TrackedPose tracked;
   bool used_roi = false;          // found inside the tracking square (false: the whole frame was searched)
   StageTimings timing;
 };
