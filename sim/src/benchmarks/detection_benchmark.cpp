@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "leo/core/atomic_file.h"
+#include "leo/core/build_info.h"
 #include "leo/core/error.h"
 #include "leo/detect/detections_csv.h"
 #include "leo/detect/pipeline.h"
@@ -95,13 +96,14 @@ nlohmann::json usableRun(const fs::path& run_dir, const nlohmann::json& identity
   return a == b ? key : nlohmann::json();
 }
 
-// The score file of one scenario, if it was made on the events this build's run gives, with this
+// The score file of one scenario, if this build made it, on the events of the run in use, with this
 // model and match rule.
 std::optional<BenchmarkScenarioScore> readScore(const fs::path& file, const nlohmann::json& run_identity, const std::string& model_sha1,
                                                 const EvaluationOptions& scoring) {
   const nlohmann::json j = readJson(file);
+  // The detector is code too: a score made by another build is made again (in seconds; the run is kept).
   if (!j.is_object() || j.value("model_sha1", "") != model_sha1 || j.value("min_ellipse_iou", -1.0) != scoring.min_ellipse_iou ||
-      j.value("run_identity", nlohmann::json()) != run_identity)
+      j.value("run_identity", nlohmann::json()) != run_identity || j.value("scored_by", "") != buildInfo().git_hash)
     return std::nullopt;
   BenchmarkScenarioScore s;
   s.name = j.at("scenario").get<std::string>();
@@ -163,6 +165,7 @@ DetectionBenchmarkResult runDetectionBenchmark(const DetectionBenchmarkSuite& su
                                   {"model", model.lexically_normal().generic_string()},
                                   {"model_sha1", model_sha1},
                                   {"run_identity", identity},
+                                  {"scored_by", buildInfo().git_hash},
                                   {"min_ellipse_iou", options.scoring.min_ellipse_iou},
                                   {"detection", ev.json()},
                                   {"windows", windows},

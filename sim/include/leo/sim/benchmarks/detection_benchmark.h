@@ -3,7 +3,8 @@
 // detection/suite.yaml) lists scenarios no training data may touch. Each is run once without a model
 // (DIR/runs/NAME: events and ground truth, resumable like any run), then the model's pipeline runs on
 // the run's event file and is scored against its labels (DIR/scores/NAME.json, keyed by the model's
-// SHA-1 and the match rule, so a new model re-scores in seconds on the same events). The report
+// SHA-1, the match rule, the run and the build that scored it, so a new model or detector re-scores
+// in seconds on the same events). The report
 // (benchmark.csv, benchmark.md) pools every scored scenario present, whichever shard scored it.
 #include <filesystem>
 #include <memory>
