@@ -106,6 +106,12 @@ TEST(DetectionBenchmark, TwoShardsIntoOneFolderEqualOneRunAndAScoredModelIsNotRu
   EXPECT_GE(loose.scores[0].evaluation.true_positives, with_port.true_positives);
   EXPECT_EQ(fs::last_write_time(whole / "runs/with_port/events.h5"), events_time);
 
+  // Another detection setting in the scenario re-scores the same runs.
+  dir.write("fly.yaml", "extends: " + kSource + "/configs/scenarios/fly_around.yaml\ndetect: {events_per_window: 200, min_marker_contrast: 3}\n");
+  const DetectionBenchmarkSuite retuned = loadDetectionBenchmarkSuite(dir.path() / "suite.yaml");
+  EXPECT_EQ(runDetectionBenchmark(retuned, whole, o).scenarios_run, 2);
+  EXPECT_EQ(fs::last_write_time(whole / "runs/with_port/events.h5"), events_time);
+
   // Runs another build made: scored as they are with --reuse-runs, made again without it.
   for (const char* name : {"with_port", "without_port"}) {
     const fs::path m = whole / "runs" / name / "manifest.json";

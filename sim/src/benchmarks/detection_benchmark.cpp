@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 
@@ -17,6 +18,7 @@
 #include "leo/sim/config/run_options_config.h"
 #include "leo/sim/labels_csv.h"
 #include "leo/sim/run.h"
+#include "leo/sim/run_manifest.h"
 
 namespace leo::sim {
 namespace fs = std::filesystem;
@@ -68,6 +70,14 @@ using Clock = std::chrono::steady_clock;
 std::pair<Scenario, RunOptions> benchmarkRun(const BenchmarkScenario& bs, int threads) {
   Scenario s = *bs.scenario;
   s.model.reset();
+  // Nor do the detection settings change the events: they are left out of the run's identity, so
+  // trying another detector setting re-scores the same run.
+  if (s.resolved && s.resolved->kind == ConfigNode::Kind::kMap) {
+    auto without_detect = std::make_shared<ConfigNode>(*s.resolved);
+    auto& e = without_detect->entries;
+    e.erase(std::remove_if(e.begin(), e.end(), [](const ConfigNode::Entry& x) { return x.key == "detect"; }), e.end());
+    s.resolved = without_detect;
+  }
   s.aps_enabled = false;
   RunOptions o = bs.run;
   o.threads = threads;
@@ -98,12 +108,19 @@ nlohmann::json usableRun(const fs::path& run_dir, const nlohmann::json& identity
 
 // The score file of one scenario, if this build made it, on the events of the run in use, with this
 // model and match rule.
-std::optional<BenchmarkScenarioScore> readScore(const fs::path& file, const nlohmann::json& run_identity, const std::string& model_sha1,
-                                                const EvaluationOptions& scoring) {
+// The scenario's detection settings as written (they key its score, not its run).
+nlohmann::json detectConfig(const Scenario& s) {
+  const ConfigNode::Entry* e = s.resolved ? s.resolved->find("detect") : nullptr;
+  return e ? configToJson(*e->value) : nlohmann::json(nullptr);
+}
+
+std::optional<BenchmarkScenarioScore> readScore(const fs::path& file, const nlohmann::json& run_identity, const nlohmann::json& detect_config,
+                                                const std::string& model_sha1, const EvaluationOptions& scoring) {
   const nlohmann::json j = readJson(file);
   // The detector is code too: a score made by another build is made again (in seconds; the run is kept).
   if (!j.is_object() || j.value("model_sha1", "") != model_sha1 || j.value("min_ellipse_iou", -1.0) != scoring.min_ellipse_iou ||
-      j.value("run_identity", nlohmann::json()) != run_identity || j.value("scored_by", "") != buildInfo().git_hash)
+      j.value("run_identity", nlohmann::json()) != run_identity || j.value("detect_config", nlohmann::json()) != detect_config ||
+      j.value("scored_by", "") != buildInfo().git_hash)
     return std::nullopt;
   BenchmarkScenarioScore s;
   s.name = j.at("scenario").get<std::string>();
@@ -140,7 +157,7 @@ DetectionBenchmarkResult runDetectionBenchmark(const DetectionBenchmarkSuite& su
     const auto [s, o] = benchmarkRun(bs, options.threads);
     const fs::path run_dir = out / "runs" / bs.name;
     nlohmann::json identity = usableRun(run_dir, runIdentity(s, o), options.reuse_runs);
-    if (!identity.is_null() && readScore(score_file, identity, model_sha1, options.scoring)) continue;
+    if (!identity.is_null() && readScore(score_file, identity, detectConfig(*bs.scenario), model_sha1, options.scoring)) continue;
     if (identity.is_null()) {
       spdlog::info("benchmark {}: scenario {} ({} of {})", suite.name, bs.name, k + 1, suite.scenarios.size());
       runScenario(s, o, run_dir);  // resumes an interrupted run
@@ -165,6 +182,7 @@ DetectionBenchmarkResult runDetectionBenchmark(const DetectionBenchmarkSuite& su
                                   {"model", model.lexically_normal().generic_string()},
                                   {"model_sha1", model_sha1},
                                   {"run_identity", identity},
+                                  {"detect_config", detectConfig(*bs.scenario)},
                                   {"scored_by", buildInfo().git_hash},
                                   {"min_ellipse_iou", options.scoring.min_ellipse_iou},
                                   {"detection", ev.json()},
@@ -178,7 +196,8 @@ DetectionBenchmarkResult runDetectionBenchmark(const DetectionBenchmarkSuite& su
   for (const BenchmarkScenario& bs : suite.scenarios) {
     const auto [s_run, o_run] = benchmarkRun(bs, options.threads);
     const nlohmann::json identity = usableRun(out / "runs" / bs.name, runIdentity(s_run, o_run), options.reuse_runs);
-    if (auto s = identity.is_null() ? std::nullopt : readScore(out / "scores" / (bs.name + ".json"), identity, model_sha1, options.scoring))
+    if (auto s = identity.is_null() ? std::nullopt
+                                    : readScore(out / "scores" / (bs.name + ".json"), identity, detectConfig(*bs.scenario), model_sha1, options.scoring))
       result.scores.push_back(std::move(*s));
     else
       result.missing.push_back(bs.name);
