@@ -294,4 +294,26 @@ TEST(Cli, BenchmarkDetectionRejectsBadInputWithOneLineBeforeAnyWork) {
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "b"));
 }
 
+TEST(Cli, AMisspeltSubcommandAnEmptyScenarioAndANonFiniteRenderTimeGetOneLine) {
+  TempDir dir;
+  const std::string empty = dir.write("empty.yaml", "").string();
+  const std::string scenario = kSource + "/configs/scenarios/default.yaml", out = (dir.path() / "f.exr").string();
+  struct Case {
+    std::string args, message;
+  };
+  for (const Case& c : {Case{"frobnicate", "leosim: error: unknown subcommand 'frobnicate' (expected one of: "},
+                        Case{"-q frobnicate --out x", "unknown subcommand 'frobnicate'"},
+                        Case{"check " + empty, "empty.yaml:1:1: expected a scenario's settings"},
+                        Case{"run " + empty + " --out " + (dir.path() / "r").string(), "empty.yaml:1:1: expected a scenario's settings"},
+                        Case{"render " + scenario + " --out " + out + " --time nan", "--time: expected a finite time in seconds, got nan"},
+                        Case{"render " + scenario + " --out " + out + " --time inf", "--time: expected a finite time in seconds, got inf"}}) {
+    const Result r = run(c.args);
+    EXPECT_EQ(r.rc, 2) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "r" / "summary.json"));
+}
+
 }  // namespace

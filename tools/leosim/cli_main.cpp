@@ -22,6 +22,23 @@ int runCli(int argc, char** argv, const std::function<void(CLI::App&, Action&)>&
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    // CLI11 says only "A subcommand is required" for a misspelt one: name it, and what there is.
+    for (int i = 1; i < argc; ++i) {
+      const std::string word = argv[i];
+      if (word.empty() || word[0] == '-') continue;
+      const auto known = app.get_subcommands([](const CLI::App*) { return true; });
+      std::string names;
+      bool found = false;
+      for (const CLI::App* sub : known) {
+        found = found || sub->get_name() == word;
+        names += (names.empty() ? "" : ", ") + sub->get_name();
+      }
+      if (!found) {
+        std::fprintf(stderr, "leosim: error: unknown subcommand '%s' (expected one of: %s; leosim --help lists them)\n", word.c_str(), names.c_str());
+        return 2;
+      }
+      break;
+    }
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
   }

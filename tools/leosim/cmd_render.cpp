@@ -1,5 +1,7 @@
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -31,6 +33,7 @@ double autoWhite(const render::Frame& f) {
 }
 
 int runRender(const RenderArgs& a) {
+  if (!std::isfinite(a.time_s) || std::abs(a.time_s) > 1e6) throw InputError(fmt::format("--time: expected a finite time in seconds, got {}", a.time_s));
   const sim::Scenario s = sim::loadScenario(a.scenario);
   render::RenderOptions opts;
   opts.samples_per_pixel = a.spp;

@@ -396,6 +396,11 @@ Scenario loadScenario(const std::filesystem::path& file) {
   Scenario s;
   s.source_file = file;
   s.resolved = loadConfigFile(file);
+  // An empty file would otherwise be a bench of built-in defaults without a trajectory: a run of
+  // nothing that "succeeds".
+  if (s.resolved->entries.empty())
+    throw ConfigError(SourceLocation{file.string(), 1, 1},
+                      "expected a scenario's settings (for example extends: scenes/leo_bench.yaml and a trajectory), got an empty file");
   ConfigReader root(*s.resolved, "");
   s.name = root.string("name", file.stem().string());
   s.seed = root.unsignedInteger("seed", 1);
