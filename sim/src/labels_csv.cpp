@@ -51,6 +51,8 @@ std::vector<LabelRow> readLabelsCsv(const std::filesystem::path& path) {
     if (line.empty()) continue;
     const std::vector<double> v = parseNumericCsvRow(path.string(), line_no, line, kColumns);
     LabelRow r;
+    // A NaN time would be "nearest" to nothing and everything: every window would take its truth.
+    if (!std::isfinite(v[0])) throw InputError(fmt::format("{}:{}: column 1 (t_s): expected a finite time in seconds, got {}", path.string(), line_no, v[0]));
     r.t_s = v[0];
     RingTruth& g = r.truth;
     g.visible = v[1] != 0.0, g.in_front = v[2] != 0.0, g.facing = v[3] != 0.0;

@@ -316,4 +316,21 @@ TEST(Cli, AMisspeltSubcommandAnEmptyScenarioAndANonFiniteRenderTimeGetOneLine) {
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "r" / "summary.json"));
 }
 
+TEST(Cli, EvalNamesTheLabelsFileWhenItHasNoRowsOrANonFiniteTime) {
+  TempDir dir;
+  const std::string scenario = kSource + "/configs/scenarios/default.yaml";
+  ASSERT_EQ(run("truth " + scenario + " --out " + (dir.path() / "t").string() + " --times 0.1,0.2").rc, 0);
+  const std::string text = leo::testing::readFile(dir.path() / "t" / "labels.csv");
+  const std::string header = text.substr(0, text.find('\n') + 1), first_row = text.substr(header.size(), text.find('\n', header.size()) - header.size() + 1);
+  const std::string no_rows = dir.write("no_rows.csv", header).string();
+  const std::string nan_row = dir.write("nan_row.csv", header + first_row + "nan" + first_row.substr(first_row.find(','))).string();
+  const std::string detections = dir.write("d.csv", "").string();
+  const Result empty = run("eval --detections " + detections + " --labels " + no_rows);
+  EXPECT_EQ(empty.rc, 2) << empty.output;
+  EXPECT_NE(empty.output.find("no_rows.csv: no ground-truth rows to evaluate against"), std::string::npos) << empty.output;
+  const Result nan = run("eval --detections " + detections + " --labels " + nan_row);
+  EXPECT_EQ(nan.rc, 2) << nan.output;
+  EXPECT_NE(nan.output.find("nan_row.csv:3: column 1 (t_s): expected a finite time in seconds, got nan"), std::string::npos) << nan.output;
+}
+
 }  // namespace

@@ -98,7 +98,9 @@ void addEvalCommand(CLI::App& app, Action& action) {
         if (doc.is_discarded() || !doc.is_object()) throw InputError(a->summary + ": not a JSON summary");
       } else {
         if (a->detections.empty() || a->labels.empty()) throw InputError("--detections and --labels: both needed (or --summary with --expect)");
-        const sim::Evaluation ev = sim::evaluateDetections(detect::readDetectionsCsv(a->detections), sim::readLabelsCsv(a->labels), a->scoring);
+        const std::vector<sim::LabelRow> labels = sim::readLabelsCsv(a->labels);
+        if (labels.empty()) throw InputError(a->labels + ": no ground-truth rows to evaluate against");
+        const sim::Evaluation ev = sim::evaluateDetections(detect::readDetectionsCsv(a->detections), labels, a->scoring);
         doc = {{"detection", ev.json()}};
         if (!a->out.empty()) {
           const std::filesystem::path out(a->out);
