@@ -15,6 +15,7 @@ add_library(leo_sim
   src/docking_port.cpp
   src/docking_port_mesh.cpp
   src/evaluation.cpp
+  src/folder_name.cpp
   src/frames_to_events.cpp
   src/expectations.cpp
   src/joint_trajectory.cpp

@@ -34,7 +34,7 @@ DetectionPipeline::DetectionPipeline(const RingFilter& filter, const render::Cam
   options_.check();
 }
 
-bool DetectionPipeline::detectIn(const std::vector<float>& histogram, float peak, const Region& roi, const WindowDetection* previous,
+bool DetectionPipeline::detectIn(const std::vector<float>& histogram, const std::vector<float>& counts, float peak, const Region& roi, const WindowDetection* previous,
                                  WindowDetection& d, DetectionTrace* trace) const {
   const int w = camera_.width(), h = camera_.height();
   // The filter sees the region plus a context border (its receptive field), with the crop's origin on
@@ -109,10 +109,6 @@ bool DetectionPipeline::detectIn(const std::vector<float>& histogram, float peak
     auto score = [&](const CirclePose& p) { return previous_normal ? p.normal_cam.dot(*previous_normal) : -p.normal_cam.z(); };
     if (score(poses[1]) > score(poses[0])) std::swap(poses[0], poses[1]);
     if (options_.use_markers) {
-      const size_t plane = static_cast<size_t>(w) * static_cast<size_t>(h);
-      std::vector<float> counts(histogram.begin(), histogram.begin() + static_cast<std::ptrdiff_t>(plane));
-      for (size_t c = 1; c * plane < histogram.size(); ++c)
-        for (size_t i = 0; i < plane; ++i) counts[i] += histogram[c * plane + i];
       if (const auto m = fitMarkers(counts, w, h, camera_, poses, options_.markers); m && m->contrast >= options_.min_marker_contrast) {
         if (m->pose == 1) std::swap(poses[0], poses[1]);
         d.ring_x_cam = m->x_axis_cam;
@@ -141,13 +137,19 @@ WindowDetection DetectionPipeline::detect(const eventcam::EventStream& events, c
   float peak = 0.0f;
   for (float v : histogram) peak = std::max(peak, v);
   d.timing.histogram_ms = msSince(t0);
+  // Events per pixel, whatever the channels: what the markers are looked for in and what a trace
+  // shows. A one-channel histogram is that already.
+  const size_t plane = static_cast<size_t>(w) * static_cast<size_t>(h);
+  std::vector<float> summed;
+  if (histogram.size() > plane) {
+    summed.assign(histogram.begin(), histogram.begin() + static_cast<std::ptrdiff_t>(plane));
+    for (size_t c = 1; c * plane < histogram.size(); ++c)
+      for (size_t i = 0; i < plane; ++i) summed[i] += histogram[c * plane + i];
+  }
+  const std::vector<float>& counts = histogram.size() > plane ? summed : histogram;
   if (trace) {
     trace->width = w, trace->height = h;
-    trace->histogram.assign(static_cast<size_t>(w) * static_cast<size_t>(h), 0.0f);
-    // A multi-channel histogram is shown as the sum of its channels.
-    const size_t plane = trace->histogram.size();
-    for (size_t c = 0; c * plane < histogram.size(); ++c)
-      for (size_t i = 0; i < plane; ++i) trace->histogram[i] += histogram[c * plane + i];
+    trace->histogram = counts;
     trace->probability.assign(plane, 0.0f);
   }
   const Region whole{0, 0, w, h};
@@ -159,9 +161,9 @@ WindowDetection DetectionPipeline::detect(const eventcam::EventStream& events, c
     r.y0 = std::clamp(static_cast<int>(std::lround(e.centre_px.y())) - half, 0, h - 1);
     r.width = std::min(w, static_cast<int>(std::lround(e.centre_px.x())) + half + 1) - r.x0;
     r.height = std::min(h, static_cast<int>(std::lround(e.centre_px.y())) + half + 1) - r.y0;
-    if (r.width >= 16 && r.height >= 16 && (r.width < w || r.height < h)) d.found = d.used_roi = detectIn(histogram, peak, r, previous, d, trace);
+    if (r.width >= 16 && r.height >= 16 && (r.width < w || r.height < h)) d.found = d.used_roi = detectIn(histogram, counts, peak, r, previous, d, trace);
   }
-  if (!d.found) d.found = detectIn(histogram, peak, whole, previous, d, trace);
+  if (!d.found) d.found = detectIn(histogram, counts, peak, whole, previous, d, trace);
   d.timing.total_ms = msSince(t0);
   return d;
 }

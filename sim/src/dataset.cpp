@@ -30,14 +30,14 @@ DatasetConfig loadDatasetConfig(const fs::path& file) {
   if (c.label_thickness_px < 1 || c.label_thickness_px > 50) d.fail("label_thickness_px", "an integer in 1..50");
   // The held-out benchmark no training data may touch: by default the one shipped beside the
   // dataset configs, when it is there; `held_out: none` turns the check off.
-  std::shared_ptr<const DetectionBenchmarkSuite> held_out;
-  if (d.has("held_out") && d.string("held_out", "") == "none") {
-  } else if (d.has("held_out")) {
-    held_out = std::make_shared<const DetectionBenchmarkSuite>(loadDetectionBenchmarkSuite(d.requiredPath("held_out")));
-  } else if (const fs::path shipped = file.parent_path() / ".." / "benchmarks" / "detection" / "suite.yaml"; fs::exists(shipped)) {
-    held_out = std::make_shared<const DetectionBenchmarkSuite>(loadDetectionBenchmarkSuite(shipped));
+  std::optional<fs::path> suite;
+  if (!d.has("held_out")) {
+    if (const fs::path shipped = file.parent_path() / ".." / "benchmarks" / "detection" / "suite.yaml"; fs::exists(shipped)) suite = shipped;
+  } else if (d.string("held_out", "") != "none") {
+    suite = d.requiredPath("held_out");
   }
-  c.held_out = held_out;
+  if (suite) c.held_out = std::make_shared<const DetectionBenchmarkSuite>(loadDetectionBenchmarkSuite(*suite));
+  const DetectionBenchmarkSuite* held_out = c.held_out.get();
   if (d.has("random_sequences")) c.random = readRandomSequences(d.section("random_sequences"));
   const auto items = d.sectionList("sequences");
   if (items.empty() && !c.random) d.fail("sequences", "a list of at least one {name, scenario} map (or random_sequences)");

@@ -166,10 +166,7 @@ DrawnSequence drawSequence(const RandomSequencesSpec& spec, int i) {
     }
   }
   const double earthshine = uniformIn(rng, spec.earthshine_scale);
-  for (auto& p : s.lighting.earthshine) p.panel.luminance_cd_m2 *= earthshine;
-  s.lighting.earthshine.erase(std::remove_if(s.lighting.earthshine.begin(), s.lighting.earthshine.end(),
-                                             [](const NamedPanel& p) { return !(p.panel.luminance_cd_m2 > 0.0); }),
-                              s.lighting.earthshine.end());
+  scaleEarthshine(s.lighting, earthshine);
   said.push_back(fmt::format("earthshine x{:.4g}", earthshine));
   if (s.lighting.colocated && !(rng.uniform() < spec.colocated_probability)) s.lighting.colocated.reset();
   said.push_back(s.lighting.colocated ? "colocated on" : "colocated off");

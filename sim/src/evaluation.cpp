@@ -45,6 +45,11 @@ const LabelRow& nearestLabel(const std::vector<LabelRow>& labels, double t_s) {
                            [&](const LabelRow& a, const LabelRow& b) { return std::abs(a.t_s - t_s) < std::abs(b.t_s - t_s); });
 }
 
+namespace {
+// Between two unit vectors.
+double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::acos(std::clamp(a.dot(b), -1.0, 1.0)) * 180.0 / M_PI; }
+}  // namespace
+
 void EvaluationOptions::check() const {
   if (!(min_ellipse_iou > 0.0 && min_ellipse_iou <= 1.0))
     throw InputError(fmt::format("--min-ellipse-iou: expected a number in (0, 1], got {}", min_ellipse_iou));
@@ -146,7 +151,7 @@ Evaluation evaluateDetections(const std::vector<detect::WindowDetection>& detect
       s.ellipse_centre_error_px = (d.ellipse.centre_px - g.ellipse.centre_px).norm();
       s.position_error_m = (d.pose.centre_cam - g.cam_from_ring.translation()).norm();
       const Eigen::Vector3d n_true = g.cam_from_ring.linear().col(2);
-      s.normal_error_deg = std::acos(std::clamp(d.pose.normal_cam.dot(n_true), -1.0, 1.0)) * 180.0 / M_PI;
+      s.normal_error_deg = angleDeg(d.pose.normal_cam, n_true);
       if (d.ring_x_cam.allFinite()) {
         // The detected x axis laid into the true ring plane, against the true x axis, about the
         // true normal, folded into (-symmetry/2, symmetry/2].
@@ -159,7 +164,7 @@ Evaluation evaluateDetections(const std::vector<detect::WindowDetection>& detect
     }
     if (g.visible && d.tracked.valid) {
       s.tracked_position_error_m = (d.tracked.centre_cam - g.cam_from_ring.translation()).norm();
-      s.tracked_normal_error_deg = std::acos(std::clamp(d.tracked.normal_cam.normalized().dot(g.cam_from_ring.linear().col(2)), -1.0, 1.0)) * 180.0 / M_PI;
+      s.tracked_normal_error_deg = angleDeg(d.tracked.normal_cam.normalized(), g.cam_from_ring.linear().col(2));
     }
     windows.push_back(s);
   }

@@ -67,6 +67,13 @@ LightingStudy loadLightingStudy(const fs::path& file) {
   return study;
 }
 
+void scaleEarthshine(BenchLighting& lighting, double scale) {
+  for (auto& p : lighting.earthshine) p.panel.luminance_cd_m2 *= scale;
+  lighting.earthshine.erase(std::remove_if(lighting.earthshine.begin(), lighting.earthshine.end(),
+                                           [](const NamedPanel& p) { return !(p.panel.luminance_cd_m2 > 0.0); }),
+                            lighting.earthshine.end());
+}
+
 Eigen::Vector3d sunDirectionWorld(double azimuth_deg, double elevation_deg) {
   const double az = azimuth_deg * M_PI / 180.0, el = elevation_deg * M_PI / 180.0;
   return {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
@@ -75,10 +82,7 @@ Eigen::Vector3d sunDirectionWorld(double azimuth_deg, double elevation_deg) {
 Scenario applyLightingSetting(const Scenario& base, const LightingSetting& setting) {
   Scenario s = base;
   if (setting.sun_azimuth_deg && s.lighting.sun) s.lighting.sun->direction_to_sun_world = sunDirectionWorld(*setting.sun_azimuth_deg, *setting.sun_elevation_deg);
-  for (auto& p : s.lighting.earthshine) p.panel.luminance_cd_m2 *= setting.earthshine_scale;
-  s.lighting.earthshine.erase(std::remove_if(s.lighting.earthshine.begin(), s.lighting.earthshine.end(),
-                                             [](const NamedPanel& p) { return !(p.panel.luminance_cd_m2 > 0.0); }),
-                              s.lighting.earthshine.end());
+  scaleEarthshine(s.lighting, setting.earthshine_scale);
   if (!setting.colocated) s.lighting.colocated.reset();
   s.variant = "lighting study: " + setting.name;
   return s;

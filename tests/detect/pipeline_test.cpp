@@ -108,7 +108,9 @@ TEST(DetectionsCsv, RoundTripsAndRejectsMalformedRows) {
   d.support = 0.6180339887498949;
   d.ring_x_cam = {0.6, 0.8, 0.0};
   d.marker_contrast = 3.25;
-  d.tracked = TrackedPose{true, false, {0.011, -0.019, 0.61}, {}, {0, 0.6, -0.8}, {}};
+  d.tracked.valid = true;  // predicted only: measured stays false
+  d.tracked.centre_cam = {0.011, -0.019, 0.61};
+  d.tracked.normal_cam = {0, 0.6, -0.8};
   writeDetectionsCsv(dir.path() / "d.csv", {d, WindowDetection{}});
   const auto back = readDetectionsCsv(dir.path() / "d.csv");
   ASSERT_EQ(back.size(), 2u);

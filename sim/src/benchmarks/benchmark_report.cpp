@@ -108,7 +108,7 @@ void writeBenchmarkReport(const std::filesystem::path& out, const std::string& s
   for (const auto& r : rows) {
     const auto c = rowCells(r);
     auto pair = [](const std::string& a, const std::string& b) { return a.empty() ? std::string("–") : a + " / " + b; };
-    const std::string rate = c[8].empty() ? "–" : fmt::format("{:.1f} %", 100.0 * std::stod(c[8]));
+    const std::string rate = r.ev->visible > 0 ? fmt::format("{:.1f} %", 100.0 * r.ev->detectionRate()) : "–";
     md << "| " << (r.name == "pooled" ? "**pooled**" : r.name) << " | " << (r.port.empty() ? "" : r.port) << " | " << c[2] << " | " << c[3] << " | " << c[4]
        << " | " << c[5] << " | " << c[6] << " / " << c[7] << " | " << rate << " | " << pair(c[10], c[11]) << " | " << pair(c[12], c[13]) << " | "
        << (c[14].empty() ? "–" : c[14]) << " | " << (c[15].empty() ? "–" : c[15]) << " | " << (c[16].empty() ? "–" : c[16]) << " | "

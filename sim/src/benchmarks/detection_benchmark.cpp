@@ -16,6 +16,7 @@
 #include "leo/eventcam/io/event_files.h"
 #include "leo/sim/config/config_reader.h"
 #include "leo/sim/config/run_options_config.h"
+#include "leo/sim/folder_name.h"
 #include "leo/sim/labels_csv.h"
 #include "leo/sim/run.h"
 #include "leo/sim/run_manifest.h"
@@ -36,9 +37,8 @@ DetectionBenchmarkSuite loadDetectionBenchmarkSuite(const fs::path& file) {
   for (auto s : items) {
     BenchmarkScenario bs;
     bs.name = s.requiredString("name");
-    if (bs.name.empty() || bs.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") != std::string::npos ||
-        bs.name[0] == '.')
-      s.fail("name", "a folder name (letters, digits, '_', '-', '.')");
+    // Names become DIR/runs/NAME and DIR/scores/NAME.json; a leading dot would hide them.
+    if (!isFolderName(bs.name) || bs.name[0] == '.') s.fail("name", "a folder name (letters, digits, '_', '-', '.')");
     for (const auto& other : suite.scenarios)
       if (other.name == bs.name) s.fail("name", "a name no other scenario uses");
     bs.scenario = std::make_shared<const Scenario>(loadScenario(s.requiredPath("scenario")));
@@ -106,14 +106,14 @@ nlohmann::json usableRun(const fs::path& run_dir, const nlohmann::json& identity
   return a == b ? key : nlohmann::json();
 }
 
-// The score file of one scenario, if this build made it, on the events of the run in use, with this
-// model and match rule.
 // The scenario's detection settings as written (they key its score, not its run).
 nlohmann::json detectConfig(const Scenario& s) {
   const ConfigNode::Entry* e = s.resolved ? s.resolved->find("detect") : nullptr;
   return e ? configToJson(*e->value) : nlohmann::json(nullptr);
 }
 
+// The score file of one scenario, if this build made it, on the events of the run in use, with this
+// model, match rule and detection settings.
 std::optional<BenchmarkScenarioScore> readScore(const fs::path& file, const nlohmann::json& run_identity, const nlohmann::json& detect_config,
                                                 const std::string& model_sha1, const EvaluationOptions& scoring) {
   const nlohmann::json j = readJson(file);
@@ -149,19 +149,27 @@ DetectionBenchmarkResult runDetectionBenchmark(const DetectionBenchmarkSuite& su
   const detect::RingFilter filter = detect::RingFilter::load(model);
   const std::string model_sha1 = detect::modelFileSha1(model);
 
+  // What each scenario's run and score are keyed by, worked out once for both passes below.
+  std::vector<nlohmann::json> run_identities, detect_configs;
+  for (const BenchmarkScenario& bs : suite.scenarios) {
+    const auto [s, o] = benchmarkRun(bs, options.threads);
+    run_identities.push_back(runIdentity(s, o));
+    detect_configs.push_back(detectConfig(*bs.scenario));
+  }
+
   DetectionBenchmarkResult result;
   for (size_t k = 0; k < suite.scenarios.size(); ++k) {
     if (!options.shard.owns(k)) continue;
     const BenchmarkScenario& bs = suite.scenarios[k];
     const fs::path score_file = out / "scores" / (bs.name + ".json");
-    const auto [s, o] = benchmarkRun(bs, options.threads);
     const fs::path run_dir = out / "runs" / bs.name;
-    nlohmann::json identity = usableRun(run_dir, runIdentity(s, o), options.reuse_runs);
-    if (!identity.is_null() && readScore(score_file, identity, detectConfig(*bs.scenario), model_sha1, options.scoring)) continue;
+    nlohmann::json identity = usableRun(run_dir, run_identities[k], options.reuse_runs);
+    if (!identity.is_null() && readScore(score_file, identity, detect_configs[k], model_sha1, options.scoring)) continue;
+    const auto [s, o] = benchmarkRun(bs, options.threads);
     if (identity.is_null()) {
       spdlog::info("benchmark {}: scenario {} ({} of {})", suite.name, bs.name, k + 1, suite.scenarios.size());
       runScenario(s, o, run_dir);  // resumes an interrupted run
-      identity = runIdentity(s, o);
+      identity = run_identities[k];
     }
 
     const eventcam::EventStream events = eventcam::readEvents(run_dir / "events.h5");
@@ -182,7 +190,7 @@ DetectionBenchmarkResult runDetectionBenchmark(const DetectionBenchmarkSuite& su
                                   {"model", model.lexically_normal().generic_string()},
                                   {"model_sha1", model_sha1},
                                   {"run_identity", identity},
-                                  {"detect_config", detectConfig(*bs.scenario)},
+                                  {"detect_config", detect_configs[k]},
                                   {"scored_by", buildInfo().git_hash},
                                   {"min_ellipse_iou", options.scoring.min_ellipse_iou},
                                   {"detection", ev.json()},
@@ -193,14 +201,13 @@ DetectionBenchmarkResult runDetectionBenchmark(const DetectionBenchmarkSuite& su
   }
   // The report is rebuilt from the score files alone, so whichever shard finishes last writes
   // what a single process would.
-  for (const BenchmarkScenario& bs : suite.scenarios) {
-    const auto [s_run, o_run] = benchmarkRun(bs, options.threads);
-    const nlohmann::json identity = usableRun(out / "runs" / bs.name, runIdentity(s_run, o_run), options.reuse_runs);
-    if (auto s = identity.is_null() ? std::nullopt
-                                    : readScore(out / "scores" / (bs.name + ".json"), identity, detectConfig(*bs.scenario), model_sha1, options.scoring))
+  for (size_t k = 0; k < suite.scenarios.size(); ++k) {
+    const std::string& name = suite.scenarios[k].name;
+    const nlohmann::json identity = usableRun(out / "runs" / name, run_identities[k], options.reuse_runs);
+    if (auto s = identity.is_null() ? std::nullopt : readScore(out / "scores" / (name + ".json"), identity, detect_configs[k], model_sha1, options.scoring))
       result.scores.push_back(std::move(*s));
     else
-      result.missing.push_back(bs.name);
+      result.missing.push_back(name);
   }
   writeBenchmarkReport(out, suite.name, fmt::format("{} (SHA-1 {})", model.filename().string(), model_sha1.substr(0, 12)), result.scores, result.missing);
   return result;

@@ -16,6 +16,7 @@
 #include "leo/core/progress.h"
 #include "leo/core/time.h"
 #include "leo/eventcam/dvs.h"
+#include "leo/sim/folder_name.h"
 #include "leo/eventcam/io/event_files.h"
 #include "leo/eventcam/optics.h"
 #include "leo/render/path_tracer.h"
@@ -300,12 +301,6 @@ namespace leo::sim {
 
 namespace {
 
-// Quality names become folder names under the study's frames/ and events/.
-bool usableName(const std::string& name) {
-  if (name.empty() || name.size() > 100 || name == "." || name == "..") return false;
-  return std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'; });
-}
-
 }  // namespace
 
 void readQualitiesFile(const fs::path& file, const Scenario& s, ConvergenceStudyOptions& o) {
@@ -313,7 +308,7 @@ void readQualitiesFile(const fs::path& file, const Scenario& s, ConvergenceStudy
   ConfigReader root(*root_node, "");
   o.qualities.clear();
   for (auto& [name, reader] : root.namedSections("qualities")) {
-    if (!usableName(name)) root.fail("qualities", "names of letters, digits, '_', '-' and '.' (they name folders), got '" + name + "'");
+    if (!isFolderName(name)) root.fail("qualities", "names of letters, digits, '_', '-' and '.' (they name folders), got '" + name + "'");
     RenderQuality q{name, s.run};
     readRunOptions(reader, q.run);
     o.qualities.push_back(q);
@@ -324,7 +319,7 @@ void readQualitiesFile(const fs::path& file, const Scenario& s, ConvergenceStudy
     o.reference.run = s.run;
     readRunOptions(ref, o.reference.run);
     o.reference.name = ref.string("name", "reference");
-    if (!usableName(o.reference.name)) ref.fail("name", "a name of letters, digits, '_', '-' and '.' (it names folders)");
+    if (!isFolderName(o.reference.name)) ref.fail("name", "a name of letters, digits, '_', '-' and '.' (it names folders)");
   }
   for (const auto& q : o.qualities)
     if (q.name == o.reference.name) root.fail("qualities", "names other than the reference's ('" + o.reference.name + "')");

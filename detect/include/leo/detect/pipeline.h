@@ -96,7 +96,8 @@ class DetectionPipeline {
     int x0 = 0, y0 = 0, width = 0, height = 0;
   };
   // Filter → skeleton → RANSAC → pose over one region of the histogram.
-  bool detectIn(const std::vector<float>& histogram, float peak, const Region& region, const WindowDetection* previous, WindowDetection& d,
+  // counts: the histogram summed over its channels (events per pixel), for the markers.
+  bool detectIn(const std::vector<float>& histogram, const std::vector<float>& counts, float peak, const Region& region, const WindowDetection* previous, WindowDetection& d,
                 DetectionTrace* trace) const;
   const RingFilter& filter_;
   const render::CameraModel& camera_;

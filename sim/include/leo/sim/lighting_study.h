@@ -37,6 +37,9 @@ struct LightingStudy {
 LightingStudy loadLightingStudy(const std::filesystem::path& file);  // throws ConfigError
 // The scenario with one setting applied (its variant names the setting).
 Scenario applyLightingSetting(const Scenario& base, const LightingSetting& setting);
+// Every Earthshine panel's luminance times `scale`; panels left dark are removed (so a scale of 0
+// costs no light samples).
+void scaleEarthshine(BenchLighting& lighting, double scale);
 // The direction to the sun in the world frame: azimuth about world +z from +x, elevation above xy.
 Eigen::Vector3d sunDirectionWorld(double azimuth_deg, double elevation_deg);
 
