@@ -88,16 +88,32 @@ Scenario applyLightingSetting(const Scenario& base, const LightingSetting& setti
   return s;
 }
 
-std::vector<LightingStudyRow> runLightingStudy(const LightingStudy& study, const fs::path& out, int threads) {
-  std::vector<LightingStudyRow> rows;
-  for (size_t k = 0; k < study.settings.size(); ++k) {
-    const LightingSetting& setting = study.settings[k];
-    spdlog::info("lighting study: setting {} of {}: {}", k + 1, study.settings.size(), setting.name);
+LightingStudyResult runLightingStudy(const LightingStudy& study, const fs::path& out, int threads, const Shard& shard) {
+  shard.check();
+  LightingStudyResult result;
+  auto runOf = [&](const LightingSetting& setting) {
     RunOptions o = study.run;
     o.threads = threads;
     o.write_animation = false;
-    const RunSummary summary = runScenario(applyLightingSetting(*study.scenario, setting), o, out / "settings" / setting.name);
-    const nlohmann::json& j = summary.json;
+    return std::make_pair(applyLightingSetting(*study.scenario, setting), o);
+  };
+  for (size_t k = 0; k < study.settings.size(); ++k) {
+    if (!shard.owns(k)) continue;
+    const LightingSetting& setting = study.settings[k];
+    spdlog::info("lighting study: setting {} of {}: {}", k + 1, study.settings.size(), setting.name);
+    const auto [s, o] = runOf(setting);
+    runScenario(s, o, out / "settings" / setting.name);
+    ++result.settings_run;
+  }
+  std::vector<LightingStudyRow>& rows = result.rows;
+  for (const LightingSetting& setting : study.settings) {
+    const auto [s, o] = runOf(setting);
+    const std::optional<nlohmann::json> summary = finishedRunSummary(out / "settings" / setting.name, runIdentity(s, o));
+    if (!summary) {
+      result.missing.push_back(setting.name);
+      continue;
+    }
+    const nlohmann::json& j = *summary;
     LightingStudyRow row{setting, std::nullopt, std::nullopt, std::nullopt, std::nullopt, j["events"]["rate_hz"].get<double>(), 0};
     if (!j["saturation"].is_null() && !j["saturation"]["rgb_roi_percent"].is_null()) {
       row.roi_saturation_mean_percent = number(j["saturation"]["rgb_roi_percent"]["mean"]);
@@ -109,6 +125,10 @@ std::vector<LightingStudyRow> runLightingStudy(const LightingStudy& study, const
       row.windows = j["detection"]["windows"].get<long>();
     }
     rows.push_back(row);
+  }
+  if (!result.missing.empty()) {
+    rows.clear();
+    return result;
   }
   writeFileAtomically(out / "study.csv", [&](std::ostream& csv) {
     csv << "setting,sun_azimuth_deg,sun_elevation_deg,earthshine_scale,colocated,aps_roi_saturation_mean_percent,aps_roi_saturation_max_percent,"
@@ -137,7 +157,7 @@ std::vector<LightingStudyRow> runLightingStudy(const LightingStudy& study, const
     }
     writeTimeSeriesPlot(out / "plots" / "lighting_study.png", {sat, err});
   }
-  return rows;
+  return result;
 }
 
 }  // namespace leo::sim

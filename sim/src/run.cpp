@@ -111,18 +111,23 @@ nlohmann::json runIdentity(const Scenario& s, const RunOptions& o) {
           {"git_hash", buildInfo().git_hash}};
 }
 
+std::optional<nlohmann::json> finishedRunSummary(const fs::path& out, const nlohmann::json& identity) {
+  if (!fs::exists(out / "summary.json") || !fs::exists(out / "manifest.json") || fs::exists(out / ".resume")) return std::nullopt;
+  std::ifstream m(out / "manifest.json"), j(out / "summary.json");
+  const auto manifest = nlohmann::json::parse(m, nullptr, false), summary = nlohmann::json::parse(j, nullptr, false);
+  if (manifest.is_discarded() || summary.is_discarded() || !manifest.is_object() || manifest.value("resume_key", nlohmann::json()) != identity)
+    return std::nullopt;
+  return summary;
+}
+
 RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& out) {
   o.check();
   const auto t_begin = Clock::now();
   const nlohmann::json key = runIdentity(s, o);
   // A finished run of the same settings is not redone.
-  if (fs::exists(out / "summary.json") && fs::exists(out / "manifest.json") && !fs::exists(out / ".resume")) {
-    std::ifstream m(out / "manifest.json"), j(out / "summary.json");
-    const auto manifest = nlohmann::json::parse(m, nullptr, false), summary = nlohmann::json::parse(j, nullptr, false);
-    if (!manifest.is_discarded() && !summary.is_discarded() && manifest.value("resume_key", nlohmann::json()) == key) {
-      spdlog::info("{}: already finished with these settings; nothing to do", out.string());
-      return {summary};
-    }
+  if (auto summary = finishedRunSummary(out, key)) {
+    spdlog::info("{}: already finished with these settings; nothing to do", out.string());
+    return {std::move(*summary)};
   }
   const RunCheckpoint checkpoint(out, key);
   RunManifest manifest("run", s.source_file, s.resolved.get(), s.seed);

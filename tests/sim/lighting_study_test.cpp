@@ -28,7 +28,10 @@ TEST(LightingStudy, GridAppliesEachSettingAndTabulatesEveryRun) {
   EXPECT_DOUBLE_EQ(s.lighting.earthshine[0].panel.luminance_cd_m2, 0.5 * study.scenario->lighting.earthshine[0].panel.luminance_cd_m2);
   EXPECT_NE(s.variant, "");
 
-  const auto rows = runLightingStudy(study, dir.path() / "out", 2);
+  const LightingStudyResult result = runLightingStudy(study, dir.path() / "out", 2);
+  EXPECT_TRUE(result.missing.empty());
+  EXPECT_EQ(result.settings_run, 2);
+  const auto& rows = result.rows;
   ASSERT_EQ(rows.size(), 2u);
   for (const auto& r : rows) {
     ASSERT_TRUE(r.roi_saturation_mean_percent);
@@ -38,6 +41,32 @@ TEST(LightingStudy, GridAppliesEachSettingAndTabulatesEveryRun) {
   const std::string csv = leo::testing::readFile(dir.path() / "out/study.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "out/plots/lighting_study.png"));
+}
+
+// Each shard runs only its settings; the table waits for the last one and then equals a
+// single process's, byte for byte.
+TEST(LightingStudy, TwoShardsIntoOneFolderEqualOneStudy) {
+  TempDir dir;
+  const auto file = dir.write("s.yaml", studyText("  sun_azimuth_deg: [90, 180, 270]\n  sun_elevation_deg: [30]\n"));
+  const LightingStudy study = loadLightingStudy(file);
+  const auto whole = dir.path() / "whole", sharded = dir.path() / "sharded";
+  ASSERT_TRUE(runLightingStudy(study, whole, 2).missing.empty());
+
+  const LightingStudyResult second = runLightingStudy(study, sharded, 2, {1, 2});
+  EXPECT_EQ(second.settings_run, 1);
+  EXPECT_EQ(second.missing, (std::vector<std::string>{study.settings[0].name, study.settings[2].name}));
+  EXPECT_TRUE(second.rows.empty());
+  EXPECT_FALSE(std::filesystem::exists(sharded / "study.csv"));
+  const LightingStudyResult first = runLightingStudy(study, sharded, 2, {0, 2});
+  EXPECT_EQ(first.settings_run, 2);
+  EXPECT_TRUE(first.missing.empty());
+  EXPECT_EQ(leo::testing::readFile(sharded / "study.csv"), leo::testing::readFile(whole / "study.csv"));
+  for (const auto& setting : study.settings)
+    for (const char* f : {"events.h5", "labels.csv", "saturation.csv"})
+      EXPECT_TRUE(leo::testing::readFile(sharded / "settings" / setting.name / f) == leo::testing::readFile(whole / "settings" / setting.name / f))
+          << setting.name << "/" << f;
+  // A finished shard run again does nothing.
+  EXPECT_EQ(runLightingStudy(study, sharded, 2, {1, 2}).settings_run, 1);
 }
 
 TEST(LightingStudy, BadGridsNameTheKey) {

@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "leo/core/error.h"
 #include "leo/sim/lighting_study.h"
+#include "leo/sim/shard.h"
 #include "leo/sim/scenario.h"
 #include "leo/sim/studies/convergence_study.h"
 
@@ -88,18 +89,27 @@ void addStudyCommand(CLI::App& app, Action& action) {
   study->require_subcommand(1);
   auto* cmd = study->add_subcommand("lighting", "Sun azimuth × elevation, Earthshine level, co-located light: APS RoI saturation, event rate, detection per setting");
   struct Args {
-    std::string config, out;
+    std::string config, out, shard = "0/1";
     int threads = 0;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("CONFIG", a->config, "Study YAML (configs/studies/)")->required();
   cmd->add_option("-o,--out", a->out, "Study folder (settings/, study.csv, plots/)")->required();
   cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)");
+  cmd->add_option("--shard", a->shard, "i/n: run only settings k with k mod n = i (shards into one folder equal one study)");
   cmd->callback([&action, a] {
     action = [a] {
       if (a->threads < 0) throw InputError("--threads: expected an integer >= 0, got " + std::to_string(a->threads));
+      const sim::Shard shard = sim::parseShard(a->shard);
       const sim::LightingStudy s = sim::loadLightingStudy(a->config);
-      const auto rows = sim::runLightingStudy(s, a->out, a->threads);
+      const sim::LightingStudyResult result = sim::runLightingStudy(s, a->out, a->threads, shard);
+      if (!result.missing.empty()) {
+        fmt::print("{}: shard {}/{} ran {} setting(s); {} of {} not finished yet ({}{}); study.csv is written once every shard has finished\n", a->config,
+                   shard.index, shard.count, result.settings_run, result.missing.size(), s.settings.size(), result.missing.front(),
+                   result.missing.size() > 1 ? ", ..." : "");
+        return 0;
+      }
+      const auto& rows = result.rows;
       auto opt = [](const std::optional<double>& v, const char* f) { return v ? fmt::format(fmt::runtime(f), *v) : std::string("-"); };
       fmt::print("{:<52} {:>10} {:>12} {:>10} {:>10}\n", "setting", "RoI sat %", "events/s", "found", "error px");
       for (const auto& r : rows)

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "leo/sim/scenario.h"
+#include "leo/sim/shard.h"
 
 namespace leo::sim {
 
@@ -50,6 +51,15 @@ struct LightingStudyRow {
   long windows = 0;
 };
 
-std::vector<LightingStudyRow> runLightingStudy(const LightingStudy& study, const std::filesystem::path& out_dir, int threads);
+struct LightingStudyResult {
+  std::vector<LightingStudyRow> rows;  // every setting's, in the study's order, once all have finished
+  std::vector<std::string> missing;    // settings no shard has finished yet (then study.csv is not written)
+  int settings_run = 0;                // by this call
+};
+
+// Runs the settings `shard` owns (each a resumable run; a finished one is not redone), then writes
+// study.csv and the plot from every setting's finished run once none is missing: shards into one
+// folder give byte for byte what one process gives, and whichever finishes last writes the table.
+LightingStudyResult runLightingStudy(const LightingStudy& study, const std::filesystem::path& out_dir, int threads, const Shard& shard = {});
 
 }  // namespace leo::sim

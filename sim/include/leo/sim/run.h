@@ -4,6 +4,7 @@
 // and detection join in later stages); everything is written into one run folder.
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "leo/sim/run_options.h"
 #include "leo/sim/scenario.h"
@@ -17,6 +18,9 @@ struct RunSummary {
 // What makes two runs the same run (the resolved config, seed, variant, run options and build): a
 // folder holding a finished run of this identity is not redone, and its checkpoints resume only it.
 nlohmann::json runIdentity(const Scenario& scenario, const RunOptions& options);
+// The summary.json of the finished run of this identity in `dir` (no checkpoint left, the manifest
+// keyed by it), if there is one: how sharded jobs see what other shards finished.
+std::optional<nlohmann::json> finishedRunSummary(const std::filesystem::path& dir, const nlohmann::json& identity);
 
 RunSummary runScenario(const Scenario& scenario, const RunOptions& options, const std::filesystem::path& out_dir);
 
