@@ -36,6 +36,7 @@ add_library(leo_sim
   src/run_plots.cpp
   src/saturation_csv.cpp
   src/shard.cpp
+  src/slurm_job.cpp
   src/run_manifest.cpp
   src/time_series_plot.cpp
   src/trajectory_spec.cpp

@@ -76,9 +76,11 @@ leo_add_test_suite(leo_sim_tests
   sim/mockup_asset_test.cpp
   sim/ring_truth_test.cpp
   sim/scenario_test.cpp
+  sim/slurm_job_test.cpp
   sim/ur5e_test.cpp
 )
 target_link_libraries(leo_sim_tests PRIVATE leo_sim)
+add_dependencies(leo_sim_tests leosim)  # the Slurm scripts run the CLI
 
 leo_add_test_suite(leo_cli_tests
   cli/cli_test.cpp
@@ -90,3 +92,8 @@ target_link_libraries(leo_cli_tests PRIVATE leo_core leo_render nlohmann_json::n
 if(LEOSIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# A real single-host Slurm cluster, started and stopped by the test (skipped where slurm-wlm and
+# munge are missing or it is not root).
+add_test(NAME slurm.ClusterBuildsEqualLocalBuilds COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:leosim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm.ClusterBuildsEqualLocalBuilds PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS slurm)

@@ -19,8 +19,8 @@ packages=(
   libyaml-cpp-dev libcli11-dev librandom123-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   # event files
   libhdf5-dev libflatbuffers-dev flatbuffers-compiler liblz4-dev
-  # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev
+  # tests and benchmarks; slurm-wlm and munge for the single-host cluster of tests/slurm/ and `leosim slurm --submit`
+  libgtest-dev libgmock-dev libbenchmark-dev slurm-wlm munge
 )
 
 export DEBIAN_FRONTEND=noninteractive

@@ -26,6 +26,7 @@ void addEvalCommand(CLI::App& app, Action& action);
 void addEventsCommand(CLI::App& app, Action& action);
 void addStudyCommand(CLI::App& app, Action& action);
 void addBenchmarkCommand(CLI::App& app, Action& action);
+void addSlurmCommand(CLI::App& app, Action& action);
 
 // Prints one PASS/FAIL line per threshold read from expect_file; returns 0, or 3 when any failed.
 int reportExpectations(const nlohmann::json& summary, const std::vector<sim::Expectation>& expectations, const std::string& expect_file);

@@ -18,5 +18,6 @@ int main(int argc, char** argv) {
     leo::cli::addEventsCommand(app, action);
     leo::cli::addStudyCommand(app, action);
     leo::cli::addBenchmarkCommand(app, action);
+    leo::cli::addSlurmCommand(app, action);
   });
 }
