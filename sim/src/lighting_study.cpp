@@ -91,30 +91,30 @@ Scenario applyLightingSetting(const Scenario& base, const LightingSetting& setti
 LightingStudyResult runLightingStudy(const LightingStudy& study, const fs::path& out, int threads, const Shard& shard) {
   shard.check();
   LightingStudyResult result;
-  auto runOf = [&](const LightingSetting& setting) {
-    RunOptions o = study.run;
-    o.threads = threads;
-    o.write_animation = false;
-    return std::make_pair(applyLightingSetting(*study.scenario, setting), o);
-  };
+  RunOptions o = study.run;
+  o.threads = threads;
+  o.write_animation = false;
+  // Every setting's summary: from its run where this shard owns it, else from the run another
+  // shard finished in the same folder.
+  std::vector<std::optional<nlohmann::json>> summaries(study.settings.size());
   for (size_t k = 0; k < study.settings.size(); ++k) {
-    if (!shard.owns(k)) continue;
     const LightingSetting& setting = study.settings[k];
-    spdlog::info("lighting study: setting {} of {}: {}", k + 1, study.settings.size(), setting.name);
-    const auto [s, o] = runOf(setting);
-    runScenario(s, o, out / "settings" / setting.name);
-    ++result.settings_run;
-  }
-  std::vector<LightingStudyRow>& rows = result.rows;
-  for (const LightingSetting& setting : study.settings) {
-    const auto [s, o] = runOf(setting);
-    const std::optional<nlohmann::json> summary = finishedRunSummary(out / "settings" / setting.name, runIdentity(s, o));
-    if (!summary) {
-      result.missing.push_back(setting.name);
-      continue;
+    const Scenario s = applyLightingSetting(*study.scenario, setting);
+    const fs::path dir = out / "settings" / setting.name;
+    if (shard.owns(k)) {
+      spdlog::info("lighting study: setting {} of {}: {}", k + 1, study.settings.size(), setting.name);
+      summaries[k] = runScenario(s, o, dir).json;
+      ++result.settings_run;
+    } else {
+      summaries[k] = finishedRunSummary(dir, runIdentity(s, o));
+      if (!summaries[k]) result.missing.push_back(setting.name);
     }
-    const nlohmann::json& j = *summary;
-    LightingStudyRow row{setting, std::nullopt, std::nullopt, std::nullopt, std::nullopt, j["events"]["rate_hz"].get<double>(), 0};
+  }
+  if (!result.missing.empty()) return result;
+  std::vector<LightingStudyRow>& rows = result.rows;
+  for (size_t k = 0; k < study.settings.size(); ++k) {
+    const nlohmann::json& j = *summaries[k];
+    LightingStudyRow row{study.settings[k], std::nullopt, std::nullopt, std::nullopt, std::nullopt, j["events"]["rate_hz"].get<double>(), 0};
     if (!j["saturation"].is_null() && !j["saturation"]["rgb_roi_percent"].is_null()) {
       row.roi_saturation_mean_percent = number(j["saturation"]["rgb_roi_percent"]["mean"]);
       row.roi_saturation_max_percent = number(j["saturation"]["rgb_roi_percent"]["max"]);
@@ -125,10 +125,6 @@ LightingStudyResult runLightingStudy(const LightingStudy& study, const fs::path&
       row.windows = j["detection"]["windows"].get<long>();
     }
     rows.push_back(row);
-  }
-  if (!result.missing.empty()) {
-    rows.clear();
-    return result;
   }
   writeFileAtomically(out / "study.csv", [&](std::ostream& csv) {
     csv << "setting,sun_azimuth_deg,sun_elevation_deg,earthshine_scale,colocated,aps_roi_saturation_mean_percent,aps_roi_saturation_max_percent,"

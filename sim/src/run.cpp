@@ -111,12 +111,18 @@ nlohmann::json runIdentity(const Scenario& s, const RunOptions& o) {
           {"git_hash", buildInfo().git_hash}};
 }
 
+nlohmann::json finishedRunKey(const fs::path& out) {
+  if (!fs::exists(out / "summary.json") || fs::exists(out / ".resume")) return nullptr;
+  std::ifstream m(out / "manifest.json");
+  const auto manifest = nlohmann::json::parse(m, nullptr, false);
+  return !manifest.is_discarded() && manifest.is_object() ? manifest.value("resume_key", nlohmann::json()) : nlohmann::json();
+}
+
 std::optional<nlohmann::json> finishedRunSummary(const fs::path& out, const nlohmann::json& identity) {
-  if (!fs::exists(out / "summary.json") || !fs::exists(out / "manifest.json") || fs::exists(out / ".resume")) return std::nullopt;
-  std::ifstream m(out / "manifest.json"), j(out / "summary.json");
-  const auto manifest = nlohmann::json::parse(m, nullptr, false), summary = nlohmann::json::parse(j, nullptr, false);
-  if (manifest.is_discarded() || summary.is_discarded() || !manifest.is_object() || manifest.value("resume_key", nlohmann::json()) != identity)
-    return std::nullopt;
+  if (finishedRunKey(out) != identity) return std::nullopt;
+  std::ifstream j(out / "summary.json");
+  auto summary = nlohmann::json::parse(j, nullptr, false);
+  if (summary.is_discarded()) return std::nullopt;
   return summary;
 }
 

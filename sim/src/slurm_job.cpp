@@ -17,13 +17,6 @@ namespace leo::sim {
 namespace fs = std::filesystem;
 namespace {
 
-// A word for sh: single-quoted, with embedded quotes closed, escaped and reopened.
-std::string shellQuote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 // The leosim subcommand words and its config argument.
 std::vector<std::string> commandWords(const SlurmJobSpec& s) {
   switch (s.kind) {
@@ -51,6 +44,16 @@ std::string header(const SlurmJobSpec& s, const std::string& name, const std::st
   return h;
 }
 
+// A task's body: its state marker `stem` (a shell word, expanded) is `.started` while the command
+// runs and becomes `.done` only when it succeeded, which is all `status` reads.
+std::string markedTask(const std::string& state_dir, const std::string& stem, const std::string& job_id, const std::string& command) {
+  std::string b = "set -euo pipefail\nstate=" + state_dir + "\n";
+  b += "rm -f \"$state/" + stem + ".done\"\n";
+  b += "echo \"job " + job_id + " on $(hostname) at $(date -u +%Y-%m-%dT%H:%M:%SZ)\" > \"$state/" + stem + ".started\"\n";
+  b += command + "\n";
+  return b + "mv \"$state/" + stem + ".started\" \"$state/" + stem + ".done\"\n";
+}
+
 // Checks a value that goes into an #SBATCH line verbatim: no spaces, quotes or line breaks.
 void checkSbatchWord(const std::string& option, const std::string& value) {
   for (char c : value)
@@ -68,6 +71,12 @@ std::string readSmallFile(const fs::path& p) {
 }
 
 }  // namespace
+
+std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
 
 SlurmJobKind parseSlurmJobKind(const std::string& t) {
   if (t == "dataset") return SlurmJobKind::kDataset;
@@ -123,24 +132,14 @@ SlurmJobFiles writeSlurmJob(const SlurmJobSpec& spec_in) {
   std::string array = header(s, name, (f.dir / "logs" / "shard-%a.out").string());
   array += fmt::format("#SBATCH --array=0-{}\n", s.shards - 1);
   array += "# One shard per array task. A task that died is run again with: sbatch --array=I " + f.array_script.string() + "\n";
-  array += "set -euo pipefail\n";
   array += "shard=${SLURM_ARRAY_TASK_ID:?submit this script with sbatch: it is a job array}\n";
-  array += "state=" + state + "\n";
-  array += "rm -f \"$state/shard-$shard.done\"\n";
-  array += "echo \"job ${SLURM_ARRAY_JOB_ID:-local}_$shard on $(hostname) at $(date -u +%Y-%m-%dT%H:%M:%SZ)\" > \"$state/shard-$shard.started\"\n";
-  array += commandLine(s, fmt::format("\"$shard/{}\"", s.shards)) + "\n";
-  array += "mv \"$state/shard-$shard.started\" \"$state/shard-$shard.done\"\n";
+  array += markedTask(state, "shard-$shard", "${SLURM_ARRAY_JOB_ID:-local}_$shard", commandLine(s, fmt::format("\"$shard/{}\"", s.shards)));
   writeFileAtomically(f.array_script, array);
 
   f.finish_script = f.dir / "finish.sbatch";
   std::string finish = header(s, name + "-finish", (f.dir / "logs" / "finish.out").string());
   finish += "# After every shard: the same command without a shard finds all items done and writes the index or table.\n";
-  finish += "set -euo pipefail\n";
-  finish += "state=" + state + "\n";
-  finish += "rm -f \"$state/finish.done\"\n";
-  finish += "echo \"job ${SLURM_JOB_ID:-local} on $(hostname) at $(date -u +%Y-%m-%dT%H:%M:%SZ)\" > \"$state/finish.started\"\n";
-  finish += commandLine(s, "") + "\n";
-  finish += "mv \"$state/finish.started\" \"$state/finish.done\"\n";
+  finish += markedTask(state, "finish", "${SLURM_JOB_ID:-local}", commandLine(s, ""));
   writeFileAtomically(f.finish_script, finish);
 
   f.submit_script = f.dir / "submit.sh";
@@ -151,9 +150,9 @@ SlurmJobFiles writeSlurmJob(const SlurmJobSpec& spec_in) {
   writeFileAtomically(f.submit_script, submit);
   fs::permissions(f.submit_script, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec, fs::perm_options::add, ec);
 
-  nlohmann::json job = {{"kind", kind},         {"config", s.config.string()}, {"out", s.out.string()},
-                              {"leosim", s.leosim.string()}, {"shards", s.shards},         {"cpus_per_task", s.cpus_per_task},
-                              {"partition", s.partition}, {"time", s.time_limit},         {"model", s.model}};
+  const nlohmann::json job = {{"kind", kind},           {"config", s.config.string()}, {"out", s.out.string()},
+                              {"leosim", s.leosim.string()}, {"shards", s.shards},        {"cpus_per_task", s.cpus_per_task},
+                              {"partition", s.partition},    {"time", s.time_limit},       {"model", s.model}};
   // A job of other settings written over an old one: the old tasks' state says nothing about the new.
   std::ifstream old_job(f.dir / "job.json");
   if (old_job) {
@@ -183,7 +182,11 @@ SlurmJobStatus readSlurmJobStatus(const fs::path& out) {
   if (j.is_discarded() || !j.is_object() || !j.contains("shards") || !j["shards"].is_number_integer() || !j.contains("kind"))
     throw InputError(job_file.string() + ": expected the job.json `leosim slurm` writes (kind, shards, ...), got something else");
   SlurmJobStatus st;
-  st.spec.kind = parseSlurmJobKind(j.value("kind", ""));
+  try {
+    st.spec.kind = parseSlurmJobKind(j["kind"].is_string() ? j["kind"].get<std::string>() : j["kind"].dump());
+  } catch (const InputError& e) {
+    throw InputError(job_file.string() + ": key 'kind': " + e.what());
+  }
   st.spec.config = j.value("config", "");
   st.spec.out = j.value("out", "");
   st.spec.leosim = j.value("leosim", "");

@@ -7,21 +7,12 @@
 #include "leo/detect/training_set.h"
 #include "leo/sim/ring_truth.h"
 #include "temp_dir.h"
+#include "tiny_dataset.h"
 
 namespace leo::sim {
 namespace {
 namespace fs = std::filesystem;
 using leo::testing::TempDir;
-
-// Two 40 ms sequences of the fly-around at 1 sample per pixel: a few hundred events each.
-fs::path writeConfig(TempDir& dir) {
-  const std::string scenario = std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/fly_around.yaml";
-  const std::string run = "render_rate_hz: 100, time_sampling: fixed, samples_per_pixel: 1, max_depth: 1";
-  return dir.write("dataset.yaml", "dataset:\n  events_per_window: 200\n  sequences:\n"
-                                   "    - {name: early, scenario: " + scenario + ", start_s: 1.0, end_s: 1.04, " + run + "}\n"
-                                   "    - {name: late, scenario: " + scenario + ", start_s: 3.0, end_s: 3.04, " + run + "}\n"
-                                   "    - {name: portless, scenario: " + scenario + ", start_s: 1.0, end_s: 1.04, port: false, augmentation: printed_checker, " + run + "}\n");
-}
 
 std::vector<std::string> filesUnder(const fs::path& root) {
   std::vector<std::string> files;
@@ -33,7 +24,7 @@ std::vector<std::string> filesUnder(const fs::path& root) {
 
 TEST(Dataset, TwoShardsIntoOneFolderEqualOneBuild) {
   TempDir dir;
-  const DatasetConfig config = loadDatasetConfig(writeConfig(dir));
+  const DatasetConfig config = loadDatasetConfig(leo::testing::writeTinyDatasetConfig(dir));
   const fs::path whole = dir.path() / "whole", sharded = dir.path() / "sharded";
   const DatasetBuildResult one = buildDataset(config, whole, 2);
   EXPECT_EQ(one.sequences_built, 3);

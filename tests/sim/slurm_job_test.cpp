@@ -11,20 +11,12 @@
 #include "leo/core/error.h"
 #include "leo/sim/dataset.h"
 #include "temp_dir.h"
+#include "tiny_dataset.h"
 
 namespace leo::sim {
 namespace {
 namespace fs = std::filesystem;
 using leo::testing::TempDir;
-
-fs::path writeDataset(TempDir& dir) {
-  const std::string scenario = std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/fly_around.yaml";
-  const std::string run = "render_rate_hz: 100, time_sampling: fixed, samples_per_pixel: 1, max_depth: 1";
-  return dir.write("dataset.yaml", "dataset:\n  events_per_window: 200\n  held_out: none\n  sequences:\n"
-                                   "    - {name: early, scenario: " + scenario + ", start_s: 1.0, end_s: 1.04, " + run + "}\n"
-                                   "    - {name: late, scenario: " + scenario + ", start_s: 3.0, end_s: 3.04, " + run + "}\n"
-                                   "    - {name: third, scenario: " + scenario + ", start_s: 2.0, end_s: 2.04, " + run + "}\n");
-}
 
 int runScript(const fs::path& script, const std::string& env) {
   return std::system(("cd / && " + env + " bash '" + script.string() + "' > /dev/null 2>&1").c_str());
@@ -45,7 +37,7 @@ SlurmJobSpec spec(const fs::path& config, const fs::path& out) {
 
 TEST(SlurmJob, ArrayTasksThenFinishEqualOneBuild) {
   TempDir dir;
-  const fs::path config = writeDataset(dir), whole = dir.path() / "whole", out = dir.path() / "sharded";
+  const fs::path config = leo::testing::writeTinyDatasetConfig(dir), whole = dir.path() / "whole", out = dir.path() / "sharded";
   ASSERT_TRUE(buildDataset(loadDatasetConfig(config), whole, 1).missing.empty());
 
   const SlurmJobFiles files = writeSlurmJob(spec(config, out));
@@ -100,7 +92,7 @@ void expectInputError(const SlurmJobSpec& s, const std::string& message) {
 
 TEST(SlurmJob, BadRequestsNameTheOption) {
   TempDir dir;
-  const fs::path config = writeDataset(dir), out = dir.path() / "out";
+  const fs::path config = leo::testing::writeTinyDatasetConfig(dir), out = dir.path() / "out";
   SlurmJobSpec s = spec(config, out);
   s.shards = 0;
   expectInputError(s, "--shards: expected an integer in 1..100000, got 0");

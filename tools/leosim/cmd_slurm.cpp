@@ -30,7 +30,7 @@ bool onPath(const std::string& program) {
 int submit(const sim::SlurmJobFiles& files) {
   if (!onPath("sbatch"))
     throw InputError(fmt::format("--submit: sbatch is not on PATH; the scripts are written, submit them where Slurm runs with {}", files.submit_script.string()));
-  const std::string command = "sh '" + files.submit_script.string() + "' 2>&1";
+  const std::string command = "sh " + sim::shellQuote(files.submit_script.string()) + " 2>&1";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   if (!pipe) throw std::runtime_error("cannot run " + files.submit_script.string());
   std::string output;

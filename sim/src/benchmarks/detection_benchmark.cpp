@@ -95,10 +95,8 @@ nlohmann::json readJson(const fs::path& file) {
 // The identity of the finished run in `run_dir` when it is the one this build would make, or (with
 // reuse_other_build) the same run made by another leosim build; null otherwise.
 nlohmann::json usableRun(const fs::path& run_dir, const nlohmann::json& identity, bool reuse_other_build) {
-  if (!fs::exists(run_dir / "summary.json") || fs::exists(run_dir / ".resume")) return nullptr;
-  const nlohmann::json manifest = readJson(run_dir / "manifest.json");
-  if (!manifest.is_object()) return nullptr;
-  nlohmann::json key = manifest.value("resume_key", nlohmann::json());
+  nlohmann::json key = finishedRunKey(run_dir);
+  if (key.is_null()) return nullptr;
   if (key == identity) return key;
   if (!reuse_other_build || !key.is_object()) return nullptr;
   nlohmann::json a = key, b = identity;

@@ -18,8 +18,11 @@ struct RunSummary {
 // What makes two runs the same run (the resolved config, seed, variant, run options and build): a
 // folder holding a finished run of this identity is not redone, and its checkpoints resume only it.
 nlohmann::json runIdentity(const Scenario& scenario, const RunOptions& options);
-// The summary.json of the finished run of this identity in `dir` (no checkpoint left, the manifest
-// keyed by it), if there is one: how sharded jobs see what other shards finished.
+// The identity the finished run in `dir` was made with (summary written, no checkpoint left), or
+// null when it holds none.
+nlohmann::json finishedRunKey(const std::filesystem::path& dir);
+// The summary.json of the finished run of this identity in `dir`, if there is one: how sharded jobs
+// see what other shards finished.
 std::optional<nlohmann::json> finishedRunSummary(const std::filesystem::path& dir, const nlohmann::json& identity);
 
 RunSummary runScenario(const Scenario& scenario, const RunOptions& options, const std::filesystem::path& out_dir);

@@ -17,6 +17,9 @@
 namespace leo::sim {
 
 enum class SlurmJobKind { kDataset, kStudy, kBenchmark };
+// A word for sh: single-quoted, with embedded quotes closed, escaped and reopened.
+std::string shellQuote(const std::string& word);
+
 SlurmJobKind parseSlurmJobKind(const std::string& text);  // "dataset", "study", "benchmark"; throws InputError
 const char* slurmJobKindName(SlurmJobKind kind);
 
