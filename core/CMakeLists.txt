@@ -16,6 +16,7 @@ add_library(leo_core
   src/image_file.cpp
   src/build_info.cpp
   src/log.cpp
+  src/output_folder.cpp
   src/progress.cpp
   src/srgb.cpp
 )

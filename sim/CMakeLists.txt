@@ -27,6 +27,7 @@ add_library(leo_sim
   src/render_schedule.cpp
   src/render_quality.cpp
   src/run_options.cpp
+  src/run_size.cpp
   src/bench_materials.cpp
   src/run.cpp
   src/studies/convergence_metrics.cpp

@@ -89,6 +89,13 @@ leo_add_test_suite(leo_cli_tests
 add_dependencies(leo_cli_tests leosim)
 target_link_libraries(leo_cli_tests PRIVATE leo_core leo_render nlohmann_json::nlohmann_json)
 
+# One test per case of tests/bad_inputs/*.cases; a changed corpus rebuilds the runner, so that CTest
+# discovers the cases anew.
+leo_add_test_suite(leo_bad_input_tests cli/bad_input_corpus_test.cpp)
+add_dependencies(leo_bad_input_tests leosim)
+file(GLOB LEO_BAD_INPUT_CASES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/*.cases)
+set_source_files_properties(cli/bad_input_corpus_test.cpp PROPERTIES OBJECT_DEPENDS "${LEO_BAD_INPUT_CASES}")
+
 if(LEOSIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -2,7 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
 #include <fstream>
 #include <sstream>
 
@@ -13,41 +18,68 @@
 
 namespace leo::detect {
 namespace {
-const char* const kHeader =
-    "window,t_start_s,t_end_s,found,ellipse_cx_px,ellipse_cy_px,ellipse_a_px,ellipse_b_px,ellipse_angle_deg,inliers,skeleton_px,"
-    "centre_u_px,centre_v_px,tx_m,ty_m,tz_m,nx,ny,nz,alt_tx_m,alt_ty_m,alt_tz_m,alt_nx,alt_ny,alt_nz,"
-    "histogram_ms,filter_ms,skeleton_ms,ransac_ms,pose_ms,total_ms";
-constexpr size_t kLegacyColumns = 31;
-// Added in session 4 after the legacy columns, so older files still read.
-const char* const kRefineColumns = ",refine_ms,support";
-constexpr size_t kRefineColumnCount = 33;
-// Added with the markers (NaN where they were not found).
+// Columns by name. The stage timings (wall clock, different in every run) were columns 25-30 and
+// refine_ms until the files had to be byte-reproducible; they are in NAME_timing.csv now, and
+// files with them still read.
+const char* const kIdentity = "window,t_start_s,t_end_s,found";
+const char* const kEllipse = ",ellipse_cx_px,ellipse_cy_px,ellipse_a_px,ellipse_b_px,ellipse_angle_deg,inliers,skeleton_px";
+const char* const kPose = ",centre_u_px,centre_v_px,tx_m,ty_m,tz_m,nx,ny,nz,alt_tx_m,alt_ty_m,alt_tz_m,alt_nx,alt_ny,alt_nz";
+const char* const kLegacyTimings = ",histogram_ms,filter_ms,skeleton_ms,ransac_ms,pose_ms,total_ms";
+// Added in session 4 (support) and with the markers and the temporal filter (tracked: 1 taken from
+// this window's detection, 2 predicted only, 0 none).
 const char* const kMarkerColumns = ",ring_x_x,ring_x_y,ring_x_z,marker_contrast";
-constexpr size_t kMarkerColumnCount = 37;
-// Added with the temporal filter: whether a track exists at the window (1: taken from this window's
-// detection, 2: predicted only, 0: none) and its pose.
 const char* const kTrackColumns = ",tracked,tracked_tx_m,tracked_ty_m,tracked_tz_m,tracked_nx,tracked_ny,tracked_nz";
-constexpr size_t kColumns = 44;
+const char* const kTimingHeader = "window,histogram_ms,filter_ms,skeleton_ms,ransac_ms,refine_ms,pose_ms,total_ms";
+
+std::string currentHeader() { return std::string(kIdentity) + kEllipse + kPose + ",support" + kMarkerColumns + kTrackColumns; }
+
+// Every header a leosim build has written, oldest first.
+std::vector<std::string> knownHeaders() {
+  const std::string legacy = std::string(kIdentity) + kEllipse + kPose + kLegacyTimings;
+  const std::string refine = legacy + ",refine_ms,support";
+  return {legacy, refine, refine + kMarkerColumns, refine + kMarkerColumns + kTrackColumns, currentHeader()};
+}
+
+std::vector<std::string> splitHeader(const std::string& header) {
+  std::vector<std::string> names;
+  std::stringstream ss(header);
+  for (std::string name; std::getline(ss, name, ',');) names.push_back(name);
+  return names;
+}
 }  // namespace
+
+std::filesystem::path detectionTimingPathFor(const std::filesystem::path& detections_csv) {
+  return detections_csv.parent_path() / (detections_csv.stem().string() + "_timing.csv");
+}
 
 void writeDetectionsCsv(const std::filesystem::path& path, const std::vector<WindowDetection>& detections) {
   std::ostringstream out;
-  out << kHeader << kRefineColumns << kMarkerColumns << kTrackColumns << '\n';
+  out << currentHeader() << '\n';
   for (size_t i = 0; i < detections.size(); ++i) {
     const WindowDetection& d = detections[i];
     const auto& e = d.ellipse;
     const auto& p = d.pose;
     const auto& q = d.alternative;
-    const auto& t = d.timing;
     out << fmt::format("{},{:.9f},{:.9f},{:d},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
-                       "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
+                       "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
                        i, nsToSeconds(d.window.t_start_ns), nsToSeconds(d.window.t_end_ns), d.found, e.centre_px.x(),
                        e.centre_px.y(), e.semi_major_px, e.semi_minor_px, e.angle_rad * 180.0 / M_PI, d.inliers, d.skeleton_pixels, p.centre_px.x(),
                        p.centre_px.y(), p.centre_cam.x(), p.centre_cam.y(), p.centre_cam.z(), p.normal_cam.x(), p.normal_cam.y(), p.normal_cam.z(),
-                       q.centre_cam.x(), q.centre_cam.y(), q.centre_cam.z(), q.normal_cam.x(), q.normal_cam.y(), q.normal_cam.z(), t.histogram_ms,
-                       t.filter_ms, t.skeleton_ms, t.ransac_ms, t.pose_ms, t.total_ms, t.refine_ms, d.support, d.ring_x_cam.x(), d.ring_x_cam.y(),
-                       d.ring_x_cam.z(), d.marker_contrast, d.tracked.valid ? (d.tracked.measured ? 1 : 2) : 0, d.tracked.centre_cam.x(),
-                       d.tracked.centre_cam.y(), d.tracked.centre_cam.z(), d.tracked.normal_cam.x(), d.tracked.normal_cam.y(), d.tracked.normal_cam.z());
+                       q.centre_cam.x(), q.centre_cam.y(), q.centre_cam.z(), q.normal_cam.x(), q.normal_cam.y(), q.normal_cam.z(), d.support,
+                       d.ring_x_cam.x(), d.ring_x_cam.y(), d.ring_x_cam.z(), d.marker_contrast, d.tracked.valid ? (d.tracked.measured ? 1 : 2) : 0,
+                       d.tracked.centre_cam.x(), d.tracked.centre_cam.y(), d.tracked.centre_cam.z(), d.tracked.normal_cam.x(),
+                       d.tracked.normal_cam.y(), d.tracked.normal_cam.z());
+  }
+  writeFileAtomically(path, out.str());
+}
+
+void writeDetectionTimingCsv(const std::filesystem::path& path, const std::vector<WindowDetection>& detections) {
+  std::ostringstream out;
+  out << kTimingHeader << '\n';
+  for (size_t i = 0; i < detections.size(); ++i) {
+    const auto& t = detections[i].timing;
+    out << fmt::format("{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n", i, t.histogram_ms, t.filter_ms, t.skeleton_ms, t.ransac_ms, t.refine_ms,
+                       t.pose_ms, t.total_ms);
   }
   writeFileAtomically(path, out.str());
 }
@@ -56,36 +88,44 @@ std::vector<WindowDetection> readDetectionsCsv(const std::filesystem::path& path
   std::ifstream in(path);
   if (!in) throw InputError(path.string() + ": cannot open detections file");
   std::string line;
-  const std::string with_refine = std::string(kHeader) + kRefineColumns, with_markers = with_refine + kMarkerColumns, with_track = with_markers + kTrackColumns;
-  if (!std::getline(in, line) || (line != kHeader && line != with_refine && line != with_markers && line != with_track))
-    throw InputError(path.string() + ":1: expected the detections.csv header");
-  const size_t columns = line == kHeader ? kLegacyColumns : line == with_refine ? kRefineColumnCount : line == with_markers ? kMarkerColumnCount : kColumns;
+  const std::vector<std::string> headers = knownHeaders();
+  if (!std::getline(in, line) || std::find(headers.begin(), headers.end(), line) == headers.end())
+    throw InputError(path.string() + ":1: expected the detections.csv header (window,t_start_s,t_end_s,found,...)");
+  const std::vector<std::string> names = splitHeader(line);
+  std::map<std::string, size_t> column;
+  for (size_t i = 0; i < names.size(); ++i) column[names[i]] = i;
   std::vector<WindowDetection> out;
   int line_no = 1;
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty()) continue;
-    const std::vector<double> v = parseNumericCsvRow(path.string(), line_no, line, columns);
+    const std::vector<double> v = parseNumericCsvRow(path.string(), line_no, line, names.size());
+    // NaN where this file's layout has no such column.
+    const auto at = [&](const char* name) { const auto it = column.find(name); return it == column.end() ? std::numeric_limits<double>::quiet_NaN() : v[it->second]; };
     WindowDetection d;
-    d.window.t_start_ns = std::llround(v[1] * kNsPerSecond);
-    d.window.t_end_ns = std::llround(v[2] * kNsPerSecond);
-    d.found = v[3] != 0.0;
-    d.ellipse.centre_px = {v[4], v[5]};
-    d.ellipse.semi_major_px = v[6], d.ellipse.semi_minor_px = v[7], d.ellipse.angle_rad = v[8] * M_PI / 180.0;
-    d.inliers = static_cast<int>(v[9]), d.skeleton_pixels = static_cast<int>(v[10]);
-    d.pose.centre_px = {v[11], v[12]};
-    d.pose.centre_cam = {v[13], v[14], v[15]};
-    d.pose.normal_cam = {v[16], v[17], v[18]};
-    d.alternative.centre_cam = {v[19], v[20], v[21]};
-    d.alternative.normal_cam = {v[22], v[23], v[24]};
-    d.timing.histogram_ms = v[25], d.timing.filter_ms = v[26], d.timing.skeleton_ms = v[27];
-    d.timing.ransac_ms = v[28], d.timing.pose_ms = v[29], d.timing.total_ms = v[30];
-    if (columns >= kRefineColumnCount) d.timing.refine_ms = v[31], d.support = v[32];
-    if (columns >= kMarkerColumnCount) d.ring_x_cam = {v[33], v[34], v[35]}, d.marker_contrast = v[36];
-    if (columns >= kColumns) {
-      d.tracked.valid = v[37] != 0.0, d.tracked.measured = v[37] == 1.0;
-      d.tracked.centre_cam = {v[38], v[39], v[40]};
-      d.tracked.normal_cam = {v[41], v[42], v[43]};
+    d.window.t_start_ns = std::llround(at("t_start_s") * kNsPerSecond);
+    d.window.t_end_ns = std::llround(at("t_end_s") * kNsPerSecond);
+    d.found = at("found") != 0.0;
+    d.ellipse.centre_px = {at("ellipse_cx_px"), at("ellipse_cy_px")};
+    d.ellipse.semi_major_px = at("ellipse_a_px"), d.ellipse.semi_minor_px = at("ellipse_b_px"), d.ellipse.angle_rad = at("ellipse_angle_deg") * M_PI / 180.0;
+    d.inliers = static_cast<int>(at("inliers")), d.skeleton_pixels = static_cast<int>(at("skeleton_px"));
+    d.pose.centre_px = {at("centre_u_px"), at("centre_v_px")};
+    d.pose.centre_cam = {at("tx_m"), at("ty_m"), at("tz_m")};
+    d.pose.normal_cam = {at("nx"), at("ny"), at("nz")};
+    d.alternative.centre_cam = {at("alt_tx_m"), at("alt_ty_m"), at("alt_tz_m")};
+    d.alternative.normal_cam = {at("alt_nx"), at("alt_ny"), at("alt_nz")};
+    if (column.count("total_ms")) {
+      d.timing.histogram_ms = at("histogram_ms"), d.timing.filter_ms = at("filter_ms"), d.timing.skeleton_ms = at("skeleton_ms");
+      d.timing.ransac_ms = at("ransac_ms"), d.timing.pose_ms = at("pose_ms"), d.timing.total_ms = at("total_ms");
+      if (column.count("refine_ms")) d.timing.refine_ms = at("refine_ms");
+    }
+    d.support = at("support");
+    d.ring_x_cam = {at("ring_x_x"), at("ring_x_y"), at("ring_x_z")};
+    d.marker_contrast = at("marker_contrast");
+    if (column.count("tracked")) {
+      d.tracked.valid = at("tracked") != 0.0, d.tracked.measured = at("tracked") == 1.0;
+      d.tracked.centre_cam = {at("tracked_tx_m"), at("tracked_ty_m"), at("tracked_tz_m")};
+      d.tracked.normal_cam = {at("tracked_nx"), at("tracked_ny"), at("tracked_nz")};
     }
     out.push_back(d);
   }

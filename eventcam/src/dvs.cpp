@@ -454,33 +454,37 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
 void DvsEmulator::writeState(std::ostream& out) const {
   if (!pending_.empty()) throw std::logic_error("DvsEmulator::writeState with events not yet taken");
   StateWriter w(out);
-  w.tag("LEODVS06");
+  // Everything a step reads, the fast path's bounds and input logs too: derived anew they are not
+  // the same bits (x_ from the vector clone's log, not the scalar one; a block with unknown bounds
+  // takes the resting test where a known one skips it), and a resumed run would drift from an
+  // uninterrupted one by a few nanoseconds in a few events.
+  w.tag("LEODVS07");
   w.value(initialised_);
   w.value(last_t_ns_);
   w.value(interval_);
   w.vector(last_frame_);
   w.vector(pixels_);
+  w.vector(x_);
   w.vector(y_);
-  for (const auto* v : {&ref_, &ref_time_ns_, &ready_ns_}) w.vector(*v);
+  for (const auto* v : {&ref_, &ref_time_ns_, &ready_ns_, &settled_until_ns_, &block_settled_until_ns_, &block_due_ns_}) w.vector(*v);
+  w.vector(block_bounds_known_);
 }
 
 void DvsEmulator::readState(std::istream& in, const std::string& what) {
   StateReader r(in, what);
-  r.tag("LEODVS06");
+  r.tag("LEODVS07");
   initialised_ = r.value<bool>();
   last_t_ns_ = r.value<std::int64_t>();
   interval_ = r.value<std::uint64_t>();
   last_frame_ = r.vector<float>(initialised_ ? pixels_.size() : 0);
   pixels_ = r.vector<PixelState>(pixels_.size());
+  x_ = r.vector<float>(pixels_.size());
   y_ = r.vector<float>(pixels_.size());
-  for (auto* v : {&ref_, &ref_time_ns_, &ready_ns_}) *v = r.vector<double>(pixels_.size());
-  forgetFastPathBounds();  // derived again from the state just read
-  // Derived from the pixel state and the last frame.
-  const auto dark = static_cast<float>(options_.dark_illuminance_lux), log_dark = static_cast<float>(log_dark_);
-  for (size_t i = 0; i < pixels_.size(); ++i) {
-    due_ns_[i] = dueNs(i);
-    x_[i] = initialised_ ? photoreceptorLogFloat(last_frame_[i], dark, log_dark) : 0.0f;
-  }
+  for (auto* v : {&ref_, &ref_time_ns_, &ready_ns_, &settled_until_ns_}) *v = r.vector<double>(pixels_.size());
+  const size_t blocks = block_settled_until_ns_.size();
+  for (auto* v : {&block_settled_until_ns_, &block_due_ns_}) *v = r.vector<double>(blocks);
+  block_bounds_known_ = r.vector<std::uint8_t>(blocks);
+  for (size_t i = 0; i < pixels_.size(); ++i) due_ns_[i] = dueNs(i);  // a function of the pixel state
   pending_.clear();
 }
 

@@ -94,6 +94,7 @@ DatasetBuildResult buildDataset(const DatasetConfig& config, const fs::path& out
     const fs::path run_dir = out / "sequences" / seq.name;
     RunOptions o = seq.run;
     o.threads = threads;
+    o.replace_other_run = true;  // its own folder: a run of an older build or other settings is remade
     o.write_animation = false;
     runScenario(s, o, run_dir);  // resumes an interrupted sequence, returns at once for a finished one
     const eventcam::EventStream events = eventcam::readEvents(run_dir / "events.h5");

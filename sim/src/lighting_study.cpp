@@ -93,6 +93,7 @@ LightingStudyResult runLightingStudy(const LightingStudy& study, const fs::path&
   LightingStudyResult result;
   RunOptions o = study.run;
   o.threads = threads;
+  o.replace_other_run = true;  // its own folder: a run of an older build or other settings is remade
   o.write_animation = false;
   // Every setting's summary: from its run where this shard owns it, else from the run another
   // shard finished in the same folder.

@@ -11,6 +11,7 @@
 #include "leo/core/binary_state.h"
 #include "leo/core/build_info.h"
 #include "leo/core/error.h"
+#include "leo/core/output_folder.h"
 #include "leo/core/progress.h"
 #include "leo/core/time.h"
 #include "leo/detect/detections_csv.h"
@@ -25,6 +26,7 @@
 #include "leo/sim/run_checkpoint.h"
 #include "leo/sim/run_manifest.h"
 #include "leo/sim/run_plots.h"
+#include "leo/sim/run_size.h"
 
 namespace leo::sim {
 namespace fs = std::filesystem;
@@ -126,6 +128,19 @@ std::optional<nlohmann::json> finishedRunSummary(const fs::path& out, const nloh
   return summary;
 }
 
+namespace {
+void removeRunFiles(const fs::path& out) {
+  // What a run writes, and nothing else the folder may hold: a stale events.txt beside a new
+  // events.h5 would pass for the new run's.
+  for (const char* name : {"summary.json", "manifest.json", "events.h5", "events.txt", "events.npy", "events.aedat4", "labels.csv", "saturation.csv",
+                           "detections.csv", "detections_timing.csv", "aps", "frames", "plots", ".resume"}) {
+    std::error_code ec;
+    fs::remove_all(out / name, ec);
+    if (ec) throw InputError(fmt::format("{}: cannot remove the old run's {} ({})", out.string(), name, ec.message()));
+  }
+}
+}  // namespace
+
 RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& out) {
   o.check();
   const auto t_begin = Clock::now();
@@ -135,6 +150,19 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
     spdlog::info("{}: already finished with these settings; nothing to do", out.string());
     return {std::move(*summary)};
   }
+  // Everything that can fail on the user's input fails here, before a frame is rendered.
+  checkRunSize(s, o);
+  if (s.model) detect::RingFilter::load(*s.model);
+  if (!finishedRunKey(out).is_null()) {
+    if (!o.replace_other_run)
+      throw InputError(fmt::format("{}: holds a finished run with other settings (config, seed, run options or build); "
+                                   "give another --out, or --replace to remove it and run these",
+                                   out.string()));
+    removeRunFiles(out);
+  } else if (o.replace_other_run && RunCheckpoint::holdsOtherRun(out, key)) {
+    removeRunFiles(out);
+  }
+  prepareOutputFolder(out);
   const RunCheckpoint checkpoint(out, key);
   RunManifest manifest("run", s.source_file, s.resolved.get(), s.seed);
   manifest.set("run_options", runOptionsJson(o));
@@ -296,12 +324,14 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
     detections = detect::DetectionPipeline(filter, camera, s.detection).run(events);
     detect_s = seconds(Clock::now() - d0);
     detect::writeDetectionsCsv(out / "detections.csv", detections);
+    detect::writeDetectionTimingCsv(out / "detections_timing.csv", detections);
     EvaluationOptions scoring;
     scoring.roll_symmetry_deg = s.detection.markers.symmetryDeg();
     evaluation = evaluateDetections(detections, labels, scoring);
     plotCentreErrors(out / "plots" / "centre_error.png", *evaluation);
     detection = evaluation->json();
     outputs["detections"] = "detections.csv";
+    outputs["detection_timing"] = "detections_timing.csv";
   }
   if (aps) plotDetectionAndSaturation(out / "plots" / "detection.png", evaluation ? &*evaluation : nullptr, saturation);
   if (o.write_animation && writeEventAnimation(out / "plots" / "event_frames.avi", events, camera.width(), camera.height(),

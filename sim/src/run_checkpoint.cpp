@@ -12,15 +12,20 @@
 namespace leo::sim {
 namespace fs = std::filesystem;
 
+bool RunCheckpoint::holdsOtherRun(const fs::path& run_dir, const nlohmann::json& key) {
+  const fs::path key_file = run_dir / ".resume" / "key.json";
+  if (!fs::exists(key_file)) return false;
+  std::ifstream in(key_file);
+  return nlohmann::json::parse(in, nullptr, false) != key;
+}
+
 RunCheckpoint::RunCheckpoint(const fs::path& run_dir, const nlohmann::json& key) : dir_(run_dir / ".resume") {
   const fs::path key_file = dir_ / "key.json";
   if (fs::exists(key_file)) {
-    std::ifstream in(key_file);
-    nlohmann::json old = nlohmann::json::parse(in, nullptr, false);
-    if (old != key)
+    if (holdsOtherRun(run_dir, key))
       throw InputError(fmt::format("{}: holds an unfinished run with other settings (config, seed, run options or build); "
-                                   "rerun it with those, or remove {} to start afresh",
-                                   run_dir.string(), dir_.string()));
+                                   "rerun it with those, or --replace to remove it and run these",
+                                   run_dir.string()));
     return;
   }
   fs::create_directories(dir_);

@@ -45,54 +45,6 @@ int waitExit(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
 }
 
-// detections.csv without its stage-timing columns (wall-clock times differ between runs).
-std::string detectionsWithoutTimings(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::string line, out;
-  while (std::getline(in, line)) {
-    const auto cut = [&] {
-      size_t p = 0;
-      for (int k = 0; k < 25 && p != std::string::npos; ++k) p = line.find(',', p + 1);
-      return p;
-    }();
-    out += line.substr(0, cut) + "\n";
-  }
-  return out;
-}
-
-TEST(Resume, KilledRunResumesToTheUninterruptedResult) {
-  TempDir dir;
-  // Ten 10 ms segments (one 100 Hz APS frame each), small enough to run in a few seconds.
-  const auto scenario = dir.write("short.yaml", std::string("extends: ") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml\n" +
-                                                    "sensor: {aps: {frame_rate_hz: 100, sub_frames_per_exposure: 2}}\n"
-                                                    "run: {end_s: 0.1, render_rate_hz: 100, samples_per_pixel: 1, max_depth: 2, segment_s: 0.01,\n"
-                                                    "      event_formats: [npy], write_animation: false}\n");
-  const fs::path whole = dir.path() / "whole", killed = dir.path() / "killed";
-  ASSERT_EQ(waitExit(spawnLeosim({"run", scenario.string(), "--out", whole.string(), "--threads", "1"}, dir.path() / "whole.log")), 0);
-
-  const pid_t pid = spawnLeosim({"run", scenario.string(), "--out", killed.string(), "--threads", "1"}, dir.path() / "killed.log");
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!fs::exists(killed / ".resume/0003/state.bin") && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  kill(pid, SIGKILL);
-  EXPECT_EQ(waitExit(pid), -SIGKILL);
-  ASSERT_TRUE(fs::exists(killed / ".resume/0003/state.bin"));
-  ASSERT_FALSE(fs::exists(killed / "summary.json"));
-
-  ASSERT_EQ(waitExit(spawnLeosim({"run", scenario.string(), "--out", killed.string(), "--threads", "2"}, dir.path() / "resumed.log")), 0)
-      << leo::testing::readFile(dir.path() / "resumed.log");
-  for (const char* f : {"events.npy", "labels.csv", "saturation.csv", "aps/000002.png", "aps/000007.png", "aps/000007.exr"})
-    EXPECT_TRUE(leo::testing::readFile(killed / f) == leo::testing::readFile(whole / f)) << f;
-  EXPECT_EQ(detectionsWithoutTimings(killed / "detections.csv"), detectionsWithoutTimings(whole / "detections.csv"));
-  const std::string summary = leo::testing::readFile(killed / "summary.json");
-  EXPECT_EQ(summary.find("\"resumed_after_segments\": 0"), std::string::npos) << summary;
-  EXPECT_FALSE(fs::exists(killed / ".resume"));
-
-  // Run once more: finished, nothing redone. With other settings: refused while unfinished.
-  ASSERT_EQ(waitExit(spawnLeosim({"run", scenario.string(), "--out", killed.string()}, dir.path() / "again.log")), 0);
-  EXPECT_EQ(leo::testing::readFile(killed / "summary.json"), summary);
-}
-
 // summary.json or manifest.json without the fields that say how long and when a run ran.
 std::string withoutTimings(const fs::path& json_file) {
   nlohmann::json j = nlohmann::json::parse(leo::testing::readFile(json_file));
@@ -103,6 +55,61 @@ std::string withoutTimings(const fs::path& json_file) {
   return j.dump(1);
 }
 
+// Every file of run folder a equals b's, byte for byte, but the named wall-clock fields; returns the
+// number of files compared.
+int expectSameRun(const fs::path& a, const fs::path& b) {
+  int files = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(a)) {
+    if (!entry.is_regular_file()) continue;
+    const fs::path rel = fs::relative(entry.path(), a);
+    ++files;
+    if (rel == "summary.json" || rel == "manifest.json") {
+      EXPECT_EQ(withoutTimings(a / rel), withoutTimings(b / rel)) << rel;
+    } else if (rel != "detections_timing.csv") {
+      EXPECT_TRUE(leo::testing::readFile(a / rel) == leo::testing::readFile(b / rel)) << rel << " differs";
+    }
+  }
+  for (const auto& entry : fs::recursive_directory_iterator(b)) {
+    if (entry.is_regular_file()) EXPECT_TRUE(fs::exists(a / fs::relative(entry.path(), b))) << entry.path() << " only in " << b;
+  }
+  return files;
+}
+
+TEST(Resume, KilledRunResumesToTheUninterruptedResultAfterAnySegment) {
+  TempDir dir;
+  // Eight 50 ms segments of the default run at 1 sample per pixel, with every event format: long
+  // enough for the DVS state that a checkpoint once lost to change an event's time.
+  const auto scenario = dir.write("short.yaml", std::string("extends: ") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml\n" +
+                                                    "run: {end_s: 0.4, samples_per_pixel: 1, max_depth: 2, segment_s: 0.05,\n"
+                                                    "      event_formats: [txt, npy, aedat4]}\n");
+  const fs::path whole = dir.path() / "whole";
+  ASSERT_EQ(waitExit(spawnLeosim({"run", scenario.string(), "--out", whole.string(), "--threads", "1"}, dir.path() / "whole.log")), 0);
+  // After the first, a middle and the last but one segment: the DVS's fast-path state drifted from
+  // a resumed one only after some segments.
+  for (const char* after : {"0000", "0003", "0005"}) {
+    SCOPED_TRACE(std::string("killed after segment ") + after);
+    const fs::path killed = dir.path() / (std::string("killed") + after);
+    const pid_t pid = spawnLeosim({"run", scenario.string(), "--out", killed.string(), "--threads", "1"}, dir.path() / "killed.log");
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (!fs::exists(killed / ".resume" / after / "state.bin") && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    kill(pid, SIGKILL);
+    EXPECT_EQ(waitExit(pid), -SIGKILL);
+    ASSERT_TRUE(fs::exists(killed / ".resume" / after / "state.bin"));
+    if (fs::exists(killed / "summary.json")) continue;  // finished before the kill landed
+    ASSERT_EQ(waitExit(spawnLeosim({"run", scenario.string(), "--out", killed.string(), "--threads", "2"}, dir.path() / "resumed.log")), 0)
+        << leo::testing::readFile(dir.path() / "resumed.log");
+    EXPECT_GT(expectSameRun(killed, whole), 20);  // events in four formats, labels, APS frames, plots, ...
+    const std::string summary = leo::testing::readFile(killed / "summary.json");
+    EXPECT_EQ(summary.find("\"resumed_after_segments\": 0"), std::string::npos) << summary;
+    EXPECT_FALSE(fs::exists(killed / ".resume"));
+  }
+  // Run once more: finished, nothing redone.
+  const std::string summary = leo::testing::readFile(whole / "summary.json");
+  ASSERT_EQ(waitExit(spawnLeosim({"run", scenario.string(), "--out", whole.string()}, dir.path() / "again.log")), 0);
+  EXPECT_EQ(leo::testing::readFile(whole / "summary.json"), summary);
+}
+
 TEST(Resume, TwoRunsAreByteIdenticalButForTheirTimingsWhateverTheThreads) {
   TempDir dir;
   const auto scenario = dir.write("short.yaml", std::string("extends: ") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml\n" +
@@ -111,20 +118,24 @@ TEST(Resume, TwoRunsAreByteIdenticalButForTheirTimingsWhateverTheThreads) {
   const fs::path one = dir.path() / "one", two = dir.path() / "two";
   ASSERT_EQ(waitExit(spawnLeosim({"run", scenario.string(), "--out", one.string(), "--threads", "1"}, dir.path() / "one.log")), 0);
   ASSERT_EQ(waitExit(spawnLeosim({"run", scenario.string(), "--out", two.string(), "--threads", "2"}, dir.path() / "two.log")), 0);
-  int files = 0;
-  for (const auto& entry : fs::recursive_directory_iterator(one)) {
-    if (!entry.is_regular_file()) continue;
-    const fs::path rel = fs::relative(entry.path(), one);
-    ++files;
-    if (rel == "summary.json" || rel == "manifest.json") {
-      EXPECT_EQ(withoutTimings(one / rel), withoutTimings(two / rel)) << rel;
-    } else if (rel == "detections.csv") {
-      EXPECT_EQ(detectionsWithoutTimings(one / rel), detectionsWithoutTimings(two / rel));
-    } else {
-      EXPECT_TRUE(leo::testing::readFile(one / rel) == leo::testing::readFile(two / rel)) << rel << " differs";
-    }
-  }
-  EXPECT_GT(files, 20);  // events in four formats, labels, frames, APS frames, plots, ...
+  EXPECT_GT(expectSameRun(one, two), 20);  // events in four formats, labels, frames, APS frames, plots, ...
+}
+
+TEST(Resume, AFinishedRunWithOtherSettingsIsRefusedOrReplacedWhole) {
+  TempDir dir;
+  const std::string base = std::string("extends: ") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml\n";
+  const auto a = dir.write("a.yaml", base + "run: {end_s: 0.02, samples_per_pixel: 1, max_depth: 1, event_formats: [txt]}\n");
+  const auto b = dir.write("b.yaml", base + "run: {end_s: 0.02, samples_per_pixel: 2, max_depth: 1}\n");
+  const fs::path out = dir.path() / "out";
+  ASSERT_EQ(waitExit(spawnLeosim({"run", a.string(), "--out", out.string()}, dir.path() / "a.log")), 0);
+  const std::string summary = leo::testing::readFile(out / "summary.json");
+  ASSERT_EQ(waitExit(spawnLeosim({"run", b.string(), "--out", out.string()}, dir.path() / "b.log")), 2);
+  EXPECT_NE(leo::testing::readFile(dir.path() / "b.log").find(out.string() + ": holds a finished run with other settings"), std::string::npos)
+      << leo::testing::readFile(dir.path() / "b.log");
+  EXPECT_EQ(leo::testing::readFile(out / "summary.json"), summary);
+  ASSERT_EQ(waitExit(spawnLeosim({"run", b.string(), "--out", out.string(), "--replace"}, dir.path() / "b.log")), 0);
+  EXPECT_NE(leo::testing::readFile(out / "summary.json"), summary);
+  EXPECT_FALSE(fs::exists(out / "events.txt")) << "the old run's events.txt stayed beside the new run's events.h5";
 }
 
 TEST(Resume, AnUnfinishedRunWithOtherSettingsIsRefused) {

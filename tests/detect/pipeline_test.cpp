@@ -119,9 +119,6 @@ TEST(DetectionsCsv, RoundTripsAndRejectsMalformedRows) {
   EXPECT_EQ(back[0].window.t_end_ns, d.window.t_end_ns);
   EXPECT_NEAR(back[0].ellipse.angle_rad, 0.5, 1e-15);
   EXPECT_EQ(back[0].support, d.support);
-  EXPECT_DOUBLE_EQ(back[0].timing.pose_ms, 0.25);
-  EXPECT_DOUBLE_EQ(back[0].timing.refine_ms, 1.5);
-  EXPECT_DOUBLE_EQ(back[0].timing.total_ms, 4.5);
   EXPECT_FALSE(back[1].found);
   EXPECT_TRUE(std::isnan(back[1].support));
   EXPECT_EQ(back[0].ring_x_cam, d.ring_x_cam);
@@ -131,23 +128,32 @@ TEST(DetectionsCsv, RoundTripsAndRejectsMalformedRows) {
   EXPECT_EQ(back[0].tracked.centre_cam, d.tracked.centre_cam);
   EXPECT_EQ(back[0].tracked.normal_cam, d.tracked.normal_cam);
   EXPECT_FALSE(back[1].tracked.valid);
+  // The wall-clock stage timings are not in it (two runs give the same bytes), but beside it.
   const std::string text = leo::testing::readFile(dir.path() / "d.csv");
-  // Files from before the refinement columns (31) and before the marker columns (33) still read.
-  const std::string header = text.substr(0, text.find('\n'));
-  const std::string row = text.substr(text.find('\n') + 1, text.find('\n', text.find('\n') + 1) - text.find('\n') - 1);
-  auto firstCells = [](const std::string& line, int n) {
-    size_t pos = 0;
-    for (int i = 0; i < n; ++i) pos = line.find(',', pos) + 1;
-    return line.substr(0, pos - 1);
-  };
-  for (int columns : {31, 33, 37}) {
-    dir.write("old.csv", firstCells(header, columns) + "\n" + firstCells(row, columns) + "\n");
+  EXPECT_EQ(text.find("_ms"), std::string::npos) << text.substr(0, text.find('\n'));
+  EXPECT_EQ(detectionTimingPathFor(dir.path() / "d.csv"), dir.path() / "d_timing.csv");
+  writeDetectionTimingCsv(detectionTimingPathFor(dir.path() / "d.csv"), {d, WindowDetection{}});
+  EXPECT_EQ(leo::testing::readFile(dir.path() / "d_timing.csv"),
+            "window,histogram_ms,filter_ms,skeleton_ms,ransac_ms,refine_ms,pose_ms,total_ms\n"
+            "0,0.0000,0.0000,0.0000,0.0000,1.5000,0.2500,4.5000\n"
+            "1,0.0000,0.0000,0.0000,0.0000,0.0000,0.0000,0.0000\n");
+  // Files of earlier builds, with the timings inline and fewer columns, still read.
+  const std::string legacy =
+      "window,t_start_s,t_end_s,found,ellipse_cx_px,ellipse_cy_px,ellipse_a_px,ellipse_b_px,ellipse_angle_deg,inliers,skeleton_px,"
+      "centre_u_px,centre_v_px,tx_m,ty_m,tz_m,nx,ny,nz,alt_tx_m,alt_ty_m,alt_tz_m,alt_nx,alt_ny,alt_nz,histogram_ms,filter_ms,skeleton_ms,ransac_ms,pose_ms,total_ms";
+  const std::string legacy_row = "0,0.1,0.2,1,101.25,77.5,40.125,30.5,28.6,123,150,176.5,121,0.01,-0.02,0.6,0,0,-1,0,0,0,0,0,0,1,1,1,1,0.25,4.5";
+  const std::string markers = ",ring_x_x,ring_x_y,ring_x_z,marker_contrast", marker_cells = ",0.6,0.8,0,3.25";
+  for (int layout = 0; layout < 3; ++layout) {
+    const std::string header = legacy + (layout > 0 ? ",refine_ms,support" : "") + (layout > 1 ? markers : "");
+    const std::string row = legacy_row + (layout > 0 ? ",1.5,0.5" : "") + (layout > 1 ? marker_cells : "");
+    dir.write("old.csv", header + "\n" + row + "\n");
     const auto old = readDetectionsCsv(dir.path() / "old.csv");
     ASSERT_EQ(old.size(), 1u);
     EXPECT_EQ(old[0].ellipse.centre_px, d.ellipse.centre_px);
+    EXPECT_EQ(old[0].pose.centre_cam, d.pose.centre_cam);
     EXPECT_DOUBLE_EQ(old[0].timing.total_ms, 4.5);
-    EXPECT_EQ(std::isnan(old[0].support), columns == 31);
-    EXPECT_EQ(std::isnan(old[0].marker_contrast), columns < 37);
+    EXPECT_EQ(std::isnan(old[0].support), layout == 0);
+    EXPECT_EQ(std::isnan(old[0].marker_contrast), layout < 2);
     EXPECT_FALSE(old[0].tracked.valid);
   }
   dir.write("bad.csv", text.substr(0, text.find('\n') + 1) + "0,1,2\n");

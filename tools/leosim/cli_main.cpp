@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 
 #include "leo/core/build_info.h"
 #include "leo/core/error.h"
@@ -49,6 +50,11 @@ int runCli(int argc, char** argv, const std::function<void(CLI::App&, Action&)>&
     throw;
   } catch (const InputError& e) {
     std::fprintf(stderr, "leosim: error: %s\n", e.what());
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // The outputs are checked before the work; what fails after (a full disk, a folder removed
+    // meanwhile) is the file system's answer about the user's path, said as such.
+    std::fprintf(stderr, "leosim: error: %s: %s\n", e.path1().string().c_str(), e.code().message().c_str());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "leosim: internal error: %s\n", e.what());

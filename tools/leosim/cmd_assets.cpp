@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "leo/core/output_folder.h"
 #include "leo/core/error.h"
 #include "leo/sim/augmentation_textures.h"
 #include "leo/sim/mockup_asset.h"
@@ -37,6 +38,7 @@ void addAssetsCommand(CLI::App& app, Action& action) {
       const sim::Scenario bench = sim::loadScenario(a->scene);
       a->mockup.port = bench.bench.port;
       a->mockup.mockup_from_ring = bench.bench.mockup_from_ring;
+      prepareOutputFolder(a->out);
       const auto file = std::filesystem::path(a->out) / "mockup" / "mylar_bus.glb";
       const auto prims = sim::makeMylarMockup(a->mockup);
       render::writeGltfMeshes(file, prims);

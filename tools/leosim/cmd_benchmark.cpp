@@ -3,7 +3,9 @@
 #include <memory>
 
 #include "commands.h"
+#include "leo/core/output_folder.h"
 #include "leo/core/error.h"
+#include "leo/detect/ring_filter.h"
 #include "leo/sim/benchmarks/detection_benchmark.h"
 
 namespace leo::cli {
@@ -39,6 +41,9 @@ void addDetectionBenchmarkCommand(CLI::App& benchmark, Action& action) {
       o.threads = a->threads;
       o.shard = shard;
       o.reuse_runs = a->reuse_runs;
+      if (!o.model.empty()) detect::RingFilter::load(o.model);
+      else if (suite.model) detect::RingFilter::load(*suite.model);
+      prepareOutputFolder(a->out);
       const sim::DetectionBenchmarkResult r = sim::runDetectionBenchmark(suite, a->out, o);
       fmt::print("{}: shard {}/{} ran {} scenario(s); {} of {} scored{}; wrote {}/benchmark.csv and benchmark.md\n", suite.name, shard.index, shard.count,
                  r.scenarios_run, r.scores.size(), suite.scenarios.size(),

@@ -3,7 +3,9 @@
 #include <memory>
 
 #include "commands.h"
+#include "leo/detect/ring_filter.h"
 #include "leo/sim/dataset.h"
+#include "leo/sim/run_size.h"
 #include "leo/sim/scenario.h"
 
 namespace leo::cli {
@@ -11,9 +13,11 @@ namespace leo::cli {
 void addCheckCommand(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("check", "Validate a scenario, bench or preset file (and everything it extends) without running it");
   auto file = std::make_shared<std::string>();
+  auto force = std::make_shared<bool>(false);
   cmd->add_option("CONFIG", *file, "YAML file")->required();
-  cmd->callback([&action, file] {
-    action = [file] {
+  cmd->add_flag("--force", *force, "Accept a run past the size bound, as leosim run --force does");
+  cmd->callback([&action, file, force] {
+    action = [file, force] {
       // A dataset file is told apart by its top-level `dataset:` section.
       if (sim::loadConfigFile(*file)->find("dataset")) {
         const sim::DatasetConfig d = sim::loadDatasetConfig(*file);
@@ -21,6 +25,11 @@ void addCheckCommand(CLI::App& app, Action& action) {
         return 0;
       }
       const sim::Scenario s = sim::loadScenario(*file);
+      // What `leosim run` checks before its first frame, checked here too.
+      sim::RunOptions o = s.run;
+      o.force = *force;
+      sim::checkRunSize(s, o);
+      if (s.model) detect::RingFilter::load(*s.model);
       fmt::print("{}: ok (scenario '{}', trajectory {}, {:.3g} s)\n", *file, s.name, s.trajectory_kind, s.endTime() - s.startTime());
       return 0;
     };

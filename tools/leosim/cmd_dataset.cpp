@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "leo/core/output_folder.h"
 #include "leo/core/error.h"
 #include "leo/sim/dataset.h"
 
@@ -24,6 +25,7 @@ void addDatasetCommand(CLI::App& app, Action& action) {
       if (a->threads < 0) throw InputError("--threads: expected an integer >= 0, got " + std::to_string(a->threads));
       const sim::DatasetShard shard = sim::parseShard(a->shard);
       const sim::DatasetConfig c = sim::loadDatasetConfig(a->config);
+      prepareOutputFolder(a->out);
       const sim::DatasetBuildResult r = sim::buildDataset(c, a->out, a->threads, shard);
       fmt::print("{}: shard {}/{} built {} sequence(s); {}/samples.csv lists {} samples from {} of {} sequences{}\n", a->config, shard.index, shard.count,
                  r.sequences_built, a->out, r.samples, static_cast<size_t>(c.sequenceCount()) - r.missing.size(), c.sequenceCount(),

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "leo/core/output_folder.h"
 #include "leo/sim/expectations.h"
 #include "leo/core/atomic_file.h"
 #include "leo/core/error.h"
@@ -45,11 +46,14 @@ void addDetectCommand(CLI::App& app, Action& action) {
       if (a->model.empty() && !s.model) throw InputError("--model: no model given and " + a->scenario + " names none (detect.model)");
       const detect::RingFilter filter = detect::RingFilter::load(a->model.empty() ? *s.model : std::filesystem::path(a->model));
       const eventcam::EventStream events = eventcam::readEvents(a->events);
+      prepareOutputFile(a->out);
+      if (!a->trace_dir.empty()) prepareOutputFolder(a->trace_dir, "--trace-dir");
       const render::CameraModel camera(s.bench.camera);
       const std::vector<sim::LabelRow> labels = a->labels.empty() ? std::vector<sim::LabelRow>{} : sim::readLabelsCsv(a->labels);
       std::vector<detect::DetectionTrace> traces;
       const auto detections = detect::DetectionPipeline(filter, camera, o).run(events, a->trace_dir.empty() ? nullptr : &traces);
       detect::writeDetectionsCsv(a->out, detections);
+      detect::writeDetectionTimingCsv(detect::detectionTimingPathFor(a->out), detections);
       for (size_t i = 0; i < traces.size(); ++i) {
         std::optional<detect::Ellipse> truth;
         if (!labels.empty()) {
@@ -101,6 +105,7 @@ void addEvalCommand(CLI::App& app, Action& action) {
         const std::vector<sim::LabelRow> labels = sim::readLabelsCsv(a->labels);
         if (labels.empty()) throw InputError(a->labels + ": no ground-truth rows to evaluate against");
         const sim::Evaluation ev = sim::evaluateDetections(detect::readDetectionsCsv(a->detections), labels, a->scoring);
+        if (!a->out.empty()) prepareOutputFolder(a->out);
         doc = {{"detection", ev.json()}};
         if (!a->out.empty()) {
           const std::filesystem::path out(a->out);

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "leo/core/output_folder.h"
 #include "leo/core/error.h"
 #include "leo/core/progress.h"
 #include "leo/eventcam/dvs_presets.h"
@@ -71,6 +72,8 @@ void addEventsCommand(CLI::App& app, Action& action) {
       } catch (const OptionError& e) {
         throw InputError(fmt::format("{}: expected {}, got {}", flagFor(e.field()), e.expected(), e.got()));
       }
+      prepareOutputFile(a->out);
+      if (!a->aps_out.empty()) prepareOutputFolder(a->aps_out, "--aps-out");
       Progress progress("events", source->expectedFrames(), "frames");
       sim::FramesToEventsOptions fo;
       fo.aps_out = a->aps_out;

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "leo/core/output_folder.h"
 #include "leo/core/error.h"
 #include "leo/render/path_tracer.h"
 #include "leo/sim/bench_scene.h"
@@ -47,9 +48,11 @@ int runRender(const RenderArgs& a) {
     throw InputError("--" + flag + ": expected " + e.expected() + ", got " + e.got());
   }
   if (!(std::filesystem::path(a.out).extension() == ".exr")) throw InputError("--out: expected a file name ending in .exr, got '" + a.out + "'");
+  if (!(a.shutter_s >= 0.0 && a.shutter_s <= 10.0)) throw InputError(fmt::format("--shutter-s: expected a duration in [0, 10] s, got {}", a.shutter_s));
+  prepareOutputFile(a.out);
+  if (!a.preview.empty()) prepareOutputFile(a.preview, "--preview");
   const auto t0 = std::chrono::steady_clock::now();
   const render::Scene scene(sim::buildBenchScene(s.bench, s.lighting, s.look));
-  if (!(a.shutter_s >= 0.0 && a.shutter_s <= 10.0)) throw InputError(fmt::format("--shutter-s: expected a duration in [0, 10] s, got {}", a.shutter_s));
   // An open shutter averages the frame over [t, t + shutter] (motion blur); otherwise an instant.
   const auto instant = a.shutter_s > 0.0 ? scene.during(s.groupPosesAt(a.time_s), s.groupPosesAt(a.time_s + a.shutter_s), a.shutter_s)
                                          : scene.at(s.groupPosesAt(a.time_s), s.groupPosesAt(a.time_s + sim::kMotionAovDtS), sim::kMotionAovDtS);

@@ -15,6 +15,7 @@ namespace {
 struct RunArgs {
   std::string scenario, out, expect;
   int threads = 0;
+  bool force = false, replace = false;
 };
 
 int runRun(const RunArgs& a) {
@@ -24,6 +25,8 @@ int runRun(const RunArgs& a) {
   if (a.threads < 0) throw InputError("--threads: expected an integer >= 0 (0: all cores), got " + std::to_string(a.threads));
   sim::RunOptions o = s.run;
   o.threads = a.threads;
+  o.force = a.force;
+  o.replace_other_run = a.replace;
   const sim::RunSummary summary = sim::runScenario(s, o, a.out);
   const auto& j = summary.json;
   fmt::print("{}: {} frames over {:.3g} s → {} events ({:.3g} Mev/s, {:.1f} % noise); render {:.1f} s, sensor {:.1f} s, detect {:.1f} s\n", s.name,
@@ -53,6 +56,8 @@ void addRunCommand(CLI::App& app, Action& action) {
   cmd->add_option("SCENARIO", a->scenario, "Scenario YAML")->required();
   cmd->add_option("-o,--out", a->out, "Run folder")->required();
   cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)");
+  cmd->add_flag("--force", a->force, "Run even past the size bound (100,000 rendered frames)");
+  cmd->add_flag("--replace", a->replace, "Remove a run of other settings in OUT (finished or not) and run this one");
   cmd->add_option("--expect", a->expect, "YAML regression thresholds on summary.json keys; exit 3 when one is not met");
   cmd->callback([&action, a] { action = [a] { return runRun(*a); }; });
 }

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "leo/core/output_folder.h"
 #include "leo/core/error.h"
 #include "leo/sim/lighting_study.h"
 #include "leo/sim/shard.h"
@@ -71,6 +72,7 @@ void addConvergenceCommand(CLI::App& study, Action& action) {
       if (!a->qualities.empty()) sim::readQualitiesFile(a->qualities, s, o);
       o.start_s = a->start_s, o.end_s = a->end_s, o.rate_hz = a->rate_hz, o.threads = a->threads;
       o.reuse_frames_from_other_builds = a->reuse_frames;
+      prepareOutputFolder(a->out);
       const auto rows = sim::runConvergenceStudy(s, o, a->out);
       fmt::print("{:<18} {:>8} {:>7} {:>9} {:>9} {:>12} {:>9} {:>10}\n", "quality", "events", "ON", "corr", "corr 4x4", "chg>thr/2", "mean spp", "s per s");
       for (const auto& r : rows)
@@ -102,6 +104,7 @@ void addStudyCommand(CLI::App& app, Action& action) {
       if (a->threads < 0) throw InputError("--threads: expected an integer >= 0, got " + std::to_string(a->threads));
       const sim::Shard shard = sim::parseShard(a->shard);
       const sim::LightingStudy s = sim::loadLightingStudy(a->config);
+      prepareOutputFolder(a->out);
       const sim::LightingStudyResult result = sim::runLightingStudy(s, a->out, a->threads, shard);
       if (!result.missing.empty()) {
         fmt::print("{}: shard {}/{} ran {} setting(s); {} of {} not finished yet ({}{}); study.csv is written once every shard has finished\n", a->config,

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "leo/core/output_folder.h"
 #include "leo/core/error.h"
 #include "leo/core/progress.h"
 #include "leo/detect/ring_filter.h"
@@ -36,6 +37,8 @@ void addTrainCommand(CLI::App& app, Action& action) {
         throw InputError("--" + e.field() + ": expected " + e.expected() + ", got " + e.got());
       }
       const auto samples = detect::readTrainingSet(a->dataset);
+      prepareOutputFile(a->out);
+      prepareOutputFolder(a->checkpoints.empty() ? a->out + ".checkpoints" : a->checkpoints, "--checkpoints");
       detect::RingFilter filter(detect::RingFilterOptions{a->base_channels, true, 1}, a->training.seed);
       fmt::print("ring filter: {} parameters; {} samples\n", filter.parameterCount(), samples.size());
       std::fflush(stdout);

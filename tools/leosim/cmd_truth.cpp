@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "leo/core/output_folder.h"
 #include "leo/core/error.h"
 #include "leo/core/progress.h"
 #include "leo/sim/labels_csv.h"
@@ -28,6 +29,7 @@ int runTruth(const TruthArgs& a) {
   const std::vector<double> times = a.times.empty() ? timesAtRate(s.startTime(), s.endTime(), a.rate_hz) : parseTimeList("--times", a.times);
   if (a.thickness_px < 1 || a.thickness_px > 50) throw InputError("--thickness-px: expected an integer in 1..50, got " + std::to_string(a.thickness_px));
   const fs::path out(a.out);
+  prepareOutputFolder(out);
   sim::RunManifest manifest("truth", a.scenario, s.resolved.get(), s.seed);
   manifest.set("times", {{"count", times.size()}, {"rate_hz", a.times.empty() ? nlohmann::json(a.rate_hz) : nlohmann::json(nullptr)}});
   manifest.write(out, false);

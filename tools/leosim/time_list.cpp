@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "leo/core/error.h"
 
 namespace leo::cli {
@@ -38,9 +40,13 @@ std::vector<double> parseTimeList(const std::string& flag, const std::string& te
 }
 
 std::vector<double> timesAtRate(double start_s, double end_s, double rate_hz) {
-  if (!(rate_hz > 0.0)) throw InputError("--rate-hz: expected a number > 0, got " + std::to_string(rate_hz));
+  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) throw InputError("--rate-hz: expected a finite number > 0, got " + fmt::format("{:g}", rate_hz));
+  const double count = std::floor((end_s - start_s) * rate_hz + 1e-9);
+  if (count > 10'000'000)
+    throw InputError(fmt::format("--rate-hz: {:g} Hz over {:g} s is {:.3g} times, more than 10^7 (a lower rate, or --times for a part)", rate_hz,
+                                 end_s - start_s, count + 1));
   std::vector<double> times;
-  const auto n = static_cast<long>(std::floor((end_s - start_s) * rate_hz + 1e-9));
+  const auto n = static_cast<long>(count);
   for (long i = 0; i <= n; ++i) times.push_back(start_s + static_cast<double>(i) / rate_hz);
   return times;
 }

@@ -81,6 +81,7 @@ std::pair<Scenario, RunOptions> benchmarkRun(const BenchmarkScenario& bs, int th
   s.aps_enabled = false;
   RunOptions o = bs.run;
   o.threads = threads;
+  o.replace_other_run = true;  // its own folder: a run of an older build or other settings is remade
   o.write_animation = false;
   return {s, o};
 }

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -37,9 +38,19 @@ SourceLocation locationOf(const YAML::Mark& mark, const std::string& file) {
   return {file, mark.line + 1, mark.column + 1};
 }
 
-ConfigNodePtr convert(const YAML::Node& yaml, const std::string& file) {
+// A config file is a few hundred nodes; a long waypoint list some thousands. yaml-cpp shares an
+// aliased node, but the tree built here copies it at each use, so a few lines of nested aliases
+// (the "billion laughs") would expand to 10^9 nodes: the budget stops that at the line doing it.
+constexpr long kMaxConfigNodes = 1'000'000;
+// No config is near this; /dev/zero or a misnamed data file is.
+constexpr std::uintmax_t kMaxConfigFileBytes = 16u << 20;
+
+ConfigNodePtr convert(const YAML::Node& yaml, const std::string& file, long& budget) {
   auto node = std::make_shared<ConfigNode>();
   node->where = locationOf(yaml.Mark(), file);
+  if (--budget < 0)
+    throw ConfigError(node->where, "more than " + std::to_string(kMaxConfigNodes) +
+                                       " settings after expanding YAML aliases (an alias that repeats itself without bound?)");
   switch (yaml.Type()) {
     case YAML::NodeType::Undefined:
     case YAML::NodeType::Null: node->kind = ConfigNode::Kind::kNull; break;
@@ -49,7 +60,7 @@ ConfigNodePtr convert(const YAML::Node& yaml, const std::string& file) {
       break;
     case YAML::NodeType::Sequence:
       node->kind = ConfigNode::Kind::kSequence;
-      for (const auto& item : yaml) node->items.push_back(convert(item, file));
+      for (const auto& item : yaml) node->items.push_back(convert(item, file, budget));
       break;
     case YAML::NodeType::Map:
       node->kind = ConfigNode::Kind::kMap;
@@ -58,7 +69,7 @@ ConfigNodePtr convert(const YAML::Node& yaml, const std::string& file) {
         if (!kv.first.IsScalar()) throw ConfigError(key_where, "map keys must be plain names");
         const std::string key = kv.first.Scalar();
         if (node->find(key)) throw ConfigError(key_where, "key '" + key + "' appears twice");
-        node->entries.push_back({key, key_where, convert(kv.second, file)});
+        node->entries.push_back({key, key_where, convert(kv.second, file, budget)});
       }
       break;
   }
@@ -93,7 +104,8 @@ ConfigNodePtr parseText(const std::string& text, const std::string& file) {
   } catch (const YAML::Exception& e) {
     throw ConfigError(locationOf(e.mark, file), "malformed YAML: " + e.msg);
   }
-  auto root = convert(yaml, file);
+  long budget = kMaxConfigNodes;
+  auto root = convert(yaml, file, budget);
   if (root->kind == ConfigNode::Kind::kNull) {  // an empty file is an empty map
     root->kind = ConfigNode::Kind::kMap;
     root->where = {file, 1, 1};
@@ -140,13 +152,21 @@ ConfigNodePtr load(const fs::path& path, const SourceLocation* named_at, std::ve
       throw ConfigError(named_at ? *named_at : SourceLocation{file},
                         "key 'extends': include cycle " + cycle + canonical.filename().string());
     }
+  // Only a regular file of bounded size is read: a device, a FIFO or a huge file would hang or take
+  // the memory before a word of it was checked.
+  const auto refuse = [&](const std::string& open_or_read, const std::string& why) {
+    if (named_at) throw ConfigError(*named_at, "key 'extends': " + open_or_read + " '" + file + "'" + why);
+    throw ConfigError(SourceLocation{file}, open_or_read + " config file" + why);
+  };
+  const fs::file_status status = fs::status(path, ec);
+  if (!fs::exists(status)) refuse("cannot open", " (no such file)");
+  if (fs::is_directory(status)) refuse("cannot read", ": expected a regular file, got a folder");
+  if (!fs::is_regular_file(status)) refuse("cannot read", ": expected a regular file, got a device, pipe or socket");
+  if (const std::uintmax_t bytes = fs::file_size(path, ec); !ec && bytes > kMaxConfigFileBytes)
+    refuse("cannot read", ": " + std::to_string(bytes) + " bytes, more than a config file may hold (" +
+                              std::to_string(kMaxConfigFileBytes >> 20) + " MiB)");
   std::ifstream in(path, std::ios::binary);
-  if (!in || fs::is_directory(path)) {
-    const std::string why = fs::exists(path) ? "cannot read" : "no such file";
-    if (named_at)
-      throw ConfigError(*named_at, "key 'extends': cannot open '" + file + "' (" + why + ")");
-    throw ConfigError(SourceLocation{file}, "cannot open config file (" + why + ")");
-  }
+  if (!in) refuse("cannot open", " (cannot read: permission denied?)");
   std::stringstream buffer;
   buffer << in.rdbuf();
   chain.push_back(canonical);

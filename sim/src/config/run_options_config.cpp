@@ -38,7 +38,8 @@ void readRunOptions(ConfigReader& r, RunOptions& o) {
   if (r.has("event_formats")) {
     o.event_formats = r.strings("event_formats", {});
     for (const auto& f : o.event_formats)
-      if (f != "txt" && f != "npy" && f != "aedat4") r.fail("event_formats", "a list of txt, npy, aedat4 (events.h5 is always written)");
+      if (f != "txt" && f != "npy" && f != "aedat4")
+        r.failAtField("event_formats", "a list of txt, npy, aedat4 (events.h5 is always written)", "'" + f + "'");
   }
   r.check(o);
 }

@@ -204,6 +204,10 @@ BenchLighting readLighting(ConfigReader r, const BenchGeometry& bench) {
     s.tint = readTint(sun);
     // The LS1200D with its parabolic reflector sits 1.8 m from the work area (REFERENCE.md).
     s.aperture_radius_m = sun.number("aperture_radius_m", 0.30);
+    // render's sun takes 0 for a true sun at infinity, but the bench's room is closed: its light
+    // would fall on the outside of the walls and the bench would render black.
+    if (!(s.aperture_radius_m > 0.0))
+      sun.fail("aperture_radius_m", "a lamp aperture > 0 in m (the bench room is closed: a true sun at infinity, 0, would light nothing inside it)");
     s.aperture_distance_m = sun.number("distance_m", 1.8);
     s.aperture_target = l.work_area_world;
     sun.check(s);

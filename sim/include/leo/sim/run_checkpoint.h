@@ -27,6 +27,8 @@ class RunCheckpoint {
  public:
   // Throws InputError when run_dir/.resume holds a run with another key.
   RunCheckpoint(const std::filesystem::path& run_dir, const nlohmann::json& key);
+  // Whether run_dir/.resume holds an unfinished run with another key (the constructor's refusal).
+  static bool holdsOtherRun(const std::filesystem::path& run_dir, const nlohmann::json& key);
   // Finished segments, counted from 0 without a gap.
   int finishedSegments() const;
   void writeSegment(int index, const RunSegment& segment, const std::function<void(std::ostream&)>& write_state) const;

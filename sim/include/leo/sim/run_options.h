@@ -26,6 +26,9 @@ struct RunOptions {
   bool write_animation = true;  // plots/event_frames.avi
   double segment_s = 0.25;      // checkpoint interval (rounded to whole APS frames)
   int threads = 0;
+  // Not config keys: what the command line (or a dataset, study or benchmark, for the runs it owns) says.
+  bool force = false;              // --force: past the run-size bound (run_size.h)
+  bool replace_other_run = false;  // --replace: remove a run of other settings in the folder, finished or not
   void check() const;
 };
 
