@@ -18,6 +18,7 @@ add_library(leo_core
   src/log.cpp
   src/output_folder.cpp
   src/progress.cpp
+  src/quiet_stderr.cpp
   src/srgb.cpp
 )
 target_include_directories(leo_core PUBLIC include ${RANDOM123_INCLUDE_DIR}

@@ -5,6 +5,7 @@ add_library(leo_sim
   src/benchmarks/benchmark_report.cpp
   src/benchmarks/detection_benchmark.cpp
   src/bench_scene.cpp
+  src/bench_textures.cpp
   src/config/config_node.cpp
   src/dataset.cpp
   src/dataset_draws.cpp

@@ -152,6 +152,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
   }
   // Everything that can fail on the user's input fails here, before a frame is rendered.
   checkRunSize(s, o);
+  checkBenchTextures(s.look);
   if (s.model) detect::RingFilter::load(*s.model);
   if (!finishedRunKey(out).is_null()) {
     if (!o.replace_other_run)

@@ -196,7 +196,7 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, ::testing::Range<size_t>(0, corpus().
 TEST(BadInputCorpus, HoldsAtLeast150DistinctCases) {
   std::map<std::string, std::string> names;
   for (const Case& c : corpus()) EXPECT_TRUE(names.emplace(c.name, c.source).second) << c.source << ": the name of " << names[c.name];
-  EXPECT_GE(corpus().size(), 70u);
+  EXPECT_GE(corpus().size(), 150u);
 }
 
 }  // namespace

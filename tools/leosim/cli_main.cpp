@@ -40,8 +40,12 @@ int runCli(int argc, char** argv, const std::function<void(CLI::App&, Action&)>&
       }
       break;
     }
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
+    // --help and --version print and succeed; anything else is a bad command line, said in one line.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::string sub;
+    for (const CLI::App* s = &app; !s->get_subcommands().empty();) s = s->get_subcommands().front(), sub += " " + s->get_name();
+    std::fprintf(stderr, "leosim: error: %s (leosim%s --help lists the options)\n", e.what(), sub.c_str());
+    return 2;
   }
   configureLogging(quiet ? Verbosity::kQuiet : verbose ? Verbosity::kVerbose : Verbosity::kNormal);
   try {

@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "leo/detect/ring_filter.h"
+#include "leo/sim/bench_scene.h"
 #include "leo/sim/dataset.h"
 #include "leo/sim/run_size.h"
 #include "leo/sim/scenario.h"
@@ -29,6 +30,7 @@ void addCheckCommand(CLI::App& app, Action& action) {
       sim::RunOptions o = s.run;
       o.force = *force;
       sim::checkRunSize(s, o);
+      sim::checkBenchTextures(s.look);
       if (s.model) detect::RingFilter::load(*s.model);
       fmt::print("{}: ok (scenario '{}', trajectory {}, {:.3g} s)\n", *file, s.name, s.trajectory_kind, s.endTime() - s.startTime());
       return 0;

@@ -46,9 +46,13 @@ void addDetectCommand(CLI::App& app, Action& action) {
       if (a->model.empty() && !s.model) throw InputError("--model: no model given and " + a->scenario + " names none (detect.model)");
       const detect::RingFilter filter = detect::RingFilter::load(a->model.empty() ? *s.model : std::filesystem::path(a->model));
       const eventcam::EventStream events = eventcam::readEvents(a->events);
+      const render::CameraModel camera(s.bench.camera);
+      for (size_t i = 0; i < events.size(); ++i)
+        if (events[i].x >= camera.width() || events[i].y >= camera.height())
+          throw InputError(fmt::format("{}: event {} at ({}, {}) lies outside the {} x {} sensor of {}", a->events, i + 1, events[i].x, events[i].y,
+                                       camera.width(), camera.height(), a->scenario));
       prepareOutputFile(a->out);
       if (!a->trace_dir.empty()) prepareOutputFolder(a->trace_dir, "--trace-dir");
-      const render::CameraModel camera(s.bench.camera);
       const std::vector<sim::LabelRow> labels = a->labels.empty() ? std::vector<sim::LabelRow>{} : sim::readLabelsCsv(a->labels);
       std::vector<detect::DetectionTrace> traces;
       const auto detections = detect::DetectionPipeline(filter, camera, o).run(events, a->trace_dir.empty() ? nullptr : &traces);

@@ -49,6 +49,7 @@ int runRender(const RenderArgs& a) {
   }
   if (!(std::filesystem::path(a.out).extension() == ".exr")) throw InputError("--out: expected a file name ending in .exr, got '" + a.out + "'");
   if (!(a.shutter_s >= 0.0 && a.shutter_s <= 10.0)) throw InputError(fmt::format("--shutter-s: expected a duration in [0, 10] s, got {}", a.shutter_s));
+  sim::checkBenchTextures(s.look);
   prepareOutputFile(a.out);
   if (!a.preview.empty()) prepareOutputFile(a.preview, "--preview");
   const auto t0 = std::chrono::steady_clock::now();

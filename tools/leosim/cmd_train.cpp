@@ -34,7 +34,7 @@ void addTrainCommand(CLI::App& app, Action& action) {
       try {
         a->training.check();
       } catch (const OptionError& e) {
-        throw InputError("--" + e.field() + ": expected " + e.expected() + ", got " + e.got());
+        throw InputError(flagForField(e.field()) + ": expected " + e.expected() + ", got " + e.got());
       }
       const auto samples = detect::readTrainingSet(a->dataset);
       prepareOutputFile(a->out);

@@ -4,6 +4,8 @@
 // 3 when --expect thresholds are not met).
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <initializer_list>
+#include <utility>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -27,6 +29,16 @@ void addEventsCommand(CLI::App& app, Action& action);
 void addStudyCommand(CLI::App& app, Action& action);
 void addBenchmarkCommand(CLI::App& app, Action& action);
 void addSlurmCommand(CLI::App& app, Action& action);
+
+// The command-line flag that sets an option struct's field: "--" and the field with dashes, or the
+// flag renames gives it (a field named unlike its flag).
+inline std::string flagForField(std::string field, std::initializer_list<std::pair<const char*, const char*>> renames = {}) {
+  for (const auto& [from, to] : renames)
+    if (field == from) field = to;
+  for (char& c : field)
+    if (c == '_') c = '-';
+  return "--" + field;
+}
 
 // Prints one PASS/FAIL line per threshold read from expect_file; returns 0, or 3 when any failed.
 int reportExpectations(const nlohmann::json& summary, const std::vector<sim::Expectation>& expectations, const std::string& expect_file);

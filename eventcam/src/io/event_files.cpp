@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cctype>
 
+#include <fmt/format.h>
+
 #include "leo/core/error.h"
+#include "leo/core/time.h"
 
 namespace leo::eventcam {
 
@@ -26,8 +29,8 @@ void writeEvents(const std::filesystem::path& path, const EventStream& events, c
   }
 }
 
-EventStream readEvents(const std::filesystem::path& path, EventFileInfo* info) {
-  if (!std::filesystem::exists(path)) throw InputError(path.string() + ": no such event file");
+namespace {
+EventStream readAnyFormat(const std::filesystem::path& path, EventFileInfo* info) {
   switch (eventFormatForPath(path)) {
     case EventFormat::kHdf5: return readEventsHdf5(path, info);
     case EventFormat::kText: return readEventsText(path, info);
@@ -35,6 +38,18 @@ EventStream readEvents(const std::filesystem::path& path, EventFileInfo* info) {
     case EventFormat::kAedat4: return readEventsAedat4(path, info);
   }
   return {};
+}
+}  // namespace
+
+EventStream readEvents(const std::filesystem::path& path, EventFileInfo* info) {
+  if (!std::filesystem::exists(path)) throw InputError(path.string() + ": no such event file");
+  EventStream events = readAnyFormat(path, info);
+  // Windows, histograms and the sensor's own streams all take time order for granted.
+  for (size_t i = 1; i < events.size(); ++i)
+    if (events[i].t_ns < events[i - 1].t_ns)
+      throw InputError(fmt::format("{}: event {} (t = {} s) comes before event {} (t = {} s): expected events in time order", path.string(), i + 1,
+                                   nsToSeconds(events[i].t_ns), i, nsToSeconds(events[i - 1].t_ns)));
+  return events;
 }
 
 }  // namespace leo::eventcam

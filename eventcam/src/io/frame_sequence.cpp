@@ -18,16 +18,25 @@ std::vector<FrameEntry> readFrameIndex(const fs::path& dir) {
   std::ifstream in(index);
   if (!in) throw InputError(index.string() + ": cannot open (a frames folder needs timestamps.csv with 'file,t_s' rows)");
   std::string line;
-  std::getline(in, line);
+  // A file saved on Windows ends its lines in CRLF: the \r is not part of a name or a number.
+  const auto next_line = [&] {
+    if (!std::getline(in, line)) return false;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return true;
+  };
+  next_line();
   if (line != "file,t_s") throw InputError(index.string() + ":1: expected the header 'file,t_s', got '" + line + "'");
   std::vector<FrameEntry> frames;
-  for (int line_no = 2; std::getline(in, line); ++line_no) {
+  for (int line_no = 2; next_line(); ++line_no) {
     if (line.empty()) continue;
     const auto comma = line.find(',');
     char* end = nullptr;
     const double t = comma == std::string::npos ? 0.0 : std::strtod(line.c_str() + comma + 1, &end);
     if (comma == std::string::npos || comma == 0 || !end || *end != '\0' || end == line.c_str() + comma + 1)
       throw InputError(fmt::format("{}:{}: expected 'file,t_s', got '{}'", index.string(), line_no, line));
+    // Times become int64 nanoseconds: beyond ±1e9 s (31 years) they would overflow.
+    if (!(std::abs(t) <= 1e9))
+      throw InputError(fmt::format("{}:{}: t_s: expected a finite time in seconds within ±1e9, got '{}'", index.string(), line_no, line.substr(comma + 1)));
     if (!frames.empty() && !(t > frames.back().t_s))
       throw InputError(fmt::format("{}:{}: t_s {} is not after the previous frame's {}", index.string(), line_no, t, frames.back().t_s));
     frames.push_back({dir / line.substr(0, comma), t});

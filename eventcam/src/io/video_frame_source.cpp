@@ -9,6 +9,7 @@
 
 #include "frame_pixels.h"
 #include "leo/core/error.h"
+#include "leo/core/quiet_stderr.h"
 
 namespace leo::eventcam {
 namespace {
@@ -16,7 +17,12 @@ namespace {
 class VideoSource : public FrameSource {
  public:
   VideoSource(const std::filesystem::path& path, const FrameSourceOptions& o) : path_(path.string()), options_(o), table_(std::make_shared<const std::vector<float>>(eightBitTable(o))) {
-    if (!capture_.open(path_, cv::CAP_FFMPEG) || !capture_.isOpened())
+    bool opened = false;
+    {
+      const QuietStderr quiet;  // FFmpeg's own account of a broken file; ours follows
+      opened = capture_.open(path_, cv::CAP_FFMPEG) && capture_.isOpened();
+    }
+    if (!opened)
       throw InputError(path_ + ": cannot open the video (OpenCV's FFmpeg backend does not read it; convert it with ffmpeg, or export its frames as images)");
     container_fps_ = capture_.get(cv::CAP_PROP_FPS);
     const double count = capture_.get(cv::CAP_PROP_FRAME_COUNT);

@@ -39,6 +39,7 @@ class Reader {
     const auto& a = accessor(accessor_index, what);
     if (a.type != TINYGLTF_TYPE_VEC3 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
       fail(fmt::format("{} must be float VEC3", what));
+    checkSpan(a, 12);
     std::vector<Eigen::Vector3f> out(a.count);
     forEach(a, 12, [&](size_t i, const unsigned char* p) { std::memcpy(out[i].data(), p, 12); });
     return out;
@@ -53,6 +54,7 @@ class Reader {
                         : (c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && a.normalized)                                       ? 1
                                                                                                                               : 0;
     if (a.type != type || !size) fail(fmt::format("{} must be float VEC{} (or normalised unsigned byte/short)", what, N));
+    checkSpan(a, N * size);
     std::vector<Eigen::Matrix<float, N, 1>> out(a.count);
     forEach(a, N * size, [&](size_t i, const unsigned char* p) {
       for (int k = 0; k < N; ++k) {
@@ -78,6 +80,7 @@ class Reader {
                         : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT   ? 4
                                                                                     : 0;
     if (!size) fail("indices must be unsigned 8, 16 or 32-bit integers");
+    checkSpan(a, size);
     std::vector<std::uint32_t> out(a.count);
     forEach(a, size, [&](size_t i, const unsigned char* p) {
       std::uint32_t v = 0;
@@ -95,17 +98,31 @@ class Reader {
     return model_.accessors[static_cast<size_t>(index)];
   }
 
-  template <class F>
-  void forEach(const tinygltf::Accessor& a, size_t element_size, F&& f) const {
+  // Where accessor a's elements lie in its buffer, checked against the buffer and its view before
+  // anything is allocated for them: a count of 10^12 in a few bytes of JSON is refused, not tried.
+  struct Span {
+    const unsigned char* first;
+    size_t stride;
+  };
+  Span checkSpan(const tinygltf::Accessor& a, size_t element_size) const {
     if (a.bufferView < 0 || static_cast<size_t>(a.bufferView) >= model_.bufferViews.size()) fail("an accessor has no buffer view (sparse accessors are not supported)");
     const auto& view = model_.bufferViews[static_cast<size_t>(a.bufferView)];
     if (view.buffer < 0 || static_cast<size_t>(view.buffer) >= model_.buffers.size()) fail("a buffer view names a missing buffer");
     const auto& buffer = model_.buffers[static_cast<size_t>(view.buffer)].data;
     const size_t stride = view.byteStride ? view.byteStride : element_size;
+    const size_t view_end = std::min(buffer.size(), view.byteOffset + view.byteLength);
     const size_t begin = view.byteOffset + a.byteOffset;
-    if (a.count > 0 && (begin + (a.count - 1) * stride + element_size > buffer.size() || begin + (a.count - 1) * stride + element_size > view.byteOffset + view.byteLength))
-      fail("an accessor runs past the end of its buffer");
-    for (size_t i = 0; i < a.count; ++i) f(i, buffer.data() + begin + i * stride);
+    // In division, so that no product of the file's numbers can wrap around.
+    if (a.count > 0 && (view.byteOffset + view.byteLength < view.byteOffset || begin < view.byteOffset || begin > view_end ||
+                        element_size > view_end - begin || (a.count - 1) > (view_end - begin - element_size) / stride))
+      fail(fmt::format("an accessor of {} elements runs past the end of its buffer ({} bytes)", a.count, buffer.size()));
+    return {buffer.data() + begin, stride};
+  }
+
+  template <class F>
+  void forEach(const tinygltf::Accessor& a, size_t element_size, F&& f) const {
+    const Span span = checkSpan(a, element_size);
+    for (size_t i = 0; i < a.count; ++i) f(i, span.first + i * span.stride);
   }
 
   const tinygltf::Model& model_;

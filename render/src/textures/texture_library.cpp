@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "leo/core/error.h"
+#include "leo/core/quiet_stderr.h"
 #include "leo/render/color.h"
 
 namespace leo::render {
@@ -26,7 +27,12 @@ int TextureLibrary::add(const std::string& path, bool srgb) {
   const auto key = std::make_pair(path, srgb);
   if (auto it = impl_->ids.find(key); it != impl_->ids.end()) return it->second;
   OIIO::ImageBuf file(path);
-  if (!file.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
+  bool read = false;
+  {
+    const QuietStderr quiet;  // libpng's own line about a broken file; ours follows
+    read = file.read(0, 0, true, OIIO::TypeDesc::FLOAT);
+  }
+  if (!read) {
     std::string why = file.geterror();
     for (char& c : why)
       if (c == '\n') c = ' ';

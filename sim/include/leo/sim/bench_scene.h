@@ -76,6 +76,11 @@ struct MockupLook {
 
 render::SceneDescription buildBenchScene(const BenchGeometry& bench, const BenchLighting& lighting, const MockupLook& look);
 
+// Reads every texture the scene's panels name, worn or not, as the renderer will: a corrupt or
+// truncated image is an InputError naming it before any work, not a failure (or, worse, a frame of
+// zeros) later. Not part of loading a scenario, which `leosim events` does without the renderer.
+void checkBenchTextures(const MockupLook& look);
+
 // Where every moving group is for joint angles q: the mock-up and the UR5e's six links.
 render::GroupPoses benchGroupPoses(const BenchGeometry& bench, const Joints& q);
 
