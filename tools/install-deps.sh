@@ -21,6 +21,8 @@ packages=(
   libhdf5-dev libflatbuffers-dev flatbuffers-compiler liblz4-dev
   # tests and benchmarks; slurm-wlm and munge for the single-host cluster of tests/slurm/ and `leosim slurm --submit`
   libgtest-dev libgmock-dev libbenchmark-dev slurm-wlm munge
+  # the fuzz targets of tests/fuzz/ (libFuzzer, ASan, UBSan come with clang's runtime)
+  clang-14 libclang-rt-14-dev
 )
 
 export DEBIAN_FRONTEND=noninteractive

@@ -161,7 +161,8 @@ EventStream readEventsAedat4(const std::filesystem::path& path, EventFileInfo* i
     // read; other packets are skipped by their identifier.
     std::vector<std::uint8_t> plain = compression == aedat4::CompressionType::NONE ? std::vector<std::uint8_t>(body, body + size)
                                                                                : lz4Decompress(body, static_cast<std::size_t>(size), where);
-    if (plain.size() < 8 || !flatbuffers::BufferHasIdentifier(plain.data(), aedat4::EventPacketIdentifier(), true)) {
+    // A size-prefixed buffer's identifier is its bytes 8-11 (after the size and the root offset).
+    if (plain.size() < 12 || !flatbuffers::BufferHasIdentifier(plain.data(), aedat4::EventPacketIdentifier(), true)) {
       if (stream == 0) throw InputError(where + ": corrupt event packet");
       continue;
     }
@@ -171,6 +172,9 @@ EventStream readEventsAedat4(const std::filesystem::path& path, EventFileInfo* i
     if (!elements) continue;
     for (const aedat4::Event* e : *elements) {
       if (e->x() < 0 || e->y() < 0) throw InputError(fmt::format("{}: event at ({}, {}) has a negative coordinate", where, e->x(), e->y()));
+      // DV writes Unix-epoch microseconds (1.7e15 today); nanoseconds of int64 hold up to 9.2e15.
+      if (e->timestamp() < 0 || e->timestamp() > kMaxEventSeconds * 1'000'000)
+        throw InputError(fmt::format("{}: event timestamp {} us is outside 0 .. {} s", where, e->timestamp(), kMaxEventSeconds));
       events.push_back({e->timestamp() * 1000, static_cast<std::uint16_t>(e->x()), static_cast<std::uint16_t>(e->y()),
                         static_cast<std::int8_t>(e->on() ? 1 : -1), EventLabel::kSignal});
     }

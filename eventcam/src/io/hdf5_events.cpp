@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <memory>
 
+#include <fmt/format.h>
+
 #include "leo/core/atomic_file.h"
 #include "leo/core/error.h"
 #include "leo/eventcam/io/event_files.h"
@@ -74,6 +76,9 @@ EventStream readEventsHdf5(const std::filesystem::path& path, EventFileInfo* inf
   hsize_t dims[2] = {0, 0};
   if (dset.id < 0 || H5Sget_simple_extent_ndims(space.id) != 2 || H5Sget_simple_extent_dims(space.id, dims, nullptr) < 0 || dims[1] != 4)
     throw InputError(path.string() + ": dataset 'events' must be N x 4 (t_us, x, y, p)");
+  // Checked before allocating: a header may promise any number of rows.
+  if (dims[0] > kMaxEventsInMemory)
+    throw InputError(fmt::format("{}: dataset 'events' has {} rows, more than the {} leosim reads into memory", path.string(), dims[0], kMaxEventsInMemory));
   std::vector<std::int64_t> rows(dims[0] * 4);
   if (!rows.empty() && H5Dread(dset.id, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, rows.data()) < 0)
     throw InputError(path.string() + ": reading dataset 'events' failed (truncated or corrupt)");
@@ -84,7 +89,7 @@ EventStream readEventsHdf5(const std::filesystem::path& path, EventFileInfo* inf
   EventStream events(dims[0]);
   for (size_t i = 0; i < events.size(); ++i) {
     const std::int64_t x = rows[4 * i + 1], y = rows[4 * i + 2], p = rows[4 * i + 3];
-    if (x < 0 || x > 65535 || y < 0 || y > 65535 || (p != 0 && p != 1))
+    if (x < 0 || x > 65535 || y < 0 || y > 65535 || (p != 0 && p != 1) || rows[4 * i] < 0 || rows[4 * i] > kMaxEventSeconds * 1'000'000)
       throw InputError(path.string() + ": row " + std::to_string(i) + " of 'events' is out of range");
     events[i] = {rows[4 * i] * 1000, static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), static_cast<std::int8_t>(p ? 1 : -1), EventLabel::kSignal};
   }

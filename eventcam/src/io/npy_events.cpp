@@ -64,9 +64,14 @@ EventStream readEventsNpy(const std::filesystem::path& path) {
   if (header.find(kDescr) == std::string::npos || header.find("'fortran_order': False") == std::string::npos ||
       !std::regex_search(header, m, std::regex(R"('shape': \((\d+),\))")))
     throw InputError(path.string() + ": expected a leosim event array with dtype " + kDescr);
-  const size_t n = std::stoull(m[1].str());
+  // Checked against the bytes there are before allocating: a header may promise any count.
+  const std::string count_text = m[1].str();
+  const auto data_bytes = static_cast<std::uintmax_t>(std::filesystem::file_size(path)) - static_cast<std::uintmax_t>(in.tellg());
+  if (count_text.size() > 18 || std::stoull(count_text) > data_bytes / kRecord)
+    throw InputError(path.string() + ": truncated: the header promises " + count_text + " events, the file holds " + std::to_string(data_bytes / kRecord));
+  const size_t n = std::stoull(count_text);
   EventStream events(n);
-  std::vector<char> buffer(kRecord * 65536);
+  std::vector<char> buffer(kRecord * std::min<size_t>(n, 65536));
   for (size_t start = 0; start < n; start += 65536) {
     const size_t count = std::min<size_t>(65536, n - start);
     in.read(buffer.data(), static_cast<std::streamsize>(count * kRecord));
@@ -80,8 +85,8 @@ EventStream readEventsNpy(const std::filesystem::path& path) {
       std::memcpy(&e.x, r + 8, 2);
       std::memcpy(&e.y, r + 10, 2);
       std::memcpy(&e.polarity, r + 12, 1);
-      if ((e.polarity != 1 && e.polarity != -1) || static_cast<unsigned char>(r[13]) > 3)
-        throw InputError(path.string() + ": corrupt record " + std::to_string(start + i) + " (polarity or label out of range)");
+      if ((e.polarity != 1 && e.polarity != -1) || static_cast<unsigned char>(r[13]) > 3 || e.t_ns < 0 || e.t_ns > kMaxEventSeconds * 1'000'000'000)
+        throw InputError(path.string() + ": corrupt record " + std::to_string(start + i) + " (time, polarity or label out of range)");
       e.label = static_cast<EventLabel>(r[13]);
     }
   }

@@ -15,6 +15,12 @@
 
 namespace leo::eventcam {
 
+// What a reader accepts before it allocates or multiplies: event times as int64 nanoseconds hold
+// up to 9.2e9 s (DV's Unix-epoch microseconds are 1.7e9 s today), and a file may not promise more
+// events than memory could hold, whatever its header says.
+constexpr long long kMaxEventSeconds = 9'000'000'000;
+constexpr unsigned long long kMaxEventsInMemory = 1ull << 31;
+
 struct EventFileInfo {
   int width = 346, height = 260;
 };

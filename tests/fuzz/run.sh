@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (clang, ASan + UBSan) and runs each from its seeds:
+#   tests/fuzz/run.sh SECONDS [BUILD_DIR]        each target for SECONDS (CI's smoke: 5)
+#   tests/fuzz/run.sh --runs N [BUILD_DIR]       each target for N executions (the long run: 1000000)
+# Corpora grow in BUILD_DIR/corpus/TARGET (seeded from tests/fuzz/seeds/TARGET), findings land in
+# BUILD_DIR/findings/. FUZZ_TARGETS="config gltf" runs only those. Prints one line per target: executions, and any finding; exit 1 on a finding,
+# 77 (CTest's skip) where clang or libFuzzer is missing.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+if [[ ${1:-} == --runs ]]; then limit=(-runs="$2"); shift 2; else limit=(-max_total_time="${1:-5}"); shift || true; fi
+build=${1:-$here/../../build/fuzz}
+cxx=$(command -v clang++-14 || command -v clang++ || true)
+cc=$(command -v clang-14 || command -v clang || true)
+if [[ -z $cxx || -z $cc ]] || ! ls /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a >/dev/null 2>&1; then
+  echo "fuzz: clang++ or libFuzzer (libclang-rt-14-dev) missing; skipped"
+  exit 77
+fi
+cmake -S "$here" -B "$build" -G Ninja -DCMAKE_C_COMPILER="$cc" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo >"$build.configure.log" 2>&1 ||
+  { cat "$build.configure.log"; exit 1; }
+cmake --build "$build" >"$build.build.log" 2>&1 || { tail -30 "$build.build.log"; exit 1; }
+mkdir -p "$build/findings"
+found=0
+for seeds in "$here"/seeds/*/; do
+  target=$(basename "$seeds")
+  [[ -n ${FUZZ_TARGETS:-} && " $FUZZ_TARGETS " != *" $target "* ]] && continue
+  corpus="$build/corpus/$target"
+  mkdir -p "$corpus"
+  cp -n "$seeds"* "$corpus"/ 2>/dev/null || true
+  # A huge allocation a corrupt HDF5 header asks of libhdf5 fails there with NULL in a normal
+  # build; ASan would abort first. libhdf5's own leaks are suppressed (lsan.supp).
+  export ASAN_OPTIONS=allocator_may_return_null=1 LSAN_OPTIONS=suppressions=$here/lsan.supp
+  log="$build/findings/$target.log"
+  if "$build/fuzz_$target" "$corpus" "${limit[@]}" -rss_limit_mb=4096 -timeout=20 -print_final_stats=1 \
+      -artifact_prefix="$build/findings/$target-" >"$log" 2>&1; then status=ok; else status="FINDING (see $log)"; found=1; fi
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
+  printf '%-16s %10s executions  %s\n' "$target" "$runs" "$status"
+done
+exit $found

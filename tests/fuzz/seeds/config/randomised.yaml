@@ -1,0 +1,37 @@
+# Randomised ring-filter training data (issue 18): every sequence drawn from ranges, none listed.
+# 1,500 sequences of 1.5 s; at the default run's ~120,000 events/s and windows of 10,000-40,000
+# events that is about 4.7 windows a second, ~10,500 windows. The sequences are drawn when a build
+# reaches them, sharded (--shard i/n) and resumable like any dataset. Build the final set only on the
+# converged default quality (issue 17): the run keys below are the default run's for now.
+# Training data may not come from the held-out benchmark (configs/benchmarks/detection/suite.yaml,
+# checked for every sequence).
+dataset:
+  events_per_window: 20000        # for listed sequences; drawn ones draw their own
+  label_thickness_px: 3
+  random_sequences:
+    count: 1500
+    seed: 2027
+    scenario: bases/random.yaml     # bench, every light, sensor; its trajectory is replaced
+    duration_s: 1.5
+    time_sampling: adaptive
+    min_rate_hz: 100
+    max_rate_hz: 400
+    max_log_change: 0.1
+    samples_per_pixel: 4
+    max_depth: 4
+    trajectory:                    # seeded smooth motion inside this box of the camera frame
+      box_min_cam_m: [-0.14, -0.09, 0.42]
+      box_max_cam_m: [0.14, 0.09, 0.95]
+      max_yaw_deg: 40.0
+      max_tilt_deg: 30.0
+      waypoints: 6
+      speed_m_s: [0.02, 0.10]
+      angular_speed_deg_s: [5.0, 25.0]
+    sun: {probability: 0.7, azimuth_deg: [60.0, 150.0], elevation_deg: [-5.0, 40.0], illuminance_lux: [80000, 140000]}
+    earthshine_scale: [0.0, 1.5]
+    colocated_probability: 0.6
+    augmentation: {probability: 0.4, placements: [around_port, replace_mylar]}   # panels: every one the scene describes
+    crinkled_mylar: {probability: 0.3, seeds: 16}
+    dvs: {threshold: [0.15, 0.30], leak_rate_hz: [0.003, 0.05], shot_noise_rate_hz: [0.0003, 0.005]}
+    events_per_window: [10000, 40000]
+    port_absent_fraction: 0.15
