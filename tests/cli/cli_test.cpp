@@ -1,10 +1,14 @@
 // The CLI's contract: exit 0 on success, 2 with one line on bad input, --help everywhere.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "leo/core/atomic_file.h"
@@ -191,6 +195,36 @@ TEST(Cli, EventsFromPngsAndTheFrontStaysLean) {
   ASSERT_NE(dynamic.find("libOpenEXR"), std::string::npos) << dynamic;
   for (const char* heavy : {"libtorch", "libOpenImageIO", "libembree", "libopencv_videoio", "libopencv_imgcodecs"})
     EXPECT_EQ(dynamic.find(heavy), std::string::npos) << heavy << " in\n" << dynamic;
+}
+
+TEST(Cli, AFullDiskIsOneLineWithTheReasonAndLeavesNoTemporary) {
+  // A 16 KiB tmpfs (root only; skipped elsewhere) fills before the events of two frames of noise
+  // are written, in any format.
+  TempDir dir;
+  const std::filesystem::path full = dir.path() / "full";
+  std::filesystem::create_directories(full);
+  if (::geteuid() != 0 || std::system(("mount -t tmpfs -o size=16k tmpfs '" + full.string() + "' 2>/dev/null").c_str()) != 0)
+    GTEST_SKIP() << "needs root to mount a small tmpfs";
+  const auto sensor = dir.write("sensor.yaml", "sensor: {dvs: {shot_noise_rate_hz: 0, leak_rate_hz: 0}}\n");
+  std::uint32_t state = 1;
+  for (int i = 0; i < 2; ++i) {
+    std::vector<std::uint8_t> px(346 * 260);
+    for (auto& p : px) p = static_cast<std::uint8_t>((state = state * 1664525u + 1013904223u) >> 24);  // events that compress badly
+    leo::writeImageAtomically(dir.path() / "pngs" / ("f" + std::to_string(i) + ".png"), {346, 260, 1, leo::PixelType::kUint8, {}, false}, px.data());
+  }
+  for (const char* format : {"h5", "txt", "npy", "aedat4"}) {
+    const std::string out = (full / (std::string("e.") + format)).string();
+    const Result r = run("events -i " + (dir.path() / "pngs").string() + " --fps 100 --sensor " + sensor.string() + " --out " + out);
+    EXPECT_EQ(r.rc, 2) << r.output;
+    EXPECT_EQ(r.output.rfind("leosim: error: " + out + ": ", 0), 0u) << r.output;
+    std::string lower = r.output;
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    EXPECT_NE(lower.find("no space left"), std::string::npos) << r.output;  // the reason, in the library's spelling or ours
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_TRUE(std::filesystem::is_empty(full)) << format << ": a temporary was left behind";
+    for (const auto& e : std::filesystem::directory_iterator(full)) std::filesystem::remove(e.path());
+  }
+  std::system(("umount '" + full.string() + "'").c_str());
 }
 
 TEST(Cli, EvalExpectExitsThreeWhenAThresholdFails) {

@@ -35,12 +35,20 @@ bool readIntAttribute(hid_t obj, const char* name, int& value) {
 
 }  // namespace
 
-void writeEventsHdf5(const std::filesystem::path& path, const EventStream& events, const EventFileInfo& info) {
-  const std::filesystem::path tmp = temporaryPathFor(path);
+namespace {
+// Why a write failed, where the file system can tell: HDF5 reports only that it did.
+std::string spaceNote(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto space = std::filesystem::space(path.parent_path().empty() ? "." : path.parent_path(), ec);
+  if (ec || space.available > (1u << 20)) return "";
+  return fmt::format(" (no space left: {} bytes free on its file system)", space.available);
+}
+
+void writeHdf5File(const std::filesystem::path& path, const std::filesystem::path& tmp, const EventStream& events, const EventFileInfo& info) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors come back as return codes, reported below
+  Id file{H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose};
+  if (file.id < 0) throw InputError(path.string() + ": cannot create HDF5 file" + spaceNote(path));
   {
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors come back as return codes, reported below
-    Id file{H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose};
-    if (file.id < 0) throw InputError(path.string() + ": cannot create HDF5 file");
     const hsize_t dims[2] = {events.size(), 4};
     Id space{H5Screate_simple(2, dims, nullptr), H5Sclose};
     Id props{H5Pcreate(H5P_DATASET_CREATE), H5Pclose};
@@ -58,9 +66,25 @@ void writeEventsHdf5(const std::filesystem::path& path, const EventStream& event
       rows[4 * i + 1] = e.x, rows[4 * i + 2] = e.y, rows[4 * i + 3] = e.polarity > 0 ? 1 : 0;
     }
     if (dset.id < 0 || (!rows.empty() && H5Dwrite(dset.id, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, rows.data()) < 0))
-      throw InputError(path.string() + ": writing the HDF5 events dataset failed");
+      throw InputError(path.string() + ": writing the HDF5 events dataset failed" + spaceNote(path));
     writeIntAttribute(dset.id, "sensor_width", info.width);
     writeIntAttribute(dset.id, "sensor_height", info.height);
+  }
+  // Most of the file reaches the disk at close: a full disk often shows only here.
+  const herr_t closed = H5Fclose(file.id);
+  file.id = -1;
+  if (closed < 0) throw InputError(path.string() + ": writing the HDF5 file failed" + spaceNote(path));
+}
+}  // namespace
+
+void writeEventsHdf5(const std::filesystem::path& path, const EventStream& events, const EventFileInfo& info) {
+  const std::filesystem::path tmp = temporaryPathFor(path);
+  try {
+    writeHdf5File(path, tmp, events, info);
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);  // nothing half-written is left behind
+    throw;
   }
   std::filesystem::rename(tmp, path);
 }
