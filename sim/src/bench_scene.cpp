@@ -86,8 +86,9 @@ void addLampHousings(render::SceneDescription& d, const BenchLighting& lighting)
 
 }  // namespace
 
-render::GroupPoses benchGroupPoses(const BenchGeometry& bench, const Joints& q) {
+render::GroupPoses benchGroupPoses(const BenchGeometry& bench, const Joints& q, bool robot_rendered) {
   render::GroupPoses poses{{"mockup", bench.worldFromMockup(q)}};
+  if (!robot_rendered) return poses;  // robot.render: false leaves the links out of the scene
   const auto links = Ur5e::baseFromLinks(q);
   for (int i = 1; i <= 6; ++i) poses[linkGroup(i)] = bench.world_from_base * links[static_cast<size_t>(i)];
   return poses;

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -70,23 +71,19 @@ int expectSameRun(const fs::path& a, const fs::path& b) {
     }
   }
   for (const auto& entry : fs::recursive_directory_iterator(b)) {
-    if (entry.is_regular_file()) EXPECT_TRUE(fs::exists(a / fs::relative(entry.path(), b))) << entry.path() << " only in " << b;
+    if (entry.is_regular_file()) {
+      EXPECT_TRUE(fs::exists(a / fs::relative(entry.path(), b))) << entry.path() << " only in " << b;
+    }
   }
   return files;
 }
 
-TEST(Resume, KilledRunResumesToTheUninterruptedResultAfterAnySegment) {
-  TempDir dir;
-  // Eight 50 ms segments of the default run at 1 sample per pixel, with every event format: long
-  // enough for the DVS state that a checkpoint once lost to change an event's time.
-  const auto scenario = dir.write("short.yaml", std::string("extends: ") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml\n" +
-                                                    "run: {end_s: 0.4, samples_per_pixel: 1, max_depth: 2, segment_s: 0.05,\n"
-                                                    "      event_formats: [txt, npy, aedat4]}\n");
+// Runs scenario whole, then killed (SIGKILL) after each of the given segments and started again:
+// every file of each resumed run must equal the whole run's.
+void expectResumesExactly(const TempDir& dir, const fs::path& scenario, std::initializer_list<const char*> kill_after, int min_files) {
   const fs::path whole = dir.path() / "whole";
   ASSERT_EQ(waitExit(spawnLeosim({"run", scenario.string(), "--out", whole.string(), "--threads", "1"}, dir.path() / "whole.log")), 0);
-  // After the first, a middle and the last but one segment: the DVS's fast-path state drifted from
-  // a resumed one only after some segments.
-  for (const char* after : {"0000", "0003", "0005"}) {
+  for (const char* after : kill_after) {
     SCOPED_TRACE(std::string("killed after segment ") + after);
     const fs::path killed = dir.path() / (std::string("killed") + after);
     const pid_t pid = spawnLeosim({"run", scenario.string(), "--out", killed.string(), "--threads", "1"}, dir.path() / "killed.log");
@@ -99,7 +96,7 @@ TEST(Resume, KilledRunResumesToTheUninterruptedResultAfterAnySegment) {
     if (fs::exists(killed / "summary.json")) continue;  // finished before the kill landed
     ASSERT_EQ(waitExit(spawnLeosim({"run", scenario.string(), "--out", killed.string(), "--threads", "2"}, dir.path() / "resumed.log")), 0)
         << leo::testing::readFile(dir.path() / "resumed.log");
-    EXPECT_GT(expectSameRun(killed, whole), 20);  // events in four formats, labels, APS frames, plots, ...
+    EXPECT_GT(expectSameRun(killed, whole), min_files);
     const std::string summary = leo::testing::readFile(killed / "summary.json");
     EXPECT_EQ(summary.find("\"resumed_after_segments\": 0"), std::string::npos) << summary;
     EXPECT_FALSE(fs::exists(killed / ".resume"));
@@ -108,6 +105,27 @@ TEST(Resume, KilledRunResumesToTheUninterruptedResultAfterAnySegment) {
   const std::string summary = leo::testing::readFile(whole / "summary.json");
   ASSERT_EQ(waitExit(spawnLeosim({"run", scenario.string(), "--out", whole.string()}, dir.path() / "again.log")), 0);
   EXPECT_EQ(leo::testing::readFile(whole / "summary.json"), summary);
+}
+
+TEST(Resume, KilledRunResumesToTheUninterruptedResultAfterAnySegment) {
+  TempDir dir;
+  // Eight 50 ms segments of the default run at 1 sample per pixel, with every event format: long
+  // enough for the DVS state that a checkpoint once lost to change an event's time. After the
+  // first, a middle and the last but one segment (it drifted only after some).
+  const auto scenario = dir.write("short.yaml", std::string("extends: ") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml\n" +
+                                                    "run: {end_s: 0.4, samples_per_pixel: 1, max_depth: 2, segment_s: 0.05,\n"
+                                                    "      event_formats: [txt, npy, aedat4]}\n");
+  expectResumesExactly(dir, scenario, {"0000", "0003", "0005"}, 20);  // events in four formats, labels, APS frames, plots, ...
+}
+
+TEST(Resume, KilledRunWithFramesResumesToTheUninterruptedResult) {
+  TempDir dir;
+  // Ten 10 ms segments (one 100 Hz APS frame each) with the rendered frames written too.
+  const auto scenario = dir.write("frames.yaml", std::string("extends: ") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml\n" +
+                                                     "sensor: {aps: {frame_rate_hz: 100, sub_frames_per_exposure: 2}}\n"
+                                                     "run: {end_s: 0.1, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 1, max_depth: 2,\n"
+                                                     "      segment_s: 0.01, write_frames: true, event_formats: [npy]}\n");
+  expectResumesExactly(dir, scenario, {"0004"}, 40);  // frames, their timestamps.csv, APS frames, events, ...
 }
 
 TEST(Resume, TwoRunsAreByteIdenticalButForTheirTimingsWhateverTheThreads) {

@@ -192,6 +192,20 @@ TEST(BenchScene, UnknownPanelsAndMissingTexturesFailAtTheirLine) {
   fs::remove_all(dir);
 }
 
+TEST(BenchScene, WithoutTheRobotTheSceneHasNoLinksAndIsPosedWithoutThem) {
+  // robot: {render: false} (documented) once failed to pose: the poses named links the scene lacked.
+  const fs::path dir = fs::temp_directory_path() / ("leosim-norobot-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "s.yaml") << "extends: " << LEOSIM_SOURCE_DIR << "/configs/scenarios/default.yaml\nrobot: {render: false}\n";
+  const Scenario s = loadScenario(dir / "s.yaml");
+  fs::remove_all(dir);
+  const render::Scene scene(buildBenchScene(s.bench, s.lighting, s.look));
+  for (const auto& g : scene.groups()) EXPECT_EQ(g.rfind("ur5e_link", 0), std::string::npos) << g;
+  const auto poses = s.groupPosesAt(0.5);
+  EXPECT_EQ(poses.size(), 1u);
+  EXPECT_NO_THROW(scene.at(poses));
+}
+
 TEST(BenchScene, ArmLinksJoinTheForwardKinematicsJointFrames) {
   // Each link's boxes, placed by benchGroupPoses, reach from joint frame i-1 to joint frame i.
   const Scenario s = loadScenario(fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/fly_around.yaml");

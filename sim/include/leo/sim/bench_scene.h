@@ -82,7 +82,7 @@ render::SceneDescription buildBenchScene(const BenchGeometry& bench, const Bench
 void checkBenchTextures(const MockupLook& look);
 
 // Where every moving group is for joint angles q: the mock-up and the UR5e's six links.
-render::GroupPoses benchGroupPoses(const BenchGeometry& bench, const Joints& q);
+render::GroupPoses benchGroupPoses(const BenchGeometry& bench, const Joints& q, bool robot_rendered = true);
 
 // The mock-up (bus, port, ring, markers) in a rendered frame's object ids: the APS region of interest.
 std::vector<std::uint8_t> mockupMask(const render::Frame& frame);

@@ -45,7 +45,7 @@ struct Scenario {
   Eigen::Isometry3d camFromRingAt(double t_s) const { return bench.camFromRing(jointsAt(t_s)); }
   Eigen::Isometry3d worldFromMockupAt(double t_s) const { return bench.worldFromMockup(jointsAt(t_s)); }
   // Every moving group's pose at t (mock-up and UR5e links), for Scene::at.
-  render::GroupPoses groupPosesAt(double t_s) const { return benchGroupPoses(bench, jointsAt(t_s)); }
+  render::GroupPoses groupPosesAt(double t_s) const { return benchGroupPoses(bench, jointsAt(t_s), look.render_robot); }
   // Velocity of the ring in the camera frame at t: of its centre (m/s) and its angular velocity
   // (rad/s), by central differences of the exact pose (the sampler uses it to pace renders).
   struct Twist {
