@@ -3,6 +3,7 @@
 find_package(FlatBuffers CONFIG REQUIRED)
 find_program(FLATC flatc REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(ZLIB REQUIRED)  # inflating HDF5 chunks to check them before libhdf5 reads them
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 
 # The AEDAT 4 flatbuffer schemas, compiled by flatc into the build tree.
@@ -43,4 +44,4 @@ set_source_files_properties(src/dvs_quiet_pixels.cpp PROPERTIES COMPILE_OPTIONS 
 target_include_directories(leo_eventcam PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # OpenCV for video frame sources (videoio) and resizing frames to the sensor (imgproc).
 target_include_directories(leo_eventcam SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(leo_eventcam PUBLIC leo_core TBB::tbb PRIVATE HDF5::HDF5 OpenImageIO::OpenImageIO OpenEXR::OpenEXR ${OpenCV_LIBS} fmt::fmt flatbuffers::flatbuffers_shared PkgConfig::LZ4 leo_warnings)
+target_link_libraries(leo_eventcam PUBLIC leo_core TBB::tbb PRIVATE HDF5::HDF5 ZLIB::ZLIB OpenImageIO::OpenImageIO OpenEXR::OpenEXR ${OpenCV_LIBS} fmt::fmt flatbuffers::flatbuffers_shared PkgConfig::LZ4 leo_warnings)

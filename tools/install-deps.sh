@@ -18,7 +18,7 @@ packages=(
   # sim, config, CLI, infrastructure
   libyaml-cpp-dev libcli11-dev librandom123-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   # event files
-  libhdf5-dev libflatbuffers-dev flatbuffers-compiler liblz4-dev
+  libhdf5-dev zlib1g-dev libflatbuffers-dev flatbuffers-compiler liblz4-dev
   # tests and benchmarks; slurm-wlm and munge for the single-host cluster of tests/slurm/ and `leosim slurm --submit`
   libgtest-dev libgmock-dev libbenchmark-dev slurm-wlm munge
   # the fuzz targets of tests/fuzz/ (libFuzzer, ASan, UBSan come with clang's runtime)

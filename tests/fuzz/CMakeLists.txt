@@ -19,6 +19,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(FlatBuffers CONFIG REQUIRED)
 find_program(FLATC flatc REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(ZLIB REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 find_package(OpenCV REQUIRED COMPONENTS core)
 
@@ -50,5 +51,5 @@ leo_fuzz_target(fuzz_detections_csv SOURCES ${LEO}/detect/src/detections_csv.cpp
 set(EVENT_READERS ${LEO}/eventcam/src/io/event_files.cpp ${LEO}/eventcam/src/io/hdf5_events.cpp ${LEO}/eventcam/src/io/text_events.cpp
     ${LEO}/eventcam/src/io/npy_events.cpp ${LEO}/eventcam/src/io/aedat4_events.cpp ${AEDAT4_GENERATED})
 foreach(format h5 txt npy aedat4)
-  leo_fuzz_target(fuzz_events_${format} SOURCES ${EVENT_READERS} LIBS HDF5::HDF5 flatbuffers::flatbuffers_shared PkgConfig::LZ4)
+  leo_fuzz_target(fuzz_events_${format} SOURCES ${EVENT_READERS} LIBS HDF5::HDF5 ZLIB::ZLIB flatbuffers::flatbuffers_shared PkgConfig::LZ4)
 endforeach()

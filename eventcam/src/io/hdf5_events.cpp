@@ -1,4 +1,5 @@
 #include <hdf5.h>
+#include <zlib.h>
 
 #include <filesystem>
 #include <memory>
@@ -89,6 +90,54 @@ void writeEventsHdf5(const std::filesystem::path& path, const EventStream& event
   std::filesystem::rename(tmp, path);
 }
 
+namespace {
+// libhdf5 1.10.8 (Debian 12) trusts a chunk's deflate stream to fill the chunk: a crafted file whose
+// stream inflates to less makes H5Dread copy past its own buffer (found by tests/fuzz; a segfault
+// in a normal build). So every chunk is inflated here first and must come out at its full size, and
+// a pipeline of other filters (none written by leosim or v2e) is refused.
+void checkChunks(const std::filesystem::path& path, hid_t dset, hid_t space, hid_t file_type, const hsize_t dims[2]) {
+  Id dcpl{H5Dget_create_plist(dset), H5Pclose};
+  if (dcpl.id < 0 || H5Pget_layout(dcpl.id) != H5D_CHUNKED) return;
+  hsize_t chunk[2] = {0, 0};
+  if (H5Pget_chunk(dcpl.id, 2, chunk) != 2 || chunk[0] == 0 || chunk[1] == 0 || chunk[0] > kMaxEventsInMemory || chunk[1] > 4)
+    throw InputError(path.string() + ": dataset 'events' has a corrupt chunk layout");
+  bool deflate = false;
+  for (int i = 0, n = H5Pget_nfilters(dcpl.id); i < n; ++i) {
+    unsigned flags = 0, config = 0;
+    size_t count = 0;
+    const H5Z_filter_t id = H5Pget_filter2(dcpl.id, static_cast<unsigned>(i), &flags, &count, nullptr, 0, nullptr, &config);
+    if (id == H5Z_FILTER_DEFLATE && !deflate) deflate = true;
+    else throw InputError(fmt::format("{}: dataset 'events' uses HDF5 filter {} (expected none or gzip, as v2e and leosim write)", path.string(), id));
+  }
+  const size_t element = H5Tget_size(file_type);
+  if (element == 0 || element > 8) throw InputError(path.string() + ": dataset 'events' has an unexpected element type");
+  const size_t chunk_bytes = static_cast<size_t>(chunk[0] * chunk[1]) * element;
+  hsize_t chunks = 0;
+  if (H5Dget_num_chunks(dset, space, &chunks) < 0) throw InputError(path.string() + ": dataset 'events' has a corrupt chunk index");
+  const auto file_bytes = std::filesystem::file_size(path);
+  std::vector<unsigned char> raw, plain(chunk_bytes);
+  for (hsize_t c = 0; c < chunks; ++c) {
+    hsize_t offset[2] = {0, 0};
+    unsigned mask = 0;
+    haddr_t addr = 0;
+    hsize_t size = 0;
+    if (H5Dget_chunk_info(dset, space, c, offset, &mask, &addr, &size) < 0 || offset[0] >= dims[0] || offset[1] != 0 || addr + size > file_bytes ||
+        size > file_bytes)
+      throw InputError(fmt::format("{}: dataset 'events' chunk {} lies outside the file", path.string(), c));
+    if (!deflate || mask != 0) {
+      if (size != chunk_bytes) throw InputError(fmt::format("{}: dataset 'events' chunk {} holds {} bytes, expected {}", path.string(), c, size, chunk_bytes));
+      continue;
+    }
+    raw.resize(static_cast<size_t>(size));
+    if (H5Dread_chunk(dset, H5P_DEFAULT, offset, &mask, raw.data()) < 0)
+      throw InputError(fmt::format("{}: dataset 'events' chunk {} cannot be read (truncated or corrupt)", path.string(), c));
+    uLongf out = static_cast<uLongf>(chunk_bytes);
+    if (uncompress(plain.data(), &out, raw.data(), static_cast<uLong>(raw.size())) != Z_OK || out != chunk_bytes)
+      throw InputError(fmt::format("{}: dataset 'events' chunk {} does not inflate to its {} bytes (corrupt)", path.string(), c, chunk_bytes));
+  }
+}
+}  // namespace
+
 EventStream readEventsHdf5(const std::filesystem::path& path, EventFileInfo* info) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   if (H5Fis_hdf5(path.c_str()) <= 0) throw InputError(path.string() + ": not an HDF5 file");
@@ -103,6 +152,10 @@ EventStream readEventsHdf5(const std::filesystem::path& path, EventFileInfo* inf
   // Checked before allocating: a header may promise any number of rows.
   if (dims[0] > kMaxEventsInMemory)
     throw InputError(fmt::format("{}: dataset 'events' has {} rows, more than the {} leosim reads into memory", path.string(), dims[0], kMaxEventsInMemory));
+  {
+    Id file_type{H5Dget_type(dset.id), H5Tclose};
+    checkChunks(path, dset.id, space.id, file_type.id, dims);
+  }
   std::vector<std::int64_t> rows(dims[0] * 4);
   if (!rows.empty() && H5Dread(dset.id, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, rows.data()) < 0)
     throw InputError(path.string() + ": reading dataset 'events' failed (truncated or corrupt)");
