@@ -181,6 +181,7 @@ TEST_P(BadInput, ExitsTwoWithOneLineAndWritesNothing) {
   EXPECT_EQ(r.output.rfind(prefix, 0), 0u) << r.output;
   EXPECT_TRUE(!r.output.empty() && r.output.find('\n') == r.output.size() - 1) << "not one line:\n" << r.output;
   EXPECT_NE(r.output.find(c.expect), std::string::npos) << "expected the message to hold\n  " << c.expect << "\ngot\n  " << r.output;
+  for (const char ch : r.output) EXPECT_TRUE(ch == '\n' || static_cast<unsigned char>(ch) >= ' ') << "a control byte in the message";
   const auto after = snapshot(dir.path());
   for (const auto& [name, contents] : before) {
     const auto it = after.find(name);

@@ -197,9 +197,12 @@ std::vector<GltfPrimitive> loadGltfMeshes(const std::filesystem::path& path) {
   const bool binary = path.extension() == ".glb";
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, file) : loader.LoadASCIIFromFile(&model, &err, &warn, file);
   if (!ok) {
-    std::string why = err.empty() ? "unreadable" : err;
-    while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
-    std::replace(why.begin(), why.end(), '\n', ' ');
+    // tinygltf quotes what it last read, raw bytes of a broken file among it: the line stays one
+    // line of printable text, and short.
+    std::string why;
+    for (const char c : err.empty() ? std::string("unreadable") : err) why += (c >= ' ' && c <= '~') ? c : (c == '\n' ? ' ' : '?');
+    while (!why.empty() && why.back() == ' ') why.pop_back();
+    if (why.size() > 300) why = why.substr(0, 300) + "...";
     throw InputError(file + ": not a valid glTF 2.0 " + (binary ? "binary" : "file") + " (" + why + ")");
   }
   const Reader reader(model, file);
