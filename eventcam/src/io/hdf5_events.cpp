@@ -112,6 +112,10 @@ void checkChunks(const std::filesystem::path& path, hid_t dset, hid_t space, hid
   const size_t element = H5Tget_size(file_type);
   if (element == 0 || element > 8) throw InputError(path.string() + ": dataset 'events' has an unexpected element type");
   const size_t chunk_bytes = static_cast<size_t>(chunk[0] * chunk[1]) * element;
+  // HDF5 allows chunks up to 4 GiB; v2e's (h5py's choice) and leosim's are a few MiB at most, and a
+  // crafted header's would be allocated here before a byte of it was read.
+  if (chunk_bytes > (64u << 20))
+    throw InputError(fmt::format("{}: dataset 'events' has chunks of {} bytes, more than the 64 MiB leosim reads", path.string(), chunk_bytes));
   hsize_t chunks = 0;
   if (H5Dget_num_chunks(dset, space, &chunks) < 0) throw InputError(path.string() + ": dataset 'events' has a corrupt chunk index");
   const auto file_bytes = std::filesystem::file_size(path);
