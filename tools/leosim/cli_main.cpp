@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <string>
 
 #include "leo/core/build_info.h"
 #include "leo/core/error.h"
@@ -10,6 +11,15 @@
 #include "leo/eventcam/io/media_codecs.h"
 
 namespace leo::cli {
+namespace {
+// An error may quote what it read (a line of a binary file, a decoder's message): the user still
+// gets one line of text, control bytes shown as '?'.
+std::string printableLine(const std::string& text) {
+  std::string out;
+  for (const char c : text) out += static_cast<unsigned char>(c) < ' ' || c == '\x7f' ? '?' : c;
+  return out;
+}
+}  // namespace
 
 int runCli(int argc, char** argv, const std::function<void(CLI::App&, Action&)>& add) {
   CLI::App app{"leosim: a photometric software twin of a LEO satellite-docking test bench with a DAVIS-346 event camera"};
@@ -53,7 +63,7 @@ int runCli(int argc, char** argv, const std::function<void(CLI::App&, Action&)>&
   } catch (const eventcam::MediaCodecsMissing&) {
     throw;
   } catch (const InputError& e) {
-    std::fprintf(stderr, "leosim: error: %s\n", e.what());
+    std::fprintf(stderr, "leosim: error: %s\n", printableLine(e.what()).c_str());
     return 2;
   } catch (const std::filesystem::filesystem_error& e) {
     // The outputs are checked before the work; what fails after (a full disk, a folder removed

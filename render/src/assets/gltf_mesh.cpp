@@ -6,6 +6,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <type_traits>
@@ -188,6 +190,33 @@ void collect(const tinygltf::Model& model, const Reader& reader, int node_index,
 
 }  // namespace
 
+namespace {
+// The .glb container, checked before tinygltf 2.7 (Debian 12) reads it: a crafted chunk length
+// made it copy past the file's bytes (found by tests/fuzz). Header: magic "glTF", version 2, total
+// length; then a JSON chunk and at most one BIN chunk, each length + type + data, 4-byte aligned.
+void checkGlbContainer(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto u32 = [&](size_t at) {
+    std::uint32_t v = 0;
+    std::memcpy(&v, bytes.data() + at, 4);
+    return v;
+  };
+  const auto fail = [&](const std::string& why) { throw InputError(path.string() + ": not a valid glTF 2.0 binary (" + why + ")"); };
+  if (bytes.size() < 20 || u32(0) != 0x46546C67u || u32(4) != 2) fail("no glTF 2 header");
+  if (u32(8) != bytes.size()) fail(fmt::format("the header says {} bytes, the file has {}", u32(8), bytes.size()));
+  size_t at = 12;
+  for (int chunk = 0; at < bytes.size(); ++chunk) {
+    if (bytes.size() - at < 8) fail("a truncated chunk header");
+    const std::uint32_t length = u32(at), type = u32(at + 4);
+    if (length > bytes.size() - at - 8) fail(fmt::format("chunk {} of {} bytes runs past the end", chunk, length));
+    if ((chunk == 0 && type != 0x4E4F534Au) || (chunk == 1 && type != 0x004E4942u) || chunk > 1) fail(fmt::format("unexpected chunk {}", chunk));
+    at += 8 + length;
+    if (at % 4 != 0) fail(fmt::format("chunk {} is not 4-byte aligned", chunk));
+  }
+}
+}  // namespace
+
 std::vector<GltfPrimitive> loadGltfMeshes(const std::filesystem::path& path) {
   const std::string file = path.string();
   if (!std::filesystem::is_regular_file(path)) throw InputError(file + ": no such glTF asset");
@@ -195,6 +224,7 @@ std::vector<GltfPrimitive> loadGltfMeshes(const std::filesystem::path& path) {
   tinygltf::Model model;
   std::string err, warn;
   const bool binary = path.extension() == ".glb";
+  if (binary) checkGlbContainer(path);
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, file) : loader.LoadASCIIFromFile(&model, &err, &warn, file);
   if (!ok) {
     // tinygltf quotes what it last read, raw bytes of a broken file among it: the line stays one
