@@ -141,6 +141,13 @@ void removeRunFiles(const fs::path& out) {
 }
 }  // namespace
 
+std::optional<detect::RingFilter> checkRunInputs(const Scenario& s, const RunOptions& o) {
+  checkRunSize(s, o);
+  checkBenchTextures(s.look);
+  if (!s.model) return std::nullopt;
+  return detect::RingFilter::load(*s.model);
+}
+
 RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& out) {
   o.check();
   const auto t_begin = Clock::now();
@@ -151,9 +158,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
     return {std::move(*summary)};
   }
   // Everything that can fail on the user's input fails here, before a frame is rendered.
-  checkRunSize(s, o);
-  checkBenchTextures(s.look);
-  if (s.model) detect::RingFilter::load(*s.model);
+  const std::optional<detect::RingFilter> filter = checkRunInputs(s, o);
   if (!finishedRunKey(out).is_null()) {
     if (!o.replace_other_run)
       throw InputError(fmt::format("{}: holds a finished run with other settings (config, seed, run options or build); "
@@ -319,10 +324,9 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
   double detect_s = 0.0;
   std::vector<detect::WindowDetection> detections;
   std::optional<Evaluation> evaluation;
-  if (s.model) {
+  if (filter) {
     const auto d0 = Clock::now();
-    const detect::RingFilter filter = detect::RingFilter::load(*s.model);
-    detections = detect::DetectionPipeline(filter, camera, s.detection).run(events);
+    detections = detect::DetectionPipeline(*filter, camera, s.detection).run(events);
     detect_s = seconds(Clock::now() - d0);
     detect::writeDetectionsCsv(out / "detections.csv", detections);
     detect::writeDetectionTimingCsv(out / "detections_timing.csv", detections);

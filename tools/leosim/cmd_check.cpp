@@ -3,10 +3,8 @@
 #include <memory>
 
 #include "commands.h"
-#include "leo/detect/ring_filter.h"
-#include "leo/sim/bench_scene.h"
 #include "leo/sim/dataset.h"
-#include "leo/sim/run_size.h"
+#include "leo/sim/run.h"
 #include "leo/sim/scenario.h"
 
 namespace leo::cli {
@@ -29,9 +27,7 @@ void addCheckCommand(CLI::App& app, Action& action) {
       // What `leosim run` checks before its first frame, checked here too.
       sim::RunOptions o = s.run;
       o.force = *force;
-      sim::checkRunSize(s, o);
-      sim::checkBenchTextures(s.look);
-      if (s.model) detect::RingFilter::load(*s.model);
+      sim::checkRunInputs(s, o);
       fmt::print("{}: ok (scenario '{}', trajectory {}, {:.3g} s)\n", *file, s.name, s.trajectory_kind, s.endTime() - s.startTime());
       return 0;
     };

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "leo/detect/ring_filter.h"
 #include "leo/sim/run_options.h"
 #include "leo/sim/scenario.h"
 
@@ -24,6 +25,11 @@ nlohmann::json finishedRunKey(const std::filesystem::path& dir);
 // The summary.json of the finished run of this identity in `dir`, if there is one: how sharded jobs
 // see what other shards finished.
 std::optional<nlohmann::json> finishedRunSummary(const std::filesystem::path& dir, const nlohmann::json& identity);
+
+// What a run reads besides its config, checked before its first frame (and by `leosim check`): its
+// size against the bound (run_size.h), every panel texture, and the model, loaded (nullopt without
+// one). Throws InputError.
+std::optional<detect::RingFilter> checkRunInputs(const Scenario& scenario, const RunOptions& options);
 
 RunSummary runScenario(const Scenario& scenario, const RunOptions& options, const std::filesystem::path& out_dir);
 
