@@ -70,6 +70,7 @@ leo_add_test_suite(leo_sim_tests
   sim/detection_benchmark_test.cpp
   sim/evaluation_test.cpp
   sim/expectations_test.cpp
+  sim/frames_to_events_test.cpp
   sim/joint_trajectory_test.cpp
   sim/labels_csv_test.cpp
   sim/lighting_study_test.cpp

@@ -5,6 +5,7 @@
 #include <tbb/task_arena.h>
 
 #include <cmath>
+#include <exception>
 #include <memory>
 #include <thread>
 
@@ -21,6 +22,7 @@ namespace {
 struct FrameInFlight {
   eventcam::PendingFrame pending;
   eventcam::DecodedFrame decoded;  // luminance and RGB turned into sensor-plane lux by the lens
+  std::exception_ptr decode_error;
 };
 }  // namespace
 
@@ -47,13 +49,21 @@ FramesToEventsResult framesToEvents(eventcam::FrameSource& source, const Scenari
     f->pending = std::move(*next);
     return f;
   };
+  // A bad frame's error waits for its turn in the in-order stage: with frames decoded in
+  // parallel, whichever thread failed first would otherwise name the frame, and the message would
+  // depend on scheduling instead of naming the earliest bad frame.
   auto decode = [&](std::shared_ptr<FrameInFlight> f) {
-    f->decoded = f->pending.decode();
-    eventcam::applyOptics(f->decoded.luminance_cd_m2, cosines, s.optics);
-    if (!f->decoded.rgb.empty()) eventcam::applyOptics(f->decoded.rgb, cosines, s.optics, 3);
+    try {
+      f->decoded = f->pending.decode();
+      eventcam::applyOptics(f->decoded.luminance_cd_m2, cosines, s.optics);
+      if (!f->decoded.rgb.empty()) eventcam::applyOptics(f->decoded.rgb, cosines, s.optics, 3);
+    } catch (...) {
+      f->decode_error = std::current_exception();
+    }
     return f;
   };
   auto sense = [&](std::shared_ptr<FrameInFlight> f) {
+    if (f->decode_error) std::rethrow_exception(f->decode_error);
     const std::int64_t t_ns = secondsToNs(f->pending.t_s);
     if (result.frames == 0) result.first_t_s = f->pending.t_s;
     result.last_t_s = f->pending.t_s;
