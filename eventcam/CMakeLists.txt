@@ -31,6 +31,7 @@ add_library(leo_eventcam
   src/io/frame_source.cpp
   src/io/video_frame_source.cpp
   src/io/hdf5_events.cpp
+  src/io/hdf5_file_within_bounds.cpp
   src/io/media_codecs.cpp
   src/io/npy_events.cpp
   src/io/text_events.cpp

@@ -1,14 +1,17 @@
 #include <hdf5.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "leo/core/atomic_file.h"
 #include "leo/core/error.h"
 #include "leo/eventcam/io/event_files.h"
+#include "hdf5_file_within_bounds.h"
 
 namespace leo::eventcam {
 namespace {
@@ -95,9 +98,19 @@ namespace {
 // stream inflates to less makes H5Dread copy past its own buffer (found by tests/fuzz; a segfault
 // in a normal build). So every chunk is inflated here first and must come out at its full size, and
 // a pipeline of other filters (none written by leosim or v2e) is refused.
-void checkChunks(const std::filesystem::path& path, hid_t dset, hid_t space, hid_t file_type, const hsize_t dims[2]) {
+// Rows with no storage behind them read as the fill value, so a header may promise a billion rows
+// in a file of a few kilobytes, and the buffer for them would be filled before any error: every row
+// must be stored (in the file, for a contiguous layout; in a chunk, for a chunked one).
+void checkStorage(const std::filesystem::path& path, hid_t dset, hid_t space, hid_t file_type, const hsize_t dims[2]) {
   Id dcpl{H5Dget_create_plist(dset), H5Pclose};
-  if (dcpl.id < 0 || H5Pget_layout(dcpl.id) != H5D_CHUNKED) return;
+  const H5D_layout_t layout = dcpl.id < 0 ? H5D_LAYOUT_ERROR : H5Pget_layout(dcpl.id);
+  if (layout == H5D_CONTIGUOUS) {
+    const hsize_t stored = H5Dget_storage_size(dset), needed = dims[0] * dims[1] * H5Tget_size(file_type);
+    if (stored < needed || stored > std::filesystem::file_size(path))
+      throw InputError(fmt::format("{}: dataset 'events' stores {} of the {} bytes its {} rows need (truncated or corrupt)", path.string(), stored, needed, dims[0]));
+    return;
+  }
+  if (layout != H5D_CHUNKED) return;  // compact: the rows are inside the header
   hsize_t chunk[2] = {0, 0};
   if (H5Pget_chunk(dcpl.id, 2, chunk) != 2 || chunk[0] == 0 || chunk[1] == 0 || chunk[0] > kMaxEventsInMemory || chunk[1] > 4)
     throw InputError(path.string() + ": dataset 'events' has a corrupt chunk layout");
@@ -120,6 +133,7 @@ void checkChunks(const std::filesystem::path& path, hid_t dset, hid_t space, hid
   if (H5Dget_num_chunks(dset, space, &chunks) < 0) throw InputError(path.string() + ": dataset 'events' has a corrupt chunk index");
   const auto file_bytes = std::filesystem::file_size(path);
   std::vector<unsigned char> raw, plain(chunk_bytes);
+  std::vector<hsize_t> first_rows;  // of the chunks, to count the rows they cover
   for (hsize_t c = 0; c < chunks; ++c) {
     hsize_t offset[2] = {0, 0};
     unsigned mask = 0;
@@ -128,6 +142,7 @@ void checkChunks(const std::filesystem::path& path, hid_t dset, hid_t space, hid
     if (H5Dget_chunk_info(dset, space, c, offset, &mask, &addr, &size) < 0 || offset[0] >= dims[0] || offset[1] != 0 || addr + size > file_bytes ||
         size > file_bytes)
       throw InputError(fmt::format("{}: dataset 'events' chunk {} lies outside the file", path.string(), c));
+    first_rows.push_back(offset[0]);
     if (!deflate || mask != 0) {
       if (size != chunk_bytes) throw InputError(fmt::format("{}: dataset 'events' chunk {} holds {} bytes, expected {}", path.string(), c, size, chunk_bytes));
       continue;
@@ -139,13 +154,20 @@ void checkChunks(const std::filesystem::path& path, hid_t dset, hid_t space, hid
     if (uncompress(plain.data(), &out, raw.data(), static_cast<uLong>(raw.size())) != Z_OK || out != chunk_bytes)
       throw InputError(fmt::format("{}: dataset 'events' chunk {} does not inflate to its {} bytes (corrupt)", path.string(), c, chunk_bytes));
   }
+  std::sort(first_rows.begin(), first_rows.end());
+  const auto distinct = static_cast<hsize_t>(std::unique(first_rows.begin(), first_rows.end()) - first_rows.begin());
+  if (distinct * chunk[0] < dims[0])
+    throw InputError(fmt::format("{}: dataset 'events' has {} rows but chunks for {} of them (truncated or corrupt)", path.string(), dims[0],
+                                 distinct * chunk[0]));
 }
 }  // namespace
 
 EventStream readEventsHdf5(const std::filesystem::path& path, EventFileInfo* info) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   if (H5Fis_hdf5(path.c_str()) <= 0) throw InputError(path.string() + ": not an HDF5 file");
-  Id file{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+  Id access{hdf5AccessWithinFileBounds(), H5Pclose};
+  if (access.id < 0) throw std::runtime_error("libhdf5: cannot set up the file driver");
+  Id file{H5Fopen(path.c_str(), H5F_ACC_RDONLY, access.id), H5Fclose};
   if (file.id < 0) throw InputError(path.string() + ": cannot open HDF5 file (truncated or corrupt)");
   if (H5Lexists(file.id, "events", H5P_DEFAULT) <= 0) throw InputError(path.string() + ": no dataset 'events' (expected v2e's layout)");
   Id dset{H5Dopen2(file.id, "events", H5P_DEFAULT), H5Dclose};
@@ -158,7 +180,7 @@ EventStream readEventsHdf5(const std::filesystem::path& path, EventFileInfo* inf
     throw InputError(fmt::format("{}: dataset 'events' has {} rows, more than the {} leosim reads into memory", path.string(), dims[0], kMaxEventsInMemory));
   {
     Id file_type{H5Dget_type(dset.id), H5Tclose};
-    checkChunks(path, dset.id, space.id, file_type.id, dims);
+    checkStorage(path, dset.id, space.id, file_type.id, dims);
   }
   std::vector<std::int64_t> rows(dims[0] * 4);
   if (!rows.empty() && H5Dread(dset.id, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, rows.data()) < 0)

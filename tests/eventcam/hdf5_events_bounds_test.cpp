@@ -1,0 +1,108 @@
+// The HDF5 reader against files that promise more than they hold: each must be an InputError
+// naming the file, before any buffer for the promised rows is filled.
+#include <hdf5.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "leo/core/error.h"
+#include "leo/eventcam/io/event_files.h"
+#include "io/hdf5_file_within_bounds.h"
+#include "temp_dir.h"
+
+namespace leo::eventcam {
+namespace {
+namespace fs = std::filesystem;
+using leo::testing::TempDir;
+
+std::string readError(const fs::path& path) {
+  try {
+    readEvents(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// An N x 4 int64 'events' dataset of `rows` rows, of which only the first `written` are written.
+// chunk_rows 0: contiguous.
+void writeEventsDataset(const fs::path& path, hsize_t rows, hsize_t written, hsize_t chunk_rows) {
+  const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const hsize_t dims[2] = {rows, 4};
+  const hid_t space = H5Screate_simple(2, dims, nullptr);
+  const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  if (chunk_rows > 0) {
+    const hsize_t chunk[2] = {chunk_rows, 4};
+    H5Pset_chunk(dcpl, 2, chunk);
+  } else {
+    H5Pset_alloc_time(dcpl, H5D_ALLOC_TIME_LATE);
+  }
+  const hid_t dset = H5Dcreate2(file, "events", H5T_STD_I64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+  if (written > 0) {
+    std::vector<std::int64_t> values(written * 4);
+    for (hsize_t i = 0; i < written; ++i) values[4 * i] = static_cast<std::int64_t>(i), values[4 * i + 1] = 1, values[4 * i + 2] = 2, values[4 * i + 3] = 1;
+    const hsize_t start[2] = {0, 0}, count[2] = {written, 4};
+    const hid_t memory = H5Screate_simple(2, count, nullptr);
+    H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr);
+    H5Dwrite(dset, H5T_NATIVE_INT64, memory, space, H5P_DEFAULT, values.data());
+    H5Sclose(memory);
+  }
+  H5Dclose(dset);
+  H5Pclose(dcpl);
+  H5Sclose(space);
+  H5Fclose(file);
+}
+
+TEST(Hdf5EventsBounds, ChunkedRowsWithoutChunksAreRefused) {
+  TempDir dir;
+  const fs::path path = dir.path() / "e.h5";
+  writeEventsDataset(path, 1'000'000'000, 100, 100);  // a billion rows promised, one chunk stored
+  EXPECT_EQ(readError(path), path.string() + ": dataset 'events' has 1000000000 rows but chunks for 100 of them (truncated or corrupt)");
+}
+
+TEST(Hdf5EventsBounds, ContiguousRowsWithoutStorageAreRefused) {
+  TempDir dir;
+  const fs::path path = dir.path() / "e.h5";
+  writeEventsDataset(path, 1'000'000'000, 0, 0);
+  EXPECT_EQ(readError(path), path.string() + ": dataset 'events' stores 0 of the 32000000000 bytes its 1000000000 rows need (truncated or corrupt)");
+}
+
+TEST(Hdf5EventsBounds, FullyStoredDatasetsOfEitherLayoutRead) {
+  TempDir dir;
+  for (const hsize_t chunk_rows : {hsize_t{0}, hsize_t{64}}) {
+    const fs::path path = dir.path() / ("e" + std::to_string(chunk_rows) + ".h5");
+    writeEventsDataset(path, 1000, 1000, chunk_rows);
+    const EventStream events = readEvents(path);
+    ASSERT_EQ(events.size(), 1000u);
+    EXPECT_EQ(events[999].t_ns, 999'000);
+  }
+}
+
+// The driver itself: libhdf5's default one extends the address space past the end of the file and
+// reads zeros there; this one refuses both, and reads what is inside.
+TEST(Hdf5EventsBounds, TheDriverKeepsAddressesAndReadsInsideTheFile) {
+  TempDir dir;
+  const fs::path path = dir.path() / "e.h5";
+  writeEventsDataset(path, 10, 10, 0);
+  const auto size = static_cast<haddr_t>(fs::file_size(path));
+  std::vector<unsigned char> bytes(8);
+  const hid_t access = hdf5AccessWithinFileBounds();
+  ASSERT_GE(access, 0);
+  for (const bool bounded : {false, true}) {
+    H5FD_t* file = H5FDopen(path.c_str(), H5F_ACC_RDONLY, bounded ? access : H5P_DEFAULT, HADDR_UNDEF);
+    ASSERT_NE(file, nullptr);
+    ASSERT_GE(H5FDset_eoa(file, H5FD_MEM_SUPER, size), 0);
+    EXPECT_EQ(H5FDset_eoa(file, H5FD_MEM_SUPER, size + (haddr_t{16} << 30)) < 0, bounded);
+    EXPECT_EQ(H5FDread(file, H5FD_MEM_SUPER, H5P_DEFAULT, size - 4, 8, bytes.data()) < 0, bounded);
+    EXPECT_EQ(H5FDread(file, H5FD_MEM_SUPER, H5P_DEFAULT, 0, 8, bytes.data()), 0);
+    EXPECT_EQ(std::string(bytes.begin(), bytes.end()), "\x89HDF\r\n\x1a\n");
+    H5FDclose(file);
+  }
+  H5Pclose(access);
+}
+
+}  // namespace
+}  // namespace leo::eventcam
