@@ -97,8 +97,20 @@ DvsEmulator::DvsEmulator(const DvsOptions& options) : options_(options) {
   const auto blocks_per_row = static_cast<size_t>((options_.width + kQuietBlock - 1) / kQuietBlock);
   block_always_exact_.assign(blocks_per_row * static_cast<size_t>(options_.height), 0);
   for (size_t i = 0; i < n; ++i)
-    if (dueNs(i) == kAlwaysExact)
-      block_always_exact_[(i / static_cast<size_t>(options_.width)) * blocks_per_row + (i % static_cast<size_t>(options_.width)) / kQuietBlock] = 1;
+    if (dueNs(i) == kAlwaysExact) block_always_exact_[blockOf(i)] = 1;
+  flagBlocksWithResetsPending();
+}
+
+std::size_t DvsEmulator::blockOf(std::size_t i) const {
+  const auto width = static_cast<size_t>(options_.width);
+  const auto blocks_per_row = (width + kQuietBlock - 1) / kQuietBlock;
+  return (i / width) * blocks_per_row + (i % width) / kQuietBlock;
+}
+
+void DvsEmulator::flagBlocksWithResetsPending() {
+  block_resets_maybe_pending_.assign(block_always_exact_.size(), 0);
+  for (size_t i = 0; i < ready_ns_.size(); ++i)
+    if (ready_ns_[i] != kNoReset) block_resets_maybe_pending_[blockOf(i)] = 1;
 }
 
 double DvsEmulator::dueNs(size_t i) const {
@@ -304,6 +316,7 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
   if (!reset_pending && std::abs(y - x1) < 1e-6 && std::abs(p.y1 - x1) < 1e-6) y = p.y1 = x1;
   y_[i] = static_cast<float>(y);
   ready_ns_[i] = reset_pending ? static_cast<double>(ready_ns) : kNoReset;
+  if (reset_pending) block_resets_maybe_pending_[blockOf(i)] = 1;
 
   emitScheduledNoise(i, e0, e1, t0_ns, t1_ns, rng, out);
 }
@@ -401,6 +414,7 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
       run.block_bounds_known = block_bounds_known_.data() + static_cast<size_t>(row) * blocks_per_row;
       run.block_due_ns = block_due_ns_.data() + static_cast<size_t>(row) * blocks_per_row;
       run.block_always_exact = block_always_exact_.data() + static_cast<size_t>(row) * blocks_per_row;
+      run.block_resets_maybe_pending = block_resets_maybe_pending_.data() + static_cast<size_t>(row) * blocks_per_row;
       run.x = x_.data() + i0;
       int* const flagged = flagged_.data() + i0;
       int* const noisy = noisy_.data() + i0;
@@ -485,6 +499,7 @@ void DvsEmulator::readState(std::istream& in, const std::string& what) {
   for (auto* v : {&block_settled_until_ns_, &block_due_ns_}) *v = r.vector<double>(blocks);
   block_bounds_known_ = r.vector<std::uint8_t>(blocks);
   for (size_t i = 0; i < pixels_.size(); ++i) due_ns_[i] = dueNs(i);  // a function of the pixel state
+  flagBlocksWithResetsPending();
   pending_.clear();
 }
 

@@ -224,13 +224,20 @@ struct Kernel {
     std::int32_t quiet[kBlock];
     std::int32_t moving[kBlock], pending = 0, changed = 0;
     std::uint32_t moving_bits = 0;
-#pragma omp simd reduction(| : pending, changed, moving_bits)
+#pragma omp simd reduction(| : changed, moving_bits)
     for (int k = 0; k < m; ++k) {
       const auto differs = static_cast<std::int32_t>(e1[k] != e0[k]);
       moving[k] = differs | static_cast<std::int32_t>(y[k] != x0[k]);
       moving_bits |= static_cast<std::uint32_t>(moving[k]) << k;
       changed |= differs;
-      pending |= static_cast<std::int32_t>(ready[k] != kNoReset);
+    }
+    // Resets are pending in a few blocks only (an event in the last frame or so): the others' 8-byte
+    // ready times stay unread, an eighth of what a full step streams.
+    std::uint8_t& maybe_pending = r.block_resets_maybe_pending[j0 / kBlock];
+    if (maybe_pending) {
+#pragma omp simd reduction(| : pending)
+      for (int k = 0; k < m; ++k) pending |= static_cast<std::int32_t>(ready[k] != kNoReset);
+      maybe_pending = static_cast<std::uint8_t>(pending);
     }
     const bool full = pending | (__builtin_popcount(moving_bits) > kSparse);
     const bool any_exact = r.block_always_exact[j0 / kBlock] != 0;

@@ -63,6 +63,9 @@ struct QuietRun {
   // Per block of the run: whether any of its pixels always takes the exact path (fixed for the
   // emulator's life: dead pixels, or every pixel under a second-order low-pass).
   const std::uint8_t* block_always_exact = nullptr;
+  // Per block: whether a pixel of it may have a reset pending (ready_ns finite). Only a flagged
+  // block's ready_ns are read; the flag is cleared where none is.
+  std::uint8_t* block_resets_maybe_pending = nullptr;
   // Until when a pixel at rest (output on its input, no reset pending) stays inside both thresholds
   // on an unchanged input, the leak drifting its reference; kNotSettled: not at rest. Kept here, and
   // up to date in a block whose bounds are known.

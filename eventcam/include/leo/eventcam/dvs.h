@@ -100,6 +100,9 @@ class DvsEmulator {
   double dueNs(std::size_t i) const;
   // Marks the fast path's per-block bounds unknown (a new or restored state).
   void forgetFastPathBounds();
+  std::size_t blockOf(std::size_t i) const;
+  // Flags every block with a pixel whose reset is pending (a new or restored state).
+  void flagBlocksWithResetsPending();
 
   DvsOptions options_;
   double log_reference_ = 0.0, fast_tau_s_ = 0.0;  // log E_ref; τ at the maximum cutoff
@@ -117,6 +120,10 @@ class DvsEmulator {
   // of pixels whether those bounds are up to date, their least, and a bound on its earliest noise.
   std::vector<double> settled_until_ns_, block_settled_until_ns_, block_due_ns_;
   std::vector<std::uint8_t> block_bounds_known_, block_always_exact_;
+  // Per block: whether a pixel of it may have a reset pending (set where the exact path leaves one;
+  // the fast path clears it when it finds none), so that a block with none costs no read of
+  // ready_ns_. Derived from ready_ns_, so not part of the saved state.
+  std::vector<std::uint8_t> block_resets_maybe_pending_;
   std::vector<float> threshold_on_, threshold_off_, leak_per_ns_;
   std::vector<PixelState> pixels_;
   std::vector<float> last_frame_;
