@@ -18,6 +18,7 @@ add_library(leo_sim
   src/evaluation.cpp
   src/folder_name.cpp
   src/frames_to_events.cpp
+  src/sensor_chain.cpp
   src/expectations.cpp
   src/joint_trajectory.cpp
   src/labels_csv.cpp
@@ -31,6 +32,8 @@ add_library(leo_sim
   src/run_size.cpp
   src/bench_materials.cpp
   src/run.cpp
+  src/run_finish.cpp
+  src/run_simulate.cpp
   src/studies/convergence_metrics.cpp
   src/studies/convergence_report.cpp
   src/studies/convergence_study.cpp

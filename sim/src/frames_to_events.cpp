@@ -10,10 +10,8 @@
 #include <thread>
 
 #include "leo/core/time.h"
-#include "leo/eventcam/aps.h"
 #include "leo/eventcam/io/media_codecs.h"
-#include "leo/eventcam/optics.h"
-#include "leo/render/camera_model.h"
+#include "leo/sim/sensor_chain.h"
 
 namespace leo::sim {
 namespace {
@@ -28,13 +26,9 @@ struct FrameInFlight {
 
 FramesToEventsResult framesToEvents(eventcam::FrameSource& source, const Scenario& s, const eventcam::DvsOptions& dvs_options,
                                     const FramesToEventsOptions& o) {
-  const render::CameraModel camera(s.bench.camera);
-  const std::vector<float> cosines =
-      eventcam::chiefRayCosines(camera.width(), camera.height(), camera.fx(), camera.principalPoint().x(), camera.principalPoint().y());
   eventcam::DvsOptions dvs_in_arena = dvs_options;
   dvs_in_arena.threads = 0;  // the emulator shares the pipeline's arena
-  eventcam::DvsEmulator dvs(dvs_in_arena);
-  std::unique_ptr<eventcam::ApsRecorder> aps;
+  SensorChain sensor(s, dvs_in_arena, !o.aps_out.empty(), std::nullopt);
   FramesToEventsResult result;
 
   const auto write_aps_frame = eventcam::mediaCodecs().write_aps_frame;
@@ -55,8 +49,8 @@ FramesToEventsResult framesToEvents(eventcam::FrameSource& source, const Scenari
   auto decode = [&](std::shared_ptr<FrameInFlight> f) {
     try {
       f->decoded = f->pending.decode();
-      eventcam::applyOptics(f->decoded.luminance_cd_m2, cosines, s.optics);
-      if (!f->decoded.rgb.empty()) eventcam::applyOptics(f->decoded.rgb, cosines, s.optics, 3);
+      sensor.applyLens(f->decoded.luminance_cd_m2);
+      if (!f->decoded.rgb.empty()) sensor.applyLens(f->decoded.rgb, 3);
     } catch (...) {
       f->decode_error = std::current_exception();
     }
@@ -67,17 +61,11 @@ FramesToEventsResult framesToEvents(eventcam::FrameSource& source, const Scenari
     const std::int64_t t_ns = secondsToNs(f->pending.t_s);
     if (result.frames == 0) result.first_t_s = f->pending.t_s;
     result.last_t_s = f->pending.t_s;
-    dvs.addFrame(f->decoded.luminance_cd_m2, t_ns);
-    const eventcam::EventStream batch = dvs.takeEvents();
-    result.events.insert(result.events.end(), batch.begin(), batch.end());
-    if (!o.aps_out.empty()) {
-      if (!aps) aps = std::make_unique<eventcam::ApsRecorder>(s.aps, t_ns);
-      aps->addSubFrame(s.aps.colour ? f->decoded.rgb : f->decoded.luminance_cd_m2, t_ns);
-      for (const auto& frame : aps->takeFrames()) {
-        write_aps_frame(o.aps_out, frame, s.aps.adc_bits);
-        result.saturation.push_back({frame.index, nsToSeconds(frame.t_start_ns), nsToSeconds(frame.t_end_ns),
-                                     frame.saturatedPercent(), std::nullopt, 0});
-      }
+    SensorChain::Sensed sensed = sensor.sense(f->decoded.luminance_cd_m2, f->decoded.rgb, t_ns);
+    result.events.insert(result.events.end(), sensed.events.begin(), sensed.events.end());
+    for (const auto& frame : sensed.aps_frames) {
+      write_aps_frame(o.aps_out, frame, s.aps.adc_bits);
+      result.saturation.push_back({frame.index, nsToSeconds(frame.t_start_ns), nsToSeconds(frame.t_end_ns), frame.saturatedPercent(), std::nullopt, 0});
     }
     ++result.frames;
     if (o.on_frame) o.on_frame();
