@@ -32,6 +32,7 @@ add_library(leo_sim
   src/run_size.cpp
   src/bench_materials.cpp
   src/run.cpp
+  src/run_figures.cpp
   src/run_finish.cpp
   src/run_simulate.cpp
   src/studies/convergence_metrics.cpp

@@ -12,6 +12,7 @@
 #include "leo/sim/config/config_reader.h"
 #include "leo/sim/config/run_options_config.h"
 #include "leo/sim/run.h"
+#include "leo/sim/run_figures.h"
 #include "leo/sim/time_series_plot.h"
 
 namespace leo::sim {
@@ -24,7 +25,6 @@ std::string settingName(const LightingSetting& s) {
   return name;
 }
 
-std::optional<double> number(const nlohmann::json& j) { return j.is_number() ? std::optional<double>(j.get<double>()) : std::nullopt; }
 std::string cell(const std::optional<double>& v) { return v ? fmt::format("{:.6g}", *v) : std::string(); }
 
 }  // namespace
@@ -114,16 +114,13 @@ LightingStudyResult runLightingStudy(const LightingStudy& study, const fs::path&
   if (!result.missing.empty()) return result;
   std::vector<LightingStudyRow>& rows = result.rows;
   for (size_t k = 0; k < study.settings.size(); ++k) {
-    const nlohmann::json& j = *summaries[k];
-    LightingStudyRow row{study.settings[k], std::nullopt, std::nullopt, std::nullopt, std::nullopt, j["events"]["rate_hz"].get<double>(), 0};
-    if (!j["saturation"].is_null() && !j["saturation"]["rgb_roi_percent"].is_null()) {
-      row.roi_saturation_mean_percent = number(j["saturation"]["rgb_roi_percent"]["mean"]);
-      row.roi_saturation_max_percent = number(j["saturation"]["rgb_roi_percent"]["max"]);
-    }
-    if (!j["detection"].is_null()) {
-      row.detection_rate = number(j["detection"]["rate_visible"]);
-      row.centre_error_mean_px = number(j["detection"]["centre_error_px"]["mean"]);
-      row.windows = j["detection"]["windows"].get<long>();
+    const RunFigures f = runFigures(*summaries[k]);
+    LightingStudyRow row{study.settings[k], std::nullopt, std::nullopt, std::nullopt, std::nullopt, f.event_rate_hz, 0};
+    if (f.saturation) row.roi_saturation_mean_percent = f.saturation->roi_mean_percent, row.roi_saturation_max_percent = f.saturation->roi_max_percent;
+    if (f.detection) {
+      row.detection_rate = f.detection->rate_visible;
+      row.centre_error_mean_px = f.detection->centre_error_mean_px;
+      row.windows = f.detection->windows;
     }
     rows.push_back(row);
   }

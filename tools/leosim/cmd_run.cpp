@@ -7,6 +7,7 @@
 #include "leo/core/error.h"
 #include "leo/sim/expectations.h"
 #include "leo/sim/run.h"
+#include "leo/sim/run_figures.h"
 #include "leo/sim/scenario.h"
 
 namespace leo::cli {
@@ -28,24 +29,18 @@ int runRun(const RunArgs& a) {
   o.force = a.force;
   o.replace_other_run = a.replace;
   const sim::RunSummary summary = sim::runScenario(s, o, a.out);
-  const auto& j = summary.json;
-  fmt::print("{}: {} frames over {:.3g} s → {} events ({:.3g} Mev/s, {:.1f} % noise); render {:.1f} s, sensor {:.1f} s, detect {:.1f} s\n", s.name,
-             j["render"]["frames"].get<long>(), j["simulated_s"].get<double>(), j["events"]["count"].get<std::size_t>(),
-             j["events"]["rate_hz"].get<double>() * 1e-6, 100.0 * j["events"]["noise_fraction"].get<double>(), j["timing"]["render_s"].get<double>(),
-             j["timing"]["sensor_s"].get<double>(), j["timing"]["detect_s"].get<double>());
-  if (const auto& d = j["detection"]; !d.is_null()) {
-    const auto& c = d["centre_error_px"];
+  const sim::RunFigures f = sim::runFigures(summary.json);
+  fmt::print("{}: {} frames over {:.3g} s → {} events ({:.3g} Mev/s, {:.1f} % noise); render {:.1f} s, sensor {:.1f} s, detect {:.1f} s\n", s.name, f.frames,
+             f.simulated_s, f.events, f.event_rate_hz * 1e-6, 100.0 * f.noise_fraction, f.render_s, f.sensor_s, f.detect_s);
+  auto px = [](const std::optional<double>& v) { return v ? fmt::format("{:.2f}", *v) : std::string("-"); };
+  if (const auto& d = f.detection)
     fmt::print("  detection: {} windows, {} with the ring visible, the ring found in {}, {} false positives; centre error mean {} px, max {} px\n",
-               d["windows"].get<long>(), d["visible_windows"].get<long>(),
-               d["rate_visible"].is_null() ? "-" : fmt::format("{:.0f} %", 100.0 * d["rate_visible"].get<double>()),
-               d["false_positives_visible"].get<long>() + d["false_positives_not_visible"].get<long>(),
-               c["mean"].is_null() ? "-" : fmt::format("{:.2f}", c["mean"].get<double>()), c["max"].is_null() ? "-" : fmt::format("{:.2f}", c["max"].get<double>()));
-  }
-  if (const auto& sat = j["saturation"]; !sat.is_null() && !sat["rgb_roi_percent"].is_null())
-    fmt::print("  APS: {} frames, mock-up saturated {:.1f} % on average (max {:.1f} %)\n", sat["frames"].get<long>(), sat["rgb_roi_percent"]["mean"].get<double>(),
-               sat["rgb_roi_percent"]["max"].get<double>());
+               d->windows, d->visible_windows, d->rate_visible ? fmt::format("{:.0f} %", 100.0 * *d->rate_visible) : std::string("-"), d->false_positives,
+               px(d->centre_error_mean_px), px(d->centre_error_max_px));
+  if (const auto& sat = f.saturation; sat && sat->roi_mean_percent)
+    fmt::print("  APS: {} frames, mock-up saturated {:.1f} % on average (max {:.1f} %)\n", sat->frames, *sat->roi_mean_percent, *sat->roi_max_percent);
   fmt::print("  wrote {}\n", a.out);
-  return a.expect.empty() ? 0 : reportExpectations(j, expectations, a.expect);
+  return a.expect.empty() ? 0 : reportExpectations(summary.json, expectations, a.expect);
 }
 
 }  // namespace
