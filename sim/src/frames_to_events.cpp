@@ -1,13 +1,14 @@
 #include "leo/sim/frames_to_events.h"
 
 #include <fmt/format.h>
+#include <tbb/info.h>
 #include <tbb/parallel_pipeline.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <memory>
-#include <thread>
 
 #include "leo/core/time.h"
 #include "leo/eventcam/io/media_codecs.h"
@@ -71,7 +72,9 @@ FramesToEventsResult framesToEvents(eventcam::FrameSource& source, const Scenari
     if (o.on_frame) o.on_frame();
   };
 
-  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // The cores this process may use (its affinity mask: a Slurm job's, a container's), not the
+  // machine's: an arena wider than that makes TBB warn on stderr and gains nothing.
+  const int threads = o.threads > 0 ? o.threads : std::max(1, tbb::info::default_concurrency());
   const auto tokens = static_cast<std::size_t>(std::max(2, threads * std::max(1, o.read_ahead_per_thread)));
   tbb::task_arena arena(threads);
   arena.execute([&] {

@@ -1,6 +1,7 @@
 // The CLI's contract: exit 0 on success, 2 with one line on bad input, --help everywhere.
 #include <gtest/gtest.h>
 
+#include <sched.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -225,6 +226,30 @@ TEST(Cli, AFullDiskIsOneLineWithTheReasonAndLeavesNoTemporary) {
     for (const auto& e : std::filesystem::directory_iterator(full)) std::filesystem::remove(e.path());
   }
   std::system(("umount '" + full.string() + "'").c_str());
+}
+
+// A job limited to one core (a Slurm task, a container's cpuset): the default thread count is the
+// cores the process may use, so TBB has nothing to warn about on stderr.
+TEST(Cli, EventsOnOneAllowedCorePrintsNoThreadingWarning) {
+  TempDir dir;
+  for (int i = 0; i < 2; ++i) {
+    std::vector<std::uint8_t> px(346 * 260, static_cast<std::uint8_t>(40 + 80 * i));
+    leo::writeImageAtomically(dir.path() / "pngs" / ("f" + std::to_string(i) + ".png"), {346, 260, 1, leo::PixelType::kUint8, {}, false}, px.data());
+  }
+  cpu_set_t all, one;
+  ASSERT_EQ(sched_getaffinity(0, sizeof all, &all), 0);
+  CPU_ZERO(&one);
+  for (int c = 0; c < CPU_SETSIZE; ++c)
+    if (CPU_ISSET(c, &all)) {
+      CPU_SET(c, &one);
+      break;
+    }
+  ASSERT_EQ(sched_setaffinity(0, sizeof one, &one), 0);  // the child inherits it
+  const Result r = run("events -i " + (dir.path() / "pngs").string() + " --fps 100 --sensor " + LEOSIM_SOURCE_DIR +
+                       "/configs/sensors/davis346.yaml --out " + (dir.path() / "e.h5").string());
+  sched_setaffinity(0, sizeof all, &all);
+  EXPECT_EQ(r.rc, 0) << r.output;
+  EXPECT_EQ(r.output.find("TBB"), std::string::npos) << r.output;
 }
 
 TEST(Cli, EvalExpectExitsThreeWhenAThresholdFails) {
