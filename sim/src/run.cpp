@@ -3,29 +3,17 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include <chrono>
-#include <cmath>
 #include <fstream>
 
 #include "leo/core/atomic_file.h"
-#include "leo/core/binary_state.h"
 #include "leo/core/build_info.h"
 #include "leo/core/error.h"
 #include "leo/core/output_folder.h"
-#include "leo/core/progress.h"
 #include "leo/core/time.h"
-#include "leo/detect/detections_csv.h"
-#include "leo/eventcam/io/aps_files.h"
-#include "leo/eventcam/io/event_files.h"
-#include "leo/eventcam/io/frame_sequence.h"
-#include "leo/render/path_tracer.h"
 #include "leo/sim/bench_scene.h"
-#include "leo/sim/evaluation.h"
-#include "leo/sim/labels_csv.h"
 #include "leo/sim/render_quality.h"
 #include "leo/sim/run_checkpoint.h"
 #include "leo/sim/run_manifest.h"
-#include "leo/sim/run_plots.h"
 #include "leo/sim/run_size.h"
 #include "leo/sim/sensor_chain.h"
 #include "run_steps.h"
@@ -89,16 +77,6 @@ void removeRunFiles(const fs::path& out) {
     if (ec) throw InputError(fmt::format("{}: cannot remove the old run's {} ({})", out.string(), name, ec.message()));
   }
 }
-}  // namespace
-
-std::optional<detect::RingFilter> checkRunInputs(const Scenario& s, const RunOptions& o) {
-  checkRunSize(s, o);
-  checkBenchTextures(s.look);
-  if (!s.model) return std::nullopt;
-  return detect::RingFilter::load(*s.model);
-}
-
-namespace {
 
 // A folder holding another run is refused, or with --replace emptied; then made ready.
 void prepareRunFolder(const fs::path& out, const nlohmann::json& key, const RunOptions& o) {
@@ -115,6 +93,13 @@ void prepareRunFolder(const fs::path& out, const nlohmann::json& key, const RunO
 }
 
 }  // namespace
+
+std::optional<detect::RingFilter> checkRunInputs(const Scenario& s, const RunOptions& o) {
+  checkRunSize(s, o);
+  checkBenchTextures(s.look);
+  if (!s.model) return std::nullopt;
+  return detect::RingFilter::load(*s.model);
+}
 
 RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& out) {
   o.check();

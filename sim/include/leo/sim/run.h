@@ -1,7 +1,8 @@
 #pragma once
-// `leosim run`: trajectory → photometric frames → lens → DVS events, with the ring ground truth at
-// every render time. Frames are rendered at a fixed rate for now (the ESIM-style adaptive sampler
-// and detection join in later stages); everything is written into one run folder.
+// `leosim run`: trajectory → photometric frames (fixed rate or ESIM-style adaptive) → sensor chain
+// (lens, DVS events, APS frames) with the ring ground truth at every render time, checkpointed by
+// segment so a killed run resumes bit-exactly; then detection scored against the truth. Everything
+// goes into one run folder. The steps are in sim/src/run_simulate.cpp and run_finish.cpp.
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
