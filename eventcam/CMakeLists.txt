@@ -32,6 +32,7 @@ add_library(leo_eventcam
   src/io/video_frame_source.cpp
   src/io/hdf5_events.cpp
   src/io/hdf5_file_within_bounds.cpp
+  src/io/isolated_reader.cpp
   src/io/media_codecs.cpp
   src/io/npy_events.cpp
   src/io/text_events.cpp

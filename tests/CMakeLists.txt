@@ -43,6 +43,7 @@ leo_add_test_suite(leo_eventcam_tests
   eventcam/dvs_presets_test.cpp
   eventcam/frame_source_test.cpp
   eventcam/hdf5_events_bounds_test.cpp
+  eventcam/isolated_reader_test.cpp
 )
 target_link_libraries(leo_eventcam_tests PRIVATE leo_eventcam ${OpenCV_LIBS} HDF5::HDF5)  # HDF5: tests write crafted files
 target_include_directories(leo_eventcam_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

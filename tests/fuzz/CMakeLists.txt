@@ -48,7 +48,7 @@ leo_fuzz_target(fuzz_gltf SOURCES ${LEO}/render/src/assets/gltf_mesh.cpp LIBS Ti
 leo_fuzz_target(fuzz_timestamps_csv SOURCES ${LEO}/eventcam/src/io/frame_sequence.cpp)
 leo_fuzz_target(fuzz_labels_csv SOURCES ${LEO}/sim/src/labels_csv.cpp)
 leo_fuzz_target(fuzz_detections_csv SOURCES ${LEO}/detect/src/detections_csv.cpp)
-set(EVENT_READERS ${LEO}/eventcam/src/io/event_files.cpp ${LEO}/eventcam/src/io/hdf5_events.cpp ${LEO}/eventcam/src/io/hdf5_file_within_bounds.cpp ${LEO}/eventcam/src/io/text_events.cpp
+set(EVENT_READERS ${LEO}/eventcam/src/io/event_files.cpp ${LEO}/eventcam/src/io/hdf5_events.cpp ${LEO}/eventcam/src/io/hdf5_file_within_bounds.cpp ${LEO}/eventcam/src/io/isolated_reader.cpp ${LEO}/eventcam/src/io/text_events.cpp
     ${LEO}/eventcam/src/io/npy_events.cpp ${LEO}/eventcam/src/io/aedat4_events.cpp ${AEDAT4_GENERATED})
 foreach(format h5 txt npy aedat4)
   leo_fuzz_target(fuzz_events_${format} SOURCES ${EVENT_READERS} LIBS HDF5::HDF5 ZLIB::ZLIB flatbuffers::flatbuffers_shared PkgConfig::LZ4)

@@ -1,7 +1,10 @@
 #include <hdf5.h>
 #include <zlib.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -12,6 +15,7 @@
 #include "leo/core/error.h"
 #include "leo/eventcam/io/event_files.h"
 #include "hdf5_file_within_bounds.h"
+#include "isolated_reader.h"
 
 namespace leo::eventcam {
 namespace {
@@ -110,7 +114,13 @@ void checkStorage(const std::filesystem::path& path, hid_t dset, hid_t space, hi
       throw InputError(fmt::format("{}: dataset 'events' stores {} of the {} bytes its {} rows need (truncated or corrupt)", path.string(), stored, needed, dims[0]));
     return;
   }
-  if (layout != H5D_CHUNKED) return;  // compact: the rows are inside the header
+  if (layout == H5D_COMPACT) {  // the rows are inside the header, which must hold them all
+    const hsize_t stored = H5Dget_storage_size(dset), needed = dims[0] * dims[1] * H5Tget_size(file_type);
+    if (stored != needed)
+      throw InputError(fmt::format("{}: dataset 'events' holds {} of the {} bytes its {} rows need (corrupt)", path.string(), stored, needed, dims[0]));
+    return;
+  }
+  if (layout != H5D_CHUNKED) throw InputError(path.string() + ": dataset 'events' has an unknown storage layout (corrupt)");
   hsize_t chunk[2] = {0, 0};
   if (H5Pget_chunk(dcpl.id, 2, chunk) != 2 || chunk[0] == 0 || chunk[1] == 0 || chunk[0] > kMaxEventsInMemory || chunk[1] > 4)
     throw InputError(path.string() + ": dataset 'events' has a corrupt chunk layout");
@@ -147,6 +157,7 @@ void checkStorage(const std::filesystem::path& path, hid_t dset, hid_t space, hi
       if (size != chunk_bytes) throw InputError(fmt::format("{}: dataset 'events' chunk {} holds {} bytes, expected {}", path.string(), c, size, chunk_bytes));
       continue;
     }
+    heartbeat();
     raw.resize(static_cast<size_t>(size));
     if (H5Dread_chunk(dset, H5P_DEFAULT, offset, &mask, raw.data()) < 0)
       throw InputError(fmt::format("{}: dataset 'events' chunk {} cannot be read (truncated or corrupt)", path.string(), c));
@@ -162,7 +173,14 @@ void checkStorage(const std::filesystem::path& path, hid_t dset, hid_t space, hi
 }
 }  // namespace
 
-EventStream readEventsHdf5(const std::filesystem::path& path, EventFileInfo* info) {
+namespace {
+
+// The rows in slabs of this many (32 MiB), each checked, converted and handed to the parent.
+constexpr hsize_t kSlabRows = hsize_t{1} << 20;
+
+// In the child (isolated_reader.h): opens, checks and reads the file, streaming the events; returns
+// the sensor size its attributes give (or the caller's).
+std::string readInChild(const std::filesystem::path& path, EventFileInfo info) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   if (H5Fis_hdf5(path.c_str()) <= 0) throw InputError(path.string() + ": not an HDF5 file");
   Id access{hdf5AccessWithinFileBounds(), H5Pclose};
@@ -182,20 +200,50 @@ EventStream readEventsHdf5(const std::filesystem::path& path, EventFileInfo* inf
     Id file_type{H5Dget_type(dset.id), H5Tclose};
     checkStorage(path, dset.id, space.id, file_type.id, dims);
   }
-  std::vector<std::int64_t> rows(dims[0] * 4);
-  if (!rows.empty() && H5Dread(dset.id, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, rows.data()) < 0)
-    throw InputError(path.string() + ": reading dataset 'events' failed (truncated or corrupt)");
-  if (info) {
-    readIntAttribute(dset.id, "sensor_width", info->width);
-    readIntAttribute(dset.id, "sensor_height", info->height);
+  readIntAttribute(dset.id, "sensor_width", info.width);
+  readIntAttribute(dset.id, "sensor_height", info.height);
+  std::vector<std::int64_t> rows;
+  EventStream events;
+  for (hsize_t first = 0; first < dims[0]; first += kSlabRows) {
+    const hsize_t start[2] = {first, 0}, count[2] = {std::min(kSlabRows, dims[0] - first), 4};
+    rows.resize(count[0] * 4);
+    Id memory{H5Screate_simple(2, count, nullptr), H5Sclose};
+    if (H5Sselect_hyperslab(space.id, H5S_SELECT_SET, start, nullptr, count, nullptr) < 0 ||
+        H5Dread(dset.id, H5T_NATIVE_INT64, memory.id, space.id, H5P_DEFAULT, rows.data()) < 0)
+      throw InputError(path.string() + ": reading dataset 'events' failed (truncated or corrupt)");
+    events.resize(count[0]);
+    for (size_t i = 0; i < events.size(); ++i) {
+      const std::int64_t t = rows[4 * i], x = rows[4 * i + 1], y = rows[4 * i + 2], p = rows[4 * i + 3];
+      if (x < 0 || x > 65535 || y < 0 || y > 65535 || (p != 0 && p != 1) || t < 0 || t > kMaxEventSeconds * 1'000'000)
+        throw InputError(path.string() + ": row " + std::to_string(first + i) + " of 'events' is out of range");
+      events[i] = {t * 1000, static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), static_cast<std::int8_t>(p ? 1 : -1), EventLabel::kSignal};
+    }
+    sendToParent(events.data(), events.size() * sizeof(Event));
   }
-  EventStream events(dims[0]);
-  for (size_t i = 0; i < events.size(); ++i) {
-    const std::int64_t x = rows[4 * i + 1], y = rows[4 * i + 2], p = rows[4 * i + 3];
-    if (x < 0 || x > 65535 || y < 0 || y > 65535 || (p != 0 && p != 1) || rows[4 * i] < 0 || rows[4 * i] > kMaxEventSeconds * 1'000'000)
-      throw InputError(path.string() + ": row " + std::to_string(i) + " of 'events' is out of range");
-    events[i] = {rows[4 * i] * 1000, static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), static_cast<std::int8_t>(p ? 1 : -1), EventLabel::kSignal};
-  }
+  return std::string(reinterpret_cast<const char*>(&info), sizeof info);
+}
+
+// The child's address space: room for slabs, chunks and libhdf5's metadata, well past what any
+// valid file of this size needs before its rows, and never more than the machine has.
+std::size_t childMemoryBytes(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto file_bytes = static_cast<std::size_t>(std::filesystem::file_size(path, ec));
+  const auto physical = static_cast<std::size_t>(sysconf(_SC_PHYS_PAGES)) * static_cast<std::size_t>(sysconf(_SC_PAGE_SIZE));
+  return std::min(std::max(physical / 2, std::size_t{1} << 30), (std::size_t{2} << 30) + (ec ? 0 : 4 * file_bytes));
+}
+
+}  // namespace
+
+EventStream readEventsHdf5(const std::filesystem::path& path, EventFileInfo* info) {
+  IsolationLimits limits;
+  limits.memory_bytes = childMemoryBytes(path);
+  const EventFileInfo given = info ? *info : EventFileInfo{0, 0};
+  const IsolatedResult r = runIsolated([&] { return readInChild(path, given); }, limits, path.string());
+  if (r.returned.size() != sizeof(EventFileInfo) || r.streamed.size() % sizeof(Event) != 0)
+    throw std::logic_error("readEventsHdf5: the reading process handed back a malformed result");
+  if (info) std::memcpy(info, r.returned.data(), sizeof *info);
+  EventStream events(r.streamed.size() / sizeof(Event));
+  if (!events.empty()) std::memcpy(events.data(), r.streamed.data(), r.streamed.size());
   return events;
 }
 

@@ -1,0 +1,182 @@
+#include "isolated_reader.h"
+
+#include <fmt/format.h>
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdint>
+#include <cstring>
+#include <new>
+
+#include "leo/core/error.h"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define LEO_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define LEO_UNDER_ASAN 1
+#endif
+#endif
+
+namespace leo::eventcam {
+namespace {
+
+// Messages from the child: a kind byte, an 8-byte length, the payload.
+constexpr char kHeartbeat = 'H', kData = 'D', kResult = 'R', kInputError = 'E', kOtherError = 'X';
+
+int g_child_fd = -1;  // the write end in a child; -1 elsewhere
+
+bool writeAll(int fd, const void* data, std::size_t n) {
+  const auto* p = static_cast<const char*>(data);
+  while (n > 0) {
+    const ssize_t w = ::write(fd, p, n);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    p += w, n -= static_cast<std::size_t>(w);
+  }
+  return true;
+}
+
+void send(char kind, const void* payload, std::size_t bytes) {
+  const std::uint64_t n = bytes;
+  if (!writeAll(g_child_fd, &kind, 1) || !writeAll(g_child_fd, &n, sizeof n) || !writeAll(g_child_fd, payload, bytes)) _exit(3);
+}
+void send(char kind, const std::string& payload) { send(kind, payload.data(), payload.size()); }
+
+// Where there is no child: what sendToParent hands over.
+std::string* g_local_stream = nullptr;
+
+[[noreturn]] void runChild(int fd, const std::function<std::string()>& work, const IsolationLimits& limits) {
+  g_child_fd = fd;
+#ifndef LEO_UNDER_ASAN  // ASan reserves terabytes of address space for its shadow
+  // On top of what the process already maps (its libraries, a parent's heap): the budget is the
+  // reader's.
+  std::size_t mapped = 0;
+  if (FILE* statm = std::fopen("/proc/self/statm", "r")) {
+    unsigned long pages = 0;
+    if (std::fscanf(statm, "%lu", &pages) == 1) mapped = static_cast<std::size_t>(pages) * static_cast<std::size_t>(sysconf(_SC_PAGE_SIZE));
+    std::fclose(statm);
+  }
+  const rlimit memory{mapped + limits.memory_bytes, mapped + limits.memory_bytes};
+  setrlimit(RLIMIT_AS, &memory);
+#endif
+  try {
+    send(kResult, work());
+  } catch (const InputError& e) {
+    send(kInputError, e.what());
+  } catch (const std::bad_alloc&) {
+    send(kOtherError, fmt::format("reading it needs more than the {:.3g} GiB of memory leosim allows (corrupt, or larger than it reads)",
+                                  static_cast<double>(limits.memory_bytes) / static_cast<double>(std::size_t{1} << 30)));
+  } catch (const std::exception& e) {
+    send(kOtherError, e.what());
+  }
+  _exit(0);  // no destructors, no leak check: the child's heap dies with it
+}
+
+// Reads exactly n bytes, waiting at most silence_s for each part; false at the end of the stream.
+enum class ReadStatus { kOk, kClosed, kSilent };
+ReadStatus readExactly(int fd, void* data, std::size_t n, double silence_s) {
+  auto* p = static_cast<char*>(data);
+  while (n > 0) {
+    pollfd pfd{fd, POLLIN, 0};
+    const int ready = ::poll(&pfd, 1, static_cast<int>(silence_s * 1000.0));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready == 0) return ReadStatus::kSilent;
+    const ssize_t r = ::read(fd, p, n);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) return ReadStatus::kClosed;
+    p += r, n -= static_cast<std::size_t>(r);
+  }
+  return ReadStatus::kOk;
+}
+
+std::string describe(int status) {
+  if (WIFSIGNALED(status)) return fmt::format("the HDF5 library failed on it (signal {}: corrupt)", WTERMSIG(status));
+  if (WIFEXITED(status)) return fmt::format("the HDF5 library failed on it (exit {}: corrupt)", WEXITSTATUS(status));
+  return "the HDF5 library failed on it (corrupt)";
+}
+
+}  // namespace
+
+void heartbeat() {
+  if (g_child_fd >= 0) send(kHeartbeat, "");
+}
+
+void sendToParent(const void* data, std::size_t bytes) {
+  if (g_child_fd >= 0) send(kData, data, bytes);
+  else if (g_local_stream) g_local_stream->append(static_cast<const char*>(data), bytes);
+}
+
+namespace {
+IsolatedResult runHere(const std::function<std::string()>& work) {
+  IsolatedResult r;
+  g_local_stream = &r.streamed;
+  try {
+    r.returned = work();
+  } catch (...) {
+    g_local_stream = nullptr;
+    throw;
+  }
+  g_local_stream = nullptr;
+  return r;
+}
+}  // namespace
+
+IsolatedResult runIsolated(const std::function<std::string()>& work, const IsolationLimits& limits, const std::string& what) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) return runHere(work);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]), ::close(fds[1]);
+    return runHere(work);
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    runChild(fds[1], work, limits);
+  }
+  ::close(fds[1]);
+  IsolatedResult result;
+  char kind = 0;
+  bool complete = false;  // a final message arrived whole
+  std::string payload, failure;
+  for (;;) {
+    std::uint64_t n = 0;
+    ReadStatus st = readExactly(fds[0], &kind, 1, limits.silence_s);
+    if (st == ReadStatus::kOk) st = readExactly(fds[0], &n, sizeof n, limits.silence_s);
+    std::string& into = kind == kData ? result.streamed : payload;
+    const std::size_t at = kind == kData ? into.size() : 0;
+    if (st == ReadStatus::kOk) {
+      into.resize(at + n);
+      st = readExactly(fds[0], into.data() + at, n, limits.silence_s);
+    }
+    if (st == ReadStatus::kSilent) {
+      ::kill(pid, SIGKILL);
+      failure = fmt::format("the HDF5 library made no progress on it for {:g} s (corrupt: stopped)", limits.silence_s);
+    }
+    if (st != ReadStatus::kOk) break;
+    if (kind != kHeartbeat && kind != kData) {
+      complete = true;
+      break;
+    }
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!failure.empty()) throw InputError(what + ": " + failure);
+  if (complete && kind == kResult && WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+    result.returned = std::move(payload);
+    return result;
+  }
+  if (complete && kind == kInputError) throw InputError(payload);
+  if (complete && kind == kOtherError) throw InputError(what + ": " + payload);
+  throw InputError(what + ": " + describe(status));
+}
+
+}  // namespace leo::eventcam
