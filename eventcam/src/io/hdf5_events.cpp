@@ -223,13 +223,15 @@ std::string readInChild(const std::filesystem::path& path, EventFileInfo info) {
   return std::string(reinterpret_cast<const char*>(&info), sizeof info);
 }
 
-// The child's address space: room for slabs, chunks and libhdf5's metadata, well past what any
-// valid file of this size needs before its rows, and never more than the machine has.
+// The child's address space beyond what it inherits: a slab (48 MiB), a chunk raw and inflated
+// (at most 128 MiB), libhdf5's caches and metadata, several times over, and 4x the file; never more
+// than half the machine. Small, so that a libhdf5 loop allocating without end stops at it within
+// seconds, long before the no-progress stop.
 std::size_t childMemoryBytes(const std::filesystem::path& path) {
   std::error_code ec;
   const auto file_bytes = static_cast<std::size_t>(std::filesystem::file_size(path, ec));
   const auto physical = static_cast<std::size_t>(sysconf(_SC_PHYS_PAGES)) * static_cast<std::size_t>(sysconf(_SC_PAGE_SIZE));
-  return std::min(std::max(physical / 2, std::size_t{1} << 30), (std::size_t{2} << 30) + (ec ? 0 : 4 * file_bytes));
+  return std::min(std::max(physical / 2, std::size_t{1} << 30), (std::size_t{512} << 20) + (ec ? 0 : 4 * file_bytes));
 }
 
 }  // namespace

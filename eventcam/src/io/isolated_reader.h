@@ -18,7 +18,7 @@ namespace leo::eventcam {
 
 struct IsolationLimits {
   std::size_t memory_bytes = std::size_t{4} << 30;  // the child's address space beyond what it inherits (not under ASan)
-  double silence_s = 10.0;                           // the longest the child may run without a heartbeat
+  double silence_s = 30.0;                           // the longest the child may run without a heartbeat
 };
 
 // Inside the work: progress made, and bytes for the parent, streamed as they are read so that the
