@@ -124,12 +124,12 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
   eventcam::DvsOptions dvs_options = s.dvs;
   dvs_options.threads = o.threads;
   SensorChain sensor(s, dvs_options, s.aps_enabled, start_ns);
-  const run_steps::RunPlan plan = run_steps::planRun(s, o, sensor.aps(), start_ns, end_ns);
+  const run_steps::RunPlan plan = run_steps::planRun(o, sensor.aps(), start_ns, end_ns);
   const int resumed = run_steps::simulateSegments(s, o, out, plan, checkpoint, sensor);
 
   const run_steps::RunRecord record = run_steps::assembleSegments(checkpoint, static_cast<int>(plan.segment_ends_ns.size()));
   const render::CameraModel camera(s.bench.camera);
-  nlohmann::json outputs = run_steps::writeRunFiles(s, o, out, record, camera, s.aps_enabled);
+  nlohmann::json outputs = run_steps::writeRunFiles(o, out, record, camera, s.aps_enabled);
   // Detection on the event stream, scored against the ground truth at each window's mid time.
   run_steps::DetectionOutcome detection;
   if (filter) detection = run_steps::detectAndScore(s, *filter, camera, record, out, outputs);

@@ -36,8 +36,7 @@ RunRecord assembleSegments(const RunCheckpoint& checkpoint, int segments) {
   return record;
 }
 
-nlohmann::json writeRunFiles(const Scenario&, const RunOptions& o, const fs::path& out, const RunRecord& record, const render::CameraModel& camera,
-                             bool aps) {
+nlohmann::json writeRunFiles(const RunOptions& o, const fs::path& out, const RunRecord& record, const render::CameraModel& camera, bool aps) {
   const eventcam::EventFileInfo size{camera.width(), camera.height()};
   nlohmann::json outputs = {{"events", {"events.h5"}}, {"labels", "labels.csv"}, {"summary", "summary.json"}};
   eventcam::writeEvents(out / "events.h5", record.events, size);

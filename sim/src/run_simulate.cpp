@@ -83,12 +83,13 @@ struct Simulation {
 // The APS frames a sensed frame completed, written, with their saturation over the whole frame and
 // over the mock-up.
 void recordApsFrames(const Simulation& sim, const render::Frame& frame, const std::vector<eventcam::ApsFrame>& aps_frames, RunSegment& segment) {
+  if (aps_frames.empty()) return;
+  const std::vector<std::uint8_t> roi = mockupMask(frame);  // the same for every exposure this frame ends
+  const auto roi_pixels = static_cast<std::uint64_t>(std::count(roi.begin(), roi.end(), std::uint8_t{1}));
   for (const eventcam::ApsFrame& f : aps_frames) {
     const std::uint64_t k = f.index;
     eventcam::writeApsPng(sim.out / "aps" / fmt::format("{:06d}.png", k), f, sim.s.aps.adc_bits);
     eventcam::writeApsExr(sim.out / "aps" / fmt::format("{:06d}.exr", k), f);
-    const std::vector<std::uint8_t> roi = mockupMask(frame);
-    const auto roi_pixels = static_cast<std::uint64_t>(std::count(roi.begin(), roi.end(), std::uint8_t{1}));
     SaturationRow row{k, nsToSeconds(f.t_start_ns), nsToSeconds(f.t_end_ns), f.saturatedPercent(), std::nullopt, roi_pixels};
     if (roi_pixels > 0) row.roi_saturated_percent = f.saturatedPercent(roi);
     segment.saturation.push_back(row);
@@ -168,7 +169,7 @@ RunSegment simulateSegment(const Simulation& sim, const RunPlan& plan, int seg, 
 
 }  // namespace
 
-RunPlan planRun(const Scenario&, const RunOptions& o, const eventcam::ApsRecorder* aps, std::int64_t start_ns, std::int64_t end_ns) {
+RunPlan planRun(const RunOptions& o, const eventcam::ApsRecorder* aps, std::int64_t start_ns, std::int64_t end_ns) {
   std::vector<std::int64_t> ends = segmentEnds(o, aps, start_ns, end_ns);
   std::vector<std::int64_t> forced = ends;
   if (aps) {

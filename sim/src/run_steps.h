@@ -33,7 +33,7 @@ struct RunPlan {
   std::vector<std::int64_t> segment_ends_ns;  // the last is end_ns
   RenderSchedule schedule;
 };
-RunPlan planRun(const Scenario& s, const RunOptions& o, const eventcam::ApsRecorder* aps, std::int64_t start_ns, std::int64_t end_ns);
+RunPlan planRun(const RunOptions& o, const eventcam::ApsRecorder* aps, std::int64_t start_ns, std::int64_t end_ns);
 
 // Renders and senses every segment not yet in the checkpoint, resuming after the last finished one;
 // each segment's events, labels, saturation rows and timings go into the checkpoint. Returns how
@@ -53,8 +53,8 @@ struct RunRecord {
 RunRecord assembleSegments(const RunCheckpoint& checkpoint, int segments);
 
 // The event files, labels, saturation and frame index; returns the manifest's `outputs`.
-nlohmann::json writeRunFiles(const Scenario& s, const RunOptions& o, const std::filesystem::path& out, const RunRecord& record,
-                             const render::CameraModel& camera, bool aps);
+nlohmann::json writeRunFiles(const RunOptions& o, const std::filesystem::path& out, const RunRecord& record, const render::CameraModel& camera,
+                             bool aps);
 
 // Detection on the events, scored against the labels, with its files and plots (into outputs).
 struct DetectionOutcome {

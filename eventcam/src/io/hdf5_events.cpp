@@ -108,14 +108,13 @@ namespace {
 void checkStorage(const std::filesystem::path& path, hid_t dset, hid_t space, hid_t file_type, const hsize_t dims[2]) {
   Id dcpl{H5Dget_create_plist(dset), H5Pclose};
   const H5D_layout_t layout = dcpl.id < 0 ? H5D_LAYOUT_ERROR : H5Pget_layout(dcpl.id);
+  const hsize_t stored = H5Dget_storage_size(dset), needed = dims[0] * dims[1] * H5Tget_size(file_type);
   if (layout == H5D_CONTIGUOUS) {
-    const hsize_t stored = H5Dget_storage_size(dset), needed = dims[0] * dims[1] * H5Tget_size(file_type);
     if (stored < needed || stored > std::filesystem::file_size(path))
       throw InputError(fmt::format("{}: dataset 'events' stores {} of the {} bytes its {} rows need (truncated or corrupt)", path.string(), stored, needed, dims[0]));
     return;
   }
   if (layout == H5D_COMPACT) {  // the rows are inside the header, which must hold them all
-    const hsize_t stored = H5Dget_storage_size(dset), needed = dims[0] * dims[1] * H5Tget_size(file_type);
     if (stored != needed)
       throw InputError(fmt::format("{}: dataset 'events' holds {} of the {} bytes its {} rows need (corrupt)", path.string(), stored, needed, dims[0]));
     return;
@@ -171,9 +170,6 @@ void checkStorage(const std::filesystem::path& path, hid_t dset, hid_t space, hi
     throw InputError(fmt::format("{}: dataset 'events' has {} rows but chunks for {} of them (truncated or corrupt)", path.string(), dims[0],
                                  distinct * chunk[0]));
 }
-}  // namespace
-
-namespace {
 
 // The rows in slabs of this many (32 MiB), each checked, converted and handed to the parent.
 constexpr hsize_t kSlabRows = hsize_t{1} << 20;

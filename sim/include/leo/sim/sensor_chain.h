@@ -35,7 +35,6 @@ class SensorChain {
   // (ignored otherwise).
   Sensed sense(const std::vector<float>& luminance_lux, const std::vector<float>& rgb_lux, std::int64_t t_ns);
 
-  bool hasAps() const { return with_aps_; }
   bool colourAps() const { return with_aps_ && scenario_.aps.colour; }
   // The APS recorder, once it exists (at construction with a start time, else at the first frame).
   const eventcam::ApsRecorder* aps() const { return aps_.get(); }
