@@ -32,24 +32,34 @@ add_custom_command(OUTPUT ${AEDAT4_GENERATED}
 # Recover from nothing: any UB is a finding.
 set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1)
 
+set(INCLUDES ${LEO}/core/include ${LEO}/render/include ${LEO}/render/camera/include ${LEO}/eventcam/include ${LEO}/eventcam/src
+    ${LEO}/detect/include ${LEO}/sim/include ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(CORE_SOURCES ${LEO}/core/src/atomic_file.cpp ${LEO}/core/src/csv_row.cpp)
+
 function(leo_fuzz_target name)
   cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${name}.cpp ${F_SOURCES} ${LEO}/core/src/atomic_file.cpp ${LEO}/core/src/csv_row.cpp)
+  add_executable(${name} ${name}.cpp ${F_SOURCES})
   target_compile_options(${name} PRIVATE ${SANITIZE} -fsanitize=fuzzer-no-link)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_include_directories(${name} PRIVATE ${LEO}/core/include ${LEO}/render/include ${LEO}/render/camera/include ${LEO}/eventcam/include
-                             ${LEO}/eventcam/src ${LEO}/detect/include ${LEO}/sim/include ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  target_include_directories(${name} PRIVATE ${INCLUDES})
   target_include_directories(${name} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
   target_link_libraries(${name} PRIVATE fmt::fmt Eigen3::Eigen ${F_LIBS})
 endfunction()
 
-leo_fuzz_target(fuzz_config SOURCES ${LEO}/sim/src/config/config_node.cpp LIBS yaml-cpp)
-leo_fuzz_target(fuzz_gltf SOURCES ${LEO}/render/src/assets/gltf_mesh.cpp LIBS TinyGLTF::TinyGLTF)
-leo_fuzz_target(fuzz_timestamps_csv SOURCES ${LEO}/eventcam/src/io/frame_sequence.cpp)
-leo_fuzz_target(fuzz_labels_csv SOURCES ${LEO}/sim/src/labels_csv.cpp)
-leo_fuzz_target(fuzz_detections_csv SOURCES ${LEO}/detect/src/detections_csv.cpp)
-set(EVENT_READERS ${LEO}/eventcam/src/io/event_files.cpp ${LEO}/eventcam/src/io/hdf5_events.cpp ${LEO}/eventcam/src/io/hdf5_file_within_bounds.cpp ${LEO}/eventcam/src/io/isolated_reader.cpp ${LEO}/eventcam/src/io/text_events.cpp
-    ${LEO}/eventcam/src/io/npy_events.cpp ${LEO}/eventcam/src/io/aedat4_events.cpp ${AEDAT4_GENERATED})
+leo_fuzz_target(fuzz_config SOURCES ${CORE_SOURCES} ${LEO}/sim/src/config/config_node.cpp LIBS yaml-cpp)
+leo_fuzz_target(fuzz_gltf SOURCES ${CORE_SOURCES} ${LEO}/render/src/assets/gltf_mesh.cpp LIBS TinyGLTF::TinyGLTF)
+leo_fuzz_target(fuzz_timestamps_csv SOURCES ${CORE_SOURCES} ${LEO}/eventcam/src/io/frame_sequence.cpp)
+leo_fuzz_target(fuzz_labels_csv SOURCES ${CORE_SOURCES} ${LEO}/sim/src/labels_csv.cpp)
+leo_fuzz_target(fuzz_detections_csv SOURCES ${CORE_SOURCES} ${LEO}/detect/src/detections_csv.cpp)
+
+# The event readers once, as a shared library of their own: instrumented like the targets, and a
+# module apart from the target and libhdf5, so that the .h5 target can tell where its server died.
+add_library(leo_fuzz_event_readers SHARED ${CORE_SOURCES} ${LEO}/eventcam/src/io/event_files.cpp ${LEO}/eventcam/src/io/hdf5_events.cpp
+    ${LEO}/eventcam/src/io/hdf5_file_within_bounds.cpp ${LEO}/eventcam/src/io/isolated_reader.cpp ${LEO}/eventcam/src/io/text_events.cpp
+    ${LEO}/eventcam/src/io/npy_events.cpp ${LEO}/eventcam/src/io/aedat4_events.cpp ${AEDAT4_GENERATED} reader_coverage_counters.cpp)
+target_compile_options(leo_fuzz_event_readers PRIVATE ${SANITIZE} -fsanitize=fuzzer-no-link)
+target_include_directories(leo_fuzz_event_readers PRIVATE ${INCLUDES})
+target_link_libraries(leo_fuzz_event_readers PUBLIC fmt::fmt HDF5::HDF5 ZLIB::ZLIB flatbuffers::flatbuffers_shared PkgConfig::LZ4)
 foreach(format h5 txt npy aedat4)
-  leo_fuzz_target(fuzz_events_${format} SOURCES ${EVENT_READERS} LIBS HDF5::HDF5 ZLIB::ZLIB flatbuffers::flatbuffers_shared PkgConfig::LZ4)
+  leo_fuzz_target(fuzz_events_${format} LIBS leo_fuzz_event_readers)
 endforeach()

@@ -1,15 +1,191 @@
-// The .h5 event reader, through readEvents as leosim detect calls it.
+// The .h5 event reader, as readEventsHdf5's child runs it, in a server process this target keeps.
+//
+// leosim reads HDF5 in a child per file (isolated_reader.h), because libhdf5 crashes and loops on
+// some corrupt files; a child's fault is an InputError. Fuzzed that way, the target would be blind
+// twice: a fault in leosim's own reader (ASan's report, in the child) would be an InputError too, and
+// the child's coverage would never reach libFuzzer; and a fork per input runs ~50 inputs/s here. So:
+//  - one server process reads input after input (restarted after a fault, and every kServedPerServer
+//    inputs, since libhdf5 keeps a little memory on some failures);
+//  - it counts coverage in the event readers' counters and hands them over in shared memory;
+//  - where it dies (a sanitizer's report, a fatal signal) or is stopped (too slow, too much memory),
+//    its own stack says who failed: the innermost frame in libhdf5 or in the event readers' library
+//    decides. libhdf5's faults are what production turns into an InputError; leosim's are findings,
+//    and this process aborts so that libFuzzer keeps the input.
+#include <dlfcn.h>
+#include <execinfo.h>
+#include <poll.h>
+#include <sanitizer/common_interface_defs.h>
+#include <signal.h>
+#include <sys/mman.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "fuzz_input_file.h"
-#include "leo/core/error.h"
-#include "leo/eventcam/io/event_files.h"
+#include "io/hdf5_events_in_process.h"
+
+extern "C" void leoFuzzEventReaderCounters(std::uint8_t** begin, std::uint8_t** end);
+
+namespace {
+
+constexpr int kLibraryFault = 73;          // the server's exit status when libhdf5 failed
+constexpr int kReaderStopped = 74;         // ... when it was stopped inside leosim's reader
+constexpr int kServedPerServer = 2000;
+constexpr double kInputTimeout_s = 10.0;   // production stops at 30 s without progress; a loop shows sooner
+constexpr std::size_t kServerMemoryBytes = std::size_t{4} << 30;
+
+std::uint8_t *g_counters_begin = nullptr, *g_counters_end = nullptr;  // the readers' counters, same address in both processes
+std::uint8_t* g_shared_counters = nullptr;                              // the server's counts for one input
+std::filesystem::path g_input;
+
+enum class Culprit { kLibrary, kReader, kUnknown };
+
+// The innermost frame of this thread's stack that is in libhdf5 or in the event readers' library
+// (frames in the target, the sanitizers' runtime, libc and zlib are passed over).
+Culprit culpritOnThisStack() {
+  void* frames[128];
+  const int n = backtrace(frames, 128);
+  Dl_info readers{};
+  dladdr(reinterpret_cast<void*>(&leoFuzzEventReaderCounters), &readers);
+  for (int i = 0; i < n; ++i) {
+    Dl_info info{};
+    if (!dladdr(frames[i], &info) || !info.dli_fname) continue;
+    if (info.dli_fbase == readers.dli_fbase) return Culprit::kReader;
+    if (std::strstr(info.dli_fname, "libhdf5")) return Culprit::kLibrary;
+  }
+  return Culprit::kUnknown;
+}
+
+// A sanitizer's report, after it is printed: a fault in libhdf5 ends the server quietly; any other
+// goes on to the sanitizer's exit status, a finding.
+void onSanitizerDeath() {
+  if (culpritOnThisStack() == Culprit::kLibrary) _exit(kLibraryFault);
+}
+
+// The parent stops a slow or swelling server with SIGUSR1: where it is decides.
+void onStop(int) {
+  if (culpritOnThisStack() == Culprit::kLibrary) _exit(kLibraryFault);
+  static const char note[] = "fuzz_events_h5: the server was stopped (too slow or too much memory) here:\n";
+  (void)!::write(2, note, sizeof note - 1);
+  __sanitizer_print_stack_trace();
+  _exit(kReaderStopped);
+}
+
+[[noreturn]] void serve(int from_parent, int to_parent) {
+  __sanitizer_set_death_callback(onSanitizerDeath);
+  struct sigaction stop {};
+  stop.sa_handler = onStop;
+  sigaction(SIGUSR1, &stop, nullptr);
+  const std::size_t n = static_cast<std::size_t>(g_counters_end - g_counters_begin);
+  for (char go = 0; ::read(from_parent, &go, 1) == 1;) {
+    std::memset(g_counters_begin, 0, n);
+    try {
+      leo::eventcam::readEventsHdf5InThisProcess(g_input, {0, 0});
+    } catch (const std::exception&) {  // what readEventsHdf5's child hands back as an InputError
+    }
+    std::memcpy(g_shared_counters, g_counters_begin, n);
+    if (::write(to_parent, "d", 1) != 1) break;
+  }
+  _exit(0);
+}
+
+struct Server {
+  pid_t pid = -1;
+  int to_server = -1, from_server = -1;
+  int served = 0;
+};
+Server g_server;
+
+void start() {
+  int down[2], up[2];
+  if (::pipe(down) != 0 || ::pipe(up) != 0) std::abort();
+  const pid_t pid = ::fork();
+  if (pid < 0) std::abort();
+  if (pid == 0) {
+    ::close(down[1]), ::close(up[0]);
+    serve(down[0], up[1]);
+  }
+  ::close(down[0]), ::close(up[1]);
+  g_server = {pid, down[1], up[0], 0};
+}
+
+std::size_t residentBytes(pid_t pid) {
+  std::ifstream statm("/proc/" + std::to_string(pid) + "/statm");
+  std::size_t size = 0, resident = 0;
+  statm >> size >> resident;
+  return resident * static_cast<std::size_t>(sysconf(_SC_PAGE_SIZE));
+}
+
+// The server's end: a libhdf5 fault is let go (production makes it an InputError), anything else is
+// a finding.
+void reap(bool stop) {
+  int status = 0;
+  pid_t reaped = 0;
+  if (stop) {
+    ::kill(g_server.pid, SIGUSR1);
+    for (int i = 0; i < 50 && (reaped = ::waitpid(g_server.pid, &status, WNOHANG)) == 0; ++i) ::usleep(100'000);
+    if (reaped == 0) ::kill(g_server.pid, SIGKILL);  // its stack could not be had: a finding
+  }
+  if (reaped == 0) reaped = ::waitpid(g_server.pid, &status, 0);
+  ::close(g_server.to_server), ::close(g_server.from_server);
+  g_server = {};
+  if (reaped < 0) std::abort();
+  if ((WIFEXITED(status) && (WEXITSTATUS(status) == kLibraryFault || WEXITSTATUS(status) == 0))) return;
+  std::fprintf(stderr, "fuzz_events_h5: leosim's HDF5 reader failed in the server (%s %d; its report is above)\n",
+               WIFSIGNALED(status) ? "signal" : "exit status", WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status));
+  std::abort();
+}
+
+// The input through the server; its coverage added to this process's counters.
+void readInServer() {
+  if (g_server.pid < 0) start();
+  if (::write(g_server.to_server, "g", 1) != 1) return reap(false);
+  for (double waited_s = 0;; waited_s += 0.1) {
+    pollfd pfd{g_server.from_server, POLLIN, 0};
+    const int ready = ::poll(&pfd, 1, 100);
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready > 0) {
+      char done = 0;
+      if (::read(g_server.from_server, &done, 1) != 1) return reap(false);
+      break;
+    }
+    if (waited_s > kInputTimeout_s || residentBytes(g_server.pid) > kServerMemoryBytes) return reap(true);
+  }
+  for (std::uint8_t *mine = g_counters_begin, *theirs = g_shared_counters; mine < g_counters_end; ++mine, ++theirs)
+    *mine = static_cast<std::uint8_t>(std::min(255, *mine + *theirs));
+  if (++g_server.served == kServedPerServer) {
+    ::close(g_server.to_server);  // the server's read ends: it exits 0
+    reap(false);
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  leoFuzzEventReaderCounters(&g_counters_begin, &g_counters_end);
+  const std::size_t n = static_cast<std::size_t>(g_counters_end - g_counters_begin);
+  void* shared = ::mmap(nullptr, n > 0 ? n : 1, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  if (shared == MAP_FAILED) std::abort();
+  g_shared_counters = static_cast<std::uint8_t*>(shared);
+  void* warm[1];
+  backtrace(warm, 1);  // loads the unwinder now, not inside a dying server
+  ::signal(SIGPIPE, SIG_IGN);
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  try {
-    leo::eventcam::readEvents(leo::fuzz::writeInput("events.h5", data, size));
-  } catch (const leo::InputError&) {
-  }
+  g_input = leo::fuzz::writeInput("events.h5", data, size);
+  readInServer();
   return 0;
 }

@@ -14,6 +14,7 @@
 #include "leo/core/atomic_file.h"
 #include "leo/core/error.h"
 #include "leo/eventcam/io/event_files.h"
+#include "hdf5_events_in_process.h"
 #include "hdf5_file_within_bounds.h"
 #include "isolated_reader.h"
 
@@ -174,9 +175,9 @@ void checkStorage(const std::filesystem::path& path, hid_t dset, hid_t space, hi
 // The rows in slabs of this many (32 MiB), each checked, converted and handed to the parent.
 constexpr hsize_t kSlabRows = hsize_t{1} << 20;
 
-// In the child (isolated_reader.h): opens, checks and reads the file, streaming the events; returns
-// the sensor size its attributes give (or the caller's).
-std::string readInChild(const std::filesystem::path& path, EventFileInfo info) {
+}  // namespace
+
+EventFileInfo readEventsHdf5InThisProcess(const std::filesystem::path& path, EventFileInfo info) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   if (H5Fis_hdf5(path.c_str()) <= 0) throw InputError(path.string() + ": not an HDF5 file");
   Id access{hdf5AccessWithinFileBounds(), H5Pclose};
@@ -216,8 +217,10 @@ std::string readInChild(const std::filesystem::path& path, EventFileInfo info) {
     }
     sendToParent(events.data(), events.size() * sizeof(Event));
   }
-  return std::string(reinterpret_cast<const char*>(&info), sizeof info);
+  return info;
 }
+
+namespace {
 
 // The child's address space beyond what it inherits: a slab (48 MiB), a chunk raw and inflated
 // (at most 128 MiB), libhdf5's caches and metadata, several times over, and 4x the file; never more
@@ -236,7 +239,12 @@ EventStream readEventsHdf5(const std::filesystem::path& path, EventFileInfo* inf
   IsolationLimits limits;
   limits.memory_bytes = childMemoryBytes(path);
   const EventFileInfo given = info ? *info : EventFileInfo{0, 0};
-  const IsolatedResult r = runIsolated([&] { return readInChild(path, given); }, limits, path.string());
+  const IsolatedResult r = runIsolated(
+      [&] {
+        const EventFileInfo read = readEventsHdf5InThisProcess(path, given);
+        return std::string(reinterpret_cast<const char*>(&read), sizeof read);
+      },
+      limits, path.string());
   if (r.returned.size() != sizeof(EventFileInfo) || r.streamed.size() % sizeof(Event) != 0)
     throw std::logic_error("readEventsHdf5: the reading process handed back a malformed result");
   if (info) std::memcpy(info, r.returned.data(), sizeof *info);
