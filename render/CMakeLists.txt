@@ -14,6 +14,7 @@ add_library(leo_render
   src/lights/light.cpp
   src/materials/material.cpp
   src/path_tracer.cpp
+  src/static_sample_cache.cpp
   src/render_options.cpp
   src/sampling.cpp
   src/scene.cpp

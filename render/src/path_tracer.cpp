@@ -44,7 +44,8 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
 }
 
 Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-              const RenderOptions& options, PathSampler& sampler, std::uint64_t* rays_traced, double time) {
+              const RenderOptions& options, PathSampler& sampler, std::uint64_t* rays_traced, double time, const StaticSampleCache* cache,
+              bool* still_path) {
   const Scene& scene = instant.scene();
   const auto& lights = scene.lights();
   const auto& pmf = scene.lightSelectionPmf();
@@ -63,10 +64,20 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
     return powerHeuristic(prev_pdf, pick * lights[static_cast<size_t>(light)]->pdf(prev_p, d, hit_on_light));
   };
 
+  // Whether every ray so far kept clear of the moving groups (StaticSampleCache).
+  bool still = cache != nullptr;
+  auto noteRay = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& along, double t_max) {
+    still = still && cache->rayAvoidsMovingGroups(from, along, t_max);
+  };
+
   std::uint64_t rays = 0;
   for (int depth = 0;; ++depth) {
     ++rays;
     const auto hit = instant.intersect(o, d, kInfinity, time);
+    if (still) {
+      if (hit) still = cache->groupIsStill(hit->instance), noteRay(o, d, hit->t);
+      else noteRay(o, d, kInfinity);
+    }
     if (!hit) {
       for (size_t li = 0; li < lights.size(); ++li)
         if (lights[li]->atInfinity()) {
@@ -113,8 +124,10 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
         const Eigen::Vector3d to_light = hit->p + ls->wi * ls->distance - p_out;
         const double dist = to_light.norm();
         visible = !instant.occluded(p_out, to_light / dist, dist * (1.0 - 1e-4), time);
+        noteRay(p_out, to_light / dist, dist * (1.0 - 1e-4));
       } else {
         visible = !instant.occluded(p_out, ls->wi, kInfinity, time);
+        noteRay(p_out, ls->wi, kInfinity);
       }
       if (!visible) return;
       const double light_pdf = pick_probability * ls->pdf;
@@ -166,6 +179,7 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
     }
   }
   if (rays_traced) *rays_traced += rays;
+  if (still_path) *still_path = still;
   return radiance;
 }
 
@@ -235,9 +249,10 @@ bool markNoisyPixels(const Accumulators& acc, int width, int height, const Adapt
 }  // namespace
 
 Frame renderFrame(const SceneInstant& instant, const CameraModel& camera, const Eigen::Isometry3d& world_from_cam,
-                  const RenderOptions& options) {
+                  const RenderOptions& options, StaticSampleCache* cache) {
   options.check();
   Frame frame(camera.width(), camera.height());
+  if (cache) cache->prepare(instant, frame.luminance.size());
   const AdaptiveSamplingOptions& adaptive = options.adaptive;
   const int spp = adaptive.enabled ? adaptive.max_samples_per_pixel : options.samples_per_pixel;
   // Independent samples are stratified over a grid of the fixed count; Sobol' points stratify
@@ -280,6 +295,15 @@ Frame renderFrame(const SceneInstant& instant, const CameraModel& camera, const 
           // samples come in rounds, so each takes its jitter from its own key.
           RandomSequence jitter(options.seed, RngStream::kRender, i, std::uint64_t{1} << 40);
           auto samplePath = [&](int s) -> Rgb {
+            Rgb kept;
+            if (cache && cache->find(i, s, kept)) {
+              // The fixed grid's jitter is one sequence through the pixel's samples: drawn as if traced.
+              if (grid) {
+                jitter.uniform(), jitter.uniform();
+                if (shutter) jitter.uniform();
+              }
+              return kept;
+            }
             PathSampler sampler(options.sampler, options.seed, i, static_cast<std::uint64_t>(s));
             double ux, uy, ut = 0.0;
             if (options.sampler == SamplerKind::kIndependent) {
@@ -296,7 +320,10 @@ Frame renderFrame(const SceneInstant& instant, const CameraModel& camera, const 
               if (shutter) ut = sampler.get1D();
             }
             const Eigen::Vector2d px(x + sampleTent(ux), y + sampleTent(std::min(uy, 1.0 - 1e-12)));
-            return tracePath(instant, origin, world_from_cam_rot * camera.rayDirection(px), options, sampler, &rays, ut);
+            bool still = false;
+            const Rgb l = tracePath(instant, origin, world_from_cam_rot * camera.rayDirection(px), options, sampler, &rays, ut, cache, &still);
+            if (still) cache->keep(i, s, l);
+            return l;
           };
           PixelAccumulator& a = acc[i];
           for (; a.taken < target; ++a.taken) {

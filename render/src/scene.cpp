@@ -98,7 +98,7 @@ Scene::Scene(SceneDescription description) : desc_(std::move(description)) {
     Group& g = groups_[gi];
     attachMesh(device_, g.scene, s.mesh, static_cast<unsigned>(g.geometry_to_shape.size()));
     g.geometry_to_shape.push_back(static_cast<int>(i));
-    for (const auto& p : s.mesh.positions) bounds.extend(p.cast<double>());
+    for (const auto& p : s.mesh.positions) bounds.extend(p.cast<double>()), g.local_bounds.extend(p.cast<double>());
   }
   // Emitting surfaces (panels, lamp apertures) are static geometry in group "", so BSDF-sampled
   // rays can hit them.
@@ -112,6 +112,7 @@ Scene::Scene(SceneDescription description) : desc_(std::move(description)) {
     }
     for (std::uint32_t i = 1; i + 1 < polygon.size(); ++i) fan.triangles.push_back({0, i, i + 1});
     attachMesh(device_, groups_[0].scene, fan, static_cast<unsigned>(groups_[0].geometry_to_shape.size()));
+    for (const Eigen::Vector3d& q : polygon) groups_[0].local_bounds.extend(q);
     groups_[0].geometry_to_shape.push_back(-(static_cast<int>(li) + 2));
   }
   for (auto& g : groups_) rtcCommitScene(g.scene);

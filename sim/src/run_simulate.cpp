@@ -49,6 +49,9 @@ struct LoopState {
   double log_rate_per_s = 0.0;  // predicted log-intensity change rate after it
   std::uint64_t frames = 0;     // rendered so far
   std::vector<float> lux;       // its sensor-plane illuminance (the adaptive sampler's reference)
+  // The samples the next frame need not trace again. Not in the checkpoint: a frame is the same
+  // with or without it, so a resumed run starts with an empty one.
+  render::StaticSampleCache still_samples;
 };
 
 void writeLoopState(StateWriter& w, const LoopState& s) {
@@ -116,7 +119,7 @@ FrameTimes simulateFrame(const Simulation& sim, SensorChain& sensor, std::int64_
   const double t = nsToSeconds(t_ns);
   const auto r0 = Clock::now();
   const auto instant = sim.scene.at(sim.s.groupPosesAt(t), sim.s.groupPosesAt(t + kMotionAovDtS), kMotionAovDtS);
-  render::Frame frame = render::renderFrame(*instant, sim.camera, sim.s.bench.world_from_cam, sim.render_options);
+  render::Frame frame = render::renderFrame(*instant, sim.camera, sim.s.bench.world_from_cam, sim.render_options, &loop.still_samples);
   const auto r1 = Clock::now();
   FrameTimes times;
   times.spp = render::meanSamplesPerPixel(frame.samples);

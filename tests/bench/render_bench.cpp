@@ -3,6 +3,8 @@
 #include <benchmark/benchmark.h>
 
 #include <limits>
+#include <memory>
+#include <vector>
 
 #include "leo/core/rng.h"
 #include "leo/render/path_tracer.h"
@@ -35,6 +37,35 @@ void BM_PathTracerFrame(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()) * 346 * 260 * o.samples_per_pixel, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_PathTracerFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The default run's frames: 16 of them 5 ms apart from t = 4 s, at the shipped 4 spp (range(1) = 0)
+// or a converged quality (1: Sobol', a shadow ray to every light at the first vertex, adaptive 4-32
+// spp to 0.05), rendered from scratch (range(0) = 0) or with the still samples kept (1). Both give
+// the same frames; frames_per_s is what the run would see.
+void BM_PathTracerMovingFrames(benchmark::State& state) {
+  Bench& b = bench();
+  leo::render::RenderOptions o;
+  o.samples_per_pixel = 4;
+  o.max_depth = 4;
+  if (state.range(1) == 1) {
+    o.sampler = leo::render::SamplerKind::kSobol;
+    o.light_sampling = leo::render::LightSampling::kAllAtFirstVertex;
+    o.adaptive.enabled = true;
+    o.adaptive.min_samples_per_pixel = 4, o.adaptive.max_samples_per_pixel = 32, o.adaptive.target_log_error = 0.05;
+  }
+  constexpr int kFrames = 16;
+  std::vector<std::unique_ptr<leo::render::SceneInstant>> instants;
+  for (int k = 0; k < kFrames; ++k) instants.push_back(b.scene.at(b.s.groupPosesAt(4.0 + 0.005 * k)));
+  std::uint64_t rays = 0;
+  for (auto _ : state) {
+    leo::render::StaticSampleCache cache;
+    for (const auto& instant : instants)
+      rays += leo::render::renderFrame(*instant, b.camera, b.s.bench.world_from_cam, o, state.range(0) ? &cache : nullptr).rays_traced;
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations() * kFrames), benchmark::Counter::kIsRate);
+  state.counters["rays_per_frame"] = static_cast<double>(rays) / static_cast<double>(state.iterations() * kFrames);
+}
+BENCHMARK(BM_PathTracerMovingFrames)->Args({0, 0})->Args({1, 0})->Args({0, 1})->Args({1, 1})->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_RawEmbreeCameraRays(benchmark::State& state) {
   Bench& b = bench();

@@ -12,6 +12,7 @@
 #include "leo/render/frame.h"
 #include "leo/render/path_sampler.h"
 #include "leo/render/scene.h"
+#include "leo/render/static_sample_cache.h"
 
 namespace leo::render {
 
@@ -50,14 +51,18 @@ struct RenderOptions {
 
 // With a shutter (Scene::during), each sample's path has its own time, stratified over the shutter
 // like the pixel position, so the frame is the exposure's average; the AOVs are at the opening.
+// With a cache (kept from frame to frame of one camera), samples it holds are taken from it and
+// the ones that stay clear of the moving groups are added to it: the frame is the same.
 Frame renderFrame(const SceneInstant& scene, const CameraModel& camera, const Eigen::Isometry3d& world_from_cam,
-                  const RenderOptions& options);
+                  const RenderOptions& options, StaticSampleCache* cache = nullptr);
 
 // One path's radiance estimate along a world ray, drawing its numbers from `sampler` (after the
 // camera's own dimensions). time: the path's moment in an open shutter, in [0, 1]
-// (SceneInstant::hasShutter).
+// (SceneInstant::hasShutter). With a cache, still_path says whether every ray kept clear of its
+// moving groups.
 Rgb tracePath(const SceneInstant& scene, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-              const RenderOptions& options, PathSampler& sampler, std::uint64_t* rays_traced = nullptr, double time = 0.0);
+              const RenderOptions& options, PathSampler& sampler, std::uint64_t* rays_traced = nullptr, double time = 0.0,
+              const StaticSampleCache* cache = nullptr, bool* still_path = nullptr);
 // The same with the options' sampler keyed by (pixel, sample) (exposed for analytic tests).
 Rgb tracePath(const SceneInstant& scene, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
               const RenderOptions& options, std::uint64_t pixel_index, std::uint64_t sample_index,

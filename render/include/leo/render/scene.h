@@ -69,6 +69,7 @@ class Scene {
   struct Group {
     RTCScene scene = nullptr;
     std::vector<int> geometry_to_shape;  // geomID → shape index, or -(light + 2) for emitters
+    Eigen::AlignedBox3d local_bounds;    // of its vertices, in the group's frame (empty: no geometry)
   };
   SceneDescription desc_;
   RTCDevice device_ = nullptr;
@@ -105,6 +106,12 @@ class SceneInstant {
   // Where the surface point of a hit is dt_s later, carried by its group (the point itself without motion).
   Eigen::Vector3d pointLater(const SurfaceHit& hit) const;
   void setMotion(const GroupPoses& world_from_group_later, double dt_s);
+  // The groups (Scene::groups() order): the box of each one's vertices in its own frame, and where
+  // it is at the shutter's opening and closing (the same without a shutter).
+  size_t groupCount() const { return world_from_instance_.size(); }
+  const Eigen::AlignedBox3d& groupLocalBounds(size_t group) const { return scene_.groups_[group].local_bounds; }
+  const Eigen::Isometry3d& groupPoseOpen(size_t group) const { return world_from_instance_[group]; }
+  const Eigen::Isometry3d& groupPoseClose(size_t group) const { return shutter_ ? world_from_instance_close_[group] : world_from_instance_[group]; }
   // Raw rtcIntersect1 / rtcOccluded1 over logged rays (for the benchmark's ratio): number of hits
   // or occlusions.
   std::size_t rawTrace(const RayLog& rays) const;
