@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cerrno>
 #include <cstddef>
 #include <cstdint>
@@ -42,8 +43,11 @@ namespace {
 constexpr int kLibraryFault = 73;          // the server's exit status when libhdf5 failed
 constexpr int kReaderStopped = 74;         // ... when it was stopped inside leosim's reader
 constexpr int kServedPerServer = 2000;
-constexpr double kInputTimeout_s = 10.0;   // production stops at 30 s without progress; a loop shows sooner
+constexpr double kInputTimeout_s = 2.0;  // production stops at 30 s without progress; here a loop costs that much each time
 constexpr std::size_t kServerMemoryBytes = std::size_t{4} << 30;
+// An input libhdf5 takes longer than this over (a corrupt B-tree it walks for a second and more) is
+// run but kept out of the corpus: mutated, it brought a campaign from ~300 inputs/s to 2.
+constexpr double kSlowInput_s = 0.1;
 
 std::uint8_t *g_counters_begin = nullptr, *g_counters_end = nullptr;  // the readers' counters, same address in both processes
 std::uint8_t* g_shared_counters = nullptr;                              // the server's counts for one input
@@ -147,27 +151,32 @@ void reap(bool stop) {
   std::abort();
 }
 
-// The input through the server; its coverage added to this process's counters.
-void readInServer() {
+// The input through the server, its coverage added to this process's counters. Returns whether it
+// was quick.
+bool readInServer() {
   if (g_server.pid < 0) start();
-  if (::write(g_server.to_server, "g", 1) != 1) return reap(false);
-  for (double waited_s = 0;; waited_s += 0.1) {
+  const auto started = std::chrono::steady_clock::now();
+  if (::write(g_server.to_server, "g", 1) != 1) return reap(false), false;
+  for (;;) {
     pollfd pfd{g_server.from_server, POLLIN, 0};
     const int ready = ::poll(&pfd, 1, 100);
     if (ready < 0 && errno == EINTR) continue;
     if (ready > 0) {
       char done = 0;
-      if (::read(g_server.from_server, &done, 1) != 1) return reap(false);
+      if (::read(g_server.from_server, &done, 1) != 1) return reap(false), false;
       break;
     }
-    if (waited_s > kInputTimeout_s || residentBytes(g_server.pid) > kServerMemoryBytes) return reap(true);
+    const double waited_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (waited_s > kInputTimeout_s || residentBytes(g_server.pid) > kServerMemoryBytes) return reap(true), false;
   }
+  const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   for (std::uint8_t *mine = g_counters_begin, *theirs = g_shared_counters; mine < g_counters_end; ++mine, ++theirs)
     *mine = static_cast<std::uint8_t>(std::min(255, *mine + *theirs));
   if (++g_server.served == kServedPerServer) {
     ::close(g_server.to_server);  // the server's read ends: it exits 0
     reap(false);
   }
+  return took_s < kSlowInput_s;
 }
 
 }  // namespace
@@ -186,6 +195,5 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   g_input = leo::fuzz::writeInput("events.h5", data, size);
-  readInServer();
-  return 0;
+  return readInServer() ? 0 : -1;  // -1: libFuzzer runs it but keeps it out of the corpus
 }

@@ -28,11 +28,13 @@ for seeds in "$here"/seeds/*/; do
   cp -n "$seeds"* "$corpus"/ 2>/dev/null || true
   # libhdf5 allocates what a corrupt header claims before it reads that far (exabytes, or 16 GiB
   # for an object header): malloc fails there with NULL, or reserves memory never touched, and
-  # libhdf5 reports the error. Under ASan every byte reserved costs shadow memory, so allocations
-  # past 4 GiB fail as they would on a machine without overcommit (C's malloc returns NULL; C++'s
-  # new still aborts, a finding). The RSS limit still catches memory really used. libhdf5's own
-  # leaks are suppressed (lsan.supp).
-  export ASAN_OPTIONS=allocator_may_return_null=1:max_allocation_size_mb=4096 LSAN_OPTIONS=suppressions=$here/lsan.supp
+  # libhdf5 reports the error. Under ASan every byte reserved costs shadow memory, and poisoning it
+  # again when it is freed costs time (a campaign spent most of it there, at 100 inputs/s instead
+  # of 300), so allocations past 256 MiB fail as they would on a machine without overcommit (C's
+  # malloc returns NULL; C++'s new still aborts, a finding): no reader allocates that much for an
+  # input of a few kilobytes. The RSS limit still catches memory really used. libhdf5's own leaks
+  # are suppressed (lsan.supp).
+  export ASAN_OPTIONS=allocator_may_return_null=1:max_allocation_size_mb=256 LSAN_OPTIONS=suppressions=$here/lsan.supp
   log="$build/findings/$target.log"
   if "$build/fuzz_$target" "$corpus" "${limit[@]}" -rss_limit_mb=4096 -timeout=60 -print_final_stats=1 \
       -artifact_prefix="$build/findings/$target-" >"$log" 2>&1; then status=ok; else status="FINDING (see $log)"; found=1; fi
