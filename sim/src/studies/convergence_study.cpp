@@ -172,6 +172,7 @@ QualityFrames renderQuality(const Scenario& s, const render::Scene& scene, const
   QualityFrames out;
   Progress progress("render " + q.name, times_ns.size(), "frames");
   double spp_sum = 0.0;
+  render::StaticSampleCache still_samples;  // as leosim run renders: the same frames, and its cost
   for (size_t k = 0; k < times_ns.size(); ++k) {
     const fs::path file = folder / fmt::format("{:06d}.bin", k);
     const std::string key = base_key + fmt::format("@{}", times_ns[k]);
@@ -180,7 +181,7 @@ QualityFrames renderQuality(const Scenario& s, const render::Scene& scene, const
       const double t = nsToSeconds(times_ns[k]);
       const auto t0 = Clock::now();
       const auto instant = scene.at(s.groupPosesAt(t));
-      render::Frame f = render::renderFrame(*instant, camera, s.bench.world_from_cam, ro);
+      render::Frame f = render::renderFrame(*instant, camera, s.bench.world_from_cam, ro, &still_samples);
       frame = CachedFrame{std::move(f.luminance), std::move(f.samples), std::chrono::duration<double>(Clock::now() - t0).count()};
       writeCachedFrame(file, key, *frame);
     }
