@@ -13,6 +13,7 @@ add_library(leo_sim
   src/config/config_reader.cpp
   src/config/run_options_config.cpp
   src/config/scenario_config.cpp
+  src/config/detection_config.cpp
   src/docking_port.cpp
   src/docking_port_mesh.cpp
   src/evaluation.cpp

@@ -119,6 +119,47 @@ RandomSequencesSpec readRandomSequences(ConfigReader r) {
   return spec;
 }
 
+namespace {
+
+// The trajectory: redrawn until the arm reaches every pose (the box may hold poses it cannot). `t`
+// ends as the options of the draw that was kept.
+JointTrajectory drawTrajectory(const RandomSequencesSpec& spec, int i, RandomSequence& rng, RandomTrajectoryOptions& t) {
+  const Scenario& base = *spec.base;
+  for (int attempt = 0; attempt < 64; ++attempt) {
+    t.seed = rng.nextU64() >> 1;
+    t.speed_m_s = uniformIn(rng, spec.speed_m_s);
+    t.angular_speed_deg_s = uniformIn(rng, spec.angular_speed_deg_s);
+    try {
+      return buildTrajectory(generateRandom(t), base.bench);
+    } catch (const OptionError&) {
+    }
+  }
+  throw InputError(fmt::format("{}: random_sequences: no reachable trajectory in 64 draws for sequence {}; shrink trajectory.box_min_cam_m / box_max_cam_m",
+                               base.source_file.string(), i));
+}
+
+// The sun (where the base has one), the Earthshine scale and the co-located light, each said.
+void drawLighting(const RandomSequencesSpec& spec, RandomSequence& rng, BenchLighting& lighting, std::vector<std::string>& said) {
+  if (lighting.sun) {
+    if (rng.uniform() < spec.sun_probability) {
+      const double az = uniformIn(rng, spec.sun_azimuth_deg), el = uniformIn(rng, spec.sun_elevation_deg);
+      lighting.sun->direction_to_sun_world = sunDirectionWorld(az, el);
+      lighting.sun->illuminance_lux = uniformIn(rng, spec.sun_illuminance_lux);
+      said.push_back(fmt::format("sun az {:.4g} el {:.4g} deg, {:.6g} lx", az, el, lighting.sun->illuminance_lux));
+    } else {
+      lighting.sun.reset();
+      said.push_back("no sun");
+    }
+  }
+  const double earthshine = uniformIn(rng, spec.earthshine_scale);
+  scaleEarthshine(lighting, earthshine);
+  said.push_back(fmt::format("earthshine x{:.4g}", earthshine));
+  if (lighting.colocated && !(rng.uniform() < spec.colocated_probability)) lighting.colocated.reset();
+  said.push_back(lighting.colocated ? "colocated on" : "colocated off");
+}
+
+}  // namespace
+
 DrawnSequence drawSequence(const RandomSequencesSpec& spec, int i) {
   const Scenario& base = *spec.base;
   RandomSequence rng(spec.seed, RngStream::kDataset, static_cast<std::uint64_t>(i));
@@ -129,22 +170,8 @@ DrawnSequence drawSequence(const RandomSequencesSpec& spec, int i) {
   s.seed = rng.nextU64() >> 1;  // a fresh seed for the DVS, APS and render draws of this sequence
   s.dvs.seed = s.aps.seed = s.seed;
 
-  // The trajectory: redrawn until the arm reaches every pose (the box may hold poses it cannot).
-  std::optional<JointTrajectory> trajectory;
   RandomTrajectoryOptions t = spec.trajectory;
-  for (int attempt = 0; attempt < 64 && !trajectory; ++attempt) {
-    t.seed = rng.nextU64() >> 1;
-    t.speed_m_s = uniformIn(rng, spec.speed_m_s);
-    t.angular_speed_deg_s = uniformIn(rng, spec.angular_speed_deg_s);
-    try {
-      trajectory = buildTrajectory(generateRandom(t), base.bench);
-    } catch (const OptionError&) {
-    }
-  }
-  if (!trajectory)
-    throw InputError(fmt::format("{}: random_sequences: no reachable trajectory in 64 draws for sequence {}; shrink trajectory.box_min_cam_m / box_max_cam_m",
-                                 base.source_file.string(), i));
-  s.trajectory = std::move(trajectory);
+  s.trajectory = drawTrajectory(spec, i, rng, t);
   s.trajectory_kind = "random";
   const double span = s.trajectory->endTime() - s.trajectory->startTime();
   const double start = s.trajectory->startTime() + std::max(0.0, span - spec.duration_s) * rng.uniform();
@@ -154,22 +181,7 @@ DrawnSequence drawSequence(const RandomSequencesSpec& spec, int i) {
 
   std::vector<std::string> said;
   said.push_back(fmt::format("trajectory seed {} at {:.4g} m/s, {:.4g} deg/s, window {:.6g}-{:.6g} s", t.seed, t.speed_m_s, t.angular_speed_deg_s, d.run.start_s, d.run.end_s));
-  if (s.lighting.sun) {
-    if (rng.uniform() < spec.sun_probability) {
-      const double az = uniformIn(rng, spec.sun_azimuth_deg), el = uniformIn(rng, spec.sun_elevation_deg);
-      s.lighting.sun->direction_to_sun_world = sunDirectionWorld(az, el);
-      s.lighting.sun->illuminance_lux = uniformIn(rng, spec.sun_illuminance_lux);
-      said.push_back(fmt::format("sun az {:.4g} el {:.4g} deg, {:.6g} lx", az, el, s.lighting.sun->illuminance_lux));
-    } else {
-      s.lighting.sun.reset();
-      said.push_back("no sun");
-    }
-  }
-  const double earthshine = uniformIn(rng, spec.earthshine_scale);
-  scaleEarthshine(s.lighting, earthshine);
-  said.push_back(fmt::format("earthshine x{:.4g}", earthshine));
-  if (s.lighting.colocated && !(rng.uniform() < spec.colocated_probability)) s.lighting.colocated.reset();
-  said.push_back(s.lighting.colocated ? "colocated on" : "colocated off");
+  drawLighting(spec, rng, s.lighting, said);
 
   if (rng.uniform() < spec.augmentation_probability) {
     const std::string& panel = spec.panels[rng.uniformInt(spec.panels.size())];

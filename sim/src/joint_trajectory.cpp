@@ -41,6 +41,29 @@ double restToRestDuration(const Joints& dq, const Ur5eLimits& limits, const Traj
   return std::max(t / timing.speed_fraction, timing.min_segment_s);
 }
 
+// Knots: each waypoint, and a second copy after its pause.
+struct Knot {
+  Joints q;
+  double t;
+  bool rest;
+  const JointWaypoint* from;
+};
+
+// Knot velocities: harmonic mean of the neighbouring slopes where they agree in sign (it never
+// overshoots a monotone joint, Fritsch–Carlson), zero where a joint turns round or rests.
+std::vector<Joints> knotVelocities(const std::vector<Knot>& knots) {
+  std::vector<Joints> v(knots.size(), Joints::Zero());
+  for (size_t k = 1; k + 1 < knots.size(); ++k) {
+    if (knots[k].rest) continue;
+    for (int j = 0; j < 6; ++j) {
+      const double sa = (knots[k].q[j] - knots[k - 1].q[j]) / (knots[k].t - knots[k - 1].t);
+      const double sb = (knots[k + 1].q[j] - knots[k].q[j]) / (knots[k + 1].t - knots[k].t);
+      v[k][j] = sa * sb > 0.0 ? 2.0 / (1.0 / sa + 1.0 / sb) : 0.0;
+    }
+  }
+  return v;
+}
+
 }  // namespace
 
 void TrajectoryTiming::check() const {
@@ -58,13 +81,6 @@ JointTrajectory JointTrajectory::fromWaypoints(const std::vector<JointWaypoint>&
   traj.hold_q_ = waypoints.front().q;
   traj.hold_time_ = waypoints.front().time_s.value_or(0.0);
 
-  // Knots: each waypoint, and a second copy after its pause.
-  struct Knot {
-    Joints q;
-    double t;
-    bool rest;
-    const JointWaypoint* from;
-  };
   std::vector<Knot> knots;
   double t = traj.hold_time_;
   for (size_t i = 0; i < waypoints.size(); ++i) {
@@ -88,17 +104,7 @@ JointTrajectory JointTrajectory::fromWaypoints(const std::vector<JointWaypoint>&
   }
   if (knots.size() == 1) return traj;
 
-  // Knot velocities: harmonic mean of the neighbouring slopes where they agree in sign (it never
-  // overshoots a monotone joint, Fritsch–Carlson), zero where a joint turns round or rests.
-  std::vector<Joints> v(knots.size(), Joints::Zero());
-  for (size_t k = 1; k + 1 < knots.size(); ++k) {
-    if (knots[k].rest) continue;
-    for (int j = 0; j < 6; ++j) {
-      const double sa = (knots[k].q[j] - knots[k - 1].q[j]) / (knots[k].t - knots[k - 1].t);
-      const double sb = (knots[k + 1].q[j] - knots[k].q[j]) / (knots[k + 1].t - knots[k].t);
-      v[k][j] = sa * sb > 0.0 ? 2.0 / (1.0 / sa + 1.0 / sb) : 0.0;
-    }
-  }
+  const std::vector<Joints> v = knotVelocities(knots);
   for (size_t k = 0; k + 1 < knots.size(); ++k)
     traj.segments_.push_back({knots[k].t, knots[k + 1].t, knots[k].q, knots[k + 1].q, v[k], v[k + 1]});
 

@@ -7,6 +7,7 @@
 #include "leo/render/color.h"
 #include "leo/sim/config/augmentation_config.h"
 #include "leo/sim/config/config_reader.h"
+#include "leo/sim/config/detection_config.h"
 #include "leo/sim/config/run_options_config.h"
 #include "leo/sim/scenario.h"
 
@@ -187,88 +188,100 @@ Eigen::Matrix3d aimZ(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
   return r;
 }
 
+// Disabled lights are still read and checked, so a preset that switches one off neither hides its
+// mistakes nor leaves its keys unread: each reader returns the light, and the caller keeps it where
+// enabled.
+render::SunDesc readSun(ConfigReader& sun, const Eigen::Vector3d& work_area_world) {
+  render::SunDesc s;
+  s.illuminance_lux = sun.number("illuminance_lux", s.illuminance_lux);
+  s.angular_diameter_deg = sun.number("angular_diameter_deg", s.angular_diameter_deg);
+  s.direction_to_sun_world = sun.vector<3>("direction_to_sun_world", Eigen::Vector3d(-0.5, 0.85, 0.2));
+  s.tint = readTint(sun);
+  // The LS1200D with its parabolic reflector sits 1.8 m from the work area (REFERENCE.md).
+  s.aperture_radius_m = sun.number("aperture_radius_m", 0.30);
+  // render's sun takes 0 for a true sun at infinity, but the bench's room is closed: its light
+  // would fall on the outside of the walls and the bench would render black.
+  if (!(s.aperture_radius_m > 0.0))
+    sun.fail("aperture_radius_m", "a lamp aperture > 0 in m (the bench room is closed: a true sun at infinity, 0, would light nothing inside it)");
+  s.aperture_distance_m = sun.number("distance_m", 1.8);
+  s.aperture_target = work_area_world;
+  sun.check(s);
+  return s;
+}
+
+// An Earthshine panel aimed at the work area. Its illuminance_lux is what it gives on a probe at the
+// work area facing probe_normal, so the panels' lux add up.
+NamedPanel readEarthshinePanel(const std::string& name, ConfigReader& p, const Eigen::Vector3d& work_area_world, const Eigen::Vector3d& probe_normal) {
+  NamedPanel np{name, {}, 0.0};
+  render::PanelDesc& panel = np.panel;
+  const Eigen::Vector3d position = p.vector<3>("position_world_m", Eigen::Vector3d(0.6, -0.8, 0.0));
+  panel.world_from_light = Eigen::Isometry3d::Identity();
+  panel.world_from_light.translation() = position;
+  panel.world_from_light.linear() = aimZ(position, work_area_world);
+  panel.width_m = p.number("width_m", 0.3);
+  panel.height_m = p.number("height_m", 0.3);
+  panel.tint = readTint(p);
+  const int given = int(p.has("illuminance_lux")) + int(p.has("luminance_cd_m2")) + int(p.has("flux_lm"));
+  if (given != 1) p.fail("illuminance_lux", "exactly one of illuminance_lux, luminance_cd_m2, flux_lm");
+  panel.luminance_cd_m2 = 1.0;
+  p.check(panel);
+  if (p.has("illuminance_lux")) {
+    np.illuminance_lux = p.number("illuminance_lux", 0.0);
+    if (!(np.illuminance_lux > 0.0)) p.fail("illuminance_lux", "a number > 0");
+    try {
+      panel.luminance_cd_m2 = render::panelLuminanceForIlluminance(panel, work_area_world, probe_normal, np.illuminance_lux);
+    } catch (const OptionError&) {
+      p.failAtField("position_world_m", "a panel position in front of the work-area probe", "one behind it");
+    }
+  } else if (p.has("flux_lm")) {
+    panel.luminance_cd_m2 = render::panelLuminanceFromFlux(p.number("flux_lm", 0.0), panel.width_m, panel.height_m);
+  } else {
+    panel.luminance_cd_m2 = p.number("luminance_cd_m2", 0.0);
+  }
+  p.check(panel);
+  return np;
+}
+
+// The light beside the camera, aimed at the work area.
+render::SpotDesc readColocated(ConfigReader& co, const BenchGeometry& bench, const Eigen::Vector3d& work_area_world) {
+  render::SpotDesc s;
+  const Eigen::Vector3d offset_cam = co.vector<3>("offset_from_cam_m", Eigen::Vector3d(0.08, 0.0, 0.0));
+  const Eigen::Vector3d position = bench.world_from_cam * offset_cam;
+  s.world_from_light = Eigen::Isometry3d::Identity();
+  s.world_from_light.translation() = position;
+  s.world_from_light.linear() = aimZ(position, work_area_world);
+  s.width_m = co.number("width_m", 0.05);
+  s.height_m = co.number("height_m", 0.05);
+  s.beam_angle_deg = co.number("beam_angle_deg", 60.0);
+  s.tint = readTint(co);
+  if (co.has("intensity_cd") && co.has("flux_lm")) co.fail("flux_lm", "either intensity_cd or flux_lm, not both");
+  s.intensity_cd = co.has("flux_lm") ? render::spotIntensityFromFlux(co.number("flux_lm", 0.0), s.beam_angle_deg) : co.number("intensity_cd", 300.0);
+  co.check(s);
+  return s;
+}
+
 BenchLighting readLighting(ConfigReader r, const BenchGeometry& bench) {
   BenchLighting l;
   l.work_area_world = r.vector<3>("work_area_world_m", l.work_area_world);
-  const Eigen::Vector3d cam = bench.world_from_cam.translation();
-
-  // Disabled lights are still read and checked, so a preset that switches one off neither hides
-  // its mistakes nor leaves its keys unread.
   ConfigReader sun = r.section("sun");
   const bool sun_enabled = sun.boolean("enabled", true);
-  {
-    render::SunDesc s;
-    s.illuminance_lux = sun.number("illuminance_lux", s.illuminance_lux);
-    s.angular_diameter_deg = sun.number("angular_diameter_deg", s.angular_diameter_deg);
-    s.direction_to_sun_world = sun.vector<3>("direction_to_sun_world", Eigen::Vector3d(-0.5, 0.85, 0.2));
-    s.tint = readTint(sun);
-    // The LS1200D with its parabolic reflector sits 1.8 m from the work area (REFERENCE.md).
-    s.aperture_radius_m = sun.number("aperture_radius_m", 0.30);
-    // render's sun takes 0 for a true sun at infinity, but the bench's room is closed: its light
-    // would fall on the outside of the walls and the bench would render black.
-    if (!(s.aperture_radius_m > 0.0))
-      sun.fail("aperture_radius_m", "a lamp aperture > 0 in m (the bench room is closed: a true sun at infinity, 0, would light nothing inside it)");
-    s.aperture_distance_m = sun.number("distance_m", 1.8);
-    s.aperture_target = l.work_area_world;
-    sun.check(s);
-    if (sun_enabled) l.sun = s;
-  }
+  const render::SunDesc sun_desc = readSun(sun, l.work_area_world);
+  if (sun_enabled) l.sun = sun_desc;
 
   ConfigReader es = r.section("earthshine");
-  // Each panel's illuminance_lux is what it gives on a probe at the work area facing probe_normal
-  // (default: towards the camera, as the mock-up's front face), so the panels' lux add up.
+  // The probe faces the camera by default, as the mock-up's front face does.
+  const Eigen::Vector3d cam = bench.world_from_cam.translation();
   const Eigen::Vector3d probe_normal = es.vector<3>("probe_normal_world", (cam - l.work_area_world).normalized());
   for (auto& [name, p] : es.namedSections("panels")) {
     const bool enabled = p.boolean("enabled", true);
-    NamedPanel np{name, {}, 0.0};
-    render::PanelDesc& panel = np.panel;
-    const Eigen::Vector3d position = p.vector<3>("position_world_m", Eigen::Vector3d(0.6, -0.8, 0.0));
-    panel.world_from_light = Eigen::Isometry3d::Identity();
-    panel.world_from_light.translation() = position;
-    panel.world_from_light.linear() = aimZ(position, l.work_area_world);
-    panel.width_m = p.number("width_m", 0.3);
-    panel.height_m = p.number("height_m", 0.3);
-    panel.tint = readTint(p);
-    const int given = int(p.has("illuminance_lux")) + int(p.has("luminance_cd_m2")) + int(p.has("flux_lm"));
-    if (given != 1) p.fail("illuminance_lux", "exactly one of illuminance_lux, luminance_cd_m2, flux_lm");
-    panel.luminance_cd_m2 = 1.0;
-    p.check(panel);
-    if (p.has("illuminance_lux")) {
-      np.illuminance_lux = p.number("illuminance_lux", 0.0);
-      if (!(np.illuminance_lux > 0.0)) p.fail("illuminance_lux", "a number > 0");
-      try {
-        panel.luminance_cd_m2 = render::panelLuminanceForIlluminance(panel, l.work_area_world, probe_normal, np.illuminance_lux);
-      } catch (const OptionError&) {
-        p.failAtField("position_world_m", "a panel position in front of the work-area probe", "one behind it");
-      }
-    } else if (p.has("flux_lm")) {
-      panel.luminance_cd_m2 = render::panelLuminanceFromFlux(p.number("flux_lm", 0.0), panel.width_m, panel.height_m);
-    } else {
-      panel.luminance_cd_m2 = p.number("luminance_cd_m2", 0.0);
-    }
-    p.check(panel);
-    if (enabled) l.earthshine.push_back(np);
+    NamedPanel np = readEarthshinePanel(name, p, l.work_area_world, probe_normal);
+    if (enabled) l.earthshine.push_back(std::move(np));
   }
 
   ConfigReader co = r.section("colocated");
   const bool co_enabled = co.boolean("enabled", true);
-  {
-    render::SpotDesc s;
-    const Eigen::Vector3d offset_cam = co.vector<3>("offset_from_cam_m", Eigen::Vector3d(0.08, 0.0, 0.0));
-    const Eigen::Vector3d position = bench.world_from_cam * offset_cam;
-    s.world_from_light = Eigen::Isometry3d::Identity();
-    s.world_from_light.translation() = position;
-    s.world_from_light.linear() = aimZ(position, l.work_area_world);
-    s.width_m = co.number("width_m", 0.05);
-    s.height_m = co.number("height_m", 0.05);
-    s.beam_angle_deg = co.number("beam_angle_deg", 60.0);
-    s.tint = readTint(co);
-    if (co.has("intensity_cd") && co.has("flux_lm")) co.fail("flux_lm", "either intensity_cd or flux_lm, not both");
-    s.intensity_cd = co.has("flux_lm") ? render::spotIntensityFromFlux(co.number("flux_lm", 0.0), s.beam_angle_deg)
-                                       : co.number("intensity_cd", 300.0);
-    co.check(s);
-    if (co_enabled) l.colocated = s;
-  }
+  const render::SpotDesc spot = readColocated(co, bench, l.work_area_world);
+  if (co_enabled) l.colocated = spot;
   return l;
 }
 
@@ -384,6 +397,30 @@ eventcam::OpticsOptions readOptics(ConfigReader r, const render::CameraIntrinsic
   return o;
 }
 
+// The trajectory: waypoints or a generator, built against the bench (its errors point at the
+// waypoint, or at the generator's section); "none" without one.
+void readTrajectory(ConfigReader& root, Scenario& s) {
+  if (root.has("trajectory")) {
+    ConfigReader tr = root.section("trajectory");
+    TrajectorySpec spec;
+    s.trajectory_kind = tr.choice("generator", "waypoints", {"waypoints", "approach", "fly_around", "tilt_sweep", "slow_drift", "random"});
+    spec = s.trajectory_kind == "waypoints" ? readWaypoints(tr) : readGenerator(tr, s.trajectory_kind);
+    spec.timing.speed_fraction = tr.number("speed_fraction", spec.timing.speed_fraction);
+    tr.check(spec.timing);
+    try {
+      s.trajectory = buildTrajectory(spec, s.bench);
+    } catch (const OptionError& e) {
+      // Listed waypoints point at themselves; generated ones ("approach (pose 3 of 12)") at the
+      // generator's section.
+      const bool listed = e.field().rfind("waypoints[", 0) == 0;
+      throw ConfigError(tr.whereOfField(listed ? e.field() : s.trajectory_kind),
+                        "key '" + tr.keyPath(e.field()) + "': expected " + e.expected() + ", got " + e.got());
+    }
+  } else {
+    s.trajectory_kind = "none";
+  }
+}
+
 }  // namespace
 
 Scenario::Twist Scenario::ringVelocityInCamera(double t_s) const {
@@ -441,91 +478,13 @@ Scenario loadScenario(const std::filesystem::path& file) {
     s.aps_enabled = aps.boolean("enabled", s.aps_enabled);
     s.aps = readAps(aps, s.bench.camera, s.seed);
   }
-  {
-    ConfigReader det = root.section("detect");
-    detect::DetectionOptions& d = s.detection;
-    d.ring_radius_m = s.bench.port.ring_radius_m;
-    d.markers.radius_m = s.bench.port.marker_radius_m;
-    d.markers.angles_deg = s.bench.port.marker_angles_deg;
-    d.markers.length_m = s.bench.port.marker_length_m;
-    d.use_markers = det.boolean("use_markers", d.use_markers);
-    d.min_marker_contrast = det.number("min_marker_contrast", d.min_marker_contrast);
-    if (det.has("model")) {
-      const std::filesystem::path model = det.requiredPath("model");
-      if (!std::filesystem::is_regular_file(model)) det.fail("model", "an existing ring-filter model file (" + model.string() + " is missing)");
-      s.model = model;
-    }
-    const std::string mode = det.choice("window", "events", {"events", "time"});
-    d.window.mode = mode == "time" ? detect::EventWindowOptions::Mode::kTime : detect::EventWindowOptions::Mode::kCount;
-    d.window.events_per_window = det.integer("events_per_window", d.window.events_per_window);
-    d.window.window_s = det.number("window_s", d.window.window_s);
-    d.window.min_events = det.integer("min_events", d.window.min_events);
-    d.skeleton.binarise_threshold = static_cast<float>(det.number("binarise_threshold", d.skeleton.binarise_threshold));
-    d.skeleton.min_pixels = det.integer("min_skeleton_px", d.skeleton.min_pixels);
-    d.track_roi = det.boolean("track_roi", d.track_roi);
-    d.roi_scale = det.number("roi_scale", d.roi_scale);
-    d.roi_margin_px = det.integer("roi_margin_px", d.roi_margin_px);
-    ConfigReader ransac = det.section("ransac");
-    d.ransac.max_iterations = ransac.integer("max_iterations", d.ransac.max_iterations);
-    d.ransac.inlier_threshold_px = ransac.number("inlier_threshold_px", d.ransac.inlier_threshold_px);
-    d.ransac.min_inliers = ransac.integer("min_inliers", d.ransac.min_inliers);
-    d.ransac.min_axis_ratio = ransac.number("min_axis_ratio", d.ransac.min_axis_ratio);
-    d.ransac.min_semi_minor_px = ransac.number("min_semi_minor_px", d.ransac.min_semi_minor_px);
-    d.ransac.max_semi_major_px = ransac.number("max_semi_major_px", d.ransac.max_semi_major_px);
-    d.ransac.coverage_sectors = ransac.integer("coverage_sectors", d.ransac.coverage_sectors);
-    d.ransac.seed = s.seed;
-    ConfigReader refine = det.section("refine");
-    d.refine.enabled = refine.boolean("enabled", d.refine.enabled);
-    d.refine.perimeter_samples = refine.integer("perimeter_samples", d.refine.perimeter_samples);
-    d.refine.blur_sigma_px = refine.number("blur_sigma_px", d.refine.blur_sigma_px);
-    d.refine.max_axis_change = refine.number("max_axis_change", d.refine.max_axis_change);
-    d.refine.max_centre_shift_px = refine.number("max_centre_shift_px", d.refine.max_centre_shift_px);
-    d.refine.initial_step_px = refine.number("initial_step_px", d.refine.initial_step_px);
-    d.refine.min_support = refine.number("min_support", d.refine.min_support);
-    refine.check(d.refine);
-    ConfigReader tracker = det.section("tracker");
-    d.tracker.enabled = tracker.boolean("enabled", d.tracker.enabled);
-    d.tracker.gate_position_m = tracker.number("gate_position_m", d.tracker.gate_position_m);
-    d.tracker.max_coast_windows = tracker.integer("max_coast_windows", d.tracker.max_coast_windows);
-    d.tracker.position_gain = tracker.number("position_gain", d.tracker.position_gain);
-    d.tracker.velocity_gain = tracker.number("velocity_gain", d.tracker.velocity_gain);
-    d.tracker.normal_gain = tracker.number("normal_gain", d.tracker.normal_gain);
-    d.tracker.roll_gain = tracker.number("roll_gain", d.tracker.roll_gain);
-    tracker.check(d.tracker);
-    try {
-      d.window.check();
-      d.skeleton.check();
-    } catch (const OptionError& e) {
-      det.failAtField(e.field() == "min_pixels" ? "min_skeleton_px" : e.field(), e.expected(), e.got());
-    }
-    ransac.check(d.ransac);
-    if (!(d.roi_scale >= 1.0)) det.fail("roi_scale", "a number >= 1");
-    if (d.roi_margin_px < 0) det.fail("roi_margin_px", "an integer >= 0");
-  }
+  s.detection = readDetection(root.section("detect"), s.bench.port, s.seed, s.model);
   {
     ConfigReader run = root.section("run");
     readRunOptions(run, s.run);
   }
 
-  if (root.has("trajectory")) {
-    ConfigReader tr = root.section("trajectory");
-    TrajectorySpec spec;
-    s.trajectory_kind = tr.choice("generator", "waypoints", {"waypoints", "approach", "fly_around", "tilt_sweep", "slow_drift", "random"});
-    spec = s.trajectory_kind == "waypoints" ? readWaypoints(tr) : readGenerator(tr, s.trajectory_kind);
-    spec.timing.speed_fraction = tr.number("speed_fraction", spec.timing.speed_fraction);
-    tr.check(spec.timing);
-    try {
-      s.trajectory = buildTrajectory(spec, s.bench);
-    } catch (const OptionError& e) {
-      // Listed waypoints point at themselves; generated ones ("approach (pose 3 of 12)") at the
-      // generator's section.
-      const bool listed = e.field().rfind("waypoints[", 0) == 0;
-      throw ConfigError(tr.whereOfField(listed ? e.field() : s.trajectory_kind),
-                        "key '" + tr.keyPath(e.field()) + "': expected " + e.expected() + ", got " + e.got());
-    }
-  } else {
-    s.trajectory_kind = "none";
-  }
+  readTrajectory(root, s);
   rejectUnusedKeys(*s.resolved);
   return s;
 }
