@@ -75,8 +75,8 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
     ++rays;
     const auto hit = instant.intersect(o, d, kInfinity, time);
     if (still) {
-      if (hit) still = cache->groupIsStill(hit->instance), noteRay(o, d, hit->t);
-      else noteRay(o, d, kInfinity);
+      if (hit) still = cache->groupIsStill(hit->instance);
+      noteRay(o, d, hit ? hit->t : kInfinity);
     }
     if (!hit) {
       for (size_t li = 0; li < lights.size(); ++li)

@@ -56,7 +56,7 @@ class StaticSampleCache {
   bool rayAvoidsMovingGroups(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max) const;
   bool groupIsStill(int group) const { return group >= 0 && static_cast<std::size_t>(group) < moving_.size() && !moving_[static_cast<std::size_t>(group)]; }
 
-  // Since construction: key frames started, and samples found.
+  // Key frames started since construction.
   std::uint64_t keyFrames() const { return key_frames_; }
 
  private:
