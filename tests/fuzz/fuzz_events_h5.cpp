@@ -16,6 +16,7 @@
 #include <poll.h>
 #include <sanitizer/common_interface_defs.h>
 #include <signal.h>
+#include <time.h>
 #include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -31,6 +32,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "fuzz_input_file.h"
@@ -43,14 +45,23 @@ namespace {
 constexpr int kLibraryFault = 73;          // the server's exit status when libhdf5 failed
 constexpr int kReaderStopped = 74;         // ... when it was stopped inside leosim's reader
 constexpr int kServedPerServer = 2000;
-constexpr double kInputTimeout_s = 2.0;  // production stops at 30 s without progress; here a loop costs that much each time
+// Times are the server's CPU time, not the clock's: a campaign shares the machine with builds and
+// benchmarks (at a lower priority), and a starved server is not a slow reader.
+constexpr double kInputTimeout_cpu_s = 2.0;  // production stops at 30 s without progress; here a loop costs that much each time
+constexpr double kInputTimeout_wall_s = 30.0;  // a server that waits without computing (a lock, a read) is stopped too
 constexpr std::size_t kServerMemoryBytes = std::size_t{4} << 30;
 // An input libhdf5 takes longer than this over (a corrupt B-tree it walks for a second and more) is
-// run but kept out of the corpus: mutated, it brought a campaign from ~300 inputs/s to 2.
-constexpr double kSlowInput_s = 0.1;
+// run but kept out of the corpus: mutated, such inputs brought a campaign from ~300 inputs/s to 2,
+// and at 0.1 s to 55.
+constexpr double kSlowInput_cpu_s = 0.02;
 
 std::uint8_t *g_counters_begin = nullptr, *g_counters_end = nullptr;  // the readers' counters, same address in both processes
-std::uint8_t* g_shared_counters = nullptr;                              // the server's counts for one input
+// What the server hands back for one input, in shared memory: its CPU time, then its counts.
+struct SharedReport {
+  double cpu_s;
+  std::uint8_t counters[1];
+};
+SharedReport* g_report = nullptr;
 std::filesystem::path g_input;
 
 enum class Culprit { kLibrary, kReader, kUnknown };
@@ -86,6 +97,27 @@ void onStop(int) {
   _exit(kReaderStopped);
 }
 
+double cpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Another process's CPU time so far (user + system), from /proc; clock ticks, 10 ms apart.
+double cpuSecondsOf(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  std::getline(stat, line);
+  const auto name_end = line.rfind(')');  // the command name may hold spaces
+  if (name_end == std::string::npos) return 0;
+  std::istringstream fields(line.substr(name_end + 2));
+  std::string skip;
+  for (int i = 3; i < 14; ++i) fields >> skip;  // state .. cmajflt: fields 3 to 13
+  double user_ticks = 0, system_ticks = 0;
+  fields >> user_ticks >> system_ticks;
+  return (user_ticks + system_ticks) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
 [[noreturn]] void serve(int from_parent, int to_parent) {
   __sanitizer_set_death_callback(onSanitizerDeath);
   struct sigaction stop {};
@@ -94,11 +126,13 @@ void onStop(int) {
   const std::size_t n = static_cast<std::size_t>(g_counters_end - g_counters_begin);
   for (char go = 0; ::read(from_parent, &go, 1) == 1;) {
     std::memset(g_counters_begin, 0, n);
+    const double started_s = cpuSeconds();
     try {
       leo::eventcam::readEventsHdf5InThisProcess(g_input, {0, 0});
     } catch (const std::exception&) {  // what readEventsHdf5's child hands back as an InputError
     }
-    std::memcpy(g_shared_counters, g_counters_begin, n);
+    g_report->cpu_s = cpuSeconds() - started_s;
+    std::memcpy(g_report->counters, g_counters_begin, n);
     if (::write(to_parent, "d", 1) != 1) break;
   }
   _exit(0);
@@ -156,6 +190,7 @@ void reap(bool stop) {
 bool readInServer() {
   if (g_server.pid < 0) start();
   const auto started = std::chrono::steady_clock::now();
+  const double server_cpu_s = cpuSecondsOf(g_server.pid);
   if (::write(g_server.to_server, "g", 1) != 1) return reap(false), false;
   for (;;) {
     pollfd pfd{g_server.from_server, POLLIN, 0};
@@ -167,16 +202,18 @@ bool readInServer() {
       break;
     }
     const double waited_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    if (waited_s > kInputTimeout_s || residentBytes(g_server.pid) > kServerMemoryBytes) return reap(true), false;
+    if (cpuSecondsOf(g_server.pid) - server_cpu_s > kInputTimeout_cpu_s || waited_s > kInputTimeout_wall_s ||
+        residentBytes(g_server.pid) > kServerMemoryBytes)
+      return reap(true), false;
   }
-  const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  for (std::uint8_t *mine = g_counters_begin, *theirs = g_shared_counters; mine < g_counters_end; ++mine, ++theirs)
+  const double took_cpu_s = g_report->cpu_s;
+  for (std::uint8_t *mine = g_counters_begin, *theirs = g_report->counters; mine < g_counters_end; ++mine, ++theirs)
     *mine = static_cast<std::uint8_t>(std::min(255, *mine + *theirs));
   if (++g_server.served == kServedPerServer) {
     ::close(g_server.to_server);  // the server's read ends: it exits 0
     reap(false);
   }
-  return took_s < kSlowInput_s;
+  return took_cpu_s < kSlowInput_cpu_s;
 }
 
 }  // namespace
@@ -184,9 +221,9 @@ bool readInServer() {
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   leoFuzzEventReaderCounters(&g_counters_begin, &g_counters_end);
   const std::size_t n = static_cast<std::size_t>(g_counters_end - g_counters_begin);
-  void* shared = ::mmap(nullptr, n > 0 ? n : 1, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  void* shared = ::mmap(nullptr, offsetof(SharedReport, counters) + n + 1, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
   if (shared == MAP_FAILED) std::abort();
-  g_shared_counters = static_cast<std::uint8_t*>(shared);
+  g_report = static_cast<SharedReport*>(shared);
   void* warm[1];
   backtrace(warm, 1);  // loads the unwinder now, not inside a dying server
   ::signal(SIGPIPE, SIG_IGN);
