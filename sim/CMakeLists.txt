@@ -1,53 +1,63 @@
 # leo_sim: configs, the UR5e, trajectories, the bench, ground truth, runs and evaluation. It joins
 # the other modules; nothing depends on it but the CLI.
 add_library(leo_sim
-  src/augmentation_textures.cpp
+  # bench/: the bench as a scene: room, lights, mock-up, docking port, textures
+  src/bench/augmentation_textures.cpp
+  src/bench/bench_materials.cpp
+  src/bench/bench_scene.cpp
+  src/bench/bench_textures.cpp
+  src/bench/docking_port.cpp
+  src/bench/docking_port_mesh.cpp
+  src/bench/mockup_asset.cpp
+  # benchmarks/: the held-out detection benchmark
   src/benchmarks/benchmark_report.cpp
   src/benchmarks/detection_benchmark.cpp
-  src/bench_scene.cpp
-  src/bench_textures.cpp
-  src/config/config_node.cpp
-  src/dataset.cpp
-  src/dataset_draws.cpp
+  # config/: YAML configs read into option structs
   src/config/augmentation_config.cpp
+  src/config/config_node.cpp
   src/config/config_reader.cpp
+  src/config/detection_config.cpp
   src/config/run_options_config.cpp
   src/config/scenario_config.cpp
-  src/config/detection_config.cpp
-  src/docking_port.cpp
-  src/docking_port_mesh.cpp
-  src/evaluation.cpp
-  src/folder_name.cpp
-  src/frames_to_events.cpp
-  src/sensor_chain.cpp
-  src/expectations.cpp
-  src/joint_trajectory.cpp
-  src/labels_csv.cpp
-  src/lighting_study.cpp
-  src/mockup_asset.cpp
-  src/png_file.cpp
-  src/ring_truth.cpp
-  src/render_schedule.cpp
-  src/render_quality.cpp
-  src/run_options.cpp
-  src/run_size.cpp
-  src/bench_materials.cpp
-  src/run.cpp
-  src/run_figures.cpp
-  src/run_finish.cpp
-  src/run_simulate.cpp
+  # datasets/: ring-filter training data
+  src/datasets/dataset.cpp
+  src/datasets/dataset_draws.cpp
+  # io/: PNG files, plots, folder names
+  src/io/folder_name.cpp
+  src/io/png_file.cpp
+  src/io/time_series_plot.cpp
+  # jobs/: shards and Slurm job arrays
+  src/jobs/shard.cpp
+  src/jobs/slurm_job.cpp
+  # robot/: the UR5e and its trajectories
+  src/robot/joint_trajectory.cpp
+  src/robot/trajectory_spec.cpp
+  src/robot/ur5e.cpp
+  # run/: `leosim run` and `leosim events`: schedule, render, sensor chain, checkpoints, outputs
+  src/run/expectations.cpp
+  src/run/frames_to_events.cpp
+  src/run/render_quality.cpp
+  src/run/render_schedule.cpp
+  src/run/run.cpp
+  src/run/run_checkpoint.cpp
+  src/run/run_figures.cpp
+  src/run/run_finish.cpp
+  src/run/run_manifest.cpp
+  src/run/run_options.cpp
+  src/run/run_plots.cpp
+  src/run/run_simulate.cpp
+  src/run/run_size.cpp
+  src/run/saturation_csv.cpp
+  src/run/sensor_chain.cpp
+  # studies/: the convergence and lighting studies
   src/studies/convergence_metrics.cpp
   src/studies/convergence_report.cpp
   src/studies/convergence_study.cpp
-  src/run_checkpoint.cpp
-  src/run_plots.cpp
-  src/saturation_csv.cpp
-  src/shard.cpp
-  src/slurm_job.cpp
-  src/run_manifest.cpp
-  src/time_series_plot.cpp
-  src/trajectory_spec.cpp
-  src/ur5e.cpp
+  src/studies/lighting_study.cpp
+  # truth/: ring ground truth, labels.csv, scoring
+  src/truth/evaluation.cpp
+  src/truth/labels_csv.cpp
+  src/truth/ring_truth.cpp
 )
 target_include_directories(leo_sim PUBLIC include)
 target_link_libraries(leo_sim

@@ -10,8 +10,8 @@
 #include "leo/eventcam/optics.h"
 #include "leo/render/camera_model.h"
 #include "leo/render/path_tracer.h"
-#include "leo/sim/bench_scene.h"
-#include "leo/sim/scenario.h"
+#include "leo/sim/bench/bench_scene.h"
+#include "leo/sim/config/scenario.h"
 
 namespace {
 

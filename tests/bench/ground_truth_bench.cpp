@@ -1,8 +1,8 @@
 // Ground truth throughput: trajectory evaluation (FK) + exact ring conic + visibility per time sample.
 #include <benchmark/benchmark.h>
 
-#include "leo/sim/ring_truth.h"
-#include "leo/sim/scenario.h"
+#include "leo/sim/truth/ring_truth.h"
+#include "leo/sim/config/scenario.h"
 
 namespace {
 

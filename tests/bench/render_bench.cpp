@@ -8,8 +8,8 @@
 
 #include "leo/core/rng.h"
 #include "leo/render/path_tracer.h"
-#include "leo/sim/bench_scene.h"
-#include "leo/sim/scenario.h"
+#include "leo/sim/bench/bench_scene.h"
+#include "leo/sim/config/scenario.h"
 
 namespace {
 

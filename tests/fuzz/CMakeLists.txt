@@ -49,7 +49,7 @@ endfunction()
 leo_fuzz_target(fuzz_config SOURCES ${CORE_SOURCES} ${LEO}/sim/src/config/config_node.cpp LIBS yaml-cpp)
 leo_fuzz_target(fuzz_gltf SOURCES ${CORE_SOURCES} ${LEO}/render/src/assets/gltf_mesh.cpp LIBS TinyGLTF::TinyGLTF)
 leo_fuzz_target(fuzz_timestamps_csv SOURCES ${CORE_SOURCES} ${LEO}/eventcam/src/io/frame_sequence.cpp)
-leo_fuzz_target(fuzz_labels_csv SOURCES ${CORE_SOURCES} ${LEO}/sim/src/labels_csv.cpp)
+leo_fuzz_target(fuzz_labels_csv SOURCES ${CORE_SOURCES} ${LEO}/sim/src/truth/labels_csv.cpp)
 leo_fuzz_target(fuzz_detections_csv SOURCES ${CORE_SOURCES} ${LEO}/detect/src/detections_csv.cpp)
 
 # The event readers once, as a shared library of their own: instrumented like the targets, and a

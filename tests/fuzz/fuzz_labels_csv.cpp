@@ -4,7 +4,7 @@
 
 #include "fuzz_input_file.h"
 #include "leo/core/error.h"
-#include "leo/sim/labels_csv.h"
+#include "leo/sim/truth/labels_csv.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

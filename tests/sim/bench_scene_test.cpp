@@ -1,6 +1,6 @@
 // The bench's lights deliver what the scene file states, measured as a photometer would: a white
 // Lambertian probe at the work area (L = E/π for ρ = 1), the mock-up moved out of the way.
-#include "leo/sim/bench_scene.h"
+#include "leo/sim/bench/bench_scene.h"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 
 #include "leo/core/error.h"
 #include "leo/render/path_tracer.h"
-#include "leo/sim/ring_truth.h"
-#include "leo/sim/scenario.h"
+#include "leo/sim/truth/ring_truth.h"
+#include "leo/sim/config/scenario.h"
 
 namespace leo::sim {
 namespace {

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "leo/sim/config/config_reader.h"
-#include "leo/sim/scenario.h"
+#include "leo/sim/config/scenario.h"
 #include "temp_dir.h"
 
 namespace leo::sim {

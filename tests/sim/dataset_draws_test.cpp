@@ -1,6 +1,6 @@
 // Randomised training sequences: pure functions of (seed, index), inside their ranges, reachable,
 // with the stated share of port-less ones, and built in shards like listed ones.
-#include "leo/sim/dataset_draws.h"
+#include "leo/sim/datasets/dataset_draws.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include "leo/core/error.h"
 #include "leo/detect/training_set.h"
-#include "leo/sim/dataset.h"
+#include "leo/sim/datasets/dataset.h"
 #include "temp_dir.h"
 
 namespace leo::sim {

@@ -1,11 +1,11 @@
 // Training data from leosim's own chain: what a dataset holds, and that shards add up to one build.
-#include "leo/sim/dataset.h"
+#include "leo/sim/datasets/dataset.h"
 
 #include <gtest/gtest.h>
 
 #include "leo/core/error.h"
 #include "leo/detect/training_set.h"
-#include "leo/sim/ring_truth.h"
+#include "leo/sim/truth/ring_truth.h"
 #include "temp_dir.h"
 #include "tiny_dataset.h"
 

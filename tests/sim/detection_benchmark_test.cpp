@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "leo/core/error.h"
-#include "leo/sim/dataset.h"
+#include "leo/sim/datasets/dataset.h"
 #include "temp_dir.h"
 
 namespace leo::sim {

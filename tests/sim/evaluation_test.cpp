@@ -1,9 +1,9 @@
-#include "leo/sim/evaluation.h"
+#include "leo/sim/truth/evaluation.h"
 
 #include <gtest/gtest.h>
 
 #include "leo/core/error.h"
-#include "leo/sim/trajectory_spec.h"
+#include "leo/sim/robot/trajectory_spec.h"
 #include "temp_dir.h"
 
 namespace leo::sim {

@@ -1,4 +1,4 @@
-#include "leo/sim/expectations.h"
+#include "leo/sim/run/expectations.h"
 
 #include <gtest/gtest.h>
 

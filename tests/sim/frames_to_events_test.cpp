@@ -1,4 +1,4 @@
-#include "leo/sim/frames_to_events.h"
+#include "leo/sim/run/frames_to_events.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "leo/sim/joint_trajectory.h"
+#include "leo/sim/robot/joint_trajectory.h"
 
 #include <gtest/gtest.h>
 

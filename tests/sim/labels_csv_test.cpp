@@ -1,9 +1,9 @@
-#include "leo/sim/labels_csv.h"
+#include "leo/sim/truth/labels_csv.h"
 
 #include <gtest/gtest.h>
 
 #include "leo/core/error.h"
-#include "leo/sim/trajectory_spec.h"
+#include "leo/sim/robot/trajectory_spec.h"
 #include "temp_dir.h"
 
 namespace leo::sim {

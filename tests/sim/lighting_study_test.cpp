@@ -1,4 +1,4 @@
-#include "leo/sim/lighting_study.h"
+#include "leo/sim/studies/lighting_study.h"
 
 #include <gtest/gtest.h>
 

@@ -1,13 +1,13 @@
-#include "leo/sim/mockup_asset.h"
+#include "leo/sim/bench/mockup_asset.h"
 
-#include "leo/sim/augmentation_textures.h"
-#include "leo/sim/docking_port_mesh.h"
+#include "leo/sim/bench/augmentation_textures.h"
+#include "leo/sim/bench/docking_port_mesh.h"
 #include "leo/render/textures/texture_library.h"
 
 #include <gtest/gtest.h>
 
 #include "leo/core/error.h"
-#include "leo/sim/scenario.h"
+#include "leo/sim/config/scenario.h"
 #include "temp_dir.h"
 
 namespace leo::sim {

@@ -1,4 +1,4 @@
-#include "leo/sim/ring_truth.h"
+#include "leo/sim/truth/ring_truth.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "leo/core/rng.h"
-#include "leo/sim/trajectory_spec.h"
+#include "leo/sim/robot/trajectory_spec.h"
 
 namespace leo::sim {
 namespace {

@@ -1,4 +1,4 @@
-#include "leo/sim/run_figures.h"
+#include "leo/sim/run/run_figures.h"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 #include "leo/sim/benchmarks/detection_benchmark.h"
-#include "leo/sim/dataset.h"
-#include "leo/sim/lighting_study.h"
+#include "leo/sim/datasets/dataset.h"
+#include "leo/sim/studies/lighting_study.h"
 #include "leo/sim/studies/convergence_study.h"
-#include "leo/sim/ring_truth.h"
-#include "leo/sim/scenario.h"
+#include "leo/sim/truth/ring_truth.h"
+#include "leo/sim/config/scenario.h"
 
 #include <gtest/gtest.h>
 

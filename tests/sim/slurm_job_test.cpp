@@ -1,7 +1,7 @@
 // `leosim slurm`: the scripts it writes, run here the way Slurm runs them (one process per array
 // index, then the finish job), give the single-process build; the status is read from the folder.
 // tests/slurm/ runs the same scripts on a real single-host cluster.
-#include "leo/sim/slurm_job.h"
+#include "leo/sim/jobs/slurm_job.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <fstream>
 
 #include "leo/core/error.h"
-#include "leo/sim/dataset.h"
+#include "leo/sim/datasets/dataset.h"
 #include "temp_dir.h"
 #include "tiny_dataset.h"
 

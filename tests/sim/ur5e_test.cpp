@@ -1,4 +1,4 @@
-#include "leo/sim/ur5e.h"
+#include "leo/sim/robot/ur5e.h"
 
 #include <gtest/gtest.h>
 

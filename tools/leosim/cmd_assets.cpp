@@ -5,9 +5,9 @@
 #include "commands.h"
 #include "leo/core/output_folder.h"
 #include "leo/core/error.h"
-#include "leo/sim/augmentation_textures.h"
-#include "leo/sim/mockup_asset.h"
-#include "leo/sim/scenario.h"
+#include "leo/sim/bench/augmentation_textures.h"
+#include "leo/sim/bench/mockup_asset.h"
+#include "leo/sim/config/scenario.h"
 
 namespace leo::cli {
 

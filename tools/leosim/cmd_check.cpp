@@ -3,9 +3,9 @@
 #include <memory>
 
 #include "commands.h"
-#include "leo/sim/dataset.h"
-#include "leo/sim/run.h"
-#include "leo/sim/scenario.h"
+#include "leo/sim/datasets/dataset.h"
+#include "leo/sim/run/run.h"
+#include "leo/sim/config/scenario.h"
 
 namespace leo::cli {
 

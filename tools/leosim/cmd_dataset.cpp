@@ -5,7 +5,7 @@
 #include "commands.h"
 #include "leo/core/output_folder.h"
 #include "leo/core/error.h"
-#include "leo/sim/dataset.h"
+#include "leo/sim/datasets/dataset.h"
 
 namespace leo::cli {
 

@@ -5,14 +5,14 @@
 
 #include "commands.h"
 #include "leo/core/output_folder.h"
-#include "leo/sim/expectations.h"
+#include "leo/sim/run/expectations.h"
 #include "leo/core/atomic_file.h"
 #include "leo/core/error.h"
 #include "leo/detect/detections_csv.h"
 #include "leo/detect/trace_image.h"
 #include "leo/eventcam/io/event_files.h"
-#include "leo/sim/evaluation.h"
-#include "leo/sim/scenario.h"
+#include "leo/sim/truth/evaluation.h"
+#include "leo/sim/config/scenario.h"
 
 namespace leo::cli {
 

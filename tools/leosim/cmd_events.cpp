@@ -11,9 +11,9 @@
 #include "leo/eventcam/io/event_files.h"
 #include "leo/eventcam/io/frame_source.h"
 #include "leo/render/camera_model.h"
-#include "leo/sim/frames_to_events.h"
-#include "leo/sim/saturation_csv.h"
-#include "leo/sim/scenario.h"
+#include "leo/sim/run/frames_to_events.h"
+#include "leo/sim/run/saturation_csv.h"
+#include "leo/sim/config/scenario.h"
 
 namespace leo::cli {
 namespace {

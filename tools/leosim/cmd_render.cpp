@@ -11,8 +11,8 @@
 #include "leo/core/output_folder.h"
 #include "leo/core/error.h"
 #include "leo/render/path_tracer.h"
-#include "leo/sim/bench_scene.h"
-#include "leo/sim/scenario.h"
+#include "leo/sim/bench/bench_scene.h"
+#include "leo/sim/config/scenario.h"
 
 namespace leo::cli {
 namespace {

@@ -5,10 +5,10 @@
 
 #include "commands.h"
 #include "leo/core/error.h"
-#include "leo/sim/expectations.h"
-#include "leo/sim/run.h"
-#include "leo/sim/run_figures.h"
-#include "leo/sim/scenario.h"
+#include "leo/sim/run/expectations.h"
+#include "leo/sim/run/run.h"
+#include "leo/sim/run/run_figures.h"
+#include "leo/sim/config/scenario.h"
 
 namespace leo::cli {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "commands.h"
 #include "leo/core/error.h"
-#include "leo/sim/slurm_job.h"
+#include "leo/sim/jobs/slurm_job.h"
 
 namespace leo::cli {
 namespace {

@@ -5,9 +5,9 @@
 #include "commands.h"
 #include "leo/core/output_folder.h"
 #include "leo/core/error.h"
-#include "leo/sim/lighting_study.h"
-#include "leo/sim/shard.h"
-#include "leo/sim/scenario.h"
+#include "leo/sim/studies/lighting_study.h"
+#include "leo/sim/jobs/shard.h"
+#include "leo/sim/config/scenario.h"
 #include "leo/sim/studies/convergence_study.h"
 
 namespace leo::cli {

@@ -7,10 +7,10 @@
 #include "leo/core/output_folder.h"
 #include "leo/core/error.h"
 #include "leo/core/progress.h"
-#include "leo/sim/labels_csv.h"
-#include "leo/sim/png_file.h"
-#include "leo/sim/run_manifest.h"
-#include "leo/sim/scenario.h"
+#include "leo/sim/truth/labels_csv.h"
+#include "leo/sim/io/png_file.h"
+#include "leo/sim/run/run_manifest.h"
+#include "leo/sim/config/scenario.h"
 #include "time_list.h"
 
 namespace leo::cli {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "leo/sim/expectations.h"
+#include "leo/sim/run/expectations.h"
 
 namespace leo::cli {
 

@@ -16,10 +16,10 @@
 #include "leo/eventcam/io/event_files.h"
 #include "leo/sim/config/config_reader.h"
 #include "leo/sim/config/run_options_config.h"
-#include "leo/sim/folder_name.h"
-#include "leo/sim/labels_csv.h"
-#include "leo/sim/run.h"
-#include "leo/sim/run_manifest.h"
+#include "leo/sim/io/folder_name.h"
+#include "leo/sim/truth/labels_csv.h"
+#include "leo/sim/run/run.h"
+#include "leo/sim/run/run_manifest.h"
 
 namespace leo::sim {
 namespace fs = std::filesystem;

@@ -1,6 +1,6 @@
 #include "leo/sim/config/run_options_config.h"
 
-#include "leo/sim/render_quality.h"
+#include "leo/sim/run/render_quality.h"
 
 namespace leo::sim {
 

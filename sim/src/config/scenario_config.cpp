@@ -9,7 +9,7 @@
 #include "leo/sim/config/config_reader.h"
 #include "leo/sim/config/detection_config.h"
 #include "leo/sim/config/run_options_config.h"
-#include "leo/sim/scenario.h"
+#include "leo/sim/config/scenario.h"
 
 namespace leo::sim {
 namespace {

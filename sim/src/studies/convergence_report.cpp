@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "leo/sim/png_file.h"
+#include "leo/sim/io/png_file.h"
 
 namespace leo::sim {
 namespace fs = std::filesystem;

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "leo/sim/evaluation.h"
-#include "leo/sim/scenario.h"
-#include "leo/sim/shard.h"
+#include "leo/sim/truth/evaluation.h"
+#include "leo/sim/config/scenario.h"
+#include "leo/sim/jobs/shard.h"
 
 namespace leo::sim {
 

@@ -3,7 +3,7 @@
 // and where), and the choice alone, which dataset sequences make on top of their scenario's panels.
 #include <string>
 
-#include "leo/sim/bench_scene.h"
+#include "leo/sim/bench/bench_scene.h"
 #include "leo/sim/config/config_reader.h"
 
 namespace leo::sim {

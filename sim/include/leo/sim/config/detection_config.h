@@ -8,7 +8,7 @@
 
 #include "leo/detect/pipeline.h"
 #include "leo/sim/config/config_reader.h"
-#include "leo/sim/docking_port.h"
+#include "leo/sim/bench/docking_port.h"
 
 namespace leo::sim {
 

@@ -3,7 +3,7 @@
 // over whatever `options` already holds, then checked at their file:line. Scenarios and dataset
 // sequences share it.
 #include "leo/sim/config/config_reader.h"
-#include "leo/sim/run_options.h"
+#include "leo/sim/run/run_options.h"
 
 namespace leo::sim {
 

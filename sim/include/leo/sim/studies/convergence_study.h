@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "leo/sim/run_options.h"
-#include "leo/sim/scenario.h"
+#include "leo/sim/run/run_options.h"
+#include "leo/sim/config/scenario.h"
 #include "leo/sim/studies/convergence_metrics.h"
 
 namespace leo::sim {

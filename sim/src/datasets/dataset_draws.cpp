@@ -1,0 +1,218 @@
+#include "leo/sim/datasets/dataset_draws.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <mutex>
+
+#include "leo/core/error.h"
+#include "leo/core/rng.h"
+#include "leo/sim/config/run_options_config.h"
+#include "leo/sim/studies/lighting_study.h"
+#include "leo/sim/bench/mockup_asset.h"
+
+namespace leo::sim {
+namespace {
+
+DrawRange readRange(ConfigReader& r, const std::string& key, DrawRange fallback, double min, double max, const std::string& what) {
+  if (!r.has(key)) return fallback;
+  const std::vector<double> v = r.numbers(key, {});
+  if (v.size() != 2 || !(v[0] >= min && v[0] <= v[1] && v[1] <= max))
+    r.fail(key, fmt::format("[lo, hi] with {} <= lo <= hi <= {} ({})", min, max, what));
+  return {v[0], v[1]};
+}
+
+double readProbability(ConfigReader& r, const std::string& key, double fallback) {
+  const double p = r.number(key, fallback);
+  if (!(p >= 0.0 && p <= 1.0)) r.fail(key, "a probability in [0, 1]");
+  return p;
+}
+
+double uniformIn(RandomSequence& rng, const DrawRange& range) { return rng.uniform(range.lo, range.hi); }
+// Rates spread over decades: uniform in their logarithm.
+double logUniformIn(RandomSequence& rng, const DrawRange& range) {
+  return range.lo > 0.0 ? std::exp(rng.uniform(std::log(range.lo), std::log(range.hi))) : uniformIn(rng, range);
+}
+
+// Generated crinkled-Mylar mock-ups, made once per seed and shared by the sequences that wear them.
+std::shared_ptr<const std::vector<render::GltfPrimitive>> crinkledMockup(const BenchGeometry& bench, std::uint64_t seed) {
+  static std::mutex mutex;
+  static std::map<std::uint64_t, std::shared_ptr<const std::vector<render::GltfPrimitive>>> cache;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto& m = cache[seed];
+  if (!m) {
+    MylarMockupOptions o;
+    o.seed = seed;
+    o.port = bench.port;
+    o.mockup_from_ring = bench.mockup_from_ring;
+    m = std::make_shared<const std::vector<render::GltfPrimitive>>(makeMylarMockup(o));
+  }
+  return m;
+}
+
+}  // namespace
+
+RandomSequencesSpec readRandomSequences(ConfigReader r) {
+  RandomSequencesSpec spec;
+  spec.count = r.integer("count", 0);
+  if (spec.count < 1 || spec.count > 1000000) r.fail("count", "an integer in 1..1000000");
+  spec.seed = r.unsignedInteger("seed", spec.seed);
+  spec.base = std::make_shared<const Scenario>(loadScenario(r.requiredPath("scenario")));
+  spec.run = spec.base->run;
+  readRunOptions(r, spec.run);
+  spec.duration_s = r.number("duration_s", spec.duration_s);
+  if (!(spec.duration_s > 0.0 && spec.duration_s <= 600.0)) r.fail("duration_s", "a span in (0, 600] s");
+
+  ConfigReader t = r.section("trajectory");
+  spec.trajectory.box_min_cam_m = t.vector<3>("box_min_cam_m", spec.trajectory.box_min_cam_m);
+  spec.trajectory.box_max_cam_m = t.vector<3>("box_max_cam_m", spec.trajectory.box_max_cam_m);
+  spec.trajectory.max_yaw_deg = t.number("max_yaw_deg", spec.trajectory.max_yaw_deg);
+  spec.trajectory.max_tilt_deg = t.number("max_tilt_deg", spec.trajectory.max_tilt_deg);
+  spec.trajectory.waypoints = t.integer("waypoints", spec.trajectory.waypoints);
+  spec.speed_m_s = readRange(t, "speed_m_s", spec.speed_m_s, 1e-4, 1.0, "m/s");
+  spec.angular_speed_deg_s = readRange(t, "angular_speed_deg_s", spec.angular_speed_deg_s, 0.1, 180.0, "deg/s");
+  {
+    RandomTrajectoryOptions probe = spec.trajectory;
+    probe.speed_m_s = spec.speed_m_s.lo, probe.angular_speed_deg_s = spec.angular_speed_deg_s.lo;
+    t.check(probe);
+  }
+
+  ConfigReader sun = r.section("sun");
+  spec.sun_probability = readProbability(sun, "probability", spec.base->lighting.sun ? spec.sun_probability : 0.0);
+  if (spec.sun_probability > 0.0 && !spec.base->lighting.sun) sun.fail("probability", "0: the base scenario's sun is off, so there is none to draw");
+  spec.sun_azimuth_deg = readRange(sun, "azimuth_deg", spec.sun_azimuth_deg, -360.0, 360.0, "degrees about world +z from +x");
+  spec.sun_elevation_deg = readRange(sun, "elevation_deg", spec.sun_elevation_deg, -90.0, 90.0, "degrees above the world xy plane");
+  spec.sun_illuminance_lux = readRange(sun, "illuminance_lux", spec.sun_illuminance_lux, 1.0, 1e6, "lux");
+
+  spec.earthshine_scale = readRange(r, "earthshine_scale", spec.earthshine_scale, 0.0, 100.0, "factors on the panels' luminance");
+  spec.colocated_probability = readProbability(r, "colocated_probability", spec.base->lighting.colocated ? spec.colocated_probability : 0.0);
+  if (spec.colocated_probability > 0.0 && !spec.base->lighting.colocated)
+    r.fail("colocated_probability", "0: the base scenario has no light beside the camera to switch on");
+
+  ConfigReader aug = r.section("augmentation");
+  std::vector<std::string> known;
+  for (const auto& [name, material] : spec.base->look.augmentation.panels) known.push_back(name);
+  spec.augmentation_probability = readProbability(aug, "probability", known.empty() ? 0.0 : spec.augmentation_probability);
+  spec.panels = aug.strings("panels", known);
+  for (const auto& p : spec.panels)
+    if (std::find(known.begin(), known.end(), p) == known.end())
+      aug.fail("panels", fmt::format("panels the base scene describes under mockup.augmentation.panels ({})", fmt::join(known, ", ")));
+  if (spec.augmentation_probability > 0.0 && spec.panels.empty()) aug.fail("panels", "at least one panel when probability > 0");
+  spec.placements = aug.strings("placements", spec.placements);
+  for (const auto& p : spec.placements)
+    if (p != "around_port" && p != "replace_mylar") aug.fail("placements", "a list of around_port, replace_mylar");
+  if (spec.placements.empty()) aug.fail("placements", "at least one of around_port, replace_mylar");
+
+  ConfigReader crinkled = r.section("crinkled_mylar");
+  spec.crinkled_probability = readProbability(crinkled, "probability", spec.crinkled_probability);
+  spec.crinkle_seeds = crinkled.integer("seeds", spec.crinkle_seeds);
+  if (spec.crinkle_seeds < 1 || spec.crinkle_seeds > 1000) crinkled.fail("seeds", "an integer in 1..1000 (how many crinkle patterns)");
+
+  ConfigReader dvs = r.section("dvs");
+  spec.threshold = readRange(dvs, "threshold", spec.threshold, 0.01, 2.0, "natural-log contrast, ON and OFF drawn apart");
+  spec.leak_rate_hz = readRange(dvs, "leak_rate_hz", spec.leak_rate_hz, 0.0, 100.0, "Hz, log-uniform");
+  spec.shot_noise_rate_hz = readRange(dvs, "shot_noise_rate_hz", spec.shot_noise_rate_hz, 0.0, 100.0, "Hz, log-uniform");
+  spec.events_per_window = readRange(r, "events_per_window", spec.events_per_window, 100, 1e7, "events");
+  spec.port_absent_fraction = readProbability(r, "port_absent_fraction", spec.port_absent_fraction);
+  return spec;
+}
+
+namespace {
+
+// The trajectory: redrawn until the arm reaches every pose (the box may hold poses it cannot). `t`
+// ends as the options of the draw that was kept.
+JointTrajectory drawTrajectory(const RandomSequencesSpec& spec, int i, RandomSequence& rng, RandomTrajectoryOptions& t) {
+  const Scenario& base = *spec.base;
+  for (int attempt = 0; attempt < 64; ++attempt) {
+    t.seed = rng.nextU64() >> 1;
+    t.speed_m_s = uniformIn(rng, spec.speed_m_s);
+    t.angular_speed_deg_s = uniformIn(rng, spec.angular_speed_deg_s);
+    try {
+      return buildTrajectory(generateRandom(t), base.bench);
+    } catch (const OptionError&) {
+    }
+  }
+  throw InputError(fmt::format("{}: random_sequences: no reachable trajectory in 64 draws for sequence {}; shrink trajectory.box_min_cam_m / box_max_cam_m",
+                               base.source_file.string(), i));
+}
+
+// The sun (where the base has one), the Earthshine scale and the co-located light, each said.
+void drawLighting(const RandomSequencesSpec& spec, RandomSequence& rng, BenchLighting& lighting, std::vector<std::string>& said) {
+  if (lighting.sun) {
+    if (rng.uniform() < spec.sun_probability) {
+      const double az = uniformIn(rng, spec.sun_azimuth_deg), el = uniformIn(rng, spec.sun_elevation_deg);
+      lighting.sun->direction_to_sun_world = sunDirectionWorld(az, el);
+      lighting.sun->illuminance_lux = uniformIn(rng, spec.sun_illuminance_lux);
+      said.push_back(fmt::format("sun az {:.4g} el {:.4g} deg, {:.6g} lx", az, el, lighting.sun->illuminance_lux));
+    } else {
+      lighting.sun.reset();
+      said.push_back("no sun");
+    }
+  }
+  const double earthshine = uniformIn(rng, spec.earthshine_scale);
+  scaleEarthshine(lighting, earthshine);
+  said.push_back(fmt::format("earthshine x{:.4g}", earthshine));
+  if (lighting.colocated && !(rng.uniform() < spec.colocated_probability)) lighting.colocated.reset();
+  said.push_back(lighting.colocated ? "colocated on" : "colocated off");
+}
+
+}  // namespace
+
+DrawnSequence drawSequence(const RandomSequencesSpec& spec, int i) {
+  const Scenario& base = *spec.base;
+  RandomSequence rng(spec.seed, RngStream::kDataset, static_cast<std::uint64_t>(i));
+  DrawnSequence d;
+  d.name = fmt::format("random_{:05d}", i);
+  d.scenario = base;
+  Scenario& s = d.scenario;
+  s.seed = rng.nextU64() >> 1;  // a fresh seed for the DVS, APS and render draws of this sequence
+  s.dvs.seed = s.aps.seed = s.seed;
+
+  RandomTrajectoryOptions t = spec.trajectory;
+  s.trajectory = drawTrajectory(spec, i, rng, t);
+  s.trajectory_kind = "random";
+  const double span = s.trajectory->endTime() - s.trajectory->startTime();
+  const double start = s.trajectory->startTime() + std::max(0.0, span - spec.duration_s) * rng.uniform();
+  d.run = spec.run;
+  d.run.start_s = start;
+  d.run.end_s = std::min(s.trajectory->endTime(), start + spec.duration_s);
+
+  std::vector<std::string> said;
+  said.push_back(fmt::format("trajectory seed {} at {:.4g} m/s, {:.4g} deg/s, window {:.6g}-{:.6g} s", t.seed, t.speed_m_s, t.angular_speed_deg_s, d.run.start_s, d.run.end_s));
+  drawLighting(spec, rng, s.lighting, said);
+
+  if (rng.uniform() < spec.augmentation_probability) {
+    const std::string& panel = spec.panels[rng.uniformInt(spec.panels.size())];
+    const std::string& placement = spec.placements[rng.uniformInt(spec.placements.size())];
+    s.look.augmentation.choose(panel, placement == "replace_mylar" ? Augmentation::Placement::kReplaceMylar : Augmentation::Placement::kAroundPort);
+    said.push_back(fmt::format("augmentation {} ({})", panel, placement));
+  }
+  if (rng.uniform() < spec.crinkled_probability) {
+    const std::uint64_t crinkle = 1001 + rng.uniformInt(static_cast<std::uint64_t>(spec.crinkle_seeds));
+    s.look.model = crinkledMockup(base.bench, crinkle);
+    s.look.model_file = fmt::format("generated crinkled Mylar, seed {}", crinkle);
+    s.look.model_materials = {{"mylar", "mylar"}, {"aluminium", "aluminium"}, {"port_body", "port_body"}, {"retroreflective_tape", "retroreflective_tape"}};
+    said.push_back(fmt::format("crinkled Mylar seed {}", crinkle));
+  }
+  s.dvs.threshold_on = uniformIn(rng, spec.threshold);
+  s.dvs.threshold_off = uniformIn(rng, spec.threshold);
+  s.dvs.leak_rate_hz = logUniformIn(rng, spec.leak_rate_hz);
+  s.dvs.shot_noise_rate_hz = logUniformIn(rng, spec.shot_noise_rate_hz);
+  said.push_back(fmt::format("dvs thresholds {:.4g}/{:.4g}, leak {:.4g} Hz, shot {:.4g} Hz", s.dvs.threshold_on, s.dvs.threshold_off, s.dvs.leak_rate_hz,
+                             s.dvs.shot_noise_rate_hz));
+  d.events_per_window = static_cast<int>(std::lround(uniformIn(rng, spec.events_per_window)));
+  said.push_back(fmt::format("{} events per window", d.events_per_window));
+  // Evenly spread negatives: exactly floor(count × fraction) of them, whatever else is drawn.
+  const bool port_absent = std::floor((i + 1) * spec.port_absent_fraction) > std::floor(i * spec.port_absent_fraction);
+  if (port_absent) s.bench.port.present = false;
+  said.push_back(port_absent ? "port absent" : "port present");
+
+  d.describe = fmt::format("dataset draw {} of seed {}: {}", i, spec.seed, fmt::join(said, "; "));
+  s.variant = d.describe;
+  s.name = base.name + "_" + d.name;
+  return d;
+}
+
+}  // namespace leo::sim

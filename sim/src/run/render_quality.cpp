@@ -1,0 +1,49 @@
+#include "leo/sim/run/render_quality.h"
+
+#include "leo/eventcam/optics.h"
+
+namespace leo::sim {
+
+double dvsLogFloorCdM2(const Scenario& s) {
+  const double lux_per_cd_m2 = eventcam::sensorIlluminanceLux(1.0, s.optics.f_number, s.optics.transmission, 1.0);
+  return s.dvs.dark_illuminance_lux / lux_per_cd_m2;
+}
+
+render::RenderOptions renderOptionsFor(const Scenario& s, const RunOptions& o) {
+  render::RenderOptions ro;
+  ro.samples_per_pixel = o.samples_per_pixel;
+  ro.sampler = o.sampler;
+  ro.light_sampling = o.light_sampling;
+  ro.adaptive = o.adaptive_sampling;
+  if (ro.adaptive.enabled && ro.adaptive.log_floor_cd_m2 == 0.0) ro.adaptive.log_floor_cd_m2 = dvsLogFloorCdM2(s);
+  ro.max_depth = o.max_depth;
+  ro.seed = s.seed;
+  ro.threads = o.threads;
+  return ro;
+}
+
+std::string samplerName(render::SamplerKind kind) { return kind == render::SamplerKind::kSobol ? "sobol" : "independent"; }
+std::string lightSamplingName(render::LightSampling kind) {
+  switch (kind) {
+    case render::LightSampling::kAll: return "all";
+    case render::LightSampling::kAllAtFirstVertex: return "all_at_first_vertex";
+    case render::LightSampling::kPower: break;
+  }
+  return "power";
+}
+
+nlohmann::json renderQualityJson(const RunOptions& o) {
+  nlohmann::json j = {{"samples_per_pixel", o.samples_per_pixel}, {"sampler", samplerName(o.sampler)},
+                      {"light_sampling", lightSamplingName(o.light_sampling)}, {"max_depth", o.max_depth}};
+  const render::AdaptiveSamplingOptions& a = o.adaptive_sampling;
+  if (a.enabled)
+    j["adaptive_sampling"] = {{"min_samples_per_pixel", a.min_samples_per_pixel},
+                              {"max_samples_per_pixel", a.max_samples_per_pixel},
+                              {"target_log_error", a.target_log_error},
+                              {"log_floor_cd_m2", a.log_floor_cd_m2 == 0.0 ? nlohmann::json("dvs_dark_level") : nlohmann::json(a.log_floor_cd_m2)}};
+  else
+    j["adaptive_sampling"] = nullptr;
+  return j;
+}
+
+}  // namespace leo::sim
