@@ -48,7 +48,10 @@ constexpr int kServedPerServer = 2000;
 // Times are the server's CPU time, not the clock's: a campaign shares the machine with builds and
 // benchmarks (at a lower priority), and a starved server is not a slow reader.
 constexpr double kInputTimeout_cpu_s = 2.0;  // production stops at 30 s without progress; here a loop costs that much each time
-constexpr double kInputTimeout_wall_s = 30.0;  // a server that waits without computing (a lock, a read) is stopped too
+// A server that waits without computing (a lock, a read) is stopped too, after long enough for one
+// starved by busier neighbours (a build beside the campaign gives it ~1 % of a core) to finish.
+constexpr double kInputTimeout_wall_s = 300.0;
+constexpr int kStopWait_s = 60;  // for a stopped server to print its stack and exit, starved or not
 constexpr std::size_t kServerMemoryBytes = std::size_t{4} << 30;
 // An input libhdf5 takes longer than this over (a corrupt B-tree it walks for a second and more) is
 // run but kept out of the corpus: mutated, such inputs brought a campaign from ~300 inputs/s to 2,
@@ -170,12 +173,19 @@ std::size_t residentBytes(pid_t pid) {
 void reap(bool stop) {
   int status = 0;
   pid_t reaped = 0;
+  // libFuzzer's timer (SIGALRM, every second) interrupts waitpid: EINTR is asked again.
+  auto wait = [&](int options) {
+    pid_t r;
+    while ((r = ::waitpid(g_server.pid, &status, options)) < 0 && errno == EINTR) {
+    }
+    return r;
+  };
   if (stop) {
     ::kill(g_server.pid, SIGUSR1);
-    for (int i = 0; i < 50 && (reaped = ::waitpid(g_server.pid, &status, WNOHANG)) == 0; ++i) ::usleep(100'000);
+    for (int i = 0; i < 10 * kStopWait_s && (reaped = wait(WNOHANG)) == 0; ++i) ::usleep(100'000);
     if (reaped == 0) ::kill(g_server.pid, SIGKILL);  // its stack could not be had: a finding
   }
-  if (reaped == 0) reaped = ::waitpid(g_server.pid, &status, 0);
+  if (reaped == 0) reaped = wait(0);
   ::close(g_server.to_server), ::close(g_server.from_server);
   g_server = {};
   if (reaped < 0) std::abort();

@@ -35,8 +35,10 @@ for seeds in "$here"/seeds/*/; do
   # input of a few kilobytes. The RSS limit still catches memory really used. libhdf5's own leaks
   # are suppressed (lsan.supp).
   export ASAN_OPTIONS=allocator_may_return_null=1:max_allocation_size_mb=256 LSAN_OPTIONS=suppressions=$here/lsan.supp
+  # -timeout is the clock's, not the CPU's: generous, so that a campaign run at a low priority beside
+  # builds is not stopped for waiting (each target bounds its own inputs' CPU time where it can).
   log="$build/findings/$target.log"
-  if "$build/fuzz_$target" "$corpus" "${limit[@]}" -rss_limit_mb=4096 -timeout=60 -print_final_stats=1 \
+  if "$build/fuzz_$target" "$corpus" "${limit[@]}" -rss_limit_mb=4096 -timeout=600 -print_final_stats=1 \
       -artifact_prefix="$build/findings/$target-" >"$log" 2>&1; then status=ok; else status="FINDING (see $log)"; found=1; fi
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
   printf '%-16s %10s executions  %s\n' "$target" "$runs" "$status"
