@@ -8,6 +8,7 @@ add_library(leo_detect
   src/ellipse_ransac.cpp
   src/event_window.cpp
   src/marker_fit.cpp
+  src/detection_options.cpp
   src/pipeline.cpp
   src/pose_tracker.cpp
   src/ring_filter.cpp

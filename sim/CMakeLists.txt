@@ -16,6 +16,7 @@ add_library(leo_sim
   src/config/augmentation_config.cpp
   src/config/config_node.cpp
   src/config/config_reader.cpp
+  src/config/config_reference.cpp
   src/config/detection_config.cpp
   src/config/run_options_config.cpp
   src/config/scenario_config.cpp

@@ -67,6 +67,7 @@ target_link_libraries(leo_detect_tests PRIVATE leo_detect)
 leo_add_test_suite(leo_sim_tests
   sim/bench_scene_test.cpp
   sim/config_test.cpp
+  sim/option_archive_test.cpp
   sim/convergence_study_test.cpp
   sim/dataset_draws_test.cpp
   sim/dataset_test.cpp

@@ -11,6 +11,7 @@ add_executable(leosim_full
   leosim/cmd_assets.cpp
   leosim/cmd_benchmark.cpp
   leosim/cmd_check.cpp
+  leosim/cmd_config_reference.cpp
   leosim/cmd_dataset.cpp
   leosim/cmd_detect.cpp
   leosim/cmd_train.cpp

@@ -16,19 +16,6 @@ using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 }  // namespace
 
-void DetectionOptions::check() const {
-  window.check();
-  skeleton.check();
-  ransac.check();
-  refine.check();
-  if (!(ring_radius_m > 0.0)) throw OptionError("ring_radius_m", "a number > 0", fmt::format("{}", ring_radius_m));
-  if (!(roi_scale >= 1.0)) throw OptionError("roi_scale", "a number >= 1", fmt::format("{}", roi_scale));
-  if (roi_margin_px < 0) throw OptionError("roi_margin_px", "an integer >= 0", std::to_string(roi_margin_px));
-  tracker.check();
-  if (!(min_marker_contrast >= 1.0)) throw OptionError("min_marker_contrast", "a number >= 1", fmt::format("{}", min_marker_contrast));
-  if (!(markers.radius_m > 0.0 && markers.length_m > 0.0)) throw OptionError("markers", "a marker radius and length > 0", fmt::format("{}, {}", markers.radius_m, markers.length_m));
-}
-
 DetectionPipeline::DetectionPipeline(const RingFilter& filter, const render::CameraModel& camera, const DetectionOptions& options)
     : filter_(filter), camera_(camera), options_(options) {
   options_.check();

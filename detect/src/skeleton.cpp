@@ -20,7 +20,7 @@ std::vector<Eigen::Vector2d> skeletonPoints(const std::vector<float>& probabilit
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x)
       if (thin.at<uchar>(y, x)) points.emplace_back(x, y);
-  if (static_cast<int>(points.size()) < o.min_pixels) points.clear();
+  if (static_cast<int>(points.size()) < o.min_skeleton_px) points.clear();
   return points;
 }
 

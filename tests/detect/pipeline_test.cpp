@@ -49,7 +49,7 @@ TEST(DetectionPipeline, FindsSyntheticRingsAndTimesEveryStage) {
   ci.width_px = 64, ci.height_px = 48, ci.focal_length_mm = 1.0;
   const render::CameraModel camera(ci);
   DetectionOptions o;
-  o.skeleton.min_pixels = 20;
+  o.skeleton.min_skeleton_px = 20;
   o.ransac.min_inliers = 20;
   o.ransac.min_semi_minor_px = 2.0;
   const DetectionPipeline pipeline(filter, camera, o);
@@ -91,6 +91,26 @@ TEST(DetectionPipeline, FindsSyntheticRingsAndTimesEveryStage) {
     }
   }
   EXPECT_GE(good, 8);
+}
+
+TEST(DetectionOptions, NestedErrorsNameTheirDottedKey) {
+  DetectionOptions o;
+  o.ransac.min_inliers = 3;
+  try {
+    o.check();
+    FAIL() << "min_inliers 3 accepted";
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "ransac.min_inliers");
+    EXPECT_EQ(std::string(e.what()), "key 'ransac.min_inliers': expected an integer >= 6 (a conic needs 5 points, a check one more), got 3");
+  }
+  o = DetectionOptions{};
+  o.tracker.gate_position_m = -1.0;
+  try {
+    o.check();
+    FAIL() << "a negative gate accepted";
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "tracker.gate_position_m");
+  }
 }
 
 TEST(DetectionsCsv, RoundTripsAndRejectsMalformedRows) {

@@ -29,6 +29,7 @@ void addEventsCommand(CLI::App& app, Action& action);
 void addStudyCommand(CLI::App& app, Action& action);
 void addBenchmarkCommand(CLI::App& app, Action& action);
 void addSlurmCommand(CLI::App& app, Action& action);
+void addConfigReferenceCommand(CLI::App& app, Action& action);
 
 // The command-line flag that sets an option struct's field: "--" and the field with dashes, or the
 // flag renames gives it (a field named unlike its flag).

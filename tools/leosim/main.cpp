@@ -19,5 +19,6 @@ int main(int argc, char** argv) {
     leo::cli::addStudyCommand(app, action);
     leo::cli::addBenchmarkCommand(app, action);
     leo::cli::addSlurmCommand(app, action);
+    leo::cli::addConfigReferenceCommand(app, action);
   });
 }

@@ -27,8 +27,23 @@ struct RansacEllipseOptions {
   // a glint's edge beside it, supported on under half its length, loses to the ring seen most of
   // the way round even with more inliers. 0: rank by inlier count alone.
   int coverage_sectors = 24;
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 1;  // the scenario's seed, not a key of its own
   void check() const;  // throws OptionError naming the field
+
+  template <class Archive>
+  void visit(Archive& a) {
+    a("max_iterations", max_iterations, "hypotheses drawn at most per window");
+    a("confidence", confidence, "adaptive stop: enough hypotheses to draw one clean sample with this probability");
+    a("inlier_threshold_px", inlier_threshold_px, "Sampson distance of an inlier");
+    a("min_inliers", min_inliers, "γ_I: fewer inliers and the ellipse is refused");
+    a("min_inlier_fraction", min_inlier_fraction, "of all skeleton points, on top of `min_inliers`");
+    a("min_axis_ratio", min_axis_ratio, "γ_A: minor / major axis (the bench sets 0.45)");
+    a("min_semi_minor_px", min_semi_minor_px, "smallest semi-minor axis");
+    a("max_semi_major_px", max_semi_major_px, "largest semi-major axis");
+    a("refinement_rounds", refinement_rounds, "least-squares refits on the best hypothesis's inliers");
+    a("coverage_sectors", coverage_sectors,
+      "hypotheses ranked by inliers × the squared share of this many perimeter sectors holding an inlier (0: by inliers alone)");
+  }
 };
 
 struct EllipseDetection {

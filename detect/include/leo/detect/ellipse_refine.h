@@ -29,6 +29,18 @@ struct EllipseRefineOptions {
   // 0.24–0.34 and the ellipses drawn through clutter 0.07–0.28.
   double min_support = 0.35;
   void check() const;  // throws OptionError naming the field
+
+  // The axis bounds are RANSAC's, passed by the pipeline: not keys of their own.
+  template <class Archive>
+  void visit(Archive& a) {
+    a("enabled", enabled, "move RANSAC's ellipse onto the ridge of the filter's output");
+    a("perimeter_samples", perimeter_samples, "points along the ellipse where the probability is read");
+    a("blur_sigma_px", blur_sigma_px, "smoothing of the probability, so that the objective has a slope");
+    a("max_axis_change", max_axis_change, "the refined axes stay within this fraction of RANSAC's");
+    a("max_centre_shift_px", max_centre_shift_px, "the refined centre stays within this of RANSAC's");
+    a("initial_step_px", initial_step_px, "the simplex's first steps in centre and axes");
+    a("min_support", min_support, "a detection whose mean probability along its ellipse is lower is dropped");
+  }
 };
 
 // A probability image and how to look up a point of the ellipse's (undistorted) plane in it.

@@ -16,6 +16,14 @@ struct EventWindowOptions {
   double window_s = 0.01;           // kTime
   int min_events = 2000;            // kTime: shorter windows are skipped
   void check() const;
+
+  template <class Archive>
+  void visit(Archive& a) {
+    a.choice("window", mode, {{"events", Mode::kCount}, {"time", Mode::kTime}}, "windows of a number of events, or of a duration");
+    a("events_per_window", events_per_window, "`window: events`: events in each window");
+    a("window_s", window_s, "`window: time`: each window's duration");
+    a("min_events", min_events, "`window: time`: windows with fewer events are skipped");
+  }
 };
 
 struct EventWindow {

@@ -38,6 +38,22 @@ struct DetectionOptions {
   double roi_scale = 1.6;
   int roi_margin_px = 24;
   void check() const;
+
+  // The ring's and the markers' geometry come from the bench's docking port, and the window's and
+  // the skeleton's keys sit in `detect:` itself.
+  template <class Archive>
+  void visit(Archive& a) {
+    a.inlined(window);
+    a.inlined(skeleton);
+    a.section("ransac", ransac, "the RANSAC ellipse fit on the skeleton");
+    a.section("refine", refine, "RANSAC's ellipse moved onto the ridge of the filter's output");
+    a("use_markers", use_markers, "look for the three markers to pick the circle pose and give the roll");
+    a("min_marker_contrast", min_marker_contrast, "the best roll's marker counts must be this many times the mean over rolls");
+    a.section("tracker", tracker, "the temporal filter over the windows' poses");
+    a("track_roi", track_roi, "after a detection, search the next window around it first");
+    a("roi_scale", roi_scale, "that square's half side, in semi-major axes of the last ellipse");
+    a("roi_margin_px", roi_margin_px, "added to each side of that square");
+  }
 };
 
 struct StageTimings {

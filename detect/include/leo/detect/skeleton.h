@@ -8,8 +8,14 @@ namespace leo::detect {
 
 struct SkeletonOptions {
   float binarise_threshold = 0.5f;  // γ_F, on the filter's [0, 1] output
-  int min_pixels = 40;              // γ_S: fewer skeleton pixels and the window is skipped
+  int min_skeleton_px = 40;         // γ_S: fewer skeleton pixels and the window is skipped
   void check() const;
+
+  template <class Archive>
+  void visit(Archive& a) {
+    a("binarise_threshold", binarise_threshold, "γ_F, on the ring filter's [0, 1] output");
+    a("min_skeleton_px", min_skeleton_px, "γ_S: fewer skeleton pixels and the window is skipped");
+  }
 };
 
 // probability: width × height in [0, 1]. Returns skeleton pixel centres (empty when below γ_S).

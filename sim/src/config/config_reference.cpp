@@ -1,0 +1,61 @@
+#include "leo/sim/config/config_reference.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+
+#include "leo/core/error.h"
+#include "leo/detect/pipeline.h"
+#include "leo/sim/config/option_table.h"
+
+namespace leo::sim {
+namespace {
+
+constexpr const char* kOpen = "<!-- keys: ";
+constexpr const char* kClose = "<!-- end keys -->";
+
+}  // namespace
+
+std::vector<std::string> configReferenceSections() { return {"detect"}; }
+
+std::string configReferenceTable(const std::string& section) {
+  if (section == "detect") return optionTable(detect::DetectionOptions{});
+  throw std::invalid_argument("no generated key table for section '" + section + "'");
+}
+
+std::string withConfigReferenceTables(const std::string& text, const std::string& file_name) {
+  std::istringstream in(text);
+  std::string out, line;
+  int line_no = 0, open_line = 0;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const bool opens = line.rfind(kOpen, 0) == 0, closes = line == kClose;
+    if (inside && !closes) {
+      if (opens) throw InputError(fmt::format("{}:{}: a key table opened at line {} is not closed before this one", file_name, line_no, open_line));
+      continue;  // the old table, replaced
+    }
+    if (closes && !inside) throw InputError(fmt::format("{}:{}: '{}' without a '{}SECTION -->' before it", file_name, line_no, kClose, kOpen));
+    out += line + "\n";
+    if (closes) {
+      inside = false;
+      continue;
+    }
+    if (!opens) continue;
+    const std::string rest = line.substr(std::string(kOpen).size());
+    const auto end = rest.find(" -->");
+    const std::string section = end == std::string::npos ? "" : rest.substr(0, end);
+    const auto known = configReferenceSections();
+    if (std::find(known.begin(), known.end(), section) == known.end())
+      throw InputError(fmt::format("{}:{}: no generated key table for section '{}' (expected one of: {})", file_name, line_no, section,
+                                   fmt::join(known, ", ")));
+    out += configReferenceTable(section);
+    inside = true, open_line = line_no;
+  }
+  if (inside) throw InputError(fmt::format("{}:{}: a key table opened here is not closed ('{}')", file_name, open_line, kClose));
+  return out;
+}
+
+}  // namespace leo::sim

@@ -1,0 +1,164 @@
+// Options declared once (leo/core/option_archive.h): read from YAML, written to JSON, tabulated for
+// configs/README.md, and the committed reference kept current.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "leo/core/error.h"
+#include "leo/detect/pipeline.h"
+#include "leo/sim/config/config_node.h"
+#include "leo/sim/config/config_reference.h"
+#include "leo/sim/config/option_json.h"
+#include "leo/sim/config/option_reader.h"
+#include "leo/sim/config/option_table.h"
+#include "temp_dir.h"
+
+namespace leo::sim {
+namespace {
+using leo::testing::TempDir;
+
+struct Inner {
+  int count = 3;
+  void check() const {
+    if (count < 1) throw OptionError("count", "an integer >= 1", std::to_string(count));
+  }
+  template <class Archive>
+  void visit(Archive& a) { a("count", count, "how many"); }
+};
+
+struct Flat {
+  float gain = 0.5f;
+  template <class Archive>
+  void visit(Archive& a) { a("gain", gain, "a float"); }
+};
+
+struct Outer {
+  enum class Mode { kFast, kSlow };
+  bool on = true;
+  double length_m = 1.5;
+  std::uint64_t seed = 7;
+  std::string name = "bench";
+  Mode mode = Mode::kFast;
+  Inner inner;
+  Flat flat;
+  template <class Archive>
+  void visit(Archive& a) {
+    a("on", on, "a flag");
+    a("length_m", length_m, "a length");
+    a("seed", seed, "a seed");
+    a("name", name, "a name");
+    a.choice("mode", mode, {{"fast", Mode::kFast}, {"slow", Mode::kSlow}}, "a mode");
+    a.section("inner", inner, "a nested map");
+    a.inlined(flat);
+  }
+};
+
+Outer readOuter(const std::filesystem::path& file) {
+  const ConfigNodePtr root = loadConfigFile(file);
+  ConfigReader r(*root, "");
+  Outer o;
+  readOptions(r, o);
+  rejectUnusedKeys(*root);
+  return o;
+}
+
+std::string readError(const std::filesystem::path& file) {
+  try {
+    readOuter(file);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(OptionArchive, ReadsEveryKindOfFieldOverTheDefaults) {
+  TempDir dir;
+  const Outer defaults = readOuter(dir.write("empty.yaml", "{}\n"));
+  EXPECT_TRUE(defaults.on);
+  EXPECT_EQ(defaults.inner.count, 3);
+  const Outer o = readOuter(dir.write("o.yaml", "on: false\nlength_m: 2.25\nseed: 12345678901\nname: other\nmode: slow\ninner: {count: 9}\ngain: 0.25\n"));
+  EXPECT_FALSE(o.on);
+  EXPECT_DOUBLE_EQ(o.length_m, 2.25);
+  EXPECT_EQ(o.seed, 12345678901u);
+  EXPECT_EQ(o.name, "other");
+  EXPECT_EQ(o.mode, Outer::Mode::kSlow);
+  EXPECT_EQ(o.inner.count, 9);
+  EXPECT_FLOAT_EQ(o.flat.gain, 0.25f);
+}
+
+TEST(OptionArchive, BadValuesNameTheirFileLineAndKey) {
+  TempDir dir;
+  const auto a = dir.write("a.yaml", "inner:\n  count: 0\n");
+  EXPECT_EQ(readError(a), a.string() + ":2:10: key 'inner.count': expected an integer >= 1, got 0");
+  const auto b = dir.write("b.yaml", "mode: medium\n");
+  EXPECT_EQ(readError(b), b.string() + ":1:7: key 'mode': expected one of fast, slow, got medium");
+  const auto c = dir.write("c.yaml", "inner: {cuont: 2}\n");
+  EXPECT_EQ(readError(c), c.string() + ":1:9: key 'inner.cuont': unknown key (expected one of: count)");
+}
+
+TEST(OptionArchive, JsonRecordsEveryValueAndReadsBackTheSame) {
+  Outer o;
+  o.length_m = 0.125, o.mode = Outer::Mode::kSlow, o.inner.count = 4, o.flat.gain = 0.75f;
+  const nlohmann::json j = optionsJson(o);
+  EXPECT_EQ(j.at("mode"), "slow");
+  EXPECT_EQ(j.at("inner").at("count"), 4);
+  EXPECT_EQ(j.at("gain"), 0.75);
+  EXPECT_EQ(j.size(), 7u);  // six keys and the inlined one
+  // JSON is YAML: the manifest's record, read as a config, gives the same options.
+  TempDir dir;
+  const Outer back = readOuter(dir.write("back.yaml", j.dump()));
+  EXPECT_EQ(optionsJson(back), j);
+}
+
+TEST(OptionArchive, TableListsKeysDefaultsAndChoices) {
+  const std::string table = optionTable(Outer{});
+  EXPECT_NE(table.find("| `length_m` | 1.5 | a length |\n"), std::string::npos) << table;
+  EXPECT_NE(table.find("| `mode` | `fast` | a mode: `fast`, `slow` |\n"), std::string::npos) << table;
+  EXPECT_NE(table.find("| `inner.count` | 3 | how many |\n"), std::string::npos) << table;
+  EXPECT_NE(table.find("| `gain` | 0.5 | a float |\n"), std::string::npos) << table;
+  EXPECT_NE(table.find("| `name` | `bench` | a name |\n"), std::string::npos) << table;
+}
+
+TEST(OptionArchive, DetectionKeysAreTheDocumentedOnes) {
+  const nlohmann::json j = optionsJson(detect::DetectionOptions{});
+  for (const char* key : {"window", "events_per_window", "window_s", "min_events", "binarise_threshold", "min_skeleton_px", "use_markers",
+                          "min_marker_contrast", "track_roi", "roi_scale", "roi_margin_px"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j.at("ransac").at("coverage_sectors"), 24);
+  EXPECT_EQ(j.at("refine").at("min_support"), 0.35);
+  EXPECT_EQ(j.at("tracker").at("gate_position_m"), 0.12);
+  EXPECT_FALSE(j.at("ransac").contains("seed"));  // the scenario's seed, not a key
+}
+
+TEST(ConfigReference, CommittedReadmeIsCurrent) {
+  const std::string file = std::string(LEOSIM_SOURCE_DIR) + "/configs/README.md";
+  std::ifstream in(file);
+  std::ostringstream text;
+  text << in.rdbuf();
+  ASSERT_FALSE(text.str().empty()) << file;
+  EXPECT_EQ(withConfigReferenceTables(text.str(), file), text.str())
+      << "configs/README.md is stale: run `leosim config-reference --write` and commit it";
+  for (const std::string& section : configReferenceSections())
+    EXPECT_NE(text.str().find("<!-- keys: " + section + " -->"), std::string::npos) << section << " has no table in " << file;
+}
+
+TEST(ConfigReference, BadMarkersNameTheirLine) {
+  auto error = [](const std::string& text) {
+    try {
+      withConfigReferenceTables(text, "R.md");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(error("# x\n<!-- keys: sensors -->\n<!-- end keys -->\n"), "R.md:2: no generated key table for section 'sensors' (expected one of: detect)");
+  EXPECT_EQ(error("<!-- keys: detect -->\n| old |\n"), "R.md:1: a key table opened here is not closed ('<!-- end keys -->')");
+  EXPECT_EQ(error("text\n<!-- end keys -->\n"), "R.md:2: '<!-- end keys -->' without a '<!-- keys: SECTION -->' before it");
+  EXPECT_EQ(error("<!-- keys: detect -->\n<!-- keys: detect -->\n"), "R.md:2: a key table opened at line 1 is not closed before this one");
+  const std::string filled = withConfigReferenceTables("a\n<!-- keys: detect -->\n| stale |\n<!-- end keys -->\nb\n", "R.md");
+  EXPECT_EQ(filled, "a\n<!-- keys: detect -->\n" + configReferenceTable("detect") + "<!-- end keys -->\nb\n");
+}
+
+}  // namespace
+}  // namespace leo::sim
