@@ -55,8 +55,9 @@ constexpr int kStopWait_s = 60;  // for a stopped server to print its stack and 
 constexpr std::size_t kServerMemoryBytes = std::size_t{4} << 30;
 // An input libhdf5 takes longer than this over (a corrupt B-tree it walks for a second and more) is
 // run but kept out of the corpus: mutated, such inputs brought a campaign from ~300 inputs/s to 2,
-// and at 0.1 s to 55.
-constexpr double kSlowInput_cpu_s = 0.02;
+// at 0.1 s to 55, and at 0.02 s to 46 (a header whose chunks claim tens of MiB costs that much
+// before it is refused). The seeds take about 2 ms.
+constexpr double kSlowInput_cpu_s = 0.005;
 
 std::uint8_t *g_counters_begin = nullptr, *g_counters_end = nullptr;  // the readers' counters, same address in both processes
 // What the server hands back for one input, in shared memory: its CPU time, then its counts.
