@@ -12,6 +12,8 @@
 #include "leo/sim/config/option_json.h"
 #include "leo/sim/config/option_reader.h"
 #include "leo/sim/config/option_table.h"
+#include "leo/sim/config/scenario.h"
+#include "leo/sim/run/run_manifest.h"
 #include "temp_dir.h"
 
 namespace leo::sim {
@@ -131,6 +133,24 @@ TEST(OptionArchive, DetectionKeysAreTheDocumentedOnes) {
   EXPECT_FALSE(j.at("ransac").contains("seed"));  // the scenario's seed, not a key
 }
 
+TEST(OptionArchive, ManifestListsTheSensorAndDetectionValuesUsed) {
+  TempDir dir;
+  const Scenario s = loadScenario(dir.write("s.yaml", "seed: 4\nsensor: {dvs: {threshold_on: 0.3}, aps: {enabled: false, adc_bits: 12}}\n"
+                                                        "detect: {ransac: {min_inliers: 40}}\n"));
+  const nlohmann::json j = scenarioOptionsJson(s);
+  EXPECT_EQ(j.at("sensor").at("dvs").at("threshold_on"), 0.3);
+  EXPECT_EQ(j.at("sensor").at("dvs").at("threshold_off"), 0.2);  // a default, recorded too
+  EXPECT_EQ(j.at("sensor").at("aps").at("enabled"), false);
+  EXPECT_EQ(j.at("sensor").at("aps").at("adc_bits"), 12);
+  EXPECT_EQ(j.at("sensor").at("optics").at("transmission"), 0.9);
+  EXPECT_EQ(j.at("detect").at("ransac").at("min_inliers"), 40);
+  EXPECT_FALSE(j.at("sensor").at("dvs").contains("seed"));  // the scenario's, not a key
+  // The record, written back as a scenario's sections, loads to the same options.
+  nlohmann::json doc = j;
+  const Scenario back = loadScenario(dir.write("back.yaml", doc.dump()));
+  EXPECT_EQ(scenarioOptionsJson(back), j);
+}
+
 TEST(ConfigReference, CommittedReadmeIsCurrent) {
   const std::string file = std::string(LEOSIM_SOURCE_DIR) + "/configs/README.md";
   std::ifstream in(file);
@@ -152,7 +172,7 @@ TEST(ConfigReference, BadMarkersNameTheirLine) {
     }
     return std::string("(no error)");
   };
-  EXPECT_EQ(error("# x\n<!-- keys: sensors -->\n<!-- end keys -->\n"), "R.md:2: no generated key table for section 'sensors' (expected one of: detect)");
+  EXPECT_EQ(error("# x\n<!-- keys: sensors -->\n<!-- end keys -->\n"), "R.md:2: no generated key table for section 'sensors' (expected one of: sensor, detect)");
   EXPECT_EQ(error("<!-- keys: detect -->\n| old |\n"), "R.md:1: a key table opened here is not closed ('<!-- end keys -->')");
   EXPECT_EQ(error("text\n<!-- end keys -->\n"), "R.md:2: '<!-- end keys -->' without a '<!-- keys: SECTION -->' before it");
   EXPECT_EQ(error("<!-- keys: detect -->\n<!-- keys: detect -->\n"), "R.md:2: a key table opened at line 1 is not closed before this one");

@@ -9,6 +9,8 @@
 #include "leo/core/error.h"
 #include "leo/detect/pipeline.h"
 #include "leo/sim/config/option_table.h"
+#include "leo/sim/config/scenario.h"
+#include "leo/sim/config/sensor_config.h"
 
 namespace leo::sim {
 namespace {
@@ -18,10 +20,14 @@ constexpr const char* kClose = "<!-- end keys -->";
 
 }  // namespace
 
-std::vector<std::string> configReferenceSections() { return {"detect"}; }
+std::vector<std::string> configReferenceSections() { return {"sensor", "detect"}; }
 
 std::string configReferenceTable(const std::string& section) {
   if (section == "detect") return optionTable(detect::DetectionOptions{});
+  if (section == "sensor") {
+    Scenario s;
+    return optionTable(SensorKeys{s.optics, s.dvs, s.aps_enabled, s.aps});
+  }
   throw std::invalid_argument("no generated key table for section '" + section + "'");
 }
 

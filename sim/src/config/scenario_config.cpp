@@ -9,7 +9,9 @@
 #include "leo/sim/config/config_reader.h"
 #include "leo/sim/config/detection_config.h"
 #include "leo/sim/config/run_options_config.h"
+#include "leo/sim/config/option_reader.h"
 #include "leo/sim/config/scenario.h"
+#include "leo/sim/config/sensor_config.h"
 
 namespace leo::sim {
 namespace {
@@ -334,69 +336,6 @@ MockupLook readMockupLook(ConfigReader r, ConfigReader room, const BenchGeometry
   return look;
 }
 
-eventcam::DvsOptions readDvs(ConfigReader r, const render::CameraIntrinsics& camera, std::uint64_t seed) {
-  eventcam::DvsOptions d;
-  d.width = camera.width_px, d.height = camera.height_px;
-  d.seed = seed;
-  d.threshold_on = r.number("threshold_on", d.threshold_on);
-  d.threshold_off = r.number("threshold_off", d.threshold_off);
-  d.threshold_sigma = r.number("threshold_sigma", d.threshold_sigma);
-  d.reset_noise_sigma = r.number("reset_noise_sigma", d.reset_noise_sigma);
-  d.refractory_s = r.number("refractory_s", d.refractory_s);
-  d.lowpass = r.boolean("lowpass", d.lowpass);
-  d.lowpass_order = r.integer("lowpass_order", d.lowpass_order);
-  d.cutoff_hz = r.number("cutoff_hz", d.cutoff_hz);
-  d.min_cutoff_hz = r.number("min_cutoff_hz", d.min_cutoff_hz);
-  d.reference_illuminance_lux = r.number("reference_illuminance_lux", d.reference_illuminance_lux);
-  d.dark_illuminance_lux = r.number("dark_illuminance_lux", d.dark_illuminance_lux);
-  d.leak_rate_hz = r.number("leak_rate_hz", d.leak_rate_hz);
-  d.leak_rate_sigma = r.number("leak_rate_sigma", d.leak_rate_sigma);
-  d.shot_noise_rate_hz = r.number("shot_noise_rate_hz", d.shot_noise_rate_hz);
-  d.hot_pixel_fraction = r.number("hot_pixel_fraction", d.hot_pixel_fraction);
-  d.hot_pixel_rate_hz = r.number("hot_pixel_rate_hz", d.hot_pixel_rate_hz);
-  d.dead_pixel_fraction = r.number("dead_pixel_fraction", d.dead_pixel_fraction);
-  d.latency_s = r.number("latency_s", d.latency_s);
-  d.jitter_s = r.number("jitter_s", d.jitter_s);
-  d.max_step_fraction = r.number("max_step_fraction", d.max_step_fraction);
-  r.check(d);
-  return d;
-}
-
-eventcam::ApsOptions readAps(ConfigReader r, const render::CameraIntrinsics& camera, std::uint64_t seed) {
-  eventcam::ApsOptions a;
-  a.width = camera.width_px, a.height = camera.height_px;
-  a.seed = seed;
-  a.colour = r.boolean("colour", a.colour);
-  a.exposure_s = r.number("exposure_s", a.exposure_s);
-  a.frame_rate_hz = r.number("frame_rate_hz", a.frame_rate_hz);
-  a.sub_frames_per_exposure = r.integer("sub_frames_per_exposure", a.sub_frames_per_exposure);
-  a.pixel_pitch_m = r.number("pixel_pitch_m", a.pixel_pitch_m);
-  a.fill_factor = r.number("fill_factor", a.fill_factor);
-  a.quantum_efficiency = r.number("quantum_efficiency", a.quantum_efficiency);
-  a.filter_r = r.number("filter_r", a.filter_r);
-  a.filter_g = r.number("filter_g", a.filter_g);
-  a.filter_b = r.number("filter_b", a.filter_b);
-  a.full_well_e = r.number("full_well_e", a.full_well_e);
-  a.conversion_gain_dn_per_e = r.number("conversion_gain_dn_per_e", a.conversion_gain_dn_per_e);
-  a.black_level_dn = r.number("black_level_dn", a.black_level_dn);
-  a.read_noise_e = r.number("read_noise_e", a.read_noise_e);
-  a.dark_current_e_per_s = r.number("dark_current_e_per_s", a.dark_current_e_per_s);
-  a.prnu_sigma = r.number("prnu_sigma", a.prnu_sigma);
-  a.dsnu_e_per_s = r.number("dsnu_e_per_s", a.dsnu_e_per_s);
-  a.adc_bits = r.integer("adc_bits", a.adc_bits);
-  r.check(a);
-  return a;
-}
-
-eventcam::OpticsOptions readOptics(ConfigReader r, const render::CameraIntrinsics& camera) {
-  eventcam::OpticsOptions o;
-  o.f_number = camera.f_number;
-  o.transmission = r.number("transmission", o.transmission);
-  o.cos4_falloff = r.boolean("cos4_falloff", o.cos4_falloff);
-  r.check(o);
-  return o;
-}
-
 // The trajectory: waypoints or a generator, built against the bench (its errors point at the
 // waypoint, or at the generator's section); "none" without one.
 void readTrajectory(ConfigReader& root, Scenario& s) {
@@ -470,14 +409,14 @@ Scenario loadScenario(const std::filesystem::path& file) {
   s.look.robot_albedo = robot.number("albedo", s.look.robot_albedo);
   if (!(s.look.robot_albedo >= 0.0 && s.look.robot_albedo <= 1.0)) robot.fail("albedo", "a number in [0, 1]");
   s.lighting = readLighting(root.section("lights"), s.bench);
+  // What the sensor takes from the camera and the scenario, set before its keys are read and checked.
+  s.optics.f_number = s.bench.camera.f_number;
+  s.dvs.width = s.aps.width = s.bench.camera.width_px;
+  s.dvs.height = s.aps.height = s.bench.camera.height_px;
+  s.dvs.seed = s.aps.seed = s.seed;
   ConfigReader sensor = root.section("sensor");
-  s.optics = readOptics(sensor.section("optics"), s.bench.camera);
-  s.dvs = readDvs(sensor.section("dvs"), s.bench.camera, s.seed);
-  {
-    ConfigReader aps = sensor.section("aps");
-    s.aps_enabled = aps.boolean("enabled", s.aps_enabled);
-    s.aps = readAps(aps, s.bench.camera, s.seed);
-  }
+  SensorKeys sensor_keys{s.optics, s.dvs, s.aps_enabled, s.aps};
+  readOptions(sensor, sensor_keys);
   s.detection = readDetection(root.section("detect"), s.bench.port, s.seed, s.model);
   {
     ConfigReader run = root.section("run");

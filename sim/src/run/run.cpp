@@ -16,7 +16,6 @@
 #include "leo/sim/run/run_manifest.h"
 #include "leo/sim/run/run_size.h"
 #include "leo/sim/run/sensor_chain.h"
-#include "leo/sim/config/option_json.h"
 #include "run_steps.h"
 
 namespace leo::sim {
@@ -117,7 +116,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
   const RunCheckpoint checkpoint(out, key);
   RunManifest manifest("run", s.source_file, s.resolved.get(), s.seed);
   manifest.set("run_options", runOptionsJson(o));
-  manifest.set("options", {{"detect", optionsJson(s.detection)}});
+  manifest.set("options", scenarioOptionsJson(s));
   if (!s.variant.empty()) manifest.set("variant", s.variant);
   manifest.set("resume_key", key);
   manifest.write(out, false);

@@ -5,6 +5,9 @@
 
 #include "leo/core/atomic_file.h"
 #include "leo/core/build_info.h"
+#include "leo/sim/config/option_json.h"
+#include "leo/sim/config/scenario.h"
+#include "leo/sim/config/sensor_config.h"
 
 namespace leo::sim {
 
@@ -60,6 +63,15 @@ RunManifest::RunManifest(std::string command, const std::filesystem::path& confi
 void RunManifest::write(const std::filesystem::path& run_dir, bool finished) {
   if (finished) doc_["finished_utc"] = isoTimestampUtc(std::chrono::system_clock::now());
   writeFileAtomically(run_dir / "manifest.json", doc_.dump(2) + "\n");
+}
+
+nlohmann::json scenarioOptionsJson(const Scenario& s) {
+  // The archives visit non-const fields (reading writes through them): the sensor's are copied.
+  eventcam::OpticsOptions optics = s.optics;
+  eventcam::DvsOptions dvs = s.dvs;
+  bool aps_enabled = s.aps_enabled;
+  eventcam::ApsOptions aps = s.aps;
+  return {{"sensor", optionsJson(SensorKeys{optics, dvs, aps_enabled, aps})}, {"detect", optionsJson(s.detection)}};
 }
 
 }  // namespace leo::sim

@@ -43,6 +43,29 @@ struct ApsOptions {
   std::uint64_t seed = 1;
   void check() const;
   int channels() const { return colour ? 3 : 1; }
+
+  // The sensor size (the camera's) and the seed (the scenario's) are not keys of their own.
+  template <class Archive>
+  void visit(Archive& a) {
+    a("colour", colour, "RGB frames through the colour filters; false: mono (luminance)");
+    a("exposure_s", exposure_s, "exposure time of each frame");
+    a("frame_rate_hz", frame_rate_hz, "frames per second");
+    a("sub_frames_per_exposure", sub_frames_per_exposure, "rendered instants inside one exposure beyond its start (motion blur)");
+    a("pixel_pitch_m", pixel_pitch_m, "pixel pitch");
+    a("fill_factor", fill_factor, "the photodiode's share of the pixel's area");
+    a("quantum_efficiency", quantum_efficiency, "electrons per photon (photometric approximation at 555 nm)");
+    a("filter_r", filter_r, "red filter transmission (colour)");
+    a("filter_g", filter_g, "green filter transmission (colour)");
+    a("filter_b", filter_b, "blue filter transmission (colour)");
+    a("full_well_e", full_well_e, "full-well capacity, electrons");
+    a("conversion_gain_dn_per_e", conversion_gain_dn_per_e, "ADC counts per electron");
+    a("black_level_dn", black_level_dn, "offset added before quantisation");
+    a("read_noise_e", read_noise_e, "read noise σ, electrons");
+    a("dark_current_e_per_s", dark_current_e_per_s, "mean dark current");
+    a("prnu_sigma", prnu_sigma, "per-pixel gain mismatch σ, relative");
+    a("dsnu_e_per_s", dsnu_e_per_s, "per-pixel dark-current mismatch σ");
+    a("adc_bits", adc_bits, "ADC resolution");
+  }
   double framePeriodS() const { return 1.0 / frame_rate_hz; }
 };
 

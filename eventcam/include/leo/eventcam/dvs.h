@@ -51,6 +51,32 @@ struct DvsOptions {
   std::uint64_t seed = 1;
   int threads = 0;                          // 0: all cores
   void check() const;
+
+  // The sensor size (the camera's), the seed (the scenario's) and the threads (the run's) are not
+  // keys of their own.
+  template <class Archive>
+  void visit(Archive& a) {
+    a("threshold_on", threshold_on, "ON contrast threshold, natural-log units (v2e's default)");
+    a("threshold_off", threshold_off, "OFF contrast threshold, natural-log units");
+    a("threshold_sigma", threshold_sigma, "per-pixel threshold mismatch σ, drawn once");
+    a("reset_noise_sigma", reset_noise_sigma, "σ added to the reference at each event");
+    a("refractory_s", refractory_s, "a pixel cannot fire again for this long after an event");
+    a("lowpass", lowpass, "the photoreceptor's illuminance-dependent low-pass");
+    a("lowpass_order", lowpass_order, "1, or 2: two equal first-order stages in cascade");
+    a("cutoff_hz", cutoff_hz, "the low-pass cutoff at and above `reference_illuminance_lux`, falling in proportion below");
+    a("min_cutoff_hz", min_cutoff_hz, "the cutoff never falls below this (the photoreceptor never freezes)");
+    a("reference_illuminance_lux", reference_illuminance_lux, "sensor-plane illuminance at which the cutoff saturates");
+    a("dark_illuminance_lux", dark_illuminance_lux, "dark-current equivalent: the response is linear below, log above");
+    a("leak_rate_hz", leak_rate_hz, "mean leak (ON) event rate per pixel");
+    a("leak_rate_sigma", leak_rate_sigma, "log-normal spread of the per-pixel leak rate");
+    a("shot_noise_rate_hz", shot_noise_rate_hz, "shot-noise events per pixel in the dark, falling as E_ref / (E + E_ref)");
+    a("hot_pixel_fraction", hot_pixel_fraction, "share of pixels that fire on their own");
+    a("hot_pixel_rate_hz", hot_pixel_rate_hz, "their rate");
+    a("dead_pixel_fraction", dead_pixel_fraction, "share of pixels that never fire");
+    a("latency_s", latency_s, "added to every event's time");
+    a("jitter_s", jitter_s, "σ of a normal jitter on every event's time");
+    a("max_step_fraction", max_step_fraction, "`lowpass_order: 2` sub-steps, as a fraction of the smaller threshold (first order is solved exactly)");
+  }
 };
 
 // The photoreceptor's log response (lin-log), continuous with its first derivative.

@@ -10,6 +10,13 @@ struct OpticsOptions {
   double transmission = 0.9;    // lens transmission T
   bool cos4_falloff = true;
   void check() const;
+
+  // The f-number is the camera's, not a key of its own.
+  template <class Archive>
+  void visit(Archive& a) {
+    a("transmission", transmission, "lens transmission T");
+    a("cos4_falloff", cos4_falloff, "natural vignetting, cos⁴ of the chief ray's angle");
+  }
 };
 
 double sensorIlluminanceLux(double luminance_cd_m2, double f_number, double transmission, double cos_theta);

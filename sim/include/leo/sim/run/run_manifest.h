@@ -27,4 +27,9 @@ class RunManifest {
 
 std::string isoTimestampUtc(std::chrono::system_clock::time_point t);
 
+struct Scenario;
+// Every option of the scenario's sections that declare theirs (leo/core/option_archive.h), with the
+// value the run used, defaults included: the manifest's "options".
+nlohmann::json scenarioOptionsJson(const Scenario& s);
+
 }  // namespace leo::sim
