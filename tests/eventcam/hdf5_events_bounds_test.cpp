@@ -1,5 +1,6 @@
 // The HDF5 reader against files that promise more than they hold: each must be an InputError
 // naming the file, before any buffer for the promised rows is filled.
+#include <fmt/format.h>
 #include <hdf5.h>
 
 #include <gtest/gtest.h>
@@ -29,7 +30,7 @@ std::string readError(const fs::path& path) {
 
 // An N x 4 int64 'events' dataset of `rows` rows, of which only the first `written` are written.
 // chunk_rows 0: contiguous.
-void writeEventsDataset(const fs::path& path, hsize_t rows, hsize_t written, hsize_t chunk_rows) {
+void writeEventsDataset(const fs::path& path, hsize_t rows, hsize_t written, hsize_t chunk_rows, bool deflate = false) {
   const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   const hsize_t dims[2] = {rows, 4};
   const hid_t space = H5Screate_simple(2, dims, nullptr);
@@ -37,6 +38,7 @@ void writeEventsDataset(const fs::path& path, hsize_t rows, hsize_t written, hsi
   if (chunk_rows > 0) {
     const hsize_t chunk[2] = {chunk_rows, 4};
     H5Pset_chunk(dcpl, 2, chunk);
+    if (deflate) H5Pset_deflate(dcpl, 6);
   } else {
     H5Pset_alloc_time(dcpl, H5D_ALLOC_TIME_LATE);
   }
@@ -61,6 +63,23 @@ TEST(Hdf5EventsBounds, ChunkedRowsWithoutChunksAreRefused) {
   const fs::path path = dir.path() / "e.h5";
   writeEventsDataset(path, 1'000'000'000, 100, 100);  // a billion rows promised, one chunk stored
   EXPECT_EQ(readError(path), path.string() + ": dataset 'events' has 1000000000 rows but chunks for 100 of them (truncated or corrupt)");
+}
+
+TEST(Hdf5EventsBounds, ChunksLargerThanTheFileCouldHoldAreRefused) {
+  TempDir dir;
+  // 2^20-row chunks (32 MiB), none stored: a file of a few kB cannot hold one, even deflated.
+  for (const bool deflate : {false, true}) {
+    const fs::path path = dir.path() / (deflate ? "deflated.h5" : "plain.h5");
+    writeEventsDataset(path, hsize_t{1} << 20, 0, hsize_t{1} << 20, deflate);
+    const auto bytes = fs::file_size(path);
+    EXPECT_EQ(readError(path), fmt::format("{}: dataset 'events' has chunks of 33554432 bytes, more than its {}-byte file can hold{} (corrupt)",
+                                           path.string(), bytes, deflate ? " compressed" : ""));
+  }
+  // The same chunk stored and deflated (a few MB for 32 MiB of rows) is admitted and reads.
+  const fs::path stored = dir.path() / "stored.h5";
+  writeEventsDataset(stored, hsize_t{1} << 20, hsize_t{1} << 20, hsize_t{1} << 20, true);
+  EXPECT_LT(fs::file_size(stored), 8u << 20);
+  EXPECT_EQ(readEvents(stored).size(), std::size_t{1} << 20);
 }
 
 TEST(Hdf5EventsBounds, ContiguousRowsWithoutStorageAreRefused) {

@@ -139,10 +139,17 @@ void checkStorage(const std::filesystem::path& path, hid_t dset, hid_t space, hi
   // crafted header's would be allocated here before a byte of it was read.
   if (chunk_bytes > (64u << 20))
     throw InputError(fmt::format("{}: dataset 'events' has chunks of {} bytes, more than the 64 MiB leosim reads", path.string(), chunk_bytes));
+  const auto file_bytes = std::filesystem::file_size(path);
+  // zlib's deflate compresses at most 1032:1 (zlib's FAQ): a chunk larger than that many times the
+  // whole file cannot be stored in it, and its buffer is not allocated.
+  if (chunk_bytes / (deflate ? 1032 : 1) > file_bytes)
+    throw InputError(fmt::format("{}: dataset 'events' has chunks of {} bytes, more than its {}-byte file can hold{} (corrupt)", path.string(),
+                                 chunk_bytes, file_bytes, deflate ? " compressed" : ""));
   hsize_t chunks = 0;
   if (H5Dget_num_chunks(dset, space, &chunks) < 0) throw InputError(path.string() + ": dataset 'events' has a corrupt chunk index");
-  const auto file_bytes = std::filesystem::file_size(path);
-  std::vector<unsigned char> raw, plain(chunk_bytes);
+  std::vector<unsigned char> raw;
+  // Inflated into, never read before: not zeroed (64 MiB of zeros cost more than the file's reading).
+  std::unique_ptr<unsigned char[]> plain;
   std::vector<hsize_t> first_rows;  // of the chunks, to count the rows they cover
   for (hsize_t c = 0; c < chunks; ++c) {
     hsize_t offset[2] = {0, 0};
@@ -161,8 +168,9 @@ void checkStorage(const std::filesystem::path& path, hid_t dset, hid_t space, hi
     raw.resize(static_cast<size_t>(size));
     if (H5Dread_chunk(dset, H5P_DEFAULT, offset, &mask, raw.data()) < 0)
       throw InputError(fmt::format("{}: dataset 'events' chunk {} cannot be read (truncated or corrupt)", path.string(), c));
+    if (!plain) plain.reset(new unsigned char[chunk_bytes]);
     uLongf out = static_cast<uLongf>(chunk_bytes);
-    if (uncompress(plain.data(), &out, raw.data(), static_cast<uLong>(raw.size())) != Z_OK || out != chunk_bytes)
+    if (uncompress(plain.get(), &out, raw.data(), static_cast<uLong>(raw.size())) != Z_OK || out != chunk_bytes)
       throw InputError(fmt::format("{}: dataset 'events' chunk {} does not inflate to its {} bytes (corrupt)", path.string(), c, chunk_bytes));
   }
   std::sort(first_rows.begin(), first_rows.end());
