@@ -29,12 +29,13 @@ for seeds in "$here"/seeds/*/; do
   # libhdf5 allocates what a corrupt header claims before it reads that far (exabytes, or 16 GiB
   # for an object header): malloc fails there with NULL, or reserves memory never touched, and
   # libhdf5 reports the error. Under ASan every byte reserved costs shadow memory, and poisoning it
-  # again when it is freed costs time (a campaign spent most of it there, at 100 inputs/s instead
-  # of 300), so allocations past 256 MiB fail as they would on a machine without overcommit (C's
+  # again when it is freed costs time (at a 256 MiB cap, half an events_h5 campaign's CPU went to
+  # poisoning libhdf5's metadata-cache entries for headers claiming 64-256 MiB: 50 inputs/s a
+  # worker), so allocations past 64 MiB fail as they would on a machine without overcommit (C's
   # malloc returns NULL; C++'s new still aborts, a finding): no reader allocates that much for an
-  # input of a few kilobytes. The RSS limit still catches memory really used. libhdf5's own leaks
-  # are suppressed (lsan.supp).
-  export ASAN_OPTIONS=allocator_may_return_null=1:max_allocation_size_mb=256 LSAN_OPTIONS=suppressions=$here/lsan.supp
+  # input of a few kilobytes (the HDF5 reader's largest, a 2^20-row slab, is 32 MiB). The RSS limit
+  # still catches memory really used. libhdf5's own leaks are suppressed (lsan.supp).
+  export ASAN_OPTIONS=allocator_may_return_null=1:max_allocation_size_mb=64 LSAN_OPTIONS=suppressions=$here/lsan.supp
   # -timeout is the clock's, not the CPU's: generous, so that a campaign run at a low priority beside
   # builds is not stopped for waiting (each target bounds its own inputs' CPU time where it can).
   log="$build/findings/$target.log"
