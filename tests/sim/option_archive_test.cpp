@@ -151,6 +151,25 @@ TEST(OptionArchive, ManifestListsTheSensorAndDetectionValuesUsed) {
   EXPECT_EQ(scenarioOptionsJson(back), j);
 }
 
+TEST(OptionArchive, RunOptionsRecordedAndReadBack) {
+  RunOptions o;
+  o.sampling.adaptive = true, o.sampler = render::SamplerKind::kSobol, o.event_formats = {"npy", "txt"};
+  o.adaptive_sampling.enabled = true, o.adaptive_sampling.max_samples_per_pixel = 32;
+  const nlohmann::json j = optionsJson(o);
+  EXPECT_EQ(j.at("time_sampling"), "adaptive");
+  EXPECT_EQ(j.at("sampler"), "sobol");
+  EXPECT_EQ(j.at("light_sampling"), "power");
+  EXPECT_EQ(j.at("event_formats"), nlohmann::json::array({"npy", "txt"}));
+  EXPECT_EQ(j.at("adaptive_sampling").at("max_samples_per_pixel"), 32);
+  EXPECT_EQ(j.at("adaptive_sampling").at("log_floor_cd_m2"), 0.0);  // the DVS's dark level
+  EXPECT_FALSE(j.contains("threads") || j.contains("force"));        // the command line's
+  TempDir dir;
+  const Scenario s = loadScenario(dir.write("s.yaml", nlohmann::json{{"run", j}}.dump()));
+  EXPECT_EQ(optionsJson(s.run), j);
+  const std::string off = optionsJson(loadScenario(dir.write("off.yaml", "run: {adaptive_sampling: {enabled: false}}\n")).run).dump();
+  EXPECT_NE(off.find("\"enabled\":false"), std::string::npos) << off;
+}
+
 TEST(ConfigReference, CommittedReadmeIsCurrent) {
   const std::string file = std::string(LEOSIM_SOURCE_DIR) + "/configs/README.md";
   std::ifstream in(file);
@@ -172,7 +191,7 @@ TEST(ConfigReference, BadMarkersNameTheirLine) {
     }
     return std::string("(no error)");
   };
-  EXPECT_EQ(error("# x\n<!-- keys: sensors -->\n<!-- end keys -->\n"), "R.md:2: no generated key table for section 'sensors' (expected one of: sensor, detect)");
+  EXPECT_EQ(error("# x\n<!-- keys: sensors -->\n<!-- end keys -->\n"), "R.md:2: no generated key table for section 'sensors' (expected one of: sensor, run, detect)");
   EXPECT_EQ(error("<!-- keys: detect -->\n| old |\n"), "R.md:1: a key table opened here is not closed ('<!-- end keys -->')");
   EXPECT_EQ(error("text\n<!-- end keys -->\n"), "R.md:2: '<!-- end keys -->' without a '<!-- keys: SECTION -->' before it");
   EXPECT_EQ(error("<!-- keys: detect -->\n<!-- keys: detect -->\n"), "R.md:2: a key table opened at line 1 is not closed before this one");

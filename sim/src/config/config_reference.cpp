@@ -20,10 +20,11 @@ constexpr const char* kClose = "<!-- end keys -->";
 
 }  // namespace
 
-std::vector<std::string> configReferenceSections() { return {"sensor", "detect"}; }
+std::vector<std::string> configReferenceSections() { return {"sensor", "run", "detect"}; }
 
 std::string configReferenceTable(const std::string& section) {
   if (section == "detect") return optionTable(detect::DetectionOptions{});
+  if (section == "run") return optionTable(RunOptions{});
   if (section == "sensor") {
     Scenario s;
     return optionTable(SensorKeys{s.optics, s.dvs, s.aps_enabled, s.aps});

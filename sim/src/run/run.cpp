@@ -16,6 +16,7 @@
 #include "leo/sim/run/run_manifest.h"
 #include "leo/sim/run/run_size.h"
 #include "leo/sim/run/sensor_chain.h"
+#include "leo/sim/config/option_json.h"
 #include "run_steps.h"
 
 namespace leo::sim {
@@ -116,7 +117,9 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
   const RunCheckpoint checkpoint(out, key);
   RunManifest manifest("run", s.source_file, s.resolved.get(), s.seed);
   manifest.set("run_options", runOptionsJson(o));
-  manifest.set("options", scenarioOptionsJson(s));
+  nlohmann::json options = scenarioOptionsJson(s);
+  options["run"] = optionsJson(o);  // the run's own, after the command line's
+  manifest.set("options", std::move(options));
   if (!s.variant.empty()) manifest.set("variant", s.variant);
   manifest.set("resume_key", key);
   manifest.write(out, false);

@@ -28,6 +28,15 @@ struct AdaptiveSamplingOptions {
   double target_log_error = 0.02;   // natural-log units, as the DVS thresholds
   double log_floor_cd_m2 = 0.1;
   void check() const;
+
+  template <class Archive>
+  void visit(Archive& a) {
+    a("enabled", enabled, "a pixel doubles its samples while the largest standard error of ln(Y + floor) in its 3 × 3 neighbourhood is above the target");
+    a("min_samples_per_pixel", min_samples_per_pixel, "every pixel's first pass");
+    a("max_samples_per_pixel", max_samples_per_pixel, "no pixel takes more");
+    a("target_log_error", target_log_error, "standard error of ln(Y + floor) to reach, natural-log units like the DVS thresholds");
+    a("log_floor_cd_m2", log_floor_cd_m2, "added to the luminance before the log");
+  }
 };
 
 // Next-event estimation at each path vertex: one light picked in proportion to its power, or a

@@ -26,6 +26,7 @@ class OptionReadArchive {
   void operator()(const char* key, double& v, const char*) { v = r_.number(key, v); }
   void operator()(const char* key, float& v, const char*) { v = static_cast<float>(r_.number(key, v)); }
   void operator()(const char* key, std::string& v, const char*) { v = r_.string(key, v); }
+  void operator()(const char* key, std::vector<std::string>& v, const char*) { v = r_.strings(key, v); }
 
   template <class Enum>
   void choice(const char* key, Enum& v, OptionChoices<Enum> choices, const char*) {

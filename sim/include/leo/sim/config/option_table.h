@@ -6,6 +6,7 @@
 
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "leo/core/option_archive.h"
 
@@ -40,6 +41,11 @@ class OptionTableArchive {
   static std::string shown(const Value& v) {
     if constexpr (std::is_same_v<Value, bool>) return v ? "true" : "false";
     else if constexpr (std::is_same_v<Value, std::string>) return v.empty() ? "" : fmt::format("`{}`", v);
+    else if constexpr (std::is_same_v<Value, std::vector<std::string>>) {
+      std::string items;
+      for (const auto& item : v) items += (items.empty() ? "" : ", ") + item;
+      return "`[" + items + "]`";
+    }
     else return fmt::format("{}", v);
   }
   void row(const char* key, const std::string& value, const std::string& doc) {

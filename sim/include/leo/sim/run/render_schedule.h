@@ -19,6 +19,18 @@ struct TimeSamplingOptions {
   double max_log_change = 0.1;     // per rendered frame, natural-log units (half a DVS threshold)
   double quantile = 0.999;         // of per-pixel change rates: a few glint pixels do not set the pace
   void check() const;
+
+  template <class Archive>
+  void visit(Archive& a) {
+    a.choice("time_sampling", adaptive, {{"fixed", false}, {"adaptive", true}},
+             "`fixed`: every 1/`render_rate_hz`; `adaptive`: ESIM's rule, the next frame when the predicted log change (from the motion AOV "
+             "and the last two frames) reaches `max_log_change`");
+    a("render_rate_hz", rate_hz, "fixed mode: frames per simulated second");
+    a("min_rate_hz", min_rate_hz, "adaptive mode: the least rate");
+    a("max_rate_hz", max_rate_hz, "adaptive mode: the greatest rate");
+    a("max_log_change", max_log_change, "adaptive mode: predicted log change per frame, natural-log units");
+    a("change_quantile", quantile, "of per-pixel change rates, so that a few glint pixels do not set the pace");
+  }
 };
 
 // The quantile of |log E1 − log E0| / dt over pixels, with the photoreceptor's lin-log response

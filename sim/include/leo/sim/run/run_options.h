@@ -9,6 +9,14 @@
 
 namespace leo::sim {
 
+// `run.adaptive_sampling`'s keys: checked with the rest of the run's options (RunOptions::check),
+// where a log floor of 0 stands for the sensor's dark level.
+struct AdaptiveSamplingKeys {
+  render::AdaptiveSamplingOptions& options;
+  template <class Archive>
+  void visit(Archive& a) { options.visit(a); }
+};
+
 struct RunOptions {
   double start_s = 0.0;
   double end_s = -1.0;          // < 0: the trajectory's end
@@ -30,6 +38,28 @@ struct RunOptions {
   bool force = false;              // --force: past the run-size bound (run_size.h)
   bool replace_other_run = false;  // --replace: remove a run of other settings in the folder, finished or not
   void check() const;
+
+  template <class Archive>
+  void visit(Archive& a) {
+    a("start_s", start_s, "the simulated window's start");
+    a("end_s", end_s, "its end; < 0: the trajectory's end");
+    a.inlined(sampling);
+    a("samples_per_pixel", samples_per_pixel, "paths per pixel (without adaptive sampling)");
+    a.choice("sampler", sampler, {{"independent", render::SamplerKind::kIndependent}, {"sobol", render::SamplerKind::kSobol}},
+             "where a path's numbers come from: Philox draws, or Owen-scrambled Sobol' points (better spread over the pixel and the lights); "
+             "both keyed by (seed, pixel, sample), so that a pixel that sees the same thing in two frames gives the same value");
+    a.choice("light_sampling", light_sampling,
+             {{"power", render::LightSampling::kPower}, {"all", render::LightSampling::kAll}, {"all_at_first_vertex", render::LightSampling::kAllAtFirstVertex}},
+             "next-event estimation: one light a vertex picked by power (the sun nine times in ten), a shadow ray to every light at every "
+             "vertex, or to every light where the camera ray lands and by power deeper");
+    AdaptiveSamplingKeys adaptive{adaptive_sampling};
+    a.section("adaptive_sampling", adaptive, "per-pixel adaptive sampling");
+    a("max_depth", max_depth, "path vertices");
+    a("write_frames", write_frames, "`frames/NNNNNN.exr` with every AOV, and `frames/timestamps.csv`");
+    a("event_formats", event_formats, "event files besides `events.h5`: any of `txt`, `npy`, `aedat4`");
+    a("write_animation", write_animation, "`plots/event_frames.avi`");
+    a("segment_s", segment_s, "checkpoint interval for resuming (whole APS frames)");
+  }
 };
 
 }  // namespace leo::sim
