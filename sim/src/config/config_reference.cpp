@@ -20,15 +20,34 @@ constexpr const char* kClose = "<!-- end keys -->";
 
 }  // namespace
 
-std::vector<std::string> configReferenceSections() { return {"sensor", "run", "detect"}; }
+namespace {
+
+// Each section with a generated table, in the order configs/README.md shows them, and its table.
+struct SectionTable {
+  const char* name;
+  std::string (*table)();
+};
+const SectionTable kSectionTables[] = {
+    {"sensor",
+     [] {
+       Scenario s;
+       return optionTable(SensorKeys{s.optics, s.dvs, s.aps_enabled, s.aps});
+     }},
+    {"run", [] { return optionTable(RunOptions{}); }},
+    {"detect", [] { return optionTable(detect::DetectionOptions{}); }},
+};
+
+}  // namespace
+
+std::vector<std::string> configReferenceSections() {
+  std::vector<std::string> names;
+  for (const SectionTable& t : kSectionTables) names.emplace_back(t.name);
+  return names;
+}
 
 std::string configReferenceTable(const std::string& section) {
-  if (section == "detect") return optionTable(detect::DetectionOptions{});
-  if (section == "run") return optionTable(RunOptions{});
-  if (section == "sensor") {
-    Scenario s;
-    return optionTable(SensorKeys{s.optics, s.dvs, s.aps_enabled, s.aps});
-  }
+  for (const SectionTable& t : kSectionTables)
+    if (section == t.name) return t.table();
   throw std::invalid_argument("no generated key table for section '" + section + "'");
 }
 

@@ -46,9 +46,7 @@ class OptionReadArchive {
 
   template <class Options>
   void inlined(Options& v) {
-    OptionReadArchive same(r_);
-    v.visit(same);
-    if constexpr (HasCheck<Options>::value) r_.check(v);
+    readOptions(r_, v);  // the same map
   }
 
   template <class Options>
