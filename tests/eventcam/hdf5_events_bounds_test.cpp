@@ -100,6 +100,32 @@ TEST(Hdf5EventsBounds, FullyStoredDatasetsOfEitherLayoutRead) {
   }
 }
 
+// A type message may give the elements no bytes: then any number of rows "needs" the 0 bytes
+// stored, and every bound in bytes passes. The type is checked first (a fuzz finding: 7.5 million
+// rows from 7.7 kB, read and range-checked one by one).
+TEST(Hdf5EventsBounds, ElementsOfNoBytesAreRefused) {
+  TempDir dir;
+  const fs::path path = dir.path() / "e.h5";
+  {
+    const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    const hsize_t dims[2] = {3, 4};
+    const hid_t space = H5Screate_simple(2, dims, nullptr);
+    const hid_t dset = H5Dcreate2(file, "events", H5T_IEEE_F32LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const std::vector<float> zeros(12, 0.0f);
+    H5Dwrite(dset, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, zeros.data());
+    H5Dclose(dset), H5Sclose(space), H5Fclose(file);
+  }
+  std::string bytes = leo::testing::readFile(path);
+  // The version-1 float type message: class and version, IEEE little-endian bit field, size 4.
+  const std::string float32("\x11\x20\x1f\x00\x04\x00\x00\x00", 8);
+  const auto at = bytes.find(float32);
+  ASSERT_NE(at, std::string::npos);
+  ASSERT_EQ(bytes.find(float32, at + 1), std::string::npos);
+  bytes[at + 4] = 0;
+  dir.write("e.h5", bytes);
+  EXPECT_EQ(readError(path), path.string() + ": dataset 'events' has 0-byte float elements (expected integers or floats of 1 to 8 bytes)");
+}
+
 // The driver itself: libhdf5's default one extends the address space past the end of the file and
 // reads zeros there; this one refuses both, and reads what is inside.
 TEST(Hdf5EventsBounds, TheDriverKeepsAddressesAndReadsInsideTheFile) {

@@ -106,10 +106,34 @@ namespace {
 // Rows with no storage behind them read as the fill value, so a header may promise a billion rows
 // in a file of a few kilobytes, and the buffer for them would be filled before any error: every row
 // must be stored (in the file, for a contiguous layout; in a chunk, for a chunked one).
+const char* typeClassName(H5T_class_t type_class) {
+  switch (type_class) {
+    case H5T_INTEGER: return "integer";
+    case H5T_FLOAT: return "float";
+    case H5T_TIME: return "time";
+    case H5T_STRING: return "string";
+    case H5T_BITFIELD: return "bitfield";
+    case H5T_OPAQUE: return "opaque";
+    case H5T_COMPOUND: return "compound";
+    case H5T_REFERENCE: return "reference";
+    case H5T_ENUM: return "enum";
+    case H5T_VLEN: return "variable-length";
+    case H5T_ARRAY: return "array";
+    default: return "unknown-class";
+  }
+}
+
 void checkStorage(const std::filesystem::path& path, hid_t dset, hid_t space, hid_t file_type, const hsize_t dims[2]) {
+  // First, as every bound below is in bytes: an element of no bytes (a crafted type message) would
+  // make millions of rows need none and pass them all (found by tests/fuzz).
+  const H5T_class_t type_class = H5Tget_class(file_type);
+  const size_t element = H5Tget_size(file_type);
+  if ((type_class != H5T_INTEGER && type_class != H5T_FLOAT) || element == 0 || element > 8)
+    throw InputError(fmt::format("{}: dataset 'events' has {}-byte {} elements (expected integers or floats of 1 to 8 bytes)", path.string(),
+                                 element, typeClassName(type_class)));
   Id dcpl{H5Dget_create_plist(dset), H5Pclose};
   const H5D_layout_t layout = dcpl.id < 0 ? H5D_LAYOUT_ERROR : H5Pget_layout(dcpl.id);
-  const hsize_t stored = H5Dget_storage_size(dset), needed = dims[0] * dims[1] * H5Tget_size(file_type);
+  const hsize_t stored = H5Dget_storage_size(dset), needed = dims[0] * dims[1] * element;
   if (layout == H5D_CONTIGUOUS) {
     if (stored < needed || stored > std::filesystem::file_size(path))
       throw InputError(fmt::format("{}: dataset 'events' stores {} of the {} bytes its {} rows need (truncated or corrupt)", path.string(), stored, needed, dims[0]));
@@ -132,8 +156,6 @@ void checkStorage(const std::filesystem::path& path, hid_t dset, hid_t space, hi
     if (id == H5Z_FILTER_DEFLATE && !deflate) deflate = true;
     else throw InputError(fmt::format("{}: dataset 'events' uses HDF5 filter {} (expected none or gzip, as v2e and leosim write)", path.string(), id));
   }
-  const size_t element = H5Tget_size(file_type);
-  if (element == 0 || element > 8) throw InputError(path.string() + ": dataset 'events' has an unexpected element type");
   const size_t chunk_bytes = static_cast<size_t>(chunk[0] * chunk[1]) * element;
   // HDF5 allows chunks up to 4 GiB; v2e's (h5py's choice) and leosim's are a few MiB at most, and a
   // crafted header's would be allocated here before a byte of it was read.
