@@ -31,7 +31,7 @@ EventStream millionEvents(bool with_labels) {
 TEST(EventFiles, EveryFormatRoundTripsAMillionEventsExactly) {
   TempDir dir;
   for (const char* name : {"e.h5", "e.txt", "e.npy", "e.aedat4"}) {
-    const bool labels = std::string(name) == "e.npy";
+    const bool labels = std::string(name) == "e.npy" || std::string(name) == "e.h5";
     const EventStream ev = millionEvents(labels);
     const auto path = dir.path() / name;
     writeEvents(path, ev, {346, 260});

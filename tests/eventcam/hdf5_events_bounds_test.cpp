@@ -97,7 +97,52 @@ TEST(Hdf5EventsBounds, FullyStoredDatasetsOfEitherLayoutRead) {
     const EventStream events = readEvents(path);
     ASSERT_EQ(events.size(), 1000u);
     EXPECT_EQ(events[999].t_ns, 999'000);
+    EXPECT_EQ(events[999].label, EventLabel::kSignal);  // no 'labels' dataset, as in v2e's files
   }
+}
+
+// A 'labels' dataset (leosim's, beside v2e's layout) of `rows` uint8 values, `written` of them
+// stored, each `value`; chunk_rows 0: contiguous.
+void addLabelsDataset(const fs::path& path, hsize_t rows, hsize_t written, hsize_t chunk_rows, std::uint8_t value) {
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hsize_t dims[1] = {rows};
+  const hid_t space = H5Screate_simple(1, dims, nullptr);
+  const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  if (chunk_rows > 0) H5Pset_chunk(dcpl, 1, &chunk_rows);
+  else H5Pset_alloc_time(dcpl, H5D_ALLOC_TIME_LATE);
+  const hid_t dset = H5Dcreate2(file, "labels", H5T_STD_U8LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+  if (written > 0) {
+    const std::vector<std::uint8_t> values(written, value);
+    const hsize_t start[1] = {0}, count[1] = {written};
+    const hid_t memory = H5Screate_simple(1, count, nullptr);
+    H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr);
+    H5Dwrite(dset, H5T_NATIVE_UINT8, memory, space, H5P_DEFAULT, values.data());
+    H5Sclose(memory);
+  }
+  H5Dclose(dset), H5Pclose(dcpl), H5Sclose(space), H5Fclose(file);
+}
+
+TEST(Hdf5EventsBounds, LabelsAreOnePerEventStoredAndKnown) {
+  TempDir dir;
+  const auto labelled = [&](const std::string& name, hsize_t rows, hsize_t written, hsize_t chunk_rows, std::uint8_t value) {
+    const fs::path path = dir.path() / name;
+    writeEventsDataset(path, 100, 100, 0);
+    addLabelsDataset(path, rows, written, chunk_rows, value);
+    return path;
+  };
+  const fs::path shot = labelled("shot.h5", 100, 100, 0, 2);
+  const EventStream events = readEvents(shot);
+  ASSERT_EQ(events.size(), 100u);
+  EXPECT_EQ(events[99].label, EventLabel::kShot);
+  const fs::path short_labels = labelled("short.h5", 99, 99, 0, 0);
+  EXPECT_EQ(readError(short_labels), short_labels.string() + ": dataset 'labels' must be one value per event (100)");
+  const fs::path unknown = labelled("unknown.h5", 100, 100, 10, 7);
+  EXPECT_EQ(readError(unknown), unknown.string() + ": row 0 of 'labels' is 7 (expected 0 signal, 1 leak, 2 shot or 3 hot)");
+  // The same bounds as the events: rows promised without storage are refused before they are read.
+  const fs::path unstored = labelled("unstored.h5", 100, 0, 0, 0);
+  EXPECT_EQ(readError(unstored), unstored.string() + ": dataset 'labels' stores 0 of the 100 bytes its 100 rows need (truncated or corrupt)");
+  const fs::path few_chunks = labelled("chunks.h5", 100, 10, 10, 1);
+  EXPECT_EQ(readError(few_chunks), few_chunks.string() + ": dataset 'labels' has 100 rows but chunks for 10 of them (truncated or corrupt)");
 }
 
 // A type message may give the elements no bytes: then any number of rows "needs" the 0 bytes

@@ -16,6 +16,7 @@
 #include "aedat4_ioheader_generated.h"
 #include "leo/core/atomic_file.h"
 #include "leo/core/error.h"
+#include "leo/core/time.h"
 #include "leo/eventcam/io/event_files.h"
 
 namespace leo::eventcam {
@@ -104,7 +105,7 @@ void writeEventsAedat4(const std::filesystem::path& path, const EventStream& eve
       packet.clear();
       for (std::size_t i = first; i < last; ++i) {
         const Event& e = events[i];
-        packet.emplace_back((e.t_ns >= 0 ? e.t_ns + 500 : e.t_ns - 500) / 1000, static_cast<std::int16_t>(e.x), static_cast<std::int16_t>(e.y), e.polarity > 0);
+        packet.emplace_back(nsToNearestMicroseconds(e.t_ns), static_cast<std::int16_t>(e.x), static_cast<std::int16_t>(e.y), e.polarity > 0);
       }
       flatbuffers::FlatBufferBuilder body(packet.size() * sizeof(aedat4::Event) + 64);
       body.FinishSizePrefixed(aedat4::CreateEventPacket(body, body.CreateVectorOfStructs(packet)), aedat4::EventPacketIdentifier());
@@ -173,9 +174,9 @@ EventStream readEventsAedat4(const std::filesystem::path& path, EventFileInfo* i
     for (const aedat4::Event* e : *elements) {
       if (e->x() < 0 || e->y() < 0) throw InputError(fmt::format("{}: event at ({}, {}) has a negative coordinate", where, e->x(), e->y()));
       // DV writes Unix-epoch microseconds (1.7e15 today); nanoseconds of int64 hold up to 9.2e15.
-      if (e->timestamp() < 0 || e->timestamp() > kMaxEventSeconds * 1'000'000)
+      if (e->timestamp() < 0 || e->timestamp() > kMaxEventMicroseconds)
         throw InputError(fmt::format("{}: event timestamp {} us is outside 0 .. {} s", where, e->timestamp(), kMaxEventSeconds));
-      events.push_back({e->timestamp() * 1000, static_cast<std::uint16_t>(e->x()), static_cast<std::uint16_t>(e->y()),
+      events.push_back({microsecondsToNs(e->timestamp()), static_cast<std::uint16_t>(e->x()), static_cast<std::uint16_t>(e->y()),
                         static_cast<std::int8_t>(e->on() ? 1 : -1), EventLabel::kSignal});
     }
   }

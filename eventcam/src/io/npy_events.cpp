@@ -6,6 +6,7 @@
 
 #include "leo/core/atomic_file.h"
 #include "leo/core/error.h"
+#include "leo/core/time.h"
 #include "leo/eventcam/io/event_files.h"
 
 namespace leo::eventcam {
@@ -85,7 +86,7 @@ EventStream readEventsNpy(const std::filesystem::path& path) {
       std::memcpy(&e.x, r + 8, 2);
       std::memcpy(&e.y, r + 10, 2);
       std::memcpy(&e.polarity, r + 12, 1);
-      if ((e.polarity != 1 && e.polarity != -1) || static_cast<unsigned char>(r[13]) > 3 || e.t_ns < 0 || e.t_ns > kMaxEventSeconds * 1'000'000'000)
+      if ((e.polarity != 1 && e.polarity != -1) || static_cast<unsigned char>(r[13]) > 3 || e.t_ns < 0 || e.t_ns > kMaxEventNs)
         throw InputError(path.string() + ": corrupt record " + std::to_string(start + i) + " (time, polarity or label out of range)");
       e.label = static_cast<EventLabel>(r[13]);
     }

@@ -7,6 +7,7 @@
 
 #include "leo/core/atomic_file.h"
 #include "leo/core/error.h"
+#include "leo/core/time.h"
 #include "leo/eventcam/io/event_files.h"
 
 namespace leo::eventcam {
@@ -17,7 +18,7 @@ void writeEventsText(const std::filesystem::path& path, const EventStream& event
     char line[64];
     for (const Event& e : events) {
       // Microseconds, rounded; integer arithmetic so 1e6 events print in well under a second.
-      const std::int64_t us = (e.t_ns >= 0 ? e.t_ns + 500 : e.t_ns - 500) / 1000;
+      const std::int64_t us = nsToNearestMicroseconds(e.t_ns);
       const int n = std::snprintf(line, sizeof line, "%" PRId64 ".%06" PRId64 " %u %u %d\n", us / 1000000, us % 1000000,
                                   static_cast<unsigned>(e.x), static_cast<unsigned>(e.y), e.polarity > 0 ? 1 : 0);
       out.write(line, n);
@@ -47,7 +48,7 @@ EventStream readEventsText(const std::filesystem::path& path, EventFileInfo* inf
         consumed != static_cast<int>(line.size()) || frac_end - frac_begin != 6 || sec < 0 || sec > kMaxEventSeconds || usec < 0 || (p != 0 && p != 1) || x > 65535 || y > 65535)
       throw InputError(fmt::format("{}:{}: expected 't_s x y p' with t in seconds (6 decimals), p 0 or 1, got '{}'", path.string(), line_no,
                                    line.substr(0, 60)));
-    events.push_back({(sec * 1000000 + usec) * 1000, static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), static_cast<std::int8_t>(p ? 1 : -1),
+    events.push_back({microsecondsToNs(sec * 1'000'000 + usec), static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), static_cast<std::int8_t>(p ? 1 : -1),
                       EventLabel::kSignal});
   }
   return events;

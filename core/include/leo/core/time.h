@@ -13,4 +13,11 @@ inline constexpr double kSecondsPerNs = 1e-9;
 inline std::int64_t secondsToNs(double t_s) { return std::llround(t_s * kNsPerSecond); }
 inline double nsToSeconds(std::int64_t t_ns) { return static_cast<double>(t_ns) * kSecondsPerNs; }
 
+// Event files keep microseconds (v2e's t_us, DV's timestamps): the nearest one, halves away from zero.
+inline constexpr std::int64_t kNsPerMicrosecond = 1000;
+inline constexpr std::int64_t nsToNearestMicroseconds(std::int64_t t_ns) {
+  return (t_ns >= 0 ? t_ns + kNsPerMicrosecond / 2 : t_ns - kNsPerMicrosecond / 2) / kNsPerMicrosecond;
+}
+inline constexpr std::int64_t microsecondsToNs(std::int64_t t_us) { return t_us * kNsPerMicrosecond; }
+
 }  // namespace leo

@@ -2,7 +2,8 @@
 // Event files. Every writer is atomic (temporary + rename) and every reader rejects truncated or
 // corrupt input with the file name and what was wrong.
 //   .h5   HDF5 in v2e's layout: dataset "events", N × 4 integers (t_us, x, y, p) with p 1 = ON, 0 = OFF;
-//         int64 rather than v2e's uint32 so recordings past 71 minutes do not wrap.
+//         int64 rather than v2e's uint32 so recordings past 71 minutes do not wrap; beside it, dataset
+//         "labels" (N uint8, EventLabel), which v2e's readers pass over (files without it read as signal).
 //   .txt  "t x y p" per line, t in seconds with microsecond resolution (rpg / ESIM convention), p 1/0.
 //   .npy  NumPy structured array (t_ns <i8, x <u2, y <u2, p i1, label u1): exact, labels included.
 //   .aedat4  iniVation DV's AEDAT 4: LZ4-compressed flatbuffer event packets, t in µs, the true
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <string>
 
+#include "leo/core/time.h"
 #include "leo/eventcam/event.h"
 
 namespace leo::eventcam {
@@ -19,6 +21,8 @@ namespace leo::eventcam {
 // up to 9.2e9 s (DV's Unix-epoch microseconds are 1.7e9 s today), and a file may not promise more
 // events than memory could hold, whatever its header says.
 constexpr long long kMaxEventSeconds = 9'000'000'000;
+constexpr long long kMaxEventMicroseconds = kMaxEventSeconds * 1'000'000;
+constexpr long long kMaxEventNs = kMaxEventMicroseconds * kNsPerMicrosecond;
 constexpr unsigned long long kMaxEventsInMemory = 1ull << 31;
 
 struct EventFileInfo {
