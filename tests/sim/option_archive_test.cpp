@@ -122,6 +122,81 @@ TEST(OptionArchive, TableListsKeysDefaultsAndChoices) {
   EXPECT_NE(table.find("| `name` | `bench` | a name |\n"), std::string::npos) << table;
 }
 
+// A key in other units than its field, vectors of numbers, and an optional vector.
+struct Geometric {
+  double angle_rad = M_PI / 2;
+  Eigen::Vector3d offset_m{0.0, 0.5, 1.0};
+  Eigen::Vector2d turns_rad{M_PI, M_PI / 4};
+  std::optional<Eigen::Vector2d> centre_px;
+  std::array<double, 3> angles_deg{{90.0, 210.0, 330.0}};
+  template <class Archive>
+  void visit(Archive& a) {
+    a.scaled("angle_deg", angle_rad, M_PI / 180.0, "an angle");
+    a("offset_m", offset_m, "a vector");
+    a.scaled("turns_deg", turns_rad, M_PI / 180.0, "two angles");
+    a("centre_px", centre_px, "absent: the middle");
+    a("angles_deg", angles_deg, "three numbers");
+  }
+};
+
+TEST(OptionArchive, ScaledKeysVectorsAndOptionalsReadWriteAndTabulate) {
+  TempDir dir;
+  const auto read = [&](const std::string& name, const std::string& text) {
+    const ConfigNodePtr root = loadConfigFile(dir.write(name, text));
+    ConfigReader r(*root, "");
+    Geometric g;
+    readOptions(r, g);
+    rejectUnusedKeys(*root);
+    return g;
+  };
+  const Geometric d = read("d.yaml", "{}\n");
+  EXPECT_EQ(d.angle_rad, M_PI / 2);  // the default survives the round trip through degrees exactly
+  EXPECT_FALSE(d.centre_px.has_value());
+  const Geometric g = read("g.yaml", "angle_deg: 45\noffset_m: [1, 2, 3]\nturns_deg: [180, 90]\ncentre_px: [10.5, 20]\nangles_deg: [0, 120, 240]\n");
+  EXPECT_EQ(g.angle_rad, 45 * (M_PI / 180.0));
+  EXPECT_EQ(g.offset_m, Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(g.turns_rad, Eigen::Vector2d(M_PI, 90 * (M_PI / 180.0)));
+  ASSERT_TRUE(g.centre_px.has_value());
+  EXPECT_EQ(*g.centre_px, Eigen::Vector2d(10.5, 20));
+  EXPECT_EQ(g.angles_deg[1], 120.0);
+  const nlohmann::json j = optionsJson(g);
+  EXPECT_EQ(j.at("angle_deg"), 45.0);
+  EXPECT_EQ(j.at("turns_deg"), nlohmann::json::array({180.0, 90.0}));
+  EXPECT_EQ(j.at("centre_px"), nlohmann::json::array({10.5, 20.0}));
+  EXPECT_EQ(optionsJson(read("back.yaml", j.dump())), j);
+  EXPECT_FALSE(optionsJson(d).contains("centre_px"));
+  const std::string table = optionTable(Geometric{});
+  EXPECT_NE(table.find("| `angle_deg` | 90 | an angle |\n"), std::string::npos) << table;
+  EXPECT_NE(table.find("| `offset_m` | `[0, 0.5, 1]` | a vector |\n"), std::string::npos) << table;
+  EXPECT_NE(table.find("| `turns_deg` | `[180, 45]` | two angles |\n"), std::string::npos) << table;
+  EXPECT_NE(table.find("| `centre_px` |  | absent: the middle |\n"), std::string::npos) << table;
+  EXPECT_NE(table.find("| `angles_deg` | `[90, 210, 330]` | three numbers |\n"), std::string::npos) << table;
+  const auto bad = dir.write("bad.yaml", "offset_m: [1, 2]\n");
+  try {
+    read("bad.yaml", "offset_m: [1, 2]\n");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), bad.string() + ":1:11: key 'offset_m': expected a list of 3 numbers, got a list of 2 items");
+  }
+}
+
+TEST(OptionArchive, ManifestListsTheBenchValuesUsed) {
+  TempDir dir;
+  const Scenario s = loadScenario(dir.write("s.yaml", "camera: {lens: 12mm, pixel_pitch_um: 9}\nrobot: {limits: {speed_deg_s: 90}, albedo: 0.4}\n"
+                                                        "mockup: {port: {ring_radius_m: 0.12}}\n"));
+  const nlohmann::json j = scenarioOptionsJson(s);
+  EXPECT_EQ(j.at("camera").at("lens"), "12mm");
+  EXPECT_EQ(j.at("camera").at("focal_length_mm"), 12.0);  // from the preset
+  EXPECT_EQ(j.at("camera").at("pixel_pitch_um"), 9.0);
+  EXPECT_EQ(j.at("camera").at("distortion").at("k1"), 0.0);
+  EXPECT_EQ(j.at("robot").at("limits").at("speed_deg_s"), 90.0);
+  EXPECT_EQ(j.at("robot").at("home_joints_deg").size(), 6u);
+  EXPECT_EQ(j.at("robot").at("albedo"), 0.4);
+  EXPECT_EQ(j.at("mockup").at("port").at("ring_radius_m"), 0.12);
+  EXPECT_EQ(j.at("mockup").at("port").at("marker_angles_deg"), nlohmann::json::array({90.0, 210.0, 330.0}));
+  EXPECT_DOUBLE_EQ(s.bench.camera.pixel_pitch_m, 9e-6);
+}
+
 TEST(OptionArchive, DetectionKeysAreTheDocumentedOnes) {
   const nlohmann::json j = optionsJson(detect::DetectionOptions{});
   for (const char* key : {"window", "events_per_window", "window_s", "min_events", "binarise_threshold", "min_skeleton_px", "use_markers",
@@ -191,7 +266,8 @@ TEST(ConfigReference, BadMarkersNameTheirLine) {
     }
     return std::string("(no error)");
   };
-  EXPECT_EQ(error("# x\n<!-- keys: sensors -->\n<!-- end keys -->\n"), "R.md:2: no generated key table for section 'sensors' (expected one of: sensor, run, detect)");
+  EXPECT_EQ(error("# x\n<!-- keys: sensors -->\n<!-- end keys -->\n"), "R.md:2: no generated key table for section 'sensors' (expected one of: camera, robot, mockup.port, mockup.look, trajectory, "
+            "trajectory.approach, trajectory.fly_around, trajectory.tilt_sweep, trajectory.slow_drift, trajectory.random, room, sensor, run, detect)");
   EXPECT_EQ(error("<!-- keys: detect -->\n| old |\n"), "R.md:1: a key table opened here is not closed ('<!-- end keys -->')");
   EXPECT_EQ(error("text\n<!-- end keys -->\n"), "R.md:2: '<!-- end keys -->' without a '<!-- keys: SECTION -->' before it");
   EXPECT_EQ(error("<!-- keys: detect -->\n<!-- keys: detect -->\n"), "R.md:2: a key table opened at line 1 is not closed before this one");

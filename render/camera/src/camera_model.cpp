@@ -17,7 +17,8 @@ std::string num(double v) {
 void CameraIntrinsics::check() const {
   if (width_px <= 0 || width_px > 100000) throw OptionError("width_px", "an integer in 1..100000", std::to_string(width_px));
   if (height_px <= 0 || height_px > 100000) throw OptionError("height_px", "an integer in 1..100000", std::to_string(height_px));
-  if (!(pixel_pitch_m > 0.0 && pixel_pitch_m < 1e-3)) throw OptionError("pixel_pitch_m", "a number in (0, 1e-3)", num(pixel_pitch_m));
+  // Named by its key, in the key's unit.
+  if (!(pixel_pitch_m > 0.0 && pixel_pitch_m < 1e-3)) throw OptionError("pixel_pitch_um", "a number in (0, 1000)", num(pixel_pitch_m * 1e6));
   if (!(focal_length_mm > 0.0 && focal_length_mm < 1000.0)) throw OptionError("focal_length_mm", "a number in (0, 1000)", num(focal_length_mm));
   if (!(f_number >= 0.5 && f_number <= 64.0)) throw OptionError("f_number", "a number in [0.5, 64]", num(f_number));
   const auto& d = distortion;

@@ -10,6 +10,7 @@
 #include "leo/detect/pipeline.h"
 #include "leo/sim/config/option_table.h"
 #include "leo/sim/config/scenario.h"
+#include "leo/sim/config/bench_config.h"
 #include "leo/sim/config/sensor_config.h"
 
 namespace leo::sim {
@@ -28,6 +29,33 @@ struct SectionTable {
   std::string (*table)();
 };
 const SectionTable kSectionTables[] = {
+    {"camera",
+     [] {
+       Scenario s;
+       return optionTable(CameraKeys{s.camera_lens, s.bench.camera});
+     }},
+    {"robot",
+     [] {
+       Scenario s;
+       return optionTable(RobotKeys{s.bench.home_q, s.bench.limits, s.look.render_robot, s.look.robot_albedo});
+     }},
+    {"mockup.port", [] { return optionTable(DockingPortGeometry{}); }},
+    {"mockup.look",
+     [] {
+       MockupLook l;
+       return optionTable(LookKeys{l.bus_size_m, l.mylar_roughness_u, l.mylar_roughness_v, l.port_body_albedo});
+     }},
+    {"trajectory", [] { return optionTable(TrajectoryTiming{}); }},
+    {"trajectory.approach", [] { return optionTable(ApproachOptions{}); }},
+    {"trajectory.fly_around", [] { return optionTable(FlyAroundOptions{}); }},
+    {"trajectory.tilt_sweep", [] { return optionTable(TiltSweepOptions{}); }},
+    {"trajectory.slow_drift", [] { return optionTable(SlowDriftOptions{}); }},
+    {"trajectory.random", [] { return optionTable(RandomTrajectoryOptions{}); }},
+    {"room",
+     [] {
+       MockupLook l;
+       return optionTable(RoomKeys{l.wall_albedo});
+     }},
     {"sensor",
      [] {
        Scenario s;

@@ -6,6 +6,7 @@
 
 #include "leo/render/color.h"
 #include "leo/sim/config/augmentation_config.h"
+#include "leo/sim/config/bench_config.h"
 #include "leo/sim/config/config_reader.h"
 #include "leo/sim/config/detection_config.h"
 #include "leo/sim/config/run_options_config.h"
@@ -17,42 +18,11 @@ namespace leo::sim {
 namespace {
 constexpr double kRad = M_PI / 180.0;
 
-render::CameraIntrinsics readCamera(ConfigReader r) {
-  const auto presets = render::lensPresetNames();
-  render::CameraIntrinsics c = render::davis346WithLens(r.choice("lens", "4.5mm", presets));
-  c.width_px = r.integer("width_px", c.width_px);
-  c.height_px = r.integer("height_px", c.height_px);
-  c.pixel_pitch_m = r.number("pixel_pitch_um", c.pixel_pitch_m * 1e6) * 1e-6;
-  c.focal_length_mm = r.number("focal_length_mm", c.focal_length_mm);
-  c.f_number = r.number("f_number", c.f_number);
-  if (r.has("principal_point_px")) c.principal_point_px = r.vector<2>("principal_point_px", Eigen::Vector2d::Zero());
-  ConfigReader d = r.section("distortion");
-  c.distortion = {d.number("k1", 0.0), d.number("k2", 0.0), d.number("k3", 0.0), d.number("p1", 0.0), d.number("p2", 0.0)};
-  r.check(c);
+render::CameraIntrinsics readCamera(ConfigReader r, std::string& lens) {
+  lens = r.choice("lens", lens, render::lensPresetNames());
+  render::CameraIntrinsics c = render::davis346WithLens(lens);
+  readOptions(r, c);
   return c;
-}
-
-Ur5eLimits readLimits(ConfigReader r) {
-  Ur5eLimits l;
-  l.position_rad = r.number("position_deg", l.position_rad / kRad) * kRad;
-  l.speed_rad_s = r.number("speed_deg_s", l.speed_rad_s / kRad) * kRad;
-  l.acceleration_rad_s2 = r.number("acceleration_deg_s2", l.acceleration_rad_s2 / kRad) * kRad;
-  r.check(l);
-  return l;
-}
-
-DockingPortGeometry readPort(ConfigReader r) {
-  DockingPortGeometry p;
-  p.present = r.boolean("present", p.present);
-  p.ring_radius_m = r.number("ring_radius_m", p.ring_radius_m);
-  p.ring_width_m = r.number("ring_width_m", p.ring_width_m);
-  p.marker_length_m = r.number("marker_length_m", p.marker_length_m);
-  p.marker_width_m = r.number("marker_width_m", p.marker_width_m);
-  p.marker_radius_m = r.number("marker_radius_m", p.marker_radius_m);
-  const Eigen::Vector3d angles = r.vector<3>("marker_angles_deg", {p.marker_angles_deg[0], p.marker_angles_deg[1], p.marker_angles_deg[2]});
-  p.marker_angles_deg = {angles[0], angles[1], angles[2]};
-  r.check(p);
-  return p;
 }
 
 Joints readJointsDeg(ConfigReader& r, const std::string& key, const Joints& fallback) {
@@ -99,63 +69,29 @@ TrajectorySpec readWaypoints(ConfigReader& r) {
   return spec;
 }
 
-TrajectorySpec readGenerator(ConfigReader& r, const std::string& generator) {
+TrajectorySpec readGenerator(ConfigReader& r, const std::string& generator, TrajectoryGenerators& options) {
   ConfigReader g = r.section(generator);
   TrajectorySpec spec;
   try {
     if (generator == "approach") {
-      ApproachOptions o;
-      o.from_range_m = g.number("from_range_m", o.from_range_m);
-      o.to_range_m = g.number("to_range_m", o.to_range_m);
-      o.duration_s = g.number("duration_s", o.duration_s);
-      o.yaw_deg = g.number("yaw_deg", o.yaw_deg);
-      o.tilt_deg = g.number("tilt_deg", o.tilt_deg);
-      o.offset_m = g.vector<2>("offset_m", o.offset_m);
-      o.steps = g.integer("steps", o.steps);
-      g.check(o);
+      ApproachOptions& o = options.approach;
+      readOptions(g, o);
       spec = generateApproach(o);
     } else if (generator == "fly_around") {
-      FlyAroundOptions o;
-      o.range_m = g.number("range_m", o.range_m);
-      o.from_deg = g.number("from_deg", o.from_deg);
-      o.to_deg = g.number("to_deg", o.to_deg);
-      o.tilt_deg = g.number("tilt_deg", o.tilt_deg);
-      o.duration_s = g.number("duration_s", o.duration_s);
-      o.steps = g.integer("steps", o.steps);
-      g.check(o);
+      FlyAroundOptions& o = options.fly_around;
+      readOptions(g, o);
       spec = generateFlyAround(o);
     } else if (generator == "tilt_sweep") {
-      TiltSweepOptions o;
-      o.range_m = g.number("range_m", o.range_m);
-      o.amplitude_deg = g.number("amplitude_deg", o.amplitude_deg);
-      o.cycles = g.number("cycles", o.cycles);
-      o.yaw_deg = g.number("yaw_deg", o.yaw_deg);
-      o.duration_s = g.number("duration_s", o.duration_s);
-      o.steps = g.integer("steps", o.steps);
-      g.check(o);
+      TiltSweepOptions& o = options.tilt_sweep;
+      readOptions(g, o);
       spec = generateTiltSweep(o);
     } else if (generator == "slow_drift") {
-      SlowDriftOptions o;
-      o.range_m = g.number("range_m", o.range_m);
-      o.speed_m_s = g.number("speed_mm_s", o.speed_m_s * 1e3) * 1e-3;
-      o.duration_s = g.number("duration_s", o.duration_s);
-      o.yaw_deg = g.number("yaw_deg", o.yaw_deg);
-      o.tilt_deg = g.number("tilt_deg", o.tilt_deg);
-      o.direction_cam = g.vector<3>("direction_cam", o.direction_cam);
-      o.steps = g.integer("steps", o.steps);
-      g.check(o);
+      SlowDriftOptions& o = options.slow_drift;
+      readOptions(g, o);
       spec = generateSlowDrift(o);
     } else {  // random
-      RandomTrajectoryOptions o;
-      o.seed = g.unsignedInteger("seed", o.seed);
-      o.box_min_cam_m = g.vector<3>("box_min_cam_m", o.box_min_cam_m);
-      o.box_max_cam_m = g.vector<3>("box_max_cam_m", o.box_max_cam_m);
-      o.max_yaw_deg = g.number("max_yaw_deg", o.max_yaw_deg);
-      o.max_tilt_deg = g.number("max_tilt_deg", o.max_tilt_deg);
-      o.speed_m_s = g.number("speed_m_s", o.speed_m_s);
-      o.angular_speed_deg_s = g.number("angular_speed_deg_s", o.angular_speed_deg_s);
-      o.waypoints = g.integer("waypoints", o.waypoints);
-      g.check(o);
+      RandomTrajectoryOptions& o = options.random;
+      readOptions(g, o);
       spec = generateRandom(o);
     }
   } catch (const OptionError& e) {
@@ -308,12 +244,10 @@ void checkModelPort(ConfigReader& r, const MockupLook& look, const BenchGeometry
 
 MockupLook readMockupLook(ConfigReader r, ConfigReader room, const BenchGeometry& bench) {
   MockupLook look;
-  look.bus_size_m = r.vector<3>("bus_size_m", look.bus_size_m);
-  look.mylar_roughness_u = r.number("mylar_roughness_u", look.mylar_roughness_u);
-  look.mylar_roughness_v = r.number("mylar_roughness_v", look.mylar_roughness_v);
-  look.port_body_albedo = r.number("port_body_albedo", look.port_body_albedo);
-  look.wall_albedo = room.number("wall_albedo", look.wall_albedo);
-  if ((look.bus_size_m.array() <= 0.0).any()) r.fail("bus_size_m", "three sizes > 0");
+  LookKeys look_keys{look.bus_size_m, look.mylar_roughness_u, look.mylar_roughness_v, look.port_body_albedo};
+  readOptions(r, look_keys);
+  RoomKeys room_keys{look.wall_albedo};
+  readOptions(room, room_keys);
   if (r.has("model")) {
     look.model_file = r.requiredPath("model");
     try {
@@ -332,7 +266,6 @@ MockupLook readMockupLook(ConfigReader r, ConfigReader room, const BenchGeometry
     }
     checkModelPort(r, look, bench);
   }
-  if (!(look.wall_albedo >= 0.0 && look.wall_albedo <= 1.0)) room.fail("wall_albedo", "a number in [0, 1]");
   return look;
 }
 
@@ -343,9 +276,9 @@ void readTrajectory(ConfigReader& root, Scenario& s) {
     ConfigReader tr = root.section("trajectory");
     TrajectorySpec spec;
     s.trajectory_kind = tr.choice("generator", "waypoints", {"waypoints", "approach", "fly_around", "tilt_sweep", "slow_drift", "random"});
-    spec = s.trajectory_kind == "waypoints" ? readWaypoints(tr) : readGenerator(tr, s.trajectory_kind);
-    spec.timing.speed_fraction = tr.number("speed_fraction", spec.timing.speed_fraction);
-    tr.check(spec.timing);
+    spec = s.trajectory_kind == "waypoints" ? readWaypoints(tr) : readGenerator(tr, s.trajectory_kind, s.trajectory_generators);
+    readOptions(tr, s.trajectory_timing);
+    spec.timing = s.trajectory_timing;
     try {
       s.trajectory = buildTrajectory(spec, s.bench);
     } catch (const OptionError& e) {
@@ -386,28 +319,28 @@ Scenario loadScenario(const std::filesystem::path& file) {
   s.seed = root.unsignedInteger("seed", 1);
 
   ConfigReader camera = root.section("camera");
-  s.bench.camera = readCamera(camera);
+  s.bench.camera = readCamera(camera, s.camera_lens);
   ConfigReader cam_pose = camera.section("world_from_cam");
   s.bench.world_from_cam = readTransform(cam_pose, s.bench.world_from_cam);
 
   ConfigReader robot = root.section("robot");
   ConfigReader base_pose = robot.section("world_from_base");
   s.bench.world_from_base = readTransform(base_pose, s.bench.world_from_base);
-  s.bench.limits = readLimits(robot.section("limits"));
-  s.bench.home_q = readJointsDeg(robot, "home_joints_deg", s.bench.home_q);
 
   ConfigReader mockup = root.section("mockup");
   ConfigReader mount = mockup.section("flange_from_mockup");
   s.bench.flange_from_mockup = readTransform(mount, s.bench.flange_from_mockup);
   ConfigReader ring_pose = mockup.section("mockup_from_ring");
   s.bench.mockup_from_ring = readTransform(ring_pose, s.bench.mockup_from_ring);
-  s.bench.port = readPort(mockup.section("port"));
+  {
+    ConfigReader port = mockup.section("port");
+    readOptions(port, s.bench.port);
+  }
 
   s.look = readMockupLook(mockup.section("look"), root.section("room"), s.bench);
   s.look.augmentation = readAugmentation(mockup.section("augmentation"));
-  s.look.render_robot = robot.boolean("render", s.look.render_robot);
-  s.look.robot_albedo = robot.number("albedo", s.look.robot_albedo);
-  if (!(s.look.robot_albedo >= 0.0 && s.look.robot_albedo <= 1.0)) robot.fail("albedo", "a number in [0, 1]");
+  RobotKeys robot_keys{s.bench.home_q, s.bench.limits, s.look.render_robot, s.look.robot_albedo};
+  readOptions(robot, robot_keys);
   s.lighting = readLighting(root.section("lights"), s.bench);
   // What the sensor takes from the camera and the scenario, set before its keys are read and checked.
   s.optics.f_number = s.bench.camera.f_number;

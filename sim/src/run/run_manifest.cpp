@@ -7,6 +7,7 @@
 #include "leo/core/build_info.h"
 #include "leo/sim/config/option_json.h"
 #include "leo/sim/config/scenario.h"
+#include "leo/sim/config/bench_config.h"
 #include "leo/sim/config/sensor_config.h"
 
 namespace leo::sim {
@@ -65,13 +66,44 @@ void RunManifest::write(const std::filesystem::path& run_dir, bool finished) {
   writeFileAtomically(run_dir / "manifest.json", doc_.dump(2) + "\n");
 }
 
+namespace {
+// The generator's options and the timing (waypoints are the file's own, in the manifest's "scenario").
+nlohmann::json trajectoryOptionsJson(const Scenario& s) {
+  nlohmann::json j = {{"generator", s.trajectory_kind}};
+  j.update(optionsJson(s.trajectory_timing));
+  const TrajectoryGenerators& g = s.trajectory_generators;
+  if (s.trajectory_kind == "approach") j["approach"] = optionsJson(g.approach);
+  if (s.trajectory_kind == "fly_around") j["fly_around"] = optionsJson(g.fly_around);
+  if (s.trajectory_kind == "tilt_sweep") j["tilt_sweep"] = optionsJson(g.tilt_sweep);
+  if (s.trajectory_kind == "slow_drift") j["slow_drift"] = optionsJson(g.slow_drift);
+  if (s.trajectory_kind == "random") j["random"] = optionsJson(g.random);
+  return j;
+}
+}  // namespace
+
 nlohmann::json scenarioOptionsJson(const Scenario& s) {
   // The archives visit non-const fields (reading writes through them): the sensor's are copied.
   eventcam::OpticsOptions optics = s.optics;
   eventcam::DvsOptions dvs = s.dvs;
   bool aps_enabled = s.aps_enabled;
   eventcam::ApsOptions aps = s.aps;
-  return {{"sensor", optionsJson(SensorKeys{optics, dvs, aps_enabled, aps})}, {"detect", optionsJson(s.detection)}};
+  std::string lens = s.camera_lens;
+  render::CameraIntrinsics camera = s.bench.camera;
+  Joints home_q = s.bench.home_q;
+  Ur5eLimits limits = s.bench.limits;
+  bool render_robot = s.look.render_robot;
+  double robot_albedo = s.look.robot_albedo;
+  Eigen::Vector3d bus_size_m = s.look.bus_size_m;
+  double roughness_u = s.look.mylar_roughness_u, roughness_v = s.look.mylar_roughness_v, port_body_albedo = s.look.port_body_albedo;
+  double wall_albedo = s.look.wall_albedo;
+  nlohmann::json j = {{"camera", optionsJson(CameraKeys{lens, camera})},
+          {"robot", optionsJson(RobotKeys{home_q, limits, render_robot, robot_albedo})},
+          {"mockup", {{"port", optionsJson(s.bench.port)}, {"look", optionsJson(LookKeys{bus_size_m, roughness_u, roughness_v, port_body_albedo})}}},
+          {"room", optionsJson(RoomKeys{wall_albedo})},
+          {"sensor", optionsJson(SensorKeys{optics, dvs, aps_enabled, aps})},
+          {"detect", optionsJson(s.detection)}};
+  if (s.trajectory_kind != "none") j["trajectory"] = trajectoryOptionsJson(s);
+  return j;
 }
 
 }  // namespace leo::sim

@@ -15,7 +15,12 @@
 // or Markdown.
 //
 // What an archive provides (each takes the key, the field and its documentation):
-//   operator()(key, field, doc)            bool, int, std::uint64_t, float, double, std::string
+//   operator()(key, field, doc)            bool, int, std::uint64_t, float, double, std::string,
+//                                          Eigen column vectors of doubles (a YAML list of N),
+//                                          std::optional of one (absent: the struct's own default)
+//   scaled(key, field, to_field, doc)      a double or vector whose key is in other units than the
+//                                          field (`position_deg` into `position_rad`): the file's value
+//                                          times to_field is the field, the field over it the default
 //   choice(key, field, {{name, value}...}, doc)   an enum written as one of the names
 //   section(key, options, doc)             a nested struct with a visit of its own, as a YAML map
 //   inlined(options)                       a nested struct whose keys sit in this map

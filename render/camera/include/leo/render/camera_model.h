@@ -13,6 +13,14 @@ struct Distortion {
   double k1 = 0.0, k2 = 0.0, k3 = 0.0;  // radial
   double p1 = 0.0, p2 = 0.0;            // tangential
   bool isZero() const { return k1 == 0.0 && k2 == 0.0 && k3 == 0.0 && p1 == 0.0 && p2 == 0.0; }
+  template <class Archive>
+  void visit(Archive& a) {
+    a("k1", k1, "radial (OpenCV's Brown–Conrady convention)");
+    a("k2", k2, "radial");
+    a("k3", k3, "radial");
+    a("p1", p1, "tangential");
+    a("p2", p2, "tangential");
+  }
 };
 
 struct CameraIntrinsics {
@@ -26,6 +34,16 @@ struct CameraIntrinsics {
   double f_number = 1.4;
 
   void check() const;  // throws OptionError naming the field
+  template <class Archive>
+  void visit(Archive& a) {
+    a("width_px", width_px, "");
+    a("height_px", height_px, "");
+    a.scaled("pixel_pitch_um", pixel_pitch_m, 1e-6, "");
+    a("focal_length_mm", focal_length_mm, "from the lens preset unless given");
+    a("f_number", f_number, "from the lens preset unless given");
+    a("principal_point_px", principal_point_px, "`[cx, cy]`; absent: the image centre ((w-1)/2, (h-1)/2)");
+    a.section("distortion", distortion, "Brown–Conrady");
+  }
   double focalLengthPx() const { return focal_length_mm * 1e-3 / pixel_pitch_m; }
 };
 

@@ -21,6 +21,16 @@ struct DockingPortGeometry {
   std::array<double, 3> marker_angles_deg{{90.0, 210.0, 330.0}};  // 120° apart
 
   void check() const;
+  template <class Archive>
+  void visit(Archive& a) {
+    a("present", present, "false: a mock-up without the port (negatives; `configs/scenarios/no_port.yaml`)");
+    a("ring_radius_m", ring_radius_m, "centre-line radius of the navigational ring");
+    a("ring_width_m", ring_width_m, "the ring's radial width");
+    a("marker_length_m", marker_length_m, "the three rectangular markers' length, along the tangent");
+    a("marker_width_m", marker_width_m, "their width, along the radius");
+    a("marker_radius_m", marker_radius_m, "radius of the marker centres");
+    a("marker_angles_deg", marker_angles_deg, "in the ring frame, from ring x towards ring y");
+  }
   double innerRadius() const { return ring_radius_m - 0.5 * ring_width_m; }
   double outerRadius() const { return ring_radius_m + 0.5 * ring_width_m; }
   // Corners of marker i in the ring frame (z = 0), counter-clockwise seen from +z.

@@ -2,8 +2,12 @@
 // An options struct's values as JSON, through its visit() (leo/core/option_archive.h): every key it
 // declares with the value it holds, nested sections as objects, enums by name. The run manifest
 // records the options a run used this way, defaults included.
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #include "leo/core/option_archive.h"
 
@@ -15,6 +19,17 @@ class OptionJsonArchive {
 
   template <class Value>
   void operator()(const char* key, const Value& v, const char*) { out_[key] = v; }
+  template <int N>
+  void operator()(const char* key, const Eigen::Matrix<double, N, 1>& v, const char*) { out_[key] = std::vector<double>(v.data(), v.data() + N); }
+  template <int N>
+  void operator()(const char* key, const std::optional<Eigen::Matrix<double, N, 1>>& v, const char* doc) {
+    if (v) (*this)(key, *v, doc);  // absent stays absent: the struct's own default (null would not read back)
+  }
+  template <class Value>
+  void scaled(const char* key, const Value& v, double to_field, const char* doc) {
+    if constexpr (std::is_same_v<Value, double>) (*this)(key, v / to_field, doc);
+    else (*this)(key, Value(v / to_field), doc);
+  }
 
   template <class Enum>
   void choice(const char* key, const Enum& v, OptionChoices<Enum> choices, const char*) {

@@ -2,9 +2,13 @@
 // Reads a config map into an options struct through its visit() (leo/core/option_archive.h): each
 // key the struct declares is read with the field's value as its default, marked used, and checked
 // where it is read; a nested section is checked by its own check() with errors at its own keys.
+#include <array>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "leo/core/option_archive.h"
 #include "leo/sim/config/config_reader.h"
@@ -27,6 +31,20 @@ class OptionReadArchive {
   void operator()(const char* key, float& v, const char*) { v = static_cast<float>(r_.number(key, v)); }
   void operator()(const char* key, std::string& v, const char*) { v = r_.string(key, v); }
   void operator()(const char* key, std::vector<std::string>& v, const char*) { v = r_.strings(key, v); }
+  template <int N>
+  void operator()(const char* key, Eigen::Matrix<double, N, 1>& v, const char*) { v = r_.vector<N>(key, v); }
+  template <int N>
+  void operator()(const char* key, std::optional<Eigen::Matrix<double, N, 1>>& v, const char*) {
+    if (r_.has(key)) v = r_.vector<N>(key, Eigen::Matrix<double, N, 1>::Zero());
+  }
+  template <std::size_t N>
+  void operator()(const char* key, std::array<double, N>& v, const char*) {
+    const Eigen::Matrix<double, int(N), 1> read = r_.vector<int(N)>(key, Eigen::Map<const Eigen::Matrix<double, int(N), 1>>(v.data()));
+    for (std::size_t i = 0; i < N; ++i) v[i] = read[int(i)];
+  }
+  void scaled(const char* key, double& v, double to_field, const char*) { v = r_.number(key, v / to_field) * to_field; }
+  template <int N>
+  void scaled(const char* key, Eigen::Matrix<double, N, 1>& v, double to_field, const char*) { v = r_.vector<N>(key, v / to_field) * to_field; }
 
   template <class Enum>
   void choice(const char* key, Enum& v, OptionChoices<Enum> choices, const char*) {

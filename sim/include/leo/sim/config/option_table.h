@@ -2,8 +2,11 @@
 // An options struct's keys as the rows of a Markdown table (key, default, meaning), through its
 // visit() (leo/core/option_archive.h) on a default-constructed struct: configs/README.md's key
 // tables are made this way, so that a key, its default and its documentation are written once.
+#include <Eigen/Core>
 #include <fmt/format.h>
 
+#include <array>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -18,6 +21,13 @@ class OptionTableArchive {
 
   template <class Value>
   void operator()(const char* key, const Value& v, const char* doc) { row(key, shown(v), doc); }
+  template <int N>
+  void operator()(const char* key, const std::optional<Eigen::Matrix<double, N, 1>>& v, const char* doc) { row(key, v ? shown(*v) : "", doc); }
+  template <class Value>
+  void scaled(const char* key, const Value& v, double to_field, const char* doc) {
+    if constexpr (std::is_same_v<Value, double>) row(key, shown(v / to_field), doc);
+    else row(key, shown(Value(v / to_field)), doc);
+  }
 
   template <class Enum>
   void choice(const char* key, const Enum& v, OptionChoices<Enum> choices, const char* doc) {
@@ -46,8 +56,20 @@ class OptionTableArchive {
       for (const auto& item : v) items += (items.empty() ? "" : ", ") + item;
       return "`[" + items + "]`";
     }
+    else if constexpr (std::is_same_v<Value, double>) return fmt::format("{:.12g}", v);  // a unit's conversion, not its noise
+    else if constexpr (IsColumn<Value>::value) {
+      std::string items;
+      for (std::size_t i = 0; i < std::size_t(v.size()); ++i) items += (i ? ", " : "") + shown(v[i]);
+      return "`[" + items + "]`";
+    }
     else return fmt::format("{}", v);
   }
+  template <class T>
+  struct IsColumn : std::false_type {};
+  template <int N>
+  struct IsColumn<Eigen::Matrix<double, N, 1>> : std::true_type {};
+  template <std::size_t N>
+  struct IsColumn<std::array<double, N>> : std::true_type {};
   void row(const char* key, const std::string& value, const std::string& doc) {
     rows_ += fmt::format("| `{}{}` | {} | {} |\n", prefix_, key, value, doc);
   }

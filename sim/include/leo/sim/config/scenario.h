@@ -24,6 +24,7 @@ struct Scenario {
   std::filesystem::path source_file;
   std::string name;
   std::uint64_t seed = 1;
+  std::string camera_lens = "4.5mm";  // the preset bench.camera started from
   BenchGeometry bench;
   BenchLighting lighting;
   MockupLook look;
@@ -35,6 +36,9 @@ struct Scenario {
   detect::DetectionOptions detection;          // ring radius from the bench's port
   std::optional<std::filesystem::path> model;  // the ring filter; detection runs when given
   std::string trajectory_kind;  // "none", "waypoints", or a generator name
+  // What built the trajectory (the generator's options are those of trajectory_kind), for manifests.
+  TrajectoryTiming trajectory_timing;
+  TrajectoryGenerators trajectory_generators;
   std::optional<JointTrajectory> trajectory;
   ConfigNodePtr resolved;  // the merged document, for manifests
   // Changes made in code after loading (a lighting study's setting): part of a run's identity.

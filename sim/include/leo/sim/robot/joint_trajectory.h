@@ -24,6 +24,10 @@ struct TrajectoryTiming {
   double speed_fraction = 0.5;
   double min_segment_s = 0.05;
   void check() const;
+  template <class Archive>
+  void visit(Archive& a) {  // min_segment_s is the planner's, not a key
+    a("speed_fraction", speed_fraction, "derived segment times run at this fraction of the joint speed limit");
+  }
 };
 
 class JointTrajectory {

@@ -25,6 +25,13 @@ struct Ur5eLimits {
   // the controller accepts. Configurable per bench.
   double acceleration_rad_s2 = 400.0 * M_PI / 180.0;
   void check() const;
+  template <class Archive>
+  void visit(Archive& a) {
+    constexpr double kRadPerDeg = M_PI / 180.0;
+    a.scaled("position_deg", position_rad, kRadPerDeg, "± per joint");
+    a.scaled("speed_deg_s", speed_rad_s, kRadPerDeg, "per joint (the UR5e maximum)");
+    a.scaled("acceleration_deg_s2", acceleration_rad_s2, kRadPerDeg, "per joint");
+  }
 };
 
 class Ur5e {
