@@ -32,6 +32,40 @@ TEST(Lights, PhotometricConversions) {
   EXPECT_THROW(panelLuminanceForIlluminance(p, Eigen::Vector3d(0, 0, 20), Eigen::Vector3d::UnitZ(), 1.0), OptionError);
 }
 
+// A description carries the brightness as stated; it resolves once, to what the conversions give,
+// and a study's factor scales the result.
+TEST(Lights, StatedEmissionsResolveToTheirLuminanceAndIntensity) {
+  PanelDesc p;
+  p.world_from_light.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  p.world_from_light.translation() = Eigen::Vector3d(0, 0, 2.0);
+  p.emission = {PanelEmission::Stated::kIlluminance, 8178.0, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()};
+  const double from_lux = panelLuminanceForIlluminance(p, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 8178.0);
+  EXPECT_EQ(p.luminanceCdM2(), from_lux);
+  // The illuminance it gives there, measured by the panel light itself: E = ∫ L cos θ dω.
+  const auto light = createPanel(p);
+  EXPECT_NEAR(luminance(light->radiance(Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0, 0, 2.0))), from_lux, 1e-9 * from_lux);
+  p.emission.scale = 0.5;
+  EXPECT_EQ(p.luminanceCdM2(), from_lux * 0.5);
+  p.emission = {PanelEmission::Stated::kFlux, 100.0};
+  EXPECT_EQ(p.luminanceCdM2(), panelLuminanceFromFlux(100.0, p.width_m, p.height_m));
+  p.emission = PanelEmission::luminance(42.0);
+  EXPECT_EQ(p.luminanceCdM2(), 42.0);
+  SpotDesc spot;
+  EXPECT_EQ(spot.intensityCd(), 300.0);  // the co-located light's default, stated once
+  spot.emission = {SpotEmission::Stated::kFlux, 50.0};
+  EXPECT_EQ(spot.intensityCd(), spotIntensityFromFlux(50.0, spot.beam_angle_deg));
+}
+
+TEST(Lights, AnIlluminanceStatedWhereThePanelCannotLightIsRefused) {
+  PanelDesc p;  // at the origin facing +z
+  p.emission = {PanelEmission::Stated::kIlluminance, 100.0, Eigen::Vector3d(0, 0, -1), Eigen::Vector3d::UnitZ()};
+  EXPECT_STREQ(leo::testing::optionErrorFrom([&] { p.check(); }).what(),
+               "key 'world_from_light': expected a panel that lights the point its illuminance is stated at (in front of it, facing it), got one "
+               "that does not");
+  p.emission = {PanelEmission::Stated::kIlluminance, -1.0};
+  EXPECT_STREQ(leo::testing::optionErrorFrom([&] { p.check(); }).what(), "key 'illuminance_lux': expected a number > 0, got -1");
+}
+
 TEST(Lights, SunConeSamplesStayInTheDiskAndCarryItsRadiance) {
   SunDesc s;
   s.direction_to_sun_world = Eigen::Vector3d(0.1, 0.2, 1.0);

@@ -52,7 +52,7 @@ TEST(PathTracer, TintedPanelStatedInLuxGivesTheStatedIlluminance) {
   panel.world_from_light = poseAt({0.2, 0.1, 0.6}, Eigen::AngleAxisd(M_PI - 0.35, Eigen::Vector3d::UnitX()).toRotationMatrix());
   panel.width_m = 0.3, panel.height_m = 0.2;
   panel.tint = Rgb(0.55, 0.75, 1.0);  // Earthshine blue
-  panel.luminance_cd_m2 = panelLuminanceForIlluminance(panel, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 8178.0);
+  panel.emission = PanelEmission::luminance(panelLuminanceForIlluminance(panel, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 8178.0));
   d.panels.push_back(panel);
   const Scene scene(d);
   const Eigen::Vector3d eye(-0.4, -0.3, 0.5);
@@ -95,7 +95,7 @@ TEST(PathTracer, ColocatedLightFallsOffWithTheInverseSquare) {
     SpotDesc spot;  // 1 cm square looking down at the target
     spot.world_from_light = poseAt({0, 0, distance}, Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix());
     spot.width_m = spot.height_m = 0.01;
-    spot.intensity_cd = 500.0;
+    spot.emission = {SpotEmission::Stated::kIntensity, 500.0};
     spot.beam_angle_deg = 90.0;
     d.spots.push_back(spot);
     const Scene scene(d);
@@ -121,7 +121,7 @@ TEST(PathTracer, WhiteFurnaceEnclosureConvergesToTheEmittedRadiance) {
   PanelDesc ceiling;
   ceiling.world_from_light = poseAt({0, 0, 1.0}, AA(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix());
   ceiling.width_m = ceiling.height_m = s;
-  ceiling.luminance_cd_m2 = 100.0;
+  ceiling.emission = PanelEmission::luminance(100.0);
   d.panels.push_back(ceiling);
   const Scene scene(d);
   RenderOptions opts;

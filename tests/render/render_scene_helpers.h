@@ -46,7 +46,7 @@ inline SceneDescription smallBench() {
   d.suns.push_back(sun);
   PanelDesc panel;
   panel.world_from_light = poseAt({0.5, 0.5, 1.0}, Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix());
-  panel.luminance_cd_m2 = 3000;
+  panel.emission = PanelEmission::luminance(3000);
   d.panels.push_back(panel);
   return d;
 }

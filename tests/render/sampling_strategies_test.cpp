@@ -39,7 +39,7 @@ TEST(AdaptiveSampling, AnEvenlyLitWallStopsAtTheMinimum) {
   PanelDesc panel;
   panel.world_from_light = poseAt({0, 0, -1.0});
   panel.width_m = panel.height_m = 20.0;
-  panel.luminance_cd_m2 = 500.0;
+  panel.emission = PanelEmission::luminance(500.0);
   d.panels.push_back(panel);
   const Scene scene(d);
   const Frame f = renderFrame(*scene.at({}), smallCamera(), poseAt({0, 0, 0}, Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix()),
@@ -118,7 +118,7 @@ TEST(LightSampling, EveryLightRemovesThePickFromAnEvenlyLitPlane) {
   PanelDesc panel;
   panel.world_from_light = poseAt({0.0, 0.0, 3.0}, Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix());
   panel.width_m = panel.height_m = 2.0;
-  panel.luminance_cd_m2 = 300.0;
+  panel.emission = PanelEmission::luminance(300.0);
   d.panels.push_back(panel);
   const Scene scene(d);
   auto spread = [&](LightSampling mode) {

@@ -25,7 +25,10 @@ TEST(LightingStudy, GridAppliesEachSettingAndTabulatesEveryRun) {
   EXPECT_TRUE(s.lighting.sun->direction_to_sun_world.isApprox(Eigen::Vector3d(-std::cos(M_PI / 6), 0.0, 0.5), 1e-12));
   EXPECT_FALSE(s.lighting.colocated);
   ASSERT_EQ(s.lighting.earthshine.size(), study.scenario->lighting.earthshine.size());
-  EXPECT_DOUBLE_EQ(s.lighting.earthshine[0].panel.luminance_cd_m2, 0.5 * study.scenario->lighting.earthshine[0].panel.luminance_cd_m2);
+  // The stated brightness is scaled, and so the luminance it resolves to.
+  EXPECT_EQ(s.lighting.earthshine[0].panel.emission.value, study.scenario->lighting.earthshine[0].panel.emission.value);
+  EXPECT_EQ(s.lighting.earthshine[0].panel.emission.scale, 0.5);
+  EXPECT_DOUBLE_EQ(s.lighting.earthshine[0].panel.luminanceCdM2(), 0.5 * study.scenario->lighting.earthshine[0].panel.luminanceCdM2());
   EXPECT_NE(s.variant, "");
 
   const LightingStudyResult result = runLightingStudy(study, dir.path() / "out", 2);

@@ -197,6 +197,43 @@ TEST(OptionArchive, ManifestListsTheBenchValuesUsed) {
   EXPECT_DOUBLE_EQ(s.bench.camera.pixel_pitch_m, 9e-6);
 }
 
+TEST(OptionArchive, ManifestListsTheLightsAsStatedAndReadsBack) {
+  TempDir dir;
+  const Scenario s = loadScenario(dir.write("s.yaml", "lights:\n"
+                                                        "  sun: {illuminance_lux: 90000, distance_m: 2.0}\n"
+                                                        "  earthshine: {panels: {a: {illuminance_lux: 2500, cct_k: 9000}, b: {flux_lm: 40, width_m: 0.2},\n"
+                                                        "                        c: {luminance_cd_m2: 12, enabled: false}}}\n"
+                                                        "  colocated: {flux_lm: 200, beam_angle_deg: 40}\n"));
+  const nlohmann::json j = scenarioOptionsJson(s);
+  const nlohmann::json& l = j.at("lights");
+  EXPECT_EQ(l.at("sun").at("illuminance_lux"), 90000.0);
+  EXPECT_EQ(l.at("sun").at("distance_m"), 2.0);
+  EXPECT_EQ(l.at("sun").at("aperture_radius_m"), 0.3);  // the lamp's default, recorded
+  EXPECT_EQ(l.at("earthshine").at("panels").at("a").at("illuminance_lux"), 2500.0);
+  EXPECT_FALSE(l.at("earthshine").at("panels").at("a").contains("luminance_cd_m2"));
+  EXPECT_EQ(l.at("earthshine").at("panels").at("b").at("flux_lm"), 40.0);
+  EXPECT_EQ(l.at("earthshine").at("panels").at("b").at("width_m"), 0.2);
+  EXPECT_FALSE(l.at("earthshine").at("panels").contains("c"));  // disabled: not part of the run
+  EXPECT_EQ(l.at("colocated").at("flux_lm"), 200.0);
+  EXPECT_FALSE(l.at("colocated").contains("intensity_cd"));
+  EXPECT_EQ(l.at("colocated").at("offset_from_cam_m"), nlohmann::json::array({0.08, 0.0, 0.0}));
+  // Stated, not converted: render resolves the panel's lux to the luminance that gives it.
+  const render::PanelDesc& a = s.lighting.earthshine[0].panel;
+  EXPECT_EQ(a.emission.value, 2500.0);
+  EXPECT_EQ(a.luminanceCdM2(), render::panelLuminanceForIlluminance(a, s.lighting.work_area_world, a.emission.probe_normal_world, 2500.0));
+  // Written back as a scenario's lights, the record loads to the same lights; a colour to the last
+  // bit or so (the tint is normalised to unit luminance again on reading).
+  const Scenario back = loadScenario(dir.write("back.yaml", nlohmann::json{{"lights", l}}.dump()));
+  nlohmann::json again = scenarioOptionsJson(back).at("lights"), expected = l;
+  for (nlohmann::json* lights : {&again, &expected}) {
+    nlohmann::json& tint = lights->at("earthshine").at("panels").at("a").at("tint_rgb");
+    EXPECT_NEAR(tint[2].get<double>(), l.at("earthshine").at("panels").at("a").at("tint_rgb")[2].get<double>(), 1e-14);
+    tint = nullptr;
+  }
+  EXPECT_EQ(again, expected);
+  EXPECT_NEAR(back.lighting.earthshine[0].panel.luminanceCdM2(), a.luminanceCdM2(), 1e-12 * a.luminanceCdM2());
+}
+
 TEST(OptionArchive, DetectionKeysAreTheDocumentedOnes) {
   const nlohmann::json j = optionsJson(detect::DetectionOptions{});
   for (const char* key : {"window", "events_per_window", "window_s", "min_events", "binarise_threshold", "min_skeleton_px", "use_markers",
@@ -267,7 +304,8 @@ TEST(ConfigReference, BadMarkersNameTheirLine) {
     return std::string("(no error)");
   };
   EXPECT_EQ(error("# x\n<!-- keys: sensors -->\n<!-- end keys -->\n"), "R.md:2: no generated key table for section 'sensors' (expected one of: camera, robot, mockup.port, mockup.look, trajectory, "
-            "trajectory.approach, trajectory.fly_around, trajectory.tilt_sweep, trajectory.slow_drift, trajectory.random, room, sensor, run, detect)");
+            "trajectory.approach, trajectory.fly_around, trajectory.tilt_sweep, trajectory.slow_drift, trajectory.random, room, lights.sun, lights.earthshine.panels.NAME, "
+            "lights.colocated, sensor, run, detect)");
   EXPECT_EQ(error("<!-- keys: detect -->\n| old |\n"), "R.md:1: a key table opened here is not closed ('<!-- end keys -->')");
   EXPECT_EQ(error("text\n<!-- end keys -->\n"), "R.md:2: '<!-- end keys -->' without a '<!-- keys: SECTION -->' before it");
   EXPECT_EQ(error("<!-- keys: detect -->\n<!-- keys: detect -->\n"), "R.md:2: a key table opened at line 1 is not closed before this one");

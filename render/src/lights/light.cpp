@@ -118,7 +118,7 @@ class RectLight : public Light {
 
 class Panel final : public RectLight {
  public:
-  explicit Panel(const PanelDesc& d) : RectLight(d.world_from_light, d.width_m, d.height_m), l_(d.luminance_cd_m2 * unitLuminanceTint(d.tint)) {}
+  explicit Panel(const PanelDesc& d) : RectLight(d.world_from_light, d.width_m, d.height_m), l_(d.luminanceCdM2() * unitLuminanceTint(d.tint)) {}
   double power(double) const override { return M_PI * luminance(l_) * area_; }
 
  private:
@@ -130,7 +130,7 @@ class Spot final : public RectLight {
  public:
   explicit Spot(const SpotDesc& d)
       : RectLight(d.world_from_light, d.width_m, d.height_m),
-        intensity_(d.intensity_cd * unitLuminanceTint(d.tint)),
+        intensity_(d.intensityCd() * unitLuminanceTint(d.tint)),
         cos_beam_(std::cos(0.5 * d.beam_angle_deg * M_PI / 180.0)),
         beam_half_(0.5 * d.beam_angle_deg * M_PI / 180.0) {}
   double power(double) const override { return luminance(intensity_) * 2.0 * M_PI * (1.0 - std::cos(beam_half_)); }
@@ -157,13 +157,40 @@ void SunDesc::check() const {
 void PanelDesc::check() const {
   if (!(width_m > 0.0)) throw OptionError("width_m", "a number > 0", num(width_m));
   if (!(height_m > 0.0)) throw OptionError("height_m", "a number > 0", num(height_m));
-  if (!(luminance_cd_m2 >= 0.0)) throw OptionError("luminance_cd_m2", "a number >= 0", num(luminance_cd_m2));
+  if (!(emission.scale >= 0.0)) throw OptionError("scale", "a factor >= 0", num(emission.scale));
+  switch (emission.stated) {
+    case PanelEmission::Stated::kLuminance:
+      if (!(emission.value >= 0.0)) throw OptionError("luminance_cd_m2", "a number >= 0", num(emission.value));
+      break;
+    case PanelEmission::Stated::kIlluminance:
+      if (!(emission.value > 0.0)) throw OptionError("illuminance_lux", "a number > 0", num(emission.value));
+      try {
+        (void)luminanceCdM2();
+      } catch (const OptionError&) {
+        throw OptionError("world_from_light", "a panel that lights the point its illuminance is stated at (in front of it, facing it)",
+                          "one that does not");
+      }
+      break;
+    case PanelEmission::Stated::kFlux:
+      if (!(emission.value >= 0.0)) throw OptionError("flux_lm", "a number >= 0", num(emission.value));
+      break;
+  }
   checkTint(tint);
+}
+double PanelDesc::luminanceCdM2() const {
+  double luminance = emission.value;
+  if (emission.stated == PanelEmission::Stated::kIlluminance) {
+    luminance = panelLuminanceForIlluminance(*this, emission.probe_point_world, emission.probe_normal_world, emission.value);
+  } else if (emission.stated == PanelEmission::Stated::kFlux) {
+    luminance = panelLuminanceFromFlux(emission.value, width_m, height_m);
+  }
+  return luminance * emission.scale;
 }
 void SpotDesc::check() const {
   if (!(width_m > 0.0)) throw OptionError("width_m", "a number > 0", num(width_m));
   if (!(height_m > 0.0)) throw OptionError("height_m", "a number > 0", num(height_m));
-  if (!(intensity_cd >= 0.0)) throw OptionError("intensity_cd", "a number >= 0", num(intensity_cd));
+  if (!(emission.value >= 0.0))
+    throw OptionError(emission.stated == SpotEmission::Stated::kFlux ? "flux_lm" : "intensity_cd", "a number >= 0", num(emission.value));
   if (!(beam_angle_deg > 0.0 && beam_angle_deg < 180.0)) throw OptionError("beam_angle_deg", "an angle in (0, 180)", num(beam_angle_deg));
   checkTint(tint);
 }
@@ -189,6 +216,10 @@ double panelLuminanceForIlluminance(const PanelDesc& panel, const Eigen::Vector3
     }
   if (!(e_unit > 0.0)) throw OptionError("illuminance_lux", "a point the panel lights (in front of it, facing it)", "a point in its shadow side");
   return illuminance_lux / e_unit;
+}
+
+double SpotDesc::intensityCd() const {
+  return emission.stated == SpotEmission::Stated::kFlux ? spotIntensityFromFlux(emission.value, beam_angle_deg) : emission.value;
 }
 
 double spotIntensityFromFlux(double flux_lm, double beam_angle_deg) {

@@ -11,6 +11,7 @@
 #include "leo/sim/config/option_table.h"
 #include "leo/sim/config/scenario.h"
 #include "leo/sim/config/bench_config.h"
+#include "leo/sim/config/lights_config.h"
 #include "leo/sim/config/sensor_config.h"
 
 namespace leo::sim {
@@ -56,6 +57,9 @@ const SectionTable kSectionTables[] = {
        MockupLook l;
        return optionTable(RoomKeys{l.wall_albedo});
      }},
+    {"lights.sun", [] { return optionTable(SunKeys{}); }},
+    {"lights.earthshine.panels.NAME", [] { return optionTable(PanelKeys{}); }},
+    {"lights.colocated", [] { return optionTable(ColocatedKeys{}); }},
     {"sensor",
      [] {
        Scenario s;

@@ -9,6 +9,7 @@
 #include "leo/sim/config/bench_config.h"
 #include "leo/sim/config/config_reader.h"
 #include "leo/sim/config/detection_config.h"
+#include "leo/sim/config/lights_config.h"
 #include "leo/sim/config/run_options_config.h"
 #include "leo/sim/config/option_reader.h"
 #include "leo/sim/config/scenario.h"
@@ -104,7 +105,7 @@ TrajectorySpec readGenerator(ConfigReader& r, const std::string& generator, Traj
 
 namespace {
 
-// Lights: see configs/README.md. Photometric values are converted to radiance here, at creation.
+// Lights: see configs/README.md.
 render::Rgb readTint(ConfigReader& r) {
   if (r.has("tint_rgb") && r.has("cct_k")) r.fail("cct_k", "either tint_rgb or cct_k, not both");
   try {
@@ -128,73 +129,70 @@ Eigen::Matrix3d aimZ(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
 
 // Disabled lights are still read and checked, so a preset that switches one off neither hides its
 // mistakes nor leaves its keys unread: each reader returns the light, and the caller keeps it where
-// enabled.
-render::SunDesc readSun(ConfigReader& sun, const Eigen::Vector3d& work_area_world) {
-  render::SunDesc s;
-  s.illuminance_lux = sun.number("illuminance_lux", s.illuminance_lux);
-  s.angular_diameter_deg = sun.number("angular_diameter_deg", s.angular_diameter_deg);
-  s.direction_to_sun_world = sun.vector<3>("direction_to_sun_world", Eigen::Vector3d(-0.5, 0.85, 0.2));
-  s.tint = readTint(sun);
-  // The LS1200D with its parabolic reflector sits 1.8 m from the work area (REFERENCE.md).
-  s.aperture_radius_m = sun.number("aperture_radius_m", 0.30);
+// enabled. Brightness is kept as stated; render resolves it.
+render::SunDesc readSun(ConfigReader& r, const Eigen::Vector3d& work_area_world, bool& enabled) {
+  SunKeys keys;
+  readOptions(r, keys);
+  render::SunDesc s = keys.sun;
+  s.direction_to_sun_world = keys.direction_to_sun_world;
+  s.tint = readTint(r);
   // render's sun takes 0 for a true sun at infinity, but the bench's room is closed: its light
   // would fall on the outside of the walls and the bench would render black.
-  if (!(s.aperture_radius_m > 0.0))
-    sun.fail("aperture_radius_m", "a lamp aperture > 0 in m (the bench room is closed: a true sun at infinity, 0, would light nothing inside it)");
-  s.aperture_distance_m = sun.number("distance_m", 1.8);
+  if (!(keys.aperture_radius_m > 0.0))
+    r.fail("aperture_radius_m", "a lamp aperture > 0 in m (the bench room is closed: a true sun at infinity, 0, would light nothing inside it)");
+  s.aperture_radius_m = keys.aperture_radius_m;
+  s.aperture_distance_m = keys.distance_m;
   s.aperture_target = work_area_world;
-  sun.check(s);
+  r.check(s);
+  enabled = keys.enabled;
   return s;
 }
 
-// An Earthshine panel aimed at the work area. Its illuminance_lux is what it gives on a probe at the
+// An Earthshine panel aimed at the work area. An illuminance_lux is what it gives on a probe at the
 // work area facing probe_normal, so the panels' lux add up.
-NamedPanel readEarthshinePanel(const std::string& name, ConfigReader& p, const Eigen::Vector3d& work_area_world, const Eigen::Vector3d& probe_normal) {
-  NamedPanel np{name, {}, 0.0};
+NamedPanel readEarthshinePanel(const std::string& name, ConfigReader& p, const Eigen::Vector3d& work_area_world, const Eigen::Vector3d& probe_normal,
+                               bool& enabled) {
+  PanelKeys keys;
+  readOptions(p, keys);
+  NamedPanel np{name, keys.panel};
   render::PanelDesc& panel = np.panel;
-  const Eigen::Vector3d position = p.vector<3>("position_world_m", Eigen::Vector3d(0.6, -0.8, 0.0));
   panel.world_from_light = Eigen::Isometry3d::Identity();
-  panel.world_from_light.translation() = position;
-  panel.world_from_light.linear() = aimZ(position, work_area_world);
-  panel.width_m = p.number("width_m", 0.3);
-  panel.height_m = p.number("height_m", 0.3);
+  panel.world_from_light.translation() = keys.position_world_m;
+  panel.world_from_light.linear() = aimZ(keys.position_world_m, work_area_world);
   panel.tint = readTint(p);
   const int given = int(p.has("illuminance_lux")) + int(p.has("luminance_cd_m2")) + int(p.has("flux_lm"));
   if (given != 1) p.fail("illuminance_lux", "exactly one of illuminance_lux, luminance_cd_m2, flux_lm");
-  panel.luminance_cd_m2 = 1.0;
-  p.check(panel);
-  if (p.has("illuminance_lux")) {
-    np.illuminance_lux = p.number("illuminance_lux", 0.0);
-    if (!(np.illuminance_lux > 0.0)) p.fail("illuminance_lux", "a number > 0");
-    try {
-      panel.luminance_cd_m2 = render::panelLuminanceForIlluminance(panel, work_area_world, probe_normal, np.illuminance_lux);
-    } catch (const OptionError&) {
-      p.failAtField("position_world_m", "a panel position in front of the work-area probe", "one behind it");
-    }
-  } else if (p.has("flux_lm")) {
-    panel.luminance_cd_m2 = render::panelLuminanceFromFlux(p.number("flux_lm", 0.0), panel.width_m, panel.height_m);
-  } else {
-    panel.luminance_cd_m2 = p.number("luminance_cd_m2", 0.0);
+  using Stated = render::PanelEmission::Stated;
+  // The one given (the 0 is never used).
+  if (p.has("illuminance_lux")) panel.emission = {Stated::kIlluminance, p.number("illuminance_lux", 0.0), work_area_world, probe_normal};
+  else if (p.has("flux_lm")) panel.emission = {Stated::kFlux, p.number("flux_lm", 0.0)};
+  else panel.emission = {Stated::kLuminance, p.number("luminance_cd_m2", 0.0)};
+  try {
+    panel.check();
+  } catch (const OptionError& e) {
+    if (e.field() == "world_from_light") p.failAtField("position_world_m", "a panel position in front of the work-area probe", "one behind it");
+    p.failAtField(e.field(), e.expected(), e.got());
   }
-  p.check(panel);
+  enabled = keys.enabled;
   return np;
 }
 
 // The light beside the camera, aimed at the work area.
-render::SpotDesc readColocated(ConfigReader& co, const BenchGeometry& bench, const Eigen::Vector3d& work_area_world) {
-  render::SpotDesc s;
-  const Eigen::Vector3d offset_cam = co.vector<3>("offset_from_cam_m", Eigen::Vector3d(0.08, 0.0, 0.0));
-  const Eigen::Vector3d position = bench.world_from_cam * offset_cam;
+render::SpotDesc readColocated(ConfigReader& co, const BenchGeometry& bench, const Eigen::Vector3d& work_area_world, bool& enabled,
+                               Eigen::Vector3d& offset_from_cam_m) {
+  ColocatedKeys keys;
+  readOptions(co, keys);
+  render::SpotDesc s = keys.spot;
+  const Eigen::Vector3d position = bench.world_from_cam * keys.offset_from_cam_m;
   s.world_from_light = Eigen::Isometry3d::Identity();
   s.world_from_light.translation() = position;
   s.world_from_light.linear() = aimZ(position, work_area_world);
-  s.width_m = co.number("width_m", 0.05);
-  s.height_m = co.number("height_m", 0.05);
-  s.beam_angle_deg = co.number("beam_angle_deg", 60.0);
   s.tint = readTint(co);
   if (co.has("intensity_cd") && co.has("flux_lm")) co.fail("flux_lm", "either intensity_cd or flux_lm, not both");
-  s.intensity_cd = co.has("flux_lm") ? render::spotIntensityFromFlux(co.number("flux_lm", 0.0), s.beam_angle_deg) : co.number("intensity_cd", 300.0);
+  using Stated = render::SpotEmission::Stated;
+  if (co.has("flux_lm")) s.emission = {Stated::kFlux, co.number("flux_lm", 0.0)};  // given: the 0 is never used
   co.check(s);
+  enabled = keys.enabled, offset_from_cam_m = keys.offset_from_cam_m;
   return s;
 }
 
@@ -202,24 +200,23 @@ BenchLighting readLighting(ConfigReader r, const BenchGeometry& bench) {
   BenchLighting l;
   l.work_area_world = r.vector<3>("work_area_world_m", l.work_area_world);
   ConfigReader sun = r.section("sun");
-  const bool sun_enabled = sun.boolean("enabled", true);
-  const render::SunDesc sun_desc = readSun(sun, l.work_area_world);
-  if (sun_enabled) l.sun = sun_desc;
+  bool enabled = true;
+  const render::SunDesc sun_desc = readSun(sun, l.work_area_world, enabled);
+  if (enabled) l.sun = sun_desc;
 
   ConfigReader es = r.section("earthshine");
   // The probe faces the camera by default, as the mock-up's front face does.
   const Eigen::Vector3d cam = bench.world_from_cam.translation();
   const Eigen::Vector3d probe_normal = es.vector<3>("probe_normal_world", (cam - l.work_area_world).normalized());
   for (auto& [name, p] : es.namedSections("panels")) {
-    const bool enabled = p.boolean("enabled", true);
-    NamedPanel np = readEarthshinePanel(name, p, l.work_area_world, probe_normal);
+    NamedPanel np = readEarthshinePanel(name, p, l.work_area_world, probe_normal, enabled);
     if (enabled) l.earthshine.push_back(std::move(np));
   }
 
   ConfigReader co = r.section("colocated");
-  const bool co_enabled = co.boolean("enabled", true);
-  const render::SpotDesc spot = readColocated(co, bench, l.work_area_world);
-  if (co_enabled) l.colocated = spot;
+  Eigen::Vector3d colocated_offset;
+  const render::SpotDesc spot = readColocated(co, bench, l.work_area_world, enabled, colocated_offset);
+  if (enabled) l.colocated = spot, l.colocated_offset_from_cam_m = colocated_offset;
   return l;
 }
 

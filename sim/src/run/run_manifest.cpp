@@ -8,6 +8,7 @@
 #include "leo/sim/config/option_json.h"
 #include "leo/sim/config/scenario.h"
 #include "leo/sim/config/bench_config.h"
+#include "leo/sim/config/lights_config.h"
 #include "leo/sim/config/sensor_config.h"
 
 namespace leo::sim {
@@ -81,6 +82,55 @@ nlohmann::json trajectoryOptionsJson(const Scenario& s) {
 }
 }  // namespace
 
+namespace {
+
+// A light's colour as the unit-luminance tint it resolved to (cct_k or tint_rgb in the file).
+nlohmann::json tintJson(const render::Rgb& tint) { return nlohmann::json::array({tint[0], tint[1], tint[2]}); }
+
+// The lights as their keys: the stated brightness under the key it was stated with, each light's
+// place as the keys that put it there; a disabled light as {enabled: false} (it is not kept).
+nlohmann::json lightsOptionsJson(const Scenario& s) {
+  const BenchLighting& l = s.lighting;
+  nlohmann::json j = {{"work_area_world_m", {l.work_area_world.x(), l.work_area_world.y(), l.work_area_world.z()}}};
+  if (l.sun) {
+    SunKeys k;
+    k.sun = *l.sun, k.direction_to_sun_world = l.sun->direction_to_sun_world;
+    k.aperture_radius_m = l.sun->aperture_radius_m, k.distance_m = l.sun->aperture_distance_m;
+    j["sun"] = optionsJson(k);
+    j["sun"]["tint_rgb"] = tintJson(l.sun->tint);
+  } else {
+    j["sun"] = {{"enabled", false}};
+  }
+  nlohmann::json panels = nlohmann::json::object();
+  for (const NamedPanel& p : l.earthshine) {
+    PanelKeys k;
+    k.panel = p.panel, k.position_world_m = p.panel.world_from_light.translation();
+    nlohmann::json pj = optionsJson(k);
+    const render::PanelEmission& e = p.panel.emission;
+    const char* key = e.stated == render::PanelEmission::Stated::kIlluminance ? "illuminance_lux"
+                      : e.stated == render::PanelEmission::Stated::kFlux      ? "flux_lm"
+                                                                              : "luminance_cd_m2";
+    pj[key] = e.value;
+    if (e.scale != 1.0) pj["scale"] = e.scale;  // a study's factor (the run's variant), not a key
+    pj["tint_rgb"] = tintJson(p.panel.tint);
+    panels[p.name] = std::move(pj);
+  }
+  j["earthshine"] = {{"panels", panels}};
+  if (l.colocated) {
+    ColocatedKeys k;
+    k.spot = *l.colocated, k.offset_from_cam_m = l.colocated_offset_from_cam_m;
+    nlohmann::json cj = optionsJson(k);
+    if (l.colocated->emission.stated == render::SpotEmission::Stated::kFlux) cj.erase("intensity_cd"), cj["flux_lm"] = l.colocated->emission.value;
+    cj["tint_rgb"] = tintJson(l.colocated->tint);
+    j["colocated"] = std::move(cj);
+  } else {
+    j["colocated"] = {{"enabled", false}};
+  }
+  return j;
+}
+
+}  // namespace
+
 nlohmann::json scenarioOptionsJson(const Scenario& s) {
   // The archives visit non-const fields (reading writes through them): the sensor's are copied.
   eventcam::OpticsOptions optics = s.optics;
@@ -100,6 +150,7 @@ nlohmann::json scenarioOptionsJson(const Scenario& s) {
           {"robot", optionsJson(RobotKeys{home_q, limits, render_robot, robot_albedo})},
           {"mockup", {{"port", optionsJson(s.bench.port)}, {"look", optionsJson(LookKeys{bus_size_m, roughness_u, roughness_v, port_body_albedo})}}},
           {"room", optionsJson(RoomKeys{wall_albedo})},
+          {"lights", lightsOptionsJson(s)},
           {"sensor", optionsJson(SensorKeys{optics, dvs, aps_enabled, aps})},
           {"detect", optionsJson(s.detection)}};
   if (s.trajectory_kind != "none") j["trajectory"] = trajectoryOptionsJson(s);

@@ -68,9 +68,9 @@ LightingStudy loadLightingStudy(const fs::path& file) {
 }
 
 void scaleEarthshine(BenchLighting& lighting, double scale) {
-  for (auto& p : lighting.earthshine) p.panel.luminance_cd_m2 *= scale;
+  for (auto& p : lighting.earthshine) p.panel.emission.scale *= scale;
   lighting.earthshine.erase(std::remove_if(lighting.earthshine.begin(), lighting.earthshine.end(),
-                                           [](const NamedPanel& p) { return !(p.panel.luminance_cd_m2 > 0.0); }),
+                                           [](const NamedPanel& p) { return !(p.panel.luminanceCdM2() > 0.0); }),
                             lighting.earthshine.end());
 }
 

@@ -3,8 +3,12 @@
 // integrator only ever sees radiance (cd/m² × unit-luminance tint).
 //   sun:   collimated source of illuminance_lux (on the plane normal to it) and angular diameter;
 //          a cone of uniform radiance E / (π sin² θ), or a delta direction when the diameter is 0.
-//   panel: one-sided Lambertian rectangle (diffuser) of luminance_cd_m2.
-//   spot:  small one-sided rectangle beside the camera with constant intensity_cd inside its beam.
+//   panel: one-sided Lambertian rectangle (diffuser), its brightness stated as a luminance, as the
+//          illuminance it gives at a point, or as its flux (PanelEmission).
+//   spot:  small one-sided rectangle beside the camera with constant intensity inside its beam,
+//          stated as that intensity or as its flux (SpotEmission).
+// What the user stated is what a description carries (a study scales it); the conversion to
+// radiance happens once, in the light's constructor.
 #include <Eigen/Geometry>
 #include <memory>
 #include <optional>
@@ -30,26 +34,47 @@ struct SunDesc {
 
 // A rectangle centred at world_from_light's origin, spanning ±width/2 along its x and ±height/2 along
 // its y, emitting towards +z.
+struct PanelEmission {
+  enum class Stated { kLuminance, kIlluminance, kFlux };
+  Stated stated = Stated::kLuminance;
+  double value = 1000.0;  // cd/m², lx or lm
+  // kIlluminance: the value holds on a surface at this point facing this normal.
+  Eigen::Vector3d probe_point_world = Eigen::Vector3d::Zero();
+  Eigen::Vector3d probe_normal_world = Eigen::Vector3d::UnitZ();
+  // A study's factor on the stated brightness (applied to the luminance it resolves to).
+  double scale = 1.0;
+  static PanelEmission luminance(double cd_m2) { return {Stated::kLuminance, cd_m2}; }
+};
+
 struct PanelDesc {
   Eigen::Isometry3d world_from_light = Eigen::Isometry3d::Identity();
   double width_m = 0.3, height_m = 0.3;
-  double luminance_cd_m2 = 1000.0;
+  PanelEmission emission;
   Rgb tint = Rgb::Ones();
   void check() const;
+  double luminanceCdM2() const;  // what the emission resolves to on this panel
+};
+
+struct SpotEmission {
+  enum class Stated { kIntensity, kFlux };
+  Stated stated = Stated::kIntensity;
+  double value = 300.0;  // cd or lm
 };
 
 struct SpotDesc {
   Eigen::Isometry3d world_from_light = Eigen::Isometry3d::Identity();
   double width_m = 0.05, height_m = 0.05;
-  double intensity_cd = 1000.0;
+  SpotEmission emission;
   double beam_angle_deg = 60.0;  // full angle
   Rgb tint = Rgb::Ones();
   void check() const;
+  double intensityCd() const;  // what the emission resolves to in this beam
 };
 
-// Photometric conversions done where lights are created.
+// The photometric conversions the descriptions resolve with.
 double panelLuminanceFromFlux(double flux_lm, double width_m, double height_m);  // Φ = π L A
-// The luminance a panel needs so that a surface at `point` facing `normal` receives illuminance_lux.
+// The luminance a panel needs so that a surface at `point` facing `normal` receives illuminance_lux
+// (its emission is not read).
 double panelLuminanceForIlluminance(const PanelDesc& panel_at_unit_luminance, const Eigen::Vector3d& point,
                                     const Eigen::Vector3d& normal, double illuminance_lux);
 double spotIntensityFromFlux(double flux_lm, double beam_angle_deg);  // Φ = I · 2π(1 − cos(beam/2))

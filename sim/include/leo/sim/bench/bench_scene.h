@@ -24,14 +24,14 @@ enum ObjectId : std::uint32_t { kBackground = 0, kRoom = 1, kTable = 2, kMockupB
 
 struct NamedPanel {
   std::string name;
-  render::PanelDesc panel;         // luminance already converted from what the config stated
-  double illuminance_lux = 0.0;    // as stated at the work area (0 when given as luminance)
+  render::PanelDesc panel;  // its emission as the config stated it
 };
 
 struct BenchLighting {
   std::optional<render::SunDesc> sun;  // absent when disabled
   std::vector<NamedPanel> earthshine;
   std::optional<render::SpotDesc> colocated;
+  Eigen::Vector3d colocated_offset_from_cam_m = Eigen::Vector3d::Zero();  // as stated: it moves with the camera
   Eigen::Vector3d work_area_world = Eigen::Vector3d(0.6, 0.0, 0.35);
 };
 
