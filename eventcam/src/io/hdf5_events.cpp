@@ -54,47 +54,47 @@ std::string spaceNote(const std::filesystem::path& path) {
   return fmt::format(" (no space left: {} bytes free on its file system)", space.available);
 }
 
+// A dataset of `columns` values per event (0: one per event, one-dimensional), chunked and deflated,
+// holding `values` of memory_type; the open dataset, or -1 when it could not be made or written.
+hid_t writeDataset(hid_t file, const char* name, hsize_t rows, hsize_t columns, hid_t file_type, hid_t memory_type, const void* values) {
+  const int rank = columns == 0 ? 1 : 2;
+  const hsize_t dims[2] = {rows, columns}, chunk[2] = {std::min<hsize_t>(rows, 65536), columns};
+  Id space{H5Screate_simple(rank, dims, nullptr), H5Sclose};
+  Id props{H5Pcreate(H5P_DATASET_CREATE), H5Pclose};
+  H5Pset_obj_track_times(props.id, false);  // no creation time in the file: identical events, identical bytes
+  if (rows > 0) {
+    H5Pset_chunk(props.id, rank, chunk);
+    H5Pset_deflate(props.id, 4);
+  }
+  const hid_t dset = H5Dcreate2(file, name, file_type, space.id, H5P_DEFAULT, props.id, H5P_DEFAULT);
+  if (dset >= 0 && rows > 0 && H5Dwrite(dset, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values) < 0) {
+    H5Dclose(dset);
+    return -1;
+  }
+  return dset;
+}
+
 void writeHdf5File(const std::filesystem::path& path, const std::filesystem::path& tmp, const EventStream& events, const EventFileInfo& info) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors come back as return codes, reported below
   Id file{H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose};
   if (file.id < 0) throw InputError(path.string() + ": cannot create HDF5 file" + spaceNote(path));
   {
-    const hsize_t dims[2] = {events.size(), 4};
-    Id space{H5Screate_simple(2, dims, nullptr), H5Sclose};
-    Id props{H5Pcreate(H5P_DATASET_CREATE), H5Pclose};
-    H5Pset_obj_track_times(props.id, false);  // no creation time in the file: identical events, identical bytes
-    if (!events.empty()) {
-      const hsize_t chunk[2] = {std::min<hsize_t>(events.size(), 65536), 4};
-      H5Pset_chunk(props.id, 2, chunk);
-      H5Pset_deflate(props.id, 4);
-    }
-    Id dset{H5Dcreate2(file.id, "events", H5T_STD_I64LE, space.id, H5P_DEFAULT, props.id, H5P_DEFAULT), H5Dclose};
     std::vector<std::int64_t> rows(events.size() * 4);
     for (size_t i = 0; i < events.size(); ++i) {
       const Event& e = events[i];
       rows[4 * i] = nsToNearestMicroseconds(e.t_ns);
       rows[4 * i + 1] = e.x, rows[4 * i + 2] = e.y, rows[4 * i + 3] = e.polarity > 0 ? 1 : 0;
     }
-    if (dset.id < 0 || (!rows.empty() && H5Dwrite(dset.id, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, rows.data()) < 0))
-      throw InputError(path.string() + ": writing the HDF5 events dataset failed" + spaceNote(path));
+    Id dset{writeDataset(file.id, "events", events.size(), 4, H5T_STD_I64LE, H5T_NATIVE_INT64, rows.data()), H5Dclose};
+    if (dset.id < 0) throw InputError(path.string() + ": writing the HDF5 events dataset failed" + spaceNote(path));
     writeIntAttribute(dset.id, "sensor_width", info.width);
     writeIntAttribute(dset.id, "sensor_height", info.height);
   }
   {  // beside v2e's layout, which readers of it do not look for: what made each event
-    const hsize_t dims[1] = {events.size()};
-    Id space{H5Screate_simple(1, dims, nullptr), H5Sclose};
-    Id props{H5Pcreate(H5P_DATASET_CREATE), H5Pclose};
-    H5Pset_obj_track_times(props.id, false);
-    if (!events.empty()) {
-      const hsize_t chunk[1] = {std::min<hsize_t>(events.size(), 65536)};
-      H5Pset_chunk(props.id, 1, chunk);
-      H5Pset_deflate(props.id, 4);
-    }
-    Id dset{H5Dcreate2(file.id, "labels", H5T_STD_U8LE, space.id, H5P_DEFAULT, props.id, H5P_DEFAULT), H5Dclose};
     std::vector<std::uint8_t> labels(events.size());
     for (size_t i = 0; i < events.size(); ++i) labels[i] = static_cast<std::uint8_t>(events[i].label);
-    if (dset.id < 0 || (!labels.empty() && H5Dwrite(dset.id, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, labels.data()) < 0))
-      throw InputError(path.string() + ": writing the HDF5 labels dataset failed" + spaceNote(path));
+    Id dset{writeDataset(file.id, "labels", events.size(), 0, H5T_STD_U8LE, H5T_NATIVE_UINT8, labels.data()), H5Dclose};
+    if (dset.id < 0) throw InputError(path.string() + ": writing the HDF5 labels dataset failed" + spaceNote(path));
   }
   // Most of the file reaches the disk at close: a full disk often shows only here.
   const herr_t closed = H5Fclose(file.id);

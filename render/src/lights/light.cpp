@@ -158,22 +158,17 @@ void PanelDesc::check() const {
   if (!(width_m > 0.0)) throw OptionError("width_m", "a number > 0", num(width_m));
   if (!(height_m > 0.0)) throw OptionError("height_m", "a number > 0", num(height_m));
   if (!(emission.scale >= 0.0)) throw OptionError("scale", "a factor >= 0", num(emission.scale));
-  switch (emission.stated) {
-    case PanelEmission::Stated::kLuminance:
-      if (!(emission.value >= 0.0)) throw OptionError("luminance_cd_m2", "a number >= 0", num(emission.value));
-      break;
-    case PanelEmission::Stated::kIlluminance:
-      if (!(emission.value > 0.0)) throw OptionError("illuminance_lux", "a number > 0", num(emission.value));
-      try {
-        (void)luminanceCdM2();
-      } catch (const OptionError&) {
-        throw OptionError("world_from_light", "a panel that lights the point its illuminance is stated at (in front of it, facing it)",
-                          "one that does not");
-      }
-      break;
-    case PanelEmission::Stated::kFlux:
-      if (!(emission.value >= 0.0)) throw OptionError("flux_lm", "a number >= 0", num(emission.value));
-      break;
+  const bool illuminance = emission.stated == PanelEmission::Stated::kIlluminance;
+  // An illuminance of 0 would have no luminance to give it; a luminance or flux of 0 is a dark panel.
+  if (!(illuminance ? emission.value > 0.0 : emission.value >= 0.0))
+    throw OptionError(emissionKey(emission.stated), illuminance ? "a number > 0" : "a number >= 0", num(emission.value));
+  if (illuminance) {
+    try {
+      (void)luminanceCdM2();
+    } catch (const OptionError&) {
+      throw OptionError("world_from_light", "a panel that lights the point its illuminance is stated at (in front of it, facing it)",
+                        "one that does not");
+    }
   }
   checkTint(tint);
 }
@@ -189,8 +184,7 @@ double PanelDesc::luminanceCdM2() const {
 void SpotDesc::check() const {
   if (!(width_m > 0.0)) throw OptionError("width_m", "a number > 0", num(width_m));
   if (!(height_m > 0.0)) throw OptionError("height_m", "a number > 0", num(height_m));
-  if (!(emission.value >= 0.0))
-    throw OptionError(emission.stated == SpotEmission::Stated::kFlux ? "flux_lm" : "intensity_cd", "a number >= 0", num(emission.value));
+  if (!(emission.value >= 0.0)) throw OptionError(emissionKey(emission.stated), "a number >= 0", num(emission.value));
   if (!(beam_angle_deg > 0.0 && beam_angle_deg < 180.0)) throw OptionError("beam_angle_deg", "an angle in (0, 180)", num(beam_angle_deg));
   checkTint(tint);
 }
@@ -217,6 +211,17 @@ double panelLuminanceForIlluminance(const PanelDesc& panel, const Eigen::Vector3
   if (!(e_unit > 0.0)) throw OptionError("illuminance_lux", "a point the panel lights (in front of it, facing it)", "a point in its shadow side");
   return illuminance_lux / e_unit;
 }
+
+const char* emissionKey(PanelEmission::Stated stated) {
+  switch (stated) {
+    case PanelEmission::Stated::kIlluminance: return "illuminance_lux";
+    case PanelEmission::Stated::kFlux: return "flux_lm";
+    case PanelEmission::Stated::kLuminance: break;
+  }
+  return "luminance_cd_m2";
+}
+
+const char* emissionKey(SpotEmission::Stated stated) { return stated == SpotEmission::Stated::kFlux ? "flux_lm" : "intensity_cd"; }
 
 double SpotDesc::intensityCd() const {
   return emission.stated == SpotEmission::Stated::kFlux ? spotIntensityFromFlux(emission.value, beam_angle_deg) : emission.value;

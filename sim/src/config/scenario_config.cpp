@@ -160,13 +160,14 @@ NamedPanel readEarthshinePanel(const std::string& name, ConfigReader& p, const E
   panel.world_from_light.translation() = keys.position_world_m;
   panel.world_from_light.linear() = aimZ(keys.position_world_m, work_area_world);
   panel.tint = readTint(p);
-  const int given = int(p.has("illuminance_lux")) + int(p.has("luminance_cd_m2")) + int(p.has("flux_lm"));
-  if (given != 1) p.fail("illuminance_lux", "exactly one of illuminance_lux, luminance_cd_m2, flux_lm");
   using Stated = render::PanelEmission::Stated;
-  // The one given (the 0 is never used).
-  if (p.has("illuminance_lux")) panel.emission = {Stated::kIlluminance, p.number("illuminance_lux", 0.0), work_area_world, probe_normal};
-  else if (p.has("flux_lm")) panel.emission = {Stated::kFlux, p.number("flux_lm", 0.0)};
-  else panel.emission = {Stated::kLuminance, p.number("luminance_cd_m2", 0.0)};
+  int given = 0;
+  Stated stated = Stated::kLuminance;
+  for (const Stated s : {Stated::kIlluminance, Stated::kLuminance, Stated::kFlux})
+    if (p.has(render::emissionKey(s))) ++given, stated = s;
+  if (given != 1) p.fail("illuminance_lux", "exactly one of illuminance_lux, luminance_cd_m2, flux_lm");
+  panel.emission = {stated, p.number(render::emissionKey(stated), 0.0)};  // given: the 0 is never used
+  if (stated == Stated::kIlluminance) panel.emission.probe_point_world = work_area_world, panel.emission.probe_normal_world = probe_normal;
   try {
     panel.check();
   } catch (const OptionError& e) {
@@ -188,9 +189,10 @@ render::SpotDesc readColocated(ConfigReader& co, const BenchGeometry& bench, con
   s.world_from_light.translation() = position;
   s.world_from_light.linear() = aimZ(position, work_area_world);
   s.tint = readTint(co);
-  if (co.has("intensity_cd") && co.has("flux_lm")) co.fail("flux_lm", "either intensity_cd or flux_lm, not both");
   using Stated = render::SpotEmission::Stated;
-  if (co.has("flux_lm")) s.emission = {Stated::kFlux, co.number("flux_lm", 0.0)};  // given: the 0 is never used
+  const char *intensity = render::emissionKey(Stated::kIntensity), *flux = render::emissionKey(Stated::kFlux);
+  if (co.has(intensity) && co.has(flux)) co.fail(flux, "either intensity_cd or flux_lm, not both");
+  if (co.has(flux)) s.emission = {Stated::kFlux, co.number(flux, 0.0)};  // given: the 0 is never used
   co.check(s);
   enabled = keys.enabled, offset_from_cam_m = keys.offset_from_cam_m;
   return s;

@@ -80,9 +80,6 @@ nlohmann::json trajectoryOptionsJson(const Scenario& s) {
   if (s.trajectory_kind == "random") j["random"] = optionsJson(g.random);
   return j;
 }
-}  // namespace
-
-namespace {
 
 // A light's colour as the unit-luminance tint it resolved to (cct_k or tint_rgb in the file).
 nlohmann::json tintJson(const render::Rgb& tint) { return nlohmann::json::array({tint[0], tint[1], tint[2]}); }
@@ -107,10 +104,7 @@ nlohmann::json lightsOptionsJson(const Scenario& s) {
     k.panel = p.panel, k.position_world_m = p.panel.world_from_light.translation();
     nlohmann::json pj = optionsJson(k);
     const render::PanelEmission& e = p.panel.emission;
-    const char* key = e.stated == render::PanelEmission::Stated::kIlluminance ? "illuminance_lux"
-                      : e.stated == render::PanelEmission::Stated::kFlux      ? "flux_lm"
-                                                                              : "luminance_cd_m2";
-    pj[key] = e.value;
+    pj[render::emissionKey(e.stated)] = e.value;
     if (e.scale != 1.0) pj["scale"] = e.scale;  // a study's factor (the run's variant), not a key
     pj["tint_rgb"] = tintJson(p.panel.tint);
     panels[p.name] = std::move(pj);
@@ -120,7 +114,9 @@ nlohmann::json lightsOptionsJson(const Scenario& s) {
     ColocatedKeys k;
     k.spot = *l.colocated, k.offset_from_cam_m = l.colocated_offset_from_cam_m;
     nlohmann::json cj = optionsJson(k);
-    if (l.colocated->emission.stated == render::SpotEmission::Stated::kFlux) cj.erase("intensity_cd"), cj["flux_lm"] = l.colocated->emission.value;
+    // The visit records the value as intensity_cd; a flux is recorded under its own key.
+    const render::SpotEmission& e = l.colocated->emission;
+    if (e.stated != render::SpotEmission::Stated::kIntensity) cj.erase("intensity_cd"), cj[render::emissionKey(e.stated)] = e.value;
     cj["tint_rgb"] = tintJson(l.colocated->tint);
     j["colocated"] = std::move(cj);
   } else {

@@ -71,6 +71,10 @@ struct SpotDesc {
   double intensityCd() const;  // what the emission resolves to in this beam
 };
 
+// The key each stated quantity goes by, in configs and in check()'s errors.
+const char* emissionKey(PanelEmission::Stated stated);  // luminance_cd_m2, illuminance_lux, flux_lm
+const char* emissionKey(SpotEmission::Stated stated);   // intensity_cd, flux_lm
+
 // The photometric conversions the descriptions resolve with.
 double panelLuminanceFromFlux(double flux_lm, double width_m, double height_m);  // Φ = π L A
 // The luminance a panel needs so that a surface at `point` facing `normal` receives illuminance_lux

@@ -6,7 +6,6 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 #include "leo/core/option_archive.h"
@@ -26,10 +25,7 @@ class OptionJsonArchive {
     if (v) (*this)(key, *v, doc);  // absent stays absent: the struct's own default (null would not read back)
   }
   template <class Value>
-  void scaled(const char* key, const Value& v, double to_field, const char* doc) {
-    if constexpr (std::is_same_v<Value, double>) (*this)(key, v / to_field, doc);
-    else (*this)(key, Value(v / to_field), doc);
-  }
+  void scaled(const char* key, const Value& v, double to_field, const char* doc) { (*this)(key, Value(v / to_field), doc); }
 
   template <class Enum>
   void choice(const char* key, const Enum& v, OptionChoices<Enum> choices, const char*) {

@@ -24,10 +24,7 @@ class OptionTableArchive {
   template <int N>
   void operator()(const char* key, const std::optional<Eigen::Matrix<double, N, 1>>& v, const char* doc) { row(key, v ? shown(*v) : "", doc); }
   template <class Value>
-  void scaled(const char* key, const Value& v, double to_field, const char* doc) {
-    if constexpr (std::is_same_v<Value, double>) row(key, shown(v / to_field), doc);
-    else row(key, shown(Value(v / to_field)), doc);
-  }
+  void scaled(const char* key, const Value& v, double to_field, const char* doc) { row(key, shown(Value(v / to_field)), doc); }
 
   template <class Enum>
   void choice(const char* key, const Enum& v, OptionChoices<Enum> choices, const char* doc) {
