@@ -103,6 +103,7 @@ std::vector<WindowDetection> readDetectionsCsv(const std::filesystem::path& path
     // NaN where this file's layout has no such column.
     const auto at = [&](const char* name) { const auto it = column.find(name); return it == column.end() ? std::numeric_limits<double>::quiet_NaN() : v[it->second]; };
     // Counts and times are converted to integers: out of range they are not numbers a run wrote.
+    constexpr double kMaxCount = 1e9;  // inliers, skeleton pixels: far above a window's, inside int
     const auto bounded = [&](const char* name, double limit) {
       const double x = at(name);
       if (!(std::abs(x) <= limit))
@@ -115,7 +116,7 @@ std::vector<WindowDetection> readDetectionsCsv(const std::filesystem::path& path
     d.found = at("found") != 0.0;
     d.ellipse.centre_px = {at("ellipse_cx_px"), at("ellipse_cy_px")};
     d.ellipse.semi_major_px = at("ellipse_a_px"), d.ellipse.semi_minor_px = at("ellipse_b_px"), d.ellipse.angle_rad = at("ellipse_angle_deg") * M_PI / 180.0;
-    d.inliers = static_cast<int>(bounded("inliers", 1e9)), d.skeleton_pixels = static_cast<int>(bounded("skeleton_px", 1e9));
+    d.inliers = static_cast<int>(bounded("inliers", kMaxCount)), d.skeleton_pixels = static_cast<int>(bounded("skeleton_px", kMaxCount));
     d.pose.centre_px = {at("centre_u_px"), at("centre_v_px")};
     d.pose.centre_cam = {at("tx_m"), at("ty_m"), at("tz_m")};
     d.pose.normal_cam = {at("nx"), at("ny"), at("nz")};

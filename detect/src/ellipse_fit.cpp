@@ -111,7 +111,8 @@ Ellipse refineEllipseGeometric(const Ellipse& start, const std::vector<Eigen::Ve
       if (cn < cost) {
         converged = cost - cn < 1e-12 * cost;
         x = xn, r = rn, cost = cn;
-        lambda = std::max(1e-9, lambda * 0.3);
+        constexpr double kMinDamping = 1e-9;  // Levenberg–Marquardt's λ never reaches 0 (Gauss–Newton on a flat cost)
+        lambda = std::max(kMinDamping, lambda * 0.3);
         accepted = true;
         break;
       }

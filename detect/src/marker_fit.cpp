@@ -73,7 +73,8 @@ std::optional<MarkerFit> fitMarkers(const std::vector<float>& counts, int w, int
       return score;
     };
     double best_score = -1.0, best_roll = 0.0;
-    for (double roll = 0.0; roll < symmetry - 1e-9; roll += kStep) {
+    constexpr double kLastStepSlack = 1e-9;  // rad: a step landing on `symmetry` by round-off is its first again
+    for (double roll = 0.0; roll < symmetry - kLastStepSlack; roll += kStep) {
       int seen = 0;
       const double score = scoreAt(roll, seen);
       if (seen > 0 && score > best_score) best_score = score, best_roll = roll;

@@ -12,6 +12,7 @@
 #include "leo/render/path_tracer.h"
 #include "leo/sim/bench/bench_scene.h"
 #include "leo/sim/config/scenario.h"
+#include "leo/core/time.h"
 
 namespace {
 
@@ -133,7 +134,7 @@ const RenderedBench& renderedBench() {
 void BM_DvsBenchFrames(benchmark::State& state) {
   const RenderedBench& bench = renderedBench();
   leo::eventcam::DvsEmulator dvs(allNoiseOn(state, bench.scenario.dvs));
-  timeFrames(state, dvs, bench.frames, static_cast<std::int64_t>(RenderedBench::kFrameS * 1e9));
+  timeFrames(state, dvs, bench.frames, static_cast<std::int64_t>(RenderedBench::kFrameS * leo::kNsPerSecond));
 }
 BENCHMARK(BM_DvsBenchFrames)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -143,7 +144,7 @@ void BM_DvsStillFrame(benchmark::State& state) {
   const RenderedBench& bench = renderedBench();
   leo::eventcam::DvsEmulator dvs(allNoiseOn(state, bench.scenario.dvs));
   const std::vector<std::vector<float>> still(1, bench.frames[RenderedBench::kFrames / 2]);
-  timeFrames(state, dvs, still, static_cast<std::int64_t>(RenderedBench::kFrameS * 1e9));
+  timeFrames(state, dvs, still, static_cast<std::int64_t>(RenderedBench::kFrameS * leo::kNsPerSecond));
 }
 BENCHMARK(BM_DvsStillFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -168,7 +169,7 @@ void BM_DvsDefaultRunFrames(benchmark::State& state) {
   while (auto f = source->next()) {
     std::vector<float> lux = f->decode().luminance_cd_m2;
     leo::eventcam::applyOptics(lux, cosines, s.optics);
-    frames.emplace_back(std::llround(f->t_s * 1e9), std::move(lux));
+    frames.emplace_back(std::llround(f->t_s * leo::kNsPerSecond), std::move(lux));
   }
   leo::eventcam::DvsOptions o = s.dvs;
   o.threads = static_cast<int>(state.range(0));

@@ -7,6 +7,7 @@
 
 #include "leo/core/error.h"
 #include "leo/eventcam/io/aps_files.h"
+#include "leo/core/time.h"
 #include "temp_dir.h"
 #include "option_error.h"
 
@@ -168,7 +169,7 @@ TEST(ApsRecorder, ReadsOutEachExposureOnceItsEndHasArrived) {
   const double lux_per_s = luxFor(10000.0, o) / 0.03;
   std::vector<ApsFrame> frames;
   for (std::int64_t t = 0; t <= 32'000'000; t += 4'000'000) {
-    rec.addSubFrame(std::vector<float>(n, static_cast<float>(lux_per_s * static_cast<double>(t) * 1e-9)), t);
+    rec.addSubFrame(std::vector<float>(n, static_cast<float>(lux_per_s * static_cast<double>(t) * leo::kSecondsPerNs)), t);
     for (auto& f : rec.takeFrames()) frames.push_back(std::move(f));
   }
   ASSERT_EQ(frames.size(), 3u);
@@ -178,7 +179,7 @@ TEST(ApsRecorder, ReadsOutEachExposureOnceItsEndHasArrived) {
     double mean = 0;
     for (auto d : frames[k].dn) mean += d;
     mean /= static_cast<double>(n);
-    const double expected_e = 10000.0 * (static_cast<double>(frames[k].t_start_ns) * 1e-9 + 1e-3) / 0.03;
+    const double expected_e = 10000.0 * (static_cast<double>(frames[k].t_start_ns) * leo::kSecondsPerNs + 1e-3) / 0.03;
     EXPECT_NEAR(mean, o.black_level_dn + o.conversion_gain_dn_per_e * expected_e, 0.5) << k;
   }
 }

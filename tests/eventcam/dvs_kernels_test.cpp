@@ -11,6 +11,7 @@
 #include "first_order_crossings.h"
 #include "leo/core/rng.h"
 #include "leo/eventcam/dvs.h"
+#include "leo/core/time.h"
 
 namespace leo::eventcam {
 namespace {
@@ -25,13 +26,13 @@ void exactFrame(const DvsOptions& o, double t0_ns, double frame_s, double x0, do
   const int pieces = static_cast<int>(std::max(1.0, std::ceil(std::abs(x1 - x0) / 0.25)));
   for (int k = 0; k < pieces; ++k) {
     FirstOrderInterval in;
-    in.start_ns = t0_ns + frame_s * 1e9 * k / pieces;
+    in.start_ns = t0_ns + frame_s * leo::kNsPerSecond * k / pieces;
     in.duration_s = frame_s / pieces;
     in.x_start = x0 + (x1 - x0) * k / pieces, in.x_end = x0 + (x1 - x0) * (k + 1) / pieces;
     const double x_mid = (in.x_start + in.x_end) / 2;
     const double e_mid = x_mid >= log_dark ? std::exp(x_mid) : o.dark_illuminance_lux * (1.0 + x_mid - log_dark);
     in.tau_s = 1.0 / (2.0 * M_PI * lowpassCutoffHz(e_mid, o));
-    advanceFirstOrder(in, theta, theta, refractory_s, st, [&](double u, int polarity) { return on_event(in.start_ns * 1e-9 + u, polarity); });
+    advanceFirstOrder(in, theta, theta, refractory_s, st, [&](double u, int polarity) { return on_event(in.start_ns * leo::kSecondsPerNs + u, polarity); });
   }
 }
 
@@ -106,14 +107,14 @@ TEST(FirstOrderCrossings, SplittingTheIntervalDoesNotMoveAnyCrossing) {
     std::vector<std::pair<double, int>> events;
     for (int k = 0; k < pieces; ++k) {
       FirstOrderInterval in;
-      in.start_ns = 1e9 * 0.1 * k / pieces;
+      in.start_ns = leo::kNsPerSecond * 0.1 * k / pieces;
       in.duration_s = 0.1 / pieces;
       in.x_start = 1.0 + 12.0 * 0.1 * k / pieces;
       in.x_end = 1.0 + 12.0 * 0.1 * (k + 1) / pieces;
       in.tau_s = tau;
       in.drift_per_s = drift;
       advanceFirstOrder(in, theta, theta, refractory, st, [&](double u, int polarity) {
-        events.push_back({in.start_ns * 1e-9 + u, polarity});
+        events.push_back({in.start_ns * leo::kSecondsPerNs + u, polarity});
         return polarity > 0 ? theta : -theta;
       });
     }
@@ -207,7 +208,7 @@ TEST(DvsFastPath, FiringPixelsGiveTheExactSolversEvents) {
     }
     const std::int64_t t0_ns = 1'000'000LL * (f - 1), t1_ns = 1'000'000LL * f;
     dvs.addFrame(frame, t1_ns);
-    for (const Event& e : dvs.takeEvents()) emulated[static_cast<size_t>(e.y) * width + e.x].push_back({static_cast<double>(e.t_ns) * 1e-9, e.polarity});
+    for (const Event& e : dvs.takeEvents()) emulated[static_cast<size_t>(e.y) * width + e.x].push_back({static_cast<double>(e.t_ns) * leo::kSecondsPerNs, e.polarity});
     for (size_t i = 0; i < n; ++i) {
       Reference& r = reference[i];
       const double x1 = photoreceptorLogFloat(frame[i], static_cast<float>(o.dark_illuminance_lux), static_cast<float>(log_dark));

@@ -9,6 +9,7 @@
 
 #include "leo/core/error.h"
 #include "leo/core/rng.h"
+#include "leo/core/time.h"
 #include "option_error.h"
 
 namespace leo::eventcam {
@@ -38,14 +39,14 @@ TEST(Dvs, LogRampGivesExactlyFloorDeltaOverThetaEventsAtTheCrossings) {
     const double e0 = 500.0, duration_s = 1.0;
     // Frames every 37 ms: crossings must not care where the frames fall.
     for (std::int64_t t = 0; t <= duration_s * kSecond; t += 37'000'000)
-      dvs.addFrame(uniform(o, e0 * std::exp(k * static_cast<double>(t) * 1e-9)), t);
+      dvs.addFrame(uniform(o, e0 * std::exp(k * static_cast<double>(t) * leo::kSecondsPerNs)), t);
     const std::int64_t t_end = 999'000'000;  // the last frame time (27 frames of 37 ms)
     const EventStream ev = dvs.takeEvents();
-    const double delta = std::abs(k) * static_cast<double>(t_end) * 1e-9;
+    const double delta = std::abs(k) * static_cast<double>(t_end) * leo::kSecondsPerNs;
     ASSERT_EQ(ev.size(), static_cast<size_t>(std::floor(delta / 0.2))) << "k = " << k;
     for (size_t n = 0; n < ev.size(); ++n) {
       const double t_expected_s = (static_cast<double>(n) + 1.0) * 0.2 / std::abs(k);
-      EXPECT_NEAR(static_cast<double>(ev[n].t_ns) * 1e-9, t_expected_s, 1e-6) << n;
+      EXPECT_NEAR(static_cast<double>(ev[n].t_ns) * leo::kSecondsPerNs, t_expected_s, 1e-6) << n;
       EXPECT_EQ(ev[n].polarity, k > 0 ? 1 : -1);
       EXPECT_EQ(ev[n].label, EventLabel::kSignal);
     }
@@ -62,7 +63,7 @@ TEST(Dvs, LowpassStepResponseHasTheConfiguredTimeConstantAtTwoIlluminances) {
     const double step = 0.01;  // a 1 % step keeps τ constant to 1 %
     dvs.addFrame(uniform(o, e), 0);
     dvs.addFrame(uniform(o, e * std::exp(step)), 10);  // a 10 ns step
-    const auto t_tau = static_cast<std::int64_t>(tau * 1e9);
+    const auto t_tau = static_cast<std::int64_t>(tau * leo::kNsPerSecond);
     dvs.addFrame(uniform(o, e * std::exp(step)), 10 + t_tau);
     const double response = (dvs.filteredLog(0, 0) - std::log(e)) / step;
     EXPECT_NEAR(response, 1.0 - std::exp(-1.0), 0.005) << e << " lux, τ = " << tau;
@@ -85,9 +86,9 @@ TEST(Dvs, SecondOrderLowpassFollowsTheCascadeStepResponse) {
   dvs.addFrame(uniform(o, e), 0);
   dvs.addFrame(uniform(o, e * std::exp(step)), 10);
   for (double k : {0.5, 1.0, 2.0, 4.0}) {
-    const std::int64_t t = 10 + static_cast<std::int64_t>(k * tau * 1e9);
+    const std::int64_t t = 10 + static_cast<std::int64_t>(k * tau * leo::kNsPerSecond);
     dvs.addFrame(uniform(o, e * std::exp(step)), t);
-    const double s = static_cast<double>(t - 10) * 1e-9 / tau;
+    const double s = static_cast<double>(t - 10) * leo::kSecondsPerNs / tau;
     EXPECT_NEAR((dvs.filteredLog(0, 0) - std::log(e)) / step, 1.0 - (1.0 + s) * std::exp(-s), 0.003) << k;
   }
   o.lowpass_order = 3;

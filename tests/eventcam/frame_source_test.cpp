@@ -12,6 +12,7 @@
 #include "leo/eventcam/io/frame_sequence.h"
 #include "leo/eventcam/io/frame_source.h"
 #include "leo/eventcam/io/media_codecs.h"
+#include "leo/core/time.h"
 #include "temp_dir.h"
 
 namespace leo::eventcam {
@@ -54,7 +55,7 @@ TEST(FrameIndex, RoundTripsTimesToTheNanosecond) {
   ASSERT_EQ(read.size(), 3u);
   for (size_t k = 0; k < 3; ++k) {
     EXPECT_EQ(read[k].file, dir.path() / written[k].file);
-    EXPECT_EQ(std::llround(read[k].t_s * 1e9), std::llround(written[k].t_s * 1e9));
+    EXPECT_EQ(std::llround(read[k].t_s * leo::kNsPerSecond), std::llround(written[k].t_s * leo::kNsPerSecond));
   }
   EXPECT_EQ(leo::testing::readFile(dir.path() / "timestamps.csv"), "file,t_s\n000000.exr,0\n000001.exr,0.3\n000002.exr,0.333333333\n");
 }

@@ -35,6 +35,8 @@
 #include <sstream>
 #include <string>
 
+#include "leo/core/time.h"
+
 #include "fuzz_input_file.h"
 #include "io/hdf5_events_in_process.h"
 
@@ -104,7 +106,7 @@ void onStop(int) {
 double cpuSeconds() {
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  return static_cast<double>(t.tv_sec) + leo::kSecondsPerNs * static_cast<double>(t.tv_nsec);
 }
 
 // Another process's CPU time so far (user + system), from /proc; clock ticks, 10 ms apart.

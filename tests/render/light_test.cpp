@@ -43,7 +43,8 @@ TEST(Lights, StatedEmissionsResolveToTheirLuminanceAndIntensity) {
   EXPECT_EQ(p.luminanceCdM2(), from_lux);
   // The illuminance it gives there, measured by the panel light itself: E = ∫ L cos θ dω.
   const auto light = createPanel(p);
-  EXPECT_NEAR(luminance(light->radiance(Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0, 0, 2.0))), from_lux, 1e-9 * from_lux);
+  constexpr double kRelativeTolerance = 1e-9;
+  EXPECT_NEAR(luminance(light->radiance(Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0, 0, 2.0))), from_lux, kRelativeTolerance * from_lux);
   p.emission.scale = 0.5;
   EXPECT_EQ(p.luminanceCdM2(), from_lux * 0.5);
   p.emission = {PanelEmission::Stated::kFlux, 100.0};

@@ -4,6 +4,7 @@
 
 #include "leo/core/error.h"
 #include "leo/sim/robot/trajectory_spec.h"
+#include "leo/core/time.h"
 #include "temp_dir.h"
 
 namespace leo::sim {
@@ -23,7 +24,7 @@ TEST(Evaluation, ScoresBothCentreDefinitionsRatesAndPose) {
   for (int i = 0; i <= 10; ++i) labels.push_back({0.1 * i, computeRingTruth(cam, ringPoseInCamera({0, 0, 0.6}, 0.0, 0.5), DockingPortGeometry{})});
   labels[8].truth.visible = labels[9].truth.visible = labels[10].truth.visible = false;
   std::vector<detect::WindowDetection> dets;
-  auto window = [](double a, double b) { return detect::EventWindow{0, 1, std::llround(a * 1e9), std::llround(b * 1e9)}; };
+  auto window = [](double a, double b) { return detect::EventWindow{0, 1, std::llround(a * leo::kNsPerSecond), std::llround(b * leo::kNsPerSecond)}; };
   for (int i = 0; i < 4; ++i) {  // four visible windows, detections 2 px off in u, 1 px in v for the ellipse
     detect::WindowDetection d;
     d.window = window(0.1 * i, 0.1 * i + 0.02);

@@ -303,9 +303,9 @@ TEST(ConfigReference, BadMarkersNameTheirLine) {
     }
     return std::string("(no error)");
   };
-  EXPECT_EQ(error("# x\n<!-- keys: sensors -->\n<!-- end keys -->\n"), "R.md:2: no generated key table for section 'sensors' (expected one of: camera, robot, mockup.port, mockup.look, trajectory, "
+  EXPECT_EQ(error("# x\n<!-- keys: sensors -->\n<!-- end keys -->\n"), "R.md:2: no generated key table for section 'sensors' (expected one of: camera, robot, mockup.port, mockup.look, mockup.augmentation.panels.NAME, trajectory, "
             "trajectory.approach, trajectory.fly_around, trajectory.tilt_sweep, trajectory.slow_drift, trajectory.random, room, lights.sun, lights.earthshine.panels.NAME, "
-            "lights.colocated, sensor, run, detect)");
+            "lights.colocated, sensor, run, detect, study)");
   EXPECT_EQ(error("<!-- keys: detect -->\n| old |\n"), "R.md:1: a key table opened here is not closed ('<!-- end keys -->')");
   EXPECT_EQ(error("text\n<!-- end keys -->\n"), "R.md:2: '<!-- end keys -->' without a '<!-- keys: SECTION -->' before it");
   EXPECT_EQ(error("<!-- keys: detect -->\n<!-- keys: detect -->\n"), "R.md:2: a key table opened at line 1 is not closed before this one");

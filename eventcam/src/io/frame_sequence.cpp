@@ -34,8 +34,8 @@ std::vector<FrameEntry> readFrameIndex(const fs::path& dir) {
     const double t = comma == std::string::npos ? 0.0 : std::strtod(line.c_str() + comma + 1, &end);
     if (comma == std::string::npos || comma == 0 || !end || *end != '\0' || end == line.c_str() + comma + 1)
       throw InputError(fmt::format("{}:{}: expected 'file,t_s', got '{}'", index.string(), line_no, line));
-    // Times become int64 nanoseconds: beyond ±1e9 s (31 years) they would overflow.
-    if (!(std::abs(t) <= 1e9))
+    // Times become int64 nanoseconds: beyond ±kMaxTimeS they would overflow.
+    if (!(std::abs(t) <= kMaxTimeS))
       throw InputError(fmt::format("{}:{}: t_s: expected a finite time in seconds within ±1e9, got '{}'", index.string(), line_no, line.substr(comma + 1)));
     if (!frames.empty() && !(t > frames.back().t_s))
       throw InputError(fmt::format("{}:{}: t_s {} is not after the previous frame's {}", index.string(), line_no, t, frames.back().t_s));

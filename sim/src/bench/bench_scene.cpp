@@ -95,7 +95,7 @@ render::GroupPoses benchGroupPoses(const BenchGeometry& bench, const Joints& q, 
 }
 
 void Augmentation::choose(const std::string& name, Placement where) {
-  if (name == "none") {
+  if (name == kNoPanel) {
     panel = name, placement = Placement::kNone;
     return;
   }

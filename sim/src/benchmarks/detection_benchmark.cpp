@@ -56,9 +56,10 @@ bool sameTrajectory(const Scenario& a, const Scenario& b) {
   if (!a.trajectory || !b.trajectory) return false;
   const double t0 = std::min(a.startTime(), b.startTime()), t1 = std::max(a.endTime(), b.endTime());
   constexpr int kSamples = 129;
+  constexpr double kSameJointsRad = 1e-9;  // one motion reached through two files differs only by round-off
   for (int i = 0; i < kSamples; ++i) {
     const double t = t0 + (t1 - t0) * i / (kSamples - 1);
-    if ((a.jointsAt(t) - b.jointsAt(t)).cwiseAbs().maxCoeff() > 1e-9) return false;
+    if ((a.jointsAt(t) - b.jointsAt(t)).cwiseAbs().maxCoeff() > kSameJointsRad) return false;
   }
   return true;
 }

@@ -3,18 +3,26 @@
 #include <filesystem>
 #include <vector>
 
+#include "leo/sim/config/option_reader.h"
+
 namespace leo::sim {
+
+render::MaterialDesc augmentationPanelDefaults(const std::string& name) {
+  render::MaterialDesc m;
+  m.name = name;
+  m.albedo = render::Rgb::Ones();
+  return m;
+}
+
 namespace {
 
 // A panel's material: Lambertian or conductor, with the textures it wears.
 render::MaterialDesc readPanelMaterial(ConfigReader r, const std::string& name) {
-  render::MaterialDesc m;
-  m.name = name;
-  const std::string kind = r.choice("kind", "lambertian", {"lambertian", "conductor"});
-  m.kind = kind == "conductor" ? render::MaterialDesc::Kind::kConductor : render::MaterialDesc::Kind::kLambertian;
-  m.albedo = r.vector<3>("albedo_rgb", Eigen::Vector3d::Ones()).array();
-  m.metal = r.string("metal", m.metal);
-  m.roughness_u = m.roughness_v = r.number("roughness", 0.1);
+  render::MaterialDesc m = augmentationPanelDefaults(name);
+  PanelMaterialKeys keys(m);
+  OptionReadArchive archive(r);
+  keys.visit(archive);
+  keys.apply();
   auto texture = [&](const std::string& key) -> std::string {
     if (!r.has(key)) return "";
     const std::filesystem::path p = r.requiredPath(key);
@@ -22,10 +30,7 @@ render::MaterialDesc readPanelMaterial(ConfigReader r, const std::string& name) 
     return p.string();
   };
   m.albedo_texture = texture("albedo_texture");
-  m.albedo_texture_srgb = r.boolean("albedo_texture_srgb", m.albedo_texture_srgb);
   m.normal_texture = texture("normal_texture");
-  m.normal_scale = r.number("normal_scale", m.normal_scale);
-  m.uv_scale = r.number("uv_scale", m.uv_scale);
   r.check(m);
   return m;
 }
@@ -33,13 +38,13 @@ render::MaterialDesc readPanelMaterial(ConfigReader r, const std::string& name) 
 }  // namespace
 
 void readAugmentationChoice(ConfigReader& r, const std::string& panel_key, const std::string& placement_key, Augmentation& a) {
-  std::vector<std::string> names{"none"};
+  std::vector<std::string> names{Augmentation::kNoPanel};
   for (const auto& [name, material] : a.panels) names.push_back(name);
-  if (a.panels.empty() && r.string(panel_key, "none") != "none")
+  if (a.panels.empty() && r.string(panel_key, Augmentation::kNoPanel) != Augmentation::kNoPanel)
     r.fail(panel_key, "a panel described under mockup.augmentation.panels, and none is (an augmentation preset goes on top of a scenario: "
                       "extends: [scenario.yaml, preset.yaml])");
-  const std::string panel = r.choice(panel_key, "none", names);
-  const std::string placement = r.choice(placement_key, "around_port", {"around_port", "replace_mylar"});
+  const std::string panel = r.choice(panel_key, Augmentation::kNoPanel, names);
+  const std::string placement = r.choice(placement_key, Augmentation::kDefaultPlacement, {"around_port", "replace_mylar"});
   a.choose(panel, placement == "replace_mylar" ? Augmentation::Placement::kReplaceMylar : Augmentation::Placement::kAroundPort);
 }
 

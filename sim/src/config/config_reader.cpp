@@ -151,6 +151,10 @@ std::filesystem::path ConfigReader::requiredPath(const std::string& key) {
   return (written_in.parent_path() / name).lexically_normal();
 }
 
+std::string ConfigReader::requiredChoice(const std::string& key, const std::vector<std::string>& choices) {
+  return choice(key, "", choices);  // absent reads as "", which no choice is: the message lists them
+}
+
 std::string ConfigReader::choice(const std::string& key, const std::string& fallback,
                                  const std::vector<std::string>& choices) {
   const std::string s = string(key, fallback);
@@ -225,13 +229,13 @@ Eigen::Isometry3d readTransform(ConfigReader& reader, const Eigen::Isometry3d& f
     const int given = int(rot.has("rpy_deg")) + int(rot.has("quaternion_wxyz")) + int(rot.has("axis_angle_deg"));
     if (given != 1) rot.fail("rpy_deg", "exactly one of rpy_deg, quaternion_wxyz, axis_angle_deg");
     if (rot.has("rpy_deg")) {
-      t.linear() = rotationFromRpyDeg(rot.vector<3>("rpy_deg", Eigen::Vector3d::Zero()));
+      t.linear() = rotationFromRpyDeg(rot.requiredVector<3>("rpy_deg"));
     } else if (rot.has("quaternion_wxyz")) {
-      const Eigen::Vector4d q = rot.vector<4>("quaternion_wxyz", Eigen::Vector4d(1, 0, 0, 0));
+      const Eigen::Vector4d q = rot.requiredVector<4>("quaternion_wxyz");
       if (std::abs(q.norm() - 1.0) > 1e-6) rot.fail("quaternion_wxyz", "a unit quaternion (norm 1 within 1e-6)");
       t.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
     } else {
-      const Eigen::Vector4d aa = rot.vector<4>("axis_angle_deg", Eigen::Vector4d(0, 0, 1, 0));
+      const Eigen::Vector4d aa = rot.requiredVector<4>("axis_angle_deg");
       const Eigen::Vector3d axis = aa.head<3>();
       if (axis.norm() < 1e-12) rot.fail("axis_angle_deg", "a non-zero axis");
       t.linear() = Eigen::AngleAxisd(aa[3] * M_PI / 180.0, axis.normalized()).toRotationMatrix();

@@ -8,11 +8,13 @@
 
 #include "leo/core/error.h"
 #include "leo/detect/pipeline.h"
+#include "leo/sim/config/augmentation_config.h"
 #include "leo/sim/config/option_table.h"
 #include "leo/sim/config/scenario.h"
 #include "leo/sim/config/bench_config.h"
 #include "leo/sim/config/lights_config.h"
 #include "leo/sim/config/sensor_config.h"
+#include "leo/sim/studies/lighting_study.h"
 
 namespace leo::sim {
 namespace {
@@ -46,6 +48,11 @@ const SectionTable kSectionTables[] = {
        MockupLook l;
        return optionTable(LookKeys{l.bus_size_m, l.mylar_roughness_u, l.mylar_roughness_v, l.port_body_albedo});
      }},
+    {"mockup.augmentation.panels.NAME",
+     [] {
+       render::MaterialDesc m = augmentationPanelDefaults("NAME");
+       return optionTable(PanelMaterialKeys(m));
+     }},
     {"trajectory", [] { return optionTable(TrajectoryTiming{}); }},
     {"trajectory.approach", [] { return optionTable(ApproachOptions{}); }},
     {"trajectory.fly_around", [] { return optionTable(FlyAroundOptions{}); }},
@@ -67,6 +74,7 @@ const SectionTable kSectionTables[] = {
      }},
     {"run", [] { return optionTable(RunOptions{}); }},
     {"detect", [] { return optionTable(detect::DetectionOptions{}); }},
+    {"study", [] { return optionTable(LightingStudyGrid{}); }},
 };
 
 }  // namespace

@@ -12,7 +12,7 @@ void readRunOptions(ConfigReader& r, RunOptions& o) {
     // (the default, as the manifest records it) is the DVS's dark level.
     o.adaptive_sampling.enabled = true;
     ConfigReader a = r.section("adaptive_sampling");
-    if (a.has("log_floor_cd_m2") && !(a.number("log_floor_cd_m2", 0.0) >= 0.0))
+    if (a.has("log_floor_cd_m2") && !(a.requiredNumber("log_floor_cd_m2") >= 0.0))
       a.fail("log_floor_cd_m2", "a luminance >= 0 (0, or left out: the DVS's dark level)");
   }
   readOptions(r, o);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "leo/render/color.h"
 #include "leo/sim/config/augmentation_config.h"
@@ -62,8 +63,8 @@ TrajectorySpec readWaypoints(ConfigReader& r) {
     }
     if (given != 1)
       w.fail("joints_deg", "exactly one of joints_deg, ring_in_camera, mockup_in_camera, ring_in_world, mockup_in_world");
-    if (w.has("time_s")) spec_w.time_s = w.number("time_s", 0.0);
-    spec_w.pause_s = w.number("pause_s", 0.0);
+    if (w.has("time_s")) spec_w.time_s = w.requiredNumber("time_s");
+    spec_w.pause_s = w.number("pause_s", spec_w.pause_s);
     if (spec_w.pause_s < 0.0) w.fail("pause_s", "a number >= 0");
     spec.waypoints.push_back(spec_w);
   }
@@ -106,12 +107,12 @@ TrajectorySpec readGenerator(ConfigReader& r, const std::string& generator, Traj
 namespace {
 
 // Lights: see configs/README.md.
-render::Rgb readTint(ConfigReader& r) {
+render::Rgb readTint(ConfigReader& r, const render::Rgb& fallback) {
   if (r.has("tint_rgb") && r.has("cct_k")) r.fail("cct_k", "either tint_rgb or cct_k, not both");
   try {
-    if (r.has("cct_k")) return render::blackbodyTint(r.number("cct_k", 5600.0));
-    const Eigen::Vector3d t = r.vector<3>("tint_rgb", Eigen::Vector3d::Ones());
-    return render::unitLuminanceTint(t.array());
+    if (r.has("cct_k")) return render::blackbodyTint(r.requiredNumber("cct_k"));
+    if (!r.has("tint_rgb")) return fallback;
+    return render::unitLuminanceTint(r.requiredVector<3>("tint_rgb").array());
   } catch (const OptionError& e) {
     r.failAtField(e.field() == "cct_k" ? "cct_k" : "tint_rgb", e.expected(), e.got());
   }
@@ -135,7 +136,7 @@ render::SunDesc readSun(ConfigReader& r, const Eigen::Vector3d& work_area_world,
   readOptions(r, keys);
   render::SunDesc s = keys.sun;
   s.direction_to_sun_world = keys.direction_to_sun_world;
-  s.tint = readTint(r);
+  s.tint = readTint(r, s.tint);
   // render's sun takes 0 for a true sun at infinity, but the bench's room is closed: its light
   // would fall on the outside of the walls and the bench would render black.
   if (!(keys.aperture_radius_m > 0.0))
@@ -159,14 +160,14 @@ NamedPanel readEarthshinePanel(const std::string& name, ConfigReader& p, const E
   panel.world_from_light = Eigen::Isometry3d::Identity();
   panel.world_from_light.translation() = keys.position_world_m;
   panel.world_from_light.linear() = aimZ(keys.position_world_m, work_area_world);
-  panel.tint = readTint(p);
+  panel.tint = readTint(p, panel.tint);
   using Stated = render::PanelEmission::Stated;
   int given = 0;
   Stated stated = Stated::kLuminance;
   for (const Stated s : {Stated::kIlluminance, Stated::kLuminance, Stated::kFlux})
     if (p.has(render::emissionKey(s))) ++given, stated = s;
   if (given != 1) p.fail("illuminance_lux", "exactly one of illuminance_lux, luminance_cd_m2, flux_lm");
-  panel.emission = {stated, p.number(render::emissionKey(stated), 0.0)};  // given: the 0 is never used
+  panel.emission = {stated, p.requiredNumber(render::emissionKey(stated))};
   if (stated == Stated::kIlluminance) panel.emission.probe_point_world = work_area_world, panel.emission.probe_normal_world = probe_normal;
   try {
     panel.check();
@@ -188,11 +189,11 @@ render::SpotDesc readColocated(ConfigReader& co, const BenchGeometry& bench, con
   s.world_from_light = Eigen::Isometry3d::Identity();
   s.world_from_light.translation() = position;
   s.world_from_light.linear() = aimZ(position, work_area_world);
-  s.tint = readTint(co);
+  s.tint = readTint(co, s.tint);
   using Stated = render::SpotEmission::Stated;
   const char *intensity = render::emissionKey(Stated::kIntensity), *flux = render::emissionKey(Stated::kFlux);
   if (co.has(intensity) && co.has(flux)) co.fail(flux, "either intensity_cd or flux_lm, not both");
-  if (co.has(flux)) s.emission = {Stated::kFlux, co.number(flux, 0.0)};  // given: the 0 is never used
+  if (co.has(flux)) s.emission = {Stated::kFlux, co.requiredNumber(flux)};
   co.check(s);
   enabled = keys.enabled, offset_from_cam_m = keys.offset_from_cam_m;
   return s;
@@ -227,7 +228,7 @@ void checkModelPort(ConfigReader& r, const MockupLook& look, const BenchGeometry
   for (const auto& p : *look.model) {
     if (p.node != "ring") continue;
     const Eigen::Isometry3d ring_from_mockup = bench.mockup_from_ring.inverse();
-    double r_min = 1e9, r_max = 0.0, z_max = 0.0;
+    double r_min = std::numeric_limits<double>::infinity(), r_max = 0.0, z_max = 0.0;
     for (const auto& v : p.mesh.positions) {
       const Eigen::Vector3d q = ring_from_mockup * v.cast<double>();
       r_min = std::min(r_min, q.head<2>().norm()), r_max = std::max(r_max, q.head<2>().norm()), z_max = std::max(z_max, std::abs(q.z()));
@@ -261,7 +262,7 @@ MockupLook readMockupLook(ConfigReader r, ConfigReader room, const BenchGeometry
       if (look.model_materials.count(p.material)) continue;
       const std::string key = p.material.empty() ? "unnamed" : p.material;
       if (!materials.has(key)) r.fail("materials", fmt::format("a bench material for the glTF material '{}' of {} (one of {})", key, look.model_file.string(), known));
-      look.model_materials[p.material] = materials.choice(key, "", benchMaterialNames());
+      look.model_materials[p.material] = materials.requiredChoice(key, benchMaterialNames());
     }
     checkModelPort(r, look, bench);
   }
@@ -274,7 +275,7 @@ void readTrajectory(ConfigReader& root, Scenario& s) {
   if (root.has("trajectory")) {
     ConfigReader tr = root.section("trajectory");
     TrajectorySpec spec;
-    s.trajectory_kind = tr.choice("generator", "waypoints", {"waypoints", "approach", "fly_around", "tilt_sweep", "slow_drift", "random"});
+    s.trajectory_kind = tr.choice("generator", s.trajectory_kind, {"waypoints", "approach", "fly_around", "tilt_sweep", "slow_drift", "random"});
     spec = s.trajectory_kind == "waypoints" ? readWaypoints(tr) : readGenerator(tr, s.trajectory_kind, s.trajectory_generators);
     readOptions(tr, s.trajectory_timing);
     spec.timing = s.trajectory_timing;
@@ -315,7 +316,7 @@ Scenario loadScenario(const std::filesystem::path& file) {
                       "expected a scenario's settings (for example extends: scenes/leo_bench.yaml and a trajectory), got an empty file");
   ConfigReader root(*s.resolved, "");
   s.name = root.string("name", file.stem().string());
-  s.seed = root.unsignedInteger("seed", 1);
+  s.seed = root.unsignedInteger("seed", s.seed);
 
   ConfigReader camera = root.section("camera");
   s.bench.camera = readCamera(camera, s.camera_lens);

@@ -33,7 +33,7 @@ DatasetConfig loadDatasetConfig(const fs::path& file) {
   std::optional<fs::path> suite;
   if (!d.has("held_out")) {
     if (const fs::path shipped = file.parent_path() / ".." / "benchmarks" / "detection" / "suite.yaml"; fs::exists(shipped)) suite = shipped;
-  } else if (d.string("held_out", "") != "none") {
+  } else if (d.requiredString("held_out") != "none") {
     suite = d.requiredPath("held_out");
   }
   if (suite) c.held_out = std::make_shared<const DetectionBenchmarkSuite>(loadDetectionBenchmarkSuite(*suite));

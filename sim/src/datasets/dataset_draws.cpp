@@ -17,8 +17,7 @@ namespace leo::sim {
 namespace {
 
 DrawRange readRange(ConfigReader& r, const std::string& key, DrawRange fallback, double min, double max, const std::string& what) {
-  if (!r.has(key)) return fallback;
-  const std::vector<double> v = r.numbers(key, {});
+  const std::vector<double> v = r.numbers(key, std::vector<double>{fallback.lo, fallback.hi});
   if (v.size() != 2 || !(v[0] >= min && v[0] <= v[1] && v[1] <= max))
     r.fail(key, fmt::format("[lo, hi] with {} <= lo <= hi <= {} ({})", min, max, what));
   return {v[0], v[1]};
@@ -56,7 +55,7 @@ std::shared_ptr<const std::vector<render::GltfPrimitive>> crinkledMockup(const B
 
 RandomSequencesSpec readRandomSequences(ConfigReader r) {
   RandomSequencesSpec spec;
-  spec.count = r.integer("count", 0);
+  spec.count = r.integer("count", spec.count);
   if (spec.count < 1 || spec.count > 1000000) r.fail("count", "an integer in 1..1000000");
   spec.seed = r.unsignedInteger("seed", spec.seed);
   spec.base = std::make_shared<const Scenario>(loadScenario(r.requiredPath("scenario")));

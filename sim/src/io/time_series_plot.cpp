@@ -24,7 +24,8 @@ void writeTimeSeriesPlot(const std::filesystem::path& png, const std::vector<Plo
     const int top = static_cast<int>(k) * panel_h;
     double y_min = p.y_min, y_max = p.y_max;
     if (y_max < y_min) {
-      y_max = y_min + 1e-9;
+      constexpr double kEmptyRange = 1e-9;  // a flat panel still gets an axis
+      y_max = y_min + kEmptyRange;
       for (const auto& s : p.series)
         for (const auto& q : s.points) y_max = std::max(y_max, q.y * 1.1);
     }

@@ -112,8 +112,9 @@ JointTrajectory JointTrajectory::fromWaypoints(const std::vector<JointWaypoint>&
   // excess of a segment, so the message gives the peak the user has to bring down.
   for (size_t k = 0; k < traj.segments_.size(); ++k) {
     const Segment& seg = traj.segments_[k];
+    constexpr double kWithinLimit = 1.0 + 1e-9;  // of a limit: round-off at a peak that meets it
     struct Excess {
-      double ratio = 1.0 + 1e-9;
+      double ratio = kWithinLimit;
       int joint = -1, kind = 0;
       double value = 0.0, t = 0.0;
     } worst;

@@ -16,8 +16,8 @@ std::vector<Expectation> loadExpectations(const std::filesystem::path& path) {
   auto bounds = root.namedSections("expect");
   for (auto& [key, bound] : bounds) {
     Expectation e{key, std::nullopt, std::nullopt, bound.where()};
-    if (bound.has("min")) e.min = bound.number("min", 0.0);
-    if (bound.has("max")) e.max = bound.number("max", 0.0);
+    if (bound.has("min")) e.min = bound.requiredNumber("min");
+    if (bound.has("max")) e.max = bound.requiredNumber("max");
     out.push_back(e);
   }
   rejectUnusedKeys(*root_node);  // a misspelt bound is named as such before "no bound" is

@@ -79,7 +79,8 @@ void plot(const fs::path& png, const std::vector<ConvergenceRow>& rows) {
   if (!(x1 > 0.0)) x0 = 1.0, x1 = 10.0;
   const double lx0 = std::log10(x0) - 0.1, lx1 = std::log10(std::max(x1, x0 * 1.01)) + 0.1;
   auto at = [&](double x, double corr) {
-    const double fx = (std::log10(std::max(x, 1e-9)) - lx0) / (lx1 - lx0), fy = std::clamp(corr, 0.0, 1.0);
+    constexpr double kLogAxisFloor = 1e-9;  // s per s: a zero cost drawn at the axis' left end, not at -inf
+    const double fx = (std::log10(std::max(x, kLogAxisFloor)) - lx0) / (lx1 - lx0), fy = std::clamp(corr, 0.0, 1.0);
     return cv::Point(L + static_cast<int>(fx * (W - L - R)), H - B - static_cast<int>(fy * (H - T - B)));
   };
   cv::rectangle(img, {L, T}, {W - R, H - B}, black);

@@ -150,7 +150,7 @@ std::array<RegionAgreement, kImageRegions> regionAgreement(const std::vector<dou
 
 std::vector<std::int64_t> windowTimesNs(const ConvergenceStudyOptions& o) {
   std::vector<std::int64_t> t;
-  const auto n = static_cast<std::int64_t>(std::floor((o.end_s - o.start_s) * o.rate_hz + 1e-9));
+  const auto n = static_cast<std::int64_t>(wholeSteps((o.end_s - o.start_s) * o.rate_hz));
   for (std::int64_t k = 0; k <= n; ++k) t.push_back(std::llround((o.start_s + static_cast<double>(k) / o.rate_hz) * kNsPerSecond));
   return t;
 }
@@ -319,7 +319,7 @@ void readQualitiesFile(const fs::path& file, const Scenario& s, ConvergenceStudy
     ConfigReader ref = root.section("reference");
     o.reference.run = s.run;
     readRunOptions(ref, o.reference.run);
-    o.reference.name = ref.string("name", "reference");
+    o.reference.name = ref.string("name", kQualitiesFileReferenceName);
     if (!isFolderName(o.reference.name)) ref.fail("name", "a name of letters, digits, '_', '-' and '.' (it names folders)");
   }
   for (const auto& q : o.qualities)

@@ -9,7 +9,9 @@
 #include <fstream>
 
 #include "leo/core/atomic_file.h"
+#include "leo/core/error.h"
 #include "leo/sim/config/config_reader.h"
+#include "leo/sim/config/option_reader.h"
 #include "leo/sim/config/run_options_config.h"
 #include "leo/sim/run/run.h"
 #include "leo/sim/run/run_figures.h"
@@ -29,6 +31,15 @@ std::string cell(const std::optional<double>& v) { return v ? fmt::format("{:.6g
 
 }  // namespace
 
+void LightingStudyGrid::check() const {
+  if (sun_azimuth_deg.empty() != sun_elevation_deg.empty())
+    throw OptionError(sun_azimuth_deg.empty() ? "sun_azimuth_deg" : "sun_elevation_deg", "a list of angles (azimuth and elevation come together)", "only one of them");
+  for (double e : sun_elevation_deg)
+    if (!(e > -90.0 && e < 90.0)) throw OptionError("sun_elevation_deg", "angles in (-90, 90)", fmt::format("{}", e));
+  for (double k : earthshine_scale)
+    if (!(k >= 0.0)) throw OptionError("earthshine_scale", "numbers >= 0", fmt::format("{}", k));
+}
+
 LightingStudy loadLightingStudy(const fs::path& file) {
   LightingStudy study;
   study.source_file = file;
@@ -39,23 +50,15 @@ LightingStudy loadLightingStudy(const fs::path& file) {
   study.run = study.scenario->run;
   ConfigReader run = st.section("run");
   readRunOptions(run, study.run);
-  const std::vector<double> az = st.numbers("sun_azimuth_deg", {}), el = st.numbers("sun_elevation_deg", {});
-  if (az.empty() != el.empty()) st.fail(az.empty() ? "sun_azimuth_deg" : "sun_elevation_deg", "a list of angles (azimuth and elevation come together)");
-  if (!az.empty() && !study.scenario->lighting.sun) st.fail("sun_azimuth_deg", "a scenario whose sun is enabled (this one's is off)");
-  for (double e : el)
-    if (!(e > -90.0 && e < 90.0)) st.fail("sun_elevation_deg", "angles in (-90, 90)");
-  const std::vector<double> es = st.numbers("earthshine_scale", {1.0});
-  for (double k : es)
-    if (!(k >= 0.0)) st.fail("earthshine_scale", "numbers >= 0");
-  std::vector<bool> co;
-  for (const auto& v : st.strings("colocated", {"true"})) {
-    if (v != "true" && v != "false") st.fail("colocated", "a list of true/false");
-    co.push_back(v == "true");
-  }
+  readOptions(st, study.grid);
+  const LightingStudyGrid& g = study.grid;
+  if (!g.sun_azimuth_deg.empty() && !study.scenario->lighting.sun) st.fail("sun_azimuth_deg", "a scenario whose sun is enabled (this one's is off)");
+  const std::vector<double>& az = g.sun_azimuth_deg;
+  const std::vector<double>& el = g.sun_elevation_deg;
   for (size_t i = 0; i < std::max<size_t>(1, az.size()); ++i)
     for (size_t j = 0; j < std::max<size_t>(1, el.size()); ++j)
-      for (double k : es)
-        for (bool c : co) {
+      for (double k : g.earthshine_scale)
+        for (bool c : g.colocated) {
           LightingSetting s;
           if (!az.empty()) s.sun_azimuth_deg = az[i], s.sun_elevation_deg = el[j];
           s.earthshine_scale = k;

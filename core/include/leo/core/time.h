@@ -8,6 +8,12 @@ namespace leo {
 
 inline constexpr double kNsPerSecond = 1e9;
 inline constexpr double kSecondsPerNs = 1e-9;
+// The longest time a file may give in seconds: ±1e9 s (31 years) keeps nanoseconds well inside int64.
+inline constexpr double kMaxTimeS = 1e9;
+
+// The whole steps of a period in a span, given span / period: 0.2 s at 400 Hz is 80 steps even when
+// round-off makes the quotient 79.999999999.
+inline double wholeSteps(double span_over_period) { return std::floor(span_over_period + 1e-9); }
 
 // The nearest nanosecond.
 inline std::int64_t secondsToNs(double t_s) { return std::llround(t_s * kNsPerSecond); }

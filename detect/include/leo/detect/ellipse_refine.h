@@ -7,6 +7,7 @@
 // over the whole perimeter, not a sum of supporting points, is what rewards a closed ring over an
 // arc joined to clutter.
 #include <functional>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -23,7 +24,7 @@ struct EllipseRefineOptions {
   double initial_step_px = 1.0;   // the simplex's first steps in centre and axes
   // Absolute bounds on the axes besides max_axis_change (the pipeline passes RANSAC's, which carry
   // the tracking gate).
-  double min_semi_minor_px = 1.0, max_semi_major_px = 1e9;
+  double min_semi_minor_px = 1.0, max_semi_major_px = std::numeric_limits<double>::infinity();
   // A detection whose refined support is below this is dropped: on the shipped runs the ring's
   // windows score 0.39–0.66 where the ellipse is right, the port-less mock-up's false rings
   // 0.24–0.34 and the ellipses drawn through clutter 0.07–0.28.

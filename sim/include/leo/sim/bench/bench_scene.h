@@ -45,6 +45,8 @@ const std::vector<std::string>& benchMaterialNames();
 // three square patches around the port (between the markers) or in place of the Mylar foil.
 struct Augmentation {
   enum class Placement { kNone, kAroundPort, kReplaceMylar };
+  static constexpr const char* kNoPanel = "none";          // the panel's name when none is worn
+  static constexpr const char* kDefaultPlacement = "around_port";  // where a panel goes unless told
   Placement placement = Placement::kNone;
   std::string panel;                 // its name in mockup.augmentation.panels
   render::MaterialDesc material;

@@ -42,8 +42,13 @@ class ConfigReader {
   std::filesystem::path requiredPath(const std::string& key);
   // One of `choices`; the message lists them.
   std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices);
+  std::string requiredChoice(const std::string& key, const std::vector<std::string>& choices);
   template <int N>
   Eigen::Matrix<double, N, 1> vector(const std::string& key, const Eigen::Matrix<double, N, 1>& fallback);
+  // The required forms read a key the caller has seen is there (or must be): no default is written
+  // beside the read, so that an option's default lives only in its struct (tests/sim/option_defaults_test).
+  template <int N>
+  Eigen::Matrix<double, N, 1> requiredVector(const std::string& key);
   std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback);
   std::vector<std::string> strings(const std::string& key, const std::vector<std::string>& fallback);
 
@@ -85,6 +90,12 @@ Eigen::Matrix<double, N, 1> ConfigReader::vector(const std::string& key, const E
   Eigen::Matrix<double, N, 1> out;
   for (int i = 0; i < N; ++i) out[i] = parseNumber(*v->items[static_cast<size_t>(i)], key + "[" + std::to_string(i) + "]");
   return out;
+}
+
+template <int N>
+Eigen::Matrix<double, N, 1> ConfigReader::requiredVector(const std::string& key) {
+  if (!has(key)) fail(key, "a list of " + std::to_string(N) + " numbers");
+  return vector<N>(key, Eigen::Matrix<double, N, 1>::Zero());
 }
 
 // A rigid transform written as {translation_m: [x, y, z], rotation: {rpy_deg: [r, p, y]} or

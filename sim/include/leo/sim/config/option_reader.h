@@ -31,6 +31,17 @@ class OptionReadArchive {
   void operator()(const char* key, float& v, const char*) { v = static_cast<float>(r_.number(key, v)); }
   void operator()(const char* key, std::string& v, const char*) { v = r_.string(key, v); }
   void operator()(const char* key, std::vector<std::string>& v, const char*) { v = r_.strings(key, v); }
+  void operator()(const char* key, std::vector<double>& v, const char*) { v = r_.numbers(key, v); }
+  void operator()(const char* key, std::vector<bool>& v, const char*) {
+    std::vector<std::string> current;
+    for (bool b : v) current.emplace_back(b ? "true" : "false");
+    std::vector<bool> read;
+    for (const std::string& item : r_.strings(key, current)) {
+      if (item != "true" && item != "false") r_.fail(key, "a list of true/false");
+      read.push_back(item == "true");
+    }
+    v = read;
+  }
   template <int N>
   void operator()(const char* key, Eigen::Matrix<double, N, 1>& v, const char*) { v = r_.vector<N>(key, v); }
   template <int N>

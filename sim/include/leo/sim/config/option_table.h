@@ -48,9 +48,9 @@ class OptionTableArchive {
   static std::string shown(const Value& v) {
     if constexpr (std::is_same_v<Value, bool>) return v ? "true" : "false";
     else if constexpr (std::is_same_v<Value, std::string>) return v.empty() ? "" : fmt::format("`{}`", v);
-    else if constexpr (std::is_same_v<Value, std::vector<std::string>>) {
+    else if constexpr (std::is_same_v<Value, std::vector<std::string>> || std::is_same_v<Value, std::vector<bool>>) {
       std::string items;
-      for (const auto& item : v) items += (items.empty() ? "" : ", ") + item;
+      for (const auto& item : v) items += (items.empty() ? "" : ", ") + std::string(shownItem(item));
       return "`[" + items + "]`";
     }
     else if constexpr (std::is_same_v<Value, double>) return fmt::format("{:.12g}", v);  // a unit's conversion, not its noise
@@ -61,8 +61,12 @@ class OptionTableArchive {
     }
     else return fmt::format("{}", v);
   }
+  static const std::string& shownItem(const std::string& s) { return s; }
+  static const char* shownItem(bool b) { return b ? "true" : "false"; }
   template <class T>
   struct IsColumn : std::false_type {};
+  template <class Allocator>
+  struct IsColumn<std::vector<double, Allocator>> : std::true_type {};
   template <int N>
   struct IsColumn<Eigen::Matrix<double, N, 1>> : std::true_type {};
   template <std::size_t N>

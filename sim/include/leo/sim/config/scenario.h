@@ -35,7 +35,9 @@ struct Scenario {
   RunOptions run;
   detect::DetectionOptions detection;          // ring radius from the bench's port
   std::optional<std::filesystem::path> model;  // the ring filter; detection runs when given
-  std::string trajectory_kind;  // "none", "waypoints", or a generator name
+  // "waypoints" (what a `trajectory:` section without a `generator` holds), a generator name, or
+  // "none" (no `trajectory:`).
+  std::string trajectory_kind = "waypoints";
   // What built the trajectory (the generator's options are those of trajectory_kind), for manifests.
   TrajectoryTiming trajectory_timing;
   TrajectoryGenerators trajectory_generators;

@@ -24,6 +24,9 @@ struct RenderQuality {
   std::string describe() const;
 };
 
+// What a qualities file's `reference:` is called unless it says `name:`.
+inline constexpr const char* kQualitiesFileReferenceName = "reference";
+
 struct ConvergenceStudyOptions {
   double start_s = 0.5, end_s = 0.7;
   double rate_hz = 400.0;

@@ -28,10 +28,27 @@ struct LightingSetting {
   bool colocated = true;
 };
 
+// The grid's axes, `study:`'s keys beside `scenario` and `run`; the settings are their product.
+struct LightingStudyGrid {
+  std::vector<double> sun_azimuth_deg, sun_elevation_deg;
+  std::vector<double> earthshine_scale{1.0};
+  std::vector<bool> colocated{true};
+  void check() const;
+
+  template <class Archive>
+  void visit(Archive& a) {
+    a("sun_azimuth_deg", sun_azimuth_deg, "of the direction to the sun, about world +z from +x; empty: the scenario's sun");
+    a("sun_elevation_deg", sun_elevation_deg, "above the world xy plane, in (-90, 90); given with the azimuths");
+    a("earthshine_scale", earthshine_scale, "multiplies every Earthshine panel's stated brightness");
+    a("colocated", colocated, "the light beside the camera on or off");
+  }
+};
+
 struct LightingStudy {
   std::filesystem::path source_file;
   std::shared_ptr<const Scenario> scenario;
   RunOptions run;
+  LightingStudyGrid grid;
   std::vector<LightingSetting> settings;
 };
 
