@@ -82,6 +82,7 @@ leo_add_test_suite(leo_sim_tests
   sim/mockup_asset_test.cpp
   sim/ring_truth_test.cpp
   sim/run_figures_test.cpp
+  sim/run_manifest_test.cpp
   sim/scenario_test.cpp
   sim/slurm_job_test.cpp
   sim/ur5e_test.cpp

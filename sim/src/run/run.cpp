@@ -11,7 +11,6 @@
 #include "leo/core/output_folder.h"
 #include "leo/core/time.h"
 #include "leo/sim/bench/bench_scene.h"
-#include "leo/sim/run/render_quality.h"
 #include "leo/sim/run/run_checkpoint.h"
 #include "leo/sim/run/run_manifest.h"
 #include "leo/sim/run/run_size.h"
@@ -22,33 +21,11 @@
 namespace leo::sim {
 namespace fs = std::filesystem;
 
-namespace {
-
-nlohmann::json runOptionsJson(const RunOptions& o) {
-  return {{"start_s", o.start_s},
-          {"end_s", o.end_s},
-          {"time_sampling", o.sampling.adaptive ? "adaptive" : "fixed"},
-          {"render_rate_hz", o.sampling.rate_hz},
-          {"min_rate_hz", o.sampling.min_rate_hz},
-          {"max_rate_hz", o.sampling.max_rate_hz},
-          {"max_log_change", o.sampling.max_log_change},
-          {"change_quantile", o.sampling.quantile},
-          {"samples_per_pixel", o.samples_per_pixel},
-          {"max_depth", o.max_depth},
-          {"quality", renderQualityJson(o)},
-          {"write_frames", o.write_frames},
-          {"event_formats", o.event_formats},
-          {"write_animation", o.write_animation},
-          {"segment_s", o.segment_s}};
-}
-
-}  // namespace
-
 nlohmann::json runIdentity(const Scenario& s, const RunOptions& o) {
   return {{"config", s.resolved ? configToJson(*s.resolved) : nlohmann::json(nullptr)},
           {"seed", s.seed},
           {"variant", s.variant},
-          {"run_options", runOptionsJson(o)},
+          {"run", optionsJson(o)},  // the values used, as the manifest's options.run
           {"git_hash", buildInfo().git_hash}};
 }
 
@@ -116,7 +93,6 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
   prepareRunFolder(out, key, o);
   const RunCheckpoint checkpoint(out, key);
   RunManifest manifest("run", s.source_file, s.resolved.get(), s.seed);
-  manifest.set("run_options", runOptionsJson(o));
   nlohmann::json options = scenarioOptionsJson(s);
   options["run"] = optionsJson(o);  // the run's own, after the command line's
   manifest.set("options", std::move(options));

@@ -7,6 +7,7 @@
 #include "leo/core/build_info.h"
 #include "leo/sim/config/option_json.h"
 #include "leo/sim/config/scenario.h"
+#include "leo/sim/config/augmentation_config.h"
 #include "leo/sim/config/bench_config.h"
 #include "leo/sim/config/lights_config.h"
 #include "leo/sim/config/sensor_config.h"
@@ -81,6 +82,43 @@ nlohmann::json trajectoryOptionsJson(const Scenario& s) {
   return j;
 }
 
+// A transform as a config writes it (quaternion_wxyz reads back to the same rotation).
+nlohmann::json transformJson(const Eigen::Isometry3d& t) {
+  const Eigen::Quaterniond q(t.linear());
+  return {{"translation_m", {t.translation().x(), t.translation().y(), t.translation().z()}},
+          {"rotation", {{"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}}}};
+}
+
+// The mock-up's look: the box's numbers, or the glTF model and its material map.
+nlohmann::json lookOptionsJson(const MockupLook& look) {
+  Eigen::Vector3d bus_size_m = look.bus_size_m;
+  double roughness_u = look.mylar_roughness_u, roughness_v = look.mylar_roughness_v, port_body_albedo = look.port_body_albedo;
+  nlohmann::json j = optionsJson(LookKeys{bus_size_m, roughness_u, roughness_v, port_body_albedo});
+  if (!look.model_file.empty()) {
+    j["model"] = look.model_file.string();
+    j["materials"] = look.model_materials;
+  }
+  return j;
+}
+
+// Every panel the scene describes, and which one is worn where.
+nlohmann::json augmentationOptionsJson(const Augmentation& a) {
+  nlohmann::json panels = nlohmann::json::object();
+  for (const auto& [name, material] : a.panels) {
+    render::MaterialDesc m = material;
+    nlohmann::json pj = optionsJson(PanelMaterialKeys(m));
+    if (!m.albedo_texture.empty()) pj["albedo_texture"] = m.albedo_texture;
+    if (!m.normal_texture.empty()) pj["normal_texture"] = m.normal_texture;
+    panels[name] = std::move(pj);
+  }
+  const bool worn = a.placement != Augmentation::Placement::kNone;
+  return {{"panel", worn ? a.panel : Augmentation::kNoPanel},
+          {"placement", worn ? a.placementName() : Augmentation::kDefaultPlacement},
+          {"patch_size_m", a.patch_size_m},
+          {"patch_radius_m", a.patch_radius_m},
+          {"panels", std::move(panels)}};
+}
+
 // A light's colour as the unit-luminance tint it resolved to (cct_k or tint_rgb in the file).
 nlohmann::json tintJson(const render::Rgb& tint) { return nlohmann::json::array({tint[0], tint[1], tint[2]}); }
 
@@ -110,6 +148,13 @@ nlohmann::json lightsOptionsJson(const Scenario& s) {
     panels[p.name] = std::move(pj);
   }
   j["earthshine"] = {{"panels", panels}};
+  // The probe the panels' lux are stated on (unused, so not recorded, when none is stated in lux).
+  for (const NamedPanel& p : l.earthshine)
+    if (p.panel.emission.stated == render::PanelEmission::Stated::kIlluminance) {
+      const Eigen::Vector3d& n = p.panel.emission.probe_normal_world;
+      j["earthshine"]["probe_normal_world"] = {n.x(), n.y(), n.z()};
+      break;
+    }
   if (l.colocated) {
     ColocatedKeys k;
     k.spot = *l.colocated, k.offset_from_cam_m = l.colocated_offset_from_cam_m;
@@ -139,16 +184,22 @@ nlohmann::json scenarioOptionsJson(const Scenario& s) {
   Ur5eLimits limits = s.bench.limits;
   bool render_robot = s.look.render_robot;
   double robot_albedo = s.look.robot_albedo;
-  Eigen::Vector3d bus_size_m = s.look.bus_size_m;
-  double roughness_u = s.look.mylar_roughness_u, roughness_v = s.look.mylar_roughness_v, port_body_albedo = s.look.port_body_albedo;
   double wall_albedo = s.look.wall_albedo;
-  nlohmann::json j = {{"camera", optionsJson(CameraKeys{lens, camera})},
+  nlohmann::json j = {{"name", s.name},
+          {"seed", s.seed},
+          {"camera", optionsJson(CameraKeys{lens, camera})},
           {"robot", optionsJson(RobotKeys{home_q, limits, render_robot, robot_albedo})},
-          {"mockup", {{"port", optionsJson(s.bench.port)}, {"look", optionsJson(LookKeys{bus_size_m, roughness_u, roughness_v, port_body_albedo})}}},
+          {"mockup", {{"flange_from_mockup", transformJson(s.bench.flange_from_mockup)},
+                      {"mockup_from_ring", transformJson(s.bench.mockup_from_ring)},
+                      {"port", optionsJson(s.bench.port)},
+                      {"look", lookOptionsJson(s.look)},
+                      {"augmentation", augmentationOptionsJson(s.look.augmentation)}}},
           {"room", optionsJson(RoomKeys{wall_albedo})},
           {"lights", lightsOptionsJson(s)},
           {"sensor", optionsJson(SensorKeys{optics, dvs, aps_enabled, aps})},
           {"detect", optionsJson(s.detection)}};
+  j["camera"]["world_from_cam"] = transformJson(s.bench.world_from_cam);
+  j["robot"]["world_from_base"] = transformJson(s.bench.world_from_base);
   if (s.trajectory_kind != "none") j["trajectory"] = trajectoryOptionsJson(s);
   return j;
 }
