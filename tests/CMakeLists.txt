@@ -72,6 +72,7 @@ leo_add_test_suite(leo_sim_tests
   sim/convergence_study_test.cpp
   sim/dataset_draws_test.cpp
   sim/dataset_test.cpp
+  sim/documented_keys_test.cpp
   sim/detection_benchmark_test.cpp
   sim/evaluation_test.cpp
   sim/expectations_test.cpp
