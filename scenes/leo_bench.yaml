@@ -4,6 +4,7 @@ name: leo_bench
 
 camera:
   lens: 4.5mm                  # DAVIS 346 + 4.5 mm lens: f = 243.2 px, 70.8° × 56.2°
+  pixel_pitch_um: 18.5         # iniVation DAVIS346 user guide (the APS's pixels too)
   f_number: 1.4
   distortion: {k1: 0.0, k2: 0.0, k3: 0.0, p1: 0.0, p2: 0.0}
   world_from_cam:              # hand-eye result; camera 35 cm above the table, looking along +x

@@ -31,7 +31,6 @@ sensor:
     exposure_s: 0.0005             # set for the Earthshine-lit mock-up; the sun and its glints clip
     frame_rate_hz: 20
     sub_frames_per_exposure: 1     # renders per exposure beyond its start (motion blur); 1: start and end, enough for 0.5 ms at bench speeds
-    pixel_pitch_m: 18.5e-6         # iniVation DAVIS346 user guide
     fill_factor: 0.22              # assumption: DAVIS pixels share their area with the DVS circuit
     quantum_efficiency: 0.3        # assumption, photometric approximation (555 nm)
     filter_r: 0.8                  # assumption: colour filter transmissions

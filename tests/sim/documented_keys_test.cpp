@@ -10,6 +10,7 @@
 #include "leo/sim/datasets/dataset.h"
 #include "leo/sim/run/expectations.h"
 #include "leo/sim/studies/lighting_study.h"
+#include "leo/sim/config/config_reader.h"
 #include "leo/sim/config/scenario.h"
 #include "temp_dir.h"
 
@@ -80,6 +81,7 @@ lights:
   colocated: {enabled: true, offset_from_cam_m: [0.07, 0, 0], width_m: 0.04, height_m: 0.04, intensity_cd: 250, beam_angle_deg: 50}
 sensor:
   optics: {transmission: 0.85, cos4_falloff: false}
+  aps: {pixel_pitch_m: 18.5e-6}
 run:
   start_s: 0.1
   end_s: 0.5
@@ -142,11 +144,40 @@ TEST(DocumentedKeys, EveryOldScenarioKeyStillLoadsWhereItDid) {
   ASSERT_TRUE(s.lighting.colocated);
   EXPECT_DOUBLE_EQ(s.lighting.colocated->emission.value, 250.0);
   EXPECT_DOUBLE_EQ(s.optics.transmission, 0.85);
+  EXPECT_DOUBLE_EQ(s.aps.pixel_pitch_m, s.bench.camera.pixel_pitch_m);
   EXPECT_DOUBLE_EQ(s.run.sampling.max_log_change, 0.12);
   EXPECT_EQ(s.run.event_formats.size(), 3u);
   EXPECT_EQ(s.detection.window.events_per_window, 25000);
   EXPECT_EQ(s.detection.ransac.coverage_sectors, 20);
   EXPECT_DOUBLE_EQ(s.detection.refine.min_support, 0.3);
+}
+
+// sensor.aps.pixel_pitch_m, now the camera's pixel_pitch_um: read as before with a warning given
+// once per file, and refused (one line, no warning) where it would make the APS's pixels differ.
+TEST(DocumentedKeys, TheApsPixelPitchIsAWarnedAliasOfTheCameras) {
+  TempDir dir;
+  const std::string base = "extends: [" + source("scenes/leo_bench.yaml") + "]\n";
+  const fs::path old_spelling = dir.write("old.yaml", base + "sensor: {aps: {pixel_pitch_m: 18.5e-6}}\n");
+  auto warnings_about = [&](const fs::path& file) {
+    int n = 0;
+    for (const std::string& w : configWarningsGiven()) n += w.rfind(file.string() + ":2: key 'sensor.aps.pixel_pitch_m' is an old spelling", 0) == 0;
+    return n;
+  };
+  EXPECT_EQ(loadScenario(old_spelling).aps.pixel_pitch_m, 18.5e-6);
+  loadScenario(old_spelling);
+  EXPECT_EQ(warnings_about(old_spelling), 1);
+  const fs::path other = dir.write("other.yaml", base + "camera: {pixel_pitch_um: 15}\nsensor: {aps: {pixel_pitch_m: 18.5e-6}}\n");
+  try {
+    loadScenario(other);
+    ADD_FAILURE() << "a pitch other than the camera's was taken";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), other.string() + ":3:31: key 'sensor.aps.pixel_pitch_m': expected the camera's pixel pitch, 1.5e-05 m "
+                                                       "(camera.pixel_pitch_um: the APS's pixels are the camera's), got 18.5e-6");
+  }
+  EXPECT_EQ(warnings_about(other), 0);
+  // The camera's own key sets both.
+  const Scenario s = loadScenario(dir.write("new.yaml", base + "camera: {pixel_pitch_um: 15}\n"));
+  EXPECT_DOUBLE_EQ(s.aps.pixel_pitch_m, 15e-6);
 }
 
 TEST(DocumentedKeys, EveryOldGeneratorKeyStillLoads) {

@@ -1,9 +1,13 @@
 #include "leo/sim/config/config_reader.h"
 
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <mutex>
 
 namespace leo::sim {
 
@@ -43,6 +47,35 @@ const ConfigNode* ConfigReader::value(const std::string& key) const {
   e->value->used = true;
   if (e->value->kind == ConfigNode::Kind::kNull) return nullptr;
   return e->value.get();
+}
+
+namespace {
+std::mutex& warningsMutex() {
+  static std::mutex m;
+  return m;
+}
+std::vector<std::string>& warningsGiven() {
+  static std::vector<std::string> w;
+  return w;
+}
+}  // namespace
+
+bool ConfigReader::renamedKey(const std::string& old_key, const std::string& now) const {
+  if (!has(old_key)) return false;
+  const SourceLocation at = whereOf(old_key);
+  const std::string message = fmt::format("{}:{}: key '{}' is an old spelling, read as before; write {} instead", at.file, at.line, keyPath(old_key), now);
+  std::lock_guard<std::mutex> lock(warningsMutex());
+  auto& given = warningsGiven();
+  if (std::find(given.begin(), given.end(), message) == given.end()) {
+    given.push_back(message);
+    spdlog::warn("{}", message);
+  }
+  return true;
+}
+
+std::vector<std::string> configWarningsGiven() {
+  std::lock_guard<std::mutex> lock(warningsMutex());
+  return warningsGiven();
 }
 
 void ConfigReader::fail(const std::string& key, const std::string& expected) const {

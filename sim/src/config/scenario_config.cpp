@@ -347,7 +347,12 @@ Scenario loadScenario(const std::filesystem::path& file) {
   s.dvs.width = s.aps.width = s.bench.camera.width_px;
   s.dvs.height = s.aps.height = s.bench.camera.height_px;
   s.dvs.seed = s.aps.seed = s.seed;
+  s.aps.pixel_pitch_m = s.bench.camera.pixel_pitch_m;
   ConfigReader sensor = root.section("sensor");
+  // The old `aps.pixel_pitch_m` may only repeat the camera's (refused before its warning, so that a
+  // bad file gets one line).
+  if (ConfigReader aps = sensor.section("aps"); aps.has("pixel_pitch_m") && aps.number("pixel_pitch_m", s.aps.pixel_pitch_m) != s.aps.pixel_pitch_m)
+    aps.fail("pixel_pitch_m", fmt::format("the camera's pixel pitch, {:g} m (camera.pixel_pitch_um: the APS's pixels are the camera's)", s.aps.pixel_pitch_m));
   SensorKeys sensor_keys{s.optics, s.dvs, s.aps_enabled, s.aps};
   readOptions(sensor, sensor_keys);
   s.detection = readDetection(root.section("detect"), s.bench.port, s.seed, s.model);

@@ -21,6 +21,9 @@
 //   scaled(key, field, to_field, doc)      a double or vector whose key is in other units than the
 //                                          field (`position_deg` into `position_rad`): the file's value
 //                                          times to_field is the field, the field over it the default
+//   formerly(old_key, field, to_field, now)  a renamed key's old spelling (its value times to_field
+//                                          is the field): read with a warning naming `now`, once
+//                                          per file and key; neither recorded nor documented
 //   choice(key, field, {{name, value}...}, doc)   an enum written as one of the names
 //   section(key, options, doc)             a nested struct with a visit of its own, as a YAML map
 //   inlined(options)                       a nested struct whose keys sit in this map

@@ -44,14 +44,14 @@ struct ApsOptions {
   void check() const;
   int channels() const { return colour ? 3 : 1; }
 
-  // The sensor size (the camera's) and the seed (the scenario's) are not keys of their own.
+  // The sensor size and pixel pitch (the camera's) and the seed (the scenario's) are not keys of
+  // their own.
   template <class Archive>
   void visit(Archive& a) {
     a("colour", colour, "RGB frames through the colour filters; false: mono (luminance)");
     a("exposure_s", exposure_s, "exposure time of each frame");
     a("frame_rate_hz", frame_rate_hz, "frames per second");
     a("sub_frames_per_exposure", sub_frames_per_exposure, "rendered instants inside one exposure beyond its start (motion blur)");
-    a("pixel_pitch_m", pixel_pitch_m, "pixel pitch");
     a("fill_factor", fill_factor, "the photodiode's share of the pixel's area");
     a("quantum_efficiency", quantum_efficiency, "electrons per photon (photometric approximation at 555 nm)");
     a("filter_r", filter_r, "red filter transmission (colour)");

@@ -38,7 +38,7 @@ struct CameraIntrinsics {
   void visit(Archive& a) {
     a("width_px", width_px, "");
     a("height_px", height_px, "");
-    a.scaled("pixel_pitch_um", pixel_pitch_m, 1e-6, "");
+    a.scaled("pixel_pitch_um", pixel_pitch_m, 1e-6, "the sensor's pixels, DVS and APS alike");
     a("focal_length_mm", focal_length_mm, "from the lens preset unless given");
     a("f_number", f_number, "from the lens preset unless given");
     a("principal_point_px", principal_point_px, "`[cx, cy]`; absent: the image centre ((w-1)/2, (h-1)/2)");

@@ -54,6 +54,11 @@ class ConfigReader {
 
   // A nested map; an absent key gives an empty map (so every field keeps its default).
   ConfigReader section(const std::string& key);
+  // A key's old spelling, kept so that users' files keep working: true when `old_key` is written,
+  // after a warning, once per process for each file and key, that `now` replaces it (the caller
+  // then reads it as it always was).
+  bool renamedKey(const std::string& old_key, const std::string& now) const;
+
   // The entries of a nested map, each as a reader (named lights, ...).
   std::vector<std::pair<std::string, ConfigReader>> namedSections(const std::string& key);
   // A list whose items are maps.
@@ -97,6 +102,9 @@ Eigen::Matrix<double, N, 1> ConfigReader::requiredVector(const std::string& key)
   if (!has(key)) fail(key, "a list of " + std::to_string(N) + " numbers");
   return vector<N>(key, Eigen::Matrix<double, N, 1>::Zero());
 }
+
+// Every old-spelling warning given so far in this process, in order (for tests and summaries).
+std::vector<std::string> configWarningsGiven();
 
 // A rigid transform written as {translation_m: [x, y, z], rotation: {rpy_deg: [r, p, y]} or
 // {quaternion_wxyz: [...]} or {axis_angle_deg: [ax, ay, az, angle]}}; rpy is extrinsic X, then Y, then Z.

@@ -27,6 +27,8 @@ class OptionJsonArchive {
   template <class Value>
   void scaled(const char* key, const Value& v, double to_field, const char* doc) { (*this)(key, Value(v / to_field), doc); }
 
+  void formerly(const char*, const double&, double, const char*) {}  // recorded under its new key
+
   template <class Enum>
   void choice(const char* key, const Enum& v, OptionChoices<Enum> choices, const char*) {
     const char* name = optionChoiceName(choices, v);

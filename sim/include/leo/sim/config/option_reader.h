@@ -57,6 +57,10 @@ class OptionReadArchive {
   template <int N>
   void scaled(const char* key, Eigen::Matrix<double, N, 1>& v, double to_field, const char*) { v = r_.vector<N>(key, v / to_field) * to_field; }
 
+  void formerly(const char* old_key, double& v, double to_field, const char* now) {
+    if (r_.renamedKey(old_key, now)) v = r_.number(old_key, v / to_field) * to_field;
+  }
+
   template <class Enum>
   void choice(const char* key, Enum& v, OptionChoices<Enum> choices, const char*) {
     std::vector<std::string> names;

@@ -26,6 +26,8 @@ class OptionTableArchive {
   template <class Value>
   void scaled(const char* key, const Value& v, double to_field, const char* doc) { row(key, shown(Value(v / to_field)), doc); }
 
+  void formerly(const char*, const double&, double, const char*) {}  // documented with its new key
+
   template <class Enum>
   void choice(const char* key, const Enum& v, OptionChoices<Enum> choices, const char* doc) {
     std::string names;

@@ -16,6 +16,8 @@ struct ApsKeys {
   void visit(Archive& a) {
     a("enabled", enabled, "APS frames, and the saturation analysis on them");
     a.inlined(aps);
+    // Its pixels are the camera's: the pitch is camera.pixel_pitch_um (the loader refuses another).
+    a.formerly("pixel_pitch_m", aps.pixel_pitch_m, 1.0, "camera.pixel_pitch_um (the APS's pixels are the camera's)");
   }
 };
 
