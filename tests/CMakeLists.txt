@@ -114,6 +114,10 @@ endif()
 add_test(NAME slurm.ClusterBuildsEqualLocalBuilds COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:leosim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm.ClusterBuildsEqualLocalBuilds PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS slurm)
 
+# Every function in sim/ under 80 lines (clang-tidy's readability-function-size).
+add_test(NAME lint.SimFunctionsUnder80Lines COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/function_size.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(lint.SimFunctionsUnder80Lines PROPERTIES TIMEOUT 600 LABELS lint)
+
 # Every reader of user files under libFuzzer (tests/fuzz/), 5 s a target: a smoke that the targets
 # build and hold; the long run is `tests/fuzz/run.sh --runs 1000000`. Skipped without clang.
 add_test(NAME fuzz.Smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh 5 ${CMAKE_BINARY_DIR}/fuzz)

@@ -21,8 +21,9 @@ packages=(
   libhdf5-dev zlib1g-dev libflatbuffers-dev flatbuffers-compiler liblz4-dev
   # tests and benchmarks; slurm-wlm and munge for the single-host cluster of tests/slurm/ and `leosim slurm --submit`
   libgtest-dev libgmock-dev libbenchmark-dev slurm-wlm munge
-  # the fuzz targets of tests/fuzz/ (libFuzzer, ASan, UBSan come with clang's runtime)
-  clang-14 libclang-rt-14-dev
+  # the fuzz targets of tests/fuzz/ (libFuzzer, ASan, UBSan come with clang's runtime); clang-tidy
+  # for tests/lint/ (function sizes)
+  clang-14 libclang-rt-14-dev clang-tidy-14
 )
 
 export DEBIAN_FRONTEND=noninteractive

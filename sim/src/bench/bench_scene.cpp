@@ -115,11 +115,12 @@ std::uint32_t mockupObjectId(const std::string& node) {
   return kMockupBody;
 }
 
-render::SceneDescription buildBenchScene(const BenchGeometry& bench, const BenchLighting& lighting, const MockupLook& look) {
-  using render::makeBox;
-  using render::makeRectangle;
-  using render::transformed;
-  render::SceneDescription d;
+namespace {
+
+// The bench's materials: shapes refer to them by index, benchMaterialNames()' first, then the
+// robot's paint (kRobotPaint).
+constexpr int kRobotPaint = 6;
+void addBenchMaterials(render::SceneDescription& d, const MockupLook& look) {
   d.materials.push_back(lambert("black_wall", look.wall_albedo));            // 0
   d.materials.push_back(lambert("port_body", look.port_body_albedo));        // 1
   render::MaterialDesc mylar;                                                 // 2
@@ -138,7 +139,35 @@ render::SceneDescription buildBenchScene(const BenchGeometry& bench, const Bench
   d.materials.push_back(aluminium);
   d.materials.push_back(lambert("white_paint", 0.8));                         // 5
   d.materials.push_back(lambert("robot_paint", look.robot_albedo));           // 6
-  const int kRobotPaint = 6;
+}
+
+// A worn panel: in place of the Mylar, or as three patches between the markers.
+void addAugmentation(render::SceneDescription& d, const BenchGeometry& bench, const Augmentation& aug) {
+  if (aug.placement == Augmentation::Placement::kReplaceMylar) {
+    d.materials[2] = aug.material;  // every surface mapped to mylar now wears the panel
+  } else if (aug.placement == Augmentation::Placement::kAroundPort) {
+    d.materials.push_back(aug.material);
+    const int material = static_cast<int>(d.materials.size() - 1);
+    for (int i = 0; i < 3; ++i) {
+      // Midway between markers i and i+1, flat on the face, 4 mm proud so no Mylar fold pokes through.
+      const double a = (bench.port.marker_angles_deg[static_cast<size_t>(i)] + 60.0) * M_PI / 180.0;
+      Eigen::Isometry3d mockup_from_patch = Eigen::Isometry3d::Identity();
+      mockup_from_patch.linear() = bench.mockup_from_ring.linear() * Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      const Eigen::Vector3d centre = bench.mockup_from_ring * Eigen::Vector3d(aug.patch_radius_m * std::cos(a), aug.patch_radius_m * std::sin(a), 0.0);
+      mockup_from_patch.translation() = Eigen::Vector3d(centre.x(), centre.y(), 0.004);
+      d.shapes.push_back({"augmentation_" + std::to_string(i), render::transformed(render::makeRectangle(aug.patch_size_m, aug.patch_size_m), mockup_from_patch),
+                          material, kMockupBody, "mockup"});
+    }
+  }
+}
+
+}  // namespace
+
+render::SceneDescription buildBenchScene(const BenchGeometry& bench, const BenchLighting& lighting, const MockupLook& look) {
+  using render::makeBox;
+  using render::transformed;
+  render::SceneDescription d;
+  addBenchMaterials(d, look);
 
   // Room: a 6 × 6 × 3 m black box around the bench, and the optical table under the camera.
   const Eigen::Vector3d room_centre(0.8, 0.0, 1.3);
@@ -168,23 +197,7 @@ render::SceneDescription buildBenchScene(const BenchGeometry& bench, const Bench
   if (!model_has_port)
     for (const auto& p : makeDockingPortPrimitives(bench.port, bench.mockup_from_ring)) addMockupPrimitive(p, p.material);
 
-  const Augmentation& aug = look.augmentation;
-  if (aug.placement == Augmentation::Placement::kReplaceMylar) {
-    d.materials[2] = aug.material;  // every surface mapped to mylar now wears the panel
-  } else if (aug.placement == Augmentation::Placement::kAroundPort) {
-    d.materials.push_back(aug.material);
-    const int material = static_cast<int>(d.materials.size() - 1);
-    for (int i = 0; i < 3; ++i) {
-      // Midway between markers i and i+1, flat on the face, 4 mm proud so no Mylar fold pokes through.
-      const double a = (bench.port.marker_angles_deg[static_cast<size_t>(i)] + 60.0) * M_PI / 180.0;
-      Eigen::Isometry3d mockup_from_patch = Eigen::Isometry3d::Identity();
-      mockup_from_patch.linear() = bench.mockup_from_ring.linear() * Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      const Eigen::Vector3d centre = bench.mockup_from_ring * Eigen::Vector3d(aug.patch_radius_m * std::cos(a), aug.patch_radius_m * std::sin(a), 0.0);
-      mockup_from_patch.translation() = Eigen::Vector3d(centre.x(), centre.y(), 0.004);
-      d.shapes.push_back({"augmentation_" + std::to_string(i), transformed(makeRectangle(aug.patch_size_m, aug.patch_size_m), mockup_from_patch), material,
-                          kMockupBody, "mockup"});
-    }
-  }
+  addAugmentation(d, bench, look.augmentation);
 
   if (look.render_robot) addRobot(d, bench, kRobotPaint);
 
