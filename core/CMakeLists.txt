@@ -13,6 +13,7 @@ add_custom_target(leo_git_hash
 add_library(leo_core
   src/atomic_file.cpp
   src/csv_row.cpp
+  src/heap.cpp
   src/image_file.cpp
   src/build_info.cpp
   src/log.cpp

@@ -7,6 +7,7 @@
 
 #include "leo/core/build_info.h"
 #include "leo/core/error.h"
+#include "leo/core/heap.h"
 #include "leo/core/log.h"
 #include "leo/eventcam/io/media_codecs.h"
 
@@ -22,6 +23,7 @@ std::string printableLine(const std::string& text) {
 }  // namespace
 
 int runCli(int argc, char** argv, const std::function<void(CLI::App&, Action&)>& add) {
+  keepFreedMemoryForReuse();
   CLI::App app{"leosim: a photometric software twin of a LEO satellite-docking test bench with a DAVIS-346 event camera"};
   app.require_subcommand(1);
   bool quiet = false, verbose = false;
