@@ -17,6 +17,14 @@ struct AdaptiveSamplingKeys {
   void visit(Archive& a) { options.visit(a); }
 };
 
+// A run's adaptive sampling before its config says anything (RunOptions::adaptive_sampling).
+inline render::AdaptiveSamplingOptions runAdaptiveSampling() {
+  render::AdaptiveSamplingOptions o;
+  o.max_samples_per_pixel = 64;
+  o.log_floor_cd_m2 = 0.0;
+  return o;
+}
+
 struct RunOptions {
   double start_s = 0.0;
   double end_s = -1.0;          // < 0: the trajectory's end
@@ -24,10 +32,11 @@ struct RunOptions {
   int samples_per_pixel = 4;   // every pixel's count without adaptive sampling
   render::SamplerKind sampler = render::SamplerKind::kIndependent;
   render::LightSampling light_sampling = render::LightSampling::kPower;
-  // Per-pixel adaptive sampling (render/path_tracer.h). Its log floor is left at 0 here to mean
-  // "the DVS's dark illuminance seen through the lens", the level below which the sensor's log
-  // response flattens and render noise cannot become events.
-  render::AdaptiveSamplingOptions adaptive_sampling{false, 4, 64, 0.02, 0.0};
+  // Per-pixel adaptive sampling (render/path_tracer.h): render's defaults but two. Its log floor is
+  // left at 0 here to mean "the DVS's dark illuminance seen through the lens", the level below which
+  // the sensor's log response flattens and render noise cannot become events; and a run caps a pixel
+  // at 64 samples (render's 256 is for single frames).
+  render::AdaptiveSamplingOptions adaptive_sampling = runAdaptiveSampling();
   int max_depth = 4;
   bool write_frames = false;    // frames/NNNNNN.exr
   std::vector<std::string> event_formats;  // besides events.h5: any of txt, npy, aedat4
