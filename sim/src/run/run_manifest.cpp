@@ -89,6 +89,20 @@ nlohmann::json transformJson(const Eigen::Isometry3d& t) {
           {"rotation", {{"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}}}};
 }
 
+// The lens preset, the intrinsics and the camera's place.
+// GCC 12 takes the copied std::optional<Eigen::Vector2d> (principal_point_px) for uninitialised once
+// this is inlined (a false positive: the archive reads it only when it holds a value).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+nlohmann::json cameraOptionsJson(const Scenario& s) {
+  std::string lens = s.camera_lens;
+  render::CameraIntrinsics camera = s.bench.camera;
+  nlohmann::json j = optionsJson(CameraKeys{lens, camera});
+  j["world_from_cam"] = transformJson(s.bench.world_from_cam);
+  return j;
+}
+#pragma GCC diagnostic pop
+
 // The mock-up's look: the box's numbers, or the glTF model and its material map.
 nlohmann::json lookOptionsJson(const MockupLook& look) {
   Eigen::Vector3d bus_size_m = look.bus_size_m;
@@ -178,8 +192,6 @@ nlohmann::json scenarioOptionsJson(const Scenario& s) {
   eventcam::DvsOptions dvs = s.dvs;
   bool aps_enabled = s.aps_enabled;
   eventcam::ApsOptions aps = s.aps;
-  std::string lens = s.camera_lens;
-  render::CameraIntrinsics camera = s.bench.camera;
   Joints home_q = s.bench.home_q;
   Ur5eLimits limits = s.bench.limits;
   bool render_robot = s.look.render_robot;
@@ -187,7 +199,7 @@ nlohmann::json scenarioOptionsJson(const Scenario& s) {
   double wall_albedo = s.look.wall_albedo;
   nlohmann::json j = {{"name", s.name},
           {"seed", s.seed},
-          {"camera", optionsJson(CameraKeys{lens, camera})},
+          {"camera", cameraOptionsJson(s)},
           {"robot", optionsJson(RobotKeys{home_q, limits, render_robot, robot_albedo})},
           {"mockup", {{"flange_from_mockup", transformJson(s.bench.flange_from_mockup)},
                       {"mockup_from_ring", transformJson(s.bench.mockup_from_ring)},
@@ -198,7 +210,6 @@ nlohmann::json scenarioOptionsJson(const Scenario& s) {
           {"lights", lightsOptionsJson(s)},
           {"sensor", optionsJson(SensorKeys{optics, dvs, aps_enabled, aps})},
           {"detect", optionsJson(s.detection)}};
-  j["camera"]["world_from_cam"] = transformJson(s.bench.world_from_cam);
   j["robot"]["world_from_base"] = transformJson(s.bench.world_from_base);
   if (s.trajectory_kind != "none") j["trajectory"] = trajectoryOptionsJson(s);
   return j;
