@@ -94,7 +94,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
   const RunCheckpoint checkpoint(out, key);
   RunManifest manifest("run", s.source_file, s.resolved.get(), s.seed);
   nlohmann::json options = scenarioOptionsJson(s);
-  options["run"] = optionsJson(o);  // the run's own, after the command line's
+  options["run"] = key.at("run");  // the run's own, after the command line's
   manifest.set("options", std::move(options));
   if (!s.variant.empty()) manifest.set("variant", s.variant);
   manifest.set("resume_key", key);

@@ -85,7 +85,7 @@ nlohmann::json trajectoryOptionsJson(const Scenario& s) {
 // A transform as a config writes it (quaternion_wxyz reads back to the same rotation).
 nlohmann::json transformJson(const Eigen::Isometry3d& t) {
   const Eigen::Quaterniond q(t.linear());
-  return {{"translation_m", {t.translation().x(), t.translation().y(), t.translation().z()}},
+  return {{"translation_m", columnJson<3>(t.translation())},
           {"rotation", {{"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}}}};
 }
 
@@ -134,13 +134,13 @@ nlohmann::json augmentationOptionsJson(const Augmentation& a) {
 }
 
 // A light's colour as the unit-luminance tint it resolved to (cct_k or tint_rgb in the file).
-nlohmann::json tintJson(const render::Rgb& tint) { return nlohmann::json::array({tint[0], tint[1], tint[2]}); }
+nlohmann::json tintJson(const render::Rgb& tint) { return columnJson<3>(tint.matrix()); }
 
 // The lights as their keys: the stated brightness under the key it was stated with, each light's
 // place as the keys that put it there; a disabled light as {enabled: false} (it is not kept).
 nlohmann::json lightsOptionsJson(const Scenario& s) {
   const BenchLighting& l = s.lighting;
-  nlohmann::json j = {{"work_area_world_m", {l.work_area_world.x(), l.work_area_world.y(), l.work_area_world.z()}}};
+  nlohmann::json j = {{"work_area_world_m", columnJson(l.work_area_world)}};
   if (l.sun) {
     SunKeys k;
     k.sun = *l.sun, k.direction_to_sun_world = l.sun->direction_to_sun_world;
@@ -165,8 +165,7 @@ nlohmann::json lightsOptionsJson(const Scenario& s) {
   // The probe the panels' lux are stated on (unused, so not recorded, when none is stated in lux).
   for (const NamedPanel& p : l.earthshine)
     if (p.panel.emission.stated == render::PanelEmission::Stated::kIlluminance) {
-      const Eigen::Vector3d& n = p.panel.emission.probe_normal_world;
-      j["earthshine"]["probe_normal_world"] = {n.x(), n.y(), n.z()};
+      j["earthshine"]["probe_normal_world"] = columnJson(p.panel.emission.probe_normal_world);
       break;
     }
   if (l.colocated) {

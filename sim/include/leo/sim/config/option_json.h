@@ -12,6 +12,12 @@
 
 namespace leo::sim {
 
+// An Eigen column as a JSON list of its values (as a config writes a vector).
+template <int N>
+nlohmann::json columnJson(const Eigen::Matrix<double, N, 1>& v) {
+  return std::vector<double>(v.data(), v.data() + N);
+}
+
 class OptionJsonArchive {
  public:
   explicit OptionJsonArchive(nlohmann::json& out) : out_(out) {}
@@ -19,7 +25,7 @@ class OptionJsonArchive {
   template <class Value>
   void operator()(const char* key, const Value& v, const char*) { out_[key] = v; }
   template <int N>
-  void operator()(const char* key, const Eigen::Matrix<double, N, 1>& v, const char*) { out_[key] = std::vector<double>(v.data(), v.data() + N); }
+  void operator()(const char* key, const Eigen::Matrix<double, N, 1>& v, const char*) { out_[key] = columnJson(v); }
   template <int N>
   void operator()(const char* key, const std::optional<Eigen::Matrix<double, N, 1>>& v, const char* doc) {
     if (v) (*this)(key, *v, doc);  // absent stays absent: the struct's own default (null would not read back)
