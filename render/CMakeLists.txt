@@ -10,6 +10,7 @@ find_package(TinyGLTF REQUIRED)
 add_library(leo_render
   src/assets/gltf_mesh.cpp
   src/color.cpp
+  src/diffuse_filter.cpp
   src/frame.cpp
   src/lights/light.cpp
   src/materials/material.cpp

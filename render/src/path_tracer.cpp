@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -12,6 +13,7 @@
 
 #include "leo/core/error.h"
 #include "leo/core/rng.h"
+#include "leo/render/diffuse_filter.h"
 #include "leo/render/sampling.h"
 
 namespace leo::render {
@@ -24,15 +26,28 @@ Eigen::Vector3d offsetOrigin(const SurfaceHit& hit) {
   return hit.p + hit.ng * (1e-5 * std::max(1.0, hit.p.cwiseAbs().maxCoeff()));
 }
 
-int pickLight(const std::vector<double>& pmf, double u) {
+int pickLight(const double* pmf, size_t n, double u) {
   double acc = 0.0;
-  for (size_t i = 0; i < pmf.size(); ++i) {
+  for (size_t i = 0; i < n; ++i) {
     acc += pmf[i];
     if (u < acc) return static_cast<int>(i);
   }
-  for (size_t i = pmf.size(); i-- > 0;)
+  for (size_t i = n; i-- > 0;)
     if (pmf[i] > 0.0) return static_cast<int>(i);
   return -1;
+}
+
+// LightSampling::kEstimated's pick at a diffuse vertex: by each light's unshadowed illuminance
+// there, and a hundredth by power. The estimates are zero only where a light cannot reach the point
+// (behind it, outside its beam), so the hundredth is insurance, not a share spent on lights that give nothing.
+constexpr size_t kMaxEstimatedLights = 16;
+constexpr double kEstimatedShare = 0.99;
+void estimatedLightPmf(const std::vector<std::unique_ptr<Light>>& lights, const std::vector<double>& power_pmf, const Eigen::Vector3d& p,
+                       const Eigen::Vector3d& n, std::array<double, kMaxEstimatedLights>& out) {
+  double total = 0.0;
+  for (size_t i = 0; i < lights.size(); ++i) total += out[i] = lights[i]->illuminanceEstimateLux(p, n);
+  const double by_estimate = total > 0.0 ? kEstimatedShare : 0.0;
+  for (size_t i = 0; i < lights.size(); ++i) out[i] = (by_estimate > 0.0 ? by_estimate * out[i] / total : 0.0) + (1.0 - by_estimate) * power_pmf[i];
 }
 
 }  // namespace
@@ -45,22 +60,33 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
 
 Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
               const RenderOptions& options, PathSampler& sampler, std::uint64_t* rays_traced, double time, const StaticSampleCache* cache,
-              bool* still_path) {
+              bool* still_path, PathEstimate* parts) {
   const Scene& scene = instant.scene();
   const auto& lights = scene.lights();
   const auto& pmf = scene.lightSelectionPmf();
 
   Rgb radiance = Rgb::Zero(), beta = Rgb::Ones();
+  // With `parts` and a diffuse first vertex: what reaches that vertex by way of another surface,
+  // apart (path_estimate.h). Light found at vertex `depth` is indirect from depth 1 on for
+  // next-event estimates, from depth 2 on for emission (depth 1's is the first vertex's own light).
+  Rgb indirect = Rgb::Zero(), first_throughput = Rgb::Zero();
+  bool split = false;
+  auto lightSink = [&](int depth, bool emission) -> Rgb& { return split && depth >= (emission ? 2 : 1) ? indirect : radiance; };
+  if (parts) *parts = PathEstimate{};
   Eigen::Vector3d o = origin, d = direction.normalized(), prev_p = origin;
   double prev_pdf = 0.0;
   bool prev_delta = true;  // the camera ray: emission seen directly counts in full
 
-  // Whether the vertex a BSDF-sampled ray left from sampled every light (its MIS weights need it).
+  // Whether the vertex a BSDF-sampled ray left from sampled every light (its MIS weights need it),
+  // and else the probabilities it picked lights with.
   bool prev_all_lights = false;
+  std::array<double, kMaxEstimatedLights> estimated_pmf{};
+  const bool can_estimate = options.light_sampling == LightSampling::kEstimated && lights.size() <= kMaxEstimatedLights;
+  const double* prev_pmf = pmf.data();
   // MIS weight of emission found by a BSDF-sampled ray.
   auto emissionWeight = [&](int light, const Eigen::Vector3d& hit_on_light) {
     if (prev_delta) return 1.0;
-    const double pick = prev_all_lights ? 1.0 : pmf[static_cast<size_t>(light)];
+    const double pick = prev_all_lights ? 1.0 : prev_pmf[static_cast<size_t>(light)];
     return powerHeuristic(prev_pdf, pick * lights[static_cast<size_t>(light)]->pdf(prev_p, d, hit_on_light));
   };
 
@@ -82,12 +108,12 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
       for (size_t li = 0; li < lights.size(); ++li)
         if (lights[li]->atInfinity()) {
           const Rgb le = lights[li]->radiance(d, Eigen::Vector3d::Zero());
-          if ((le > 0.0).any()) radiance += beta * le * emissionWeight(static_cast<int>(li), Eigen::Vector3d::Zero());
+          if ((le > 0.0).any()) lightSink(depth, true) += beta * le * emissionWeight(static_cast<int>(li), Eigen::Vector3d::Zero());
         }
       break;
     }
     if (hit->light >= 0) {  // lights are black apart from what they emit
-      radiance += beta * lights[static_cast<size_t>(hit->light)]->radiance(d, hit->p) * emissionWeight(hit->light, hit->p);
+      lightSink(depth, true) += beta * lights[static_cast<size_t>(hit->light)]->radiance(d, hit->p) * emissionWeight(hit->light, hit->p);
       break;
     }
     if (depth >= options.max_depth) break;
@@ -132,9 +158,16 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
       if (!visible) return;
       const double light_pdf = pick_probability * ls->pdf;
       const double w = ls->delta ? 1.0 : powerHeuristic(light_pdf, material.pdf(wo, wi));
-      radiance += beta * f * ls->radiance * (w / light_pdf);
+      lightSink(depth, false) += beta * f * ls->radiance * (w / light_pdf);
     };
-    const bool all_lights = options.light_sampling == LightSampling::kAll || (options.light_sampling == LightSampling::kAllAtFirstVertex && depth == 0);
+    const bool all_lights = options.light_sampling == LightSampling::kAll ||
+                            (options.light_sampling == LightSampling::kAllAtFirstVertex && depth == 0) ||
+                            (can_estimate && depth == 0 && !material.isDiffuse());
+    const double* vertex_pmf = pmf.data();
+    if (can_estimate && material.isDiffuse()) {
+      estimatedLightPmf(lights, pmf, hit->p, frame.n, estimated_pmf);
+      vertex_pmf = estimated_pmf.data();
+    }
     if (all_lights) {
       if (!material.isDelta())
         for (size_t li = 0; li < lights.size(); ++li) sampleLight(static_cast<int>(li), sampler.get2D(), 1.0);
@@ -142,8 +175,8 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
       const double u_light = sampler.get1D();
       const Eigen::Vector2d u_on_light = sampler.get2D();
       if (!material.isDelta() && !lights.empty()) {
-        const int li = pickLight(pmf, u_light);
-        if (li >= 0) sampleLight(li, u_on_light, pmf[static_cast<size_t>(li)]);
+        const int li = pickLight(vertex_pmf, lights.size(), u_light);
+        if (li >= 0) sampleLight(li, u_on_light, vertex_pmf[static_cast<size_t>(li)]);
       }
     }
 
@@ -165,9 +198,15 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
     const Eigen::Vector3d wi_world = frame.toWorld(bs->wi);
     if (wi_world.dot(hit->ng) <= 0.0) break;  // reflection only: no light passes through surfaces
     beta *= hit->tint * bs->f * (std::abs(bs->wi.z()) / bs->pdf);
+    if (depth == 0 && parts && material.isDiffuse()) {
+      split = true;
+      first_throughput = beta;
+      parts->first_surface = diffuseSurfaceKey(hit->shape, hit->ng);
+    }
     prev_pdf = bs->pdf;
     prev_delta = bs->delta;
     prev_all_lights = all_lights;
+    prev_pmf = vertex_pmf;
     prev_p = hit->p;
     o = p_out;
     d = wi_world.normalized();
@@ -180,6 +219,17 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
   }
   if (rays_traced) *rays_traced += rays;
   if (still_path) *still_path = still;
+  if (parts) {
+    parts->direct = radiance;
+    if (split) {
+      // Roulette may have scaled beta since, but the indirect light was weighted by it: dividing by
+      // the first vertex's throughput leaves the radiance that arrived there.
+      parts->split = true;
+      parts->throughput = first_throughput;
+      parts->incident = (first_throughput > 0.0).select(indirect / first_throughput.max(1e-300), Rgb::Zero());
+    }
+    return parts->total();
+  }
   return radiance;
 }
 
@@ -203,13 +253,14 @@ struct LuminanceMoments {
   }
 };
 
-// The AOVs from the ray through the pixel centre (one ray).
-void writeAovs(const SceneInstant& instant, const CameraModel& camera, const Eigen::Vector3d& origin, const Eigen::Matrix3d& world_from_cam_rot,
-                        const Eigen::Isometry3d& cam_from_world, int x, int y, Frame& frame) {
+// The AOVs from the ray through the pixel centre (one ray); returns the diffuse filter's key of the
+// surface it lands on (-1: not a diffuse one).
+std::int64_t writeAovs(const SceneInstant& instant, const CameraModel& camera, const Eigen::Vector3d& origin, const Eigen::Matrix3d& world_from_cam_rot,
+                       const Eigen::Isometry3d& cam_from_world, int x, int y, Frame& frame) {
   const size_t i = frame.index(x, y);
   const Eigen::Vector3d d = world_from_cam_rot * camera.rayDirection({x, y});
   const auto hit = instant.intersect(origin, d, kInfinity);
-  if (!hit) return;
+  if (!hit) return -1;
   frame.depth_m[i] = static_cast<float>((cam_from_world * hit->p).z());
   for (int c = 0; c < 3; ++c) frame.normal[3 * i + static_cast<size_t>(c)] = static_cast<float>(hit->ns[c]);
   frame.object_id[i] = hit->shape >= 0 ? instant.scene().description().shapes[static_cast<size_t>(hit->shape)].object_id : 0;
@@ -222,6 +273,7 @@ void writeAovs(const SceneInstant& instant, const CameraModel& camera, const Eig
       frame.motion_px_s[2 * i + 1] = static_cast<float>(v.y());
     }
   }
+  return hit->shape >= 0 && instant.scene().material(hit->shape).isDiffuse() ? diffuseSurfaceKey(hit->shape, hit->ng) : -1;
 }
 
 // After a round that brought every active pixel to `taken` samples: a pixel goes on when the
@@ -272,10 +324,15 @@ Frame renderFrame(const SceneInstant& instant, const CameraModel& camera, const 
   const size_t n = frame.luminance.size();
   struct PixelAccumulator {
     Rgb sum = Rgb::Zero();
+    // The diffuse filter's share: split samples that landed on the surface the pixel centre sees.
+    Rgb incident_sum = Rgb::Zero(), throughput_sum = Rgb::Zero();
+    float split = 0.0f;
     LuminanceMoments moments;
     int taken = 0;
   };
   std::vector<PixelAccumulator> acc(n);
+  const bool filter = options.diffuse_filter_radius_px > 0;
+  std::vector<std::int64_t> surface_key(n, -1);
   // Adaptive sampling goes in rounds over the whole frame, so that whether a pixel goes on depends
   // on its neighbours' noise too: a pixel whose few samples all missed a rare bright path (a glint,
   // the sun seen through a crease) has a variance estimate of zero, but its neighbours caught some.
@@ -294,8 +351,8 @@ Frame renderFrame(const SceneInstant& instant, const CameraModel& camera, const 
           // The fixed grid draws its jitter in sequence (as it always has); an adaptive pixel's
           // samples come in rounds, so each takes its jitter from its own key.
           RandomSequence jitter(options.seed, RngStream::kRender, i, std::uint64_t{1} << 40);
-          auto samplePath = [&](int s) -> Rgb {
-            Rgb kept;
+          auto samplePath = [&](int s) -> PathEstimate {
+            PathEstimate kept;
             if (cache && cache->find(i, s, kept)) {
               // The fixed grid's jitter is one sequence through the pixel's samples: drawn as if traced.
               if (grid) {
@@ -321,19 +378,34 @@ Frame renderFrame(const SceneInstant& instant, const CameraModel& camera, const 
             }
             const Eigen::Vector2d px(x + sampleTent(ux), y + sampleTent(std::min(uy, 1.0 - 1e-12)));
             bool still = false;
-            const Rgb l = tracePath(instant, origin, world_from_cam_rot * camera.rayDirection(px), options, sampler, &rays, ut, cache, &still);
-            if (still) cache->keep(i, s, l);
-            return l;
+            PathEstimate e;
+            const Rgb l = tracePath(instant, origin, world_from_cam_rot * camera.rayDirection(px), options, sampler, &rays, ut, cache, &still,
+                                    filter ? &e : nullptr);
+            if (!filter) e.direct = l;
+            if (still) cache->keep(i, s, e);
+            return e;
           };
+          if (first_round) {
+            const std::int64_t key = writeAovs(instant, camera, origin, world_from_cam_rot, cam_from_world, x, y, frame);
+            if (filter) surface_key[i] = key;
+            ++rays;
+          }
           PixelAccumulator& a = acc[i];
           for (; a.taken < target; ++a.taken) {
-            const Rgb l = samplePath(a.taken);
-            a.sum += l;
-            if (adaptive.enabled) a.moments.add(luminance(l));
-          }
-          if (first_round) {
-            writeAovs(instant, camera, origin, world_from_cam_rot, cam_from_world, x, y, frame);
-            ++rays;
+            const PathEstimate e = samplePath(a.taken);
+            // A split sample that landed where the pixel centre did joins the filter; one that
+            // landed elsewhere (a pixel on an edge) keeps its own light.
+            const bool filtered = e.split && surface_key[i] >= 0 && e.first_surface == surface_key[i];
+            if (filtered) {
+              a.sum += e.direct;
+              a.incident_sum += e.incident;
+              a.throughput_sum += e.throughput;
+              a.split += 1.0f;
+            } else {
+              a.sum += e.total();
+            }
+            // The filtered share's noise is the filter's to remove: the adaptive stop looks at the rest.
+            if (adaptive.enabled) a.moments.add(luminance(filtered ? e.direct : e.total()));
           }
         }
       rays_total += rays;
@@ -349,9 +421,16 @@ Frame renderFrame(const SceneInstant& instant, const CameraModel& camera, const 
     if (!markNoisyPixels(acc, frame.width, frame.height, adaptive, target, active)) break;
     target = std::min(2 * target, adaptive.max_samples_per_pixel);
   }
+  std::vector<Rgb> incident;
+  if (filter) {
+    std::vector<Rgb> incident_sum(n);
+    std::vector<float> split(n);
+    for (size_t i = 0; i < n; ++i) incident_sum[i] = acc[i].incident_sum, split[i] = acc[i].split;
+    incident = filterIncidentRadiance(frame.width, frame.height, incident_sum, split, surface_key, options.diffuse_filter_radius_px);
+  }
   frame.samples.resize(n);
   for (size_t i = 0; i < n; ++i) {
-    const Rgb mean = acc[i].sum / acc[i].taken;
+    const Rgb mean = (filter && acc[i].split > 0.0f ? Rgb(acc[i].sum + acc[i].throughput_sum * incident[i]) : acc[i].sum) / acc[i].taken;
     for (int c = 0; c < 3; ++c) frame.rgb[3 * i + static_cast<size_t>(c)] = static_cast<float>(mean[c]);
     frame.luminance[i] = static_cast<float>(luminance(mean));
     frame.samples[i] = static_cast<std::uint32_t>(acc[i].taken);

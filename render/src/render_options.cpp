@@ -27,6 +27,8 @@ void RenderOptions::check() const {
     throw OptionError("samples_per_pixel", "an integer in 1..1048576", std::to_string(samples_per_pixel));
   if (max_depth < 1 || max_depth > 1000) throw OptionError("max_depth", "an integer in 1..1000", std::to_string(max_depth));
   if (roulette_start_depth < 1) throw OptionError("roulette_start_depth", "an integer >= 1", std::to_string(roulette_start_depth));
+  if (diffuse_filter_radius_px < 0 || diffuse_filter_radius_px > 256)
+    throw OptionError("diffuse_filter_radius_px", "an integer in 0..256 (0: off)", std::to_string(diffuse_filter_radius_px));
   if (threads < 0) throw OptionError("threads", "an integer >= 0 (0: all cores)", std::to_string(threads));
 }
 

@@ -73,18 +73,24 @@ void StaticSampleCache::startKeyFrame(const SceneInstant& instant, const Poses& 
   }
   key_ = now;
   pixels_.resize(pixels);
-  for (Pixel& p : pixels_) p.values.clear(), p.kept.clear();
+  for (Pixel& p : pixels_) p.values.clear(), p.kept.clear(), p.split.clear();
   have_key_ = true;
   ++key_frames_;
 }
 
-void StaticSampleCache::keep(std::size_t pixel, int sample, const Rgb& value) {
+void StaticSampleCache::keep(std::size_t pixel, int sample, const PathEstimate& value) {
   if (!have_key_) return;
   Pixel& p = pixels_[pixel];
   const auto s = static_cast<std::size_t>(sample);
   if (p.kept.size() <= s) p.kept.resize(s + 1, 0), p.values.resize(s + 1, Rgb::Zero());
-  p.kept[s] = 1;
-  p.values[s] = value;
+  p.values[s] = value.direct;
+  if (value.split) {
+    if (p.split.size() <= s) p.split.resize(s + 1);
+    p.split[s] = SplitPart{value.incident, value.throughput, value.first_surface};
+    p.kept[s] = kKeptSplit;
+  } else {
+    p.kept[s] = kKept;
+  }
 }
 
 bool StaticSampleCache::rayAvoidsMovingGroups(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max) const {

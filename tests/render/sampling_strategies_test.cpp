@@ -90,14 +90,14 @@ TEST(AdaptiveSampling, SobolFramesMatchIndependentOnesInTheMean) {
   EXPECT_NEAR(meanLuminance(s) / meanLuminance(i), 1.0, 0.01);
 }
 
-TEST(LightSampling, EveryLightAtEveryOrTheFirstVertexMatchesPowerPicking) {
+TEST(LightSampling, EveryLightAtEveryOrTheFirstVertexOrByEstimateMatchesPowerPicking) {
   // Sun, panel and floor: the frame's mean does not depend on how NEE picks its lights.
   const Scene scene(smallBench());
   const auto instant = scene.at({});
   RenderOptions power;
   power.samples_per_pixel = 256;
   const double reference = meanLuminance(renderFrame(*instant, smallCamera(), lookingDown(1.2), power));
-  for (LightSampling mode : {LightSampling::kAll, LightSampling::kAllAtFirstVertex}) {
+  for (LightSampling mode : {LightSampling::kAll, LightSampling::kAllAtFirstVertex, LightSampling::kEstimated}) {
     RenderOptions o = power;
     o.light_sampling = mode;
     EXPECT_NEAR(meanLuminance(renderFrame(*instant, smallCamera(), lookingDown(1.2), o)) / reference, 1.0, 0.01) << static_cast<int>(mode);
@@ -133,6 +133,54 @@ TEST(LightSampling, EveryLightRemovesThePickFromAnEvenlyLitPlane) {
     return std::sqrt(v / static_cast<double>(f.luminance.size())) / m;
   };
   EXPECT_LT(spread(LightSampling::kAll), 0.5 * spread(LightSampling::kPower));
+}
+
+TEST(LightSampling, ByEstimateSpendsADiffuseVertexsShadowRayOnTheLightThatLightsIt) {
+  // A Lambertian floor lit by two dim panels, and a sun lamp whose beam misses what the camera
+  // sees: picked by power the sun takes almost every shadow ray and finds nothing; by estimate the
+  // panels do, and the floor's error comes within √2 of a ray to every light's (the two panels
+  // share the samples) at one shadow ray a vertex.
+  SceneDescription d;
+  d.materials.push_back(lambert(0.5));
+  d.shapes.push_back({"plane", makeRectangle(20.0, 20.0), 0, 1, ""});
+  SunDesc sun;
+  sun.direction_to_sun_world = Eigen::Vector3d(1.0, 0.0, 0.2);
+  sun.illuminance_lux = 500000.0;
+  sun.aperture_radius_m = 0.2, sun.aperture_distance_m = 2.0, sun.aperture_target = Eigen::Vector3d(0.0, 0.0, 1.5);
+  d.suns.push_back(sun);
+  PanelDesc panel;
+  panel.world_from_light = poseAt({0.0, 0.0, 3.0}, Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix());
+  panel.width_m = panel.height_m = 2.0;
+  panel.emission = PanelEmission::luminance(300.0);
+  d.panels.push_back(panel);
+  panel.world_from_light = poseAt({1.0, 0.5, 2.0}, Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix());
+  d.panels.push_back(panel);
+  const Scene scene(d);
+  ASSERT_GT(scene.lightSelectionPmf()[0], 0.85);  // the sun's share by power
+  struct Result {
+    Frame frame;
+    double mean;
+  };
+  auto render = [&](LightSampling mode, int spp) {
+    RenderOptions o;
+    o.samples_per_pixel = spp;
+    o.max_depth = 1;
+    o.light_sampling = mode;
+    Frame f = renderFrame(*scene.at({}), smallCamera(), lookingDown(1.0), o);
+    const double m = meanLuminance(f);
+    return Result{std::move(f), m};
+  };
+  const Result reference = render(LightSampling::kAll, 256), power = render(LightSampling::kPower, 4);
+  const Result estimated = render(LightSampling::kEstimated, 4), all = render(LightSampling::kAll, 4);
+  auto relativeError = [&](const Result& r) {
+    double v = 0.0;
+    for (size_t i = 0; i < r.frame.luminance.size(); ++i) v += std::pow(static_cast<double>(r.frame.luminance[i] / reference.frame.luminance[i]) - 1.0, 2);
+    return std::sqrt(v / static_cast<double>(r.frame.luminance.size()));
+  };
+  EXPECT_NEAR(estimated.mean / reference.mean, 1.0, 0.02);
+  EXPECT_LT(relativeError(estimated), 0.5 * relativeError(power)) << relativeError(estimated) << " " << relativeError(power);
+  EXPECT_LT(relativeError(estimated), 1.6 * relativeError(all)) << relativeError(estimated) << " " << relativeError(all);
+  EXPECT_LT(static_cast<double>(estimated.frame.rays_traced), 0.8 * static_cast<double>(all.frame.rays_traced));
 }
 
 TEST(AdaptiveSampling, FramesAreBitIdenticalForOneOrTwoThreads) {

@@ -57,7 +57,7 @@ struct Motion {
   }
 };
 
-enum class Case { kIndependentGrid, kSobolAdaptive, kAllLights, kShutter };
+enum class Case { kIndependentGrid, kSobolAdaptive, kAllLights, kShutter, kDiffuseFilter };
 
 RenderOptions optionsFor(Case c) {
   RenderOptions o;
@@ -72,6 +72,7 @@ RenderOptions optionsFor(Case c) {
     o.adaptive.log_floor_cd_m2 = 1.0;
   }
   if (c == Case::kAllLights) o.light_sampling = LightSampling::kAll;
+  if (c == Case::kDiffuseFilter) o.sampler = SamplerKind::kSobol, o.diffuse_filter_radius_px = 3;
   return o;
 }
 
@@ -100,11 +101,11 @@ TEST_P(StaticSampleCacheFrames, AreTheFramesRenderedFromScratchAndTraceFewerRays
 }
 
 std::string caseName(const ::testing::TestParamInfo<Case>& param) {
-  static const char* const kNames[] = {"IndependentGrid", "SobolAdaptive", "AllLights", "Shutter"};
+  static const char* const kNames[] = {"IndependentGrid", "SobolAdaptive", "AllLights", "Shutter", "DiffuseFilter"};
   return kNames[static_cast<int>(param.param)];
 }
 INSTANTIATE_TEST_SUITE_P(Samplers, StaticSampleCacheFrames,
-                         ::testing::Values(Case::kIndependentGrid, Case::kSobolAdaptive, Case::kAllLights, Case::kShutter), caseName);
+                         ::testing::Values(Case::kIndependentGrid, Case::kSobolAdaptive, Case::kAllLights, Case::kShutter, Case::kDiffuseFilter), caseName);
 
 TEST(StaticSampleCache, ServesAStillSceneWholeFromTheKeyFrame) {
   // Nothing moves: the cache never learns of a moving group, so each frame after the first is

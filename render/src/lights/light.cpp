@@ -62,6 +62,19 @@ class Sun final : public Light {
     const double beam = aperture_radius_ > 0.0 ? std::min(r, aperture_radius_) : r;
     return illuminance_ * M_PI * beam * beam;
   }
+  double illuminanceEstimateLux(const Eigen::Vector3d& p, const Eigen::Vector3d& n) const override {
+    const double facing = n.dot(dir_);
+    if (facing <= 0.0) return 0.0;
+    if (aperture_radius_ > 0.0) {
+      // Outside the beam (its radius grown by the cone's spread over the distance) nothing arrives.
+      const Eigen::Vector3d from_centre = p - aperture_centre_;
+      const double behind = -from_centre.dot(dir_);
+      if (behind <= 0.0) return 0.0;
+      const double spread = behind * std::sqrt(2.0 * one_minus_cos_);
+      if ((from_centre + behind * dir_).norm() > aperture_radius_ + spread) return 0.0;
+    }
+    return illuminance_ * facing;
+  }
 
  private:
   bool inCone(const Eigen::Vector3d& wi) const {
@@ -108,6 +121,21 @@ class RectLight : public Light {
   }
   std::vector<Eigen::Vector3d> emitterPolygon() const override {
     return {centre_ - half_x_ - half_y_, centre_ + half_x_ - half_y_, centre_ + half_x_ + half_y_, centre_ - half_x_ + half_y_};
+  }
+  double illuminanceEstimateLux(const Eigen::Vector3d& p, const Eigen::Vector3d& n) const override {
+    // The rectangle as its centre and corners, each a fifth of its area: a point that sees only an
+    // edge of it is still given a share. Distances below the rectangle's size are held there.
+    double e = 0.0;
+    const Eigen::Vector3d points[5] = {centre_, centre_ + half_x_ + half_y_, centre_ + half_x_ - half_y_, centre_ - half_x_ + half_y_, centre_ - half_x_ - half_y_};
+    for (const Eigen::Vector3d& q : points) {
+      const Eigen::Vector3d d = q - p;
+      const double dist2 = std::max(d.squaredNorm(), area_), dist = std::sqrt(d.squaredNorm());
+      if (!(dist > 0.0)) continue;
+      const double cos_r = n.dot(d) / dist, cos_l = -d.dot(normal_) / dist;
+      if (cos_r <= 0.0 || cos_l <= 0.0) continue;
+      e += luminance(emitted(cos_l)) * cos_l * cos_r * 0.2 * area_ / dist2;
+    }
+    return e;
   }
 
  protected:

@@ -13,6 +13,7 @@ namespace {
 class Lambertian final : public Material {
  public:
   explicit Lambertian(const Rgb& albedo) : albedo_(albedo) {}
+  bool isDiffuse() const override { return true; }
   Rgb eval(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const override {
     return wo.z() > 0 && wi.z() > 0 ? Rgb(albedo_ / M_PI) : Rgb::Zero();
   }

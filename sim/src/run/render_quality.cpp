@@ -17,6 +17,7 @@ render::RenderOptions renderOptionsFor(const Scenario& s, const RunOptions& o) {
   ro.adaptive = o.adaptive_sampling;
   if (ro.adaptive.enabled && ro.adaptive.log_floor_cd_m2 == 0.0) ro.adaptive.log_floor_cd_m2 = dvsLogFloorCdM2(s);
   ro.max_depth = o.max_depth;
+  ro.diffuse_filter_radius_px = o.diffuse_filter_radius_px;
   ro.seed = s.seed;
   ro.threads = o.threads;
   return ro;
@@ -27,6 +28,7 @@ std::string lightSamplingName(render::LightSampling kind) {
   switch (kind) {
     case render::LightSampling::kAll: return "all";
     case render::LightSampling::kAllAtFirstVertex: return "all_at_first_vertex";
+    case render::LightSampling::kEstimated: return "estimated";
     case render::LightSampling::kPower: break;
   }
   return "power";
@@ -43,6 +45,8 @@ nlohmann::json renderQualityJson(const RunOptions& o) {
                               {"log_floor_cd_m2", a.log_floor_cd_m2 == 0.0 ? nlohmann::json("dvs_dark_level") : nlohmann::json(a.log_floor_cd_m2)}};
   else
     j["adaptive_sampling"] = nullptr;
+  // Only when on, so that frames cached before the filter existed keep their identity.
+  if (o.diffuse_filter_radius_px > 0) j["diffuse_filter_radius_px"] = o.diffuse_filter_radius_px;
   return j;
 }
 

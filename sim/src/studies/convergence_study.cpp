@@ -49,7 +49,9 @@ std::string RenderQuality::describe() const {
   } else {
     d = fmt::format("{} spp", o.samples_per_pixel);
   }
-  return d + fmt::format(", {}, lights: {}, depth {}", samplerName(o.sampler), lightSamplingName(o.light_sampling), o.max_depth);
+  d += fmt::format(", {}, lights: {}, depth {}", samplerName(o.sampler), lightSamplingName(o.light_sampling), o.max_depth);
+  if (o.diffuse_filter_radius_px > 0) d += fmt::format(", diffuse filter {} px", o.diffuse_filter_radius_px);
+  return d;
 }
 
 void ConvergenceStudyOptions::checkWindow() const {

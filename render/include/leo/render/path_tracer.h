@@ -10,6 +10,7 @@
 
 #include "leo/render/camera_model.h"
 #include "leo/render/frame.h"
+#include "leo/render/path_estimate.h"
 #include "leo/render/path_sampler.h"
 #include "leo/render/scene.h"
 #include "leo/render/static_sample_cache.h"
@@ -43,8 +44,13 @@ struct AdaptiveSamplingOptions {
 // shadow ray to every light, at every vertex or only where the camera ray lands (deeper vertices
 // pick by power). With a 130 klx sun beside dim panels and a small light by the camera, power picks
 // the sun nine times in ten, and the panels' and the co-located light's reflections in the foil and
-// the ring (what the detector looks at) are left to a few rare samples.
-enum class LightSampling { kPower, kAll, kAllAtFirstVertex };
+// the ring (what the detector looks at) are left to a few rare samples. kEstimated: every light
+// where the camera ray lands on a glossy surface (whose reflections of each lamp matter); at a
+// diffuse vertex one light, picked in proportion to the illuminance it would give there unshadowed
+// (a hundredth by power, so that no light is ever left out); elsewhere by power. A black
+// wall then spends its one shadow ray on the lamp that lights it, not on the sun whose beam it is
+// outside.
+enum class LightSampling { kPower, kAll, kAllAtFirstVertex, kEstimated };
 
 struct RenderOptions {
   int samples_per_pixel = 64;   // every pixel's count, unless adaptive sampling is enabled
@@ -53,6 +59,10 @@ struct RenderOptions {
   LightSampling light_sampling = LightSampling::kPower;
   int max_depth = 6;            // path vertices after the camera
   int roulette_start_depth = 3;
+  // Where the camera ray lands on a diffuse surface, the light it receives from other surfaces is
+  // averaged over the pixels within this radius on the same flat piece of surface (diffuse_filter.h);
+  // 0: every pixel keeps its own.
+  int diffuse_filter_radius_px = 0;
   std::uint64_t seed = 1;
   int threads = 0;              // 0: all cores
   void check() const;
@@ -68,10 +78,10 @@ Frame renderFrame(const SceneInstant& scene, const CameraModel& camera, const Ei
 // One path's radiance estimate along a world ray, drawing its numbers from `sampler` (after the
 // camera's own dimensions). time: the path's moment in an open shutter, in [0, 1]
 // (SceneInstant::hasShutter). With a cache, still_path says whether every ray kept clear of its
-// moving groups.
+// moving groups. With parts, the estimate split for the diffuse filter (path_estimate.h) as well.
 Rgb tracePath(const SceneInstant& scene, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
               const RenderOptions& options, PathSampler& sampler, std::uint64_t* rays_traced = nullptr, double time = 0.0,
-              const StaticSampleCache* cache = nullptr, bool* still_path = nullptr);
+              const StaticSampleCache* cache = nullptr, bool* still_path = nullptr, PathEstimate* parts = nullptr);
 // The same with the options' sampler keyed by (pixel, sample) (exposed for analytic tests).
 Rgb tracePath(const SceneInstant& scene, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
               const RenderOptions& options, std::uint64_t pixel_index, std::uint64_t sample_index,

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "leo/render/color.h"
+#include "leo/render/path_estimate.h"
 
 namespace leo::render {
 
@@ -40,16 +41,22 @@ class StaticSampleCache {
   void prepare(const SceneInstant& instant, std::size_t pixels);
 
   // Whether sample `sample` of pixel `pixel` is kept, and then its value.
-  bool find(std::size_t pixel, int sample, Rgb& value) const {
+  bool find(std::size_t pixel, int sample, PathEstimate& value) const {
     if (!have_key_) return false;
     const Pixel& p = pixels_[pixel];
-    if (static_cast<std::size_t>(sample) >= p.kept.size() || !p.kept[static_cast<std::size_t>(sample)]) return false;
-    value = p.values[static_cast<std::size_t>(sample)];
+    const auto s = static_cast<std::size_t>(sample);
+    if (s >= p.kept.size() || !p.kept[s]) return false;
+    value = PathEstimate{};
+    value.direct = p.values[s];
+    if (p.kept[s] == kKeptSplit) {
+      const SplitPart& part = p.split[s];
+      value.incident = part.incident, value.throughput = part.throughput, value.first_surface = part.first_surface, value.split = true;
+    }
     return true;
   }
   // Keeps a sample whose rays missed every box (avoidsMovingGroups). Each pixel is written by one
   // thread at a time.
-  void keep(std::size_t pixel, int sample, const Rgb& value);
+  void keep(std::size_t pixel, int sample, const PathEstimate& value);
 
   // Whether a ray from `origin` along unit `direction` up to t_max (m; may be infinite) stays clear
   // of every moving group's box, and whether a hit on this group is on a still one.
@@ -60,9 +67,17 @@ class StaticSampleCache {
   std::uint64_t keyFrames() const { return key_frames_; }
 
  private:
+  // A split sample's other parts (path_estimate.h), stored only where the diffuse filter asks for
+  // them: the cache of an unsplit render stays 24 bytes a sample.
+  struct SplitPart {
+    Rgb incident, throughput;
+    std::int64_t first_surface = -1;
+  };
+  static constexpr std::uint8_t kKept = 1, kKeptSplit = 2;
   struct Pixel {
-    std::vector<Rgb> values;
-    std::vector<std::uint8_t> kept;
+    std::vector<Rgb> values;          // PathEstimate::direct
+    std::vector<std::uint8_t> kept;   // 0, kKept or kKeptSplit
+    std::vector<SplitPart> split;     // sized with the first split sample kept
   };
   struct Poses {  // every group's, at the shutter's opening and closing
     std::vector<Eigen::Isometry3d> open, close;

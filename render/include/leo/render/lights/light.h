@@ -102,6 +102,9 @@ class Light {
   virtual Rgb radiance(const Eigen::Vector3d& wi, const Eigen::Vector3d& hit_on_light) const = 0;
   // Luminous power estimate for light selection (scene_radius bounds the sun's footprint).
   virtual double power(double scene_radius_m) const = 0;
+  // A rough illuminance (lux) this light gives a surface at p facing n, shadows ignored: what picks
+  // a light for a diffuse vertex (LightSampling::kEstimated). Zero only where it gives none.
+  virtual double illuminanceEstimateLux(const Eigen::Vector3d& p, const Eigen::Vector3d& n) const = 0;
   // True for a sun at infinity: found by rays that leave the scene.
   virtual bool atInfinity() const { return false; }
   // The emitting surface in world coordinates (rectangles, a lamp's aperture), added to the scene so

@@ -25,6 +25,9 @@ class Material {
   // u: three uniforms (the first picks a lobe where there are several).
   virtual std::optional<BsdfSample> sample(const Eigen::Vector3d& wo, const Eigen::Vector3d& u) const = 0;
   virtual bool isDelta() const { return false; }
+  // Lambertian: f cos θ / pdf under its own sampling is the albedo whatever the direction, so the light
+  // arriving at a point can be averaged with its neighbours' and weighted back (diffuse_filter.h).
+  virtual bool isDiffuse() const { return false; }
 };
 
 struct MaterialDesc {

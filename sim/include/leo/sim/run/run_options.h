@@ -38,6 +38,7 @@ struct RunOptions {
   // at 64 samples (render's 256 is for single frames).
   render::AdaptiveSamplingOptions adaptive_sampling = runAdaptiveSampling();
   int max_depth = 4;
+  int diffuse_filter_radius_px = 0;
   bool write_frames = false;    // frames/NNNNNN.exr
   std::vector<std::string> event_formats;  // besides events.h5: any of txt, npy, aedat4
   bool write_animation = true;  // plots/event_frames.avi
@@ -58,12 +59,19 @@ struct RunOptions {
              "where a path's numbers come from: Philox draws, or Owen-scrambled Sobol' points (better spread over the pixel and the lights); "
              "both keyed by (seed, pixel, sample), so that a pixel that sees the same thing in two frames gives the same value");
     a.choice("light_sampling", light_sampling,
-             {{"power", render::LightSampling::kPower}, {"all", render::LightSampling::kAll}, {"all_at_first_vertex", render::LightSampling::kAllAtFirstVertex}},
+             {{"power", render::LightSampling::kPower},
+              {"all", render::LightSampling::kAll},
+              {"all_at_first_vertex", render::LightSampling::kAllAtFirstVertex},
+              {"estimated", render::LightSampling::kEstimated}},
              "next-event estimation: one light a vertex picked by power (the sun nine times in ten), a shadow ray to every light at every "
-             "vertex, or to every light where the camera ray lands and by power deeper");
+             "vertex, to every light where the camera ray lands and by power deeper, or `estimated`: to every light where the camera ray "
+             "lands on a glossy surface, and at a diffuse vertex one light picked by the illuminance it would give there");
     AdaptiveSamplingKeys adaptive{adaptive_sampling};
     a.section("adaptive_sampling", adaptive, "per-pixel adaptive sampling");
     a("max_depth", max_depth, "path vertices");
+    a("diffuse_filter_radius_px", diffuse_filter_radius_px,
+      "where the camera sees a diffuse surface (the walls), the light it receives from other surfaces (the foil's reflections) is "
+      "averaged over the pixels within this radius on the same flat piece of it; its own lamps' light and shadows stay per pixel; 0: off");
     a("write_frames", write_frames, "`frames/NNNNNN.exr` with every AOV, and `frames/timestamps.csv`");
     a("event_formats", event_formats, "event files besides `events.h5`: any of `txt`, `npy`, `aedat4`");
     a("write_animation", write_animation, "`plots/event_frames.avi`");
