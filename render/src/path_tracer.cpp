@@ -67,11 +67,17 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
 
   Rgb radiance = Rgb::Zero(), beta = Rgb::Ones();
   // With `parts` and a diffuse first vertex: what reaches that vertex by way of another surface,
-  // apart (path_estimate.h). Light found at vertex `depth` is indirect from depth 1 on for
-  // next-event estimates, from depth 2 on for emission (depth 1's is the first vertex's own light).
-  Rgb indirect = Rgb::Zero(), first_throughput = Rgb::Zero();
+  // and what the wide lights give it directly, apart (path_estimate.h). Light found at vertex
+  // `depth` is indirect from depth 1 on for next-event estimates, from depth 2 on for emission;
+  // before that it is the first vertex's own light, filtered only if it comes from a wide light.
+  Rgb filtered = Rgb::Zero(), first_throughput = Rgb::Zero();
   bool split = false;
-  auto lightSink = [&](int depth, bool emission) -> Rgb& { return split && depth >= (emission ? 2 : 1) ? indirect : radiance; };
+  auto lightSink = [&](int depth, bool emission, int light) -> Rgb& {
+    if (!split) return radiance;
+    const int first_vertex_light = emission ? 1 : 0;
+    if (depth > first_vertex_light || (depth == first_vertex_light && lights[static_cast<size_t>(light)]->wide())) return filtered;
+    return radiance;
+  };
   if (parts) *parts = PathEstimate{};
   Eigen::Vector3d o = origin, d = direction.normalized(), prev_p = origin;
   double prev_pdf = 0.0;
@@ -108,12 +114,12 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
       for (size_t li = 0; li < lights.size(); ++li)
         if (lights[li]->atInfinity()) {
           const Rgb le = lights[li]->radiance(d, Eigen::Vector3d::Zero());
-          if ((le > 0.0).any()) lightSink(depth, true) += beta * le * emissionWeight(static_cast<int>(li), Eigen::Vector3d::Zero());
+          if ((le > 0.0).any()) lightSink(depth, true, static_cast<int>(li)) += beta * le * emissionWeight(static_cast<int>(li), Eigen::Vector3d::Zero());
         }
       break;
     }
     if (hit->light >= 0) {  // lights are black apart from what they emit
-      lightSink(depth, true) += beta * lights[static_cast<size_t>(hit->light)]->radiance(d, hit->p) * emissionWeight(hit->light, hit->p);
+      lightSink(depth, true, hit->light) += beta * lights[static_cast<size_t>(hit->light)]->radiance(d, hit->p) * emissionWeight(hit->light, hit->p);
       break;
     }
     if (depth >= options.max_depth) break;
@@ -131,6 +137,10 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
       wo = frame.toLocal(-d);
     }
     const Eigen::Vector3d p_out = offsetOrigin(*hit);
+    if (depth == 0 && parts && material.isDiffuse()) {
+      split = true;
+      parts->first_surface = diffuseSurfaceKey(hit->shape, hit->ng);
+    }
 
     // Next-event estimation: one light picked by power, or every light (LightSampling).
     // The independent sampler draws these in the order they are asked for, as before there was a
@@ -158,7 +168,7 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
       if (!visible) return;
       const double light_pdf = pick_probability * ls->pdf;
       const double w = ls->delta ? 1.0 : powerHeuristic(light_pdf, material.pdf(wo, wi));
-      lightSink(depth, false) += beta * f * ls->radiance * (w / light_pdf);
+      lightSink(depth, false, li) += beta * f * ls->radiance * (w / light_pdf);
     };
     const bool all_lights = options.light_sampling == LightSampling::kAll ||
                             (options.light_sampling == LightSampling::kAllAtFirstVertex && depth == 0) ||
@@ -198,10 +208,12 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
     const Eigen::Vector3d wi_world = frame.toWorld(bs->wi);
     if (wi_world.dot(hit->ng) <= 0.0) break;  // reflection only: no light passes through surfaces
     beta *= hit->tint * bs->f * (std::abs(bs->wi.z()) / bs->pdf);
-    if (depth == 0 && parts && material.isDiffuse()) {
-      split = true;
+    if (split && depth == 0) {
       first_throughput = beta;
-      parts->first_surface = diffuseSurfaceKey(hit->shape, hit->ng);
+      if (options.diffuse_filter_path_share < 1.0) {
+        if (!(sampler.get1D() < options.diffuse_filter_path_share)) break;
+        beta /= options.diffuse_filter_path_share;
+      }
     }
     prev_pdf = bs->pdf;
     prev_delta = bs->delta;
@@ -220,13 +232,17 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
   if (rays_traced) *rays_traced += rays;
   if (still_path) *still_path = still;
   if (parts) {
-    parts->direct = radiance;
-    if (split) {
-      // Roulette may have scaled beta since, but the indirect light was weighted by it: dividing by
-      // the first vertex's throughput leaves the radiance that arrived there.
+    if (split && (first_throughput > 0.0).all()) {
+      // The first vertex's weight is the albedo, on its own light as on the light it passes on
+      // (roulette's factors stay in): dividing by it leaves the radiance that arrived there.
+      parts->direct = radiance;
       parts->split = true;
       parts->throughput = first_throughput;
-      parts->incident = (first_throughput > 0.0).select(indirect / first_throughput.max(1e-300), Rgb::Zero());
+      parts->incident = filtered / first_throughput;
+    } else {
+      // No bounce left the first vertex (or a colour channel of it is black): nothing to filter.
+      parts->direct = radiance + filtered;
+      parts->split = false;
     }
     return parts->total();
   }

@@ -29,6 +29,8 @@ void RenderOptions::check() const {
   if (roulette_start_depth < 1) throw OptionError("roulette_start_depth", "an integer >= 1", std::to_string(roulette_start_depth));
   if (diffuse_filter_radius_px < 0 || diffuse_filter_radius_px > 256)
     throw OptionError("diffuse_filter_radius_px", "an integer in 0..256 (0: off)", std::to_string(diffuse_filter_radius_px));
+  if (!(diffuse_filter_path_share > 0.0 && diffuse_filter_path_share <= 1.0))
+    throw OptionError("diffuse_filter_path_share", "a number in (0, 1]", fmt::format("{}", diffuse_filter_path_share));
   if (threads < 0) throw OptionError("threads", "an integer >= 0 (0: all cores)", std::to_string(threads));
 }
 

@@ -40,7 +40,8 @@ BENCHMARK(BM_PathTracerFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Us
 
 // The default run's frames: 16 of them 5 ms apart from t = 4 s, at the shipped 4 spp (range(1) = 0)
 // or a converged quality (1: Sobol', a shadow ray to every light at the first vertex, adaptive 4-32
-// spp to 0.05), rendered from scratch (range(0) = 0) or with the still samples kept (1). Both give
+// spp to 0.05; 2: Sobol', 4 spp, estimated light pick, the walls' indirect light filtered over 8 px),
+// rendered from scratch (range(0) = 0) or with the still samples kept (1). Both give
 // the same frames; frames_per_s is what the run would see.
 void BM_PathTracerMovingFrames(benchmark::State& state) {
   Bench& b = bench();
@@ -52,6 +53,11 @@ void BM_PathTracerMovingFrames(benchmark::State& state) {
     o.light_sampling = leo::render::LightSampling::kAllAtFirstVertex;
     o.adaptive.enabled = true;
     o.adaptive.min_samples_per_pixel = 4, o.adaptive.max_samples_per_pixel = 32, o.adaptive.target_log_error = 0.05;
+  } else if (state.range(1) == 2) {
+    // The walls' indirect light filtered, and one shadow ray a diffuse vertex.
+    o.sampler = leo::render::SamplerKind::kSobol;
+    o.light_sampling = leo::render::LightSampling::kEstimated;
+    o.diffuse_filter_radius_px = 8;
   }
   constexpr int kFrames = 16;
   std::vector<std::unique_ptr<leo::render::SceneInstant>> instants;
@@ -65,7 +71,7 @@ void BM_PathTracerMovingFrames(benchmark::State& state) {
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations() * kFrames), benchmark::Counter::kIsRate);
   state.counters["rays_per_frame"] = static_cast<double>(rays) / static_cast<double>(state.iterations() * kFrames);
 }
-BENCHMARK(BM_PathTracerMovingFrames)->Args({0, 0})->Args({1, 0})->Args({0, 1})->Args({1, 1})->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PathTracerMovingFrames)->Args({0, 0})->Args({1, 0})->Args({0, 1})->Args({1, 1})->Args({0, 2})->Args({1, 2})->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_RawEmbreeCameraRays(benchmark::State& state) {
   Bench& b = bench();

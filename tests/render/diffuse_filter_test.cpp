@@ -111,6 +111,21 @@ TEST(DiffuseFilter, KeepsTheFrameMeanAndCutsTheIndirectNoise) {
   std::printf("log RMS error against 1024 spp: plain %.4f, filtered %.4f; means %.3f %.3f\n", rmsError(plain), rmsError(filtered), mean(filtered.luminance), mean(reference.luminance));
 }
 
+TEST(DiffuseFilter, TracingAShareOfTheIndirectPathsKeepsTheMeanAndSavesRays) {
+  const Scene scene(floorBesideWall(true));
+  const auto instant = scene.at({});
+  const CameraModel cam = smallCamera();
+  const Frame reference = renderFrame(*instant, cam, lookingDown(1.2), options(1024, 0));
+  const Frame all_paths = renderFrame(*instant, cam, lookingDown(1.2), options(4, 4));
+  RenderOptions quarter = options(4, 4);
+  quarter.diffuse_filter_path_share = 0.25;
+  const Frame some_paths = renderFrame(*instant, cam, lookingDown(1.2), quarter);
+  EXPECT_NEAR(mean(some_paths.luminance), mean(reference.luminance), 0.015 * mean(reference.luminance));
+  EXPECT_LT(static_cast<double>(some_paths.rays_traced), 0.8 * static_cast<double>(all_paths.rays_traced));
+  quarter.diffuse_filter_path_share = 0.0;
+  EXPECT_THROW(quarter.check(), std::exception);
+}
+
 TEST(DiffuseFilter, LeavesAFrameWithoutIndirectLightBitIdenticalAndIsThreadCountFree) {
   // Only the sun and a black post: nothing reaches the floor by way of another surface, so the
   // filter has nothing to average and the post's sharp shadow must come out exactly as before.

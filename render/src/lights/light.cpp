@@ -148,6 +148,7 @@ class Panel final : public RectLight {
  public:
   explicit Panel(const PanelDesc& d) : RectLight(d.world_from_light, d.width_m, d.height_m), l_(d.luminanceCdM2() * unitLuminanceTint(d.tint)) {}
   double power(double) const override { return M_PI * luminance(l_) * area_; }
+  bool wide() const override { return true; }
 
  private:
   Rgb emitted(double) const override { return l_; }

@@ -18,6 +18,7 @@ render::RenderOptions renderOptionsFor(const Scenario& s, const RunOptions& o) {
   if (ro.adaptive.enabled && ro.adaptive.log_floor_cd_m2 == 0.0) ro.adaptive.log_floor_cd_m2 = dvsLogFloorCdM2(s);
   ro.max_depth = o.max_depth;
   ro.diffuse_filter_radius_px = o.diffuse_filter_radius_px;
+  ro.diffuse_filter_path_share = o.diffuse_filter_path_share;
   ro.seed = s.seed;
   ro.threads = o.threads;
   return ro;
@@ -46,7 +47,10 @@ nlohmann::json renderQualityJson(const RunOptions& o) {
   else
     j["adaptive_sampling"] = nullptr;
   // Only when on, so that frames cached before the filter existed keep their identity.
-  if (o.diffuse_filter_radius_px > 0) j["diffuse_filter_radius_px"] = o.diffuse_filter_radius_px;
+  if (o.diffuse_filter_radius_px > 0) {
+    j["diffuse_filter_radius_px"] = o.diffuse_filter_radius_px;
+    j["diffuse_filter_path_share"] = o.diffuse_filter_path_share;
+  }
   return j;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// The diffuse filter: the light that reaches a diffuse surface by way of other surfaces, averaged
-// over neighbouring pixels on the same flat piece of it.
+// The diffuse filter: the light that reaches a diffuse surface by way of other surfaces, and the
+// light of the wide lamps, averaged over neighbouring pixels on the same flat piece of it.
 //
 // On the bench the camera sees black walls (83 % of the image) lit, besides the lamps, by what the
 // moving foil reflects onto them: the panels' and the sun's images, spread by the foil's roughness
@@ -9,9 +9,12 @@
 // the noise flickers and becomes events. The irradiance itself is smooth at the scale of a pixel
 // (irradiance caching rests on the same fact; Ward, Rubinstein and Clear 1988): averaging each
 // pixel's indirect estimate (path_estimate.h) with its neighbours' on the same surface gives it the
-// samples of hundreds of pixels, while the first vertex's own light, which carries the mock-up's
-// sharp shadows, stays per pixel. Box, separable, radius r: a pixel averages the (2r + 1)² pixels around
-// it that lie on its surface and are reached through a pixel of it in its own column.
+// samples of hundreds of pixels. So is the panels' direct light: a 30 cm diffuser a metre from the
+// mock-up casts a penumbra tens of centimetres wide on the wall behind, which four shadow rays a
+// pixel turn into steps of a quarter as the mock-up moves through them (each step an event). The
+// sun's and the small lamp's light, which carry the sharp shadows, stays per pixel. Box, separable,
+// radius r: a pixel averages the (2r + 1)² pixels around it that lie on its surface and are reached
+// through a pixel of it in its own column.
 #include <cstdint>
 #include <vector>
 

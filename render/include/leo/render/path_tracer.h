@@ -59,10 +59,14 @@ struct RenderOptions {
   LightSampling light_sampling = LightSampling::kPower;
   int max_depth = 6;            // path vertices after the camera
   int roulette_start_depth = 3;
-  // Where the camera ray lands on a diffuse surface, the light it receives from other surfaces is
-  // averaged over the pixels within this radius on the same flat piece of surface (diffuse_filter.h);
-  // 0: every pixel keeps its own.
+  // Where the camera ray lands on a diffuse surface, the light it receives from other surfaces and
+  // from the wide lamps is averaged over the pixels within this radius on the same flat piece of
+  // surface (diffuse_filter.h); 0: every pixel keeps its own.
   int diffuse_filter_radius_px = 0;
+  // The share of those samples that go on past the diffuse surface, each weighted by its inverse
+  // (Russian roulette): the filter averages hundreds of pixels' indirect estimates, which need not
+  // all be traced.
+  double diffuse_filter_path_share = 1.0;
   std::uint64_t seed = 1;
   int threads = 0;              // 0: all cores
   void check() const;

@@ -105,6 +105,10 @@ class Light {
   // A rough illuminance (lux) this light gives a surface at p facing n, shadows ignored: what picks
   // a light for a diffuse vertex (LightSampling::kEstimated). Zero only where it gives none.
   virtual double illuminanceEstimateLux(const Eigen::Vector3d& p, const Eigen::Vector3d& n) const = 0;
+  // An emitter wide enough that what it gives a diffuse surface varies smoothly from pixel to
+  // pixel, its shadows' penumbrae included (an Earthshine panel's 30 cm diffuser): the diffuse filter
+  // averages it. The sun's disc and the small lamp by the camera draw sharp shadows and are not.
+  virtual bool wide() const { return false; }
   // True for a sun at infinity: found by rays that leave the scene.
   virtual bool atInfinity() const { return false; }
   // The emitting surface in world coordinates (rectangles, a lamp's aperture), added to the scene so

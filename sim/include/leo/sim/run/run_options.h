@@ -39,6 +39,7 @@ struct RunOptions {
   render::AdaptiveSamplingOptions adaptive_sampling = runAdaptiveSampling();
   int max_depth = 4;
   int diffuse_filter_radius_px = 0;
+  double diffuse_filter_path_share = 1.0;
   bool write_frames = false;    // frames/NNNNNN.exr
   std::vector<std::string> event_formats;  // besides events.h5: any of txt, npy, aedat4
   bool write_animation = true;  // plots/event_frames.avi
@@ -70,8 +71,11 @@ struct RunOptions {
     a.section("adaptive_sampling", adaptive, "per-pixel adaptive sampling");
     a("max_depth", max_depth, "path vertices");
     a("diffuse_filter_radius_px", diffuse_filter_radius_px,
-      "where the camera sees a diffuse surface (the walls), the light it receives from other surfaces (the foil's reflections) is "
-      "averaged over the pixels within this radius on the same flat piece of it; its own lamps' light and shadows stay per pixel; 0: off");
+      "where the camera sees a diffuse surface (the walls), the light it receives from other surfaces (the foil's reflections) and from "
+      "the wide Earthshine panels is averaged over the pixels within this radius on the same flat piece of it; the sun's and the small "
+      "lamp's light and sharp shadows stay per pixel; 0: off");
+    a("diffuse_filter_path_share", diffuse_filter_path_share,
+      "the share of the filtered surface's samples that trace its light from other surfaces, each weighted by the inverse (the filter averages the rest)");
     a("write_frames", write_frames, "`frames/NNNNNN.exr` with every AOV, and `frames/timestamps.csv`");
     a("event_formats", event_formats, "event files besides `events.h5`: any of `txt`, `npy`, `aedat4`");
     a("write_animation", write_animation, "`plots/event_frames.avi`");
