@@ -4,6 +4,7 @@
 // unfiltered frame bit for bit, and it is the same for any thread count.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -109,6 +110,37 @@ TEST(DiffuseFilter, KeepsTheFrameMeanAndCutsTheIndirectNoise) {
   };
   EXPECT_LT(rmsError(filtered), 0.5 * rmsError(plain)) << "plain " << rmsError(plain) << ", filtered " << rmsError(filtered);
   std::printf("log RMS error against 1024 spp: plain %.4f, filtered %.4f; means %.3f %.3f\n", rmsError(plain), rmsError(filtered), mean(filtered.luminance), mean(reference.luminance));
+}
+
+TEST(DiffuseFilter, SmoothsAWidePanelsPenumbraAndKeepsItsLight) {
+  // A floor under a 1 m panel, and the camera over the soft shadow of a post beside its view: every
+  // pixel's light is the panel's (the post is black, so there is no indirect light); four shadow
+  // rays a pixel leave the penumbra in steps, the filter does not, and the floor's mean is the panel's.
+  SceneDescription d;
+  d.materials.push_back(lambert(0.4));
+  d.materials.push_back(lambert(0.0));
+  d.shapes.push_back({"floor", transformed(makeRectangle(4, 4), poseAt({0, 0, -0.3})), 0, 1, ""});
+  d.shapes.push_back({"post", transformed(makeBox({0.1, 0.1, 0.3}), poseAt({-0.1, 0.05, -0.1})), 1, 2, ""});
+  PanelDesc panel;
+  panel.world_from_light = poseAt({0.2, 0.0, 0.6}, Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix());
+  panel.width_m = panel.height_m = 1.0;
+  panel.emission = PanelEmission::luminance(3000);
+  d.panels.push_back(panel);
+  const Scene scene(d);
+  const auto instant = scene.at({});
+  const CameraModel cam = smallCamera();
+  const Eigen::Isometry3d overThePenumbra = poseAt({-0.3, 0.05, 0.5}, Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix());
+  const Frame reference = renderFrame(*instant, cam, overThePenumbra, options(1024, 0));
+  const Frame plain = renderFrame(*instant, cam, overThePenumbra, options(4, 0));
+  const Frame filtered = renderFrame(*instant, cam, overThePenumbra, options(4, 3));
+  ASSERT_TRUE(std::all_of(reference.object_id.begin(), reference.object_id.end(), [](std::uint32_t id) { return id == 1; }));  // floor only
+  EXPECT_NEAR(mean(filtered.luminance), mean(reference.luminance), 0.01 * mean(reference.luminance));
+  auto rmsError = [&](const Frame& f) {
+    double s = 0.0;
+    for (size_t i = 0; i < f.luminance.size(); ++i) s += std::pow(std::log(static_cast<double>(f.luminance[i]) + 1.0) - std::log(static_cast<double>(reference.luminance[i]) + 1.0), 2);
+    return std::sqrt(s / static_cast<double>(f.luminance.size()));
+  };
+  EXPECT_LT(rmsError(filtered), 0.5 * rmsError(plain)) << "plain " << rmsError(plain) << ", filtered " << rmsError(filtered);
 }
 
 TEST(DiffuseFilter, TracingAShareOfTheIndirectPathsKeepsTheMeanAndSavesRays) {
