@@ -42,12 +42,21 @@ int pickLight(const double* pmf, size_t n, double u) {
 // (behind it, outside its beam), so the hundredth is insurance, not a share spent on lights that give nothing.
 constexpr size_t kMaxEstimatedLights = 16;
 constexpr double kEstimatedShare = 0.99;
+// With only_wide, the pick is among the wide lights alone (the others get a shadow ray each).
 void estimatedLightPmf(const std::vector<std::unique_ptr<Light>>& lights, const std::vector<double>& power_pmf, const Eigen::Vector3d& p,
-                       const Eigen::Vector3d& n, std::array<double, kMaxEstimatedLights>& out) {
-  double total = 0.0;
-  for (size_t i = 0; i < lights.size(); ++i) total += out[i] = lights[i]->illuminanceEstimateLux(p, n);
+                       const Eigen::Vector3d& n, bool only_wide, std::array<double, kMaxEstimatedLights>& out) {
+  double total = 0.0, power_total = 0.0;
+  for (size_t i = 0; i < lights.size(); ++i) {
+    const bool eligible = !only_wide || lights[i]->wide();
+    total += out[i] = eligible ? lights[i]->illuminanceEstimateLux(p, n) : 0.0;
+    power_total += eligible ? power_pmf[i] : 0.0;
+  }
   const double by_estimate = total > 0.0 ? kEstimatedShare : 0.0;
-  for (size_t i = 0; i < lights.size(); ++i) out[i] = (by_estimate > 0.0 ? by_estimate * out[i] / total : 0.0) + (1.0 - by_estimate) * power_pmf[i];
+  for (size_t i = 0; i < lights.size(); ++i) {
+    const bool eligible = !only_wide || lights[i]->wide();
+    const double by_power = eligible && power_total > 0.0 ? power_pmf[i] / power_total : 0.0;
+    out[i] = (by_estimate > 0.0 ? by_estimate * out[i] / total : 0.0) + (1.0 - by_estimate) * by_power;
+  }
 }
 
 }  // namespace
@@ -174,13 +183,26 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
                             (options.light_sampling == LightSampling::kAllAtFirstVertex && depth == 0) ||
                             (can_estimate && depth == 0 && !material.isDiffuse());
     const double* vertex_pmf = pmf.data();
+    // Where the diffuse filter averages the wide lights' light, the sharp ones get a shadow ray
+    // each: a pick between the two kinds would leave the unfiltered share a coin toss.
+    const bool sharp_apart = can_estimate && split && depth == 0;
     if (can_estimate && material.isDiffuse()) {
-      estimatedLightPmf(lights, pmf, hit->p, frame.n, estimated_pmf);
+      estimatedLightPmf(lights, pmf, hit->p, frame.n, sharp_apart, estimated_pmf);
       vertex_pmf = estimated_pmf.data();
     }
     if (all_lights) {
       if (!material.isDelta())
         for (size_t li = 0; li < lights.size(); ++li) sampleLight(static_cast<int>(li), sampler.get2D(), 1.0);
+    } else if (sharp_apart) {
+      for (size_t li = 0; li < lights.size(); ++li)
+        if (!lights[li]->wide()) sampleLight(static_cast<int>(li), sampler.get2D(), 1.0);
+      const double u_light = sampler.get1D();
+      const Eigen::Vector2d u_on_light = sampler.get2D();
+      const int li = pickLight(vertex_pmf, lights.size(), u_light);
+      if (li >= 0 && vertex_pmf[static_cast<size_t>(li)] > 0.0) sampleLight(li, u_on_light, vertex_pmf[static_cast<size_t>(li)]);
+      // For the MIS weight of a light the next ray finds: the sharp ones were each sampled for sure.
+      for (size_t i = 0; i < lights.size(); ++i)
+        if (!lights[i]->wide()) estimated_pmf[i] = 1.0;
     } else {
       const double u_light = sampler.get1D();
       const Eigen::Vector2d u_on_light = sampler.get2D();

@@ -49,7 +49,8 @@ struct AdaptiveSamplingOptions {
 // diffuse vertex one light, picked in proportion to the illuminance it would give there unshadowed
 // (a hundredth by power, so that no light is ever left out); elsewhere by power. A black
 // wall then spends its one shadow ray on the lamp that lights it, not on the sun whose beam it is
-// outside.
+// outside. Where the diffuse filter takes the wide lights' light (diffuse_filter.h), the sharp
+// lights get a shadow ray each and the pick is among the wide ones.
 enum class LightSampling { kPower, kAll, kAllAtFirstVertex, kEstimated };
 
 struct RenderOptions {
