@@ -40,7 +40,8 @@ BENCHMARK(BM_PathTracerFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Us
 
 // The default run's frames: 16 of them 5 ms apart from t = 4 s, at the shipped 4 spp (range(1) = 0)
 // or a converged quality (1: Sobol', a shadow ray to every light at the first vertex, adaptive 4-32
-// spp to 0.05; 2: Sobol', 4 spp, estimated light pick, the walls' indirect light filtered over 8 px),
+// spp to 0.05; 2: configs/presets/quality/converged_events.yaml, the same adaptive sampling with the
+// estimated light pick and the diffuse filter),
 // rendered from scratch (range(0) = 0) or with the still samples kept (1). Both give
 // the same frames; frames_per_s is what the run would see.
 void BM_PathTracerMovingFrames(benchmark::State& state) {
@@ -54,10 +55,13 @@ void BM_PathTracerMovingFrames(benchmark::State& state) {
     o.adaptive.enabled = true;
     o.adaptive.min_samples_per_pixel = 4, o.adaptive.max_samples_per_pixel = 32, o.adaptive.target_log_error = 0.05;
   } else if (state.range(1) == 2) {
-    // The walls' indirect light filtered, and one shadow ray a diffuse vertex.
+    // configs/presets/quality/converged_events.yaml
     o.sampler = leo::render::SamplerKind::kSobol;
     o.light_sampling = leo::render::LightSampling::kEstimated;
     o.diffuse_filter_radius_px = 8;
+    o.diffuse_filter_path_share = 0.25;
+    o.adaptive.enabled = true;
+    o.adaptive.min_samples_per_pixel = 4, o.adaptive.max_samples_per_pixel = 32, o.adaptive.target_log_error = 0.05;
   }
   constexpr int kFrames = 16;
   std::vector<std::unique_ptr<leo::render::SceneInstant>> instants;

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <vector>
 
@@ -90,6 +89,14 @@ double mean(const std::vector<float>& v) {
   return s / static_cast<double>(v.size());
 }
 
+// RMS of ln(Y + 1 cd/m²) against the reference's.
+double logRmsError(const Frame& f, const Frame& reference) {
+  double s = 0.0;
+  for (size_t i = 0; i < f.luminance.size(); ++i)
+    s += std::pow(std::log(static_cast<double>(f.luminance[i]) + 1.0) - std::log(static_cast<double>(reference.luminance[i]) + 1.0), 2);
+  return std::sqrt(s / static_cast<double>(f.luminance.size()));
+}
+
 TEST(DiffuseFilter, KeepsTheFrameMeanAndCutsTheIndirectNoise) {
   const Scene scene(floorBesideWall(true));
   const auto instant = scene.at({});
@@ -103,13 +110,8 @@ TEST(DiffuseFilter, KeepsTheFrameMeanAndCutsTheIndirectNoise) {
   ASSERT_GT(mean(reference.luminance), 1.1 * mean(direct_only.luminance));
 
   EXPECT_NEAR(mean(filtered.luminance), mean(reference.luminance), 0.01 * mean(reference.luminance));
-  auto rmsError = [&](const Frame& f) {
-    double s = 0.0;
-    for (size_t i = 0; i < f.luminance.size(); ++i) s += std::pow(std::log(static_cast<double>(f.luminance[i]) + 1.0) - std::log(static_cast<double>(reference.luminance[i]) + 1.0), 2);
-    return std::sqrt(s / static_cast<double>(f.luminance.size()));
-  };
+  auto rmsError = [&](const Frame& f) { return logRmsError(f, reference); };
   EXPECT_LT(rmsError(filtered), 0.5 * rmsError(plain)) << "plain " << rmsError(plain) << ", filtered " << rmsError(filtered);
-  std::printf("log RMS error against 1024 spp: plain %.4f, filtered %.4f; means %.3f %.3f\n", rmsError(plain), rmsError(filtered), mean(filtered.luminance), mean(reference.luminance));
 }
 
 TEST(DiffuseFilter, SmoothsAWidePanelsPenumbraAndKeepsItsLight) {
@@ -135,11 +137,7 @@ TEST(DiffuseFilter, SmoothsAWidePanelsPenumbraAndKeepsItsLight) {
   const Frame filtered = renderFrame(*instant, cam, overThePenumbra, options(4, 3));
   ASSERT_TRUE(std::all_of(reference.object_id.begin(), reference.object_id.end(), [](std::uint32_t id) { return id == 1; }));  // floor only
   EXPECT_NEAR(mean(filtered.luminance), mean(reference.luminance), 0.01 * mean(reference.luminance));
-  auto rmsError = [&](const Frame& f) {
-    double s = 0.0;
-    for (size_t i = 0; i < f.luminance.size(); ++i) s += std::pow(std::log(static_cast<double>(f.luminance[i]) + 1.0) - std::log(static_cast<double>(reference.luminance[i]) + 1.0), 2);
-    return std::sqrt(s / static_cast<double>(f.luminance.size()));
-  };
+  auto rmsError = [&](const Frame& f) { return logRmsError(f, reference); };
   EXPECT_LT(rmsError(filtered), 0.5 * rmsError(plain)) << "plain " << rmsError(plain) << ", filtered " << rmsError(filtered);
 }
 

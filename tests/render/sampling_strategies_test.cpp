@@ -104,23 +104,28 @@ TEST(LightSampling, EveryLightAtEveryOrTheFirstVertexOrByEstimateMatchesPowerPic
   }
 }
 
-TEST(LightSampling, EveryLightRemovesThePickFromAnEvenlyLitPlane) {
-  // A Lambertian plane under the sun and a panel: with a shadow ray to each light, every sample
-  // of a pixel sees both, so pixels differ only by the panel's own area sampling; picking one
-  // light by power leaves most samples with the sun alone.
+// A 20 m Lambertian plane (albedo 0.5) under `sun` and a 2 m panel 3 m above it.
+SceneDescription planeUnderPanel(const SunDesc& sun) {
   SceneDescription d;
   d.materials.push_back(lambert(0.5));
   d.shapes.push_back({"plane", makeRectangle(20.0, 20.0), 0, 1, ""});
-  SunDesc sun;
-  sun.direction_to_sun_world = Eigen::Vector3d::UnitZ();
-  sun.illuminance_lux = 1000.0;
   d.suns.push_back(sun);
   PanelDesc panel;
   panel.world_from_light = poseAt({0.0, 0.0, 3.0}, Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix());
   panel.width_m = panel.height_m = 2.0;
   panel.emission = PanelEmission::luminance(300.0);
   d.panels.push_back(panel);
-  const Scene scene(d);
+  return d;
+}
+
+TEST(LightSampling, EveryLightRemovesThePickFromAnEvenlyLitPlane) {
+  // A Lambertian plane under the sun and a panel: with a shadow ray to each light, every sample
+  // of a pixel sees both, so pixels differ only by the panel's own area sampling; picking one
+  // light by power leaves most samples with the sun alone.
+  SunDesc sun;
+  sun.direction_to_sun_world = Eigen::Vector3d::UnitZ();
+  sun.illuminance_lux = 1000.0;
+  const Scene scene(planeUnderPanel(sun));
   auto spread = [&](LightSampling mode) {
     RenderOptions o;
     o.samples_per_pixel = 4;
@@ -140,19 +145,12 @@ TEST(LightSampling, ByEstimateSpendsADiffuseVertexsShadowRayOnTheLightThatLights
   // sees: picked by power the sun takes almost every shadow ray and finds nothing; by estimate the
   // panels do, and the floor's error comes within √2 of a ray to every light's (the two panels
   // share the samples) at one shadow ray a vertex.
-  SceneDescription d;
-  d.materials.push_back(lambert(0.5));
-  d.shapes.push_back({"plane", makeRectangle(20.0, 20.0), 0, 1, ""});
   SunDesc sun;
   sun.direction_to_sun_world = Eigen::Vector3d(1.0, 0.0, 0.2);
   sun.illuminance_lux = 500000.0;
   sun.aperture_radius_m = 0.2, sun.aperture_distance_m = 2.0, sun.aperture_target = Eigen::Vector3d(0.0, 0.0, 1.5);
-  d.suns.push_back(sun);
-  PanelDesc panel;
-  panel.world_from_light = poseAt({0.0, 0.0, 3.0}, Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix());
-  panel.width_m = panel.height_m = 2.0;
-  panel.emission = PanelEmission::luminance(300.0);
-  d.panels.push_back(panel);
+  SceneDescription d = planeUnderPanel(sun);
+  PanelDesc panel = d.panels[0];
   panel.world_from_light = poseAt({1.0, 0.5, 2.0}, Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix());
   d.panels.push_back(panel);
   const Scene scene(d);
