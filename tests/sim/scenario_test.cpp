@@ -154,6 +154,22 @@ TEST(Scenario, DetectionWindowPresetsSetCountOrTimeWindows) {
   }
 }
 
+TEST(Scenario, ConvergedEventsPresetSetsTheRenderQualityAndKeepsTheRest) {
+  leo::testing::TempDir dir;
+  const std::string src = LEOSIM_SOURCE_DIR;
+  const auto file = dir.write("converged.yaml", "extends: [" + src + "/configs/scenarios/default.yaml, " + src + "/configs/presets/quality/converged_events.yaml]\n");
+  const Scenario s = loadScenario(file);
+  EXPECT_EQ(s.run.sampler, render::SamplerKind::kSobol);
+  EXPECT_EQ(s.run.light_sampling, render::LightSampling::kEstimated);
+  EXPECT_EQ(s.run.diffuse_filter_radius_px, 8);
+  EXPECT_DOUBLE_EQ(s.run.diffuse_filter_path_share, 0.25);
+  EXPECT_TRUE(s.run.adaptive_sampling.enabled);
+  EXPECT_EQ(s.run.adaptive_sampling.max_samples_per_pixel, 32);
+  // The default scenario's window and schedule stay.
+  EXPECT_DOUBLE_EQ(s.run.end_s, 1.5);
+  EXPECT_EQ(s.run.max_depth, 4);
+}
+
 TEST(Scenario, EllipseRefinementIsConfigurableAndBadValuesAreNamed) {
   leo::testing::TempDir dir;
   const auto off = dir.write("off.yaml", "detect: {refine: {enabled: false, perimeter_samples: 48}}\n");
