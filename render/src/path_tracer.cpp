@@ -199,7 +199,7 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
       const double u_light = sampler.get1D();
       const Eigen::Vector2d u_on_light = sampler.get2D();
       const int li = pickLight(vertex_pmf, lights.size(), u_light);
-      if (li >= 0 && vertex_pmf[static_cast<size_t>(li)] > 0.0) sampleLight(li, u_on_light, vertex_pmf[static_cast<size_t>(li)]);
+      if (li >= 0) sampleLight(li, u_on_light, vertex_pmf[static_cast<size_t>(li)]);  // -1: no wide light
       // For the MIS weight of a light the next ray finds: the sharp ones were each sampled for sure.
       for (size_t i = 0; i < lights.size(); ++i)
         if (!lights[i]->wide()) estimated_pmf[i] = 1.0;

@@ -21,16 +21,18 @@ void AdaptiveSamplingOptions::check() const {
   if (!(log_floor_cd_m2 > 0.0 && std::isfinite(log_floor_cd_m2))) throw OptionError("log_floor_cd_m2", "a number > 0", fmt::format("{}", log_floor_cd_m2));
 }
 
+void checkDiffuseFilterOptions(int radius_px, double path_share) {
+  if (radius_px < 0 || radius_px > 256) throw OptionError("diffuse_filter_radius_px", "an integer in 0..256 (0: off)", std::to_string(radius_px));
+  if (!(path_share > 0.0 && path_share <= 1.0)) throw OptionError("diffuse_filter_path_share", "a number in (0, 1]", fmt::format("{}", path_share));
+}
+
 void RenderOptions::check() const {
   adaptive.check();
   if (samples_per_pixel < 1 || samples_per_pixel > 1 << 20)
     throw OptionError("samples_per_pixel", "an integer in 1..1048576", std::to_string(samples_per_pixel));
   if (max_depth < 1 || max_depth > 1000) throw OptionError("max_depth", "an integer in 1..1000", std::to_string(max_depth));
   if (roulette_start_depth < 1) throw OptionError("roulette_start_depth", "an integer >= 1", std::to_string(roulette_start_depth));
-  if (diffuse_filter_radius_px < 0 || diffuse_filter_radius_px > 256)
-    throw OptionError("diffuse_filter_radius_px", "an integer in 0..256 (0: off)", std::to_string(diffuse_filter_radius_px));
-  if (!(diffuse_filter_path_share > 0.0 && diffuse_filter_path_share <= 1.0))
-    throw OptionError("diffuse_filter_path_share", "a number in (0, 1]", fmt::format("{}", diffuse_filter_path_share));
+  checkDiffuseFilterOptions(diffuse_filter_radius_px, diffuse_filter_path_share);
   if (threads < 0) throw OptionError("threads", "an integer >= 0 (0: all cores)", std::to_string(threads));
 }
 

@@ -22,10 +22,7 @@ void RunOptions::check() const {
     }
   }
   if (max_depth < 1) throw OptionError("max_depth", "an integer >= 1", std::to_string(max_depth));
-  if (diffuse_filter_radius_px < 0 || diffuse_filter_radius_px > 256)
-    throw OptionError("diffuse_filter_radius_px", "an integer in 0..256 (0: off)", std::to_string(diffuse_filter_radius_px));
-  if (!(diffuse_filter_path_share > 0.0 && diffuse_filter_path_share <= 1.0))
-    throw OptionError("diffuse_filter_path_share", "a number in (0, 1]", fmt::format("{}", diffuse_filter_path_share));
+  render::checkDiffuseFilterOptions(diffuse_filter_radius_px, diffuse_filter_path_share);
   if (end_s >= 0.0 && !(end_s > start_s)) throw OptionError("end_s", fmt::format("a time after start_s = {}", start_s), fmt::format("{}", end_s));
   if (!(segment_s > 0.0)) throw OptionError("segment_s", "a number > 0", fmt::format("{}", segment_s));
   for (const auto& f : event_formats)

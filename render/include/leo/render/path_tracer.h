@@ -73,6 +73,10 @@ struct RenderOptions {
   void check() const;
 };
 
+// The diffuse filter's two options' bounds (OptionError names the key), for RenderOptions::check
+// and for configs that carry the same keys.
+void checkDiffuseFilterOptions(int radius_px, double path_share);
+
 // With a shutter (Scene::during), each sample's path has its own time, stratified over the shutter
 // like the pixel position, so the frame is the exposure's average; the AOVs are at the opening.
 // With a cache (kept from frame to frame of one camera), samples it holds are taken from it and
