@@ -6,6 +6,8 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <numeric>
+#include <optional>
 
 #include "commands.h"
 #include "leo/core/output_folder.h"
@@ -13,6 +15,7 @@
 #include "leo/render/path_tracer.h"
 #include "leo/sim/bench/bench_scene.h"
 #include "leo/sim/config/scenario.h"
+#include "leo/sim/run/render_quality.h"
 
 namespace leo::cli {
 namespace {
@@ -20,7 +23,9 @@ namespace {
 struct RenderArgs {
   std::string scenario, out, preview;
   double time_s = 0.0;
-  int spp = 64, max_depth = 6, threads = 0;
+  // Unset (-1 is refused by the renderer's own check): the scenario's `run:` quality.
+  std::optional<int> spp, max_depth;
+  int threads = 0;
   double white_cd_m2 = 0.0;
   double shutter_s = 0.0;
 };
@@ -36,11 +41,14 @@ double autoWhite(const render::Frame& f) {
 int runRender(const RenderArgs& a) {
   if (!std::isfinite(a.time_s) || std::abs(a.time_s) > 1e6) throw InputError(fmt::format("--time: expected a finite time in seconds, got {}", a.time_s));
   const sim::Scenario s = sim::loadScenario(a.scenario);
-  render::RenderOptions opts;
-  opts.samples_per_pixel = a.spp;
-  opts.max_depth = a.max_depth;
-  opts.threads = a.threads;
-  opts.seed = s.seed;
+  // The frame a run would render at this time: the scenario's quality unless a flag says otherwise.
+  render::RenderOptions opts = sim::renderOptionsFor(s, s.run);
+  if (a.spp) {
+    opts.samples_per_pixel = *a.spp;
+    opts.adaptive.enabled = false;  // a stated count is a fixed count
+  }
+  if (a.max_depth) opts.max_depth = *a.max_depth;
+  if (a.threads > 0) opts.threads = a.threads;
   try {
     opts.check();
   } catch (const OptionError& e) {
@@ -64,7 +72,8 @@ int runRender(const RenderArgs& a) {
   render::writeFrameExr(a.out, frame);
   if (!a.preview.empty()) render::writePreviewPng(a.preview, frame, a.white_cd_m2 > 0.0 ? a.white_cd_m2 : autoWhite(frame));
   const float peak = *std::max_element(frame.luminance.begin(), frame.luminance.end());
-  fmt::print("{}: t = {} s, {} spp, {:.1f} s; peak luminance {:.4g} cd/m²; wrote {}\n", s.name, a.time_s, a.spp, seconds, peak, a.out);
+  const double mean_spp = std::accumulate(frame.samples.begin(), frame.samples.end(), 0.0) / static_cast<double>(std::max<size_t>(1, frame.samples.size()));
+  fmt::print("{}: t = {} s, {:.1f} spp, {:.1f} s; peak luminance {:.4g} cd/m²; wrote {}\n", s.name, a.time_s, mean_spp, seconds, peak, a.out);
   return 0;
 }
 
@@ -76,9 +85,9 @@ void addRenderCommand(CLI::App& app, Action& action) {
   cmd->add_option("SCENARIO", a->scenario, "Scenario or bench YAML")->required();
   cmd->add_option("-o,--out", a->out, "Output .exr")->required();
   cmd->add_option("--time", a->time_s, "Trajectory time in seconds (default 0)");
-  cmd->add_option("--spp", a->spp, "Samples per pixel (default 64)");
+  cmd->add_option("--spp", a->spp, "Samples per pixel, fixed (default: the scenario's run quality)");
   cmd->add_option("--shutter-s", a->shutter_s, "Keep the shutter open this long from --time: the frame averages the motion (default 0: an instant)");
-  cmd->add_option("--max-depth", a->max_depth, "Path length (default 6)");
+  cmd->add_option("--max-depth", a->max_depth, "Path length (default: the scenario's run.max_depth)");
   cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)");
   cmd->add_option("--preview", a->preview, "Also write a tone-mapped PNG preview here");
   cmd->add_option("--white-cd-m2", a->white_cd_m2, "Preview luminance shown as white (default: 99th percentile)");
