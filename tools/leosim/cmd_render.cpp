@@ -23,7 +23,7 @@ namespace {
 struct RenderArgs {
   std::string scenario, out, preview;
   double time_s = 0.0;
-  // Unset (-1 is refused by the renderer's own check): the scenario's `run:` quality.
+  // Unset: the scenario's `run:` quality.
   std::optional<int> spp, max_depth;
   int threads = 0;
   double white_cd_m2 = 0.0;
