@@ -18,7 +18,6 @@ add_library(leo_render
   src/static_sample_cache.cpp
   src/render_options.cpp
   src/sampling.cpp
-  src/shadow_free_light.cpp
   src/scene.cpp
   src/scene_description.cpp
   src/textures/texture_library.cpp

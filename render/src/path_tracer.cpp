@@ -15,7 +15,6 @@
 #include "leo/core/rng.h"
 #include "leo/render/diffuse_filter.h"
 #include "leo/render/sampling.h"
-#include "leo/render/shadow_free_light.h"
 
 namespace leo::render {
 namespace {
@@ -106,10 +105,6 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
     return powerHeuristic(prev_pdf, pick * lights[static_cast<size_t>(light)]->pdf(prev_p, d, hit_on_light));
   };
 
-  // Whether the last vertex took the lamps with a surface shadow-free (shadow_free_light.h): then a
-  // BSDF-sampled ray only subtracts their light where it finds them blocked.
-  bool prev_shadow_free = false;
-
   // Whether every ray so far kept clear of the moving groups (StaticSampleCache).
   bool still = cache != nullptr;
   auto noteRay = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& along, double t_max) {
@@ -124,12 +119,6 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
       if (hit) still = cache->groupIsStill(hit->instance);
       noteRay(o, d, hit ? hit->t : kInfinity);
     }
-    if (prev_shadow_free)
-      for (size_t li = 0; li < lights.size(); ++li) {
-        if (!lights[li]->hasSurface() || (hit && hit->light == static_cast<int>(li))) continue;
-        if (const auto q = lights[li]->surfaceHit(prev_p, d))  // the lamp is there, but something else came first
-          lightSink(depth, true, static_cast<int>(li)) -= beta * lights[li]->radiance(d, *q) * emissionWeight(static_cast<int>(li), *q);
-      }
     if (!hit) {
       for (size_t li = 0; li < lights.size(); ++li)
         if (lights[li]->atInfinity()) {
@@ -139,7 +128,6 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
       break;
     }
     if (hit->light >= 0) {  // lights are black apart from what they emit
-      if (prev_shadow_free && lights[static_cast<size_t>(hit->light)]->hasSurface()) break;  // counted shadow-free
       lightSink(depth, true, hit->light) += beta * lights[static_cast<size_t>(hit->light)]->radiance(d, hit->p) * emissionWeight(hit->light, hit->p);
       break;
     }
@@ -161,15 +149,6 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
     if (depth == 0 && parts && material.isDiffuse()) {
       split = true;
       parts->first_surface = diffuseSurfaceKey(hit->shape, hit->ng);
-    }
-
-    const bool shadow_free = depth == 0 && options.glossy_light_samples > 0 && !material.isDiffuse() && !material.isDelta();
-    if (shadow_free) {
-      const Eigen::Vector2d light_shift = sampler.get2D();
-      const double u_bsdf = sampler.get1D();
-      const Eigen::Vector2d bsdf_shift = sampler.get2D();
-      radiance += beta * shadowFreeSurfaceLight(lights, {&material, frame, hit->p, hit->ng, wo, hit->tint}, options.glossy_light_samples,
-                                                light_shift, {u_bsdf, bsdf_shift.x(), bsdf_shift.y()});
     }
 
     // Next-event estimation: one light picked by power, or every light (LightSampling).
@@ -195,17 +174,10 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
         visible = !instant.occluded(p_out, ls->wi, kInfinity, time);
         noteRay(p_out, ls->wi, kInfinity);
       }
-      const bool correction = shadow_free && light.hasSurface();  // its light is in already, unshadowed
-      if (!visible && !correction) return;
-      if (visible && correction) return;
+      if (!visible) return;
       const double light_pdf = pick_probability * ls->pdf;
       const double w = ls->delta ? 1.0 : powerHeuristic(light_pdf, material.pdf(wo, wi));
-      const Rgb found = beta * f * ls->radiance * (w / light_pdf);
-      if (correction) {
-        lightSink(depth, false, li) -= found;
-      } else {
-        lightSink(depth, false, li) += found;
-      }
+      lightSink(depth, false, li) += beta * f * ls->radiance * (w / light_pdf);
     };
     const bool all_lights = options.light_sampling == LightSampling::kAll ||
                             (options.light_sampling == LightSampling::kAllAtFirstVertex && depth == 0) ||
@@ -267,7 +239,6 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
     }
     prev_pdf = bs->pdf;
     prev_delta = bs->delta;
-    prev_shadow_free = shadow_free;
     prev_all_lights = all_lights;
     prev_pmf = vertex_pmf;
     prev_p = hit->p;
@@ -497,9 +468,7 @@ Frame renderFrame(const SceneInstant& instant, const CameraModel& camera, const 
   }
   frame.samples.resize(n);
   for (size_t i = 0; i < n; ++i) {
-    Rgb mean = (filter && acc[i].split > 0.0f ? Rgb(acc[i].sum + acc[i].throughput_sum * incident[i]) : acc[i].sum) / acc[i].taken;
-    // The shadow-free estimate's corrections can outweigh it in a pixel that few samples saw lit.
-    if (options.glossy_light_samples > 0) mean = mean.max(0.0);
+    const Rgb mean = (filter && acc[i].split > 0.0f ? Rgb(acc[i].sum + acc[i].throughput_sum * incident[i]) : acc[i].sum) / acc[i].taken;
     for (int c = 0; c < 3; ++c) frame.rgb[3 * i + static_cast<size_t>(c)] = static_cast<float>(mean[c]);
     frame.luminance[i] = static_cast<float>(luminance(mean));
     frame.samples[i] = static_cast<std::uint32_t>(acc[i].taken);

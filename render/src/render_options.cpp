@@ -26,10 +26,6 @@ void checkDiffuseFilterOptions(int radius_px, double path_share) {
   if (!(path_share > 0.0 && path_share <= 1.0)) throw OptionError("diffuse_filter_path_share", "a number in (0, 1]", fmt::format("{}", path_share));
 }
 
-void checkGlossyLightSamples(int samples) {
-  if (samples < 0 || samples > 1024) throw OptionError("glossy_light_samples", "an integer in 0..1024 (0: off)", std::to_string(samples));
-}
-
 void RenderOptions::check() const {
   adaptive.check();
   if (samples_per_pixel < 1 || samples_per_pixel > 1 << 20)
@@ -37,7 +33,6 @@ void RenderOptions::check() const {
   if (max_depth < 1 || max_depth > 1000) throw OptionError("max_depth", "an integer in 1..1000", std::to_string(max_depth));
   if (roulette_start_depth < 1) throw OptionError("roulette_start_depth", "an integer >= 1", std::to_string(roulette_start_depth));
   checkDiffuseFilterOptions(diffuse_filter_radius_px, diffuse_filter_path_share);
-  checkGlossyLightSamples(glossy_light_samples);
   if (threads < 0) throw OptionError("threads", "an integer >= 0 (0: all cores)", std::to_string(threads));
 }
 

@@ -119,16 +119,6 @@ class RectLight : public Light {
     const double cos_l = -wi.dot(normal_);
     return cos_l > 0.0 ? emitted(cos_l) : Rgb::Zero();
   }
-  bool hasSurface() const override { return true; }
-  std::optional<Eigen::Vector3d> surfaceHit(const Eigen::Vector3d& p, const Eigen::Vector3d& wi) const override {
-    const double towards = wi.dot(normal_);
-    if (!(towards < 0.0)) return std::nullopt;  // one-sided: only rays against the normal see it
-    const double t = (centre_ - p).dot(normal_) / towards;
-    if (!(t > 0.0)) return std::nullopt;
-    const Eigen::Vector3d q = p + t * wi, from_centre = q - centre_;
-    if (std::abs(from_centre.dot(half_x_)) > half_x_.squaredNorm() || std::abs(from_centre.dot(half_y_)) > half_y_.squaredNorm()) return std::nullopt;
-    return q;
-  }
   std::vector<Eigen::Vector3d> emitterPolygon() const override {
     return {centre_ - half_x_ - half_y_, centre_ + half_x_ - half_y_, centre_ + half_x_ + half_y_, centre_ - half_x_ + half_y_};
   }

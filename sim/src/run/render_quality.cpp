@@ -19,7 +19,6 @@ render::RenderOptions renderOptionsFor(const Scenario& s, const RunOptions& o) {
   ro.max_depth = o.max_depth;
   ro.diffuse_filter_radius_px = o.diffuse_filter_radius_px;
   ro.diffuse_filter_path_share = o.diffuse_filter_path_share;
-  ro.glossy_light_samples = o.glossy_light_samples;
   ro.seed = s.seed;
   ro.threads = o.threads;
   return ro;
@@ -52,7 +51,6 @@ nlohmann::json renderQualityJson(const RunOptions& o) {
     j["diffuse_filter_radius_px"] = o.diffuse_filter_radius_px;
     j["diffuse_filter_path_share"] = o.diffuse_filter_path_share;
   }
-  if (o.glossy_light_samples > 0) j["glossy_light_samples"] = o.glossy_light_samples;
   return j;
 }
 

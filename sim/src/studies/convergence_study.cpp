@@ -50,7 +50,6 @@ std::string RenderQuality::describe() const {
     d = fmt::format("{} spp", o.samples_per_pixel);
   }
   d += fmt::format(", {}, lights: {}, depth {}", samplerName(o.sampler), lightSamplingName(o.light_sampling), o.max_depth);
-  if (o.glossy_light_samples > 0) d += fmt::format(", {} shadow-free glossy light samples", o.glossy_light_samples);
   if (o.diffuse_filter_radius_px > 0) d += fmt::format(", diffuse filter {} px, {} of its paths", o.diffuse_filter_radius_px, o.diffuse_filter_path_share);
   return d;
 }

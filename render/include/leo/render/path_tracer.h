@@ -68,10 +68,6 @@ struct RenderOptions {
   // (Russian roulette): the filter averages hundreds of pixels' indirect estimates, which need not
   // all be traced.
   double diffuse_filter_path_share = 1.0;
-  // Where the camera ray lands on a glossy surface, the lamps with a surface (panels, the lamp beside
-  // the camera) are estimated shadow-free with this many light samples and BSDF directions each, no
-  // rays (shadow_free_light.h); the vertex's shadow rays then only subtract what is blocked. 0: off.
-  int glossy_light_samples = 0;
   std::uint64_t seed = 1;
   int threads = 0;              // 0: all cores
   void check() const;
@@ -80,7 +76,6 @@ struct RenderOptions {
 // The diffuse filter's two options' bounds (OptionError names the key), for RenderOptions::check
 // and for configs that carry the same keys.
 void checkDiffuseFilterOptions(int radius_px, double path_share);
-void checkGlossyLightSamples(int samples);
 
 // With a shutter (Scene::during), each sample's path has its own time, stratified over the shutter
 // like the pixel position, so the frame is the exposure's average; the AOVs are at the opening.

@@ -111,14 +111,6 @@ class Light {
   virtual bool wide() const { return false; }
   // True for a sun at infinity: found by rays that leave the scene.
   virtual bool atInfinity() const { return false; }
-  // Where the ray from p along wi (unit) meets the emitting surface, nothing in between counted;
-  // nullopt where it misses it, and always for lights without one to meet (the sun's cone). What the
-  // shadow-free estimate at glossy vertices integrates over (RenderOptions::glossy_light_samples).
-  virtual std::optional<Eigen::Vector3d> surfaceHit(const Eigen::Vector3d& p, const Eigen::Vector3d& wi) const {
-    (void)p, (void)wi;
-    return std::nullopt;
-  }
-  virtual bool hasSurface() const { return false; }
   // The emitting surface in world coordinates (rectangles, a lamp's aperture), added to the scene so
   // BSDF-sampled rays can hit it; empty for lights at infinity.
   virtual std::vector<Eigen::Vector3d> emitterPolygon() const { return {}; }

@@ -40,7 +40,6 @@ struct RunOptions {
   int max_depth = 4;
   int diffuse_filter_radius_px = 0;
   double diffuse_filter_path_share = 1.0;
-  int glossy_light_samples = 0;
   bool write_frames = false;    // frames/NNNNNN.exr
   std::vector<std::string> event_formats;  // besides events.h5: any of txt, npy, aedat4
   bool write_animation = true;  // plots/event_frames.avi
@@ -77,10 +76,6 @@ struct RunOptions {
       "lamp's light and sharp shadows stay per pixel; 0: off");
     a("diffuse_filter_path_share", diffuse_filter_path_share,
       "the share of the filtered surface's samples that trace its light from other surfaces, each weighted by the inverse (the filter averages the rest)");
-    a("glossy_light_samples", glossy_light_samples,
-      "where the camera sees a glossy surface (the foil, the ring), the light of the lamps with a surface (the panels, the lamp beside "
-      "the camera) is estimated as if unshadowed with this many light samples and as many BSDF directions, without rays, and the "
-      "shadow rays only subtract what they find blocked: the foil's reflections of the panels' edges stop being noise; 0: off");
     a("write_frames", write_frames, "`frames/NNNNNN.exr` with every AOV, and `frames/timestamps.csv`");
     a("event_formats", event_formats, "event files besides `events.h5`: any of `txt`, `npy`, `aedat4`");
     a("write_animation", write_animation, "`plots/event_frames.avi`");
