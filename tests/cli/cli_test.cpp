@@ -114,6 +114,21 @@ TEST(Cli, RenderWritesAFloatExrAndPreview) {
   EXPECT_EQ(bad_shutter.output, "leosim: error: --shutter-s: expected a duration in [0, 10] s, got -1\n");
 }
 
+TEST(Cli, RenderTakesTheScenariosQualityUnlessAFlagSetsIt) {
+  // The frame a run would make: the scenario's adaptive sampler, then a fixed count from --spp.
+  TempDir dir;
+  const auto scenario = dir.write("adaptive.yaml", "extends: " + kSource + "/configs/scenarios/default.yaml\n" +
+                                                       "run: {max_depth: 2, adaptive_sampling: {enabled: true, min_samples_per_pixel: 2, "
+                                                       "max_samples_per_pixel: 4, target_log_error: 10}}\n");
+  const auto exr = dir.path() / "f.exr";
+  const Result adaptive = run("render " + scenario.string() + " --time 2 --out " + exr.string());
+  ASSERT_EQ(adaptive.rc, 0) << adaptive.output;
+  EXPECT_NE(adaptive.output.find(", 2.0 spp,"), std::string::npos) << adaptive.output;  // a loose target stops every pixel at the minimum
+  const Result fixed = run("render " + scenario.string() + " --time 2 --spp 3 --out " + exr.string());
+  ASSERT_EQ(fixed.rc, 0) << fixed.output;
+  EXPECT_NE(fixed.output.find(", 3.0 spp,"), std::string::npos) << fixed.output;
+}
+
 TEST(Cli, RunWritesEventsLabelsSummaryAndManifest) {
   TempDir dir;
   const auto scenario = dir.write("short.yaml", "extends: " + kSource + "/configs/scenarios/default.yaml\n" +
