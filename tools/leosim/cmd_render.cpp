@@ -6,7 +6,6 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
-#include <numeric>
 #include <optional>
 
 #include "commands.h"
@@ -72,8 +71,8 @@ int runRender(const RenderArgs& a) {
   render::writeFrameExr(a.out, frame);
   if (!a.preview.empty()) render::writePreviewPng(a.preview, frame, a.white_cd_m2 > 0.0 ? a.white_cd_m2 : autoWhite(frame));
   const float peak = *std::max_element(frame.luminance.begin(), frame.luminance.end());
-  const double mean_spp = std::accumulate(frame.samples.begin(), frame.samples.end(), 0.0) / static_cast<double>(std::max<size_t>(1, frame.samples.size()));
-  fmt::print("{}: t = {} s, {:.1f} spp, {:.1f} s; peak luminance {:.4g} cd/m²; wrote {}\n", s.name, a.time_s, mean_spp, seconds, peak, a.out);
+  fmt::print("{}: t = {} s, {:.1f} spp, {:.1f} s; peak luminance {:.4g} cd/m²; wrote {}\n", s.name, a.time_s,
+             render::meanSamplesPerPixel(frame.samples), seconds, peak, a.out);
   return 0;
 }
 
