@@ -101,6 +101,56 @@ TEST(ConvergenceStudy, AQualityEqualToTheReferenceAgreesExactlyAndACheaperOneDoe
   EXPECT_EQ(again[1].events.events, one_spp.events.events);
 }
 
+TEST(ConvergenceStudy, QualitiesRenderOnTheirOwnTimeSamplingWhenAsked) {
+  TempDir dir;
+  const auto file = dir.write("s.yaml", "extends: [" + std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml]\n" +
+                                            "run: {samples_per_pixel: 1, max_depth: 1}\nsensor: {aps: {enabled: false}}\n");
+  const Scenario s = loadScenario(file);
+  ConvergenceStudyOptions o = defaultConvergenceStudy(s, {}, 1);
+  o.start_s = 0.5, o.end_s = 0.51, o.rate_hz = 300.0;  // the reference: 4 frames
+  o.reference.run.max_depth = 1;
+  o.own_time_sampling = true;
+  o.qualities.clear();
+  RenderQuality same{"same", o.reference.run};
+  same.run.sampling.adaptive = false, same.run.sampling.rate_hz = 300.0;
+  RenderQuality half{"half_rate", same.run};
+  half.run.sampling.rate_hz = 150.0;  // 0.5 and 0.50667 s
+  RenderQuality paced{"paced", same.run};
+  paced.run.sampling.adaptive = true;
+  paced.run.sampling.min_rate_hz = paced.run.sampling.max_rate_hz = 200.0;  // 0.5, 0.505, 0.51 s
+  o.qualities = {same, half, paced};
+  const auto rows = runConvergenceStudy(s, o, dir.path() / "out");
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0].frames, 4u);
+  // On the reference's own times a quality equal to it agrees exactly, where and when.
+  EXPECT_EQ(rows[1].frames, 4u);
+  EXPECT_TRUE(rows[1].log_error_measured);
+  EXPECT_EQ(rows[1].events.events, rows[0].events.events);
+  EXPECT_DOUBLE_EQ(rows[1].count_correlation_4x4_10ms, 1.0);
+  EXPECT_EQ(rows[2].frames, 2u);
+  EXPECT_EQ(rows[3].frames, 3u);
+  for (size_t k : {2u, 3u}) {
+    EXPECT_FALSE(rows[k].log_error_measured) << rows[k].name;
+    EXPECT_GT(rows[k].events.events, 0u) << rows[k].name;
+  }
+  const std::string md = leo::testing::readFile(dir.path() / "out/convergence.md");
+  EXPECT_NE(md.find("when its own time sampling said"), std::string::npos);
+  EXPECT_NE(md.find("| – | – | –"), std::string::npos);
+  // Again from the cache: the paced frames keep the pace they were rendered at.
+  const auto again = runConvergenceStudy(s, o, dir.path() / "out");
+  EXPECT_EQ(again[3].frames, 3u);
+  EXPECT_EQ(again[3].render_s, rows[3].render_s);
+  EXPECT_EQ(again[3].events.events, rows[3].events.events);
+}
+
+TEST(ConvergenceMetrics, CountsPerTileAndTimeBin) {
+  eventcam::EventStream ev{event(0, 0, 1), event(5, 0, 1), event(0, 0, -1), event(0, 0, 1)};
+  ev[0].t_ns = 1000, ev[1].t_ns = 9'999, ev[2].t_ns = 10'000, ev[3].t_ns = 30'000;  // the last past 3 bins of 10 µs from 0
+  const auto c = eventCountsPerTileAndBin(ev, 8, 4, 4, 0, 10'000, 3);  // 2 × 1 tiles
+  ASSERT_EQ(c.size(), 6u);
+  EXPECT_EQ(c, (std::vector<double>{1, 1, 1, 0, 0, 0}));
+}
+
 TEST(ConvergenceStudy, BadWindowsAndQualityFilesSayWhatIsWrong) {
   TempDir dir;
   const Scenario s = loadScenario(std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml");

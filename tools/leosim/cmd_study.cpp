@@ -44,7 +44,7 @@ void addConvergenceCommand(CLI::App& study, Action& action) {
     std::string scenario, out, spp = "4,16,64", qualities;
     double start_s = 0.5, end_s = 0.7, rate_hz = 400.0;
     int reference_spp = 256, threads = 0;
-    bool reuse_frames = false;
+    bool reuse_frames = false, own_time_sampling = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("SCENARIO", a->scenario, "Scenario YAML")->required();
@@ -57,6 +57,9 @@ void addConvergenceCommand(CLI::App& study, Action& action) {
   cmd->add_option("--qualities", a->qualities, "YAML with `qualities: {NAME: {run keys}}` (and optionally `reference:`) instead of --spp");
   cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)");
   cmd->add_flag("--reuse-frames", a->reuse_frames, "Reuse frames cached in OUT/frames by another leosim build (same scenario and quality)");
+  cmd->add_flag("--own-time-sampling", a->own_time_sampling,
+                "Render each quality when its own time sampling says (fixed at its render_rate_hz, or adaptive as leosim run paces it); "
+                "the reference stays at --rate-hz");
   cmd->callback([&action, a] {
     action = [a] {
       if (a->threads < 0) throw InputError("--threads: expected an integer >= 0, got " + std::to_string(a->threads));
@@ -72,12 +75,15 @@ void addConvergenceCommand(CLI::App& study, Action& action) {
       if (!a->qualities.empty()) sim::readQualitiesFile(a->qualities, s, o);
       o.start_s = a->start_s, o.end_s = a->end_s, o.rate_hz = a->rate_hz, o.threads = a->threads;
       o.reuse_frames_from_other_builds = a->reuse_frames;
+      o.own_time_sampling = a->own_time_sampling;
       prepareOutputFolder(a->out);
       const auto rows = sim::runConvergenceStudy(s, o, a->out);
-      fmt::print("{:<18} {:>8} {:>7} {:>9} {:>9} {:>12} {:>9} {:>10}\n", "quality", "events", "ON", "corr", "corr 4x4", "chg>thr/2", "mean spp", "s per s");
+      fmt::print("{:<18} {:>8} {:>7} {:>9} {:>9} {:>10} {:>12} {:>7} {:>9} {:>10}\n", "quality", "events", "ON", "corr", "corr 4x4", "4x4 10ms",
+                 "chg>thr/2", "frames", "mean spp", "s per s");
       for (const auto& r : rows)
-        fmt::print("{:<18} {:>8} {:>7.3f} {:>9.3f} {:>9.3f} {:>12.2e} {:>9.1f} {:>10.1f}\n", r.name, r.events.events, r.events.onShare(), r.count_correlation,
-                   r.count_correlation_4x4, r.log_error.change_over_limit, r.mean_spp, r.wallPerSimulated());
+        fmt::print("{:<18} {:>8} {:>7.3f} {:>9.3f} {:>9.3f} {:>10.3f} {:>12} {:>7} {:>9.1f} {:>10.1f}\n", r.name, r.events.events, r.events.onShare(),
+                   r.count_correlation, r.count_correlation_4x4, r.count_correlation_4x4_10ms, r.log_error_measured ? fmt::format("{:.2e}", r.log_error.change_over_limit) : "–", r.frames, r.mean_spp,
+                   r.wallPerSimulated());
       fmt::print("wrote {}/convergence.md\n", a->out);
       return 0;
     };

@@ -26,6 +26,20 @@ std::vector<double> eventCountsPerTile(const eventcam::EventStream& events, int 
   return counts;
 }
 
+std::vector<double> eventCountsPerTileAndBin(const eventcam::EventStream& events, int width, int height, int block, std::int64_t start_ns,
+                                             std::int64_t bin_ns, int bins) {
+  const int tiles_x = (width + block - 1) / block, tiles_y = (height + block - 1) / block;
+  const size_t tiles = static_cast<size_t>(tiles_x) * static_cast<size_t>(tiles_y);
+  std::vector<double> counts(tiles * static_cast<size_t>(std::max(0, bins)), 0.0);
+  for (const auto& e : events) {
+    if (e.t_ns < start_ns) continue;
+    const std::int64_t bin = (e.t_ns - start_ns) / bin_ns;
+    if (bin >= bins) continue;
+    counts[static_cast<size_t>(bin) * tiles + static_cast<size_t>(e.y / block) * static_cast<size_t>(tiles_x) + static_cast<size_t>(e.x / block)] += 1.0;
+  }
+  return counts;
+}
+
 double pearsonCorrelation(const std::vector<double>& a, const std::vector<double>& b) {
   if (a.size() != b.size()) throw std::invalid_argument("pearsonCorrelation: sizes differ");
   const double n = static_cast<double>(a.size());

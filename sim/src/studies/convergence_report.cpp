@@ -19,7 +19,7 @@ std::string csv(const std::vector<ConvergenceRow>& rows) {
   std::string s =
       "name,quality,reference,events,on_share,pixels_with_events,count_corr,count_corr_4x4,log_error_rms,log_error_p99,"
       "log_change_rms,log_change_over_half_threshold,threshold,mean_spp,render_s,sensor_s,simulated_s,wall_s_per_simulated_s,"
-      "room_events,room_count_corr,mockup_events,mockup_count_corr,port_events,port_count_corr\n";
+      "room_events,room_count_corr,mockup_events,mockup_count_corr,port_events,port_count_corr,frames,log_error_measured,count_corr_4x4_10ms\n";
   for (const auto& r : rows) {
     s += fmt::format("{},\"{}\",{},{},{:.6f},{},{:.6f},{:.6f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.4f},{:.3f},{:.3f},{:.6g},{:.3f}\n", r.name, r.quality,
                      r.is_reference ? 1 : 0, r.events.events, r.events.onShare(), r.events.pixels_with_events, r.count_correlation,
@@ -27,7 +27,7 @@ std::string csv(const std::vector<ConvergenceRow>& rows) {
                      r.render_s, r.sensor_s, r.simulated_s, r.wallPerSimulated());
     s.pop_back();
     for (const auto& g : r.regions) s += fmt::format(",{},{:.6f}", g.events, g.count_correlation);
-    s += "\n";
+    s += fmt::format(",{},{},{:.6f}\n", r.frames, r.log_error_measured ? 1 : 0, r.count_correlation_4x4_10ms);
   }
   return s;
 }
@@ -41,15 +41,21 @@ std::string markdown(const std::vector<ConvergenceRow>& rows, const ConvergenceS
       "threshold of {:.3g}; 'change' is the error's change from one frame to the next, which is what the DVS turns into "
       "events: its RMS, and the share of pixel-frames where it passes half a threshold. The reference has noise of its own, about 1/√(its samples / a quality's) of that quality's.\n\n",
       o.start_s, o.end_s, o.rate_hz, ref.name, ref.quality, ref.threshold);
-  s += "| quality | settings | events | vs ref. | ON share | pixels with events | count corr. | 4×4 corr. | log error RMS / p99 | change RMS | "
-       "change > ½ threshold | mean spp | wall s per simulated s |\n";
-  s += "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  if (o.own_time_sampling)
+    s += fmt::format("Each quality rendered when its own time sampling said (as `leosim run` paces it, without APS exposures), the "
+                     "reference at {} frames/s; a quality's log errors need its frames at the reference's times, and are '–' where they are not.\n\n",
+                     o.rate_hz);
+  s += "| quality | settings | events | vs ref. | ON share | pixels with events | count corr. | 4×4 corr. | 4×4, 10 ms corr. | log error RMS / p99 | change RMS | "
+       "change > ½ threshold | frames | mean spp | wall s per simulated s |\n";
+  s += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     const double ratio = ref.events.events ? static_cast<double>(r.events.events) / static_cast<double>(ref.events.events) - 1.0 : 0.0;
-    s += fmt::format("| {}{} | {} | {} | {:+.1f} % | {:.3f} | {} | {:.3f} | {:.3f} | {:.3f} / {:.3f} | {:.3f} | {:.2e} | {:.1f} | {:.1f} |\n", r.name,
+    const std::string log_errors = r.log_error_measured ? fmt::format("{:.3f} / {:.3f} | {:.3f} | {:.2e}", r.log_error.rms, r.log_error.p99,
+                                                                      r.log_error.change_rms, r.log_error.change_over_limit)
+                                                        : std::string("– | – | –");
+    s += fmt::format("| {}{} | {} | {} | {:+.1f} % | {:.3f} | {} | {:.3f} | {:.3f} | {:.3f} | {} | {} | {:.1f} | {:.1f} |\n", r.name,
                      r.is_reference ? " (reference)" : "", r.quality, r.events.events, 100.0 * ratio, r.events.onShare(), r.events.pixels_with_events,
-                     r.count_correlation, r.count_correlation_4x4, r.log_error.rms, r.log_error.p99, r.log_error.change_rms,
-                     r.log_error.change_over_limit, r.mean_spp, r.wallPerSimulated());
+                     r.count_correlation, r.count_correlation_4x4, r.count_correlation_4x4_10ms, log_errors, r.frames, r.mean_spp, r.wallPerSimulated());
   }
   s += "\nBy what the pixels see over the window (the port, the rest of the mock-up, the room): events against the reference's, "
        "and the per-pixel count correlation.\n\n| quality | room events | room corr. | mock-up events | mock-up corr. | port events | port corr. |\n"

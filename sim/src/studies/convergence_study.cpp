@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <limits>
+#include <optional>
 
 #include "leo/core/atomic_file.h"
 #include "leo/core/binary_state.h"
@@ -24,6 +26,7 @@
 #include "leo/sim/config/config_reader.h"
 #include "leo/sim/config/run_options_config.h"
 #include "leo/sim/run/render_quality.h"
+#include "leo/sim/run/render_schedule.h"
 #include "leo/sim/run/run_manifest.h"
 #include "leo/sim/studies/convergence_report.h"
 
@@ -71,6 +74,7 @@ void ConvergenceStudyOptions::check() const {
 namespace {
 
 struct QualityFrames {
+  std::vector<std::int64_t> times_ns;
   std::vector<std::vector<float>> lux;  // sensor-plane illuminance, per frame
   double render_s = 0.0, mean_spp = 0.0;
 };
@@ -79,6 +83,9 @@ struct CachedFrame {
   std::vector<float> luminance;
   std::vector<std::uint32_t> samples;
   double render_s = 0.0;
+  // The adaptive time sampler's pace from the motion AOV (|∇log E · v|), which the cache does not
+  // keep; NaN in frames rendered without it.
+  double motion_log_rate_per_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 void writeCachedFrame(const fs::path& file, const std::string& key, const CachedFrame& f) {
@@ -91,6 +98,11 @@ void writeCachedFrame(const fs::path& file, const std::string& key, const Cached
     w.value<std::uint64_t>(f.luminance.size());
     w.vector(f.luminance);
     w.vector(f.samples);
+    // A trailing section, so that frames cached before it existed still read.
+    if (!std::isnan(f.motion_log_rate_per_s)) {
+      w.tag("MOTIONR1");
+      w.value(f.motion_log_rate_per_s);
+    }
   });
 }
 
@@ -109,12 +121,15 @@ std::optional<CachedFrame> readCachedFrame(const fs::path& file, const std::stri
     const auto pixels = r.value<std::uint64_t>();
     f.luminance = r.vector<float>(pixels);
     f.samples = r.vector<std::uint32_t>(pixels);
+    if (in.peek() != std::char_traits<char>::eof()) {
+      r.tag("MOTIONR1");
+      f.motion_log_rate_per_s = r.value<double>();
+    }
     return f;
   } catch (const InputError&) {
     return std::nullopt;
   }
 }
-
 // Each pixel's region over the window, from the object ids of one-sample renders of its first and
 // last frames (a pixel that sees the port or the mock-up in either counts as that).
 std::vector<std::uint8_t> imageRegions(const Scenario& s, const render::Scene& scene, const std::vector<std::int64_t>& times_ns, int threads) {
@@ -150,15 +165,20 @@ std::array<RegionAgreement, kImageRegions> regionAgreement(const std::vector<dou
   return out;
 }
 
-std::vector<std::int64_t> windowTimesNs(const ConvergenceStudyOptions& o) {
+constexpr std::int64_t kTimingBinNs = 10'000'000;
+
+std::vector<std::int64_t> windowTimesNs(const ConvergenceStudyOptions& o, double rate_hz) {
   std::vector<std::int64_t> t;
-  const auto n = static_cast<std::int64_t>(wholeSteps((o.end_s - o.start_s) * o.rate_hz));
-  for (std::int64_t k = 0; k <= n; ++k) t.push_back(std::llround((o.start_s + static_cast<double>(k) / o.rate_hz) * kNsPerSecond));
+  const auto n = static_cast<std::int64_t>(wholeSteps((o.end_s - o.start_s) * rate_hz));
+  for (std::int64_t k = 0; k <= n; ++k) t.push_back(std::llround((o.start_s + static_cast<double>(k) / rate_hz) * kNsPerSecond));
   return t;
 }
 
-QualityFrames renderQuality(const Scenario& s, const render::Scene& scene, const RenderQuality& q, const std::vector<std::int64_t>& times_ns,
-                            const ConvergenceStudyOptions& o, const fs::path& folder) {
+// One quality's frames over the window: on a fixed grid (the study's, or the quality's own rate), or
+// when the quality's adaptive time sampling says, paced as leosim run paces it (run_simulate.cpp)
+// from each frame's motion AOV and its change since the last frame.
+QualityFrames renderQuality(const Scenario& s, const render::Scene& scene, const RenderQuality& q, const std::vector<std::int64_t>& grid_ns,
+                            bool paced, const ConvergenceStudyOptions& o, const fs::path& folder) {
   const int threads = o.threads;
   RunOptions run = q.run;
   run.threads = threads;
@@ -166,46 +186,77 @@ QualityFrames renderQuality(const Scenario& s, const render::Scene& scene, const
   const render::CameraModel camera(s.bench.camera);
   const std::vector<float> cosines =
       eventcam::chiefRayCosines(camera.width(), camera.height(), camera.fx(), camera.principalPoint().x(), camera.principalPoint().y());
-  const std::string base_key = nlohmann::json{{"config", s.resolved ? configToJson(*s.resolved) : nlohmann::json(nullptr)},
-                                              {"seed", s.seed},
-                                              {"variant", s.variant},
-                                              {"quality", renderQualityJson(run)}}
-                                   .dump();
+  nlohmann::json key_json = {{"config", s.resolved ? configToJson(*s.resolved) : nlohmann::json(nullptr)},
+                             {"seed", s.seed},
+                             {"variant", s.variant},
+                             {"quality", renderQualityJson(run)}};
+  // The motion AOV's instant feeds the still-sample cache other poses: its frames are other frames.
+  if (paced) key_json["paced"] = true;
+  const std::string base_key = key_json.dump();
+  const std::int64_t start_ns = grid_ns.front(), end_ns = grid_ns.back();
+  std::optional<RenderSchedule> schedule;
+  if (paced) schedule.emplace(run.sampling, start_ns, end_ns, std::vector<std::int64_t>{});
   QualityFrames out;
-  Progress progress("render " + q.name, times_ns.size(), "frames");
+  // Paced frames come at times not known ahead: progress goes by simulated time then.
+  const std::uint64_t window_ms = static_cast<std::uint64_t>(std::llround(nsToSeconds(end_ns - start_ns) * 1e3));
+  Progress progress("render " + q.name, schedule ? window_ms : grid_ns.size(), schedule ? "ms simulated" : "frames");
   double spp_sum = 0.0;
   render::StaticSampleCache still_samples;  // as leosim run renders: the same frames, and its cost
-  for (size_t k = 0; k < times_ns.size(); ++k) {
+  std::int64_t t_ns = start_ns;
+  for (size_t k = 0;; ++k) {
     const fs::path file = folder / fmt::format("{:06d}.bin", k);
-    const std::string key = base_key + fmt::format("@{}", times_ns[k]);
+    const std::string key = base_key + fmt::format("@{}", t_ns);
     std::optional<CachedFrame> frame = readCachedFrame(file, key, o.reuse_frames_from_other_builds);
+    if (frame && schedule && std::isnan(frame->motion_log_rate_per_s)) frame.reset();
     if (!frame) {
-      const double t = nsToSeconds(times_ns[k]);
+      const double t = nsToSeconds(t_ns);
       const auto t0 = Clock::now();
-      const auto instant = scene.at(s.groupPosesAt(t));
+      const auto instant = schedule ? scene.at(s.groupPosesAt(t), s.groupPosesAt(t + kMotionAovDtS), kMotionAovDtS) : scene.at(s.groupPosesAt(t));
       render::Frame f = render::renderFrame(*instant, camera, s.bench.world_from_cam, ro, &still_samples);
-      frame = CachedFrame{std::move(f.luminance), std::move(f.samples), std::chrono::duration<double>(Clock::now() - t0).count()};
+      const double render_s = std::chrono::duration<double>(Clock::now() - t0).count();
+      double motion_rate = std::numeric_limits<double>::quiet_NaN();
+      if (schedule) {
+        std::vector<float> lux = f.luminance;
+        eventcam::applyOptics(lux, cosines, s.optics);
+        motion_rate = motionLogChangeRatePerS(lux, f.motion_px_s, camera.width(), camera.height(), s.dvs.dark_illuminance_lux, run.sampling.quantile);
+      }
+      frame = CachedFrame{std::move(f.luminance), std::move(f.samples), render_s, motion_rate};
       writeCachedFrame(file, key, *frame);
     }
     out.render_s += frame->render_s;
     spp_sum += render::meanSamplesPerPixel(frame->samples);
     eventcam::applyOptics(frame->luminance, cosines, s.optics);
+    const std::int64_t last_ns = out.times_ns.empty() ? t_ns : out.times_ns.back();
+    out.times_ns.push_back(t_ns);
     out.lux.push_back(std::move(frame->luminance));
-    progress.advance();
+    std::int64_t next_ns = 0;
+    if (!schedule) {
+      progress.advance();
+      if (k + 1 >= grid_ns.size()) break;
+      next_ns = grid_ns[k + 1];
+    } else {
+      progress.advance(static_cast<std::uint64_t>(std::llround(nsToSeconds(t_ns - last_ns) * 1e3)));
+      const size_t n = out.lux.size();
+      const double from_frames =
+          n > 1 ? logChangeRatePerS(out.lux[n - 2], out.lux[n - 1], nsToSeconds(t_ns - last_ns), s.dvs.dark_illuminance_lux, run.sampling.quantile) : 0.0;
+      RenderReason why;
+      if (!schedule->next(t_ns, std::max(frame->motion_log_rate_per_s, from_frames), next_ns, why)) break;
+    }
+    t_ns = next_ns;
   }
   progress.finish();
-  out.mean_spp = spp_sum / static_cast<double>(times_ns.size());
+  out.mean_spp = spp_sum / static_cast<double>(out.lux.size());
   return out;
 }
 
-eventcam::EventStream sense(const Scenario& s, const QualityFrames& frames, const std::vector<std::int64_t>& times_ns, int threads, double& sensor_s) {
+eventcam::EventStream sense(const Scenario& s, const QualityFrames& frames, int threads, double& sensor_s) {
   eventcam::DvsOptions o = s.dvs;
   o.threads = threads;
   eventcam::DvsEmulator dvs(o);
   eventcam::EventStream events;
   const auto t0 = Clock::now();
-  for (size_t k = 0; k < times_ns.size(); ++k) {
-    dvs.addFrame(frames.lux[k], times_ns[k]);
+  for (size_t k = 0; k < frames.times_ns.size(); ++k) {
+    dvs.addFrame(frames.lux[k], frames.times_ns[k]);
     const eventcam::EventStream batch = dvs.takeEvents();
     events.insert(events.end(), batch.begin(), batch.end());
   }
@@ -242,11 +293,11 @@ std::vector<ConvergenceRow> runConvergenceStudy(const Scenario& s, const Converg
   RunManifest manifest("study convergence", s.source_file, s.resolved.get(), s.seed);
   nlohmann::json qualities = nlohmann::json::object();
   for (const auto& q : o.qualities) qualities[q.name] = renderQualityJson(q.run);
-  manifest.set("study", {{"start_s", o.start_s}, {"end_s", o.end_s}, {"rate_hz", o.rate_hz}, {"reference", {{o.reference.name, renderQualityJson(o.reference.run)}}},
+  manifest.set("study", {{"start_s", o.start_s}, {"end_s", o.end_s}, {"rate_hz", o.rate_hz}, {"own_time_sampling", o.own_time_sampling}, {"reference", {{o.reference.name, renderQualityJson(o.reference.run)}}},
                          {"qualities", qualities}});
   manifest.write(out, false);
 
-  const std::vector<std::int64_t> times = windowTimesNs(o);
+  const std::vector<std::int64_t> times = windowTimesNs(o, o.rate_hz);
   const render::Scene scene(buildBenchScene(s.bench, s.lighting, s.look));
   const double simulated_s = static_cast<double>(times.back() - times.front()) * kSecondsPerNs;
   const double threshold = 0.5 * (s.dvs.threshold_on + s.dvs.threshold_off);
@@ -260,6 +311,7 @@ std::vector<ConvergenceRow> runConvergenceStudy(const Scenario& s, const Converg
     r.events = eventCountStats(events, width, height);
     r.threshold = threshold;
     r.mean_spp = frames.mean_spp;
+    r.frames = frames.lux.size();
     r.render_s = frames.render_s;
     r.sensor_s = sensor_s;
     r.simulated_s = simulated_s;
@@ -268,28 +320,37 @@ std::vector<ConvergenceRow> runConvergenceStudy(const Scenario& s, const Converg
 
   spdlog::info("study convergence: {} frames of {} s .. {} s at {} Hz, reference {} ({})", times.size(), o.start_s, o.end_s, o.rate_hz, o.reference.name,
                o.reference.describe());
-  const QualityFrames ref_frames = renderQuality(s, scene, o.reference, times, o, out / "frames" / o.reference.name);
+  const QualityFrames ref_frames = renderQuality(s, scene, o.reference, times, false, o, out / "frames" / o.reference.name);
   double ref_sensor_s = 0.0;
-  const eventcam::EventStream ref_events = sense(s, ref_frames, times, o.threads, ref_sensor_s);
+  const eventcam::EventStream ref_events = sense(s, ref_frames, o.threads, ref_sensor_s);
   const eventcam::EventFileInfo size{width, height};
   fs::create_directories(out / "events");
   eventcam::writeEvents(out / "events" / (o.reference.name + ".h5"), ref_events, size);
   const std::vector<double> ref_counts = eventCountsPerTile(ref_events, width, height, 1), ref_counts4 = eventCountsPerTile(ref_events, width, height, 4);
+  // Whole bins only, so the last one is not part-empty for every quality alike.
+  const int time_bins = std::max(1, static_cast<int>((times.back() - times.front()) / kTimingBinNs));
+  auto countsWhereAndWhen = [&](const eventcam::EventStream& e) { return eventCountsPerTileAndBin(e, width, height, 4, times.front(), kTimingBinNs, time_bins); };
+  const std::vector<double> ref_counts_timed = countsWhereAndWhen(ref_events);
   const std::vector<std::uint8_t> regions = imageRegions(s, scene, times, o.threads);
   std::vector<ConvergenceRow> rows{row(o.reference, ref_frames, true, ref_sensor_s, ref_events)};
   rows[0].regions = regionAgreement(ref_counts, ref_counts, regions);
 
   for (const auto& q : o.qualities) {
-    const QualityFrames frames = renderQuality(s, scene, q, times, o, out / "frames" / q.name);
+    const bool paced = o.own_time_sampling && q.run.sampling.adaptive;
+    const std::vector<std::int64_t> grid = o.own_time_sampling && !paced ? windowTimesNs(o, q.run.sampling.rate_hz) : times;
+    const QualityFrames frames = renderQuality(s, scene, q, grid, paced, o, out / "frames" / q.name);
     double sensor_s = 0.0;
-    const eventcam::EventStream events = sense(s, frames, times, o.threads, sensor_s);
+    const eventcam::EventStream events = sense(s, frames, o.threads, sensor_s);
     eventcam::writeEvents(out / "events" / (q.name + ".h5"), events, size);
     ConvergenceRow r = row(q, frames, false, sensor_s, events);
     const std::vector<double> counts = eventCountsPerTile(events, width, height, 1);
     r.count_correlation = pearsonCorrelation(counts, ref_counts);
     r.regions = regionAgreement(counts, ref_counts, regions);
     r.count_correlation_4x4 = pearsonCorrelation(eventCountsPerTile(events, width, height, 4), ref_counts4);
-    r.log_error = logInputError(frames.lux, ref_frames.lux, s.dvs.dark_illuminance_lux, 0.5 * threshold);
+    r.count_correlation_4x4_10ms = pearsonCorrelation(countsWhereAndWhen(events), ref_counts_timed);
+    // Frame against frame needs the same times; a paced quality's frames fall elsewhere.
+    r.log_error_measured = frames.times_ns == ref_frames.times_ns;
+    if (r.log_error_measured) r.log_error = logInputError(frames.lux, ref_frames.lux, s.dvs.dark_illuminance_lux, 0.5 * threshold);
     rows.push_back(r);
   }
   writeConvergenceReport(out, rows, o);

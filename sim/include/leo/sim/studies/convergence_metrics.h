@@ -3,6 +3,7 @@
 // window of the same scenario: the numbers `leosim study convergence` tabulates. Pure functions of
 // events and frames, so they are tested on data made to have known answers.
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "leo/eventcam/event.h"
@@ -18,6 +19,10 @@ EventCountStats eventCountStats(const eventcam::EventStream& events, int width, 
 // Events per pixel (both polarities), summed over block × block tiles (1: per pixel; edge tiles
 // are partial).
 std::vector<double> eventCountsPerTile(const eventcam::EventStream& events, int width, int height, int block);
+// The same per tile and per time bin of bin_ns from start_ns: where and when (events outside
+// [start_ns, start_ns + bins · bin_ns) are left out).
+std::vector<double> eventCountsPerTileAndBin(const eventcam::EventStream& events, int width, int height, int block, std::int64_t start_ns,
+                                             std::int64_t bin_ns, int bins);
 
 // Pearson correlation; 0 when either side has no variance.
 double pearsonCorrelation(const std::vector<double>& a, const std::vector<double>& b);

@@ -4,9 +4,10 @@
 // compared with the reference by its events and by the noise in what the sensor sees. Users pick
 // their quality from the table; the tests use it to hold the default quality to its promise.
 //
-// Frames are rendered at a fixed rate (the adaptive time sampler would pick other times for each
-// quality) and cached per quality in OUT/frames/NAME/, keyed by the scenario and the quality, so a
-// killed study starts again where it stopped and a new quality beside old ones renders only itself.
+// Frames are rendered at a fixed rate, or (own_time_sampling) each quality when its own time
+// sampling says, as `leosim run` would (the reference stays on the fixed grid), and cached per
+// quality in OUT/frames/NAME/, keyed by the scenario, the quality and the time, so a killed study
+// starts again where it stopped and a new quality beside old ones renders only itself.
 #include <array>
 #include <filesystem>
 #include <string>
@@ -36,6 +37,10 @@ struct ConvergenceStudyOptions {
   // Cached frames are normally reused only by the build that made them (a changed renderer makes
   // other frames); a user who knows the reference's renderer did not change can keep it.
   bool reuse_frames_from_other_builds = false;
+  // Each quality renders at the times its run options' time sampling picks (fixed at its
+  // render_rate_hz, or adaptive as leosim run paces it, without the APS exposures and checkpoints a
+  // run adds), so that what a run's frame rate does to the events is measured too.
+  bool own_time_sampling = false;
   void checkWindow() const;  // the window and rate alone, so a CLI can check them before loading a scenario
   void check() const;
 };
@@ -58,9 +63,14 @@ struct ConvergenceRow {
   bool is_reference = false;
   EventCountStats events;
   double count_correlation = 1.0, count_correlation_4x4 = 1.0;  // against the reference
+  // Over 4 × 4 px tiles and 10 ms bins: whether the events also come when the reference's do
+  // (a lower frame rate spreads them evenly between frames).
+  double count_correlation_4x4_10ms = 1.0;
   LogInputError log_error;                                      // likewise; zero for the reference
+  bool log_error_measured = true;  // false: the quality rendered at other times than the reference
   double threshold = 0.0;                                       // the DVS's mean ON/OFF threshold
   double mean_spp = 0.0;
+  std::size_t frames = 0;
   double render_s = 0.0, sensor_s = 0.0;  // wall time over the window's frames (cached frames keep theirs)
   double simulated_s = 0.0;
   double wallPerSimulated() const { return simulated_s > 0.0 ? (render_s + sensor_s) / simulated_s : 0.0; }
