@@ -42,8 +42,8 @@ void ApsOptions::check() const {
   if (!(read_noise_e >= 0.0)) throw OptionError("read_noise_e", "a number >= 0", num(read_noise_e));
   if (!(dark_current_e_per_s >= 0.0)) throw OptionError("dark_current_e_per_s", "a number >= 0", num(dark_current_e_per_s));
   if (!(prnu_sigma >= 0.0 && prnu_sigma < 0.5)) throw OptionError("prnu_sigma", "a number in [0, 0.5)", num(prnu_sigma));
-  if (sub_frames_per_exposure < 1 || sub_frames_per_exposure > 1000)
-    throw OptionError("sub_frames_per_exposure", "an integer in 1..1000", std::to_string(sub_frames_per_exposure));
+  if (sub_frames_per_exposure < 0 || sub_frames_per_exposure > 1000)
+    throw OptionError("sub_frames_per_exposure", "an integer in 0..1000 (0: the exposure's start, held)", std::to_string(sub_frames_per_exposure));
   if (!(dsnu_e_per_s >= 0.0)) throw OptionError("dsnu_e_per_s", "a number >= 0", num(dsnu_e_per_s));
 }
 
@@ -171,6 +171,10 @@ std::vector<std::int64_t> ApsRecorder::subFrameTimes(std::int64_t from_ns, std::
   for (std::uint64_t k = 0;; ++k) {
     const std::int64_t a = exposureStartNs(k), b = exposureEndNs(k);
     if (a > to_ns) break;
+    if (n == 0) {
+      if (a >= from_ns) times.push_back(a);
+      continue;
+    }
     for (int j = 0; j <= n; ++j) {
       const std::int64_t t = a + (b - a) * j / n;
       if (t >= from_ns && t <= to_ns) times.push_back(t);
@@ -181,6 +185,37 @@ std::vector<std::int64_t> ApsRecorder::subFrameTimes(std::int64_t from_ns, std::
 
 void ApsRecorder::addSubFrame(const std::vector<float>& lux, std::int64_t t_ns) {
   if (have_last_ && t_ns <= last_t_ns_) throw InputError(fmt::format("APS sub-frame time {} ns is not after the previous one's {} ns", t_ns, last_t_ns_));
+  if (sensor_.options().sub_frames_per_exposure == 0) {
+    addHeldInstant(lux, t_ns);
+  } else {
+    addToExposures(lux, t_ns);
+  }
+  last_ = lux;
+  last_t_ns_ = t_ns;
+  have_last_ = true;
+}
+
+// One instant per exposure, its start, held over the whole exposure: the frame there, or the two
+// around it interpolated when none was rendered there (a stream that begins after an exposure's
+// start cannot read that exposure out). The start rather than the middle, so that an exposure at
+// a multiple of the render interval costs no render of its own.
+void ApsRecorder::addHeldInstant(const std::vector<float>& lux, std::int64_t t_ns) {
+  for (;;) {
+    const std::int64_t start = exposureStartNs(next_);
+    if (t_ns < start) break;
+    if (t_ns == start) {
+      done_.push_back(sensor_.readOut(lux, start, next_));
+    } else if (have_last_ && last_t_ns_ < start) {
+      const auto f = static_cast<float>(static_cast<double>(start - last_t_ns_) / static_cast<double>(t_ns - last_t_ns_));
+      std::vector<float> held(lux.size());
+      for (std::size_t i = 0; i < held.size(); ++i) held[i] = last_[i] + f * (lux[i] - last_[i]);
+      done_.push_back(sensor_.readOut(held, exposureStartNs(next_), next_));
+    }
+    ++next_;
+  }
+}
+
+void ApsRecorder::addToExposures(const std::vector<float>& lux, std::int64_t t_ns) {
   for (;;) {
     if (!open_) {
       const std::int64_t start = exposureStartNs(next_);
@@ -196,9 +231,6 @@ void ApsRecorder::addSubFrame(const std::vector<float>& lux, std::int64_t t_ns) 
     open_.reset();
     ++next_;
   }
-  last_ = lux;
-  last_t_ns_ = t_ns;
-  have_last_ = true;
 }
 
 void ExposureIntegrator::writeState(std::ostream& out) const {

@@ -128,6 +128,21 @@ TEST(Resume, KilledRunWithFramesResumesToTheUninterruptedResult) {
   expectResumesExactly(dir, scenario, {"0004"}, 40);  // frames, their timestamps.csv, APS frames, events, ...
 }
 
+TEST(Resume, HeldApsExposuresCostNoFramesOfTheirOwnAndResumeExactly) {
+  TempDir dir;
+  // APS exposures every 10 ms held at their starts, on a 200 Hz grid: every start is a grid frame,
+  // so the run renders the grid alone (21 frames), and a checkpoint after an exposure's start
+  // resumes to the same result.
+  const auto scenario = dir.write("held.yaml", std::string("extends: ") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml\n" +
+                                                   "sensor: {aps: {frame_rate_hz: 100, sub_frames_per_exposure: 0}}\n"
+                                                   "run: {end_s: 0.1, time_sampling: fixed, render_rate_hz: 200, samples_per_pixel: 1, max_depth: 2,\n"
+                                                   "      segment_s: 0.02, event_formats: [npy]}\n");
+  expectResumesExactly(dir, scenario, {"0001"}, 10);
+  const auto summary = nlohmann::json::parse(leo::testing::readFile(dir.path() / "whole" / "summary.json"));
+  EXPECT_EQ(summary["render"]["frames"], 21) << summary["render"].dump();
+  EXPECT_EQ(summary["saturation"]["frames"], 11) << summary["saturation"].dump();
+}
+
 TEST(Resume, TwoRunsAreByteIdenticalButForTheirTimingsWhateverTheThreads) {
   TempDir dir;
   const auto scenario = dir.write("short.yaml", std::string("extends: ") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml\n" +

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <numeric>
 
@@ -181,6 +183,46 @@ TEST(ApsRecorder, ReadsOutEachExposureOnceItsEndHasArrived) {
     mean /= static_cast<double>(n);
     const double expected_e = 10000.0 * (static_cast<double>(frames[k].t_start_ns) * leo::kSecondsPerNs + 1e-3) / 0.03;
     EXPECT_NEAR(mean, o.black_level_dn + o.conversion_gain_dn_per_e * expected_e, 0.5) << k;
+  }
+}
+
+TEST(ApsRecorder, HoldsTheExposuresStartWhenAskedForNoSubFrames) {
+  ApsOptions o = quietMono();
+  o.frame_rate_hz = 100.0;
+  o.exposure_s = 2e-3;
+  o.sub_frames_per_exposure = 0;
+  ApsRecorder rec(o, 5'000'000);
+  EXPECT_EQ(rec.subFrameTimes(0, 30'000'000), (std::vector<std::int64_t>{5'000'000, 15'000'000, 25'000'000}));
+  EXPECT_EQ(rec.subFrameTimes(5'000'001, 25'000'000), (std::vector<std::int64_t>{15'000'000, 25'000'000}));
+  const size_t n = static_cast<size_t>(o.width * o.height);
+  // A brightness ramp sampled every 4 ms and at 15 ms: the first and last exposures are read from
+  // the two frames around their starts (interpolated), the second from its own frame; each holds
+  // the ramp's value at its start over its 2 ms.
+  const double lux_per_s = luxFor(10000.0, o) / 0.03;
+  std::vector<std::int64_t> times;
+  for (std::int64_t t = 0; t <= 32'000'000; t += 4'000'000) times.push_back(t);
+  times.insert(std::upper_bound(times.begin(), times.end(), 15'000'000), 15'000'000);
+  std::vector<ApsFrame> frames;
+  for (std::int64_t t : times) {
+    rec.addSubFrame(std::vector<float>(n, static_cast<float>(lux_per_s * static_cast<double>(t) * leo::kSecondsPerNs)), t);
+    for (auto& f : rec.takeFrames()) frames.push_back(std::move(f));
+  }
+  ASSERT_EQ(frames.size(), 3u);
+  for (size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(frames[k].t_start_ns, 5'000'000 + static_cast<std::int64_t>(k) * 10'000'000);
+    EXPECT_EQ(frames[k].t_end_ns, frames[k].t_start_ns + 2'000'000);
+    double mean = 0;
+    for (auto d : frames[k].dn) mean += d;
+    mean /= static_cast<double>(n);
+    const double expected_e = 10000.0 * (static_cast<double>(frames[k].t_start_ns) * leo::kSecondsPerNs) / 0.03;
+    EXPECT_NEAR(mean, o.black_level_dn + o.conversion_gain_dn_per_e * expected_e, 0.5) << k;
+  }
+  o.sub_frames_per_exposure = -1;
+  try {
+    o.check();
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("0..1000 (0: the exposure's start, held)"), std::string::npos) << e.what();
   }
 }
 

@@ -28,7 +28,7 @@ std::vector<std::int64_t> segmentEnds(const RunOptions& o, const eventcam::ApsRe
   if (aps) {
     const auto per_segment = static_cast<std::uint64_t>(std::max(1.0, std::round(o.segment_s * aps->options().frame_rate_hz)));
     for (std::uint64_t k = per_segment - 1;; k += per_segment) {
-      const std::int64_t t = aps->exposureEndNs(k);
+      const std::int64_t t = aps->readOutNs(k);
       if (t >= end_ns) break;
       ends.push_back(t);
     }

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "leo/core/error.h"
 
 namespace leo::sim {
@@ -11,7 +13,7 @@ RunSize estimateRunSize(const Scenario& s, const RunOptions& o) {
   size.start_s = o.start_s;
   size.end_s = o.end_s >= 0.0 ? o.end_s : s.endTime();
   size.max_rate_hz = o.sampling.adaptive ? o.sampling.max_rate_hz : o.sampling.rate_hz;
-  if (s.aps_enabled) size.max_rate_hz += s.aps.frame_rate_hz * s.aps.sub_frames_per_exposure;  // each exposure forces its sub-frames
+  if (s.aps_enabled) size.max_rate_hz += s.aps.frame_rate_hz * std::max(1, s.aps.sub_frames_per_exposure);  // each exposure forces its sub-frames
   size.max_frames = std::max(0.0, size.end_s - size.start_s) * size.max_rate_hz + 1.0;
   return size;
 }

@@ -39,7 +39,9 @@ struct ApsOptions {
   double prnu_sigma = 0.01;         // gain mismatch, relative
   double dsnu_e_per_s = 10.0;       // dark-current mismatch, σ
   int adc_bits = 10;
-  int sub_frames_per_exposure = 4;  // rendered instants inside one exposure (motion blur)
+  // Rendered instants inside one exposure beyond its start (motion blur); 0: its start alone, held
+  // over the exposure (no blur, for exposures short against the motion).
+  int sub_frames_per_exposure = 4;
   std::uint64_t seed = 1;
   void check() const;
   int channels() const { return colour ? 3 : 1; }
@@ -51,7 +53,8 @@ struct ApsOptions {
     a("colour", colour, "RGB frames through the colour filters; false: mono (luminance)");
     a("exposure_s", exposure_s, "exposure time of each frame");
     a("frame_rate_hz", frame_rate_hz, "frames per second");
-    a("sub_frames_per_exposure", sub_frames_per_exposure, "rendered instants inside one exposure beyond its start (motion blur)");
+    a("sub_frames_per_exposure", sub_frames_per_exposure,
+      "rendered instants inside one exposure beyond its start (motion blur); 0: its start alone, held over the exposure");
     a("fill_factor", fill_factor, "the photodiode's share of the pixel's area");
     a("quantum_efficiency", quantum_efficiency, "electrons per photon (photometric approximation at 555 nm)");
     a("filter_r", filter_r, "red filter transmission (colour)");
@@ -138,10 +141,12 @@ class ApsRecorder {
   void addSubFrame(const std::vector<float>& lux, std::int64_t t_ns);
   std::vector<ApsFrame> takeFrames();
   // The sub-frame times exposures in [from_ns, to_ns] need: each start and end, and
-  // sub_frames_per_exposure - 1 evenly between (so motion blurs), sorted.
+  // sub_frames_per_exposure - 1 evenly between (so motion blurs), sorted; with 0, each start.
   std::vector<std::int64_t> subFrameTimes(std::int64_t from_ns, std::int64_t to_ns) const;
   std::int64_t exposureStartNs(std::uint64_t k) const;
   std::int64_t exposureEndNs(std::uint64_t k) const { return exposureStartNs(k) + secondsToNs(sensor_.options().exposure_s); }
+  // The sub-frame time after which exposure k is read out: its end, or its start where that is held.
+  std::int64_t readOutNs(std::uint64_t k) const { return sensor_.options().sub_frames_per_exposure == 0 ? exposureStartNs(k) : exposureEndNs(k); }
   std::uint64_t nextFrameIndex() const { return next_; }
   const ApsOptions& options() const { return sensor_.options(); }
   // For resuming (every finished frame taken; an open exposure is saved with its partial sums).
@@ -149,6 +154,8 @@ class ApsRecorder {
   void readState(std::istream& in, const std::string& what);
 
  private:
+  void addHeldInstant(const std::vector<float>& lux, std::int64_t t_ns);
+  void addToExposures(const std::vector<float>& lux, std::int64_t t_ns);
   ApsSensor sensor_;
   std::int64_t first_ns_;
   std::uint64_t next_ = 0;  // the exposure being (or next to be) integrated
