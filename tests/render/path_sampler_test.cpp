@@ -20,6 +20,17 @@ std::vector<Eigen::Vector2d> points2D(std::uint64_t pixel, int n, int dimension_
   return out;
 }
 
+TEST(PathSampler, SobolSecondDimensionByTablesIsTheBitByBitDefinition) {
+  // Every single bit (the direction numbers), and a spread of scrambled-looking indices.
+  for (int b = 0; b < 32; ++b) EXPECT_EQ(sobol_detail::sobolDim1(1u << b), sobol_detail::sobolDim1BitByBit(1u << b)) << b;
+  std::uint32_t x = 0x12345678u;
+  for (int k = 0; k < 100000; ++k) {
+    x = x * 1664525u + 1013904223u;
+    ASSERT_EQ(sobol_detail::sobolDim1(x), sobol_detail::sobolDim1BitByBit(x)) << x;
+  }
+  EXPECT_EQ(sobol_detail::sobolDim1(0xffffffffu), sobol_detail::sobolDim1BitByBit(0xffffffffu));
+}
+
 TEST(PathSampler, SobolPairsAreZeroTwoNetsInEveryPowerOfTwoPrefix) {
   // A (0, 2)-net in base 2: 2^m points, one in each of the 2^m elementary rectangles of every shape
   // 2^a × 2^(m-a). Owen scrambling keeps this; independent points almost never have it.

@@ -46,11 +46,27 @@ inline std::uint32_t nestedUniformScramble(std::uint32_t x, std::uint32_t seed) 
 // v_{k+1} = v_k ^ (v_k >> 1). Together they form a (0, 2)-sequence: every power-of-two prefix puts
 // one point in each elementary interval of the unit square.
 inline std::uint32_t sobolDim0(std::uint32_t index) { return reverseBits(index); }
-inline std::uint32_t sobolDim1(std::uint32_t index) {
+// Bit by bit: the definition, kept for the tables below and for the test that holds them to it.
+constexpr std::uint32_t sobolDim1BitByBit(std::uint32_t index) {
   std::uint32_t result = 0, v = 0x80000000u;
   for (; index != 0; index >>= 1, v ^= v >> 1)
     if (index & 1u) result ^= v;
   return result;
+}
+// The point is linear over GF(2) in the index's bits, so each byte's share can be looked up: four
+// lookups instead of a loop over the 32 bits of a scrambled index, whose branches the CPU cannot
+// predict (that loop was an eighth of a converged frame's time).
+struct SobolDim1Tables {
+  std::uint32_t byte[4][256] = {};
+  constexpr SobolDim1Tables() {
+    for (std::uint32_t b = 0; b < 4; ++b)
+      for (std::uint32_t x = 0; x < 256; ++x) byte[b][x] = sobolDim1BitByBit(x << (8 * b));
+  }
+};
+inline constexpr SobolDim1Tables kSobolDim1Tables{};
+inline std::uint32_t sobolDim1(std::uint32_t index) {
+  const auto& t = kSobolDim1Tables.byte;
+  return t[0][index & 0xffu] ^ t[1][(index >> 8) & 0xffu] ^ t[2][(index >> 16) & 0xffu] ^ t[3][index >> 24];
 }
 
 inline std::uint32_t mix32(std::uint64_t x) {
