@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <fstream>
 #include <unistd.h>
 
@@ -165,9 +167,15 @@ TEST(Scenario, ConvergedEventsPresetSetsTheRenderQualityAndKeepsTheRest) {
   EXPECT_DOUBLE_EQ(s.run.diffuse_filter_path_share, 0.25);
   EXPECT_TRUE(s.run.adaptive_sampling.enabled);
   EXPECT_EQ(s.run.adaptive_sampling.max_samples_per_pixel, 32);
-  // The default scenario's window and schedule stay.
+  // Its frame rate, and the APS exposures held at their starts (which fall on every other frame).
+  EXPECT_FALSE(s.run.sampling.adaptive);
+  EXPECT_DOUBLE_EQ(s.run.sampling.rate_hz, 40.0);
+  EXPECT_EQ(s.aps.sub_frames_per_exposure, 0);
+  EXPECT_DOUBLE_EQ(std::fmod(s.run.sampling.rate_hz, s.aps.frame_rate_hz), 0.0);
+  // The default scenario's window and the rest of its sensor stay.
   EXPECT_DOUBLE_EQ(s.run.end_s, 1.5);
   EXPECT_EQ(s.run.max_depth, 4);
+  EXPECT_DOUBLE_EQ(s.aps.exposure_s, 0.0005);
 }
 
 TEST(Scenario, EllipseRefinementIsConfigurableAndBadValuesAreNamed) {
