@@ -151,6 +151,24 @@ TEST(ConvergenceMetrics, CountsPerTileAndTimeBin) {
   EXPECT_EQ(c, (std::vector<double>{1, 1, 1, 0, 0, 0}));
 }
 
+TEST(ConvergenceStudy, ShippedQualitiesFilesLoad) {
+  const Scenario s = loadScenario(std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml");
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(LEOSIM_SOURCE_DIR) + "/configs/studies")) {
+    if (entry.path().filename().string().rfind("convergence_", 0) != 0) continue;
+    ConvergenceStudyOptions o = defaultConvergenceStudy(s, {}, 256);
+    EXPECT_NO_THROW(readQualitiesFile(entry.path(), s, o)) << entry.path();
+    EXPECT_NO_THROW(o.check()) << entry.path();
+    ++files;
+  }
+  EXPECT_GE(files, 2);
+  ConvergenceStudyOptions rates = defaultConvergenceStudy(s, {}, 256);
+  readQualitiesFile(std::string(LEOSIM_SOURCE_DIR) + "/configs/studies/convergence_rates.yaml", s, rates);
+  ASSERT_EQ(rates.qualities.size(), 6u);
+  EXPECT_DOUBLE_EQ(rates.qualities[3].run.sampling.rate_hz, 40.0);
+  EXPECT_TRUE(rates.qualities[5].run.sampling.adaptive);
+}
+
 TEST(ConvergenceStudy, BadWindowsAndQualityFilesSayWhatIsWrong) {
   TempDir dir;
   const Scenario s = loadScenario(std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml");
