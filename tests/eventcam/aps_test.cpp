@@ -156,6 +156,40 @@ TEST(ApsFiles, PngAndExrRoundTrip) {
 namespace leo::eventcam {
 namespace {
 
+// The recorders below see a brightness ramp, 10,000 electrons' worth of light per 30 ms, at the
+// given sub-frame times; it returns the frames they read out.
+std::vector<ApsFrame> recordRamp(ApsRecorder& rec, const ApsOptions& o, const std::vector<std::int64_t>& times_ns) {
+  const size_t n = static_cast<size_t>(o.width * o.height);
+  const double lux_per_s = luxFor(10000.0, o) / 0.03;
+  std::vector<ApsFrame> frames;
+  for (std::int64_t t : times_ns) {
+    rec.addSubFrame(std::vector<float>(n, static_cast<float>(lux_per_s * static_cast<double>(t) * leo::kSecondsPerNs)), t);
+    for (auto& f : rec.takeFrames()) frames.push_back(std::move(f));
+  }
+  return frames;
+}
+
+// Three 2 ms exposures from 5 ms, 10 ms apart, each reading the ramp as it is `into_exposure_s` after
+// the exposure's start (its mean over the exposure is its value at the middle).
+void expectRampReadouts(const std::vector<ApsFrame>& frames, const ApsOptions& o, double into_exposure_s) {
+  ASSERT_EQ(frames.size(), 3u);
+  for (size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(frames[k].t_start_ns, 5'000'000 + static_cast<std::int64_t>(k) * 10'000'000);
+    EXPECT_EQ(frames[k].t_end_ns, frames[k].t_start_ns + 2'000'000);
+    double mean = 0;
+    for (auto d : frames[k].dn) mean += d;
+    mean /= static_cast<double>(frames[k].dn.size());
+    const double expected_e = 10000.0 * (static_cast<double>(frames[k].t_start_ns) * leo::kSecondsPerNs + into_exposure_s) / 0.03;
+    EXPECT_NEAR(mean, o.black_level_dn + o.conversion_gain_dn_per_e * expected_e, 0.5) << k;
+  }
+}
+
+std::vector<std::int64_t> every4ms() {
+  std::vector<std::int64_t> times;
+  for (std::int64_t t = 0; t <= 32'000'000; t += 4'000'000) times.push_back(t);
+  return times;
+}
+
 TEST(ApsRecorder, ReadsOutEachExposureOnceItsEndHasArrived) {
   ApsOptions o = quietMono();
   o.frame_rate_hz = 100.0;
@@ -165,25 +199,9 @@ TEST(ApsRecorder, ReadsOutEachExposureOnceItsEndHasArrived) {
   const auto times = rec.subFrameTimes(0, 30'000'000);
   // Exposures at 5, 15, 25 ms, each sampled at start, middle and end.
   EXPECT_EQ(times, (std::vector<std::int64_t>{5'000'000, 6'000'000, 7'000'000, 15'000'000, 16'000'000, 17'000'000, 25'000'000, 26'000'000, 27'000'000}));
-  const size_t n = static_cast<size_t>(o.width * o.height);
-  // A brightness ramp sampled every 4 ms (not aligned with the exposures): each exposure reads the
-  // ramp's mean over its own 2 ms.
-  const double lux_per_s = luxFor(10000.0, o) / 0.03;
-  std::vector<ApsFrame> frames;
-  for (std::int64_t t = 0; t <= 32'000'000; t += 4'000'000) {
-    rec.addSubFrame(std::vector<float>(n, static_cast<float>(lux_per_s * static_cast<double>(t) * leo::kSecondsPerNs)), t);
-    for (auto& f : rec.takeFrames()) frames.push_back(std::move(f));
-  }
-  ASSERT_EQ(frames.size(), 3u);
-  for (size_t k = 0; k < 3; ++k) {
-    EXPECT_EQ(frames[k].t_start_ns, 5'000'000 + static_cast<std::int64_t>(k) * 10'000'000);
-    EXPECT_EQ(frames[k].t_end_ns, frames[k].t_start_ns + 2'000'000);
-    double mean = 0;
-    for (auto d : frames[k].dn) mean += d;
-    mean /= static_cast<double>(n);
-    const double expected_e = 10000.0 * (static_cast<double>(frames[k].t_start_ns) * leo::kSecondsPerNs + 1e-3) / 0.03;
-    EXPECT_NEAR(mean, o.black_level_dn + o.conversion_gain_dn_per_e * expected_e, 0.5) << k;
-  }
+  // The ramp sampled every 4 ms (not aligned with the exposures): each exposure reads the ramp's
+  // mean over its own 2 ms.
+  expectRampReadouts(recordRamp(rec, o, every4ms()), o, 1e-3);
 }
 
 TEST(ApsRecorder, HoldsTheExposuresStartWhenAskedForNoSubFrames) {
@@ -194,29 +212,12 @@ TEST(ApsRecorder, HoldsTheExposuresStartWhenAskedForNoSubFrames) {
   ApsRecorder rec(o, 5'000'000);
   EXPECT_EQ(rec.subFrameTimes(0, 30'000'000), (std::vector<std::int64_t>{5'000'000, 15'000'000, 25'000'000}));
   EXPECT_EQ(rec.subFrameTimes(5'000'001, 25'000'000), (std::vector<std::int64_t>{15'000'000, 25'000'000}));
-  const size_t n = static_cast<size_t>(o.width * o.height);
-  // A brightness ramp sampled every 4 ms and at 15 ms: the first and last exposures are read from
-  // the two frames around their starts (interpolated), the second from its own frame; each holds
-  // the ramp's value at its start over its 2 ms.
-  const double lux_per_s = luxFor(10000.0, o) / 0.03;
-  std::vector<std::int64_t> times;
-  for (std::int64_t t = 0; t <= 32'000'000; t += 4'000'000) times.push_back(t);
+  // The ramp every 4 ms and at 15 ms: the first and last exposures are read from the two frames
+  // around their starts (interpolated), the second from its own frame; each holds the ramp's value
+  // at its start over its 2 ms.
+  std::vector<std::int64_t> times = every4ms();
   times.insert(std::upper_bound(times.begin(), times.end(), 15'000'000), 15'000'000);
-  std::vector<ApsFrame> frames;
-  for (std::int64_t t : times) {
-    rec.addSubFrame(std::vector<float>(n, static_cast<float>(lux_per_s * static_cast<double>(t) * leo::kSecondsPerNs)), t);
-    for (auto& f : rec.takeFrames()) frames.push_back(std::move(f));
-  }
-  ASSERT_EQ(frames.size(), 3u);
-  for (size_t k = 0; k < 3; ++k) {
-    EXPECT_EQ(frames[k].t_start_ns, 5'000'000 + static_cast<std::int64_t>(k) * 10'000'000);
-    EXPECT_EQ(frames[k].t_end_ns, frames[k].t_start_ns + 2'000'000);
-    double mean = 0;
-    for (auto d : frames[k].dn) mean += d;
-    mean /= static_cast<double>(n);
-    const double expected_e = 10000.0 * (static_cast<double>(frames[k].t_start_ns) * leo::kSecondsPerNs) / 0.03;
-    EXPECT_NEAR(mean, o.black_level_dn + o.conversion_gain_dn_per_e * expected_e, 0.5) << k;
-  }
+  expectRampReadouts(recordRamp(rec, o, times), o, 0.0);
   o.sub_frames_per_exposure = -1;
   try {
     o.check();
