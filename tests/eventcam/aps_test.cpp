@@ -184,6 +184,15 @@ void expectRampReadouts(const std::vector<ApsFrame>& frames, const ApsOptions& o
   }
 }
 
+// 100 frames/s of 2 ms exposures, the first at 5 ms.
+ApsOptions rampOptions(int sub_frames_per_exposure) {
+  ApsOptions o = quietMono();
+  o.frame_rate_hz = 100.0;
+  o.exposure_s = 2e-3;
+  o.sub_frames_per_exposure = sub_frames_per_exposure;
+  return o;
+}
+
 std::vector<std::int64_t> every4ms() {
   std::vector<std::int64_t> times;
   for (std::int64_t t = 0; t <= 32'000'000; t += 4'000'000) times.push_back(t);
@@ -191,10 +200,7 @@ std::vector<std::int64_t> every4ms() {
 }
 
 TEST(ApsRecorder, ReadsOutEachExposureOnceItsEndHasArrived) {
-  ApsOptions o = quietMono();
-  o.frame_rate_hz = 100.0;
-  o.exposure_s = 2e-3;
-  o.sub_frames_per_exposure = 2;
+  const ApsOptions o = rampOptions(2);
   ApsRecorder rec(o, 5'000'000);
   const auto times = rec.subFrameTimes(0, 30'000'000);
   // Exposures at 5, 15, 25 ms, each sampled at start, middle and end.
@@ -205,10 +211,7 @@ TEST(ApsRecorder, ReadsOutEachExposureOnceItsEndHasArrived) {
 }
 
 TEST(ApsRecorder, HoldsTheExposuresStartWhenAskedForNoSubFrames) {
-  ApsOptions o = quietMono();
-  o.frame_rate_hz = 100.0;
-  o.exposure_s = 2e-3;
-  o.sub_frames_per_exposure = 0;
+  ApsOptions o = rampOptions(0);
   ApsRecorder rec(o, 5'000'000);
   EXPECT_EQ(rec.subFrameTimes(0, 30'000'000), (std::vector<std::int64_t>{5'000'000, 15'000'000, 25'000'000}));
   EXPECT_EQ(rec.subFrameTimes(5'000'001, 25'000'000), (std::vector<std::int64_t>{15'000'000, 25'000'000}));
