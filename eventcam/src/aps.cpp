@@ -209,7 +209,7 @@ void ApsRecorder::addHeldInstant(const std::vector<float>& lux, std::int64_t t_n
       const auto f = static_cast<float>(static_cast<double>(start - last_t_ns_) / static_cast<double>(t_ns - last_t_ns_));
       std::vector<float> held(lux.size());
       for (std::size_t i = 0; i < held.size(); ++i) held[i] = last_[i] + f * (lux[i] - last_[i]);
-      done_.push_back(sensor_.readOut(held, exposureStartNs(next_), next_));
+      done_.push_back(sensor_.readOut(held, start, next_));
     }
     ++next_;
   }

@@ -130,6 +130,7 @@ std::optional<CachedFrame> readCachedFrame(const fs::path& file, const std::stri
     return std::nullopt;
   }
 }
+
 // Each pixel's region over the window, from the object ids of one-sample renders of its first and
 // last frames (a pixel that sees the port or the mock-up in either counts as that).
 std::vector<std::uint8_t> imageRegions(const Scenario& s, const render::Scene& scene, const std::vector<std::int64_t>& times_ns, int threads) {
