@@ -4,6 +4,11 @@
 // quantile over pixels of |Δ log E| / Δt between the last two frames), clamped to
 // [1 / max_rate_hz, 1 / min_rate_hz]. Either way, forced times (APS exposure sub-frames, resume
 // checkpoints, the end) are always rendered, and each render records why it was made.
+// On the bench the adaptive rule sits at its cap: the mock-up's outline against the black room is
+// a log step of ~8 across a pixel, and any motion makes that quantile large. The events do not
+// need it (a pixel whose brightness changes one way between frames gets the same events from the
+// DVS's linear log interpolation at any spacing): measured with `leosim study convergence
+// --own-time-sampling`, 40 fixed frames/s give the events of 400 (README, "Fewer frames").
 #include <cstdint>
 #include <map>
 #include <string>
