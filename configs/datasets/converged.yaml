@@ -1,8 +1,8 @@
 # Training data for the ring filter on converged frames (issue 17): the sequences of default.yaml,
 # each rendered at configs/presets/quality/converged_events.yaml's quality and frame rate instead of
-# 2 samples per pixel at 100 frames/s. About 40 wall s per simulated second on 2 cores, so the 52 s
-# take some 40 minutes; `leosim dataset` resumes where it stopped, sequence by sequence, and
-# `--shard K/N` splits it over machines.
+# 2 samples per pixel at 100 frames/s: 1,409 windows from the 52 simulated seconds, 77 minutes on 2
+# cores; `leosim dataset` resumes where it stopped, sequence by sequence, and `--shard K/N` splits
+# it over machines.
 dataset:
   events_per_window: 20000
   label_thickness_px: 3
