@@ -53,6 +53,12 @@ double motionLogChangeRatePerS(const std::vector<float>& lux, const std::vector<
   return quantileOf(rate, quantile);
 }
 
+double pacingLogRatePerS(double from_motion_per_s, const std::vector<float>* last_lux, const std::vector<float>& lux, double dt_s, double dark_lux,
+                         double quantile) {
+  const double from_frames = last_lux ? logChangeRatePerS(*last_lux, lux, dt_s, dark_lux, quantile) : 0.0;
+  return std::max(from_motion_per_s, from_frames);
+}
+
 const char* renderReasonName(RenderReason r) {
   switch (r) {
     case RenderReason::kStart: return "start";

@@ -99,15 +99,12 @@ void recordApsFrames(const Simulation& sim, const render::Frame& frame, const st
   }
 }
 
-// The adaptive sampler's pace after this frame: ESIM's prediction from the motion AOV (∇log E · v),
-// and what the last two frames show (lighting changes, glints the motion cannot predict); the
-// larger sets it.
+// The adaptive sampler's pace after this frame (pacingLogRatePerS).
 double predictedLogRatePerS(const Simulation& sim, const LoopState& loop, const render::Frame& frame, const std::vector<float>& lux, std::int64_t t_ns) {
   const auto& sampling = sim.o.sampling;
   const double dark = sim.s.dvs.dark_illuminance_lux;
   const double from_motion = motionLogChangeRatePerS(lux, frame.motion_px_s, sim.camera.width(), sim.camera.height(), dark, sampling.quantile);
-  const double from_frames = loop.frames > 0 ? logChangeRatePerS(loop.lux, lux, nsToSeconds(t_ns - loop.t_ns), dark, sampling.quantile) : 0.0;
-  return std::max(from_motion, from_frames);
+  return pacingLogRatePerS(from_motion, loop.frames > 0 ? &loop.lux : nullptr, lux, nsToSeconds(t_ns - loop.t_ns), dark, sampling.quantile);
 }
 
 struct FrameTimes {

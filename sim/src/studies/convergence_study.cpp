@@ -238,10 +238,10 @@ QualityFrames renderQuality(const Scenario& s, const render::Scene& scene, const
     } else {
       progress.advance(static_cast<std::uint64_t>(std::llround(nsToSeconds(t_ns - last_ns) * 1e3)));
       const size_t n = out.lux.size();
-      const double from_frames =
-          n > 1 ? logChangeRatePerS(out.lux[n - 2], out.lux[n - 1], nsToSeconds(t_ns - last_ns), s.dvs.dark_illuminance_lux, run.sampling.quantile) : 0.0;
+      const double rate = pacingLogRatePerS(frame->motion_log_rate_per_s, n > 1 ? &out.lux[n - 2] : nullptr, out.lux[n - 1], nsToSeconds(t_ns - last_ns),
+                                            s.dvs.dark_illuminance_lux, run.sampling.quantile);
       RenderReason why;
-      if (!schedule->next(t_ns, std::max(frame->motion_log_rate_per_s, from_frames), next_ns, why)) break;
+      if (!schedule->next(t_ns, rate, next_ns, why)) break;
     }
     t_ns = next_ns;
   }

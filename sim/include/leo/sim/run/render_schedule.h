@@ -46,6 +46,13 @@ double logChangeRatePerS(const std::vector<float>& lux0, const std::vector<float
 // central differences (ESIM's rule, which sees a moving edge before it has moved).
 double motionLogChangeRatePerS(const std::vector<float>& lux, const std::vector<float>& motion_px_s, int width, int height, double dark_lux, double quantile);
 
+// The adaptive pace after a frame, as leosim run and the convergence study both pace: the larger of
+// the motion AOV's prediction (from_motion_per_s, motionLogChangeRatePerS) and what the change since
+// the last frame, dt_s before, shows (lighting changes, glints the motion cannot predict); without a
+// last frame (nullptr), the prediction alone.
+double pacingLogRatePerS(double from_motion_per_s, const std::vector<float>* last_lux, const std::vector<float>& lux, double dt_s, double dark_lux,
+                         double quantile);
+
 enum class RenderReason { kStart, kRate, kAdaptive, kMinRate, kMaxRate, kForced };
 const char* renderReasonName(RenderReason r);
 
