@@ -20,63 +20,128 @@ namespace {
 
 namespace nn = torch::nn;
 
+std::string moduleName(const char* kind, int level, int conv) {
+  // The v1-v3 models' names (conv1..conv3, up1..up3) stay what they were, so their files load.
+  return conv == 0 ? fmt::format("{}{}", kind, level + 1) : fmt::format("{}{}_{}", kind, level + 1, conv + 1);
+}
+
 struct UNetImpl : nn::Module {
   UNetImpl(const RingFilterOptions& o) : skip(o.skip_connections) {
-    const int c = o.base_channels;
-    conv1 = register_module("conv1", nn::Conv2d(nn::Conv2dOptions(o.input_channels, c, 3).padding(1)));
-    conv2 = register_module("conv2", nn::Conv2d(nn::Conv2dOptions(c, 2 * c, 3).padding(1)));
-    conv3 = register_module("conv3", nn::Conv2d(nn::Conv2dOptions(2 * c, 4 * c, 3).padding(1)));
+    int in = o.input_channels;
+    for (int k = 0; k < o.levels; ++k) {
+      const int c = o.channelsAt(k);
+      encoder.emplace_back();
+      for (int j = 0; j < (k == 0 ? 1 : o.convs_per_level); ++j)
+        encoder.back().push_back(register_module(moduleName("conv", k, j), nn::Conv2d(nn::Conv2dOptions(j == 0 ? in : c, c, 3).padding(1))));
+      in = c;
+    }
+    for (int j = 0; j < o.bottleneck_convs; ++j)
+      bottleneck.push_back(register_module(moduleName("mid", 0, j), nn::Conv2d(nn::Conv2dOptions(in, in, 3).padding(1))));
     const int s = skip ? 2 : 1;  // skip connections double the decoder's inputs
-    up3 = register_module("up3", nn::ConvTranspose2d(nn::ConvTranspose2dOptions(4 * c, 4 * c, 2).stride(2)));
-    up2 = register_module("up2", nn::ConvTranspose2d(nn::ConvTranspose2dOptions(4 * c * s, 2 * c, 2).stride(2)));
-    up1 = register_module("up1", nn::ConvTranspose2d(nn::ConvTranspose2dOptions(2 * c * s, c, 2).stride(2)));
-    head = register_module("head", nn::Conv2d(nn::Conv2dOptions(c * s, 1, 1)));
+    up.resize(static_cast<size_t>(o.levels), nullptr);
+    for (int k = o.levels - 1; k >= 0; --k) {
+      const int from = k == o.levels - 1 ? o.channelsAt(k) : o.channelsAt(k + 1) * s;
+      up[static_cast<size_t>(k)] = register_module(moduleName("up", k, 0), nn::ConvTranspose2d(nn::ConvTranspose2dOptions(from, o.channelsAt(k), 2).stride(2)));
+    }
+    head = register_module("head", nn::Conv2d(nn::Conv2dOptions(o.channelsAt(0) * s, 1, 1)));
   }
   // Returns logits; the sigmoid is applied by the caller (and inside the loss, for stability).
-  torch::Tensor forward(const torch::Tensor& x) {
-    const auto e1 = torch::relu(conv1(x));
-    const auto e2 = torch::relu(conv2(torch::max_pool2d(e1, 2)));
-    const auto e3 = torch::relu(conv3(torch::max_pool2d(e2, 2)));
-    auto d = torch::relu(up3(torch::max_pool2d(e3, 2)));
-    if (skip) d = torch::cat({d, e3}, 1);
-    d = torch::relu(up2(d));
-    if (skip) d = torch::cat({d, e2}, 1);
-    d = torch::relu(up1(d));
-    if (skip) d = torch::cat({d, e1}, 1);
-    return head(d);
+  torch::Tensor forward(torch::Tensor x) {
+    std::vector<torch::Tensor> skips;
+    for (size_t k = 0; k < encoder.size(); ++k) {
+      if (k > 0) x = torch::max_pool2d(x, 2);
+      for (auto& conv : encoder[k]) x = torch::relu(conv(x));
+      skips.push_back(x);
+    }
+    x = torch::max_pool2d(x, 2);
+    for (auto& conv : bottleneck) x = torch::relu(conv(x));
+    for (size_t k = encoder.size(); k-- > 0;) {
+      x = torch::relu(up[k](x));
+      if (skip) x = torch::cat({x, skips[k]}, 1);
+    }
+    return head(x);
   }
   bool skip;
-  nn::Conv2d conv1{nullptr}, conv2{nullptr}, conv3{nullptr}, head{nullptr};
-  nn::ConvTranspose2d up3{nullptr}, up2{nullptr}, up1{nullptr};
+  std::vector<std::vector<nn::Conv2d>> encoder;
+  std::vector<nn::Conv2d> bottleneck;
+  std::vector<nn::ConvTranspose2d> up;
+  nn::Conv2d head{nullptr};
 };
 TORCH_MODULE(UNet);
 
-int padTo8(int n) { return (n + 7) / 8 * 8; }
+int padTo(int n, int multiple) { return (n + multiple - 1) / multiple * multiple; }
 
-// Histograms → a zero-padded N × C × H' × W' network input.
-torch::Tensor inputTensor(const std::vector<const std::vector<float>*>& histograms, int channels, int w, int h, float peak = -1.0f) {
-  auto x = torch::zeros({static_cast<long>(histograms.size()), channels, padTo8(h), padTo8(w)});
+// Where one sample's input is taken from: a width × height rectangle at (x0, y0), mirrored or not.
+struct Crop {
+  int x0 = 0, y0 = 0, width = 0, height = 0;
+  bool flip_x = false, flip_y = false;
+};
+
+// Histograms (normalised by their own peak, or by `peak`) → a zero-padded N × C × H' × W' network
+// input of their crops.
+torch::Tensor inputTensor(const std::vector<const std::vector<float>*>& histograms, const std::vector<Crop>& crops, int channels, int w, int h,
+                          int multiple, float peak = -1.0f) {
+  auto x = torch::zeros({static_cast<long>(histograms.size()), channels, padTo(crops.front().height, multiple), padTo(crops.front().width, multiple)});
   auto xa = x.accessor<float, 4>();
   for (size_t b = 0; b < histograms.size(); ++b) {
     const std::vector<float> in = peak >= 0.0f ? normaliseHistogram(*histograms[b], peak) : normaliseHistogram(*histograms[b]);
+    const Crop& k = crops[b];
     for (int c = 0; c < channels; ++c)
-      for (int r = 0; r < h; ++r)
-        for (int q = 0; q < w; ++q) xa[static_cast<long>(b)][c][r][q] = in[(static_cast<size_t>(c) * h + r) * w + q];
+      for (int r = 0; r < k.height; ++r)
+        for (int q = 0; q < k.width; ++q) {
+          const int sr = k.y0 + (k.flip_y ? k.height - 1 - r : r), sq = k.x0 + (k.flip_x ? k.width - 1 - q : q);
+          xa[static_cast<long>(b)][c][r][q] = in[(static_cast<size_t>(c) * h + sr) * w + sq];
+        }
   }
   return x;
 }
 
-// Samples → their input and the padded N × 1 × H' × W' 0/1 target.
-std::pair<torch::Tensor, torch::Tensor> batchTensors(const std::vector<const TrainingSample*>& batch, int channels) {
+Crop wholeOf(const TrainingSample& s) { return Crop{0, 0, s.width, s.height, false, false}; }
+
+// Samples → their input and the padded N × 1 × H' × W' 0/1 target, over each sample's crop.
+std::pair<torch::Tensor, torch::Tensor> batchTensors(const std::vector<const TrainingSample*>& batch, const std::vector<Crop>& crops, int channels,
+                                                     int multiple) {
   const int w = batch.front()->width, h = batch.front()->height;
   std::vector<const std::vector<float>*> histograms;
   for (const TrainingSample* s : batch) histograms.push_back(&s->histogram);
-  auto y = torch::zeros({static_cast<long>(batch.size()), 1, padTo8(h), padTo8(w)});
+  auto y = torch::zeros({static_cast<long>(batch.size()), 1, padTo(crops.front().height, multiple), padTo(crops.front().width, multiple)});
   auto ya = y.accessor<float, 4>();
-  for (size_t b = 0; b < batch.size(); ++b)
-    for (int r = 0; r < h; ++r)
-      for (int q = 0; q < w; ++q) ya[static_cast<long>(b)][0][r][q] = batch[b]->label[static_cast<size_t>(r) * w + q] ? 1.0f : 0.0f;
-  return {inputTensor(histograms, channels, w, h), y};
+  for (size_t b = 0; b < batch.size(); ++b) {
+    const Crop& k = crops[b];
+    for (int r = 0; r < k.height; ++r)
+      for (int q = 0; q < k.width; ++q) {
+        const int sr = k.y0 + (k.flip_y ? k.height - 1 - r : r), sq = k.x0 + (k.flip_x ? k.width - 1 - q : q);
+        ya[static_cast<long>(b)][0][r][q] = batch[b]->label[static_cast<size_t>(sr) * w + sq] ? 1.0f : 0.0f;
+      }
+  }
+  return {inputTensor(histograms, crops, channels, w, h, multiple), y};
+}
+
+// A training crop of one sample: square, side o.crop_px (the whole window when 0), on the ring
+// (somewhere inside it) for a ring_crop_fraction of the samples that have one.
+Crop drawCrop(const TrainingSample& s, const TrainingOptions& o, RandomSequence& rng) {
+  Crop k = wholeOf(s);
+  if (o.crop_px > 0) {
+    k.width = k.height = o.crop_px;
+    std::vector<int> ring;
+    if (rng.uniform() < o.ring_crop_fraction)
+      for (size_t i = 0; i < s.label.size(); ++i)
+        if (s.label[i]) ring.push_back(static_cast<int>(i));
+    if (!ring.empty()) {
+      const int i = ring[rng.uniformInt(ring.size())];
+      const int px = i % s.width, py = i / s.width;
+      k.x0 = std::clamp(px - static_cast<int>(rng.uniformInt(static_cast<std::uint64_t>(o.crop_px))), 0, s.width - o.crop_px);
+      k.y0 = std::clamp(py - static_cast<int>(rng.uniformInt(static_cast<std::uint64_t>(o.crop_px))), 0, s.height - o.crop_px);
+    } else {
+      k.x0 = static_cast<int>(rng.uniformInt(static_cast<std::uint64_t>(s.width - o.crop_px + 1)));
+      k.y0 = static_cast<int>(rng.uniformInt(static_cast<std::uint64_t>(s.height - o.crop_px + 1)));
+    }
+  }
+  if (o.flips) {
+    k.flip_x = rng.uniform() < 0.5;
+    k.flip_y = rng.uniform() < 0.5;
+  }
+  return k;
 }
 
 // The top-left width × height of a network output (sigmoid already applied), as a flat map.
@@ -89,11 +154,20 @@ std::vector<float> croppedProbability(const torch::Tensor& probability, int widt
   return out;
 }
 
-torch::Tensor lossOf(const torch::Tensor& logits, const torch::Tensor& target, double dice_weight) {
+torch::Tensor lossOf(const torch::Tensor& logits, const torch::Tensor& target, double dice_weight, double focal_gamma) {
   // Ring pixels are ~2 % of an image: weight them up in the BCE, and add the Dice term, which does
   // not care about the imbalance at all.
-  const auto bce = torch::binary_cross_entropy_with_logits(logits, target, {}, torch::full({1}, 10.0));
   const auto p = torch::sigmoid(logits);
+  torch::Tensor bce;
+  if (focal_gamma > 0.0) {
+    // (1 - p_t)^γ: a pixel already called right adds almost nothing, so the loss is spent on what
+    // is still called wrong.
+    const auto per_pixel = torch::binary_cross_entropy_with_logits(logits, target, {}, torch::full({1}, 10.0), at::Reduction::None);
+    const auto p_t = p * target + (1.0 - p) * (1.0 - target);
+    bce = (torch::pow(1.0 - p_t, focal_gamma).detach() * per_pixel).mean();
+  } else {
+    bce = torch::binary_cross_entropy_with_logits(logits, target, {}, torch::full({1}, 10.0));
+  }
   const auto dice = (2.0 * (p * target).sum() + 1.0) / (p.sum() + target.sum() + 1.0);
   return bce + dice_weight * (1.0 - dice);
 }
@@ -105,7 +179,23 @@ std::string num(double v) { return fmt::format("{}", v); }
 void RingFilterOptions::check() const {
   if (base_channels < 1 || base_channels > 256) throw OptionError("base_channels", "an integer in 1..256", std::to_string(base_channels));
   if (input_channels != 1 && input_channels != 2) throw OptionError("input_channels", "1 or 2", std::to_string(input_channels));
+  if (levels < 1 || levels > 7) throw OptionError("levels", "an integer in 1..7", std::to_string(levels));
+  if (convs_per_level < 1 || convs_per_level > 4) throw OptionError("convs_per_level", "an integer in 1..4", std::to_string(convs_per_level));
+  if (bottleneck_convs < 0 || bottleneck_convs > 4) throw OptionError("bottleneck_convs", "an integer in 0..4", std::to_string(bottleneck_convs));
+  if (max_channels < base_channels || max_channels > 1024)
+    throw OptionError("max_channels", "an integer from base_channels (" + std::to_string(base_channels) + ") to 1024", std::to_string(max_channels));
 }
+
+void checkTrainingCrop(const TrainingOptions& training, const RingFilterOptions& network, int width, int height) {
+  const int multiple = 1 << network.levels;
+  if (training.crop_px == 0) return;
+  if (training.crop_px % multiple != 0)
+    throw OptionError("crop_px", "a multiple of " + std::to_string(multiple) + " (2^levels)", std::to_string(training.crop_px));
+  if (width > 0 && (training.crop_px > width || training.crop_px > height))
+    throw OptionError("crop_px", "at most the windows' " + std::to_string(std::min(width, height)) + " px", std::to_string(training.crop_px));
+}
+
+int RingFilterOptions::channelsAt(int level) const { return std::min(max_channels, base_channels << level); }
 
 void TrainingOptions::check() const {
   if (epochs < 1) throw OptionError("epochs", "an integer >= 1", std::to_string(epochs));
@@ -114,6 +204,9 @@ void TrainingOptions::check() const {
   if (!(dice_weight >= 0.0)) throw OptionError("dice_weight", "a number >= 0", num(dice_weight));
   if (!(validation_fraction > 0.0 && validation_fraction < 1.0)) throw OptionError("validation_fraction", "a number in (0, 1)", num(validation_fraction));
   if (threads < 0) throw OptionError("threads", "an integer >= 0", std::to_string(threads));
+  if (crop_px < 0) throw OptionError("crop_px", "0 (whole windows) or a crop side in pixels", std::to_string(crop_px));
+  if (!(ring_crop_fraction >= 0.0 && ring_crop_fraction <= 1.0)) throw OptionError("ring_crop_fraction", "a number in [0, 1]", num(ring_crop_fraction));
+  if (!(focal_gamma >= 0.0 && focal_gamma <= 10.0)) throw OptionError("focal_gamma", "a number in [0, 10]", num(focal_gamma));
 }
 
 struct RingFilter::Impl {
@@ -145,6 +238,10 @@ void RingFilter::save(const std::filesystem::path& path) const {
   archive.write("leosim_base_channels", torch::tensor(static_cast<std::int64_t>(impl_->options.base_channels)));
   archive.write("leosim_skip_connections", torch::tensor(static_cast<std::int64_t>(impl_->options.skip_connections)));
   archive.write("leosim_input_channels", torch::tensor(static_cast<std::int64_t>(impl_->options.input_channels)));
+  archive.write("leosim_levels", torch::tensor(static_cast<std::int64_t>(impl_->options.levels)));
+  archive.write("leosim_convs_per_level", torch::tensor(static_cast<std::int64_t>(impl_->options.convs_per_level)));
+  archive.write("leosim_bottleneck_convs", torch::tensor(static_cast<std::int64_t>(impl_->options.bottleneck_convs)));
+  archive.write("leosim_max_channels", torch::tensor(static_cast<std::int64_t>(impl_->options.max_channels)));
   // LibTorch writes the file itself, so the atomic write is done here with core's temporary name.
   const std::filesystem::path tmp = temporaryPathFor(path);
   if (!path.parent_path().empty()) std::filesystem::create_directories(path.parent_path());
@@ -172,6 +269,20 @@ RingFilter RingFilter::load(const std::filesystem::path& path) {
     o.base_channels = static_cast<int>(c.item<std::int64_t>());
     o.skip_connections = s.item<std::int64_t>() != 0;
     o.input_channels = static_cast<int>(ic.item<std::int64_t>());
+    // Models from before the architecture was configurable lack these: they are the defaults.
+    const auto optional = [&](const char* key, int& field) {
+      torch::Tensor t;
+      if (archive.try_read(key, t)) field = static_cast<int>(t.item<std::int64_t>());
+    };
+    optional("leosim_levels", o.levels);
+    optional("leosim_convs_per_level", o.convs_per_level);
+    optional("leosim_bottleneck_convs", o.bottleneck_convs);
+    optional("leosim_max_channels", o.max_channels);
+    try {
+      o.check();
+    } catch (const OptionError& e) {
+      throw InputError(path.string() + ": model's " + e.field() + " is " + e.got() + ", expected " + e.expected());
+    }
     RingFilter f(o);
     f.impl_->net->load(archive);
     return f;
@@ -200,7 +311,8 @@ std::vector<float> RingFilter::apply(const std::vector<float>& histogram, int wi
 std::vector<float> RingFilter::applyWithPeak(const std::vector<float>& histogram, int width, int height, float peak) const {
   torch::NoGradGuard no_grad;
   impl_->net->eval();
-  const torch::Tensor x = inputTensor({&histogram}, impl_->options.input_channels, width, height, peak);
+  const torch::Tensor x = inputTensor({&histogram}, {Crop{0, 0, width, height, false, false}}, impl_->options.input_channels, width, height,
+                                      1 << impl_->options.levels, peak);
   return croppedProbability(torch::sigmoid(impl_->net->forward(x)), width, height);
 }
 
@@ -224,6 +336,8 @@ std::vector<EpochReport> RingFilter::train(const std::vector<TrainingSample>& sa
       throw InputError("training samples must all be " + std::to_string(samples.front().width) + " x " + std::to_string(samples.front().height) +
                        " with matching histogram and label sizes (sequence '" + s.sequence + "' is not)");
   if (o.threads > 0) torch::set_num_threads(o.threads);
+  checkTrainingCrop(o, impl_->options, samples.front().width, samples.front().height);
+  const int multiple = 1 << impl_->options.levels;
 
   // Split by sequence: consecutive windows of one sequence are nearly the same picture.
   std::set<std::string> names;
@@ -254,14 +368,17 @@ std::vector<EpochReport> RingFilter::train(const std::vector<TrainingSample>& sa
     std::vector<const TrainingSample*> order = train_set;
     RandomSequence rng(o.seed, RngStream::kTraining, static_cast<std::uint64_t>(epoch));
     for (size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.uniformInt(i)]);
+    RandomSequence crop_rng(o.seed, RngStream::kTraining, static_cast<std::uint64_t>(epoch), 1);
     double train_loss = 0.0;
     int batches = 0;
     for (size_t b = 0; b < order.size(); b += static_cast<size_t>(o.batch_size)) {
       const std::vector<const TrainingSample*> batch(order.begin() + static_cast<std::ptrdiff_t>(b),
                                                      order.begin() + static_cast<std::ptrdiff_t>(std::min(order.size(), b + static_cast<size_t>(o.batch_size))));
-      const auto [x, y] = batchTensors(batch, impl_->options.input_channels);
+      std::vector<Crop> crops;
+      for (const TrainingSample* s : batch) crops.push_back(drawCrop(*s, o, crop_rng));
+      const auto [x, y] = batchTensors(batch, crops, impl_->options.input_channels, multiple);
       adam.zero_grad();
-      const auto loss = lossOf(impl_->net->forward(x), y, o.dice_weight);
+      const auto loss = lossOf(impl_->net->forward(x), y, o.dice_weight, o.focal_gamma);
       loss.backward();
       adam.step();
       train_loss += loss.item<double>();
@@ -273,9 +390,9 @@ std::vector<EpochReport> RingFilter::train(const std::vector<TrainingSample>& sa
       impl_->net->eval();
       double iou = 0.0;
       for (const TrainingSample* s : val_set) {
-        const auto [x, y] = batchTensors({s}, impl_->options.input_channels);
+        const auto [x, y] = batchTensors({s}, {wholeOf(*s)}, impl_->options.input_channels, multiple);
         const auto logits = impl_->net->forward(x);
-        report.validation_loss += lossOf(logits, y, o.dice_weight).item<double>();
+        report.validation_loss += lossOf(logits, y, o.dice_weight, o.focal_gamma).item<double>();
         iou += intersectionOverUnion(croppedProbability(torch::sigmoid(logits), s->width, s->height), s->label, 0.5f);
       }
       report.validation_loss /= static_cast<double>(val_set.size());

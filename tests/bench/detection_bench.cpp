@@ -62,6 +62,31 @@ void BM_DetectRingFilter(benchmark::State& state) {
 }
 BENCHMARK(BM_DetectRingFilter)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// What a ring-filter architecture costs a whole window, whatever its weights (random here): what to
+// look at before training one. Arguments: levels, convs per level, bottleneck convs, base channels,
+// channel cap.
+void BM_DetectRingFilterArchitecture(benchmark::State& state) {
+  auto& f = fixture();
+  detect::RingFilterOptions o;
+  o.levels = static_cast<int>(state.range(0));
+  o.convs_per_level = static_cast<int>(state.range(1));
+  o.bottleneck_convs = static_cast<int>(state.range(2));
+  o.base_channels = static_cast<int>(state.range(3));
+  o.max_channels = static_cast<int>(state.range(4));
+  const detect::RingFilter filter(o, 1);
+  for (auto _ : state) benchmark::DoNotOptimize(filter.apply(f.histogram, kW, kH));
+  state.counters["parameters"] = static_cast<double>(filter.parameterCount());
+}
+BENCHMARK(BM_DetectRingFilterArchitecture)
+    ->Args({3, 1, 0, 8, 256})
+    ->Args({5, 2, 2, 8, 64})
+    ->Args({5, 2, 2, 4, 32})
+    ->Args({5, 2, 2, 4, 64})
+    ->Args({5, 2, 2, 6, 96})
+    ->Args({6, 2, 2, 4, 64})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 void BM_DetectSkeleton(benchmark::State& state) {
   auto& f = fixture();
   for (auto _ : state) benchmark::DoNotOptimize(detect::skeletonPoints(f.probability, kW, kH, f.options.skeleton));

@@ -24,10 +24,63 @@ TEST(RingFilter, ArchitectureIsFullyConvolutionalAndCounted) {
   // conv 1→16, 16→32, 32→64 (3×3), deconv 64→64, 128→32, 64→16 (2×2), head 32→1 (1×1), with biases.
   EXPECT_EQ(f.parameterCount(), (9 * 16 + 16) + (9 * 16 * 32 + 32) + (9 * 32 * 64 + 64) + (4 * 64 * 64 + 64) + (4 * 128 * 32 + 32) +
                                     (4 * 64 * 16 + 16) + (32 + 1));
-  // Any size works: padded to a multiple of 8 inside, cropped back.
+  // Any size works: padded to a multiple of 2^levels inside, cropped back.
   const std::vector<float> out = f.apply(std::vector<float>(37 * 29, 1.0f), 37, 29);
   EXPECT_EQ(out.size(), 37u * 29u);
   for (float p : out) EXPECT_TRUE(p >= 0.0f && p <= 1.0f);
+}
+
+TEST(RingFilter, DeeperNetworksAreCountedPaddedAndRoundTrip) {
+  RingFilterOptions o{4, true, 1};
+  o.levels = 4, o.convs_per_level = 2, o.bottleneck_convs = 1, o.max_channels = 16;
+  const RingFilter f(o, 2);
+  const auto conv = [](int in, int out) { return 9 * in * out + out; };
+  const auto up = [](int in, int out) { return 4 * in * out + out; };
+  // Channels 4, 8, 16, 16 (capped); one conv at full resolution, two below; one at 1/16.
+  EXPECT_EQ(f.parameterCount(), conv(1, 4) + conv(4, 8) + conv(8, 8) + conv(8, 16) + conv(16, 16) + conv(16, 16) + conv(16, 16) + conv(16, 16) +
+                                    up(16, 16) + up(32, 16) + up(32, 8) + up(16, 4) + (8 + 1));
+  // 37 × 29 is padded to 48 × 32 (multiples of 2^4) inside and cropped back.
+  const TrainingSample s = syntheticSample(4, 0, 37, 29, "x");
+  const std::vector<float> out = f.apply(s.histogram, 37, 29);
+  ASSERT_EQ(out.size(), 37u * 29u);
+  TempDir dir;
+  f.save(dir.path() / "deep.pt");
+  const RingFilter g = RingFilter::load(dir.path() / "deep.pt");
+  EXPECT_EQ(g.options().levels, 4);
+  EXPECT_EQ(g.options().convs_per_level, 2);
+  EXPECT_EQ(g.options().bottleneck_convs, 1);
+  EXPECT_EQ(g.options().max_channels, 16);
+  EXPECT_EQ(g.apply(s.histogram, 37, 29), out);
+}
+
+TEST(RingFilter, ModelFilesFromBeforeTheDepthOptionsLoadAsThreeLevels) {
+  const RingFilter f = RingFilter::load(std::string(LEOSIM_SOURCE_DIR) + "/assets/models/ring_filter_v3.pt");
+  EXPECT_EQ(f.options().levels, 3);
+  EXPECT_EQ(f.options().convs_per_level, 1);
+  EXPECT_EQ(f.options().bottleneck_convs, 0);
+  EXPECT_EQ(f.parameterCount(), 15177);
+}
+
+TEST(RingFilter, CroppedFlippedFocalTrainingFindsWholeHeldOutRings) {
+  // Trained on 32 px crops only, judged on whole 64 × 48 windows: what a fully convolutional
+  // network learns on crops carries to the full frame.
+  RingFilter f(RingFilterOptions{8, true, 1}, 3);
+  TrainingOptions o;
+  o.epochs = 10;
+  o.learning_rate = 3e-3;
+  o.seed = 3;
+  o.crop_px = 32;
+  o.flips = true;
+  o.focal_gamma = 2.0;
+  const auto reports = f.train(syntheticSet(1, 20, 10), o, {});
+  EXPECT_LT(reports.back().validation_loss, 0.7 * reports.front().validation_loss);
+  double iou = 0.0;
+  const int held_out = 20;
+  for (int i = 0; i < held_out; ++i) {
+    const TrainingSample s = syntheticSample(999, static_cast<std::uint64_t>(i), 64, 48, "new");
+    iou += intersectionOverUnion(f.apply(s.histogram, s.width, s.height), s.label, 0.5f);
+  }
+  EXPECT_GT(iou / held_out, 0.4) << "mean IoU on held-out samples";
 }
 
 TEST(RingFilter, TrainingReducesValidationLossAndFindsHeldOutRings) {
@@ -83,6 +136,24 @@ TEST(RingFilter, BadModelFilesAndOptionsFailClearly) {
   TrainingOptions o;
   o.epochs = 0;
   EXPECT_THROW(o.check(), OptionError);
+  RingFilterOptions deep{8, true, 1};
+  deep.levels = 0;
+  EXPECT_THROW(deep.check(), OptionError);
+  deep.levels = 4, deep.max_channels = 4;
+  EXPECT_THROW(deep.check(), OptionError);
+  deep.max_channels = 64;
+  TrainingOptions crop;
+  crop.crop_px = 40;
+  try {
+    checkTrainingCrop(crop, deep);
+    FAIL();
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "crop_px");
+    EXPECT_EQ(e.expected(), "a multiple of 16 (2^levels)");
+  }
+  crop.crop_px = 64;
+  EXPECT_NO_THROW(checkTrainingCrop(crop, deep, 64, 64));
+  EXPECT_THROW(checkTrainingCrop(crop, deep, 64, 48), OptionError);
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ void addTrainCommand(CLI::App& app, Action& action) {
   struct Args {
     std::string dataset, out, checkpoints;
     detect::TrainingOptions training;
-    int base_channels = 16;
+    detect::RingFilterOptions network;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--dataset", a->dataset, "Dataset folder (from leosim dataset)")->required();
@@ -27,29 +27,43 @@ void addTrainCommand(CLI::App& app, Action& action) {
   cmd->add_option("--dice-weight", a->training.dice_weight, "Weight of the Dice term (default 0.5)");
   cmd->add_option("--seed", a->training.seed, "Seed (default 1)");
   cmd->add_option("--threads", a->training.threads, "Threads (default: all cores)");
-  cmd->add_option("--base-channels", a->base_channels, "First encoder stage's channels (default 16)");
+  cmd->add_option("--base-channels", a->network.base_channels, "First encoder stage's channels (default 16)");
+  cmd->add_option("--levels", a->network.levels, "Pooling stages: the receptive field grows as 2^levels (default 3)");
+  cmd->add_option("--convs-per-level", a->network.convs_per_level, "3x3 convs at each encoder level below full resolution (default 1)");
+  cmd->add_option("--bottleneck-convs", a->network.bottleneck_convs, "3x3 convs at the coarsest resolution (default 0)");
+  cmd->add_option("--max-channels", a->network.max_channels, "Channels double down the encoder up to this (default 256)");
+  cmd->add_option("--crop-px", a->training.crop_px, "Train on square crops of this side, a multiple of 2^levels (default 0: whole windows)");
+  cmd->add_option("--ring-crop-fraction", a->training.ring_crop_fraction, "Share of crops placed on the ring where there is one (default 0.7)");
+  cmd->add_flag("--flips", a->training.flips, "Mirror training crops at random, horizontally and vertically");
+  cmd->add_option("--focal-gamma", a->training.focal_gamma, "Focal loss gamma; 0 is plain BCE (default 0)");
   cmd->add_option("--checkpoints", a->checkpoints, "Checkpoint folder (default: OUT.checkpoints); training resumes from it");
   cmd->callback([&action, a] {
     action = [a] {
       try {
         a->training.check();
+        a->network.check();
+        detect::checkTrainingCrop(a->training, a->network);
       } catch (const OptionError& e) {
         throw InputError(flagForField(e.field()) + ": expected " + e.expected() + ", got " + e.got());
       }
       const auto samples = detect::readTrainingSet(a->dataset);
       prepareOutputFile(a->out);
       prepareOutputFolder(a->checkpoints.empty() ? a->out + ".checkpoints" : a->checkpoints, "--checkpoints");
-      detect::RingFilter filter(detect::RingFilterOptions{a->base_channels, true, 1}, a->training.seed);
+      detect::RingFilter filter(a->network, a->training.seed);
       fmt::print("ring filter: {} parameters; {} samples\n", filter.parameterCount(), samples.size());
       std::fflush(stdout);
       Progress progress("train", static_cast<std::uint64_t>(a->training.epochs), "epochs");
       const std::string ckpt = a->checkpoints.empty() ? a->out + ".checkpoints" : a->checkpoints;
-      filter.train(samples, a->training, ckpt, [&](const detect::EpochReport& r) {
-        fmt::print("epoch {:3d}: train loss {:.4f}, validation loss {:.4f}, validation IoU {:.3f}\n", r.epoch, r.train_loss, r.validation_loss,
-                   r.validation_iou);
-        std::fflush(stdout);  // one line per epoch in logs too
-        progress.advance();
-      });
+      try {
+        filter.train(samples, a->training, ckpt, [&](const detect::EpochReport& r) {
+          fmt::print("epoch {:3d}: train loss {:.4f}, validation loss {:.4f}, validation IoU {:.3f}\n", r.epoch, r.train_loss, r.validation_loss,
+                     r.validation_iou);
+          std::fflush(stdout);  // one line per epoch in logs too
+          progress.advance();
+        });
+      } catch (const OptionError& e) {  // a crop larger than the dataset's windows
+        throw InputError(flagForField(e.field()) + ": expected " + e.expected() + ", got " + e.got());
+      }
       filter.save(a->out);
       fmt::print("wrote {}\n", a->out);
       return 0;

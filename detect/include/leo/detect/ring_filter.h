@@ -1,9 +1,12 @@
 #pragma once
-// The ring filter (seed paper, Algorithm 1, step 2): a small U-Net-like CNN that maps an event
-// histogram to the probability that each pixel lies on the docking ring. Three conv + ReLU +
-// max-pool stages down, three transposed-conv + ReLU stages up (with skip connections), a sigmoid
-// output of the input's size, no fully connected layer, so it only ever sees local structure and
-// cannot learn where the port sits on one mock-up. LibTorch stays behind this header (pimpl).
+// The ring filter (seed paper, Algorithm 1, step 2): a U-Net-like CNN that maps an event histogram
+// to the probability that each pixel lies on the docking ring. Conv + ReLU + max-pool stages down,
+// transposed-conv + ReLU stages up (with skip connections), a sigmoid output of the input's size, no
+// fully connected layer, so it only ever sees local structure and cannot learn where the port sits
+// on one mock-up. The seed paper's (and the v1-v3 models') is three single-conv stages, a receptive
+// field of about 20 px: less than the ring's diameter, so a glint's curved edge and the ring look
+// alike to it. More levels and convs per level widen that field for a few more operations a pixel,
+// since the added work is at low resolution. LibTorch stays behind this header (pimpl).
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -17,7 +20,13 @@ struct RingFilterOptions {
   int base_channels = 16;   // 16 → 32 → 64 down the encoder
   bool skip_connections = true;
   int input_channels = 1;   // 1: all events; 2: ON and OFF planes
+  int levels = 3;           // pooling stages; level k runs at 1/2^k of the input's resolution
+  int convs_per_level = 1;  // 3×3 convs at each encoder level but the first (full resolution: one)
+  int bottleneck_convs = 0; // 3×3 convs at the coarsest resolution, 1/2^levels
+  int max_channels = 256;   // channels double down the encoder up to this
   void check() const;
+  // Channels of encoder level k (0-based).
+  int channelsAt(int level) const;
 };
 
 struct TrainingSample {
@@ -34,10 +43,22 @@ struct TrainingOptions {
   double learning_rate = 1e-3;
   double dice_weight = 0.5;           // loss = BCE + dice_weight · (1 - Dice)
   double validation_fraction = 0.2;   // of sequences
+  // 0: whole windows. Otherwise square crops of this side (a multiple of 2^levels), a fresh one per
+  // sample each epoch; ring_crop_fraction of them hold part of the ring where the sample has one.
+  int crop_px = 0;
+  double ring_crop_fraction = 0.7;
+  bool flips = false;                 // random horizontal and vertical flips
+  // Focal loss's γ: 0 is plain BCE; larger weights the pixels the network gets wrong (a glint's
+  // bright edge called ring) over the many easy dark ones.
+  double focal_gamma = 0.0;
   std::uint64_t seed = 1;
   int threads = 0;
   void check() const;
 };
+
+// Throws OptionError (field crop_px) unless the crop is a multiple of 2^levels and, where the
+// windows' size is given, fits in them.
+void checkTrainingCrop(const TrainingOptions& training, const RingFilterOptions& network, int width = 0, int height = 0);
 
 struct EpochReport {
   int epoch = 0;
@@ -59,7 +80,7 @@ class RingFilter {
 
   const RingFilterOptions& options() const;
   std::int64_t parameterCount() const;
-  // Probability map (height × width in [0, 1]) for one histogram; padded to a multiple of 8 inside.
+  // Probability map (height × width in [0, 1]) for one histogram; padded to a multiple of 2^levels inside.
   std::vector<float> apply(const std::vector<float>& histogram, int width, int height) const;
   // The same on a crop of a larger histogram, normalised by the whole histogram's peak (so a crop
   // sees the counts as the full frame would).
