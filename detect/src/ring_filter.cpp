@@ -309,7 +309,7 @@ std::vector<float> RingFilter::apply(const std::vector<float>& histogram, int wi
 }
 
 std::vector<float> RingFilter::applyWithPeak(const std::vector<float>& histogram, int width, int height, float peak) const {
-  torch::NoGradGuard no_grad;
+  c10::InferenceMode inference;
   impl_->net->eval();
   const torch::Tensor x = inputTensor({&histogram}, {Crop{0, 0, width, height, false, false}}, impl_->options.input_channels, width, height,
                                       1 << impl_->options.levels, peak);

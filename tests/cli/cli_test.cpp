@@ -117,7 +117,7 @@ TEST(Cli, RenderWritesAFloatExrAndPreview) {
 TEST(Cli, RenderTakesTheScenariosQualityUnlessAFlagSetsIt) {
   // The frame a run would make: the scenario's adaptive sampler, then a fixed count from --spp.
   TempDir dir;
-  const auto scenario = dir.write("adaptive.yaml", "extends: " + kSource + "/configs/scenarios/default.yaml\n" +
+  const auto scenario = dir.write("adaptive.yaml", "extends: [" + kSource + "/configs/scenarios/default.yaml, " + kSource + "/configs/presets/quality/legacy_4spp.yaml]\n" +
                                                        "run: {max_depth: 2, adaptive_sampling: {enabled: true, min_samples_per_pixel: 2, "
                                                        "max_samples_per_pixel: 4, target_log_error: 10}}\n");
   const auto exr = dir.path() / "f.exr";
@@ -131,7 +131,7 @@ TEST(Cli, RenderTakesTheScenariosQualityUnlessAFlagSetsIt) {
 
 TEST(Cli, RunWritesEventsLabelsSummaryAndManifest) {
   TempDir dir;
-  const auto scenario = dir.write("short.yaml", "extends: " + kSource + "/configs/scenarios/default.yaml\n" +
+  const auto scenario = dir.write("short.yaml", "extends: [" + kSource + "/configs/scenarios/default.yaml, " + kSource + "/configs/presets/quality/legacy_4spp.yaml]\n" +
                                                     "run: {end_s: 0.02, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 1, max_depth: 2}\n");
   const Result r = run("run " + scenario.string() + " --out " + (dir.path() / "out").string());
   ASSERT_EQ(r.rc, 0) << r.output;
@@ -159,7 +159,7 @@ TEST(Cli, RunWritesEventsLabelsSummaryAndManifest) {
 
 TEST(Cli, EventsFromARunsOwnFramesEqualTheRunsEvents) {
   TempDir dir;
-  const auto scenario = dir.write("frames.yaml", "extends: " + kSource + "/configs/scenarios/default.yaml\n" +
+  const auto scenario = dir.write("frames.yaml", "extends: [" + kSource + "/configs/scenarios/default.yaml, " + kSource + "/configs/presets/quality/legacy_4spp.yaml]\n" +
                                                      "run: {start_s: 2, end_s: 2.03, time_sampling: fixed, render_rate_hz: 200, samples_per_pixel: 1, max_depth: 2,\n"
                                                      "      write_frames: true, event_formats: [txt]}\n");
   const std::string out = (dir.path() / "out").string();

@@ -112,7 +112,7 @@ TEST(Resume, KilledRunResumesToTheUninterruptedResultAfterAnySegment) {
   // Eight 50 ms segments of the default run at 1 sample per pixel, with every event format: long
   // enough for the DVS state that a checkpoint once lost to change an event's time. After the
   // first, a middle and the last but one segment (it drifted only after some).
-  const auto scenario = dir.write("short.yaml", std::string("extends: ") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml\n" +
+  const auto scenario = dir.write("short.yaml", std::string("extends: [") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml, " + LEOSIM_SOURCE_DIR + "/configs/presets/quality/legacy_4spp.yaml]\n" +
                                                     "run: {end_s: 0.4, samples_per_pixel: 1, max_depth: 2, segment_s: 0.05,\n"
                                                     "      event_formats: [txt, npy, aedat4]}\n");
   expectResumesExactly(dir, scenario, {"0000", "0003", "0005"}, 20);  // events in four formats, labels, APS frames, plots, ...
@@ -121,7 +121,7 @@ TEST(Resume, KilledRunResumesToTheUninterruptedResultAfterAnySegment) {
 TEST(Resume, KilledRunWithFramesResumesToTheUninterruptedResult) {
   TempDir dir;
   // Ten 10 ms segments (one 100 Hz APS frame each) with the rendered frames written too.
-  const auto scenario = dir.write("frames.yaml", std::string("extends: ") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml\n" +
+  const auto scenario = dir.write("frames.yaml", std::string("extends: [") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml, " + LEOSIM_SOURCE_DIR + "/configs/presets/quality/legacy_4spp.yaml]\n" +
                                                      "sensor: {aps: {frame_rate_hz: 100, sub_frames_per_exposure: 2}}\n"
                                                      "run: {end_s: 0.1, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 1, max_depth: 2,\n"
                                                      "      segment_s: 0.01, write_frames: true, event_formats: [npy]}\n");
@@ -133,7 +133,7 @@ TEST(Resume, HeldApsExposuresCostNoFramesOfTheirOwnAndResumeExactly) {
   // APS exposures every 10 ms held at their starts, on a 200 Hz grid: every start is a grid frame,
   // so the run renders the grid alone (21 frames), and a checkpoint after an exposure's start
   // resumes to the same result.
-  const auto scenario = dir.write("held.yaml", std::string("extends: ") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml\n" +
+  const auto scenario = dir.write("held.yaml", std::string("extends: [") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml, " + LEOSIM_SOURCE_DIR + "/configs/presets/quality/legacy_4spp.yaml]\n" +
                                                    "sensor: {aps: {frame_rate_hz: 100, sub_frames_per_exposure: 0}}\n"
                                                    "run: {end_s: 0.1, time_sampling: fixed, render_rate_hz: 200, samples_per_pixel: 1, max_depth: 2,\n"
                                                    "      segment_s: 0.02, event_formats: [npy]}\n");
@@ -145,7 +145,7 @@ TEST(Resume, HeldApsExposuresCostNoFramesOfTheirOwnAndResumeExactly) {
 
 TEST(Resume, TwoRunsAreByteIdenticalButForTheirTimingsWhateverTheThreads) {
   TempDir dir;
-  const auto scenario = dir.write("short.yaml", std::string("extends: ") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml\n" +
+  const auto scenario = dir.write("short.yaml", std::string("extends: [") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml, " + LEOSIM_SOURCE_DIR + "/configs/presets/quality/legacy_4spp.yaml]\n" +
                                                     "run: {start_s: 2, end_s: 2.03, render_rate_hz: 200, samples_per_pixel: 1, max_depth: 2,\n"
                                                     "      write_frames: true, event_formats: [txt, npy, aedat4]}\n");
   const fs::path one = dir.path() / "one", two = dir.path() / "two";
@@ -156,7 +156,7 @@ TEST(Resume, TwoRunsAreByteIdenticalButForTheirTimingsWhateverTheThreads) {
 
 TEST(Resume, AFinishedRunWithOtherSettingsIsRefusedOrReplacedWhole) {
   TempDir dir;
-  const std::string base = std::string("extends: ") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml\n";
+  const std::string base = std::string("extends: [") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml, " + LEOSIM_SOURCE_DIR + "/configs/presets/quality/legacy_4spp.yaml]\n";
   const auto a = dir.write("a.yaml", base + "run: {end_s: 0.02, samples_per_pixel: 1, max_depth: 1, event_formats: [txt]}\n");
   const auto b = dir.write("b.yaml", base + "run: {end_s: 0.02, samples_per_pixel: 2, max_depth: 1}\n");
   const fs::path out = dir.path() / "out";
@@ -173,7 +173,7 @@ TEST(Resume, AFinishedRunWithOtherSettingsIsRefusedOrReplacedWhole) {
 
 TEST(Resume, AnUnfinishedRunWithOtherSettingsIsRefused) {
   TempDir dir;
-  const std::string base = std::string("extends: ") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml\n";
+  const std::string base = std::string("extends: [") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml, " + LEOSIM_SOURCE_DIR + "/configs/presets/quality/legacy_4spp.yaml]\n";
   const auto a = dir.write("a.yaml", base + "run: {end_s: 0.02, samples_per_pixel: 1, max_depth: 1, segment_s: 0.01}\n");
   const auto b = dir.write("b.yaml", base + "run: {end_s: 0.02, samples_per_pixel: 2, max_depth: 1, segment_s: 0.01}\n");
   const fs::path out = dir.path() / "out";

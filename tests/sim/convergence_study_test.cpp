@@ -61,7 +61,8 @@ TEST(ConvergenceMetrics, LogInputErrorSeparatesABiasFromFlicker) {
 
 TEST(ConvergenceStudy, AQualityEqualToTheReferenceAgreesExactlyAndACheaperOneDoesNot) {
   TempDir dir;
-  const auto file = dir.write("s.yaml", "extends: [" + std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml]\n" +
+  const auto file = dir.write("s.yaml", "extends: [" + std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml, " + std::string(LEOSIM_SOURCE_DIR) +
+                                            "/configs/presets/quality/legacy_4spp.yaml]\n" +
                                             "run: {samples_per_pixel: 1, max_depth: 2}\nsensor: {aps: {enabled: false}}\n");
   const Scenario s = loadScenario(file);
   ConvergenceStudyOptions o = defaultConvergenceStudy(s, {2}, 4);
@@ -103,7 +104,8 @@ TEST(ConvergenceStudy, AQualityEqualToTheReferenceAgreesExactlyAndACheaperOneDoe
 
 TEST(ConvergenceStudy, QualitiesRenderOnTheirOwnTimeSamplingWhenAsked) {
   TempDir dir;
-  const auto file = dir.write("s.yaml", "extends: [" + std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml]\n" +
+  const auto file = dir.write("s.yaml", "extends: [" + std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml, " + std::string(LEOSIM_SOURCE_DIR) +
+                                            "/configs/presets/quality/legacy_4spp.yaml]\n" +
                                             "run: {samples_per_pixel: 1, max_depth: 1}\nsensor: {aps: {enabled: false}}\n");
   const Scenario s = loadScenario(file);
   ConvergenceStudyOptions o = defaultConvergenceStudy(s, {}, 1);

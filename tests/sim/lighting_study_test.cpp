@@ -11,7 +11,7 @@ using leo::testing::TempDir;
 
 std::string studyText(const std::string& grid) {
   return "study:\n  scenario: " + std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml\n" +
-         "  run: {start_s: 0.0, end_s: 0.01, samples_per_pixel: 1, max_depth: 1}\n" + grid;
+         "  run: {start_s: 0.0, end_s: 0.01, samples_per_pixel: 1, max_depth: 1, adaptive_sampling: {enabled: false}}\n" + grid;
 }
 
 TEST(LightingStudy, GridAppliesEachSettingAndTabulatesEveryRun) {

@@ -17,11 +17,11 @@ cd "$work"
 fail() { echo "FAIL: $*"; exit 1; }
 # The files a user diffs: everything but the manifests and summaries (their wall-clock fields) and the Slurm folder.
 same_tree() {
-  local a=$1 b=$2 files
+  local a=$1 b=$2 files other
   files=$(cd "$a" && find . -type f ! -path './slurm/*' ! -name manifest.json ! -name summary.json ! -path '*/.resume/*' | sort)
   [ -n "$files" ] || fail "$a holds no files"
-  [ "$files" = "$(cd "$b" && find . -type f ! -path './slurm/*' ! -name manifest.json ! -name summary.json ! -path '*/.resume/*' | sort)" ] ||
-    fail "$a and $b hold different files"
+  other=$(cd "$b" && find . -type f ! -path './slurm/*' ! -name manifest.json ! -name summary.json ! -path '*/.resume/*' | sort)
+  [ "$files" = "$other" ] || fail "$a and $b hold different files: $(diff <(echo "$files") <(echo "$other") | grep '^[<>]' | tr '\n' ' ')"
   while read -r f; do cmp -s "$a/$f" "$b/$f" || fail "$a/$f differs from $b/$f"; done <<< "$files"
 }
 
@@ -40,7 +40,7 @@ CONF
 cat > study.yaml <<CONF
 study:
   scenario: $source_dir/configs/scenarios/default.yaml
-  run: {start_s: 0.0, end_s: 0.01, samples_per_pixel: 1, max_depth: 1}
+  run: {start_s: 0.0, end_s: 0.01, samples_per_pixel: 1, max_depth: 1, adaptive_sampling: {enabled: false}}
   sun_azimuth_deg: [90, 180, 270]
   sun_elevation_deg: [30]
 CONF
