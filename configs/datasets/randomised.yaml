@@ -1,8 +1,10 @@
 # Randomised ring-filter training data (issue 18): every sequence drawn from ranges, none listed.
-# 1,500 sequences of 1.5 s; at the default run's ~120,000 events/s and windows of 10,000-40,000
+# 1,500 sequences of 1.5 s; at the default run's ~110,000 events/s and windows of 10,000-40,000
 # events that is about 4.7 windows a second, ~10,500 windows. The sequences are drawn when a build
-# reaches them, sharded (--shard i/n) and resumable like any dataset. Build the final set only on the
-# converged default quality (issue 17): the run keys below are the default run's for now.
+# reaches them, sharded (--shard i/n) and resumable like any dataset. Rendered at the default's
+# converged-events quality (configs/presets/quality/converged_events.yaml; a dataset renders no
+# APS frames): about 40 s of 2 cores a simulated second, so ~25 hours for the whole set, built over
+# sessions in shards (`--shard K/60`: 25 sequences, ~25 minutes each).
 # Training data may not come from the held-out benchmark (configs/benchmarks/detection/suite.yaml,
 # checked for every sequence).
 dataset:
@@ -13,11 +15,13 @@ dataset:
     seed: 2027
     scenario: bases/random.yaml     # bench, every light, sensor; its trajectory is replaced
     duration_s: 1.5
-    time_sampling: adaptive
-    min_rate_hz: 100
-    max_rate_hz: 400
-    max_log_change: 0.1
-    samples_per_pixel: 4
+    time_sampling: fixed           # the converged-events preset's run keys
+    render_rate_hz: 40
+    sampler: sobol
+    light_sampling: estimated
+    diffuse_filter_radius_px: 8
+    diffuse_filter_path_share: 0.25
+    adaptive_sampling: {enabled: true, min_samples_per_pixel: 4, max_samples_per_pixel: 32, target_log_error: 0.05}
     max_depth: 4
     trajectory:                    # seeded smooth motion inside this box of the camera frame
       box_min_cam_m: [-0.14, -0.09, 0.42]
