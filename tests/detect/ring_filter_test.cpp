@@ -19,6 +19,17 @@ std::vector<TrainingSample> syntheticSet(std::uint64_t seed, int sequences, int 
   return set;
 }
 
+// Mean IoU over 20 whole 64 × 48 windows no training set drew.
+double heldOutIou(const RingFilter& f) {
+  double iou = 0.0;
+  const int held_out = 20;
+  for (int i = 0; i < held_out; ++i) {
+    const TrainingSample s = syntheticSample(999, static_cast<std::uint64_t>(i), 64, 48, "new");
+    iou += intersectionOverUnion(f.apply(s.histogram, s.width, s.height), s.label, 0.5f);
+  }
+  return iou / held_out;
+}
+
 TEST(RingFilter, ArchitectureIsFullyConvolutionalAndCounted) {
   const RingFilter f(RingFilterOptions{16, true, 1});
   // conv 1→16, 16→32, 32→64 (3×3), deconv 64→64, 128→32, 64→16 (2×2), head 32→1 (1×1), with biases.
@@ -74,13 +85,7 @@ TEST(RingFilter, CroppedFlippedFocalTrainingFindsWholeHeldOutRings) {
   o.focal_gamma = 2.0;
   const auto reports = f.train(syntheticSet(1, 20, 10), o, {});
   EXPECT_LT(reports.back().validation_loss, 0.7 * reports.front().validation_loss);
-  double iou = 0.0;
-  const int held_out = 20;
-  for (int i = 0; i < held_out; ++i) {
-    const TrainingSample s = syntheticSample(999, static_cast<std::uint64_t>(i), 64, 48, "new");
-    iou += intersectionOverUnion(f.apply(s.histogram, s.width, s.height), s.label, 0.5f);
-  }
-  EXPECT_GT(iou / held_out, 0.4) << "mean IoU on held-out samples";
+  EXPECT_GT(heldOutIou(f), 0.6) << "mean IoU on held-out whole windows";
 }
 
 TEST(RingFilter, TrainingReducesValidationLossAndFindsHeldOutRings) {
@@ -93,13 +98,7 @@ TEST(RingFilter, TrainingReducesValidationLossAndFindsHeldOutRings) {
   const auto reports = f.train(syntheticSet(1, 20, 10), o, {});
   ASSERT_EQ(reports.size(), 8u);
   EXPECT_LT(reports.back().validation_loss, 0.7 * reports.front().validation_loss);
-  double iou = 0.0;
-  const int held_out = 20;
-  for (int i = 0; i < held_out; ++i) {
-    const TrainingSample s = syntheticSample(999, static_cast<std::uint64_t>(i), 64, 48, "new");
-    iou += intersectionOverUnion(f.apply(s.histogram, s.width, s.height), s.label, 0.5f);
-  }
-  EXPECT_GT(iou / held_out, 0.5) << "mean IoU on held-out samples";
+  EXPECT_GT(heldOutIou(f), 0.5) << "mean IoU on held-out samples";
 }
 
 TEST(RingFilter, SaveLoadGivesIdenticalOutputsAndTrainingResumes) {
