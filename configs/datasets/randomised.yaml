@@ -1,10 +1,11 @@
 # Randomised ring-filter training data (issue 18): every sequence drawn from ranges, none listed.
-# 1,500 sequences of 1.5 s; at the default run's ~110,000 events/s and windows of 10,000-40,000
-# events that is about 4.7 windows a second, ~10,500 windows. The sequences are drawn when a build
-# reaches them, sharded (--shard i/n) and resumable like any dataset. Rendered at the default's
-# converged-events quality (configs/presets/quality/converged_events.yaml; a dataset renders no
-# APS frames): about 40 s of 2 cores a simulated second, so ~25 hours for the whole set, built over
-# sessions in shards (`--shard K/60`: 25 sequences, ~25 minutes each).
+# 1,500 sequences of 1.5 s, drawn when a build reaches them, sharded (--shard i/n) and resumable
+# like any dataset. Rendered at the default's converged-events quality
+# (configs/presets/quality/converged_events.yaml; a dataset renders no APS frames). The drawn
+# scenes are busier than the default run: the first 7 sequences of shard 0/60 gave 0.06-3.1 million
+# events each (the default run: 0.16) and 277 windows, about 40 a sequence, so some 250 sequences
+# (a sixth of the set, ~10 shards of 1/60) already hold 10,000 windows. Built over sessions in
+# shards; most sequences take 1.5-4 minutes of 2 cores.
 # Training data may not come from the held-out benchmark (configs/benchmarks/detection/suite.yaml,
 # checked for every sequence).
 dataset:

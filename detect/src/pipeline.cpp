@@ -14,6 +14,13 @@ namespace leo::detect {
 namespace {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// Writes a crop_w × crop_h map whose origin is (x0, y0) into the w-wide whole-frame image `frame`.
+void pasteCrop(const std::vector<float>& crop, int x0, int y0, int crop_w, int crop_h, int w, std::vector<float>& frame) {
+  for (int y = 0; y < crop_h; ++y)
+    std::copy_n(crop.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y) * static_cast<size_t>(crop_w)), crop_w,
+                frame.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y + y0) * static_cast<size_t>(w) + static_cast<size_t>(x0)));
+}
 }  // namespace
 
 DetectionPipeline::DetectionPipeline(const RingFilter& filter, const render::CameraModel& camera, const DetectionOptions& options)
@@ -24,12 +31,15 @@ DetectionPipeline::DetectionPipeline(const RingFilter& filter, const render::Cam
 bool DetectionPipeline::detectIn(const std::vector<float>& histogram, const std::vector<float>& counts, float peak, const Region& roi, const WindowDetection* previous,
                                  WindowDetection& d, DetectionTrace* trace) const {
   const int w = camera_.width(), h = camera_.height();
-  // The filter sees the region plus a context border (its receptive field), with the crop's origin on
-  // the network's 8-pixel pooling grid: inside the region it then computes what it would on the
-  // whole frame. Only skeleton points inside the region count.
+  // The filter sees the region plus a context border, with the crop's origin on the network's
+  // pooling grid (2^levels px), so its pooling windows fall where they would on the whole frame.
+  // For the 3-level network the border is its whole receptive field and the region's output is the
+  // whole frame's; a deeper one sees farther, and near the crop's edge it sees zeros instead. Only
+  // skeleton points inside the region count.
   constexpr int kContext = 32;
+  const int grid = 1 << filter_.options().levels;
   Region r;
-  r.x0 = std::max(0, roi.x0 - kContext) / 8 * 8, r.y0 = std::max(0, roi.y0 - kContext) / 8 * 8;
+  r.x0 = std::max(0, roi.x0 - kContext) / grid * grid, r.y0 = std::max(0, roi.y0 - kContext) / grid * grid;
   r.width = std::min(w, roi.x0 + roi.width + kContext) - r.x0;
   r.height = std::min(h, roi.y0 + roi.height + kContext) - r.y0;
   std::vector<float> crop(static_cast<size_t>(r.width) * static_cast<size_t>(r.height));
@@ -37,14 +47,12 @@ bool DetectionPipeline::detectIn(const std::vector<float>& histogram, const std:
     std::copy_n(histogram.begin() + static_cast<std::ptrdiff_t>((static_cast<size_t>(y + r.y0) * static_cast<size_t>(w)) + static_cast<size_t>(r.x0)), r.width,
                 crop.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y) * static_cast<size_t>(r.width)));
   auto t = Clock::now();
-  const std::vector<float> probability = filter_.applyWithPeak(crop, r.width, r.height, peak);
+  const RingFilter::Maps maps = filter_.applyMapsWithPeak(crop, r.width, r.height, peak);
+  const std::vector<float>& probability = maps.ring;
   d.timing.filter_ms += msSince(t);
   if (trace) {
     trace->skeleton.clear(), trace->inliers.clear();
-    for (int y = 0; y < r.height; ++y)
-      for (int x = 0; x < r.width; ++x)
-        trace->probability[static_cast<size_t>(y + r.y0) * static_cast<size_t>(w) + static_cast<size_t>(x + r.x0)] =
-            probability[static_cast<size_t>(y) * static_cast<size_t>(r.width) + static_cast<size_t>(x)];
+    pasteCrop(probability, r.x0, r.y0, r.width, r.height, w, trace->probability);
   }
   t = Clock::now();
   std::vector<Eigen::Vector2d> points;
@@ -96,7 +104,14 @@ bool DetectionPipeline::detectIn(const std::vector<float>& histogram, const std:
     auto score = [&](const CirclePose& p) { return previous_normal ? p.normal_cam.dot(*previous_normal) : -p.normal_cam.z(); };
     if (score(poses[1]) > score(poses[0])) std::swap(poses[0], poses[1]);
     if (options_.use_markers) {
-      if (const auto m = fitMarkers(counts, w, h, camera_, poses, options_.markers); m && m->contrast >= options_.min_marker_contrast) {
+      // A marker head's map where the model has one (the crop's, zero elsewhere), else the counts.
+      std::vector<float> marker_map;
+      if (!maps.markers.empty()) {
+        marker_map.assign(static_cast<size_t>(w) * static_cast<size_t>(h), 0.0f);
+        pasteCrop(maps.markers, r.x0, r.y0, r.width, r.height, w, marker_map);
+      }
+      const std::vector<float>& evidence = maps.markers.empty() ? counts : marker_map;
+      if (const auto m = fitMarkers(evidence, w, h, camera_, poses, options_.markers); m && m->contrast >= options_.min_marker_contrast) {
         if (m->pose == 1) std::swap(poses[0], poses[1]);
         d.ring_x_cam = m->x_axis_cam;
         d.marker_contrast = m->contrast;

@@ -43,7 +43,7 @@ struct UNetImpl : nn::Module {
       const int from = k == o.levels - 1 ? o.channelsAt(k) : o.channelsAt(k + 1) * s;
       up[static_cast<size_t>(k)] = register_module(moduleName("up", k, 0), nn::ConvTranspose2d(nn::ConvTranspose2dOptions(from, o.channelsAt(k), 2).stride(2)));
     }
-    head = register_module("head", nn::Conv2d(nn::Conv2dOptions(o.channelsAt(0) * s, 1, 1)));
+    head = register_module("head", nn::Conv2d(nn::Conv2dOptions(o.channelsAt(0) * s, o.marker_head ? 2 : 1, 1)));
   }
   // Returns logits; the sigmoid is applied by the caller (and inside the loss, for stability).
   torch::Tensor forward(torch::Tensor x) {
@@ -100,18 +100,20 @@ Crop wholeOf(const TrainingSample& s) { return Crop{0, 0, s.width, s.height, fal
 
 // Samples → their input and the padded N × 1 × H' × W' 0/1 target, over each sample's crop.
 std::pair<torch::Tensor, torch::Tensor> batchTensors(const std::vector<const TrainingSample*>& batch, const std::vector<Crop>& crops, int channels,
-                                                     int multiple) {
+                                                     int multiple, bool markers = false) {
   const int w = batch.front()->width, h = batch.front()->height;
   std::vector<const std::vector<float>*> histograms;
   for (const TrainingSample* s : batch) histograms.push_back(&s->histogram);
-  auto y = torch::zeros({static_cast<long>(batch.size()), 1, padTo(crops.front().height, multiple), padTo(crops.front().width, multiple)});
+  auto y = torch::zeros({static_cast<long>(batch.size()), markers ? 2 : 1, padTo(crops.front().height, multiple), padTo(crops.front().width, multiple)});
   auto ya = y.accessor<float, 4>();
   for (size_t b = 0; b < batch.size(); ++b) {
     const Crop& k = crops[b];
     for (int r = 0; r < k.height; ++r)
       for (int q = 0; q < k.width; ++q) {
         const int sr = k.y0 + (k.flip_y ? k.height - 1 - r : r), sq = k.x0 + (k.flip_x ? k.width - 1 - q : q);
-        ya[static_cast<long>(b)][0][r][q] = batch[b]->label[static_cast<size_t>(sr) * w + sq] ? 1.0f : 0.0f;
+        const size_t i = static_cast<size_t>(sr) * w + sq;
+        ya[static_cast<long>(b)][0][r][q] = batch[b]->label[i] ? 1.0f : 0.0f;
+        if (markers) ya[static_cast<long>(b)][1][r][q] = batch[b]->marker_label[i] ? 1.0f : 0.0f;
       }
   }
   return {inputTensor(histograms, crops, channels, w, h, multiple), y};
@@ -145,12 +147,12 @@ Crop drawCrop(const TrainingSample& s, const TrainingOptions& o, RandomSequence&
 }
 
 // The top-left width × height of a network output (sigmoid already applied), as a flat map.
-std::vector<float> croppedProbability(const torch::Tensor& probability, int width, int height) {
+std::vector<float> croppedProbability(const torch::Tensor& probability, int width, int height, int channel = 0) {
   const auto p = probability.contiguous();
   auto pa = p.accessor<float, 4>();
   std::vector<float> out(static_cast<size_t>(width) * height);
   for (int r = 0; r < height; ++r)
-    for (int q = 0; q < width; ++q) out[static_cast<size_t>(r) * width + q] = pa[0][0][r][q];
+    for (int q = 0; q < width; ++q) out[static_cast<size_t>(r) * width + q] = pa[0][channel][r][q];
   return out;
 }
 
@@ -170,6 +172,13 @@ torch::Tensor lossOf(const torch::Tensor& logits, const torch::Tensor& target, d
   }
   const auto dice = (2.0 * (p * target).sum() + 1.0) / (p.sum() + target.sum() + 1.0);
   return bce + dice_weight * (1.0 - dice);
+}
+
+// The ring's loss, plus the markers' (weighted) where the network has a marker head.
+torch::Tensor totalLoss(const torch::Tensor& logits, const torch::Tensor& target, const TrainingOptions& o) {
+  if (logits.size(1) == 1) return lossOf(logits, target, o.dice_weight, o.focal_gamma);
+  return lossOf(logits.narrow(1, 0, 1), target.narrow(1, 0, 1), o.dice_weight, o.focal_gamma) +
+         o.marker_weight * lossOf(logits.narrow(1, 1, 1), target.narrow(1, 1, 1), o.dice_weight, o.focal_gamma);
 }
 
 std::string num(double v) { return fmt::format("{}", v); }
@@ -207,6 +216,7 @@ void TrainingOptions::check() const {
   if (crop_px < 0) throw OptionError("crop_px", "0 (whole windows) or a crop side in pixels", std::to_string(crop_px));
   if (!(ring_crop_fraction >= 0.0 && ring_crop_fraction <= 1.0)) throw OptionError("ring_crop_fraction", "a number in [0, 1]", num(ring_crop_fraction));
   if (!(focal_gamma >= 0.0 && focal_gamma <= 10.0)) throw OptionError("focal_gamma", "a number in [0, 10]", num(focal_gamma));
+  if (!(marker_weight >= 0.0 && marker_weight <= 100.0)) throw OptionError("marker_weight", "a number in [0, 100]", num(marker_weight));
 }
 
 struct RingFilter::Impl {
@@ -242,6 +252,7 @@ void RingFilter::save(const std::filesystem::path& path) const {
   archive.write("leosim_convs_per_level", torch::tensor(static_cast<std::int64_t>(impl_->options.convs_per_level)));
   archive.write("leosim_bottleneck_convs", torch::tensor(static_cast<std::int64_t>(impl_->options.bottleneck_convs)));
   archive.write("leosim_max_channels", torch::tensor(static_cast<std::int64_t>(impl_->options.max_channels)));
+  archive.write("leosim_marker_head", torch::tensor(static_cast<std::int64_t>(impl_->options.marker_head)));
   // LibTorch writes the file itself, so the atomic write is done here with core's temporary name.
   const std::filesystem::path tmp = temporaryPathFor(path);
   if (!path.parent_path().empty()) std::filesystem::create_directories(path.parent_path());
@@ -278,6 +289,9 @@ RingFilter RingFilter::load(const std::filesystem::path& path) {
     optional("leosim_convs_per_level", o.convs_per_level);
     optional("leosim_bottleneck_convs", o.bottleneck_convs);
     optional("leosim_max_channels", o.max_channels);
+    int marker_head = 0;
+    optional("leosim_marker_head", marker_head);
+    o.marker_head = marker_head != 0;
     try {
       o.check();
     } catch (const OptionError& e) {
@@ -309,11 +323,18 @@ std::vector<float> RingFilter::apply(const std::vector<float>& histogram, int wi
 }
 
 std::vector<float> RingFilter::applyWithPeak(const std::vector<float>& histogram, int width, int height, float peak) const {
+  return applyMapsWithPeak(histogram, width, height, peak).ring;
+}
+
+RingFilter::Maps RingFilter::applyMapsWithPeak(const std::vector<float>& histogram, int width, int height, float peak) const {
   c10::InferenceMode inference;
   impl_->net->eval();
   const torch::Tensor x = inputTensor({&histogram}, {Crop{0, 0, width, height, false, false}}, impl_->options.input_channels, width, height,
                                       1 << impl_->options.levels, peak);
-  return croppedProbability(torch::sigmoid(impl_->net->forward(x)), width, height);
+  const torch::Tensor p = torch::sigmoid(impl_->net->forward(x));
+  Maps maps{croppedProbability(p, width, height, 0), {}};
+  if (impl_->options.marker_head) maps.markers = croppedProbability(p, width, height, 1);
+  return maps;
 }
 
 double intersectionOverUnion(const std::vector<float>& probability, const std::vector<std::uint8_t>& label, float threshold) {
@@ -337,6 +358,10 @@ std::vector<EpochReport> RingFilter::train(const std::vector<TrainingSample>& sa
                        " with matching histogram and label sizes (sequence '" + s.sequence + "' is not)");
   if (o.threads > 0) torch::set_num_threads(o.threads);
   checkTrainingCrop(o, impl_->options, samples.front().width, samples.front().height);
+  if (impl_->options.marker_head)
+    for (const auto& s : samples)
+      if (s.marker_label.size() != s.label.size())
+        throw InputError("a marker head needs the dataset's marker labels; sequence '" + s.sequence + "' has none (a set made before they were written)");
   const int multiple = 1 << impl_->options.levels;
 
   // Split by sequence: consecutive windows of one sequence are nearly the same picture.
@@ -376,9 +401,9 @@ std::vector<EpochReport> RingFilter::train(const std::vector<TrainingSample>& sa
                                                      order.begin() + static_cast<std::ptrdiff_t>(std::min(order.size(), b + static_cast<size_t>(o.batch_size))));
       std::vector<Crop> crops;
       for (const TrainingSample* s : batch) crops.push_back(drawCrop(*s, o, crop_rng));
-      const auto [x, y] = batchTensors(batch, crops, impl_->options.input_channels, multiple);
+      const auto [x, y] = batchTensors(batch, crops, impl_->options.input_channels, multiple, impl_->options.marker_head);
       adam.zero_grad();
-      const auto loss = lossOf(impl_->net->forward(x), y, o.dice_weight, o.focal_gamma);
+      const auto loss = totalLoss(impl_->net->forward(x), y, o);
       loss.backward();
       adam.step();
       train_loss += loss.item<double>();
@@ -390,9 +415,9 @@ std::vector<EpochReport> RingFilter::train(const std::vector<TrainingSample>& sa
       impl_->net->eval();
       double iou = 0.0;
       for (const TrainingSample* s : val_set) {
-        const auto [x, y] = batchTensors({s}, {wholeOf(*s)}, impl_->options.input_channels, multiple);
+        const auto [x, y] = batchTensors({s}, {wholeOf(*s)}, impl_->options.input_channels, multiple, impl_->options.marker_head);
         const auto logits = impl_->net->forward(x);
-        report.validation_loss += lossOf(logits, y, o.dice_weight, o.focal_gamma).item<double>();
+        report.validation_loss += totalLoss(logits, y, o).item<double>();
         iou += intersectionOverUnion(croppedProbability(torch::sigmoid(logits), s->width, s->height), s->label, 0.5f);
       }
       report.validation_loss /= static_cast<double>(val_set.size());

@@ -36,9 +36,7 @@ Ellipse truthOf(std::uint64_t seed, std::uint64_t index, int w, int h) {
 
 TEST(DetectionPipeline, FindsSyntheticRingsAndTimesEveryStage) {
   RingFilter filter(RingFilterOptions{8, true, 1}, 3);
-  std::vector<TrainingSample> train;
-  for (int q = 0; q < 20; ++q)
-    for (int k = 0; k < 10; ++k) train.push_back(syntheticSample(1, static_cast<std::uint64_t>(q * 10 + k), 64, 48, "s" + std::to_string(q)));
+  const std::vector<TrainingSample> train = testing::syntheticSet(1, 20, 10, false, "s");
   TrainingOptions to;
   to.epochs = 8;
   to.learning_rate = 3e-3;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "leo/core/error.h"
 #include "synthetic_histograms.h"
 #include "temp_dir.h"
@@ -10,14 +12,9 @@ namespace leo::detect {
 namespace {
 using leo::testing::TempDir;
 using testing::syntheticSample;
+using testing::syntheticSampleWithMarkers;
+using testing::syntheticSet;
 
-std::vector<TrainingSample> syntheticSet(std::uint64_t seed, int sequences, int per_sequence) {
-  std::vector<TrainingSample> set;
-  for (int q = 0; q < sequences; ++q)
-    for (int k = 0; k < per_sequence; ++k)
-      set.push_back(syntheticSample(seed, static_cast<std::uint64_t>(q * per_sequence + k), 64, 48, "seq" + std::to_string(q)));
-  return set;
-}
 
 // Mean IoU over 20 whole 64 × 48 windows no training set drew.
 double heldOutIou(const RingFilter& f) {
@@ -86,6 +83,42 @@ TEST(RingFilter, CroppedFlippedFocalTrainingFindsWholeHeldOutRings) {
   const auto reports = f.train(syntheticSet(1, 20, 10), o, {});
   EXPECT_LT(reports.back().validation_loss, 0.7 * reports.front().validation_loss);
   EXPECT_GT(heldOutIou(f), 0.6) << "mean IoU on held-out whole windows";
+}
+
+TEST(RingFilter, AMarkerHeadLearnsTheMarkersBesideTheRing) {
+  RingFilterOptions net{8, true, 1};
+  net.marker_head = true;
+  RingFilter f(net, 3);
+  // One more output channel on the 1 × 1 head: 16 weights and a bias.
+  EXPECT_EQ(f.parameterCount(), RingFilter(RingFilterOptions{8, true, 1}, 3).parameterCount() + 17);
+  const std::vector<TrainingSample> set = syntheticSet(1, 20, 10, true);
+  TrainingOptions o;
+  o.epochs = 25;
+  o.learning_rate = 3e-3;
+  o.seed = 3;
+  f.train(set, o, {});
+  double ring = 0.0, markers = 0.0;
+  const int held_out = 20;
+  for (int i = 0; i < held_out; ++i) {
+    const TrainingSample s = syntheticSampleWithMarkers(999, static_cast<std::uint64_t>(i), 64, 48, "new");
+    const RingFilter::Maps maps = f.applyMapsWithPeak(s.histogram, 64, 48, *std::max_element(s.histogram.begin(), s.histogram.end()));
+    ASSERT_EQ(maps.markers.size(), s.marker_label.size());
+    ring += intersectionOverUnion(maps.ring, s.label, 0.5f);
+    markers += intersectionOverUnion(maps.markers, s.marker_label, 0.5f);
+  }
+  EXPECT_GT(ring / held_out, 0.5) << "ring IoU on held-out samples";
+  EXPECT_GT(markers / held_out, 0.3) << "marker IoU on held-out samples";
+  TempDir dir;
+  f.save(dir.path() / "m.pt");
+  EXPECT_TRUE(RingFilter::load(dir.path() / "m.pt").options().marker_head);
+  // A set without marker labels cannot train it.
+  RingFilter g(net, 3);
+  try {
+    g.train(syntheticSet(1, 4, 2), o, {});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "a marker head needs the dataset's marker labels; sequence 'seq0' has none (a set made before they were written)");
+  }
 }
 
 TEST(RingFilter, TrainingReducesValidationLossAndFindsHeldOutRings) {

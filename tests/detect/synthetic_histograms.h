@@ -3,6 +3,7 @@
 // among clutter that looks like Mylar creases (straight edges) and sensor noise (speckle).
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "leo/core/rng.h"
 #include "leo/detect/conic.h"
@@ -44,6 +45,43 @@ inline TrainingSample syntheticSample(std::uint64_t seed, std::uint64_t index, i
       s.histogram[i] = static_cast<float>(rng.poisson(mean));
     }
   return s;
+}
+
+// The same with three markers: 3 × 3 px blobs of events 120° apart on a circle 1.35 semi-major axes
+// from the ring's centre, and their label.
+inline TrainingSample syntheticSampleWithMarkers(std::uint64_t seed, std::uint64_t index, int w, int h, const std::string& sequence) {
+  TrainingSample s = syntheticSample(seed, index, w, h, sequence);
+  RandomSequence rng(seed, RngStream::kTest, index);
+  const Eigen::Vector2d c(rng.uniform(0.35 * w, 0.65 * w), rng.uniform(0.35 * h, 0.65 * h));  // syntheticSample's first draws
+  const double a = rng.uniform(0.15, 0.3) * std::min(w, h);
+  s.marker_label.assign(static_cast<size_t>(w) * h, 0);
+  RandomSequence counts(seed, RngStream::kTest, index, 1);
+  const double roll = counts.uniform(0.0, 2.0 * M_PI);
+  for (int m = 0; m < 3; ++m) {
+    const double phi = roll + m * 2.0 * M_PI / 3.0;
+    const int mx = static_cast<int>(std::lround(c.x() + 1.35 * a * std::cos(phi))), my = static_cast<int>(std::lround(c.y() + 1.35 * a * std::sin(phi)));
+    for (int y = my - 1; y <= my + 1; ++y)
+      for (int x = mx - 1; x <= mx + 1; ++x) {
+        if (x < 0 || y < 0 || x >= w || y >= h) continue;
+        const size_t i = static_cast<size_t>(y) * w + x;
+        s.marker_label[i] = 1;
+        s.histogram[i] += static_cast<float>(counts.poisson(3.0));
+      }
+  }
+  return s;
+}
+
+// sequences × per_sequence 64 × 48 samples, sequence q named prefix + q (the split is by sequence).
+inline std::vector<TrainingSample> syntheticSet(std::uint64_t seed, int sequences, int per_sequence, bool markers = false,
+                                                const std::string& prefix = "seq") {
+  std::vector<TrainingSample> set;
+  for (int q = 0; q < sequences; ++q)
+    for (int k = 0; k < per_sequence; ++k) {
+      const auto index = static_cast<std::uint64_t>(q * per_sequence + k);
+      const std::string name = prefix + std::to_string(q);
+      set.push_back(markers ? syntheticSampleWithMarkers(seed, index, 64, 48, name) : syntheticSample(seed, index, 64, 48, name));
+    }
+  return set;
 }
 
 }  // namespace leo::detect::testing

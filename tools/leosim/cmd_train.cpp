@@ -36,6 +36,8 @@ void addTrainCommand(CLI::App& app, Action& action) {
   cmd->add_option("--ring-crop-fraction", a->training.ring_crop_fraction, "Share of crops placed on the ring where there is one (default 0.7)");
   cmd->add_flag("--flips", a->training.flips, "Mirror training crops at random, horizontally and vertically");
   cmd->add_option("--focal-gamma", a->training.focal_gamma, "Focal loss gamma; 0 is plain BCE (default 0)");
+  cmd->add_flag("--marker-head", a->network.marker_head, "A second output for the three markers, trained on the dataset's marker labels");
+  cmd->add_option("--marker-weight", a->training.marker_weight, "The marker head's loss beside the ring's (default 1)");
   cmd->add_option("--checkpoints", a->checkpoints, "Checkpoint folder (default: OUT.checkpoints); training resumes from it");
   cmd->callback([&action, a] {
     action = [a] {

@@ -24,6 +24,10 @@ struct RingFilterOptions {
   int convs_per_level = 1;  // 3×3 convs at each encoder level but the first (full resolution: one)
   int bottleneck_convs = 0; // 3×3 convs at the coarsest resolution, 1/2^levels
   int max_channels = 256;   // channels double down the encoder up to this
+  // A second output: the probability that a pixel lies on one of the three markers (trained on the
+  // dataset's marker labels). The markers pick the circle pose and give the roll; in the raw counts
+  // of a cluttered window (a glint, gold foil) they hardly stand out.
+  bool marker_head = false;
   void check() const;
   // Channels of encoder level k (0-based).
   int channelsAt(int level) const;
@@ -51,6 +55,7 @@ struct TrainingOptions {
   // Focal loss's γ: 0 is plain BCE; larger weights the pixels the network gets wrong (a glint's
   // bright edge called ring) over the many easy dark ones.
   double focal_gamma = 0.0;
+  double marker_weight = 1.0;         // the marker head's loss beside the ring's (marker_head only)
   std::uint64_t seed = 1;
   int threads = 0;
   void check() const;
@@ -85,6 +90,11 @@ class RingFilter {
   // The same on a crop of a larger histogram, normalised by the whole histogram's peak (so a crop
   // sees the counts as the full frame would).
   std::vector<float> applyWithPeak(const std::vector<float>& histogram, int width, int height, float peak) const;
+  // Both outputs of one pass: the ring's map, and the markers' (empty without a marker head).
+  struct Maps {
+    std::vector<float> ring, markers;
+  };
+  Maps applyMapsWithPeak(const std::vector<float>& histogram, int width, int height, float peak) const;
 
   // Adam on BCE + Dice; checkpoints after every epoch into checkpoint_dir (when not empty) and
   // resumes from the last one there. on_epoch is called after each epoch (logging, progress).
