@@ -53,6 +53,10 @@ bool DetectionPipeline::detectIn(const std::vector<float>& histogram, const std:
   if (trace) {
     trace->skeleton.clear(), trace->inliers.clear();
     pasteCrop(probability, r.x0, r.y0, r.width, r.height, w, trace->probability);
+    if (!maps.markers.empty()) {
+      trace->markers.assign(static_cast<size_t>(w) * static_cast<size_t>(h), 0.0f);
+      pasteCrop(maps.markers, r.x0, r.y0, r.width, r.height, w, trace->markers);
+    }
   }
   t = Clock::now();
   std::vector<Eigen::Vector2d> points;

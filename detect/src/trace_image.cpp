@@ -54,8 +54,15 @@ void writeTraceImage(const std::filesystem::path& png, const DetectionTrace& tra
   for (const auto& p : trace.inliers) dot(p, {0, 220, 0});
   if (truth) drawEllipse(fit, *truth, {255, 120, 0});
   if (detection.found) drawEllipse(fit, detection.ellipse, {0, 0, 255});
+  std::vector<cv::Mat> panels{hist, prob, fit};
+  if (!trace.markers.empty()) {
+    // The marker head's map, with the found ellipse for reference.
+    cv::Mat markers = greyPanel(trace.markers, w, h, false);
+    if (detection.found) drawEllipse(markers, detection.ellipse, {0, 0, 255});
+    panels.push_back(markers);
+  }
   cv::Mat row;
-  cv::hconcat(std::vector<cv::Mat>{hist, prob, fit}, row);
+  cv::hconcat(panels, row);
   std::vector<unsigned char> bytes;
   if (!cv::imencode(".png", row, bytes)) throw std::runtime_error("cannot encode " + png.string());
   writeFileAtomically(png, std::string(bytes.begin(), bytes.end()));

@@ -34,6 +34,38 @@ Ellipse truthOf(std::uint64_t seed, std::uint64_t index, int w, int h) {
   return e;
 }
 
+// A PNG's width, from its IHDR chunk (bytes 16-19, big-endian).
+std::uint32_t pngWidth(const std::filesystem::path& png) {
+  const std::string bytes = leo::testing::readFile(png);
+  std::uint32_t w = 0;
+  for (int i = 16; i < 20; ++i) w = (w << 8) | static_cast<unsigned char>(bytes.at(static_cast<size_t>(i)));
+  return w;
+}
+
+TEST(DetectionPipeline, TracesShowAMarkerHeadsMapAsAFourthPanel) {
+  RingFilterOptions net{4, true, 1};
+  net.marker_head = true;
+  const RingFilter filter(net, 3);  // untrained: only the plumbing is under test
+  render::CameraIntrinsics ci;
+  ci.width_px = 64, ci.height_px = 48, ci.focal_length_mm = 1.0;
+  const render::CameraModel camera(ci);
+  const DetectionPipeline pipeline(filter, camera, DetectionOptions{});
+  const TrainingSample s = syntheticSample(4242, 0, 64, 48, "x");
+  const eventcam::EventStream ev = eventsFromCounts(s);
+  DetectionTrace trace;
+  const WindowDetection d = pipeline.detect(ev, EventWindow{0, ev.size(), ev.front().t_ns, ev.back().t_ns}, nullptr, &trace);
+  // The whole frame ran through the filter: the trace's map is the filter's own.
+  float peak = 0.0f;
+  for (float v : s.histogram) peak = std::max(peak, v);
+  EXPECT_EQ(trace.markers, filter.applyMapsWithPeak(s.histogram, 64, 48, peak).markers);
+  leo::testing::TempDir dir;
+  writeTraceImage(dir.path() / "w.png", trace, d, std::nullopt);
+  EXPECT_EQ(pngWidth(dir.path() / "w.png"), 4u * 64u * 2u);  // four panels at twice the sensor's size
+  trace.markers.clear();
+  writeTraceImage(dir.path() / "w3.png", trace, d, std::nullopt);
+  EXPECT_EQ(pngWidth(dir.path() / "w3.png"), 3u * 64u * 2u);
+}
+
 TEST(DetectionPipeline, FindsSyntheticRingsAndTimesEveryStage) {
   RingFilter filter(RingFilterOptions{8, true, 1}, 3);
   const std::vector<TrainingSample> train = testing::syntheticSet(1, 20, 10, false, "s");

@@ -28,7 +28,7 @@ void addDetectCommand(CLI::App& app, Action& action) {
   cmd->add_option("--model", a->model, "Ring-filter model (default: the scenario's detect.model)");
   cmd->add_option("--window-events", a->window_events, "Events per window (default: the scenario's, 20000)");
   cmd->add_option("-o,--out", a->out, "detections.csv")->required();
-  cmd->add_option("--trace-dir", a->trace_dir, "Folder for one PNG per window: histogram | filter output | skeleton, inliers and ellipse");
+  cmd->add_option("--trace-dir", a->trace_dir, "Folder for one PNG per window: histogram | filter output | skeleton, inliers and ellipse (| the marker map, for a model with a marker head)");
   cmd->add_option("--labels", a->labels, "labels.csv of the run the events came from: the true ellipse is drawn in the traces");
   cmd->callback([&action, a] {
     action = [a] {

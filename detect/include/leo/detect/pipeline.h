@@ -93,6 +93,7 @@ struct WindowDetection {
 struct DetectionTrace {
   int width = 0, height = 0;
   std::vector<float> histogram, probability;
+  std::vector<float> markers;  // the marker head's map (the model has one), else empty
   std::vector<Eigen::Vector2d> skeleton, inliers;  // undistorted pixels, as RANSAC saw them
 };
 
