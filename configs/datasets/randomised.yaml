@@ -2,10 +2,10 @@
 # 1,500 sequences of 1.5 s, drawn when a build reaches them, sharded (--shard i/n) and resumable
 # like any dataset. Rendered at the default's converged-events quality
 # (configs/presets/quality/converged_events.yaml; a dataset renders no APS frames). The drawn
-# scenes are busier than the default run: the first 7 sequences of shard 0/60 gave 0.06-3.1 million
-# events each (the default run: 0.16) and 277 windows, about 40 a sequence, so some 250 sequences
-# (a sixth of the set, ~10 shards of 1/60) already hold 10,000 windows. Built over sessions in
-# shards; most sequences take 1.5-4 minutes of 2 cores.
+# scenes are busier than the default run: shard 0/60 (25 sequences) gave 0.06-3.1 million events a
+# sequence (the default run: 0.16) and 1,238 windows, about 50 a sequence, so some 200 sequences
+# (8 shards of 1/60) already hold 10,000 windows. Built over sessions in shards; shard 0 took about
+# 95 minutes of 2 cores, most sequences 1.5-4 minutes.
 # Training data may not come from the held-out benchmark (configs/benchmarks/detection/suite.yaml,
 # checked for every sequence).
 dataset:
