@@ -50,13 +50,16 @@ bool DetectionPipeline::detectIn(const std::vector<float>& histogram, const std:
   const RingFilter::Maps maps = filter_.applyMapsWithPeak(crop, r.width, r.height, peak);
   const std::vector<float>& probability = maps.ring;
   d.timing.filter_ms += msSince(t);
+  // A marker head's map over the whole frame (the crop's, zero elsewhere), as the marker fit reads it.
+  std::vector<float> marker_map;
+  if (!maps.markers.empty()) {
+    marker_map.assign(static_cast<size_t>(w) * static_cast<size_t>(h), 0.0f);
+    pasteCrop(maps.markers, r.x0, r.y0, r.width, r.height, w, marker_map);
+  }
   if (trace) {
     trace->skeleton.clear(), trace->inliers.clear();
     pasteCrop(probability, r.x0, r.y0, r.width, r.height, w, trace->probability);
-    if (!maps.markers.empty()) {
-      trace->markers.assign(static_cast<size_t>(w) * static_cast<size_t>(h), 0.0f);
-      pasteCrop(maps.markers, r.x0, r.y0, r.width, r.height, w, trace->markers);
-    }
+    trace->markers = marker_map;
   }
   t = Clock::now();
   std::vector<Eigen::Vector2d> points;
@@ -108,13 +111,8 @@ bool DetectionPipeline::detectIn(const std::vector<float>& histogram, const std:
     auto score = [&](const CirclePose& p) { return previous_normal ? p.normal_cam.dot(*previous_normal) : -p.normal_cam.z(); };
     if (score(poses[1]) > score(poses[0])) std::swap(poses[0], poses[1]);
     if (options_.use_markers) {
-      // A marker head's map where the model has one (the crop's, zero elsewhere), else the counts.
-      std::vector<float> marker_map;
-      if (!maps.markers.empty()) {
-        marker_map.assign(static_cast<size_t>(w) * static_cast<size_t>(h), 0.0f);
-        pasteCrop(maps.markers, r.x0, r.y0, r.width, r.height, w, marker_map);
-      }
-      const std::vector<float>& evidence = maps.markers.empty() ? counts : marker_map;
+      // The marker head's map where the model has one, else the counts.
+      const std::vector<float>& evidence = marker_map.empty() ? counts : marker_map;
       if (const auto m = fitMarkers(evidence, w, h, camera_, poses, options_.markers); m && m->contrast >= options_.min_marker_contrast) {
         if (m->pose == 1) std::swap(poses[0], poses[1]);
         d.ring_x_cam = m->x_axis_cam;

@@ -75,6 +75,11 @@ int padTo(int n, int multiple) { return (n + multiple - 1) / multiple * multiple
 struct Crop {
   int x0 = 0, y0 = 0, width = 0, height = 0;
   bool flip_x = false, flip_y = false;
+  // Index into the w-wide source image of the crop's row r, column q.
+  size_t sourceIndex(int r, int q, int w) const {
+    const int sr = y0 + (flip_y ? height - 1 - r : r), sq = x0 + (flip_x ? width - 1 - q : q);
+    return static_cast<size_t>(sr) * static_cast<size_t>(w) + static_cast<size_t>(sq);
+  }
 };
 
 // Histograms (normalised by their own peak, or by `peak`) → a zero-padded N × C × H' × W' network
@@ -88,10 +93,7 @@ torch::Tensor inputTensor(const std::vector<const std::vector<float>*>& histogra
     const Crop& k = crops[b];
     for (int c = 0; c < channels; ++c)
       for (int r = 0; r < k.height; ++r)
-        for (int q = 0; q < k.width; ++q) {
-          const int sr = k.y0 + (k.flip_y ? k.height - 1 - r : r), sq = k.x0 + (k.flip_x ? k.width - 1 - q : q);
-          xa[static_cast<long>(b)][c][r][q] = in[(static_cast<size_t>(c) * h + sr) * w + sq];
-        }
+        for (int q = 0; q < k.width; ++q) xa[static_cast<long>(b)][c][r][q] = in[static_cast<size_t>(c) * h * w + k.sourceIndex(r, q, w)];
   }
   return x;
 }
@@ -110,8 +112,7 @@ std::pair<torch::Tensor, torch::Tensor> batchTensors(const std::vector<const Tra
     const Crop& k = crops[b];
     for (int r = 0; r < k.height; ++r)
       for (int q = 0; q < k.width; ++q) {
-        const int sr = k.y0 + (k.flip_y ? k.height - 1 - r : r), sq = k.x0 + (k.flip_x ? k.width - 1 - q : q);
-        const size_t i = static_cast<size_t>(sr) * w + sq;
+        const size_t i = k.sourceIndex(r, q, w);
         ya[static_cast<long>(b)][0][r][q] = batch[b]->label[i] ? 1.0f : 0.0f;
         if (markers) ya[static_cast<long>(b)][1][r][q] = batch[b]->marker_label[i] ? 1.0f : 0.0f;
       }

@@ -33,7 +33,7 @@ void addAssetsCommand(CLI::App& app, Action& action) {
       try {
         a->mockup.check();
       } catch (const OptionError& e) {
-        throw InputError(flagForField(e.field(), {{"front_cells", "cells"}}) + ": expected " + e.expected() + ", got " + e.got());
+        throw flagError(e, {{"front_cells", "cells"}});
       }
       const sim::Scenario bench = sim::loadScenario(a->scene);
       a->mockup.port = bench.bench.port;

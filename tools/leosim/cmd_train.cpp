@@ -46,7 +46,7 @@ void addTrainCommand(CLI::App& app, Action& action) {
         a->network.check();
         detect::checkTrainingCrop(a->training, a->network);
       } catch (const OptionError& e) {
-        throw InputError(flagForField(e.field()) + ": expected " + e.expected() + ", got " + e.got());
+        throw flagError(e);
       }
       const auto samples = detect::readTrainingSet(a->dataset);
       prepareOutputFile(a->out);
@@ -64,7 +64,7 @@ void addTrainCommand(CLI::App& app, Action& action) {
           progress.advance();
         });
       } catch (const OptionError& e) {  // a crop larger than the dataset's windows
-        throw InputError(flagForField(e.field()) + ": expected " + e.expected() + ", got " + e.got());
+        throw flagError(e);
       }
       filter.save(a->out);
       fmt::print("wrote {}\n", a->out);

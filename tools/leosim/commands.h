@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "leo/core/error.h"
 #include "leo/sim/run/expectations.h"
 
 namespace leo::cli {
@@ -39,6 +40,11 @@ inline std::string flagForField(std::string field, std::initializer_list<std::pa
   for (char& c : field)
     if (c == '_') c = '-';
   return "--" + field;
+}
+
+// An option struct's complaint, said in terms of the flag that set it.
+inline InputError flagError(const OptionError& e, std::initializer_list<std::pair<const char*, const char*>> renames = {}) {
+  return InputError(flagForField(e.field(), renames) + ": expected " + e.expected() + ", got " + e.got());
 }
 
 // Prints one PASS/FAIL line per threshold read from expect_file; returns 0, or 3 when any failed.
