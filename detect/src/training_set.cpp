@@ -5,7 +5,10 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <iterator>
+#include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "leo/core/atomic_file.h"
@@ -139,6 +142,24 @@ std::vector<TrainingSample> readTrainingSet(const fs::path& dir) {
     samples.push_back(std::move(s));
   }
   return samples;
+}
+
+std::vector<TrainingSample> readTrainingSets(const std::vector<fs::path>& dirs) {
+  std::vector<TrainingSample> all;
+  std::map<std::string, fs::path> source_of;
+  for (const fs::path& dir : dirs) {
+    std::vector<TrainingSample> samples = readTrainingSet(dir);
+    std::set<std::string> here;
+    for (const auto& s : samples) here.insert(s.sequence);
+    for (const auto& name : here) {
+      const auto [it, added] = source_of.emplace(name, dir);
+      if (!added)
+        throw InputError(fmt::format("{}: sequence '{}' is also in {}; training splits by sequence name, so each may come from one dataset only",
+                                     dir.string(), name, it->second.string()));
+    }
+    all.insert(all.end(), std::make_move_iterator(samples.begin()), std::make_move_iterator(samples.end()));
+  }
+  return all;
 }
 
 }  // namespace leo::detect

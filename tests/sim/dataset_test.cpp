@@ -125,5 +125,45 @@ TEST(Dataset, IndexRoundTripsTheTruthAndReadsOlderIndexes) {
   }
 }
 
+// A small set on disk: `sequences` of two 4 × 3 samples each, histogram values tagging the sequence.
+fs::path writeSmallSet(const TempDir& dir, const std::string& name, const std::vector<std::string>& sequences) {
+  const fs::path root = dir.path() / name;
+  std::vector<detect::TrainingSampleInfo> infos;
+  for (size_t k = 0; k < sequences.size(); ++k)
+    for (int i = 0; i < 2; ++i) {
+      detect::TrainingSample s;
+      s.width = 4, s.height = 3;
+      s.histogram.assign(12, static_cast<float>(10 * k + static_cast<size_t>(i)));
+      s.label.assign(12, 0);
+      s.marker_label.assign(12, 0);
+      const std::string file = detect::trainingSampleFile(sequences[k], i);
+      detect::writeTrainingSample(root, file, s);
+      infos.push_back({file, sequences[k], 0.1 * i, 0.1 * i + 0.1, {}});
+    }
+  detect::writeTrainingIndex(root / "samples.csv", infos, 4, 3);
+  return root;
+}
+
+TEST(Dataset, SeveralSetsTrainAsOneUnlessTheyShareASequence) {
+  TempDir dir;
+  const fs::path listed = writeSmallSet(dir, "listed", {"approach", "drift"});
+  const fs::path drawn = writeSmallSet(dir, "drawn", {"random_00000"});
+  const auto both = detect::readTrainingSets({listed, drawn});
+  ASSERT_EQ(both.size(), 6u);
+  EXPECT_EQ(both[0].sequence, "approach");
+  EXPECT_EQ(both[3].sequence, "drift");
+  EXPECT_EQ(both[3].histogram[0], 11.0f);
+  EXPECT_EQ(both[4].sequence, "random_00000");
+  EXPECT_EQ(both[5].histogram[0], 1.0f);
+  // The same folder twice, or two builds of one config, would put a sequence on both sides of the split.
+  try {
+    detect::readTrainingSets({listed, drawn, listed});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), listed.string() + ": sequence 'approach' is also in " + listed.string() +
+                                         "; training splits by sequence name, so each may come from one dataset only");
+  }
+}
+
 }  // namespace
 }  // namespace leo::sim

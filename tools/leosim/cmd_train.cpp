@@ -14,12 +14,13 @@ namespace leo::cli {
 void addTrainCommand(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("train", "Train the ring-filter CNN on a leosim dataset (BCE + Dice, Adam, 80/20 split by sequence)");
   struct Args {
-    std::string dataset, out, checkpoints;
+    std::vector<std::string> datasets;
+    std::string out, checkpoints;
     detect::TrainingOptions training;
     detect::RingFilterOptions network;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("--dataset", a->dataset, "Dataset folder (from leosim dataset)")->required();
+  cmd->add_option("--dataset", a->datasets, "Dataset folder (from leosim dataset); repeat it to train on several as one")->required();
   cmd->add_option("-o,--out", a->out, "Model file (.pt)")->required();
   cmd->add_option("--epochs", a->training.epochs, "Epochs (default 10)");
   cmd->add_option("--batch-size", a->training.batch_size, "Batch size (default 8)");
@@ -48,7 +49,7 @@ void addTrainCommand(CLI::App& app, Action& action) {
       } catch (const OptionError& e) {
         throw flagError(e);
       }
-      const auto samples = detect::readTrainingSet(a->dataset);
+      const auto samples = detect::readTrainingSets({a->datasets.begin(), a->datasets.end()});
       prepareOutputFile(a->out);
       prepareOutputFolder(a->checkpoints.empty() ? a->out + ".checkpoints" : a->checkpoints, "--checkpoints");
       detect::RingFilter filter(a->network, a->training.seed);

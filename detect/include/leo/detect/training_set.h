@@ -40,5 +40,9 @@ void writeTrainingIndex(const std::filesystem::path& csv, const std::vector<Trai
 // Throws InputError naming the file and line for anything malformed.
 std::vector<TrainingSampleInfo> readTrainingIndex(const std::filesystem::path& csv, int* width, int* height);
 std::vector<TrainingSample> readTrainingSet(const std::filesystem::path& dir);
+// Several sets as one (e.g. the listed sequences and a randomised build): their samples in the
+// order given. Throws InputError if two hold a sequence of the same name, since training splits
+// by sequence name and would otherwise merge them (the same folder given twice, for one).
+std::vector<TrainingSample> readTrainingSets(const std::vector<std::filesystem::path>& dirs);
 
 }  // namespace leo::detect
