@@ -61,6 +61,40 @@ struct UNetImpl : nn::Module {
     }
     return head(x);
   }
+  // 2 × 2 max pooling of an even-sized map as two elementwise maxima of strided views: exact, and
+  // in isolation 20× faster than max_pool2d on a full-resolution map, which also computes the argmax
+  // indices only backward needs.
+  static torch::Tensor pool2(const torch::Tensor& x) {
+    const torch::Tensor rows = torch::maximum(x.slice(2, 0, x.size(2), 2), x.slice(2, 1, x.size(2), 2));
+    return torch::maximum(rows.slice(3, 0, x.size(3), 2), rows.slice(3, 1, x.size(3), 2));
+  }
+  // forward()'s function for inference, 17 % faster on a whole window here (BM_DetectRingFilter
+  // against BM_DetectRingFilterAsTrained): every conv goes to oneDNN directly (LibTorch's own
+  // choice sends small inputs, such as 1 × 48 × 18 × 22, and the transposed convs to im2col and
+  // OpenBLAS), a 2 × 2 stride-2 transposed conv is a 1 × 1 conv to 4× its outputs and a pixel
+  // shuffle, and pooling skips the indices. The tests hold it to forward() within 1e-5.
+  torch::Tensor infer(torch::Tensor x) {
+    auto conv3 = [](const nn::Conv2d& c, const torch::Tensor& in) {
+      torch::Tensor out = at::mkldnn_convolution(in, c->weight, c->bias, {1, 1}, {1, 1}, {1, 1}, 1);
+      return out.relu_();
+    };
+    std::vector<torch::Tensor> skips;
+    for (size_t k = 0; k < encoder.size(); ++k) {
+      if (k > 0) x = pool2(x);
+      for (auto& conv : encoder[k]) x = conv3(conv, x);
+      skips.push_back(x);
+    }
+    x = pool2(x);
+    for (auto& conv : bottleneck) x = conv3(conv, x);
+    for (size_t k = encoder.size(); k-- > 0;) {
+      const torch::Tensor& w = up[k]->weight;  // in × out × 2 × 2
+      const torch::Tensor w1 = w.permute({1, 2, 3, 0}).reshape({w.size(1) * 4, w.size(0), 1, 1}).contiguous();
+      const torch::Tensor b1 = up[k]->bias.repeat_interleave(4);
+      x = torch::pixel_shuffle(at::mkldnn_convolution(x, w1, b1, {0, 0}, {1, 1}, {1, 1}, 1), 2).relu_();
+      if (skip) x = torch::cat({x, skips[k]}, 1);
+    }
+    return at::mkldnn_convolution(x, head->weight, head->bias, {0, 0}, {1, 1}, {1, 1}, 1);
+  }
   bool skip;
   std::vector<std::vector<nn::Conv2d>> encoder;
   std::vector<nn::Conv2d> bottleneck;
@@ -327,12 +361,21 @@ std::vector<float> RingFilter::applyWithPeak(const std::vector<float>& histogram
   return applyMapsWithPeak(histogram, width, height, peak).ring;
 }
 
+std::vector<float> RingFilter::applyAsTrained(const std::vector<float>& histogram, int width, int height) const {
+  torch::NoGradGuard no_grad;
+  impl_->net->eval();
+  const float peak = histogram.empty() ? 0.0f : *std::max_element(histogram.begin(), histogram.end());
+  const torch::Tensor x = inputTensor({&histogram}, {Crop{0, 0, width, height, false, false}}, impl_->options.input_channels, width, height,
+                                      1 << impl_->options.levels, peak);
+  return croppedProbability(torch::sigmoid(impl_->net->forward(x)), width, height, 0);
+}
+
 RingFilter::Maps RingFilter::applyMapsWithPeak(const std::vector<float>& histogram, int width, int height, float peak) const {
   c10::InferenceMode inference;
   impl_->net->eval();
   const torch::Tensor x = inputTensor({&histogram}, {Crop{0, 0, width, height, false, false}}, impl_->options.input_channels, width, height,
                                       1 << impl_->options.levels, peak);
-  const torch::Tensor p = torch::sigmoid(impl_->net->forward(x));
+  const torch::Tensor p = torch::sigmoid(impl_->net->infer(x));
   Maps maps{croppedProbability(p, width, height, 0), {}};
   if (impl_->options.marker_head) maps.markers = croppedProbability(p, width, height, 1);
   return maps;
@@ -417,7 +460,7 @@ std::vector<EpochReport> RingFilter::train(const std::vector<TrainingSample>& sa
       double iou = 0.0;
       for (const TrainingSample* s : val_set) {
         const auto [x, y] = batchTensors({s}, {wholeOf(*s)}, impl_->options.input_channels, multiple, impl_->options.marker_head);
-        const auto logits = impl_->net->forward(x);
+        const auto logits = impl_->net->infer(x);  // what the pipeline will run
         report.validation_loss += totalLoss(logits, y, o).item<double>();
         iou += intersectionOverUnion(croppedProbability(torch::sigmoid(logits), s->width, s->height), s->label, 0.5f);
       }

@@ -62,6 +62,14 @@ void BM_DetectRingFilter(benchmark::State& state) {
 }
 BENCHMARK(BM_DetectRingFilter)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The same window through the training graph (RingFilter::applyAsTrained): what the inference
+// graph saves.
+void BM_DetectRingFilterAsTrained(benchmark::State& state) {
+  auto& f = fixture();
+  for (auto _ : state) benchmark::DoNotOptimize(f.filter.applyAsTrained(f.histogram, kW, kH));
+}
+BENCHMARK(BM_DetectRingFilterAsTrained)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // What a ring-filter architecture costs a whole window, whatever its weights (random here): what to
 // look at before training one. Arguments: levels, convs per level, bottleneck convs, base channels,
 // channel cap.

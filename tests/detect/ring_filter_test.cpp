@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <tuple>
 
 #include "leo/core/error.h"
 #include "synthetic_histograms.h"
@@ -36,6 +38,31 @@ TEST(RingFilter, ArchitectureIsFullyConvolutionalAndCounted) {
   const std::vector<float> out = f.apply(std::vector<float>(37 * 29, 1.0f), 37, 29);
   EXPECT_EQ(out.size(), 37u * 29u);
   for (float p : out) EXPECT_TRUE(p >= 0.0f && p <= 1.0f);
+}
+
+TEST(RingFilter, TheInferenceGraphComputesWhatTrainingDifferentiates) {
+  // Shapes that pad (37 × 29), every level count the options allow a 64 px window, with and without
+  // skips and a marker head: the oneDNN pooling/upsampling rewrite must be the same function.
+  const TrainingSample s = syntheticSample(7, 3, 64, 48, "x");
+  std::vector<float> odd(37 * 29);
+  for (size_t i = 0; i < odd.size(); ++i) odd[i] = static_cast<float>((i * 7919) % 13);
+  for (const int levels : {1, 3, 5})
+    for (const bool skip : {true, false})
+      for (const bool markers : {false, true}) {
+        RingFilterOptions o{6, skip, 1};
+        o.levels = levels, o.convs_per_level = 2, o.bottleneck_convs = levels == 5 ? 2 : 0, o.max_channels = 48, o.marker_head = markers;
+        const RingFilter f(o, 3);
+        for (const auto& [histogram, w, h] : {std::tuple{s.histogram, s.width, s.height}, std::tuple{odd, 37, 29}}) {
+          const std::vector<float> fast = f.apply(histogram, w, h), reference = f.applyAsTrained(histogram, w, h);
+          ASSERT_EQ(fast.size(), reference.size());
+          float worst = 0.0f, spread = 0.0f;
+          for (size_t i = 0; i < fast.size(); ++i) worst = std::max(worst, std::abs(fast[i] - reference[i]));
+          const auto [lo, hi] = std::minmax_element(reference.begin(), reference.end());
+          spread = *hi - *lo;
+          EXPECT_LT(worst, 1e-5f) << "levels " << levels << " skip " << skip << " markers " << markers << " " << w << "x" << h;
+          EXPECT_GT(spread, 1e-3f) << "a map that does not vary tests nothing";
+        }
+      }
 }
 
 TEST(RingFilter, DeeperNetworksAreCountedPaddedAndRoundTrip) {

@@ -95,6 +95,10 @@ class RingFilter {
     std::vector<float> ring, markers;
   };
   Maps applyMapsWithPeak(const std::vector<float>& histogram, int width, int height, float peak) const;
+  // apply() through the graph training differentiates (max_pool2d, transposed convs, LibTorch's
+  // choice of kernels) instead of the inference graph: slower, and the reference that inference
+  // is held to.
+  std::vector<float> applyAsTrained(const std::vector<float>& histogram, int width, int height) const;
 
   // Adam on BCE + Dice; checkpoints after every epoch into checkpoint_dir (when not empty) and
   // resumes from the last one there. on_epoch is called after each epoch (logging, progress).
