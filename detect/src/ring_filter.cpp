@@ -68,11 +68,12 @@ struct UNetImpl : nn::Module {
     const torch::Tensor rows = torch::maximum(x.slice(2, 0, x.size(2), 2), x.slice(2, 1, x.size(2), 2));
     return torch::maximum(rows.slice(3, 0, x.size(3), 2), rows.slice(3, 1, x.size(3), 2));
   }
-  // forward()'s function for inference, 17 % faster on a whole window here (BM_DetectRingFilter
-  // against BM_DetectRingFilterAsTrained): every conv goes to oneDNN directly (LibTorch's own
-  // choice sends small inputs, such as 1 × 48 × 18 × 22, and the transposed convs to im2col and
-  // OpenBLAS), a 2 × 2 stride-2 transposed conv is a 1 × 1 conv to 4× its outputs and a pixel
-  // shuffle, and pooling skips the indices. The tests hold it to forward() within 1e-5.
+  // forward()'s function for inference, about a fifth faster on a whole window here
+  // (BM_DetectRingFilter against BM_DetectRingFilterAsTrained): every conv goes to oneDNN directly
+  // (LibTorch's own choice sends small inputs, such as 1 × 48 × 18 × 22, and the transposed convs to
+  // im2col and OpenBLAS), a 2 × 2 stride-2 transposed conv is a 1 × 1 conv to 4× its outputs and a
+  // pixel shuffle, pooling skips the indices, and the head is folded into the last upsampling
+  // (headOnQuads). The tests hold it to forward() within 1e-5.
   torch::Tensor infer(torch::Tensor x) {
     auto conv3 = [](const nn::Conv2d& c, const torch::Tensor& in) {
       torch::Tensor out = at::mkldnn_convolution(in, c->weight, c->bias, {1, 1}, {1, 1}, {1, 1}, 1);
@@ -90,10 +91,28 @@ struct UNetImpl : nn::Module {
       const torch::Tensor& w = up[k]->weight;  // in × out × 2 × 2
       const torch::Tensor w1 = w.permute({1, 2, 3, 0}).reshape({w.size(1) * 4, w.size(0), 1, 1}).contiguous();
       const torch::Tensor b1 = up[k]->bias.repeat_interleave(4);
-      x = torch::pixel_shuffle(at::mkldnn_convolution(x, w1, b1, {0, 0}, {1, 1}, {1, 1}, 1), 2).relu_();
+      torch::Tensor quads = at::mkldnn_convolution(x, w1, b1, {0, 0}, {1, 1}, {1, 1}, 1).relu_();  // out × 4 channels
+      if (k == 0) return headOnQuads(quads, skip ? &skips[0] : nullptr);
+      x = torch::pixel_shuffle(quads, 2);
       if (skip) x = torch::cat({x, skips[k]}, 1);
     }
     return at::mkldnn_convolution(x, head->weight, head->bias, {0, 0}, {1, 1}, {1, 1}, 1);
+  }
+  // The 1 × 1 head over [upsampled, skip] without building the full-resolution upsampled map or
+  // the concatenation (8 % of a whole window, BM_DetectRingFilter 8.6-8.8 against 9.3-9.6 ms): the
+  // head is linear, so its share on the upsampled channels is taken at half resolution on each of
+  // the four sub-pixel channel groups (a block-diagonal 1 × 1 conv) and only its 1-2 output
+  // channels are shuffled up, and its share on the skip channels added.
+  torch::Tensor headOnQuads(const torch::Tensor& quads, const torch::Tensor* skip0) {
+    const torch::Tensor& wh = head->weight;  // outputs × (up channels [+ skip channels]) × 1 × 1
+    const int64_t outputs = wh.size(0), up_channels = quads.size(1) / 4;
+    const torch::Tensor on_up = wh.slice(1, 0, up_channels).reshape({outputs, up_channels});
+    // Output o at sub-pixel s reads channel c·4 + s of the quads with weight on_up[o][c].
+    const torch::Tensor eye = torch::eye(4, wh.options());
+    const torch::Tensor blocks = (on_up.reshape({outputs, 1, up_channels, 1}) * eye.reshape({1, 4, 1, 4})).reshape({outputs * 4, up_channels * 4, 1, 1});
+    torch::Tensor out = torch::pixel_shuffle(at::mkldnn_convolution(quads, blocks.contiguous(), head->bias.repeat_interleave(4), {0, 0}, {1, 1}, {1, 1}, 1), 2);
+    if (skip0) out += at::mkldnn_convolution(*skip0, wh.slice(1, up_channels).contiguous(), {}, {0, 0}, {1, 1}, {1, 1}, 1);
+    return out;
   }
   bool skip;
   std::vector<std::vector<nn::Conv2d>> encoder;
