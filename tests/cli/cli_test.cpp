@@ -315,6 +315,20 @@ TEST(Cli, EventsFromAFramesFolderLikeV2e) {
   EXPECT_EQ(bad.output, "leosim: error: " + (dir.path() / "frames/timestamps.csv").string() + ":3: t_s 0 is not after the previous frame's 0\n");
 }
 
+TEST(Cli, ADatasetShardNamesAFewMissingSequencesAndCountsTheRest) {
+  // A drawn set's shard leaves most of its sequences to the others: the closing line stays one line.
+  TempDir dir;
+  const auto config = dir.write("drawn.yaml", "dataset:\n  held_out: none\n  random_sequences:\n    count: 8\n    seed: 5\n    scenario: " + kSource +
+                                                  "/configs/datasets/bases/random.yaml\n    duration_s: 0.04\n    time_sampling: fixed\n"
+                                                  "    render_rate_hz: 100\n    samples_per_pixel: 1\n    max_depth: 1\n    events_per_window: [2000, 3000]\n");
+  const Result r = run("dataset " + config.string() + " --out " + (dir.path() / "set").string() + " --shard 0/8");
+  ASSERT_EQ(r.rc, 0) << r.output;
+  EXPECT_NE(r.output.find("shard 0/8 built 1 sequence(s)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("from 1 of 8 sequences (still missing: random_00001, random_00002, random_00003, random_00004, random_00005 and 2 more)\n"),
+            std::string::npos)
+      << r.output;
+}
+
 TEST(Cli, FailedRunKeepsWhatWasAlreadyWritten) {
   TempDir dir;
   leo::writeFileAtomically(dir.path() / "labels.csv", "earlier results\n");

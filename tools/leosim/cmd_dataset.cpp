@@ -1,5 +1,7 @@
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <memory>
 
 #include "commands.h"
@@ -27,9 +29,13 @@ void addDatasetCommand(CLI::App& app, Action& action) {
       const sim::DatasetConfig c = sim::loadDatasetConfig(a->config);
       prepareOutputFolder(a->out);
       const sim::DatasetBuildResult r = sim::buildDataset(c, a->out, a->threads, shard);
+      // A drawn set has 1,500 sequences: name the first few missing, count the rest.
+      constexpr size_t kNamed = 5;
+      const std::vector<std::string> named(r.missing.begin(), r.missing.begin() + static_cast<std::ptrdiff_t>(std::min(kNamed, r.missing.size())));
+      const std::string more = r.missing.size() > kNamed ? fmt::format(" and {} more", r.missing.size() - kNamed) : "";
       fmt::print("{}: shard {}/{} built {} sequence(s); {}/samples.csv lists {} samples from {} of {} sequences{}\n", a->config, shard.index, shard.count,
                  r.sequences_built, a->out, r.samples, static_cast<size_t>(c.sequenceCount()) - r.missing.size(), c.sequenceCount(),
-                 r.missing.empty() ? "" : fmt::format(" (still missing: {})", fmt::join(r.missing, ", ")));
+                 r.missing.empty() ? "" : fmt::format(" (still missing: {}{})", fmt::join(named, ", "), more));
       return 0;
     };
   });
