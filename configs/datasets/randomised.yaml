@@ -3,9 +3,9 @@
 # like any dataset. Rendered at the default's converged-events quality
 # (configs/presets/quality/converged_events.yaml; a dataset renders no APS frames). The drawn
 # scenes are busier than the default run: shard 0/60 (25 sequences) gave 0.06-3.1 million events a
-# sequence (the default run: 0.16) and 1,238 windows, about 50 a sequence, so some 200 sequences
-# (8 shards of 1/60) already hold 10,000 windows. Built over sessions in shards; shard 0 took about
-# 95 minutes of 2 cores, most sequences 1.5-4 minutes.
+# sequence (the default run: 0.16) and 1,238 windows, shard 1/60 1,076: about 46 a sequence, so
+# some 220 sequences (9 shards of 1/60) hold 10,000 windows. Built over sessions in shards; a shard
+# takes about 95 minutes of 2 cores, most sequences 1.5-4 minutes.
 # Training data may not come from the held-out benchmark (configs/benchmarks/detection/suite.yaml,
 # checked for every sequence).
 dataset:
