@@ -59,7 +59,7 @@ TEST(DatasetDraws, SequencesArePureFunctionsOfSeedAndIndexAndStayInTheirRanges) 
     EXPECT_GT(t.z(), 0.40);
     EXPECT_LT(t.z(), 0.92);
   }
-  EXPECT_EQ(absent, 8);  // exactly floor(40 × 0.2)
+  EXPECT_EQ(absent, 8);  // 40 × 0.2
   EXPECT_GT(suns, 10);
   EXPECT_LT(suns, 40);
   EXPECT_GT(augmented, 4);
@@ -131,6 +131,27 @@ TEST(DatasetDraws, BadRangesAreRefusedWithTheKeyAndWhere) {
   }
 }
 
+TEST(DatasetDraws, NegativesKeepTheirShareInEveryShard) {
+  // The shipped set: 1,500 draws, 15 % without the port, built in shards of 1/60 (25 draws each)
+  // and sessions may train on a few shards only.
+  int total = 0;
+  for (int i = 0; i < 1500; ++i) total += drawIsPortAbsent(i, 0.15);
+  EXPECT_NEAR(total, 225, 2);
+  for (const int shards : {60, 8, 7, 3})
+    for (int k = 0; k < shards; ++k) {
+      int absent = 0, draws = 0;
+      for (int i = k; i < 1500; i += shards, ++draws) absent += drawIsPortAbsent(i, 0.15);
+      EXPECT_NEAR(absent, 0.15 * draws, 2.0 + 0.025 * draws) << "shard " << k << "/" << shards;
+    }
+  for (int start = 0; start < 1480; start += 20) {
+    int absent = 0;
+    for (int i = start; i < start + 20; ++i) absent += drawIsPortAbsent(i, 0.15);
+    EXPECT_NEAR(absent, 3, 1) << "draws " << start << "..";
+  }
+  EXPECT_FALSE(drawIsPortAbsent(7, 0.0));
+  EXPECT_TRUE(drawIsPortAbsent(7, 1.0));
+}
+
 TEST(DatasetDraws, TheShippedRandomisedDatasetDrawsQuickly) {
   const DatasetConfig c = loadDatasetConfig(kSource + "/configs/datasets/randomised.yaml");
   ASSERT_TRUE(c.random);
@@ -139,7 +160,7 @@ TEST(DatasetDraws, TheShippedRandomisedDatasetDrawsQuickly) {
   const auto t0 = std::chrono::steady_clock::now();
   int absent = 0;
   for (int k = 0; k < 20; ++k) absent += c.sequence(k).scenario->bench.port.present ? 0 : 1;
-  EXPECT_EQ(absent, 3);  // floor(20 × 0.15)
+  EXPECT_EQ(absent, 3);  // 20 × 0.15
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 20.0);
 }
 

@@ -159,6 +159,12 @@ void drawLighting(const RandomSequencesSpec& spec, RandomSequence& rng, BenchLig
 
 }  // namespace
 
+bool drawIsPortAbsent(int i, double fraction) {
+  const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
+  const double u = (static_cast<double>(i) + 0.5) * golden;
+  return u - std::floor(u) < fraction;
+}
+
 DrawnSequence drawSequence(const RandomSequencesSpec& spec, int i) {
   const Scenario& base = *spec.base;
   RandomSequence rng(spec.seed, RngStream::kDataset, static_cast<std::uint64_t>(i));
@@ -203,8 +209,8 @@ DrawnSequence drawSequence(const RandomSequencesSpec& spec, int i) {
                              s.dvs.shot_noise_rate_hz));
   d.events_per_window = static_cast<int>(std::lround(uniformIn(rng, spec.events_per_window)));
   said.push_back(fmt::format("{} events per window", d.events_per_window));
-  // Evenly spread negatives: exactly floor(count × fraction) of them, whatever else is drawn.
-  const bool port_absent = std::floor((i + 1) * spec.port_absent_fraction) > std::floor(i * spec.port_absent_fraction);
+  // Decided apart from the random stream, so whatever else is drawn stays as it was.
+  const bool port_absent = drawIsPortAbsent(i, spec.port_absent_fraction);
   if (port_absent) s.bench.port.present = false;
   said.push_back(port_absent ? "port absent" : "port present");
 

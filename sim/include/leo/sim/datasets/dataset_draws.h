@@ -40,7 +40,7 @@ struct RandomSequencesSpec {
   int crinkle_seeds = 16;                // ... from seeds 1001..1000 + crinkle_seeds
   DrawRange threshold{0.15, 0.30}, leak_rate_hz{0.003, 0.05}, shot_noise_rate_hz{0.0003, 0.005};
   DrawRange events_per_window{10000, 40000};
-  double port_absent_fraction = 0.15;    // exactly floor(count × fraction) sequences, evenly spread
+  double port_absent_fraction = 0.15;    // that share of the sequences, in every shard (drawIsPortAbsent)
 };
 
 // Reads `dataset.random_sequences` (ConfigError with file:line:column on a bad value).
@@ -55,5 +55,12 @@ struct DrawnSequence {
 };
 // Sequence i of the spec (throws InputError when no reachable trajectory was drawn in 64 tries).
 DrawnSequence drawSequence(const RandomSequencesSpec& spec, int i);
+
+// Whether draw i is one of the negatives (no port): frac((i + ½)·φ) < fraction, φ the golden
+// ratio's fractional part. Any run of consecutive draws and any shard's stride (draws k, k + n,
+// k + 2n, …) then holds the fraction to within a draw or two. A rational pattern does not: "every
+// 1/fraction-th draw" at 0.15 repeats every 20 draws, so with shards of 1/60 each shard held no
+// negative at all or nothing but negatives.
+bool drawIsPortAbsent(int i, double fraction);
 
 }  // namespace leo::sim
