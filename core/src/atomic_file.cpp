@@ -1,11 +1,13 @@
 #include "leo/core/atomic_file.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <string>
 
 #include "leo/core/error.h"
 
@@ -19,6 +21,26 @@ fs::path temporaryPathFor(const fs::path& path) {
 }
 
 namespace {
+// A writer killed between creating its temporary and renaming it leaves the temporary behind (a
+// Slurm task cancelled mid-run, a ^C): the next write of the same file removes those whose process
+// is gone, so a resumed build ends with the same files as one that never stopped. A live writer's
+// (kill(pid, 0) succeeds, or says it is someone else's) is left alone.
+void removeStaleTemporaries(const fs::path& path) {
+  const std::string prefix = "." + path.filename().string() + ".tmp-";
+  std::error_code ec;
+  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9) continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(digits));
+    if (pid == ::getpid() || ::kill(pid, 0) == 0 || errno == EPERM) continue;
+    std::error_code ignored;
+    fs::remove(it->path(), ignored);
+  }
+}
+
 void syncFile(const fs::path& path) {
   const int fd = ::open(path.c_str(), O_RDONLY);
   if (fd < 0) return;
@@ -44,6 +66,7 @@ void writeFileAtomically(const fs::path& path, const std::function<void(std::ost
     }
     syncFile(tmp);
     fs::rename(tmp, path);
+    removeStaleTemporaries(path);
   } catch (...) {
     std::error_code ignored;
     fs::remove(tmp, ignored);

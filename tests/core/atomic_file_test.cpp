@@ -5,7 +5,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <string>
+#include <vector>
 #include <stdexcept>
 #include <thread>
 
@@ -72,6 +75,16 @@ TEST(AtomicFile, ProcessKilledMidWriteLeavesNoPartialFile) {
       EXPECT_EQ(e.path().filename().string().rfind(".data.bin.tmp-", 0), 0u) << e.path();
     }
   }
+  // The next write of the same file clears the dead writer's temporary, but not a live one's
+  // (the parent test process stands in for a writer still at work).
+  const fs::path live = dir.path() / (".data.bin.tmp-" + std::to_string(::getppid()));
+  writeFileAtomically(live, "another writer's half");
+  writeFileAtomically(p, "new contents");
+  EXPECT_EQ(readFile(p), "new contents");
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(dir.path())) left.push_back(e.path().filename().string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{live.filename().string(), "data.bin"}));
   ::close(pipe_fds[0]);
   ::close(pipe_fds[1]);
 }
