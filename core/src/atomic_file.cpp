@@ -7,6 +7,8 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <mutex>
+#include <set>
 #include <string>
 
 #include "leo/core/error.h"
@@ -22,18 +24,26 @@ fs::path temporaryPathFor(const fs::path& path) {
 
 namespace {
 // A writer killed between creating its temporary and renaming it leaves the temporary behind (a
-// Slurm task cancelled mid-run, a ^C): the next write of the same file removes those whose process
-// is gone, so a resumed build ends with the same files as one that never stopped. A live writer's
-// (kill(pid, 0) succeeds, or says it is someone else's) is left alone.
-void removeStaleTemporaries(const fs::path& path) {
-  const std::string prefix = "." + path.filename().string() + ".tmp-";
+// Slurm task cancelled mid-run, a ^C). The first atomic write into a folder in a process removes
+// the temporaries there whose process is gone, so a resumed build ends with the same files as one
+// that never stopped; a live writer's (kill(pid, 0) succeeds, or says it is someone else's) is left
+// alone. Once per folder and process: a frames folder can hold thousands of files.
+void removeStaleTemporaries(const fs::path& dir) {
+  static std::mutex mutex;
+  static std::set<std::string> scanned;
+  static pid_t owner = 0;  // a forked child is another process: it scans again
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (owner != ::getpid()) scanned.clear(), owner = ::getpid();
+    if (!scanned.insert(dir.lexically_normal().string()).second) return;
+  }
   std::error_code ec;
-  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
-    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
-    const std::string digits = name.substr(prefix.size());
-    if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9) continue;
+    const size_t tag = name.rfind(".tmp-");
+    if (name.empty() || name[0] != '.' || tag == std::string::npos || tag == 0) continue;
+    const std::string digits = name.substr(tag + 5);
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
     const pid_t pid = static_cast<pid_t>(std::stol(digits));
     if (pid == ::getpid() || ::kill(pid, 0) == 0 || errno == EPERM) continue;
     std::error_code ignored;
@@ -66,7 +76,7 @@ void writeFileAtomically(const fs::path& path, const std::function<void(std::ost
     }
     syncFile(tmp);
     fs::rename(tmp, path);
-    removeStaleTemporaries(path);
+    removeStaleTemporaries(path.parent_path().empty() ? fs::path(".") : path.parent_path());
   } catch (...) {
     std::error_code ignored;
     fs::remove(tmp, ignored);

@@ -75,16 +75,24 @@ TEST(AtomicFile, ProcessKilledMidWriteLeavesNoPartialFile) {
       EXPECT_EQ(e.path().filename().string().rfind(".data.bin.tmp-", 0), 0u) << e.path();
     }
   }
-  // The next write of the same file clears the dead writer's temporary, but not a live one's
-  // (the parent test process stands in for a writer still at work).
+  // The process that resumes (a new one: a folder is cleared once per process) clears the dead
+  // writer's temporary with its first write there, but not a live one's (the parent of this test
+  // process stands in for a writer still at work).
   const fs::path live = dir.path() / (".data.bin.tmp-" + std::to_string(::getppid()));
   writeFileAtomically(live, "another writer's half");
-  writeFileAtomically(p, "new contents");
-  EXPECT_EQ(readFile(p), "new contents");
+  const pid_t resumer = ::fork();
+  ASSERT_GE(resumer, 0);
+  if (resumer == 0) {
+    writeFileAtomically(dir.path() / "other.txt", "new contents");
+    ::_exit(0);
+  }
+  ::waitpid(resumer, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(readFile(dir.path() / "other.txt"), "new contents");
   std::vector<std::string> left;
   for (const auto& e : fs::directory_iterator(dir.path())) left.push_back(e.path().filename().string());
   std::sort(left.begin(), left.end());
-  EXPECT_EQ(left, (std::vector<std::string>{live.filename().string(), "data.bin"}));
+  EXPECT_EQ(left, (std::vector<std::string>{live.filename().string(), "data.bin", "other.txt"}));
   ::close(pipe_fds[0]);
   ::close(pipe_fds[1]);
 }
