@@ -372,8 +372,17 @@ std::vector<float> normaliseHistogram(const std::vector<float>& counts, float pe
   return out;
 }
 
+namespace {
+float peakOf(const std::vector<float>& histogram) { return histogram.empty() ? 0.0f : *std::max_element(histogram.begin(), histogram.end()); }
+
+// One whole window as the network's padded input, both graphs' (apply* and applyAsTrained).
+torch::Tensor windowInput(const std::vector<float>& histogram, int width, int height, float peak, const RingFilterOptions& o) {
+  return inputTensor({&histogram}, {Crop{0, 0, width, height, false, false}}, o.input_channels, width, height, 1 << o.levels, peak);
+}
+}  // namespace
+
 std::vector<float> RingFilter::apply(const std::vector<float>& histogram, int width, int height) const {
-  return applyWithPeak(histogram, width, height, histogram.empty() ? 0.0f : *std::max_element(histogram.begin(), histogram.end()));
+  return applyWithPeak(histogram, width, height, peakOf(histogram));
 }
 
 std::vector<float> RingFilter::applyWithPeak(const std::vector<float>& histogram, int width, int height, float peak) const {
@@ -383,18 +392,14 @@ std::vector<float> RingFilter::applyWithPeak(const std::vector<float>& histogram
 std::vector<float> RingFilter::applyAsTrained(const std::vector<float>& histogram, int width, int height) const {
   torch::NoGradGuard no_grad;
   impl_->net->eval();
-  const float peak = histogram.empty() ? 0.0f : *std::max_element(histogram.begin(), histogram.end());
-  const torch::Tensor x = inputTensor({&histogram}, {Crop{0, 0, width, height, false, false}}, impl_->options.input_channels, width, height,
-                                      1 << impl_->options.levels, peak);
+  const torch::Tensor x = windowInput(histogram, width, height, peakOf(histogram), impl_->options);
   return croppedProbability(torch::sigmoid(impl_->net->forward(x)), width, height, 0);
 }
 
 RingFilter::Maps RingFilter::applyMapsWithPeak(const std::vector<float>& histogram, int width, int height, float peak) const {
   c10::InferenceMode inference;
   impl_->net->eval();
-  const torch::Tensor x = inputTensor({&histogram}, {Crop{0, 0, width, height, false, false}}, impl_->options.input_channels, width, height,
-                                      1 << impl_->options.levels, peak);
-  const torch::Tensor p = torch::sigmoid(impl_->net->infer(x));
+  const torch::Tensor p = torch::sigmoid(impl_->net->infer(windowInput(histogram, width, height, peak, impl_->options)));
   Maps maps{croppedProbability(p, width, height, 0), {}};
   if (impl_->options.marker_head) maps.markers = croppedProbability(p, width, height, 1);
   return maps;

@@ -55,10 +55,10 @@ TEST(RingFilter, TheInferenceGraphComputesWhatTrainingDifferentiates) {
         for (const auto& [histogram, w, h] : {std::tuple{s.histogram, s.width, s.height}, std::tuple{odd, 37, 29}}) {
           const std::vector<float> fast = f.apply(histogram, w, h), reference = f.applyAsTrained(histogram, w, h);
           ASSERT_EQ(fast.size(), reference.size());
-          float worst = 0.0f, spread = 0.0f;
+          float worst = 0.0f;
           for (size_t i = 0; i < fast.size(); ++i) worst = std::max(worst, std::abs(fast[i] - reference[i]));
           const auto [lo, hi] = std::minmax_element(reference.begin(), reference.end());
-          spread = *hi - *lo;
+          const float spread = *hi - *lo;
           EXPECT_LT(worst, 1e-5f) << "levels " << levels << " skip " << skip << " markers " << markers << " " << w << "x" << h;
           EXPECT_GT(spread, 1e-3f) << "a map that does not vary tests nothing";
         }
