@@ -14,6 +14,7 @@ add_library(leo_render
   src/frame.cpp
   src/lights/light.cpp
   src/materials/material.cpp
+  src/path_batch.cpp
   src/path_tracer.cpp
   src/static_sample_cache.cpp
   src/render_options.cpp
@@ -22,5 +23,9 @@ add_library(leo_render
   src/scene_description.cpp
   src/textures/texture_library.cpp
 )
+# SLEEF: vectorised sin/cos for the direction samplers (sampling.cpp).
+find_library(SLEEF_LIBRARY sleef REQUIRED)
+find_path(SLEEF_INCLUDE_DIR sleef.h REQUIRED)
 target_include_directories(leo_render PUBLIC include)
-target_link_libraries(leo_render PUBLIC leo_camera leo_core embree TBB::tbb PRIVATE OpenImageIO::OpenImageIO TinyGLTF::TinyGLTF fmt::fmt leo_warnings)
+target_include_directories(leo_render PRIVATE ${SLEEF_INCLUDE_DIR})
+target_link_libraries(leo_render PUBLIC leo_camera leo_core embree TBB::tbb PRIVATE OpenImageIO::OpenImageIO TinyGLTF::TinyGLTF fmt::fmt ${SLEEF_LIBRARY} leo_warnings)

@@ -30,6 +30,7 @@ leo_add_test_suite(leo_render_tests
   render/sampling_strategies_test.cpp
   render/static_sample_cache_test.cpp
   render/diffuse_filter_test.cpp
+  render/path_batch_test.cpp
   render/path_sampler_test.cpp
   render/path_tracer_test.cpp
   render/texture_test.cpp

@@ -12,7 +12,7 @@ packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config git
   # render (openimageio-tools: OpenImageIOConfig.cmake references its binaries)
-  libembree-dev libopenimageio-dev openimageio-tools libopenexr-dev libtinygltf-dev libeigen3-dev libtbb-dev
+  libembree-dev libopenimageio-dev openimageio-tools libopenexr-dev libtinygltf-dev libeigen3-dev libtbb-dev libsleef-dev
   # detect (ximgproc lives in contrib); libopenblas0-pthread keeps LibTorch off the reference BLAS
   libopencv-dev libopencv-contrib-dev libtorch-dev libopenblas0-pthread
   # sim, config, CLI, infrastructure

@@ -1,5 +1,7 @@
 #include "leo/render/scene.h"
 
+#include "leo/render/sampling.h"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
@@ -30,19 +32,6 @@ void attachMesh(RTCDevice device, RTCScene scene, const TriangleMesh& mesh, unsi
   rtcReleaseGeometry(g);
 }
 
-RTCRayHit makeRay(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_max) {
-  RTCRayHit rh{};
-  rh.ray.org_x = static_cast<float>(o.x()), rh.ray.org_y = static_cast<float>(o.y()), rh.ray.org_z = static_cast<float>(o.z());
-  rh.ray.dir_x = static_cast<float>(d.x()), rh.ray.dir_y = static_cast<float>(d.y()), rh.ray.dir_z = static_cast<float>(d.z());
-  rh.ray.tnear = 0.0f;
-  rh.ray.tfar = std::isfinite(t_max) ? static_cast<float>(t_max) : std::numeric_limits<float>::infinity();
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.ray.flags = 0;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  return rh;
-}
-
 void logRay(RayLog& log, const RTCRay& r, bool shadow) {
   log.origins.emplace_back(r.org_x, r.org_y, r.org_z);
   log.directions.emplace_back(r.dir_x, r.dir_y, r.dir_z);
@@ -52,6 +41,20 @@ void logRay(RayLog& log, const RTCRay& r, bool shadow) {
 }
 
 }  // namespace
+
+RTCRayHit embreeRay(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_max, double time) {
+  RTCRayHit rh{};
+  rh.ray.org_x = static_cast<float>(o.x()), rh.ray.org_y = static_cast<float>(o.y()), rh.ray.org_z = static_cast<float>(o.z());
+  rh.ray.dir_x = static_cast<float>(d.x()), rh.ray.dir_y = static_cast<float>(d.y()), rh.ray.dir_z = static_cast<float>(d.z());
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar = std::isfinite(t_max) ? static_cast<float>(t_max) : std::numeric_limits<float>::infinity();
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.flags = 0;
+  rh.ray.time = static_cast<float>(time);
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
 
 Scene::Scene(SceneDescription description) : desc_(std::move(description)) {
   for (const auto& m : desc_.materials) materials_.push_back(createMaterial(m));
@@ -233,10 +236,31 @@ SceneInstant::~SceneInstant() { rtcReleaseScene(top_); }
 std::optional<SurfaceHit> SceneInstant::intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_max, double time) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
-  RTCRayHit rh = makeRay(o, d, t_max);
-  rh.ray.time = static_cast<float>(time);
+  RTCRayHit rh = embreeRay(o, d, t_max, time);
   if (ray_log_) logRay(*ray_log_, rh.ray, false);
   rtcIntersect1(top_, &ctx, &rh);
+  return surfaceHit(rh, o, d, time);
+}
+
+void SceneInstant::intersect(RTCRayHit* rays, std::size_t n, bool coherent) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  ctx.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  if (ray_log_)
+    for (std::size_t i = 0; i < n; ++i) logRay(*ray_log_, rays[i].ray, false);
+  rtcIntersect1M(top_, &ctx, rays, static_cast<unsigned>(n), sizeof(RTCRayHit));
+}
+
+void SceneInstant::occluded(RTCRay* rays, std::size_t n, bool coherent) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  ctx.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  if (ray_log_)
+    for (std::size_t i = 0; i < n; ++i) logRay(*ray_log_, rays[i], true);
+  rtcOccluded1M(top_, &ctx, rays, static_cast<unsigned>(n), sizeof(RTCRay));
+}
+
+std::optional<SurfaceHit> SceneInstant::surfaceHit(const RTCRayHit& rh, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double time) const {
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   const unsigned gi = rh.hit.instID[0];
   const Scene::Group& group = scene_.groups_[gi];
@@ -248,7 +272,7 @@ std::optional<SurfaceHit> SceneInstant::intersect(const Eigen::Vector3d& o, cons
   // Recompute the point in double from the ray (Embree's float t is precise enough for 1e-6 m).
   hit.p = o + hit.t * d;
   const Eigen::Vector3d ng_local(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
-  Eigen::Vector3d ng = (world_from_group.linear() * ng_local).normalized();
+  Eigen::Vector3d ng = unit(world_from_group.linear() * ng_local);
   const int code = group.geometry_to_shape[rh.hit.geomID];
   Eigen::Vector3d ns = ng;
   if (code >= 0) {
@@ -260,7 +284,7 @@ std::optional<SurfaceHit> SceneInstant::intersect(const Eigen::Vector3d& o, cons
     auto lerp = [&](const auto& values) { return (1 - u - v) * values[tri[0]] + u * values[tri[1]] + v * values[tri[2]]; };
     if (!mesh.normals.empty()) {
       const Eigen::Vector3f n = lerp(mesh.normals);
-      if (n.squaredNorm() > 0) ns = (world_from_group.linear() * n.cast<double>()).normalized();
+      if (n.squaredNorm() > 0) ns = unit(world_from_group.linear() * n.cast<double>());
     }
     if (!mesh.uvs.empty()) hit.uv = lerp(mesh.uvs).cast<double>();
     double bitangent_sign = 1.0;
@@ -296,8 +320,7 @@ std::optional<SurfaceHit> SceneInstant::intersect(const Eigen::Vector3d& o, cons
 bool SceneInstant::occluded(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_max, double time) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
-  RTCRay ray = makeRay(o, d, t_max).ray;
-  ray.time = static_cast<float>(time);
+  RTCRay ray = embreeRay(o, d, t_max, time).ray;
   if (ray_log_) logRay(*ray_log_, ray, true);
   rtcOccluded1(top_, &ctx, &ray);
   return ray.tfar < 0.0f;
@@ -308,8 +331,7 @@ std::size_t SceneInstant::rawTrace(const RayLog& rays) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   for (size_t i = 0; i < rays.origins.size(); ++i) {
-    RTCRayHit rh = makeRay(rays.origins[i].cast<double>(), rays.directions[i].cast<double>(), rays.t_max[i]);
-    rh.ray.time = rays.time[i];
+    RTCRayHit rh = embreeRay(rays.origins[i].cast<double>(), rays.directions[i].cast<double>(), rays.t_max[i], rays.time[i]);
     if (rays.shadow[i]) {
       rtcOccluded1(top_, &ctx, &rh.ray);
       hits += rh.ray.tfar < 0.0f;

@@ -78,12 +78,13 @@ Eigen::Vector2d CameraModel::undistort(const Eigen::Vector2d& xd) const {
     const double u = x.x(), v = x.y(), r2 = u * u + v * v;
     const double radial = 1.0 + r2 * (d.k1 + r2 * (d.k2 + r2 * d.k3));
     const double dradial_dr2 = d.k1 + r2 * (2.0 * d.k2 + 3.0 * r2 * d.k3);
-    Eigen::Matrix2d J;
-    J(0, 0) = radial + 2.0 * u * u * dradial_dr2 + 2.0 * d.p1 * v + 6.0 * d.p2 * u;
-    J(0, 1) = 2.0 * u * v * dradial_dr2 + 2.0 * d.p1 * u + 2.0 * d.p2 * v;
-    J(1, 0) = 2.0 * u * v * dradial_dr2 + 2.0 * d.p1 * u + 2.0 * d.p2 * v;
-    J(1, 1) = radial + 2.0 * v * v * dradial_dr2 + 6.0 * d.p1 * v + 2.0 * d.p2 * u;
-    x -= J.partialPivLu().solve(residual);
+    // J is symmetric and, for any lens a camera calibrates to, near the identity: Cramer's rule
+    // solves it (a pivoting LU was a tenth of the camera rays' cost).
+    const double j00 = radial + 2.0 * u * u * dradial_dr2 + 2.0 * d.p1 * v + 6.0 * d.p2 * u;
+    const double j01 = 2.0 * u * v * dradial_dr2 + 2.0 * d.p1 * u + 2.0 * d.p2 * v;
+    const double j11 = radial + 2.0 * v * v * dradial_dr2 + 6.0 * d.p1 * v + 2.0 * d.p2 * u;
+    const double inv_det = 1.0 / (j00 * j11 - j01 * j01);
+    x -= inv_det * Eigen::Vector2d(j11 * residual.x() - j01 * residual.y(), j00 * residual.y() - j01 * residual.x());
   }
   return x;
 }

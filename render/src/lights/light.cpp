@@ -103,7 +103,7 @@ class RectLight : public Light {
     const Eigen::Vector3d q = centre_ + (2 * u1 - 1) * half_x_ + (2 * u2 - 1) * half_y_;
     const Eigen::Vector3d d = q - p;
     const double dist2 = d.squaredNorm(), dist = std::sqrt(dist2);
-    const Eigen::Vector3d wi = d / dist;
+    const Eigen::Vector3d wi = d * (1.0 / dist);
     const double cos_l = -wi.dot(normal_);
     if (cos_l <= 0.0) return std::nullopt;
     const Rgb l = emitted(cos_l);

@@ -35,13 +35,14 @@ class Lambertian final : public Material {
 // (Heitz 2018, "Sampling the GGX Distribution of Visible Normals").
 class Ggx {
  public:
-  Ggx(double ax, double ay) : ax_(std::max(ax, 1e-4)), ay_(std::max(ay, 1e-4)) {}
+  Ggx(double ax, double ay)
+      : ax_(std::max(ax, 1e-4)), ay_(std::max(ay, 1e-4)), inv_ax2_(1.0 / (ax_ * ax_)), inv_ay2_(1.0 / (ay_ * ay_)), inv_pi_axay_(1.0 / (M_PI * ax_ * ay_)) {}
   bool effectivelySmooth() const { return std::max(ax_, ay_) < 1e-3; }
   double D(const Eigen::Vector3d& wm) const {
     const double c2 = wm.z() * wm.z();
     if (c2 <= 0.0) return 0.0;
-    const double e = (wm.x() * wm.x()) / (ax_ * ax_) + (wm.y() * wm.y()) / (ay_ * ay_) + c2;
-    return 1.0 / (M_PI * ax_ * ay_ * e * e);
+    const double e = wm.x() * wm.x() * inv_ax2_ + wm.y() * wm.y() * inv_ay2_ + c2;
+    return inv_pi_axay_ / (e * e);
   }
   double lambda(const Eigen::Vector3d& w) const {
     const double c2 = w.z() * w.z();
@@ -56,20 +57,22 @@ class Ggx {
     return G1(wo) * std::max(0.0, wo.dot(wm)) * D(wm) / wo.z();
   }
   Eigen::Vector3d sampleVisibleNormal(const Eigen::Vector3d& wo, double u1, double u2) const {
-    const Eigen::Vector3d vh = Eigen::Vector3d(ax_ * wo.x(), ay_ * wo.y(), wo.z()).normalized();
+    const Eigen::Vector3d vh = unit(Eigen::Vector3d(ax_ * wo.x(), ay_ * wo.y(), wo.z()));
     const double lensq = vh.x() * vh.x() + vh.y() * vh.y();
     const Eigen::Vector3d t1 = lensq > 0 ? Eigen::Vector3d(-vh.y(), vh.x(), 0) / std::sqrt(lensq) : Eigen::Vector3d(1, 0, 0);
     const Eigen::Vector3d t2 = vh.cross(t1);
-    const double r = std::sqrt(u1), phi = 2.0 * M_PI * u2;
-    const double p1 = r * std::cos(phi);
+    const double r = std::sqrt(u1);
+    const Eigen::Vector2d cs = cosSinTwoPi(u2);
+    const double p1 = r * cs.x();
     const double s = 0.5 * (1.0 + vh.z());
-    const double p2 = (1.0 - s) * std::sqrt(std::max(0.0, 1.0 - p1 * p1)) + s * r * std::sin(phi);
+    const double p2 = (1.0 - s) * std::sqrt(std::max(0.0, 1.0 - p1 * p1)) + s * r * cs.y();
     const Eigen::Vector3d nh = p1 * t1 + p2 * t2 + std::sqrt(std::max(0.0, 1.0 - p1 * p1 - p2 * p2)) * vh;
-    return Eigen::Vector3d(ax_ * nh.x(), ay_ * nh.y(), std::max(1e-12, nh.z())).normalized();
+    return unit(Eigen::Vector3d(ax_ * nh.x(), ay_ * nh.y(), std::max(1e-12, nh.z())));
   }
 
  private:
   double ax_, ay_;
+  double inv_ax2_, inv_ay2_, inv_pi_axay_;  // divisions are most of a glossy vertex's arithmetic
 };
 
 Eigen::Vector3d reflect(const Eigen::Vector3d& wo, const Eigen::Vector3d& n) { return -wo + 2.0 * wo.dot(n) * n; }
@@ -80,12 +83,11 @@ class Conductor final : public Material {
   bool isDelta() const override { return ggx_.effectivelySmooth(); }
   Rgb eval(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const override {
     if (isDelta() || wo.z() <= 0 || wi.z() <= 0) return Rgb::Zero();
-    const Eigen::Vector3d wm = (wo + wi).normalized();
-    return ggx_.D(wm) * ggx_.G(wo, wi) * fresnelConductor(wo.dot(wm), n_, k_) / (4.0 * wo.z() * wi.z());
+    return evalAt(wo, wi, unit(wo + wi));
   }
   double pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const override {
     if (isDelta() || wo.z() <= 0 || wi.z() <= 0) return 0.0;
-    const Eigen::Vector3d wm = (wo + wi).normalized();
+    const Eigen::Vector3d wm = unit(wo + wi);
     return ggx_.visibleNormalPdf(wo, wm) / (4.0 * wo.dot(wm));
   }
   std::optional<BsdfSample> sample(const Eigen::Vector3d& wo, const Eigen::Vector3d& u) const override {
@@ -99,10 +101,14 @@ class Conductor final : public Material {
     if (wi.z() <= 0) return std::nullopt;
     const double p = ggx_.visibleNormalPdf(wo, wm) / (4.0 * wo.dot(wm));
     if (!(p > 0)) return std::nullopt;
-    return BsdfSample{wi, eval(wo, wi), p};
+    // The sampled microfacet normal is the half vector: no need to find it again from wo + wi.
+    return BsdfSample{wi, evalAt(wo, wi, wm), p};
   }
 
  private:
+  Rgb evalAt(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi, const Eigen::Vector3d& wm) const {
+    return ggx_.D(wm) * ggx_.G(wo, wi) / (4.0 * wo.z() * wi.z()) * fresnelConductor(wo.dot(wm), n_, k_);
+  }
   Rgb n_, k_;
   Ggx ggx_;
 };
@@ -143,8 +149,9 @@ class Retroreflector final : public Material {
  private:
   Eigen::Vector3d samplePhong(double u1, double u2) const {
     const double c = std::pow(u1, 1.0 / (exponent_ + 1.0));
-    const double s = std::sqrt(std::max(0.0, 1.0 - c * c)), phi = 2.0 * M_PI * u2;
-    return {s * std::cos(phi), s * std::sin(phi), c};
+    const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
+    const Eigen::Vector2d cs = cosSinTwoPi(u2);
+    return {s * cs.x(), s * cs.y(), c};
   }
   double lobePdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const {
     const double c = wo.dot(wi);
@@ -183,10 +190,10 @@ Rgb fresnelConductor(double cos_theta_i, const Rgb& n, const Rgb& k) {
   const Rgb a2b2 = (t0 * t0 + 4.0 * n2 * k2).sqrt();
   const Rgb a = (0.5 * (a2b2 + t0)).max(0.0).sqrt();
   const Rgb t1 = a2b2 + cos2, t2 = 2.0 * c * a;
-  const Rgb r_s = (t1 - t2) / (t1 + t2);
   const Rgb t3 = cos2 * a2b2 + sin2 * sin2, t4 = t2 * sin2;
-  const Rgb r_p = r_s * (t3 - t4) / (t3 + t4);
-  return 0.5 * (r_s + r_p);
+  // r_s = (t1 - t2) / (t1 + t2) and r_p = r_s (t3 - t4) / (t3 + t4), so (r_s + r_p) / 2 is
+  // r_s t3 / (t3 + t4): one division instead of two.
+  return (t1 - t2) * t3 / ((t1 + t2) * (t3 + t4));
 }
 
 void metalIndex(const std::string& metal, Rgb& n, Rgb& k) {

@@ -6,6 +6,9 @@
 
 namespace leo::render {
 
+// v / |v| with one division (Eigen's normalized() divides each component: three on the hot paths).
+inline Eigen::Vector3d unit(const Eigen::Vector3d& v) { return v * (1.0 / std::sqrt(v.squaredNorm())); }
+
 struct Frame3 {
   Eigen::Vector3d t, b, n;  // orthonormal, right-handed
   static Frame3 fromNormal(const Eigen::Vector3d& n);  // Duff et al. 2017, branchless
@@ -14,9 +17,14 @@ struct Frame3 {
   Eigen::Vector3d toWorld(const Eigen::Vector3d& v) const { return v.x() * t + v.y() * b + v.z() * n; }
 };
 
+// (cos 2πu, sin 2πu), to 3.5 ulp: SLEEF's two-lane kernel, a third of libm's sincos on every
+// sampled direction (6 % of a frame went to it).
+Eigen::Vector2d cosSinTwoPi(double u);
+
 inline Eigen::Vector3d sampleCosineHemisphere(double u1, double u2) {
-  const double r = std::sqrt(u1), phi = 2.0 * M_PI * u2;
-  return {r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0, 1.0 - u1))};
+  const double r = std::sqrt(u1);
+  const Eigen::Vector2d cs = cosSinTwoPi(u2);
+  return {r * cs.x(), r * cs.y(), std::sqrt(std::max(0.0, 1.0 - u1))};
 }
 inline double cosineHemispherePdf(double cos_theta) { return cos_theta > 0.0 ? cos_theta / M_PI : 0.0; }
 
@@ -26,14 +34,14 @@ inline Eigen::Vector3d sampleUniformCone(double u1, double u2, double one_minus_
   const double one_minus_cos = u1 * one_minus_cos_max;
   const double cos_theta = 1.0 - one_minus_cos;
   const double sin_theta = std::sqrt(std::max(0.0, one_minus_cos * (2.0 - one_minus_cos)));
-  const double phi = 2.0 * M_PI * u2;
-  return {sin_theta * std::cos(phi), sin_theta * std::sin(phi), cos_theta};
+  const Eigen::Vector2d cs = cosSinTwoPi(u2);
+  return {sin_theta * cs.x(), sin_theta * cs.y(), cos_theta};
 }
 inline double uniformConePdf(double one_minus_cos_max) { return 1.0 / (2.0 * M_PI * one_minus_cos_max); }
 
 inline Eigen::Vector2d sampleUniformDisk(double u1, double u2) {
-  const double r = std::sqrt(u1), phi = 2.0 * M_PI * u2;
-  return {r * std::cos(phi), r * std::sin(phi)};
+  const double r = std::sqrt(u1);
+  return r * cosSinTwoPi(u2);
 }
 
 // Tent filter of radius 1 px, sampled exactly (so every sample has weight 1).

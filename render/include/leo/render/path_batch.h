@@ -1,0 +1,69 @@
+#pragma once
+// Many paths traced together, vertex by vertex (a "wavefront"): every live path's next ray goes to
+// Embree in one stream, then every shadow ray the vertices asked for, so Embree shares the
+// traversal of rays that start and point alike (a tile's camera rays, its shadow rays to the sun)
+// instead of walking the tree once per ray. Each path keeps its own sampler and adds its light in
+// the order a path traced alone would, so a path's estimate does not depend on which others share
+// its batch, nor on the thread that runs it.
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "leo/render/path_estimate.h"
+#include "leo/render/path_sampler.h"
+#include "leo/render/path_tracer.h"
+#include "leo/render/scene.h"
+#include "leo/render/static_sample_cache.h"
+
+namespace leo::render {
+
+// What a finished path gives back.
+struct PathResult {
+  Rgb radiance = Rgb::Zero();
+  PathEstimate parts;  // with `split_for_filter` only
+  bool still = false;  // with a cache: every ray kept clear of its moving groups
+};
+
+class PathBatch {
+ public:
+  // `split_for_filter`: keep the diffuse filter's parts (path_estimate.h) apart.
+  PathBatch(const SceneInstant& instant, const RenderOptions& options, const StaticSampleCache* cache, bool split_for_filter);
+  ~PathBatch();  // where State is complete
+  PathBatch(const PathBatch&) = delete;
+  PathBatch& operator=(const PathBatch&) = delete;
+
+  // A path from `origin` along `direction` at shutter time `time`, drawing from `sampler` after
+  // the camera's own dimensions. Returns its slot in results().
+  std::size_t add(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double time, const PathSampler& sampler);
+  std::size_t size() const;
+  // Traces every path added since the last run to its end.
+  void run();
+  const std::vector<PathResult>& results() const { return results_; }
+  std::uint64_t raysTraced() const { return rays_; }
+  // Where the sampler of the path in `slot` stopped.
+  const PathSampler& sampler(std::size_t slot) const;
+  // Forgets the paths and results (the rays count stays), keeping the memory.
+  void clear();
+
+  struct State;
+
+ private:
+  struct Shadow;
+  // One vertex of one path: emission, next-event estimates (queued) and the next ray; false when the path ends.
+  bool shade(State& path, const RTCRayHit& traced);
+
+  const SceneInstant& instant_;
+  const RenderOptions& options_;
+  const StaticSampleCache* cache_;
+  bool split_for_filter_;
+  bool can_estimate_;
+  std::vector<State> paths_;
+  std::vector<PathResult> results_;
+  std::vector<RTCRayHit> rays_out_;
+  std::vector<RTCRay> shadow_rays_;
+  std::vector<Shadow> shadows_;
+  std::vector<std::uint32_t> live_, next_live_;
+  std::uint64_t rays_ = 0;
+};
+
+}  // namespace leo::render
