@@ -77,3 +77,7 @@ lights:
 detect:
   ransac:
     min_axis_ratio: 0.45           # γ_A: the port faces the camera within about ±63° on this bench
+  refine:
+    # Calibrated for the committed model on randomised sequences it never trained on (configs/README.md):
+    # port-less false rings 10.3 % → 0.9 %, rings found 95.9 % → 95.0 %.
+    min_support: 0.45
