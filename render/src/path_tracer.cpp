@@ -42,8 +42,8 @@ Rgb tracePath(const SceneInstant& instant, const Eigen::Vector3d& origin, const 
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-// Paths traced together: enough for Embree to share the camera rays' traversal, few enough that
-// their states stay in the core's cache.
+// Paths traced together: enough for Embree to share the camera rays' traversal (64 to 1024 all
+// gave the bench frame 352-358 ms), and a bounded memory per tile at 32 samples a pixel.
 constexpr std::size_t kBatchPaths = 256;
 
 // Welford's running mean and variance of a pixel's sample luminances, for the adaptive stop.
