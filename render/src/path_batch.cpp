@@ -73,7 +73,6 @@ struct PathBatch::State {
   // Whether every ray so far kept clear of the moving groups (StaticSampleCache).
   bool still = false;
   std::array<double, kMaxEstimatedLights> estimated_pmf{};
-  std::uint32_t result = 0;
 };
 
 // A next-event estimate waiting for its shadow ray: what it adds where, if the light is visible.
@@ -98,9 +97,8 @@ std::size_t PathBatch::add(const Eigen::Vector3d& origin, const Eigen::Vector3d&
   State& s = paths_.emplace_back(State{sampler, origin, direction.normalized(), origin});
   s.time = time;
   s.still = cache_ != nullptr;
-  s.result = static_cast<std::uint32_t>(results_.size());
   results_.emplace_back();
-  return s.result;
+  return paths_.size() - 1;
 }
 
 const PathSampler& PathBatch::sampler(std::size_t slot) const { return paths_[slot].sampler; }
@@ -281,7 +279,6 @@ bool PathBatch::shade(State& path, const RTCRayHit& traced) {
 void PathBatch::run() {
   live_.clear();
   for (std::uint32_t i = 0; i < paths_.size(); ++i) live_.push_back(i);
-  std::vector<std::uint32_t> ended;
   for (bool camera_rays = true; !live_.empty(); camera_rays = false) {
     rays_out_.resize(live_.size());
     for (size_t k = 0; k < live_.size(); ++k) {
@@ -292,18 +289,17 @@ void PathBatch::run() {
     shadow_rays_.clear();
     shadows_.clear();
     next_live_.clear();
-    ended.clear();
-    for (size_t k = 0; k < live_.size(); ++k) (shade(paths_[live_[k]], rays_out_[k]) ? next_live_ : ended).push_back(live_[k]);
-    // The first vertices' shadow rays leave one tile's patch of surface toward the same lights.
+    ended_.clear();
+    for (size_t k = 0; k < live_.size(); ++k) (shade(paths_[live_[k]], rays_out_[k]) ? next_live_ : ended_).push_back(live_[k]);
     instant_.occluded(shadow_rays_.data(), shadow_rays_.size(), false);
     for (size_t k = 0; k < shadows_.size(); ++k) {
       if (shadow_rays_[k].tfar < 0.0f) continue;
       State& p = paths_[shadows_[k].path];
       (shadows_[k].to_filtered ? p.filtered : p.radiance) += shadows_[k].contribution;
     }
-    for (const std::uint32_t i : ended) {
+    for (const std::uint32_t i : ended_) {
       const State& p = paths_[i];
-      PathResult& r = results_[p.result];
+      PathResult& r = results_[i];
       r.still = p.still;
       if (!split_for_filter_) {
         r.radiance = p.radiance;

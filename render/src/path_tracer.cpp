@@ -1,17 +1,14 @@
 #include "leo/render/path_tracer.h"
 
-#include <fmt/format.h>
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
 #include <numeric>
 
-#include "leo/core/error.h"
 #include "leo/core/rng.h"
 #include "leo/render/diffuse_filter.h"
 #include "leo/render/sampling.h"

@@ -317,15 +317,6 @@ std::optional<SurfaceHit> SceneInstant::surfaceHit(const RTCRayHit& rh, const Ei
   return hit;
 }
 
-bool SceneInstant::occluded(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_max, double time) const {
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
-  RTCRay ray = embreeRay(o, d, t_max, time).ray;
-  if (ray_log_) logRay(*ray_log_, ray, true);
-  rtcOccluded1(top_, &ctx, &ray);
-  return ray.tfar < 0.0f;
-}
-
 std::size_t SceneInstant::rawTrace(const RayLog& rays) const {
   std::size_t hits = 0;
   RTCIntersectContext ctx;

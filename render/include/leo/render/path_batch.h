@@ -1,8 +1,7 @@
 #pragma once
 // Many paths traced together, vertex by vertex (a "wavefront"): every live path's next ray goes to
-// Embree in one stream, then every shadow ray the vertices asked for, so Embree shares the
-// traversal of rays that start and point alike (a tile's camera rays, its shadow rays to the sun)
-// instead of walking the tree once per ray. Each path keeps its own sampler and adds its light in
+// Embree in one stream, then every shadow ray the vertices asked for (SceneInstant's streams: the
+// camera rays traced in one shared frustum, the rest 1.2x faster than one by one). Each path keeps its own sampler and adds its light in
 // the order a path traced alone would, so a path's estimate does not depend on which others share
 // its batch, nor on the thread that runs it.
 #include <Eigen/Core>
@@ -33,10 +32,10 @@ class PathBatch {
   PathBatch& operator=(const PathBatch&) = delete;
 
   // A path from `origin` along `direction` at shutter time `time`, drawing from `sampler` after
-  // the camera's own dimensions. Returns its slot in results().
+  // the camera's own dimensions. Returns its slot in results(), the order it was added in.
   std::size_t add(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double time, const PathSampler& sampler);
   std::size_t size() const;
-  // Traces every path added since the last run to its end.
+  // Traces every path added since the last clear() to its end.
   void run();
   const std::vector<PathResult>& results() const { return results_; }
   std::uint64_t raysTraced() const { return rays_; }
@@ -45,9 +44,8 @@ class PathBatch {
   // Forgets the paths and results (the rays count stays), keeping the memory.
   void clear();
 
-  struct State;
-
  private:
+  struct State;
   struct Shadow;
   // One vertex of one path: emission, next-event estimates (queued) and the next ray; false when the path ends.
   bool shade(State& path, const RTCRayHit& traced);
@@ -62,7 +60,7 @@ class PathBatch {
   std::vector<RTCRayHit> rays_out_;
   std::vector<RTCRay> shadow_rays_;
   std::vector<Shadow> shadows_;
-  std::vector<std::uint32_t> live_, next_live_;
+  std::vector<std::uint32_t> live_, next_live_, ended_;
   std::uint64_t rays_ = 0;
 };
 

@@ -102,7 +102,6 @@ class SceneInstant {
   const Scene& scene() const { return scene_; }
   // time: where in the open shutter the ray is, in [0, 1] (ignored without a shutter).
   std::optional<SurfaceHit> intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max, double time = 0.0) const;
-  bool occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max, double time = 0.0) const;
   // Streams of rays (embreeRay), traced together: 1.2× the rays per second of one by one, and
   // 4× for a tile's camera rays with `coherent`, which traces them inside one shared frustum. Only
   // for rays that leave one point in nearly one direction: a tile's shadow rays to one panel took
