@@ -11,6 +11,7 @@ add_library(leo_render
   src/assets/gltf_mesh.cpp
   src/color.cpp
   src/diffuse_filter.cpp
+  src/embree/ray_packets.cpp
   src/frame.cpp
   src/lights/light.cpp
   src/materials/material.cpp
@@ -27,5 +28,5 @@ add_library(leo_render
 find_library(SLEEF_LIBRARY sleef REQUIRED)
 find_path(SLEEF_INCLUDE_DIR sleef.h REQUIRED)
 target_include_directories(leo_render PUBLIC include)
-target_include_directories(leo_render PRIVATE ${SLEEF_INCLUDE_DIR})
+target_include_directories(leo_render PRIVATE src ${SLEEF_INCLUDE_DIR})
 target_link_libraries(leo_render PUBLIC leo_camera leo_core embree TBB::tbb PRIVATE OpenImageIO::OpenImageIO TinyGLTF::TinyGLTF fmt::fmt ${SLEEF_LIBRARY} leo_warnings)

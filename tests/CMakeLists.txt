@@ -33,9 +33,12 @@ leo_add_test_suite(leo_render_tests
   render/path_batch_test.cpp
   render/path_sampler_test.cpp
   render/path_tracer_test.cpp
+  render/ray_packets_test.cpp
   render/texture_test.cpp
 )
 target_link_libraries(leo_render_tests PRIVATE leo_render)
+# ray_packets_test.cpp tests render's Embree packet layer, a private header.
+target_include_directories(leo_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
 
 leo_add_test_suite(leo_eventcam_tests
   eventcam/aps_test.cpp

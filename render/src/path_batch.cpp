@@ -31,7 +31,7 @@ int pickLight(const double* pmf, size_t n, double u) {
 // LightSampling::kEstimated's pick at a diffuse vertex: by each light's unshadowed illuminance
 // there, and a hundredth by power. The estimates are zero only where a light cannot reach the point
 // (behind it, outside its beam), so the hundredth is insurance, not a share spent on lights that give nothing.
-constexpr size_t kMaxEstimatedLights = 16;
+constexpr size_t kMaxEstimatedLights = PathBatch::kMaxEstimatedLights;
 constexpr double kEstimatedShare = 0.99;
 // With only_wide, the pick is among the wide lights alone (the others get a shadow ray each).
 void estimatedLightPmf(const std::vector<std::unique_ptr<Light>>& lights, const std::vector<double>& power_pmf, const Eigen::Vector3d& p,
@@ -53,6 +53,8 @@ void estimatedLightPmf(const std::vector<std::unique_ptr<Light>>& lights, const 
 }  // namespace
 
 struct PathBatch::State {
+  State(const PathSampler& s, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t, bool cached)
+      : sampler(s), o(origin), d(unit(direction)), prev_p(origin), time(t), still(cached) {}
   PathSampler sampler;
   Eigen::Vector3d o, d, prev_p;
   double time = 0.0;
@@ -72,12 +74,12 @@ struct PathBatch::State {
   bool prev_all_lights = false, prev_pmf_estimated = false;
   // Whether every ray so far kept clear of the moving groups (StaticSampleCache).
   bool still = false;
-  std::array<double, kMaxEstimatedLights> estimated_pmf{};
 };
 
 // A next-event estimate waiting for its shadow ray: what it adds where, if the light is visible.
 struct PathBatch::Shadow {
   std::uint32_t path;
+  std::uint32_t light;
   bool to_filtered;
   Rgb contribution;
 };
@@ -94,10 +96,9 @@ PathBatch::~PathBatch() = default;
 std::size_t PathBatch::size() const { return paths_.size(); }
 
 std::size_t PathBatch::add(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double time, const PathSampler& sampler) {
-  State& s = paths_.emplace_back(State{sampler, origin, direction.normalized(), origin});
-  s.time = time;
-  s.still = cache_ != nullptr;
+  paths_.emplace_back(sampler, origin, direction, time, cache_ != nullptr);
   results_.emplace_back();
+  if (can_estimate_) estimated_pmfs_.emplace_back();
   return paths_.size() - 1;
 }
 
@@ -106,6 +107,7 @@ const PathSampler& PathBatch::sampler(std::size_t slot) const { return paths_[sl
 void PathBatch::clear() {
   paths_.clear();
   results_.clear();
+  estimated_pmfs_.clear();
 }
 
 bool PathBatch::shade(State& path, const RTCRayHit& traced) {
@@ -115,13 +117,15 @@ bool PathBatch::shade(State& path, const RTCRayHit& traced) {
   const int depth = path.depth;
   const Eigen::Vector3d& d = path.d;
   const std::uint32_t path_index = static_cast<std::uint32_t>(&path - paths_.data());
+  // Only LightSampling::kEstimated keeps a pick per path (beside the paths: most renders have none).
+  std::array<double, kMaxEstimatedLights>* estimated_pmf = can_estimate_ ? &estimated_pmfs_[path_index] : nullptr;
   auto sinkIsFiltered = [&](bool emission, int light) {
     if (!path.split) return false;
     const int first_vertex_light = emission ? 1 : 0;
     return depth > first_vertex_light || (depth == first_vertex_light && lights[static_cast<size_t>(light)]->wide());
   };
   auto sink = [&](bool emission, int light) -> Rgb& { return sinkIsFiltered(emission, light) ? path.filtered : path.radiance; };
-  const double* prev_pmf = path.prev_pmf_estimated ? path.estimated_pmf.data() : pmf.data();
+  const double* prev_pmf = path.prev_pmf_estimated ? estimated_pmf->data() : pmf.data();
   // MIS weight of emission found by a BSDF-sampled ray.
   auto emissionWeight = [&](int light, const Eigen::Vector3d& hit_on_light) {
     if (path.prev_delta) return 1.0;
@@ -197,7 +201,7 @@ bool PathBatch::shade(State& path, const RTCRayHit& traced) {
     const double light_pdf = pick_probability * ls->pdf;
     const double w = ls->delta ? 1.0 : powerHeuristic(light_pdf, material.pdf(wo, wi));
     shadow_rays_.push_back(ray);
-    shadows_.push_back({path_index, sinkIsFiltered(false, li), Rgb(path.beta * f * ls->radiance * (w / light_pdf))});
+    shadows_.push_back({path_index, static_cast<std::uint32_t>(li), sinkIsFiltered(false, li), Rgb(path.beta * f * ls->radiance * (w / light_pdf))});
   };
   const bool all_lights = options_.light_sampling == LightSampling::kAll ||
                           (options_.light_sampling == LightSampling::kAllAtFirstVertex && depth == 0) ||
@@ -207,10 +211,10 @@ bool PathBatch::shade(State& path, const RTCRayHit& traced) {
   // each: a pick between the two kinds would leave the unfiltered share a coin toss.
   const bool sharp_apart = can_estimate_ && path.split && depth == 0;
   if (can_estimate_ && material.isDiffuse()) {
-    estimatedLightPmf(lights, pmf, hit->p, frame.n, sharp_apart, path.estimated_pmf);
+    estimatedLightPmf(lights, pmf, hit->p, frame.n, sharp_apart, *estimated_pmf);
     vertex_pmf_estimated = true;
   }
-  const double* vertex_pmf = vertex_pmf_estimated ? path.estimated_pmf.data() : pmf.data();
+  const double* vertex_pmf = vertex_pmf_estimated ? estimated_pmf->data() : pmf.data();
   PathSampler& sampler = path.sampler;
   if (all_lights) {
     if (!material.isDelta())
@@ -224,7 +228,7 @@ bool PathBatch::shade(State& path, const RTCRayHit& traced) {
     if (li >= 0) sampleLight(li, u_on_light, vertex_pmf[static_cast<size_t>(li)]);  // -1: no wide light
     // For the MIS weight of a light the next ray finds: the sharp ones were each sampled for sure.
     for (size_t i = 0; i < lights.size(); ++i)
-      if (!lights[i]->wide()) path.estimated_pmf[i] = 1.0;
+      if (!lights[i]->wide()) (*estimated_pmf)[i] = 1.0;
   } else {
     const double u_light = sampler.get1D();
     const Eigen::Vector2d u_on_light = sampler.get2D();
@@ -265,7 +269,7 @@ bool PathBatch::shade(State& path, const RTCRayHit& traced) {
   path.prev_pmf_estimated = vertex_pmf_estimated;
   path.prev_p = hit->p;
   path.o = p_out;
-  path.d = unit(wi_world);
+  path.d = wi_world;  // a unit vector in an orthonormal frame: unit to 2e-15 (measured), no need to divide
 
   if (depth + 1 >= options_.roulette_start_depth) {
     const double survive = std::min(1.0, path.beta.maxCoeff());
@@ -274,6 +278,24 @@ bool PathBatch::shade(State& path, const RTCRayHit& traced) {
   }
   ++path.depth;
   return true;
+}
+
+void PathBatch::traceShadowRaysByLight() {
+  // Counting sort by light, keeping path order within each: the packets then hold rays from
+  // neighbouring points to one light (parallel ones to the sun), 5 % less time than path order.
+  const size_t n_lights = instant_.scene().lights().size();
+  light_starts_.assign(n_lights + 1, 0);
+  for (const Shadow& s : shadows_) ++light_starts_[s.light + 1];
+  for (size_t i = 1; i <= n_lights; ++i) light_starts_[i] += light_starts_[i - 1];
+  sorted_shadow_rays_.resize(shadow_rays_.size());
+  sorted_at_.resize(shadow_rays_.size());
+  for (size_t k = 0; k < shadows_.size(); ++k) {
+    const std::uint32_t at = light_starts_[shadows_[k].light]++;
+    sorted_at_[k] = at;
+    sorted_shadow_rays_[at] = shadow_rays_[k];
+  }
+  instant_.occluded(sorted_shadow_rays_.data(), sorted_shadow_rays_.size(), false);
+  for (size_t k = 0; k < shadows_.size(); ++k) shadow_rays_[k].tfar = sorted_shadow_rays_[sorted_at_[k]].tfar;
 }
 
 void PathBatch::run() {
@@ -291,7 +313,7 @@ void PathBatch::run() {
     next_live_.clear();
     ended_.clear();
     for (size_t k = 0; k < live_.size(); ++k) (shade(paths_[live_[k]], rays_out_[k]) ? next_live_ : ended_).push_back(live_[k]);
-    instant_.occluded(shadow_rays_.data(), shadow_rays_.size(), false);
+    traceShadowRaysByLight();
     for (size_t k = 0; k < shadows_.size(); ++k) {
       if (shadow_rays_[k].tfar < 0.0f) continue;
       State& p = paths_[shadows_[k].path];

@@ -1,6 +1,7 @@
 #include "leo/render/path_tracer.h"
 
 #include <tbb/blocked_range2d.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -147,19 +148,31 @@ Frame renderFrame(const SceneInstant& instant, const CameraModel& camera, const 
   std::vector<std::uint8_t> active(n, 1);
   std::atomic<std::uint64_t> rays_total{0};
   int target = adaptive.enabled ? adaptive.min_samples_per_pixel : spp;
+  // A tile's samples of a round, in pixel and then sample order: traced together, then added to
+  // their pixels in that order.
+  struct TileSample {
+    size_t pixel;
+    int sample;
+    std::int64_t slot;  // in the batch; -1: taken from the cache
+    PathEstimate kept;
+  };
+  // Each thread's batch and lists, reused from tile to tile (a tile's own regrew them every time:
+  // 4 % of a frame); a tile leaves them empty.
+  struct TileScratch {
+    PathBatch batch;
+    std::vector<TileSample> samples;
+    std::vector<Eigen::Vector3d> centre_dirs;
+    std::vector<RTCRayHit> centre_rays;
+    TileScratch(const SceneInstant& i, const RenderOptions& o, const StaticSampleCache* c, bool f) : batch(i, o, c, f) {}
+  };
+  tbb::enumerable_thread_specific<TileScratch> scratches(std::cref(instant), std::cref(options), cache, filter);
   for (bool first_round = true;; first_round = false) {
     auto renderTile = [&](const tbb::blocked_range2d<int>& tile) {
       std::uint64_t rays = 0;
-      // The tile's samples of this round, in pixel and then sample order: traced together, then
-      // added to their pixels in that order.
-      struct TileSample {
-        size_t pixel;
-        int sample;
-        std::int64_t slot;  // in the batch; -1: taken from the cache
-        PathEstimate kept;
-      };
-      std::vector<TileSample> samples;
-      PathBatch batch(instant, options, cache, filter);
+      TileScratch& scratch = scratches.local();
+      PathBatch& batch = scratch.batch;
+      const std::uint64_t batch_rays_before = batch.raysTraced();  // it counts on across tiles
+      std::vector<TileSample>& samples = scratch.samples;
       // Traces the batch and adds its samples (and the cached ones queued with them) to their pixels.
       auto flush = [&] {
         batch.run();
@@ -192,8 +205,9 @@ Frame renderFrame(const SceneInstant& instant, const CameraModel& camera, const 
       };
       if (first_round) {
         // Every pixel's centre ray, as one stream.
-        std::vector<Eigen::Vector3d> centre_dirs;
-        std::vector<RTCRayHit> centre_rays;
+        std::vector<Eigen::Vector3d>& centre_dirs = scratch.centre_dirs;
+        std::vector<RTCRayHit>& centre_rays = scratch.centre_rays;
+        centre_dirs.clear(), centre_rays.clear();
         for (int y = tile.rows().begin(); y < tile.rows().end(); ++y)
           for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) {
             centre_dirs.push_back(world_from_cam_rot * camera.rayDirection({x, y}));
@@ -247,14 +261,16 @@ Frame renderFrame(const SceneInstant& instant, const CameraModel& camera, const 
           }
         }
       flush();
-      rays_total += rays + batch.raysTraced();
+      rays_total += rays + batch.raysTraced() - batch_rays_before;
     };
+    // The simple partitioner always cuts the frame into the same tiles, whatever the thread count,
+    // so every batch holds the same paths (path_batch.h); the auto partitioner's cuts depend on stealing.
     const tbb::blocked_range2d<int> all(0, camera.height(), 16, 0, camera.width(), 16);
     if (options.threads > 0) {
       tbb::task_arena arena(options.threads);
-      arena.execute([&] { tbb::parallel_for(all, renderTile); });
+      arena.execute([&] { tbb::parallel_for(all, renderTile, tbb::simple_partitioner()); });
     } else {
-      tbb::parallel_for(all, renderTile);
+      tbb::parallel_for(all, renderTile, tbb::simple_partitioner());
     }
     if (!adaptive.enabled || target >= adaptive.max_samples_per_pixel) break;
     if (!markNoisyPixels(acc, frame.width, frame.height, adaptive, target, active)) break;

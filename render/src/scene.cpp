@@ -1,5 +1,6 @@
 #include "leo/render/scene.h"
 
+#include "embree/ray_packets.h"
 #include "leo/render/sampling.h"
 
 #include <Eigen/Geometry>
@@ -87,6 +88,7 @@ Scene::Scene(SceneDescription description) : desc_(std::move(description)) {
   device_ = rtcNewDevice(nullptr);
   if (!device_) throw std::runtime_error("cannot create an Embree device");
   rtcSetDeviceErrorFunction(device_, embreeError, nullptr);
+  packet_width_ = nativePacketWidth(device_);
 
   group_names_.push_back("");
   for (const auto& s : desc_.shapes)
@@ -248,7 +250,10 @@ void SceneInstant::intersect(RTCRayHit* rays, std::size_t n, bool coherent) cons
   ctx.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
   if (ray_log_)
     for (std::size_t i = 0; i < n; ++i) logRay(*ray_log_, rays[i].ray, false);
-  rtcIntersect1M(top_, &ctx, rays, static_cast<unsigned>(n), sizeof(RTCRayHit));
+  if (coherent)
+    rtcIntersect1M(top_, &ctx, rays, static_cast<unsigned>(n), sizeof(RTCRayHit));
+  else
+    intersectInPackets(top_, &ctx, scene_.packet_width_, rays, n);
 }
 
 void SceneInstant::occluded(RTCRay* rays, std::size_t n, bool coherent) const {
@@ -257,7 +262,10 @@ void SceneInstant::occluded(RTCRay* rays, std::size_t n, bool coherent) const {
   ctx.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
   if (ray_log_)
     for (std::size_t i = 0; i < n; ++i) logRay(*ray_log_, rays[i], true);
-  rtcOccluded1M(top_, &ctx, rays, static_cast<unsigned>(n), sizeof(RTCRay));
+  if (coherent)
+    rtcOccluded1M(top_, &ctx, rays, static_cast<unsigned>(n), sizeof(RTCRay));
+  else
+    occludedInPackets(top_, &ctx, scene_.packet_width_, rays, n);
 }
 
 std::optional<SurfaceHit> SceneInstant::surfaceHit(const RTCRayHit& rh, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double time) const {

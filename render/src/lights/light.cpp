@@ -35,7 +35,7 @@ class Sun final : public Light {
       // The beam only exists where the direction, followed back, passes through the aperture.
       const double along = wi.dot(dir_);
       distance = (aperture_centre_ - p).dot(dir_) / along;
-      if (!(distance > 0.0) || (p + distance * wi - aperture_centre_).norm() > aperture_radius_) return std::nullopt;
+      if (!(distance > 0.0) || (p + distance * wi - aperture_centre_).squaredNorm() > aperture_radius_ * aperture_radius_) return std::nullopt;
     }
     return LightSample{wi, distance, radiance_, delta_ ? 1.0 : uniformConePdf(one_minus_cos_), delta_};
   }

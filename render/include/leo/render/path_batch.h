@@ -1,10 +1,13 @@
 #pragma once
 // Many paths traced together, vertex by vertex (a "wavefront"): every live path's next ray goes to
-// Embree in one stream, then every shadow ray the vertices asked for (SceneInstant's streams: the
-// camera rays traced in one shared frustum, the rest 1.2x faster than one by one). Each path keeps its own sampler and adds its light in
-// the order a path traced alone would, so a path's estimate does not depend on which others share
-// its batch, nor on the thread that runs it.
+// Embree in one stream, then every shadow ray the vertices asked for, grouped by light
+// (SceneInstant's streams: the camera rays in one shared frustum, the rest in packets of
+// neighbours). Each path keeps its own sampler and adds its light in the order a path traced alone
+// would, so its estimate does not depend on the others in its batch, but for Embree's own rounding
+// inside a packet (about one ray in a million): the renderer makes each batch from its tile alone,
+// so a frame is the same for any thread count.
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -25,6 +28,9 @@ struct PathResult {
 
 class PathBatch {
  public:
+  // LightSampling::kEstimated picks among at most this many lights (more: by power).
+  static constexpr std::size_t kMaxEstimatedLights = 16;
+
   // `split_for_filter`: keep the diffuse filter's parts (path_estimate.h) apart.
   PathBatch(const SceneInstant& instant, const RenderOptions& options, const StaticSampleCache* cache, bool split_for_filter);
   ~PathBatch();  // where State is complete
@@ -49,6 +55,8 @@ class PathBatch {
   struct Shadow;
   // One vertex of one path: emission, next-event estimates (queued) and the next ray; false when the path ends.
   bool shade(State& path, const RTCRayHit& traced);
+  // The queued shadow rays, grouped by light for the packets; the results back in queue order.
+  void traceShadowRaysByLight();
 
   const SceneInstant& instant_;
   const RenderOptions& options_;
@@ -57,8 +65,10 @@ class PathBatch {
   bool can_estimate_;
   std::vector<State> paths_;
   std::vector<PathResult> results_;
+  std::vector<std::array<double, kMaxEstimatedLights>> estimated_pmfs_;  // per path, with LightSampling::kEstimated
   std::vector<RTCRayHit> rays_out_;
-  std::vector<RTCRay> shadow_rays_;
+  std::vector<RTCRay> shadow_rays_, sorted_shadow_rays_;
+  std::vector<std::uint32_t> light_starts_, sorted_at_;
   std::vector<Shadow> shadows_;
   std::vector<std::uint32_t> live_, next_live_, ended_;
   std::uint64_t rays_ = 0;

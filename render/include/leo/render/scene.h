@@ -76,6 +76,7 @@ class Scene {
   };
   SceneDescription desc_;
   RTCDevice device_ = nullptr;
+  int packet_width_ = 1;  // the widest ray packet the CPU traces natively (embree/ray_packets.h)
   std::vector<std::string> group_names_;
   std::vector<Group> groups_;
   std::vector<std::unique_ptr<Material>> materials_;
@@ -102,10 +103,11 @@ class SceneInstant {
   const Scene& scene() const { return scene_; }
   // time: where in the open shutter the ray is, in [0, 1] (ignored without a shutter).
   std::optional<SurfaceHit> intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max, double time = 0.0) const;
-  // Streams of rays (embreeRay), traced together: 1.2× the rays per second of one by one, and
-  // 4× for a tile's camera rays with `coherent`, which traces them inside one shared frustum. Only
-  // for rays that leave one point in nearly one direction: a tile's shadow rays to one panel took
-  // minutes that way. An occluded ray comes back with tfar = -inf.
+  // Many rays (embreeRay) traced together: by default in packets of consecutive rays, so keep
+  // neighbours alike (nearby origins, similar directions); with `coherent`, inside one shared
+  // frustum, 4× faster for a tile's camera rays. Coherent only for rays that leave one point in
+  // nearly one direction: a tile's shadow rays to one panel took minutes that way. An occluded ray
+  // comes back with tfar = -inf.
   void intersect(RTCRayHit* rays, std::size_t n, bool coherent) const;
   void occluded(RTCRay* rays, std::size_t n, bool coherent) const;
   // The surface a traced ray (origin o, unit direction d, at `time`) hit; nullopt where it hit nothing.
