@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -56,11 +57,13 @@ std::vector<RTCRayHit> randomRays(std::size_t n) {
   return rays;
 }
 
-std::vector<int> widthsToTest(RTCDevice device) {
-  std::vector<int> widths{1};
-  for (int w : {4, 8, 16})
-    if (w <= nativePacketWidth(device)) widths.push_back(w);
-  return widths;
+// check(width, n) at every packet width the CPU runs natively (and 1: Embree's own streams), for
+// counts that leave idle lanes.
+template <class Check>
+void forEveryWidthAndCount(RTCDevice device, Check check) {
+  for (int width : {1, 4, 8, 16})
+    if (width <= std::max(1, nativePacketWidth(device)))
+      for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{17}, std::size_t{999}}) check(width, n);
 }
 
 TEST(RayPackets, HitsAreTheOneByOneHitsAtEveryWidthAndCount) {
@@ -76,8 +79,7 @@ TEST(RayPackets, HitsAreTheOneByOneHitsAtEveryWidthAndCount) {
   }
   ASSERT_GT(hits, 200);
   ASSERT_LT(hits, 1000);
-  for (int width : widthsToTest(soup.device))
-    for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{17}, std::size_t{999}}) {
+  forEveryWidthAndCount(soup.device, [&](int width, std::size_t n) {
       std::vector<RTCRayHit> packed = rays;
       intersectInPackets(soup.scene, &ctx, width, packed.data(), n);
       for (std::size_t i = 0; i < rays.size(); ++i) {
@@ -93,7 +95,7 @@ TEST(RayPackets, HitsAreTheOneByOneHitsAtEveryWidthAndCount) {
         const Eigen::Vector3f ng_got(got.hit.Ng_x, got.hit.Ng_y, got.hit.Ng_z), ng_want(want.hit.Ng_x, want.hit.Ng_y, want.hit.Ng_z);
         EXPECT_GT(ng_got.normalized().dot(ng_want.normalized()), 1.0f - 1e-6f);
       }
-    }
+    });
 }
 
 TEST(RayPackets, OcclusionIsTheOneByOneOcclusionAtEveryWidthAndCount) {
@@ -110,15 +112,14 @@ TEST(RayPackets, OcclusionIsTheOneByOneOcclusionAtEveryWidthAndCount) {
   }
   ASSERT_GT(blocked, 200);
   ASSERT_LT(blocked, 800);
-  for (int width : widthsToTest(soup.device))
-    for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{17}, std::size_t{999}}) {
+  forEveryWidthAndCount(soup.device, [&](int width, std::size_t n) {
       std::vector<RTCRay> packed = rays;
       occludedInPackets(soup.scene, &ctx, width, packed.data(), n);
       for (std::size_t i = 0; i < rays.size(); ++i) {
         const float want = i < n ? single[i].tfar : rays[i].tfar;
         EXPECT_EQ(std::memcmp(&packed[i].tfar, &want, sizeof(float)), 0) << "width " << width << " n " << n << " ray " << i;
       }
-    }
+    });
 }
 
 }  // namespace

@@ -19,44 +19,46 @@ void loadRay(PacketRay& p, int k, const RTCRay& r) {
   p.tfar[k] = r.tfar, p.mask[k] = r.mask, p.id[k] = r.id, p.flags[k] = r.flags;
 }
 
-template <class Packet, int K>
-void intersectAll(RTCScene scene, RTCIntersectContext* context, RTCRayHit* rays, std::size_t n) {
+// Consecutive groups of K rays through one packet each: `load` fills lane k from a ray, `store`
+// copies lane k's result back. Idle lanes of the last packet hold a copy of its first ray (finite,
+// never traced).
+template <class Packet, int K, class Ray, class Load, class Store>
+void traceAll(RTCScene scene, RTCIntersectContext* context, Ray* rays, std::size_t n, Load load, Store store) {
   alignas(64) Packet p;
   alignas(64) int valid[K];
   for (std::size_t i = 0; i < n; i += K) {
     const int m = static_cast<int>(std::min<std::size_t>(K, n - i));
-    RTCRayHit* in = rays + i;
+    Ray* in = rays + i;
     for (int k = 0; k < K; ++k) {
       valid[k] = k < m ? -1 : 0;
-      loadRay(p.ray, k, in[k < m ? k : 0].ray);  // idle lanes hold a copy: finite, never traced
-      p.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-      p.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+      load(p, k, in[k < m ? k : 0]);
     }
     tracePacket(valid, scene, context, &p);
-    for (int k = 0; k < m; ++k) {
-      RTCRayHit& r = in[k];
-      r.ray.tfar = p.ray.tfar[k];
-      r.hit.Ng_x = p.hit.Ng_x[k], r.hit.Ng_y = p.hit.Ng_y[k], r.hit.Ng_z = p.hit.Ng_z[k];
-      r.hit.u = p.hit.u[k], r.hit.v = p.hit.v[k];
-      r.hit.primID = p.hit.primID[k], r.hit.geomID = p.hit.geomID[k], r.hit.instID[0] = p.hit.instID[0][k];
-    }
+    for (int k = 0; k < m; ++k) store(p, k, in[k]);
   }
 }
 
 template <class Packet, int K>
+void intersectAll(RTCScene scene, RTCIntersectContext* context, RTCRayHit* rays, std::size_t n) {
+  traceAll<Packet, K>(
+      scene, context, rays, n,
+      [](Packet& p, int k, const RTCRayHit& r) {
+        loadRay(p.ray, k, r.ray);
+        p.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        p.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+      },
+      [](const Packet& p, int k, RTCRayHit& r) {
+        r.ray.tfar = p.ray.tfar[k];
+        r.hit.Ng_x = p.hit.Ng_x[k], r.hit.Ng_y = p.hit.Ng_y[k], r.hit.Ng_z = p.hit.Ng_z[k];
+        r.hit.u = p.hit.u[k], r.hit.v = p.hit.v[k];
+        r.hit.primID = p.hit.primID[k], r.hit.geomID = p.hit.geomID[k], r.hit.instID[0] = p.hit.instID[0][k];
+      });
+}
+
+template <class Packet, int K>
 void occludedAll(RTCScene scene, RTCIntersectContext* context, RTCRay* rays, std::size_t n) {
-  alignas(64) Packet p;
-  alignas(64) int valid[K];
-  for (std::size_t i = 0; i < n; i += K) {
-    const int m = static_cast<int>(std::min<std::size_t>(K, n - i));
-    RTCRay* in = rays + i;
-    for (int k = 0; k < K; ++k) {
-      valid[k] = k < m ? -1 : 0;
-      loadRay(p, k, in[k < m ? k : 0]);
-    }
-    tracePacket(valid, scene, context, &p);
-    for (int k = 0; k < m; ++k) in[k].tfar = p.tfar[k];
-  }
+  traceAll<Packet, K>(
+      scene, context, rays, n, [](Packet& p, int k, const RTCRay& r) { loadRay(p, k, r); }, [](const Packet& p, int k, RTCRay& r) { r.tfar = p.tfar[k]; });
 }
 
 }  // namespace
