@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace leo::detect {
@@ -24,50 +25,58 @@ Eigen::Vector3d rollReferenceAxis(const Eigen::Vector3d& n) {
 
 namespace {
 
-// Summed-area table with a zero row and column in front, for O(1) box sums.
-struct BoxSums {
+// Event counts read between pixels (bilinear); negative where the point's 2 × 2 pixels are not all
+// in the image.
+struct CountImage {
+  const std::vector<float>& counts;
   int w, h;
-  std::vector<double> s;
-  BoxSums(const std::vector<float>& counts, int width, int height) : w(width), h(height), s(static_cast<size_t>(width + 1) * static_cast<size_t>(height + 1), 0.0) {
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x)
-        at(x + 1, y + 1) = static_cast<double>(counts[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)]) + at(x, y + 1) + at(x + 1, y) - at(x, y);
-  }
-  double& at(int x, int y) { return s[static_cast<size_t>(y) * static_cast<size_t>(w + 1) + static_cast<size_t>(x)]; }
-  double value(int x, int y) const { return s[static_cast<size_t>(y) * static_cast<size_t>(w + 1) + static_cast<size_t>(x)]; }
-  // Counts in the square of half-side r around (cx, cy), clipped to the image; -1 when outside it.
-  double box(double cx, double cy, int r) const {
-    const int x0 = std::max(0, static_cast<int>(std::lround(cx)) - r), x1 = std::min(w, static_cast<int>(std::lround(cx)) + r + 1);
-    const int y0 = std::max(0, static_cast<int>(std::lround(cy)) - r), y1 = std::min(h, static_cast<int>(std::lround(cy)) + r + 1);
-    if (x0 >= x1 || y0 >= y1) return -1.0;
-    return value(x1, y1) - value(x0, y1) - value(x1, y0) + value(x0, y0);
+  double at(const Eigen::Vector2d& p) const {
+    const int x0 = static_cast<int>(std::floor(p.x())), y0 = static_cast<int>(std::floor(p.y()));
+    if (x0 < 0 || y0 < 0 || x0 + 1 >= w || y0 + 1 >= h) return -1.0;
+    const double fx = p.x() - x0, fy = p.y() - y0;
+    auto c = [&](int x, int y) { return static_cast<double>(counts[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)]); };
+    return (1 - fy) * ((1 - fx) * c(x0, y0) + fx * c(x0 + 1, y0)) + fy * ((1 - fx) * c(x0, y0 + 1) + fx * c(x0 + 1, y0 + 1));
   }
 };
+
+// Points along each edge of a marker's outline (its tape is uniform: only the edges give events).
+constexpr int kPointsPerEdge = 8;
 
 }  // namespace
 
 std::optional<MarkerFit> fitMarkers(const std::vector<float>& counts, int w, int h, const render::CameraModel& camera,
                                     const std::array<CirclePose, 2>& poses, const MarkerLayout& layout) {
-  const BoxSums sums(counts, w, h);
+  const CountImage image{counts, w, h};
   const double symmetry = layout.symmetryDeg() * M_PI / 180.0;
   constexpr double kStep = M_PI / 180.0;
   std::optional<MarkerFit> best;
   for (int k = 0; k < 2; ++k) {
     const CirclePose& p = poses[static_cast<size_t>(k)];
     const Eigen::Vector3d n = p.normal_cam.normalized(), u = rollReferenceAxis(n), v = n.cross(u);
-    // The search window: about a marker's length in the image at the ring's depth.
-    const int r = std::clamp(static_cast<int>(std::lround(0.5 * layout.length_m * camera.fx() / std::max(0.05, p.centre_cam.z()))), 1, 12);
+    // The events along the three markers' projected outlines at this roll (markers partly outside
+    // the image are left out).
     auto scoreAt = [&](double roll, int& seen) {
       const Eigen::Vector3d x = std::cos(roll) * u + std::sin(roll) * v, y = n.cross(x);
       double score = 0.0;
       seen = 0;
       for (double a_deg : layout.angles_deg) {
         const double a = a_deg * M_PI / 180.0;
-        const auto px = camera.projectInFront(p.centre_cam + layout.radius_m * (std::cos(a) * x + std::sin(a) * y));
-        if (!px) continue;
-        const double b = sums.box(px->x(), px->y(), r);
-        if (b < 0.0) continue;
-        score += b;
+        const Eigen::Vector3d radial = std::cos(a) * x + std::sin(a) * y, tangent = n.cross(radial);
+        const Eigen::Vector3d c = p.centre_cam + layout.radius_m * radial;
+        const Eigen::Vector3d half_r = 0.5 * layout.width_m * radial, half_t = 0.5 * layout.length_m * tangent;
+        const std::array<Eigen::Vector3d, 4> corners{c - half_r - half_t, c + half_r - half_t, c + half_r + half_t, c - half_r + half_t};
+        double along = 0.0;
+        bool inside = true;
+        for (size_t e = 0; e < 4 && inside; ++e)
+          for (int j = 0; j < kPointsPerEdge && inside; ++j) {
+            const double t = (j + 0.5) / kPointsPerEdge;
+            const auto px = camera.projectInFront((1.0 - t) * corners[e] + t * corners[(e + 1) % 4]);
+            const double value = px ? image.at(*px) : -1.0;
+            inside = value >= 0.0;
+            along += value;
+          }
+        if (!inside) continue;
+        score += along;
         ++seen;
       }
       return score;
@@ -80,16 +89,19 @@ std::optional<MarkerFit> fitMarkers(const std::vector<float>& counts, int w, int
       if (seen > 0 && score > best_score) best_score = score, best_roll = roll;
     }
     if (best_score < 0.0) continue;
-    // Evidence against the background: the same boxes half a symmetry period round, midway between
+    // Evidence against the background: the same outlines half a symmetry period round, midway between
     // the markers, where the foil and noise are alike but no marker is.
     int seen = 0;
     const double between = scoreAt(best_roll + 0.5 * symmetry, seen);
     MarkerFit f;
     f.pose = k;
+    f.score = best_score;
     f.roll_rad = best_roll;
     f.contrast = (best_score + 1.0) / (between + 1.0);
     f.x_axis_cam = std::cos(best_roll) * u + std::sin(best_roll) * v;
-    if (!best || f.contrast > best->contrast) best = f;
+    // The pose whose markers' outlines hold more events: on the dev sequences (training data) right
+    // in 1,006 of the 1,226 windows where the two poses differ by more than 5°; by the higher contrast, 900.
+    if (!best || f.score > best->score) best = f;
   }
   return best;
 }

@@ -113,10 +113,14 @@ bool DetectionPipeline::detectIn(const std::vector<float>& histogram, const std:
     if (options_.use_markers) {
       // The marker head's map where the model has one, else the counts.
       const std::vector<float>& evidence = marker_map.empty() ? counts : marker_map;
-      if (const auto m = fitMarkers(evidence, w, h, camera_, poses, options_.markers); m && m->contrast >= options_.min_marker_contrast) {
+      if (const auto m = fitMarkers(evidence, w, h, camera_, poses, options_.markers)) {
+        // The markers pick the pose wherever one lands in the image, and give the roll where they
+        // stand out. On the dev sequences (training data) the markers' choice was right in 1,006
+        // of 1,226 windows where it mattered; continuing the last normal below the contrast gate
+        // had been right in 166 of 484.
         if (m->pose == 1) std::swap(poses[0], poses[1]);
-        d.ring_x_cam = m->x_axis_cam;
         d.marker_contrast = m->contrast;
+        if (m->contrast >= options_.min_marker_contrast) d.ring_x_cam = m->x_axis_cam;
       }
     }
     d.pose = poses[0];

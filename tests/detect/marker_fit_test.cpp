@@ -32,8 +32,9 @@ struct Scene {
   std::array<CirclePose, 2> poses;
 };
 
-// Ring events along the circle, a blob of events on each marker, and scattered noise.
-Scene makeScene(const Eigen::Isometry3d& cam_from_ring, const MarkerLayout& layout, double marker_events) {
+// Ring events along the circle, events on each marker (over its whole area, or only along its edges,
+// as the bench's uniform tape gives them), and scattered noise.
+Scene makeScene(const Eigen::Isometry3d& cam_from_ring, const MarkerLayout& layout, double marker_events, bool outline_only = false) {
   Scene s;
   const int w = s.camera.width(), h = s.camera.height();
   s.counts.assign(static_cast<size_t>(w) * static_cast<size_t>(h), 0.0f);
@@ -53,10 +54,11 @@ Scene makeScene(const Eigen::Isometry3d& cam_from_ring, const MarkerLayout& layo
   for (double a_deg : layout.angles_deg)
     for (double du = -0.5; du <= 0.5; du += 0.1)
       for (double dv = -0.5; dv <= 0.5; dv += 0.1) {
+        if (outline_only && std::abs(du) < 0.45 && std::abs(dv) < 0.45) continue;
         const double a = a_deg * M_PI / 180;
         const Eigen::Vector3d c(layout.radius_m * std::cos(a), layout.radius_m * std::sin(a), 0.0);
         const Eigen::Vector3d tangent(-std::sin(a), std::cos(a), 0.0), radial(std::cos(a), std::sin(a), 0.0);
-        add(c + du * 0.030 * tangent + dv * 0.015 * radial, static_cast<float>(marker_events / 121.0));
+        add(c + du * layout.length_m * tangent + dv * layout.width_m * radial, static_cast<float>(marker_events / 121.0));
       }
   RandomSequence rng(3, RngStream::kTest);
   for (auto& v : s.counts) v += rng.uniform() < 0.05 ? 1.0f : 0.0f;
@@ -88,6 +90,24 @@ TEST(MarkerFit, PicksTheTrueCirclePoseAndTheRollWhicheverWayTheRingIsTurned) {
     EXPECT_LT(angleDeg(s.poses[static_cast<size_t>(fit->pose)].normal_cam, n_true), 1.0) << yaw << " " << tilt;
     EXPECT_GT(fit->contrast, 2.0);
     // Roll modulo 120°: the angle between the found and true x axes, folded.
+    const Eigen::Vector3d x_true = truth.linear().col(0);
+    const double a = std::atan2(x_true.cross(fit->x_axis_cam).dot(n_true), x_true.dot(fit->x_axis_cam)) * 180 / M_PI;
+    EXPECT_LT(std::abs(std::remainder(a, 120.0)), 2.0) << yaw << " " << tilt << " " << roll;
+  }
+}
+
+// Only perspective tells the two poses' markers apart (they are near mirror images), by a few
+// pixels at 0.6 m: the fit must find them from the events along the markers' edges alone.
+TEST(MarkerFit, PicksTheTrueCirclePoseFromTheMarkersOutlines) {
+  const MarkerLayout layout;
+  for (const auto& [yaw, tilt, roll] : std::vector<std::array<double, 3>>{{20, 10, 10}, {-25, -15, 55}, {12, 28, 95}, {-30, 20, 30}}) {
+    const Eigen::Isometry3d truth = ringPose(yaw, tilt, roll, {-0.03, 0.02, 0.6});
+    const Scene s = makeScene(truth, layout, 300.0, true);
+    const Eigen::Vector3d n_true = truth.linear().col(2);
+    ASSERT_GT(angleDeg(s.poses[0].normal_cam, s.poses[1].normal_cam), 10.0);
+    const auto fit = fitMarkers(s.counts, s.camera.width(), s.camera.height(), s.camera, s.poses, layout);
+    ASSERT_TRUE(fit) << yaw << " " << tilt;
+    EXPECT_LT(angleDeg(s.poses[static_cast<size_t>(fit->pose)].normal_cam, n_true), 1.0) << yaw << " " << tilt;
     const Eigen::Vector3d x_true = truth.linear().col(0);
     const double a = std::atan2(x_true.cross(fit->x_axis_cam).dot(n_true), x_true.dot(fit->x_axis_cam)) * 180 / M_PI;
     EXPECT_LT(std::abs(std::remainder(a, 120.0)), 2.0) << yaw << " " << tilt << " " << roll;

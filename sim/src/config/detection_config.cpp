@@ -13,6 +13,7 @@ detect::DetectionOptions readDetection(ConfigReader det, const DockingPortGeomet
   d.markers.radius_m = port.marker_radius_m;
   d.markers.angles_deg = port.marker_angles_deg;
   d.markers.length_m = port.marker_length_m;
+  d.markers.width_m = port.marker_width_m;
   if (det.has("model")) {
     const std::filesystem::path file = det.requiredPath("model");
     if (!std::filesystem::is_regular_file(file)) det.fail("model", "an existing ring-filter model file (" + file.string() + " is missing)");

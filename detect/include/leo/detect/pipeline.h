@@ -23,9 +23,9 @@ struct DetectionOptions {
   RansacEllipseOptions ransac;
   EllipseRefineOptions refine;
   double ring_radius_m = 0.10;  // from the bench's DockingPortGeometry
-  // The markers (marker_fit.h; layout from the bench's DockingPortGeometry) pick the circle pose and
-  // give the roll when the best roll's marker evidence is at least min_marker_contrast times the
-  // mean over rolls; otherwise the pose continuing the last normal is kept and there is no roll.
+  // The markers (marker_fit.h; layout from the bench's DockingPortGeometry) pick the circle pose
+  // wherever one lands in the image, and give the roll where their contrast is at least
+  // min_marker_contrast; with no marker in the image the pose continuing the last normal is kept.
   bool use_markers = true;
   MarkerLayout markers;
   double min_marker_contrast = 2.0;
@@ -48,7 +48,7 @@ struct DetectionOptions {
     a.section("ransac", ransac, "the RANSAC ellipse fit on the skeleton");
     a.section("refine", refine, "RANSAC's ellipse moved onto the ridge of the filter's output");
     a("use_markers", use_markers, "look for the three markers to pick the circle pose and give the roll");
-    a("min_marker_contrast", min_marker_contrast, "the best roll's marker counts must be this many times the mean over rolls");
+    a("min_marker_contrast", min_marker_contrast, "the roll is reported where the markers' outlines hold this many times the events of the same outlines half a period round");
     a.section("tracker", tracker, "the temporal filter over the windows' poses");
     a("track_roi", track_roi, "after a detection, search the next window around it first");
     a("roi_scale", roi_scale, "that square's half side, in semi-major axes of the last ellipse");
