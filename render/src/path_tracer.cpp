@@ -157,7 +157,7 @@ Frame renderFrame(const SceneInstant& instant, const CameraModel& camera, const 
     PathEstimate kept;
   };
   // Each thread's batch and lists, reused from tile to tile (a tile's own regrew them every time:
-  // 4 % of a frame); a tile leaves them empty.
+  // 1 % of the bench frame); a tile leaves them empty.
   struct TileScratch {
     PathBatch batch;
     std::vector<TileSample> samples;
