@@ -282,7 +282,8 @@ bool PathBatch::shade(State& path, const RTCRayHit& traced) {
 
 void PathBatch::traceShadowRaysByLight() {
   // Counting sort by light, keeping path order within each: the packets then hold rays from
-  // neighbouring points to one light (parallel ones to the sun), 5 % less time than path order.
+  // neighbouring points to one light (parallel ones to the sun): the bench frame in 286 ms against
+  // 292 in path order.
   const size_t n_lights = instant_.scene().lights().size();
   light_starts_.assign(n_lights + 1, 0);
   for (const Shadow& s : shadows_) ++light_starts_[s.light + 1];

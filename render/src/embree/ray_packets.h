@@ -1,9 +1,9 @@
 #pragma once
 // Incoherent rays traced through Embree's packet kernels, in consecutive groups of the widest
 // packet the CPU runs natively. A path batch's rays come out in pixel order, so neighbours leave
-// nearby points (and shadow rays grouped by light head the same way): 16-wide packets traced the
-// bench frame's bounce and shadow rays in 36 % less time than rtcIntersect1M / rtcOccluded1M's
-// incoherent streams (which the bench CPU's stream filter runs 8-wide, octant-sorting shadow rays).
+// nearby points (and shadow rays grouped by light head the same way): with 16-wide packets the
+// bench frame's bounce and shadow rays took 72 ms against 99 ms through rtcIntersect1M /
+// rtcOccluded1M's incoherent streams (bounce 47.6 -> 43.8, shadow 51.6 -> 28.5).
 #include <embree3/rtcore.h>
 
 #include <cstddef>
