@@ -2,10 +2,11 @@
 # 1,500 sequences of 1.5 s, drawn when a build reaches them, sharded (--shard i/n) and resumable
 # like any dataset. Rendered at the default's converged-events quality
 # (configs/presets/quality/converged_events.yaml; a dataset renders no APS frames). The drawn
-# scenes are busier than the default run: shard 0/60 (25 sequences) gave 0.06-3.1 million events a
-# sequence (the default run: 0.16) and 1,238 windows, shard 1/60 1,076: about 46 a sequence, so
-# some 220 sequences (9 shards of 1/60) hold 10,000 windows. Built over sessions in shards; a shard
-# takes about 95 minutes of 2 cores, most sequences 1.5-4 minutes.
+# scenes are busier than the default run: 0.06-3.1 million events a sequence (the default run:
+# 0.16). Built over sessions in shards into one folder: shards 0-8 and 16 sequences of shard 9
+# (241 sequences, 41 of them without the ring) hold 10,667 windows, 678-1,324 a shard, about 44 a
+# sequence. A shard takes 25-30 minutes of 2 cores (about 95 in session 22, before the path
+# tracer's later speed-ups).
 # Training data may not come from the held-out benchmark (configs/benchmarks/detection/suite.yaml,
 # checked for every sequence).
 dataset:
