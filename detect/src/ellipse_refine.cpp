@@ -8,6 +8,7 @@
 #include <opencv2/core/optim.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "bilinear_sample.h"
 #include "leo/core/error.h"
 
 namespace leo::detect {
@@ -54,15 +55,8 @@ class NegativeSupport : public cv::MinProblemSolver::Function {
   }
 
  private:
-  double lookup(const Eigen::Vector2d& q) const {  // bilinear, 0 outside
-    const double fx = std::floor(q.x()), fy = std::floor(q.y());
-    const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
-    if (x0 < 0 || y0 < 0 || x0 + 1 >= blurred_.cols || y0 + 1 >= blurred_.rows) return 0.0;
-    const double tx = q.x() - fx, ty = q.y() - fy;
-    const float* r0 = blurred_.ptr<float>(y0);
-    const float* r1 = blurred_.ptr<float>(y0 + 1);
-    const double p00 = r0[x0], p01 = r0[x0 + 1], p10 = r1[x0], p11 = r1[x0 + 1];
-    return (1 - ty) * ((1 - tx) * p00 + tx * p01) + ty * ((1 - tx) * p10 + tx * p11);
+  double lookup(const Eigen::Vector2d& q) const {  // 0 outside; blurred_ is continuous (made whole or by GaussianBlur)
+    return bilinearAt(blurred_.ptr<float>(0), blurred_.cols, blurred_.rows, q).value_or(0.0);
   }
   const cv::Mat& blurred_;
   const ProbabilityImage& image_;

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
+
+#include "bilinear_sample.h"
 
 namespace leo::detect {
 
@@ -25,20 +28,6 @@ Eigen::Vector3d rollReferenceAxis(const Eigen::Vector3d& n) {
 
 namespace {
 
-// Event counts read between pixels (bilinear); negative where the point's 2 × 2 pixels are not all
-// in the image.
-struct CountImage {
-  const std::vector<float>& counts;
-  int w, h;
-  double at(const Eigen::Vector2d& p) const {
-    const int x0 = static_cast<int>(std::floor(p.x())), y0 = static_cast<int>(std::floor(p.y()));
-    if (x0 < 0 || y0 < 0 || x0 + 1 >= w || y0 + 1 >= h) return -1.0;
-    const double fx = p.x() - x0, fy = p.y() - y0;
-    auto c = [&](int x, int y) { return static_cast<double>(counts[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)]); };
-    return (1 - fy) * ((1 - fx) * c(x0, y0) + fx * c(x0 + 1, y0)) + fy * ((1 - fx) * c(x0, y0 + 1) + fx * c(x0 + 1, y0 + 1));
-  }
-};
-
 // Points along each edge of a marker's outline (its tape is uniform: only the edges give events).
 constexpr int kPointsPerEdge = 8;
 
@@ -46,7 +35,6 @@ constexpr int kPointsPerEdge = 8;
 
 std::optional<MarkerFit> fitMarkers(const std::vector<float>& counts, int w, int h, const render::CameraModel& camera,
                                     const std::array<CirclePose, 2>& poses, const MarkerLayout& layout) {
-  const CountImage image{counts, w, h};
   const double symmetry = layout.symmetryDeg() * M_PI / 180.0;
   constexpr double kStep = M_PI / 180.0;
   std::optional<MarkerFit> best;
@@ -71,9 +59,9 @@ std::optional<MarkerFit> fitMarkers(const std::vector<float>& counts, int w, int
           for (int j = 0; j < kPointsPerEdge && inside; ++j) {
             const double t = (j + 0.5) / kPointsPerEdge;
             const auto px = camera.projectInFront((1.0 - t) * corners[e] + t * corners[(e + 1) % 4]);
-            const double value = px ? image.at(*px) : -1.0;
-            inside = value >= 0.0;
-            along += value;
+            const std::optional<double> value = px ? bilinearAt(counts.data(), w, h, *px) : std::nullopt;
+            inside = value.has_value();
+            if (inside) along += *value;
           }
         if (!inside) continue;
         score += along;
