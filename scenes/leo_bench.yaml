@@ -78,6 +78,6 @@ detect:
   ransac:
     min_axis_ratio: 0.45           # γ_A: the port faces the camera within about ±63° on this bench
   refine:
-    # Calibrated for the committed model on randomised sequences it never trained on (configs/README.md):
-    # port-less false rings 10.3 % → 0.9 %, rings found 95.9 % → 95.0 %.
+    # Calibrated for the committed model on randomised sequences it never trained on (shard 59,
+    # configs/README.md): from 0.35, false rings without the ring 1.2 % → 0, rings found 98.2 % → 97.1 %.
     min_support: 0.45
