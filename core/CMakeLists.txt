@@ -15,6 +15,7 @@ add_library(leo_core
   src/csv_row.cpp
   src/heap.cpp
   src/image_file.cpp
+  src/kill_point.cpp
   src/build_info.cpp
   src/log.cpp
   src/output_folder.cpp

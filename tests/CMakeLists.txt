@@ -99,6 +99,7 @@ add_dependencies(leo_sim_tests leosim)  # the Slurm scripts run the CLI
 leo_add_test_suite(leo_cli_tests
   cli/cli_test.cpp
   cli/resume_test.cpp
+  cli/shipped_resume_test.cpp
 )
 add_dependencies(leo_cli_tests leosim)
 target_link_libraries(leo_cli_tests PRIVATE leo_core leo_render nlohmann_json::nlohmann_json)
@@ -117,7 +118,7 @@ endif()
 # A real single-host Slurm cluster, started and stopped by the test (skipped where slurm-wlm and
 # munge are missing or it is not root).
 add_test(NAME slurm.ClusterBuildsEqualLocalBuilds COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:leosim> ${PROJECT_SOURCE_DIR})
-set_tests_properties(slurm.ClusterBuildsEqualLocalBuilds PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS slurm)
+set_tests_properties(slurm.ClusterBuildsEqualLocalBuilds PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS slurm)
 
 # Every function in sim/ under 80 lines (clang-tidy's readability-function-size).
 add_test(NAME lint.SimFunctionsUnder80Lines COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/function_size.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})

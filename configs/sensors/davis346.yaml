@@ -30,7 +30,7 @@ sensor:
     colour: true                   # the DAVIS 346 colour's RGB frames; false: mono (luminance)
     exposure_s: 0.0005             # set for the Earthshine-lit mock-up; the sun and its glints clip
     frame_rate_hz: 20
-    sub_frames_per_exposure: 1     # renders per exposure beyond its start (motion blur); 1: start and end, enough for 0.5 ms at bench speeds
+    sub_frames_per_exposure: 0     # renders per exposure beyond its start (motion blur); 0: its start, held: 0.5 ms is short against the bench's motion
     fill_factor: 0.22              # assumption: DAVIS pixels share their area with the DVS circuit
     quantum_efficiency: 0.3        # assumption, photometric approximation (555 nm)
     filter_r: 0.8                  # assumption: colour filter transmissions

@@ -16,10 +16,21 @@ Eigen::Vector3d corner(const Eigen::AlignedBox3d& box, int c) { return box.corne
 
 }  // namespace
 
+StaticSampleCache::Poses StaticSampleCache::posesOf(const SceneInstant& instant) {
+  const std::size_t groups = instant.groupCount();
+  Poses poses{std::vector<Eigen::Isometry3d>(groups), std::vector<Eigen::Isometry3d>(groups)};
+  for (std::size_t g = 0; g < groups; ++g) poses.open[g] = instant.groupPoseOpen(g), poses.close[g] = instant.groupPoseClose(g);
+  return poses;
+}
+
+void StaticSampleCache::restartAfter(const SceneInstant& previous) {
+  have_key_ = false;  // the next key frame clears the pixels, keeping their memory
+  last_ = posesOf(previous);
+}
+
 void StaticSampleCache::prepare(const SceneInstant& instant, std::size_t pixels) {
   const std::size_t groups = instant.groupCount();
-  Poses now{std::vector<Eigen::Isometry3d>(groups), std::vector<Eigen::Isometry3d>(groups)};
-  for (std::size_t g = 0; g < groups; ++g) now.open[g] = instant.groupPoseOpen(g), now.close[g] = instant.groupPoseClose(g);
+  Poses now = posesOf(instant);
 
   bool holds = have_key_ && pixels_.size() == pixels && moving_.size() == groups;
   for (std::size_t g = 0; holds && g < groups; ++g)

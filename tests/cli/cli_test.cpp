@@ -286,7 +286,7 @@ TEST(Cli, EvalExpectExitsThreeWhenAThresholdFails) {
 TEST(Cli, EventsFromAFramesFolderLikeV2e) {
   TempDir dir;
   const auto sensor = dir.write("sensor.yaml", "camera: {width_px: 8, height_px: 6}\n"
-                                               "sensor: {dvs: {shot_noise_rate_hz: 0, leak_rate_hz: 0}, aps: {frame_rate_hz: 100, exposure_s: 0.001}}\n");
+                                               "sensor: {dvs: {shot_noise_rate_hz: 0, leak_rate_hz: 0}, aps: {frame_rate_hz: 100, exposure_s: 0.001, sub_frames_per_exposure: 1}}\n");
   std::string index = "file,t_s\n";
   for (int i = 0; i < 5; ++i) {
     leo::render::Frame f(8, 6);
@@ -303,7 +303,7 @@ TEST(Cli, EventsFromAFramesFolderLikeV2e) {
   // Exposures at 0, 10, 20 and 30 ms; the one at 40 ms has no frame after its end.
   EXPECT_NE(r.output.find("APS: 4 frames at 100 Hz"), std::string::npos) << r.output;
   for (const char* f : {"000000.png", "000003.exr", "saturation.csv"}) EXPECT_TRUE(std::filesystem::exists(dir.path() / "aps" / f)) << f;
-  EXPECT_FALSE(std::filesystem::exists(dir.path() / "aps/000004.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "aps/000004.png"));  // its exposure's end is past the last frame
   // 2 log units over the sequence at θ = 0.2 ± 0.03: about 10 ON events per pixel, 48 pixels.
   const std::string text = leo::testing::readFile(dir.path() / "e.txt");
   const auto lines = std::count(text.begin(), text.end(), '\n') - 1;

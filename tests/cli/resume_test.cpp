@@ -1,82 +1,22 @@
 // A run killed with SIGKILL and started again must end exactly where an uninterrupted run does.
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-
-#include <fcntl.h>
 
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
-#include <sstream>
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "leosim_process.h"
 #include "temp_dir.h"
-
-extern char** environ;
 
 namespace {
 namespace fs = std::filesystem;
+using leo::testing::spawnLeosim;
 using leo::testing::TempDir;
+using leo::testing::waitExit;
 
-pid_t spawnLeosim(const std::vector<std::string>& args, const fs::path& log) {
-  std::vector<char*> argv;
-  std::string exe = LEOSIM_CLI_PATH;
-  argv.push_back(exe.data());
-  std::vector<std::string> copy = args;
-  for (auto& a : copy) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid = 0;
-  EXPECT_EQ(posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
-}
-
-int waitExit(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
-}
-
-// summary.json or manifest.json without the fields that say how long and when a run ran.
-std::string withoutTimings(const fs::path& json_file) {
-  nlohmann::json j = nlohmann::json::parse(leo::testing::readFile(json_file));
-  j.erase("timing");
-  j.erase("started_utc");
-  j.erase("finished_utc");
-  if (j.contains("command")) j.erase("command");  // names the output folder
-  return j.dump(1);
-}
-
-// Every file of run folder a equals b's, byte for byte, but the named wall-clock fields; returns the
-// number of files compared.
-int expectSameRun(const fs::path& a, const fs::path& b) {
-  int files = 0;
-  for (const auto& entry : fs::recursive_directory_iterator(a)) {
-    if (!entry.is_regular_file()) continue;
-    const fs::path rel = fs::relative(entry.path(), a);
-    ++files;
-    if (rel == "summary.json" || rel == "manifest.json") {
-      EXPECT_EQ(withoutTimings(a / rel), withoutTimings(b / rel)) << rel;
-    } else if (rel != "detections_timing.csv") {
-      EXPECT_TRUE(leo::testing::readFile(a / rel) == leo::testing::readFile(b / rel)) << rel << " differs";
-    }
-  }
-  for (const auto& entry : fs::recursive_directory_iterator(b)) {
-    if (entry.is_regular_file()) {
-      EXPECT_TRUE(fs::exists(a / fs::relative(entry.path(), b))) << entry.path() << " only in " << b;
-    }
-  }
-  return files;
-}
+int expectSameRun(const fs::path& a, const fs::path& b) { return leo::testing::expectSameFiles(a, b); }
 
 // Runs scenario whole, then killed (SIGKILL) after each of the given segments and started again:
 // every file of each resumed run must equal the whole run's.

@@ -125,6 +125,35 @@ TEST(StaticSampleCache, ServesAStillSceneWholeFromTheKeyFrame) {
   }
 }
 
+TEST(StaticSampleCache, ARestartedCacheGoesOnAsANewOneGivenTheFrameBefore) {
+  // What a run does at each checkpoint and a resumed run at its start: the cache that rendered the
+  // frames before and a new one, each restarted after frame 2, keep the same samples from frame 3
+  // on. Each starts a key frame at once there (the poses before are known); the arm's start makes
+  // frame 4 another, and frame 5 is served from it.
+  const Scene scene(benchWithArm());
+  const CameraModel cam = smallCamera();
+  const RenderOptions o = optionsFor(Case::kSobolAdaptive);
+  StaticSampleCache going_on, fresh_start;
+  for (int k = 0; k < 3; ++k) renderFrame(*scene.at(Motion::at(k)), cam, lookingDown(kHeight_m), o, &going_on);
+  const std::uint64_t key_frames_before = going_on.keyFrames();
+  going_on.restartAfter(*scene.at(Motion::at(2)));
+  fresh_start.restartAfter(*scene.at(Motion::at(2)));
+  for (int k = 3; k < 6; ++k) {
+    const auto instant = scene.at(Motion::at(k));
+    const Frame a = renderFrame(*instant, cam, lookingDown(kHeight_m), o, &going_on);
+    const Frame b = renderFrame(*instant, cam, lookingDown(kHeight_m), o, &fresh_start);
+    expectSameFrame(a, b, k);
+    EXPECT_EQ(a.rays_traced, b.rays_traced) << "frame " << k << ": the two caches kept other samples";
+    if (k == 3) {
+      EXPECT_EQ(going_on.keyFrames(), key_frames_before + 1);
+      EXPECT_EQ(fresh_start.keyFrames(), 1u);
+    }
+    if (k == 5) {
+      EXPECT_LT(static_cast<double>(b.rays_traced), 0.85 * static_cast<double>(renderFrame(*instant, cam, lookingDown(kHeight_m), o).rays_traced));
+    }
+  }
+}
+
 TEST(StaticSampleCache, RayAgainstTheMovingGroupsBoxes) {
   const Scene scene(benchWithArm());
   StaticSampleCache cache;

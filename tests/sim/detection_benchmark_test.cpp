@@ -25,7 +25,7 @@ const std::string kModel = kSource + "/assets/models/ring_filter.pt";
 fs::path writeSuite(TempDir& dir, const std::string& extra_scenario_keys = "") {
   const std::string scenario = dir.write("fly.yaml", "extends: " + kSource + "/configs/scenarios/fly_around.yaml\ndetect: {events_per_window: 200}\n" + extra_scenario_keys).string();
   const std::string portless = dir.write("portless.yaml", "extends: fly.yaml\nmockup: {port: {present: false}}\n").string();
-  const std::string run = "render_rate_hz: 100, time_sampling: fixed, samples_per_pixel: 1, max_depth: 1";
+  const std::string run = "render_rate_hz: 100, time_sampling: fixed, samples_per_pixel: 1, max_depth: 1, adaptive_sampling: {enabled: false}, diffuse_filter_radius_px: 0";
   return dir.write("suite.yaml", "benchmark:\n  name: tiny\n  model: " + kModel + "\n  scenarios:\n"
                                  "    - {name: with_port, scenario: " + scenario + ", start_s: 1.0, end_s: 1.04, " + run + "}\n"
                                  "    - {name: without_port, scenario: " + portless + ", start_s: 1.0, end_s: 1.04, " + run + "}\n");

@@ -265,14 +265,14 @@ TEST(OptionArchive, ManifestListsTheSensorAndDetectionValuesUsed) {
 
 TEST(OptionArchive, RunOptionsRecordedAndReadBack) {
   RunOptions o;
-  o.sampling.adaptive = true, o.sampler = render::SamplerKind::kSobol, o.event_formats = {"npy", "txt"};
-  o.adaptive_sampling.enabled = true, o.adaptive_sampling.max_samples_per_pixel = 32;
+  o.sampling.adaptive = true, o.sampler = render::SamplerKind::kIndependent, o.event_formats = {"npy", "txt"};
+  o.adaptive_sampling.max_samples_per_pixel = 64;
   const nlohmann::json j = optionsJson(o);
   EXPECT_EQ(j.at("time_sampling"), "adaptive");
-  EXPECT_EQ(j.at("sampler"), "sobol");
-  EXPECT_EQ(j.at("light_sampling"), "power");
+  EXPECT_EQ(j.at("sampler"), "independent");
+  EXPECT_EQ(j.at("light_sampling"), "estimated");  // the default, recorded as well
   EXPECT_EQ(j.at("event_formats"), nlohmann::json::array({"npy", "txt"}));
-  EXPECT_EQ(j.at("adaptive_sampling").at("max_samples_per_pixel"), 32);
+  EXPECT_EQ(j.at("adaptive_sampling").at("max_samples_per_pixel"), 64);
   EXPECT_EQ(j.at("adaptive_sampling").at("log_floor_cd_m2"), 0.0);  // the DVS's dark level
   EXPECT_FALSE(j.contains("threads") || j.contains("force"));        // the command line's
   TempDir dir;

@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include <filesystem>
 #include <fstream>
 #include <unistd.h>
 
@@ -176,6 +177,55 @@ TEST(Scenario, ConvergedEventsPresetSetsTheRenderQualityAndKeepsTheRest) {
   EXPECT_DOUBLE_EQ(s.run.end_s, 1.5);
   EXPECT_EQ(s.run.max_depth, 4);
   EXPECT_DOUBLE_EQ(s.aps.exposure_s, 0.0005);
+}
+
+// What the converged-events quality resolves to (configs/presets/quality/converged_events.yaml).
+void expectConvergedEventsQuality(const Scenario& s) {
+  EXPECT_EQ(s.run.sampler, render::SamplerKind::kSobol);
+  EXPECT_EQ(s.run.light_sampling, render::LightSampling::kEstimated);
+  EXPECT_EQ(s.run.diffuse_filter_radius_px, 8);
+  EXPECT_DOUBLE_EQ(s.run.diffuse_filter_path_share, 0.25);
+  EXPECT_TRUE(s.run.adaptive_sampling.enabled);
+  EXPECT_EQ(s.run.adaptive_sampling.min_samples_per_pixel, 4);
+  EXPECT_EQ(s.run.adaptive_sampling.max_samples_per_pixel, 32);
+  EXPECT_DOUBLE_EQ(s.run.adaptive_sampling.target_log_error, 0.05);
+  EXPECT_FALSE(s.run.sampling.adaptive);
+  EXPECT_DOUBLE_EQ(s.run.sampling.rate_hz, 40.0);
+  EXPECT_EQ(s.aps.sub_frames_per_exposure, 0);
+}
+
+TEST(Scenario, EveryShippedScenarioAndAFileWithoutAPresetRenderAtTheConvergedEventsQuality) {
+  namespace fs = std::filesystem;
+  const fs::path src = LEOSIM_SOURCE_DIR;
+  int scenarios = 0;
+  for (const fs::path& folder : {src / "configs/scenarios", src / "configs/benchmarks/detection"}) {
+    for (const auto& entry : fs::recursive_directory_iterator(folder)) {
+      if (entry.path().extension() != ".yaml" || entry.path().filename() == "suite.yaml" || entry.path().filename() == "quality.yaml") continue;
+      SCOPED_TRACE(entry.path().string());
+      expectConvergedEventsQuality(loadScenario(entry.path()));
+      ++scenarios;
+    }
+  }
+  EXPECT_GE(scenarios, 62);  // 10, the matrix's 30 and the benchmark's 22
+  // A user's file that names the bench and nothing of the render gets the same quality.
+  leo::testing::TempDir dir;
+  expectConvergedEventsQuality(loadScenario(dir.write("mine.yaml", "extends: " + (src / "scenes/leo_bench.yaml").string() + "\n")));
+  expectConvergedEventsQuality(loadScenario(dir.write("bare.yaml", "name: bare\n")));
+}
+
+TEST(Scenario, TheLegacyPresetStillGivesTheQualityShippedBefore) {
+  leo::testing::TempDir dir;
+  const std::string src = LEOSIM_SOURCE_DIR;
+  const Scenario s = loadScenario(dir.write("legacy.yaml", "extends: [" + src + "/configs/scenarios/default.yaml, " + src + "/configs/presets/quality/legacy_4spp.yaml]\n"));
+  EXPECT_EQ(s.run.sampler, render::SamplerKind::kIndependent);
+  EXPECT_EQ(s.run.light_sampling, render::LightSampling::kPower);
+  EXPECT_EQ(s.run.samples_per_pixel, 4);
+  EXPECT_FALSE(s.run.adaptive_sampling.enabled);
+  EXPECT_EQ(s.run.diffuse_filter_radius_px, 0);
+  EXPECT_TRUE(s.run.sampling.adaptive);
+  EXPECT_DOUBLE_EQ(s.run.sampling.min_rate_hz, 100.0);
+  EXPECT_DOUBLE_EQ(s.run.sampling.max_rate_hz, 400.0);
+  EXPECT_EQ(s.aps.sub_frames_per_exposure, 1);
 }
 
 TEST(Scenario, EllipseRefinementIsConfigurableAndBadValuesAreNamed) {

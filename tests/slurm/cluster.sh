@@ -8,7 +8,10 @@ done
 [ "$(id -u)" = 0 ] || { echo "skipped: slurmd must run as root"; exit 77; }
 mkdir -p "$cluster_dir"/{munge,state,spool,log}
 chmod 700 "$cluster_dir/munge"
-host=$(hostname -s)
+# The node and the controller go by names and addresses that work on any machine: a clean root (a
+# debootstrap image, a container) may have no /etc/hosts line for its own hostname, and a slurmd that
+# looks itself up there logs "Unable to resolve" every second while the node never comes up.
+node=leosimnode
 # Ports of our own, so a cluster already on this machine is not disturbed.
 port=$((20000 + RANDOM % 20000))
 mungekey --create --keyfile="$cluster_dir/munge/munge.key" --force > /dev/null
@@ -16,7 +19,7 @@ munged --key-file="$cluster_dir/munge/munge.key" --socket="$cluster_dir/munge/mu
   --pid-file="$cluster_dir/munge/munged.pid" --log-file="$cluster_dir/log/munged.log" --seed-file="$cluster_dir/munge/seed" --force
 cat > "$cluster_dir/slurm.conf" <<CONF
 ClusterName=leosimtest
-SlurmctldHost=$host
+SlurmctldHost=localhost(127.0.0.1)
 SlurmctldPort=$port
 SlurmdPort=$((port + 1))
 SlurmUser=root
@@ -41,8 +44,8 @@ MpiDefault=none
 SlurmdTimeout=30
 InactiveLimit=0
 KillWait=5
-NodeName=$host CPUs=2 State=UNKNOWN
-PartitionName=leosim Nodes=$host Default=YES MaxTime=INFINITE State=UP
+NodeName=$node NodeHostname=localhost NodeAddr=127.0.0.1 CPUs=2 State=UNKNOWN
+PartitionName=leosim Nodes=$node Default=YES MaxTime=INFINITE State=UP
 CONF
 export SLURM_CONF=$cluster_dir/slurm.conf
 stop_cluster() {
@@ -54,19 +57,21 @@ stop_cluster() {
 trap stop_cluster EXIT
 trap 'exit 1' TERM INT  # so that the EXIT trap stops the daemons when ctest times the test out
 slurmctld -f "$SLURM_CONF" -i || { echo "skipped: slurmctld did not start"; cat "$cluster_dir/log/slurmctld.log"; exit 77; }
-slurmd -f "$SLURM_CONF" || { echo "skipped: slurmd did not start"; cat "$cluster_dir/log/slurmd.log"; exit 77; }
-for _ in $(seq 60); do
-  sinfo -h -o %t 2> /dev/null | grep -q -E '^(idle|mix|alloc)' && break
+slurmd -f "$SLURM_CONF" -N "$node" || { echo "skipped: slurmd did not start"; cat "$cluster_dir/log/slurmd.log"; exit 77; }
+# A client command that cannot reach the controller retries for minutes: each one is bounded.
+node_up() { timeout 10 sinfo -h -o %t 2> /dev/null | grep -q -E '^(idle|mix|alloc)'; }
+for _ in $(seq 30); do
+  node_up && break
   sleep 1
 done
-sinfo -h -o %t | grep -q -E '^(idle|mix|alloc)' || { echo "skipped: the node did not come up"; sinfo; tail -20 "$cluster_dir/log/slurmctld.log" "$cluster_dir/log/slurmd.log"; exit 77; }
+node_up || { echo "skipped: the node did not come up in 30 s"; timeout 10 sinfo; tail -20 "$cluster_dir/log/slurmctld.log" "$cluster_dir/log/slurmd.log"; exit 77; }
 
 # Waits until no job of ours is queued or running (at most $1 seconds).
 wait_for_jobs() {
   for _ in $(seq "$1"); do
-    [ -z "$(squeue -h -o %i)" ] && return 0
+    [ -z "$(timeout 10 squeue -h -o %i || echo unreachable)" ] && return 0
     sleep 1
   done
-  echo "jobs still queued after $1 s:"; squeue
+  echo "jobs still queued after $1 s:"; timeout 10 squeue
   return 1
 }

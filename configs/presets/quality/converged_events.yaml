@@ -7,6 +7,8 @@
 # fly-around windows are those of 400 frames a second (linear log interpolation between frames is
 # exact for a pixel whose brightness changes one way). The APS holds each exposure's start (0.5 ms
 # exposures, shorter than anything on the bench moves a pixel in), which falls on every other frame.
+# These are the `run:` keys' defaults (CHANGELOG.md, 2026-12-24): a scenario renders at this quality
+# without the preset. Extending it last still brings them back over a file that set others.
 # Use: extends: [your_scenario.yaml, .../configs/presets/quality/converged_events.yaml]
 run:
   sampler: sobol

@@ -19,7 +19,7 @@ render::RenderOptions renderOptionsFor(const Scenario& s, const RunOptions& o) {
   ro.max_depth = o.max_depth;
   ro.diffuse_filter_radius_px = o.diffuse_filter_radius_px;
   ro.diffuse_filter_path_share = o.diffuse_filter_path_share;
-  ro.seed = s.seed;
+  ro.seed = o.render_seed != 0 ? o.render_seed : s.seed;
   ro.threads = o.threads;
   return ro;
 }
@@ -46,6 +46,8 @@ nlohmann::json renderQualityJson(const RunOptions& o) {
                               {"log_floor_cd_m2", a.log_floor_cd_m2 == 0.0 ? nlohmann::json("dvs_dark_level") : nlohmann::json(a.log_floor_cd_m2)}};
   else
     j["adaptive_sampling"] = nullptr;
+  // Only when set, so that frames cached before the key existed keep their identity.
+  if (o.render_seed != 0) j["render_seed"] = o.render_seed;
   // Only when on, so that frames cached before the filter existed keep their identity.
   if (o.diffuse_filter_radius_px > 0) {
     j["diffuse_filter_radius_px"] = o.diffuse_filter_radius_px;

@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "leo/core/binary_state.h"
+#include "leo/core/kill_point.h"
 #include "leo/core/progress.h"
 #include "leo/core/time.h"
 #include "leo/eventcam/io/aps_files.h"
@@ -49,8 +51,9 @@ struct LoopState {
   double log_rate_per_s = 0.0;  // predicted log-intensity change rate after it
   std::uint64_t frames = 0;     // rendered so far
   std::vector<float> lux;       // its sensor-plane illuminance (the adaptive sampler's reference)
-  // The samples the next frame need not trace again. Not in the checkpoint: a frame is the same
-  // with or without it, so a resumed run starts with an empty one.
+  // The samples the next frame need not trace again. Not in the checkpoint: every segment restarts
+  // it after the segment's previous frame (static_sample_cache.h says why), which a resumed run
+  // knows from t_ns.
   render::StaticSampleCache still_samples;
 };
 
@@ -111,11 +114,17 @@ struct FrameTimes {
   double render_s = 0.0, sensor_s = 0.0, spp = 0.0;
 };
 
+// The bench at t_ns, with the motion that the AOVs and the shutter see.
+std::unique_ptr<render::SceneInstant> instantAt(const Simulation& sim, std::int64_t t_ns) {
+  const double t = nsToSeconds(t_ns);
+  return sim.scene.at(sim.s.groupPosesAt(t), sim.s.groupPosesAt(t + kMotionAovDtS), kMotionAovDtS);
+}
+
 // One frame at t_ns: rendered (and written, when asked), sensed, labelled; the loop moves on to it.
 FrameTimes simulateFrame(const Simulation& sim, SensorChain& sensor, std::int64_t t_ns, LoopState& loop, RunSegment& segment) {
   const double t = nsToSeconds(t_ns);
   const auto r0 = Clock::now();
-  const auto instant = sim.scene.at(sim.s.groupPosesAt(t), sim.s.groupPosesAt(t + kMotionAovDtS), kMotionAovDtS);
+  const auto instant = instantAt(sim, t_ns);
   render::Frame frame = render::renderFrame(*instant, sim.camera, sim.s.bench.world_from_cam, sim.render_options, &loop.still_samples);
   const auto r1 = Clock::now();
   FrameTimes times;
@@ -151,6 +160,8 @@ RunSegment simulateSegment(const Simulation& sim, const RunPlan& plan, int seg, 
   double render_s = 0.0, sensor_s = 0.0, mean_spp_sum = 0.0;
   const std::int64_t end_ns = plan.segment_ends_ns[static_cast<size_t>(seg)];
   bool first = loop.frames == 0;
+  // Whether or not the run stopped at the checkpoint before, the segment starts with a key frame.
+  if (!first) loop.still_samples.restartAfter(*instantAt(sim, loop.t_ns));
   for (;;) {
     std::int64_t t_ns = plan.start_ns;
     RenderReason why = RenderReason::kStart;
@@ -161,6 +172,7 @@ RunSegment simulateSegment(const Simulation& sim, const RunPlan& plan, int seg, 
     render_s += times.render_s, sensor_s += times.sensor_s, mean_spp_sum += times.spp;
     ++reasons[renderReasonName(why)];
     progress.advance();
+    killPointAfterFrame();
     if (t_ns == end_ns) break;
   }
   segment.info = {{"render_s", render_s}, {"sensor_s", sensor_s}, {"mean_spp_sum", mean_spp_sum}, {"frames_by_reason", reasons}};
@@ -204,6 +216,7 @@ int simulateSegments(const Scenario& s, const RunOptions& o, const fs::path& out
       writeLoopState(w, loop);
       sensor.writeState(state);
     });
+    killPointAfterSegment();
   }
   progress.finish();
   return resumed;

@@ -40,8 +40,8 @@ struct ApsOptions {
   double dsnu_e_per_s = 10.0;       // dark-current mismatch, σ
   int adc_bits = 10;
   // Rendered instants inside one exposure beyond its start (motion blur); 0: its start alone, held
-  // over the exposure (no blur, for exposures short against the motion).
-  int sub_frames_per_exposure = 4;
+  // over the exposure (no blur, for exposures short against the motion: the bench's 0.5 ms).
+  int sub_frames_per_exposure = 0;
   std::uint64_t seed = 1;
   void check() const;
   int channels() const { return colour ? 3 : 1; }

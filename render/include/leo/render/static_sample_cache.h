@@ -14,7 +14,8 @@
 // would leave a tight box). Boxes in the groups' frames, not the world's: a robot link's world box,
 // turned with it, holds much more than the link. The cached samples stay valid while every moving
 // group stays inside its box, the shutter's motion included, and no still one moves. The decisions
-// depend on the poses alone: the same for any thread count.
+// depend on the poses alone: the same for any thread count. Which frames were key frames is part of
+// what a frame is (restartAfter says why): a renderer that stops and goes on restarts the cache.
 #include <Eigen/Geometry>
 #include <cstddef>
 #include <cstdint>
@@ -39,6 +40,14 @@ class StaticSampleCache {
   // Before a frame of `pixels` pixels at this instant: keeps what is cached if it still holds there,
   // else starts a key frame.
   void prepare(const SceneInstant& instant, std::size_t pixels);
+
+  // Forgets every kept sample, so that the next frame is a key frame after `previous` (the instant
+  // of the frame rendered before it). A kept sample is the traced one, bit for bit, but the samples
+  // traced beside it share Embree packets with other companions than without the cache, and a ray's
+  // result in a packet can differ in its last bit with its companions (embree/ray_packets.h): a
+  // frame depends on the key frames before it. A run restarts its cache at every checkpoint, so
+  // that a run resumed there, whose cache is new, renders the uninterrupted run's frames.
+  void restartAfter(const SceneInstant& previous);
 
   // Whether sample `sample` of pixel `pixel` is kept, and then its value.
   bool find(std::size_t pixel, int sample, PathEstimate& value) const {
@@ -82,6 +91,7 @@ class StaticSampleCache {
   struct Poses {  // every group's, at the shutter's opening and closing
     std::vector<Eigen::Isometry3d> open, close;
   };
+  static Poses posesOf(const SceneInstant& instant);
   void startKeyFrame(const SceneInstant& instant, const Poses& now, std::size_t pixels);
   bool insideItsBox(const SceneInstant& instant, std::size_t group, const Poses& now) const;
 

@@ -1,6 +1,7 @@
 #pragma once
 // How `leosim run` samples a scenario: the time window, when to render (render_schedule.h) and at
 // what quality, what to write, and how often to checkpoint for resuming.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -17,33 +18,55 @@ struct AdaptiveSamplingKeys {
   void visit(Archive& a) { options.visit(a); }
 };
 
-// A run's adaptive sampling before its config says anything (RunOptions::adaptive_sampling).
+// A run's adaptive sampling before its config says anything (RunOptions::adaptive_sampling): the
+// converged-events quality's, 4 to 32 samples a pixel by the error of what the diffuse filter does
+// not average (README, "Render quality").
 inline render::AdaptiveSamplingOptions runAdaptiveSampling() {
   render::AdaptiveSamplingOptions o;
-  o.max_samples_per_pixel = 64;
+  o.enabled = true;
+  o.min_samples_per_pixel = 4;
+  o.max_samples_per_pixel = 32;
+  o.target_log_error = 0.05;
   o.log_floor_cd_m2 = 0.0;
   return o;
 }
 
+// A run's frame times before its config says anything: 40 fixed frames a second, whose events are
+// those of 400 (linear log interpolation between frames is exact for a pixel whose brightness
+// changes one way).
+inline TimeSamplingOptions runTimeSampling() {
+  TimeSamplingOptions o;
+  o.adaptive = false;
+  o.rate_hz = 40.0;
+  return o;
+}
+
+// The defaults are the converged-events quality (configs/presets/quality/converged_events.yaml
+// states them), whose events of two render seeds agree per pixel at 0.97 on the bench; the
+// quality shipped before it is configs/presets/quality/legacy_4spp.yaml.
+
 struct RunOptions {
   double start_s = 0.0;
   double end_s = -1.0;          // < 0: the trajectory's end
-  TimeSamplingOptions sampling;
+  TimeSamplingOptions sampling = runTimeSampling();
   int samples_per_pixel = 4;   // every pixel's count without adaptive sampling
-  render::SamplerKind sampler = render::SamplerKind::kIndependent;
-  render::LightSampling light_sampling = render::LightSampling::kPower;
-  // Per-pixel adaptive sampling (render/path_tracer.h): render's defaults but two. Its log floor is
-  // left at 0 here to mean "the DVS's dark illuminance seen through the lens", the level below which
-  // the sensor's log response flattens and render noise cannot become events; and a run caps a pixel
-  // at 64 samples (render's 256 is for single frames).
+  render::SamplerKind sampler = render::SamplerKind::kSobol;
+  render::LightSampling light_sampling = render::LightSampling::kEstimated;
+  // Per-pixel adaptive sampling (render/path_tracer.h), on. Its log floor is left at 0 here to mean
+  // "the DVS's dark illuminance seen through the lens", the level below which the sensor's log
+  // response flattens and render noise cannot become events; a run caps a pixel at 32 samples
+  // (render's 256 is for single frames).
   render::AdaptiveSamplingOptions adaptive_sampling = runAdaptiveSampling();
   int max_depth = 4;
-  int diffuse_filter_radius_px = 0;
-  double diffuse_filter_path_share = 1.0;
+  int diffuse_filter_radius_px = 8;
+  double diffuse_filter_path_share = 0.25;
   bool write_frames = false;    // frames/NNNNNN.exr
   std::vector<std::string> event_formats;  // besides events.h5: any of txt, npy, aedat4
   bool write_animation = true;  // plots/event_frames.avi
   double segment_s = 0.25;      // checkpoint interval (rounded to whole APS frames)
+  // The path tracer's seed; 0: the scenario's. Two render seeds sensed by one DVS (same sensor
+  // seed) measure how much of a run's events is render noise (`leosim study convergence`).
+  std::uint64_t render_seed = 0;
   int threads = 0;
   // Not config keys: what the command line (or a dataset, study or benchmark, for the runs it owns) says.
   bool force = false;              // --force: past the run-size bound (run_size.h)
@@ -80,6 +103,7 @@ struct RunOptions {
     a("event_formats", event_formats, "event files besides `events.h5`: any of `txt`, `npy`, `aedat4`");
     a("write_animation", write_animation, "`plots/event_frames.avi`");
     a("segment_s", segment_s, "checkpoint interval for resuming (whole APS frames)");
+    a("render_seed", render_seed, "the path tracer's seed; 0: the scenario's `seed` (which the sensor's noise keeps either way)");
   }
 };
 

@@ -1,0 +1,161 @@
+// What the README promises of resuming and reproducing, at the quality users run (the default
+// scenario's own settings): a run killed anywhere — on any checkpoint, inside segments, twice in a
+// row — and started again ends with the uninterrupted run's files, byte for byte, whatever the thread
+// count; so do a killed dataset shard and a killed benchmark. The kills land exactly where asked
+// (core/kill_point.h), not where a timer happens to. LEOSIM_RESUME_END_S and LEOSIM_RESUME_SEGMENT_S
+// scale the run case up from 0.2 s in 50 ms segments (the README's figures: 0.8 s in segments of
+// 0.05, 0.1 and 0.2 s).
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "leosim_process.h"
+#include "temp_dir.h"
+
+namespace {
+namespace fs = std::filesystem;
+using leo::testing::expectSameFiles;
+using leo::testing::readFile;
+using leo::testing::runLeosim;
+using leo::testing::TempDir;
+
+const std::string kSource = LEOSIM_SOURCE_DIR;
+const std::string kDefaultScenario = kSource + "/configs/scenarios/default.yaml";
+
+double fromEnvironment(const char* name, double fallback) {
+  const char* v = std::getenv(name);
+  return v && *v ? std::stod(v) : fallback;
+}
+
+std::string killAfterFrames(long n) { return "LEOSIM_KILL_AFTER_FRAMES=" + std::to_string(n); }
+std::string killAfterSegments(long n) { return "LEOSIM_KILL_AFTER_SEGMENTS=" + std::to_string(n); }
+
+// One way of stopping a command: the kill points of each start but the last, which runs to the end.
+struct Interruption {
+  std::string name;
+  std::vector<std::string> kills;
+};
+
+// `args` run once per interruption into a folder of its own, killed at each of its points and
+// started again, then compared with `whole`, file by file.
+void expectEachInterruptionEndsAsTheWhole(const TempDir& dir, const std::vector<std::string>& args, const fs::path& whole,
+                                          const std::vector<Interruption>& interruptions, int min_files) {
+  for (const Interruption& how : interruptions) {
+    SCOPED_TRACE(how.name);
+    const fs::path out = dir.path() / how.name;
+    std::vector<std::string> command = args;
+    command.insert(command.end(), {"--out", out.string(), "--threads", "2"});
+    const fs::path log = dir.path() / (how.name + ".log");
+    for (const std::string& kill : how.kills) ASSERT_EQ(runLeosim(command, log, {kill}), -SIGKILL) << kill << " did not stop it: " << readFile(log);
+    ASSERT_EQ(runLeosim(command, log), 0) << readFile(log);
+    EXPECT_GE(expectSameFiles(out, whole), min_files);
+    fs::remove_all(out);
+  }
+}
+
+TEST(ShippedResume, ADefaultRunKilledAnywhereResumesToTheUninterruptedFilesWhateverTheThreads) {
+  TempDir dir;
+  const double end_s = fromEnvironment("LEOSIM_RESUME_END_S", 0.2), segment_s = fromEnvironment("LEOSIM_RESUME_SEGMENT_S", 0.05);
+  // The default scenario as it ships, cut short, with every event format, the rendered frames
+  // themselves (a frame that depends on where the run started shows there first), and windows small
+  // enough for the detector to see a few.
+  const fs::path scenario = dir.write("cut.yaml", "extends: " + kDefaultScenario + "\nrun: {end_s: " + std::to_string(end_s) +
+                                                      ", segment_s: " + std::to_string(segment_s) +
+                                                      ", event_formats: [txt, npy, aedat4], write_frames: true}\ndetect: {events_per_window: 1500}\n");
+  const fs::path whole = dir.path() / "whole";
+  ASSERT_EQ(runLeosim({"-q", "run", scenario.string(), "--out", whole.string(), "--threads", "1"}, dir.path() / "whole.log"), 0)
+      << readFile(dir.path() / "whole.log");
+  const auto summary = nlohmann::json::parse(readFile(whole / "summary.json"));
+  const long frames = summary["render"]["frames"].get<long>();
+  ASSERT_GE(frames, 8);
+  ASSERT_GE(summary["detection"]["windows"].get<long>(), 2) << summary["detection"].dump();
+
+  // Killed on every checkpoint, the last one included (its outputs not yet written), each on two
+  // threads where the whole run had one. A kill after more checkpoints than the run makes lets it
+  // finish, uninterrupted on two threads: the end of the list, and the same files again.
+  const std::vector<std::string> run = {"-q", "run", scenario.string(), "--out", "", "--threads", "2"};
+  long segments = 0;
+  for (long k = 1;; ++k) {
+    SCOPED_TRACE("killed on checkpoint " + std::to_string(k));
+    const fs::path out = dir.path() / fmt::format("checkpoint_{}", k), log = dir.path() / "checkpoint.log";
+    std::vector<std::string> command = run;
+    command[4] = out.string();
+    const int code = runLeosim(command, log, {killAfterSegments(k)});
+    if (code == 0) {
+      EXPECT_GE(expectSameFiles(out, whole), 30) << "two threads gave other files than one";
+      break;
+    }
+    ASSERT_EQ(code, -SIGKILL) << readFile(log);
+    ASSERT_TRUE(fs::exists(out / ".resume" / fmt::format("{:04d}", k - 1) / "state.bin"));
+    segments = k;
+    ASSERT_EQ(runLeosim(command, log), 0) << readFile(log);
+    EXPECT_GE(expectSameFiles(out, whole), 30);
+    const std::string resumed = readFile(out / "summary.json");
+    EXPECT_NE(resumed.find("\"resumed_after_segments\": " + std::to_string(k)), std::string::npos) << resumed;
+    fs::remove_all(out);
+  }
+  EXPECT_GE(segments, 3) << "the case is too short to stop between segments";
+  // Inside segments, at three places, and twice in a row (on a checkpoint, then inside a segment
+  // that the first resume renders).
+  expectEachInterruptionEndsAsTheWhole(dir, {"-q", "run", scenario.string()}, whole,
+                                       {{"inside_early", {killAfterFrames(2)}},
+                                        {"inside_middle", {killAfterFrames(frames / 2 + 1)}},
+                                        {"inside_late", {killAfterFrames(frames - 2)}},
+                                        {"twice", {killAfterSegments(1), killAfterFrames(3)}}},
+                                       30);
+}
+
+TEST(ShippedResume, AKilledDatasetShardResumesToTheBytesOfAnUninterruptedBuild) {
+  TempDir dir;
+  // Two short sequences of the default scenario at its quality, in 50 ms segments.
+  const fs::path config = dir.write("dataset.yaml", "dataset:\n  events_per_window: 2000\n  held_out: none\n  sequences:\n"
+                                                    "    - {name: early, scenario: " + kDefaultScenario + ", start_s: 0.0, end_s: 0.15, segment_s: 0.05}\n"
+                                                    "    - {name: late, scenario: " + kDefaultScenario + ", start_s: 0.6, end_s: 0.75, segment_s: 0.05}\n");
+  const fs::path whole = dir.path() / "whole", sharded = dir.path() / "sharded";
+  ASSERT_EQ(runLeosim({"-q", "dataset", config.string(), "--out", whole.string(), "--threads", "2"}, dir.path() / "whole.log"), 0)
+      << readFile(dir.path() / "whole.log");
+  const std::vector<std::string> shard1 = {"-q", "dataset", config.string(), "--out", sharded.string(), "--threads", "2", "--shard", "1/2"};
+  const std::vector<std::string> shard0 = {"-q", "dataset", config.string(), "--out", sharded.string(), "--threads", "1", "--shard", "0/2"};
+  const fs::path log = dir.path() / "sharded.log";
+  ASSERT_EQ(runLeosim(shard1, log, {killAfterFrames(3)}), -SIGKILL) << readFile(log);  // inside its sequence
+  ASSERT_EQ(runLeosim(shard1, log), 0) << readFile(log);
+  ASSERT_EQ(runLeosim(shard0, log, {killAfterSegments(2)}), -SIGKILL) << readFile(log);  // on a checkpoint
+  ASSERT_EQ(runLeosim(shard0, log, {killAfterFrames(2)}), -SIGKILL) << readFile(log);    // and again, inside
+  ASSERT_EQ(runLeosim(shard0, log), 0) << readFile(log);
+  EXPECT_GE(expectSameFiles(sharded, whole), 10);
+  EXPECT_NE(readFile(whole / "samples.csv").find("late/"), std::string::npos) << readFile(whole / "samples.csv");
+}
+
+TEST(ShippedResume, AKilledBenchmarkResumesToTheBytesOfAnUninterruptedOne) {
+  TempDir dir;
+  // Two 0.1 s scenarios at the default's quality, with the port and without, scored by the
+  // committed model.
+  const std::string portless = dir.write("portless.yaml", "extends: " + kDefaultScenario + "\nmockup: {port: {present: false}}\n").string();
+  const fs::path suite = dir.write("suite.yaml", "benchmark:\n  name: short\n  model: " + kSource + "/assets/models/ring_filter.pt\n  scenarios:\n"
+                                                 "    - {name: with_port, scenario: " + kDefaultScenario + ", start_s: 0.2, end_s: 0.3, segment_s: 0.05}\n"
+                                                 "    - {name: without_port, scenario: " + portless + ", start_s: 0.2, end_s: 0.3, segment_s: 0.05}\n");
+  const fs::path whole = dir.path() / "whole";
+  ASSERT_EQ(runLeosim({"-q", "benchmark", "detection", suite.string(), "--out", whole.string(), "--threads", "2"}, dir.path() / "whole.log"), 0)
+      << readFile(dir.path() / "whole.log");
+  // Built in two shards into one folder, each killed and started again: shard 1 inside its run,
+  // shard 0 on its first checkpoint and then inside the segment after it.
+  const fs::path sharded = dir.path() / "sharded", log = dir.path() / "sharded.log";
+  const std::vector<std::string> shard1 = {"-q", "benchmark", "detection", suite.string(), "--out", sharded.string(), "--threads", "2", "--shard", "1/2"};
+  const std::vector<std::string> shard0 = {"-q", "benchmark", "detection", suite.string(), "--out", sharded.string(), "--threads", "1", "--shard", "0/2"};
+  ASSERT_EQ(runLeosim(shard1, log, {killAfterFrames(3)}), -SIGKILL) << readFile(log);
+  ASSERT_EQ(runLeosim(shard1, log), 0) << readFile(log);
+  ASSERT_EQ(runLeosim(shard0, log, {killAfterSegments(1)}), -SIGKILL) << readFile(log);
+  ASSERT_EQ(runLeosim(shard0, log, {killAfterFrames(1)}), -SIGKILL) << readFile(log);
+  ASSERT_EQ(runLeosim(shard0, log), 0) << readFile(log);
+  EXPECT_GE(expectSameFiles(sharded, whole), 10);
+  EXPECT_NE(readFile(whole / "benchmark.md").find("| **pooled** |"), std::string::npos) << readFile(whole / "benchmark.md");
+}
+
+}  // namespace
