@@ -1,10 +1,10 @@
 // What the README promises of resuming and reproducing, at the quality users run (the default
-// scenario's own settings): a run killed anywhere — on any checkpoint, inside segments, twice in a
-// row — and started again ends with the uninterrupted run's files, byte for byte, whatever the thread
-// count; so do a killed dataset shard and a killed benchmark. The kills land exactly where asked
-// (core/kill_point.h), not where a timer happens to. LEOSIM_RESUME_END_S and LEOSIM_RESUME_SEGMENT_S
-// scale the run case up from 0.2 s in 50 ms segments (the README's figures: 0.8 s in segments of
-// 0.05, 0.1 and 0.2 s).
+// scenario's own settings): a run killed anywhere (on any checkpoint, inside segments, twice in a
+// row) and started again ends with the uninterrupted run's files, byte for byte, whatever the thread
+// count; so do a dataset, a lighting study and a benchmark built in shards, each shard killed and
+// started again. The kills land exactly where asked (core/kill_point.h), not where a timer happens
+// to. LEOSIM_RESUME_END_S and LEOSIM_RESUME_SEGMENT_S scale the run case up from 0.2 s in 50 ms
+// segments (the README's figures: 0.8 s in segments of 0.05, 0.1 and 0.2 s).
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -156,6 +156,23 @@ TEST(ShippedResume, AKilledBenchmarkResumesToTheBytesOfAnUninterruptedOne) {
   ASSERT_EQ(runLeosim(shard0, log), 0) << readFile(log);
   EXPECT_GE(expectSameFiles(sharded, whole), 10);
   EXPECT_NE(readFile(whole / "benchmark.md").find("| **pooled** |"), std::string::npos) << readFile(whole / "benchmark.md");
+}
+
+TEST(ShippedResume, AKilledLightingStudyShardResumesToTheBytesOfAnUninterruptedOne) {
+  TempDir dir;
+  // Two sun directions over 0.1 s of the default scenario at its quality, in 50 ms segments.
+  const fs::path config = dir.write("study.yaml", "study:\n  scenario: " + kDefaultScenario + "\n  run: {start_s: 0.0, end_s: 0.1, segment_s: 0.05}\n"
+                                                  "  sun_azimuth_deg: [90, 180]\n  sun_elevation_deg: [30]\n");
+  const fs::path whole = dir.path() / "whole", sharded = dir.path() / "sharded", log = dir.path() / "sharded.log";
+  ASSERT_EQ(runLeosim({"-q", "study", "lighting", config.string(), "--out", whole.string(), "--threads", "2"}, dir.path() / "whole.log"), 0)
+      << readFile(dir.path() / "whole.log");
+  const std::vector<std::string> shard1 = {"-q", "study", "lighting", config.string(), "--out", sharded.string(), "--threads", "2", "--shard", "1/2"};
+  const std::vector<std::string> shard0 = {"-q", "study", "lighting", config.string(), "--out", sharded.string(), "--threads", "1", "--shard", "0/2"};
+  ASSERT_EQ(runLeosim(shard1, log, {killAfterSegments(1)}), -SIGKILL) << readFile(log);
+  ASSERT_EQ(runLeosim(shard1, log), 0) << readFile(log);
+  ASSERT_EQ(runLeosim(shard0, log, {killAfterFrames(2)}), -SIGKILL) << readFile(log);
+  ASSERT_EQ(runLeosim(shard0, log), 0) << readFile(log);
+  EXPECT_GE(expectSameFiles(sharded, whole), 10);
 }
 
 }  // namespace

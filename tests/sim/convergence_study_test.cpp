@@ -209,3 +209,28 @@ TEST(ConvergenceStudy, BadWindowsAndQualityFilesSayWhatIsWrong) {
 
 }  // namespace
 }  // namespace leo::sim
+
+namespace leo::sim {
+namespace {
+
+// What the README says of the shipped quality: the fly-around's window, two render seeds sensed by
+// one DVS at the scenario's own 40 frames a second, agree per pixel at 0.95 or better (at the
+// 4-spp defaults shipped before, 0.46). The study as a user runs it, with the shipped qualities file.
+TEST(ConvergenceStudy, TwoRenderSeedsOfTheShippedFlyAroundGiveTheSameEvents) {
+  TempDir dir;
+  const std::string src = LEOSIM_SOURCE_DIR;
+  const Scenario s = loadScenario(src + "/configs/scenarios/fly_around.yaml");
+  ConvergenceStudyOptions o;
+  readQualitiesFile(src + "/configs/studies/convergence_render_seeds.yaml", s, o);
+  o.rate_hz = 40.0;
+  o.own_time_sampling = true;
+  const std::vector<ConvergenceRow> rows = runConvergenceStudy(s, o, dir.path());
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_TRUE(rows[0].is_reference);
+  EXPECT_GT(rows[1].events.events, 50000u);
+  EXPECT_GE(rows[1].count_correlation, 0.95);
+  EXPECT_GE(rows[1].count_correlation_4x4, 0.99);
+}
+
+}  // namespace
+}  // namespace leo::sim

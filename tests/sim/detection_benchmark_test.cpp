@@ -10,6 +10,7 @@
 
 #include "leo/core/error.h"
 #include "leo/sim/datasets/dataset.h"
+#include "output_compare.h"
 #include "temp_dir.h"
 
 namespace leo::sim {
@@ -29,26 +30,6 @@ fs::path writeSuite(TempDir& dir, const std::string& extra_scenario_keys = "") {
   return dir.write("suite.yaml", "benchmark:\n  name: tiny\n  model: " + kModel + "\n  scenarios:\n"
                                  "    - {name: with_port, scenario: " + scenario + ", start_s: 1.0, end_s: 1.04, " + run + "}\n"
                                  "    - {name: without_port, scenario: " + portless + ", start_s: 1.0, end_s: 1.04, " + run + "}\n");
-}
-
-std::string withoutColumn(const std::string& csv, const std::string& column) {
-  std::istringstream in(csv);
-  std::string line, out;
-  int drop = -1;
-  for (bool header = true; std::getline(in, line); header = false) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-    if (line.back() == ',') cells.emplace_back();
-    if (header)
-      for (size_t i = 0; i < cells.size(); ++i)
-        if (cells[i] == column) drop = static_cast<int>(i);
-    for (size_t i = 0; i < cells.size(); ++i)
-      if (static_cast<int>(i) != drop) out += cells[i] + ",";
-    out += "\n";
-  }
-  EXPECT_GE(drop, 0) << column;
-  return out;
 }
 
 nlohmann::json scoreWithoutTiming(const fs::path& file) {
@@ -86,8 +67,10 @@ TEST(DetectionBenchmark, TwoShardsIntoOneFolderEqualOneRunAndAScoredModelIsNotRu
   EXPECT_TRUE(first.missing.empty());
 
   // Same bytes but for the timing fields: the latency column and each score's timing block.
-  EXPECT_EQ(withoutColumn(leo::testing::readFile(sharded / "benchmark.csv"), "latency_ms_per_window"),
-            withoutColumn(leo::testing::readFile(whole / "benchmark.csv"), "latency_ms_per_window"));
+  const std::string csv = leo::testing::readFile(whole / "benchmark.csv");
+  EXPECT_NE(csv.substr(0, csv.find('\n')).find("latency_ms_per_window"), std::string::npos) << csv;
+  EXPECT_EQ(leo::testing::csvWithoutColumn(leo::testing::readFile(sharded / "benchmark.csv"), "latency_ms_per_window"),
+            leo::testing::csvWithoutColumn(csv, "latency_ms_per_window"));
   for (const char* name : {"with_port", "without_port"}) {
     EXPECT_EQ(scoreWithoutTiming(sharded / "scores" / (std::string(name) + ".json")), scoreWithoutTiming(whole / "scores" / (std::string(name) + ".json"))) << name;
     EXPECT_EQ(leo::testing::readFile(sharded / "runs" / name / "events.h5"), leo::testing::readFile(whole / "runs" / name / "events.h5")) << name;

@@ -157,28 +157,6 @@ TEST(Scenario, DetectionWindowPresetsSetCountOrTimeWindows) {
   }
 }
 
-TEST(Scenario, ConvergedEventsPresetSetsTheRenderQualityAndKeepsTheRest) {
-  leo::testing::TempDir dir;
-  const std::string src = LEOSIM_SOURCE_DIR;
-  const auto file = dir.write("converged.yaml", "extends: [" + src + "/configs/scenarios/default.yaml, " + src + "/configs/presets/quality/converged_events.yaml]\n");
-  const Scenario s = loadScenario(file);
-  EXPECT_EQ(s.run.sampler, render::SamplerKind::kSobol);
-  EXPECT_EQ(s.run.light_sampling, render::LightSampling::kEstimated);
-  EXPECT_EQ(s.run.diffuse_filter_radius_px, 8);
-  EXPECT_DOUBLE_EQ(s.run.diffuse_filter_path_share, 0.25);
-  EXPECT_TRUE(s.run.adaptive_sampling.enabled);
-  EXPECT_EQ(s.run.adaptive_sampling.max_samples_per_pixel, 32);
-  // Its frame rate, and the APS exposures held at their starts (which fall on every other frame).
-  EXPECT_FALSE(s.run.sampling.adaptive);
-  EXPECT_DOUBLE_EQ(s.run.sampling.rate_hz, 40.0);
-  EXPECT_EQ(s.aps.sub_frames_per_exposure, 0);
-  EXPECT_DOUBLE_EQ(std::fmod(s.run.sampling.rate_hz, s.aps.frame_rate_hz), 0.0);
-  // The default scenario's window and the rest of its sensor stay.
-  EXPECT_DOUBLE_EQ(s.run.end_s, 1.5);
-  EXPECT_EQ(s.run.max_depth, 4);
-  EXPECT_DOUBLE_EQ(s.aps.exposure_s, 0.0005);
-}
-
 // What the converged-events quality resolves to (configs/presets/quality/converged_events.yaml).
 void expectConvergedEventsQuality(const Scenario& s) {
   EXPECT_EQ(s.run.sampler, render::SamplerKind::kSobol);
@@ -192,6 +170,20 @@ void expectConvergedEventsQuality(const Scenario& s) {
   EXPECT_FALSE(s.run.sampling.adaptive);
   EXPECT_DOUBLE_EQ(s.run.sampling.rate_hz, 40.0);
   EXPECT_EQ(s.aps.sub_frames_per_exposure, 0);
+}
+
+TEST(Scenario, ConvergedEventsPresetSetsTheRenderQualityAndKeepsTheRest) {
+  leo::testing::TempDir dir;
+  const std::string src = LEOSIM_SOURCE_DIR;
+  const auto file = dir.write("converged.yaml", "extends: [" + src + "/configs/scenarios/default.yaml, " + src + "/configs/presets/quality/converged_events.yaml]\n");
+  const Scenario s = loadScenario(file);
+  expectConvergedEventsQuality(s);
+  // The APS exposures held at their starts fall on every other frame.
+  EXPECT_DOUBLE_EQ(std::fmod(s.run.sampling.rate_hz, s.aps.frame_rate_hz), 0.0);
+  // The default scenario's window and the rest of its sensor stay.
+  EXPECT_DOUBLE_EQ(s.run.end_s, 1.5);
+  EXPECT_EQ(s.run.max_depth, 4);
+  EXPECT_DOUBLE_EQ(s.aps.exposure_s, 0.0005);
 }
 
 TEST(Scenario, EveryShippedScenarioAndAFileWithoutAPresetRenderAtTheConvergedEventsQuality) {
