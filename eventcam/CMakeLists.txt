@@ -14,6 +14,9 @@ add_custom_command(OUTPUT ${AEDAT4_GENERATED}
   DEPENDS ${AEDAT4_SCHEMAS}
   COMMENT "flatc: AEDAT 4 schemas")
 
+include(${PROJECT_SOURCE_DIR}/cmake/ros_bags.cmake)
+leo_generate_dvs_msgs(${CMAKE_CURRENT_BINARY_DIR}/generated DVS_MSGS_GENERATED)
+
 add_library(leo_eventcam
   src/aps.cpp
   src/dvs.cpp
@@ -35,9 +38,11 @@ add_library(leo_eventcam
   src/io/isolated_reader.cpp
   src/io/media_codecs.cpp
   src/io/npy_events.cpp
+  src/io/rosbag_events.cpp
   src/io/text_events.cpp
   src/optics.cpp
   ${AEDAT4_GENERATED}
+  ${DVS_MSGS_GENERATED}
 )
 # The quiet-pixel loop vectorises only when comparisons may not trap and sqrt need not set errno;
 # neither changes a result (the emulator neither reads FP exceptions nor errno). -fopenmp-simd honours
@@ -45,5 +50,5 @@ add_library(leo_eventcam
 set_source_files_properties(src/dvs_quiet_pixels.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-fopenmp-simd")
 target_include_directories(leo_eventcam PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # OpenCV for video frame sources (videoio) and resizing frames to the sensor (imgproc).
-target_include_directories(leo_eventcam SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(leo_eventcam PUBLIC leo_core TBB::tbb PRIVATE HDF5::HDF5 ZLIB::ZLIB OpenImageIO::OpenImageIO OpenEXR::OpenEXR ${OpenCV_LIBS} fmt::fmt flatbuffers::flatbuffers_shared PkgConfig::LZ4 leo_warnings)
+target_include_directories(leo_eventcam SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${ROSBAG_INCLUDE_DIRS})
+target_link_libraries(leo_eventcam PUBLIC leo_core TBB::tbb PRIVATE HDF5::HDF5 ZLIB::ZLIB OpenImageIO::OpenImageIO OpenEXR::OpenEXR ${OpenCV_LIBS} fmt::fmt flatbuffers::flatbuffers_shared PkgConfig::LZ4 ${ROSBAG_LIBRARIES} Boost::filesystem leo_warnings)

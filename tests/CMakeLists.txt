@@ -50,6 +50,7 @@ leo_add_test_suite(leo_eventcam_tests
   eventcam/frame_source_test.cpp
   eventcam/hdf5_events_bounds_test.cpp
   eventcam/isolated_reader_test.cpp
+  eventcam/rosbag_events_test.cpp
 )
 target_link_libraries(leo_eventcam_tests PRIVATE leo_eventcam ${OpenCV_LIBS} HDF5::HDF5)  # HDF5: tests write crafted files
 target_include_directories(leo_eventcam_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
@@ -100,9 +101,10 @@ leo_add_test_suite(leo_cli_tests
   cli/cli_test.cpp
   cli/resume_test.cpp
   cli/shipped_resume_test.cpp
+  cli/rosbag_cli_test.cpp
 )
 add_dependencies(leo_cli_tests leosim)
-target_link_libraries(leo_cli_tests PRIVATE leo_core leo_render nlohmann_json::nlohmann_json)
+target_link_libraries(leo_cli_tests PRIVATE leo_core leo_render leo_eventcam nlohmann_json::nlohmann_json)
 
 # One test per case of tests/bad_inputs/*.cases; a changed corpus rebuilds the runner, so that CTest
 # discovers the cases anew.

@@ -17,8 +17,10 @@ packages=(
   libopencv-dev libopencv-contrib-dev libtorch-dev libopenblas0-pthread
   # sim, config, CLI, infrastructure
   libyaml-cpp-dev libcli11-dev librandom123-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
-  # event files
+  # event files; ROS 1 bags (ROS's bag library, the std_msgs it builds on, its C++ message generator,
+  # and its Python reader for the tests that check leosim's bags with an independent implementation)
   libhdf5-dev zlib1g-dev libflatbuffers-dev flatbuffers-compiler liblz4-dev
+  librosbag-storage-dev libstd-msgs-dev python3-gencpp python3-rosbag
   # tests and benchmarks; slurm-wlm and munge for the single-host cluster of tests/slurm/ and `leosim slurm --submit`
   libgtest-dev libgmock-dev libbenchmark-dev slurm-wlm munge
   # the fuzz targets of tests/fuzz/ (libFuzzer, ASan, UBSan come with clang's runtime); clang-tidy

@@ -68,7 +68,7 @@ TEST(ShippedResume, ADefaultRunKilledAnywhereResumesToTheUninterruptedFilesWhate
   // enough for the detector to see a few.
   const fs::path scenario = dir.write("cut.yaml", "extends: " + kDefaultScenario + "\nrun: {end_s: " + std::to_string(end_s) +
                                                       ", segment_s: " + std::to_string(segment_s) +
-                                                      ", event_formats: [txt, npy, aedat4], write_frames: true}\ndetect: {events_per_window: 1500}\n");
+                                                      ", event_formats: [txt, npy, aedat4, bag], write_frames: true}\ndetect: {events_per_window: 1500}\n");
   const fs::path whole = dir.path() / "whole";
   ASSERT_EQ(runLeosim({"-q", "run", scenario.string(), "--out", whole.string(), "--threads", "1"}, dir.path() / "whole.log"), 0)
       << readFile(dir.path() / "whole.log");

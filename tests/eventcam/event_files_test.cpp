@@ -30,7 +30,7 @@ EventStream millionEvents(bool with_labels) {
 
 TEST(EventFiles, EveryFormatRoundTripsAMillionEventsExactly) {
   TempDir dir;
-  for (const char* name : {"e.h5", "e.txt", "e.npy", "e.aedat4"}) {
+  for (const char* name : {"e.h5", "e.txt", "e.npy", "e.aedat4", "e.bag"}) {
     const bool labels = std::string(name) == "e.npy" || std::string(name) == "e.h5";
     const EventStream ev = millionEvents(labels);
     const auto path = dir.path() / name;
@@ -62,7 +62,7 @@ TEST(EventFiles, TruncatedOrCorruptFilesFailClearly) {
   TempDir dir;
   const EventStream ev = millionEvents(false);
   EventStream small(ev.begin(), ev.begin() + 1000);
-  for (const char* name : {"t.h5", "t.npy", "t.aedat4"}) {
+  for (const char* name : {"t.h5", "t.npy", "t.aedat4", "t.bag"}) {
     const auto path = dir.path() / name;
     writeEvents(path, small, {});
     const std::string bytes = leo::testing::readFile(path);

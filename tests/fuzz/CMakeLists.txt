@@ -23,6 +23,9 @@ find_package(ZLIB REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 find_package(OpenCV REQUIRED COMPONENTS core)
 
+include(${LEO}/cmake/ros_bags.cmake)
+leo_generate_dvs_msgs(${CMAKE_CURRENT_BINARY_DIR}/generated DVS_MSGS_GENERATED)
+
 set(AEDAT4_SCHEMAS ${LEO}/eventcam/schemas/aedat4_ioheader.fbs ${LEO}/eventcam/schemas/aedat4_events.fbs)
 set(AEDAT4_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated/aedat4_ioheader_generated.h ${CMAKE_CURRENT_BINARY_DIR}/generated/aedat4_events_generated.h)
 add_custom_command(OUTPUT ${AEDAT4_GENERATED}
@@ -56,10 +59,12 @@ leo_fuzz_target(fuzz_detections_csv SOURCES ${CORE_SOURCES} ${LEO}/detect/src/de
 # module apart from the target and libhdf5, so that the .h5 target can tell where its server died.
 add_library(leo_fuzz_event_readers SHARED ${CORE_SOURCES} ${LEO}/eventcam/src/io/event_files.cpp ${LEO}/eventcam/src/io/hdf5_events.cpp
     ${LEO}/eventcam/src/io/hdf5_file_within_bounds.cpp ${LEO}/eventcam/src/io/isolated_reader.cpp ${LEO}/eventcam/src/io/text_events.cpp
-    ${LEO}/eventcam/src/io/npy_events.cpp ${LEO}/eventcam/src/io/aedat4_events.cpp ${AEDAT4_GENERATED} reader_coverage_counters.cpp)
+    ${LEO}/eventcam/src/io/npy_events.cpp ${LEO}/eventcam/src/io/aedat4_events.cpp ${LEO}/eventcam/src/io/rosbag_events.cpp ${AEDAT4_GENERATED}
+    ${DVS_MSGS_GENERATED} reader_coverage_counters.cpp)
 target_compile_options(leo_fuzz_event_readers PRIVATE ${SANITIZE} -fsanitize=fuzzer-no-link)
 target_include_directories(leo_fuzz_event_readers PRIVATE ${INCLUDES})
-target_link_libraries(leo_fuzz_event_readers PUBLIC fmt::fmt HDF5::HDF5 ZLIB::ZLIB flatbuffers::flatbuffers_shared PkgConfig::LZ4)
-foreach(format h5 txt npy aedat4)
+target_include_directories(leo_fuzz_event_readers SYSTEM PRIVATE ${ROSBAG_INCLUDE_DIRS})
+target_link_libraries(leo_fuzz_event_readers PUBLIC fmt::fmt HDF5::HDF5 ZLIB::ZLIB flatbuffers::flatbuffers_shared PkgConfig::LZ4 ${ROSBAG_LIBRARIES})
+foreach(format h5 txt npy aedat4 bag)
   leo_fuzz_target(fuzz_events_${format} LIBS leo_fuzz_event_readers)
 endforeach()

@@ -42,7 +42,7 @@ void addEventsCommand(CLI::App& app, Action& action) {
   cmd->add_option("--sensor", a->sensor, "Sensor (or scenario) YAML: camera, optics and DVS settings, seed (configs/sensors/davis346.yaml)")->required();
   cmd->add_option("--preset", a->preset, "v2e's DVS parameters over the sensor file's: v2e-clean or v2e-noisy (its --dvs_params)")
       ->check(CLI::IsMember(eventcam::dvsPresetNames()));
-  cmd->add_option("-o,--out", a->out, "Event file: .h5, .txt, .npy or .aedat4")->required();
+  cmd->add_option("-o,--out", a->out, "Event file: .h5, .txt, .npy, .aedat4 or .bag (ROS 1, /dvs/events)")->required();
   cmd->add_option("--aps-out", a->aps_out, "Folder for APS frames (NNNNNN.png, .exr) and saturation.csv, at the sensor's APS rate");
   cmd->add_option("--channel", a->source.channel, "EXR/TIFF channel holding luminance (default: Y, else from R G B, else the only channel)");
   cmd->add_option("--cd-m2-per-count", a->source.cd_m2_per_count, "Luminance of one linear count of an integer image or video (default 1)");

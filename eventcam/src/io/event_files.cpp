@@ -17,7 +17,8 @@ EventFormat eventFormatForPath(const std::filesystem::path& path) {
   if (ext == ".txt") return EventFormat::kText;
   if (ext == ".npy") return EventFormat::kNpy;
   if (ext == ".aedat4") return EventFormat::kAedat4;
-  throw InputError(path.string() + ": unknown event file type '" + ext + "' (expected .h5, .hdf5, .txt, .npy or .aedat4)");
+  if (ext == ".bag") return EventFormat::kRosBag;
+  throw InputError(path.string() + ": unknown event file type '" + ext + "' (expected .h5, .hdf5, .txt, .npy, .aedat4 or .bag)");
 }
 
 void writeEvents(const std::filesystem::path& path, const EventStream& events, const EventFileInfo& info) {
@@ -26,6 +27,7 @@ void writeEvents(const std::filesystem::path& path, const EventStream& events, c
     case EventFormat::kText: return writeEventsText(path, events, info);
     case EventFormat::kNpy: return writeEventsNpy(path, events);
     case EventFormat::kAedat4: return writeEventsAedat4(path, events, info);
+    case EventFormat::kRosBag: return writeEventsBag(path, events, info);
   }
 }
 
@@ -36,6 +38,7 @@ EventStream readAnyFormat(const std::filesystem::path& path, EventFileInfo* info
     case EventFormat::kText: return readEventsText(path, info);
     case EventFormat::kNpy: return readEventsNpy(path);
     case EventFormat::kAedat4: return readEventsAedat4(path, info);
+    case EventFormat::kRosBag: return readEventsBag(path, info);
   }
   return {};
 }

@@ -312,18 +312,7 @@ EventStream readEventsHdf5(const std::filesystem::path& path, EventFileInfo* inf
   IsolationLimits limits;
   limits.memory_bytes = childMemoryBytes(path);
   const EventFileInfo given = info ? *info : EventFileInfo{0, 0};
-  const IsolatedResult r = runIsolated(
-      [&] {
-        const EventFileInfo read = readEventsHdf5InThisProcess(path, given);
-        return std::string(reinterpret_cast<const char*>(&read), sizeof read);
-      },
-      limits, path.string());
-  if (r.returned.size() != sizeof(EventFileInfo) || r.streamed.size() % sizeof(Event) != 0)
-    throw std::logic_error("readEventsHdf5: the reading process handed back a malformed result");
-  if (info) std::memcpy(info, r.returned.data(), sizeof *info);
-  EventStream events(r.streamed.size() / sizeof(Event));
-  if (!events.empty()) std::memcpy(events.data(), r.streamed.data(), r.streamed.size());
-  return events;
+  return readEventsIsolated([&] { return readEventsHdf5InThisProcess(path, given); }, limits, path.string(), info);
 }
 
 }  // namespace leo::eventcam

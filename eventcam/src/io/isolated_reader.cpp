@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstring>
 #include <new>
+#include <stdexcept>
 
 #include "leo/core/error.h"
 
@@ -177,6 +178,21 @@ IsolatedResult runIsolated(const std::function<std::string()>& work, const Isola
   if (complete && kind == kInputError) throw InputError(payload);
   if (complete && kind == kOtherError) throw InputError(what + ": " + payload);
   throw InputError(what + ": " + describe(status));
+}
+
+EventStream readEventsIsolated(const std::function<EventFileInfo()>& read, const IsolationLimits& limits, const std::string& what, EventFileInfo* info) {
+  const IsolatedResult r = runIsolated(
+      [&] {
+        const EventFileInfo size = read();
+        return std::string(reinterpret_cast<const char*>(&size), sizeof size);
+      },
+      limits, what);
+  if (r.returned.size() != sizeof(EventFileInfo) || r.streamed.size() % sizeof(Event) != 0)
+    throw std::logic_error(what + ": the reading process handed back a malformed result");
+  if (info) std::memcpy(info, r.returned.data(), sizeof *info);
+  EventStream events(r.streamed.size() / sizeof(Event));
+  if (!events.empty()) std::memcpy(events.data(), r.streamed.data(), r.streamed.size());
+  return events;
 }
 
 }  // namespace leo::eventcam

@@ -14,6 +14,9 @@
 #include <functional>
 #include <string>
 
+#include "leo/eventcam/event.h"
+#include "leo/eventcam/io/event_files.h"
+
 namespace leo::eventcam {
 
 struct IsolationLimits {
@@ -35,5 +38,9 @@ struct IsolatedResult {
 // (a signal, an exit, exhausted memory, the timeout) is an InputError "`what`: <reason>". Where
 // fork() is not possible, work() runs here.
 IsolatedResult runIsolated(const std::function<std::string()>& work, const IsolationLimits& limits, const std::string& what);
+
+// An event reader in a child: read() streams its events to the parent (sendToParent, whole Event
+// records) and returns the sensor size, which lands in *info.
+EventStream readEventsIsolated(const std::function<EventFileInfo()>& read, const IsolationLimits& limits, const std::string& what, EventFileInfo* info);
 
 }  // namespace leo::eventcam

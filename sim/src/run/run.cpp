@@ -48,7 +48,7 @@ namespace {
 void removeRunFiles(const fs::path& out) {
   // What a run writes, and nothing else the folder may hold: a stale events.txt beside a new
   // events.h5 would pass for the new run's.
-  for (const char* name : {"summary.json", "manifest.json", "events.h5", "events.txt", "events.npy", "events.aedat4", "labels.csv", "saturation.csv",
+  for (const char* name : {"summary.json", "manifest.json", "events.h5", "events.txt", "events.npy", "events.aedat4", "events.bag", "labels.csv", "saturation.csv",
                            "detections.csv", "detections_timing.csv", "aps", "frames", "plots", ".resume"}) {
     std::error_code ec;
     fs::remove_all(out / name, ec);

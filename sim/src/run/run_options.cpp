@@ -26,7 +26,8 @@ void RunOptions::check() const {
   if (end_s >= 0.0 && !(end_s > start_s)) throw OptionError("end_s", fmt::format("a time after start_s = {}", start_s), fmt::format("{}", end_s));
   if (!(segment_s > 0.0)) throw OptionError("segment_s", "a number > 0", fmt::format("{}", segment_s));
   for (const auto& f : event_formats)
-    if (f != "txt" && f != "npy" && f != "aedat4") throw OptionError("event_formats", "a list of txt, npy, aedat4 (events.h5 is always written)", "'" + f + "'");
+    if (f != "txt" && f != "npy" && f != "aedat4" && f != "bag")
+      throw OptionError("event_formats", "a list of txt, npy, aedat4, bag (events.h5 is always written)", "'" + f + "'");
 }
 
 }  // namespace leo::sim

@@ -8,6 +8,9 @@
 //   .npy  NumPy structured array (t_ns <i8, x <u2, y <u2, p i1, label u1): exact, labels included.
 //   .aedat4  iniVation DV's AEDAT 4: LZ4-compressed flatbuffer event packets, t in µs, the true
 //         sensor size in the header's XML (v2e's writer hard-codes 640 × 480).
+//   .bag  ROS 1 bag (format 2.0, LZ4 chunks): dvs_msgs/EventArray messages on /dvs/events as the
+//         DAVIS ROS driver publishes them, one per 1/30 s of events, each stamped with its last
+//         event's time; t in ns, the sensor size in every message.
 // The sensor size is stored where the format has room (HDF5 attributes, a text comment line).
 #include <filesystem>
 #include <string>
@@ -29,8 +32,8 @@ struct EventFileInfo {
   int width = 346, height = 260;
 };
 
-enum class EventFormat { kHdf5, kText, kNpy, kAedat4 };
-// By extension: .h5/.hdf5, .txt, .npy, .aedat4; throws InputError otherwise.
+enum class EventFormat { kHdf5, kText, kNpy, kAedat4, kRosBag };
+// By extension: .h5/.hdf5, .txt, .npy, .aedat4, .bag; throws InputError otherwise.
 EventFormat eventFormatForPath(const std::filesystem::path& path);
 
 void writeEvents(const std::filesystem::path& path, const EventStream& events, const EventFileInfo& info);
@@ -44,5 +47,12 @@ void writeEventsNpy(const std::filesystem::path& path, const EventStream& events
 EventStream readEventsNpy(const std::filesystem::path& path);
 void writeEventsAedat4(const std::filesystem::path& path, const EventStream& events, const EventFileInfo& info);
 EventStream readEventsAedat4(const std::filesystem::path& path, EventFileInfo* info);
+
+// The bench's topic and frame names, and the driver's batching (its default streaming rate, 30 Hz).
+inline constexpr const char* kBagEventTopic = "/dvs/events";
+inline constexpr const char* kBagCameraFrame = "camera";
+constexpr std::int64_t kBagEventSliceNs = 1'000'000'000 / 30;
+void writeEventsBag(const std::filesystem::path& path, const EventStream& events, const EventFileInfo& info);
+EventStream readEventsBag(const std::filesystem::path& path, EventFileInfo* info, const std::string& topic = kBagEventTopic);
 
 }  // namespace leo::eventcam

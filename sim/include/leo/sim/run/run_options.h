@@ -61,7 +61,7 @@ struct RunOptions {
   int diffuse_filter_radius_px = 8;
   double diffuse_filter_path_share = 0.25;
   bool write_frames = false;    // frames/NNNNNN.exr
-  std::vector<std::string> event_formats;  // besides events.h5: any of txt, npy, aedat4
+  std::vector<std::string> event_formats;  // besides events.h5: any of txt, npy, aedat4, bag
   bool write_animation = true;  // plots/event_frames.avi
   double segment_s = 0.25;      // checkpoint interval (rounded to whole APS frames)
   // The path tracer's seed; 0: the scenario's. Two render seeds sensed by one DVS (same sensor
@@ -100,7 +100,7 @@ struct RunOptions {
     a("diffuse_filter_path_share", diffuse_filter_path_share,
       "the share of the filtered surface's samples that trace its light from other surfaces, each weighted by the inverse (the filter averages the rest)");
     a("write_frames", write_frames, "`frames/NNNNNN.exr` with every AOV, and `frames/timestamps.csv`");
-    a("event_formats", event_formats, "event files besides `events.h5`: any of `txt`, `npy`, `aedat4`");
+    a("event_formats", event_formats, "event files besides `events.h5`: any of `txt`, `npy`, `aedat4`, `bag` (ROS 1, /dvs/events)");
     a("write_animation", write_animation, "`plots/event_frames.avi`");
     a("segment_s", segment_s, "checkpoint interval for resuming (whole APS frames)");
     a("render_seed", render_seed, "the path tracer's seed; 0: the scenario's `seed` (which the sensor's noise keeps either way)");

@@ -1,0 +1,129 @@
+// ROS 1 bags (format 2.0) through ROS's own bag library (librosbag-storage-dev): events on
+// /dvs/events as dvs_msgs/EventArray, the DAVIS ROS driver's message, so that a bag leosim writes
+// replays into the bench's ROS pipelines, and a bag the bench recorded reads as any event file.
+// Written by ROS's library rather than by hand: it is what rosbag, rqt_bag and the bench's scripts
+// read, chunks, indexes and compression included.
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+
+#include <algorithm>
+#include <cstring>
+#include <new>
+#include <stdexcept>
+#include <system_error>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "dvs_msgs/EventArray.h"
+#include "leo/core/atomic_file.h"
+#include "leo/core/error.h"
+#include "isolated_reader.h"
+#include "leo/eventcam/io/event_files.h"
+
+namespace leo::eventcam {
+namespace {
+
+ros::Time rosTime(std::int64_t t_ns) {
+  ros::Time t;
+  t.fromNSec(static_cast<std::uint64_t>(t_ns));
+  return t;
+}
+
+dvs_msgs::EventArray eventArray(const EventStream& events, size_t begin, size_t end, const EventFileInfo& info, std::uint32_t seq) {
+  dvs_msgs::EventArray msg;
+  msg.header.seq = seq;
+  msg.header.frame_id = kBagCameraFrame;
+  msg.height = static_cast<std::uint32_t>(info.height);
+  msg.width = static_cast<std::uint32_t>(info.width);
+  msg.events.resize(end - begin);
+  for (size_t i = begin; i < end; ++i) {
+    dvs_msgs::Event& e = msg.events[i - begin];
+    e.x = events[i].x, e.y = events[i].y, e.ts = rosTime(events[i].t_ns), e.polarity = events[i].polarity > 0;
+  }
+  msg.header.stamp = msg.events.back().ts;  // the driver stamps an array with its last event
+  return msg;
+}
+
+}  // namespace
+
+void writeEventsBag(const std::filesystem::path& path, const EventStream& events, const EventFileInfo& info) {
+  for (const Event& e : events)
+    if (e.t_ns < 0) throw InputError(fmt::format("{}: event at t = {} ns: a bag holds no time before 0", path.string(), e.t_ns));
+  const std::filesystem::path temporary = temporaryPathFor(path);
+  try {
+    rosbag::Bag bag(temporary.string(), rosbag::bagmode::Write);
+    bag.setCompression(rosbag::compression::LZ4);
+    std::uint32_t seq = 0;
+    for (size_t begin = 0; begin < events.size();) {
+      const std::int64_t slice = events[begin].t_ns / kBagEventSliceNs;
+      size_t end = begin;
+      while (end < events.size() && events[end].t_ns / kBagEventSliceNs == slice) ++end;
+      const dvs_msgs::EventArray msg = eventArray(events, begin, end, info, seq++);
+      // A bag's record times start after ros::TIME_MIN; the stamps inside may be 0.
+      bag.write(kBagEventTopic, std::max(msg.header.stamp, ros::TIME_MIN), msg);
+      begin = end;
+    }
+    bag.close();
+  } catch (const rosbag::BagException& e) {
+    std::error_code ec;
+    std::filesystem::remove(temporary, ec);
+    throw InputError(fmt::format("{}: cannot write the bag: {}", path.string(), e.what()));
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+namespace {
+
+// In the reading child: every event streamed to the parent, a heartbeat a message; returns the
+// sensor size. ROS's bag library trusts a file's lengths and offsets, so it runs where a corrupt
+// bag can only kill the child.
+EventFileInfo readEventsBagInThisProcess(const std::filesystem::path& path, const std::string& topic) {
+  EventFileInfo size{0, 0};
+  try {
+    rosbag::Bag bag(path.string(), rosbag::bagmode::Read);
+    rosbag::View view(bag, rosbag::TopicQuery(topic));
+    if (view.size() == 0) throw InputError(fmt::format("{}: no messages on topic '{}' (expected dvs_msgs/EventArray events there)", path.string(), topic));
+    std::vector<Event> batch;
+    for (const rosbag::MessageInstance& m : view) {
+      heartbeat();
+      const dvs_msgs::EventArray::ConstPtr msg = m.instantiate<dvs_msgs::EventArray>();
+      if (!msg)
+        throw InputError(fmt::format("{}: topic '{}' holds {} [{}]: expected dvs_msgs/EventArray [{}]", path.string(), topic, m.getDataType(), m.getMD5Sum(),
+                                     ros::message_traits::MD5Sum<dvs_msgs::EventArray>::value()));
+      if (size.width == 0) size = {static_cast<int>(msg->width), static_cast<int>(msg->height)};
+      batch.clear();
+      for (const dvs_msgs::Event& e : msg->events) {
+        if (e.x >= msg->width || e.y >= msg->height)
+          throw InputError(fmt::format("{}: event at ({}, {}) outside its {} × {} array", path.string(), e.x, e.y, msg->width, msg->height));
+        Event out;
+        out.t_ns = static_cast<std::int64_t>(e.ts.toNSec());
+        out.x = e.x, out.y = e.y, out.polarity = e.polarity ? 1 : -1;
+        batch.push_back(out);
+      }
+      if (!batch.empty()) sendToParent(batch.data(), batch.size() * sizeof(Event));
+    }
+  } catch (const rosbag::BagException& e) {
+    throw InputError(fmt::format("{}: not a readable ROS bag: {}", path.string(), e.what()));
+  } catch (const ros::Exception& e) {
+    throw InputError(fmt::format("{}: a message on '{}' does not decode: {}", path.string(), topic, e.what()));
+  } catch (const std::length_error& e) {
+    throw InputError(fmt::format("{}: a record's length is past what the file holds ({})", path.string(), e.what()));
+  } catch (const std::bad_alloc&) {
+    throw InputError(fmt::format("{}: a record asks for more memory than the file could fill", path.string()));
+  }
+  return size;
+}
+
+}  // namespace
+
+EventStream readEventsBag(const std::filesystem::path& path, EventFileInfo* info, const std::string& topic) {
+  IsolationLimits limits;
+  std::error_code ec;
+  const auto file_bytes = static_cast<std::size_t>(std::filesystem::file_size(path, ec));
+  // The child holds one message's events and a chunk at a time: room for chunks LZ4 packed 8-fold.
+  limits.memory_bytes = (std::size_t{512} << 20) + (ec ? 0 : 8 * file_bytes);
+  return readEventsIsolated([&] { return readEventsBagInThisProcess(path, topic); }, limits, path.string(), info);
+}
+
+}  // namespace leo::eventcam
