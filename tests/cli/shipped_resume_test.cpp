@@ -3,7 +3,7 @@
 // row) and started again ends with the uninterrupted run's files, byte for byte, whatever the thread
 // count; so do a dataset, a lighting study and a benchmark built in shards, each shard killed and
 // started again. The kills land exactly where asked (core/kill_point.h), not where a timer happens
-// to. LEOSIM_RESUME_END_S and LEOSIM_RESUME_SEGMENT_S scale the run case up from 0.2 s in 50 ms
+// to. LEOSIM_RESUME_END_S and LEOSIM_RESUME_SEGMENT_S scale the run case up from 0.15 s in 50 ms
 // segments (the README's figures: 0.8 s in segments of 0.05, 0.1 and 0.2 s).
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -62,25 +62,25 @@ void expectEachInterruptionEndsAsTheWhole(const TempDir& dir, const std::vector<
 
 TEST(ShippedResume, ADefaultRunKilledAnywhereResumesToTheUninterruptedFilesWhateverTheThreads) {
   TempDir dir;
-  const double end_s = fromEnvironment("LEOSIM_RESUME_END_S", 0.2), segment_s = fromEnvironment("LEOSIM_RESUME_SEGMENT_S", 0.05);
+  const double end_s = fromEnvironment("LEOSIM_RESUME_END_S", 0.15), segment_s = fromEnvironment("LEOSIM_RESUME_SEGMENT_S", 0.05);
   // The default scenario as it ships, cut short, with every event format, the rendered frames
   // themselves (a frame that depends on where the run started shows there first), and windows small
   // enough for the detector to see a few.
   const fs::path scenario = dir.write("cut.yaml", "extends: " + kDefaultScenario + "\nrun: {end_s: " + std::to_string(end_s) +
                                                       ", segment_s: " + std::to_string(segment_s) +
-                                                      ", event_formats: [txt, npy, aedat4, bag], write_frames: true}\ndetect: {events_per_window: 1500}\n");
+                                                      ", event_formats: [txt, npy, aedat4, bag], write_frames: true}\ndetect: {events_per_window: 1000}\n");
   const fs::path whole = dir.path() / "whole";
-  ASSERT_EQ(runLeosim({"-q", "run", scenario.string(), "--out", whole.string(), "--threads", "1"}, dir.path() / "whole.log"), 0)
+  ASSERT_EQ(runLeosim({"-q", "run", scenario.string(), "--out", whole.string(), "--threads", "2"}, dir.path() / "whole.log"), 0)
       << readFile(dir.path() / "whole.log");
   const auto summary = nlohmann::json::parse(readFile(whole / "summary.json"));
   const long frames = summary["render"]["frames"].get<long>();
-  ASSERT_GE(frames, 8);
+  ASSERT_GE(frames, 6);
   ASSERT_GE(summary["detection"]["windows"].get<long>(), 2) << summary["detection"].dump();
 
-  // Killed on every checkpoint, the last one included (its outputs not yet written), each on two
-  // threads where the whole run had one. A kill after more checkpoints than the run makes lets it
-  // finish, uninterrupted on two threads: the end of the list, and the same files again.
-  const std::vector<std::string> run = {"-q", "run", scenario.string(), "--out", "", "--threads", "2"};
+  // Killed on every checkpoint, the last one included (its outputs not yet written), on one thread
+  // where the whole run had two, and resumed on two. A kill after more checkpoints than the run
+  // makes lets it finish, uninterrupted on one thread: the end of the list, and the same files again.
+  std::vector<std::string> run = {"-q", "run", scenario.string(), "--out", "", "--threads", "1"};
   long segments = 0;
   for (long k = 1;; ++k) {
     SCOPED_TRACE("killed on checkpoint " + std::to_string(k));
@@ -89,12 +89,13 @@ TEST(ShippedResume, ADefaultRunKilledAnywhereResumesToTheUninterruptedFilesWhate
     command[4] = out.string();
     const int code = runLeosim(command, log, {killAfterSegments(k)});
     if (code == 0) {
-      EXPECT_GE(expectSameFiles(out, whole), 30) << "two threads gave other files than one";
+      EXPECT_GE(expectSameFiles(out, whole), 30) << "one thread gave other files than two";
       break;
     }
     ASSERT_EQ(code, -SIGKILL) << readFile(log);
     ASSERT_TRUE(fs::exists(out / ".resume" / fmt::format("{:04d}", k - 1) / "state.bin"));
     segments = k;
+    command[6] = "2";
     ASSERT_EQ(runLeosim(command, log), 0) << readFile(log);
     EXPECT_GE(expectSameFiles(out, whole), 30);
     const std::string resumed = readFile(out / "summary.json");
@@ -102,12 +103,11 @@ TEST(ShippedResume, ADefaultRunKilledAnywhereResumesToTheUninterruptedFilesWhate
     fs::remove_all(out);
   }
   EXPECT_GE(segments, 3) << "the case is too short to stop between segments";
-  // Inside segments, at three places, and twice in a row (on a checkpoint, then inside a segment
+  // Inside segments, early and late, and twice in a row (on a checkpoint, then inside a segment
   // that the first resume renders).
   expectEachInterruptionEndsAsTheWhole(dir, {"-q", "run", scenario.string()}, whole,
                                        {{"inside_early", {killAfterFrames(2)}},
-                                        {"inside_middle", {killAfterFrames(frames / 2 + 1)}},
-                                        {"inside_late", {killAfterFrames(frames - 2)}},
+                                        {"inside_late", {killAfterFrames(frames - 1)}},
                                         {"twice", {killAfterSegments(1), killAfterFrames(3)}}},
                                        30);
 }

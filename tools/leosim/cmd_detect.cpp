@@ -19,11 +19,12 @@ namespace leo::cli {
 void addDetectCommand(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("detect", "Detect the docking ring in an event file: histogram → CNN → skeleton → RANSAC ellipse → pose");
   struct Args {
-    std::string events, model, scenario, out, trace_dir, labels;
+    std::string events, model, scenario, out, trace_dir, labels, topic = eventcam::kBagEventTopic;
     int window_events = 0;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("--events", a->events, "Event file (.h5, .txt, .npy)")->required();
+  cmd->add_option("--events", a->events, "Event file (.h5, .txt, .npy, .aedat4, .bag)")->required();
+  cmd->add_option("--topic", a->topic, "A .bag's topic of dvs_msgs/EventArray events")->capture_default_str();
   cmd->add_option("--scenario", a->scenario, "Scenario or bench YAML: the camera, the ring radius and the detector settings")->required();
   cmd->add_option("--model", a->model, "Ring-filter model (default: the scenario's detect.model)");
   cmd->add_option("--window-events", a->window_events, "Events per window (default: the scenario's, 20000)");
@@ -45,7 +46,9 @@ void addDetectCommand(CLI::App& app, Action& action) {
       }
       if (a->model.empty() && !s.model) throw InputError("--model: no model given and " + a->scenario + " names none (detect.model)");
       const detect::RingFilter filter = detect::RingFilter::load(a->model.empty() ? *s.model : std::filesystem::path(a->model));
-      const eventcam::EventStream events = eventcam::readEvents(a->events);
+      if (a->topic != eventcam::kBagEventTopic && eventcam::eventFormatForPath(a->events) != eventcam::EventFormat::kRosBag)
+        throw InputError("--topic " + a->topic + ": only a .bag event file has topics, got " + a->events);
+      const eventcam::EventStream events = eventcam::readEvents(a->events, nullptr, a->topic);
       const render::CameraModel camera(s.bench.camera);
       for (size_t i = 0; i < events.size(); ++i)
         if (events[i].x >= camera.width() || events[i].y >= camera.height())

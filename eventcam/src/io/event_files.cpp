@@ -32,21 +32,21 @@ void writeEvents(const std::filesystem::path& path, const EventStream& events, c
 }
 
 namespace {
-EventStream readAnyFormat(const std::filesystem::path& path, EventFileInfo* info) {
+EventStream readAnyFormat(const std::filesystem::path& path, EventFileInfo* info, const std::string& bag_topic) {
   switch (eventFormatForPath(path)) {
     case EventFormat::kHdf5: return readEventsHdf5(path, info);
     case EventFormat::kText: return readEventsText(path, info);
     case EventFormat::kNpy: return readEventsNpy(path);
     case EventFormat::kAedat4: return readEventsAedat4(path, info);
-    case EventFormat::kRosBag: return readEventsBag(path, info);
+    case EventFormat::kRosBag: return readEventsBag(path, info, bag_topic);
   }
   return {};
 }
 }  // namespace
 
-EventStream readEvents(const std::filesystem::path& path, EventFileInfo* info) {
+EventStream readEvents(const std::filesystem::path& path, EventFileInfo* info, const std::string& bag_topic) {
   if (!std::filesystem::exists(path)) throw InputError(path.string() + ": no such event file");
-  EventStream events = readAnyFormat(path, info);
+  EventStream events = readAnyFormat(path, info, bag_topic);
   // Windows, histograms and the sensor's own streams all take time order for granted.
   for (size_t i = 1; i < events.size(); ++i)
     if (events[i].t_ns < events[i - 1].t_ns)

@@ -36,8 +36,14 @@ enum class EventFormat { kHdf5, kText, kNpy, kAedat4, kRosBag };
 // By extension: .h5/.hdf5, .txt, .npy, .aedat4, .bag; throws InputError otherwise.
 EventFormat eventFormatForPath(const std::filesystem::path& path);
 
+// The bench's topic and frame names, and the driver's batching (its default streaming rate, 30 Hz).
+inline constexpr const char* kBagEventTopic = "/dvs/events";
+inline constexpr const char* kBagCameraFrame = "camera";
+constexpr std::int64_t kBagEventSliceNs = 1'000'000'000 / 30;
+
 void writeEvents(const std::filesystem::path& path, const EventStream& events, const EventFileInfo& info);
-EventStream readEvents(const std::filesystem::path& path, EventFileInfo* info = nullptr);
+// bag_topic: where a .bag holds its events (another format ignores it).
+EventStream readEvents(const std::filesystem::path& path, EventFileInfo* info = nullptr, const std::string& bag_topic = kBagEventTopic);
 
 void writeEventsHdf5(const std::filesystem::path& path, const EventStream& events, const EventFileInfo& info);
 EventStream readEventsHdf5(const std::filesystem::path& path, EventFileInfo* info);
@@ -48,10 +54,6 @@ EventStream readEventsNpy(const std::filesystem::path& path);
 void writeEventsAedat4(const std::filesystem::path& path, const EventStream& events, const EventFileInfo& info);
 EventStream readEventsAedat4(const std::filesystem::path& path, EventFileInfo* info);
 
-// The bench's topic and frame names, and the driver's batching (its default streaming rate, 30 Hz).
-inline constexpr const char* kBagEventTopic = "/dvs/events";
-inline constexpr const char* kBagCameraFrame = "camera";
-constexpr std::int64_t kBagEventSliceNs = 1'000'000'000 / 30;
 void writeEventsBag(const std::filesystem::path& path, const EventStream& events, const EventFileInfo& info);
 EventStream readEventsBag(const std::filesystem::path& path, EventFileInfo* info, const std::string& topic = kBagEventTopic);
 
