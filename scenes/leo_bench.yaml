@@ -1,4 +1,4 @@
-# The seed paper's Fig. 1 bench (shared/REFERENCE.md). World frame: on the optical table under the
+# The seed paper's Fig. 1 bench (docs/physics.md). World frame: on the optical table under the
 # camera, z up, x from the camera towards the robot. Units are SI unless the key says otherwise.
 name: leo_bench
 

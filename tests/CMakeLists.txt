@@ -125,6 +125,9 @@ set_tests_properties(slurm.ClusterBuildsEqualLocalBuilds PROPERTIES SKIP_RETURN_
 # Every function in sim/ under 80 lines (clang-tidy's readability-function-size).
 add_test(NAME lint.SimFunctionsUnder80Lines COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/function_size.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(lint.SimFunctionsUnder80Lines PROPERTIES TIMEOUT 600 LABELS lint)
+# Every relative link in the tracked Markdown files resolves (a clone has nothing outside it).
+add_test(NAME lint.MarkdownLinksResolve COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/markdown_links.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(lint.MarkdownLinksResolve PROPERTIES TIMEOUT 60 LABELS lint)
 
 # Every reader of user files under libFuzzer (tests/fuzz/), 5 s a target: a smoke that the targets
 # build and hold; the long run is `tests/fuzz/run.sh --runs 1000000`. Skipped without clang.

@@ -1,4 +1,4 @@
-# DAVIS 346 DVS defaults and where they come from (shared/REFERENCE.md). Extend this file from a
+# DAVIS 346 DVS defaults and where they come from (docs/physics.md). Extend this file from a
 # scenario to change them.
 sensor:
   optics:
