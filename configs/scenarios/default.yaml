@@ -1,6 +1,6 @@
 # What the README runs: an oblique approach from 1.0 m to 0.45 m under full sun, Earthshine and the
 # light beside the camera, at the converged-events quality (its events are a 256-spp render's;
-# README, "Render quality"). For the 4-spp quality shipped before, extend
+# docs/render-quality.md). For the 4-spp quality shipped before, extend
 # ../presets/quality/legacy_4spp.yaml last.
 extends: [../../scenes/leo_bench.yaml, ../presets/lighting/colocated_sun.yaml, ../sensors/davis346.yaml, ../presets/quality/converged_events.yaml]
 name: default

@@ -1,6 +1,6 @@
-# The render qualities the README's "Render quality" table compares (leosim study convergence
+# The render qualities docs/render-quality.md's first table compares (leosim study convergence
 # configs/scenarios/default.yaml --out DIR --qualities configs/studies/convergence_qualities.yaml).
-# The README's figures were measured against 256 spp with lights picked by power (the study's
+# Its figures were measured against 256 spp with lights picked by power (the study's
 # default reference now sends a shadow ray to every light, which converges the ring's light).
 reference: {name: reference_spp256, samples_per_pixel: 256, sampler: independent, light_sampling: power}
 qualities:

@@ -1,4 +1,4 @@
-# The render rates the README's "Fewer frames" table compares, at converged_events.yaml's render
+# The render rates docs/render-quality.md's "Fewer frames" table compares, at converged_events.yaml's render
 # quality, each against the study's 400 frames/s reference:
 #   leosim study convergence configs/scenarios/default.yaml --out DIR --own-time-sampling \
 #     --qualities configs/studies/convergence_rates.yaml

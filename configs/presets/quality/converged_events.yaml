@@ -1,4 +1,4 @@
-# Render quality whose events match a 256-spp render's (README, "Render quality"): Owen-scrambled
+# Render quality whose events match a 256-spp render's (docs/render-quality.md): Owen-scrambled
 # Sobol' samples, one shadow ray a diffuse vertex to the lamp that lights it, the walls' light from
 # the foil and the panels averaged over 8 px of the same wall (a quarter of those samples traced past
 # the wall), and 4 to 32 samples a pixel by the error of what is not averaged. About 11 samples a

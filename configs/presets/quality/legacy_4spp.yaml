@@ -2,7 +2,7 @@
 # (CHANGELOG.md, 2026-12-24): 4 independent samples a pixel, one light picked by power, frames paced
 # at 100-400 a second by the predicted log change, each APS exposure rendered at its start and end.
 # Its Monte Carlo noise becomes events (against a 256-spp render, 0.73 per-pixel count correlation
-# on the full-reflect window; README, "Render quality"), and the paced frames make it no faster a
+# on the full-reflect window; docs/render-quality.md), and the paced frames make it no faster a
 # simulated second than the default. For reproducing earlier results, and the base of the tests'
 # short runs, which set their own samples and rates on top. It sets every key whose default changed.
 # Use: extends: [your_scenario.yaml, .../configs/presets/quality/legacy_4spp.yaml]
