@@ -1,4 +1,4 @@
-# What the session-1 ring filter (v1, replaced in session 3; see assets/models/README.md) was trained on
+# What the first ring filter (v1, 9ec638e, replaced in 777a483; see assets/models/README.md) was trained on
 # (fixed-rate sampling, DVS of that time).
 # The shipped motions
 # under full sun, Earthshine and the light beside the camera, rendered at 100 frames/s with 2 samples
