@@ -25,7 +25,7 @@ const char* const kIdentity = "window,t_start_s,t_end_s,found";
 const char* const kEllipse = ",ellipse_cx_px,ellipse_cy_px,ellipse_a_px,ellipse_b_px,ellipse_angle_deg,inliers,skeleton_px";
 const char* const kPose = ",centre_u_px,centre_v_px,tx_m,ty_m,tz_m,nx,ny,nz,alt_tx_m,alt_ty_m,alt_tz_m,alt_nx,alt_ny,alt_nz";
 const char* const kLegacyTimings = ",histogram_ms,filter_ms,skeleton_ms,ransac_ms,pose_ms,total_ms";
-// Added in session 4 (support) and with the markers and the temporal filter (tracked: 1 taken from
+// Added with the refinement (support, b74f45b) and with the markers and the temporal filter (tracked: 1 taken from
 // this window's detection, 2 predicted only, 0 none).
 const char* const kMarkerColumns = ",ring_x_x,ring_x_y,ring_x_z,marker_contrast";
 const char* const kTrackColumns = ",tracked,tracked_tx_m,tracked_ty_m,tracked_tz_m,tracked_nx,tracked_ny,tracked_nz";

@@ -1,10 +1,10 @@
-// What the README promises of resuming and reproducing, at the quality users run (the default
+// What docs/outputs.md promises of resuming and reproducing, at the quality users run (the default
 // scenario's own settings): a run killed anywhere (on any checkpoint, inside segments, twice in a
 // row) and started again ends with the uninterrupted run's files, byte for byte, whatever the thread
 // count; so do a dataset, a lighting study and a benchmark built in shards, each shard killed and
 // started again. The kills land exactly where asked (core/kill_point.h), not where a timer happens
 // to. LEOSIM_RESUME_END_S and LEOSIM_RESUME_SEGMENT_S scale the run case up from 0.15 s in 50 ms
-// segments (the README's figures: 0.8 s in segments of 0.05, 0.1 and 0.2 s).
+// segments (docs/outputs.md gives the figures: 0.8 s in segments of 0.05, 0.1 and 0.2 s).
 #include <gtest/gtest.h>
 #include <signal.h>
 

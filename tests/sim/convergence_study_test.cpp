@@ -213,7 +213,7 @@ TEST(ConvergenceStudy, BadWindowsAndQualityFilesSayWhatIsWrong) {
 namespace leo::sim {
 namespace {
 
-// What the README says of the shipped quality: the fly-around's window, two render seeds sensed by
+// What docs/render-quality.md says of the shipped quality: the fly-around's window, two render seeds sensed by
 // one DVS at the scenario's own 40 frames a second, agree per pixel at 0.95 or better (at the
 // 4-spp defaults shipped before, 0.46). The study as a user runs it, with the shipped qualities file.
 TEST(ConvergenceStudy, TwoRenderSeedsOfTheShippedFlyAroundGiveTheSameEvents) {

@@ -1,5 +1,5 @@
 #pragma once
-// UR5e kinematics from Universal Robots' published DH table (shared/REFERENCE.md): forward kinematics
+// UR5e kinematics from Universal Robots' published DH table (docs/physics.md): forward kinematics
 // for every joint frame, and the closed-form inverse kinematics of the UR family (the wrist-centre
 // decomposition of Hawkins, "Analytic Inverse Kinematics for the Universal Robots UR-5/UR-10
 // Arms", 2013) giving all up-to-8 solutions.

@@ -8,7 +8,7 @@
 // a log step of ~8 across a pixel, and any motion makes that quantile large. The events do not
 // need it (a pixel whose brightness changes one way between frames gets the same events from the
 // DVS's linear log interpolation at any spacing): measured with `leosim study convergence
-// --own-time-sampling`, 40 fixed frames/s give the events of 400 (README, "Fewer frames").
+// --own-time-sampling`, 40 fixed frames/s give the events of 400 (docs/render-quality.md, "Fewer frames").
 #include <cstdint>
 #include <map>
 #include <string>

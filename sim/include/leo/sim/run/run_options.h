@@ -20,7 +20,7 @@ struct AdaptiveSamplingKeys {
 
 // A run's adaptive sampling before its config says anything (RunOptions::adaptive_sampling): the
 // converged-events quality's, 4 to 32 samples a pixel by the error of what the diffuse filter does
-// not average (README, "Render quality").
+// not average (docs/render-quality.md).
 inline render::AdaptiveSamplingOptions runAdaptiveSampling() {
   render::AdaptiveSamplingOptions o;
   o.enabled = true;
