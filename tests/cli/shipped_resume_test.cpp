@@ -43,6 +43,12 @@ struct Interruption {
   std::vector<std::string> kills;
 };
 
+// `command` killed at each of `kills` in turn, each time started again, then run to its end.
+void killAtEachThenFinish(const std::vector<std::string>& command, const fs::path& log, const std::vector<std::string>& kills) {
+  for (const std::string& kill : kills) ASSERT_EQ(runLeosim(command, log, {kill}), -SIGKILL) << kill << " did not stop it: " << readFile(log);
+  ASSERT_EQ(runLeosim(command, log), 0) << readFile(log);
+}
+
 // `args` run once per interruption into a folder of its own, killed at each of its points and
 // started again, then compared with `whole`, file by file.
 void expectEachInterruptionEndsAsTheWhole(const TempDir& dir, const std::vector<std::string>& args, const fs::path& whole,
@@ -52,12 +58,27 @@ void expectEachInterruptionEndsAsTheWhole(const TempDir& dir, const std::vector<
     const fs::path out = dir.path() / how.name;
     std::vector<std::string> command = args;
     command.insert(command.end(), {"--out", out.string(), "--threads", "2"});
-    const fs::path log = dir.path() / (how.name + ".log");
-    for (const std::string& kill : how.kills) ASSERT_EQ(runLeosim(command, log, {kill}), -SIGKILL) << kill << " did not stop it: " << readFile(log);
-    ASSERT_EQ(runLeosim(command, log), 0) << readFile(log);
+    ASSERT_NO_FATAL_FAILURE(killAtEachThenFinish(command, dir.path() / (how.name + ".log"), how.kills));
     EXPECT_GE(expectSameFiles(out, whole), min_files);
     fs::remove_all(out);
   }
+}
+
+// A sharding build (`args`: a dataset, a study, a benchmark) made whole into DIR/whole, then in two
+// shards into DIR/sharded, shard 1 on two threads and shard 0 on one, each killed at each of its
+// points and started again: the two folders hold the same files.
+void expectKilledShardsBuildTheWhole(const TempDir& dir, const std::vector<std::string>& args, const std::vector<std::string>& shard1_kills,
+                                     const std::vector<std::string>& shard0_kills) {
+  const fs::path whole = dir.path() / "whole", sharded = dir.path() / "sharded";
+  const auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> command = args;
+    command.insert(command.end(), extra.begin(), extra.end());
+    return command;
+  };
+  ASSERT_EQ(runLeosim(with({"--out", whole.string(), "--threads", "2"}), dir.path() / "whole.log"), 0) << readFile(dir.path() / "whole.log");
+  ASSERT_NO_FATAL_FAILURE(killAtEachThenFinish(with({"--out", sharded.string(), "--threads", "2", "--shard", "1/2"}), dir.path() / "shard1.log", shard1_kills));
+  ASSERT_NO_FATAL_FAILURE(killAtEachThenFinish(with({"--out", sharded.string(), "--threads", "1", "--shard", "0/2"}), dir.path() / "shard0.log", shard0_kills));
+  EXPECT_GE(expectSameFiles(sharded, whole), 10);
 }
 
 TEST(ShippedResume, ADefaultRunKilledAnywhereResumesToTheUninterruptedFilesWhateverTheThreads) {
@@ -118,18 +139,10 @@ TEST(ShippedResume, AKilledDatasetShardResumesToTheBytesOfAnUninterruptedBuild) 
   const fs::path config = dir.write("dataset.yaml", "dataset:\n  events_per_window: 2000\n  held_out: none\n  sequences:\n"
                                                     "    - {name: early, scenario: " + kDefaultScenario + ", start_s: 0.0, end_s: 0.15, segment_s: 0.05}\n"
                                                     "    - {name: late, scenario: " + kDefaultScenario + ", start_s: 0.6, end_s: 0.75, segment_s: 0.05}\n");
-  const fs::path whole = dir.path() / "whole", sharded = dir.path() / "sharded";
-  ASSERT_EQ(runLeosim({"-q", "dataset", config.string(), "--out", whole.string(), "--threads", "2"}, dir.path() / "whole.log"), 0)
-      << readFile(dir.path() / "whole.log");
-  const std::vector<std::string> shard1 = {"-q", "dataset", config.string(), "--out", sharded.string(), "--threads", "2", "--shard", "1/2"};
-  const std::vector<std::string> shard0 = {"-q", "dataset", config.string(), "--out", sharded.string(), "--threads", "1", "--shard", "0/2"};
-  const fs::path log = dir.path() / "sharded.log";
-  ASSERT_EQ(runLeosim(shard1, log, {killAfterFrames(3)}), -SIGKILL) << readFile(log);  // inside its sequence
-  ASSERT_EQ(runLeosim(shard1, log), 0) << readFile(log);
-  ASSERT_EQ(runLeosim(shard0, log, {killAfterSegments(2)}), -SIGKILL) << readFile(log);  // on a checkpoint
-  ASSERT_EQ(runLeosim(shard0, log, {killAfterFrames(2)}), -SIGKILL) << readFile(log);    // and again, inside
-  ASSERT_EQ(runLeosim(shard0, log), 0) << readFile(log);
-  EXPECT_GE(expectSameFiles(sharded, whole), 10);
+  // Shard 1 inside its sequence; shard 0 on a checkpoint, and again inside.
+  ASSERT_NO_FATAL_FAILURE(expectKilledShardsBuildTheWhole(dir, {"-q", "dataset", config.string()}, {killAfterFrames(3)},
+                                                          {killAfterSegments(2), killAfterFrames(2)}));
+  const fs::path whole = dir.path() / "whole";
   EXPECT_NE(readFile(whole / "samples.csv").find("late/"), std::string::npos) << readFile(whole / "samples.csv");
 }
 
@@ -141,20 +154,11 @@ TEST(ShippedResume, AKilledBenchmarkResumesToTheBytesOfAnUninterruptedOne) {
   const fs::path suite = dir.write("suite.yaml", "benchmark:\n  name: short\n  model: " + kSource + "/assets/models/ring_filter.pt\n  scenarios:\n"
                                                  "    - {name: with_port, scenario: " + kDefaultScenario + ", start_s: 0.2, end_s: 0.3, segment_s: 0.05}\n"
                                                  "    - {name: without_port, scenario: " + portless + ", start_s: 0.2, end_s: 0.3, segment_s: 0.05}\n");
-  const fs::path whole = dir.path() / "whole";
-  ASSERT_EQ(runLeosim({"-q", "benchmark", "detection", suite.string(), "--out", whole.string(), "--threads", "2"}, dir.path() / "whole.log"), 0)
-      << readFile(dir.path() / "whole.log");
   // Built in two shards into one folder, each killed and started again: shard 1 inside its run,
   // shard 0 on its first checkpoint and then inside the segment after it.
-  const fs::path sharded = dir.path() / "sharded", log = dir.path() / "sharded.log";
-  const std::vector<std::string> shard1 = {"-q", "benchmark", "detection", suite.string(), "--out", sharded.string(), "--threads", "2", "--shard", "1/2"};
-  const std::vector<std::string> shard0 = {"-q", "benchmark", "detection", suite.string(), "--out", sharded.string(), "--threads", "1", "--shard", "0/2"};
-  ASSERT_EQ(runLeosim(shard1, log, {killAfterFrames(3)}), -SIGKILL) << readFile(log);
-  ASSERT_EQ(runLeosim(shard1, log), 0) << readFile(log);
-  ASSERT_EQ(runLeosim(shard0, log, {killAfterSegments(1)}), -SIGKILL) << readFile(log);
-  ASSERT_EQ(runLeosim(shard0, log, {killAfterFrames(1)}), -SIGKILL) << readFile(log);
-  ASSERT_EQ(runLeosim(shard0, log), 0) << readFile(log);
-  EXPECT_GE(expectSameFiles(sharded, whole), 10);
+  ASSERT_NO_FATAL_FAILURE(expectKilledShardsBuildTheWhole(dir, {"-q", "benchmark", "detection", suite.string()}, {killAfterFrames(3)},
+                                                          {killAfterSegments(1), killAfterFrames(1)}));
+  const fs::path whole = dir.path() / "whole";
   EXPECT_NE(readFile(whole / "benchmark.md").find("| **pooled** |"), std::string::npos) << readFile(whole / "benchmark.md");
 }
 
@@ -163,16 +167,8 @@ TEST(ShippedResume, AKilledLightingStudyShardResumesToTheBytesOfAnUninterruptedO
   // Two sun directions over 0.1 s of the default scenario at its quality, in 50 ms segments.
   const fs::path config = dir.write("study.yaml", "study:\n  scenario: " + kDefaultScenario + "\n  run: {start_s: 0.0, end_s: 0.1, segment_s: 0.05}\n"
                                                   "  sun_azimuth_deg: [90, 180]\n  sun_elevation_deg: [30]\n");
-  const fs::path whole = dir.path() / "whole", sharded = dir.path() / "sharded", log = dir.path() / "sharded.log";
-  ASSERT_EQ(runLeosim({"-q", "study", "lighting", config.string(), "--out", whole.string(), "--threads", "2"}, dir.path() / "whole.log"), 0)
-      << readFile(dir.path() / "whole.log");
-  const std::vector<std::string> shard1 = {"-q", "study", "lighting", config.string(), "--out", sharded.string(), "--threads", "2", "--shard", "1/2"};
-  const std::vector<std::string> shard0 = {"-q", "study", "lighting", config.string(), "--out", sharded.string(), "--threads", "1", "--shard", "0/2"};
-  ASSERT_EQ(runLeosim(shard1, log, {killAfterSegments(1)}), -SIGKILL) << readFile(log);
-  ASSERT_EQ(runLeosim(shard1, log), 0) << readFile(log);
-  ASSERT_EQ(runLeosim(shard0, log, {killAfterFrames(2)}), -SIGKILL) << readFile(log);
-  ASSERT_EQ(runLeosim(shard0, log), 0) << readFile(log);
-  EXPECT_GE(expectSameFiles(sharded, whole), 10);
+  // Shard 1 on its first checkpoint, shard 0 inside its run.
+  expectKilledShardsBuildTheWhole(dir, {"-q", "study", "lighting", config.string()}, {killAfterSegments(1)}, {killAfterFrames(2)});
 }
 
 }  // namespace

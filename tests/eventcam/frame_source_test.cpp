@@ -13,6 +13,7 @@
 #include "leo/eventcam/io/frame_source.h"
 #include "leo/eventcam/io/media_codecs.h"
 #include "leo/core/time.h"
+#include "option_error.h"
 #include "temp_dir.h"
 
 namespace leo::eventcam {
@@ -36,15 +37,6 @@ std::vector<std::pair<double, DecodedFrame>> readAll(FrameSource& source) {
   std::vector<std::pair<double, DecodedFrame>> frames;
   while (auto f = source.next()) frames.emplace_back(f->t_s, f->decode());
   return frames;
-}
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
 }
 
 TEST(FrameIndex, RoundTripsTimesToTheNanosecond) {
@@ -99,7 +91,7 @@ TEST(FrameSource, ExrWithoutYGivesLuminanceFromRgbOrTheNamedChannel) {
   o.channel = "L";
   EXPECT_EQ(decodeImageFile(file, o).luminance_cd_m2[7], 5.0f);
   o.channel = "Z";
-  EXPECT_EQ(errorOf([&] { decodeImageFile(file, o); }), file.string() + ": no channel 'Z' (it has: B G L R)");  // OpenEXR keeps channels in name order
+  EXPECT_EQ(leo::testing::inputErrorOf([&] { decodeImageFile(file, o); }), file.string() + ": no channel 'Z' (it has: B G L R)");  // OpenEXR keeps channels in name order
 }
 
 TEST(FrameSource, SixteenBitCountsAreLinear) {
@@ -130,7 +122,7 @@ TEST(FrameSource, FolderWithoutIndexNeedsFps) {
   std::vector<std::uint8_t> px(kN, 50);
   for (const char* name : {"b.png", "a.png", "c.png"}) writeImageAtomically(dir.path() / name, {kW, kH, 1, PixelType::kUint8, {}, false}, px.data());
   dir.write("notes.txt", "not a frame");
-  EXPECT_EQ(errorOf([&] { openFrameSource(dir.path(), sensor()); }),
+  EXPECT_EQ(leo::testing::inputErrorOf([&] { openFrameSource(dir.path(), sensor()); }),
             dir.path().string() + ": no timestamps.csv ('file,t_s' rows) in this folder; pass --fps to space its images evenly");
   FrameSourceOptions o = sensor();
   o.fps = 50.0;
@@ -148,7 +140,7 @@ TEST(FrameSource, OtherSizesAreRejectedOrResized) {
   for (int x = 0; x < 2 * kW; ++x) px[static_cast<size_t>(x)] = 0.0f;  // top row dark: area averaging halves it
   const auto file = dir.path() / "big.exr";
   writeImageAtomically(file, {2 * kW, 2 * kH, 1, PixelType::kFloat, {"Y"}, true}, px.data());
-  EXPECT_EQ(errorOf([&] { decodeImageFile(file, sensor()); }),
+  EXPECT_EQ(leo::testing::inputErrorOf([&] { decodeImageFile(file, sensor()); }),
             file.string() + ": frame is 12 x 8, the sensor 6 x 4 (pass --resize to scale frames to the sensor, as v2e does)");
   FrameSourceOptions o = sensor();
   o.resize = true;
@@ -200,20 +192,20 @@ TEST(FrameSource, ReadsMp4AndAviVideos) {
 TEST(FrameSource, UnreadableInputsNameThePath) {
   TempDir dir;
   const auto junk = dir.write("junk.mp4", "not a video");
-  EXPECT_NE(errorOf([&] { openFrameSource(junk, sensor()); }).find(junk.string() + ": cannot open the video"), std::string::npos);
+  EXPECT_NE(leo::testing::inputErrorOf([&] { openFrameSource(junk, sensor()); }).find(junk.string() + ": cannot open the video"), std::string::npos);
   const auto text = dir.write("frames.txt", "x");
-  EXPECT_EQ(errorOf([&] { openFrameSource(text, sensor()); }),
+  EXPECT_EQ(leo::testing::inputErrorOf([&] { openFrameSource(text, sensor()); }),
             text.string() + ": expected a folder of frames or a video (.mp4 .avi .mov .mkv .webm .m4v .mpg), got a '.txt' file");
-  EXPECT_EQ(errorOf([&] { openFrameSource(dir.path() / "none", sensor()); }), (dir.path() / "none").string() + ": no such folder or video file");
+  EXPECT_EQ(leo::testing::inputErrorOf([&] { openFrameSource(dir.path() / "none", sensor()); }), (dir.path() / "none").string() + ": no such folder or video file");
   const auto bad_png = dir.write("f/a.png", "not a png");
   dir.write("f/timestamps.csv", "file,t_s\na.png,0\na.png,1\n");
   const auto source = openFrameSource(dir.path() / "f", sensor());
-  EXPECT_NE(errorOf([&] { source->next()->decode(); }).find(bad_png.string() + ": cannot read image"), std::string::npos);
+  EXPECT_NE(leo::testing::inputErrorOf([&] { source->next()->decode(); }).find(bad_png.string() + ": cannot read image"), std::string::npos);
   const auto bad_exr = dir.write("g/a.exr", "not an exr");
-  EXPECT_EQ(errorOf([&] { decodeImageFile(bad_exr, sensor()); }).rfind(bad_exr.string() + ": cannot read EXR: ", 0), 0u);
+  EXPECT_EQ(leo::testing::inputErrorOf([&] { decodeImageFile(bad_exr, sensor()); }).rfind(bad_exr.string() + ": cannot read EXR: ", 0), 0u);
   FrameSourceOptions o = sensor();
   o.slowmotion_factor = 0.0;
-  EXPECT_EQ(errorOf([&] { openFrameSource(dir.path() / "f", o); }), "key 'slowmotion_factor': expected a number > 0, got 0");
+  EXPECT_EQ(leo::testing::inputErrorOf([&] { openFrameSource(dir.path() / "f", o); }), "key 'slowmotion_factor': expected a number > 0, got 0");
 }
 
 }  // namespace

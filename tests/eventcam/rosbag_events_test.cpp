@@ -8,6 +8,7 @@
 
 #include "leo/core/error.h"
 #include "leo/eventcam/io/event_files.h"
+#include "option_error.h"
 #include "system_python.h"
 #include "temp_dir.h"
 
@@ -120,19 +121,11 @@ with rosbag.Bag(sys.argv[1], "w") as bag:
     bag.write("/dvs/events", types["std_msgs/String"](data="not events"), genpy.Time(1, 0))
     bag.write("/chatter", types["std_msgs/String"](data="hello"), genpy.Time(1, 0))
 )", bag.string());
-  try {
-    readEvents(bag);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), bag.string() + ": topic '/dvs/events' holds std_msgs/String [992ce8a1687cec8c8bd883ec73ca41d1]: expected dvs_msgs/EventArray [" +
-                                         kDriverEventArrayMd5 + "]");
-  }
-  try {
-    readEventsBag(bag, nullptr, "/davis/left/events");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), bag.string() + ": no messages on topic '/davis/left/events' (expected dvs_msgs/EventArray events there)");
-  }
+  EXPECT_EQ(leo::testing::inputErrorOf([&] { readEvents(bag); }),
+            bag.string() + ": topic '/dvs/events' holds std_msgs/String [992ce8a1687cec8c8bd883ec73ca41d1]: expected dvs_msgs/EventArray [" +
+                kDriverEventArrayMd5 + "]");
+  EXPECT_EQ(leo::testing::inputErrorOf([&] { readEventsBag(bag, nullptr, "/davis/left/events"); }),
+            bag.string() + ": no messages on topic '/davis/left/events' (expected dvs_msgs/EventArray events there)");
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
 #pragma once
-// The bad-option error a call must raise, so that a test can check its key and message in one line.
+// The bad-input error a call must raise, so that a test can check its key and message in one line.
 #include <gtest/gtest.h>
+
+#include <functional>
+#include <string>
 
 #include "leo/core/error.h"
 
@@ -18,6 +21,16 @@ OptionError optionErrorFrom(F&& f) {
   }
   ADD_FAILURE() << "expected an OptionError";
   return OptionError("", "", "");
+}
+
+// The message of the InputError f throws, or "no error" (which no expected message equals).
+inline std::string inputErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
 }
 
 }  // namespace leo::testing

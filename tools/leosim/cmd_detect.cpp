@@ -34,6 +34,8 @@ void addDetectCommand(CLI::App& app, Action& action) {
   cmd->callback([&action, a] {
     action = [a] {
       if (!a->labels.empty() && a->trace_dir.empty()) throw InputError("--labels: only used with --trace-dir");
+      if (a->topic != eventcam::kBagEventTopic && eventcam::eventFormatForPath(a->events) != eventcam::EventFormat::kRosBag)
+        throw InputError("--topic " + a->topic + ": only a .bag event file has topics, got " + a->events);
       const sim::Scenario s = sim::loadScenario(a->scenario);
       detect::DetectionOptions o = s.detection;
       if (a->window_events != 0) {
@@ -46,8 +48,6 @@ void addDetectCommand(CLI::App& app, Action& action) {
       }
       if (a->model.empty() && !s.model) throw InputError("--model: no model given and " + a->scenario + " names none (detect.model)");
       const detect::RingFilter filter = detect::RingFilter::load(a->model.empty() ? *s.model : std::filesystem::path(a->model));
-      if (a->topic != eventcam::kBagEventTopic && eventcam::eventFormatForPath(a->events) != eventcam::EventFormat::kRosBag)
-        throw InputError("--topic " + a->topic + ": only a .bag event file has topics, got " + a->events);
       const eventcam::EventStream events = eventcam::readEvents(a->events, nullptr, a->topic);
       const render::CameraModel camera(s.bench.camera);
       for (size_t i = 0; i < events.size(); ++i)
