@@ -3,7 +3,7 @@
 # like any dataset. Rendered at the default's converged-events quality
 # (configs/presets/quality/converged_events.yaml; a dataset renders no APS frames). The drawn
 # scenes are busier than the default run: 0.06-3.1 million events a sequence (the default run:
-# 0.16). Built over sessions in shards into one folder: shards 0-8 and 16 sequences of shard 9
+# 0.16). Built in shards into one folder, resumed across runs: shards 0-8 and 16 sequences of shard 9
 # (241 sequences, 41 of them without the ring) hold 10,667 windows, 678-1,324 a shard, about 44 a
 # sequence. A shard takes 25-30 minutes of 2 cores (about 95 in d8d61b8, before the path
 # tracer's later speed-ups). The committed ring filter is trained on those; shard 59 is kept out of

@@ -133,7 +133,7 @@ TEST(DatasetDraws, BadRangesAreRefusedWithTheKeyAndWhere) {
 
 TEST(DatasetDraws, NegativesKeepTheirShareInEveryShard) {
   // The shipped set: 1,500 draws, 15 % without the port, built in shards of 1/60 (25 draws each)
-  // and sessions may train on a few shards only.
+  // and a model may be trained on a few shards only.
   int total = 0;
   for (int i = 0; i < 1500; ++i) total += drawIsPortAbsent(i, 0.15);
   EXPECT_NEAR(total, 225, 2);
