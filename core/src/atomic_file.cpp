@@ -18,8 +18,7 @@ namespace fs = std::filesystem;
 
 fs::path temporaryPathFor(const fs::path& path) {
   // Hidden and pid-tagged: two processes never share a temporary, and globbing *.csv skips it.
-  return path.parent_path() /
-         ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  return path.parent_path() / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()));
 }
 
 namespace {

@@ -13,14 +13,16 @@ std::vector<double> parseNumericCsvRow(const std::string& file, int line_no, con
   std::vector<double> v;
   std::stringstream ss(line);
   for (std::string cell; std::getline(ss, cell, ',');) v.push_back(parseCsvNumber(file, line_no, v.size() + 1, cell));
-  if (v.size() != expected_columns) throw InputError(fmt::format("{}:{}: expected {} columns, got {}", file, line_no, expected_columns, v.size()));
+  if (v.size() != expected_columns)
+    throw InputError(fmt::format("{}:{}: expected {} columns, got {}", file, line_no, expected_columns, v.size()));
   return v;
 }
 
 double parseCsvNumber(const std::string& file, int line_no, std::size_t column, const std::string& cell) {
   char* end = nullptr;
   const double d = std::strtod(cell.c_str(), &end);
-  if (cell.empty() || *end != '\0') throw InputError(fmt::format("{}:{}: column {}: expected a number, got '{}'", file, line_no, column, cell));
+  if (cell.empty() || *end != '\0')
+    throw InputError(fmt::format("{}:{}: column {}: expected a number, got '{}'", file, line_no, column, cell));
   return d;
 }
 

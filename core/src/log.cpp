@@ -14,9 +14,7 @@ void configureLogging(Verbosity verbosity) {
   spdlog::set_default_logger(logger);
   switch (verbosity) {
     case Verbosity::kQuiet: spdlog::set_level(spdlog::level::warn); break;
-    case Verbosity::kNormal:
-      spdlog::set_level(stderrIsTerminal() ? spdlog::level::info : spdlog::level::warn);
-      break;
+    case Verbosity::kNormal: spdlog::set_level(stderrIsTerminal() ? spdlog::level::info : spdlog::level::warn); break;
     case Verbosity::kVerbose: spdlog::set_level(spdlog::level::debug); break;
   }
 }

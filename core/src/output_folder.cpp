@@ -31,7 +31,9 @@ void prepare(const fs::path& dir, const std::string& flag, const fs::path& shown
   std::error_code ec;
   const fs::file_status status = fs::status(where, ec);
   if (fs::exists(status) && !fs::is_directory(status))
-    refuse(flag, shown, shown == dir ? "is a file, expected a folder (or a path where one can be made)" : "cannot make a folder here: " + dir.string() + " is a file");
+    refuse(flag, shown,
+           shown == dir ? "is a file, expected a folder (or a path where one can be made)"
+                        : "cannot make a folder here: " + dir.string() + " is a file");
   if (!fs::exists(status)) {
     const fs::path above = existingAncestor(where);
     if (!above.empty() && !fs::is_directory(above)) refuse(flag, shown, "cannot make a folder here: " + above.string() + " is a file");

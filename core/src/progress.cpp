@@ -19,13 +19,17 @@ Progress::Progress(std::string label, std::uint64_t total, std::string unit)
     : Progress(std::move(label), total, std::move(unit), stderrIsTerminal()) {}
 
 Progress::Progress(std::string label, std::uint64_t total, std::string unit, bool enabled)
-    : label_(std::move(label)), unit_(std::move(unit)), total_(total), enabled_(enabled),
-      start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+    : label_(std::move(label)),
+      unit_(std::move(unit)),
+      total_(total),
+      enabled_(enabled),
+      start_(std::chrono::steady_clock::now()),
+      last_draw_(start_) {}
 
 Progress::~Progress() { finish(); }
 
-std::string Progress::formatLine(const std::string& label, std::uint64_t done, std::uint64_t total,
-                                 const std::string& unit, double elapsed_s) {
+std::string Progress::formatLine(const std::string& label, std::uint64_t done, std::uint64_t total, const std::string& unit,
+                                 double elapsed_s) {
   constexpr int kBarWidth = 24;
   if (done > total) done = total;
   const double fraction = total == 0 ? 1.0 : static_cast<double>(done) / static_cast<double>(total);
@@ -35,8 +39,8 @@ std::string Progress::formatLine(const std::string& label, std::uint64_t done, s
   if (filled < kBarWidth) bar[static_cast<size_t>(filled)] = '>';
   const double rate = elapsed_s > 0.0 ? static_cast<double>(done) / elapsed_s : 0.0;
   const double eta = rate > 0.0 ? static_cast<double>(total - done) / rate : -1.0;
-  return fmt::format("{} [{}] {:3.0f}% {}/{} {} {:.1f} {}/s ETA {}", label, bar, 100.0 * fraction,
-                     done, total, unit, rate, unit, formatDuration(eta));
+  return fmt::format("{} [{}] {:3.0f}% {}/{} {} {:.1f} {}/s ETA {}", label, bar, 100.0 * fraction, done, total, unit, rate, unit,
+                     formatDuration(eta));
 }
 
 void Progress::advance(std::uint64_t n) {
@@ -58,10 +62,8 @@ void Progress::finish() {
 }
 
 void Progress::draw(bool final_line) {
-  const double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  std::fprintf(stderr, "\r%s\033[K%s", formatLine(label_, done_.load(), total_, unit_, elapsed).c_str(),
-               final_line ? "\n" : "");
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  std::fprintf(stderr, "\r%s\033[K%s", formatLine(label_, done_.load(), total_, unit_, elapsed).c_str(), final_line ? "\n" : "");
   std::fflush(stderr);
 }
 

@@ -76,11 +76,6 @@ std::optional<Ellipse> ellipseFromConic(const Conic& conic) {
   return e;
 }
 
-Conic transformConic(const Conic& c, const Eigen::Matrix3d& T) {
-  const Eigen::Matrix3d Tinv = T.inverse();
-  return Tinv.transpose() * c * Tinv;
-}
-
 double sampsonDistance(const Conic& c, const Eigen::Vector2d& p) {
   const Eigen::Vector3d x(p.x(), p.y(), 1.0);
   const double value = x.dot(c * x);

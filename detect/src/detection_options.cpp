@@ -31,7 +31,8 @@ void DetectionOptions::check() const {
   checkWithin("tracker", tracker);
   if (!(min_marker_contrast >= 1.0)) throw OptionError("min_marker_contrast", "a number >= 1", fmt::format("{}", min_marker_contrast));
   if (!(markers.radius_m > 0.0 && markers.length_m > 0.0 && markers.width_m > 0.0))
-    throw OptionError("markers", "a marker radius, length and width > 0", fmt::format("{}, {}, {}", markers.radius_m, markers.length_m, markers.width_m));
+    throw OptionError("markers", "a marker radius, length and width > 0",
+                      fmt::format("{}, {}, {}", markers.radius_m, markers.length_m, markers.width_m));
 }
 
 }  // namespace leo::detect

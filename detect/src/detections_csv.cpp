@@ -15,6 +15,7 @@
 #include "leo/core/csv_row.h"
 #include "leo/core/error.h"
 #include "leo/core/time.h"
+#include "leo/core/angle.h"
 
 namespace leo::detect {
 namespace {
@@ -60,15 +61,15 @@ void writeDetectionsCsv(const std::filesystem::path& path, const std::vector<Win
     const auto& e = d.ellipse;
     const auto& p = d.pose;
     const auto& q = d.alternative;
-    out << fmt::format("{},{:.9f},{:.9f},{:d},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
-                       "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
-                       i, nsToSeconds(d.window.t_start_ns), nsToSeconds(d.window.t_end_ns), d.found, e.centre_px.x(),
-                       e.centre_px.y(), e.semi_major_px, e.semi_minor_px, e.angle_rad * 180.0 / M_PI, d.inliers, d.skeleton_pixels, p.centre_px.x(),
-                       p.centre_px.y(), p.centre_cam.x(), p.centre_cam.y(), p.centre_cam.z(), p.normal_cam.x(), p.normal_cam.y(), p.normal_cam.z(),
-                       q.centre_cam.x(), q.centre_cam.y(), q.centre_cam.z(), q.normal_cam.x(), q.normal_cam.y(), q.normal_cam.z(), d.support,
-                       d.ring_x_cam.x(), d.ring_x_cam.y(), d.ring_x_cam.z(), d.marker_contrast, d.tracked.valid ? (d.tracked.measured ? 1 : 2) : 0,
-                       d.tracked.centre_cam.x(), d.tracked.centre_cam.y(), d.tracked.centre_cam.z(), d.tracked.normal_cam.x(),
-                       d.tracked.normal_cam.y(), d.tracked.normal_cam.z());
+    out << fmt::format(
+        "{},{:.9f},{:.9f},{:d},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
+        "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
+        i, nsToSeconds(d.window.t_start_ns), nsToSeconds(d.window.t_end_ns), d.found, e.centre_px.x(), e.centre_px.y(), e.semi_major_px,
+        e.semi_minor_px, degreesFromRadians(e.angle_rad), d.inliers, d.skeleton_pixels, p.centre_px.x(), p.centre_px.y(), p.centre_cam.x(),
+        p.centre_cam.y(), p.centre_cam.z(), p.normal_cam.x(), p.normal_cam.y(), p.normal_cam.z(), q.centre_cam.x(), q.centre_cam.y(),
+        q.centre_cam.z(), q.normal_cam.x(), q.normal_cam.y(), q.normal_cam.z(), d.support, d.ring_x_cam.x(), d.ring_x_cam.y(),
+        d.ring_x_cam.z(), d.marker_contrast, d.tracked.valid ? (d.tracked.measured ? 1 : 2) : 0, d.tracked.centre_cam.x(),
+        d.tracked.centre_cam.y(), d.tracked.centre_cam.z(), d.tracked.normal_cam.x(), d.tracked.normal_cam.y(), d.tracked.normal_cam.z());
   }
   writeFileAtomically(path, out.str());
 }
@@ -78,8 +79,8 @@ void writeDetectionTimingCsv(const std::filesystem::path& path, const std::vecto
   out << kTimingHeader << '\n';
   for (size_t i = 0; i < detections.size(); ++i) {
     const auto& t = detections[i].timing;
-    out << fmt::format("{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n", i, t.histogram_ms, t.filter_ms, t.skeleton_ms, t.ransac_ms, t.refine_ms,
-                       t.pose_ms, t.total_ms);
+    out << fmt::format("{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n", i, t.histogram_ms, t.filter_ms, t.skeleton_ms, t.ransac_ms,
+                       t.refine_ms, t.pose_ms, t.total_ms);
   }
   writeFileAtomically(path, out.str());
 }
@@ -101,7 +102,10 @@ std::vector<WindowDetection> readDetectionsCsv(const std::filesystem::path& path
     if (line.empty()) continue;
     const std::vector<double> v = parseNumericCsvRow(path.string(), line_no, line, names.size());
     // NaN where this file's layout has no such column.
-    const auto at = [&](const char* name) { const auto it = column.find(name); return it == column.end() ? std::numeric_limits<double>::quiet_NaN() : v[it->second]; };
+    const auto at = [&](const char* name) {
+      const auto it = column.find(name);
+      return it == column.end() ? std::numeric_limits<double>::quiet_NaN() : v[it->second];
+    };
     // Counts and times are converted to integers: out of range they are not numbers a run wrote.
     constexpr double kMaxCount = 1e9;  // inliers, skeleton pixels: far above a window's, inside int
     const auto bounded = [&](const char* name, double limit) {
@@ -115,7 +119,8 @@ std::vector<WindowDetection> readDetectionsCsv(const std::filesystem::path& path
     d.window.t_end_ns = std::llround(bounded("t_end_s", 9e9) * kNsPerSecond);
     d.found = at("found") != 0.0;
     d.ellipse.centre_px = {at("ellipse_cx_px"), at("ellipse_cy_px")};
-    d.ellipse.semi_major_px = at("ellipse_a_px"), d.ellipse.semi_minor_px = at("ellipse_b_px"), d.ellipse.angle_rad = at("ellipse_angle_deg") * M_PI / 180.0;
+    d.ellipse.semi_major_px = at("ellipse_a_px"), d.ellipse.semi_minor_px = at("ellipse_b_px"),
+    d.ellipse.angle_rad = radiansFromDegrees(at("ellipse_angle_deg"));
     d.inliers = static_cast<int>(bounded("inliers", kMaxCount)), d.skeleton_pixels = static_cast<int>(bounded("skeleton_px", kMaxCount));
     d.pose.centre_px = {at("centre_u_px"), at("centre_v_px")};
     d.pose.centre_cam = {at("tx_m"), at("ty_m"), at("tz_m")};

@@ -51,13 +51,17 @@ void RansacEllipseOptions::check() const {
   if (max_iterations < 1) throw OptionError("max_iterations", "an integer >= 1", std::to_string(max_iterations));
   if (!(confidence > 0.0 && confidence < 1.0)) throw OptionError("confidence", "a number in (0, 1)", num(confidence));
   if (!(inlier_threshold_px > 0.0)) throw OptionError("inlier_threshold_px", "a number > 0", num(inlier_threshold_px));
-  if (min_inliers < 6) throw OptionError("min_inliers", "an integer >= 6 (a conic needs 5 points, a check one more)", std::to_string(min_inliers));
-  if (!(min_inlier_fraction >= 0.0 && min_inlier_fraction <= 1.0)) throw OptionError("min_inlier_fraction", "a number in [0, 1]", num(min_inlier_fraction));
+  if (min_inliers < 6)
+    throw OptionError("min_inliers", "an integer >= 6 (a conic needs 5 points, a check one more)", std::to_string(min_inliers));
+  if (!(min_inlier_fraction >= 0.0 && min_inlier_fraction <= 1.0))
+    throw OptionError("min_inlier_fraction", "a number in [0, 1]", num(min_inlier_fraction));
   if (!(min_axis_ratio > 0.0 && min_axis_ratio <= 1.0)) throw OptionError("min_axis_ratio", "a number in (0, 1]", num(min_axis_ratio));
   if (!(min_semi_minor_px > 0.0)) throw OptionError("min_semi_minor_px", "a number > 0", num(min_semi_minor_px));
-  if (!(max_semi_major_px > min_semi_minor_px)) throw OptionError("max_semi_major_px", "a number > min_semi_minor_px", num(max_semi_major_px));
+  if (!(max_semi_major_px > min_semi_minor_px))
+    throw OptionError("max_semi_major_px", "a number > min_semi_minor_px", num(max_semi_major_px));
   if (refinement_rounds < 0) throw OptionError("refinement_rounds", "an integer >= 0", std::to_string(refinement_rounds));
-  if (coverage_sectors < 0 || coverage_sectors > 360) throw OptionError("coverage_sectors", "an integer in 0..360", std::to_string(coverage_sectors));
+  if (coverage_sectors < 0 || coverage_sectors > 360)
+    throw OptionError("coverage_sectors", "an integer in 0..360", std::to_string(coverage_sectors));
 }
 
 std::optional<EllipseDetection> ransacEllipse(const std::vector<Eigen::Vector2d>& points, const RansacEllipseOptions& o) {
@@ -70,7 +74,8 @@ std::optional<EllipseDetection> ransacEllipse(const std::vector<Eigen::Vector2d>
   const std::vector<Eigen::Vector2d>& q = norm->points;
   const Eigen::Matrix3d& N = norm->pixel_to_normalised;
 
-  const size_t needed = std::max<size_t>(static_cast<size_t>(o.min_inliers), static_cast<size_t>(std::ceil(o.min_inlier_fraction * static_cast<double>(n))));
+  const size_t needed =
+      std::max<size_t>(static_cast<size_t>(o.min_inliers), static_cast<size_t>(std::ceil(o.min_inlier_fraction * static_cast<double>(n))));
   RandomSequence rng(o.seed, RngStream::kRansac, n);
   std::optional<EllipseDetection> best;
   int iteration_budget = o.max_iterations;
@@ -130,7 +135,8 @@ std::optional<EllipseDetection> ransacEllipse(const std::vector<Eigen::Vector2d>
     if (best->inliers == static_cast<int>(n) && best->coverage == 1.0) break;
     const double denom = std::log(1.0 - std::pow(w, 5.0));
     // Clamped in double: for a small share the count exceeds any int.
-    if (denom < 0.0) iteration_budget = static_cast<int>(std::min<double>(o.max_iterations, std::ceil(std::log(1.0 - o.confidence) / denom)));
+    if (denom < 0.0)
+      iteration_budget = static_cast<int>(std::min<double>(o.max_iterations, std::ceil(std::log(1.0 - o.confidence) / denom)));
   }
   if (!best) return best;
   best->iterations = std::min(it + 1, iteration_budget);

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "bilinear_sample.h"
+#include "leo/core/angle.h"
 
 namespace leo::detect {
 
@@ -35,8 +36,8 @@ constexpr int kPointsPerEdge = 8;
 
 std::optional<MarkerFit> fitMarkers(const std::vector<float>& counts, int w, int h, const render::CameraModel& camera,
                                     const std::array<CirclePose, 2>& poses, const MarkerLayout& layout) {
-  const double symmetry = layout.symmetryDeg() * M_PI / 180.0;
-  constexpr double kStep = M_PI / 180.0;
+  const double symmetry = radiansFromDegrees(layout.symmetryDeg());
+  constexpr double kStep = kRadiansPerDegree;
   std::optional<MarkerFit> best;
   for (int k = 0; k < 2; ++k) {
     const CirclePose& p = poses[static_cast<size_t>(k)];
@@ -48,7 +49,7 @@ std::optional<MarkerFit> fitMarkers(const std::vector<float>& counts, int w, int
       double score = 0.0;
       seen = 0;
       for (double a_deg : layout.angles_deg) {
-        const double a = a_deg * M_PI / 180.0;
+        const double a = radiansFromDegrees(a_deg);
         const Eigen::Vector3d radial = std::cos(a) * x + std::sin(a) * y, tangent = n.cross(radial);
         const Eigen::Vector3d c = p.centre_cam + layout.radius_m * radial;
         const Eigen::Vector3d half_r = 0.5 * layout.width_m * radial, half_t = 0.5 * layout.length_m * tangent;

@@ -18,8 +18,9 @@ double msSince(Clock::time_point t) { return std::chrono::duration<double, std::
 // Writes a crop_w × crop_h map whose origin is (x0, y0) into the w-wide whole-frame image `frame`.
 void pasteCrop(const std::vector<float>& crop, int x0, int y0, int crop_w, int crop_h, int w, std::vector<float>& frame) {
   for (int y = 0; y < crop_h; ++y)
-    std::copy_n(crop.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y) * static_cast<size_t>(crop_w)), crop_w,
-                frame.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y + y0) * static_cast<size_t>(w) + static_cast<size_t>(x0)));
+    std::copy_n(
+        crop.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y) * static_cast<size_t>(crop_w)), crop_w,
+        frame.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y + y0) * static_cast<size_t>(w) + static_cast<size_t>(x0)));
 }
 }  // namespace
 
@@ -28,8 +29,8 @@ DetectionPipeline::DetectionPipeline(const RingFilter& filter, const render::Cam
   options_.check();
 }
 
-bool DetectionPipeline::detectIn(const std::vector<float>& histogram, const std::vector<float>& counts, float peak, const Region& roi, const WindowDetection* previous,
-                                 WindowDetection& d, DetectionTrace* trace) const {
+DetectionPipeline::FilteredRegion DetectionPipeline::filterRegion(const std::vector<float>& histogram, float peak, const Region& roi,
+                                                                  WindowDetection& d, DetectionTrace* trace) const {
   const int w = camera_.width(), h = camera_.height();
   // The filter sees the region plus a context border, with the crop's origin on the network's
   // pooling grid (2^levels px), so its pooling windows fall where they would on the whole frame.
@@ -38,32 +39,38 @@ bool DetectionPipeline::detectIn(const std::vector<float>& histogram, const std:
   // skeleton points inside the region count.
   constexpr int kContext = 32;
   const int grid = 1 << filter_.options().levels;
-  Region r;
+  FilteredRegion f;
+  Region& r = f.crop;
   r.x0 = std::max(0, roi.x0 - kContext) / grid * grid, r.y0 = std::max(0, roi.y0 - kContext) / grid * grid;
   r.width = std::min(w, roi.x0 + roi.width + kContext) - r.x0;
   r.height = std::min(h, roi.y0 + roi.height + kContext) - r.y0;
   std::vector<float> crop(static_cast<size_t>(r.width) * static_cast<size_t>(r.height));
   for (int y = 0; y < r.height; ++y)
-    std::copy_n(histogram.begin() + static_cast<std::ptrdiff_t>((static_cast<size_t>(y + r.y0) * static_cast<size_t>(w)) + static_cast<size_t>(r.x0)), r.width,
-                crop.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y) * static_cast<size_t>(r.width)));
-  auto t = Clock::now();
-  const RingFilter::Maps maps = filter_.applyMapsWithPeak(crop, r.width, r.height, peak);
-  const std::vector<float>& probability = maps.ring;
+    std::copy_n(histogram.begin() +
+                    static_cast<std::ptrdiff_t>((static_cast<size_t>(y + r.y0) * static_cast<size_t>(w)) + static_cast<size_t>(r.x0)),
+                r.width, crop.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y) * static_cast<size_t>(r.width)));
+  const auto t = Clock::now();
+  RingFilter::Maps maps = filter_.applyMapsWithPeak(crop, r.width, r.height, peak);
+  f.probability = std::move(maps.ring);
   d.timing.filter_ms += msSince(t);
   // A marker head's map over the whole frame (the crop's, zero elsewhere), as the marker fit reads it.
-  std::vector<float> marker_map;
   if (!maps.markers.empty()) {
-    marker_map.assign(static_cast<size_t>(w) * static_cast<size_t>(h), 0.0f);
-    pasteCrop(maps.markers, r.x0, r.y0, r.width, r.height, w, marker_map);
+    f.marker_map.assign(static_cast<size_t>(w) * static_cast<size_t>(h), 0.0f);
+    pasteCrop(maps.markers, r.x0, r.y0, r.width, r.height, w, f.marker_map);
   }
   if (trace) {
     trace->skeleton.clear(), trace->inliers.clear();
-    pasteCrop(probability, r.x0, r.y0, r.width, r.height, w, trace->probability);
-    trace->markers = marker_map;
+    pasteCrop(f.probability, r.x0, r.y0, r.width, r.height, w, trace->probability);
+    trace->markers = f.marker_map;
   }
-  t = Clock::now();
+  return f;
+}
+
+std::vector<Eigen::Vector2d> DetectionPipeline::skeletonIn(const FilteredRegion& f, const Region& roi, WindowDetection& d) const {
+  const auto t = Clock::now();
+  const Region& r = f.crop;
   std::vector<Eigen::Vector2d> points;
-  for (const auto& q : skeletonPoints(probability, r.width, r.height, options_.skeleton)) {
+  for (const auto& q : skeletonPoints(f.probability, r.width, r.height, options_.skeleton)) {
     const Eigen::Vector2d p = q + Eigen::Vector2d(r.x0, r.y0);
     if (p.x() < roi.x0 || p.y() < roi.y0 || p.x() >= roi.x0 + roi.width || p.y() >= roi.y0 + roi.height) continue;
     // RANSAC works on the pinhole image, where a circle's image is exactly a conic.
@@ -71,38 +78,31 @@ bool DetectionPipeline::detectIn(const std::vector<float>& histogram, const std:
   }
   d.skeleton_pixels = static_cast<int>(points.size());
   d.timing.skeleton_ms += msSince(t);
-  if (trace) trace->skeleton = points;
-  if (points.empty()) return false;
-  t = Clock::now();
-  RansacEllipseOptions ransac = options_.ransac;
-  if (previous && previous->found) {
-    // The ring's image changes little between windows: its axes stay within ±20 % (and 3 px).
-    ransac.max_semi_major_px = std::min(ransac.max_semi_major_px, 1.2 * previous->ellipse.semi_major_px + 3.0);
-    ransac.min_semi_minor_px = std::max(ransac.min_semi_minor_px, std::min(0.8 * previous->ellipse.semi_minor_px - 3.0, ransac.max_semi_major_px - 1.0));
-  }
-  const auto e = ransacEllipse(points, ransac);
-  d.timing.ransac_ms += msSince(t);
-  if (!e) return false;
-  if (trace)
-    for (int i : e->inlier_indices) trace->inliers.push_back(points[static_cast<size_t>(i)]);
-  Ellipse ellipse = e->ellipse;
-  Conic conic = e->conic;
-  if (options_.refine.enabled) {
-    t = Clock::now();
-    ProbabilityImage image;
-    image.values = &probability;
-    image.width = r.width, image.height = r.height;
-    const Eigen::Vector2d offset(r.x0, r.y0);
-    image.to_image = [&](const Eigen::Vector2d& p) -> Eigen::Vector2d { return (camera_.hasDistortion() ? camera_.distortPixel(p) : p) - offset; };
-    EllipseRefineOptions refine = options_.refine;
-    refine.min_semi_minor_px = ransac.min_semi_minor_px, refine.max_semi_major_px = ransac.max_semi_major_px;
-    const RefinedEllipse refined = refineEllipseOnProbability(image, ellipse, refine);
-    if (refined.support > refined.start_support) ellipse = refined.ellipse, conic = conicFromEllipse(ellipse);
-    d.support = refined.support;
-    d.timing.refine_ms += msSince(t);
-    if (refined.support < options_.refine.min_support) return false;
-  }
-  t = Clock::now();
+  return points;
+}
+
+bool DetectionPipeline::refineOnProbability(const FilteredRegion& f, const RansacEllipseOptions& ransac, Ellipse& ellipse, Conic& conic,
+                                            WindowDetection& d) const {
+  const auto t = Clock::now();
+  ProbabilityImage image;
+  image.values = &f.probability;
+  image.width = f.crop.width, image.height = f.crop.height;
+  const Eigen::Vector2d offset(f.crop.x0, f.crop.y0);
+  image.to_image = [&](const Eigen::Vector2d& p) -> Eigen::Vector2d {
+    return (camera_.hasDistortion() ? camera_.distortPixel(p) : p) - offset;
+  };
+  EllipseRefineOptions refine = options_.refine;
+  refine.min_semi_minor_px = ransac.min_semi_minor_px, refine.max_semi_major_px = ransac.max_semi_major_px;
+  const RefinedEllipse refined = refineEllipseOnProbability(image, ellipse, refine);
+  if (refined.support > refined.start_support) ellipse = refined.ellipse, conic = conicFromEllipse(ellipse);
+  d.support = refined.support;
+  d.timing.refine_ms += msSince(t);
+  return refined.support >= options_.refine.min_support;
+}
+
+bool DetectionPipeline::choosePose(const Conic& conic, const std::vector<float>& marker_evidence, const WindowDetection* previous,
+                                   WindowDetection& d) const {
+  const auto t = Clock::now();
   try {
     auto poses = circlePosesFromConic(conic, camera_.K(), options_.ring_radius_m);
     // Two circle sections fit the cone: keep the one that continues the previous normal, or
@@ -111,9 +111,7 @@ bool DetectionPipeline::detectIn(const std::vector<float>& histogram, const std:
     auto score = [&](const CirclePose& p) { return previous_normal ? p.normal_cam.dot(*previous_normal) : -p.normal_cam.z(); };
     if (score(poses[1]) > score(poses[0])) std::swap(poses[0], poses[1]);
     if (options_.use_markers) {
-      // The marker head's map where the model has one, else the counts.
-      const std::vector<float>& evidence = marker_map.empty() ? counts : marker_map;
-      if (const auto m = fitMarkers(evidence, w, h, camera_, poses, options_.markers)) {
+      if (const auto m = fitMarkers(marker_evidence, camera_.width(), camera_.height(), camera_, poses, options_.markers)) {
         // The markers pick the pose wherever one lands in the image, and give the roll where they
         // stand out. On the dev sequences (training data) the markers' choice was right in 1,006
         // of 1,226 windows where it mattered; continuing the last normal below the contrast gate
@@ -125,14 +123,41 @@ bool DetectionPipeline::detectIn(const std::vector<float>& histogram, const std:
     }
     d.pose = poses[0];
     d.alternative = poses[1];
-    d.ellipse = ellipse;
-    d.inliers = e->inliers;
     d.timing.pose_ms += msSince(t);
     return true;
   } catch (const std::invalid_argument&) {
     d.timing.pose_ms += msSince(t);
     return false;
   }
+}
+
+bool DetectionPipeline::detectIn(const std::vector<float>& histogram, const std::vector<float>& counts, float peak, const Region& roi,
+                                 const WindowDetection* previous, WindowDetection& d, DetectionTrace* trace) const {
+  const FilteredRegion f = filterRegion(histogram, peak, roi, d, trace);
+  const std::vector<Eigen::Vector2d> points = skeletonIn(f, roi, d);
+  if (trace) trace->skeleton = points;
+  if (points.empty()) return false;
+  const auto t = Clock::now();
+  RansacEllipseOptions ransac = options_.ransac;
+  if (previous && previous->found) {
+    // The ring's image changes little between windows: its axes stay within ±20 % (and 3 px).
+    ransac.max_semi_major_px = std::min(ransac.max_semi_major_px, 1.2 * previous->ellipse.semi_major_px + 3.0);
+    ransac.min_semi_minor_px =
+        std::max(ransac.min_semi_minor_px, std::min(0.8 * previous->ellipse.semi_minor_px - 3.0, ransac.max_semi_major_px - 1.0));
+  }
+  const auto e = ransacEllipse(points, ransac);
+  d.timing.ransac_ms += msSince(t);
+  if (!e) return false;
+  if (trace)
+    for (int i : e->inlier_indices) trace->inliers.push_back(points[static_cast<size_t>(i)]);
+  Ellipse ellipse = e->ellipse;
+  Conic conic = e->conic;
+  if (options_.refine.enabled && !refineOnProbability(f, ransac, ellipse, conic, d)) return false;
+  // The marker head's map where the model has one, else the counts.
+  if (!choosePose(conic, f.marker_map.empty() ? counts : f.marker_map, previous, d)) return false;
+  d.ellipse = ellipse;
+  d.inliers = e->inliers;
+  return true;
 }
 
 WindowDetection DetectionPipeline::detect(const eventcam::EventStream& events, const EventWindow& window, const WindowDetection* previous,
@@ -169,7 +194,8 @@ WindowDetection DetectionPipeline::detect(const eventcam::EventStream& events, c
     r.y0 = std::clamp(static_cast<int>(std::lround(e.centre_px.y())) - half, 0, h - 1);
     r.width = std::min(w, static_cast<int>(std::lround(e.centre_px.x())) + half + 1) - r.x0;
     r.height = std::min(h, static_cast<int>(std::lround(e.centre_px.y())) + half + 1) - r.y0;
-    if (r.width >= 16 && r.height >= 16 && (r.width < w || r.height < h)) d.found = d.used_roi = detectIn(histogram, counts, peak, r, previous, d, trace);
+    if (r.width >= 16 && r.height >= 16 && (r.width < w || r.height < h))
+      d.found = d.used_roi = detectIn(histogram, counts, peak, r, previous, d, trace);
   }
   if (!d.found) d.found = detectIn(histogram, counts, peak, whole, previous, d, trace);
   d.timing.total_ms = msSince(t0);

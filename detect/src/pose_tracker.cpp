@@ -7,13 +7,17 @@
 
 #include "leo/core/error.h"
 #include "leo/core/time.h"
+#include "leo/core/angle.h"
 
 namespace leo::detect {
 
 void PoseTrackerOptions::check() const {
   if (!(gate_position_m > 0.0)) throw OptionError("gate_position_m", "a distance > 0 m", fmt::format("{}", gate_position_m));
   if (max_coast_windows < 0) throw OptionError("max_coast_windows", "an integer >= 0", std::to_string(max_coast_windows));
-  for (const auto& [name, gain] : {std::pair{"position_gain", position_gain}, {"velocity_gain", velocity_gain}, {"normal_gain", normal_gain}, {"roll_gain", roll_gain}})
+  for (const auto& [name, gain] : {std::pair{"position_gain", position_gain},
+                                   {"velocity_gain", velocity_gain},
+                                   {"normal_gain", normal_gain},
+                                   {"roll_gain", roll_gain}})
     if (!(gain > 0.0 && gain <= 1.0)) throw OptionError(name, "a gain in (0, 1]", fmt::format("{}", gain));
 }
 
@@ -23,7 +27,8 @@ double midSeconds(const EventWindow& w) { return 0.5 * nsToSeconds(w.t_start_ns 
 
 // `x` turned about `n` by the signed angle from x to `towards` (both laid into the plane normal to n),
 // folded into (-symmetry/2, symmetry/2] and scaled by gain.
-Eigen::Vector3d turnTowards(const Eigen::Vector3d& x, const Eigen::Vector3d& towards, const Eigen::Vector3d& n, double gain, double symmetry_rad) {
+Eigen::Vector3d turnTowards(const Eigen::Vector3d& x, const Eigen::Vector3d& towards, const Eigen::Vector3d& n, double gain,
+                            double symmetry_rad) {
   const Eigen::Vector3d a = (x - n * n.dot(x)).normalized(), b = towards - n * n.dot(towards);
   if (b.squaredNorm() < 1e-12 || !a.allFinite()) return a;
   const double angle = std::remainder(std::atan2(a.cross(b).dot(n), a.dot(b)), symmetry_rad);
@@ -34,7 +39,7 @@ Eigen::Vector3d turnTowards(const Eigen::Vector3d& x, const Eigen::Vector3d& tow
 
 std::vector<TrackedPose> trackPoses(const std::vector<WindowDetection>& detections, const PoseTrackerOptions& o, double roll_symmetry_deg) {
   o.check();
-  const double symmetry = roll_symmetry_deg * M_PI / 180.0;
+  const double symmetry = radiansFromDegrees(roll_symmetry_deg);
   std::vector<TrackedPose> out;
   TrackedPose track;
   double t_last = 0.0;
@@ -48,9 +53,10 @@ std::vector<TrackedPose> trackPoses(const std::vector<WindowDetection>& detectio
     if (in_gate) {
       // The markers' choice of circle pose stands; otherwise the one continuing the track.
       const bool markers = std::isfinite(d.marker_contrast);
-      const CirclePose& z = markers || !track.valid || d.pose.normal_cam.dot(track.normal_cam) >= d.alternative.normal_cam.dot(track.normal_cam)
-                                ? d.pose
-                                : d.alternative;
+      const CirclePose& z =
+          markers || !track.valid || d.pose.normal_cam.dot(track.normal_cam) >= d.alternative.normal_cam.dot(track.normal_cam)
+              ? d.pose
+              : d.alternative;
       if (!track.valid) {
         track = TrackedPose{true, true, z.centre_cam, Eigen::Vector3d::Zero(), z.normal_cam.normalized(), d.ring_x_cam};
       } else {
@@ -60,7 +66,9 @@ std::vector<TrackedPose> trackPoses(const std::vector<WindowDetection>& detectio
         track.velocity_m_s += (o.velocity_gain / dt) * r;
         track.normal_cam = (track.normal_cam + o.normal_gain * (z.normal_cam.normalized() - track.normal_cam)).normalized();
         if (d.ring_x_cam.allFinite())
-          track.ring_x_cam = track.ring_x_cam.allFinite() ? turnTowards(track.ring_x_cam, d.ring_x_cam, track.normal_cam, o.roll_gain, symmetry) : d.ring_x_cam;
+          track.ring_x_cam = track.ring_x_cam.allFinite()
+                                 ? turnTowards(track.ring_x_cam, d.ring_x_cam, track.normal_cam, o.roll_gain, symmetry)
+                                 : d.ring_x_cam;
         else if (track.ring_x_cam.allFinite())
           track.ring_x_cam = (track.ring_x_cam - track.normal_cam * track.normal_cam.dot(track.ring_x_cam)).normalized();
         track.measured = true;

@@ -32,7 +32,8 @@ struct UNetImpl : nn::Module {
       const int c = o.channelsAt(k);
       encoder.emplace_back();
       for (int j = 0; j < (k == 0 ? 1 : o.convs_per_level); ++j)
-        encoder.back().push_back(register_module(moduleName("conv", k, j), nn::Conv2d(nn::Conv2dOptions(j == 0 ? in : c, c, 3).padding(1))));
+        encoder.back().push_back(
+            register_module(moduleName("conv", k, j), nn::Conv2d(nn::Conv2dOptions(j == 0 ? in : c, c, 3).padding(1))));
       in = c;
     }
     for (int j = 0; j < o.bottleneck_convs; ++j)
@@ -41,7 +42,8 @@ struct UNetImpl : nn::Module {
     up.resize(static_cast<size_t>(o.levels), nullptr);
     for (int k = o.levels - 1; k >= 0; --k) {
       const int from = k == o.levels - 1 ? o.channelsAt(k) : o.channelsAt(k + 1) * s;
-      up[static_cast<size_t>(k)] = register_module(moduleName("up", k, 0), nn::ConvTranspose2d(nn::ConvTranspose2dOptions(from, o.channelsAt(k), 2).stride(2)));
+      up[static_cast<size_t>(k)] =
+          register_module(moduleName("up", k, 0), nn::ConvTranspose2d(nn::ConvTranspose2dOptions(from, o.channelsAt(k), 2).stride(2)));
     }
     head = register_module("head", nn::Conv2d(nn::Conv2dOptions(o.channelsAt(0) * s, o.marker_head ? 2 : 1, 1)));
   }
@@ -109,8 +111,10 @@ struct UNetImpl : nn::Module {
     const torch::Tensor on_up = wh.slice(1, 0, up_channels).reshape({outputs, up_channels});
     // Output o at sub-pixel s reads channel c·4 + s of the quads with weight on_up[o][c].
     const torch::Tensor eye = torch::eye(4, wh.options());
-    const torch::Tensor blocks = (on_up.reshape({outputs, 1, up_channels, 1}) * eye.reshape({1, 4, 1, 4})).reshape({outputs * 4, up_channels * 4, 1, 1});
-    torch::Tensor out = torch::pixel_shuffle(at::mkldnn_convolution(quads, blocks.contiguous(), head->bias.repeat_interleave(4), {0, 0}, {1, 1}, {1, 1}, 1), 2);
+    const torch::Tensor blocks =
+        (on_up.reshape({outputs, 1, up_channels, 1}) * eye.reshape({1, 4, 1, 4})).reshape({outputs * 4, up_channels * 4, 1, 1});
+    torch::Tensor out = torch::pixel_shuffle(
+        at::mkldnn_convolution(quads, blocks.contiguous(), head->bias.repeat_interleave(4), {0, 0}, {1, 1}, {1, 1}, 1), 2);
     if (skip0) out += at::mkldnn_convolution(*skip0, wh.slice(1, up_channels).contiguous(), {}, {0, 0}, {1, 1}, {1, 1}, 1);
     return out;
   }
@@ -137,9 +141,10 @@ struct Crop {
 
 // Histograms (normalised by their own peak, or by `peak`) → a zero-padded N × C × H' × W' network
 // input of their crops.
-torch::Tensor inputTensor(const std::vector<const std::vector<float>*>& histograms, const std::vector<Crop>& crops, int channels, int w, int h,
-                          int multiple, float peak = -1.0f) {
-  auto x = torch::zeros({static_cast<long>(histograms.size()), channels, padTo(crops.front().height, multiple), padTo(crops.front().width, multiple)});
+torch::Tensor inputTensor(const std::vector<const std::vector<float>*>& histograms, const std::vector<Crop>& crops, int channels, int w,
+                          int h, int multiple, float peak = -1.0f) {
+  auto x = torch::zeros(
+      {static_cast<long>(histograms.size()), channels, padTo(crops.front().height, multiple), padTo(crops.front().width, multiple)});
   auto xa = x.accessor<float, 4>();
   for (size_t b = 0; b < histograms.size(); ++b) {
     const std::vector<float> in = peak >= 0.0f ? normaliseHistogram(*histograms[b], peak) : normaliseHistogram(*histograms[b]);
@@ -154,12 +159,13 @@ torch::Tensor inputTensor(const std::vector<const std::vector<float>*>& histogra
 Crop wholeOf(const TrainingSample& s) { return Crop{0, 0, s.width, s.height, false, false}; }
 
 // Samples → their input and the padded N × 1 × H' × W' 0/1 target, over each sample's crop.
-std::pair<torch::Tensor, torch::Tensor> batchTensors(const std::vector<const TrainingSample*>& batch, const std::vector<Crop>& crops, int channels,
-                                                     int multiple, bool markers = false) {
+std::pair<torch::Tensor, torch::Tensor> batchTensors(const std::vector<const TrainingSample*>& batch, const std::vector<Crop>& crops,
+                                                     int channels, int multiple, bool markers = false) {
   const int w = batch.front()->width, h = batch.front()->height;
   std::vector<const std::vector<float>*> histograms;
   for (const TrainingSample* s : batch) histograms.push_back(&s->histogram);
-  auto y = torch::zeros({static_cast<long>(batch.size()), markers ? 2 : 1, padTo(crops.front().height, multiple), padTo(crops.front().width, multiple)});
+  auto y = torch::zeros(
+      {static_cast<long>(batch.size()), markers ? 2 : 1, padTo(crops.front().height, multiple), padTo(crops.front().width, multiple)});
   auto ya = y.accessor<float, 4>();
   for (size_t b = 0; b < batch.size(); ++b) {
     const Crop& k = crops[b];
@@ -243,10 +249,13 @@ void RingFilterOptions::check() const {
   if (base_channels < 1 || base_channels > 256) throw OptionError("base_channels", "an integer in 1..256", std::to_string(base_channels));
   if (input_channels != 1 && input_channels != 2) throw OptionError("input_channels", "1 or 2", std::to_string(input_channels));
   if (levels < 1 || levels > 7) throw OptionError("levels", "an integer in 1..7", std::to_string(levels));
-  if (convs_per_level < 1 || convs_per_level > 4) throw OptionError("convs_per_level", "an integer in 1..4", std::to_string(convs_per_level));
-  if (bottleneck_convs < 0 || bottleneck_convs > 4) throw OptionError("bottleneck_convs", "an integer in 0..4", std::to_string(bottleneck_convs));
+  if (convs_per_level < 1 || convs_per_level > 4)
+    throw OptionError("convs_per_level", "an integer in 1..4", std::to_string(convs_per_level));
+  if (bottleneck_convs < 0 || bottleneck_convs > 4)
+    throw OptionError("bottleneck_convs", "an integer in 0..4", std::to_string(bottleneck_convs));
   if (max_channels < base_channels || max_channels > 1024)
-    throw OptionError("max_channels", "an integer from base_channels (" + std::to_string(base_channels) + ") to 1024", std::to_string(max_channels));
+    throw OptionError("max_channels", "an integer from base_channels (" + std::to_string(base_channels) + ") to 1024",
+                      std::to_string(max_channels));
 }
 
 void checkTrainingCrop(const TrainingOptions& training, const RingFilterOptions& network, int width, int height) {
@@ -255,7 +264,8 @@ void checkTrainingCrop(const TrainingOptions& training, const RingFilterOptions&
   if (training.crop_px % multiple != 0)
     throw OptionError("crop_px", "a multiple of " + std::to_string(multiple) + " (2^levels)", std::to_string(training.crop_px));
   if (width > 0 && (training.crop_px > width || training.crop_px > height))
-    throw OptionError("crop_px", "at most the windows' " + std::to_string(std::min(width, height)) + " px", std::to_string(training.crop_px));
+    throw OptionError("crop_px", "at most the windows' " + std::to_string(std::min(width, height)) + " px",
+                      std::to_string(training.crop_px));
 }
 
 int RingFilterOptions::channelsAt(int level) const { return std::min(max_channels, base_channels << level); }
@@ -265,10 +275,12 @@ void TrainingOptions::check() const {
   if (batch_size < 1) throw OptionError("batch_size", "an integer >= 1", std::to_string(batch_size));
   if (!(learning_rate > 0.0 && learning_rate < 1.0)) throw OptionError("learning_rate", "a number in (0, 1)", num(learning_rate));
   if (!(dice_weight >= 0.0)) throw OptionError("dice_weight", "a number >= 0", num(dice_weight));
-  if (!(validation_fraction > 0.0 && validation_fraction < 1.0)) throw OptionError("validation_fraction", "a number in (0, 1)", num(validation_fraction));
+  if (!(validation_fraction > 0.0 && validation_fraction < 1.0))
+    throw OptionError("validation_fraction", "a number in (0, 1)", num(validation_fraction));
   if (threads < 0) throw OptionError("threads", "an integer >= 0", std::to_string(threads));
   if (crop_px < 0) throw OptionError("crop_px", "0 (whole windows) or a crop side in pixels", std::to_string(crop_px));
-  if (!(ring_crop_fraction >= 0.0 && ring_crop_fraction <= 1.0)) throw OptionError("ring_crop_fraction", "a number in [0, 1]", num(ring_crop_fraction));
+  if (!(ring_crop_fraction >= 0.0 && ring_crop_fraction <= 1.0))
+    throw OptionError("ring_crop_fraction", "a number in [0, 1]", num(ring_crop_fraction));
   if (!(focal_gamma >= 0.0 && focal_gamma <= 10.0)) throw OptionError("focal_gamma", "a number in [0, 10]", num(focal_gamma));
   if (!(marker_weight >= 0.0 && marker_weight <= 100.0)) throw OptionError("marker_weight", "a number in [0, 100]", num(marker_weight));
 }
@@ -373,7 +385,9 @@ std::vector<float> normaliseHistogram(const std::vector<float>& counts, float pe
 }
 
 namespace {
-float peakOf(const std::vector<float>& histogram) { return histogram.empty() ? 0.0f : *std::max_element(histogram.begin(), histogram.end()); }
+float peakOf(const std::vector<float>& histogram) {
+  return histogram.empty() ? 0.0f : *std::max_element(histogram.begin(), histogram.end());
+}
 
 // One whole window as the network's padded input, both graphs' (apply* and applyAsTrained).
 torch::Tensor windowInput(const std::vector<float>& histogram, int width, int height, float peak, const RingFilterOptions& o) {
@@ -416,20 +430,24 @@ double intersectionOverUnion(const std::vector<float>& probability, const std::v
 }
 
 std::vector<EpochReport> RingFilter::train(const std::vector<TrainingSample>& samples, const TrainingOptions& o,
-                                           const std::filesystem::path& checkpoint_dir, const std::function<void(const EpochReport&)>& on_epoch) {
+                                           const std::filesystem::path& checkpoint_dir,
+                                           const std::function<void(const EpochReport&)>& on_epoch) {
   o.check();
   if (samples.size() < 2) throw InputError("training needs at least 2 samples, got " + std::to_string(samples.size()));
   for (const auto& s : samples)
     if (s.width != samples.front().width || s.height != samples.front().height ||
-        s.histogram.size() != static_cast<size_t>(s.width) * s.height * impl_->options.input_channels || s.label.size() != static_cast<size_t>(s.width) * s.height)
-      throw InputError("training samples must all be " + std::to_string(samples.front().width) + " x " + std::to_string(samples.front().height) +
-                       " with matching histogram and label sizes (sequence '" + s.sequence + "' is not)");
+        s.histogram.size() != static_cast<size_t>(s.width) * s.height * impl_->options.input_channels ||
+        s.label.size() != static_cast<size_t>(s.width) * s.height)
+      throw InputError("training samples must all be " + std::to_string(samples.front().width) + " x " +
+                       std::to_string(samples.front().height) + " with matching histogram and label sizes (sequence '" + s.sequence +
+                       "' is not)");
   if (o.threads > 0) torch::set_num_threads(o.threads);
   checkTrainingCrop(o, impl_->options, samples.front().width, samples.front().height);
   if (impl_->options.marker_head)
     for (const auto& s : samples)
       if (s.marker_label.size() != s.label.size())
-        throw InputError("a marker head needs the dataset's marker labels; sequence '" + s.sequence + "' has none (a set made before they were written)");
+        throw InputError("a marker head needs the dataset's marker labels; sequence '" + s.sequence +
+                         "' has none (a set made before they were written)");
   const int multiple = 1 << impl_->options.levels;
 
   // Split by sequence: consecutive windows of one sequence are nearly the same picture.
@@ -439,15 +457,18 @@ std::vector<EpochReport> RingFilter::train(const std::vector<TrainingSample>& sa
   if (sequences.size() < 2) throw InputError("the train/validation split is by sequence: at least 2 sequences are needed");
   RandomSequence split_rng(o.seed, RngStream::kTraining, 0);
   for (size_t i = sequences.size(); i > 1; --i) std::swap(sequences[i - 1], sequences[split_rng.uniformInt(i)]);
-  const size_t n_val = std::clamp<size_t>(static_cast<size_t>(std::lround(o.validation_fraction * static_cast<double>(sequences.size()))), 1, sequences.size() - 1);
+  const size_t n_val = std::clamp<size_t>(static_cast<size_t>(std::lround(o.validation_fraction * static_cast<double>(sequences.size()))),
+                                          1, sequences.size() - 1);
   const std::set<std::string> validation(sequences.begin(), sequences.begin() + static_cast<std::ptrdiff_t>(n_val));
   std::vector<const TrainingSample*> train_set, val_set;
   for (const auto& s : samples) (validation.count(s.sequence) ? val_set : train_set).push_back(&s);
 
   std::vector<EpochReport> reports;
   int first_epoch = 1;
-  const auto model_ckpt = checkpoint_dir / "last_model.pt", optim_ckpt = checkpoint_dir / "last_optimizer.pt", epoch_ckpt = checkpoint_dir / "last_epoch.txt";
-  const bool resume = !checkpoint_dir.empty() && std::filesystem::exists(epoch_ckpt) && std::filesystem::exists(model_ckpt) && std::filesystem::exists(optim_ckpt);
+  const auto model_ckpt = checkpoint_dir / "last_model.pt", optim_ckpt = checkpoint_dir / "last_optimizer.pt",
+             epoch_ckpt = checkpoint_dir / "last_epoch.txt";
+  const bool resume = !checkpoint_dir.empty() && std::filesystem::exists(epoch_ckpt) && std::filesystem::exists(model_ckpt) &&
+                      std::filesystem::exists(optim_ckpt);
   if (resume) {
     *this = load(model_ckpt);
     std::ifstream in(epoch_ckpt);
@@ -465,8 +486,9 @@ std::vector<EpochReport> RingFilter::train(const std::vector<TrainingSample>& sa
     double train_loss = 0.0;
     int batches = 0;
     for (size_t b = 0; b < order.size(); b += static_cast<size_t>(o.batch_size)) {
-      const std::vector<const TrainingSample*> batch(order.begin() + static_cast<std::ptrdiff_t>(b),
-                                                     order.begin() + static_cast<std::ptrdiff_t>(std::min(order.size(), b + static_cast<size_t>(o.batch_size))));
+      const std::vector<const TrainingSample*> batch(
+          order.begin() + static_cast<std::ptrdiff_t>(b),
+          order.begin() + static_cast<std::ptrdiff_t>(std::min(order.size(), b + static_cast<size_t>(o.batch_size))));
       std::vector<Crop> crops;
       for (const TrainingSample* s : batch) crops.push_back(drawCrop(*s, o, crop_rng));
       const auto [x, y] = batchTensors(batch, crops, impl_->options.input_channels, multiple, impl_->options.marker_head);

@@ -13,7 +13,10 @@ std::vector<Eigen::Vector2d> skeletonPoints(const std::vector<float>& probabilit
   cv::Mat binary(height, width, CV_8U);
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x)
-      binary.at<uchar>(y, x) = probability[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)] >= o.binarise_threshold ? 255 : 0;
+      binary.at<uchar>(y, x) =
+          probability[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)] >= o.binarise_threshold
+              ? 255
+              : 0;
   cv::Mat thin;
   cv::ximgproc::thinning(binary, thin, cv::ximgproc::THINNING_ZHANGSUEN);
   std::vector<Eigen::Vector2d> points;

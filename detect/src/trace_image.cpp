@@ -8,6 +8,7 @@
 
 #include "leo/core/atomic_file.h"
 #include "leo/core/error.h"
+#include "leo/core/angle.h"
 
 namespace leo::detect {
 namespace {
@@ -21,7 +22,9 @@ cv::Mat greyPanel(const std::vector<float>& values, int width, int height, bool 
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
       const float v = values[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
-      const double s = peak <= 0.0f ? 0.0 : log_scale ? std::log1p(static_cast<double>(v)) / std::log1p(static_cast<double>(peak)) : static_cast<double>(v / peak);
+      const double s = peak <= 0.0f ? 0.0
+                       : log_scale  ? std::log1p(static_cast<double>(v)) / std::log1p(static_cast<double>(peak))
+                                    : static_cast<double>(v / peak);
       const auto g = static_cast<unsigned char>(std::lround(255.0 * std::clamp(s, 0.0, 1.0)));
       m.at<cv::Vec3b>(y, x) = {g, g, g};
     }
@@ -32,14 +35,17 @@ cv::Mat greyPanel(const std::vector<float>& values, int width, int height, bool 
 
 void drawEllipse(cv::Mat& m, const Ellipse& e, const cv::Scalar& bgr) {
   const cv::Point2d c(e.centre_px.x() * kScale + 0.5 * (kScale - 1), e.centre_px.y() * kScale + 0.5 * (kScale - 1));
-  cv::ellipse(m, cv::RotatedRect(c, cv::Size2f(static_cast<float>(2 * e.semi_major_px * kScale), static_cast<float>(2 * e.semi_minor_px * kScale)),
-                                 static_cast<float>(e.angle_rad * 180.0 / M_PI)),
-              bgr, 1, cv::LINE_AA);
+  cv::ellipse(
+      m,
+      cv::RotatedRect(c, cv::Size2f(static_cast<float>(2 * e.semi_major_px * kScale), static_cast<float>(2 * e.semi_minor_px * kScale)),
+                      static_cast<float>(degreesFromRadians(e.angle_rad))),
+      bgr, 1, cv::LINE_AA);
 }
 
 }  // namespace
 
-void writeTraceImage(const std::filesystem::path& png, const DetectionTrace& trace, const WindowDetection& detection, const std::optional<Ellipse>& truth) {
+void writeTraceImage(const std::filesystem::path& png, const DetectionTrace& trace, const WindowDetection& detection,
+                     const std::optional<Ellipse>& truth) {
   const int w = trace.width, h = trace.height;
   cv::Mat hist = greyPanel(trace.histogram, w, h, true);
   cv::Mat prob = greyPanel(trace.probability, w, h, false);

@@ -14,6 +14,7 @@
 #include "leo/core/atomic_file.h"
 #include "leo/core/csv_row.h"
 #include "leo/core/error.h"
+#include "leo/core/angle.h"
 
 namespace leo::detect {
 namespace fs = std::filesystem;
@@ -52,14 +53,14 @@ void writeTrainingIndex(const fs::path& csv_path, const std::vector<TrainingSamp
   csv << kIndexHeader << "\n";
   for (size_t i = 0; i < infos.size(); ++i) {
     const SampleTruth& g = infos[i].truth;
-    csv << fmt::format("{},{},{},{},{},{:.9f},{:.9f},{:d}", i, infos[i].file, infos[i].sequence, width, height, infos[i].t_start_s, infos[i].t_end_s,
-                       g.visible ? 1 : 0);
+    csv << fmt::format("{},{},{},{},{},{:.9f},{:.9f},{:d}", i, infos[i].file, infos[i].sequence, width, height, infos[i].t_start_s,
+                       infos[i].t_end_s, g.visible ? 1 : 0);
     // Shortest exact round trip ({}) for the geometry; the pose is written even when the ring is not
     // visible (behind the camera, edge-on), the ellipse only when there is one.
     csv << fmt::format(",{},{},{},{},{},{},{}", g.t_m.x(), g.t_m.y(), g.t_m.z(), g.q.w(), g.q.x(), g.q.y(), g.q.z());
     if (g.ellipse_valid) {
-      csv << fmt::format(",{},{},{},{},{}\n", g.ellipse.centre_px.x(), g.ellipse.centre_px.y(), g.ellipse.semi_major_px, g.ellipse.semi_minor_px,
-                         g.ellipse.angle_rad * 180.0 / M_PI);
+      csv << fmt::format(",{},{},{},{},{}\n", g.ellipse.centre_px.x(), g.ellipse.centre_px.y(), g.ellipse.semi_major_px,
+                         g.ellipse.semi_minor_px, degreesFromRadians(g.ellipse.angle_rad));
     } else {
       csv << ",,,,,\n";
     }
@@ -69,7 +70,8 @@ void writeTrainingIndex(const fs::path& csv_path, const std::vector<TrainingSamp
 
 std::vector<TrainingSampleInfo> readTrainingIndex(const fs::path& index, int* width, int* height) {
   std::ifstream in(index);
-  if (!in) throw InputError(index.string() + ": cannot open the training-set index (is " + index.parent_path().string() + " a leosim dataset?)");
+  if (!in)
+    throw InputError(index.string() + ": cannot open the training-set index (is " + index.parent_path().string() + " a leosim dataset?)");
   std::string line;
   std::getline(in, line);
   const bool legacy = line == kLegacyIndexHeader;
@@ -90,17 +92,19 @@ std::vector<TrainingSampleInfo> readTrainingIndex(const fs::path& index, int* wi
     TrainingSampleInfo info{m[2].str(), m[3].str(), std::stod(m[6].str()), std::stod(m[7].str()), {}};
     if (!legacy) {
       const std::vector<std::string> f = splitCsvRow(m[8].str().substr(1));
-      if (f.size() != 13) throw InputError(fmt::format("{}:{}: expected 20 columns ({}), got {}", index.string(), line_no, expected, 7 + f.size()));
+      if (f.size() != 13)
+        throw InputError(fmt::format("{}:{}: expected 20 columns ({}), got {}", index.string(), line_no, expected, 7 + f.size()));
       auto number = [&](size_t k) { return parseCsvNumber(index.string(), line_no, 8 + k, f[k]); };
       SampleTruth& g = info.truth;
-      if (f[0] != "0" && f[0] != "1") throw InputError(fmt::format("{}:{}: column 8 (visible): expected 0 or 1, got '{}'", index.string(), line_no, f[0]));
+      if (f[0] != "0" && f[0] != "1")
+        throw InputError(fmt::format("{}:{}: column 8 (visible): expected 0 or 1, got '{}'", index.string(), line_no, f[0]));
       g.visible = f[0] == "1";
       g.t_m = {number(1), number(2), number(3)};
       g.q = Eigen::Quaterniond(number(4), number(5), number(6), number(7));
       g.ellipse_valid = !f[8].empty();
       if (g.ellipse_valid) {
         g.ellipse.centre_px = {number(8), number(9)};
-        g.ellipse.semi_major_px = number(10), g.ellipse.semi_minor_px = number(11), g.ellipse.angle_rad = number(12) * M_PI / 180.0;
+        g.ellipse.semi_major_px = number(10), g.ellipse.semi_minor_px = number(11), g.ellipse.angle_rad = radiansFromDegrees(number(12));
       }
     }
     infos.push_back(std::move(info));
@@ -108,37 +112,43 @@ std::vector<TrainingSampleInfo> readTrainingIndex(const fs::path& index, int* wi
   return infos;
 }
 
+TrainingSample readTrainingSample(const fs::path& file, int width, int height) {
+  TrainingSample s;
+  s.width = width;
+  s.height = height;
+  std::ifstream f(file, std::ios::binary);
+  char head[10];
+  f.read(head, 10);
+  if (!f || std::memcmp(head, "\x93NUMPY", 6) != 0) throw InputError(file.string() + ": missing or not a .npy file");
+  const size_t hlen = static_cast<unsigned char>(head[8]) | (static_cast<size_t>(static_cast<unsigned char>(head[9])) << 8);
+  std::string header(hlen, '\0');
+  f.read(header.data(), static_cast<std::streamsize>(hlen));
+  const bool with_markers = header.find(fmt::format("'shape': (3, {}, {})", s.height, s.width)) != std::string::npos;
+  if ((!with_markers && header.find(fmt::format("'shape': (2, {}, {})", s.height, s.width)) == std::string::npos) ||
+      header.find("'<f4'") == std::string::npos)
+    throw InputError(
+        fmt::format("{}: expected float32 of shape (3, {}, {}) (or (2, ...)) as samples.csv says", file.string(), s.height, s.width));
+  const size_t plane = static_cast<size_t>(s.width) * static_cast<size_t>(s.height);
+  std::vector<float> data((with_markers ? 3 : 2) * plane);
+  f.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size() * sizeof(float)));
+  if (static_cast<size_t>(f.gcount()) != data.size() * sizeof(float)) throw InputError(file.string() + ": truncated sample");
+  s.histogram.assign(data.begin(), data.begin() + static_cast<std::ptrdiff_t>(plane));
+  s.label.resize(plane);
+  for (size_t i = 0; i < plane; ++i) s.label[i] = data[plane + i] > 0.5f ? 1 : 0;
+  if (with_markers) {
+    s.marker_label.resize(plane);
+    for (size_t i = 0; i < plane; ++i) s.marker_label[i] = data[2 * plane + i] > 0.5f ? 1 : 0;
+  }
+  return s;
+}
+
 std::vector<TrainingSample> readTrainingSet(const fs::path& dir) {
   int width = 0, height = 0;
   const std::vector<TrainingSampleInfo> infos = readTrainingIndex(dir / "samples.csv", &width, &height);
   std::vector<TrainingSample> samples;
   for (const auto& info : infos) {
-    TrainingSample s;
+    TrainingSample s = readTrainingSample(dir / info.file, width, height);
     s.sequence = info.sequence;
-    s.width = width;
-    s.height = height;
-    const fs::path file = dir / info.file;
-    std::ifstream f(file, std::ios::binary);
-    char head[10];
-    f.read(head, 10);
-    if (!f || std::memcmp(head, "\x93NUMPY", 6) != 0) throw InputError(file.string() + ": missing or not a .npy file");
-    const size_t hlen = static_cast<unsigned char>(head[8]) | (static_cast<size_t>(static_cast<unsigned char>(head[9])) << 8);
-    std::string header(hlen, '\0');
-    f.read(header.data(), static_cast<std::streamsize>(hlen));
-    const bool with_markers = header.find(fmt::format("'shape': (3, {}, {})", s.height, s.width)) != std::string::npos;
-    if ((!with_markers && header.find(fmt::format("'shape': (2, {}, {})", s.height, s.width)) == std::string::npos) || header.find("'<f4'") == std::string::npos)
-      throw InputError(fmt::format("{}: expected float32 of shape (3, {}, {}) (or (2, ...)) as samples.csv says", file.string(), s.height, s.width));
-    const size_t plane = static_cast<size_t>(s.width) * static_cast<size_t>(s.height);
-    std::vector<float> data((with_markers ? 3 : 2) * plane);
-    f.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size() * sizeof(float)));
-    if (static_cast<size_t>(f.gcount()) != data.size() * sizeof(float)) throw InputError(file.string() + ": truncated sample");
-    s.histogram.assign(data.begin(), data.begin() + static_cast<std::ptrdiff_t>(plane));
-    s.label.resize(plane);
-    for (size_t i = 0; i < plane; ++i) s.label[i] = data[plane + i] > 0.5f ? 1 : 0;
-    if (with_markers) {
-      s.marker_label.resize(plane);
-      for (size_t i = 0; i < plane; ++i) s.marker_label[i] = data[2 * plane + i] > 0.5f ? 1 : 0;
-    }
     samples.push_back(std::move(s));
   }
   return samples;
@@ -154,8 +164,9 @@ std::vector<TrainingSample> readTrainingSets(const std::vector<fs::path>& dirs) 
     for (const auto& name : here) {
       const auto [it, added] = source_of.emplace(name, dir);
       if (!added)
-        throw InputError(fmt::format("{}: sequence '{}' is also in {}; training splits by sequence name, so each may come from one dataset only",
-                                     dir.string(), name, it->second.string()));
+        throw InputError(
+            fmt::format("{}: sequence '{}' is also in {}; training splits by sequence name, so each may come from one dataset only",
+                        dir.string(), name, it->second.string()));
     }
     all.insert(all.end(), std::make_move_iterator(samples.begin()), std::make_move_iterator(samples.end()));
   }

@@ -31,7 +31,8 @@ void ApsOptions::check() const {
     throw OptionError("exposure_s", fmt::format("at most the frame period 1/frame_rate_hz = {} s", 1.0 / frame_rate_hz), num(exposure_s));
   if (!(pixel_pitch_m > 0.0)) throw OptionError("pixel_pitch_m", "a number > 0", num(pixel_pitch_m));
   if (!(fill_factor > 0.0 && fill_factor <= 1.0)) throw OptionError("fill_factor", "a number in (0, 1]", num(fill_factor));
-  if (!(quantum_efficiency > 0.0 && quantum_efficiency <= 1.0)) throw OptionError("quantum_efficiency", "a number in (0, 1]", num(quantum_efficiency));
+  if (!(quantum_efficiency > 0.0 && quantum_efficiency <= 1.0))
+    throw OptionError("quantum_efficiency", "a number in (0, 1]", num(quantum_efficiency));
   for (auto [name, v] : {std::pair{"filter_r", filter_r}, {"filter_g", filter_g}, {"filter_b", filter_b}})
     if (!(v > 0.0 && v <= 1.0)) throw OptionError(name, "a number in (0, 1]", num(v));
   if (!(full_well_e > 0.0)) throw OptionError("full_well_e", "a number > 0", num(full_well_e));
@@ -43,13 +44,12 @@ void ApsOptions::check() const {
   if (!(dark_current_e_per_s >= 0.0)) throw OptionError("dark_current_e_per_s", "a number >= 0", num(dark_current_e_per_s));
   if (!(prnu_sigma >= 0.0 && prnu_sigma < 0.5)) throw OptionError("prnu_sigma", "a number in [0, 0.5)", num(prnu_sigma));
   if (sub_frames_per_exposure < 0 || sub_frames_per_exposure > 1000)
-    throw OptionError("sub_frames_per_exposure", "an integer in 0..1000 (0: the exposure's start, held)", std::to_string(sub_frames_per_exposure));
+    throw OptionError("sub_frames_per_exposure", "an integer in 0..1000 (0: the exposure's start, held)",
+                      std::to_string(sub_frames_per_exposure));
   if (!(dsnu_e_per_s >= 0.0)) throw OptionError("dsnu_e_per_s", "a number >= 0", num(dsnu_e_per_s));
 }
 
-double photonsPerLuxSecond(const ApsOptions& o) {
-  return kPhotonsPerLumenSecond * o.pixel_pitch_m * o.pixel_pitch_m * o.fill_factor;
-}
+double photonsPerLuxSecond(const ApsOptions& o) { return kPhotonsPerLumenSecond * o.pixel_pitch_m * o.pixel_pitch_m * o.fill_factor; }
 
 double ApsFrame::saturatedPercent() const {
   if (saturated.empty()) return 0.0;
@@ -74,8 +74,10 @@ ExposureIntegrator::ExposureIntegrator(std::int64_t t_start_ns, std::int64_t t_e
 }
 
 void ExposureIntegrator::add(const std::vector<float>& lux, std::int64_t t_ns) {
-  if (lux.size() != lux_seconds_.size()) throw InputError(fmt::format("sub-frame has {} values, the exposure {}", lux.size(), lux_seconds_.size()));
-  if (have_last_ && t_ns <= last_t_ns_) throw InputError(fmt::format("sub-frame time {} ns is not after the previous one's {} ns", t_ns, last_t_ns_));
+  if (lux.size() != lux_seconds_.size())
+    throw InputError(fmt::format("sub-frame has {} values, the exposure {}", lux.size(), lux_seconds_.size()));
+  if (have_last_ && t_ns <= last_t_ns_)
+    throw InputError(fmt::format("sub-frame time {} ns is not after the previous one's {} ns", t_ns, last_t_ns_));
   if (t_ns <= t_start_ns_) started_ = true;
   if (have_last_) {
     // The overlap of [last, t] with the exposure, integrated exactly for a linear ramp.
@@ -142,7 +144,8 @@ ApsFrame ApsSensor::readOut(const std::vector<float>& mean_lux, std::int64_t t_s
       for (int c = 0; c < ch; ++c) {
         const std::size_t k = i * static_cast<std::size_t>(ch) + static_cast<std::size_t>(c);
         const double qe = o.quantum_efficiency * (ch == 3 ? filters[c] : 1.0);
-        const double mean_e = std::max(0.0, static_cast<double>(mean_lux[k])) * photons_per_lux * qe * static_cast<double>(gain_[i]) + static_cast<double>(dark_e_per_s_[i]) * o.exposure_s;
+        const double mean_e = std::max(0.0, static_cast<double>(mean_lux[k])) * photons_per_lux * qe * static_cast<double>(gain_[i]) +
+                              static_cast<double>(dark_e_per_s_[i]) * o.exposure_s;
         // Photon and dark shot noise (Poisson), the well clips, then the readout adds its noise.
         double e = static_cast<double>(rng.poisson(mean_e));
         bool sat = e >= o.full_well_e;
@@ -184,7 +187,8 @@ std::vector<std::int64_t> ApsRecorder::subFrameTimes(std::int64_t from_ns, std::
 }
 
 void ApsRecorder::addSubFrame(const std::vector<float>& lux, std::int64_t t_ns) {
-  if (have_last_ && t_ns <= last_t_ns_) throw InputError(fmt::format("APS sub-frame time {} ns is not after the previous one's {} ns", t_ns, last_t_ns_));
+  if (have_last_ && t_ns <= last_t_ns_)
+    throw InputError(fmt::format("APS sub-frame time {} ns is not after the previous one's {} ns", t_ns, last_t_ns_));
   if (sensor_.options().sub_frames_per_exposure == 0) {
     addHeldInstant(lux, t_ns);
   } else {

@@ -13,9 +13,13 @@ namespace {
 // By value, not std::min/max's references: selects between addresses of locals keep GCC 12 from
 // vectorising the loops.
 template <typename T>
-[[gnu::always_inline]] inline T lesser(T a, T b) { return a < b ? a : b; }
+[[gnu::always_inline]] inline T lesser(T a, T b) {
+  return a < b ? a : b;
+}
 template <typename T>
-[[gnu::always_inline]] inline T greater(T a, T b) { return a > b ? a : b; }
+[[gnu::always_inline]] inline T greater(T a, T b) {
+  return a > b ? a : b;
+}
 
 template <typename T>
 [[gnu::always_inline]] inline T linLog(T e, T dark, T log_dark) {
@@ -52,14 +56,16 @@ struct FrameConstants {
 
 // Whether an output ranging over [lo, hi], against the reference ref0 drifting towards ON over the
 // interval, stays inside both thresholds by the margin. Bitwise & keeps the test free of branches.
-[[gnu::always_inline]] inline bool insideThresholds(const FrameConstants& c, float lo, float hi, float ref0, float on, float off, float leak_per_ns) {
+[[gnu::always_inline]] inline bool insideThresholds(const FrameConstants& c, float lo, float hi, float ref0, float on, float off,
+                                                    float leak_per_ns) {
   const float drift = leak_per_ns * c.span_ns;
   return (hi - ref0 + drift < on - kThresholdMargin) & (lo - ref0 > kThresholdMargin - off);
 }
 
 template <bool kLowpass, bool kResets>
 [[gnu::always_inline]] inline bool quietStep(const FrameConstants& c, float e0, float e1, float x0, float x1, float& y, double& ref,
-                                             double& ref_time_ns, double& ready_ns, float on, float off, float leak_per_ns, bool exact_only) {
+                                             double& ref_time_ns, double& ready_ns, float on, float off, float leak_per_ns,
+                                             bool exact_only) {
   const float y0 = y;
   float y1 = x1, reach = 1.0f, rate = 0.0f, slope_tau = 0.0f;
   if constexpr (kLowpass) {
@@ -123,8 +129,8 @@ struct Kernel {
   // bytes it streams, some 60 a pixel).
   template <bool kLowpass, bool kResets, bool kAnyExact>
   [[gnu::always_inline]] inline std::int32_t pixelStep(int i, float e0, float x0, float x1) const {
-    return quietStep<kLowpass, kResets>(c, e0, r.lux[i], x0, x1, r.y[i], r.ref[i], r.ref_time_ns[i], r.ready_ns[i],
-                                        r.threshold_on[i], r.threshold_off[i], r.leak_per_ns[i], kAnyExact && r.due_ns[i] == kAlwaysExact);
+    return quietStep<kLowpass, kResets>(c, e0, r.lux[i], x0, x1, r.y[i], r.ref[i], r.ref_time_ns[i], r.ready_ns[i], r.threshold_on[i],
+                                        r.threshold_off[i], r.leak_per_ns[i], kAnyExact && r.due_ns[i] == kAlwaysExact);
   }
 
   // Every pixel of the block through the whole step.
@@ -182,8 +188,8 @@ struct Kernel {
 
   // Lists the block's pixels whose bits are set (ascending), with their illuminance and, where asked,
   // input log at t0.
-  [[gnu::always_inline]] inline static int list(int j0, std::uint32_t bits, const float* __restrict e0, const float* __restrict x0, int* __restrict out,
-                                                float* __restrict e0_out, float* __restrict x0_out) {
+  [[gnu::always_inline]] inline static int list(int j0, std::uint32_t bits, const float* __restrict e0, const float* __restrict x0,
+                                                int* __restrict out, float* __restrict e0_out, float* __restrict x0_out) {
     int n = 0;
     for (; bits != 0; bits &= bits - 1, ++n) {
       const int k = __builtin_ctz(bits);
@@ -200,11 +206,11 @@ struct Kernel {
   // static blocks save.
   template <bool kLowpass>
   [[gnu::always_inline]] inline QuietCounts block(int j0, int m, QuietCounts at) const {
-    float *__restrict e0 = r.last_lux + j0, *__restrict x0 = r.x + j0;  // read and written through these alone
+    float* __restrict e0 = r.last_lux + j0, * __restrict x0 = r.x + j0;  // read and written through these alone
     const float* __restrict e1 = r.lux + j0;
-    const float *__restrict on = r.threshold_on + j0, *__restrict off = r.threshold_off + j0, *__restrict leak = r.leak_per_ns + j0;
+    const float* __restrict on = r.threshold_on + j0, * __restrict off = r.threshold_off + j0, * __restrict leak = r.leak_per_ns + j0;
     const double* __restrict due = r.due_ns + j0;
-    double *__restrict ref = r.ref + j0, *__restrict ref_time = r.ref_time_ns + j0, *__restrict ready = r.ready_ns + j0;
+    double* __restrict ref = r.ref + j0, * __restrict ref_time = r.ref_time_ns + j0, * __restrict ready = r.ready_ns + j0;
     double* __restrict settled = r.settled_until_ns + j0;
     float* __restrict y = r.y + j0;
     double& block_settled_until = r.block_settled_until_ns[j0 / kBlock];
@@ -243,12 +249,16 @@ struct Kernel {
     const bool any_exact = r.block_always_exact[j0 / kBlock] != 0;
     if (pending) {
       // Refractory pixels (an event in the last frame or so) cost one more exp: only where there are some.
-      if (any_exact) fullStep<kLowpass, true, true>(j0, m, e0, x0, x1, quiet);
-      else fullStep<kLowpass, true, false>(j0, m, e0, x0, x1, quiet);
+      if (any_exact)
+        fullStep<kLowpass, true, true>(j0, m, e0, x0, x1, quiet);
+      else
+        fullStep<kLowpass, true, false>(j0, m, e0, x0, x1, quiet);
       block_settled_until = kNotSettled, bounds_known = 0;  // which pixels came to rest: a later frame's resting test
     } else if (full) {
-      if (any_exact) fullStep<kLowpass, false, true>(j0, m, e0, x0, x1, quiet);
-      else fullStep<kLowpass, false, false>(j0, m, e0, x0, x1, quiet);
+      if (any_exact)
+        fullStep<kLowpass, false, true>(j0, m, e0, x0, x1, quiet);
+      else
+        fullStep<kLowpass, false, false>(j0, m, e0, x0, x1, quiet);
       block_settled_until = kNotSettled, bounds_known = 0;
     } else {
       // The resting test needs the reference only where the settled bounds do not already cover the
@@ -319,7 +329,8 @@ template <bool kLowpass>
   QuietCounts total;
   for (int j0 = 0; j0 < n; j0 += Kernel::kBlock) {
     // All blocks but a row's last with the constant width, so that it is what the loops see.
-    const QuietCounts c = j0 + Kernel::kBlock <= n ? kernel.block<kLowpass>(j0, Kernel::kBlock, total) : kernel.block<kLowpass>(j0, n - j0, total);
+    const QuietCounts c =
+        j0 + Kernel::kBlock <= n ? kernel.block<kLowpass>(j0, Kernel::kBlock, total) : kernel.block<kLowpass>(j0, n - j0, total);
     total.flagged += c.flagged, total.noisy += c.noisy;
   }
   return total;
@@ -330,10 +341,11 @@ template <bool kLowpass>
 // results stay deterministic there. Everything it calls is inlined into it (a lambda would be
 // compiled for the default level only). `omp simd` (-fopenmp-simd: the pragma only, no OpenMP
 // runtime) because GCC 12's cost model otherwise keeps the single-precision loops scalar.
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-QuietCounts advance(const QuietFrame& f, const QuietRun& r, int n) {
-  const Kernel kernel{r, {f.t0_ns, f.t1_ns, static_cast<float>((f.t1_ns - f.t0_ns) * kSecondsPerNs), static_cast<float>(f.t1_ns - f.t0_ns), f.dark_lux,
-                         f.log_dark, f.rate_per_lux, f.min_rate, f.max_rate}};
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) QuietCounts advance(const QuietFrame& f, const QuietRun& r,
+                                                                                                  int n) {
+  const Kernel kernel{r,
+                      {f.t0_ns, f.t1_ns, static_cast<float>((f.t1_ns - f.t0_ns) * kSecondsPerNs), static_cast<float>(f.t1_ns - f.t0_ns),
+                       f.dark_lux, f.log_dark, f.rate_per_lux, f.min_rate, f.max_rate}};
   return f.lowpass ? advanceRun<true>(kernel, n) : advanceRun<false>(kernel, n);
 }
 

@@ -37,7 +37,7 @@ struct QuietFrame {
   double t0_ns = 0.0, t1_ns = 0.0;  // the interval (ns as doubles: exact below 2^53 ns, 104 days)
   float dark_lux = 0.05f, log_dark = 0.0f;
   bool lowpass = true;
-  float rate_per_lux = 0.0f;        // 2π · cutoff_hz / reference illuminance (rad/s per lux)
+  float rate_per_lux = 0.0f;               // 2π · cutoff_hz / reference illuminance (rad/s per lux)
   float min_rate = 0.0f, max_rate = 0.0f;  // 2π · min_cutoff_hz and 2π · cutoff_hz (rad/s)
 };
 
@@ -48,7 +48,7 @@ struct QuietRun {
   // forward to this frame's here, in place, so that a block whose input repeats costs no writes.
   float* last_lux = nullptr;
   float* x = nullptr;
-  float* y = nullptr;          // photoreceptor output (updated when quiet)
+  float* y = nullptr;  // photoreceptor output (updated when quiet)
   // The change-detector reference at ref_time_ns, and when a reset is pending the end of the
   // refractory period (-inf: none): re-memorised here when the pixel becomes ready in a quiet interval.
   double* ref = nullptr;
@@ -56,7 +56,7 @@ struct QuietRun {
   double* ready_ns = nullptr;
   const float* threshold_on = nullptr;
   const float* threshold_off = nullptr;
-  const float* leak_per_ns = nullptr;   // reference drift towards ON, log units per ns
+  const float* leak_per_ns = nullptr;  // reference drift towards ON, log units per ns
   // The next scheduled noise event (listed in `noisy` for an interval ending at or after it); -inf:
   // the pixel always takes the exact path (dead, second-order low-pass).
   const double* due_ns = nullptr;

@@ -28,8 +28,8 @@ struct FirstOrderInterval {
 
 // The change detector's state, carried from interval to interval.
 struct DetectorState {
-  double y = 0.0;             // photoreceptor output
-  double ref = 0.0;           // reference, at the interval's start on entry and its end on return
+  double y = 0.0;              // photoreceptor output
+  double ref = 0.0;            // reference, at the interval's start on entry and its end on return
   bool reset_pending = false;  // refractory: the reference is re-memorised at ready_ns
   // In whole nanoseconds, as stored between frames, so that where frames fall cannot move it.
   std::int64_t ready_ns = 0;
@@ -64,7 +64,10 @@ struct DetectorCurve {
       valueAndSlope(u, f, df);
       f -= level;
       if (f == 0.0) return u;
-      if ((f < 0.0) == rising) a = u; else b = u;
+      if ((f < 0.0) == rising)
+        a = u;
+      else
+        b = u;
       double next = df != 0.0 ? u - f / df : 0.5 * (a + b);
       if (!(next >= a && next <= b)) next = 0.5 * (a + b);
       if (std::abs(next - u) < 1e-13 || b - a < 1e-13) return next;
@@ -79,8 +82,8 @@ struct DetectorCurve {
 // Advances the detector over one interval; on_event(u_s, polarity) is called for every crossing in
 // time order and returns the reference's jump (the polarity's threshold, plus any reset noise).
 template <typename OnEvent>
-void advanceFirstOrder(const FirstOrderInterval& in, double threshold_on, double threshold_off, double refractory_s,
-                       DetectorState& st, OnEvent&& on_event) {
+void advanceFirstOrder(const FirstOrderInterval& in, double threshold_on, double threshold_off, double refractory_s, DetectorState& st,
+                       OnEvent&& on_event) {
   const double H = in.duration_s, r = in.drift_per_s, tau = in.tau_s, xa = in.x_start;
   const double s = H > 0.0 ? (in.x_end - xa) / H : 0.0;
   // y(u) = xa + s (u - τ) + γ e^(-u/τ); the reference falls at r from its value ref_at at u_ref.
@@ -117,8 +120,10 @@ void advanceFirstOrder(const FirstOrderInterval& in, double threshold_on, double
     int polarity = 0;
     double a = u_lo;
     const double da = valueAt(d, a);
-    if (da >= threshold_on) u_c = a, polarity = 1;
-    else if (da <= -threshold_off) u_c = a, polarity = -1;
+    if (da >= threshold_on)
+      u_c = a, polarity = 1;
+    else if (da <= -threshold_off)
+      u_c = a, polarity = -1;
     for (int piece = 0; piece < 2 && polarity == 0; ++piece) {
       const double b = piece == 0 && u_star > a && u_star < H ? u_star : H;
       const double db = valueAt(d, b);

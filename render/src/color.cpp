@@ -29,7 +29,8 @@ double planck(double nm, double kelvin) {
 
 Rgb unitLuminanceTint(const Rgb& tint) {
   const double y = luminance(tint);
-  if (!(y > 0.0) || (tint < 0.0).any()) throw OptionError("tint_rgb", "non-negative values with a positive luminance", "a zero or negative colour");
+  if (!(y > 0.0) || (tint < 0.0).any())
+    throw OptionError("tint_rgb", "non-negative values with a positive luminance", "a zero or negative colour");
   return tint / y;
 }
 

@@ -10,7 +10,8 @@ std::int64_t diffuseSurfaceKey(int shape, const Eigen::Vector3d& geometric_norma
   // Seven steps a unit of each component: faces of a box land far apart, a curved shape breaks into
   // patches whose normals differ by under about 8°.
   auto step = [](double c) { return static_cast<std::int64_t>(std::lround((std::clamp(c, -1.0, 1.0) + 1.0) * 7.0)); };
-  return ((static_cast<std::int64_t>(shape) * 16 + step(geometric_normal.x())) * 16 + step(geometric_normal.y())) * 16 + step(geometric_normal.z());
+  return ((static_cast<std::int64_t>(shape) * 16 + step(geometric_normal.x())) * 16 + step(geometric_normal.y())) * 16 +
+         step(geometric_normal.z());
 }
 
 namespace {

@@ -17,8 +17,14 @@ const std::vector<std::string> kChannels{"R", "G", "B", "Y", "depth.Z", "N.X", "
 }
 
 Frame::Frame(int w, int h)
-    : width(w), height(h), rgb(static_cast<size_t>(w) * static_cast<size_t>(h) * 3, 0.0f), luminance(static_cast<size_t>(w) * static_cast<size_t>(h), 0.0f),
-      depth_m(luminance.size(), 0.0f), normal(rgb.size(), 0.0f), object_id(luminance.size(), 0), motion_px_s(2 * luminance.size(), 0.0f) {}
+    : width(w),
+      height(h),
+      rgb(static_cast<size_t>(w) * static_cast<size_t>(h) * 3, 0.0f),
+      luminance(static_cast<size_t>(w) * static_cast<size_t>(h), 0.0f),
+      depth_m(luminance.size(), 0.0f),
+      normal(rgb.size(), 0.0f),
+      object_id(luminance.size(), 0),
+      motion_px_s(2 * luminance.size(), 0.0f) {}
 
 double meanSamplesPerPixel(const std::vector<std::uint32_t>& samples) {
   double sum = 0.0;
@@ -83,7 +89,9 @@ Frame readFrameExr(const std::string& path) {
   std::vector<const std::vector<float>*> p;
   for (const auto& name : kChannels) {
     p.push_back(channel(name));
-    if (!p.back()) throw InputError(path + ": expected a leosim frame with channels R G B Y depth.Z N.X N.Y N.Z objectId motion.U motion.V, missing " + name);
+    if (!p.back())
+      throw InputError(path + ": expected a leosim frame with channels R G B Y depth.Z N.X N.Y N.Z objectId motion.U motion.V, missing " +
+                       name);
   }
   Frame f(width, height);
   for (size_t i = 0; i < n; ++i) {

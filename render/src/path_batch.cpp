@@ -13,9 +13,7 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // Offsets a new ray's origin off the surface: Embree hits are float, ~1e-7 relative.
-Eigen::Vector3d offsetOrigin(const SurfaceHit& hit) {
-  return hit.p + hit.ng * (1e-5 * std::max(1.0, hit.p.cwiseAbs().maxCoeff()));
-}
+Eigen::Vector3d offsetOrigin(const SurfaceHit& hit) { return hit.p + hit.ng * (1e-5 * std::max(1.0, hit.p.cwiseAbs().maxCoeff())); }
 
 int pickLight(const double* pmf, size_t n, double u) {
   double acc = 0.0;
@@ -146,7 +144,8 @@ bool PathBatch::shade(State& path, const RTCRayHit& traced) {
     for (size_t li = 0; li < lights.size(); ++li)
       if (lights[li]->atInfinity()) {
         const Rgb le = lights[li]->radiance(d, Eigen::Vector3d::Zero());
-        if ((le > 0.0).any()) sink(true, static_cast<int>(li)) += path.beta * le * emissionWeight(static_cast<int>(li), Eigen::Vector3d::Zero());
+        if ((le > 0.0).any())
+          sink(true, static_cast<int>(li)) += path.beta * le * emissionWeight(static_cast<int>(li), Eigen::Vector3d::Zero());
       }
     return false;
   }
@@ -161,7 +160,9 @@ bool PathBatch::shade(State& path, const RTCRayHit& traced) {
   // faces away from the viewer falls back to the geometric one.
   // The mesh's tangent orients anisotropic roughness; without one any frame around the normal does.
   const bool has_tangent = hit->tangent.squaredNorm() > 0.0;
-  auto frameAround = [&](const Eigen::Vector3d& n) { return has_tangent ? Frame3::fromNormalTangent(n, hit->tangent) : Frame3::fromNormal(n); };
+  auto frameAround = [&](const Eigen::Vector3d& n) {
+    return has_tangent ? Frame3::fromNormalTangent(n, hit->tangent) : Frame3::fromNormal(n);
+  };
   Frame3 frame = frameAround(hit->ns);
   Eigen::Vector3d wo = frame.toLocal(-d);
   if (wo.z() <= 0.0) {
@@ -201,7 +202,8 @@ bool PathBatch::shade(State& path, const RTCRayHit& traced) {
     const double light_pdf = pick_probability * ls->pdf;
     const double w = ls->delta ? 1.0 : powerHeuristic(light_pdf, material.pdf(wo, wi));
     shadow_rays_.push_back(ray);
-    shadows_.push_back({path_index, static_cast<std::uint32_t>(li), sinkIsFiltered(false, li), Rgb(path.beta * f * ls->radiance * (w / light_pdf))});
+    shadows_.push_back(
+        {path_index, static_cast<std::uint32_t>(li), sinkIsFiltered(false, li), Rgb(path.beta * f * ls->radiance * (w / light_pdf))});
   };
   const bool all_lights = options_.light_sampling == LightSampling::kAll ||
                           (options_.light_sampling == LightSampling::kAllAtFirstVertex && depth == 0) ||

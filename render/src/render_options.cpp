@@ -15,15 +15,20 @@ void AdaptiveSamplingOptions::check() const {
   if (min_samples_per_pixel < 1 || min_samples_per_pixel > 1 << 20)
     throw OptionError("min_samples_per_pixel", "an integer in 1..1048576", std::to_string(min_samples_per_pixel));
   if (max_samples_per_pixel < min_samples_per_pixel || max_samples_per_pixel > 1 << 20)
-    throw OptionError("max_samples_per_pixel", fmt::format("an integer in {}..1048576 (at least min_samples_per_pixel)", min_samples_per_pixel),
+    throw OptionError("max_samples_per_pixel",
+                      fmt::format("an integer in {}..1048576 (at least min_samples_per_pixel)", min_samples_per_pixel),
                       std::to_string(max_samples_per_pixel));
-  if (!(target_log_error > 0.0 && target_log_error <= 10.0)) throw OptionError("target_log_error", "a number in (0, 10]", fmt::format("{}", target_log_error));
-  if (!(log_floor_cd_m2 > 0.0 && std::isfinite(log_floor_cd_m2))) throw OptionError("log_floor_cd_m2", "a number > 0", fmt::format("{}", log_floor_cd_m2));
+  if (!(target_log_error > 0.0 && target_log_error <= 10.0))
+    throw OptionError("target_log_error", "a number in (0, 10]", fmt::format("{}", target_log_error));
+  if (!(log_floor_cd_m2 > 0.0 && std::isfinite(log_floor_cd_m2)))
+    throw OptionError("log_floor_cd_m2", "a number > 0", fmt::format("{}", log_floor_cd_m2));
 }
 
 void checkDiffuseFilterOptions(int radius_px, double path_share) {
-  if (radius_px < 0 || radius_px > 256) throw OptionError("diffuse_filter_radius_px", "an integer in 0..256 (0: off)", std::to_string(radius_px));
-  if (!(path_share > 0.0 && path_share <= 1.0)) throw OptionError("diffuse_filter_path_share", "a number in (0, 1]", fmt::format("{}", path_share));
+  if (radius_px < 0 || radius_px > 256)
+    throw OptionError("diffuse_filter_radius_px", "an integer in 0..256 (0: off)", std::to_string(radius_px));
+  if (!(path_share > 0.0 && path_share <= 1.0))
+    throw OptionError("diffuse_filter_path_share", "a number in (0, 1]", fmt::format("{}", path_share));
 }
 
 void RenderOptions::check() const {

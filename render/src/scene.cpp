@@ -22,10 +22,12 @@ void embreeError(void*, RTCError code, const char* message) {
 
 void attachMesh(RTCDevice device, RTCScene scene, const TriangleMesh& mesh, unsigned geom_id) {
   RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positions.size()));
+  auto* v = static_cast<float*>(
+      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positions.size()));
   for (size_t i = 0; i < mesh.positions.size(); ++i)
     for (int k = 0; k < 3; ++k) v[3 * i + static_cast<size_t>(k)] = mesh.positions[i][k];
-  auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.triangles.size()));
+  auto* idx = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.triangles.size()));
   for (size_t i = 0; i < mesh.triangles.size(); ++i)
     for (int k = 0; k < 3; ++k) idx[3 * i + static_cast<size_t>(k)] = mesh.triangles[i][static_cast<size_t>(k)];
   rtcCommitGeometry(g);
@@ -210,7 +212,8 @@ void SceneInstant::build(const GroupPoses& open, const GroupPoses* close) {
       world_from_instance_close_.push_back(poseOf(*close, gi));
       rtcSetGeometryTimeStepCount(inst, 2);
       const Eigen::Quaterniond q_open(world_from_group.linear());
-      const RTCQuaternionDecomposition a = decomposition(world_from_group, q_open), b = decomposition(world_from_instance_close_.back(), q_open);
+      const RTCQuaternionDecomposition a = decomposition(world_from_group, q_open),
+                                       b = decomposition(world_from_instance_close_.back(), q_open);
       rtcSetGeometryTransformQuaternion(inst, 0, &a);
       rtcSetGeometryTransformQuaternion(inst, 1, &b);
     } else {
@@ -268,7 +271,8 @@ void SceneInstant::occluded(RTCRay* rays, std::size_t n, bool coherent) const {
     occludedInPackets(top_, &ctx, scene_.packet_width_, rays, n);
 }
 
-std::optional<SurfaceHit> SceneInstant::surfaceHit(const RTCRayHit& rh, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double time) const {
+std::optional<SurfaceHit> SceneInstant::surfaceHit(const RTCRayHit& rh, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                                                   double time) const {
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   const unsigned gi = rh.hit.instID[0];
   const Scene::Group& group = scene_.groups_[gi];

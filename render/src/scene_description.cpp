@@ -80,7 +80,8 @@ void computeTangents(TriangleMesh& mesh) {
   for (const auto& t : mesh.triangles) {
     const Eigen::Vector3d p0 = mesh.positions[t[0]].cast<double>(), e1 = mesh.positions[t[1]].cast<double>() - p0,
                           e2 = mesh.positions[t[2]].cast<double>() - p0;
-    const Eigen::Vector2d w0 = mesh.uvs[t[0]].cast<double>(), d1 = mesh.uvs[t[1]].cast<double>() - w0, d2 = mesh.uvs[t[2]].cast<double>() - w0;
+    const Eigen::Vector2d w0 = mesh.uvs[t[0]].cast<double>(), d1 = mesh.uvs[t[1]].cast<double>() - w0,
+                          d2 = mesh.uvs[t[2]].cast<double>() - w0;
     const double det = d1.x() * d2.y() - d2.x() * d1.y();
     if (std::abs(det) < 1e-20) continue;  // degenerate mapping: this triangle has no ∂p/∂u
     // ∂p/∂u and ∂p/∂v scaled by the triangle's doubled area, so larger triangles weigh more.
@@ -93,7 +94,8 @@ void computeTangents(TriangleMesh& mesh) {
   }
   mesh.tangents.assign(mesh.positions.size(), Eigen::Vector4f(1, 0, 0, 1));
   for (size_t i = 0; i < mesh.positions.size(); ++i) {
-    const Eigen::Vector3d n = mesh.normals.size() == mesh.positions.size() ? Eigen::Vector3d(mesh.normals[i].cast<double>()) : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d n =
+        mesh.normals.size() == mesh.positions.size() ? Eigen::Vector3d(mesh.normals[i].cast<double>()) : Eigen::Vector3d::Zero();
     Eigen::Vector3d t = tan[i];
     if (n.squaredNorm() > 0) t -= n * n.dot(t);
     if (t.squaredNorm() < 1e-30) continue;

@@ -30,7 +30,8 @@ eventcam::EventStream ringWindow(int count) {
     } else {
       x = rng.uniform(0, kW - 1), y = rng.uniform(0, kH - 1);
     }
-    ev[static_cast<size_t>(i)] = {i * 1000, static_cast<std::uint16_t>(std::clamp(x, 0.0, kW - 1.0)), static_cast<std::uint16_t>(std::clamp(y, 0.0, kH - 1.0)),
+    ev[static_cast<size_t>(i)] = {i * 1000, static_cast<std::uint16_t>(std::clamp(x, 0.0, kW - 1.0)),
+                                  static_cast<std::uint16_t>(std::clamp(y, 0.0, kH - 1.0)),
                                   static_cast<std::int8_t>(rng.uniform() < 0.5 ? 1 : -1), eventcam::EventLabel::kSignal};
   }
   return ev;

@@ -52,7 +52,8 @@ void BM_DvsFrames(benchmark::State& state) {
   // Frames are made before timing so only the emulator is measured.
   std::vector<std::vector<float>> frames(64, std::vector<float>(n));
   for (int f = 0; f < 64; ++f)
-    for (size_t i = 0; i < n; ++i) frames[static_cast<size_t>(f)][i] = static_cast<float>(200.0 * (1.2 + std::sin(0.05 * static_cast<double>(i % 346) + 0.3 * f)));
+    for (size_t i = 0; i < n; ++i)
+      frames[static_cast<size_t>(f)][i] = static_cast<float>(200.0 * (1.2 + std::sin(0.05 * static_cast<double>(i % 346) + 0.3 * f)));
   timeFrames(state, dvs, frames);
 }
 BENCHMARK(BM_DvsFrames)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -88,7 +89,8 @@ void BM_DvsRenderedLike(benchmark::State& state) {
       for (int x = 0; x < 346; ++x) {
         const double background = 2.0 * std::pow(1000.0, 0.5 + 0.5 * std::sin(0.03 * x) * std::cos(0.05 * y));
         const double lit = std::abs(std::hypot(x - cx, y - 130.0) - 40.0) < 3.0 ? 5000.0 : background;
-        frames[static_cast<size_t>(f)][static_cast<size_t>(y) * 346 + static_cast<size_t>(x)] = static_cast<float>(lit * std::exp(0.05 * unit(noise)));
+        frames[static_cast<size_t>(f)][static_cast<size_t>(y) * 346 + static_cast<size_t>(x)] =
+            static_cast<float>(lit * std::exp(0.05 * unit(noise)));
       }
   }
   timeFrames(state, dvs, frames);
@@ -110,8 +112,8 @@ struct RenderedBench {
     ro.samples_per_pixel = s.run.samples_per_pixel;
     ro.max_depth = s.run.max_depth;
     ro.seed = s.seed;
-    const std::vector<float> cosines =
-        leo::eventcam::chiefRayCosines(camera.width(), camera.height(), camera.fx(), camera.principalPoint().x(), camera.principalPoint().y());
+    const std::vector<float> cosines = leo::eventcam::chiefRayCosines(camera.width(), camera.height(), camera.fx(),
+                                                                      camera.principalPoint().x(), camera.principalPoint().y());
     const double end_s = s.run.end_s >= 0.0 ? s.run.end_s : s.endTime();
     for (int k = 0; k < kFrames; ++k) {
       const auto instant = scene.at(s.groupPosesAt(0.5 * (s.run.start_s + end_s) + k * kFrameS));
@@ -160,8 +162,8 @@ void BM_DvsDefaultRunFrames(benchmark::State& state) {
   }
   const leo::sim::Scenario s = leo::sim::loadScenario(std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml");
   const leo::render::CameraModel camera(s.bench.camera);
-  const std::vector<float> cosines =
-      leo::eventcam::chiefRayCosines(camera.width(), camera.height(), camera.fx(), camera.principalPoint().x(), camera.principalPoint().y());
+  const std::vector<float> cosines = leo::eventcam::chiefRayCosines(camera.width(), camera.height(), camera.fx(),
+                                                                    camera.principalPoint().x(), camera.principalPoint().y());
   leo::eventcam::FrameSourceOptions so;
   so.width = camera.width(), so.height = camera.height();
   const auto source = leo::eventcam::openFrameSource(dir, so);

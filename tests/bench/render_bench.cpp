@@ -75,7 +75,16 @@ void BM_PathTracerMovingFrames(benchmark::State& state) {
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations() * kFrames), benchmark::Counter::kIsRate);
   state.counters["rays_per_frame"] = static_cast<double>(rays) / static_cast<double>(state.iterations() * kFrames);
 }
-BENCHMARK(BM_PathTracerMovingFrames)->Args({0, 0})->Args({1, 0})->Args({0, 1})->Args({1, 1})->Args({0, 2})->Args({1, 2})->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PathTracerMovingFrames)
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Args({0, 2})
+    ->Args({1, 2})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_RawEmbreeCameraRays(benchmark::State& state) {
   Bench& b = bench();
@@ -84,13 +93,16 @@ void BM_RawEmbreeCameraRays(benchmark::State& state) {
   for (int y = 0; y < 260; ++y)
     for (int x = 0; x < 346; ++x) {
       log.origins.push_back(b.s.bench.world_from_cam.translation().cast<float>());
-      log.directions.push_back((b.s.bench.world_from_cam.linear() * b.camera.rayDirection({x + rng.uniform(-0.5, 0.5), y + rng.uniform(-0.5, 0.5)})).cast<float>());
+      log.directions.push_back(
+          (b.s.bench.world_from_cam.linear() * b.camera.rayDirection({x + rng.uniform(-0.5, 0.5), y + rng.uniform(-0.5, 0.5)}))
+              .cast<float>());
       log.t_max.push_back(std::numeric_limits<float>::infinity());
       log.time.push_back(0.0f);
       log.shadow.push_back(0);
     }
   for (auto _ : state) benchmark::DoNotOptimize(b.instant->rawTrace(log));
-  state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(state.iterations() * log.origins.size()), benchmark::Counter::kIsRate);
+  state.counters["rays_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * log.origins.size()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RawEmbreeCameraRays)->Unit(benchmark::kMillisecond);
 
@@ -110,7 +122,8 @@ void BM_RawEmbreePathTracerRays(benchmark::State& state) {
     return l;
   }();
   for (auto _ : state) benchmark::DoNotOptimize(b.instant->rawTrace(log));
-  state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(state.iterations() * log.origins.size()), benchmark::Counter::kIsRate);
+  state.counters["rays_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * log.origins.size()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RawEmbreePathTracerRays)->Unit(benchmark::kMillisecond);
 

@@ -86,8 +86,10 @@ std::vector<Case> readCorpus() {
         std::string name, what;
         parts >> name >> what;
         if (what.empty()) fail("expected NAME and a source or count");
-        if (verb == "copy") c.files.push_back({FileStep::kCopy, name, substituted(what), 0});
-        else c.files.push_back({verb == "bytes" ? FileStep::kRandomBytes : FileStep::kTruncate, name, {}, std::stoll(what)});
+        if (verb == "copy")
+          c.files.push_back({FileStep::kCopy, name, substituted(what), 0});
+        else
+          c.files.push_back({verb == "bytes" ? FileStep::kRandomBytes : FileStep::kTruncate, name, {}, std::stoll(what)});
       } else if (verb == "mkdir") {
         c.files.push_back({FileStep::kMkdir, rest, {}, 0});
       } else if (verb == "run") {
@@ -117,12 +119,8 @@ void makeFiles(const Case& c, const fs::path& dir) {
     if (f.kind != FileStep::kMkdir && p.has_parent_path()) fs::create_directories(p.parent_path());
     switch (f.kind) {
       case FileStep::kText:
-      case FileStep::kTextCrlf:
-        std::ofstream(p, std::ios::binary) << f.text;
-        break;
-      case FileStep::kCopy:
-        fs::copy_file(f.text, p, fs::copy_options::overwrite_existing);
-        break;
+      case FileStep::kTextCrlf: std::ofstream(p, std::ios::binary) << f.text; break;
+      case FileStep::kCopy: fs::copy_file(f.text, p, fs::copy_options::overwrite_existing); break;
       case FileStep::kRandomBytes: {
         std::mt19937 rng(static_cast<unsigned>(f.count));
         std::string bytes(static_cast<size_t>(f.count), '\0');
@@ -130,12 +128,8 @@ void makeFiles(const Case& c, const fs::path& dir) {
         std::ofstream(p, std::ios::binary) << bytes;
         break;
       }
-      case FileStep::kTruncate:
-        fs::resize_file(p, static_cast<std::uintmax_t>(f.count));
-        break;
-      case FileStep::kMkdir:
-        fs::create_directories(p);
-        break;
+      case FileStep::kTruncate: fs::resize_file(p, static_cast<std::uintmax_t>(f.count)); break;
+      case FileStep::kMkdir: fs::create_directories(p); break;
     }
   }
 }

@@ -54,6 +54,23 @@ TEST(Cli, HelpOnEveryLevel) {
   }
 }
 
+// The help shows each option's default from the variable it sets, which the option structs
+// initialise; the texts repeat none by hand (a repeated default goes stale when the struct changes).
+TEST(Cli, HelpShowsTheDefaultsTheOptionsHold) {
+  const Result study = run("study convergence --help");
+  EXPECT_EQ(study.rc, 0);
+  for (const char* shown : {"--start-s FLOAT=0.5", "--end-s FLOAT=0.7", "--rate-hz FLOAT=400", "--reference-spp INT=256"})
+    EXPECT_NE(study.output.find(shown), std::string::npos) << shown << "\n" << study.output;
+  const Result train = run("train --help");
+  EXPECT_NE(train.output.find("--epochs INT=10"), std::string::npos) << train.output;
+  for (const char* args :
+       {"--help", "run --help", "render --help", "events --help", "detect --help", "train --help", "study lighting --help",
+        "study convergence --help", "dataset --help", "benchmark --help", "assets --help", "truth --help"}) {
+    const Result r = run(args);
+    EXPECT_EQ(r.output.find("(default "), std::string::npos) << args << "\n" << r.output;
+  }
+}
+
 TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(run("").rc, 2);
   EXPECT_EQ(run("frobnicate").rc, 2);
@@ -106,7 +123,8 @@ TEST(Cli, RenderWritesAFloatExrAndPreview) {
   EXPECT_EQ(bad.rc, 2);
   EXPECT_EQ(bad.output, "leosim: error: --spp: expected an integer in 1..1048576, got 0\n");
   const auto blurred = dir.path() / "blur.exr";
-  const Result shutter = run("render " + kSource + "/configs/scenarios/default.yaml --time 2 --spp 1 --shutter-s 0.02 --out " + blurred.string());
+  const Result shutter =
+      run("render " + kSource + "/configs/scenarios/default.yaml --time 2 --spp 1 --shutter-s 0.02 --out " + blurred.string());
   ASSERT_EQ(shutter.rc, 0) << shutter.output;
   EXPECT_TRUE(std::filesystem::exists(blurred));
   const Result bad_shutter = run("render " + kSource + "/configs/scenarios/default.yaml --shutter-s -1 --out " + blurred.string());
@@ -117,7 +135,8 @@ TEST(Cli, RenderWritesAFloatExrAndPreview) {
 TEST(Cli, RenderTakesTheScenariosQualityUnlessAFlagSetsIt) {
   // The frame a run would make: the scenario's adaptive sampler, then a fixed count from --spp.
   TempDir dir;
-  const auto scenario = dir.write("adaptive.yaml", "extends: [" + kSource + "/configs/scenarios/default.yaml, " + kSource + "/configs/presets/quality/legacy_4spp.yaml]\n" +
+  const auto scenario = dir.write("adaptive.yaml", "extends: [" + kSource + "/configs/scenarios/default.yaml, " + kSource +
+                                                       "/configs/presets/quality/legacy_4spp.yaml]\n" +
                                                        "run: {max_depth: 2, adaptive_sampling: {enabled: true, min_samples_per_pixel: 2, "
                                                        "max_samples_per_pixel: 4, target_log_error: 10}}\n");
   const auto exr = dir.path() / "f.exr";
@@ -131,8 +150,10 @@ TEST(Cli, RenderTakesTheScenariosQualityUnlessAFlagSetsIt) {
 
 TEST(Cli, RunWritesEventsLabelsSummaryAndManifest) {
   TempDir dir;
-  const auto scenario = dir.write("short.yaml", "extends: [" + kSource + "/configs/scenarios/default.yaml, " + kSource + "/configs/presets/quality/legacy_4spp.yaml]\n" +
-                                                    "run: {end_s: 0.02, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 1, max_depth: 2}\n");
+  const auto scenario =
+      dir.write("short.yaml", "extends: [" + kSource + "/configs/scenarios/default.yaml, " + kSource +
+                                  "/configs/presets/quality/legacy_4spp.yaml]\n" +
+                                  "run: {end_s: 0.02, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 1, max_depth: 2}\n");
   const Result r = run("run " + scenario.string() + " --out " + (dir.path() / "out").string());
   ASSERT_EQ(r.rc, 0) << r.output;
   for (const char* f : {"events.h5", "labels.csv", "summary.json", "manifest.json", "detections.csv", "saturation.csv", "aps/000000.png",
@@ -151,17 +172,19 @@ TEST(Cli, RunWritesEventsLabelsSummaryAndManifest) {
   const Result traced = run("detect --events " + out + "/events.h5 --scenario " + scenario.string() + " --out " + out +
                             "/again.csv --trace-dir " + out + "/trace --labels " + out + "/labels.csv");
   EXPECT_EQ(traced.rc, 0) << traced.output;
-  const Result no_dir = run("detect --events " + out + "/events.h5 --scenario " + scenario.string() + " --out " + out + "/again.csv --labels " + out +
-                            "/labels.csv");
+  const Result no_dir = run("detect --events " + out + "/events.h5 --scenario " + scenario.string() + " --out " + out +
+                            "/again.csv --labels " + out + "/labels.csv");
   EXPECT_EQ(no_dir.rc, 2);
   EXPECT_EQ(no_dir.output, "leosim: error: --labels: only used with --trace-dir\n");
 }
 
 TEST(Cli, EventsFromARunsOwnFramesEqualTheRunsEvents) {
   TempDir dir;
-  const auto scenario = dir.write("frames.yaml", "extends: [" + kSource + "/configs/scenarios/default.yaml, " + kSource + "/configs/presets/quality/legacy_4spp.yaml]\n" +
-                                                     "run: {start_s: 2, end_s: 2.03, time_sampling: fixed, render_rate_hz: 200, samples_per_pixel: 1, max_depth: 2,\n"
-                                                     "      write_frames: true, event_formats: [txt]}\n");
+  const auto scenario =
+      dir.write("frames.yaml",
+                "extends: [" + kSource + "/configs/scenarios/default.yaml, " + kSource + "/configs/presets/quality/legacy_4spp.yaml]\n" +
+                    "run: {start_s: 2, end_s: 2.03, time_sampling: fixed, render_rate_hz: 200, samples_per_pixel: 1, max_depth: 2,\n"
+                    "      write_frames: true, event_formats: [txt]}\n");
   const std::string out = (dir.path() / "out").string();
   const Result r = run("run " + scenario.string() + " --out " + out);
   ASSERT_EQ(r.rc, 0) << r.output;
@@ -171,16 +194,19 @@ TEST(Cli, EventsFromARunsOwnFramesEqualTheRunsEvents) {
   const Result e = run("events --frames " + out + "/frames --sensor " + scenario.string() + " --out " + out + "/again.txt --threads 1");
   ASSERT_EQ(e.rc, 0) << e.output;
   EXPECT_EQ(leo::testing::readFile(dir.path() / "out/again.txt"), leo::testing::readFile(dir.path() / "out/events.txt"));
-  const Result noisy = run("events -i " + out + "/frames --sensor " + scenario.string() + " --preset v2e-noisy --out " + out + "/noisy.txt");
+  const Result noisy =
+      run("events -i " + out + "/frames --sensor " + scenario.string() + " --preset v2e-noisy --out " + out + "/noisy.txt");
   ASSERT_EQ(noisy.rc, 0) << noisy.output;
   EXPECT_NE(leo::testing::readFile(dir.path() / "out/noisy.txt"), leo::testing::readFile(dir.path() / "out/events.txt"));
   const Result bad_preset = run("events -i " + out + "/frames --sensor " + scenario.string() + " --preset loud --out " + out + "/x.txt");
   EXPECT_EQ(bad_preset.rc, 2);
   EXPECT_NE(bad_preset.output.find("--preset: loud not in {v2e-clean,v2e-noisy}"), std::string::npos) << bad_preset.output;
-  const Result bad_fps = run("events -i " + out + "/frames --sensor " + scenario.string() + " --input-slowmotion-factor -1 --out " + out + "/x.txt");
+  const Result bad_fps =
+      run("events -i " + out + "/frames --sensor " + scenario.string() + " --input-slowmotion-factor -1 --out " + out + "/x.txt");
   EXPECT_EQ(bad_fps.rc, 2);
   EXPECT_EQ(bad_fps.output, "leosim: error: --input-slowmotion-factor: expected a number > 0, got -1\n");
-  const Result old_flag = run("events -i " + out + "/frames --sensor " + scenario.string() + " --png-cd-m2-per-count 2 --out " + out + "/old.txt");
+  const Result old_flag =
+      run("events -i " + out + "/frames --sensor " + scenario.string() + " --png-cd-m2-per-count 2 --out " + out + "/old.txt");
   EXPECT_EQ(old_flag.rc, 0) << old_flag.output;
   EXPECT_NE(old_flag.output.find("--png-cd-m2-per-count is now --cd-m2-per-count"), std::string::npos) << old_flag.output;
 }
@@ -189,15 +215,19 @@ TEST(Cli, EventsFromPngsAndTheFrontStaysLean) {
   // `leosim` runs `events` on EXR frames itself and hands images and videos to leosim-full: the same
   // command line either way.
   TempDir dir;
-  const auto sensor = dir.write("sensor.yaml", "camera: {width_px: 8, height_px: 6}\nsensor: {dvs: {shot_noise_rate_hz: 0, leak_rate_hz: 0}}\n");
+  const auto sensor =
+      dir.write("sensor.yaml", "camera: {width_px: 8, height_px: 6}\nsensor: {dvs: {shot_noise_rate_hz: 0, leak_rate_hz: 0}}\n");
   for (int i = 0; i < 4; ++i) {
     std::vector<std::uint8_t> px(8 * 6, static_cast<std::uint8_t>(40 + 50 * i));
-    leo::writeImageAtomically(dir.path() / "pngs" / ("f" + std::to_string(i) + ".png"), {8, 6, 1, leo::PixelType::kUint8, {}, false}, px.data());
+    leo::writeImageAtomically(dir.path() / "pngs" / ("f" + std::to_string(i) + ".png"), {8, 6, 1, leo::PixelType::kUint8, {}, false},
+                              px.data());
   }
-  const Result r = run("events -i " + (dir.path() / "pngs").string() + " --fps 100 --sensor " + sensor.string() + " --out " + (dir.path() / "e.txt").string());
+  const Result r = run("events -i " + (dir.path() / "pngs").string() + " --fps 100 --sensor " + sensor.string() + " --out " +
+                       (dir.path() / "e.txt").string());
   ASSERT_EQ(r.rc, 0) << r.output;
   EXPECT_NE(r.output.find("4 images in " + (dir.path() / "pngs").string() + " at 100 frames/s over 0.03 s"), std::string::npos) << r.output;
-  const Result no_fps = run("events -i " + (dir.path() / "pngs").string() + " --sensor " + sensor.string() + " --out " + (dir.path() / "e.txt").string());
+  const Result no_fps =
+      run("events -i " + (dir.path() / "pngs").string() + " --sensor " + sensor.string() + " --out " + (dir.path() / "e.txt").string());
   EXPECT_EQ(no_fps.rc, 2);
   EXPECT_EQ(no_fps.output, "leosim: error: " + (dir.path() / "pngs").string() +
                                ": no timestamps.csv ('file,t_s' rows) in this folder; pass --fps to space its images evenly\n");
@@ -226,7 +256,8 @@ TEST(Cli, AFullDiskIsOneLineWithTheReasonAndLeavesNoTemporary) {
   for (int i = 0; i < 2; ++i) {
     std::vector<std::uint8_t> px(346 * 260);
     for (auto& p : px) p = static_cast<std::uint8_t>((state = state * 1664525u + 1013904223u) >> 24);  // events that compress badly
-    leo::writeImageAtomically(dir.path() / "pngs" / ("f" + std::to_string(i) + ".png"), {346, 260, 1, leo::PixelType::kUint8, {}, false}, px.data());
+    leo::writeImageAtomically(dir.path() / "pngs" / ("f" + std::to_string(i) + ".png"), {346, 260, 1, leo::PixelType::kUint8, {}, false},
+                              px.data());
   }
   for (const char* format : {"h5", "txt", "npy", "aedat4"}) {
     const std::string out = (full / (std::string("e.") + format)).string();
@@ -249,7 +280,8 @@ TEST(Cli, EventsOnOneAllowedCorePrintsNoThreadingWarning) {
   TempDir dir;
   for (int i = 0; i < 2; ++i) {
     std::vector<std::uint8_t> px(346 * 260, static_cast<std::uint8_t>(40 + 80 * i));
-    leo::writeImageAtomically(dir.path() / "pngs" / ("f" + std::to_string(i) + ".png"), {346, 260, 1, leo::PixelType::kUint8, {}, false}, px.data());
+    leo::writeImageAtomically(dir.path() / "pngs" / ("f" + std::to_string(i) + ".png"), {346, 260, 1, leo::PixelType::kUint8, {}, false},
+                              px.data());
   }
   cpu_set_t all, one;
   ASSERT_EQ(sched_getaffinity(0, sizeof all, &all), 0);
@@ -285,8 +317,10 @@ TEST(Cli, EvalExpectExitsThreeWhenAThresholdFails) {
 
 TEST(Cli, EventsFromAFramesFolderLikeV2e) {
   TempDir dir;
-  const auto sensor = dir.write("sensor.yaml", "camera: {width_px: 8, height_px: 6}\n"
-                                               "sensor: {dvs: {shot_noise_rate_hz: 0, leak_rate_hz: 0}, aps: {frame_rate_hz: 100, exposure_s: 0.001, sub_frames_per_exposure: 1}}\n");
+  const auto sensor = dir.write(
+      "sensor.yaml",
+      "camera: {width_px: 8, height_px: 6}\n"
+      "sensor: {dvs: {shot_noise_rate_hz: 0, leak_rate_hz: 0}, aps: {frame_rate_hz: 100, exposure_s: 0.001, sub_frames_per_exposure: 1}}\n");
   std::string index = "file,t_s\n";
   for (int i = 0; i < 5; ++i) {
     leo::render::Frame f(8, 6);
@@ -296,10 +330,11 @@ TEST(Cli, EventsFromAFramesFolderLikeV2e) {
     index += "f" + std::to_string(i) + ".exr," + std::to_string(0.01 * i) + "\n";
   }
   dir.write("frames/timestamps.csv", index);
-  const Result r = run("events --frames " + (dir.path() / "frames").string() + " --sensor " + sensor.string() + " --out " + (dir.path() / "e.txt").string() +
-                       " --aps-out " + (dir.path() / "aps").string());
+  const Result r = run("events --frames " + (dir.path() / "frames").string() + " --sensor " + sensor.string() + " --out " +
+                       (dir.path() / "e.txt").string() + " --aps-out " + (dir.path() / "aps").string());
   ASSERT_EQ(r.rc, 0) << r.output;
-  EXPECT_NE(r.output.find("5 frames from " + (dir.path() / "frames/timestamps.csv").string() + " over 0.04 s"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("5 frames from " + (dir.path() / "frames/timestamps.csv").string() + " over 0.04 s"), std::string::npos)
+      << r.output;
   // Exposures at 0, 10, 20 and 30 ms; the one at 40 ms has no frame after its end.
   EXPECT_NE(r.output.find("APS: 4 frames at 100 Hz"), std::string::npos) << r.output;
   for (const char* f : {"000000.png", "000003.exr", "saturation.csv"}) EXPECT_TRUE(std::filesystem::exists(dir.path() / "aps" / f)) << f;
@@ -310,21 +345,25 @@ TEST(Cli, EventsFromAFramesFolderLikeV2e) {
   EXPECT_GT(lines, 48 * 7);
   EXPECT_LT(lines, 48 * 13);
   dir.write("frames/timestamps.csv", "file,t_s\nf0.exr,0.0\nf1.exr,0.0\n");
-  const Result bad = run("events --frames " + (dir.path() / "frames").string() + " --sensor " + sensor.string() + " --out " + (dir.path() / "e2.txt").string());
+  const Result bad = run("events --frames " + (dir.path() / "frames").string() + " --sensor " + sensor.string() + " --out " +
+                         (dir.path() / "e2.txt").string());
   EXPECT_EQ(bad.rc, 2);
-  EXPECT_EQ(bad.output, "leosim: error: " + (dir.path() / "frames/timestamps.csv").string() + ":3: t_s 0 is not after the previous frame's 0\n");
+  EXPECT_EQ(bad.output,
+            "leosim: error: " + (dir.path() / "frames/timestamps.csv").string() + ":3: t_s 0 is not after the previous frame's 0\n");
 }
 
 TEST(Cli, ADatasetShardNamesAFewMissingSequencesAndCountsTheRest) {
   // A drawn set's shard leaves most of its sequences to the others: the closing line stays one line.
   TempDir dir;
-  const auto config = dir.write("drawn.yaml", "dataset:\n  held_out: none\n  random_sequences:\n    count: 8\n    seed: 5\n    scenario: " + kSource +
-                                                  "/configs/datasets/bases/random.yaml\n    duration_s: 0.04\n    time_sampling: fixed\n"
-                                                  "    render_rate_hz: 100\n    samples_per_pixel: 1\n    max_depth: 1\n    events_per_window: [2000, 3000]\n");
+  const auto config = dir.write(
+      "drawn.yaml", "dataset:\n  held_out: none\n  random_sequences:\n    count: 8\n    seed: 5\n    scenario: " + kSource +
+                        "/configs/datasets/bases/random.yaml\n    duration_s: 0.04\n    time_sampling: fixed\n"
+                        "    render_rate_hz: 100\n    samples_per_pixel: 1\n    max_depth: 1\n    events_per_window: [2000, 3000]\n");
   const Result r = run("dataset " + config.string() + " --out " + (dir.path() / "set").string() + " --shard 0/8");
   ASSERT_EQ(r.rc, 0) << r.output;
   EXPECT_NE(r.output.find("shard 0/8 built 1 sequence(s)"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("from 1 of 8 sequences (still missing: random_00001, random_00002, random_00003, random_00004, random_00005 and 2 more)\n"),
+  EXPECT_NE(r.output.find(
+                "from 1 of 8 sequences (still missing: random_00001, random_00002, random_00003, random_00004, random_00005 and 2 more)\n"),
             std::string::npos)
       << r.output;
 }
@@ -389,12 +428,13 @@ TEST(Cli, AMisspeltSubcommandAnEmptyScenarioAndANonFiniteRenderTimeGetOneLine) {
   struct Case {
     std::string args, message;
   };
-  for (const Case& c : {Case{"frobnicate", "leosim: error: unknown subcommand 'frobnicate' (expected one of: "},
-                        Case{"-q frobnicate --out x", "unknown subcommand 'frobnicate'"},
-                        Case{"check " + empty, "empty.yaml:1:1: expected a scenario's settings"},
-                        Case{"run " + empty + " --out " + (dir.path() / "r").string(), "empty.yaml:1:1: expected a scenario's settings"},
-                        Case{"render " + scenario + " --out " + out + " --time nan", "--time: expected a finite time in seconds, got nan"},
-                        Case{"render " + scenario + " --out " + out + " --time inf", "--time: expected a finite time in seconds, got inf"}}) {
+  for (const Case& c :
+       {Case{"frobnicate", "leosim: error: unknown subcommand 'frobnicate' (expected one of: "},
+        Case{"-q frobnicate --out x", "unknown subcommand 'frobnicate'"},
+        Case{"check " + empty, "empty.yaml:1:1: expected a scenario's settings"},
+        Case{"run " + empty + " --out " + (dir.path() / "r").string(), "empty.yaml:1:1: expected a scenario's settings"},
+        Case{"render " + scenario + " --out " + out + " --time nan", "--time: expected a finite time in seconds, got nan"},
+        Case{"render " + scenario + " --out " + out + " --time inf", "--time: expected a finite time in seconds, got inf"}}) {
     const Result r = run(c.args);
     EXPECT_EQ(r.rc, 2) << c.args << "\n" << r.output;
     EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
@@ -409,7 +449,8 @@ TEST(Cli, EvalNamesTheLabelsFileWhenItHasNoRowsOrANonFiniteTime) {
   const std::string scenario = kSource + "/configs/scenarios/default.yaml";
   ASSERT_EQ(run("truth " + scenario + " --out " + (dir.path() / "t").string() + " --times 0.1,0.2").rc, 0);
   const std::string text = leo::testing::readFile(dir.path() / "t" / "labels.csv");
-  const std::string header = text.substr(0, text.find('\n') + 1), first_row = text.substr(header.size(), text.find('\n', header.size()) - header.size() + 1);
+  const std::string header = text.substr(0, text.find('\n') + 1),
+                    first_row = text.substr(header.size(), text.find('\n', header.size()) - header.size() + 1);
   const std::string no_rows = dir.write("no_rows.csv", header).string();
   const std::string nan_row = dir.write("nan_row.csv", header + first_row + "nan" + first_row.substr(first_row.find(','))).string();
   const std::string detections = dir.write("d.csv", "").string();

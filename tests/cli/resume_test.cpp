@@ -52,7 +52,8 @@ TEST(Resume, KilledRunResumesToTheUninterruptedResultAfterAnySegment) {
   // Eight 50 ms segments of the default run at 1 sample per pixel, with every event format: long
   // enough for the DVS state that a checkpoint once lost to change an event's time. After the
   // first, a middle and the last but one segment (it drifted only after some).
-  const auto scenario = dir.write("short.yaml", std::string("extends: [") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml, " + LEOSIM_SOURCE_DIR + "/configs/presets/quality/legacy_4spp.yaml]\n" +
+  const auto scenario = dir.write("short.yaml", std::string("extends: [") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml, " +
+                                                    LEOSIM_SOURCE_DIR + "/configs/presets/quality/legacy_4spp.yaml]\n" +
                                                     "run: {end_s: 0.4, samples_per_pixel: 1, max_depth: 2, segment_s: 0.05,\n"
                                                     "      event_formats: [txt, npy, aedat4]}\n");
   expectResumesExactly(dir, scenario, {"0000", "0003", "0005"}, 20);  // events in four formats, labels, APS frames, plots, ...
@@ -61,10 +62,12 @@ TEST(Resume, KilledRunResumesToTheUninterruptedResultAfterAnySegment) {
 TEST(Resume, KilledRunWithFramesResumesToTheUninterruptedResult) {
   TempDir dir;
   // Ten 10 ms segments (one 100 Hz APS frame each) with the rendered frames written too.
-  const auto scenario = dir.write("frames.yaml", std::string("extends: [") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml, " + LEOSIM_SOURCE_DIR + "/configs/presets/quality/legacy_4spp.yaml]\n" +
-                                                     "sensor: {aps: {frame_rate_hz: 100, sub_frames_per_exposure: 2}}\n"
-                                                     "run: {end_s: 0.1, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 1, max_depth: 2,\n"
-                                                     "      segment_s: 0.01, write_frames: true, event_formats: [npy]}\n");
+  const auto scenario =
+      dir.write("frames.yaml", std::string("extends: [") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml, " + LEOSIM_SOURCE_DIR +
+                                   "/configs/presets/quality/legacy_4spp.yaml]\n" +
+                                   "sensor: {aps: {frame_rate_hz: 100, sub_frames_per_exposure: 2}}\n"
+                                   "run: {end_s: 0.1, time_sampling: fixed, render_rate_hz: 100, samples_per_pixel: 1, max_depth: 2,\n"
+                                   "      segment_s: 0.01, write_frames: true, event_formats: [npy]}\n");
   expectResumesExactly(dir, scenario, {"0004"}, 40);  // frames, their timestamps.csv, APS frames, events, ...
 }
 
@@ -73,10 +76,12 @@ TEST(Resume, HeldApsExposuresCostNoFramesOfTheirOwnAndResumeExactly) {
   // APS exposures every 10 ms held at their starts, on a 200 Hz grid: every start is a grid frame,
   // so the run renders the grid alone (21 frames), and a checkpoint after an exposure's start
   // resumes to the same result.
-  const auto scenario = dir.write("held.yaml", std::string("extends: [") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml, " + LEOSIM_SOURCE_DIR + "/configs/presets/quality/legacy_4spp.yaml]\n" +
-                                                   "sensor: {aps: {frame_rate_hz: 100, sub_frames_per_exposure: 0}}\n"
-                                                   "run: {end_s: 0.1, time_sampling: fixed, render_rate_hz: 200, samples_per_pixel: 1, max_depth: 2,\n"
-                                                   "      segment_s: 0.02, event_formats: [npy]}\n");
+  const auto scenario =
+      dir.write("held.yaml", std::string("extends: [") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml, " + LEOSIM_SOURCE_DIR +
+                                 "/configs/presets/quality/legacy_4spp.yaml]\n" +
+                                 "sensor: {aps: {frame_rate_hz: 100, sub_frames_per_exposure: 0}}\n"
+                                 "run: {end_s: 0.1, time_sampling: fixed, render_rate_hz: 200, samples_per_pixel: 1, max_depth: 2,\n"
+                                 "      segment_s: 0.02, event_formats: [npy]}\n");
   expectResumesExactly(dir, scenario, {"0001"}, 10);
   const auto summary = nlohmann::json::parse(leo::testing::readFile(dir.path() / "whole" / "summary.json"));
   EXPECT_EQ(summary["render"]["frames"], 21) << summary["render"].dump();
@@ -85,9 +90,11 @@ TEST(Resume, HeldApsExposuresCostNoFramesOfTheirOwnAndResumeExactly) {
 
 TEST(Resume, TwoRunsAreByteIdenticalButForTheirTimingsWhateverTheThreads) {
   TempDir dir;
-  const auto scenario = dir.write("short.yaml", std::string("extends: [") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml, " + LEOSIM_SOURCE_DIR + "/configs/presets/quality/legacy_4spp.yaml]\n" +
-                                                    "run: {start_s: 2, end_s: 2.03, render_rate_hz: 200, samples_per_pixel: 1, max_depth: 2,\n"
-                                                    "      write_frames: true, event_formats: [txt, npy, aedat4]}\n");
+  const auto scenario =
+      dir.write("short.yaml", std::string("extends: [") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml, " + LEOSIM_SOURCE_DIR +
+                                  "/configs/presets/quality/legacy_4spp.yaml]\n" +
+                                  "run: {start_s: 2, end_s: 2.03, render_rate_hz: 200, samples_per_pixel: 1, max_depth: 2,\n"
+                                  "      write_frames: true, event_formats: [txt, npy, aedat4]}\n");
   const fs::path one = dir.path() / "one", two = dir.path() / "two";
   ASSERT_EQ(waitExit(spawnLeosim({"run", scenario.string(), "--out", one.string(), "--threads", "1"}, dir.path() / "one.log")), 0);
   ASSERT_EQ(waitExit(spawnLeosim({"run", scenario.string(), "--out", two.string(), "--threads", "2"}, dir.path() / "two.log")), 0);
@@ -96,14 +103,16 @@ TEST(Resume, TwoRunsAreByteIdenticalButForTheirTimingsWhateverTheThreads) {
 
 TEST(Resume, AFinishedRunWithOtherSettingsIsRefusedOrReplacedWhole) {
   TempDir dir;
-  const std::string base = std::string("extends: [") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml, " + LEOSIM_SOURCE_DIR + "/configs/presets/quality/legacy_4spp.yaml]\n";
+  const std::string base = std::string("extends: [") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml, " + LEOSIM_SOURCE_DIR +
+                           "/configs/presets/quality/legacy_4spp.yaml]\n";
   const auto a = dir.write("a.yaml", base + "run: {end_s: 0.02, samples_per_pixel: 1, max_depth: 1, event_formats: [txt]}\n");
   const auto b = dir.write("b.yaml", base + "run: {end_s: 0.02, samples_per_pixel: 2, max_depth: 1}\n");
   const fs::path out = dir.path() / "out";
   ASSERT_EQ(waitExit(spawnLeosim({"run", a.string(), "--out", out.string()}, dir.path() / "a.log")), 0);
   const std::string summary = leo::testing::readFile(out / "summary.json");
   ASSERT_EQ(waitExit(spawnLeosim({"run", b.string(), "--out", out.string()}, dir.path() / "b.log")), 2);
-  EXPECT_NE(leo::testing::readFile(dir.path() / "b.log").find(out.string() + ": holds a finished run with other settings"), std::string::npos)
+  EXPECT_NE(leo::testing::readFile(dir.path() / "b.log").find(out.string() + ": holds a finished run with other settings"),
+            std::string::npos)
       << leo::testing::readFile(dir.path() / "b.log");
   EXPECT_EQ(leo::testing::readFile(out / "summary.json"), summary);
   ASSERT_EQ(waitExit(spawnLeosim({"run", b.string(), "--out", out.string(), "--replace"}, dir.path() / "b.log")), 0);
@@ -113,7 +122,8 @@ TEST(Resume, AFinishedRunWithOtherSettingsIsRefusedOrReplacedWhole) {
 
 TEST(Resume, AnUnfinishedRunWithOtherSettingsIsRefused) {
   TempDir dir;
-  const std::string base = std::string("extends: [") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml, " + LEOSIM_SOURCE_DIR + "/configs/presets/quality/legacy_4spp.yaml]\n";
+  const std::string base = std::string("extends: [") + LEOSIM_SOURCE_DIR + "/configs/scenarios/default.yaml, " + LEOSIM_SOURCE_DIR +
+                           "/configs/presets/quality/legacy_4spp.yaml]\n";
   const auto a = dir.write("a.yaml", base + "run: {end_s: 0.02, samples_per_pixel: 1, max_depth: 1, segment_s: 0.01}\n");
   const auto b = dir.write("b.yaml", base + "run: {end_s: 0.02, samples_per_pixel: 2, max_depth: 1, segment_s: 0.01}\n");
   const fs::path out = dir.path() / "out";

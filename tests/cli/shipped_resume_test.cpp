@@ -45,7 +45,8 @@ struct Interruption {
 
 // `command` killed at each of `kills` in turn, each time started again, then run to its end.
 void killAtEachThenFinish(const std::vector<std::string>& command, const fs::path& log, const std::vector<std::string>& kills) {
-  for (const std::string& kill : kills) ASSERT_EQ(runLeosim(command, log, {kill}), -SIGKILL) << kill << " did not stop it: " << readFile(log);
+  for (const std::string& kill : kills)
+    ASSERT_EQ(runLeosim(command, log, {kill}), -SIGKILL) << kill << " did not stop it: " << readFile(log);
   ASSERT_EQ(runLeosim(command, log), 0) << readFile(log);
 }
 
@@ -75,9 +76,12 @@ void expectKilledShardsBuildTheWhole(const TempDir& dir, const std::vector<std::
     command.insert(command.end(), extra.begin(), extra.end());
     return command;
   };
-  ASSERT_EQ(runLeosim(with({"--out", whole.string(), "--threads", "2"}), dir.path() / "whole.log"), 0) << readFile(dir.path() / "whole.log");
-  ASSERT_NO_FATAL_FAILURE(killAtEachThenFinish(with({"--out", sharded.string(), "--threads", "2", "--shard", "1/2"}), dir.path() / "shard1.log", shard1_kills));
-  ASSERT_NO_FATAL_FAILURE(killAtEachThenFinish(with({"--out", sharded.string(), "--threads", "1", "--shard", "0/2"}), dir.path() / "shard0.log", shard0_kills));
+  ASSERT_EQ(runLeosim(with({"--out", whole.string(), "--threads", "2"}), dir.path() / "whole.log"), 0)
+      << readFile(dir.path() / "whole.log");
+  ASSERT_NO_FATAL_FAILURE(
+      killAtEachThenFinish(with({"--out", sharded.string(), "--threads", "2", "--shard", "1/2"}), dir.path() / "shard1.log", shard1_kills));
+  ASSERT_NO_FATAL_FAILURE(
+      killAtEachThenFinish(with({"--out", sharded.string(), "--threads", "1", "--shard", "0/2"}), dir.path() / "shard0.log", shard0_kills));
   EXPECT_GE(expectSameFiles(sharded, whole), 10);
 }
 
@@ -87,9 +91,9 @@ TEST(ShippedResume, ADefaultRunKilledAnywhereResumesToTheUninterruptedFilesWhate
   // The default scenario as it ships, cut short, with every event format, the rendered frames
   // themselves (a frame that depends on where the run started shows there first), and windows small
   // enough for the detector to see a few.
-  const fs::path scenario = dir.write("cut.yaml", "extends: " + kDefaultScenario + "\nrun: {end_s: " + std::to_string(end_s) +
-                                                      ", segment_s: " + std::to_string(segment_s) +
-                                                      ", event_formats: [txt, npy, aedat4, bag], write_frames: true}\ndetect: {events_per_window: 1000}\n");
+  const fs::path scenario = dir.write(
+      "cut.yaml", "extends: " + kDefaultScenario + "\nrun: {end_s: " + std::to_string(end_s) + ", segment_s: " + std::to_string(segment_s) +
+                      ", event_formats: [txt, npy, aedat4, bag], write_frames: true}\ndetect: {events_per_window: 1000}\n");
   const fs::path whole = dir.path() / "whole";
   ASSERT_EQ(runLeosim({"-q", "run", scenario.string(), "--out", whole.string(), "--threads", "2"}, dir.path() / "whole.log"), 0)
       << readFile(dir.path() / "whole.log");
@@ -136,9 +140,13 @@ TEST(ShippedResume, ADefaultRunKilledAnywhereResumesToTheUninterruptedFilesWhate
 TEST(ShippedResume, AKilledDatasetShardResumesToTheBytesOfAnUninterruptedBuild) {
   TempDir dir;
   // Two short sequences of the default scenario at its quality, in 50 ms segments.
-  const fs::path config = dir.write("dataset.yaml", "dataset:\n  events_per_window: 2000\n  held_out: none\n  sequences:\n"
-                                                    "    - {name: early, scenario: " + kDefaultScenario + ", start_s: 0.0, end_s: 0.15, segment_s: 0.05}\n"
-                                                    "    - {name: late, scenario: " + kDefaultScenario + ", start_s: 0.6, end_s: 0.75, segment_s: 0.05}\n");
+  const fs::path config = dir.write("dataset.yaml",
+                                    "dataset:\n  events_per_window: 2000\n  held_out: none\n  sequences:\n"
+                                    "    - {name: early, scenario: " +
+                                        kDefaultScenario +
+                                        ", start_s: 0.0, end_s: 0.15, segment_s: 0.05}\n"
+                                        "    - {name: late, scenario: " +
+                                        kDefaultScenario + ", start_s: 0.6, end_s: 0.75, segment_s: 0.05}\n");
   // Shard 1 inside its sequence; shard 0 on a checkpoint, and again inside.
   ASSERT_NO_FATAL_FAILURE(expectKilledShardsBuildTheWhole(dir, {"-q", "dataset", config.string()}, {killAfterFrames(3)},
                                                           {killAfterSegments(2), killAfterFrames(2)}));
@@ -151,9 +159,13 @@ TEST(ShippedResume, AKilledBenchmarkResumesToTheBytesOfAnUninterruptedOne) {
   // Two 0.1 s scenarios at the default's quality, with the port and without, scored by the
   // committed model.
   const std::string portless = dir.write("portless.yaml", "extends: " + kDefaultScenario + "\nmockup: {port: {present: false}}\n").string();
-  const fs::path suite = dir.write("suite.yaml", "benchmark:\n  name: short\n  model: " + kSource + "/assets/models/ring_filter.pt\n  scenarios:\n"
-                                                 "    - {name: with_port, scenario: " + kDefaultScenario + ", start_s: 0.2, end_s: 0.3, segment_s: 0.05}\n"
-                                                 "    - {name: without_port, scenario: " + portless + ", start_s: 0.2, end_s: 0.3, segment_s: 0.05}\n");
+  const fs::path suite = dir.write("suite.yaml", "benchmark:\n  name: short\n  model: " + kSource +
+                                                     "/assets/models/ring_filter.pt\n  scenarios:\n"
+                                                     "    - {name: with_port, scenario: " +
+                                                     kDefaultScenario +
+                                                     ", start_s: 0.2, end_s: 0.3, segment_s: 0.05}\n"
+                                                     "    - {name: without_port, scenario: " +
+                                                     portless + ", start_s: 0.2, end_s: 0.3, segment_s: 0.05}\n");
   // Built in two shards into one folder, each killed and started again: shard 1 inside its run,
   // shard 0 on its first checkpoint and then inside the segment after it.
   ASSERT_NO_FATAL_FAILURE(expectKilledShardsBuildTheWhole(dir, {"-q", "benchmark", "detection", suite.string()}, {killAfterFrames(3)},
@@ -165,8 +177,9 @@ TEST(ShippedResume, AKilledBenchmarkResumesToTheBytesOfAnUninterruptedOne) {
 TEST(ShippedResume, AKilledLightingStudyShardResumesToTheBytesOfAnUninterruptedOne) {
   TempDir dir;
   // Two sun directions over 0.1 s of the default scenario at its quality, in 50 ms segments.
-  const fs::path config = dir.write("study.yaml", "study:\n  scenario: " + kDefaultScenario + "\n  run: {start_s: 0.0, end_s: 0.1, segment_s: 0.05}\n"
-                                                  "  sun_azimuth_deg: [90, 180]\n  sun_elevation_deg: [30]\n");
+  const fs::path config = dir.write("study.yaml", "study:\n  scenario: " + kDefaultScenario +
+                                                      "\n  run: {start_s: 0.0, end_s: 0.1, segment_s: 0.05}\n"
+                                                      "  sun_azimuth_deg: [90, 180]\n  sun_elevation_deg: [30]\n");
   // Shard 1 on its first checkpoint, shard 0 inside its run.
   expectKilledShardsBuildTheWhole(dir, {"-q", "study", "lighting", config.string()}, {killAfterSegments(1)}, {killAfterFrames(2)});
 }

@@ -35,10 +35,11 @@ TEST(AtomicFile, ExceptionInWriterKeepsOldContentsAndRemovesTemporary) {
   TempDir dir;
   const fs::path p = dir.path() / "a.txt";
   writeFileAtomically(p, "old");
-  EXPECT_THROW(writeFileAtomically(p, [](std::ostream& out) {
-                 out << "half";
-                 throw std::runtime_error("writer failed");
-               }),
+  EXPECT_THROW(writeFileAtomically(p,
+                                   [](std::ostream& out) {
+                                     out << "half";
+                                     throw std::runtime_error("writer failed");
+                                   }),
                std::runtime_error);
   EXPECT_EQ(readFile(p), "old");
   EXPECT_FALSE(fs::exists(temporaryPathFor(p)));

@@ -27,7 +27,8 @@ TEST(BinaryState, TextRoundTripsAndIsBoundedAndComplete) {
     bounded.text(10);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("snapshot: unusable resume state (not a string of at most 10 bytes)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("snapshot: unusable resume state (not a string of at most 10 bytes)"), std::string::npos)
+        << e.what();
   }
 
   std::stringstream cut;

@@ -12,9 +12,7 @@ TEST(Progress, LineShowsFractionRateAndEta) {
   EXPECT_NE(line.find("ETA 0:30"), std::string::npos) << line;  // 150 left at 5/s
 }
 
-TEST(Progress, UnknownRateHasNoEta) {
-  EXPECT_NE(Progress::formatLine("x", 0, 10, "items", 0.0).find("ETA --:--"), std::string::npos);
-}
+TEST(Progress, UnknownRateHasNoEta) { EXPECT_NE(Progress::formatLine("x", 0, 10, "items", 0.0).find("ETA --:--"), std::string::npos); }
 
 TEST(Progress, DurationsFormatAsClock) {
   EXPECT_EQ(formatDuration(59.4), "0:59");

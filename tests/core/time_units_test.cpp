@@ -49,7 +49,8 @@ const std::vector<const char*> kModules{"core", "render", "eventcam", "detect", 
 // visibly not a unit.
 TEST(TimeUnits, NoBareSecondNanosecondLiteralInTheModules) {
   const std::regex literal(R"(\b1e-?9\b)");
-  EXPECT_EQ(linesMatching(kModules, literal, true), "") << "use leo::kNsPerSecond / kSecondsPerNs / secondsToNs (leo/core/time.h), or name the tolerance";
+  EXPECT_EQ(linesMatching(kModules, literal, true), "")
+      << "use leo::kNsPerSecond / kSecondsPerNs / secondsToNs (leo/core/time.h), or name the tolerance";
 }
 
 // Tests and benchmarks convert through time.h too: a product or quotient with 1e9 or 1e-9 (their

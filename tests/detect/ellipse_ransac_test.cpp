@@ -21,7 +21,8 @@ TEST(EllipseRansac, HalfOutliersAndHalfPixelNoise) {
     truth.semi_minor_px = truth.semi_major_px * rng.uniform(0.4, 1.0);
     truth.angle_rad = rng.uniform(0, M_PI);
     std::vector<Eigen::Vector2d> pts;
-    for (int i = 0; i < 200; ++i) pts.push_back(truth.pointAt(rng.uniform(0, 2 * M_PI)) + Eigen::Vector2d(rng.normal(0, 0.5), rng.normal(0, 0.5)));
+    for (int i = 0; i < 200; ++i)
+      pts.push_back(truth.pointAt(rng.uniform(0, 2 * M_PI)) + Eigen::Vector2d(rng.normal(0, 0.5), rng.normal(0, 0.5)));
     for (int i = 0; i < 200; ++i) pts.push_back({rng.uniform(0, 346), rng.uniform(0, 260)});
     RansacEllipseOptions o;
     o.seed = static_cast<std::uint64_t>(trial);

@@ -68,7 +68,9 @@ Scene makeScene(const Eigen::Isometry3d& cam_from_ring, const MarkerLayout& layo
   return s;
 }
 
-double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180 / M_PI; }
+double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180 / M_PI;
+}
 
 TEST(MarkerFit, ThreeEqualMarkersRepeatEvery120DegreesOtherLayoutsEvery360) {
   EXPECT_DOUBLE_EQ(MarkerLayout{}.symmetryDeg(), 120.0);

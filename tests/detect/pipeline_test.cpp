@@ -131,7 +131,8 @@ TEST(DetectionOptions, NestedErrorsNameTheirDottedKey) {
     FAIL() << "min_inliers 3 accepted";
   } catch (const OptionError& e) {
     EXPECT_EQ(e.field(), "ransac.min_inliers");
-    EXPECT_EQ(std::string(e.what()), "key 'ransac.min_inliers': expected an integer >= 6 (a conic needs 5 points, a check one more), got 3");
+    EXPECT_EQ(std::string(e.what()),
+              "key 'ransac.min_inliers': expected an integer >= 6 (a conic needs 5 points, a check one more), got 3");
   }
   o = DetectionOptions{};
   o.tracker.gate_position_m = -1.0;
@@ -191,7 +192,8 @@ TEST(DetectionsCsv, RoundTripsAndRejectsMalformedRows) {
   const std::string legacy =
       "window,t_start_s,t_end_s,found,ellipse_cx_px,ellipse_cy_px,ellipse_a_px,ellipse_b_px,ellipse_angle_deg,inliers,skeleton_px,"
       "centre_u_px,centre_v_px,tx_m,ty_m,tz_m,nx,ny,nz,alt_tx_m,alt_ty_m,alt_tz_m,alt_nx,alt_ny,alt_nz,histogram_ms,filter_ms,skeleton_ms,ransac_ms,pose_ms,total_ms";
-  const std::string legacy_row = "0,0.1,0.2,1,101.25,77.5,40.125,30.5,28.6,123,150,176.5,121,0.01,-0.02,0.6,0,0,-1,0,0,0,0,0,0,1,1,1,1,0.25,4.5";
+  const std::string legacy_row =
+      "0,0.1,0.2,1,101.25,77.5,40.125,30.5,28.6,123,150,176.5,121,0.01,-0.02,0.6,0,0,-1,0,0,0,0,0,0,1,1,1,1,0.25,4.5";
   const std::string markers = ",ring_x_x,ring_x_y,ring_x_z,marker_contrast", marker_cells = ",0.6,0.8,0,3.25";
   for (int layout = 0; layout < 3; ++layout) {
     const std::string header = legacy + (layout > 0 ? ",refine_ms,support" : "") + (layout > 1 ? markers : "");

@@ -17,7 +17,6 @@ using testing::syntheticSample;
 using testing::syntheticSampleWithMarkers;
 using testing::syntheticSet;
 
-
 // Mean IoU over 20 whole 64 × 48 windows no training set drew.
 double heldOutIou(const RingFilter& f) {
   double iou = 0.0;
@@ -72,8 +71,8 @@ TEST(RingFilter, DeeperNetworksAreCountedPaddedAndRoundTrip) {
   const auto conv = [](int in, int out) { return 9 * in * out + out; };
   const auto up = [](int in, int out) { return 4 * in * out + out; };
   // Channels 4, 8, 16, 16 (capped); one conv at full resolution, two below; one at 1/16.
-  EXPECT_EQ(f.parameterCount(), conv(1, 4) + conv(4, 8) + conv(8, 8) + conv(8, 16) + conv(16, 16) + conv(16, 16) + conv(16, 16) + conv(16, 16) +
-                                    up(16, 16) + up(32, 16) + up(32, 8) + up(16, 4) + (8 + 1));
+  EXPECT_EQ(f.parameterCount(), conv(1, 4) + conv(4, 8) + conv(8, 8) + conv(8, 16) + conv(16, 16) + conv(16, 16) + conv(16, 16) +
+                                    conv(16, 16) + up(16, 16) + up(32, 16) + up(32, 8) + up(16, 4) + (8 + 1));
   // 37 × 29 is padded to 48 × 32 (multiples of 2^4) inside and cropped back.
   const TrainingSample s = syntheticSample(4, 0, 37, 29, "x");
   const std::vector<float> out = f.apply(s.histogram, 37, 29);
@@ -144,7 +143,8 @@ TEST(RingFilter, AMarkerHeadLearnsTheMarkersBesideTheRing) {
     g.train(syntheticSet(1, 4, 2), o, {});
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "a marker head needs the dataset's marker labels; sequence 'seq0' has none (a set made before they were written)");
+    EXPECT_EQ(std::string(e.what()),
+              "a marker head needs the dataset's marker labels; sequence 'seq0' has none (a set made before they were written)");
   }
 }
 

@@ -25,7 +25,8 @@ TEST(RingPose, RecoversCentreAndOneNormalExactly) {
   for (int trial = 0; trial < 200; ++trial) {
     const Eigen::Vector3d centre(rng.uniform(-0.2, 0.2), rng.uniform(-0.15, 0.15), rng.uniform(0.4, 1.5));
     // A normal facing the camera within 60°.
-    Eigen::Vector3d n = (-centre.normalized() + 0.8 * Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1))).normalized();
+    Eigen::Vector3d n =
+        (-centre.normalized() + 0.8 * Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1))).normalized();
     if (n.dot(-centre.normalized()) < 0.5) continue;
     const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), n).toRotationMatrix();
     const auto poses = circlePosesFromConic(imageOfCircle(K, centre, R, 0.1), K, 0.1);

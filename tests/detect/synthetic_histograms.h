@@ -13,7 +13,8 @@ namespace leo::detect::testing {
 
 inline TrainingSample syntheticSample(std::uint64_t seed, std::uint64_t index, int w, int h, const std::string& sequence) {
   RandomSequence rng(seed, RngStream::kTest, index);
-  TrainingSample s{w, h, std::vector<float>(static_cast<size_t>(w) * h, 0.0f), std::vector<std::uint8_t>(static_cast<size_t>(w) * h, 0), {}, sequence};
+  TrainingSample s{
+      w, h, std::vector<float>(static_cast<size_t>(w) * h, 0.0f), std::vector<std::uint8_t>(static_cast<size_t>(w) * h, 0), {}, sequence};
   Ellipse e;
   e.centre_px = {rng.uniform(0.35 * w, 0.65 * w), rng.uniform(0.35 * h, 0.65 * h)};
   e.semi_major_px = rng.uniform(0.15, 0.3) * std::min(w, h);
@@ -59,7 +60,8 @@ inline TrainingSample syntheticSampleWithMarkers(std::uint64_t seed, std::uint64
   const double roll = counts.uniform(0.0, 2.0 * M_PI);
   for (int m = 0; m < 3; ++m) {
     const double phi = roll + m * 2.0 * M_PI / 3.0;
-    const int mx = static_cast<int>(std::lround(c.x() + 1.35 * a * std::cos(phi))), my = static_cast<int>(std::lround(c.y() + 1.35 * a * std::sin(phi)));
+    const int mx = static_cast<int>(std::lround(c.x() + 1.35 * a * std::cos(phi))),
+              my = static_cast<int>(std::lround(c.y() + 1.35 * a * std::sin(phi)));
     for (int y = my - 1; y <= my + 1; ++y)
       for (int x = mx - 1; x <= mx + 1; ++x) {
         if (x < 0 || y < 0 || x >= w || y >= h) continue;

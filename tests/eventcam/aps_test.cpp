@@ -94,8 +94,8 @@ TEST(Aps, FixedPatternRepeatsAndTemporalNoiseDoesNot) {
   const ApsSensor a(o), b(o);
   const size_t n = static_cast<size_t>(o.width * o.height);
   const std::vector<float> field(n, static_cast<float>(luxFor(5000.0, o)));
-  EXPECT_EQ(a.readOut(field, 0, 3).dn, b.readOut(field, 0, 3).dn);   // same seed, same frame: identical
-  EXPECT_NE(a.readOut(field, 0, 3).dn, a.readOut(field, 0, 4).dn);   // next frame: new shot noise
+  EXPECT_EQ(a.readOut(field, 0, 3).dn, b.readOut(field, 0, 3).dn);  // same seed, same frame: identical
+  EXPECT_NE(a.readOut(field, 0, 3).dn, a.readOut(field, 0, 4).dn);  // next frame: new shot noise
 }
 
 TEST(Aps, ExposureIntegratesSubFramesExactlyForLinearRamps) {
@@ -204,7 +204,8 @@ TEST(ApsRecorder, ReadsOutEachExposureOnceItsEndHasArrived) {
   ApsRecorder rec(o, 5'000'000);
   const auto times = rec.subFrameTimes(0, 30'000'000);
   // Exposures at 5, 15, 25 ms, each sampled at start, middle and end.
-  EXPECT_EQ(times, (std::vector<std::int64_t>{5'000'000, 6'000'000, 7'000'000, 15'000'000, 16'000'000, 17'000'000, 25'000'000, 26'000'000, 27'000'000}));
+  EXPECT_EQ(times, (std::vector<std::int64_t>{5'000'000, 6'000'000, 7'000'000, 15'000'000, 16'000'000, 17'000'000, 25'000'000, 26'000'000,
+                                              27'000'000}));
   // The ramp sampled every 4 ms (not aligned with the exposures): each exposure reads the ramp's
   // mean over its own 2 ms.
   expectRampReadouts(recordRamp(rec, o, every4ms()), o, 1e-3);

@@ -20,8 +20,8 @@ namespace {
 // quarter log unit, each with τ from its middle illuminance on the lin-log curve. on_event(t_s,
 // polarity) returns the reference's jump.
 template <typename OnEvent>
-void exactFrame(const DvsOptions& o, double t0_ns, double frame_s, double x0, double x1, double theta, double refractory_s, DetectorState& st,
-                OnEvent&& on_event) {
+void exactFrame(const DvsOptions& o, double t0_ns, double frame_s, double x0, double x1, double theta, double refractory_s,
+                DetectorState& st, OnEvent&& on_event) {
   const double log_dark = std::log(o.dark_illuminance_lux);
   const int pieces = static_cast<int>(std::max(1.0, std::ceil(std::abs(x1 - x0) / 0.25)));
   for (int k = 0; k < pieces; ++k) {
@@ -32,13 +32,12 @@ void exactFrame(const DvsOptions& o, double t0_ns, double frame_s, double x0, do
     const double x_mid = (in.x_start + in.x_end) / 2;
     const double e_mid = x_mid >= log_dark ? std::exp(x_mid) : o.dark_illuminance_lux * (1.0 + x_mid - log_dark);
     in.tau_s = 1.0 / (2.0 * M_PI * lowpassCutoffHz(e_mid, o));
-    advanceFirstOrder(in, theta, theta, refractory_s, st, [&](double u, int polarity) { return on_event(in.start_ns * leo::kSecondsPerNs + u, polarity); });
+    advanceFirstOrder(in, theta, theta, refractory_s, st,
+                      [&](double u, int polarity) { return on_event(in.start_ns * leo::kSecondsPerNs + u, polarity); });
   }
 }
 
-double ulps(double got, double want) {
-  return std::abs(got - want) / (std::nextafter(std::abs(want), INFINITY) - std::abs(want));
-}
+double ulps(double got, double want) { return std::abs(got - want) / (std::nextafter(std::abs(want), INFINITY) - std::abs(want)); }
 
 TEST(FastMath, DoubleLogIsWithinTwoUlpOfLibm) {
   RandomSequence rng(3, RngStream::kTest);
@@ -127,7 +126,7 @@ TEST(FirstOrderCrossings, SplittingTheIntervalDoesNotMoveAnyCrossing) {
   for (size_t n = 0; n < one.size(); ++n) {
     EXPECT_NEAR(one[n].first, seven[n].first, 2e-9) << n;  // ready times are whole nanoseconds
     EXPECT_EQ(one[n].second, seven[n].second) << n;
-    saw_off |= one[n].second < 0, saw_on |= one[n].second > 0;
+    saw_off |= one[n].second<0, saw_on |= one[n].second> 0;
     if (n > 0) {
       EXPECT_GE(one[n].first - one[n - 1].first, refractory - 1e-9) << n;
     }
@@ -157,7 +156,8 @@ TEST(DvsFastPath, QuietPixelsMatchTheExactPathTheyStandIn) {
     for (size_t i = 0; i < n; ++i) {
       const auto run = static_cast<int>((i / width) * 3 + i % width / 32), offset = static_cast<int>(i % width % 32);
       if (f == 0 || (f + run) % 20 == 0 || (f % 10 == 5 && offset == f % 32))
-        frame[i] = static_cast<float>((i < 2 * width && i % 3 == 0 ? 0.02 : 5.0 + 3000.0 * static_cast<double>(i) / n) * std::exp(0.05 * rng.normal()));
+        frame[i] = static_cast<float>((i < 2 * width && i % 3 == 0 ? 0.02 : 5.0 + 3000.0 * static_cast<double>(i) / n) *
+                                      std::exp(0.05 * rng.normal()));
     }
     const std::int64_t t_ns = 1'000'000LL * f;
     dvs.addFrame(frame, t_ns);
@@ -208,7 +208,8 @@ TEST(DvsFastPath, FiringPixelsGiveTheExactSolversEvents) {
     }
     const std::int64_t t0_ns = 1'000'000LL * (f - 1), t1_ns = 1'000'000LL * f;
     dvs.addFrame(frame, t1_ns);
-    for (const Event& e : dvs.takeEvents()) emulated[static_cast<size_t>(e.y) * width + e.x].push_back({static_cast<double>(e.t_ns) * leo::kSecondsPerNs, e.polarity});
+    for (const Event& e : dvs.takeEvents())
+      emulated[static_cast<size_t>(e.y) * width + e.x].push_back({static_cast<double>(e.t_ns) * leo::kSecondsPerNs, e.polarity});
     for (size_t i = 0; i < n; ++i) {
       Reference& r = reference[i];
       const double x1 = photoreceptorLogFloat(frame[i], static_cast<float>(o.dark_illuminance_lux), static_cast<float>(log_dark));

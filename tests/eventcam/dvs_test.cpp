@@ -185,7 +185,8 @@ TEST(Dvs, LeakEventsOfASettledPixelComeExactlyOneLeakPeriodApart) {
     EXPECT_LE(times[i][0], 200'000'000) << i;
     // Within 50 ns: the leak's drift per ns is kept in single precision (a relative 6e-8, 12 ns of a
     // period); a late wake would be off by up to a frame, 1 ms.
-    for (size_t k = 1; k < times[i].size(); ++k) EXPECT_NEAR(static_cast<double>(times[i][k] - times[i][k - 1]), 2e8, 50.0) << i << " " << k;
+    for (size_t k = 1; k < times[i].size(); ++k)
+      EXPECT_NEAR(static_cast<double>(times[i][k] - times[i][k - 1]), 2e8, 50.0) << i << " " << k;
   }
 }
 
@@ -200,7 +201,8 @@ TEST(Dvs, ResumingFromASavedStateGivesTheSameEvents) {
   // skipped until their leak events, which the resumed emulator must find again.
   auto frame = [&](int k) {
     std::vector<float> f = uniform(o, 1.0);
-    for (size_t i = 0; i < f.size(); ++i) f[i] = static_cast<float>(100.0 * (1.5 + std::sin(0.3 * static_cast<double>(i) + 0.7 * std::min(k, 12))));
+    for (size_t i = 0; i < f.size(); ++i)
+      f[i] = static_cast<float>(100.0 * (1.5 + std::sin(0.3 * static_cast<double>(i) + 0.7 * std::min(k, 12))));
     return f;
   };
   constexpr int kFrames = 200, kSaved = 100;
@@ -261,7 +263,8 @@ TEST(Dvs, DeterministicForASeedWhateverTheThreadCount) {
     DvsEmulator dvs(o);
     for (int f = 0; f < 30; ++f) {
       std::vector<float> frame(64 * 48);
-      for (size_t i = 0; i < frame.size(); ++i) frame[i] = static_cast<float>(200.0 * (1.5 + std::sin(0.3 * f + 0.05 * static_cast<double>(i))));
+      for (size_t i = 0; i < frame.size(); ++i)
+        frame[i] = static_cast<float>(200.0 * (1.5 + std::sin(0.3 * f + 0.05 * static_cast<double>(i))));
       dvs.addFrame(frame, f * 2'000'000);
     }
     return dvs.takeEvents();
@@ -275,7 +278,8 @@ TEST(Dvs, DeterministicForASeedWhateverTheThreadCount) {
 TEST(Dvs, BadInputIsNamed) {
   DvsOptions o;
   o.threshold_on = -0.1;
-  EXPECT_STREQ(leo::testing::optionErrorFrom([&] { DvsEmulator rejected(o); }).what(), "key 'threshold_on': expected a number > 0, got -0.1");
+  EXPECT_STREQ(leo::testing::optionErrorFrom([&] { DvsEmulator rejected(o); }).what(),
+               "key 'threshold_on': expected a number > 0, got -0.1");
   DvsEmulator dvs(noiseless(2, 2));
   EXPECT_THROW(dvs.addFrame(std::vector<float>(3, 1.0f), 0), InputError);
   dvs.addFrame(std::vector<float>(4, 1.0f), 100);

@@ -55,7 +55,8 @@ TEST(EventFiles, NpyKeepsNanosecondsAndTextRoundsToMicroseconds) {
   const EventStream text = readEvents(dir.path() / "a.txt");
   EXPECT_EQ(text[0].t_ns, 1'234'568'000);
   EXPECT_EQ(text[1].t_ns, 1'234'568'000);
-  EXPECT_EQ(leo::testing::readFile(dir.path() / "a.txt").substr(leo::testing::readFile(dir.path() / "a.txt").find('\n') + 1), "1.234568 3 4 1\n1.234568 5 6 0\n");
+  EXPECT_EQ(leo::testing::readFile(dir.path() / "a.txt").substr(leo::testing::readFile(dir.path() / "a.txt").find('\n') + 1),
+            "1.234568 3 4 1\n1.234568 5 6 0\n");
 }
 
 TEST(EventFiles, TruncatedOrCorruptFilesFailClearly) {

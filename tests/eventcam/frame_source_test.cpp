@@ -91,7 +91,8 @@ TEST(FrameSource, ExrWithoutYGivesLuminanceFromRgbOrTheNamedChannel) {
   o.channel = "L";
   EXPECT_EQ(decodeImageFile(file, o).luminance_cd_m2[7], 5.0f);
   o.channel = "Z";
-  EXPECT_EQ(leo::testing::inputErrorOf([&] { decodeImageFile(file, o); }), file.string() + ": no channel 'Z' (it has: B G L R)");  // OpenEXR keeps channels in name order
+  EXPECT_EQ(leo::testing::inputErrorOf([&] { decodeImageFile(file, o); }),
+            file.string() + ": no channel 'Z' (it has: B G L R)");  // OpenEXR keeps channels in name order
 }
 
 TEST(FrameSource, SixteenBitCountsAreLinear) {
@@ -112,7 +113,8 @@ TEST(FrameSource, EightBitCodesAreSrgbDecodedUnlessLinear) {
   writeImageAtomically(dir.path() / "a.png", {kW, kH, 3, PixelType::kUint8, {}, false}, px.data());
   FrameSourceOptions o = sensor();
   o.cd_m2_per_count = 2.0;
-  EXPECT_NEAR(decodeImageFile(dir.path() / "a.png", o).luminance_cd_m2[4], 2.0 * 255.0 * srgbToLinear(128.0 / 255.0), 1e-3);  // 109.9, not 256
+  EXPECT_NEAR(decodeImageFile(dir.path() / "a.png", o).luminance_cd_m2[4], 2.0 * 255.0 * srgbToLinear(128.0 / 255.0),
+              1e-3);  // 109.9, not 256
   o.linear = true;
   EXPECT_NEAR(decodeImageFile(dir.path() / "a.png", o).luminance_cd_m2[4], 256.0, 1e-3);
 }
@@ -120,7 +122,8 @@ TEST(FrameSource, EightBitCodesAreSrgbDecodedUnlessLinear) {
 TEST(FrameSource, FolderWithoutIndexNeedsFps) {
   TempDir dir;
   std::vector<std::uint8_t> px(kN, 50);
-  for (const char* name : {"b.png", "a.png", "c.png"}) writeImageAtomically(dir.path() / name, {kW, kH, 1, PixelType::kUint8, {}, false}, px.data());
+  for (const char* name : {"b.png", "a.png", "c.png"})
+    writeImageAtomically(dir.path() / name, {kW, kH, 1, PixelType::kUint8, {}, false}, px.data());
   dir.write("notes.txt", "not a frame");
   EXPECT_EQ(leo::testing::inputErrorOf([&] { openFrameSource(dir.path(), sensor()); }),
             dir.path().string() + ": no timestamps.csv ('file,t_s' rows) in this folder; pass --fps to space its images evenly");
@@ -192,20 +195,24 @@ TEST(FrameSource, ReadsMp4AndAviVideos) {
 TEST(FrameSource, UnreadableInputsNameThePath) {
   TempDir dir;
   const auto junk = dir.write("junk.mp4", "not a video");
-  EXPECT_NE(leo::testing::inputErrorOf([&] { openFrameSource(junk, sensor()); }).find(junk.string() + ": cannot open the video"), std::string::npos);
+  EXPECT_NE(leo::testing::inputErrorOf([&] { openFrameSource(junk, sensor()); }).find(junk.string() + ": cannot open the video"),
+            std::string::npos);
   const auto text = dir.write("frames.txt", "x");
   EXPECT_EQ(leo::testing::inputErrorOf([&] { openFrameSource(text, sensor()); }),
             text.string() + ": expected a folder of frames or a video (.mp4 .avi .mov .mkv .webm .m4v .mpg), got a '.txt' file");
-  EXPECT_EQ(leo::testing::inputErrorOf([&] { openFrameSource(dir.path() / "none", sensor()); }), (dir.path() / "none").string() + ": no such folder or video file");
+  EXPECT_EQ(leo::testing::inputErrorOf([&] { openFrameSource(dir.path() / "none", sensor()); }),
+            (dir.path() / "none").string() + ": no such folder or video file");
   const auto bad_png = dir.write("f/a.png", "not a png");
   dir.write("f/timestamps.csv", "file,t_s\na.png,0\na.png,1\n");
   const auto source = openFrameSource(dir.path() / "f", sensor());
-  EXPECT_NE(leo::testing::inputErrorOf([&] { source->next()->decode(); }).find(bad_png.string() + ": cannot read image"), std::string::npos);
+  EXPECT_NE(leo::testing::inputErrorOf([&] { source->next()->decode(); }).find(bad_png.string() + ": cannot read image"),
+            std::string::npos);
   const auto bad_exr = dir.write("g/a.exr", "not an exr");
   EXPECT_EQ(leo::testing::inputErrorOf([&] { decodeImageFile(bad_exr, sensor()); }).rfind(bad_exr.string() + ": cannot read EXR: ", 0), 0u);
   FrameSourceOptions o = sensor();
   o.slowmotion_factor = 0.0;
-  EXPECT_EQ(leo::testing::inputErrorOf([&] { openFrameSource(dir.path() / "f", o); }), "key 'slowmotion_factor': expected a number > 0, got 0");
+  EXPECT_EQ(leo::testing::inputErrorOf([&] { openFrameSource(dir.path() / "f", o); }),
+            "key 'slowmotion_factor': expected a number > 0, got 0");
 }
 
 }  // namespace

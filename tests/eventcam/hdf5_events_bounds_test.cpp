@@ -45,7 +45,8 @@ void writeEventsDataset(const fs::path& path, hsize_t rows, hsize_t written, hsi
   const hid_t dset = H5Dcreate2(file, "events", H5T_STD_I64LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
   if (written > 0) {
     std::vector<std::int64_t> values(written * 4);
-    for (hsize_t i = 0; i < written; ++i) values[4 * i] = static_cast<std::int64_t>(i), values[4 * i + 1] = 1, values[4 * i + 2] = 2, values[4 * i + 3] = 1;
+    for (hsize_t i = 0; i < written; ++i)
+      values[4 * i] = static_cast<std::int64_t>(i), values[4 * i + 1] = 1, values[4 * i + 2] = 2, values[4 * i + 3] = 1;
     const hsize_t start[2] = {0, 0}, count[2] = {written, 4};
     const hid_t memory = H5Screate_simple(2, count, nullptr);
     H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr);
@@ -72,8 +73,9 @@ TEST(Hdf5EventsBounds, ChunksLargerThanTheFileCouldHoldAreRefused) {
     const fs::path path = dir.path() / (deflate ? "deflated.h5" : "plain.h5");
     writeEventsDataset(path, hsize_t{1} << 20, 0, hsize_t{1} << 20, deflate);
     const auto bytes = fs::file_size(path);
-    EXPECT_EQ(readError(path), fmt::format("{}: dataset 'events' has chunks of 33554432 bytes, more than its {}-byte file can hold{} (corrupt)",
-                                           path.string(), bytes, deflate ? " compressed" : ""));
+    EXPECT_EQ(readError(path),
+              fmt::format("{}: dataset 'events' has chunks of 33554432 bytes, more than its {}-byte file can hold{} (corrupt)",
+                          path.string(), bytes, deflate ? " compressed" : ""));
   }
   // The same chunk stored and deflated (a few MB for 32 MiB of rows) is admitted and reads.
   const fs::path stored = dir.path() / "stored.h5";
@@ -86,7 +88,8 @@ TEST(Hdf5EventsBounds, ContiguousRowsWithoutStorageAreRefused) {
   TempDir dir;
   const fs::path path = dir.path() / "e.h5";
   writeEventsDataset(path, 1'000'000'000, 0, 0);
-  EXPECT_EQ(readError(path), path.string() + ": dataset 'events' stores 0 of the 32000000000 bytes its 1000000000 rows need (truncated or corrupt)");
+  EXPECT_EQ(readError(path),
+            path.string() + ": dataset 'events' stores 0 of the 32000000000 bytes its 1000000000 rows need (truncated or corrupt)");
 }
 
 TEST(Hdf5EventsBounds, FullyStoredDatasetsOfEitherLayoutRead) {
@@ -108,8 +111,10 @@ void addLabelsDataset(const fs::path& path, hsize_t rows, hsize_t written, hsize
   const hsize_t dims[1] = {rows};
   const hid_t space = H5Screate_simple(1, dims, nullptr);
   const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-  if (chunk_rows > 0) H5Pset_chunk(dcpl, 1, &chunk_rows);
-  else H5Pset_alloc_time(dcpl, H5D_ALLOC_TIME_LATE);
+  if (chunk_rows > 0)
+    H5Pset_chunk(dcpl, 1, &chunk_rows);
+  else
+    H5Pset_alloc_time(dcpl, H5D_ALLOC_TIME_LATE);
   const hid_t dset = H5Dcreate2(file, "labels", H5T_STD_U8LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
   if (written > 0) {
     const std::vector<std::uint8_t> values(written, value);
@@ -140,9 +145,11 @@ TEST(Hdf5EventsBounds, LabelsAreOnePerEventStoredAndKnown) {
   EXPECT_EQ(readError(unknown), unknown.string() + ": row 0 of 'labels' is 7 (expected 0 signal, 1 leak, 2 shot or 3 hot)");
   // The same bounds as the events: rows promised without storage are refused before they are read.
   const fs::path unstored = labelled("unstored.h5", 100, 0, 0, 0);
-  EXPECT_EQ(readError(unstored), unstored.string() + ": dataset 'labels' stores 0 of the 100 bytes its 100 rows need (truncated or corrupt)");
+  EXPECT_EQ(readError(unstored),
+            unstored.string() + ": dataset 'labels' stores 0 of the 100 bytes its 100 rows need (truncated or corrupt)");
   const fs::path few_chunks = labelled("chunks.h5", 100, 10, 10, 1);
-  EXPECT_EQ(readError(few_chunks), few_chunks.string() + ": dataset 'labels' has 100 rows but chunks for 10 of them (truncated or corrupt)");
+  EXPECT_EQ(readError(few_chunks),
+            few_chunks.string() + ": dataset 'labels' has 100 rows but chunks for 10 of them (truncated or corrupt)");
 }
 
 // A type message may give the elements no bytes: then any number of rows "needs" the 0 bytes

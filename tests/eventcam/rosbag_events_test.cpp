@@ -22,8 +22,8 @@ constexpr const char* kDriverEventArrayMd5 = "5e8beee5a6c107e504c2e78903c224b8";
 EventStream someEvents() {
   EventStream ev;
   for (int i = 0; i < 5000; ++i)
-    ev.push_back({static_cast<std::int64_t>(i) * 37'123 + (i % 7), static_cast<std::uint16_t>(i % 346), static_cast<std::uint16_t>((i * 7) % 260),
-                  static_cast<std::int8_t>(i % 3 ? 1 : -1), EventLabel::kSignal});
+    ev.push_back({static_cast<std::int64_t>(i) * 37'123 + (i % 7), static_cast<std::uint16_t>(i % 346),
+                  static_cast<std::uint16_t>((i * 7) % 260), static_cast<std::int8_t>(i % 3 ? 1 : -1), EventLabel::kSignal});
   return ev;
 }
 
@@ -44,12 +44,15 @@ with rosbag.Bag(sys.argv[1]) as bag:
         assert msg.header.stamp == msg.events[-1].ts
         for e in msg.events:
             print(e.ts.to_nsec(), e.x, e.y, 1 if e.polarity else 0, msg.width, msg.height)
-)", bag.string());
+)",
+                                                        bag.string());
   // 5000 events over 0.186 s in 1/30 s slices: 6 messages.
   EXPECT_NE(out.find("topic /dvs/events dvs_msgs/EventArray 6\n"), std::string::npos) << out.substr(0, 300);
   EXPECT_NE(out.find(std::string("md5 ") + kDriverEventArrayMd5 + "\n"), std::string::npos) << out.substr(0, 300);
   std::string expected;
-  for (const Event& e : ev) expected += std::to_string(e.t_ns) + " " + std::to_string(e.x) + " " + std::to_string(e.y) + " " + (e.polarity > 0 ? "1" : "0") + " 346 260\n";
+  for (const Event& e : ev)
+    expected +=
+        std::to_string(e.t_ns) + " " + std::to_string(e.x) + " " + std::to_string(e.y) + " " + (e.polarity > 0 ? "1" : "0") + " 346 260\n";
   EXPECT_TRUE(out.find(expected) != std::string::npos) << out.substr(0, 500);
 }
 
@@ -98,7 +101,8 @@ with rosbag.Bag(sys.argv[1], "w") as bag:
             msg.events.append(Event(x=n % 346, y=n % 260, ts=genpy.Time(1700000000, 1000 * n), polarity=bool(n % 2)))
         msg.header.stamp = msg.events[-1].ts
         bag.write("/dvs/events", msg, msg.header.stamp)
-)", bag.string());
+)",
+                                bag.string());
   EventFileInfo info{0, 0};
   const EventStream ev = readEvents(bag, &info);
   ASSERT_EQ(ev.size(), 2000u);
@@ -120,9 +124,11 @@ types = genpy.dynamic.generate_dynamic("std_msgs/String", "string data\n")
 with rosbag.Bag(sys.argv[1], "w") as bag:
     bag.write("/dvs/events", types["std_msgs/String"](data="not events"), genpy.Time(1, 0))
     bag.write("/chatter", types["std_msgs/String"](data="hello"), genpy.Time(1, 0))
-)", bag.string());
+)",
+                                bag.string());
   EXPECT_EQ(leo::testing::inputErrorOf([&] { readEvents(bag); }),
-            bag.string() + ": topic '/dvs/events' holds std_msgs/String [992ce8a1687cec8c8bd883ec73ca41d1]: expected dvs_msgs/EventArray [" +
+            bag.string() +
+                ": topic '/dvs/events' holds std_msgs/String [992ce8a1687cec8c8bd883ec73ca41d1]: expected dvs_msgs/EventArray [" +
                 kDriverEventArrayMd5 + "]");
   EXPECT_EQ(leo::testing::inputErrorOf([&] { readEventsBag(bag, nullptr, "/davis/left/events"); }),
             bag.string() + ": no messages on topic '/davis/left/events' (expected dvs_msgs/EventArray events there)");

@@ -44,8 +44,8 @@ extern "C" void leoFuzzEventReaderCounters(std::uint8_t** begin, std::uint8_t** 
 
 namespace {
 
-constexpr int kLibraryFault = 73;          // the server's exit status when libhdf5 failed
-constexpr int kReaderStopped = 74;         // ... when it was stopped inside leosim's reader
+constexpr int kLibraryFault = 73;   // the server's exit status when libhdf5 failed
+constexpr int kReaderStopped = 74;  // ... when it was stopped inside leosim's reader
 constexpr int kServedPerServer = 2000;
 // Times are the server's CPU time, not the clock's: a campaign shares the machine with builds and
 // benchmarks (at a lower priority), and a starved server is not a slow reader.

@@ -65,7 +65,10 @@ SceneDescription floorBesideWall(bool wall) {
   d.materials.push_back(lambert(0.0));
   d.shapes.push_back({"floor", transformed(makeRectangle(4, 4), poseAt({0, 0, -0.3})), 0, 1, ""});
   if (wall)
-    d.shapes.push_back({"wall", transformed(makeRectangle(1.5, 3), poseAt({0.9, 0, 0.45}, Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix())), 1, 2, ""});
+    d.shapes.push_back({"wall",
+                        transformed(makeRectangle(1.5, 3),
+                                    poseAt({0.9, 0, 0.45}, Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix())),
+                        1, 2, ""});
   d.shapes.push_back({"post", transformed(makeBox({0.1, 0.1, 0.6}), poseAt({-0.2, 0.1, 0.0})), 2, 3, ""});
   SunDesc sun;
   sun.direction_to_sun_world = Eigen::Vector3d(-0.6, 0.2, 1.0);

@@ -56,7 +56,8 @@ TEST(FrameExr, LuminanceIsAPartOfItsOwn) {
 
 TEST(FrameExr, ReadsTheOlderOnePartLayout) {
   TempDir dir;
-  const std::vector<std::string> names{"R", "G", "B", "Y", "depth.Z", "N.X", "N.Y", "N.Z", "objectId", "motion.U", "motion.V", "spp", "mask.ring"};
+  const std::vector<std::string> names{"R",   "G",        "B",        "Y",        "depth.Z", "N.X",      "N.Y",
+                                       "N.Z", "objectId", "motion.U", "motion.V", "spp",     "mask.ring"};
   const size_t n = 3 * 2, nc = names.size();
   std::vector<float> pixels(n * nc);
   for (size_t i = 0; i < n; ++i)

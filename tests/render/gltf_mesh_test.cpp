@@ -21,7 +21,8 @@ GltfPrimitive triangle(const std::string& node, const std::string& material, con
 
 TEST(Gltf, BinaryAndTextRoundTripPositionsNormalsAndMaterialNames) {
   TempDir dir;
-  const std::vector<GltfPrimitive> in{triangle("panel", "mylar", {0, 0, 0}), triangle("ring", "retroreflective_tape", {0.5f, 0.25f, 0.01f})};
+  const std::vector<GltfPrimitive> in{triangle("panel", "mylar", {0, 0, 0}),
+                                      triangle("ring", "retroreflective_tape", {0.5f, 0.25f, 0.01f})};
   for (const char* name : {"a.glb", "a.gltf"}) {
     const auto path = dir.path() / name;
     writeGltfMeshes(path, in);
@@ -54,7 +55,8 @@ TEST(Gltf, NodeTransformsAreAppliedDownTheHierarchy) {
   "nodes": [{"name": "parent", "translation": [1, 0, 0], "children": [1]},
             {"name": "child", "rotation": [0, 0, 0.70710678, 0.70710678], "scale": [2, 2, 2], "mesh": 0}],
   "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}}]}],
-  "buffers": [{"byteLength": 72, "uri": "data:application/octet-stream;base64,)" + positions_b64 + R"("}],
+  "buffers": [{"byteLength": 72, "uri": "data:application/octet-stream;base64,)" +
+                                            positions_b64 + R"("}],
   "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 36}],
   "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0,0,0], "max": [1,1,0]},
                 {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3"}]

@@ -21,7 +21,7 @@ TEST(Lights, TintsKeepTheirLuminance) {
 
 TEST(Lights, PhotometricConversions) {
   EXPECT_NEAR(panelLuminanceFromFlux(M_PI * 0.25, 0.5, 0.5), 1.0, 1e-12);  // Φ = π L A
-  EXPECT_NEAR(spotIntensityFromFlux(2 * M_PI, 180.0 - 1e-9), 1.0, 1e-6);  // hemisphere
+  EXPECT_NEAR(spotIntensityFromFlux(2 * M_PI, 180.0 - 1e-9), 1.0, 1e-6);   // hemisphere
   // A panel far away acts like a point: E ≈ L A / d² on axis.
   PanelDesc p;
   p.world_from_light.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
@@ -60,9 +60,10 @@ TEST(Lights, StatedEmissionsResolveToTheirLuminanceAndIntensity) {
 TEST(Lights, AnIlluminanceStatedWhereThePanelCannotLightIsRefused) {
   PanelDesc p;  // at the origin facing +z
   p.emission = {PanelEmission::Stated::kIlluminance, 100.0, Eigen::Vector3d(0, 0, -1), Eigen::Vector3d::UnitZ()};
-  EXPECT_STREQ(leo::testing::optionErrorFrom([&] { p.check(); }).what(),
-               "key 'world_from_light': expected a panel that lights the point its illuminance is stated at (in front of it, facing it), got one "
-               "that does not");
+  EXPECT_STREQ(
+      leo::testing::optionErrorFrom([&] { p.check(); }).what(),
+      "key 'world_from_light': expected a panel that lights the point its illuminance is stated at (in front of it, facing it), got one "
+      "that does not");
   p.emission = {PanelEmission::Stated::kIlluminance, -1.0};
   EXPECT_STREQ(leo::testing::optionErrorFrom([&] { p.check(); }).what(), "key 'illuminance_lux': expected a number > 0, got -1");
 }

@@ -75,7 +75,8 @@ TEST(PathBatch, AxisAlignedCameraRaysFindWhatSingleRaysFind) {
   std::vector<RTCRayHit> stream;
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> rays;
   for (double x : {-0.1, 0.0, 0.1})
-    for (const Eigen::Vector3d& d : {Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(0, 0, 1)}) {
+    for (const Eigen::Vector3d& d :
+         {Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(0, 0, 1)}) {
       rays.emplace_back(Eigen::Vector3d(x, 0.02, 0.8), d);
       stream.push_back(embreeRay(rays.back().first, d, std::numeric_limits<double>::infinity(), 0.0));
     }

@@ -13,8 +13,8 @@
 namespace leo::render {
 namespace {
 using testing::lambert;
-using testing::meanRadiance;
 using testing::lookingDown;
+using testing::meanRadiance;
 using testing::poseAt;
 using testing::smallBench;
 using testing::smallCamera;
@@ -58,7 +58,7 @@ TEST(PathTracer, TintedPanelStatedInLuxGivesTheStatedIlluminance) {
   const Eigen::Vector3d eye(-0.4, -0.3, 0.5);
   const Rgb l = meanRadiance(*scene.at({}), eye, -eye, 40000);
   EXPECT_NEAR(luminance(l) / (8178.0 / M_PI), 1.0, 0.005);  // 2603 cd/m² for ρ = 1
-  EXPECT_GT(l[2], l[0]);                                     // and still blue
+  EXPECT_GT(l[2], l[0]);                                    // and still blue
 }
 
 TEST(PathTracer, SmoothAluminiumMirrorShowsTheSunAtReflectanceTimesEOverOmega) {
@@ -111,7 +111,9 @@ TEST(PathTracer, WhiteFurnaceEnclosureConvergesToTheEmittedRadiance) {
   SceneDescription d;
   d.materials.push_back(lambert(1.0));
   const double s = 1.0;
-  auto wall = [&](const Eigen::Vector3d& centre, const Eigen::Matrix3d& r) { d.shapes.push_back({"wall", transformed(makeRectangle(s, s), poseAt(centre, r)), 0, 1, ""}); };
+  auto wall = [&](const Eigen::Vector3d& centre, const Eigen::Matrix3d& r) {
+    d.shapes.push_back({"wall", transformed(makeRectangle(s, s), poseAt(centre, r)), 0, 1, ""});
+  };
   using AA = Eigen::AngleAxisd;
   wall({0, 0, 0}, Eigen::Matrix3d::Identity());
   wall({0.5, 0, 0.5}, AA(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix());

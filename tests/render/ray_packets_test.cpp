@@ -23,8 +23,10 @@ struct TriangleSoup {
   TriangleSoup() {
     RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
     constexpr unsigned kTriangles = 300;
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * kTriangles));
-    auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), kTriangles));
+    auto* v =
+        static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * kTriangles));
+    auto* t =
+        static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), kTriangles));
     RandomSequence rng(3, RngStream::kTest);
     for (unsigned i = 0; i < kTriangles; ++i) {
       const Eigen::Vector3d c(rng.uniform(), rng.uniform(), rng.uniform());
@@ -80,22 +82,22 @@ TEST(RayPackets, HitsAreTheOneByOneHitsAtEveryWidthAndCount) {
   ASSERT_GT(hits, 200);
   ASSERT_LT(hits, 1000);
   forEveryWidthAndCount(soup.device, [&](int width, std::size_t n) {
-      std::vector<RTCRayHit> packed = rays;
-      intersectInPackets(soup.scene, &ctx, width, packed.data(), n);
-      for (std::size_t i = 0; i < rays.size(); ++i) {
-        const RTCRayHit& want = i < n ? single[i] : rays[i];  // past the count: untouched
-        const RTCRayHit& got = packed[i];
-        ASSERT_EQ(got.hit.geomID, want.hit.geomID) << "width " << width << " n " << n << " ray " << i;
-        if (want.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
-        EXPECT_EQ(got.hit.primID, want.hit.primID) << "width " << width << " ray " << i;
-        EXPECT_EQ(got.hit.instID[0], want.hit.instID[0]);
-        EXPECT_NEAR(got.ray.tfar, want.ray.tfar, 1e-6f * want.ray.tfar) << "width " << width << " ray " << i;
-        EXPECT_NEAR(got.hit.u, want.hit.u, 1e-5f);
-        EXPECT_NEAR(got.hit.v, want.hit.v, 1e-5f);
-        const Eigen::Vector3f ng_got(got.hit.Ng_x, got.hit.Ng_y, got.hit.Ng_z), ng_want(want.hit.Ng_x, want.hit.Ng_y, want.hit.Ng_z);
-        EXPECT_GT(ng_got.normalized().dot(ng_want.normalized()), 1.0f - 1e-6f);
-      }
-    });
+    std::vector<RTCRayHit> packed = rays;
+    intersectInPackets(soup.scene, &ctx, width, packed.data(), n);
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      const RTCRayHit& want = i < n ? single[i] : rays[i];  // past the count: untouched
+      const RTCRayHit& got = packed[i];
+      ASSERT_EQ(got.hit.geomID, want.hit.geomID) << "width " << width << " n " << n << " ray " << i;
+      if (want.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+      EXPECT_EQ(got.hit.primID, want.hit.primID) << "width " << width << " ray " << i;
+      EXPECT_EQ(got.hit.instID[0], want.hit.instID[0]);
+      EXPECT_NEAR(got.ray.tfar, want.ray.tfar, 1e-6f * want.ray.tfar) << "width " << width << " ray " << i;
+      EXPECT_NEAR(got.hit.u, want.hit.u, 1e-5f);
+      EXPECT_NEAR(got.hit.v, want.hit.v, 1e-5f);
+      const Eigen::Vector3f ng_got(got.hit.Ng_x, got.hit.Ng_y, got.hit.Ng_z), ng_want(want.hit.Ng_x, want.hit.Ng_y, want.hit.Ng_z);
+      EXPECT_GT(ng_got.normalized().dot(ng_want.normalized()), 1.0f - 1e-6f);
+    }
+  });
 }
 
 TEST(RayPackets, OcclusionIsTheOneByOneOcclusionAtEveryWidthAndCount) {
@@ -113,13 +115,13 @@ TEST(RayPackets, OcclusionIsTheOneByOneOcclusionAtEveryWidthAndCount) {
   ASSERT_GT(blocked, 200);
   ASSERT_LT(blocked, 800);
   forEveryWidthAndCount(soup.device, [&](int width, std::size_t n) {
-      std::vector<RTCRay> packed = rays;
-      occludedInPackets(soup.scene, &ctx, width, packed.data(), n);
-      for (std::size_t i = 0; i < rays.size(); ++i) {
-        const float want = i < n ? single[i].tfar : rays[i].tfar;
-        EXPECT_EQ(std::memcmp(&packed[i].tfar, &want, sizeof(float)), 0) << "width " << width << " n " << n << " ray " << i;
-      }
-    });
+    std::vector<RTCRay> packed = rays;
+    occludedInPackets(soup.scene, &ctx, width, packed.data(), n);
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      const float want = i < n ? single[i].tfar : rays[i].tfar;
+      EXPECT_EQ(std::memcmp(&packed[i].tfar, &want, sizeof(float)), 0) << "width " << width << " n " << n << " ray " << i;
+    }
+  });
 }
 
 }  // namespace

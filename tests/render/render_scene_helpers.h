@@ -20,8 +20,7 @@ inline Eigen::Isometry3d poseAt(const Eigen::Vector3d& t, const Eigen::Matrix3d&
 }
 
 // The mean of n independent path estimates along one ray.
-inline Rgb meanRadiance(const SceneInstant& scene, const Eigen::Vector3d& o, const Eigen::Vector3d& d, int n,
-                        RenderOptions options = {}) {
+inline Rgb meanRadiance(const SceneInstant& scene, const Eigen::Vector3d& o, const Eigen::Vector3d& d, int n, RenderOptions options = {}) {
   Rgb sum = Rgb::Zero();
   for (int i = 0; i < n; ++i) sum += tracePath(scene, o, d, options, 0, static_cast<std::uint64_t>(i));
   return sum / n;

@@ -19,7 +19,9 @@ using testing::poseAt;
 using testing::smallBench;
 using testing::smallCamera;
 
-double meanLuminance(const Frame& f) { return std::accumulate(f.luminance.begin(), f.luminance.end(), 0.0) / static_cast<double>(f.luminance.size()); }
+double meanLuminance(const Frame& f) {
+  return std::accumulate(f.luminance.begin(), f.luminance.end(), 0.0) / static_cast<double>(f.luminance.size());
+}
 
 RenderOptions adaptiveOptions() {
   RenderOptions o;
@@ -42,8 +44,8 @@ TEST(AdaptiveSampling, AnEvenlyLitWallStopsAtTheMinimum) {
   panel.emission = PanelEmission::luminance(500.0);
   d.panels.push_back(panel);
   const Scene scene(d);
-  const Frame f = renderFrame(*scene.at({}), smallCamera(), poseAt({0, 0, 0}, Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix()),
-                              adaptiveOptions());
+  const Frame f = renderFrame(*scene.at({}), smallCamera(),
+                              poseAt({0, 0, 0}, Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix()), adaptiveOptions());
   ASSERT_EQ(f.samples.size(), f.luminance.size());
   EXPECT_TRUE(std::all_of(f.samples.begin(), f.samples.end(), [](std::uint32_t n) { return n == 4; }));
   for (float l : f.luminance) ASSERT_NEAR(l, 500.0, 1e-3);
@@ -72,7 +74,8 @@ TEST(AdaptiveSampling, NoisyPixelsGetMoreSamplesAndTheFrameStaysUnbiased) {
   for (size_t i = 0; i < a.luminance.size(); ++i) {
     if (a.samples[i] >= 64 || ref.luminance[i] < 5.0f) continue;
     ++reached;
-    const double err = std::abs(std::log(static_cast<double>(a.luminance[i]) + 1.0) - std::log(static_cast<double>(ref.luminance[i]) + 1.0));
+    const double err =
+        std::abs(std::log(static_cast<double>(a.luminance[i]) + 1.0) - std::log(static_cast<double>(ref.luminance[i]) + 1.0));
     within += err < 4.0 * adaptive.adaptive.target_log_error;
   }
   ASSERT_GT(reached, 200);
@@ -172,7 +175,8 @@ TEST(LightSampling, ByEstimateSpendsADiffuseVertexsShadowRayOnTheLightThatLights
   const Result estimated = render(LightSampling::kEstimated, 4), all = render(LightSampling::kAll, 4);
   auto relativeError = [&](const Result& r) {
     double v = 0.0;
-    for (size_t i = 0; i < r.frame.luminance.size(); ++i) v += std::pow(static_cast<double>(r.frame.luminance[i] / reference.frame.luminance[i]) - 1.0, 2);
+    for (size_t i = 0; i < r.frame.luminance.size(); ++i)
+      v += std::pow(static_cast<double>(r.frame.luminance[i] / reference.frame.luminance[i]) - 1.0, 2);
     return std::sqrt(v / static_cast<double>(r.frame.luminance.size()));
   };
   EXPECT_NEAR(estimated.mean / reference.mean, 1.0, 0.02);

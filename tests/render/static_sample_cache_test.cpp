@@ -51,7 +51,8 @@ struct Motion {
   static constexpr int kFrames = 10;
   static GroupPoses at(int k) {
     const double jump = k >= kFrames - 1 ? 0.1 : 0.0;
-    GroupPoses p{{"mockup", poseAt({0.001 * k + jump, 0.0, 0.0}, Eigen::AngleAxisd(0.0035 * k, Eigen::Vector3d::UnitZ()).toRotationMatrix())}};
+    GroupPoses p{
+        {"mockup", poseAt({0.001 * k + jump, 0.0, 0.0}, Eigen::AngleAxisd(0.0035 * k, Eigen::Vector3d::UnitZ()).toRotationMatrix())}};
     p["arm"] = poseAt({k >= 4 ? 0.002 * (k - 3) : 0.0, 0.0, 0.0});
     return p;
   }
@@ -105,7 +106,9 @@ std::string caseName(const ::testing::TestParamInfo<Case>& param) {
   return kNames[static_cast<int>(param.param)];
 }
 INSTANTIATE_TEST_SUITE_P(Samplers, StaticSampleCacheFrames,
-                         ::testing::Values(Case::kIndependentGrid, Case::kSobolAdaptive, Case::kAllLights, Case::kShutter, Case::kDiffuseFilter), caseName);
+                         ::testing::Values(Case::kIndependentGrid, Case::kSobolAdaptive, Case::kAllLights, Case::kShutter,
+                                           Case::kDiffuseFilter),
+                         caseName);
 
 TEST(StaticSampleCache, ServesAStillSceneWholeFromTheKeyFrame) {
   // Nothing moves: the cache never learns of a moving group, so each frame after the first is
@@ -149,7 +152,8 @@ TEST(StaticSampleCache, ARestartedCacheGoesOnAsANewOneGivenTheFrameBefore) {
       EXPECT_EQ(fresh_start.keyFrames(), 1u);
     }
     if (k == 5) {
-      EXPECT_LT(static_cast<double>(b.rays_traced), 0.85 * static_cast<double>(renderFrame(*instant, cam, lookingDown(kHeight_m), o).rays_traced));
+      EXPECT_LT(static_cast<double>(b.rays_traced),
+                0.85 * static_cast<double>(renderFrame(*instant, cam, lookingDown(kHeight_m), o).rays_traced));
     }
   }
 }
@@ -163,12 +167,12 @@ TEST(StaticSampleCache, RayAgainstTheMovingGroupsBoxes) {
   EXPECT_FALSE(cache.rayAvoidsMovingGroups({0, 0, 1}, {0, 0, -1}, 10.0));  // nothing known yet: nothing is still
   cache.prepare(*moved, 4);
   // The mock-up's box (±0.15 m, grown by 5 mm and 8 steps of 1 mm); the arm did not move.
-  EXPECT_FALSE(cache.rayAvoidsMovingGroups({0, 0, 1}, {0, 0, -1}, 10.0));                  // straight through it
-  EXPECT_TRUE(cache.rayAvoidsMovingGroups({0, 0, 1}, {0, 0, -1}, 0.8));                    // stops above it
-  EXPECT_TRUE(cache.rayAvoidsMovingGroups({0.5, 0, 1}, {0, 0, -1}, 10.0));                 // beside it
-  EXPECT_TRUE(cache.rayAvoidsMovingGroups({0.35, 0.1, 1}, {0, 0, -1}, 10.0));              // onto the still arm
+  EXPECT_FALSE(cache.rayAvoidsMovingGroups({0, 0, 1}, {0, 0, -1}, 10.0));      // straight through it
+  EXPECT_TRUE(cache.rayAvoidsMovingGroups({0, 0, 1}, {0, 0, -1}, 0.8));        // stops above it
+  EXPECT_TRUE(cache.rayAvoidsMovingGroups({0.5, 0, 1}, {0, 0, -1}, 10.0));     // beside it
+  EXPECT_TRUE(cache.rayAvoidsMovingGroups({0.35, 0.1, 1}, {0, 0, -1}, 10.0));  // onto the still arm
   EXPECT_FALSE(cache.rayAvoidsMovingGroups({1, 0, 0.0}, {-1, 0, 0}, std::numeric_limits<double>::infinity()));
-  EXPECT_TRUE(cache.groupIsStill(2));   // "arm" (groups: "", mockup, arm)
+  EXPECT_TRUE(cache.groupIsStill(2));  // "arm" (groups: "", mockup, arm)
   EXPECT_FALSE(cache.groupIsStill(1));
 }
 

@@ -26,18 +26,20 @@ double probeIlluminance(const Scenario& s, const Eigen::Vector3d& normal_world, 
   Eigen::Isometry3d probe = Eigen::Isometry3d::Identity();
   probe.translation() = s.lighting.work_area_world;
   probe.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), normal_world.normalized()).toRotationMatrix();
-  d.shapes.push_back({"probe", render::transformed(render::makeRectangle(0.02, 0.02), probe), static_cast<int>(d.materials.size() - 1), 99, ""});
+  d.shapes.push_back(
+      {"probe", render::transformed(render::makeRectangle(0.02, 0.02), probe), static_cast<int>(d.materials.size() - 1), 99, ""});
   const render::Scene scene(std::move(d));
   Eigen::Isometry3d away = Eigen::Isometry3d::Identity();
   away.translation() = Eigen::Vector3d(2.5, 2.5, 2.0);  // the mock-up parked in a corner
-  render::GroupPoses parked;  // the mock-up and the arm that holds it, all out of the way
+  render::GroupPoses parked;                            // the mock-up and the arm that holds it, all out of the way
   for (const auto& g : scene.groups())
     if (!g.empty()) parked[g] = away;  // "" is the static room, probe included
   const auto instant = scene.at(parked);
   const Eigen::Vector3d eye = s.lighting.work_area_world + 0.05 * normal_world.normalized() + Eigen::Vector3d(0.0, 0.0, 0.01);
   render::RenderOptions o;
   render::Rgb sum = render::Rgb::Zero();
-  for (int i = 0; i < paths; ++i) sum += render::tracePath(*instant, eye, s.lighting.work_area_world - eye, o, 0, static_cast<std::uint64_t>(i));
+  for (int i = 0; i < paths; ++i)
+    sum += render::tracePath(*instant, eye, s.lighting.work_area_world - eye, o, 0, static_cast<std::uint64_t>(i));
   return M_PI * render::luminance(sum / paths);
 }
 
@@ -80,7 +82,8 @@ TEST(BenchScene, LampBodiesAndPanelHousingsSitBehindTheirEmitters) {
   // Every housing vertex is on the far side of its emitter's plane, seen from the work area.
   const render::SunDesc& sun = *s.lighting.sun;
   const Eigen::Vector3d to_sun = sun.direction_to_sun_world.normalized();
-  for (const auto& v : housings[0]->mesh.positions) EXPECT_GT((v.cast<double>() - sun.aperture_target).dot(to_sun), sun.aperture_distance_m);
+  for (const auto& v : housings[0]->mesh.positions)
+    EXPECT_GT((v.cast<double>() - sun.aperture_target).dot(to_sun), sun.aperture_distance_m);
   for (size_t i = 0; i < s.lighting.earthshine.size(); ++i) {
     const render::PanelDesc& p = s.lighting.earthshine[i].panel;
     for (const auto& v : housings[1 + i]->mesh.positions) EXPECT_LT((p.world_from_light.inverse() * v.cast<double>()).z(), 0.0);
@@ -123,7 +126,8 @@ TEST(BenchScene, AugmentationPanelsGoAroundThePortOrReplaceTheMylar) {
   const fs::path combined = fs::temp_directory_path() / ("leosim-aug-" + std::to_string(::getpid()) + ".yaml");
   for (const auto& e : fs::directory_iterator(presets)) {
     ++files;
-    std::ofstream(combined) << "extends: [" << (fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/default.yaml").string() << ", " << e.path().string() << "]\n";
+    std::ofstream(combined) << "extends: [" << (fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/default.yaml").string() << ", "
+                            << e.path().string() << "]\n";
     const Scenario s = loadScenario(combined);
     EXPECT_TRUE(s.lighting.sun) << "the scenario's lighting survives the preset";
     const render::SceneDescription d = buildBenchScene(s.bench, s.lighting, s.look);
@@ -169,25 +173,28 @@ TEST(BenchScene, UnknownPanelsAndMissingTexturesFailAtTheirLine) {
     loadScenario(unknown);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), unknown.string() + ":3:25: key 'mockup.augmentation.panel': expected one of none, printed_checker, white_paint, "
-                                                        "kapton_tape, fabric, gold_foil, noise, got tinfoil");
+    EXPECT_EQ(std::string(e.what()), unknown.string() +
+                                         ":3:25: key 'mockup.augmentation.panel': expected one of none, printed_checker, white_paint, "
+                                         "kapton_tape, fabric, gold_foil, noise, got tinfoil");
   }
   const auto alone = write("alone.yaml", "mockup:\n  augmentation: {panel: noise}\n");
   try {
     loadScenario(alone);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), alone.string() + ":2:25: key 'mockup.augmentation.panel': expected a panel described under "
-                                                      "mockup.augmentation.panels, and none is (an augmentation preset goes on top of a "
-                                                      "scenario: extends: [scenario.yaml, preset.yaml]), got noise");
+    EXPECT_EQ(std::string(e.what()), alone.string() +
+                                         ":2:25: key 'mockup.augmentation.panel': expected a panel described under "
+                                         "mockup.augmentation.panels, and none is (an augmentation preset goes on top of a "
+                                         "scenario: extends: [scenario.yaml, preset.yaml]), got noise");
   }
   const auto missing = write("missing.yaml", base + "mockup:\n  augmentation:\n    panels:\n      mine: {albedo_texture: nowhere.png}\n");
   try {
     loadScenario(missing);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), missing.string() + ":5:30: key 'mockup.augmentation.panels.mine.albedo_texture': expected an image file (" +
-                                         (dir / "nowhere.png").string() + " does not exist; `leosim assets` makes the shipped ones), got nowhere.png");
+    EXPECT_EQ(std::string(e.what()),
+              missing.string() + ":5:30: key 'mockup.augmentation.panels.mine.albedo_texture': expected an image file (" +
+                  (dir / "nowhere.png").string() + " does not exist; `leosim assets` makes the shipped ones), got nowhere.png");
   }
   fs::remove_all(dir);
 }

@@ -40,7 +40,8 @@ TEST_F(ConfigErrors, WrongType) {
   const auto f = dir.write("s.yaml", "camera:\n  focal_length_mm: wide\n");
   EXPECT_EQ(loadError(f), path("s.yaml") + ":2:20: key 'camera.focal_length_mm': expected a number, got wide");
   const auto g = dir.write("t.yaml", "camera:\n  world_from_cam: {translation_m: [1, 2]}\n");
-  EXPECT_EQ(loadError(g), path("t.yaml") + ":2:35: key 'camera.world_from_cam.translation_m': expected a list of 3 numbers, got a list of 2 items");
+  EXPECT_EQ(loadError(g),
+            path("t.yaml") + ":2:35: key 'camera.world_from_cam.translation_m': expected a list of 3 numbers, got a list of 2 items");
   const auto h = dir.write("u.yaml", "camera: 5\n");
   EXPECT_EQ(loadError(h), path("u.yaml") + ":1:9: key 'camera': expected a map, got 5");
 }
@@ -153,7 +154,8 @@ namespace leo::sim {
 namespace {
 
 TEST_F(ConfigErrors, RenderQualityKeysAreReadAndCheckedWhereTheyAreWritten) {
-  const auto good = dir.write("q.yaml", "run:\n  sampler: sobol\n  light_sampling: all_at_first_vertex\n  adaptive_sampling: {max_samples_per_pixel: 16}\n");
+  const auto good = dir.write(
+      "q.yaml", "run:\n  sampler: sobol\n  light_sampling: all_at_first_vertex\n  adaptive_sampling: {max_samples_per_pixel: 16}\n");
   const Scenario s = loadScenario(good);
   EXPECT_EQ(s.run.sampler, render::SamplerKind::kSobol);
   EXPECT_EQ(s.run.light_sampling, render::LightSampling::kAllAtFirstVertex);

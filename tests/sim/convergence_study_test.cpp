@@ -61,8 +61,8 @@ TEST(ConvergenceMetrics, LogInputErrorSeparatesABiasFromFlicker) {
 
 TEST(ConvergenceStudy, AQualityEqualToTheReferenceAgreesExactlyAndACheaperOneDoesNot) {
   TempDir dir;
-  const auto file = dir.write("s.yaml", "extends: [" + std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml, " + std::string(LEOSIM_SOURCE_DIR) +
-                                            "/configs/presets/quality/legacy_4spp.yaml]\n" +
+  const auto file = dir.write("s.yaml", "extends: [" + std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml, " +
+                                            std::string(LEOSIM_SOURCE_DIR) + "/configs/presets/quality/legacy_4spp.yaml]\n" +
                                             "run: {samples_per_pixel: 1, max_depth: 2}\nsensor: {aps: {enabled: false}}\n");
   const Scenario s = loadScenario(file);
   ConvergenceStudyOptions o = defaultConvergenceStudy(s, {2}, 4);
@@ -91,7 +91,8 @@ TEST(ConvergenceStudy, AQualityEqualToTheReferenceAgreesExactlyAndACheaperOneDoe
   EXPECT_LT(one_spp.count_correlation, 1.0);
   EXPECT_GT(one_spp.log_error.change_rms, 0.0);
   EXPECT_GT(one_spp.render_s, 0.0);
-  for (const char* f : {"convergence.csv", "convergence.md", "plots/convergence.png", "manifest.json", "events/reference_spp4_all_lights.h5", "events/scenario.h5"})
+  for (const char* f : {"convergence.csv", "convergence.md", "plots/convergence.png", "manifest.json",
+                        "events/reference_spp4_all_lights.h5", "events/scenario.h5"})
     EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / f)) << f;
   const std::string csv = leo::testing::readFile(dir.path() / "out/convergence.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
@@ -104,8 +105,8 @@ TEST(ConvergenceStudy, AQualityEqualToTheReferenceAgreesExactlyAndACheaperOneDoe
 
 TEST(ConvergenceStudy, QualitiesRenderOnTheirOwnTimeSamplingWhenAsked) {
   TempDir dir;
-  const auto file = dir.write("s.yaml", "extends: [" + std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml, " + std::string(LEOSIM_SOURCE_DIR) +
-                                            "/configs/presets/quality/legacy_4spp.yaml]\n" +
+  const auto file = dir.write("s.yaml", "extends: [" + std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/default.yaml, " +
+                                            std::string(LEOSIM_SOURCE_DIR) + "/configs/presets/quality/legacy_4spp.yaml]\n" +
                                             "run: {samples_per_pixel: 1, max_depth: 1}\nsensor: {aps: {enabled: false}}\n");
   const Scenario s = loadScenario(file);
   ConvergenceStudyOptions o = defaultConvergenceStudy(s, {}, 1);
@@ -148,7 +149,7 @@ TEST(ConvergenceStudy, QualitiesRenderOnTheirOwnTimeSamplingWhenAsked) {
 TEST(ConvergenceMetrics, CountsPerTileAndTimeBin) {
   eventcam::EventStream ev{event(0, 0, 1), event(5, 0, 1), event(0, 0, -1), event(0, 0, 1)};
   ev[0].t_ns = 1000, ev[1].t_ns = 9'999, ev[2].t_ns = 10'000, ev[3].t_ns = 30'000;  // the last past 3 bins of 10 µs from 0
-  const auto c = eventCountsPerTileAndBin(ev, 8, 4, 4, 0, 10'000, 3);  // 2 × 1 tiles
+  const auto c = eventCountsPerTileAndBin(ev, 8, 4, 4, 0, 10'000, 3);               // 2 × 1 tiles
   ASSERT_EQ(c.size(), 6u);
   EXPECT_EQ(c, (std::vector<double>{1, 1, 1, 0, 0, 0}));
 }

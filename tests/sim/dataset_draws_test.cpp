@@ -21,12 +21,14 @@ const std::string kSource = LEOSIM_SOURCE_DIR;
 std::string randomBlock(int count, const std::string& extra = "") {
   return "  random_sequences:\n    count: " + std::to_string(count) + "\n    seed: 5\n    scenario: " + kSource +
          "/configs/datasets/bases/random.yaml\n    duration_s: 0.04\n    time_sampling: fixed\n    render_rate_hz: 100\n"
-         "    samples_per_pixel: 1\n    max_depth: 1\n    events_per_window: [2000, 3000]\n" + extra;
+         "    samples_per_pixel: 1\n    max_depth: 1\n    events_per_window: [2000, 3000]\n" +
+         extra;
 }
 
 TEST(DatasetDraws, SequencesArePureFunctionsOfSeedAndIndexAndStayInTheirRanges) {
   TempDir dir;
-  const DatasetConfig c = loadDatasetConfig(dir.write("d.yaml", "dataset:\n  held_out: none\n" + randomBlock(40, "    port_absent_fraction: 0.2\n")));
+  const DatasetConfig c =
+      loadDatasetConfig(dir.write("d.yaml", "dataset:\n  held_out: none\n" + randomBlock(40, "    port_absent_fraction: 0.2\n")));
   ASSERT_TRUE(c.random);
   EXPECT_EQ(c.sequenceCount(), 40);
   int absent = 0, suns = 0, augmented = 0, crinkled = 0;
@@ -65,10 +67,11 @@ TEST(DatasetDraws, SequencesArePureFunctionsOfSeedAndIndexAndStayInTheirRanges) 
   EXPECT_GT(augmented, 4);
   EXPECT_GT(crinkled, 2);
   // Another seed, other sequences.
-  const DatasetConfig other = loadDatasetConfig(dir.write("e.yaml", "dataset:\n  held_out: none\n" + [] {
-    std::string b = randomBlock(40);
-    return b.replace(b.find("seed: 5"), 7, "seed: 6");
-  }()));
+  const DatasetConfig other = loadDatasetConfig(dir.write(
+      "e.yaml", "dataset:\n  held_out: none\n" + [] {
+        std::string b = randomBlock(40);
+        return b.replace(b.find("seed: 5"), 7, "seed: 6");
+      }()));
   EXPECT_NE(other.sequence(0).scenario->variant, c.sequence(0).scenario->variant);
 }
 
@@ -109,13 +112,18 @@ TEST(DatasetDraws, BadRangesAreRefusedWithTheKeyAndWhere) {
     std::string yaml, message;
   };
   for (const Case& c :
-       {Case{"    port_absent_fraction: 1.5\n", "key 'dataset.random_sequences.port_absent_fraction': expected a probability in [0, 1], got 1.5"},
-        Case{"    earthshine_scale: [2, 1]\n", "key 'dataset.random_sequences.earthshine_scale': expected [lo, hi] with 0 <= lo <= hi <= 100"},
+       {Case{"    port_absent_fraction: 1.5\n",
+             "key 'dataset.random_sequences.port_absent_fraction': expected a probability in [0, 1], got 1.5"},
+        Case{"    earthshine_scale: [2, 1]\n",
+             "key 'dataset.random_sequences.earthshine_scale': expected [lo, hi] with 0 <= lo <= hi <= 100"},
         Case{"    dvs: {threshold: [0.1]}\n", "key 'dataset.random_sequences.dvs.threshold': expected [lo, hi] with 0.01 <= lo <= hi <= 2"},
-        Case{"    augmentation: {panels: [velvet]}\n", "key 'dataset.random_sequences.augmentation.panels': expected panels the base scene describes"},
-        Case{"    augmentation: {placements: [on_top]}\n", "key 'dataset.random_sequences.augmentation.placements': expected a list of around_port, replace_mylar"},
+        Case{"    augmentation: {panels: [velvet]}\n",
+             "key 'dataset.random_sequences.augmentation.panels': expected panels the base scene describes"},
+        Case{"    augmentation: {placements: [on_top]}\n",
+             "key 'dataset.random_sequences.augmentation.placements': expected a list of around_port, replace_mylar"},
         Case{"    crinkled_mylar: {seeds: 0}\n", "key 'dataset.random_sequences.crinkled_mylar.seeds': expected an integer in 1..1000"},
-        Case{"    trajectory: {speed_m_s: [0, 0.1]}\n", "key 'dataset.random_sequences.trajectory.speed_m_s': expected [lo, hi] with 0.0001 <= lo"},
+        Case{"    trajectory: {speed_m_s: [0, 0.1]}\n",
+             "key 'dataset.random_sequences.trajectory.speed_m_s': expected [lo, hi] with 0.0001 <= lo"},
         Case{"    sun: {probablity: 0.5}\n", "key 'dataset.random_sequences.sun.probablity': unknown key"}}) {
     const std::string m = drawError(dir, c.yaml);
     EXPECT_NE(m.find("bad.yaml:"), std::string::npos) << m;
@@ -127,7 +135,9 @@ TEST(DatasetDraws, BadRangesAreRefusedWithTheKeyAndWhere) {
     loadDatasetConfig(dir.write("zero.yaml", "dataset:\n  held_out: none\n  random_sequences: {count: 0}\n"));
     ADD_FAILURE();
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("key 'dataset.random_sequences.count': expected an integer in 1..1000000, got 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("key 'dataset.random_sequences.count': expected an integer in 1..1000000, got 0"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -61,7 +61,8 @@ TEST(Dataset, TwoShardsIntoOneFolderEqualOneBuild) {
     ASSERT_EQ(s.marker_label.size(), s.label.size());
     const detect::SampleTruth& g = infos[k].truth;
     const Scenario& scenario = *config.sequences[s.sequence == "early" ? 0 : s.sequence == "late" ? 1 : 2].scenario;
-    const RingTruth truth = computeRingTruth(camera, scenario.camFromRingAt(0.5 * (infos[k].t_start_s + infos[k].t_end_s)), scenario.bench.port);
+    const RingTruth truth =
+        computeRingTruth(camera, scenario.camFromRingAt(0.5 * (infos[k].t_start_s + infos[k].t_end_s)), scenario.bench.port);
     if (s.sequence == "portless") {
       EXPECT_EQ(label, 0.0);
       EXPECT_EQ(markers, 0.0);
@@ -112,7 +113,8 @@ TEST(Dataset, IndexRoundTripsTheTruthAndReadsOlderIndexes) {
   EXPECT_FALSE(back[1].truth.visible);
   EXPECT_FALSE(back[1].truth.ellipse_valid);
   // Sets made before the truth columns still read (without truth).
-  const auto legacy = dir.write("legacy.csv", "sample,file,sequence,width,height,t_start_s,t_end_s\n0,samples/s/000000.npy,s,346,260,0.1,0.2\n");
+  const auto legacy =
+      dir.write("legacy.csv", "sample,file,sequence,width,height,t_start_s,t_end_s\n0,samples/s/000000.npy,s,346,260,0.1,0.2\n");
   EXPECT_EQ(detect::readTrainingIndex(legacy, &w, &h).size(), 1u);
   std::string text = leo::testing::readFile(csv);
   text.replace(text.find(",1,0.01,"), 8, ",1,x.01,");

@@ -24,12 +24,20 @@ const std::string kModel = kSource + "/assets/models/ring_filter.pt";
 // Two 40 ms windows of the fly-around at 1 sample per pixel, cut into 200-event windows, one with
 // the port and one without.
 fs::path writeSuite(TempDir& dir, const std::string& extra_scenario_keys = "") {
-  const std::string scenario = dir.write("fly.yaml", "extends: " + kSource + "/configs/scenarios/fly_around.yaml\ndetect: {events_per_window: 200}\n" + extra_scenario_keys).string();
+  const std::string scenario =
+      dir.write("fly.yaml",
+                "extends: " + kSource + "/configs/scenarios/fly_around.yaml\ndetect: {events_per_window: 200}\n" + extra_scenario_keys)
+          .string();
   const std::string portless = dir.write("portless.yaml", "extends: fly.yaml\nmockup: {port: {present: false}}\n").string();
-  const std::string run = "render_rate_hz: 100, time_sampling: fixed, samples_per_pixel: 1, max_depth: 1, adaptive_sampling: {enabled: false}, diffuse_filter_radius_px: 0";
-  return dir.write("suite.yaml", "benchmark:\n  name: tiny\n  model: " + kModel + "\n  scenarios:\n"
-                                 "    - {name: with_port, scenario: " + scenario + ", start_s: 1.0, end_s: 1.04, " + run + "}\n"
-                                 "    - {name: without_port, scenario: " + portless + ", start_s: 1.0, end_s: 1.04, " + run + "}\n");
+  const std::string run =
+      "render_rate_hz: 100, time_sampling: fixed, samples_per_pixel: 1, max_depth: 1, adaptive_sampling: {enabled: false}, diffuse_filter_radius_px: 0";
+  return dir.write("suite.yaml", "benchmark:\n  name: tiny\n  model: " + kModel +
+                                     "\n  scenarios:\n"
+                                     "    - {name: with_port, scenario: " +
+                                     scenario + ", start_s: 1.0, end_s: 1.04, " + run +
+                                     "}\n"
+                                     "    - {name: without_port, scenario: " +
+                                     portless + ", start_s: 1.0, end_s: 1.04, " + run + "}\n");
 }
 
 nlohmann::json scoreWithoutTiming(const fs::path& file) {
@@ -72,8 +80,11 @@ TEST(DetectionBenchmark, TwoShardsIntoOneFolderEqualOneRunAndAScoredModelIsNotRu
   EXPECT_EQ(leo::testing::csvWithoutColumn(leo::testing::readFile(sharded / "benchmark.csv"), "latency_ms_per_window"),
             leo::testing::csvWithoutColumn(csv, "latency_ms_per_window"));
   for (const char* name : {"with_port", "without_port"}) {
-    EXPECT_EQ(scoreWithoutTiming(sharded / "scores" / (std::string(name) + ".json")), scoreWithoutTiming(whole / "scores" / (std::string(name) + ".json"))) << name;
-    EXPECT_EQ(leo::testing::readFile(sharded / "runs" / name / "events.h5"), leo::testing::readFile(whole / "runs" / name / "events.h5")) << name;
+    EXPECT_EQ(scoreWithoutTiming(sharded / "scores" / (std::string(name) + ".json")),
+              scoreWithoutTiming(whole / "scores" / (std::string(name) + ".json")))
+        << name;
+    EXPECT_EQ(leo::testing::readFile(sharded / "runs" / name / "events.h5"), leo::testing::readFile(whole / "runs" / name / "events.h5"))
+        << name;
   }
   const std::string md = leo::testing::readFile(whole / "benchmark.md");
   EXPECT_NE(md.find("| **pooled** |"), std::string::npos) << md;
@@ -90,7 +101,8 @@ TEST(DetectionBenchmark, TwoShardsIntoOneFolderEqualOneRunAndAScoredModelIsNotRu
   EXPECT_EQ(fs::last_write_time(whole / "runs/with_port/events.h5"), events_time);
 
   // Another detection setting in the scenario re-scores the same runs.
-  dir.write("fly.yaml", "extends: " + kSource + "/configs/scenarios/fly_around.yaml\ndetect: {events_per_window: 200, min_marker_contrast: 3}\n");
+  dir.write("fly.yaml",
+            "extends: " + kSource + "/configs/scenarios/fly_around.yaml\ndetect: {events_per_window: 200, min_marker_contrast: 3}\n");
   const DetectionBenchmarkSuite retuned = loadDetectionBenchmarkSuite(dir.path() / "suite.yaml");
   EXPECT_EQ(runDetectionBenchmark(retuned, whole, o).scenarios_run, 2);
   EXPECT_EQ(fs::last_write_time(whole / "runs/with_port/events.h5"), events_time);
@@ -125,9 +137,11 @@ std::string suiteError(TempDir& dir, const std::string& body) {
 TEST(DetectionBenchmark, BadSuitesAreRefusedWithTheKeyAndWhere) {
   TempDir dir;
   const std::string fly = dir.write("fly.yaml", "extends: " + kSource + "/configs/scenarios/fly_around.yaml\n").string();
-  EXPECT_NE(suiteError(dir, "benchmark: {name: x, scenarios: []}\n").find(":1:33: key 'benchmark.scenarios': expected a list of at least one {name, scenario} map, got a list of 0 items"),
+  EXPECT_NE(suiteError(dir, "benchmark: {name: x, scenarios: []}\n")
+                .find(":1:33: key 'benchmark.scenarios': expected a list of at least one {name, scenario} map, got a list of 0 items"),
             std::string::npos);
-  EXPECT_NE(suiteError(dir, "benchmark:\n  name: x\n  scenarios:\n    - {name: a, scenario: " + fly + "}\n    - {name: a, scenario: " + fly + "}\n")
+  EXPECT_NE(suiteError(dir, "benchmark:\n  name: x\n  scenarios:\n    - {name: a, scenario: " + fly +
+                                "}\n    - {name: a, scenario: " + fly + "}\n")
                 .find(":5:14: key 'benchmark.scenarios[1].name': expected a name no other scenario uses, got a"),
             std::string::npos);
   EXPECT_NE(suiteError(dir, "benchmark:\n  name: x\n  scenarios:\n    - {name: ../up, scenario: " + fly + "}\n")
@@ -136,15 +150,18 @@ TEST(DetectionBenchmark, BadSuitesAreRefusedWithTheKeyAndWhere) {
   EXPECT_NE(suiteError(dir, "benchmark:\n  name: x\n  scenarios:\n    - {name: a, scenario: " + fly + ", spp: 4}\n")
                 .find("key 'benchmark.scenarios[0].spp': unknown key"),
             std::string::npos);
-  EXPECT_NE(suiteError(dir, "benchmark:\n  scenarios:\n    - {name: a, scenario: " + fly + "}\n").find("key 'benchmark.name'"), std::string::npos);
+  EXPECT_NE(suiteError(dir, "benchmark:\n  scenarios:\n    - {name: a, scenario: " + fly + "}\n").find("key 'benchmark.name'"),
+            std::string::npos);
 
   // No model in the suite and none given: refused before anything runs.
-  const DetectionBenchmarkSuite no_model = loadDetectionBenchmarkSuite(dir.write("s.yaml", "benchmark:\n  name: x\n  scenarios:\n    - {name: a, scenario: " + fly + "}\n"));
+  const DetectionBenchmarkSuite no_model =
+      loadDetectionBenchmarkSuite(dir.write("s.yaml", "benchmark:\n  name: x\n  scenarios:\n    - {name: a, scenario: " + fly + "}\n"));
   try {
     runDetectionBenchmark(no_model, dir.path() / "out", {});
     ADD_FAILURE();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("s.yaml: the suite names no model (benchmark.model); give --model"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("s.yaml: the suite names no model (benchmark.model); give --model"), std::string::npos)
+        << e.what();
   }
   EXPECT_FALSE(fs::exists(dir.path() / "out"));
   DetectionBenchmarkOptions bad_model;
@@ -159,22 +176,26 @@ TEST(DetectionBenchmark, ADatasetMayNotTrainOnABenchmarkTrajectory) {
   const std::string run = "render_rate_hz: 100, time_sampling: fixed, samples_per_pixel: 1";
   // The benchmark's fly-around, reached through another file and another seed, is still refused.
   const std::string copy = dir.write("copy.yaml", "extends: " + kSource + "/configs/scenarios/fly_around.yaml\nseed: 99\n").string();
-  const fs::path bad = dir.write("dataset.yaml", "dataset:\n  held_out: suite.yaml\n  sequences:\n    - {name: s, scenario: " + copy + ", " + run + "}\n");
+  const fs::path bad =
+      dir.write("dataset.yaml", "dataset:\n  held_out: suite.yaml\n  sequences:\n    - {name: s, scenario: " + copy + ", " + run + "}\n");
   try {
     loadDatasetConfig(bad);
     ADD_FAILURE();
   } catch (const ConfigError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("dataset.yaml:4:"), std::string::npos) << m;
-    EXPECT_NE(m.find("key 'dataset.sequences[0].scenario': expected a scenario off the held-out detection benchmark ("), std::string::npos) << m;
+    EXPECT_NE(m.find("key 'dataset.sequences[0].scenario': expected a scenario off the held-out detection benchmark ("), std::string::npos)
+        << m;
     EXPECT_NE(m.find("got one that moves along the trajectory of its scenario 'with_port'"), std::string::npos) << m;
   }
   // Another motion is accepted, and `held_out: none` turns the check off.
   const std::string tilt = kSource + "/configs/scenarios/tilt_sweep.yaml";
-  EXPECT_EQ(loadDatasetConfig(dir.write("ok.yaml", "dataset:\n  held_out: suite.yaml\n  sequences:\n    - {name: s, scenario: " + tilt + ", " + run + "}\n"))
+  EXPECT_EQ(loadDatasetConfig(dir.write("ok.yaml", "dataset:\n  held_out: suite.yaml\n  sequences:\n    - {name: s, scenario: " + tilt +
+                                                       ", " + run + "}\n"))
                 .sequences.size(),
             1u);
-  EXPECT_EQ(loadDatasetConfig(dir.write("off.yaml", "dataset:\n  held_out: none\n  sequences:\n    - {name: s, scenario: " + copy + ", " + run + "}\n"))
+  EXPECT_EQ(loadDatasetConfig(
+                dir.write("off.yaml", "dataset:\n  held_out: none\n  sequences:\n    - {name: s, scenario: " + copy + ", " + run + "}\n"))
                 .sequences.size(),
             1u);
 }

@@ -55,7 +55,8 @@ mockup:
     patch_radius_m: 0.2
     panels:
       every_key_panel: {kind: lambertian, albedo_rgb: [0.9, 0.8, 0.7], albedo_texture: )" +
-         source("assets/textures/fabric.png") + ", albedo_texture_srgb: false, normal_texture: " + source("assets/textures/fabric_normal.png") + R"(,
+         source("assets/textures/fabric.png") +
+         ", albedo_texture_srgb: false, normal_texture: " + source("assets/textures/fabric_normal.png") + R"(,
                         normal_scale: 0.5, uv_scale: 2}
       every_key_metal: {kind: conductor, metal: Ag, roughness: 0.2}
 trajectory:
@@ -98,7 +99,8 @@ run:
   write_animation: false
   segment_s: 0.2
 detect:
-  model: )" + source("assets/models/ring_filter.pt") + R"(
+  model: )" +
+         source("assets/models/ring_filter.pt") + R"(
   window: events
   events_per_window: 25000
   window_s: 0.02
@@ -160,7 +162,8 @@ TEST(DocumentedKeys, TheApsPixelPitchIsAWarnedAliasOfTheCameras) {
   const fs::path old_spelling = dir.write("old.yaml", base + "sensor: {aps: {pixel_pitch_m: 18.5e-6}}\n");
   auto warnings_about = [&](const fs::path& file) {
     int n = 0;
-    for (const std::string& w : configWarningsGiven()) n += w.rfind(file.string() + ":2: key 'sensor.aps.pixel_pitch_m' is an old spelling", 0) == 0;
+    for (const std::string& w : configWarningsGiven())
+      n += w.rfind(file.string() + ":2: key 'sensor.aps.pixel_pitch_m' is an old spelling", 0) == 0;
     return n;
   };
   EXPECT_EQ(loadScenario(old_spelling).aps.pixel_pitch_m, 18.5e-6);
@@ -171,8 +174,9 @@ TEST(DocumentedKeys, TheApsPixelPitchIsAWarnedAliasOfTheCameras) {
     loadScenario(other);
     ADD_FAILURE() << "a pitch other than the camera's was taken";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), other.string() + ":3:31: key 'sensor.aps.pixel_pitch_m': expected the camera's pixel pitch, 1.5e-05 m "
-                                                       "(camera.pixel_pitch_um: the APS's pixels are the camera's), got 18.5e-6");
+    EXPECT_EQ(std::string(e.what()), other.string() +
+                                         ":3:31: key 'sensor.aps.pixel_pitch_m': expected the camera's pixel pitch, 1.5e-05 m "
+                                         "(camera.pixel_pitch_um: the APS's pixels are the camera's), got 18.5e-6");
   }
   EXPECT_EQ(warnings_about(other), 0);
   // The camera's own key sets both.
@@ -230,7 +234,8 @@ TEST(DocumentedKeys, EveryOldDatasetStudyAndExpectKeyStillLoads) {
 )"));
   EXPECT_EQ(st.settings.size(), 2u * 1u * 2u * 2u);
 
-  const auto e = loadExpectations(dir.write("expect.yaml", "expect:\n  detection.rate_visible: {min: 0.9}\n  detection.centre_error_px.mean: {min: 0, max: 3}\n"));
+  const auto e = loadExpectations(
+      dir.write("expect.yaml", "expect:\n  detection.rate_visible: {min: 0.9}\n  detection.centre_error_px.mean: {min: 0, max: 3}\n"));
   ASSERT_EQ(e.size(), 2u);
   EXPECT_EQ(e[1].max, 3.0);
 }

@@ -21,10 +21,13 @@ TEST(Evaluation, ErrorStatsAreTheUsualOnes) {
 TEST(Evaluation, ScoresBothCentreDefinitionsRatesAndPose) {
   const render::CameraModel cam(render::davis346WithLens("4.5mm"));
   std::vector<LabelRow> labels;
-  for (int i = 0; i <= 10; ++i) labels.push_back({0.1 * i, computeRingTruth(cam, ringPoseInCamera({0, 0, 0.6}, 0.0, 0.5), DockingPortGeometry{})});
+  for (int i = 0; i <= 10; ++i)
+    labels.push_back({0.1 * i, computeRingTruth(cam, ringPoseInCamera({0, 0, 0.6}, 0.0, 0.5), DockingPortGeometry{})});
   labels[8].truth.visible = labels[9].truth.visible = labels[10].truth.visible = false;
   std::vector<detect::WindowDetection> dets;
-  auto window = [](double a, double b) { return detect::EventWindow{0, 1, std::llround(a * leo::kNsPerSecond), std::llround(b * leo::kNsPerSecond)}; };
+  auto window = [](double a, double b) {
+    return detect::EventWindow{0, 1, std::llround(a * leo::kNsPerSecond), std::llround(b * leo::kNsPerSecond)};
+  };
   for (int i = 0; i < 4; ++i) {  // four visible windows, detections 2 px off in u, 1 px in v for the ellipse
     detect::WindowDetection d;
     d.window = window(0.1 * i, 0.1 * i + 0.02);
@@ -68,7 +71,8 @@ TEST(Evaluation, ScoresBothCentreDefinitionsRatesAndPose) {
 TEST(Evaluation, OnlyTheRingsOwnEllipseIsFoundAnythingElseIsAFalsePositive) {
   const render::CameraModel cam(render::davis346WithLens("4.5mm"));
   std::vector<LabelRow> labels;
-  for (int i = 0; i < 4; ++i) labels.push_back({0.1 * i, computeRingTruth(cam, ringPoseInCamera({0, 0, 0.6}, 0.0, 0.5), DockingPortGeometry{})});
+  for (int i = 0; i < 4; ++i)
+    labels.push_back({0.1 * i, computeRingTruth(cam, ringPoseInCamera({0, 0, 0.6}, 0.0, 0.5), DockingPortGeometry{})});
   const RingTruth& g = labels[0].truth;
   ASSERT_TRUE(g.visible && g.ellipse_valid);
   std::vector<detect::WindowDetection> dets(4);

@@ -40,8 +40,10 @@ TEST(Expectations, MalformedFilesNameTheLine) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message("expect:\n  detection.rate_visible: {mni: 0.9}\n"), ":2:28: key 'expect.detection.rate_visible.mni': unknown key (expected one of: max min)");
-  EXPECT_EQ(message("expect:\n  detection.rate_visible: {}\n"), ":2:27: key 'expect.detection.rate_visible.min': expected a bound: min, max or both, got nothing (the key is missing)");
+  EXPECT_EQ(message("expect:\n  detection.rate_visible: {mni: 0.9}\n"),
+            ":2:28: key 'expect.detection.rate_visible.mni': unknown key (expected one of: max min)");
+  EXPECT_EQ(message("expect:\n  detection.rate_visible: {}\n"),
+            ":2:27: key 'expect.detection.rate_visible.min': expected a bound: min, max or both, got nothing (the key is missing)");
   EXPECT_EQ(message("expect:\n  a.b: {min: 2, max: 1}\n"), ":2:22: key 'expect.a.b.max': expected a number >= min = 2, got 1");
   EXPECT_EQ(message("thresholds: {}\n"), ":1:1: expected a map 'expect:' of summary keys with {min, max} bounds");
 }

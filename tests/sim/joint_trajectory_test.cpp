@@ -9,8 +9,7 @@ namespace leo::sim {
 namespace {
 constexpr double kDeg = M_PI / 180.0;
 
-JointWaypoint wp(std::initializer_list<double> deg, std::optional<double> t = std::nullopt, double pause = 0.0,
-                 std::string label = "w") {
+JointWaypoint wp(std::initializer_list<double> deg, std::optional<double> t = std::nullopt, double pause = 0.0, std::string label = "w") {
   JointWaypoint w;
   int i = 0;
   for (double d : deg) w.q[i++] = d * kDeg;
@@ -21,10 +20,9 @@ JointWaypoint wp(std::initializer_list<double> deg, std::optional<double> t = st
 }
 
 TEST(JointTrajectory, PassesThroughWaypointsWithContinuousVelocity) {
-  const auto traj = JointTrajectory::fromWaypoints(
-      {wp({0, -90, 90, 0, 90, 0}, 0.0), wp({10, -80, 80, 5, 85, 3}, 1.0), wp({25, -70, 60, 5, 80, -2}, 2.2),
-       wp({30, -60, 50, 0, 75, 0}, 3.0)},
-      Ur5eLimits{});
+  const auto traj = JointTrajectory::fromWaypoints({wp({0, -90, 90, 0, 90, 0}, 0.0), wp({10, -80, 80, 5, 85, 3}, 1.0),
+                                                    wp({25, -70, 60, 5, 80, -2}, 2.2), wp({30, -60, 50, 0, 75, 0}, 3.0)},
+                                                   Ur5eLimits{});
   const std::vector<double> knots = traj.knotTimes();
   ASSERT_EQ(knots.size(), 4u);
   EXPECT_NEAR(traj.position(1.0)[0], 10 * kDeg, 1e-12);
@@ -44,9 +42,8 @@ TEST(JointTrajectory, PassesThroughWaypointsWithContinuousVelocity) {
 }
 
 TEST(JointTrajectory, PausesHoldStill) {
-  const auto traj = JointTrajectory::fromWaypoints({wp({0, -90, 90, 0, 90, 0}, 0.0), wp({20, -90, 90, 0, 90, 0}, 1.0, 0.5),
-                                                    wp({30, -90, 90, 0, 90, 0}, 2.0)},
-                                                   Ur5eLimits{});
+  const auto traj = JointTrajectory::fromWaypoints(
+      {wp({0, -90, 90, 0, 90, 0}, 0.0), wp({20, -90, 90, 0, 90, 0}, 1.0, 0.5), wp({30, -90, 90, 0, 90, 0}, 2.0)}, Ur5eLimits{});
   EXPECT_NEAR(traj.position(1.2)[0], 20 * kDeg, 1e-12);
   EXPECT_NEAR(traj.velocity(1.3).norm(), 0.0, 1e-12);
   EXPECT_DOUBLE_EQ(traj.endTime(), 2.0);
@@ -64,27 +61,32 @@ TEST(JointTrajectory, DerivedTimesRespectTheLimits) {
 
 TEST(JointTrajectory, SpeedViolationNamesWaypointAndJoint) {
   const OptionError e = leo::testing::optionErrorFrom([] {
-    JointTrajectory::fromWaypoints({wp({0, -90, 90, 0, 90, 0}, 0.0, 0, "waypoints[0]"), wp({0, -90, 90, 0, 90, 300}, 2.5, 0, "waypoints[1]")},
-                                   Ur5eLimits{});
+    JointTrajectory::fromWaypoints(
+        {wp({0, -90, 90, 0, 90, 0}, 0.0, 0, "waypoints[0]"), wp({0, -90, 90, 0, 90, 300}, 2.5, 0, "waypoints[1]")}, Ur5eLimits{});
   });
   EXPECT_EQ(e.field(), "waypoints[1]");
   // 300° in 2.5 s rest-to-rest peaks at 1.875 × 120 = 225°/s at mid-segment, while its peak
   // acceleration 5.77 × 300 / 2.5² = 277°/s² stays inside the 400°/s² limit.
-  EXPECT_STREQ(e.what(), "key 'waypoints[1]': expected joint 6 (wrist_3) speed within 180 deg/s on the way here, got 225 deg/s at t = 1.25 s");
+  EXPECT_STREQ(e.what(),
+               "key 'waypoints[1]': expected joint 6 (wrist_3) speed within 180 deg/s on the way here, got 225 deg/s at t = 1.25 s");
 }
 
 TEST(JointTrajectory, PositionAndTimeErrors) {
-  EXPECT_STREQ(leo::testing::optionErrorFrom([] { JointTrajectory::fromWaypoints({wp({0, 0, 400, 0, 0, 0}, 0.0, 0, "waypoints[0]")}, Ur5eLimits{}); }).what(),
-               "key 'waypoints[0]': expected joint 3 (elbow) within ±360 deg, got 400 deg");
   EXPECT_STREQ(leo::testing::optionErrorFrom([] {
-                 JointTrajectory::fromWaypoints({wp({0, 0, 0, 0, 0, 0}, 2.0), wp({1, 0, 0, 0, 0, 0}, 1.5, 0, "waypoints[1]")}, Ur5eLimits{});
+                 JointTrajectory::fromWaypoints({wp({0, 0, 400, 0, 0, 0}, 0.0, 0, "waypoints[0]")}, Ur5eLimits{});
                }).what(),
-               "key 'waypoints[1].time_s': expected a time after the previous waypoint's 2 s, got 1.5");
+               "key 'waypoints[0]': expected joint 3 (elbow) within ±360 deg, got 400 deg");
+  EXPECT_STREQ(
+      leo::testing::optionErrorFrom([] {
+        JointTrajectory::fromWaypoints({wp({0, 0, 0, 0, 0, 0}, 2.0), wp({1, 0, 0, 0, 0, 0}, 1.5, 0, "waypoints[1]")}, Ur5eLimits{});
+      }).what(),
+      "key 'waypoints[1].time_s': expected a time after the previous waypoint's 2 s, got 1.5");
   Ur5eLimits slow;
   slow.acceleration_rad_s2 = 10 * kDeg;
   const std::string too_fast =
-      leo::testing::optionErrorFrom([&] { JointTrajectory::fromWaypoints({wp({0, 0, 0, 0, 0, 0}, 0.0), wp({0, 30, 0, 0, 0, 0}, 1.0, 0, "waypoints[1]")}, slow); })
-          .what();
+      leo::testing::optionErrorFrom([&] {
+        JointTrajectory::fromWaypoints({wp({0, 0, 0, 0, 0, 0}, 0.0), wp({0, 30, 0, 0, 0, 0}, 1.0, 0, "waypoints[1]")}, slow);
+      }).what();
   EXPECT_EQ(too_fast.rfind("key 'waypoints[1]': expected joint 2 (shoulder) acceleration within 10 deg/s^2", 0), 0u) << too_fast;
 }
 

@@ -15,7 +15,8 @@ TEST(LabelsCsv, RoundTripsExactly) {
   const render::CameraModel cam(render::davis346WithLens("4.5mm"));
   std::vector<LabelRow> rows;
   for (int i = 0; i < 50; ++i)
-    rows.push_back({i * 0.0123, computeRingTruth(cam, ringPoseInCamera({0.01 * i - 0.2, 0.003 * i, 0.5 + 0.01 * i}, 0.02 * i, -0.01 * i), DockingPortGeometry{})});
+    rows.push_back({i * 0.0123, computeRingTruth(cam, ringPoseInCamera({0.01 * i - 0.2, 0.003 * i, 0.5 + 0.01 * i}, 0.02 * i, -0.01 * i),
+                                                 DockingPortGeometry{})});
   writeLabelsCsv(dir.path() / "labels.csv", rows);
   const auto back = readLabelsCsv(dir.path() / "labels.csv");
   ASSERT_EQ(back.size(), rows.size());

@@ -16,7 +16,8 @@ std::string studyText(const std::string& grid) {
 
 TEST(LightingStudy, GridAppliesEachSettingAndTabulatesEveryRun) {
   TempDir dir;
-  const auto file = dir.write("s.yaml", studyText("  sun_azimuth_deg: [90, 180]\n  sun_elevation_deg: [30]\n  earthshine_scale: [0.5]\n  colocated: [false]\n"));
+  const auto file = dir.write(
+      "s.yaml", studyText("  sun_azimuth_deg: [90, 180]\n  sun_elevation_deg: [30]\n  earthshine_scale: [0.5]\n  colocated: [false]\n"));
   const LightingStudy study = loadLightingStudy(file);
   ASSERT_EQ(study.settings.size(), 2u);
   EXPECT_EQ(study.settings[1].name, "sun_az180_el30_earthshine0.5_colocatedoff");
@@ -66,7 +67,8 @@ TEST(LightingStudy, TwoShardsIntoOneFolderEqualOneStudy) {
   EXPECT_EQ(leo::testing::readFile(sharded / "study.csv"), leo::testing::readFile(whole / "study.csv"));
   for (const auto& setting : study.settings)
     for (const char* f : {"events.h5", "labels.csv", "saturation.csv"})
-      EXPECT_TRUE(leo::testing::readFile(sharded / "settings" / setting.name / f) == leo::testing::readFile(whole / "settings" / setting.name / f))
+      EXPECT_TRUE(leo::testing::readFile(sharded / "settings" / setting.name / f) ==
+                  leo::testing::readFile(whole / "settings" / setting.name / f))
           << setting.name << "/" << f;
   // A finished shard run again does nothing.
   EXPECT_EQ(runLightingStudy(study, sharded, 2, {1, 2}).settings_run, 1);
@@ -79,7 +81,8 @@ TEST(LightingStudy, BadGridsNameTheKey) {
     loadLightingStudy(lone);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("key 'study.sun_elevation_deg': expected a list of angles (azimuth and elevation come together)"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("key 'study.sun_elevation_deg': expected a list of angles (azimuth and elevation come together)"),
+              std::string::npos)
         << e.what();
   }
   const auto co = dir.write("co.yaml", studyText("  colocated: [maybe]\n"));

@@ -43,7 +43,8 @@ TEST(MockupAsset, CarriesThePortTheBenchDescribesAndUvsOverTheFace) {
   const auto prims = makeMylarMockup(o);
   std::vector<std::string> nodes;
   for (const auto& p : prims) nodes.push_back(p.node);
-  EXPECT_EQ(nodes, (std::vector<std::string>{"bus_front", "bus_sides", "bus_back", "bracket", "port_body", "ring", "marker_0", "marker_1", "marker_2"}));
+  EXPECT_EQ(nodes, (std::vector<std::string>{"bus_front", "bus_sides", "bus_back", "bracket", "port_body", "ring", "marker_0", "marker_1",
+                                             "marker_2"}));
   const auto port = makeDockingPortPrimitives(o.port, o.mockup_from_ring);
   for (size_t k = 0; k < port.size(); ++k) EXPECT_EQ(prims[4 + k].mesh.positions, port[k].mesh.positions) << port[k].node;
   // The front face's uvs span [0, 1]² with v = 0 at the top edge (+y).
@@ -60,7 +61,8 @@ TEST(MockupAsset, AugmentationTexturesAreSeededAndTheCommittedOnesAreWhatTheGene
   const auto a = makeAugmentationTextures(11), b = makeAugmentationTextures(11), c = makeAugmentationTextures(12);
   std::vector<std::string> names;
   for (const auto& t : a) names.push_back(t.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"printed_checker", "white_paint", "kapton_tape", "fabric", "fabric_normal", "gold_foil_normal", "noise"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"printed_checker", "white_paint", "kapton_tape", "fabric", "fabric_normal", "gold_foil_normal",
+                                             "noise"}));
   for (size_t k = 0; k < a.size(); ++k) {
     EXPECT_EQ(a[k].values, b[k].values) << a[k].name;
     for (float v : a[k].values) ASSERT_TRUE(v >= 0.0f && v <= 1.0f) << a[k].name;
@@ -118,7 +120,9 @@ TEST(MockupAsset, ScenesNamingAMissingAssetOrAnUnmappedMaterialFailAtTheirLine) 
     loadScenario(missing);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(missing.string() + ":4:12: key 'mockup.look.model': expected a readable glTF 2.0 mock-up (", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind(missing.string() + ":4:12: key 'mockup.look.model': expected a readable glTF 2.0 mock-up (", 0),
+              0u)
+        << e.what();
   }
   const std::string asset = std::string(LEOSIM_SOURCE_DIR) + "/assets/mockup/mylar_bus.glb";
   const auto unmapped = dir.write("unmapped.yaml", base + "mockup:\n  look:\n    model: " + asset + "\n    materials: {mylar: mylar}\n");
@@ -126,23 +130,28 @@ TEST(MockupAsset, ScenesNamingAMissingAssetOrAnUnmappedMaterialFailAtTheirLine) 
     loadScenario(unmapped);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), unmapped.string() + ":5:16: key 'mockup.look.materials': expected a bench material for the glTF material 'aluminium' of " +
-                                         asset + " (one of black_wall, port_body, mylar, retroreflective_tape, aluminium, white_paint), got a map");
+    EXPECT_EQ(std::string(e.what()),
+              unmapped.string() + ":5:16: key 'mockup.look.materials': expected a bench material for the glTF material 'aluminium' of " +
+                  asset + " (one of black_wall, port_body, mylar, retroreflective_tape, aluminium, white_paint), got a map");
   }
-  const auto wrong = dir.write("wrong.yaml", base + "mockup:\n  look:\n    model: " + asset + "\n    materials: {mylar: gold_leaf, aluminium: aluminium}\n");
+  const auto wrong = dir.write(
+      "wrong.yaml", base + "mockup:\n  look:\n    model: " + asset + "\n    materials: {mylar: gold_leaf, aluminium: aluminium}\n");
   EXPECT_THROW(loadScenario(wrong), InputError);
   const Scenario ok = loadScenario(fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/crinkled_mylar.yaml");
   ASSERT_TRUE(ok.look.model);
   EXPECT_EQ(ok.look.model->size(), 9u);
   // An asset whose ring is not the one the ground truth describes is refused at the model key.
-  const auto other_ring = dir.write("other_ring.yaml", "extends: " + std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/crinkled_mylar.yaml\n" +
-                                                           "mockup:\n  port:\n    ring_radius_m: 0.12\n");
+  const auto other_ring =
+      dir.write("other_ring.yaml", "extends: " + std::string(LEOSIM_SOURCE_DIR) + "/configs/scenarios/crinkled_mylar.yaml\n" +
+                                       "mockup:\n  port:\n    ring_radius_m: 0.12\n");
   try {
     loadScenario(other_ring);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("key 'mockup.look.model': expected a ring node matching mockup.port and mockup_from_ring (radii 0.1140–0.1260 m "
-                                         "in z = 0), but " + asset + " has radii 0.0940–0.1060 m"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "key 'mockup.look.model': expected a ring node matching mockup.port and mockup_from_ring (radii 0.1140–0.1260 m "
+                  "in z = 0), but " +
+                  asset + " has radii 0.0940–0.1060 m"),
               std::string::npos)
         << e.what();
   }

@@ -26,13 +26,17 @@ struct Inner {
     if (count < 1) throw OptionError("count", "an integer >= 1", std::to_string(count));
   }
   template <class Archive>
-  void visit(Archive& a) { a("count", count, "how many"); }
+  void visit(Archive& a) {
+    a("count", count, "how many");
+  }
 };
 
 struct Flat {
   float gain = 0.5f;
   template <class Archive>
-  void visit(Archive& a) { a("gain", gain, "a float"); }
+  void visit(Archive& a) {
+    a("gain", gain, "a float");
+  }
 };
 
 struct Outer {
@@ -79,7 +83,8 @@ TEST(OptionArchive, ReadsEveryKindOfFieldOverTheDefaults) {
   const Outer defaults = readOuter(dir.write("empty.yaml", "{}\n"));
   EXPECT_TRUE(defaults.on);
   EXPECT_EQ(defaults.inner.count, 3);
-  const Outer o = readOuter(dir.write("o.yaml", "on: false\nlength_m: 2.25\nseed: 12345678901\nname: other\nmode: slow\ninner: {count: 9}\ngain: 0.25\n"));
+  const Outer o = readOuter(
+      dir.write("o.yaml", "on: false\nlength_m: 2.25\nseed: 12345678901\nname: other\nmode: slow\ninner: {count: 9}\ngain: 0.25\n"));
   EXPECT_FALSE(o.on);
   EXPECT_DOUBLE_EQ(o.length_m, 2.25);
   EXPECT_EQ(o.seed, 12345678901u);
@@ -152,7 +157,8 @@ TEST(OptionArchive, ScaledKeysVectorsAndOptionalsReadWriteAndTabulate) {
   const Geometric d = read("d.yaml", "{}\n");
   EXPECT_EQ(d.angle_rad, M_PI / 2);  // the default survives the round trip through degrees exactly
   EXPECT_FALSE(d.centre_px.has_value());
-  const Geometric g = read("g.yaml", "angle_deg: 45\noffset_m: [1, 2, 3]\nturns_deg: [180, 90]\ncentre_px: [10.5, 20]\nangles_deg: [0, 120, 240]\n");
+  const Geometric g =
+      read("g.yaml", "angle_deg: 45\noffset_m: [1, 2, 3]\nturns_deg: [180, 90]\ncentre_px: [10.5, 20]\nangles_deg: [0, 120, 240]\n");
   EXPECT_EQ(g.angle_rad, 45 * (M_PI / 180.0));
   EXPECT_EQ(g.offset_m, Eigen::Vector3d(1, 2, 3));
   EXPECT_EQ(g.turns_rad, Eigen::Vector2d(M_PI, 90 * (M_PI / 180.0)));
@@ -182,8 +188,9 @@ TEST(OptionArchive, ScaledKeysVectorsAndOptionalsReadWriteAndTabulate) {
 
 TEST(OptionArchive, ManifestListsTheBenchValuesUsed) {
   TempDir dir;
-  const Scenario s = loadScenario(dir.write("s.yaml", "camera: {lens: 12mm, pixel_pitch_um: 9}\nrobot: {limits: {speed_deg_s: 90}, albedo: 0.4}\n"
-                                                        "mockup: {port: {ring_radius_m: 0.12}}\n"));
+  const Scenario s = loadScenario(dir.write("s.yaml",
+                                            "camera: {lens: 12mm, pixel_pitch_um: 9}\nrobot: {limits: {speed_deg_s: 90}, albedo: 0.4}\n"
+                                            "mockup: {port: {ring_radius_m: 0.12}}\n"));
   const nlohmann::json j = scenarioOptionsJson(s);
   EXPECT_EQ(j.at("camera").at("lens"), "12mm");
   EXPECT_EQ(j.at("camera").at("focal_length_mm"), 12.0);  // from the preset
@@ -199,11 +206,13 @@ TEST(OptionArchive, ManifestListsTheBenchValuesUsed) {
 
 TEST(OptionArchive, ManifestListsTheLightsAsStatedAndReadsBack) {
   TempDir dir;
-  const Scenario s = loadScenario(dir.write("s.yaml", "lights:\n"
-                                                        "  sun: {illuminance_lux: 90000, distance_m: 2.0}\n"
-                                                        "  earthshine: {panels: {a: {illuminance_lux: 2500, cct_k: 9000}, b: {flux_lm: 40, width_m: 0.2},\n"
-                                                        "                        c: {luminance_cd_m2: 12, enabled: false}}}\n"
-                                                        "  colocated: {flux_lm: 200, beam_angle_deg: 40}\n"));
+  const Scenario s =
+      loadScenario(dir.write("s.yaml",
+                             "lights:\n"
+                             "  sun: {illuminance_lux: 90000, distance_m: 2.0}\n"
+                             "  earthshine: {panels: {a: {illuminance_lux: 2500, cct_k: 9000}, b: {flux_lm: 40, width_m: 0.2},\n"
+                             "                        c: {luminance_cd_m2: 12, enabled: false}}}\n"
+                             "  colocated: {flux_lm: 200, beam_angle_deg: 40}\n"));
   const nlohmann::json j = scenarioOptionsJson(s);
   const nlohmann::json& l = j.at("lights");
   EXPECT_EQ(l.at("sun").at("illuminance_lux"), 90000.0);
@@ -247,8 +256,9 @@ TEST(OptionArchive, DetectionKeysAreTheDocumentedOnes) {
 
 TEST(OptionArchive, ManifestListsTheSensorAndDetectionValuesUsed) {
   TempDir dir;
-  const Scenario s = loadScenario(dir.write("s.yaml", "seed: 4\nsensor: {dvs: {threshold_on: 0.3}, aps: {enabled: false, adc_bits: 12}}\n"
-                                                        "detect: {ransac: {min_inliers: 40}}\n"));
+  const Scenario s = loadScenario(dir.write("s.yaml",
+                                            "seed: 4\nsensor: {dvs: {threshold_on: 0.3}, aps: {enabled: false, adc_bits: 12}}\n"
+                                            "detect: {ransac: {min_inliers: 40}}\n"));
   const nlohmann::json j = scenarioOptionsJson(s);
   EXPECT_EQ(j.at("sensor").at("dvs").at("threshold_on"), 0.3);
   EXPECT_EQ(j.at("sensor").at("dvs").at("threshold_off"), 0.2);  // a default, recorded too
@@ -274,7 +284,7 @@ TEST(OptionArchive, RunOptionsRecordedAndReadBack) {
   EXPECT_EQ(j.at("event_formats"), nlohmann::json::array({"npy", "txt"}));
   EXPECT_EQ(j.at("adaptive_sampling").at("max_samples_per_pixel"), 64);
   EXPECT_EQ(j.at("adaptive_sampling").at("log_floor_cd_m2"), 0.0);  // the DVS's dark level
-  EXPECT_FALSE(j.contains("threads") || j.contains("force"));        // the command line's
+  EXPECT_FALSE(j.contains("threads") || j.contains("force"));       // the command line's
   TempDir dir;
   const Scenario s = loadScenario(dir.write("s.yaml", nlohmann::json{{"run", j}}.dump()));
   EXPECT_EQ(optionsJson(s.run), j);
@@ -303,9 +313,11 @@ TEST(ConfigReference, BadMarkersNameTheirLine) {
     }
     return std::string("(no error)");
   };
-  EXPECT_EQ(error("# x\n<!-- keys: sensors -->\n<!-- end keys -->\n"), "R.md:2: no generated key table for section 'sensors' (expected one of: camera, robot, mockup.port, mockup.look, mockup.augmentation.panels.NAME, trajectory, "
-            "trajectory.approach, trajectory.fly_around, trajectory.tilt_sweep, trajectory.slow_drift, trajectory.random, room, lights.sun, lights.earthshine.panels.NAME, "
-            "lights.colocated, sensor, run, detect, study)");
+  EXPECT_EQ(
+      error("# x\n<!-- keys: sensors -->\n<!-- end keys -->\n"),
+      "R.md:2: no generated key table for section 'sensors' (expected one of: camera, robot, mockup.port, mockup.look, mockup.augmentation.panels.NAME, trajectory, "
+      "trajectory.approach, trajectory.fly_around, trajectory.tilt_sweep, trajectory.slow_drift, trajectory.random, room, lights.sun, lights.earthshine.panels.NAME, "
+      "lights.colocated, sensor, run, detect, study)");
   EXPECT_EQ(error("<!-- keys: detect -->\n| old |\n"), "R.md:1: a key table opened here is not closed ('<!-- end keys -->')");
   EXPECT_EQ(error("text\n<!-- end keys -->\n"), "R.md:2: '<!-- end keys -->' without a '<!-- keys: SECTION -->' before it");
   EXPECT_EQ(error("<!-- keys: detect -->\n<!-- keys: detect -->\n"), "R.md:2: a key table opened at line 1 is not closed before this one");

@@ -45,7 +45,8 @@ TEST(OptionDefaults, TheRuleSeesALiteralFallback) {
 
 TEST(OptionDefaults, NoConfigReadWritesADefaultBesideItsStruct) {
   std::string found;
-  for (const char* module : {"sim", "tools", "detect", "eventcam", "render", "core"}) found += literalFallbacks(fs::path(LEOSIM_SOURCE_DIR) / module);
+  for (const char* module : {"sim", "tools", "detect", "eventcam", "render", "core"})
+    found += literalFallbacks(fs::path(LEOSIM_SOURCE_DIR) / module);
   EXPECT_EQ(found, "") << "read with the field as the fallback (its struct's default) or with a required read";
 }
 

@@ -27,8 +27,12 @@ TEST(RunFigures, ReadsARunWithoutModelOrAps) {
 
 TEST(RunFigures, ReadsDetectionAndSaturationWithTheirEmptyValues) {
   nlohmann::json j = summaryWithout();
-  j["detection"] = {{"windows", 10}, {"visible_windows", 0}, {"false_positives_visible", 0}, {"false_positives_not_visible", 2},
-                    {"rate_visible", nullptr}, {"centre_error_px", {{"mean", nullptr}, {"max", nullptr}}}};
+  j["detection"] = {{"windows", 10},
+                    {"visible_windows", 0},
+                    {"false_positives_visible", 0},
+                    {"false_positives_not_visible", 2},
+                    {"rate_visible", nullptr},
+                    {"centre_error_px", {{"mean", nullptr}, {"max", nullptr}}}};
   j["saturation"] = {{"frames", 5}, {"rgb_roi_percent", nullptr}};
   RunFigures f = runFigures(j);
   ASSERT_TRUE(f.detection);

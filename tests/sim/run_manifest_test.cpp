@@ -51,8 +51,9 @@ const nlohmann::json* at(const nlohmann::json& j, const std::string& dotted) {
 TEST(RunManifest, OptionsListEveryDocumentedKeyOfTheScenario) {
   // The default scenario with a panel worn and the approach generator.
   leo::testing::TempDir dir;
-  const fs::path file = dir.write("s.yaml", "extends: [" + (fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/default.yaml").string() + ", " +
-                                                (fs::path(LEOSIM_SOURCE_DIR) / "configs/presets/augmentation/gold_foil.yaml").string() + "]\n");
+  const fs::path file =
+      dir.write("s.yaml", "extends: [" + (fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/default.yaml").string() + ", " +
+                              (fs::path(LEOSIM_SOURCE_DIR) / "configs/presets/augmentation/gold_foil.yaml").string() + "]\n");
   const Scenario s = loadScenario(file);
   const nlohmann::json options = scenarioOptionsJson(s);
   std::string missing;

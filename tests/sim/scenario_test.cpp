@@ -37,7 +37,8 @@ TEST(Scenario, EveryShippedConfigLoads) {
     if (f.parent_path().filename() == "augmentation") {
       // Augmentation presets only choose a panel: they load on top of a scenario.
       const fs::path combined = fs::temp_directory_path() / ("leosim-combined-" + std::to_string(::getpid()) + ".yaml");
-      std::ofstream(combined) << "extends: [" << (fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/default.yaml").string() << ", " << f.string() << "]\n";
+      std::ofstream(combined) << "extends: [" << (fs::path(LEOSIM_SOURCE_DIR) / "configs/scenarios/default.yaml").string() << ", "
+                              << f.string() << "]\n";
       EXPECT_NO_THROW(loadScenario(combined)) << f;
       fs::remove(combined);
     } else if (f.filename() == "suite.yaml") {
@@ -85,10 +86,10 @@ TEST(Scenario, WaypointTrajectoryInCameraAndJointForms) {
   TempDir dir;
   const auto bench = fs::path(LEOSIM_SOURCE_DIR) / "scenes/leo_bench.yaml";
   const auto f = dir.write("s.yaml", "extends: " + bench.string() +
-                                          "\ntrajectory:\n  waypoints:\n"
-                                          "    - ring_in_camera: {translation_m: [0.0, 0.0, 0.7]}\n      time_s: 0\n"
-                                          "    - ring_in_camera: {translation_m: [0.05, 0.0, 0.6], rotation: {rpy_deg: [170, 10, 0]}}\n"
-                                          "      time_s: 3\n      pause_s: 1\n");
+                                         "\ntrajectory:\n  waypoints:\n"
+                                         "    - ring_in_camera: {translation_m: [0.0, 0.0, 0.7]}\n      time_s: 0\n"
+                                         "    - ring_in_camera: {translation_m: [0.05, 0.0, 0.6], rotation: {rpy_deg: [170, 10, 0]}}\n"
+                                         "      time_s: 3\n      pause_s: 1\n");
   const Scenario s = loadScenario(f);
   EXPECT_EQ(s.trajectory_kind, "waypoints");
   EXPECT_DOUBLE_EQ(s.endTime(), 4.0);
@@ -100,9 +101,9 @@ TEST(Scenario, TrajectoryErrorsPointAtTheWaypoint) {
   TempDir dir;
   const auto bench = fs::path(LEOSIM_SOURCE_DIR) / "scenes/leo_bench.yaml";
   const auto f = dir.write("s.yaml", "extends: " + bench.string() +
-                                          "\ntrajectory:\n  waypoints:\n"
-                                          "    - joints_deg: [0, -90, 90, 0, 90, 0]\n      time_s: 0\n"
-                                          "    - joints_deg: [0, -90, 90, 0, 90, 300]\n      time_s: 2.5\n");
+                                         "\ntrajectory:\n  waypoints:\n"
+                                         "    - joints_deg: [0, -90, 90, 0, 90, 0]\n      time_s: 0\n"
+                                         "    - joints_deg: [0, -90, 90, 0, 90, 300]\n      time_s: 2.5\n");
   try {
     loadScenario(f);
     FAIL();
@@ -111,8 +112,8 @@ TEST(Scenario, TrajectoryErrorsPointAtTheWaypoint) {
                                          ":6:7: key 'trajectory.waypoints[1]': expected joint 6 (wrist_3) speed within 180 deg/s "
                                          "on the way here, got 225 deg/s at t = 1.25 s");
   }
-  const auto g = dir.write("t.yaml", "extends: " + bench.string() +
-                                          "\ntrajectory:\n  waypoints:\n    - ring_in_camera: {translation_m: [0.0, 0.0, 3.0]}\n");
+  const auto g = dir.write(
+      "t.yaml", "extends: " + bench.string() + "\ntrajectory:\n  waypoints:\n    - ring_in_camera: {translation_m: [0.0, 0.0, 3.0]}\n");
   try {
     loadScenario(g);
     FAIL();
@@ -121,14 +122,16 @@ TEST(Scenario, TrajectoryErrorsPointAtTheWaypoint) {
                                          ":4:7: key 'trajectory.waypoints[0]': expected a pose within the UR5e's reach and joint limits, "
                                          "got ring at [0, 0, 3] m in the camera frame");
   }
-  const auto h = dir.write("u.yaml", "extends: " + bench.string() + "\ntrajectory:\n  generator: approach\n  approach: {from_range_m: 2.5}\n");
+  const auto h =
+      dir.write("u.yaml", "extends: " + bench.string() + "\ntrajectory:\n  generator: approach\n  approach: {from_range_m: 2.5}\n");
   try {
     loadScenario(h);
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), h.lexically_normal().string() +
-                                         ":4:13: key 'trajectory.approach (pose 1 of 12)': expected a pose within the UR5e's reach and joint "
-                                         "limits, got ring at [0, 0, 2.5] m in the camera frame");
+    EXPECT_EQ(std::string(e.what()),
+              h.lexically_normal().string() +
+                  ":4:13: key 'trajectory.approach (pose 1 of 12)': expected a pose within the UR5e's reach and joint "
+                  "limits, got ring at [0, 0, 2.5] m in the camera frame");
   }
 }
 
@@ -141,9 +144,11 @@ namespace {
 TEST(Scenario, DetectionWindowPresetsSetCountOrTimeWindows) {
   leo::testing::TempDir dir;
   const std::string src = LEOSIM_SOURCE_DIR;
-  const auto big = dir.write("big.yaml", "extends: [" + src + "/configs/scenarios/default.yaml, " + src + "/configs/presets/detection/window_35k.yaml]\n");
+  const auto big = dir.write(
+      "big.yaml", "extends: [" + src + "/configs/scenarios/default.yaml, " + src + "/configs/presets/detection/window_35k.yaml]\n");
   EXPECT_EQ(loadScenario(big).detection.window.events_per_window, 35000);
-  const auto timed = dir.write("timed.yaml", "extends: [" + src + "/configs/scenarios/default.yaml, " + src + "/configs/presets/detection/window_10ms.yaml]\n");
+  const auto timed = dir.write(
+      "timed.yaml", "extends: [" + src + "/configs/scenarios/default.yaml, " + src + "/configs/presets/detection/window_10ms.yaml]\n");
   const Scenario t = loadScenario(timed);
   EXPECT_EQ(t.detection.window.mode, detect::EventWindowOptions::Mode::kTime);
   EXPECT_DOUBLE_EQ(t.detection.window.window_s, 0.01);
@@ -175,7 +180,8 @@ void expectConvergedEventsQuality(const Scenario& s) {
 TEST(Scenario, ConvergedEventsPresetSetsTheRenderQualityAndKeepsTheRest) {
   leo::testing::TempDir dir;
   const std::string src = LEOSIM_SOURCE_DIR;
-  const auto file = dir.write("converged.yaml", "extends: [" + src + "/configs/scenarios/default.yaml, " + src + "/configs/presets/quality/converged_events.yaml]\n");
+  const auto file = dir.write("converged.yaml", "extends: [" + src + "/configs/scenarios/default.yaml, " + src +
+                                                    "/configs/presets/quality/converged_events.yaml]\n");
   const Scenario s = loadScenario(file);
   expectConvergedEventsQuality(s);
   // The APS exposures held at their starts fall on every other frame.
@@ -192,7 +198,8 @@ TEST(Scenario, EveryShippedScenarioAndAFileWithoutAPresetRenderAtTheConvergedEve
   int scenarios = 0;
   for (const fs::path& folder : {src / "configs/scenarios", src / "configs/benchmarks/detection"}) {
     for (const auto& entry : fs::recursive_directory_iterator(folder)) {
-      if (entry.path().extension() != ".yaml" || entry.path().filename() == "suite.yaml" || entry.path().filename() == "quality.yaml") continue;
+      if (entry.path().extension() != ".yaml" || entry.path().filename() == "suite.yaml" || entry.path().filename() == "quality.yaml")
+        continue;
       SCOPED_TRACE(entry.path().string());
       expectConvergedEventsQuality(loadScenario(entry.path()));
       ++scenarios;
@@ -208,7 +215,8 @@ TEST(Scenario, EveryShippedScenarioAndAFileWithoutAPresetRenderAtTheConvergedEve
 TEST(Scenario, TheLegacyPresetStillGivesTheQualityShippedBefore) {
   leo::testing::TempDir dir;
   const std::string src = LEOSIM_SOURCE_DIR;
-  const Scenario s = loadScenario(dir.write("legacy.yaml", "extends: [" + src + "/configs/scenarios/default.yaml, " + src + "/configs/presets/quality/legacy_4spp.yaml]\n"));
+  const Scenario s = loadScenario(dir.write(
+      "legacy.yaml", "extends: [" + src + "/configs/scenarios/default.yaml, " + src + "/configs/presets/quality/legacy_4spp.yaml]\n"));
   EXPECT_EQ(s.run.sampler, render::SamplerKind::kIndependent);
   EXPECT_EQ(s.run.light_sampling, render::LightSampling::kPower);
   EXPECT_EQ(s.run.samples_per_pixel, 4);

@@ -42,8 +42,8 @@ TEST(SlurmJob, ArrayTasksThenFinishEqualOneBuild) {
 
   const SlurmJobFiles files = writeSlurmJob(spec(config, out));
   const std::string array = leo::testing::readFile(files.array_script);
-  for (const char* line : {"#SBATCH --array=0-1\n", "#SBATCH --cpus-per-task=1\n", "#SBATCH --partition=debug\n", "#SBATCH --time=00:10:00\n",
-                           "--shard \"$shard/2\""})
+  for (const char* line : {"#SBATCH --array=0-1\n", "#SBATCH --cpus-per-task=1\n", "#SBATCH --partition=debug\n",
+                           "#SBATCH --time=00:10:00\n", "--shard \"$shard/2\""})
     EXPECT_NE(array.find(line), std::string::npos) << line;
   EXPECT_NE(leo::testing::readFile(files.submit_script).find("--dependency=afterok:$array"), std::string::npos);
   SlurmJobStatus st = readSlurmJobStatus(out);

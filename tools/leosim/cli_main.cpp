@@ -30,6 +30,8 @@ int runCli(int argc, char** argv, const std::function<void(CLI::App&, Action&)>&
   app.add_flag("-q,--quiet", quiet, "Only warnings and errors");
   app.add_flag("-v,--verbose", verbose, "Debug output");
   app.set_version_flag("--version", [] { return leo::versionText(); });
+  // Every option's help shows its default as the option struct sets it, so no help text repeats one.
+  app.option_defaults()->always_capture_default();
   Action action;
   add(app, action);
   try {
@@ -47,7 +49,8 @@ int runCli(int argc, char** argv, const std::function<void(CLI::App&, Action&)>&
         names += (names.empty() ? "" : ", ") + sub->get_name();
       }
       if (!found) {
-        std::fprintf(stderr, "leosim: error: unknown subcommand '%s' (expected one of: %s; leosim --help lists them)\n", word.c_str(), names.c_str());
+        std::fprintf(stderr, "leosim: error: unknown subcommand '%s' (expected one of: %s; leosim --help lists them)\n", word.c_str(),
+                     names.c_str());
         return 2;
       }
       break;

@@ -21,13 +21,13 @@ void addAssetsCommand(CLI::App& app, Action& action) {
     std::uint64_t texture_seed = 11;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("-o,--out", a->out, "Assets folder: writes mockup/mylar_bus.glb and textures/*.png (default assets)");
-  cmd->add_option("--scene", a->scene, "Bench scene whose mockup.port and mockup_from_ring the port is built from (default scenes/leo_bench.yaml)");
-  cmd->add_option("--texture-seed", a->texture_seed, "Seed of the augmentation textures (default 11)");
-  cmd->add_option("--seed", a->mockup.seed, "Seed of the Mylar creases (default 7)");
-  cmd->add_option("--cells", a->mockup.front_cells, "Facets per side of the front face (default 96)");
-  cmd->add_option("--creases", a->mockup.creases, "Fold lines across the front face (default 40)");
-  cmd->add_option("--crease-depth-m", a->mockup.crease_depth_m, "Largest fold height in m (default 0.0015)");
+  cmd->add_option("-o,--out", a->out, "Assets folder: writes mockup/mylar_bus.glb and textures/*.png");
+  cmd->add_option("--scene", a->scene, "Bench scene whose mockup.port and mockup_from_ring the port is built from");
+  cmd->add_option("--texture-seed", a->texture_seed, "Seed of the augmentation textures");
+  cmd->add_option("--seed", a->mockup.seed, "Seed of the Mylar creases");
+  cmd->add_option("--cells", a->mockup.front_cells, "Facets per side of the front face");
+  cmd->add_option("--creases", a->mockup.creases, "Fold lines across the front face");
+  cmd->add_option("--crease-depth-m", a->mockup.crease_depth_m, "Largest fold height in m");
   cmd->callback([&action, a] {
     action = [a] {
       try {
@@ -47,7 +47,8 @@ void addAssetsCommand(CLI::App& app, Action& action) {
       fmt::print("wrote {} ({} primitives, {} triangles, seed {})\n", file.string(), prims.size(), triangles, a->mockup.seed);
       const auto textures = sim::makeAugmentationTextures(a->texture_seed);
       for (const auto& t : textures) sim::writeTexturePng(std::filesystem::path(a->out) / "textures" / (t.name + ".png"), t);
-      fmt::print("wrote {} textures to {} (seed {})\n", textures.size(), (std::filesystem::path(a->out) / "textures").string(), a->texture_seed);
+      fmt::print("wrote {} textures to {} (seed {})\n", textures.size(), (std::filesystem::path(a->out) / "textures").string(),
+                 a->texture_seed);
       return 0;
     };
   });

@@ -12,9 +12,10 @@ namespace leo::cli {
 namespace {
 
 void addDetectionBenchmarkCommand(CLI::App& benchmark, Action& action) {
-  auto* cmd = benchmark.add_subcommand("detection",
-                                       "Run the held-out detection benchmark: every suite scenario's events once, then the model's detections scored "
-                                       "against ground truth; benchmark.csv and benchmark.md, per scenario and pooled");
+  auto* cmd = benchmark.add_subcommand(
+      "detection",
+      "Run the held-out detection benchmark: every suite scenario's events once, then the model's detections scored "
+      "against ground truth; benchmark.csv and benchmark.md, per scenario and pooled");
   struct Args {
     std::string suite = "configs/benchmarks/detection/suite.yaml", out, model, shard = "0/1";
     sim::EvaluationOptions scoring;
@@ -22,13 +23,15 @@ void addDetectionBenchmarkCommand(CLI::App& benchmark, Action& action) {
     bool reuse_runs = false;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("SUITE", a->suite, "Benchmark suite YAML (default configs/benchmarks/detection/suite.yaml)");
+  cmd->add_option("SUITE", a->suite, "Benchmark suite YAML");
   cmd->add_option("-o,--out", a->out, "Benchmark folder (runs/, scores/, benchmark.csv, benchmark.md)")->required();
   cmd->add_option("--model", a->model, "Ring-filter model to score (default: the suite's benchmark.model)");
-  cmd->add_option("--min-ellipse-iou", a->scoring.min_ellipse_iou, "A detection is the ring when its ellipse overlaps the true one by this IoU (default 0.6)");
+  cmd->add_option("--min-ellipse-iou", a->scoring.min_ellipse_iou,
+                  "A detection is the ring when its ellipse overlaps the true one by this IoU");
   cmd->add_option("--shard", a->shard, "i/n: run only scenarios k with k mod n = i (shards into one folder equal one run)");
-  cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)");
-  cmd->add_flag("--reuse-runs", a->reuse_runs, "Score the runs in DIR/runs that another leosim build made of the same scenarios and settings");
+  cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)");
+  cmd->add_flag("--reuse-runs", a->reuse_runs,
+                "Score the runs in DIR/runs that another leosim build made of the same scenarios and settings");
   cmd->callback([&action, a] {
     action = [a] {
       if (a->threads < 0) throw InputError("--threads: expected an integer >= 0, got " + std::to_string(a->threads));
@@ -41,12 +44,14 @@ void addDetectionBenchmarkCommand(CLI::App& benchmark, Action& action) {
       o.threads = a->threads;
       o.shard = shard;
       o.reuse_runs = a->reuse_runs;
-      if (!o.model.empty()) detect::RingFilter::load(o.model);
-      else if (suite.model) detect::RingFilter::load(*suite.model);
+      if (!o.model.empty())
+        detect::RingFilter::load(o.model);
+      else if (suite.model)
+        detect::RingFilter::load(*suite.model);
       prepareOutputFolder(a->out);
       const sim::DetectionBenchmarkResult r = sim::runDetectionBenchmark(suite, a->out, o);
-      fmt::print("{}: shard {}/{} ran {} scenario(s); {} of {} scored{}; wrote {}/benchmark.csv and benchmark.md\n", suite.name, shard.index, shard.count,
-                 r.scenarios_run, r.scores.size(), suite.scenarios.size(),
+      fmt::print("{}: shard {}/{} ran {} scenario(s); {} of {} scored{}; wrote {}/benchmark.csv and benchmark.md\n", suite.name,
+                 shard.index, shard.count, r.scenarios_run, r.scores.size(), suite.scenarios.size(),
                  r.missing.empty() ? "" : fmt::format(" (still missing: {})", fmt::join(r.missing, ", ")), a->out);
       return 0;
     };

@@ -20,7 +20,8 @@ void addCheckCommand(CLI::App& app, Action& action) {
       // A dataset file is told apart by its top-level `dataset:` section.
       if (sim::loadConfigFile(*file)->find("dataset")) {
         const sim::DatasetConfig d = sim::loadDatasetConfig(*file);
-        fmt::print("{}: ok (dataset, {} sequences{})\n", *file, d.sequenceCount(), d.random ? fmt::format(", {} of them drawn", d.random->count) : "");
+        fmt::print("{}: ok (dataset, {} sequences{})\n", *file, d.sequenceCount(),
+                   d.random ? fmt::format(", {} of them drawn", d.random->count) : "");
         return 0;
       }
       const sim::Scenario s = sim::loadScenario(*file);

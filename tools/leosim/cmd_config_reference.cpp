@@ -15,7 +15,7 @@ void addConfigReferenceCommand(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("config-reference", "Regenerate the key tables of configs/README.md from the options structs");
   auto file = std::make_shared<std::string>("configs/README.md");
   auto write = std::make_shared<bool>(false);
-  cmd->add_option("FILE", *file, "the config reference with <!-- keys: SECTION --> blocks (default configs/README.md)");
+  cmd->add_option("FILE", *file, "the config reference with <!-- keys: SECTION --> blocks");
   cmd->add_flag("--write", *write, "Rewrite FILE in place instead of printing it");
   cmd->callback([&action, file, write] {
     action = [file, write] {

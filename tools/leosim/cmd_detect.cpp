@@ -24,12 +24,14 @@ void addDetectCommand(CLI::App& app, Action& action) {
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--events", a->events, "Event file (.h5, .txt, .npy, .aedat4, .bag)")->required();
-  cmd->add_option("--topic", a->topic, "A .bag's topic of dvs_msgs/EventArray events")->capture_default_str();
+  cmd->add_option("--topic", a->topic, "A .bag's topic of dvs_msgs/EventArray events");
   cmd->add_option("--scenario", a->scenario, "Scenario or bench YAML: the camera, the ring radius and the detector settings")->required();
   cmd->add_option("--model", a->model, "Ring-filter model (default: the scenario's detect.model)");
-  cmd->add_option("--window-events", a->window_events, "Events per window (default: the scenario's, 20000)");
+  cmd->add_option("--window-events", a->window_events, "Events per window (0: the scenario's detect.window_events)");
   cmd->add_option("-o,--out", a->out, "detections.csv")->required();
-  cmd->add_option("--trace-dir", a->trace_dir, "Folder for one PNG per window: histogram | filter output | skeleton, inliers and ellipse (| the marker map, for a model with a marker head)");
+  cmd->add_option(
+      "--trace-dir", a->trace_dir,
+      "Folder for one PNG per window: histogram | filter output | skeleton, inliers and ellipse (| the marker map, for a model with a marker head)");
   cmd->add_option("--labels", a->labels, "labels.csv of the run the events came from: the true ellipse is drawn in the traces");
   cmd->callback([&action, a] {
     action = [a] {
@@ -52,8 +54,8 @@ void addDetectCommand(CLI::App& app, Action& action) {
       const render::CameraModel camera(s.bench.camera);
       for (size_t i = 0; i < events.size(); ++i)
         if (events[i].x >= camera.width() || events[i].y >= camera.height())
-          throw InputError(fmt::format("{}: event {} at ({}, {}) lies outside the {} x {} sensor of {}", a->events, i + 1, events[i].x, events[i].y,
-                                       camera.width(), camera.height(), a->scenario));
+          throw InputError(fmt::format("{}: event {} at ({}, {}) lies outside the {} x {} sensor of {}", a->events, i + 1, events[i].x,
+                                       events[i].y, camera.width(), camera.height(), a->scenario));
       prepareOutputFile(a->out);
       if (!a->trace_dir.empty()) prepareOutputFolder(a->trace_dir, "--trace-dir");
       const std::vector<sim::LabelRow> labels = a->labels.empty() ? std::vector<sim::LabelRow>{} : sim::readLabelsCsv(a->labels);
@@ -80,9 +82,10 @@ void addDetectCommand(CLI::App& app, Action& action) {
 }
 
 void addEvalCommand(CLI::App& app, Action& action) {
-  auto* cmd = app.add_subcommand("eval",
-                                 "Score detections against ground truth (centre errors by both definitions, detection and false-positive rates, pose "
-                                 "errors), or check a run's summary.json against regression thresholds (--expect; exit 3 when one fails)");
+  auto* cmd = app.add_subcommand(
+      "eval",
+      "Score detections against ground truth (centre errors by both definitions, detection and false-positive rates, pose "
+      "errors), or check a run's summary.json against regression thresholds (--expect; exit 3 when one fails)");
   struct Args {
     std::string detections, labels, summary, out, expect;
     sim::EvaluationOptions scoring;
@@ -90,7 +93,7 @@ void addEvalCommand(CLI::App& app, Action& action) {
   auto a = std::make_shared<Args>();
   cmd->add_option("--detections", a->detections, "detections.csv");
   cmd->add_option("--min-ellipse-iou", a->scoring.min_ellipse_iou,
-                  "A detection is the ring when its ellipse and the true one overlap by at least this intersection over union (default 0.6)");
+                  "A detection is the ring when its ellipse and the true one overlap by at least this intersection over union");
   cmd->add_option("--labels", a->labels, "labels.csv");
   cmd->add_option("--summary", a->summary, "A run's summary.json, instead of --detections and --labels");
   cmd->add_option("-o,--out", a->out, "Folder for evaluation.json and centre_error.png");
@@ -98,17 +101,20 @@ void addEvalCommand(CLI::App& app, Action& action) {
   cmd->callback([&action, a] {
     action = [a] {
       a->scoring.check();
-      const std::vector<sim::Expectation> expectations = a->expect.empty() ? std::vector<sim::Expectation>{} : sim::loadExpectations(a->expect);
+      const std::vector<sim::Expectation> expectations =
+          a->expect.empty() ? std::vector<sim::Expectation>{} : sim::loadExpectations(a->expect);
       nlohmann::json doc;
       if (!a->summary.empty()) {
-        if (!a->detections.empty() || !a->labels.empty()) throw InputError("--summary: give either --summary or --detections with --labels, not both");
+        if (!a->detections.empty() || !a->labels.empty())
+          throw InputError("--summary: give either --summary or --detections with --labels, not both");
         if (a->expect.empty()) throw InputError("--summary: needs --expect (there is nothing to compute from a summary alone)");
         std::ifstream in(a->summary);
         if (!in) throw InputError(a->summary + ": cannot open summary");
         doc = nlohmann::json::parse(in, nullptr, false);
         if (doc.is_discarded() || !doc.is_object()) throw InputError(a->summary + ": not a JSON summary");
       } else {
-        if (a->detections.empty() || a->labels.empty()) throw InputError("--detections and --labels: both needed (or --summary with --expect)");
+        if (a->detections.empty() || a->labels.empty())
+          throw InputError("--detections and --labels: both needed (or --summary with --expect)");
         const std::vector<sim::LabelRow> labels = sim::readLabelsCsv(a->labels);
         if (labels.empty()) throw InputError(a->labels + ": no ground-truth rows to evaluate against");
         const sim::Evaluation ev = sim::evaluateDetections(detect::readDetectionsCsv(a->detections), labels, a->scoring);

@@ -38,7 +38,8 @@ double autoWhite(const render::Frame& f) {
 }
 
 int runRender(const RenderArgs& a) {
-  if (!std::isfinite(a.time_s) || std::abs(a.time_s) > 1e6) throw InputError(fmt::format("--time: expected a finite time in seconds, got {}", a.time_s));
+  if (!std::isfinite(a.time_s) || std::abs(a.time_s) > 1e6)
+    throw InputError(fmt::format("--time: expected a finite time in seconds, got {}", a.time_s));
   const sim::Scenario s = sim::loadScenario(a.scenario);
   // The frame a run would render at this time: the scenario's quality unless a flag says otherwise.
   render::RenderOptions opts = sim::renderOptionsFor(s, s.run);
@@ -54,16 +55,19 @@ int runRender(const RenderArgs& a) {
     const std::string flag = e.field() == "samples_per_pixel" ? "spp" : e.field() == "max_depth" ? "max-depth" : e.field();
     throw InputError("--" + flag + ": expected " + e.expected() + ", got " + e.got());
   }
-  if (!(std::filesystem::path(a.out).extension() == ".exr")) throw InputError("--out: expected a file name ending in .exr, got '" + a.out + "'");
-  if (!(a.shutter_s >= 0.0 && a.shutter_s <= 10.0)) throw InputError(fmt::format("--shutter-s: expected a duration in [0, 10] s, got {}", a.shutter_s));
+  if (!(std::filesystem::path(a.out).extension() == ".exr"))
+    throw InputError("--out: expected a file name ending in .exr, got '" + a.out + "'");
+  if (!(a.shutter_s >= 0.0 && a.shutter_s <= 10.0))
+    throw InputError(fmt::format("--shutter-s: expected a duration in [0, 10] s, got {}", a.shutter_s));
   sim::checkBenchTextures(s.look);
   prepareOutputFile(a.out);
   if (!a.preview.empty()) prepareOutputFile(a.preview, "--preview");
   const auto t0 = std::chrono::steady_clock::now();
   const render::Scene scene(sim::buildBenchScene(s.bench, s.lighting, s.look));
   // An open shutter averages the frame over [t, t + shutter] (motion blur); otherwise an instant.
-  const auto instant = a.shutter_s > 0.0 ? scene.during(s.groupPosesAt(a.time_s), s.groupPosesAt(a.time_s + a.shutter_s), a.shutter_s)
-                                         : scene.at(s.groupPosesAt(a.time_s), s.groupPosesAt(a.time_s + sim::kMotionAovDtS), sim::kMotionAovDtS);
+  const auto instant = a.shutter_s > 0.0
+                           ? scene.during(s.groupPosesAt(a.time_s), s.groupPosesAt(a.time_s + a.shutter_s), a.shutter_s)
+                           : scene.at(s.groupPosesAt(a.time_s), s.groupPosesAt(a.time_s + sim::kMotionAovDtS), sim::kMotionAovDtS);
   const render::CameraModel camera(s.bench.camera);
   render::Frame frame = render::renderFrame(*instant, camera, s.bench.world_from_cam, opts);
   sim::addBenchMasks(frame);
@@ -83,13 +87,14 @@ void addRenderCommand(CLI::App& app, Action& action) {
   auto a = std::make_shared<RenderArgs>();
   cmd->add_option("SCENARIO", a->scenario, "Scenario or bench YAML")->required();
   cmd->add_option("-o,--out", a->out, "Output .exr")->required();
-  cmd->add_option("--time", a->time_s, "Trajectory time in seconds (default 0)");
+  cmd->add_option("--time", a->time_s, "Trajectory time in seconds");
   cmd->add_option("--spp", a->spp, "Samples per pixel, fixed (default: the scenario's run quality)");
-  cmd->add_option("--shutter-s", a->shutter_s, "Keep the shutter open this long from --time: the frame averages the motion (default 0: an instant)");
+  cmd->add_option("--shutter-s", a->shutter_s,
+                  "Keep the shutter open this long from --time: the frame averages the motion (0: an instant)");
   cmd->add_option("--max-depth", a->max_depth, "Path length (default: the scenario's run.max_depth)");
-  cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)");
+  cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)");
   cmd->add_option("--preview", a->preview, "Also write a tone-mapped PNG preview here");
-  cmd->add_option("--white-cd-m2", a->white_cd_m2, "Preview luminance shown as white (default: 99th percentile)");
+  cmd->add_option("--white-cd-m2", a->white_cd_m2, "Preview luminance shown as white (0: the 99th percentile)");
   cmd->callback([&action, a] { action = [a] { return runRender(*a); }; });
 }
 

@@ -30,15 +30,18 @@ int runRun(const RunArgs& a) {
   o.replace_other_run = a.replace;
   const sim::RunSummary summary = sim::runScenario(s, o, a.out);
   const sim::RunFigures f = sim::runFigures(summary.json);
-  fmt::print("{}: {} frames over {:.3g} s → {} events ({:.3g} Mev/s, {:.1f} % noise); render {:.1f} s, sensor {:.1f} s, detect {:.1f} s\n", s.name, f.frames,
-             f.simulated_s, f.events, f.event_rate_hz * 1e-6, 100.0 * f.noise_fraction, f.render_s, f.sensor_s, f.detect_s);
+  fmt::print("{}: {} frames over {:.3g} s → {} events ({:.3g} Mev/s, {:.1f} % noise); render {:.1f} s, sensor {:.1f} s, detect {:.1f} s\n",
+             s.name, f.frames, f.simulated_s, f.events, f.event_rate_hz * 1e-6, 100.0 * f.noise_fraction, f.render_s, f.sensor_s,
+             f.detect_s);
   auto px = [](const std::optional<double>& v) { return v ? fmt::format("{:.2f}", *v) : std::string("-"); };
   if (const auto& d = f.detection)
-    fmt::print("  detection: {} windows, {} with the ring visible, the ring found in {}, {} false positives; centre error mean {} px, max {} px\n",
-               d->windows, d->visible_windows, d->rate_visible ? fmt::format("{:.0f} %", 100.0 * *d->rate_visible) : std::string("-"), d->false_positives,
-               px(d->centre_error_mean_px), px(d->centre_error_max_px));
+    fmt::print(
+        "  detection: {} windows, {} with the ring visible, the ring found in {}, {} false positives; centre error mean {} px, max {} px\n",
+        d->windows, d->visible_windows, d->rate_visible ? fmt::format("{:.0f} %", 100.0 * *d->rate_visible) : std::string("-"),
+        d->false_positives, px(d->centre_error_mean_px), px(d->centre_error_max_px));
   if (const auto& sat = f.saturation; sat && sat->roi_mean_percent)
-    fmt::print("  APS: {} frames, mock-up saturated {:.1f} % on average (max {:.1f} %)\n", sat->frames, *sat->roi_mean_percent, *sat->roi_max_percent);
+    fmt::print("  APS: {} frames, mock-up saturated {:.1f} % on average (max {:.1f} %)\n", sat->frames, *sat->roi_mean_percent,
+               *sat->roi_max_percent);
   fmt::print("  wrote {}\n", a.out);
   return a.expect.empty() ? 0 : reportExpectations(summary.json, expectations, a.expect);
 }
@@ -46,11 +49,12 @@ int runRun(const RunArgs& a) {
 }  // namespace
 
 void addRunCommand(CLI::App& app, Action& action) {
-  auto* cmd = app.add_subcommand("run", "Run a scenario end to end: trajectory, photometric frames, DVS events and ground truth, into one folder");
+  auto* cmd =
+      app.add_subcommand("run", "Run a scenario end to end: trajectory, photometric frames, DVS events and ground truth, into one folder");
   auto a = std::make_shared<RunArgs>();
   cmd->add_option("SCENARIO", a->scenario, "Scenario YAML")->required();
   cmd->add_option("-o,--out", a->out, "Run folder")->required();
-  cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)");
+  cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)");
   cmd->add_flag("--force", a->force, "Run even past the size bound (100,000 rendered frames)");
   cmd->add_flag("--replace", a->replace, "Remove a run of other settings in OUT (finished or not) and run this one");
   cmd->add_option("--expect", a->expect, "YAML regression thresholds on summary.json keys; exit 3 when one is not met");

@@ -29,7 +29,8 @@ bool onPath(const std::string& program) {
 // Runs submit.sh and relays what it prints (the job ids).
 int submit(const sim::SlurmJobFiles& files) {
   if (!onPath("sbatch"))
-    throw InputError(fmt::format("--submit: sbatch is not on PATH; the scripts are written, submit them where Slurm runs with {}", files.submit_script.string()));
+    throw InputError(fmt::format("--submit: sbatch is not on PATH; the scripts are written, submit them where Slurm runs with {}",
+                                 files.submit_script.string()));
   const std::string command = "sh " + sim::shellQuote(files.submit_script.string()) + " 2>&1";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   if (!pipe) throw std::runtime_error("cannot run " + files.submit_script.string());
@@ -37,13 +38,15 @@ int submit(const sim::SlurmJobFiles& files) {
   std::array<char, 512> buffer{};
   while (fgets(buffer.data(), buffer.size(), pipe.get())) output += buffer.data();
   const int rc = pclose(pipe.release());
-  if (rc != 0) throw InputError(fmt::format("{}: sbatch refused the job: {}", files.submit_script.string(), output.empty() ? "no message" : output));
+  if (rc != 0)
+    throw InputError(fmt::format("{}: sbatch refused the job: {}", files.submit_script.string(), output.empty() ? "no message" : output));
   fmt::print("{}", output);
   return 0;
 }
 
 void addJobCommand(CLI::App& slurm, Action& action, sim::SlurmJobKind kind, const std::string& what, const std::string& config_help) {
-  auto* cmd = slurm.add_subcommand(sim::slurmJobKindName(kind), "Write (and with --submit, submit) " + what + " as a Slurm job array and its finish job");
+  auto* cmd = slurm.add_subcommand(sim::slurmJobKindName(kind),
+                                   "Write (and with --submit, submit) " + what + " as a Slurm job array and its finish job");
   auto spec = std::make_shared<sim::SlurmJobSpec>();
   spec->kind = kind;
   auto do_submit = std::make_shared<bool>(false);
@@ -51,10 +54,10 @@ void addJobCommand(CLI::App& slurm, Action& action, sim::SlurmJobKind kind, cons
   auto config = std::make_shared<std::string>(), out = std::make_shared<std::string>();
   cmd->add_option("CONFIG", *config, config_help)->required();
   cmd->add_option("-o,--out", *out, "The job's folder (its output; the scripts, logs and state go in OUT/slurm/)")->required();
-  cmd->add_option("--shards", spec->shards, "Array tasks, one shard each (default 2)");
+  cmd->add_option("--shards", spec->shards, "Array tasks, one shard each");
   cmd->add_option("--partition", spec->partition, "#SBATCH --partition");
   cmd->add_option("--time", spec->time_limit, "#SBATCH --time per task, e.g. 04:00:00");
-  cmd->add_option("--cpus-per-task", spec->cpus_per_task, "#SBATCH --cpus-per-task, also each task's --threads (default 2)");
+  cmd->add_option("--cpus-per-task", spec->cpus_per_task, "#SBATCH --cpus-per-task, also each task's --threads");
   if (kind == sim::SlurmJobKind::kBenchmark) cmd->add_option("--model", spec->model, "Ring-filter model to score (default: the suite's)");
   cmd->add_option("--leosim", *leosim, "The leosim executable the tasks run (default: this one)");
   cmd->add_flag("--submit", *do_submit, "Submit with sbatch and print the job ids");
@@ -101,8 +104,8 @@ void addStatusCommand(CLI::App& slurm, Action& action) {
       const std::vector<int> again = st.toResubmit();
       const fs::path dir = st.spec.out / "slurm";
       if (!again.empty())
-        fmt::print("once none is running, run the rest again: sbatch --array={} {}; then sbatch {}\n", fmt::join(again, ","), (dir / "array.sbatch").string(),
-                   (dir / "finish.sbatch").string());
+        fmt::print("once none is running, run the rest again: sbatch --array={} {}; then sbatch {}\n", fmt::join(again, ","),
+                   (dir / "array.sbatch").string(), (dir / "finish.sbatch").string());
       else if (st.finish != sim::ShardState::kFinished)
         fmt::print("every shard finished; the finish job writes the result: sbatch {}\n", (dir / "finish.sbatch").string());
       return 0;
@@ -117,7 +120,8 @@ void addSlurmCommand(CLI::App& app, Action& action) {
   slurm->require_subcommand(1);
   addJobCommand(*slurm, action, sim::SlurmJobKind::kDataset, "a dataset build", "Dataset YAML (configs/datasets/)");
   addJobCommand(*slurm, action, sim::SlurmJobKind::kStudy, "a lighting study", "Lighting study YAML (configs/studies/)");
-  addJobCommand(*slurm, action, sim::SlurmJobKind::kBenchmark, "the detection benchmark", "Benchmark suite YAML (configs/benchmarks/detection/suite.yaml)");
+  addJobCommand(*slurm, action, sim::SlurmJobKind::kBenchmark, "the detection benchmark",
+                "Benchmark suite YAML (configs/benchmarks/detection/suite.yaml)");
   addStatusCommand(*slurm, action);
 }
 

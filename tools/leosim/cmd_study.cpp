@@ -37,25 +37,27 @@ std::vector<int> parseSppList(const std::string& text) {
 }
 
 void addConvergenceCommand(CLI::App& study, Action& action) {
-  auto* cmd = study.add_subcommand("convergence",
-                                   "Render one window at several qualities and a reference, sense each with the scenario's DVS, and tabulate "
-                                   "how far each one's events and sensor input are from the reference's");
+  auto* cmd =
+      study.add_subcommand("convergence",
+                           "Render one window at several qualities and a reference, sense each with the scenario's DVS, and tabulate "
+                           "how far each one's events and sensor input are from the reference's");
   struct Args {
     std::string scenario, out, spp = "4,16,64", qualities;
-    double start_s = 0.5, end_s = 0.7, rate_hz = 400.0;
+    double start_s = sim::ConvergenceStudyOptions{}.start_s, end_s = sim::ConvergenceStudyOptions{}.end_s,
+           rate_hz = sim::ConvergenceStudyOptions{}.rate_hz;
     int reference_spp = 256, threads = 0;
     bool reuse_frames = false, own_time_sampling = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("SCENARIO", a->scenario, "Scenario YAML")->required();
   cmd->add_option("-o,--out", a->out, "Study folder (convergence.csv, convergence.md, plots/, frames/ cache)")->required();
-  cmd->add_option("--start-s", a->start_s, "Window start (default 0.5 s)");
-  cmd->add_option("--end-s", a->end_s, "Window end (default 0.7 s)");
-  cmd->add_option("--rate-hz", a->rate_hz, "Fixed render rate over the window (default 400 frames/s)");
-  cmd->add_option("--spp", a->spp, "Fixed sample counts to compare, besides the scenario's own quality (default 4,16,64)");
-  cmd->add_option("--reference-spp", a->reference_spp, "Samples per pixel of the reference (default 256)");
+  cmd->add_option("--start-s", a->start_s, "Window start");
+  cmd->add_option("--end-s", a->end_s, "Window end");
+  cmd->add_option("--rate-hz", a->rate_hz, "Fixed render rate over the window");
+  cmd->add_option("--spp", a->spp, "Fixed sample counts to compare, besides the scenario's own quality");
+  cmd->add_option("--reference-spp", a->reference_spp, "Samples per pixel of the reference");
   cmd->add_option("--qualities", a->qualities, "YAML with `qualities: {NAME: {run keys}}` (and optionally `reference:`) instead of --spp");
-  cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)");
+  cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)");
   cmd->add_flag("--reuse-frames", a->reuse_frames, "Reuse frames cached in OUT/frames by another leosim build (same scenario and quality)");
   cmd->add_flag("--own-time-sampling", a->own_time_sampling,
                 "Render each quality when its own time sampling says (fixed at its render_rate_hz, or adaptive as leosim run paces it); "
@@ -78,11 +80,12 @@ void addConvergenceCommand(CLI::App& study, Action& action) {
       o.own_time_sampling = a->own_time_sampling;
       prepareOutputFolder(a->out);
       const auto rows = sim::runConvergenceStudy(s, o, a->out);
-      fmt::print("{:<18} {:>8} {:>7} {:>9} {:>9} {:>10} {:>12} {:>7} {:>9} {:>10}\n", "quality", "events", "ON", "corr", "corr 4x4", "4x4 10ms",
-                 "chg>thr/2", "frames", "mean spp", "s per s");
+      fmt::print("{:<18} {:>8} {:>7} {:>9} {:>9} {:>10} {:>12} {:>7} {:>9} {:>10}\n", "quality", "events", "ON", "corr", "corr 4x4",
+                 "4x4 10ms", "chg>thr/2", "frames", "mean spp", "s per s");
       for (const auto& r : rows)
-        fmt::print("{:<18} {:>8} {:>7.3f} {:>9.3f} {:>9.3f} {:>10.3f} {:>12} {:>7} {:>9.1f} {:>10.1f}\n", r.name, r.events.events, r.events.onShare(),
-                   r.count_correlation, r.count_correlation_4x4, r.count_correlation_4x4_10ms, r.log_error_measured ? fmt::format("{:.2e}", r.log_error.change_over_limit) : "–", r.frames, r.mean_spp,
+        fmt::print("{:<18} {:>8} {:>7.3f} {:>9.3f} {:>9.3f} {:>10.3f} {:>12} {:>7} {:>9.1f} {:>10.1f}\n", r.name, r.events.events,
+                   r.events.onShare(), r.count_correlation, r.count_correlation_4x4, r.count_correlation_4x4_10ms,
+                   r.log_error_measured ? fmt::format("{:.2e}", r.log_error.change_over_limit) : "–", r.frames, r.mean_spp,
                    r.wallPerSimulated());
       fmt::print("wrote {}/convergence.md\n", a->out);
       return 0;
@@ -95,7 +98,8 @@ void addConvergenceCommand(CLI::App& study, Action& action) {
 void addStudyCommand(CLI::App& app, Action& action) {
   auto* study = app.add_subcommand("study", "Sweep a scenario over settings and tabulate what changes");
   study->require_subcommand(1);
-  auto* cmd = study->add_subcommand("lighting", "Sun azimuth × elevation, Earthshine level, co-located light: APS RoI saturation, event rate, detection per setting");
+  auto* cmd = study->add_subcommand(
+      "lighting", "Sun azimuth × elevation, Earthshine level, co-located light: APS RoI saturation, event rate, detection per setting");
   struct Args {
     std::string config, out, shard = "0/1";
     int threads = 0;
@@ -103,7 +107,7 @@ void addStudyCommand(CLI::App& app, Action& action) {
   auto a = std::make_shared<Args>();
   cmd->add_option("CONFIG", a->config, "Study YAML (configs/studies/)")->required();
   cmd->add_option("-o,--out", a->out, "Study folder (settings/, study.csv, plots/)")->required();
-  cmd->add_option("--threads", a->threads, "Worker threads (default: all cores)");
+  cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)");
   cmd->add_option("--shard", a->shard, "i/n: run only settings k with k mod n = i (shards into one folder equal one study)");
   cmd->callback([&action, a] {
     action = [a] {
@@ -113,9 +117,10 @@ void addStudyCommand(CLI::App& app, Action& action) {
       prepareOutputFolder(a->out);
       const sim::LightingStudyResult result = sim::runLightingStudy(s, a->out, a->threads, shard);
       if (!result.missing.empty()) {
-        fmt::print("{}: shard {}/{} ran {} setting(s); {} of {} not finished yet ({}{}); study.csv is written once every shard has finished\n", a->config,
-                   shard.index, shard.count, result.settings_run, result.missing.size(), s.settings.size(), result.missing.front(),
-                   result.missing.size() > 1 ? ", ..." : "");
+        fmt::print(
+            "{}: shard {}/{} ran {} setting(s); {} of {} not finished yet ({}{}); study.csv is written once every shard has finished\n",
+            a->config, shard.index, shard.count, result.settings_run, result.missing.size(), s.settings.size(), result.missing.front(),
+            result.missing.size() > 1 ? ", ..." : "");
         return 0;
       }
       const auto& rows = result.rows;

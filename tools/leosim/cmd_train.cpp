@@ -22,23 +22,23 @@ void addTrainCommand(CLI::App& app, Action& action) {
   auto a = std::make_shared<Args>();
   cmd->add_option("--dataset", a->datasets, "Dataset folder (from leosim dataset); repeat it to train on several as one")->required();
   cmd->add_option("-o,--out", a->out, "Model file (.pt)")->required();
-  cmd->add_option("--epochs", a->training.epochs, "Epochs (default 10)");
-  cmd->add_option("--batch-size", a->training.batch_size, "Batch size (default 8)");
-  cmd->add_option("--learning-rate", a->training.learning_rate, "Adam learning rate (default 1e-3)");
-  cmd->add_option("--dice-weight", a->training.dice_weight, "Weight of the Dice term (default 0.5)");
-  cmd->add_option("--seed", a->training.seed, "Seed (default 1)");
-  cmd->add_option("--threads", a->training.threads, "Threads (default: all cores)");
-  cmd->add_option("--base-channels", a->network.base_channels, "First encoder stage's channels (default 16)");
-  cmd->add_option("--levels", a->network.levels, "Pooling stages: the receptive field grows as 2^levels (default 3)");
-  cmd->add_option("--convs-per-level", a->network.convs_per_level, "3x3 convs at each encoder level below full resolution (default 1)");
-  cmd->add_option("--bottleneck-convs", a->network.bottleneck_convs, "3x3 convs at the coarsest resolution (default 0)");
-  cmd->add_option("--max-channels", a->network.max_channels, "Channels double down the encoder up to this (default 256)");
-  cmd->add_option("--crop-px", a->training.crop_px, "Train on square crops of this side, a multiple of 2^levels (default 0: whole windows)");
-  cmd->add_option("--ring-crop-fraction", a->training.ring_crop_fraction, "Share of crops placed on the ring where there is one (default 0.7)");
+  cmd->add_option("--epochs", a->training.epochs, "Epochs");
+  cmd->add_option("--batch-size", a->training.batch_size, "Batch size");
+  cmd->add_option("--learning-rate", a->training.learning_rate, "Adam learning rate");
+  cmd->add_option("--dice-weight", a->training.dice_weight, "Weight of the Dice term");
+  cmd->add_option("--seed", a->training.seed, "Seed");
+  cmd->add_option("--threads", a->training.threads, "Threads (0: all cores)");
+  cmd->add_option("--base-channels", a->network.base_channels, "First encoder stage's channels");
+  cmd->add_option("--levels", a->network.levels, "Pooling stages: the receptive field grows as 2^levels");
+  cmd->add_option("--convs-per-level", a->network.convs_per_level, "3x3 convs at each encoder level below full resolution");
+  cmd->add_option("--bottleneck-convs", a->network.bottleneck_convs, "3x3 convs at the coarsest resolution");
+  cmd->add_option("--max-channels", a->network.max_channels, "Channels double down the encoder up to this");
+  cmd->add_option("--crop-px", a->training.crop_px, "Train on square crops of this side, a multiple of 2^levels (0: whole windows)");
+  cmd->add_option("--ring-crop-fraction", a->training.ring_crop_fraction, "Share of crops placed on the ring where there is one");
   cmd->add_flag("--flips", a->training.flips, "Mirror training crops at random, horizontally and vertically");
-  cmd->add_option("--focal-gamma", a->training.focal_gamma, "Focal loss gamma; 0 is plain BCE (default 0)");
+  cmd->add_option("--focal-gamma", a->training.focal_gamma, "Focal loss gamma; 0 is plain BCE");
   cmd->add_flag("--marker-head", a->network.marker_head, "A second output for the three markers, trained on the dataset's marker labels");
-  cmd->add_option("--marker-weight", a->training.marker_weight, "The marker head's loss beside the ring's (default 1)");
+  cmd->add_option("--marker-weight", a->training.marker_weight, "The marker head's loss beside the ring's");
   cmd->add_option("--checkpoints", a->checkpoints, "Checkpoint folder (default: OUT.checkpoints); training resumes from it");
   cmd->callback([&action, a] {
     action = [a] {
@@ -59,8 +59,8 @@ void addTrainCommand(CLI::App& app, Action& action) {
       const std::string ckpt = a->checkpoints.empty() ? a->out + ".checkpoints" : a->checkpoints;
       try {
         filter.train(samples, a->training, ckpt, [&](const detect::EpochReport& r) {
-          fmt::print("epoch {:3d}: train loss {:.4f}, validation loss {:.4f}, validation IoU {:.3f}\n", r.epoch, r.train_loss, r.validation_loss,
-                     r.validation_iou);
+          fmt::print("epoch {:3d}: train loss {:.4f}, validation loss {:.4f}, validation IoU {:.3f}\n", r.epoch, r.train_loss,
+                     r.validation_loss, r.validation_iou);
           std::fflush(stdout);  // one line per epoch in logs too
           progress.advance();
         });

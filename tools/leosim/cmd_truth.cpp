@@ -26,8 +26,10 @@ struct TruthArgs {
 
 int runTruth(const TruthArgs& a) {
   const sim::Scenario s = sim::loadScenario(a.scenario);
-  const std::vector<double> times = a.times.empty() ? timesAtRate(s.startTime(), s.endTime(), a.rate_hz) : parseTimeList("--times", a.times);
-  if (a.thickness_px < 1 || a.thickness_px > 50) throw InputError("--thickness-px: expected an integer in 1..50, got " + std::to_string(a.thickness_px));
+  const std::vector<double> times =
+      a.times.empty() ? timesAtRate(s.startTime(), s.endTime(), a.rate_hz) : parseTimeList("--times", a.times);
+  if (a.thickness_px < 1 || a.thickness_px > 50)
+    throw InputError("--thickness-px: expected an integer in 1..50, got " + std::to_string(a.thickness_px));
   const fs::path out(a.out);
   prepareOutputFolder(out);
   sim::RunManifest manifest("truth", a.scenario, s.resolved.get(), s.seed);
@@ -42,8 +44,10 @@ int runTruth(const TruthArgs& a) {
     const Eigen::Isometry3d cam_from_ring = s.camFromRingAt(times[i]);
     rows.push_back({times[i], sim::computeRingTruth(camera, cam_from_ring, s.bench.port)});
     if (a.masks) {
-      sim::writePngAtomically(out / "masks" / fmt::format("ring_{:06d}.png", i), sim::drawRingLabel(camera, cam_from_ring, s.bench.port, a.thickness_px));
-      sim::writePngAtomically(out / "masks" / fmt::format("markers_{:06d}.png", i), sim::drawMarkerLabel(camera, cam_from_ring, s.bench.port));
+      sim::writePngAtomically(out / "masks" / fmt::format("ring_{:06d}.png", i),
+                              sim::drawRingLabel(camera, cam_from_ring, s.bench.port, a.thickness_px));
+      sim::writePngAtomically(out / "masks" / fmt::format("markers_{:06d}.png", i),
+                              sim::drawMarkerLabel(camera, cam_from_ring, s.bench.port));
     }
     progress.advance();
   }
@@ -65,9 +69,9 @@ void addTruthCommand(CLI::App& app, Action& action) {
   cmd->add_option("SCENARIO", a->scenario, "Scenario YAML")->required();
   cmd->add_option("-o,--out", a->out, "Output folder")->required();
   auto* times = cmd->add_option("--times", a->times, "START:STOP:STEP or t1,t2,... in seconds");
-  cmd->add_option("--rate-hz", a->rate_hz, "Sample rate over the whole trajectory (default 30)")->excludes(times);
+  cmd->add_option("--rate-hz", a->rate_hz, "Sample rate over the whole trajectory")->excludes(times);
   cmd->add_flag("--masks", a->masks, "Also write ring and marker label PNGs under masks/");
-  cmd->add_option("--thickness-px", a->thickness_px, "Ring label thickness (default 3)");
+  cmd->add_option("--thickness-px", a->thickness_px, "Ring label thickness");
   cmd->callback([&action, a] { action = [a] { return runTruth(*a); }; });
 }
 

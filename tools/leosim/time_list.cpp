@@ -42,11 +42,12 @@ std::vector<double> parseTimeList(const std::string& flag, const std::string& te
 }
 
 std::vector<double> timesAtRate(double start_s, double end_s, double rate_hz) {
-  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) throw InputError("--rate-hz: expected a finite number > 0, got " + fmt::format("{:g}", rate_hz));
+  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz))
+    throw InputError("--rate-hz: expected a finite number > 0, got " + fmt::format("{:g}", rate_hz));
   const double count = wholeSteps((end_s - start_s) * rate_hz);
   if (count > 10'000'000)
-    throw InputError(fmt::format("--rate-hz: {:g} Hz over {:g} s is {:.3g} times, more than 10^7 (a lower rate, or --times for a part)", rate_hz,
-                                 end_s - start_s, count + 1));
+    throw InputError(fmt::format("--rate-hz: {:g} Hz over {:g} s is {:.3g} times, more than 10^7 (a lower rate, or --times for a part)",
+                                 rate_hz, end_s - start_s, count + 1));
   std::vector<double> times;
   const auto n = static_cast<long>(count);
   for (long i = 0; i <= n; ++i) times.push_back(start_s + static_cast<double>(i) / rate_hz);

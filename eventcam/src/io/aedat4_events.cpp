@@ -105,7 +105,8 @@ void writeEventsAedat4(const std::filesystem::path& path, const EventStream& eve
       packet.clear();
       for (std::size_t i = first; i < last; ++i) {
         const Event& e = events[i];
-        packet.emplace_back(nsToNearestMicroseconds(e.t_ns), static_cast<std::int16_t>(e.x), static_cast<std::int16_t>(e.y), e.polarity > 0);
+        packet.emplace_back(nsToNearestMicroseconds(e.t_ns), static_cast<std::int16_t>(e.x), static_cast<std::int16_t>(e.y),
+                            e.polarity > 0);
       }
       flatbuffers::FlatBufferBuilder body(packet.size() * sizeof(aedat4::Event) + 64);
       body.FinishSizePrefixed(aedat4::CreateEventPacket(body, body.CreateVectorOfStructs(packet)), aedat4::EventPacketIdentifier());
@@ -137,8 +138,10 @@ EventStream readEventsAedat4(const std::filesystem::path& path, EventFileInfo* i
   const auto* header = flatbuffers::GetRoot<aedat4::IOHeader>(header_bytes.data());
   pos += static_cast<std::size_t>(header_size);
   const auto compression = header->compression();
-  if (compression != aedat4::CompressionType::NONE && compression != aedat4::CompressionType::LZ4 && compression != aedat4::CompressionType::LZ4_HIGH)
-    throw InputError(fmt::format("{}: AEDAT4 compression {} is not supported (expected none or LZ4)", file, aedat4::EnumNameCompressionType(compression)));
+  if (compression != aedat4::CompressionType::NONE && compression != aedat4::CompressionType::LZ4 &&
+      compression != aedat4::CompressionType::LZ4_HIGH)
+    throw InputError(fmt::format("{}: AEDAT4 compression {} is not supported (expected none or LZ4)", file,
+                                 aedat4::EnumNameCompressionType(compression)));
   const std::string xml = header->info_node() ? header->info_node()->str() : std::string();
   if (xml.find("<attr key=\"typeIdentifier\" type=\"string\">EVTS</attr>") == std::string::npos)
     throw InputError(file + ": AEDAT4 file has no polarity-event (EVTS) stream");
@@ -160,8 +163,9 @@ EventStream readEventsAedat4(const std::filesystem::path& path, EventFileInfo* i
     pos += static_cast<std::size_t>(size);
     // Only the event stream (id 0 in what we write; whatever id the XML gives EVTS elsewhere) is
     // read; other packets are skipped by their identifier.
-    std::vector<std::uint8_t> plain = compression == aedat4::CompressionType::NONE ? std::vector<std::uint8_t>(body, body + size)
-                                                                               : lz4Decompress(body, static_cast<std::size_t>(size), where);
+    std::vector<std::uint8_t> plain = compression == aedat4::CompressionType::NONE
+                                          ? std::vector<std::uint8_t>(body, body + size)
+                                          : lz4Decompress(body, static_cast<std::size_t>(size), where);
     // A size-prefixed buffer's identifier is its bytes 8-11 (after the size and the root offset).
     if (plain.size() < 12 || !flatbuffers::BufferHasIdentifier(plain.data(), aedat4::EventPacketIdentifier(), true)) {
       if (stream == 0) throw InputError(where + ": corrupt event packet");

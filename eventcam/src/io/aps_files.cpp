@@ -37,7 +37,8 @@ ApsFrame readApsPng(const fs::path& path, int adc_bits) {
   auto in = openImage(path);
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.format != OIIO::TypeDesc::UINT16 || (spec.nchannels != 1 && spec.nchannels != 3))
-    throw InputError(fmt::format("{}: expected a 16-bit PNG with 1 or 3 channels, got {} channels of {}", path.string(), spec.nchannels, spec.format.c_str()));
+    throw InputError(fmt::format("{}: expected a 16-bit PNG with 1 or 3 channels, got {} channels of {}", path.string(), spec.nchannels,
+                                 spec.format.c_str()));
   ApsFrame f;
   f.width = spec.width;
   f.height = spec.height;
@@ -68,7 +69,11 @@ ApsFrame readApsExr(const fs::path& path) {
   const auto& names = spec.channelnames;
   const int channels = std::find(names.begin(), names.end(), "R") != names.end() ? 3 : 1;
   std::vector<size_t> where;
-  for (const auto& name : [&] { auto v = colourNames(channels); v.push_back("saturated"); return v; }()) {
+  for (const auto& name : [&] {
+         auto v = colourNames(channels);
+         v.push_back("saturated");
+         return v;
+       }()) {
     const auto it = std::find(names.begin(), names.end(), name);
     if (it == names.end()) throw InputError(path.string() + ": not a leosim APS frame (missing channel " + name + ")");
     where.push_back(static_cast<size_t>(it - names.begin()));
@@ -84,7 +89,8 @@ ApsFrame readApsExr(const fs::path& path) {
   f.dn.resize(n * static_cast<size_t>(channels));
   f.saturated.resize(n);
   for (size_t i = 0; i < n; ++i) {
-    for (size_t k = 0; k < static_cast<size_t>(channels); ++k) f.dn[i * static_cast<size_t>(channels) + k] = static_cast<std::uint16_t>(px[i * nc + where[k]]);
+    for (size_t k = 0; k < static_cast<size_t>(channels); ++k)
+      f.dn[i * static_cast<size_t>(channels) + k] = static_cast<std::uint16_t>(px[i * nc + where[k]]);
     f.saturated[i] = px[i * nc + where.back()] > 0.5f ? 1 : 0;
   }
   return f;

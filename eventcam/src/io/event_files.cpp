@@ -50,8 +50,8 @@ EventStream readEvents(const std::filesystem::path& path, EventFileInfo* info, c
   // Windows, histograms and the sensor's own streams all take time order for granted.
   for (size_t i = 1; i < events.size(); ++i)
     if (events[i].t_ns < events[i - 1].t_ns)
-      throw InputError(fmt::format("{}: event {} (t = {} s) comes before event {} (t = {} s): expected events in time order", path.string(), i + 1,
-                                   nsToSeconds(events[i].t_ns), i, nsToSeconds(events[i - 1].t_ns)));
+      throw InputError(fmt::format("{}: event {} (t = {} s) comes before event {} (t = {} s): expected events in time order", path.string(),
+                                   i + 1, nsToSeconds(events[i].t_ns), i, nsToSeconds(events[i - 1].t_ns)));
   return events;
 }
 

@@ -38,7 +38,8 @@ ChannelPick pickRgb(const std::vector<std::vector<std::string>>& parts) {
   return {};
 }
 
-ChannelPick pickLuminance(const std::vector<std::vector<std::string>>& parts, const std::string& wanted, int grey_part, const std::string& what) {
+ChannelPick pickLuminance(const std::vector<std::vector<std::string>>& parts, const std::string& wanted, int grey_part,
+                          const std::string& what) {
   const std::string name = wanted.empty() ? "Y" : wanted;
   for (int part = 0; part < static_cast<int>(parts.size()); ++part)
     if (const int c = indexOf(parts[static_cast<size_t>(part)], name); c >= 0) {

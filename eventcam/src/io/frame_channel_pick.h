@@ -15,7 +15,8 @@ struct ChannelPick {
 // parts: each part's channel names, in file order; grey_part: a part with one grey channel (plus
 // alpha), or -1. The luminance: the wanted channel, else Y, else R G B of one part, else the grey
 // channel; throws InputError naming `what` and the channels it has.
-ChannelPick pickLuminance(const std::vector<std::vector<std::string>>& parts, const std::string& wanted, int grey_part, const std::string& what);
+ChannelPick pickLuminance(const std::vector<std::vector<std::string>>& parts, const std::string& wanted, int grey_part,
+                          const std::string& what);
 // R G B of one part, or part -1 when no part has all three.
 ChannelPick pickRgb(const std::vector<std::vector<std::string>>& parts);
 

@@ -18,7 +18,8 @@ namespace leo::eventcam {
 namespace {
 
 // The pick's channel range of its part, interleaved per pixel like OpenImageIO's read.
-std::vector<float> readRange(Imf::MultiPartInputFile& file, const ChannelPick& p, const std::vector<std::vector<std::string>>& parts, int w, int h) {
+std::vector<float> readRange(Imf::MultiPartInputFile& file, const ChannelPick& p, const std::vector<std::vector<std::string>>& parts, int w,
+                             int h) {
   Imf::InputPart part(file, p.part);
   const Imath::Box2i window = part.header().dataWindow();
   std::vector<float> values(static_cast<size_t>(w) * static_cast<size_t>(h) * static_cast<size_t>(p.count));
@@ -26,7 +27,8 @@ std::vector<float> readRange(Imf::MultiPartInputFile& file, const ChannelPick& p
   Imf::FrameBuffer buffer;
   for (int c = 0; c < p.count; ++c) {
     // OpenEXR addresses the buffer by absolute pixel coordinates: shift the base to the window's origin.
-    char* base = reinterpret_cast<char*>(values.data() + c) - static_cast<std::ptrdiff_t>(window.min.x) * static_cast<std::ptrdiff_t>(x_stride) -
+    char* base = reinterpret_cast<char*>(values.data() + c) -
+                 static_cast<std::ptrdiff_t>(window.min.x) * static_cast<std::ptrdiff_t>(x_stride) -
                  static_cast<std::ptrdiff_t>(window.min.y) * static_cast<std::ptrdiff_t>(y_stride);
     buffer.insert(parts[static_cast<size_t>(p.part)][static_cast<size_t>(p.first + c)], Imf::Slice(Imf::FLOAT, base, x_stride, y_stride));
   }

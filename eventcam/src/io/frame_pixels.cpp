@@ -31,8 +31,8 @@ std::vector<float> resizePlane(const std::vector<float>& plane, int w, int h, in
   return out;
 }
 
-DecodedFrame assembleFrame(const ChannelPick& lum, const std::vector<float>& lum_values, const ChannelPick& rgb, const std::vector<float>& rgb_values,
-                           std::size_t n, const FrameSourceOptions& o) {
+DecodedFrame assembleFrame(const ChannelPick& lum, const std::vector<float>& lum_values, const ChannelPick& rgb,
+                           const std::vector<float>& rgb_values, std::size_t n, const FrameSourceOptions& o) {
   DecodedFrame f;
   f.luminance_cd_m2.resize(n);
   const auto stride = static_cast<size_t>(lum.count);
@@ -55,8 +55,9 @@ DecodedFrame assembleFrame(const ChannelPick& lum, const std::vector<float>& lum
 
 }  // namespace
 
-DecodedFrame decodePickedChannels(const std::vector<std::vector<std::string>>& parts, int grey_part, int w, int h, const FrameSourceOptions& o,
-                                  const std::string& what, const std::function<std::vector<float>(const ChannelPick&)>& read) {
+DecodedFrame decodePickedChannels(const std::vector<std::vector<std::string>>& parts, int grey_part, int w, int h,
+                                  const FrameSourceOptions& o, const std::string& what,
+                                  const std::function<std::vector<float>(const ChannelPick&)>& read) {
   const ChannelPick lum = pickLuminance(parts, o.channel, grey_part, what);
   const std::vector<float> lum_values = read(lum);
   // Luminance from R G B has read them already.
@@ -69,15 +70,15 @@ DecodedFrame decodePickedChannels(const std::vector<std::vector<std::string>>& p
 DecodedFrame fitToSensor(DecodedFrame frame, int w, int h, const FrameSourceOptions& o, const std::string& what) {
   if (w == o.width && h == o.height) return frame;
   if (!o.resize)
-    throw InputError(fmt::format("{}: frame is {} x {}, the sensor {} x {} (pass --resize to scale frames to the sensor, as v2e does)", what, w, h, o.width,
-                                 o.height));
+    throw InputError(fmt::format("{}: frame is {} x {}, the sensor {} x {} (pass --resize to scale frames to the sensor, as v2e does)",
+                                 what, w, h, o.width, o.height));
   frame.luminance_cd_m2 = resizePlane(frame.luminance_cd_m2, w, h, 1, o.width, o.height);
   if (!frame.rgb.empty()) frame.rgb = resizePlane(frame.rgb, w, h, 3, o.width, o.height);
   return frame;
 }
 
-DecodedFrame decodeBgr8(const std::uint8_t* bgr, int w, int h, std::size_t row_bytes, const std::vector<float>& table, const FrameSourceOptions& o,
-                        const std::string& what) {
+DecodedFrame decodeBgr8(const std::uint8_t* bgr, int w, int h, std::size_t row_bytes, const std::vector<float>& table,
+                        const FrameSourceOptions& o, const std::string& what) {
   DecodedFrame f;
   const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
   f.luminance_cd_m2.resize(n);

@@ -25,15 +25,16 @@ std::vector<float> eightBitTable(const FrameSourceOptions& o);
 // interleaved per pixel), with o.colour R G B too (a grey frame without them: R = G = B =
 // luminance), fitted to the sensor. Shared by the OpenEXR and the OpenImageIO readers, which differ
 // only in how they read a range.
-DecodedFrame decodePickedChannels(const std::vector<std::vector<std::string>>& parts, int grey_part, int w, int h, const FrameSourceOptions& o,
-                                  const std::string& what, const std::function<std::vector<float>(const ChannelPick&)>& read);
+DecodedFrame decodePickedChannels(const std::vector<std::vector<std::string>>& parts, int grey_part, int w, int h,
+                                  const FrameSourceOptions& o, const std::string& what,
+                                  const std::function<std::vector<float>(const ChannelPick&)>& read);
 
 // Planes (luminance and, when o.colour, R G B interleaved) of w × h, resized to the sensor when they
 // are of another size and o.resize allows it; else InputError naming `what`.
 DecodedFrame fitToSensor(DecodedFrame frame, int w, int h, const FrameSourceOptions& o, const std::string& what);
 
 // The frame of BGR 8-bit pixels (a video frame), w × h, in the sensor's units.
-DecodedFrame decodeBgr8(const std::uint8_t* bgr, int w, int h, std::size_t row_bytes, const std::vector<float>& table, const FrameSourceOptions& o,
-                        const std::string& what);
+DecodedFrame decodeBgr8(const std::uint8_t* bgr, int w, int h, std::size_t row_bytes, const std::vector<float>& table,
+                        const FrameSourceOptions& o, const std::string& what);
 
 }  // namespace leo::eventcam

@@ -36,7 +36,8 @@ std::vector<FrameEntry> readFrameIndex(const fs::path& dir) {
       throw InputError(fmt::format("{}:{}: expected 'file,t_s', got '{}'", index.string(), line_no, line));
     // Times become int64 nanoseconds: beyond ±kMaxTimeS they would overflow.
     if (!(std::abs(t) <= kMaxTimeS))
-      throw InputError(fmt::format("{}:{}: t_s: expected a finite time in seconds within ±1e9, got '{}'", index.string(), line_no, line.substr(comma + 1)));
+      throw InputError(fmt::format("{}:{}: t_s: expected a finite time in seconds within ±1e9, got '{}'", index.string(), line_no,
+                                   line.substr(comma + 1)));
     if (!frames.empty() && !(t > frames.back().t_s))
       throw InputError(fmt::format("{}:{}: t_s {} is not after the previous frame's {}", index.string(), line_no, t, frames.back().t_s));
     frames.push_back({dir / line.substr(0, comma), t});
@@ -49,7 +50,8 @@ void writeFrameIndex(const fs::path& dir, const std::vector<FrameEntry>& frames)
   std::string text = "file,t_s\n";
   // Times to the nanosecond the emulator keeps, divided rather than multiplied by 1e-9 so that
   // 2.005 s reads "2.005" (the shortest form that reads back to the same nanosecond).
-  for (const auto& f : frames) text += fmt::format("{},{}\n", f.file.string(), static_cast<double>(std::llround(f.t_s * kNsPerSecond)) / kNsPerSecond);
+  for (const auto& f : frames)
+    text += fmt::format("{},{}\n", f.file.string(), static_cast<double>(std::llround(f.t_s * kNsPerSecond)) / kNsPerSecond);
   writeFileAtomically(dir / "timestamps.csv", text);
 }
 

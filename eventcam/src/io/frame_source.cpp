@@ -17,7 +17,8 @@ namespace fs = std::filesystem;
 
 void FrameSourceOptions::check() const {
   if (width <= 0 || height <= 0) throw OptionError("width", "a sensor size > 0", fmt::format("{} x {}", width, height));
-  if (!(cd_m2_per_count > 0.0) || !std::isfinite(cd_m2_per_count)) throw OptionError("cd_m2_per_count", "a number > 0", fmt::format("{}", cd_m2_per_count));
+  if (!(cd_m2_per_count > 0.0) || !std::isfinite(cd_m2_per_count))
+    throw OptionError("cd_m2_per_count", "a number > 0", fmt::format("{}", cd_m2_per_count));
   if (!(fps >= 0.0) || !std::isfinite(fps)) throw OptionError("fps", "a number >= 0 (0: the source's own times)", fmt::format("{}", fps));
   if (!(slowmotion_factor > 0.0) || !std::isfinite(slowmotion_factor))
     throw OptionError("slowmotion_factor", "a number > 0", fmt::format("{}", slowmotion_factor));
@@ -77,7 +78,8 @@ std::vector<FrameEntry> evenlySpacedImages(const fs::path& dir, double fps) {
   for (const auto& entry : fs::directory_iterator(dir))
     if (entry.is_regular_file() && imageExtensions().count(lower(entry.path().extension().string()))) files.push_back(entry.path());
   std::sort(files.begin(), files.end());
-  if (files.size() < 2) throw InputError(fmt::format("{}: expected at least 2 image files ({}), found {}", dir.string(), ".exr .png .tif .jpg", files.size()));
+  if (files.size() < 2)
+    throw InputError(fmt::format("{}: expected at least 2 image files ({}), found {}", dir.string(), ".exr .png .tif .jpg", files.size()));
   std::vector<FrameEntry> frames;
   for (size_t k = 0; k < files.size(); ++k) frames.push_back({files[k], static_cast<double>(k) / fps});
   return frames;
@@ -104,7 +106,8 @@ std::unique_ptr<FrameSource> openFrameSource(const fs::path& path, const FrameSo
     if (!mediaCodecs().open_video) throw MediaCodecsMissing(path.string());
     return mediaCodecs().open_video(path, o);
   }
-  throw InputError(path.string() + ": expected a folder of frames or a video (.mp4 .avi .mov .mkv .webm .m4v .mpg), got a '" + ext + "' file");
+  throw InputError(path.string() + ": expected a folder of frames or a video (.mp4 .avi .mov .mkv .webm .m4v .mpg), got a '" + ext +
+                   "' file");
 }
 
 DecodedFrame decodeImageFile(const fs::path& file, const FrameSourceOptions& o) {

@@ -74,7 +74,8 @@ hid_t writeDataset(hid_t file, const char* name, hsize_t rows, hsize_t columns, 
   return dset;
 }
 
-void writeHdf5File(const std::filesystem::path& path, const std::filesystem::path& tmp, const EventStream& events, const EventFileInfo& info) {
+void writeHdf5File(const std::filesystem::path& path, const std::filesystem::path& tmp, const EventStream& events,
+                   const EventFileInfo& info) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors come back as return codes, reported below
   Id file{H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose};
   if (file.id < 0) throw InputError(path.string() + ": cannot create HDF5 file" + spaceNote(path));
@@ -141,7 +142,8 @@ const char* typeClassName(H5T_class_t type_class) {
 }
 
 // `columns` 4 for 'events' (N x 4), 0 for a one-dimensional dataset ('labels', N).
-void checkStorage(const std::filesystem::path& path, const char* name, hid_t dset, hid_t space, hid_t file_type, hsize_t rows, hsize_t columns) {
+void checkStorage(const std::filesystem::path& path, const char* name, hid_t dset, hid_t space, hid_t file_type, hsize_t rows,
+                  hsize_t columns) {
   const std::string what = fmt::format("{}: dataset '{}'", path.string(), name);
   const int rank = columns == 0 ? 1 : 2;
   const hsize_t row_elements = columns == 0 ? 1 : columns;
@@ -150,7 +152,8 @@ void checkStorage(const std::filesystem::path& path, const char* name, hid_t dse
   const H5T_class_t type_class = H5Tget_class(file_type);
   const size_t element = H5Tget_size(file_type);
   if ((type_class != H5T_INTEGER && type_class != H5T_FLOAT) || element == 0 || element > 8)
-    throw InputError(fmt::format("{} has {}-byte {} elements (expected integers or floats of 1 to 8 bytes)", what, element, typeClassName(type_class)));
+    throw InputError(
+        fmt::format("{} has {}-byte {} elements (expected integers or floats of 1 to 8 bytes)", what, element, typeClassName(type_class)));
   Id dcpl{H5Dget_create_plist(dset), H5Pclose};
   const H5D_layout_t layout = dcpl.id < 0 ? H5D_LAYOUT_ERROR : H5Pget_layout(dcpl.id);
   const hsize_t stored = H5Dget_storage_size(dset), needed = rows * row_elements * element;
@@ -160,12 +163,14 @@ void checkStorage(const std::filesystem::path& path, const char* name, hid_t dse
     return;
   }
   if (layout == H5D_COMPACT) {  // the rows are inside the header, which must hold them all
-    if (stored != needed) throw InputError(fmt::format("{} holds {} of the {} bytes its {} rows need (corrupt)", what, stored, needed, rows));
+    if (stored != needed)
+      throw InputError(fmt::format("{} holds {} of the {} bytes its {} rows need (corrupt)", what, stored, needed, rows));
     return;
   }
   if (layout != H5D_CHUNKED) throw InputError(what + " has an unknown storage layout (corrupt)");
   hsize_t chunk[2] = {0, 1};
-  if (H5Pget_chunk(dcpl.id, rank, chunk) != rank || chunk[0] == 0 || chunk[0] > kMaxEventsInMemory || (rank == 2 && (chunk[1] == 0 || chunk[1] > columns)))
+  if (H5Pget_chunk(dcpl.id, rank, chunk) != rank || chunk[0] == 0 || chunk[0] > kMaxEventsInMemory ||
+      (rank == 2 && (chunk[1] == 0 || chunk[1] > columns)))
     throw InputError(what + " has a corrupt chunk layout");
   if (rank == 1) chunk[1] = 1;
   bool deflate = false;
@@ -173,19 +178,22 @@ void checkStorage(const std::filesystem::path& path, const char* name, hid_t dse
     unsigned flags = 0, config = 0;
     size_t count = 0;
     const H5Z_filter_t id = H5Pget_filter2(dcpl.id, static_cast<unsigned>(i), &flags, &count, nullptr, 0, nullptr, &config);
-    if (id == H5Z_FILTER_DEFLATE && !deflate) deflate = true;
-    else throw InputError(fmt::format("{} uses HDF5 filter {} (expected none or gzip, as v2e and leosim write)", what, id));
+    if (id == H5Z_FILTER_DEFLATE && !deflate)
+      deflate = true;
+    else
+      throw InputError(fmt::format("{} uses HDF5 filter {} (expected none or gzip, as v2e and leosim write)", what, id));
   }
   const size_t chunk_bytes = static_cast<size_t>(chunk[0] * chunk[1]) * element;
   // HDF5 allows chunks up to 4 GiB; v2e's (h5py's choice) and leosim's are a few MiB at most, and a
   // crafted header's would be allocated here before a byte of it was read.
-  if (chunk_bytes > (64u << 20)) throw InputError(fmt::format("{} has chunks of {} bytes, more than the 64 MiB leosim reads", what, chunk_bytes));
+  if (chunk_bytes > (64u << 20))
+    throw InputError(fmt::format("{} has chunks of {} bytes, more than the 64 MiB leosim reads", what, chunk_bytes));
   const auto file_bytes = std::filesystem::file_size(path);
   // zlib's deflate compresses at most 1032:1 (zlib's FAQ): a chunk larger than that many times the
   // whole file cannot be stored in it, and its buffer is not allocated.
   if (chunk_bytes / (deflate ? 1032 : 1) > file_bytes)
-    throw InputError(fmt::format("{} has chunks of {} bytes, more than its {}-byte file can hold{} (corrupt)", what, chunk_bytes, file_bytes,
-                                 deflate ? " compressed" : ""));
+    throw InputError(fmt::format("{} has chunks of {} bytes, more than its {}-byte file can hold{} (corrupt)", what, chunk_bytes,
+                                 file_bytes, deflate ? " compressed" : ""));
   hsize_t chunks = 0;
   if (H5Dget_num_chunks(dset, space, &chunks) < 0) throw InputError(what + " has a corrupt chunk index");
   std::vector<unsigned char> raw;
@@ -240,7 +248,8 @@ EventFileInfo readEventsHdf5InThisProcess(const std::filesystem::path& path, Eve
     throw InputError(path.string() + ": dataset 'events' must be N x 4 (t_us, x, y, p)");
   // Checked before allocating: a header may promise any number of rows.
   if (dims[0] > kMaxEventsInMemory)
-    throw InputError(fmt::format("{}: dataset 'events' has {} rows, more than the {} leosim reads into memory", path.string(), dims[0], kMaxEventsInMemory));
+    throw InputError(fmt::format("{}: dataset 'events' has {} rows, more than the {} leosim reads into memory", path.string(), dims[0],
+                                 kMaxEventsInMemory));
   {
     Id file_type{H5Dget_type(dset.id), H5Tclose};
     checkStorage(path, "events", dset.id, space.id, file_type.id, dims[0], 4);
@@ -253,8 +262,8 @@ EventFileInfo readEventsHdf5InThisProcess(const std::filesystem::path& path, Eve
     label_set.id = H5Dopen2(file.id, "labels", H5P_DEFAULT);
     label_space.id = label_set.id < 0 ? -1 : H5Dget_space(label_set.id);
     hsize_t label_rows = 0;
-    if (label_space.id < 0 || H5Sget_simple_extent_ndims(label_space.id) != 1 || H5Sget_simple_extent_dims(label_space.id, &label_rows, nullptr) < 0 ||
-        label_rows != dims[0])
+    if (label_space.id < 0 || H5Sget_simple_extent_ndims(label_space.id) != 1 ||
+        H5Sget_simple_extent_dims(label_space.id, &label_rows, nullptr) < 0 || label_rows != dims[0])
       throw InputError(fmt::format("{}: dataset 'labels' must be one value per event ({})", path.string(), dims[0]));
     Id file_type{H5Dget_type(label_set.id), H5Tclose};
     checkStorage(path, "labels", label_set.id, label_space.id, file_type.id, label_rows, 0);
@@ -284,7 +293,8 @@ EventFileInfo readEventsHdf5InThisProcess(const std::filesystem::path& path, Eve
       if (x < 0 || x > 65535 || y < 0 || y > 65535 || (p != 0 && p != 1) || t < 0 || t > kMaxEventMicroseconds)
         throw InputError(path.string() + ": row " + std::to_string(first + i) + " of 'events' is out of range");
       if (labels[i] > static_cast<std::uint8_t>(EventLabel::kHot))
-        throw InputError(fmt::format("{}: row {} of 'labels' is {} (expected 0 signal, 1 leak, 2 shot or 3 hot)", path.string(), first + i, labels[i]));
+        throw InputError(
+            fmt::format("{}: row {} of 'labels' is {} (expected 0 signal, 1 leak, 2 shot or 3 hot)", path.string(), first + i, labels[i]));
       events[i] = {microsecondsToNs(t), static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), static_cast<std::int8_t>(p ? 1 : -1),
                    static_cast<EventLabel>(labels[i])};
     }

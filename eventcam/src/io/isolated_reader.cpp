@@ -110,8 +110,10 @@ void heartbeat() {
 }
 
 void sendToParent(const void* data, std::size_t bytes) {
-  if (g_child_fd >= 0) send(kData, data, bytes);
-  else if (g_local_stream) g_local_stream->append(static_cast<const char*>(data), bytes);
+  if (g_child_fd >= 0)
+    send(kData, data, bytes);
+  else if (g_local_stream)
+    g_local_stream->append(static_cast<const char*>(data), bytes);
 }
 
 namespace {
@@ -180,7 +182,8 @@ IsolatedResult runIsolated(const std::function<std::string()>& work, const Isola
   throw InputError(what + ": " + describe(status));
 }
 
-EventStream readEventsIsolated(const std::function<EventFileInfo()>& read, const IsolationLimits& limits, const std::string& what, EventFileInfo* info) {
+EventStream readEventsIsolated(const std::function<EventFileInfo()>& read, const IsolationLimits& limits, const std::string& what,
+                               EventFileInfo* info) {
   const IsolatedResult r = runIsolated(
       [&] {
         const EventFileInfo size = read();

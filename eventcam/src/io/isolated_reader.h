@@ -21,7 +21,7 @@ namespace leo::eventcam {
 
 struct IsolationLimits {
   std::size_t memory_bytes = std::size_t{4} << 30;  // the child's address space beyond what it inherits (not under ASan)
-  double silence_s = 30.0;                           // the longest the child may run without a heartbeat
+  double silence_s = 30.0;                          // the longest the child may run without a heartbeat
 };
 
 // Inside the work: progress made, and bytes for the parent, streamed as they are read so that the
@@ -41,6 +41,7 @@ IsolatedResult runIsolated(const std::function<std::string()>& work, const Isola
 
 // An event reader in a child: read() streams its events to the parent (sendToParent, whole Event
 // records) and returns the sensor size, which lands in *info.
-EventStream readEventsIsolated(const std::function<EventFileInfo()>& read, const IsolationLimits& limits, const std::string& what, EventFileInfo* info);
+EventStream readEventsIsolated(const std::function<EventFileInfo()>& read, const IsolationLimits& limits, const std::string& what,
+                               EventFileInfo* info);
 
 }  // namespace leo::eventcam

@@ -19,7 +19,8 @@ constexpr size_t kRecord = 8 + 2 + 2 + 1 + 1;
 }  // namespace
 
 void writeEventsNpy(const std::filesystem::path& path, const EventStream& events) {
-  std::string header = std::string("{'descr': ") + kDescr + ", 'fortran_order': False, 'shape': (" + std::to_string(events.size()) + ",), }";
+  std::string header =
+      std::string("{'descr': ") + kDescr + ", 'fortran_order': False, 'shape': (" + std::to_string(events.size()) + ",), }";
   // Pad with spaces so the data starts on a 64-byte boundary; the header ends in '\n'.
   const size_t prefix = 6 + 2 + 2;
   header.append(64 - (prefix + header.size() + 1) % 64, ' ');
@@ -69,7 +70,8 @@ EventStream readEventsNpy(const std::filesystem::path& path) {
   const std::string count_text = m[1].str();
   const auto data_bytes = static_cast<std::uintmax_t>(std::filesystem::file_size(path)) - static_cast<std::uintmax_t>(in.tellg());
   if (count_text.size() > 18 || std::stoull(count_text) > data_bytes / kRecord)
-    throw InputError(path.string() + ": truncated: the header promises " + count_text + " events, the file holds " + std::to_string(data_bytes / kRecord));
+    throw InputError(path.string() + ": truncated: the header promises " + count_text + " events, the file holds " +
+                     std::to_string(data_bytes / kRecord));
   const size_t n = std::stoull(count_text);
   EventStream events(n);
   std::vector<char> buffer(kRecord * std::min<size_t>(n, 65536));

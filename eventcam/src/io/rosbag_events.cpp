@@ -83,19 +83,21 @@ EventFileInfo readEventsBagInThisProcess(const std::filesystem::path& path, cons
   try {
     rosbag::Bag bag(path.string(), rosbag::bagmode::Read);
     rosbag::View view(bag, rosbag::TopicQuery(topic));
-    if (view.size() == 0) throw InputError(fmt::format("{}: no messages on topic '{}' (expected dvs_msgs/EventArray events there)", path.string(), topic));
+    if (view.size() == 0)
+      throw InputError(fmt::format("{}: no messages on topic '{}' (expected dvs_msgs/EventArray events there)", path.string(), topic));
     std::vector<Event> batch;
     for (const rosbag::MessageInstance& m : view) {
       heartbeat();
       const dvs_msgs::EventArray::ConstPtr msg = m.instantiate<dvs_msgs::EventArray>();
       if (!msg)
-        throw InputError(fmt::format("{}: topic '{}' holds {} [{}]: expected dvs_msgs/EventArray [{}]", path.string(), topic, m.getDataType(), m.getMD5Sum(),
-                                     ros::message_traits::MD5Sum<dvs_msgs::EventArray>::value()));
+        throw InputError(fmt::format("{}: topic '{}' holds {} [{}]: expected dvs_msgs/EventArray [{}]", path.string(), topic,
+                                     m.getDataType(), m.getMD5Sum(), ros::message_traits::MD5Sum<dvs_msgs::EventArray>::value()));
       if (size.width == 0) size = {static_cast<int>(msg->width), static_cast<int>(msg->height)};
       batch.clear();
       for (const dvs_msgs::Event& e : msg->events) {
         if (e.x >= msg->width || e.y >= msg->height)
-          throw InputError(fmt::format("{}: event at ({}, {}) outside its {} × {} array", path.string(), e.x, e.y, msg->width, msg->height));
+          throw InputError(
+              fmt::format("{}: event at ({}, {}) outside its {} × {} array", path.string(), e.x, e.y, msg->width, msg->height));
         Event out;
         out.t_ns = static_cast<std::int64_t>(e.ts.toNSec());
         out.x = e.x, out.y = e.y, out.polarity = e.polarity ? 1 : -1;

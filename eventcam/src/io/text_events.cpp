@@ -38,18 +38,20 @@ EventStream readEventsText(const std::filesystem::path& path, EventFileInfo* inf
     if (line[0] == '#') {
       int w = 0, h = 0;
       const auto at = line.find("sensor ");
-      if (info && at != std::string::npos && std::sscanf(line.c_str() + at, "sensor %d x %d", &w, &h) == 2) info->width = w, info->height = h;
+      if (info && at != std::string::npos && std::sscanf(line.c_str() + at, "sensor %d x %d", &w, &h) == 2)
+        info->width = w, info->height = h;
       continue;
     }
     long long sec = 0, usec = 0;
     unsigned x = 0, y = 0;
     int p = 0, frac_begin = 0, frac_end = 0, consumed = 0;
     if (std::sscanf(line.c_str(), "%lld.%n%lld%n %u %u %d%n", &sec, &frac_begin, &usec, &frac_end, &x, &y, &p, &consumed) != 5 ||
-        consumed != static_cast<int>(line.size()) || frac_end - frac_begin != 6 || sec < 0 || sec > kMaxEventSeconds || usec < 0 || (p != 0 && p != 1) || x > 65535 || y > 65535)
+        consumed != static_cast<int>(line.size()) || frac_end - frac_begin != 6 || sec < 0 || sec > kMaxEventSeconds || usec < 0 ||
+        (p != 0 && p != 1) || x > 65535 || y > 65535)
       throw InputError(fmt::format("{}:{}: expected 't_s x y p' with t in seconds (6 decimals), p 0 or 1, got '{}'", path.string(), line_no,
                                    line.substr(0, 60)));
-    events.push_back({microsecondsToNs(sec * 1'000'000 + usec), static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), static_cast<std::int8_t>(p ? 1 : -1),
-                      EventLabel::kSignal});
+    events.push_back({microsecondsToNs(sec * 1'000'000 + usec), static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y),
+                      static_cast<std::int8_t>(p ? 1 : -1), EventLabel::kSignal});
   }
   return events;
 }

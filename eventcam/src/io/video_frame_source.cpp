@@ -16,14 +16,17 @@ namespace {
 
 class VideoSource : public FrameSource {
  public:
-  VideoSource(const std::filesystem::path& path, const FrameSourceOptions& o) : path_(path.string()), options_(o), table_(std::make_shared<const std::vector<float>>(eightBitTable(o))) {
+  VideoSource(const std::filesystem::path& path, const FrameSourceOptions& o)
+      : path_(path.string()), options_(o), table_(std::make_shared<const std::vector<float>>(eightBitTable(o))) {
     bool opened = false;
     {
       const QuietStderr quiet;  // FFmpeg's own account of a broken file; ours follows
       opened = capture_.open(path_, cv::CAP_FFMPEG) && capture_.isOpened();
     }
     if (!opened)
-      throw InputError(path_ + ": cannot open the video (OpenCV's FFmpeg backend does not read it; convert it with ffmpeg, or export its frames as images)");
+      throw InputError(
+          path_ +
+          ": cannot open the video (OpenCV's FFmpeg backend does not read it; convert it with ffmpeg, or export its frames as images)");
     container_fps_ = capture_.get(cv::CAP_PROP_FPS);
     const double count = capture_.get(cv::CAP_PROP_FRAME_COUNT);
     expected_ = count > 0.0 && std::isfinite(count) ? static_cast<std::size_t>(count) : 0;
@@ -35,7 +38,8 @@ class VideoSource : public FrameSource {
       if (index_ < 2) throw InputError(fmt::format("{}: expected at least 2 frames, decoded {}", path_, index_));
       return std::nullopt;
     }
-    if (frame->type() != CV_8UC3) throw InputError(fmt::format("{}: frame {}: expected 8-bit colour frames from the decoder", path_, index_));
+    if (frame->type() != CV_8UC3)
+      throw InputError(fmt::format("{}: frame {}: expected 8-bit colour frames from the decoder", path_, index_));
     PendingFrame p;
     p.index = index_;
     p.name = fmt::format("{} frame {}", path_, index_);
@@ -44,8 +48,9 @@ class VideoSource : public FrameSource {
     const double t_video_s = options_.fps > 0.0 ? static_cast<double>(index_) / options_.fps : capture_.get(cv::CAP_PROP_POS_MSEC) * 1e-3;
     p.t_s = t_video_s / options_.slowmotion_factor;
     if (index_ > 0 && !(p.t_s > last_t_s_))
-      throw InputError(fmt::format("{}: frame {} at {} s is not after the previous frame's {} s (the container's times are unusable: pass --fps)", path_,
-                                   index_, p.t_s, last_t_s_));
+      throw InputError(
+          fmt::format("{}: frame {} at {} s is not after the previous frame's {} s (the container's times are unusable: pass --fps)", path_,
+                      index_, p.t_s, last_t_s_));
     last_t_s_ = p.t_s;
     ++index_;
     p.decode = [frame, name = p.name, o = options_, table = table_] {

@@ -18,8 +18,10 @@ void CameraIntrinsics::check() const {
   if (width_px <= 0 || width_px > 100000) throw OptionError("width_px", "an integer in 1..100000", std::to_string(width_px));
   if (height_px <= 0 || height_px > 100000) throw OptionError("height_px", "an integer in 1..100000", std::to_string(height_px));
   // Named by its key, in the key's unit.
-  if (!(pixel_pitch_m > 0.0 && pixel_pitch_m < 1e-3)) throw OptionError("pixel_pitch_um", "a number in (0, 1000)", num(pixel_pitch_m * 1e6));
-  if (!(focal_length_mm > 0.0 && focal_length_mm < 1000.0)) throw OptionError("focal_length_mm", "a number in (0, 1000)", num(focal_length_mm));
+  if (!(pixel_pitch_m > 0.0 && pixel_pitch_m < 1e-3))
+    throw OptionError("pixel_pitch_um", "a number in (0, 1000)", num(pixel_pitch_m * 1e6));
+  if (!(focal_length_mm > 0.0 && focal_length_mm < 1000.0))
+    throw OptionError("focal_length_mm", "a number in (0, 1000)", num(focal_length_mm));
   if (!(f_number >= 0.5 && f_number <= 64.0)) throw OptionError("f_number", "a number in [0.5, 64]", num(f_number));
   const auto& d = distortion;
   for (auto [name, v] : {std::pair{"k1", d.k1}, {"k2", d.k2}, {"k3", d.k3}, {"p1", d.p1}, {"p2", d.p2}})
@@ -63,8 +65,7 @@ Eigen::Vector2d CameraModel::distort(const Eigen::Vector2d& xn) const {
   const double x = xn.x(), y = xn.y();
   const double r2 = x * x + y * y;
   const double radial = 1.0 + r2 * (d.k1 + r2 * (d.k2 + r2 * d.k3));
-  return {x * radial + 2.0 * d.p1 * x * y + d.p2 * (r2 + 2.0 * x * x),
-          y * radial + d.p1 * (r2 + 2.0 * y * y) + 2.0 * d.p2 * x * y};
+  return {x * radial + 2.0 * d.p1 * x * y + d.p2 * (r2 + 2.0 * x * x), y * radial + d.p1 * (r2 + 2.0 * y * y) + 2.0 * d.p2 * x * y};
 }
 
 Eigen::Vector2d CameraModel::undistort(const Eigen::Vector2d& xd) const {

@@ -39,8 +39,7 @@ class Reader {
 
   std::vector<Eigen::Vector3f> vec3(int accessor_index, const std::string& what) const {
     const auto& a = accessor(accessor_index, what);
-    if (a.type != TINYGLTF_TYPE_VEC3 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
-      fail(fmt::format("{} must be float VEC3", what));
+    if (a.type != TINYGLTF_TYPE_VEC3 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) fail(fmt::format("{} must be float VEC3", what));
     checkSpan(a, 12);
     std::vector<Eigen::Vector3f> out(a.count);
     forEach(a, 12, [&](size_t i, const unsigned char* p) { std::memcpy(out[i].data(), p, 12); });
@@ -52,9 +51,10 @@ class Reader {
   std::vector<Eigen::Matrix<float, N, 1>> floats(int accessor_index, int type, const std::string& what) const {
     const auto& a = accessor(accessor_index, what);
     const int c = a.componentType;
-    const size_t size = c == TINYGLTF_COMPONENT_TYPE_FLOAT ? 4 : (c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT && a.normalized) ? 2
-                        : (c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && a.normalized)                                       ? 1
-                                                                                                                              : 0;
+    const size_t size = c == TINYGLTF_COMPONENT_TYPE_FLOAT                              ? 4
+                        : (c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT && a.normalized) ? 2
+                        : (c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && a.normalized)  ? 1
+                                                                                        : 0;
     if (a.type != type || !size) fail(fmt::format("{} must be float VEC{} (or normalised unsigned byte/short)", what, N));
     checkSpan(a, N * size);
     std::vector<Eigen::Matrix<float, N, 1>> out(a.count);
@@ -96,7 +96,8 @@ class Reader {
 
  private:
   const tinygltf::Accessor& accessor(int index, const std::string& what) const {
-    if (index < 0 || static_cast<size_t>(index) >= model_.accessors.size()) fail(fmt::format("{} names accessor {} that does not exist", what, index));
+    if (index < 0 || static_cast<size_t>(index) >= model_.accessors.size())
+      fail(fmt::format("{} names accessor {} that does not exist", what, index));
     return model_.accessors[static_cast<size_t>(index)];
   }
 
@@ -107,7 +108,8 @@ class Reader {
     size_t stride;
   };
   Span checkSpan(const tinygltf::Accessor& a, size_t element_size) const {
-    if (a.bufferView < 0 || static_cast<size_t>(a.bufferView) >= model_.bufferViews.size()) fail("an accessor has no buffer view (sparse accessors are not supported)");
+    if (a.bufferView < 0 || static_cast<size_t>(a.bufferView) >= model_.bufferViews.size())
+      fail("an accessor has no buffer view (sparse accessors are not supported)");
     const auto& view = model_.bufferViews[static_cast<size_t>(a.bufferView)];
     if (view.buffer < 0 || static_cast<size_t>(view.buffer) >= model_.buffers.size()) fail("a buffer view names a missing buffer");
     const auto& buffer = model_.buffers[static_cast<size_t>(view.buffer)].data;
@@ -134,27 +136,35 @@ class Reader {
 void collect(const tinygltf::Model& model, const Reader& reader, int node_index, const Eigen::Matrix4d& parent, int depth,
              std::vector<GltfPrimitive>& out) {
   if (depth > 64) reader.fail("the node hierarchy is deeper than 64 (a cycle?)");
-  if (node_index < 0 || static_cast<size_t>(node_index) >= model.nodes.size()) reader.fail(fmt::format("node {} does not exist", node_index));
+  if (node_index < 0 || static_cast<size_t>(node_index) >= model.nodes.size())
+    reader.fail(fmt::format("node {} does not exist", node_index));
   const tinygltf::Node& node = model.nodes[static_cast<size_t>(node_index)];
   const Eigen::Matrix4d world = parent * localTransform(node);
   if (node.mesh >= 0) {
-    if (static_cast<size_t>(node.mesh) >= model.meshes.size()) reader.fail(fmt::format("node {} names mesh {} that does not exist", node_index, node.mesh));
+    if (static_cast<size_t>(node.mesh) >= model.meshes.size())
+      reader.fail(fmt::format("node {} names mesh {} that does not exist", node_index, node.mesh));
     const Eigen::Matrix3d normal_from = world.topLeftCorner<3, 3>().inverse().transpose();
     for (const auto& prim : model.meshes[static_cast<size_t>(node.mesh)].primitives) {
-      if (prim.mode != TINYGLTF_MODE_TRIANGLES) reader.fail(fmt::format("mesh {} has a primitive that is not TRIANGLES (mode {})", node.mesh, prim.mode));
+      if (prim.mode != TINYGLTF_MODE_TRIANGLES)
+        reader.fail(fmt::format("mesh {} has a primitive that is not TRIANGLES (mode {})", node.mesh, prim.mode));
       const auto pos = prim.attributes.find("POSITION");
       if (pos == prim.attributes.end()) reader.fail(fmt::format("mesh {} has a primitive without POSITION", node.mesh));
       GltfPrimitive g;
       g.node = node.name.empty() ? fmt::format("node{}", node_index) : node.name;
-      if (prim.material >= 0 && static_cast<size_t>(prim.material) < model.materials.size()) g.material = model.materials[static_cast<size_t>(prim.material)].name;
-      for (const auto& p : reader.vec3(pos->second, "POSITION")) g.mesh.positions.push_back((world * p.cast<double>().homogeneous()).head<3>().cast<float>());
+      if (prim.material >= 0 && static_cast<size_t>(prim.material) < model.materials.size())
+        g.material = model.materials[static_cast<size_t>(prim.material)].name;
+      for (const auto& p : reader.vec3(pos->second, "POSITION"))
+        g.mesh.positions.push_back((world * p.cast<double>().homogeneous()).head<3>().cast<float>());
       if (const auto n = prim.attributes.find("NORMAL"); n != prim.attributes.end()) {
-        for (const auto& v : reader.vec3(n->second, "NORMAL")) g.mesh.normals.push_back((normal_from * v.cast<double>()).normalized().cast<float>());
-        if (g.mesh.normals.size() != g.mesh.positions.size()) reader.fail(fmt::format("mesh {}: NORMAL and POSITION counts differ", node.mesh));
+        for (const auto& v : reader.vec3(n->second, "NORMAL"))
+          g.mesh.normals.push_back((normal_from * v.cast<double>()).normalized().cast<float>());
+        if (g.mesh.normals.size() != g.mesh.positions.size())
+          reader.fail(fmt::format("mesh {}: NORMAL and POSITION counts differ", node.mesh));
       }
       if (const auto t = prim.attributes.find("TEXCOORD_0"); t != prim.attributes.end()) {
         g.mesh.uvs = reader.floats<2>(t->second, TINYGLTF_TYPE_VEC2, "TEXCOORD_0");
-        if (g.mesh.uvs.size() != g.mesh.positions.size()) reader.fail(fmt::format("mesh {}: TEXCOORD_0 and POSITION counts differ", node.mesh));
+        if (g.mesh.uvs.size() != g.mesh.positions.size())
+          reader.fail(fmt::format("mesh {}: TEXCOORD_0 and POSITION counts differ", node.mesh));
       }
       if (const auto t = prim.attributes.find("TANGENT"); t != prim.attributes.end()) {
         // Tangents are directions in the surface: they go with the linear part, and a mirroring
@@ -165,7 +175,8 @@ void collect(const tinygltf::Model& model, const Reader& reader, int node_index,
           g.mesh.tangents.emplace_back(static_cast<float>(dir.x()), static_cast<float>(dir.y()), static_cast<float>(dir.z()),
                                        static_cast<float>(handedness * (v.w() < 0.0f ? -1.0 : 1.0)));
         }
-        if (g.mesh.tangents.size() != g.mesh.positions.size()) reader.fail(fmt::format("mesh {}: TANGENT and POSITION counts differ", node.mesh));
+        if (g.mesh.tangents.size() != g.mesh.positions.size())
+          reader.fail(fmt::format("mesh {}: TANGENT and POSITION counts differ", node.mesh));
       }
       std::vector<std::uint32_t> idx;
       if (prim.indices >= 0) {
@@ -179,8 +190,10 @@ void collect(const tinygltf::Model& model, const Reader& reader, int node_index,
       const bool flip = world.topLeftCorner<3, 3>().determinant() < 0.0;
       for (size_t i = 0; i < idx.size(); i += 3) {
         for (size_t k = 0; k < 3; ++k)
-          if (idx[i + k] >= g.mesh.positions.size()) reader.fail(fmt::format("mesh {}: index {} is past its {} vertices", node.mesh, idx[i + k], g.mesh.positions.size()));
-        g.mesh.triangles.push_back(flip ? std::array<std::uint32_t, 3>{idx[i], idx[i + 2], idx[i + 1]} : std::array<std::uint32_t, 3>{idx[i], idx[i + 1], idx[i + 2]});
+          if (idx[i + k] >= g.mesh.positions.size())
+            reader.fail(fmt::format("mesh {}: index {} is past its {} vertices", node.mesh, idx[i + k], g.mesh.positions.size()));
+        g.mesh.triangles.push_back(flip ? std::array<std::uint32_t, 3>{idx[i], idx[i + 2], idx[i + 1]}
+                                        : std::array<std::uint32_t, 3>{idx[i], idx[i + 1], idx[i + 2]});
       }
       out.push_back(std::move(g));
     }
@@ -210,7 +223,8 @@ void checkGlbContainer(const std::filesystem::path& path) {
     if (bytes.size() - at < 8) fail("a truncated chunk header");
     const std::uint32_t length = u32(at), type = u32(at + 4);
     if (length > bytes.size() - at - 8) fail(fmt::format("chunk {} of {} bytes runs past the end", chunk, length));
-    if ((chunk == 0 && type != 0x4E4F534Au) || (chunk == 1 && type != 0x004E4942u) || chunk > 1) fail(fmt::format("unexpected chunk {}", chunk));
+    if ((chunk == 0 && type != 0x4E4F534Au) || (chunk == 1 && type != 0x004E4942u) || chunk > 1)
+      fail(fmt::format("unexpected chunk {}", chunk));
     at += 8 + length;
     if (at % 4 != 0) fail(fmt::format("chunk {} is not 4-byte aligned", chunk));
   }
@@ -282,8 +296,8 @@ void writeGltfMeshes(const std::filesystem::path& path, const std::vector<GltfPr
     constexpr size_t kComponents = std::decay_t<decltype(values)>::value_type::SizeAtCompileTime;
     std::vector<float> flat(kComponents * values.size());
     for (size_t i = 0; i < values.size(); ++i) std::memcpy(&flat[kComponents * i], values[i].data(), kComponents * 4);
-    return addAccessor(append(flat.data(), flat.size() * 4), flat.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER, TINYGLTF_COMPONENT_TYPE_FLOAT, type,
-                       values.size());
+    return addAccessor(append(flat.data(), flat.size() * 4), flat.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                       type, values.size());
   };
   for (const auto& p : primitives) {
     tinygltf::Primitive prim;

@@ -58,7 +58,8 @@ void intersectAll(RTCScene scene, RTCIntersectContext* context, RTCRayHit* rays,
 template <class Packet, int K>
 void occludedAll(RTCScene scene, RTCIntersectContext* context, RTCRay* rays, std::size_t n) {
   traceAll<Packet, K>(
-      scene, context, rays, n, [](Packet& p, int k, const RTCRay& r) { loadRay(p, k, r); }, [](const Packet& p, int k, RTCRay& r) { r.tfar = p.tfar[k]; });
+      scene, context, rays, n, [](Packet& p, int k, const RTCRay& r) { loadRay(p, k, r); },
+      [](const Packet& p, int k, RTCRay& r) { r.tfar = p.tfar[k]; });
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "leo/core/error.h"
 #include "leo/render/sampling.h"
+#include "leo/core/angle.h"
 
 namespace leo::render {
 namespace {
@@ -16,7 +17,7 @@ std::string num(double v) { return fmt::format("{}", v); }
 class Sun final : public Light {
  public:
   explicit Sun(const SunDesc& d) : dir_(d.direction_to_sun_world.normalized()), frame_(Frame3::fromNormal(dir_)) {
-    const double half = 0.5 * d.angular_diameter_deg * M_PI / 180.0;
+    const double half = radiansFromDegrees(0.5 * d.angular_diameter_deg);
     delta_ = half == 0.0;
     // 1 - cos θ as 2 sin²(θ/2): exact in double where the subtraction would keep ~5 digits.
     one_minus_cos_ = 2.0 * std::pow(std::sin(0.5 * half), 2);
@@ -35,7 +36,8 @@ class Sun final : public Light {
       // The beam only exists where the direction, followed back, passes through the aperture.
       const double along = wi.dot(dir_);
       distance = (aperture_centre_ - p).dot(dir_) / along;
-      if (!(distance > 0.0) || (p + distance * wi - aperture_centre_).squaredNorm() > aperture_radius_ * aperture_radius_) return std::nullopt;
+      if (!(distance > 0.0) || (p + distance * wi - aperture_centre_).squaredNorm() > aperture_radius_ * aperture_radius_)
+        return std::nullopt;
     }
     return LightSample{wi, distance, radiance_, delta_ ? 1.0 : uniformConePdf(one_minus_cos_), delta_};
   }
@@ -55,9 +57,7 @@ class Sun final : public Light {
   double pdf(const Eigen::Vector3d&, const Eigen::Vector3d& wi, const Eigen::Vector3d&) const override {
     return !delta_ && inCone(wi) ? uniformConePdf(one_minus_cos_) : 0.0;
   }
-  Rgb radiance(const Eigen::Vector3d& wi, const Eigen::Vector3d&) const override {
-    return !delta_ && inCone(wi) ? radiance_ : Rgb::Zero();
-  }
+  Rgb radiance(const Eigen::Vector3d& wi, const Eigen::Vector3d&) const override { return !delta_ && inCone(wi) ? radiance_ : Rgb::Zero(); }
   double power(double r) const override {
     const double beam = aperture_radius_ > 0.0 ? std::min(r, aperture_radius_) : r;
     return illuminance_ * M_PI * beam * beam;
@@ -126,7 +126,8 @@ class RectLight : public Light {
     // The rectangle as its centre and corners, each a fifth of its area: a point that sees only an
     // edge of it is still given a share. Distances below the rectangle's size are held there.
     double e = 0.0;
-    const Eigen::Vector3d points[5] = {centre_, centre_ + half_x_ + half_y_, centre_ + half_x_ - half_y_, centre_ - half_x_ + half_y_, centre_ - half_x_ - half_y_};
+    const Eigen::Vector3d points[5] = {centre_, centre_ + half_x_ + half_y_, centre_ + half_x_ - half_y_, centre_ - half_x_ + half_y_,
+                                       centre_ - half_x_ - half_y_};
     for (const Eigen::Vector3d& q : points) {
       const Eigen::Vector3d d = q - p;
       const double dist2 = std::max(d.squaredNorm(), area_), dist = std::sqrt(d.squaredNorm());
@@ -146,7 +147,8 @@ class RectLight : public Light {
 
 class Panel final : public RectLight {
  public:
-  explicit Panel(const PanelDesc& d) : RectLight(d.world_from_light, d.width_m, d.height_m), l_(d.luminanceCdM2() * unitLuminanceTint(d.tint)) {}
+  explicit Panel(const PanelDesc& d)
+      : RectLight(d.world_from_light, d.width_m, d.height_m), l_(d.luminanceCdM2() * unitLuminanceTint(d.tint)) {}
   double power(double) const override { return M_PI * luminance(l_) * area_; }
   bool wide() const override { return true; }
 
@@ -160,8 +162,8 @@ class Spot final : public RectLight {
   explicit Spot(const SpotDesc& d)
       : RectLight(d.world_from_light, d.width_m, d.height_m),
         intensity_(d.intensityCd() * unitLuminanceTint(d.tint)),
-        cos_beam_(std::cos(0.5 * d.beam_angle_deg * M_PI / 180.0)),
-        beam_half_(0.5 * d.beam_angle_deg * M_PI / 180.0) {}
+        cos_beam_(std::cos(radiansFromDegrees(0.5 * d.beam_angle_deg))),
+        beam_half_(radiansFromDegrees(0.5 * d.beam_angle_deg)) {}
   double power(double) const override { return luminance(intensity_) * 2.0 * M_PI * (1.0 - std::cos(beam_half_)); }
 
  private:
@@ -177,10 +179,12 @@ void checkTint(const Rgb& tint) { (void)unitLuminanceTint(tint); }
 
 void SunDesc::check() const {
   if (!(illuminance_lux > 0.0)) throw OptionError("illuminance_lux", "a number > 0", num(illuminance_lux));
-  if (!(angular_diameter_deg >= 0.0 && angular_diameter_deg < 90.0)) throw OptionError("angular_diameter_deg", "an angle in [0, 90)", num(angular_diameter_deg));
+  if (!(angular_diameter_deg >= 0.0 && angular_diameter_deg < 90.0))
+    throw OptionError("angular_diameter_deg", "an angle in [0, 90)", num(angular_diameter_deg));
   if (!(direction_to_sun_world.norm() > 0.0)) throw OptionError("direction_to_sun_world", "a non-zero vector", "[0, 0, 0]");
   if (!(aperture_radius_m >= 0.0)) throw OptionError("aperture_radius_m", "a number >= 0", num(aperture_radius_m));
-  if (aperture_radius_m > 0.0 && !(aperture_distance_m > 0.0)) throw OptionError("distance_m", "a number > 0 for a lamp with an aperture", num(aperture_distance_m));
+  if (aperture_radius_m > 0.0 && !(aperture_distance_m > 0.0))
+    throw OptionError("distance_m", "a number > 0 for a lamp with an aperture", num(aperture_distance_m));
   checkTint(tint);
 }
 void PanelDesc::check() const {
@@ -231,13 +235,15 @@ double panelLuminanceForIlluminance(const PanelDesc& panel, const Eigen::Vector3
   double e_unit = 0.0;
   for (int i = 0; i < kCells; ++i)
     for (int j = 0; j < kCells; ++j) {
-      const Eigen::Vector3d q = panel.world_from_light * Eigen::Vector3d(((i + 0.5) / kCells - 0.5) * panel.width_m, ((j + 0.5) / kCells - 0.5) * panel.height_m, 0.0);
+      const Eigen::Vector3d q = panel.world_from_light * Eigen::Vector3d(((i + 0.5) / kCells - 0.5) * panel.width_m,
+                                                                         ((j + 0.5) / kCells - 0.5) * panel.height_m, 0.0);
       const Eigen::Vector3d d = q - point;
       const double r2 = d.squaredNorm();
       const Eigen::Vector3d w = d / std::sqrt(r2);
       e_unit += std::max(0.0, w.dot(n)) * std::max(0.0, -w.dot(n_light)) / r2 * cell;
     }
-  if (!(e_unit > 0.0)) throw OptionError("illuminance_lux", "a point the panel lights (in front of it, facing it)", "a point in its shadow side");
+  if (!(e_unit > 0.0))
+    throw OptionError("illuminance_lux", "a point the panel lights (in front of it, facing it)", "a point in its shadow side");
   return illuminance_lux / e_unit;
 }
 
@@ -257,7 +263,7 @@ double SpotDesc::intensityCd() const {
 }
 
 double spotIntensityFromFlux(double flux_lm, double beam_angle_deg) {
-  return flux_lm / (2.0 * M_PI * (1.0 - std::cos(0.5 * beam_angle_deg * M_PI / 180.0)));
+  return flux_lm / (2.0 * M_PI * (1.0 - std::cos(radiansFromDegrees(0.5 * beam_angle_deg))));
 }
 
 std::unique_ptr<Light> createSun(const SunDesc& d) {

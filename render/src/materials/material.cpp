@@ -6,6 +6,7 @@
 
 #include "leo/core/error.h"
 #include "leo/render/sampling.h"
+#include "leo/core/angle.h"
 
 namespace leo::render {
 namespace {
@@ -17,9 +18,7 @@ class Lambertian final : public Material {
   Rgb eval(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const override {
     return wo.z() > 0 && wi.z() > 0 ? Rgb(albedo_ / M_PI) : Rgb::Zero();
   }
-  double pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const override {
-    return wo.z() > 0 ? cosineHemispherePdf(wi.z()) : 0.0;
-  }
+  double pdf(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const override { return wo.z() > 0 ? cosineHemispherePdf(wi.z()) : 0.0; }
   std::optional<BsdfSample> sample(const Eigen::Vector3d& wo, const Eigen::Vector3d& u) const override {
     if (wo.z() <= 0) return std::nullopt;
     const Eigen::Vector3d wi = sampleCosineHemisphere(u[1], u[2]);
@@ -36,7 +35,11 @@ class Lambertian final : public Material {
 class Ggx {
  public:
   Ggx(double ax, double ay)
-      : ax_(std::max(ax, 1e-4)), ay_(std::max(ay, 1e-4)), inv_ax2_(1.0 / (ax_ * ax_)), inv_ay2_(1.0 / (ay_ * ay_)), inv_pi_axay_(1.0 / (M_PI * ax_ * ay_)) {}
+      : ax_(std::max(ax, 1e-4)),
+        ay_(std::max(ay, 1e-4)),
+        inv_ax2_(1.0 / (ax_ * ax_)),
+        inv_ay2_(1.0 / (ay_ * ay_)),
+        inv_pi_axay_(1.0 / (M_PI * ax_ * ay_)) {}
   bool effectivelySmooth() const { return std::max(ax_, ay_) < 1e-3; }
   double D(const Eigen::Vector3d& wm) const {
     const double c2 = wm.z() * wm.z();
@@ -121,7 +124,7 @@ class Retroreflector final : public Material {
   explicit Retroreflector(const MaterialDesc& d)
       : rho_(d.retro_reflectance), f0_(d.specular_reflectance), coat_(d.specular_roughness, d.specular_roughness) {
     // Half-maximum of cos^e at the lobe half-width: cos(w)^e = 1/2.
-    exponent_ = std::log(0.5) / std::log(std::cos(d.retro_lobe_deg * M_PI / 180.0));
+    exponent_ = std::log(0.5) / std::log(std::cos(radiansFromDegrees(d.retro_lobe_deg)));
     coat_weight_ = f0_ / (f0_ + rho_ + 1e-12);
   }
   Rgb eval(const Eigen::Vector3d& wo, const Eigen::Vector3d& wi) const override {
@@ -216,11 +219,13 @@ void MaterialDesc::check() const {
   if ((albedo < 0.0).any() || (albedo > 1.0).any()) throw OptionError("albedo_rgb", "values in [0, 1]", "a value outside");
   if (!(roughness_u >= 0.0 && roughness_u <= 1.0)) throw OptionError("roughness_u", "a number in [0, 1]", num(roughness_u));
   if (!(roughness_v >= 0.0 && roughness_v <= 1.0)) throw OptionError("roughness_v", "a number in [0, 1]", num(roughness_v));
-  if (!(retro_reflectance >= 0.0 && retro_reflectance <= 1.0)) throw OptionError("retro_reflectance", "a number in [0, 1]", num(retro_reflectance));
+  if (!(retro_reflectance >= 0.0 && retro_reflectance <= 1.0))
+    throw OptionError("retro_reflectance", "a number in [0, 1]", num(retro_reflectance));
   if (!(retro_lobe_deg > 0.0 && retro_lobe_deg < 45.0)) throw OptionError("retro_lobe_deg", "an angle in (0, 45)", num(retro_lobe_deg));
   if (!(specular_reflectance >= 0.0 && specular_reflectance + retro_reflectance <= 1.0))
     throw OptionError("specular_reflectance", "a number >= 0 with specular + retro reflectance <= 1", num(specular_reflectance));
-  if (!(specular_roughness > 0.0 && specular_roughness <= 1.0)) throw OptionError("specular_roughness", "a number in (0, 1]", num(specular_roughness));
+  if (!(specular_roughness > 0.0 && specular_roughness <= 1.0))
+    throw OptionError("specular_roughness", "a number in (0, 1]", num(specular_roughness));
   if (kind == Kind::kConductor) {
     Rgb n, k;
     metalIndex(metal, n, k);

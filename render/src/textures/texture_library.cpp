@@ -63,8 +63,8 @@ int TextureLibrary::add(const std::string& path, bool srgb) {
 
 Eigen::Vector3d TextureLibrary::lookup(int id, const Eigen::Vector2d& uv) const {
   float rgb[3];
-  impl_->images[static_cast<size_t>(id)]->interppixel_NDC(static_cast<float>(uv.x() - std::floor(uv.x())), static_cast<float>(uv.y() - std::floor(uv.y())), rgb,
-                                                          OIIO::ImageBuf::WrapPeriodic);
+  impl_->images[static_cast<size_t>(id)]->interppixel_NDC(
+      static_cast<float>(uv.x() - std::floor(uv.x())), static_cast<float>(uv.y() - std::floor(uv.y())), rgb, OIIO::ImageBuf::WrapPeriodic);
   return {rgb[0], rgb[1], rgb[2]};
 }
 

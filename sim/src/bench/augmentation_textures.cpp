@@ -15,11 +15,12 @@ namespace {
 // Each image draws from its own keyed sequence, so adding an image never changes another.
 enum Stream : std::uint64_t { kPaint = 1, kTape = 2, kFabric = 3, kFoil = 4, kNoise = 5 };
 
-TextureImage blank(const std::string& name, int n, bool srgb) { return {name, n, n, 3, std::vector<float>(static_cast<size_t>(3 * n * n), 0.0f), srgb}; }
+TextureImage blank(const std::string& name, int n, bool srgb) {
+  return {name, n, n, 3, std::vector<float>(static_cast<size_t>(3 * n * n), 0.0f), srgb};
+}
 
 void set(TextureImage& t, int x, int y, const Eigen::Vector3d& v) {
-  for (int c = 0; c < 3; ++c)
-    t.values[static_cast<size_t>(3 * (y * t.width + x) + c)] = static_cast<float>(std::clamp(v[c], 0.0, 1.0));
+  for (int c = 0; c < 3; ++c) t.values[static_cast<size_t>(3 * (y * t.width + x) + c)] = static_cast<float>(std::clamp(v[c], 0.0, 1.0));
 }
 
 // Smooth periodic value noise: a lattice of seeded values, bicubically blended, wrapping at `cells`.
@@ -33,7 +34,9 @@ class PeriodicNoise {
     const double x = u * cells_, y = v * cells_;
     const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
     const double fx = smooth(x - x0), fy = smooth(y - y0);
-    auto lattice = [&](int i, int j) { return values_[static_cast<size_t>(((j % cells_ + cells_) % cells_) * cells_ + (i % cells_ + cells_) % cells_)]; };
+    auto lattice = [&](int i, int j) {
+      return values_[static_cast<size_t>(((j % cells_ + cells_) % cells_) * cells_ + (i % cells_ + cells_) % cells_)];
+    };
     const double a = lattice(x0, y0) + fx * (lattice(x0 + 1, y0) - lattice(x0, y0));
     const double b = lattice(x0, y0 + 1) + fx * (lattice(x0 + 1, y0 + 1) - lattice(x0, y0 + 1));
     return a + fy * (b - a);
@@ -75,7 +78,8 @@ std::vector<TextureImage> makeAugmentationTextures(std::uint64_t seed, int n) {
     const PeriodicNoise mottle(seed, kPaint, 16);
     RandomSequence grain(seed, RngStream::kAssets, 200 + kPaint);
     for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x) set(t, x, y, Eigen::Vector3d::Constant(0.80 + 0.04 * (mottle.at(x / double(n), y / double(n)) - 0.5) + 0.01 * grain.normal()));
+      for (int x = 0; x < n; ++x)
+        set(t, x, y, Eigen::Vector3d::Constant(0.80 + 0.04 * (mottle.at(x / double(n), y / double(n)) - 0.5) + 0.01 * grain.normal()));
     out.push_back(std::move(t));
   }
   {  // Kapton tape: amber strips 1/6 of the panel wide with dark seams where they overlap.

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include <Eigen/Geometry>
+#include "leo/core/angle.h"
 
 namespace leo::sim {
 namespace {
@@ -58,7 +59,8 @@ void addRobot(render::SceneDescription& d, const BenchGeometry& bench, int mater
       d.shapes.push_back({fmt::format("{}_{}", linkGroup(i), k), parts[k], material, kRobot, linkGroup(i)});
   }
   // The base: static, on the table, around joint 1's axis.
-  d.shapes.push_back({"ur5e_base", render::transformed(segment({0.0, 0.0, 0.0}, {0.0, 0.0, 0.09}, 0.15), bench.world_from_base), material, kRobot, ""});
+  d.shapes.push_back(
+      {"ur5e_base", render::transformed(segment({0.0, 0.0, 0.0}, {0.0, 0.0, 0.09}, 0.15), bench.world_from_base), material, kRobot, ""});
 }
 
 // What the camera can see of the lights besides their emitting faces: the sun lamp's body behind
@@ -80,7 +82,8 @@ void addLampHousings(render::SceneDescription& d, const BenchLighting& lighting)
     const double depth = 0.05, rim = 0.03;
     const Eigen::Isometry3d world_from_housing = p.world_from_light * translation({0.0, 0.0, -0.005 - 0.5 * depth});
     d.shapes.push_back({"earthshine_housing_" + lighting.earthshine[i].name,
-                        render::transformed(render::makeBox({p.width_m + 2 * rim, p.height_m + 2 * rim, depth}), world_from_housing), 0, kLampHousing, ""});
+                        render::transformed(render::makeBox({p.width_m + 2 * rim, p.height_m + 2 * rim, depth}), world_from_housing), 0,
+                        kLampHousing, ""});
   }
 }
 
@@ -121,24 +124,24 @@ namespace {
 // robot's paint (kRobotPaint).
 constexpr int kRobotPaint = 6;
 void addBenchMaterials(render::SceneDescription& d, const MockupLook& look) {
-  d.materials.push_back(lambert("black_wall", look.wall_albedo));            // 0
-  d.materials.push_back(lambert("port_body", look.port_body_albedo));        // 1
-  render::MaterialDesc mylar;                                                 // 2
+  d.materials.push_back(lambert("black_wall", look.wall_albedo));      // 0
+  d.materials.push_back(lambert("port_body", look.port_body_albedo));  // 1
+  render::MaterialDesc mylar;                                          // 2
   mylar.name = "mylar";
   mylar.kind = render::MaterialDesc::Kind::kConductor;
   mylar.metal = "Al";
   mylar.roughness_u = look.mylar_roughness_u, mylar.roughness_v = look.mylar_roughness_v;
   d.materials.push_back(mylar);
-  render::MaterialDesc retro;                                                 // 3
+  render::MaterialDesc retro;  // 3
   retro.name = "retroreflective_tape";
   retro.kind = render::MaterialDesc::Kind::kRetroreflector;
   d.materials.push_back(retro);
-  render::MaterialDesc aluminium = mylar;                                     // 4: bare panels
+  render::MaterialDesc aluminium = mylar;  // 4: bare panels
   aluminium.name = "aluminium";
   aluminium.roughness_u = aluminium.roughness_v = 0.02;
   d.materials.push_back(aluminium);
-  d.materials.push_back(lambert("white_paint", 0.8));                         // 5
-  d.materials.push_back(lambert("robot_paint", look.robot_albedo));           // 6
+  d.materials.push_back(lambert("white_paint", 0.8));                // 5
+  d.materials.push_back(lambert("robot_paint", look.robot_albedo));  // 6
 }
 
 // A worn panel: in place of the Mylar, or as three patches between the markers.
@@ -150,13 +153,15 @@ void addAugmentation(render::SceneDescription& d, const BenchGeometry& bench, co
     const int material = static_cast<int>(d.materials.size() - 1);
     for (int i = 0; i < 3; ++i) {
       // Midway between markers i and i+1, flat on the face, 4 mm proud so no Mylar fold pokes through.
-      const double a = (bench.port.marker_angles_deg[static_cast<size_t>(i)] + 60.0) * M_PI / 180.0;
+      const double a = radiansFromDegrees(bench.port.marker_angles_deg[static_cast<size_t>(i)] + 60.0);
       Eigen::Isometry3d mockup_from_patch = Eigen::Isometry3d::Identity();
       mockup_from_patch.linear() = bench.mockup_from_ring.linear() * Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      const Eigen::Vector3d centre = bench.mockup_from_ring * Eigen::Vector3d(aug.patch_radius_m * std::cos(a), aug.patch_radius_m * std::sin(a), 0.0);
+      const Eigen::Vector3d centre =
+          bench.mockup_from_ring * Eigen::Vector3d(aug.patch_radius_m * std::cos(a), aug.patch_radius_m * std::sin(a), 0.0);
       mockup_from_patch.translation() = Eigen::Vector3d(centre.x(), centre.y(), 0.004);
-      d.shapes.push_back({"augmentation_" + std::to_string(i), render::transformed(render::makeRectangle(aug.patch_size_m, aug.patch_size_m), mockup_from_patch),
-                          material, kMockupBody, "mockup"});
+      d.shapes.push_back({"augmentation_" + std::to_string(i),
+                          render::transformed(render::makeRectangle(aug.patch_size_m, aug.patch_size_m), mockup_from_patch), material,
+                          kMockupBody, "mockup"});
     }
   }
 }
@@ -173,7 +178,8 @@ render::SceneDescription buildBenchScene(const BenchGeometry& bench, const Bench
   const Eigen::Vector3d room_centre(0.8, 0.0, 1.3);
   d.shapes.push_back({"room", transformed(makeBox({6.0, 6.0, 3.0}), translation(room_centre)), 0, kRoom, ""});
   const Eigen::Vector3d cam = bench.world_from_cam.translation();
-  d.shapes.push_back({"optical_table", transformed(makeBox({0.9, 0.9, 0.1}), translation({cam.x() - 0.2, cam.y(), cam.z() - 0.25})), 0, kTable, ""});
+  d.shapes.push_back(
+      {"optical_table", transformed(makeBox({0.9, 0.9, 0.1}), translation({cam.x() - 0.2, cam.y(), cam.z() - 0.25})), 0, kTable, ""});
 
   // Mock-up frame: origin at the front-face centre, z out of the face. A model that carries its own
   // port (a "ring" node, as the generated asset does) replaces the procedural one; the port's

@@ -20,7 +20,8 @@ std::vector<render::GltfPrimitive> makeDockingPortPrimitives(const DockingPortGe
                  render::transformed(render::makeBox({1.6 * port.innerRadius(), 1.6 * port.innerRadius(), proud}),
                                      mockup_from_ring * translation({0, 0, -0.5 * proud - 1e-4}))});
   out.push_back({"ring", "retroreflective_tape",
-                 render::transformed(render::makeAnnulus(port.innerRadius(), port.outerRadius(), 256), mockup_from_ring * translation({0, 0, 1e-4}))});
+                 render::transformed(render::makeAnnulus(port.innerRadius(), port.outerRadius(), 256),
+                                     mockup_from_ring * translation({0, 0, 1e-4}))});
   for (int i = 0; i < 3; ++i) {
     const auto c = port.markerCorners(i);
     render::TriangleMesh quad;

@@ -34,10 +34,12 @@ render::TriangleMesh merged(const std::vector<render::TriangleMesh>& parts) {
 }  // namespace
 
 void MylarMockupOptions::check() const {
-  if ((bus_size_m.array() <= 0.0).any()) throw OptionError("bus_size_m", "three sizes > 0", fmt::format("{} {} {}", bus_size_m.x(), bus_size_m.y(), bus_size_m.z()));
+  if ((bus_size_m.array() <= 0.0).any())
+    throw OptionError("bus_size_m", "three sizes > 0", fmt::format("{} {} {}", bus_size_m.x(), bus_size_m.y(), bus_size_m.z()));
   if (front_cells < 2 || front_cells > 2000) throw OptionError("front_cells", "an integer in 2..2000", std::to_string(front_cells));
   if (creases < 0) throw OptionError("creases", "an integer >= 0", std::to_string(creases));
-  if (!(crease_depth_m >= 0.0 && crease_depth_m < 0.01)) throw OptionError("crease_depth_m", "a number in [0, 0.01)", fmt::format("{}", crease_depth_m));
+  if (!(crease_depth_m >= 0.0 && crease_depth_m < 0.01))
+    throw OptionError("crease_depth_m", "a number in [0, 0.01)", fmt::format("{}", crease_depth_m));
   if (!(crease_width_min_m > 0.0 && crease_width_max_m >= crease_width_min_m))
     throw OptionError("crease_width_max_m", "widths with 0 < min <= max", fmt::format("{}", crease_width_max_m));
   port.check();
@@ -70,7 +72,8 @@ std::vector<render::GltfPrimitive> makeMylarMockup(const MylarMockupOptions& o) 
       // The folds fade out towards the edges (the foil is taped around them) and under the port.
       const double edge = std::min({q.x() + 0.5 * w, 0.5 * w - q.x(), q.y() + 0.5 * h, 0.5 * h - q.y()});
       z *= std::clamp(edge / 0.02, 0.0, 1.0) * std::clamp((q.norm() - o.port_clearance_m) / 0.02, 0.0, 1.0);
-      front.positions.emplace_back(static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(std::clamp(z, -2.0 * o.crease_depth_m, 2.0 * o.crease_depth_m)));
+      front.positions.emplace_back(static_cast<float>(q.x()), static_cast<float>(q.y()),
+                                   static_cast<float>(std::clamp(z, -2.0 * o.crease_depth_m, 2.0 * o.crease_depth_m)));
       // The face as one texture, upright seen from the front (augmentation panels that replace the foil).
       front.uvs.emplace_back(static_cast<float>(i) / static_cast<float>(n), static_cast<float>(n - j) / static_cast<float>(n));
     }
@@ -99,7 +102,8 @@ std::vector<render::GltfPrimitive> makeMylarMockup(const MylarMockupOptions& o) 
     target = merged({target, tri});
   }
   const render::TriangleMesh bracket = translated(render::makeBox({0.12, 0.12, 0.08}), {0.0f, 0.0f, static_cast<float>(-depth - 0.04)});
-  std::vector<render::GltfPrimitive> out{{"bus_front", "mylar", front}, {"bus_sides", "mylar", sides}, {"bus_back", "aluminium", back}, {"bracket", "aluminium", bracket}};
+  std::vector<render::GltfPrimitive> out{
+      {"bus_front", "mylar", front}, {"bus_sides", "mylar", sides}, {"bus_back", "aluminium", back}, {"bracket", "aluminium", bracket}};
   for (auto& p : makeDockingPortPrimitives(o.port, o.mockup_from_ring)) out.push_back(std::move(p));
   return out;
 }

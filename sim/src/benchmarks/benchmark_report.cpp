@@ -109,13 +109,14 @@ void writeBenchmarkReport(const std::filesystem::path& out, const std::string& s
     const auto c = rowCells(r);
     auto pair = [](const std::string& a, const std::string& b) { return a.empty() ? std::string("–") : a + " / " + b; };
     const std::string rate = r.ev->visible > 0 ? fmt::format("{:.1f} %", 100.0 * r.ev->detectionRate()) : "–";
-    md << "| " << (r.name == "pooled" ? "**pooled**" : r.name) << " | " << (r.port.empty() ? "" : r.port) << " | " << c[2] << " | " << c[3] << " | " << c[4]
-       << " | " << c[5] << " | " << c[6] << " / " << c[7] << " | " << rate << " | " << pair(c[10], c[11]) << " | " << pair(c[12], c[13]) << " | "
-       << (c[14].empty() ? "–" : c[14]) << " | " << (c[15].empty() ? "–" : c[15]) << " | " << (c[16].empty() ? "–" : c[16]) << " | "
-       << pair(c[17], c[18]) << " | " << (c[19].empty() ? "–" : c[19]) << " |\n";
+    md << "| " << (r.name == "pooled" ? "**pooled**" : r.name) << " | " << (r.port.empty() ? "" : r.port) << " | " << c[2] << " | " << c[3]
+       << " | " << c[4] << " | " << c[5] << " | " << c[6] << " / " << c[7] << " | " << rate << " | " << pair(c[10], c[11]) << " | "
+       << pair(c[12], c[13]) << " | " << (c[14].empty() ? "–" : c[14]) << " | " << (c[15].empty() ? "–" : c[15]) << " | "
+       << (c[16].empty() ? "–" : c[16]) << " | " << pair(c[17], c[18]) << " | " << (c[19].empty() ? "–" : c[19]) << " |\n";
   }
   md << "\nPort-less scenarios: " << negative_windows << " windows, " << negative_false_positives << " false positives";
-  if (negative_windows > 0) md << fmt::format(" ({:.2f} %)", 100.0 * static_cast<double>(negative_false_positives) / static_cast<double>(negative_windows));
+  if (negative_windows > 0)
+    md << fmt::format(" ({:.2f} %)", 100.0 * static_cast<double>(negative_false_positives) / static_cast<double>(negative_windows));
   md << ".\n";
   if (!missing.empty()) {
     md << "\nNot yet scored with this model (" << missing.size() << "): ";

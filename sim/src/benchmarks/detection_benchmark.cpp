@@ -114,8 +114,9 @@ nlohmann::json detectConfig(const Scenario& s) {
 
 // The score file of one scenario, if this build made it, on the events of the run in use, with this
 // model, match rule and detection settings.
-std::optional<BenchmarkScenarioScore> readScore(const fs::path& file, const nlohmann::json& run_identity, const nlohmann::json& detect_config,
-                                                const std::string& model_sha1, const EvaluationOptions& scoring) {
+std::optional<BenchmarkScenarioScore> readScore(const fs::path& file, const nlohmann::json& run_identity,
+                                                const nlohmann::json& detect_config, const std::string& model_sha1,
+                                                const EvaluationOptions& scoring) {
   const nlohmann::json j = readJson(file);
   // The detector is code too: a score made by another build is made again (in seconds; the run is kept).
   if (!j.is_object() || j.value("model_sha1", "") != model_sha1 || j.value("min_ellipse_iou", -1.0) != scoring.min_ellipse_iou ||
@@ -140,7 +141,8 @@ const BenchmarkScenario* heldOutScenarioAlike(const Scenario& s, const Detection
   return nullptr;
 }
 
-DetectionBenchmarkResult runDetectionBenchmark(const DetectionBenchmarkSuite& suite, const fs::path& out, const DetectionBenchmarkOptions& options) {
+DetectionBenchmarkResult runDetectionBenchmark(const DetectionBenchmarkSuite& suite, const fs::path& out,
+                                               const DetectionBenchmarkOptions& options) {
   options.shard.check();
   options.scoring.check();
   const fs::path model = options.model.empty() ? suite.model.value_or(fs::path()) : options.model;
@@ -204,12 +206,15 @@ DetectionBenchmarkResult runDetectionBenchmark(const DetectionBenchmarkSuite& su
   for (size_t k = 0; k < suite.scenarios.size(); ++k) {
     const std::string& name = suite.scenarios[k].name;
     const nlohmann::json identity = usableRun(out / "runs" / name, run_identities[k], options.reuse_runs);
-    if (auto s = identity.is_null() ? std::nullopt : readScore(out / "scores" / (name + ".json"), identity, detect_configs[k], model_sha1, options.scoring))
+    if (auto s = identity.is_null()
+                     ? std::nullopt
+                     : readScore(out / "scores" / (name + ".json"), identity, detect_configs[k], model_sha1, options.scoring))
       result.scores.push_back(std::move(*s));
     else
       result.missing.push_back(name);
   }
-  writeBenchmarkReport(out, suite.name, fmt::format("{} (SHA-1 {})", model.filename().string(), model_sha1.substr(0, 12)), result.scores, result.missing);
+  writeBenchmarkReport(out, suite.name, fmt::format("{} (SHA-1 {})", model.filename().string(), model_sha1.substr(0, 12)), result.scores,
+                       result.missing);
   return result;
 }
 

@@ -26,7 +26,8 @@ render::MaterialDesc readPanelMaterial(ConfigReader r, const std::string& name) 
   auto texture = [&](const std::string& key) -> std::string {
     if (!r.has(key)) return "";
     const std::filesystem::path p = r.requiredPath(key);
-    if (!std::filesystem::is_regular_file(p)) r.fail(key, "an image file (" + p.string() + " does not exist; `leosim assets` makes the shipped ones)");
+    if (!std::filesystem::is_regular_file(p))
+      r.fail(key, "an image file (" + p.string() + " does not exist; `leosim assets` makes the shipped ones)");
     return p.string();
   };
   m.albedo_texture = texture("albedo_texture");
@@ -41,8 +42,9 @@ void readAugmentationChoice(ConfigReader& r, const std::string& panel_key, const
   std::vector<std::string> names{Augmentation::kNoPanel};
   for (const auto& [name, material] : a.panels) names.push_back(name);
   if (a.panels.empty() && r.string(panel_key, Augmentation::kNoPanel) != Augmentation::kNoPanel)
-    r.fail(panel_key, "a panel described under mockup.augmentation.panels, and none is (an augmentation preset goes on top of a scenario: "
-                      "extends: [scenario.yaml, preset.yaml])");
+    r.fail(panel_key,
+           "a panel described under mockup.augmentation.panels, and none is (an augmentation preset goes on top of a scenario: "
+           "extends: [scenario.yaml, preset.yaml])");
   const std::string panel = r.choice(panel_key, Augmentation::kNoPanel, names);
   const std::string placement = r.choice(placement_key, Augmentation::kDefaultPlacement, {"around_port", "replace_mylar"});
   a.choose(panel, placement == "replace_mylar" ? Augmentation::Placement::kReplaceMylar : Augmentation::Placement::kAroundPort);

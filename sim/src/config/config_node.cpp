@@ -34,9 +34,7 @@ std::string ConfigNode::describe() const {
 
 namespace {
 
-SourceLocation locationOf(const YAML::Mark& mark, const std::string& file) {
-  return {file, mark.line + 1, mark.column + 1};
-}
+SourceLocation locationOf(const YAML::Mark& mark, const std::string& file) { return {file, mark.line + 1, mark.column + 1}; }
 
 // A config file is a few hundred nodes; a long waypoint list some thousands. yaml-cpp shares an
 // aliased node, but the tree built here copies it at each use, so a few lines of nested aliases
@@ -78,13 +76,11 @@ ConfigNodePtr convert(const YAML::Node& yaml, const std::string& file, long& bud
 
 // Deep merge: overlay's map keys replace or merge into base's; the result shares subtrees.
 ConfigNodePtr merge(const ConfigNodePtr& base, const ConfigNodePtr& overlay) {
-  if (!base || base->kind != ConfigNode::Kind::kMap || overlay->kind != ConfigNode::Kind::kMap)
-    return overlay;
+  if (!base || base->kind != ConfigNode::Kind::kMap || overlay->kind != ConfigNode::Kind::kMap) return overlay;
   auto merged = std::make_shared<ConfigNode>(*base);
   merged->where = overlay->where;
   for (const auto& e : overlay->entries) {
-    auto it = std::find_if(merged->entries.begin(), merged->entries.end(),
-                           [&](const ConfigNode::Entry& m) { return m.key == e.key; });
+    auto it = std::find_if(merged->entries.begin(), merged->entries.end(), [&](const ConfigNode::Entry& m) { return m.key == e.key; });
     if (it == merged->entries.end()) {
       merged->entries.push_back(e);
     } else {
@@ -121,11 +117,12 @@ ConfigNodePtr resolveExtends(const ConfigNodePtr& root, const fs::path& path, st
   const ConfigNode::Entry* ext = root->find("extends");
   if (!ext) return root;
   std::vector<ConfigNodePtr> names;
-  if (ext->value->kind == ConfigNode::Kind::kScalar) names.push_back(ext->value);
-  else if (ext->value->kind == ConfigNode::Kind::kSequence) names = ext->value->items;
+  if (ext->value->kind == ConfigNode::Kind::kScalar)
+    names.push_back(ext->value);
+  else if (ext->value->kind == ConfigNode::Kind::kSequence)
+    names = ext->value->items;
   else
-    throw ConfigError(ext->value->where, "key 'extends': expected a file name or a list of file names, got " +
-                                             ext->value->describe());
+    throw ConfigError(ext->value->where, "key 'extends': expected a file name or a list of file names, got " + ext->value->describe());
   ConfigNodePtr base;
   for (const auto& name : names) {
     if (name->kind != ConfigNode::Kind::kScalar || name->scalar.empty())
@@ -135,9 +132,9 @@ ConfigNodePtr resolveExtends(const ConfigNodePtr& root, const fs::path& path, st
     base = base ? merge(base, included) : included;
   }
   auto own = std::make_shared<ConfigNode>(*root);
-  own->entries.erase(std::remove_if(own->entries.begin(), own->entries.end(),
-                                    [](const ConfigNode::Entry& e) { return e.key == "extends"; }),
-                     own->entries.end());
+  own->entries.erase(
+      std::remove_if(own->entries.begin(), own->entries.end(), [](const ConfigNode::Entry& e) { return e.key == "extends"; }),
+      own->entries.end());
   return base ? merge(base, own) : own;
 }
 
@@ -193,8 +190,7 @@ void collectUnused(const ConfigNode& node, const std::string& prefix, std::vecto
       }
     }
   } else if (node.kind == ConfigNode::Kind::kSequence) {
-    for (size_t i = 0; i < node.items.size(); ++i)
-      collectUnused(*node.items[i], prefix + "[" + std::to_string(i) + "]", out);
+    for (size_t i = 0; i < node.items.size(); ++i) collectUnused(*node.items[i], prefix + "[" + std::to_string(i) + "]", out);
   }
 }
 
@@ -205,9 +201,7 @@ ConfigNodePtr loadConfigFile(const fs::path& path) {
   return load(path, nullptr, chain);
 }
 
-ConfigNodePtr parseConfigText(const std::string& text, const std::string& file_name) {
-  return parseText(text, file_name);
-}
+ConfigNodePtr parseConfigText(const std::string& text, const std::string& file_name) { return parseText(text, file_name); }
 
 void rejectUnusedKeys(const ConfigNode& root) {
   std::vector<std::pair<SourceLocation, std::string>> unused;

@@ -8,12 +8,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <mutex>
+#include "leo/core/angle.h"
 
 namespace leo::sim {
 
-ConfigReader::ConfigReader(const ConfigNode& map, std::string path) : node_(&map), path_(std::move(path)) {
-  node_->used = true;
-}
+ConfigReader::ConfigReader(const ConfigNode& map, std::string path) : node_(&map), path_(std::move(path)) { node_->used = true; }
 
 const ConfigNode& ConfigReader::emptyMap() {
   static const ConfigNode empty = [] {
@@ -28,8 +27,7 @@ std::string ConfigReader::keyPath(const std::string& key) const { return path_.e
 
 bool ConfigReader::has(const std::string& key) const {
   // Asking about a key makes it a known one, so an unknown-key message lists optional keys too.
-  if (std::find(node_->known_keys.begin(), node_->known_keys.end(), key) == node_->known_keys.end())
-    node_->known_keys.push_back(key);
+  if (std::find(node_->known_keys.begin(), node_->known_keys.end(), key) == node_->known_keys.end()) node_->known_keys.push_back(key);
   const auto* e = node_->find(key);
   return e && e->value->kind != ConfigNode::Kind::kNull;
 }
@@ -40,8 +38,7 @@ SourceLocation ConfigReader::whereOf(const std::string& key) const {
 }
 
 const ConfigNode* ConfigReader::value(const std::string& key) const {
-  if (std::find(node_->known_keys.begin(), node_->known_keys.end(), key) == node_->known_keys.end())
-    node_->known_keys.push_back(key);
+  if (std::find(node_->known_keys.begin(), node_->known_keys.end(), key) == node_->known_keys.end()) node_->known_keys.push_back(key);
   const auto* e = node_->find(key);
   if (!e) return nullptr;
   e->value->used = true;
@@ -63,7 +60,8 @@ std::vector<std::string>& warningsGiven() {
 bool ConfigReader::renamedKey(const std::string& old_key, const std::string& now) const {
   if (!has(old_key)) return false;
   const SourceLocation at = whereOf(old_key);
-  const std::string message = fmt::format("{}:{}: key '{}' is an old spelling, read as before; write {} instead", at.file, at.line, keyPath(old_key), now);
+  const std::string message =
+      fmt::format("{}:{}: key '{}' is an old spelling, read as before; write {} instead", at.file, at.line, keyPath(old_key), now);
   std::lock_guard<std::mutex> lock(warningsMutex());
   auto& given = warningsGiven();
   if (std::find(given.begin(), given.end(), message) == given.end()) {
@@ -107,8 +105,10 @@ SourceLocation ConfigReader::whereOfField(const std::string& field) const {
       pos = cut == std::string::npos ? field.size() : cut;
     }
     if (pos < field.size() && field[pos] == '.') ++pos;
-    if (next) node = next;
-    else break;
+    if (next)
+      node = next;
+    else
+      break;
   }
   return node->where;
 }
@@ -188,8 +188,7 @@ std::string ConfigReader::requiredChoice(const std::string& key, const std::vect
   return choice(key, "", choices);  // absent reads as "", which no choice is: the message lists them
 }
 
-std::string ConfigReader::choice(const std::string& key, const std::string& fallback,
-                                 const std::vector<std::string>& choices) {
+std::string ConfigReader::choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices) {
   const std::string s = string(key, fallback);
   if (std::find(choices.begin(), choices.end(), s) != choices.end()) return s;
   std::string expected = "one of";
@@ -248,7 +247,7 @@ std::vector<ConfigReader> ConfigReader::sectionList(const std::string& key) {
 }
 
 Eigen::Matrix3d rotationFromRpyDeg(const Eigen::Vector3d& rpy_deg) {
-  const Eigen::Vector3d r = rpy_deg * (M_PI / 180.0);
+  const Eigen::Vector3d r = rpy_deg * kRadiansPerDegree;
   return (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
       .toRotationMatrix();
@@ -271,7 +270,7 @@ Eigen::Isometry3d readTransform(ConfigReader& reader, const Eigen::Isometry3d& f
       const Eigen::Vector4d aa = rot.requiredVector<4>("axis_angle_deg");
       const Eigen::Vector3d axis = aa.head<3>();
       if (axis.norm() < 1e-12) rot.fail("axis_angle_deg", "a non-zero axis");
-      t.linear() = Eigen::AngleAxisd(aa[3] * M_PI / 180.0, axis.normalized()).toRotationMatrix();
+      t.linear() = Eigen::AngleAxisd(radiansFromDegrees(aa[3]), axis.normalized()).toRotationMatrix();
     }
   }
   return t;

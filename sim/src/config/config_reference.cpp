@@ -100,10 +100,12 @@ std::string withConfigReferenceTables(const std::string& text, const std::string
     ++line_no;
     const bool opens = line.rfind(kOpen, 0) == 0, closes = line == kClose;
     if (inside && !closes) {
-      if (opens) throw InputError(fmt::format("{}:{}: a key table opened at line {} is not closed before this one", file_name, line_no, open_line));
+      if (opens)
+        throw InputError(fmt::format("{}:{}: a key table opened at line {} is not closed before this one", file_name, line_no, open_line));
       continue;  // the old table, replaced
     }
-    if (closes && !inside) throw InputError(fmt::format("{}:{}: '{}' without a '{}SECTION -->' before it", file_name, line_no, kClose, kOpen));
+    if (closes && !inside)
+      throw InputError(fmt::format("{}:{}: '{}' without a '{}SECTION -->' before it", file_name, line_no, kClose, kOpen));
     out += line + "\n";
     if (closes) {
       inside = false;

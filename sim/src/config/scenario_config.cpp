@@ -15,10 +15,10 @@
 #include "leo/sim/config/option_reader.h"
 #include "leo/sim/config/scenario.h"
 #include "leo/sim/config/sensor_config.h"
+#include "leo/core/angle.h"
 
 namespace leo::sim {
 namespace {
-constexpr double kRad = M_PI / 180.0;
 
 render::CameraIntrinsics readCamera(ConfigReader r, std::string& lens) {
   lens = r.choice("lens", lens, render::lensPresetNames());
@@ -28,7 +28,7 @@ render::CameraIntrinsics readCamera(ConfigReader r, std::string& lens) {
 }
 
 Joints readJointsDeg(ConfigReader& r, const std::string& key, const Joints& fallback) {
-  return r.vector<6>(key, fallback / kRad) * kRad;
+  return r.vector<6>(key, fallback / kRadiansPerDegree) * kRadiansPerDegree;
 }
 
 PoseTarget readPoseTarget(ConfigReader r, PoseTarget::Frame frame, PoseTarget::Body body) {
@@ -61,8 +61,7 @@ TrajectorySpec readWaypoints(ConfigReader& r) {
       ++given;
       spec_w.pose = readPoseTarget(w.section(key), kind.first, kind.second);
     }
-    if (given != 1)
-      w.fail("joints_deg", "exactly one of joints_deg, ring_in_camera, mockup_in_camera, ring_in_world, mockup_in_world");
+    if (given != 1) w.fail("joints_deg", "exactly one of joints_deg, ring_in_camera, mockup_in_camera, ring_in_world, mockup_in_world");
     if (w.has("time_s")) spec_w.time_s = w.requiredNumber("time_s");
     spec_w.pause_s = w.number("pause_s", spec_w.pause_s);
     if (spec_w.pause_s < 0.0) w.fail("pause_s", "a number >= 0");
@@ -140,7 +139,8 @@ render::SunDesc readSun(ConfigReader& r, const Eigen::Vector3d& work_area_world,
   // render's sun takes 0 for a true sun at infinity, but the bench's room is closed: its light
   // would fall on the outside of the walls and the bench would render black.
   if (!(keys.aperture_radius_m > 0.0))
-    r.fail("aperture_radius_m", "a lamp aperture > 0 in m (the bench room is closed: a true sun at infinity, 0, would light nothing inside it)");
+    r.fail("aperture_radius_m",
+           "a lamp aperture > 0 in m (the bench room is closed: a true sun at infinity, 0, would light nothing inside it)");
   s.aperture_radius_m = keys.aperture_radius_m;
   s.aperture_distance_m = keys.distance_m;
   s.aperture_target = work_area_world;
@@ -151,8 +151,8 @@ render::SunDesc readSun(ConfigReader& r, const Eigen::Vector3d& work_area_world,
 
 // An Earthshine panel aimed at the work area. An illuminance_lux is what it gives on a probe at the
 // work area facing probe_normal, so the panels' lux add up.
-NamedPanel readEarthshinePanel(const std::string& name, ConfigReader& p, const Eigen::Vector3d& work_area_world, const Eigen::Vector3d& probe_normal,
-                               bool& enabled) {
+NamedPanel readEarthshinePanel(const std::string& name, ConfigReader& p, const Eigen::Vector3d& work_area_world,
+                               const Eigen::Vector3d& probe_normal, bool& enabled) {
   PanelKeys keys;
   readOptions(p, keys);
   NamedPanel np{name, keys.panel};
@@ -172,7 +172,8 @@ NamedPanel readEarthshinePanel(const std::string& name, ConfigReader& p, const E
   try {
     panel.check();
   } catch (const OptionError& e) {
-    if (e.field() == "world_from_light") p.failAtField("position_world_m", "a panel position in front of the work-area probe", "one behind it");
+    if (e.field() == "world_from_light")
+      p.failAtField("position_world_m", "a panel position in front of the work-area probe", "one behind it");
     p.failAtField(e.field(), e.expected(), e.got());
   }
   enabled = keys.enabled;
@@ -235,10 +236,12 @@ void checkModelPort(ConfigReader& r, const MockupLook& look, const BenchGeometry
     }
     // 0.5 mm: well under a pixel at the bench's ranges, well over float round-off.
     constexpr double kTolerance = 5e-4;
-    if (std::abs(r_min - bench.port.innerRadius()) > kTolerance || std::abs(r_max - bench.port.outerRadius()) > kTolerance || z_max > kTolerance)
-      r.fail("model", fmt::format("a ring node matching mockup.port and mockup_from_ring (radii {:.4f}–{:.4f} m in z = 0), but {} has radii "
-                                  "{:.4f}–{:.4f} m, {:.4f} m off the plane (regenerate it with `leosim assets`)",
-                                  bench.port.innerRadius(), bench.port.outerRadius(), look.model_file.string(), r_min, r_max, z_max));
+    if (std::abs(r_min - bench.port.innerRadius()) > kTolerance || std::abs(r_max - bench.port.outerRadius()) > kTolerance ||
+        z_max > kTolerance)
+      r.fail("model",
+             fmt::format("a ring node matching mockup.port and mockup_from_ring (radii {:.4f}–{:.4f} m in z = 0), but {} has radii "
+                         "{:.4f}–{:.4f} m, {:.4f} m off the plane (regenerate it with `leosim assets`)",
+                         bench.port.innerRadius(), bench.port.outerRadius(), look.model_file.string(), r_min, r_max, z_max));
   }
 }
 
@@ -261,7 +264,9 @@ MockupLook readMockupLook(ConfigReader r, ConfigReader room, const BenchGeometry
     for (const auto& p : *look.model) {
       if (look.model_materials.count(p.material)) continue;
       const std::string key = p.material.empty() ? "unnamed" : p.material;
-      if (!materials.has(key)) r.fail("materials", fmt::format("a bench material for the glTF material '{}' of {} (one of {})", key, look.model_file.string(), known));
+      if (!materials.has(key))
+        r.fail("materials",
+               fmt::format("a bench material for the glTF material '{}' of {} (one of {})", key, look.model_file.string(), known));
       look.model_materials[p.material] = materials.requiredChoice(key, benchMaterialNames());
     }
     checkModelPort(r, look, bench);
@@ -275,7 +280,8 @@ void readTrajectory(ConfigReader& root, Scenario& s) {
   if (root.has("trajectory")) {
     ConfigReader tr = root.section("trajectory");
     TrajectorySpec spec;
-    s.trajectory_kind = tr.choice("generator", s.trajectory_kind, {"waypoints", "approach", "fly_around", "tilt_sweep", "slow_drift", "random"});
+    s.trajectory_kind =
+        tr.choice("generator", s.trajectory_kind, {"waypoints", "approach", "fly_around", "tilt_sweep", "slow_drift", "random"});
     spec = s.trajectory_kind == "waypoints" ? readWaypoints(tr) : readGenerator(tr, s.trajectory_kind, s.trajectory_generators);
     readOptions(tr, s.trajectory_timing);
     spec.timing = s.trajectory_timing;
@@ -351,8 +357,10 @@ Scenario loadScenario(const std::filesystem::path& file) {
   ConfigReader sensor = root.section("sensor");
   // The old `aps.pixel_pitch_m` may only repeat the camera's (refused before its warning, so that a
   // bad file gets one line).
-  if (ConfigReader aps = sensor.section("aps"); aps.has("pixel_pitch_m") && aps.number("pixel_pitch_m", s.aps.pixel_pitch_m) != s.aps.pixel_pitch_m)
-    aps.fail("pixel_pitch_m", fmt::format("the camera's pixel pitch, {:g} m (camera.pixel_pitch_um: the APS's pixels are the camera's)", s.aps.pixel_pitch_m));
+  if (ConfigReader aps = sensor.section("aps");
+      aps.has("pixel_pitch_m") && aps.number("pixel_pitch_m", s.aps.pixel_pitch_m) != s.aps.pixel_pitch_m)
+    aps.fail("pixel_pitch_m", fmt::format("the camera's pixel pitch, {:g} m (camera.pixel_pitch_um: the APS's pixels are the camera's)",
+                                          s.aps.pixel_pitch_m));
   SensorKeys sensor_keys{s.optics, s.dvs, s.aps_enabled, s.aps};
   readOptions(sensor, sensor_keys);
   s.detection = readDetection(root.section("detect"), s.bench.port, s.seed, s.model);

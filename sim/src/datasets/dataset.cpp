@@ -32,7 +32,8 @@ DatasetConfig loadDatasetConfig(const fs::path& file) {
   // dataset configs, when it is there; `held_out: none` turns the check off.
   std::optional<fs::path> suite;
   if (!d.has("held_out")) {
-    if (const fs::path shipped = file.parent_path() / ".." / "benchmarks" / "detection" / "suite.yaml"; fs::exists(shipped)) suite = shipped;
+    if (const fs::path shipped = file.parent_path() / ".." / "benchmarks" / "detection" / "suite.yaml"; fs::exists(shipped))
+      suite = shipped;
   } else if (d.requiredString("held_out") != "none") {
     suite = d.requiredPath("held_out");
   }
@@ -50,12 +51,15 @@ DatasetConfig loadDatasetConfig(const fs::path& file) {
     scenario.bench.port.present = s.boolean("port", scenario.bench.port.present);
     // The run's manifest and resume key say what the dataset changed.
     if (s.has("augmentation") || s.has("port"))
-      scenario.variant = fmt::format("dataset: augmentation {} ({}), port {}", scenario.look.augmentation.panel, scenario.look.augmentation.placementName(),
-                                     scenario.bench.port.present ? "present" : "absent");
+      scenario.variant = fmt::format("dataset: augmentation {} ({}), port {}", scenario.look.augmentation.panel,
+                                     scenario.look.augmentation.placementName(), scenario.bench.port.present ? "present" : "absent");
     if (held_out)
       if (const BenchmarkScenario* b = heldOutScenarioAlike(scenario, *held_out))
-        s.failAtField("scenario", fmt::format("a scenario off the held-out detection benchmark ({})", held_out->source_file.lexically_normal().string()),
-                      fmt::format("one that moves along the trajectory of its scenario '{}' ({})", b->name, b->scenario->source_file.lexically_normal().string()));
+        s.failAtField(
+            "scenario",
+            fmt::format("a scenario off the held-out detection benchmark ({})", held_out->source_file.lexically_normal().string()),
+            fmt::format("one that moves along the trajectory of its scenario '{}' ({})", b->name,
+                        b->scenario->source_file.lexically_normal().string()));
     seq.scenario = std::make_shared<const Scenario>(std::move(scenario));
     seq.run = seq.scenario->run;  // the starting point the dataset's keys override
     readRunOptions(s, seq.run);
@@ -68,7 +72,8 @@ DatasetConfig loadDatasetConfig(const fs::path& file) {
 }
 
 std::string DatasetConfig::sequenceName(int k) const {
-  return k < static_cast<int>(sequences.size()) ? sequences[static_cast<size_t>(k)].name : fmt::format("random_{:05d}", k - static_cast<int>(sequences.size()));
+  return k < static_cast<int>(sequences.size()) ? sequences[static_cast<size_t>(k)].name
+                                                : fmt::format("random_{:05d}", k - static_cast<int>(sequences.size()));
 }
 
 DatasetSequence DatasetConfig::sequence(int k) const {
@@ -76,8 +81,9 @@ DatasetSequence DatasetConfig::sequence(int k) const {
   DrawnSequence drawn = drawSequence(*random, k - static_cast<int>(sequences.size()));
   if (held_out)
     if (const BenchmarkScenario* b = heldOutScenarioAlike(drawn.scenario, *held_out))
-      throw InputError(fmt::format("{}: random_sequences drew {} along the trajectory of the held-out benchmark scenario '{}' ({}); change random_sequences.seed",
-                                   source_file.string(), drawn.name, b->name, b->scenario->source_file.string()));
+      throw InputError(fmt::format(
+          "{}: random_sequences drew {} along the trajectory of the held-out benchmark scenario '{}' ({}); change random_sequences.seed",
+          source_file.string(), drawn.name, b->name, b->scenario->source_file.string()));
   return {drawn.name, std::make_shared<const Scenario>(std::move(drawn.scenario)), drawn.run, drawn.events_per_window};
 }
 
@@ -107,7 +113,8 @@ DatasetBuildResult buildDataset(const DatasetConfig& config, const fs::path& out
       const Eigen::Isometry3d cam_from_ring = s.camFromRingAt(t_mid);
       const cv::Mat label = drawRingLabel(camera, cam_from_ring, s.bench.port, config.label_thickness_px);
       const cv::Mat markers = drawMarkerLabel(camera, cam_from_ring, s.bench.port);
-      detect::TrainingSample sample{camera.width(), camera.height(), detect::eventHistogram(events, w, camera.width(), camera.height()), {}, {}, seq.name};
+      detect::TrainingSample sample{
+          camera.width(), camera.height(), detect::eventHistogram(events, w, camera.width(), camera.height()), {}, {}, seq.name};
       sample.label.assign(label.datastart, label.dataend);
       sample.marker_label.assign(markers.datastart, markers.dataend);
       for (auto* mask : {&sample.label, &sample.marker_label})

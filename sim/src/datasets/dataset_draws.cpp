@@ -80,13 +80,15 @@ RandomSequencesSpec readRandomSequences(ConfigReader r) {
 
   ConfigReader sun = r.section("sun");
   spec.sun_probability = readProbability(sun, "probability", spec.base->lighting.sun ? spec.sun_probability : 0.0);
-  if (spec.sun_probability > 0.0 && !spec.base->lighting.sun) sun.fail("probability", "0: the base scenario's sun is off, so there is none to draw");
+  if (spec.sun_probability > 0.0 && !spec.base->lighting.sun)
+    sun.fail("probability", "0: the base scenario's sun is off, so there is none to draw");
   spec.sun_azimuth_deg = readRange(sun, "azimuth_deg", spec.sun_azimuth_deg, -360.0, 360.0, "degrees about world +z from +x");
   spec.sun_elevation_deg = readRange(sun, "elevation_deg", spec.sun_elevation_deg, -90.0, 90.0, "degrees above the world xy plane");
   spec.sun_illuminance_lux = readRange(sun, "illuminance_lux", spec.sun_illuminance_lux, 1.0, 1e6, "lux");
 
   spec.earthshine_scale = readRange(r, "earthshine_scale", spec.earthshine_scale, 0.0, 100.0, "factors on the panels' luminance");
-  spec.colocated_probability = readProbability(r, "colocated_probability", spec.base->lighting.colocated ? spec.colocated_probability : 0.0);
+  spec.colocated_probability =
+      readProbability(r, "colocated_probability", spec.base->lighting.colocated ? spec.colocated_probability : 0.0);
   if (spec.colocated_probability > 0.0 && !spec.base->lighting.colocated)
     r.fail("colocated_probability", "0: the base scenario has no light beside the camera to switch on");
 
@@ -133,8 +135,9 @@ JointTrajectory drawTrajectory(const RandomSequencesSpec& spec, int i, RandomSeq
     } catch (const OptionError&) {
     }
   }
-  throw InputError(fmt::format("{}: random_sequences: no reachable trajectory in 64 draws for sequence {}; shrink trajectory.box_min_cam_m / box_max_cam_m",
-                               base.source_file.string(), i));
+  throw InputError(fmt::format(
+      "{}: random_sequences: no reachable trajectory in 64 draws for sequence {}; shrink trajectory.box_min_cam_m / box_max_cam_m",
+      base.source_file.string(), i));
 }
 
 // The sun (where the base has one), the Earthshine scale and the co-located light, each said.
@@ -185,28 +188,31 @@ DrawnSequence drawSequence(const RandomSequencesSpec& spec, int i) {
   d.run.end_s = std::min(s.trajectory->endTime(), start + spec.duration_s);
 
   std::vector<std::string> said;
-  said.push_back(fmt::format("trajectory seed {} at {:.4g} m/s, {:.4g} deg/s, window {:.6g}-{:.6g} s", t.seed, t.speed_m_s, t.angular_speed_deg_s, d.run.start_s, d.run.end_s));
+  said.push_back(fmt::format("trajectory seed {} at {:.4g} m/s, {:.4g} deg/s, window {:.6g}-{:.6g} s", t.seed, t.speed_m_s,
+                             t.angular_speed_deg_s, d.run.start_s, d.run.end_s));
   drawLighting(spec, rng, s.lighting, said);
 
   if (rng.uniform() < spec.augmentation_probability) {
     const std::string& panel = spec.panels[rng.uniformInt(spec.panels.size())];
     const std::string& placement = spec.placements[rng.uniformInt(spec.placements.size())];
-    s.look.augmentation.choose(panel, placement == "replace_mylar" ? Augmentation::Placement::kReplaceMylar : Augmentation::Placement::kAroundPort);
+    s.look.augmentation.choose(
+        panel, placement == "replace_mylar" ? Augmentation::Placement::kReplaceMylar : Augmentation::Placement::kAroundPort);
     said.push_back(fmt::format("augmentation {} ({})", panel, placement));
   }
   if (rng.uniform() < spec.crinkled_probability) {
     const std::uint64_t crinkle = 1001 + rng.uniformInt(static_cast<std::uint64_t>(spec.crinkle_seeds));
     s.look.model = crinkledMockup(base.bench, crinkle);
     s.look.model_file = fmt::format("generated crinkled Mylar, seed {}", crinkle);
-    s.look.model_materials = {{"mylar", "mylar"}, {"aluminium", "aluminium"}, {"port_body", "port_body"}, {"retroreflective_tape", "retroreflective_tape"}};
+    s.look.model_materials = {
+        {"mylar", "mylar"}, {"aluminium", "aluminium"}, {"port_body", "port_body"}, {"retroreflective_tape", "retroreflective_tape"}};
     said.push_back(fmt::format("crinkled Mylar seed {}", crinkle));
   }
   s.dvs.threshold_on = uniformIn(rng, spec.threshold);
   s.dvs.threshold_off = uniformIn(rng, spec.threshold);
   s.dvs.leak_rate_hz = logUniformIn(rng, spec.leak_rate_hz);
   s.dvs.shot_noise_rate_hz = logUniformIn(rng, spec.shot_noise_rate_hz);
-  said.push_back(fmt::format("dvs thresholds {:.4g}/{:.4g}, leak {:.4g} Hz, shot {:.4g} Hz", s.dvs.threshold_on, s.dvs.threshold_off, s.dvs.leak_rate_hz,
-                             s.dvs.shot_noise_rate_hz));
+  said.push_back(fmt::format("dvs thresholds {:.4g}/{:.4g}, leak {:.4g} Hz, shot {:.4g} Hz", s.dvs.threshold_on, s.dvs.threshold_off,
+                             s.dvs.leak_rate_hz, s.dvs.shot_noise_rate_hz));
   d.events_per_window = static_cast<int>(std::lround(uniformIn(rng, spec.events_per_window)));
   said.push_back(fmt::format("{} events per window", d.events_per_window));
   // Decided apart from the random stream, so whatever else is drawn stays as it was.

@@ -9,7 +9,8 @@
 namespace leo::sim {
 
 void Shard::check() const {
-  if (count < 1 || index < 0 || index >= count) throw InputError(fmt::format("--shard: expected i/n with 0 <= i < n, got {}/{}", index, count));
+  if (count < 1 || index < 0 || index >= count)
+    throw InputError(fmt::format("--shard: expected i/n with 0 <= i < n, got {}/{}", index, count));
 }
 
 Shard parseShard(const std::string& text) {

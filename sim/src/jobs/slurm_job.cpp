@@ -96,12 +96,14 @@ const char* slurmJobKindName(SlurmJobKind k) {
 
 void SlurmJobSpec::check() const {
   if (shards < 1 || shards > 100000) throw InputError(fmt::format("--shards: expected an integer in 1..100000, got {}", shards));
-  if (cpus_per_task < 1 || cpus_per_task > 4096) throw InputError(fmt::format("--cpus-per-task: expected an integer in 1..4096, got {}", cpus_per_task));
+  if (cpus_per_task < 1 || cpus_per_task > 4096)
+    throw InputError(fmt::format("--cpus-per-task: expected an integer in 1..4096, got {}", cpus_per_task));
   checkSbatchWord("--partition", partition);
   checkSbatchWord("--time", time_limit);
   if (out.empty()) throw InputError("--out: expected a folder, got an empty path");
   if (fs::exists(out) && !fs::is_directory(out)) throw InputError(out.string() + ": --out names a file, expected a folder");
-  if (!fs::is_regular_file(leosim)) throw InputError("--leosim: expected the leosim executable, got '" + leosim.string() + "' (not a file)");
+  if (!fs::is_regular_file(leosim))
+    throw InputError("--leosim: expected the leosim executable, got '" + leosim.string() + "' (not a file)");
 }
 
 SlurmJobFiles writeSlurmJob(const SlurmJobSpec& spec_in) {
@@ -145,14 +147,16 @@ SlurmJobFiles writeSlurmJob(const SlurmJobSpec& spec_in) {
   f.submit_script = f.dir / "submit.sh";
   std::string submit = "#!/bin/sh\n# Submits the array, then the finish job to run once every array task has succeeded.\nset -e\n";
   submit += "array=$(sbatch --parsable " + shellQuote(f.array_script.string()) + ")\narray=${array%%;*}\n";
-  submit += "finish=$(sbatch --parsable --dependency=afterok:$array --kill-on-invalid-dep=yes " + shellQuote(f.finish_script.string()) + ")\nfinish=${finish%%;*}\n";
+  submit += "finish=$(sbatch --parsable --dependency=afterok:$array --kill-on-invalid-dep=yes " + shellQuote(f.finish_script.string()) +
+            ")\nfinish=${finish%%;*}\n";
   submit += "echo \"array job $array (" + std::to_string(s.shards) + " tasks), finish job $finish\"\n";
   writeFileAtomically(f.submit_script, submit);
   fs::permissions(f.submit_script, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec, fs::perm_options::add, ec);
 
-  const nlohmann::json job = {{"kind", kind},           {"config", s.config.string()}, {"out", s.out.string()},
-                              {"leosim", s.leosim.string()}, {"shards", s.shards},        {"cpus_per_task", s.cpus_per_task},
-                              {"partition", s.partition},    {"time", s.time_limit},       {"model", s.model}};
+  const nlohmann::json job = {
+      {"kind", kind},       {"config", s.config.string()},      {"out", s.out.string()},    {"leosim", s.leosim.string()},
+      {"shards", s.shards}, {"cpus_per_task", s.cpus_per_task}, {"partition", s.partition}, {"time", s.time_limit},
+      {"model", s.model}};
   // A job of other settings written over an old one: the old tasks' state says nothing about the new.
   std::ifstream old_job(f.dir / "job.json");
   if (old_job) {
@@ -195,7 +199,8 @@ SlurmJobStatus readSlurmJobStatus(const fs::path& out) {
   st.spec.partition = j.value("partition", "");
   st.spec.time_limit = j.value("time", "");
   st.spec.model = j.value("model", "");
-  if (st.spec.shards < 1) throw InputError(job_file.string() + ": key 'shards': expected an integer >= 1, got " + std::to_string(st.spec.shards));
+  if (st.spec.shards < 1)
+    throw InputError(job_file.string() + ": key 'shards': expected an integer >= 1, got " + std::to_string(st.spec.shards));
   auto stateOf = [&](const std::string& stem, std::string* note) {
     if (fs::exists(dir / "state" / (stem + ".done"))) return ShardState::kFinished;
     if (fs::exists(dir / "state" / (stem + ".started"))) {

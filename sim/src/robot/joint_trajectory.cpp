@@ -7,11 +7,11 @@
 #include <cmath>
 
 #include "leo/core/error.h"
+#include "leo/core/angle.h"
 
 namespace leo::sim {
 namespace {
 
-constexpr double kDeg = 180.0 / M_PI;
 // Peak speed and acceleration of a rest-to-rest quintic over unit time and unit distance.
 constexpr double kQuinticPeakSpeed = 1.875;
 constexpr double kQuinticPeakAcceleration = 5.773502691896258;
@@ -88,12 +88,15 @@ JointTrajectory JointTrajectory::fromWaypoints(const std::vector<JointWaypoint>&
     if (!(w.pause_s >= 0.0)) throw OptionError(w.label + ".pause_s", "a number >= 0", fmt::format("{}", w.pause_s));
     for (int j = 0; j < 6; ++j)
       if (std::abs(w.q[j]) > limits.position_rad + 1e-12)
-        throw OptionError(w.label, fmt::format("joint {} ({}) within ±{:.6g} deg", j + 1, Ur5e::jointNames()[static_cast<size_t>(j)], limits.position_rad * kDeg),
-                          fmt::format("{:.6g} deg", w.q[j] * kDeg));
+        throw OptionError(w.label,
+                          fmt::format("joint {} ({}) within ±{:.6g} deg", j + 1, Ur5e::jointNames()[static_cast<size_t>(j)],
+                                      degreesFromRadians(limits.position_rad)),
+                          fmt::format("{:.6g} deg", degreesFromRadians(w.q[j])));
     if (i > 0) {
       const double derived = t + restToRestDuration(w.q - knots.back().q, limits, timing);
       if (w.time_s && !(*w.time_s > t))
-        throw OptionError(w.label + ".time_s", fmt::format("a time after the previous waypoint's {:.6g} s", t), fmt::format("{:.6g}", *w.time_s));
+        throw OptionError(w.label + ".time_s", fmt::format("a time after the previous waypoint's {:.6g} s", t),
+                          fmt::format("{:.6g}", *w.time_s));
       t = w.time_s.value_or(derived);
     }
     knots.push_back({w.q, t, i == 0 || i + 1 == waypoints.size() || w.pause_s > 0.0, &w});
@@ -132,12 +135,14 @@ JointTrajectory JointTrajectory::fromWaypoints(const std::vector<JointWaypoint>&
     if (worst.joint < 0) continue;
     static const char* const kWhat[] = {"", " speed", " acceleration"};
     static const char* const kUnit[] = {"deg", "deg/s", "deg/s^2"};
-    const double limit_value = (worst.kind == 0 ? limits.position_rad : worst.kind == 1 ? limits.speed_rad_s : limits.acceleration_rad_s2) * kDeg;
+    const double limit_value = degreesFromRadians(worst.kind == 0   ? limits.position_rad
+                                                  : worst.kind == 1 ? limits.speed_rad_s
+                                                                    : limits.acceleration_rad_s2);
     throw OptionError(knots[k + 1].from->label,
                       fmt::format("joint {} ({}){} within {}{:.6g} {} on the way here", worst.joint + 1,
                                   Ur5e::jointNames()[static_cast<size_t>(worst.joint)], kWhat[worst.kind], worst.kind == 0 ? "±" : "",
                                   limit_value, kUnit[worst.kind]),
-                      fmt::format("{:.4g} {} at t = {:.4g} s", std::abs(worst.value) * kDeg, kUnit[worst.kind], worst.t));
+                      fmt::format("{:.4g} {} at t = {:.4g} s", degreesFromRadians(std::abs(worst.value)), kUnit[worst.kind], worst.t));
   }
   return traj;
 }

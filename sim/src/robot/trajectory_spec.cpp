@@ -6,15 +6,15 @@
 
 #include "leo/core/error.h"
 #include "leo/core/rng.h"
+#include "leo/core/angle.h"
 
 namespace leo::sim {
 namespace {
-constexpr double kRad = M_PI / 180.0;
 
 std::string describe(const PoseTarget& p) {
   const Eigen::Vector3d t = p.pose.translation();
-  return fmt::format("{} at [{:.4g}, {:.4g}, {:.4g}] m in the {} frame", p.body == PoseTarget::Body::kRing ? "ring" : "mock-up",
-                     t.x(), t.y(), t.z(), p.frame == PoseTarget::Frame::kCamera ? "camera" : "world");
+  return fmt::format("{} at [{:.4g}, {:.4g}, {:.4g}] m in the {} frame", p.body == PoseTarget::Body::kRing ? "ring" : "mock-up", t.x(),
+                     t.y(), t.z(), p.frame == PoseTarget::Frame::kCamera ? "camera" : "world");
 }
 
 void requirePositive(const char* field, double v) {
@@ -58,15 +58,13 @@ JointTrajectory buildTrajectory(const TrajectorySpec& spec, const BenchGeometry&
   return JointTrajectory::fromWaypoints(joints, bench.limits, spec.timing);
 }
 
-Eigen::Matrix3d ringFacingCamera() {
-  return Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
-}
+Eigen::Matrix3d ringFacingCamera() { return Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
 
 Eigen::Isometry3d ringPoseInCamera(const Eigen::Vector3d& centre_cam, double yaw_rad, double tilt_rad) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = (Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(tilt_rad, Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix() *
-               ringFacingCamera();
+  t.linear() =
+      (Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(tilt_rad, Eigen::Vector3d::UnitX())).toRotationMatrix() *
+      ringFacingCamera();
   t.translation() = centre_cam;
   return t;
 }
@@ -88,7 +86,8 @@ void TiltSweepOptions::check() const {
   requirePositive("range_m", range_m);
   requirePositive("duration_s", duration_s);
   requirePositive("cycles", cycles);
-  if (!(amplitude_deg > 0.0 && amplitude_deg < 90.0)) throw OptionError("amplitude_deg", "an angle in (0, 90)", fmt::format("{}", amplitude_deg));
+  if (!(amplitude_deg > 0.0 && amplitude_deg < 90.0))
+    throw OptionError("amplitude_deg", "an angle in (0, 90)", fmt::format("{}", amplitude_deg));
   requireSteps(steps);
 }
 void SlowDriftOptions::check() const {
@@ -100,8 +99,10 @@ void SlowDriftOptions::check() const {
 }
 void RandomTrajectoryOptions::check() const {
   for (int i = 0; i < 3; ++i)
-    if (!(box_max_cam_m[i] >= box_min_cam_m[i])) throw OptionError("box_max_cam_m", "each coordinate >= box_min_cam_m's", fmt::format("{}", box_max_cam_m[i]));
-  if (!(box_min_cam_m.z() > 0.0)) throw OptionError("box_min_cam_m", "a box in front of the camera (z > 0)", fmt::format("z = {}", box_min_cam_m.z()));
+    if (!(box_max_cam_m[i] >= box_min_cam_m[i]))
+      throw OptionError("box_max_cam_m", "each coordinate >= box_min_cam_m's", fmt::format("{}", box_max_cam_m[i]));
+  if (!(box_min_cam_m.z() > 0.0))
+    throw OptionError("box_min_cam_m", "a box in front of the camera (z > 0)", fmt::format("z = {}", box_min_cam_m.z()));
   requirePositive("speed_m_s", speed_m_s);
   requirePositive("angular_speed_deg_s", angular_speed_deg_s);
   if (waypoints < 2 || waypoints > 10000) throw OptionError("waypoints", "an integer in 2..10000", std::to_string(waypoints));
@@ -113,8 +114,9 @@ TrajectorySpec generateApproach(const ApproachOptions& o) {
   for (int i = 0; i < o.steps; ++i) {
     const double s = static_cast<double>(i) / (o.steps - 1);
     const double range = o.from_range_m + s * (o.to_range_m - o.from_range_m);
-    spec.waypoints.push_back(ringWaypoint(ringPoseInCamera({o.offset_m.x(), o.offset_m.y(), range}, o.yaw_deg * kRad, o.tilt_deg * kRad),
-                                          s * o.duration_s, fmt::format("approach (pose {} of {})", i + 1, o.steps)));
+    spec.waypoints.push_back(ringWaypoint(
+        ringPoseInCamera({o.offset_m.x(), o.offset_m.y(), range}, o.yaw_deg * kRadiansPerDegree, o.tilt_deg * kRadiansPerDegree),
+        s * o.duration_s, fmt::format("approach (pose {} of {})", i + 1, o.steps)));
   }
   return spec;
 }
@@ -124,8 +126,8 @@ TrajectorySpec generateFlyAround(const FlyAroundOptions& o) {
   TrajectorySpec spec;
   for (int i = 0; i < o.steps; ++i) {
     const double s = static_cast<double>(i) / (o.steps - 1);
-    const double yaw = (o.from_deg + s * (o.to_deg - o.from_deg)) * kRad;
-    spec.waypoints.push_back(ringWaypoint(ringPoseInCamera({0.0, 0.0, o.range_m}, yaw, o.tilt_deg * kRad), s * o.duration_s,
+    const double yaw = (o.from_deg + s * (o.to_deg - o.from_deg)) * kRadiansPerDegree;
+    spec.waypoints.push_back(ringWaypoint(ringPoseInCamera({0.0, 0.0, o.range_m}, yaw, o.tilt_deg * kRadiansPerDegree), s * o.duration_s,
                                           fmt::format("fly_around (pose {} of {})", i + 1, o.steps)));
   }
   return spec;
@@ -137,8 +139,8 @@ TrajectorySpec generateTiltSweep(const TiltSweepOptions& o) {
   for (int i = 0; i < o.steps; ++i) {
     const double s = static_cast<double>(i) / (o.steps - 1);
     // -A → +A → -A per cycle, starting and ending at rest (a sine would start at full rate).
-    const double tilt = -o.amplitude_deg * kRad * std::cos(2.0 * M_PI * o.cycles * s);
-    spec.waypoints.push_back(ringWaypoint(ringPoseInCamera({0.0, 0.0, o.range_m}, o.yaw_deg * kRad, tilt), s * o.duration_s,
+    const double tilt = -o.amplitude_deg * kRadiansPerDegree * std::cos(2.0 * M_PI * o.cycles * s);
+    spec.waypoints.push_back(ringWaypoint(ringPoseInCamera({0.0, 0.0, o.range_m}, o.yaw_deg * kRadiansPerDegree, tilt), s * o.duration_s,
                                           fmt::format("tilt_sweep (pose {} of {})", i + 1, o.steps)));
   }
   return spec;
@@ -152,8 +154,8 @@ TrajectorySpec generateSlowDrift(const SlowDriftOptions& o) {
   for (int i = 0; i < o.steps; ++i) {
     const double s = static_cast<double>(i) / (o.steps - 1);
     const Eigen::Vector3d centre = Eigen::Vector3d(0.0, 0.0, o.range_m) + (s - 0.5) * length * dir;
-    spec.waypoints.push_back(ringWaypoint(ringPoseInCamera(centre, o.yaw_deg * kRad, o.tilt_deg * kRad), s * o.duration_s,
-                                          fmt::format("slow_drift (pose {} of {})", i + 1, o.steps)));
+    spec.waypoints.push_back(ringWaypoint(ringPoseInCamera(centre, o.yaw_deg * kRadiansPerDegree, o.tilt_deg * kRadiansPerDegree),
+                                          s * o.duration_s, fmt::format("slow_drift (pose {} of {})", i + 1, o.steps)));
   }
   return spec;
 }
@@ -168,16 +170,17 @@ TrajectorySpec generateRandom(const RandomTrajectoryOptions& o) {
     RandomSequence rng(o.seed, RngStream::kTrajectory, static_cast<std::uint64_t>(i));
     Eigen::Vector3d centre;
     for (int k = 0; k < 3; ++k) centre[k] = rng.uniform(o.box_min_cam_m[k], o.box_max_cam_m[k]);
-    const double yaw = rng.uniform(-o.max_yaw_deg, o.max_yaw_deg) * kRad;
-    const double tilt = rng.uniform(-o.max_tilt_deg, o.max_tilt_deg) * kRad;
+    const double yaw = rng.uniform(-o.max_yaw_deg, o.max_yaw_deg) * kRadiansPerDegree;
+    const double tilt = rng.uniform(-o.max_tilt_deg, o.max_tilt_deg) * kRadiansPerDegree;
     if (i > 0) {
       // Time the move so neither the linear nor the angular speed exceeds its target on average;
       // the quintic's peak is 1.875× that, inside the joint limits for bench-sized moves.
       const double linear_s = (centre - prev_centre).norm() / o.speed_m_s;
-      const double angular_s = std::max(std::abs(yaw - prev_yaw), std::abs(tilt - prev_tilt)) / (o.angular_speed_deg_s * kRad);
+      const double angular_s = std::max(std::abs(yaw - prev_yaw), std::abs(tilt - prev_tilt)) / (o.angular_speed_deg_s * kRadiansPerDegree);
       t += std::max({linear_s, angular_s, 0.5});
     }
-    spec.waypoints.push_back(ringWaypoint(ringPoseInCamera(centre, yaw, tilt), t, fmt::format("random (pose {} of {})", i + 1, o.waypoints)));
+    spec.waypoints.push_back(
+        ringWaypoint(ringPoseInCamera(centre, yaw, tilt), t, fmt::format("random (pose {} of {})", i + 1, o.waypoints)));
     prev_centre = centre, prev_yaw = yaw, prev_tilt = tilt;
   }
   return spec;

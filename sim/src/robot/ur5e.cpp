@@ -4,6 +4,7 @@
 #include <string>
 
 #include "leo/core/error.h"
+#include "leo/core/angle.h"
 
 namespace leo::sim {
 namespace {
@@ -31,11 +32,11 @@ double wrapPi(double a) {
 
 void Ur5eLimits::check() const {
   if (!(position_rad > 0.0 && position_rad <= 2.0 * M_PI + 1e-12))
-    throw OptionError("position_deg", "a number in (0, 360]", std::to_string(position_rad * 180.0 / M_PI));
+    throw OptionError("position_deg", "a number in (0, 360]", std::to_string(degreesFromRadians(position_rad)));
   if (!(speed_rad_s > 0.0 && speed_rad_s <= M_PI + 1e-12))
-    throw OptionError("speed_deg_s", "a number in (0, 180] (the UR5e joint limit)", std::to_string(speed_rad_s * 180.0 / M_PI));
+    throw OptionError("speed_deg_s", "a number in (0, 180] (the UR5e joint limit)", std::to_string(degreesFromRadians(speed_rad_s)));
   if (!(acceleration_rad_s2 > 0.0))
-    throw OptionError("acceleration_deg_s2", "a number > 0", std::to_string(acceleration_rad_s2 * 180.0 / M_PI));
+    throw OptionError("acceleration_deg_s2", "a number > 0", std::to_string(degreesFromRadians(acceleration_rad_s2)));
 }
 
 const std::array<DhRow, 6>& Ur5e::dh() {
@@ -56,7 +57,8 @@ const std::array<const char*, 6>& Ur5e::jointNames() {
 std::array<Eigen::Isometry3d, 7> Ur5e::baseFromLinks(const Joints& q) {
   std::array<Eigen::Isometry3d, 7> frames;
   frames[0] = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < 6; ++i) frames[static_cast<size_t>(i + 1)] = frames[static_cast<size_t>(i)] * dhTransform(dh()[static_cast<size_t>(i)], q[i]);
+  for (int i = 0; i < 6; ++i)
+    frames[static_cast<size_t>(i + 1)] = frames[static_cast<size_t>(i)] * dhTransform(dh()[static_cast<size_t>(i)], q[i]);
   return frames;
 }
 
@@ -118,8 +120,7 @@ std::vector<Joints> Ur5e::inverse(const Eigen::Isometry3d& base_from_flange, dou
   return solutions;
 }
 
-std::optional<Joints> Ur5e::inverseNearest(const Eigen::Isometry3d& base_from_flange, const Joints& q_ref,
-                                           const Ur5eLimits& limits) {
+std::optional<Joints> Ur5e::inverseNearest(const Eigen::Isometry3d& base_from_flange, const Joints& q_ref, const Ur5eLimits& limits) {
   std::optional<Joints> best;
   double best_distance = 0.0;
   for (Joints q : inverse(base_from_flange, q_ref[5])) {

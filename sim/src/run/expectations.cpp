@@ -33,7 +33,8 @@ std::string ExpectationResult::describe() const {
   std::string bounds;
   if (expectation.min) bounds += fmt::format("min {}", *expectation.min);
   if (expectation.max) bounds += fmt::format("{}max {}", bounds.empty() ? "" : ", ", *expectation.max);
-  return fmt::format("{} {} = {} ({})", passed ? "PASS" : "FAIL", expectation.key, value ? fmt::format("{:.6g}", *value) : std::string("missing"), bounds);
+  return fmt::format("{} {} = {} ({})", passed ? "PASS" : "FAIL", expectation.key,
+                     value ? fmt::format("{:.6g}", *value) : std::string("missing"), bounds);
 }
 
 std::vector<ExpectationResult> checkExpectations(const nlohmann::json& summary, const std::vector<Expectation>& expectations) {
@@ -44,8 +45,10 @@ std::vector<ExpectationResult> checkExpectations(const nlohmann::json& summary, 
     for (std::string part; node && std::getline(parts, part, '.');)
       node = node->is_object() && node->contains(part) ? &(*node)[part] : nullptr;
     ExpectationResult r{e, std::nullopt, false};
-    if (node && node->is_number()) r.value = node->get<double>();
-    else if (node && node->is_boolean()) r.value = node->get<bool>() ? 1.0 : 0.0;
+    if (node && node->is_number())
+      r.value = node->get<double>();
+    else if (node && node->is_boolean())
+      r.value = node->get<bool>() ? 1.0 : 0.0;
     r.passed = r.value && (!e.min || *r.value >= *e.min) && (!e.max || *r.value <= *e.max);
     results.push_back(r);
   }

@@ -66,7 +66,8 @@ FramesToEventsResult framesToEvents(eventcam::FrameSource& source, const Scenari
     result.events.insert(result.events.end(), sensed.events.begin(), sensed.events.end());
     for (const auto& frame : sensed.aps_frames) {
       write_aps_frame(o.aps_out, frame, s.aps.adc_bits);
-      result.saturation.push_back({frame.index, nsToSeconds(frame.t_start_ns), nsToSeconds(frame.t_end_ns), frame.saturatedPercent(), std::nullopt, 0});
+      result.saturation.push_back(
+          {frame.index, nsToSeconds(frame.t_start_ns), nsToSeconds(frame.t_end_ns), frame.saturatedPercent(), std::nullopt, 0});
     }
     ++result.frames;
     if (o.on_frame) o.on_frame();
@@ -78,9 +79,10 @@ FramesToEventsResult framesToEvents(eventcam::FrameSource& source, const Scenari
   const auto tokens = static_cast<std::size_t>(std::max(2, threads * std::max(1, o.read_ahead_per_thread)));
   tbb::task_arena arena(threads);
   arena.execute([&] {
-    tbb::parallel_pipeline(tokens, tbb::make_filter<void, std::shared_ptr<FrameInFlight>>(tbb::filter_mode::serial_in_order, read) &
-                                       tbb::make_filter<std::shared_ptr<FrameInFlight>, std::shared_ptr<FrameInFlight>>(tbb::filter_mode::parallel, decode) &
-                                       tbb::make_filter<std::shared_ptr<FrameInFlight>, void>(tbb::filter_mode::serial_in_order, sense));
+    tbb::parallel_pipeline(
+        tokens, tbb::make_filter<void, std::shared_ptr<FrameInFlight>>(tbb::filter_mode::serial_in_order, read) &
+                    tbb::make_filter<std::shared_ptr<FrameInFlight>, std::shared_ptr<FrameInFlight>>(tbb::filter_mode::parallel, decode) &
+                    tbb::make_filter<std::shared_ptr<FrameInFlight>, void>(tbb::filter_mode::serial_in_order, sense));
   });
   return result;
 }

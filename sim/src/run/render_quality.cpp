@@ -36,14 +36,17 @@ std::string lightSamplingName(render::LightSampling kind) {
 }
 
 nlohmann::json renderQualityJson(const RunOptions& o) {
-  nlohmann::json j = {{"samples_per_pixel", o.samples_per_pixel}, {"sampler", samplerName(o.sampler)},
-                      {"light_sampling", lightSamplingName(o.light_sampling)}, {"max_depth", o.max_depth}};
+  nlohmann::json j = {{"samples_per_pixel", o.samples_per_pixel},
+                      {"sampler", samplerName(o.sampler)},
+                      {"light_sampling", lightSamplingName(o.light_sampling)},
+                      {"max_depth", o.max_depth}};
   const render::AdaptiveSamplingOptions& a = o.adaptive_sampling;
   if (a.enabled)
-    j["adaptive_sampling"] = {{"min_samples_per_pixel", a.min_samples_per_pixel},
-                              {"max_samples_per_pixel", a.max_samples_per_pixel},
-                              {"target_log_error", a.target_log_error},
-                              {"log_floor_cd_m2", a.log_floor_cd_m2 == 0.0 ? nlohmann::json("dvs_dark_level") : nlohmann::json(a.log_floor_cd_m2)}};
+    j["adaptive_sampling"] = {
+        {"min_samples_per_pixel", a.min_samples_per_pixel},
+        {"max_samples_per_pixel", a.max_samples_per_pixel},
+        {"target_log_error", a.target_log_error},
+        {"log_floor_cd_m2", a.log_floor_cd_m2 == 0.0 ? nlohmann::json("dvs_dark_level") : nlohmann::json(a.log_floor_cd_m2)}};
   else
     j["adaptive_sampling"] = nullptr;
   // Only when set, so that frames cached before the key existed keep their identity.

@@ -14,7 +14,8 @@ namespace leo::sim {
 void TimeSamplingOptions::check() const {
   if (!(rate_hz > 0.0 && rate_hz <= 1e6)) throw OptionError("render_rate_hz", "a number in (0, 1e6]", fmt::format("{}", rate_hz));
   if (!(min_rate_hz > 0.0)) throw OptionError("min_rate_hz", "a number > 0", fmt::format("{}", min_rate_hz));
-  if (!(max_rate_hz >= min_rate_hz && max_rate_hz <= 1e6)) throw OptionError("max_rate_hz", fmt::format("a number in [min_rate_hz = {}, 1e6]", min_rate_hz), fmt::format("{}", max_rate_hz));
+  if (!(max_rate_hz >= min_rate_hz && max_rate_hz <= 1e6))
+    throw OptionError("max_rate_hz", fmt::format("a number in [min_rate_hz = {}, 1e6]", min_rate_hz), fmt::format("{}", max_rate_hz));
   if (!(max_log_change > 0.0)) throw OptionError("max_log_change", "a number > 0", fmt::format("{}", max_log_change));
   if (!(quantile > 0.0 && quantile <= 1.0)) throw OptionError("change_quantile", "a number in (0, 1]", fmt::format("{}", quantile));
 }
@@ -32,11 +33,13 @@ double logChangeRatePerS(const std::vector<float>& lux0, const std::vector<float
   if (lux0.size() != lux1.size() || lux0.empty() || !(dt_s > 0.0)) return 0.0;
   std::vector<float> rate(lux0.size());
   for (size_t i = 0; i < rate.size(); ++i)
-    rate[i] = static_cast<float>(std::abs(eventcam::photoreceptorLog(lux1[i], dark_lux) - eventcam::photoreceptorLog(lux0[i], dark_lux)) / dt_s);
+    rate[i] =
+        static_cast<float>(std::abs(eventcam::photoreceptorLog(lux1[i], dark_lux) - eventcam::photoreceptorLog(lux0[i], dark_lux)) / dt_s);
   return quantileOf(rate, quantile);
 }
 
-double motionLogChangeRatePerS(const std::vector<float>& lux, const std::vector<float>& motion, int w, int h, double dark_lux, double quantile) {
+double motionLogChangeRatePerS(const std::vector<float>& lux, const std::vector<float>& motion, int w, int h, double dark_lux,
+                               double quantile) {
   const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
   if (lux.size() != n || motion.size() != 2 * n || w < 3 || h < 3) return 0.0;
   std::vector<float> log_e(n);
@@ -53,8 +56,8 @@ double motionLogChangeRatePerS(const std::vector<float>& lux, const std::vector<
   return quantileOf(rate, quantile);
 }
 
-double pacingLogRatePerS(double from_motion_per_s, const std::vector<float>* last_lux, const std::vector<float>& lux, double dt_s, double dark_lux,
-                         double quantile) {
+double pacingLogRatePerS(double from_motion_per_s, const std::vector<float>* last_lux, const std::vector<float>& lux, double dt_s,
+                         double dark_lux, double quantile) {
   const double from_frames = last_lux ? logChangeRatePerS(*last_lux, lux, dt_s, dark_lux, quantile) : 0.0;
   return std::max(from_motion_per_s, from_frames);
 }
@@ -71,7 +74,8 @@ const char* renderReasonName(RenderReason r) {
   return "?";
 }
 
-RenderSchedule::RenderSchedule(const TimeSamplingOptions& options, std::int64_t start_ns, std::int64_t end_ns, std::vector<std::int64_t> forced_ns)
+RenderSchedule::RenderSchedule(const TimeSamplingOptions& options, std::int64_t start_ns, std::int64_t end_ns,
+                               std::vector<std::int64_t> forced_ns)
     : o_(options), start_ns_(start_ns), end_ns_(end_ns), forced_(std::move(forced_ns)) {
   o_.check();
   forced_.push_back(end_ns);

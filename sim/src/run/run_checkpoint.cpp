@@ -23,9 +23,10 @@ RunCheckpoint::RunCheckpoint(const fs::path& run_dir, const nlohmann::json& key)
   const fs::path key_file = dir_ / "key.json";
   if (fs::exists(key_file)) {
     if (holdsOtherRun(run_dir, key))
-      throw InputError(fmt::format("{}: holds an unfinished run with other settings (config, seed, run options or build); "
-                                   "rerun it with those, or --replace to remove it and run these",
-                                   run_dir.string()));
+      throw InputError(
+          fmt::format("{}: holds an unfinished run with other settings (config, seed, run options or build); "
+                      "rerun it with those, or --replace to remove it and run these",
+                      run_dir.string()));
     return;
   }
   fs::create_directories(dir_);

@@ -36,7 +36,8 @@ RunRecord assembleSegments(const RunCheckpoint& checkpoint, int segments) {
   return record;
 }
 
-nlohmann::json writeRunFiles(const RunOptions& o, const fs::path& out, const RunRecord& record, const render::CameraModel& camera, bool aps) {
+nlohmann::json writeRunFiles(const RunOptions& o, const fs::path& out, const RunRecord& record, const render::CameraModel& camera,
+                             bool aps) {
   const eventcam::EventFileInfo size{camera.width(), camera.height()};
   nlohmann::json outputs = {{"events", {"events.h5"}}, {"labels", "labels.csv"}, {"summary", "summary.json"}};
   eventcam::writeEvents(out / "events.h5", record.events, size);
@@ -60,8 +61,8 @@ nlohmann::json writeRunFiles(const RunOptions& o, const fs::path& out, const Run
   return outputs;
 }
 
-DetectionOutcome detectAndScore(const Scenario& s, const detect::RingFilter& filter, const render::CameraModel& camera, const RunRecord& record,
-                                const fs::path& out, nlohmann::json& outputs) {
+DetectionOutcome detectAndScore(const Scenario& s, const detect::RingFilter& filter, const render::CameraModel& camera,
+                                const RunRecord& record, const fs::path& out, nlohmann::json& outputs) {
   DetectionOutcome outcome;
   const auto d0 = Clock::now();
   outcome.detections = detect::DetectionPipeline(filter, camera, s.detection).run(record.events);
@@ -77,12 +78,12 @@ DetectionOutcome detectAndScore(const Scenario& s, const detect::RingFilter& fil
   return outcome;
 }
 
-void writeRunPlots(const Scenario& s, const RunOptions& o, const fs::path& out, const RunRecord& record, const render::CameraModel& camera, bool aps,
-                   const DetectionOutcome& detection, nlohmann::json& outputs) {
+void writeRunPlots(const Scenario& s, const RunOptions& o, const fs::path& out, const RunRecord& record, const render::CameraModel& camera,
+                   bool aps, const DetectionOutcome& detection, nlohmann::json& outputs) {
   const Evaluation* evaluation = detection.evaluation ? &*detection.evaluation : nullptr;
   if (aps) plotDetectionAndSaturation(out / "plots" / "detection.png", evaluation, record.saturation);
   if (o.write_animation && writeEventAnimation(out / "plots" / "event_frames.avi", record.events, camera.width(), camera.height(),
-                                                s.model ? &detection.detections : nullptr, record.labels, AnimationOptions{}))
+                                               s.model ? &detection.detections : nullptr, record.labels, AnimationOptions{}))
     outputs["animation"] = "plots/event_frames.avi";
   outputs["plots"] = "plots/";
   if (o.write_frames) outputs["frames"] = "frames/";
@@ -121,10 +122,12 @@ nlohmann::json saturationJson(const Scenario& s, const std::vector<SaturationRow
 nlohmann::json renderJson(const RunOptions& o, const RunRecord& record) {
   const long frames = record.frames();
   const auto& sampling = o.sampling;
-  const std::string why = sampling.adaptive ? fmt::format("adaptive: next frame when the predicted log change reaches {} (quantile {} of pixels), "
-                                                          "between {} and {} frames/s; plus every APS sub-frame and checkpoint",
-                                                          sampling.max_log_change, sampling.quantile, sampling.min_rate_hz, sampling.max_rate_hz)
-                                            : fmt::format("fixed rate {} frames/s, plus every APS sub-frame and checkpoint", sampling.rate_hz);
+  const std::string why = sampling.adaptive
+                              ? fmt::format(
+                                    "adaptive: next frame when the predicted log change reaches {} (quantile {} of pixels), "
+                                    "between {} and {} frames/s; plus every APS sub-frame and checkpoint",
+                                    sampling.max_log_change, sampling.quantile, sampling.min_rate_hz, sampling.max_rate_hz)
+                              : fmt::format("fixed rate {} frames/s, plus every APS sub-frame and checkpoint", sampling.rate_hz);
   return {{"frames", frames},
           {"frames_by_reason", record.frames_by_reason},
           {"time_sampling", sampling.adaptive ? "adaptive" : "fixed"},

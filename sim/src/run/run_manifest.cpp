@@ -48,8 +48,7 @@ std::string isoTimestampUtc(std::chrono::system_clock::time_point t) {
   return buf;
 }
 
-RunManifest::RunManifest(std::string command, const std::filesystem::path& config_file, const ConfigNode* resolved,
-                         std::uint64_t seed) {
+RunManifest::RunManifest(std::string command, const std::filesystem::path& config_file, const ConfigNode* resolved, std::uint64_t seed) {
   const BuildInfo& b = buildInfo();
   doc_["command"] = std::move(command);
   doc_["config_file"] = config_file.string();
@@ -85,8 +84,7 @@ nlohmann::json trajectoryOptionsJson(const Scenario& s) {
 // A transform as a config writes it (quaternion_wxyz reads back to the same rotation).
 nlohmann::json transformJson(const Eigen::Isometry3d& t) {
   const Eigen::Quaterniond q(t.linear());
-  return {{"translation_m", columnJson<3>(t.translation())},
-          {"rotation", {{"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}}}};
+  return {{"translation_m", columnJson<3>(t.translation())}, {"rotation", {{"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}}}};
 }
 
 // The lens preset, the intrinsics and the camera's place.
@@ -197,18 +195,19 @@ nlohmann::json scenarioOptionsJson(const Scenario& s) {
   double robot_albedo = s.look.robot_albedo;
   double wall_albedo = s.look.wall_albedo;
   nlohmann::json j = {{"name", s.name},
-          {"seed", s.seed},
-          {"camera", cameraOptionsJson(s)},
-          {"robot", optionsJson(RobotKeys{home_q, limits, render_robot, robot_albedo})},
-          {"mockup", {{"flange_from_mockup", transformJson(s.bench.flange_from_mockup)},
-                      {"mockup_from_ring", transformJson(s.bench.mockup_from_ring)},
-                      {"port", optionsJson(s.bench.port)},
-                      {"look", lookOptionsJson(s.look)},
-                      {"augmentation", augmentationOptionsJson(s.look.augmentation)}}},
-          {"room", optionsJson(RoomKeys{wall_albedo})},
-          {"lights", lightsOptionsJson(s)},
-          {"sensor", optionsJson(SensorKeys{optics, dvs, aps_enabled, aps})},
-          {"detect", optionsJson(s.detection)}};
+                      {"seed", s.seed},
+                      {"camera", cameraOptionsJson(s)},
+                      {"robot", optionsJson(RobotKeys{home_q, limits, render_robot, robot_albedo})},
+                      {"mockup",
+                       {{"flange_from_mockup", transformJson(s.bench.flange_from_mockup)},
+                        {"mockup_from_ring", transformJson(s.bench.mockup_from_ring)},
+                        {"port", optionsJson(s.bench.port)},
+                        {"look", lookOptionsJson(s.look)},
+                        {"augmentation", augmentationOptionsJson(s.look.augmentation)}}},
+                      {"room", optionsJson(RoomKeys{wall_albedo})},
+                      {"lights", lightsOptionsJson(s)},
+                      {"sensor", optionsJson(SensorKeys{optics, dvs, aps_enabled, aps})},
+                      {"detect", optionsJson(s.detection)}};
   j["robot"]["world_from_base"] = transformJson(s.bench.world_from_base);
   if (s.trajectory_kind != "none") j["trajectory"] = trajectoryOptionsJson(s);
   return j;

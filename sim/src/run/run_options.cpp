@@ -23,7 +23,8 @@ void RunOptions::check() const {
   }
   if (max_depth < 1) throw OptionError("max_depth", "an integer >= 1", std::to_string(max_depth));
   render::checkDiffuseFilterOptions(diffuse_filter_radius_px, diffuse_filter_path_share);
-  if (end_s >= 0.0 && !(end_s > start_s)) throw OptionError("end_s", fmt::format("a time after start_s = {}", start_s), fmt::format("{}", end_s));
+  if (end_s >= 0.0 && !(end_s > start_s))
+    throw OptionError("end_s", fmt::format("a time after start_s = {}", start_s), fmt::format("{}", end_s));
   if (!(segment_s > 0.0)) throw OptionError("segment_s", "a number > 0", fmt::format("{}", segment_s));
   for (const auto& f : event_formats)
     if (f != "txt" && f != "npy" && f != "aedat4" && f != "bag")

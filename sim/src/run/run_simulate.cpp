@@ -88,7 +88,8 @@ struct Simulation {
 
 // The APS frames a sensed frame completed, written, with their saturation over the whole frame and
 // over the mock-up.
-void recordApsFrames(const Simulation& sim, const render::Frame& frame, const std::vector<eventcam::ApsFrame>& aps_frames, RunSegment& segment) {
+void recordApsFrames(const Simulation& sim, const render::Frame& frame, const std::vector<eventcam::ApsFrame>& aps_frames,
+                     RunSegment& segment) {
   if (aps_frames.empty()) return;
   const std::vector<std::uint8_t> roi = mockupMask(frame);  // the same for every exposure this frame ends
   const auto roi_pixels = static_cast<std::uint64_t>(std::count(roi.begin(), roi.end(), std::uint8_t{1}));
@@ -103,10 +104,12 @@ void recordApsFrames(const Simulation& sim, const render::Frame& frame, const st
 }
 
 // The adaptive sampler's pace after this frame (pacingLogRatePerS).
-double predictedLogRatePerS(const Simulation& sim, const LoopState& loop, const render::Frame& frame, const std::vector<float>& lux, std::int64_t t_ns) {
+double predictedLogRatePerS(const Simulation& sim, const LoopState& loop, const render::Frame& frame, const std::vector<float>& lux,
+                            std::int64_t t_ns) {
   const auto& sampling = sim.o.sampling;
   const double dark = sim.s.dvs.dark_illuminance_lux;
-  const double from_motion = motionLogChangeRatePerS(lux, frame.motion_px_s, sim.camera.width(), sim.camera.height(), dark, sampling.quantile);
+  const double from_motion =
+      motionLogChangeRatePerS(lux, frame.motion_px_s, sim.camera.width(), sim.camera.height(), dark, sampling.quantile);
   return pacingLogRatePerS(from_motion, loop.frames > 0 ? &loop.lux : nullptr, lux, nsToSeconds(t_ns - loop.t_ns), dark, sampling.quantile);
 }
 
@@ -193,7 +196,8 @@ RunPlan planRun(const RunOptions& o, const eventcam::ApsRecorder* aps, std::int6
 
 int simulateSegments(const Scenario& s, const RunOptions& o, const fs::path& out, const RunPlan& plan, const RunCheckpoint& checkpoint,
                      SensorChain& sensor) {
-  const Simulation sim{s, o, out, render::Scene(buildBenchScene(s.bench, s.lighting, s.look)), render::CameraModel(s.bench.camera), renderOptionsFor(s, o)};
+  const Simulation sim{
+      s, o, out, render::Scene(buildBenchScene(s.bench, s.lighting, s.look)), render::CameraModel(s.bench.camera), renderOptionsFor(s, o)};
   LoopState loop;
   const int resumed = checkpoint.finishedSegments();
   const auto segments = static_cast<int>(plan.segment_ends_ns.size());

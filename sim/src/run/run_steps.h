@@ -38,8 +38,8 @@ RunPlan planRun(const RunOptions& o, const eventcam::ApsRecorder* aps, std::int6
 // Renders and senses every segment not yet in the checkpoint, resuming after the last finished one;
 // each segment's events, labels, saturation rows and timings go into the checkpoint. Returns how
 // many segments were finished before this call.
-int simulateSegments(const Scenario& s, const RunOptions& o, const std::filesystem::path& out, const RunPlan& plan, const RunCheckpoint& checkpoint,
-                     SensorChain& sensor);
+int simulateSegments(const Scenario& s, const RunOptions& o, const std::filesystem::path& out, const RunPlan& plan,
+                     const RunCheckpoint& checkpoint, SensorChain& sensor);
 
 // Every segment's results, in order, with their timings summed.
 struct RunRecord {
@@ -53,8 +53,8 @@ struct RunRecord {
 RunRecord assembleSegments(const RunCheckpoint& checkpoint, int segments);
 
 // The event files, labels, saturation and frame index; returns the manifest's `outputs`.
-nlohmann::json writeRunFiles(const RunOptions& o, const std::filesystem::path& out, const RunRecord& record, const render::CameraModel& camera,
-                             bool aps);
+nlohmann::json writeRunFiles(const RunOptions& o, const std::filesystem::path& out, const RunRecord& record,
+                             const render::CameraModel& camera, bool aps);
 
 // Detection on the events, scored against the labels, with its files and plots (into outputs).
 struct DetectionOutcome {
@@ -62,11 +62,11 @@ struct DetectionOutcome {
   std::optional<Evaluation> evaluation;
   double detect_s = 0.0;
 };
-DetectionOutcome detectAndScore(const Scenario& s, const detect::RingFilter& filter, const render::CameraModel& camera, const RunRecord& record,
-                                const std::filesystem::path& out, nlohmann::json& outputs);
+DetectionOutcome detectAndScore(const Scenario& s, const detect::RingFilter& filter, const render::CameraModel& camera,
+                                const RunRecord& record, const std::filesystem::path& out, nlohmann::json& outputs);
 // The plots that need detection and saturation together, and the event animation.
-void writeRunPlots(const Scenario& s, const RunOptions& o, const std::filesystem::path& out, const RunRecord& record, const render::CameraModel& camera,
-                   bool aps, const DetectionOutcome& detection, nlohmann::json& outputs);
+void writeRunPlots(const Scenario& s, const RunOptions& o, const std::filesystem::path& out, const RunRecord& record,
+                   const render::CameraModel& camera, bool aps, const DetectionOutcome& detection, nlohmann::json& outputs);
 
 // summary.json's document.
 nlohmann::json summaryJson(const Scenario& s, const RunOptions& o, const RunPlan& plan, const RunRecord& record, bool aps,

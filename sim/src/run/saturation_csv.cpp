@@ -36,7 +36,8 @@ std::vector<SaturationRow> readSaturationCsv(const std::filesystem::path& path) 
     std::stringstream ss(line);
     for (std::string f; std::getline(ss, f, ',');) fields.push_back(f);
     if (!line.empty() && line.back() == ',') fields.emplace_back();
-    if (fields.size() != 6) throw InputError(fmt::format("{}:{}: expected 6 columns ({}), got {}", path.string(), n, kHeader, fields.size()));
+    if (fields.size() != 6)
+      throw InputError(fmt::format("{}:{}: expected 6 columns ({}), got {}", path.string(), n, kHeader, fields.size()));
     const bool has_roi = !fields[4].empty();
     if (!has_roi) fields[4] = "0";
     std::string joined = fields[0];

@@ -10,11 +10,14 @@ namespace leo::sim {
 SensorChain::SensorChain(const Scenario& scenario, const eventcam::DvsOptions& dvs, bool with_aps, std::optional<std::int64_t> aps_start_ns)
     : scenario_(scenario), dvs_(dvs), with_aps_(with_aps) {
   const render::CameraModel camera(scenario.bench.camera);
-  cosines_ = eventcam::chiefRayCosines(camera.width(), camera.height(), camera.fx(), camera.principalPoint().x(), camera.principalPoint().y());
+  cosines_ =
+      eventcam::chiefRayCosines(camera.width(), camera.height(), camera.fx(), camera.principalPoint().x(), camera.principalPoint().y());
   if (with_aps_ && aps_start_ns) aps_ = std::make_unique<eventcam::ApsRecorder>(scenario.aps, *aps_start_ns);
 }
 
-void SensorChain::applyLens(std::vector<float>& cd_m2, int channels) const { eventcam::applyOptics(cd_m2, cosines_, scenario_.optics, channels); }
+void SensorChain::applyLens(std::vector<float>& cd_m2, int channels) const {
+  eventcam::applyOptics(cd_m2, cosines_, scenario_.optics, channels);
+}
 
 SensorChain::Sensed SensorChain::sense(const std::vector<float>& luminance_lux, const std::vector<float>& rgb_lux, std::int64_t t_ns) {
   Sensed out;

@@ -22,7 +22,8 @@ EventCountStats eventCountStats(const eventcam::EventStream& events, int width, 
 std::vector<double> eventCountsPerTile(const eventcam::EventStream& events, int width, int height, int block) {
   const int tiles_x = (width + block - 1) / block, tiles_y = (height + block - 1) / block;
   std::vector<double> counts(static_cast<size_t>(tiles_x) * static_cast<size_t>(tiles_y), 0.0);
-  for (const auto& e : events) counts[static_cast<size_t>(e.y / block) * static_cast<size_t>(tiles_x) + static_cast<size_t>(e.x / block)] += 1.0;
+  for (const auto& e : events)
+    counts[static_cast<size_t>(e.y / block) * static_cast<size_t>(tiles_x) + static_cast<size_t>(e.x / block)] += 1.0;
   return counts;
 }
 
@@ -35,7 +36,8 @@ std::vector<double> eventCountsPerTileAndBin(const eventcam::EventStream& events
     if (e.t_ns < start_ns) continue;
     const std::int64_t bin = (e.t_ns - start_ns) / bin_ns;
     if (bin >= bins) continue;
-    counts[static_cast<size_t>(bin) * tiles + static_cast<size_t>(e.y / block) * static_cast<size_t>(tiles_x) + static_cast<size_t>(e.x / block)] += 1.0;
+    counts[static_cast<size_t>(bin) * tiles + static_cast<size_t>(e.y / block) * static_cast<size_t>(tiles_x) +
+           static_cast<size_t>(e.x / block)] += 1.0;
   }
   return counts;
 }
@@ -72,8 +74,8 @@ double rms(const std::vector<double>& v) {
 
 }  // namespace
 
-LogInputError logInputError(const std::vector<std::vector<float>>& lux, const std::vector<std::vector<float>>& reference_lux, double dark_lux,
-                            double change_limit) {
+LogInputError logInputError(const std::vector<std::vector<float>>& lux, const std::vector<std::vector<float>>& reference_lux,
+                            double dark_lux, double change_limit) {
   if (lux.size() != reference_lux.size()) throw std::invalid_argument("logInputError: frame counts differ");
   std::vector<double> errors, changes;
   std::vector<double> last;

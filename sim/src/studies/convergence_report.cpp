@@ -21,10 +21,10 @@ std::string csv(const std::vector<ConvergenceRow>& rows) {
       "log_change_rms,log_change_over_half_threshold,threshold,mean_spp,render_s,sensor_s,simulated_s,wall_s_per_simulated_s,"
       "room_events,room_count_corr,mockup_events,mockup_count_corr,port_events,port_count_corr,frames,log_error_measured,count_corr_4x4_10ms\n";
   for (const auto& r : rows) {
-    s += fmt::format("{},\"{}\",{},{},{:.6f},{},{:.6f},{:.6f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.4f},{:.3f},{:.3f},{:.6g},{:.3f}\n", r.name, r.quality,
-                     r.is_reference ? 1 : 0, r.events.events, r.events.onShare(), r.events.pixels_with_events, r.count_correlation,
-                     r.count_correlation_4x4, r.log_error.rms, r.log_error.p99, r.log_error.change_rms, r.log_error.change_over_limit, r.threshold, r.mean_spp,
-                     r.render_s, r.sensor_s, r.simulated_s, r.wallPerSimulated());
+    s += fmt::format("{},\"{}\",{},{},{:.6f},{},{:.6f},{:.6f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.4f},{:.3f},{:.3f},{:.6g},{:.3f}\n",
+                     r.name, r.quality, r.is_reference ? 1 : 0, r.events.events, r.events.onShare(), r.events.pixels_with_events,
+                     r.count_correlation, r.count_correlation_4x4, r.log_error.rms, r.log_error.p99, r.log_error.change_rms,
+                     r.log_error.change_over_limit, r.threshold, r.mean_spp, r.render_s, r.sensor_s, r.simulated_s, r.wallPerSimulated());
     s.pop_back();
     for (const auto& g : r.regions) s += fmt::format(",{},{:.6f}", g.events, g.count_correlation);
     s += fmt::format(",{},{},{:.6f}\n", r.frames, r.log_error_measured ? 1 : 0, r.count_correlation_4x4_10ms);
@@ -42,11 +42,13 @@ std::string markdown(const std::vector<ConvergenceRow>& rows, const ConvergenceS
       "events: its RMS, and the share of pixel-frames where it passes half a threshold. The reference has noise of its own, about 1/√(its samples / a quality's) of that quality's.\n\n",
       o.start_s, o.end_s, o.rate_hz, ref.name, ref.quality, ref.threshold);
   if (o.own_time_sampling)
-    s += fmt::format("Each quality rendered when its own time sampling said (as `leosim run` paces it, without APS exposures), the "
-                     "reference at {} frames/s; a quality's log errors need its frames at the reference's times, and are '–' where they are not.\n\n",
-                     o.rate_hz);
-  s += "| quality | settings | events | vs ref. | ON share | pixels with events | count corr. | 4×4 corr. | 4×4, 10 ms corr. | log error RMS / p99 | change RMS | "
-       "change > ½ threshold | frames | mean spp | wall s per simulated s |\n";
+    s += fmt::format(
+        "Each quality rendered when its own time sampling said (as `leosim run` paces it, without APS exposures), the "
+        "reference at {} frames/s; a quality's log errors need its frames at the reference's times, and are '–' where they are not.\n\n",
+        o.rate_hz);
+  s +=
+      "| quality | settings | events | vs ref. | ON share | pixels with events | count corr. | 4×4 corr. | 4×4, 10 ms corr. | log error RMS / p99 | change RMS | "
+      "change > ½ threshold | frames | mean spp | wall s per simulated s |\n";
   s += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     const double ratio = ref.events.events ? static_cast<double>(r.events.events) / static_cast<double>(ref.events.events) - 1.0 : 0.0;
@@ -54,12 +56,14 @@ std::string markdown(const std::vector<ConvergenceRow>& rows, const ConvergenceS
                                                                       r.log_error.change_rms, r.log_error.change_over_limit)
                                                         : std::string("– | – | –");
     s += fmt::format("| {}{} | {} | {} | {:+.1f} % | {:.3f} | {} | {:.3f} | {:.3f} | {:.3f} | {} | {} | {:.1f} | {:.1f} |\n", r.name,
-                     r.is_reference ? " (reference)" : "", r.quality, r.events.events, 100.0 * ratio, r.events.onShare(), r.events.pixels_with_events,
-                     r.count_correlation, r.count_correlation_4x4, r.count_correlation_4x4_10ms, log_errors, r.frames, r.mean_spp, r.wallPerSimulated());
+                     r.is_reference ? " (reference)" : "", r.quality, r.events.events, 100.0 * ratio, r.events.onShare(),
+                     r.events.pixels_with_events, r.count_correlation, r.count_correlation_4x4, r.count_correlation_4x4_10ms, log_errors,
+                     r.frames, r.mean_spp, r.wallPerSimulated());
   }
-  s += "\nBy what the pixels see over the window (the port, the rest of the mock-up, the room): events against the reference's, "
-       "and the per-pixel count correlation.\n\n| quality | room events | room corr. | mock-up events | mock-up corr. | port events | port corr. |\n"
-       "|---|---|---|---|---|---|---|\n";
+  s +=
+      "\nBy what the pixels see over the window (the port, the rest of the mock-up, the room): events against the reference's, "
+      "and the per-pixel count correlation.\n\n| quality | room events | room corr. | mock-up events | mock-up corr. | port events | port corr. |\n"
+      "|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     s += "| " + r.name;
     for (size_t g = 0; g < r.regions.size(); ++g) {
@@ -90,8 +94,8 @@ void plot(const fs::path& png, const std::vector<ConvergenceRow>& rows) {
     return cv::Point(L + static_cast<int>(fx * (W - L - R)), H - B - static_cast<int>(fy * (H - T - B)));
   };
   cv::rectangle(img, {L, T}, {W - R, H - B}, black);
-  cv::putText(img, "events against the reference: per-pixel (circles) and 4x4-block (crosses) count correlation", {L, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.42,
-              black);
+  cv::putText(img, "events against the reference: per-pixel (circles) and 4x4-block (crosses) count correlation", {L, 22},
+              cv::FONT_HERSHEY_SIMPLEX, 0.42, black);
   for (int g = 0; g <= 10; ++g) {
     const cv::Point q = at(std::pow(10.0, lx0), g / 10.0);
     cv::line(img, {L, q.y}, {W - R, q.y}, grey);

@@ -34,15 +34,6 @@ namespace leo::sim {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-const char* imageRegionName(ImageRegion r) {
-  switch (r) {
-    case ImageRegion::kPort: return "port";
-    case ImageRegion::kMockup: return "mock-up";
-    case ImageRegion::kRoom: break;
-  }
-  return "room";
-}
-
 std::string RenderQuality::describe() const {
   const RunOptions& o = run;
   std::string d;
@@ -53,15 +44,20 @@ std::string RenderQuality::describe() const {
     d = fmt::format("{} spp", o.samples_per_pixel);
   }
   d += fmt::format(", {}, lights: {}, depth {}", samplerName(o.sampler), lightSamplingName(o.light_sampling), o.max_depth);
-  if (o.diffuse_filter_radius_px > 0) d += fmt::format(", diffuse filter {} px, {} of its paths", o.diffuse_filter_radius_px, o.diffuse_filter_path_share);
+  if (o.diffuse_filter_radius_px > 0)
+    d += fmt::format(", diffuse filter {} px, {} of its paths", o.diffuse_filter_radius_px, o.diffuse_filter_path_share);
   return d;
 }
 
 void ConvergenceStudyOptions::checkWindow() const {
-  if (!(std::isfinite(start_s) && end_s > start_s)) throw InputError(fmt::format("study window: expected start < end, got {} .. {} s", start_s, end_s));
-  if (!(rate_hz > 0.0 && rate_hz <= 1e5)) throw InputError(fmt::format("--rate-hz: expected a rate in (0, 100000] frames/s, got {}", rate_hz));
+  if (!(std::isfinite(start_s) && end_s > start_s))
+    throw InputError(fmt::format("study window: expected start < end, got {} .. {} s", start_s, end_s));
+  if (!(rate_hz > 0.0 && rate_hz <= 1e5))
+    throw InputError(fmt::format("--rate-hz: expected a rate in (0, 100000] frames/s, got {}", rate_hz));
   const double frames = (end_s - start_s) * rate_hz;
-  if (frames < 2.0 || frames > 1e5) throw InputError(fmt::format("study window: expected 2 to 100000 frames, got {:.0f} ({} s at {} Hz)", frames, end_s - start_s, rate_hz));
+  if (frames < 2.0 || frames > 1e5)
+    throw InputError(
+        fmt::format("study window: expected 2 to 100000 frames, got {:.0f} ({} s at {} Hz)", frames, end_s - start_s, rate_hz));
 }
 
 void ConvergenceStudyOptions::check() const {
@@ -133,7 +129,8 @@ std::optional<CachedFrame> readCachedFrame(const fs::path& file, const std::stri
 
 // Each pixel's region over the window, from the object ids of one-sample renders of its first and
 // last frames (a pixel that sees the port or the mock-up in either counts as that).
-std::vector<std::uint8_t> imageRegions(const Scenario& s, const render::Scene& scene, const std::vector<std::int64_t>& times_ns, int threads) {
+std::vector<std::uint8_t> imageRegions(const Scenario& s, const render::Scene& scene, const std::vector<std::int64_t>& times_ns,
+                                       int threads) {
   render::RenderOptions ro;
   ro.samples_per_pixel = 1;
   ro.max_depth = 1;
@@ -212,14 +209,16 @@ QualityFrames renderQuality(const Scenario& s, const render::Scene& scene, const
     if (!frame) {
       const double t = nsToSeconds(t_ns);
       const auto t0 = Clock::now();
-      const auto instant = schedule ? scene.at(s.groupPosesAt(t), s.groupPosesAt(t + kMotionAovDtS), kMotionAovDtS) : scene.at(s.groupPosesAt(t));
+      const auto instant =
+          schedule ? scene.at(s.groupPosesAt(t), s.groupPosesAt(t + kMotionAovDtS), kMotionAovDtS) : scene.at(s.groupPosesAt(t));
       render::Frame f = render::renderFrame(*instant, camera, s.bench.world_from_cam, ro, &still_samples);
       const double render_s = std::chrono::duration<double>(Clock::now() - t0).count();
       double motion_rate = std::numeric_limits<double>::quiet_NaN();
       if (schedule) {
         std::vector<float> lux = f.luminance;
         eventcam::applyOptics(lux, cosines, s.optics);
-        motion_rate = motionLogChangeRatePerS(lux, f.motion_px_s, camera.width(), camera.height(), s.dvs.dark_illuminance_lux, run.sampling.quantile);
+        motion_rate =
+            motionLogChangeRatePerS(lux, f.motion_px_s, camera.width(), camera.height(), s.dvs.dark_illuminance_lux, run.sampling.quantile);
       }
       frame = CachedFrame{std::move(f.luminance), std::move(f.samples), render_s, motion_rate};
       writeCachedFrame(file, key, *frame);
@@ -238,8 +237,8 @@ QualityFrames renderQuality(const Scenario& s, const render::Scene& scene, const
     } else {
       progress.advance(static_cast<std::uint64_t>(std::llround(nsToSeconds(t_ns - last_ns) * 1e3)));
       const size_t n = out.lux.size();
-      const double rate = pacingLogRatePerS(frame->motion_log_rate_per_s, n > 1 ? &out.lux[n - 2] : nullptr, out.lux[n - 1], nsToSeconds(t_ns - last_ns),
-                                            s.dvs.dark_illuminance_lux, run.sampling.quantile);
+      const double rate = pacingLogRatePerS(frame->motion_log_rate_per_s, n > 1 ? &out.lux[n - 2] : nullptr, out.lux[n - 1],
+                                            nsToSeconds(t_ns - last_ns), s.dvs.dark_illuminance_lux, run.sampling.quantile);
       RenderReason why;
       if (!schedule->next(t_ns, rate, next_ns, why)) break;
     }
@@ -289,14 +288,28 @@ ConvergenceStudyOptions defaultConvergenceStudy(const Scenario& s, const std::ve
   return o;
 }
 
-std::vector<ConvergenceRow> runConvergenceStudy(const Scenario& s, const ConvergenceStudyOptions& o, const fs::path& out) {
-  o.check();
+namespace {
+
+// The study's manifest, written unfinished before the first frame.
+RunManifest startStudyManifest(const Scenario& s, const ConvergenceStudyOptions& o, const fs::path& out) {
   RunManifest manifest("study convergence", s.source_file, s.resolved.get(), s.seed);
   nlohmann::json qualities = nlohmann::json::object();
   for (const auto& q : o.qualities) qualities[q.name] = renderQualityJson(q.run);
-  manifest.set("study", {{"start_s", o.start_s}, {"end_s", o.end_s}, {"rate_hz", o.rate_hz}, {"own_time_sampling", o.own_time_sampling}, {"reference", {{o.reference.name, renderQualityJson(o.reference.run)}}},
+  manifest.set("study", {{"start_s", o.start_s},
+                         {"end_s", o.end_s},
+                         {"rate_hz", o.rate_hz},
+                         {"own_time_sampling", o.own_time_sampling},
+                         {"reference", {{o.reference.name, renderQualityJson(o.reference.run)}}},
                          {"qualities", qualities}});
   manifest.write(out, false);
+  return manifest;
+}
+
+}  // namespace
+
+std::vector<ConvergenceRow> runConvergenceStudy(const Scenario& s, const ConvergenceStudyOptions& o, const fs::path& out) {
+  o.check();
+  RunManifest manifest = startStudyManifest(s, o, out);
 
   const std::vector<std::int64_t> times = windowTimesNs(o, o.rate_hz);
   const render::Scene scene(buildBenchScene(s.bench, s.lighting, s.look));
@@ -304,7 +317,8 @@ std::vector<ConvergenceRow> runConvergenceStudy(const Scenario& s, const Converg
   const double threshold = 0.5 * (s.dvs.threshold_on + s.dvs.threshold_off);
   const int width = s.bench.camera.width_px, height = s.bench.camera.height_px;
 
-  auto row = [&](const RenderQuality& q, const QualityFrames& frames, bool is_reference, double sensor_s, const eventcam::EventStream& events) {
+  auto row = [&](const RenderQuality& q, const QualityFrames& frames, bool is_reference, double sensor_s,
+                 const eventcam::EventStream& events) {
     ConvergenceRow r;
     r.name = q.name;
     r.quality = q.describe();
@@ -319,18 +333,21 @@ std::vector<ConvergenceRow> runConvergenceStudy(const Scenario& s, const Converg
     return r;
   };
 
-  spdlog::info("study convergence: {} frames of {} s .. {} s at {} Hz, reference {} ({})", times.size(), o.start_s, o.end_s, o.rate_hz, o.reference.name,
-               o.reference.describe());
+  spdlog::info("study convergence: {} frames of {} s .. {} s at {} Hz, reference {} ({})", times.size(), o.start_s, o.end_s, o.rate_hz,
+               o.reference.name, o.reference.describe());
   const QualityFrames ref_frames = renderQuality(s, scene, o.reference, times, false, o, out / "frames" / o.reference.name);
   double ref_sensor_s = 0.0;
   const eventcam::EventStream ref_events = sense(s, ref_frames, o.threads, ref_sensor_s);
   const eventcam::EventFileInfo size{width, height};
   fs::create_directories(out / "events");
   eventcam::writeEvents(out / "events" / (o.reference.name + ".h5"), ref_events, size);
-  const std::vector<double> ref_counts = eventCountsPerTile(ref_events, width, height, 1), ref_counts4 = eventCountsPerTile(ref_events, width, height, 4);
+  const std::vector<double> ref_counts = eventCountsPerTile(ref_events, width, height, 1),
+                            ref_counts4 = eventCountsPerTile(ref_events, width, height, 4);
   // Whole bins only, so the last one is not part-empty for every quality alike.
   const int time_bins = std::max(1, static_cast<int>((times.back() - times.front()) / kTimingBinNs));
-  auto countsWhereAndWhen = [&](const eventcam::EventStream& e) { return eventCountsPerTileAndBin(e, width, height, 4, times.front(), kTimingBinNs, time_bins); };
+  auto countsWhereAndWhen = [&](const eventcam::EventStream& e) {
+    return eventCountsPerTileAndBin(e, width, height, 4, times.front(), kTimingBinNs, time_bins);
+  };
   const std::vector<double> ref_counts_timed = countsWhereAndWhen(ref_events);
   const std::vector<std::uint8_t> regions = imageRegions(s, scene, times, o.threads);
   std::vector<ConvergenceRow> rows{row(o.reference, ref_frames, true, ref_sensor_s, ref_events)};
@@ -355,7 +372,11 @@ std::vector<ConvergenceRow> runConvergenceStudy(const Scenario& s, const Converg
     rows.push_back(r);
   }
   writeConvergenceReport(out, rows, o);
-  manifest.set("outputs", {{"table", "convergence.csv"}, {"report", "convergence.md"}, {"plot", "plots/convergence.png"}, {"events", "events/"}, {"frames", "frames/"}});
+  manifest.set("outputs", {{"table", "convergence.csv"},
+                           {"report", "convergence.md"},
+                           {"plot", "plots/convergence.png"},
+                           {"events", "events/"},
+                           {"frames", "frames/"}});
   manifest.write(out, true);
   return rows;
 }
@@ -363,10 +384,6 @@ std::vector<ConvergenceRow> runConvergenceStudy(const Scenario& s, const Converg
 }  // namespace leo::sim
 
 namespace leo::sim {
-
-namespace {
-
-}  // namespace
 
 void readQualitiesFile(const fs::path& file, const Scenario& s, ConvergenceStudyOptions& o) {
   const ConfigNodePtr root_node = loadConfigFile(file);

@@ -9,6 +9,7 @@
 #include "leo/core/error.h"
 #include "leo/core/time.h"
 #include "leo/detect/ellipse_overlap.h"
+#include "leo/core/angle.h"
 
 namespace leo::sim {
 
@@ -47,7 +48,9 @@ const LabelRow& nearestLabel(const std::vector<LabelRow>& labels, double t_s) {
 
 namespace {
 // Between two unit vectors.
-double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::acos(std::clamp(a.dot(b), -1.0, 1.0)) * 180.0 / M_PI; }
+double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return degreesFromRadians(std::acos(std::clamp(a.dot(b), -1.0, 1.0)));
+}
 }  // namespace
 
 void EvaluationOptions::check() const {
@@ -157,7 +160,7 @@ Evaluation evaluateDetections(const std::vector<detect::WindowDetection>& detect
         // true normal, folded into (-symmetry/2, symmetry/2].
         const Eigen::Vector3d x_true = g.cam_from_ring.linear().col(0), x_det = d.ring_x_cam - n_true * n_true.dot(d.ring_x_cam);
         if (x_det.squaredNorm() > 1e-12) {
-          const double angle = std::atan2(x_true.cross(x_det).dot(n_true), x_true.dot(x_det)) * 180.0 / M_PI;
+          const double angle = degreesFromRadians(std::atan2(x_true.cross(x_det).dot(n_true), x_true.dot(x_det)));
           s.roll_error_deg = std::abs(std::remainder(angle, options.roll_symmetry_deg));
         }
       }
@@ -193,7 +196,7 @@ nlohmann::json Evaluation::json() const {
 }
 
 PlotPanel centreErrorPanel(const Evaluation& ev) {
-  PlotPanel p{"centre error per event window", "px", {}, 0.0, -1.0};
+  PlotPanel p{"centre error per event window", "error (px)", {}, 0.0, -1.0};
   PlotSeries ring{"projected ring centre", cv::Scalar(200, 80, 0), PlotSeries::Style::kDots, {}};
   PlotSeries ellipse{"ellipse centre", cv::Scalar(0, 140, 255), PlotSeries::Style::kDots, {}};
   PlotSeries missed{"missed (ring visible)", cv::Scalar(0, 0, 220), PlotSeries::Style::kCrosses, {}};

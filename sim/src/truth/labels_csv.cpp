@@ -9,6 +9,7 @@
 #include "leo/core/atomic_file.h"
 #include "leo/core/csv_row.h"
 #include "leo/core/error.h"
+#include "leo/core/angle.h"
 
 namespace leo::sim {
 namespace {
@@ -29,11 +30,12 @@ void writeLabelsCsv(const std::filesystem::path& path, const std::vector<LabelRo
       const Eigen::Vector3d t = g.cam_from_ring.translation();
       const Eigen::Quaterniond q(g.cam_from_ring.linear());
       const auto& e = g.ellipse;
-      out << fmt::format("{:.17g},{:d},{:d},{:d},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
-                         "{:d},{:d},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
-                         r.t_s, g.visible, g.in_front, g.facing, g.fraction_in_image, t.x(), t.y(), t.z(), q.w(), q.x(),
-                         q.y(), q.z(), g.ellipse_valid, g.ellipse_exact, e.centre_px.x(), e.centre_px.y(), e.semi_major_px,
-                         e.semi_minor_px, e.angle_rad * 180.0 / M_PI, g.centre_px.x(), g.centre_px.y());
+      out << fmt::format(
+          "{:.17g},{:d},{:d},{:d},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
+          "{:d},{:d},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
+          r.t_s, g.visible, g.in_front, g.facing, g.fraction_in_image, t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z(), g.ellipse_valid,
+          g.ellipse_exact, e.centre_px.x(), e.centre_px.y(), e.semi_major_px, e.semi_minor_px, degreesFromRadians(e.angle_rad),
+          g.centre_px.x(), g.centre_px.y());
     }
   });
 }
@@ -52,7 +54,8 @@ std::vector<LabelRow> readLabelsCsv(const std::filesystem::path& path) {
     const std::vector<double> v = parseNumericCsvRow(path.string(), line_no, line, kColumns);
     LabelRow r;
     // A NaN time would be "nearest" to nothing and everything: every window would take its truth.
-    if (!std::isfinite(v[0])) throw InputError(fmt::format("{}:{}: column 1 (t_s): expected a finite time in seconds, got {}", path.string(), line_no, v[0]));
+    if (!std::isfinite(v[0]))
+      throw InputError(fmt::format("{}:{}: column 1 (t_s): expected a finite time in seconds, got {}", path.string(), line_no, v[0]));
     r.t_s = v[0];
     RingTruth& g = r.truth;
     g.visible = v[1] != 0.0, g.in_front = v[2] != 0.0, g.facing = v[3] != 0.0;
@@ -63,7 +66,7 @@ std::vector<LabelRow> readLabelsCsv(const std::filesystem::path& path) {
     g.ellipse_valid = v[12] != 0.0, g.ellipse_exact = v[13] != 0.0;
     g.ellipse.centre_px = {v[14], v[15]};
     g.ellipse.semi_major_px = v[16], g.ellipse.semi_minor_px = v[17];
-    g.ellipse.angle_rad = v[18] * M_PI / 180.0;
+    g.ellipse.angle_rad = radiansFromDegrees(v[18]);
     g.centre_px = {v[19], v[20]};
     rows.push_back(r);
   }

@@ -34,8 +34,7 @@ detect::Conic circleImageConic(const Eigen::Matrix3d& K, const Eigen::Isometry3d
   return c / c.norm();
 }
 
-RingTruth computeRingTruth(const render::CameraModel& camera, const Eigen::Isometry3d& cam_from_ring,
-                           const DockingPortGeometry& port) {
+RingTruth computeRingTruth(const render::CameraModel& camera, const Eigen::Isometry3d& cam_from_ring, const DockingPortGeometry& port) {
   RingTruth truth;
   truth.cam_from_ring = cam_from_ring;
   const Eigen::Vector3d t = cam_from_ring.translation();
@@ -92,7 +91,8 @@ void stampCapsule(cv::Mat& label, const Eigen::Vector2d& a, const Eigen::Vector2
 
 void fillConvexQuad(cv::Mat& label, const std::array<Eigen::Vector2d, 4>& quad) {
   double umin = quad[0].x(), umax = umin, vmin = quad[0].y(), vmax = vmin;
-  for (const auto& q : quad) umin = std::min(umin, q.x()), umax = std::max(umax, q.x()), vmin = std::min(vmin, q.y()), vmax = std::max(vmax, q.y());
+  for (const auto& q : quad)
+    umin = std::min(umin, q.x()), umax = std::max(umax, q.x()), vmin = std::min(vmin, q.y()), vmax = std::max(vmax, q.y());
   // Orientation-independent inside test: the centre is on the same side of all four edges.
   for (int v = std::max(0, static_cast<int>(std::ceil(vmin))); v <= std::min(label.rows - 1, static_cast<int>(std::floor(vmax))); ++v)
     for (int u = std::max(0, static_cast<int>(std::ceil(umin))); u <= std::min(label.cols - 1, static_cast<int>(std::floor(umax))); ++u) {
@@ -109,8 +109,8 @@ void fillConvexQuad(cv::Mat& label, const std::array<Eigen::Vector2d, 4>& quad) 
 
 }  // namespace
 
-cv::Mat drawRingLabel(const render::CameraModel& camera, const Eigen::Isometry3d& cam_from_ring,
-                      const DockingPortGeometry& port, int thickness_px) {
+cv::Mat drawRingLabel(const render::CameraModel& camera, const Eigen::Isometry3d& cam_from_ring, const DockingPortGeometry& port,
+                      int thickness_px) {
   cv::Mat label = cv::Mat::zeros(camera.height(), camera.width(), CV_8U);
   if (!port.present) return label;
   const auto points = circlePointsCam(cam_from_ring, port.ring_radius_m, kCurveSamples);
@@ -126,8 +126,7 @@ cv::Mat drawRingLabel(const render::CameraModel& camera, const Eigen::Isometry3d
   return label;
 }
 
-cv::Mat drawMarkerLabel(const render::CameraModel& camera, const Eigen::Isometry3d& cam_from_ring,
-                        const DockingPortGeometry& port) {
+cv::Mat drawMarkerLabel(const render::CameraModel& camera, const Eigen::Isometry3d& cam_from_ring, const DockingPortGeometry& port) {
   cv::Mat label = cv::Mat::zeros(camera.height(), camera.width(), CV_8U);
   if (!port.present) return label;
   for (int i = 0; i < 3; ++i) {

@@ -11,8 +11,7 @@ namespace leo {
 
 // Calls write(stream) on a temporary file and renames it to path when write returns normally.
 // Throws InputError when the directory cannot be written; removes the temporary on failure.
-void writeFileAtomically(const std::filesystem::path& path,
-                         const std::function<void(std::ostream&)>& write);
+void writeFileAtomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write);
 void writeFileAtomically(const std::filesystem::path& path, std::string_view contents);
 
 // The temporary name used for path (exposed so tests and cleanup can recognise leftovers).

@@ -17,7 +17,9 @@ class OptionError : public InputError {
  public:
   OptionError(std::string field, std::string expected, std::string got)
       : InputError("key '" + field + "': expected " + expected + ", got " + got),
-        field_(std::move(field)), expected_(std::move(expected)), got_(std::move(got)) {}
+        field_(std::move(field)),
+        expected_(std::move(expected)),
+        got_(std::move(got)) {}
   const std::string& field() const { return field_; }
   const std::string& expected() const { return expected_; }
   const std::string& got() const { return got_; }

@@ -23,8 +23,8 @@ class Progress {
   bool enabled() const { return enabled_; }
 
   // "[=====>    ] 45% 90/200 frames 3.2 frames/s ETA 0:34", width-limited.
-  static std::string formatLine(const std::string& label, std::uint64_t done, std::uint64_t total,
-                                const std::string& unit, double elapsed_s);
+  static std::string formatLine(const std::string& label, std::uint64_t done, std::uint64_t total, const std::string& unit,
+                                double elapsed_s);
 
  private:
   void draw(bool final_line);

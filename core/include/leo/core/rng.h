@@ -27,8 +27,7 @@ class RandomSequence {
  public:
   using Philox = r123::Philox4x64;
 
-  RandomSequence(std::uint64_t seed, RngStream stream, std::uint64_t i0 = 0, std::uint64_t i1 = 0,
-                 std::uint64_t i2 = 0)
+  RandomSequence(std::uint64_t seed, RngStream stream, std::uint64_t i0 = 0, std::uint64_t i1 = 0, std::uint64_t i2 = 0)
       : key_{{seed, static_cast<std::uint64_t>(stream)}}, ctr_{{i0, i1, i2, 0}} {}
 
   std::uint64_t nextU64() {

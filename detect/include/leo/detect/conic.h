@@ -27,8 +27,6 @@ Conic conicFromCoefficients(double A, double B, double C, double D, double E, do
 Conic conicFromEllipse(const Ellipse& e);
 // The ellipse a conic describes; nullopt for hyperbolas, parabolas, imaginary or degenerate conics.
 std::optional<Ellipse> ellipseFromConic(const Conic& c);
-// The same conic after image coordinates are mapped by x' = T x (T a 3×3 homography).
-Conic transformConic(const Conic& c, const Eigen::Matrix3d& T);
 // First-order (Sampson) distance of a point to the conic, in pixels.
 double sampsonDistance(const Conic& c, const Eigen::Vector2d& p);
 // Distance to the nearest point of the ellipse (Newton on the parametric form; exact to ~1e-9 px).

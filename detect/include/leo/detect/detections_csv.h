@@ -18,6 +18,6 @@ namespace leo::detect {
 void writeDetectionsCsv(const std::filesystem::path& path, const std::vector<WindowDetection>& detections);
 void writeDetectionTimingCsv(const std::filesystem::path& path, const std::vector<WindowDetection>& detections);
 std::filesystem::path detectionTimingPathFor(const std::filesystem::path& detections_csv);  // NAME_timing.csv
-std::vector<WindowDetection> readDetectionsCsv(const std::filesystem::path& path);  // InputError with file:line
+std::vector<WindowDetection> readDetectionsCsv(const std::filesystem::path& path);          // InputError with file:line
 
 }  // namespace leo::detect

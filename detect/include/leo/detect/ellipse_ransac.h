@@ -15,11 +15,11 @@ namespace leo::detect {
 
 struct RansacEllipseOptions {
   int max_iterations = 2000;
-  double confidence = 0.999;           // adaptive stop: enough iterations to draw one clean sample
-  double inlier_threshold_px = 1.5;    // Sampson distance
-  int min_inliers = 30;                // γ_I
-  double min_inlier_fraction = 0.0;    // of all points, on top of min_inliers
-  double min_axis_ratio = 0.15;        // γ_A: minor / major
+  double confidence = 0.999;         // adaptive stop: enough iterations to draw one clean sample
+  double inlier_threshold_px = 1.5;  // Sampson distance
+  int min_inliers = 30;              // γ_I
+  double min_inlier_fraction = 0.0;  // of all points, on top of min_inliers
+  double min_axis_ratio = 0.15;      // γ_A: minor / major
   double min_semi_minor_px = 3.0, max_semi_major_px = 400.0;
   int refinement_rounds = 5;
   // Hypotheses are ranked by inliers × coverage², coverage being the fraction of this many equal
@@ -28,7 +28,7 @@ struct RansacEllipseOptions {
   // the way round even with more inliers. 0: rank by inlier count alone.
   int coverage_sectors = 24;
   std::uint64_t seed = 1;  // the scenario's seed, not a key of its own
-  void check() const;  // throws OptionError naming the field
+  void check() const;      // throws OptionError naming the field
 
   template <class Archive>
   void visit(Archive& a) {

@@ -21,7 +21,7 @@ struct EllipseRefineOptions {
   double blur_sigma_px = 1.0;     // smooths the probability so the objective has a usable slope
   double max_axis_change = 0.25;  // the refined axes stay within this fraction of the start's
   double max_centre_shift_px = 6.0;
-  double initial_step_px = 1.0;   // the simplex's first steps in centre and axes
+  double initial_step_px = 1.0;  // the simplex's first steps in centre and axes
   // Absolute bounds on the axes besides max_axis_change (the pipeline passes RANSAC's, which carry
   // the tracking gate).
   double min_semi_minor_px = 1.0, max_semi_major_px = std::numeric_limits<double>::infinity();

@@ -13,8 +13,8 @@ struct EventWindowOptions {
   enum class Mode { kCount, kTime };
   Mode mode = Mode::kCount;
   int events_per_window = 20000;
-  double window_s = 0.01;           // kTime
-  int min_events = 2000;            // kTime: shorter windows are skipped
+  double window_s = 0.01;  // kTime
+  int min_events = 2000;   // kTime: shorter windows are skipped
   void check() const;
 
   template <class Archive>
@@ -27,7 +27,7 @@ struct EventWindowOptions {
 };
 
 struct EventWindow {
-  std::size_t begin = 0, end = 0;   // [begin, end) into the stream
+  std::size_t begin = 0, end = 0;  // [begin, end) into the stream
   std::int64_t t_start_ns = 0, t_end_ns = 0;
 };
 

@@ -12,18 +12,18 @@
 namespace leo::detect {
 
 struct MarkerLayout {
-  double radius_m = 0.14;                               // marker centres from the ring centre
+  double radius_m = 0.14;                                  // marker centres from the ring centre
   std::array<double, 3> angles_deg{{90.0, 210.0, 330.0}};  // from the ring frame's x axis, about z
-  double length_m = 0.030;                              // the side along the circle
-  double width_m = 0.015;                               // the radial side
+  double length_m = 0.030;                                 // the side along the circle
+  double width_m = 0.015;                                  // the radial side
   // Symmetry of the layout: roll is found modulo this (three markers 120° apart: 120°).
   double symmetryDeg() const;
 };
 
 struct MarkerFit {
-  int pose = 0;              // index into the candidate poses
-  double roll_rad = 0.0;     // ring x axis about the normal, from the in-plane axis closest to camera x, in [0, symmetry)
-  double score = 0.0;        // events along the three markers' outlines at that roll (bilinear, 8 points an edge)
+  int pose = 0;           // index into the candidate poses
+  double roll_rad = 0.0;  // ring x axis about the normal, from the in-plane axis closest to camera x, in [0, symmetry)
+  double score = 0.0;     // events along the three markers' outlines at that roll (bilinear, 8 points an edge)
   // The score over the same outlines half a symmetry period round (between the markers), each plus
   // one: about 1 when no marker stands out.
   double contrast = 0.0;

@@ -48,7 +48,8 @@ struct DetectionOptions {
     a.section("ransac", ransac, "the RANSAC ellipse fit on the skeleton");
     a.section("refine", refine, "RANSAC's ellipse moved onto the ridge of the filter's output");
     a("use_markers", use_markers, "look for the three markers to pick the circle pose and give the roll");
-    a("min_marker_contrast", min_marker_contrast, "the roll is reported where the markers' outlines hold this many times the events of the same outlines half a period round");
+    a("min_marker_contrast", min_marker_contrast,
+      "the roll is reported where the markers' outlines hold this many times the events of the same outlines half a period round");
     a.section("tracker", tracker, "the temporal filter over the windows' poses");
     a("track_roi", track_roi, "after a detection, search the next window around it first");
     a("roi_scale", roi_scale, "that square's half side, in semi-major axes of the last ellipse");
@@ -72,18 +73,18 @@ struct TrackedPose {
 struct WindowDetection {
   EventWindow window;
   bool found = false;
-  Ellipse ellipse;                // undistorted pixel coordinates (refined when refine.enabled)
+  Ellipse ellipse;  // undistorted pixel coordinates (refined when refine.enabled)
   int inliers = 0, skeleton_pixels = 0;
   // Mean filter probability along the found ellipse's perimeter (ellipse_refine.h), in [0, 1]:
   // how much of the ring the filter saw. NaN when not measured.
   double support = std::nan("");
-  CirclePose pose, alternative;   // the two circle poses; `pose` is the markers' choice, or continues the last normal
+  CirclePose pose, alternative;  // the two circle poses; `pose` is the markers' choice, or continues the last normal
   // The ring frame's x axis in the camera frame, from the markers (roll about the normal, modulo
   // the markers' symmetry); NaN when they were not found.
   Eigen::Vector3d ring_x_cam = Eigen::Vector3d::Constant(std::nan(""));
   double marker_contrast = std::nan("");
   TrackedPose tracked;
-  bool used_roi = false;          // found inside the tracking square (false: the whole frame was searched)
+  bool used_roi = false;  // found inside the tracking square (false: the whole frame was searched)
   StageTimings timing;
 };
 
@@ -93,7 +94,7 @@ struct WindowDetection {
 struct DetectionTrace {
   int width = 0, height = 0;
   std::vector<float> histogram, probability;
-  std::vector<float> markers;  // the marker head's map (the model has one), else empty
+  std::vector<float> markers;                      // the marker head's map (the model has one), else empty
   std::vector<Eigen::Vector2d> skeleton, inliers;  // undistorted pixels, as RANSAC saw them
 };
 
@@ -114,8 +115,23 @@ class DetectionPipeline {
   };
   // Filter → skeleton → RANSAC → pose over one region of the histogram.
   // counts: the histogram summed over its channels (events per pixel), for the markers.
-  bool detectIn(const std::vector<float>& histogram, const std::vector<float>& counts, float peak, const Region& region, const WindowDetection* previous, WindowDetection& d,
-                DetectionTrace* trace) const;
+  bool detectIn(const std::vector<float>& histogram, const std::vector<float>& counts, float peak, const Region& region,
+                const WindowDetection* previous, WindowDetection& d, DetectionTrace* trace) const;
+  // The ring filter's output over a region and its context border (crop: where it lies).
+  struct FilteredRegion {
+    Region crop;
+    std::vector<float> probability;  // crop.width × crop.height
+    std::vector<float> marker_map;   // the marker head's, over the whole frame; empty without one
+  };
+  FilteredRegion filterRegion(const std::vector<float>& histogram, float peak, const Region& roi, WindowDetection& d,
+                              DetectionTrace* trace) const;
+  // The skeleton's points inside the region, undistorted.
+  std::vector<Eigen::Vector2d> skeletonIn(const FilteredRegion& f, const Region& roi, WindowDetection& d) const;
+  // The RANSAC ellipse moved to where the ring probability supports it best; false below the support gate.
+  bool refineOnProbability(const FilteredRegion& f, const RansacEllipseOptions& ransac, Ellipse& ellipse, Conic& conic,
+                           WindowDetection& d) const;
+  // The two circle poses of the conic, ordered by the markers or the track; false for a conic with none.
+  bool choosePose(const Conic& conic, const std::vector<float>& marker_evidence, const WindowDetection* previous, WindowDetection& d) const;
   const RingFilter& filter_;
   const render::CameraModel& camera_;
   DetectionOptions options_;

@@ -12,9 +12,9 @@
 
 namespace leo::detect {
 
-
 // The filtered pose of every window, in order (valid false before the first detection and after a
 // dropped track). roll_symmetry_deg: the markers' (120° for three equal ones).
-std::vector<TrackedPose> trackPoses(const std::vector<WindowDetection>& detections, const PoseTrackerOptions& options, double roll_symmetry_deg);
+std::vector<TrackedPose> trackPoses(const std::vector<WindowDetection>& detections, const PoseTrackerOptions& options,
+                                    double roll_symmetry_deg);
 
 }  // namespace leo::detect

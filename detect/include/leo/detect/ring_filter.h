@@ -17,13 +17,13 @@
 namespace leo::detect {
 
 struct RingFilterOptions {
-  int base_channels = 16;   // 16 → 32 → 64 down the encoder
+  int base_channels = 16;  // 16 → 32 → 64 down the encoder
   bool skip_connections = true;
-  int input_channels = 1;   // 1: all events; 2: ON and OFF planes
-  int levels = 3;           // pooling stages; level k runs at 1/2^k of the input's resolution
-  int convs_per_level = 1;  // 3×3 convs at each encoder level but the first (full resolution: one)
-  int bottleneck_convs = 0; // 3×3 convs at the coarsest resolution, 1/2^levels
-  int max_channels = 256;   // channels double down the encoder up to this
+  int input_channels = 1;    // 1: all events; 2: ON and OFF planes
+  int levels = 3;            // pooling stages; level k runs at 1/2^k of the input's resolution
+  int convs_per_level = 1;   // 3×3 convs at each encoder level but the first (full resolution: one)
+  int bottleneck_convs = 0;  // 3×3 convs at the coarsest resolution, 1/2^levels
+  int max_channels = 256;    // channels double down the encoder up to this
   // A second output: the probability that a pixel lies on one of the three markers (trained on the
   // dataset's marker labels). The markers pick the circle pose and give the roll; in the raw counts
   // of a cluttered window (a glint, gold foil) they hardly stand out.
@@ -35,27 +35,27 @@ struct RingFilterOptions {
 
 struct TrainingSample {
   int width = 0, height = 0;
-  std::vector<float> histogram;       // input_channels × height × width event counts
-  std::vector<std::uint8_t> label;    // height × width, 1 on the ring label (3 px thick)
+  std::vector<float> histogram;            // input_channels × height × width event counts
+  std::vector<std::uint8_t> label;         // height × width, 1 on the ring label (3 px thick)
   std::vector<std::uint8_t> marker_label;  // height × width, 1 on the markers; empty when not made
-  std::string sequence;               // train/validation split is by sequence, never within one
+  std::string sequence;                    // train/validation split is by sequence, never within one
 };
 
 struct TrainingOptions {
   int epochs = 10;
   int batch_size = 8;
   double learning_rate = 1e-3;
-  double dice_weight = 0.5;           // loss = BCE + dice_weight · (1 - Dice)
-  double validation_fraction = 0.2;   // of sequences
+  double dice_weight = 0.5;          // loss = BCE + dice_weight · (1 - Dice)
+  double validation_fraction = 0.2;  // of sequences
   // 0: whole windows. Otherwise square crops of this side (a multiple of 2^levels), a fresh one per
   // sample each epoch; ring_crop_fraction of them hold part of the ring where the sample has one.
   int crop_px = 0;
   double ring_crop_fraction = 0.7;
-  bool flips = false;                 // random horizontal and vertical flips
+  bool flips = false;  // random horizontal and vertical flips
   // Focal loss's γ: 0 is plain BCE; larger weights the pixels the network gets wrong (a glint's
   // bright edge called ring) over the many easy dark ones.
   double focal_gamma = 0.0;
-  double marker_weight = 1.0;         // the marker head's loss beside the ring's (marker_head only)
+  double marker_weight = 1.0;  // the marker head's loss beside the ring's (marker_head only)
   std::uint64_t seed = 1;
   int threads = 0;
   void check() const;

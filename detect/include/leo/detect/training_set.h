@@ -19,10 +19,10 @@ namespace leo::detect {
 // The ring's ground truth for a sample (what samples.csv carries besides the file).
 struct SampleTruth {
   bool visible = false;
-  Eigen::Vector3d t_m = Eigen::Vector3d::Zero();             // cam_from_ring translation
-  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();     // cam_from_ring rotation
+  Eigen::Vector3d t_m = Eigen::Vector3d::Zero();          // cam_from_ring translation
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();  // cam_from_ring rotation
   bool ellipse_valid = false;
-  Ellipse ellipse;                                           // the ring's centre line in the image
+  Ellipse ellipse;  // the ring's centre line in the image
 };
 
 struct TrainingSampleInfo {
@@ -40,6 +40,8 @@ void writeTrainingIndex(const std::filesystem::path& csv, const std::vector<Trai
 // Throws InputError naming the file and line for anything malformed.
 std::vector<TrainingSampleInfo> readTrainingIndex(const std::filesystem::path& csv, int* width, int* height);
 std::vector<TrainingSample> readTrainingSet(const std::filesystem::path& dir);
+// One sample file of a set whose index says width × height (its sequence left empty).
+TrainingSample readTrainingSample(const std::filesystem::path& file, int width, int height);
 // Several sets as one (e.g. the listed sequences and a randomised build): their samples in the
 // order given. Throws InputError if two hold a sequence of the same name, since training splits
 // by sequence name and would otherwise merge them (the same folder given twice, for one).

@@ -34,10 +34,10 @@ struct ApsOptions {
   double full_well_e = 20000.0;
   double conversion_gain_dn_per_e = 0.05;  // a full well lands at 1016 DN with the black level: the well clips first
   double black_level_dn = 16.0;
-  double read_noise_e = 32.0;       // full well / read noise ≈ 56 dB, the DAVIS 346's stated APS range
+  double read_noise_e = 32.0;  // full well / read noise ≈ 56 dB, the DAVIS 346's stated APS range
   double dark_current_e_per_s = 50.0;
-  double prnu_sigma = 0.01;         // gain mismatch, relative
-  double dsnu_e_per_s = 10.0;       // dark-current mismatch, σ
+  double prnu_sigma = 0.01;    // gain mismatch, relative
+  double dsnu_e_per_s = 10.0;  // dark-current mismatch, σ
   int adc_bits = 10;
   // Rendered instants inside one exposure beyond its start (motion blur); 0: its start alone, held
   // over the exposure (no blur, for exposures short against the motion: the bench's 0.5 ms).
@@ -77,10 +77,10 @@ double photonsPerLuxSecond(const ApsOptions& o);
 
 struct ApsFrame {
   int width = 0, height = 0, channels = 1;
-  std::uint64_t index = 0;             // the frame_index it was read out as
+  std::uint64_t index = 0;  // the frame_index it was read out as
   std::int64_t t_start_ns = 0, t_end_ns = 0;
-  std::vector<std::uint16_t> dn;       // width × height × channels, interleaved, 0 .. 2^bits − 1
-  std::vector<std::uint8_t> saturated; // width × height: 1 when any channel clipped (full well or ADC)
+  std::vector<std::uint16_t> dn;        // width × height × channels, interleaved, 0 .. 2^bits − 1
+  std::vector<std::uint8_t> saturated;  // width × height: 1 when any channel clipped (full well or ADC)
   // Percentage of saturated pixels, over the whole frame or over the pixels where mask is non-zero
   // (0 when the mask is empty).
   double saturatedPercent() const;
@@ -124,8 +124,8 @@ class ApsSensor {
 
  private:
   ApsOptions options_;
-  std::vector<float> gain_;         // per pixel, 1 + PRNU
-  std::vector<float> dark_e_per_s_; // per pixel, dark current + DSNU
+  std::vector<float> gain_;          // per pixel, 1 + PRNU
+  std::vector<float> dark_e_per_s_;  // per pixel, dark current + DSNU
 };
 
 }  // namespace leo::eventcam
@@ -146,7 +146,9 @@ class ApsRecorder {
   std::int64_t exposureStartNs(std::uint64_t k) const;
   std::int64_t exposureEndNs(std::uint64_t k) const { return exposureStartNs(k) + secondsToNs(sensor_.options().exposure_s); }
   // The sub-frame time after which exposure k is read out: its end, or its start where that is held.
-  std::int64_t readOutNs(std::uint64_t k) const { return sensor_.options().sub_frames_per_exposure == 0 ? exposureStartNs(k) : exposureEndNs(k); }
+  std::int64_t readOutNs(std::uint64_t k) const {
+    return sensor_.options().sub_frames_per_exposure == 0 ? exposureStartNs(k) : exposureEndNs(k);
+  }
   std::uint64_t nextFrameIndex() const { return next_; }
   const ApsOptions& options() const { return sensor_.options(); }
   // For resuming (every finished frame taken; an open exposure is saved with its partial sums).

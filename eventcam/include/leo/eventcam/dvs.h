@@ -29,6 +29,8 @@ class RandomSequence;
 }
 
 namespace leo::eventcam {
+struct QuietFrame;  // dvs_quiet_pixels.h: the fast path over a row's quiet pixels
+struct QuietRun;
 
 struct DvsOptions {
   int width = 346, height = 260;
@@ -37,19 +39,19 @@ struct DvsOptions {
   double reset_noise_sigma = 0.0;                  // added to the reference at each event
   double refractory_s = 0.5e-3;
   bool lowpass = true;
-  int lowpass_order = 1;                    // 2: two equal first-order stages in cascade
-  double cutoff_hz = 300.0;                 // at and above reference_illuminance_lux
-  double min_cutoff_hz = 1.0;               // the photoreceptor never freezes completely
-  double reference_illuminance_lux = 1000.0;  // sensor-plane lux at which the cutoff saturates
-  double dark_illuminance_lux = 0.05;       // linear below, log above (dark-current equivalent)
+  int lowpass_order = 1;                              // 2: two equal first-order stages in cascade
+  double cutoff_hz = 300.0;                           // at and above reference_illuminance_lux
+  double min_cutoff_hz = 1.0;                         // the photoreceptor never freezes completely
+  double reference_illuminance_lux = 1000.0;          // sensor-plane lux at which the cutoff saturates
+  double dark_illuminance_lux = 0.05;                 // linear below, log above (dark-current equivalent)
   double leak_rate_hz = 0.01, leak_rate_sigma = 0.5;  // log-normal per pixel, mean leak_rate_hz
-  double shot_noise_rate_hz = 0.001;        // per pixel in the dark; falls as E_ref / (E + E_ref)
+  double shot_noise_rate_hz = 0.001;                  // per pixel in the dark; falls as E_ref / (E + E_ref)
   double hot_pixel_fraction = 0.0, hot_pixel_rate_hz = 200.0;
   double dead_pixel_fraction = 0.0;
   double latency_s = 0.0, jitter_s = 0.0;
-  double max_step_fraction = 0.2;           // of the smaller threshold, per sub-step (second order)
+  double max_step_fraction = 0.2;  // of the smaller threshold, per sub-step (second order)
   std::uint64_t seed = 1;
-  int threads = 0;                          // 0: all cores
+  int threads = 0;  // 0: all cores
   void check() const;
 
   // The sensor size (the camera's), the seed (the scenario's) and the threads (the run's) are not
@@ -75,7 +77,8 @@ struct DvsOptions {
     a("dead_pixel_fraction", dead_pixel_fraction, "share of pixels that never fire");
     a("latency_s", latency_s, "added to every event's time");
     a("jitter_s", jitter_s, "σ of a normal jitter on every event's time");
-    a("max_step_fraction", max_step_fraction, "`lowpass_order: 2` sub-steps, as a fraction of the smaller threshold (first order is solved exactly)");
+    a("max_step_fraction", max_step_fraction,
+      "`lowpass_order: 2` sub-steps, as a fraction of the smaller threshold (first order is solved exactly)");
   }
 };
 
@@ -107,20 +110,57 @@ class DvsEmulator {
  private:
   // What only the exact per-pixel path reads (the fast path's state is in the arrays below).
   struct alignas(64) PixelState {  // one cache line: the exact path's first touch is a miss
-    double y1 = 0.0;     // first stage of a second-order low-pass (= y for first order)
+    double y1 = 0.0;               // first stage of a second-order low-pass (= y for first order)
     bool hot = false, dead = false;
     // Shot and hot-pixel events are scheduled ahead (shot noise by thinning at its dark rate), so a
     // quiet pixel costs no random draw per frame and the noise does not depend on frame timing.
     std::int64_t next_shot_ns = 0, next_hot_ns = 0;
     std::uint64_t shot_draws = 0, hot_draws = 0;
   };
-  std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width) + static_cast<std::size_t>(x); }
-  void simulatePixel(std::size_t i, double x0, double x1, double e0, double e1, std::int64_t t0_ns, std::int64_t t1_ns, std::vector<Event>& out);
+  std::size_t index(int x, int y) const {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width) + static_cast<std::size_t>(x);
+  }
+  void initialiseFromFirstFrame(const std::vector<float>& lux, std::int64_t t_ns);
+  // The fast path's view of a row: pointers into the state arrays at the row's first pixel.
+  QuietRun quietRunOfRow(int row, const std::vector<float>& lux);
+  // One row of a frame: the fast path over its quiet pixels, the exact one over the rest, and the
+  // scheduled noise; its events into row_events_[row].
+  void simulateRow(int row, const QuietFrame& frame, const std::vector<float>& lux, std::int64_t t_ns);
+  void simulatePixel(std::size_t i, double x0, double x1, double e0, double e1, std::int64_t t0_ns, std::int64_t t1_ns,
+                     std::vector<Event>& out);
+  // Pixel i's frame interval as its stages see it: the input's log (x) and linear (e) ends and the
+  // times, and the change detector's state (photoreceptor y, reference, refractory) they advance.
+  struct PixelSpan {
+    std::size_t i = 0;
+    double x0 = 0.0, x1 = 0.0, e0 = 0.0, e1 = 0.0;
+    std::int64_t t0_ns = 0, t1_ns = 0;
+    double span_ns = 0.0, y = 0.0, ref = 0.0;
+    bool reset_pending = false;
+    std::int64_t ready_ns = 0;
+  };
+  // One sub-step of the second-order path: its ends (times in ns), the photoreceptor output at them
+  // and the leak's drift of the reference over it.
+  struct SecondOrderStep {
+    double ta = 0.0, tb = 0.0, ya = 0.0, yb = 0.0, drift = 0.0;
+  };
+  // A first-order (or no) low-pass: exact crossings piece by piece.
+  void advanceFirstOrderPixel(PixelSpan& s, RandomSequence& rng, std::vector<Event>& out) const;
+  // Two low-pass stages in cascade: sub-steps, each solved exactly for the photoreceptor, the
+  // crossings interpolated linearly inside it.
+  void advanceSecondOrderPixel(PixelSpan& s, RandomSequence& rng, std::vector<Event>& out);
+  int secondOrderSteps(const PixelSpan& s) const;
+  // The second stage's output at the step's end (the first stage's kept in p.y1).
+  double secondOrderPhotoreceptor(PixelState& p, double xa, double xb, double ya, double h, bool single_step, double& fast_decay) const;
+  // The change detector over one sub-step: its events, the refractory state; returns the reference
+  // at the step's end before the leak's drift over it is taken off.
+  double secondOrderCrossings(PixelSpan& s, const SecondOrderStep& step, RandomSequence& rng, std::vector<Event>& out) const;
   // Pixel i's scheduled shot and hot-pixel events in (t0, t1], and the next ones scheduled. They move
   // neither the photoreceptor nor the reference, so a quiet pixel with noise due needs only this.
-  void emitScheduledNoise(std::size_t i, double e0, double e1, std::int64_t t0_ns, std::int64_t t1_ns, RandomSequence& rng, std::vector<Event>& out);
+  void emitScheduledNoise(std::size_t i, double e0, double e1, std::int64_t t0_ns, std::int64_t t1_ns, RandomSequence& rng,
+                          std::vector<Event>& out);
   // unit_jitter: a standard normal for the timing jitter (drawn from rng when not given).
-  void emit(std::size_t i, double t_ns, int polarity, EventLabel label, RandomSequence& rng, std::vector<Event>& out, double unit_jitter = NAN) const;
+  void emit(std::size_t i, double t_ns, int polarity, EventLabel label, RandomSequence& rng, std::vector<Event>& out,
+            double unit_jitter = NAN) const;
   // Pixel i's next scheduled noise event, or -inf where it needs the exact path whatever its input
   // (dead, second-order low-pass).
   double dueNs(std::size_t i) const;
@@ -132,7 +172,7 @@ class DvsEmulator {
 
   DvsOptions options_;
   double log_reference_ = 0.0, fast_tau_s_ = 0.0;  // log E_ref; τ at the maximum cutoff
-  double log_slowest_ = 0.0;                        // the input log at and below which the cutoff is at its minimum
+  double log_slowest_ = 0.0;                       // the input log at and below which the cutoff is at its minimum
   double log_dark_ = 0.0;
   // Per-pixel state as separate arrays, so the quiet-pixel fast path (dvs_quiet_pixels.h) runs
   // through them in vectors. The leak drifts the reference continuously; ref_ holds its value at
@@ -163,7 +203,7 @@ class DvsEmulator {
   std::vector<int> flagged_, noisy_;
   std::vector<float> flagged_e0_, flagged_x0_, noisy_e0_;
   EventSorter sorter_;
-  std::shared_ptr<tbb::task_arena> arena_;       // when options_.threads > 0; made on first use (copies share it)
+  std::shared_ptr<tbb::task_arena> arena_;  // when options_.threads > 0; made on first use (copies share it)
 };
 
 }  // namespace leo::eventcam

@@ -7,7 +7,7 @@ namespace leo::eventcam {
 
 struct OpticsOptions {
   double f_number = 1.4;
-  double transmission = 0.9;    // lens transmission T
+  double transmission = 0.9;  // lens transmission T
   bool cos4_falloff = true;
   void check() const;
 

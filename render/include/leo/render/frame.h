@@ -9,16 +9,16 @@ namespace leo::render {
 
 struct Frame {
   int width = 0, height = 0;
-  std::vector<float> rgb;             // 3 per pixel, row-major; 32-bit: glints reach 1e9 cd/m²
-  std::vector<float> luminance;       // cd/m²
-  std::vector<float> depth_m;         // camera-frame z of the first hit through the pixel centre; 0 = none
-  std::vector<float> normal;          // 3 per pixel, world frame, of the first hit
+  std::vector<float> rgb;                // 3 per pixel, row-major; 32-bit: glints reach 1e9 cd/m²
+  std::vector<float> luminance;          // cd/m²
+  std::vector<float> depth_m;            // camera-frame z of the first hit through the pixel centre; 0 = none
+  std::vector<float> normal;             // 3 per pixel, world frame, of the first hit
   std::vector<std::uint32_t> object_id;  // of the first hit; 0 = background
   std::vector<float> motion_px_s;        // 2 per pixel: screen-space velocity of the first hit (0 without motion)
   std::vector<std::uint32_t> samples;    // paths averaged per pixel (adaptive sampling varies it); empty: unknown
   // Named 0/1 masks (ring, markers, ...), made by whoever knows what the object ids mean.
   std::vector<std::pair<std::string, std::vector<std::uint8_t>>> masks;
-  std::uint64_t rays_traced = 0;         // every ray cast: camera, bounce and shadow rays, AOV rays
+  std::uint64_t rays_traced = 0;  // every ray cast: camera, bounce and shadow rays, AOV rays
 
   Frame() = default;
   Frame(int w, int h);

@@ -16,8 +16,8 @@ namespace leo::render {
 
 struct PathEstimate {
   Rgb direct = Rgb::Zero();
-  Rgb incident = Rgb::Zero();    // split only: the filtered light reaching the first vertex / throughput
-  Rgb throughput = Rgb::Zero();  // split only: the first vertex's f cos θ / pdf
+  Rgb incident = Rgb::Zero();       // split only: the filtered light reaching the first vertex / throughput
+  Rgb throughput = Rgb::Zero();     // split only: the first vertex's f cos θ / pdf
   std::int64_t first_surface = -1;  // split only: diffuseSurfaceKey of where the camera ray landed
   bool split = false;
   Rgb total() const { return split ? Rgb(direct + throughput * incident) : direct; }

@@ -38,9 +38,7 @@ inline std::uint32_t laineKarras(std::uint32_t x, std::uint32_t seed) {
   x ^= x * 0x8d22f6e6u;
   return x;
 }
-inline std::uint32_t nestedUniformScramble(std::uint32_t x, std::uint32_t seed) {
-  return reverseBits(laineKarras(reverseBits(x), seed));
-}
+inline std::uint32_t nestedUniformScramble(std::uint32_t x, std::uint32_t seed) { return reverseBits(laineKarras(reverseBits(x), seed)); }
 
 // The first two Sobol' dimensions: van der Corput, and the one whose direction numbers follow
 // v_{k+1} = v_k ^ (v_k >> 1). Together they form a (0, 2)-sequence: every power-of-two prefix puts
@@ -107,8 +105,9 @@ class PathSampler {
     }
     const std::uint32_t seed = dimensionSeed();
     const std::uint32_t index = sobol_detail::nestedUniformScramble(sample_, sobol_detail::mix32(seed ^ 0x5bd1e995u));
-    return {sobol_detail::toUnit(sobol_detail::nestedUniformScramble(sobol_detail::sobolDim0(index), sobol_detail::mix32(seed ^ 0x68e31da4u))),
-            sobol_detail::toUnit(sobol_detail::nestedUniformScramble(sobol_detail::sobolDim1(index), sobol_detail::mix32(seed ^ 0xb5297a4du)))};
+    return {
+        sobol_detail::toUnit(sobol_detail::nestedUniformScramble(sobol_detail::sobolDim0(index), sobol_detail::mix32(seed ^ 0x68e31da4u))),
+        sobol_detail::toUnit(sobol_detail::nestedUniformScramble(sobol_detail::sobolDim1(index), sobol_detail::mix32(seed ^ 0xb5297a4du)))};
   }
 
  private:

@@ -26,13 +26,14 @@ struct AdaptiveSamplingOptions {
   bool enabled = false;
   int min_samples_per_pixel = 4;
   int max_samples_per_pixel = 256;
-  double target_log_error = 0.02;   // natural-log units, as the DVS thresholds
+  double target_log_error = 0.02;  // natural-log units, as the DVS thresholds
   double log_floor_cd_m2 = 0.1;
   void check() const;
 
   template <class Archive>
   void visit(Archive& a) {
-    a("enabled", enabled, "a pixel doubles its samples while the largest standard error of ln(Y + floor) in its 3 × 3 neighbourhood is above the target");
+    a("enabled", enabled,
+      "a pixel doubles its samples while the largest standard error of ln(Y + floor) in its 3 × 3 neighbourhood is above the target");
     a("min_samples_per_pixel", min_samples_per_pixel, "every pixel's first pass");
     a("max_samples_per_pixel", max_samples_per_pixel, "no pixel takes more");
     a("target_log_error", target_log_error, "standard error of ln(Y + floor) to reach, natural-log units like the DVS thresholds");
@@ -54,11 +55,11 @@ struct AdaptiveSamplingOptions {
 enum class LightSampling { kPower, kAll, kAllAtFirstVertex, kEstimated };
 
 struct RenderOptions {
-  int samples_per_pixel = 64;   // every pixel's count, unless adaptive sampling is enabled
+  int samples_per_pixel = 64;  // every pixel's count, unless adaptive sampling is enabled
   AdaptiveSamplingOptions adaptive;
   SamplerKind sampler = SamplerKind::kIndependent;
   LightSampling light_sampling = LightSampling::kPower;
-  int max_depth = 6;            // path vertices after the camera
+  int max_depth = 6;  // path vertices after the camera
   int roulette_start_depth = 3;
   // Where the camera ray lands on a diffuse surface, the light it receives from other surfaces and
   // from the wide lamps is averaged over the pixels within this radius on the same flat piece of
@@ -69,7 +70,7 @@ struct RenderOptions {
   // all be traced.
   double diffuse_filter_path_share = 1.0;
   std::uint64_t seed = 1;
-  int threads = 0;              // 0: all cores
+  int threads = 0;  // 0: all cores
   void check() const;
 };
 
@@ -88,12 +89,11 @@ Frame renderFrame(const SceneInstant& scene, const CameraModel& camera, const Ei
 // camera's own dimensions). time: the path's moment in an open shutter, in [0, 1]
 // (SceneInstant::hasShutter). With a cache, still_path says whether every ray kept clear of its
 // moving groups. With parts, the estimate split for the diffuse filter (path_estimate.h) as well.
-Rgb tracePath(const SceneInstant& scene, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-              const RenderOptions& options, PathSampler& sampler, std::uint64_t* rays_traced = nullptr, double time = 0.0,
-              const StaticSampleCache* cache = nullptr, bool* still_path = nullptr, PathEstimate* parts = nullptr);
+Rgb tracePath(const SceneInstant& scene, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, const RenderOptions& options,
+              PathSampler& sampler, std::uint64_t* rays_traced = nullptr, double time = 0.0, const StaticSampleCache* cache = nullptr,
+              bool* still_path = nullptr, PathEstimate* parts = nullptr);
 // The same with the options' sampler keyed by (pixel, sample) (exposed for analytic tests).
-Rgb tracePath(const SceneInstant& scene, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-              const RenderOptions& options, std::uint64_t pixel_index, std::uint64_t sample_index,
-              std::uint64_t* rays_traced = nullptr, double time = 0.0);
+Rgb tracePath(const SceneInstant& scene, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, const RenderOptions& options,
+              std::uint64_t pixel_index, std::uint64_t sample_index, std::uint64_t* rays_traced = nullptr, double time = 0.0);
 
 }  // namespace leo::render

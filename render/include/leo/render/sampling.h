@@ -10,7 +10,7 @@ namespace leo::render {
 inline Eigen::Vector3d unit(const Eigen::Vector3d& v) { return v * (1.0 / std::sqrt(v.squaredNorm())); }
 
 struct Frame3 {
-  Eigen::Vector3d t, b, n;  // orthonormal, right-handed
+  Eigen::Vector3d t, b, n;                             // orthonormal, right-handed
   static Frame3 fromNormal(const Eigen::Vector3d& n);  // Duff et al. 2017, branchless
   static Frame3 fromNormalTangent(const Eigen::Vector3d& n, const Eigen::Vector3d& tangent);
   Eigen::Vector3d toLocal(const Eigen::Vector3d& v) const { return {v.dot(t), v.dot(b), v.dot(n)}; }

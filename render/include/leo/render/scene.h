@@ -16,16 +16,16 @@
 namespace leo::render {
 
 struct SurfaceHit {
-  Eigen::Vector3d p;           // world
-  Eigen::Vector3d ng;          // geometric normal, world, unit, facing the incoming ray
-  Eigen::Vector3d ns;          // shading normal, world, unit, same side as ng
-  double t;                    // ray parameter (m for unit directions)
+  Eigen::Vector3d p;                                  // world
+  Eigen::Vector3d ng;                                 // geometric normal, world, unit, facing the incoming ray
+  Eigen::Vector3d ns;                                 // shading normal, world, unit, same side as ng
+  double t;                                           // ray parameter (m for unit directions)
   Eigen::Vector2d uv = Eigen::Vector2d::Zero();       // texture coordinates (zero when the mesh has none)
   Eigen::Vector3d tangent = Eigen::Vector3d::Zero();  // world, along +u; zero when the mesh has none
-  Rgb tint = Rgb::Ones();      // the albedo texture's factor on the material's reflectance
-  int shape = -1;              // index into the description's shapes, or -1 for a light
-  int light = -1;              // index into Scene::lights() for emitter hits
-  int instance = -1;           // the group instance that was hit
+  Rgb tint = Rgb::Ones();                             // the albedo texture's factor on the material's reflectance
+  int shape = -1;                                     // index into the description's shapes, or -1 for a light
+  int light = -1;                                     // index into Scene::lights() for emitter hits
+  int instance = -1;                                  // the group instance that was hit
 };
 
 using GroupPoses = std::map<std::string, Eigen::Isometry3d>;  // world_from_group; missing = identity
@@ -102,7 +102,8 @@ class SceneInstant {
 
   const Scene& scene() const { return scene_; }
   // time: where in the open shutter the ray is, in [0, 1] (ignored without a shutter).
-  std::optional<SurfaceHit> intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max, double time = 0.0) const;
+  std::optional<SurfaceHit> intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
+                                      double time = 0.0) const;
   // Many rays (embreeRay) traced together: by default in packets of consecutive rays, so keep
   // neighbours alike (nearby origins, similar directions); with `coherent`, inside one shared
   // frustum, 4× faster for a tile's camera rays. Coherent only for rays that leave one point in
@@ -123,7 +124,9 @@ class SceneInstant {
   size_t groupCount() const { return world_from_instance_.size(); }
   const Eigen::AlignedBox3d& groupLocalBounds(size_t group) const { return scene_.groups_[group].local_bounds; }
   const Eigen::Isometry3d& groupPoseOpen(size_t group) const { return world_from_instance_[group]; }
-  const Eigen::Isometry3d& groupPoseClose(size_t group) const { return shutter_ ? world_from_instance_close_[group] : world_from_instance_[group]; }
+  const Eigen::Isometry3d& groupPoseClose(size_t group) const {
+    return shutter_ ? world_from_instance_close_[group] : world_from_instance_[group];
+  }
   // Raw rtcIntersect1 / rtcOccluded1 over logged rays (for the benchmark's ratio): number of hits
   // or occlusions.
   std::size_t rawTrace(const RayLog& rays) const;

@@ -26,10 +26,10 @@ struct TriangleMesh {
 
 struct ShapeDesc {
   std::string name;
-  TriangleMesh mesh;       // in the group's frame
-  int material = 0;        // index into SceneDescription::materials
+  TriangleMesh mesh;            // in the group's frame
+  int material = 0;             // index into SceneDescription::materials
   std::uint32_t object_id = 0;  // written to the object-id AOV (0 = background)
-  std::string group;       // "" for static geometry
+  std::string group;            // "" for static geometry
 };
 
 struct SceneDescription {
@@ -41,8 +41,8 @@ struct SceneDescription {
 };
 
 // Simple meshes for benches and analytic test scenes.
-TriangleMesh makeRectangle(double width_m, double height_m);  // in z = 0, normal +z, centred; uv (0,0) at (-x, +y)
-TriangleMesh makeBox(const Eigen::Vector3d& size_m);          // centred, outward normals
+TriangleMesh makeRectangle(double width_m, double height_m);                           // in z = 0, normal +z, centred; uv (0,0) at (-x, +y)
+TriangleMesh makeBox(const Eigen::Vector3d& size_m);                                   // centred, outward normals
 TriangleMesh makeAnnulus(double inner_radius_m, double outer_radius_m, int segments);  // z = 0, normal +z
 TriangleMesh transformed(const TriangleMesh& mesh, const Eigen::Isometry3d& t);
 // Per-vertex tangents from the texture coordinates (each triangle's ∂p/∂u, area-weighted, made

@@ -70,7 +70,9 @@ class StaticSampleCache {
   // Whether a ray from `origin` along unit `direction` up to t_max (m; may be infinite) stays clear
   // of every moving group's box, and whether a hit on this group is on a still one.
   bool rayAvoidsMovingGroups(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max) const;
-  bool groupIsStill(int group) const { return group >= 0 && static_cast<std::size_t>(group) < moving_.size() && !moving_[static_cast<std::size_t>(group)]; }
+  bool groupIsStill(int group) const {
+    return group >= 0 && static_cast<std::size_t>(group) < moving_.size() && !moving_[static_cast<std::size_t>(group)];
+  }
 
   // Key frames started since construction.
   std::uint64_t keyFrames() const { return key_frames_; }
@@ -84,9 +86,9 @@ class StaticSampleCache {
   };
   static constexpr std::uint8_t kKept = 1, kKeptSplit = 2;
   struct Pixel {
-    std::vector<Rgb> values;          // PathEstimate::direct
-    std::vector<std::uint8_t> kept;   // 0, kKept or kKeptSplit
-    std::vector<SplitPart> split;     // sized with the first split sample kept
+    std::vector<Rgb> values;         // PathEstimate::direct
+    std::vector<std::uint8_t> kept;  // 0, kKept or kKeptSplit
+    std::vector<SplitPart> split;    // sized with the first split sample kept
   };
   struct Poses {  // every group's, at the shutter's opening and closing
     std::vector<Eigen::Isometry3d> open, close;

@@ -4,7 +4,7 @@
 // spaced by --fps, or a video file read through OpenCV. Frames come out in order, each as its time
 // and a decode step that a caller may run on another thread: reading a file or converting a video
 // frame is the slow part, and the emulator needs the frames in order, so decoding runs ahead in
-// parallel (sim/frames_to_events.h) while the emulator stays serial.
+// parallel (sim/run/frames_to_events.h) while the emulator stays serial.
 //
 // Units: float images (EXR, float TIFF) hold luminance in cd/m². Integer images hold counts:
 // 16-bit counts are linear; 8-bit counts (and video) are sRGB-encoded unless `linear`, decoded to
@@ -24,7 +24,7 @@ struct FrameSourceOptions {
   // The EXR/TIFF channel holding luminance; empty: Y, else luminance from R G B, else the only one.
   std::string channel;
   double cd_m2_per_count = 1.0;
-  bool linear = false;            // 8-bit images and video: counts are linear, not sRGB
+  bool linear = false;  // 8-bit images and video: counts are linear, not sRGB
   // A folder without timestamps.csv, or a video whose container times are to be ignored: frame k at
   // k / fps. 0: a folder needs timestamps.csv, a video uses its own frame times.
   double fps = 0.0;
@@ -33,7 +33,7 @@ struct FrameSourceOptions {
   double slowmotion_factor = 1.0;
   // Frames of another size are resized to the sensor's (area averaging) instead of rejected.
   bool resize = false;
-  bool colour = false;            // also decode linear RGB (for colour APS frames)
+  bool colour = false;  // also decode linear RGB (for colour APS frames)
   void check() const;
 };
 

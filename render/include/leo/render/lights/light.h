@@ -79,15 +79,15 @@ const char* emissionKey(SpotEmission::Stated stated);   // intensity_cd, flux_lm
 double panelLuminanceFromFlux(double flux_lm, double width_m, double height_m);  // Φ = π L A
 // The luminance a panel needs so that a surface at `point` facing `normal` receives illuminance_lux
 // (its emission is not read).
-double panelLuminanceForIlluminance(const PanelDesc& panel_at_unit_luminance, const Eigen::Vector3d& point,
-                                    const Eigen::Vector3d& normal, double illuminance_lux);
+double panelLuminanceForIlluminance(const PanelDesc& panel_at_unit_luminance, const Eigen::Vector3d& point, const Eigen::Vector3d& normal,
+                                    double illuminance_lux);
 double spotIntensityFromFlux(double flux_lm, double beam_angle_deg);  // Φ = I · 2π(1 − cos(beam/2))
 
 struct LightSample {
-  Eigen::Vector3d wi;   // towards the light
-  double distance;      // to the sampled point (infinity for the sun)
+  Eigen::Vector3d wi;  // towards the light
+  double distance;     // to the sampled point (infinity for the sun)
   Rgb radiance;
-  double pdf;           // solid angle (1 for a delta light)
+  double pdf;  // solid angle (1 for a delta light)
   bool delta = false;
 };
 

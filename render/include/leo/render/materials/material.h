@@ -12,8 +12,8 @@ namespace leo::render {
 
 struct BsdfSample {
   Eigen::Vector3d wi;
-  Rgb f;         // BSDF value (for a delta lobe: the reflectance divided by cos θi)
-  double pdf;    // solid-angle density (1 for a delta lobe)
+  Rgb f;       // BSDF value (for a delta lobe: the reflectance divided by cos θi)
+  double pdf;  // solid-angle density (1 for a delta lobe)
   bool delta = false;
 };
 
@@ -34,8 +34,8 @@ struct MaterialDesc {
   enum class Kind { kLambertian, kConductor, kRetroreflector };
   std::string name;
   Kind kind = Kind::kLambertian;
-  Rgb albedo = Rgb::Constant(0.5);  // Lambertian
-  std::string metal = "Al";          // conductor: "Al", "Au", "Ag" (n, k at 650/550/450 nm)
+  Rgb albedo = Rgb::Constant(0.5);              // Lambertian
+  std::string metal = "Al";                     // conductor: "Al", "Au", "Ag" (n, k at 650/550/450 nm)
   double roughness_u = 0.1, roughness_v = 0.1;  // GGX α along the tangent and bitangent
   // Retroreflector: the share and width of the retro lobe, and a clear-coat specular on top.
   double retro_reflectance = 0.6, retro_lobe_deg = 2.0, specular_reflectance = 0.04, specular_roughness = 0.05;

@@ -11,10 +11,10 @@
 namespace leo::sim {
 
 struct TextureImage {
-  std::string name;                // file stem: <name>.png
+  std::string name;  // file stem: <name>.png
   int width = 0, height = 0, channels = 3;
-  std::vector<float> values;       // interleaved, [0, 1]: linear reflectance, or a tangent-space normal as (n + 1) / 2
-  bool srgb = true;                // albedo: stored sRGB-encoded; normal maps are stored linear
+  std::vector<float> values;  // interleaved, [0, 1]: linear reflectance, or a tangent-space normal as (n + 1) / 2
+  bool srgb = true;           // albedo: stored sRGB-encoded; normal maps are stored linear
 };
 
 // printed_checker, white_paint, kapton_tape, fabric (+ fabric_normal), gold_foil_normal, noise.

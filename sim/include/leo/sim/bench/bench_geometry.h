@@ -20,12 +20,8 @@ struct BenchGeometry {
   Joints home_q = Joints::Zero();  // IK picks the solution nearest this for the first pose
   DockingPortGeometry port;
 
-  Eigen::Isometry3d worldFromMockup(const Joints& q) const {
-    return world_from_base * Ur5e::baseFromFlange(q) * flange_from_mockup;
-  }
-  Eigen::Isometry3d camFromRing(const Joints& q) const {
-    return world_from_cam.inverse() * worldFromMockup(q) * mockup_from_ring;
-  }
+  Eigen::Isometry3d worldFromMockup(const Joints& q) const { return world_from_base * Ur5e::baseFromFlange(q) * flange_from_mockup; }
+  Eigen::Isometry3d camFromRing(const Joints& q) const { return world_from_cam.inverse() * worldFromMockup(q) * mockup_from_ring; }
   // Joint angles that put the mock-up at world_from_mockup, nearest q_ref; nullopt when unreachable.
   std::optional<Joints> jointsForMockup(const Eigen::Isometry3d& world_from_mockup, const Joints& q_ref) const {
     const Eigen::Isometry3d base_from_flange = world_from_base.inverse() * world_from_mockup * flange_from_mockup.inverse();

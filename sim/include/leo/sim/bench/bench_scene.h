@@ -20,7 +20,17 @@
 namespace leo::sim {
 
 // Object ids in the object-id AOV: the ring and marker masks come from these.
-enum ObjectId : std::uint32_t { kBackground = 0, kRoom = 1, kTable = 2, kMockupBody = 3, kPortBody = 4, kRing = 5, kMarkers = 6, kRobot = 7, kLampHousing = 8 };
+enum ObjectId : std::uint32_t {
+  kBackground = 0,
+  kRoom = 1,
+  kTable = 2,
+  kMockupBody = 3,
+  kPortBody = 4,
+  kRing = 5,
+  kMarkers = 6,
+  kRobot = 7,
+  kLampHousing = 8
+};
 
 struct NamedPanel {
   std::string name;
@@ -45,15 +55,15 @@ const std::vector<std::string>& benchMaterialNames();
 // three square patches around the port (between the markers) or in place of the Mylar foil.
 struct Augmentation {
   enum class Placement { kNone, kAroundPort, kReplaceMylar };
-  static constexpr const char* kNoPanel = "none";          // the panel's name when none is worn
+  static constexpr const char* kNoPanel = "none";                  // the panel's name when none is worn
   static constexpr const char* kDefaultPlacement = "around_port";  // where a panel goes unless told
   Placement placement = Placement::kNone;
-  std::string panel;                 // its name in mockup.augmentation.panels
+  std::string panel;  // its name in mockup.augmentation.panels
   render::MaterialDesc material;
-  double patch_size_m = 0.08;        // side of each square patch
-  double patch_radius_m = 0.19;      // patch centres from the ring centre
+  double patch_size_m = 0.08;                                        // side of each square patch
+  double patch_radius_m = 0.19;                                      // patch centres from the ring centre
   std::vector<std::pair<std::string, render::MaterialDesc>> panels;  // every panel the scene describes, in its order
-  std::string placementName() const;  // around_port, replace_mylar (none when nothing is worn)
+  std::string placementName() const;                                 // around_port, replace_mylar (none when nothing is worn)
   // Chooses one of `panels` (or "none"); callers check the name against `panels` first (with the
   // config's location), so an unknown one is a programming error (std::invalid_argument).
   void choose(const std::string& name, Placement where);
@@ -67,12 +77,12 @@ struct MockupLook {
   // DockingPortGeometry when the scenario loads), the port is added from mockup_from_ring.
   std::filesystem::path model_file;
   std::shared_ptr<const std::vector<render::GltfPrimitive>> model;
-  std::map<std::string, std::string> model_materials;  // glTF material name → bench material name
+  std::map<std::string, std::string> model_materials;         // glTF material name → bench material name
   double mylar_roughness_u = 0.06, mylar_roughness_v = 0.12;  // crinkled MLI, anisotropic
-  double wall_albedo = 0.04;                  // black lab paint
+  double wall_albedo = 0.04;                                  // black lab paint
   double port_body_albedo = 0.08;
-  bool render_robot = true;                   // the UR5e's links (they shadow and reflect)
-  double robot_albedo = 0.55;                 // UR grey-white paint
+  bool render_robot = true;    // the UR5e's links (they shadow and reflect)
+  double robot_albedo = 0.55;  // UR grey-white paint
   Augmentation augmentation;
 };
 

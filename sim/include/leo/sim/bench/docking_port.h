@@ -15,9 +15,9 @@ struct DockingPortGeometry {
   bool present = true;
   double ring_radius_m = 0.10;  // centre line (REFERENCE.md defaults; MAP dimensions are not public)
   double ring_width_m = 0.012;
-  double marker_length_m = 0.030;  // along the tangent
-  double marker_width_m = 0.015;   // along the radius
-  double marker_radius_m = 0.14;   // marker centres
+  double marker_length_m = 0.030;                                 // along the tangent
+  double marker_width_m = 0.015;                                  // along the radius
+  double marker_radius_m = 0.14;                                  // marker centres
   std::array<double, 3> marker_angles_deg{{90.0, 210.0, 330.0}};  // 120° apart
 
   void check() const;

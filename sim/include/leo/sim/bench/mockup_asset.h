@@ -18,11 +18,11 @@ namespace leo::sim {
 
 struct MylarMockupOptions {
   Eigen::Vector3d bus_size_m{0.5, 0.5, 0.3};
-  int front_cells = 96;             // facets per side of the front face
-  int creases = 40;                 // fold lines across the front face
-  double crease_depth_m = 1.5e-3;   // largest fold height
+  int front_cells = 96;            // facets per side of the front face
+  int creases = 40;                // fold lines across the front face
+  double crease_depth_m = 1.5e-3;  // largest fold height
   double crease_width_min_m = 4e-3, crease_width_max_m = 30e-3;
-  double port_clearance_m = 0.14;   // flat disc under the port (the port body covers it)
+  double port_clearance_m = 0.14;  // flat disc under the port (the port body covers it)
   std::uint64_t seed = 7;
   // The port it carries: leosim assets reads these from the bench scene, so the asset's ring is the
   // one the ground truth describes (a scenario checks that when it loads the asset).

@@ -56,9 +56,9 @@ struct BenchmarkScenarioScore {
 };
 
 struct DetectionBenchmarkResult {
-  int scenarios_run = 0;                 // rendered or scored by this call
+  int scenarios_run = 0;                       // rendered or scored by this call
   std::vector<BenchmarkScenarioScore> scores;  // every scenario scored with this model, in suite order
-  std::vector<std::string> missing;      // scenarios no shard has scored with this model yet
+  std::vector<std::string> missing;            // scenarios no shard has scored with this model yet
 };
 
 // Runs and scores this shard's scenarios (skipping what is already done), then rewrites

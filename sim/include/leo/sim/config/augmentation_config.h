@@ -29,7 +29,8 @@ struct PanelMaterialKeys {
 
   template <class Archive>
   void visit(Archive& a) {
-    a.choice("kind", material.kind, {{"lambertian", render::MaterialDesc::Kind::kLambertian}, {"conductor", render::MaterialDesc::Kind::kConductor}},
+    a.choice("kind", material.kind,
+             {{"lambertian", render::MaterialDesc::Kind::kLambertian}, {"conductor", render::MaterialDesc::Kind::kConductor}},
              "how it reflects");
     a("albedo_rgb", albedo_rgb, "multiplies the albedo texture");
     a("metal", material.metal, "conductors: `Al`, `Au`, `Ag`");

@@ -11,6 +11,7 @@
 #include "leo/core/error.h"
 #include "leo/render/camera_model.h"
 #include "leo/sim/robot/ur5e.h"
+#include "leo/core/angle.h"
 
 namespace leo::sim {
 
@@ -32,7 +33,8 @@ struct RobotKeys {
   double& albedo;
   template <class Archive>
   void visit(Archive& a) {
-    a.scaled("home_joints_deg", home_q, M_PI / 180.0, "IK picks the solution nearest this for the first pose, then nearest the previous one");
+    a.scaled("home_joints_deg", home_q, kRadiansPerDegree,
+             "IK picks the solution nearest this for the first pose, then nearest the previous one");
     a.section("limits", limits, "the UR5e's joint limits");
     a("render", render, "draw the UR5e's links (boxes along the DH chain, placed by forward kinematics)");
     a("albedo", albedo, "their paint");
@@ -64,7 +66,9 @@ struct LookKeys {
 struct RoomKeys {
   double& wall_albedo;
   template <class Archive>
-  void visit(Archive& a) { a("wall_albedo", wall_albedo, "the room's black lab paint"); }
+  void visit(Archive& a) {
+    a("wall_albedo", wall_albedo, "the room's black lab paint");
+  }
   void check() const {
     if (!(wall_albedo >= 0.0 && wall_albedo <= 1.0)) throw OptionError("wall_albedo", "a number in [0, 1]", fmt::format("{}", wall_albedo));
   }

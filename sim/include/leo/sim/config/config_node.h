@@ -13,15 +13,14 @@ namespace leo::sim {
 
 struct SourceLocation {
   std::string file;
-  int line = 0;    // 1-based; 0 when unknown
-  int column = 0;  // 1-based
+  int line = 0;             // 1-based; 0 when unknown
+  int column = 0;           // 1-based
   std::string str() const;  // "file:line:column"
 };
 
 class ConfigError : public InputError {
  public:
-  ConfigError(const SourceLocation& where, const std::string& what)
-      : InputError(where.str() + ": " + what), where_(where) {}
+  ConfigError(const SourceLocation& where, const std::string& what) : InputError(where.str() + ": " + what), where_(where) {}
   const SourceLocation& where() const { return where_; }
 
  private:

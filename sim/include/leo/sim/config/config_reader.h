@@ -46,7 +46,7 @@ class ConfigReader {
   template <int N>
   Eigen::Matrix<double, N, 1> vector(const std::string& key, const Eigen::Matrix<double, N, 1>& fallback);
   // The required forms read a key the caller has seen is there (or must be): no default is written
-  // beside the read, so that an option's default lives only in its struct (tests/sim/option_defaults_test).
+  // beside the read, so that an option's default lives only in its struct (tests/sim/option_defaults_rule_test.cpp).
   template <int N>
   Eigen::Matrix<double, N, 1> requiredVector(const std::string& key);
   std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback);

@@ -22,7 +22,8 @@ struct SunKeys {
     a("illuminance_lux", sun.illuminance_lux, "on the plane normal to it");
     a("angular_diameter_deg", sun.angular_diameter_deg, "sampled as a cone");
     a("direction_to_sun_world", direction_to_sun_world, "from the work area towards the lamp");
-    a("aperture_radius_m", aperture_radius_m, "the lamp's beam leaves a disc this wide (> 0: the room is closed, so a true sun at infinity would light nothing in it)");
+    a("aperture_radius_m", aperture_radius_m,
+      "the lamp's beam leaves a disc this wide (> 0: the room is closed, so a true sun at infinity would light nothing in it)");
     a("distance_m", distance_m, "of the aperture from the work area");
   }
 };

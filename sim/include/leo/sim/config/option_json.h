@@ -23,15 +23,21 @@ class OptionJsonArchive {
   explicit OptionJsonArchive(nlohmann::json& out) : out_(out) {}
 
   template <class Value>
-  void operator()(const char* key, const Value& v, const char*) { out_[key] = v; }
+  void operator()(const char* key, const Value& v, const char*) {
+    out_[key] = v;
+  }
   template <int N>
-  void operator()(const char* key, const Eigen::Matrix<double, N, 1>& v, const char*) { out_[key] = columnJson(v); }
+  void operator()(const char* key, const Eigen::Matrix<double, N, 1>& v, const char*) {
+    out_[key] = columnJson(v);
+  }
   template <int N>
   void operator()(const char* key, const std::optional<Eigen::Matrix<double, N, 1>>& v, const char* doc) {
     if (v) (*this)(key, *v, doc);  // absent stays absent: the struct's own default (null would not read back)
   }
   template <class Value>
-  void scaled(const char* key, const Value& v, double to_field, const char* doc) { (*this)(key, Value(v / to_field), doc); }
+  void scaled(const char* key, const Value& v, double to_field, const char* doc) {
+    (*this)(key, Value(v / to_field), doc);
+  }
 
   void formerly(const char*, const double&, double, const char*) {}  // recorded under its new key
 
@@ -50,7 +56,9 @@ class OptionJsonArchive {
   }
 
   template <class Options>
-  void inlined(Options& v) { v.visit(*this); }
+  void inlined(Options& v) {
+    v.visit(*this);
+  }
 
  private:
   nlohmann::json& out_;

@@ -43,7 +43,9 @@ class OptionReadArchive {
     v = read;
   }
   template <int N>
-  void operator()(const char* key, Eigen::Matrix<double, N, 1>& v, const char*) { v = r_.vector<N>(key, v); }
+  void operator()(const char* key, Eigen::Matrix<double, N, 1>& v, const char*) {
+    v = r_.vector<N>(key, v);
+  }
   template <int N>
   void operator()(const char* key, std::optional<Eigen::Matrix<double, N, 1>>& v, const char*) {
     if (r_.has(key)) v = r_.vector<N>(key, Eigen::Matrix<double, N, 1>::Zero());
@@ -55,7 +57,9 @@ class OptionReadArchive {
   }
   void scaled(const char* key, double& v, double to_field, const char*) { v = r_.number(key, v / to_field) * to_field; }
   template <int N>
-  void scaled(const char* key, Eigen::Matrix<double, N, 1>& v, double to_field, const char*) { v = r_.vector<N>(key, v / to_field) * to_field; }
+  void scaled(const char* key, Eigen::Matrix<double, N, 1>& v, double to_field, const char*) {
+    v = r_.vector<N>(key, v / to_field) * to_field;
+  }
 
   void formerly(const char* old_key, double& v, double to_field, const char* now) {
     if (r_.renamedKey(old_key, now)) v = r_.number(old_key, v / to_field) * to_field;

@@ -20,11 +20,17 @@ class OptionTableArchive {
   OptionTableArchive(std::string& rows, std::string prefix) : rows_(rows), prefix_(std::move(prefix)) {}
 
   template <class Value>
-  void operator()(const char* key, const Value& v, const char* doc) { row(key, shown(v), doc); }
+  void operator()(const char* key, const Value& v, const char* doc) {
+    row(key, shown(v), doc);
+  }
   template <int N>
-  void operator()(const char* key, const std::optional<Eigen::Matrix<double, N, 1>>& v, const char* doc) { row(key, v ? shown(*v) : "", doc); }
+  void operator()(const char* key, const std::optional<Eigen::Matrix<double, N, 1>>& v, const char* doc) {
+    row(key, v ? shown(*v) : "", doc);
+  }
   template <class Value>
-  void scaled(const char* key, const Value& v, double to_field, const char* doc) { row(key, shown(Value(v / to_field)), doc); }
+  void scaled(const char* key, const Value& v, double to_field, const char* doc) {
+    row(key, shown(Value(v / to_field)), doc);
+  }
 
   void formerly(const char*, const double&, double, const char*) {}  // documented with its new key
 
@@ -43,25 +49,29 @@ class OptionTableArchive {
   }
 
   template <class Options>
-  void inlined(Options& v) { v.visit(*this); }
+  void inlined(Options& v) {
+    v.visit(*this);
+  }
 
  private:
   template <class Value>
   static std::string shown(const Value& v) {
-    if constexpr (std::is_same_v<Value, bool>) return v ? "true" : "false";
-    else if constexpr (std::is_same_v<Value, std::string>) return v.empty() ? "" : fmt::format("`{}`", v);
+    if constexpr (std::is_same_v<Value, bool>)
+      return v ? "true" : "false";
+    else if constexpr (std::is_same_v<Value, std::string>)
+      return v.empty() ? "" : fmt::format("`{}`", v);
     else if constexpr (std::is_same_v<Value, std::vector<std::string>> || std::is_same_v<Value, std::vector<bool>>) {
       std::string items;
       for (const auto& item : v) items += (items.empty() ? "" : ", ") + std::string(shownItem(item));
       return "`[" + items + "]`";
-    }
-    else if constexpr (std::is_same_v<Value, double>) return fmt::format("{:.12g}", v);  // a unit's conversion, not its noise
+    } else if constexpr (std::is_same_v<Value, double>)
+      return fmt::format("{:.12g}", v);  // a unit's conversion, not its noise
     else if constexpr (IsColumn<Value>::value) {
       std::string items;
       for (std::size_t i = 0; i < std::size_t(v.size()); ++i) items += (i ? ", " : "") + shown(v[i]);
       return "`[" + items + "]`";
-    }
-    else return fmt::format("{}", v);
+    } else
+      return fmt::format("{}", v);
   }
   static const std::string& shownItem(const std::string& s) { return s; }
   static const char* shownItem(bool b) { return b ? "true" : "false"; }

@@ -18,8 +18,8 @@ namespace leo::sim {
 struct DatasetSequence {
   std::string name;
   std::shared_ptr<const Scenario> scenario;  // loaded (and so checked) with the dataset file
-  RunOptions run;  // the scenario's own run settings, overridden where the dataset says
-  int events_per_window = 0;  // 0: the dataset's
+  RunOptions run;                            // the scenario's own run settings, overridden where the dataset says
+  int events_per_window = 0;                 // 0: the dataset's
 };
 
 struct DatasetConfig {
@@ -43,14 +43,15 @@ DatasetConfig loadDatasetConfig(const std::filesystem::path& file);  // throws C
 using DatasetShard = Shard;
 
 struct DatasetBuildResult {
-  int sequences_built = 0;             // by this call
-  int samples = 0;                     // in samples.csv, over every sequence present
-  std::vector<std::string> missing;    // sequences no shard has built yet
+  int sequences_built = 0;           // by this call
+  int samples = 0;                   // in samples.csv, over every sequence present
+  std::vector<std::string> missing;  // sequences no shard has built yet
 };
 
 // Builds this shard's sequences (each a resumable run, then its samples and DIR/parts/NAME.csv),
 // then rewrites DIR/samples.csv from every part present. A sequence whose part exists is skipped,
 // so an interrupted build resumes.
-DatasetBuildResult buildDataset(const DatasetConfig& config, const std::filesystem::path& out_dir, int threads, const DatasetShard& shard = {});
+DatasetBuildResult buildDataset(const DatasetConfig& config, const std::filesystem::path& out_dir, int threads,
+                                const DatasetShard& shard = {});
 
 }  // namespace leo::sim

@@ -29,18 +29,18 @@ struct RandomSequencesSpec {
   double duration_s = 1.0;               // each sequence's span
   RandomTrajectoryOptions trajectory;    // the box, angles and waypoint count; seed and speeds drawn
   DrawRange speed_m_s{0.03, 0.10}, angular_speed_deg_s{8.0, 25.0};
-  double sun_probability = 0.7;          // the base's sun kept (moved, rescaled) or switched off
+  double sun_probability = 0.7;  // the base's sun kept (moved, rescaled) or switched off
   DrawRange sun_azimuth_deg{60.0, 150.0}, sun_elevation_deg{0.0, 40.0}, sun_illuminance_lux{80000.0, 140000.0};
   DrawRange earthshine_scale{0.0, 1.5};
   double colocated_probability = 0.6;
   double augmentation_probability = 0.4;
-  std::vector<std::string> panels;       // default: every panel the base scene describes
+  std::vector<std::string> panels;  // default: every panel the base scene describes
   std::vector<std::string> placements{"around_port", "replace_mylar"};
-  double crinkled_probability = 0.3;     // the generated crinkled-Mylar mock-up instead of the box
-  int crinkle_seeds = 16;                // ... from seeds 1001..1000 + crinkle_seeds
+  double crinkled_probability = 0.3;  // the generated crinkled-Mylar mock-up instead of the box
+  int crinkle_seeds = 16;             // ... from seeds 1001..1000 + crinkle_seeds
   DrawRange threshold{0.15, 0.30}, leak_rate_hz{0.003, 0.05}, shot_noise_rate_hz{0.0003, 0.005};
   DrawRange events_per_window{10000, 40000};
-  double port_absent_fraction = 0.15;    // that share of the sequences, in every shard (drawIsPortAbsent)
+  double port_absent_fraction = 0.15;  // that share of the sequences, in every shard (drawIsPortAbsent)
 };
 
 // Reads `dataset.random_sequences` (ConfigError with file:line:column on a bad value).

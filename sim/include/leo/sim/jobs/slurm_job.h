@@ -27,10 +27,10 @@ struct SlurmJobSpec {
   SlurmJobKind kind = SlurmJobKind::kDataset;
   std::filesystem::path config, out, leosim;  // made absolute when written
   int shards = 2;
-  std::string partition, time_limit;          // #SBATCH --partition / --time, when given
+  std::string partition, time_limit;  // #SBATCH --partition / --time, when given
   int cpus_per_task = 2;
-  std::string model;                          // benchmark only: --model
-  void check() const;                         // InputError naming the option
+  std::string model;   // benchmark only: --model
+  void check() const;  // InputError naming the option
 };
 
 struct SlurmJobFiles {
@@ -46,7 +46,7 @@ struct SlurmJobStatus {
   std::vector<ShardState> shards;
   std::vector<std::string> started_note;  // per shard: what its .started file says (job, host, time)
   ShardState finish = ShardState::kNotStarted;
-  std::vector<int> toResubmit() const;    // started-and-unfinished or never-started shards
+  std::vector<int> toResubmit() const;  // started-and-unfinished or never-started shards
 };
 // From OUT/slurm/ alone; throws InputError when OUT holds no Slurm job.
 SlurmJobStatus readSlurmJobStatus(const std::filesystem::path& out);

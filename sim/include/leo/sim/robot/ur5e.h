@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <vector>
+#include "leo/core/angle.h"
 
 namespace leo::sim {
 
@@ -19,18 +20,17 @@ struct DhRow {
 };
 
 struct Ur5eLimits {
-  double position_rad = 2.0 * M_PI;        // ±360°
-  double speed_rad_s = M_PI;               // 180°/s, every joint
+  double position_rad = 2.0 * M_PI;  // ±360°
+  double speed_rad_s = M_PI;         // 180°/s, every joint
   // UR does not publish one joint acceleration limit; 400°/s² keeps scripted moves well inside what
   // the controller accepts. Configurable per bench.
-  double acceleration_rad_s2 = 400.0 * M_PI / 180.0;
+  double acceleration_rad_s2 = radiansFromDegrees(400.0);
   void check() const;
   template <class Archive>
   void visit(Archive& a) {
-    constexpr double kRadPerDeg = M_PI / 180.0;
-    a.scaled("position_deg", position_rad, kRadPerDeg, "± per joint");
-    a.scaled("speed_deg_s", speed_rad_s, kRadPerDeg, "per joint (the UR5e maximum)");
-    a.scaled("acceleration_deg_s2", acceleration_rad_s2, kRadPerDeg, "per joint");
+    a.scaled("position_deg", position_rad, kRadiansPerDegree, "± per joint");
+    a.scaled("speed_deg_s", speed_rad_s, kRadiansPerDegree, "per joint (the UR5e maximum)");
+    a.scaled("acceleration_deg_s2", acceleration_rad_s2, kRadiansPerDegree, "per joint");
   }
 };
 

@@ -18,18 +18,19 @@ namespace leo::sim {
 
 struct TimeSamplingOptions {
   bool adaptive = false;
-  double rate_hz = 200.0;          // fixed mode
-  double min_rate_hz = 50.0;       // adaptive mode bounds
+  double rate_hz = 200.0;     // fixed mode
+  double min_rate_hz = 50.0;  // adaptive mode bounds
   double max_rate_hz = 1000.0;
-  double max_log_change = 0.1;     // per rendered frame, natural-log units (half a DVS threshold)
-  double quantile = 0.999;         // of per-pixel change rates: a few glint pixels do not set the pace
+  double max_log_change = 0.1;  // per rendered frame, natural-log units (half a DVS threshold)
+  double quantile = 0.999;      // of per-pixel change rates: a few glint pixels do not set the pace
   void check() const;
 
   template <class Archive>
   void visit(Archive& a) {
-    a.choice("time_sampling", adaptive, {{"fixed", false}, {"adaptive", true}},
-             "`fixed`: every 1/`render_rate_hz`; `adaptive`: ESIM's rule, the next frame when the predicted log change (from the motion AOV "
-             "and the last two frames) reaches `max_log_change`");
+    a.choice(
+        "time_sampling", adaptive, {{"fixed", false}, {"adaptive", true}},
+        "`fixed`: every 1/`render_rate_hz`; `adaptive`: ESIM's rule, the next frame when the predicted log change (from the motion AOV "
+        "and the last two frames) reaches `max_log_change`");
     a("render_rate_hz", rate_hz, "fixed mode: frames per simulated second");
     a("min_rate_hz", min_rate_hz, "adaptive mode: the least rate");
     a("max_rate_hz", max_rate_hz, "adaptive mode: the greatest rate");
@@ -44,14 +45,15 @@ double logChangeRatePerS(const std::vector<float>& lux0, const std::vector<float
 
 // The same quantile predicted from one frame and its motion AOV: |∇ log E · v| per pixel, with
 // central differences (ESIM's rule, which sees a moving edge before it has moved).
-double motionLogChangeRatePerS(const std::vector<float>& lux, const std::vector<float>& motion_px_s, int width, int height, double dark_lux, double quantile);
+double motionLogChangeRatePerS(const std::vector<float>& lux, const std::vector<float>& motion_px_s, int width, int height, double dark_lux,
+                               double quantile);
 
 // The adaptive pace after a frame, as leosim run and the convergence study both pace: the larger of
 // the motion AOV's prediction (from_motion_per_s, motionLogChangeRatePerS) and what the change since
 // the last frame, dt_s before, shows (lighting changes, glints the motion cannot predict); without a
 // last frame (nullptr), the prediction alone.
-double pacingLogRatePerS(double from_motion_per_s, const std::vector<float>* last_lux, const std::vector<float>& lux, double dt_s, double dark_lux,
-                         double quantile);
+double pacingLogRatePerS(double from_motion_per_s, const std::vector<float>* last_lux, const std::vector<float>& lux, double dt_s,
+                         double dark_lux, double quantile);
 
 enum class RenderReason { kStart, kRate, kAdaptive, kMinRate, kMaxRate, kForced };
 const char* renderReasonName(RenderReason r);

@@ -2,7 +2,7 @@
 // `leosim run`: trajectory → photometric frames (fixed rate or ESIM-style adaptive) → sensor chain
 // (lens, DVS events, APS frames) with the ring ground truth at every render time, checkpointed by
 // segment so a killed run resumes bit-exactly; then detection scored against the truth. Everything
-// goes into one run folder. The steps are in sim/src/run_simulate.cpp and run_finish.cpp.
+// goes into one run folder. The steps are in sim/src/run/run_simulate.cpp and run_finish.cpp.
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>

@@ -1,7 +1,7 @@
 #pragma once
 // The figures of a finished run that studies and the CLI use, typed. They are read from the run's
 // summary document (its own, or another shard's summary.json) here and only here, next to the
-// writer (sim/src/run_finish.cpp), so that a renamed key is one change.
+// writer (sim/src/run/run_finish.cpp), so that a renamed key is one change.
 #include <cstddef>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -10,7 +10,7 @@ namespace leo::sim {
 
 struct RunDetectionFigures {
   long windows = 0, visible_windows = 0, false_positives = 0;  // false positives: visible and not
-  std::optional<double> rate_visible;                         // none without visible windows
+  std::optional<double> rate_visible;                          // none without visible windows
   std::optional<double> centre_error_mean_px, centre_error_max_px;
 };
 

@@ -15,7 +15,9 @@ namespace leo::sim {
 struct AdaptiveSamplingKeys {
   render::AdaptiveSamplingOptions& options;
   template <class Archive>
-  void visit(Archive& a) { options.visit(a); }
+  void visit(Archive& a) {
+    options.visit(a);
+  }
 };
 
 // A run's adaptive sampling before its config says anything (RunOptions::adaptive_sampling): the
@@ -47,9 +49,9 @@ inline TimeSamplingOptions runTimeSampling() {
 
 struct RunOptions {
   double start_s = 0.0;
-  double end_s = -1.0;          // < 0: the trajectory's end
+  double end_s = -1.0;  // < 0: the trajectory's end
   TimeSamplingOptions sampling = runTimeSampling();
-  int samples_per_pixel = 4;   // every pixel's count without adaptive sampling
+  int samples_per_pixel = 4;  // every pixel's count without adaptive sampling
   render::SamplerKind sampler = render::SamplerKind::kSobol;
   render::LightSampling light_sampling = render::LightSampling::kEstimated;
   // Per-pixel adaptive sampling (render/path_tracer.h), on. Its log floor is left at 0 here to mean
@@ -60,10 +62,10 @@ struct RunOptions {
   int max_depth = 4;
   int diffuse_filter_radius_px = 8;
   double diffuse_filter_path_share = 0.25;
-  bool write_frames = false;    // frames/NNNNNN.exr
+  bool write_frames = false;               // frames/NNNNNN.exr
   std::vector<std::string> event_formats;  // besides events.h5: any of txt, npy, aedat4, bag
-  bool write_animation = true;  // plots/event_frames.avi
-  double segment_s = 0.25;      // checkpoint interval (rounded to whole APS frames)
+  bool write_animation = true;             // plots/event_frames.avi
+  double segment_s = 0.25;                 // checkpoint interval (rounded to whole APS frames)
   // The path tracer's seed; 0: the scenario's. Two render seeds sensed by one DVS (same sensor
   // seed) measure how much of a run's events is render noise (`leosim study convergence`).
   std::uint64_t render_seed = 0;
@@ -79,9 +81,10 @@ struct RunOptions {
     a("end_s", end_s, "its end; < 0: the trajectory's end");
     a.inlined(sampling);
     a("samples_per_pixel", samples_per_pixel, "paths per pixel (without adaptive sampling)");
-    a.choice("sampler", sampler, {{"independent", render::SamplerKind::kIndependent}, {"sobol", render::SamplerKind::kSobol}},
-             "where a path's numbers come from: Philox draws, or Owen-scrambled Sobol' points (better spread over the pixel and the lights); "
-             "both keyed by (seed, pixel, sample), so that a pixel that sees the same thing in two frames gives the same value");
+    a.choice(
+        "sampler", sampler, {{"independent", render::SamplerKind::kIndependent}, {"sobol", render::SamplerKind::kSobol}},
+        "where a path's numbers come from: Philox draws, or Owen-scrambled Sobol' points (better spread over the pixel and the lights); "
+        "both keyed by (seed, pixel, sample), so that a pixel that sees the same thing in two frames gives the same value");
     a.choice("light_sampling", light_sampling,
              {{"power", render::LightSampling::kPower},
               {"all", render::LightSampling::kAll},

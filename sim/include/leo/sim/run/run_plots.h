@@ -23,6 +23,7 @@ struct AnimationOptions {
 };
 // Returns false (and writes nothing) when OpenCV cannot encode MJPEG here.
 bool writeEventAnimation(const std::filesystem::path& avi, const eventcam::EventStream& events, int width, int height,
-                         const std::vector<detect::WindowDetection>* detections, const std::vector<LabelRow>& labels, const AnimationOptions& o);
+                         const std::vector<detect::WindowDetection>* detections, const std::vector<LabelRow>& labels,
+                         const AnimationOptions& o);
 
 }  // namespace leo::sim

@@ -9,6 +9,7 @@
 
 namespace leo::sim {
 
-void writeConvergenceReport(const std::filesystem::path& out, const std::vector<ConvergenceRow>& rows, const ConvergenceStudyOptions& options);
+void writeConvergenceReport(const std::filesystem::path& out, const std::vector<ConvergenceRow>& rows,
+                            const ConvergenceStudyOptions& options);
 
 }  // namespace leo::sim

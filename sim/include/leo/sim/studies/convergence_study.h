@@ -50,7 +50,6 @@ struct ConvergenceStudyOptions {
 // table, robot), where the events come from the light the moving mock-up throws around.
 enum class ImageRegion { kRoom = 0, kMockup = 1, kPort = 2 };
 constexpr int kImageRegions = 3;
-const char* imageRegionName(ImageRegion r);
 
 struct RegionAgreement {
   std::size_t events = 0;
@@ -66,9 +65,9 @@ struct ConvergenceRow {
   // Over 4 × 4 px tiles and 10 ms bins: whether the events also come when the reference's do
   // (a lower frame rate spreads them evenly between frames).
   double count_correlation_4x4_10ms = 1.0;
-  LogInputError log_error;                                      // likewise; zero for the reference
+  LogInputError log_error;         // likewise; zero for the reference
   bool log_error_measured = true;  // false: the quality rendered at other times than the reference
-  double threshold = 0.0;                                       // the DVS's mean ON/OFF threshold
+  double threshold = 0.0;          // the DVS's mean ON/OFF threshold
   double mean_spp = 0.0;
   std::size_t frames = 0;
   double render_s = 0.0, sensor_s = 0.0;  // wall time over the window's frames (cached frames keep theirs)
@@ -78,7 +77,8 @@ struct ConvergenceRow {
 
 // Writes OUT/convergence.csv, OUT/convergence.md and OUT/plots/convergence.png; returns the rows,
 // the reference first.
-std::vector<ConvergenceRow> runConvergenceStudy(const Scenario& scenario, const ConvergenceStudyOptions& options, const std::filesystem::path& out);
+std::vector<ConvergenceRow> runConvergenceStudy(const Scenario& scenario, const ConvergenceStudyOptions& options,
+                                                const std::filesystem::path& out);
 
 // The scenario's own quality, plain fixed counts, and the reference: the study's defaults.
 ConvergenceStudyOptions defaultConvergenceStudy(const Scenario& scenario, const std::vector<int>& fixed_spp, int reference_spp);

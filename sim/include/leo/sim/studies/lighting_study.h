@@ -22,7 +22,7 @@
 namespace leo::sim {
 
 struct LightingSetting {
-  std::string name;  // from the values, so changed values never reuse an old run
+  std::string name;                                          // from the values, so changed values never reuse an old run
   std::optional<double> sun_azimuth_deg, sun_elevation_deg;  // absent: the scenario's sun
   double earthshine_scale = 1.0;
   bool colocated = true;
@@ -77,6 +77,7 @@ struct LightingStudyResult {
 // Runs the settings `shard` owns (each a resumable run; a finished one is not redone), then writes
 // study.csv and the plot from every setting's finished run once none is missing: shards into one
 // folder give byte for byte what one process gives, and whichever finishes last writes the table.
-LightingStudyResult runLightingStudy(const LightingStudy& study, const std::filesystem::path& out_dir, int threads, const Shard& shard = {});
+LightingStudyResult runLightingStudy(const LightingStudy& study, const std::filesystem::path& out_dir, int threads,
+                                     const Shard& shard = {});
 
 }  // namespace leo::sim

@@ -37,7 +37,7 @@ struct WindowScore {
   double t_mid_s = 0.0;
   bool visible = false, found = false;
   bool true_positive = false, false_positive = false;
-  double ellipse_iou = -1.0;  // -1 when nothing was found or the truth has no ellipse
+  double ellipse_iou = -1.0;                                      // -1 when nothing was found or the truth has no ellipse
   double centre_error_px = -1.0, ellipse_centre_error_px = -1.0;  // -1 when not both visible and found
   double position_error_m = -1.0, normal_error_deg = -1.0;
   double roll_error_deg = -1.0;  // -1 also when the markers gave no roll
@@ -49,15 +49,17 @@ struct Evaluation {
   std::vector<WindowScore> windows;
   EvaluationOptions options;
   std::size_t visible = 0, not_visible = 0;
-  std::size_t true_positives = 0;                 // windows with the ring, found as the ring
-  std::size_t false_positives_visible = 0;        // ... found as something else
-  std::size_t false_positives_not_visible = 0;    // windows without a visible ring with a detection
+  std::size_t true_positives = 0;               // windows with the ring, found as the ring
+  std::size_t false_positives_visible = 0;      // ... found as something else
+  std::size_t false_positives_not_visible = 0;  // windows without a visible ring with a detection
   std::size_t misses() const { return visible - true_positives; }
   ErrorStats centre_px, ellipse_centre_px, position_m, normal_deg, roll_deg;
   std::size_t tracked_visible = 0;  // visible windows with a track
   ErrorStats tracked_position_m, tracked_normal_deg;
   double detectionRate() const { return visible ? static_cast<double>(true_positives) / static_cast<double>(visible) : 0.0; }
-  double falsePositiveRate() const { return not_visible ? static_cast<double>(false_positives_not_visible) / static_cast<double>(not_visible) : 0.0; }
+  double falsePositiveRate() const {
+    return not_visible ? static_cast<double>(false_positives_not_visible) / static_cast<double>(not_visible) : 0.0;
+  }
   nlohmann::json json() const;  // the summary.json "detection" block
 };
 
