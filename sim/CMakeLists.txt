@@ -24,12 +24,23 @@ add_library(leo_sim
   src/datasets/dataset.cpp
   src/datasets/dataset_draws.cpp
   # io/: PNG files, plots, folder names
+  src/io/axis_ticks.cpp
   src/io/folder_name.cpp
   src/io/png_file.cpp
   src/io/time_series_plot.cpp
   # jobs/: shards and Slurm job arrays
   src/jobs/shard.cpp
   src/jobs/slurm_job.cpp
+  # report/: `leosim report`, one self-contained HTML page for each kind of folder
+  src/report/benchmark_page.cpp
+  src/report/convergence_page.cpp
+  src/report/dataset_page.cpp
+  src/report/csv_table.cpp
+  src/report/html_report.cpp
+  src/report/lighting_page.cpp
+  src/report/report.cpp
+  src/report/report_images.cpp
+  src/report/run_page.cpp
   # robot/: the UR5e and its trajectories
   src/robot/joint_trajectory.cpp
   src/robot/trajectory_spec.cpp
@@ -61,6 +72,14 @@ add_library(leo_sim
   src/truth/ring_truth.cpp
 )
 target_include_directories(leo_sim PUBLIC include)
+# The reports inline Chart.js as Debian packages it (libjs-chart.js), and their own script.
+find_file(LEO_CHART_JS chart.min.js PATHS /usr/share/javascript/chart.js NO_DEFAULT_PATH)
+if(NOT LEO_CHART_JS)
+  message(FATAL_ERROR "Chart.js not found in /usr/share/javascript/chart.js (tools/install-deps.sh installs libjs-chart.js)")
+endif()
+include(${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake)
+leo_embed_text(leo_sim kChartJsSource ${LEO_CHART_JS})
+leo_embed_text(leo_sim kReportJsSource ${CMAKE_CURRENT_SOURCE_DIR}/src/report/report.js)
 target_link_libraries(leo_sim
   PUBLIC leo_core leo_camera leo_render leo_eventcam leo_detect Eigen3::Eigen nlohmann_json::nlohmann_json ${OpenCV_LIBS}
   PRIVATE yaml-cpp leo_warnings)

@@ -71,6 +71,7 @@ leo_add_test_suite(leo_detect_tests
 target_link_libraries(leo_detect_tests PRIVATE leo_detect)
 
 leo_add_test_suite(leo_sim_tests
+  sim/axis_ticks_test.cpp
   sim/bench_scene_test.cpp
   sim/config_test.cpp
   sim/option_archive_test.cpp
@@ -123,9 +124,17 @@ add_test(NAME slurm.ClusterBuildsEqualLocalBuilds COMMAND bash ${CMAKE_CURRENT_S
 set_tests_properties(slurm.ClusterBuildsEqualLocalBuilds PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS slurm)
 
 # Every function in sim/ under 80 lines (clang-tidy's readability-function-size).
-add_test(NAME lint.SimFunctionsUnder80Lines COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/function_size.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(lint.SimFunctionsUnder80Lines PROPERTIES TIMEOUT 600 LABELS lint)
+add_test(NAME lint.FunctionsUnder80Lines COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/function_size.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(lint.FunctionsUnder80Lines PROPERTIES TIMEOUT 600 LABELS lint)
 # Every relative link in the tracked Markdown files resolves (a clone has nothing outside it).
+# Every kind of report page, loaded offline in headless Chromium; the screenshots stay in
+# report_artifacts/screenshots/ of the build folder.
+add_test(NAME report.EveryKindOfPageLoadsInChromium
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/report_in_chromium.py $<TARGET_FILE:leosim> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR}/report_artifacts)
+set_tests_properties(report.EveryKindOfPageLoadsInChromium PROPERTIES TIMEOUT 900 LABELS report)
+add_test(NAME lint.CodeIsClangFormatted COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/clang_format.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(lint.CodeIsClangFormatted PROPERTIES TIMEOUT 300 LABELS lint)
 add_test(NAME lint.MarkdownLinksResolve COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/markdown_links.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(lint.MarkdownLinksResolve PROPERTIES TIMEOUT 60 LABELS lint)
 

@@ -16,6 +16,7 @@ add_executable(leosim_full
   leosim/cmd_detect.cpp
   leosim/cmd_train.cpp
   leosim/cmd_render.cpp
+  leosim/cmd_report.cpp
   leosim/cmd_run.cpp
   leosim/cmd_slurm.cpp
   leosim/cmd_study.cpp

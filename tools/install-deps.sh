@@ -21,11 +21,13 @@ packages=(
   # and its Python reader for the tests that check leosim's bags with an independent implementation)
   libhdf5-dev zlib1g-dev libflatbuffers-dev flatbuffers-compiler liblz4-dev
   librosbag-storage-dev libstd-msgs-dev python3-gencpp python3-rosbag
+  # `leosim report`'s pages inline Chart.js; their test loads them in headless Chromium
+  libjs-chart.js chromium
   # tests and benchmarks; slurm-wlm and munge for the single-host cluster of tests/slurm/ and `leosim slurm --submit`
   libgtest-dev libgmock-dev libbenchmark-dev slurm-wlm munge
   # the fuzz targets of tests/fuzz/ (libFuzzer, ASan, UBSan come with clang's runtime); clang-tidy
-  # for tests/lint/ (function sizes)
-  clang-14 libclang-rt-14-dev clang-tidy-14
+  # and clang-format-14 for tests/lint/ (function sizes, the code's format)
+  clang-14 libclang-rt-14-dev clang-tidy-14 clang-format-14
 )
 
 export DEBIAN_FRONTEND=noninteractive

@@ -20,5 +20,6 @@ int main(int argc, char** argv) {
     leo::cli::addBenchmarkCommand(app, action);
     leo::cli::addSlurmCommand(app, action);
     leo::cli::addConfigReferenceCommand(app, action);
+    leo::cli::addReportCommand(app, action);
   });
 }

@@ -16,6 +16,7 @@
 #include "leo/sim/run/run_size.h"
 #include "leo/sim/run/sensor_chain.h"
 #include "leo/sim/config/option_json.h"
+#include "leo/sim/report/report.h"
 #include "run_steps.h"
 
 namespace leo::sim {
@@ -48,8 +49,9 @@ namespace {
 void removeRunFiles(const fs::path& out) {
   // What a run writes, and nothing else the folder may hold: a stale events.txt beside a new
   // events.h5 would pass for the new run's.
-  for (const char* name : {"summary.json", "manifest.json", "events.h5", "events.txt", "events.npy", "events.aedat4", "events.bag", "labels.csv", "saturation.csv",
-                           "detections.csv", "detections_timing.csv", "aps", "frames", "plots", ".resume"}) {
+  for (const char* name :
+       {"summary.json", "manifest.json", "events.h5", "events.txt", "events.npy", "events.aedat4", "events.bag", "labels.csv",
+        "saturation.csv", "detections.csv", "detections_timing.csv", "report.html", "aps", "frames", "plots", ".resume"}) {
     std::error_code ec;
     fs::remove_all(out / name, ec);
     if (ec) throw InputError(fmt::format("{}: cannot remove the old run's {} ({})", out.string(), name, ec.message()));
@@ -60,9 +62,10 @@ void removeRunFiles(const fs::path& out) {
 void prepareRunFolder(const fs::path& out, const nlohmann::json& key, const RunOptions& o) {
   if (!finishedRunKey(out).is_null()) {
     if (!o.replace_other_run)
-      throw InputError(fmt::format("{}: holds a finished run with other settings (config, seed, run options or build); "
-                                   "give another --out, or --replace to remove it and run these",
-                                   out.string()));
+      throw InputError(
+          fmt::format("{}: holds a finished run with other settings (config, seed, run options or build); "
+                      "give another --out, or --replace to remove it and run these",
+                      out.string()));
     removeRunFiles(out);
   } else if (o.replace_other_run && RunCheckpoint::holdsOtherRun(out, key)) {
     removeRunFiles(out);
@@ -116,8 +119,12 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
   run_steps::writeRunPlots(s, o, out, record, camera, s.aps_enabled, detection, outputs);
 
   RunSummary summary;
-  summary.json = run_steps::summaryJson(s, o, plan, record, s.aps_enabled, detection, run_steps::seconds(run_steps::Clock::now() - t_begin), resumed);
+  summary.json =
+      run_steps::summaryJson(s, o, plan, record, s.aps_enabled, detection, run_steps::seconds(run_steps::Clock::now() - t_begin), resumed);
   writeFileAtomically(out / "summary.json", summary.json.dump(2) + "\n");
+  // The page a user opens first, from the files just written (as `leosim report` makes it).
+  writeRunPage(out, out / "report.html");
+  outputs["report"] = "report.html";
   manifest.set("outputs", outputs);
   manifest.write(out, true);
   checkpoint.remove();

@@ -9,13 +9,14 @@
 #include "leo/core/atomic_file.h"
 #include "leo/core/time.h"
 #include "leo/sim/io/time_series_plot.h"
+#include "leo/core/angle.h"
 
 namespace leo::sim {
 namespace fs = std::filesystem;
 namespace {
 
 PlotPanel saturationPanel(const std::vector<SaturationRow>& rows) {
-  PlotPanel p{"APS saturated pixels per frame", "%", {}, 0.0, 100.0};
+  PlotPanel p{"APS saturated pixels per frame", "saturated pixels (%)", {}, 0.0, 100.0};
   PlotSeries whole{"whole frame", cv::Scalar(120, 120, 120), PlotSeries::Style::kLine, {}};
   PlotSeries roi{"mock-up (RoI)", cv::Scalar(0, 90, 230), PlotSeries::Style::kLine, {}};
   for (const auto& r : rows) {
@@ -32,7 +33,7 @@ void drawEllipse(cv::Mat& img, const detect::Ellipse& e, const cv::Scalar& colou
   if (!(e.semi_major_px > 0 && e.semi_minor_px > 0)) return;
   const cv::Point2f centre(static_cast<float>(2 * e.centre_px.x() + 0.5), static_cast<float>(2 * e.centre_px.y() + 0.5));
   const cv::Size2f axes(static_cast<float>(4 * e.semi_major_px), static_cast<float>(4 * e.semi_minor_px));
-  cv::ellipse(img, cv::RotatedRect(centre, axes, static_cast<float>(e.angle_rad * 180.0 / M_PI)), colour, 1, cv::LINE_AA);
+  cv::ellipse(img, cv::RotatedRect(centre, axes, static_cast<float>(degreesFromRadians(e.angle_rad))), colour, 1, cv::LINE_AA);
 }
 
 }  // namespace
@@ -50,7 +51,8 @@ void plotDetectionAndSaturation(const fs::path& png, const Evaluation* ev, const
 }
 
 bool writeEventAnimation(const fs::path& avi, const eventcam::EventStream& events, int width, int height,
-                         const std::vector<detect::WindowDetection>* detections, const std::vector<LabelRow>& labels, const AnimationOptions& o) {
+                         const std::vector<detect::WindowDetection>* detections, const std::vector<LabelRow>& labels,
+                         const AnimationOptions& o) {
   if (events.empty()) return false;
   const fs::path tmp = temporaryPathFor(avi);
   fs::create_directories(avi.parent_path());
@@ -75,8 +77,7 @@ bool writeEventAnimation(const fs::path& avi, const eventcam::EventStream& event
       while (d + 1 < detections->size() && static_cast<double>((*detections)[d + 1].window.t_start_ns) * kSecondsPerNs <= t_mid_s) ++d;
       if (!detections->empty()) {
         const auto& w = (*detections)[d];
-        if (w.found && nsToSeconds(w.window.t_start_ns) <= t_mid_s)
-          drawEllipse(big, w.ellipse, cv::Scalar(0, 220, 0));
+        if (w.found && nsToSeconds(w.window.t_start_ns) <= t_mid_s) drawEllipse(big, w.ellipse, cv::Scalar(0, 220, 0));
       }
     }
     cv::putText(big, fmt::format("t = {:.3f} s", t_mid_s), {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(200, 200, 200));
