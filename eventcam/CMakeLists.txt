@@ -25,6 +25,7 @@ add_library(leo_eventcam
   src/event_sort.cpp
   src/io/aedat4_events.cpp
   src/io/aps_files.cpp
+  src/io/bench_bag.cpp
   src/io/event_files.cpp
   src/io/frame_channel_pick.cpp
   src/io/frame_exr_file.cpp

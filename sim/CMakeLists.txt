@@ -51,6 +51,7 @@ add_library(leo_sim
   src/run/render_quality.cpp
   src/run/render_schedule.cpp
   src/run/run.cpp
+  src/run/run_bag.cpp
   src/run/run_checkpoint.cpp
   src/run/run_figures.cpp
   src/run/run_finish.cpp

@@ -20,7 +20,7 @@ packages=(
   # event files; ROS 1 bags (ROS's bag library, the std_msgs it builds on, its C++ message generator,
   # and its Python reader for the tests that check leosim's bags with an independent implementation)
   libhdf5-dev zlib1g-dev libflatbuffers-dev flatbuffers-compiler liblz4-dev
-  librosbag-storage-dev libstd-msgs-dev python3-gencpp python3-rosbag
+  librosbag-storage-dev libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev libtf2-msgs-dev python3-gencpp python3-rosbag
   # `leosim report`'s pages inline Chart.js; their test loads them in headless Chromium
   libjs-chart.js chromium
   # tests and benchmarks; slurm-wlm and munge for the single-host cluster of tests/slurm/ and `leosim slurm --submit`

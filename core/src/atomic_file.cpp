@@ -58,6 +58,11 @@ void syncFile(const fs::path& path) {
 }
 }  // namespace
 
+void commitTemporaryFile(const fs::path& temporary, const fs::path& path) {
+  syncFile(temporary);
+  fs::rename(temporary, path);
+}
+
 void writeFileAtomically(const fs::path& path, const std::function<void(std::ostream&)>& write) {
   const fs::path tmp = temporaryPathFor(path);
   if (!path.parent_path().empty()) {

@@ -4,9 +4,21 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
+#include <map>
 #include <string>
 
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "leo/core/time.h"
 #include "leo/eventcam/io/event_files.h"
+#include "leo/sim/config/scenario.h"
+#include "leo/sim/robot/ur5e.h"
+#include "leo/sim/run/saturation_csv.h"
+#include "leo/sim/truth/labels_csv.h"
 #include "leosim_process.h"
 #include "system_python.h"
 #include "temp_dir.h"
@@ -62,6 +74,121 @@ with rosbag.Bag(sys.argv[1]) as bag:
   const std::string found = readFile(detections);
   EXPECT_GT(std::count(found.begin(), found.end(), '\n'), 2) << found;
   EXPECT_TRUE(found == readFile(out / "detections.csv")) << found.substr(0, 400);
+}
+
+// What python3-rosbag finds in a run's bag, as JSON lines: the topics and types, and every APS frame
+// (its pixels into a file of their own), joint state, transform message and ground-truth message.
+constexpr const char* kDumpBag = R"(
+import json, os, sys, rosbag
+out = sys.argv[2]
+with rosbag.Bag(sys.argv[1]) as bag:
+    info = bag.get_type_and_topic_info().topics
+    print(json.dumps({"topics": {t: info[t].msg_type for t in info}}))
+    for k, (_, m, _) in enumerate(bag.read_messages(topics=["/dvs/image_raw"])):
+        with open(os.path.join(out, "image_%d.raw" % k), "wb") as f:
+            f.write(m.data)
+        print(json.dumps({"image": k, "stamp": m.header.stamp.to_nsec(), "encoding": m.encoding, "width": m.width, "height": m.height,
+                          "frame": m.header.frame_id}))
+    for _, m, _ in bag.read_messages(topics=["/dvs/camera_info"]):
+        print(json.dumps({"camera_info": list(m.K), "D": list(m.D), "width": m.width}))
+        break
+    for _, m, _ in bag.read_messages(topics=["/joint_states"]):
+        print(json.dumps({"joints": list(m.position), "names": list(m.name), "stamp": m.header.stamp.to_nsec()}))
+    for _, m, _ in bag.read_messages(topics=["/tf"]):
+        print(json.dumps({"tf": [[t.header.frame_id, t.child_frame_id, t.transform.translation.x, t.transform.translation.y,
+                                  t.transform.translation.z, t.transform.rotation.w, t.transform.rotation.x, t.transform.rotation.y,
+                                  t.transform.rotation.z] for t in m.transforms], "stamp": m.transforms[0].header.stamp.to_nsec()}))
+    for _, m, _ in bag.read_messages(topics=["/leosim/ground_truth"]):
+        print(json.dumps({"truth": list(m.translation_m) + list(m.rotation_wxyz), "visible": m.visible, "stamp": m.header.stamp.to_nsec()}))
+)";
+
+Eigen::Isometry3d isometry(const nlohmann::json& t) {  // [parent, child, tx, ty, tz, qw, qx, qy, qz]
+  Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+  x.translation() = Eigen::Vector3d(t[2].get<double>(), t[3].get<double>(), t[4].get<double>());
+  x.linear() = Eigen::Quaterniond(t[5].get<double>(), t[6].get<double>(), t[7].get<double>(), t[8].get<double>()).toRotationMatrix();
+  return x;
+}
+
+TEST(RosBagCli, ARunsBagHoldsTheBenchTopicsAsTheRunsOwnFilesSay) {
+  TempDir dir;
+  const std::string src = LEOSIM_SOURCE_DIR;
+  const fs::path scenario = dir.write("short.yaml", "extends: [" + src + "/configs/scenarios/default.yaml, " + src +
+                                                        "/configs/presets/quality/legacy_4spp.yaml]\n"
+                                                        "run: {end_s: 0.2, samples_per_pixel: 1, max_depth: 2, event_formats: [bag]}\n");
+  const fs::path out = dir.path() / "run";
+  ASSERT_EQ(runLeosim({"-q", "run", scenario.string(), "--out", out.string()}, dir.path() / "run.log"), 0)
+      << readFile(dir.path() / "run.log");
+  const std::string dump = leo::testing::runSystemPython(dir, kDumpBag, (out / "events.bag").string() + " " + dir.path().string());
+  std::vector<nlohmann::json> images, joints, tfs, truths;
+  nlohmann::json topics, camera_info;
+  for (size_t at = 0, end; at < dump.size(); at = end + 1) {
+    end = dump.find('\n', at);
+    const auto j = nlohmann::json::parse(dump.substr(at, end - at));
+    if (j.contains("topics")) topics = j["topics"];
+    if (j.contains("image")) images.push_back(j);
+    if (j.contains("camera_info")) camera_info = j;
+    if (j.contains("joints")) joints.push_back(j);
+    if (j.contains("tf")) tfs.push_back(j);
+    if (j.contains("truth")) truths.push_back(j);
+  }
+  EXPECT_EQ(topics, nlohmann::json({{"/dvs/events", "dvs_msgs/EventArray"},
+                                    {"/dvs/image_raw", "sensor_msgs/Image"},
+                                    {"/dvs/camera_info", "sensor_msgs/CameraInfo"},
+                                    {"/joint_states", "sensor_msgs/JointState"},
+                                    {"/tf", "tf2_msgs/TFMessage"},
+                                    {"/leosim/ground_truth", "leosim_msgs/RingGroundTruth"}}));
+
+  // The APS frames: the aps/ files' pixels, bit for bit, stamped at their exposure's end.
+  const auto saturation = leo::sim::readSaturationCsv(out / "saturation.csv");
+  ASSERT_EQ(images.size(), saturation.size());
+  ASSERT_GE(images.size(), 3u);
+  for (size_t k = 0; k < images.size(); ++k) {
+    cv::Mat png = cv::imread((out / "aps" / fmt::format("{:06d}.png", saturation[k].frame)).string(), cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(png.depth(), CV_16U);
+    if (png.channels() == 3) cv::cvtColor(png, png, cv::COLOR_BGR2RGB);
+    EXPECT_EQ(images[k]["encoding"], png.channels() == 3 ? "rgb16" : "mono16");
+    EXPECT_EQ(images[k]["stamp"].get<std::int64_t>(), leo::secondsToNs(saturation[k].t_end_s));
+    EXPECT_EQ(images[k]["frame"], "camera");
+    const std::string raw = readFile(dir.path() / fmt::format("image_{}.raw", k));
+    ASSERT_EQ(raw.size(), png.total() * png.elemSize());
+    EXPECT_EQ(std::memcmp(raw.data(), png.data, raw.size()), 0) << "frame " << k;  // little-endian, as the PNG decodes here
+  }
+
+  // Joints, transforms and truth at every render time: labels.csv's poses to 1e-9, by forward
+  // kinematics from the joints and by the transform chain alike.
+  const auto labels = leo::sim::readLabelsCsv(out / "labels.csv");
+  ASSERT_EQ(joints.size(), labels.size());
+  ASSERT_EQ(tfs.size(), labels.size());
+  ASSERT_EQ(truths.size(), labels.size());
+  const leo::sim::Scenario s = leo::sim::loadScenario(scenario);
+  constexpr double kPoseTolerance = 1e-9;
+  for (size_t k = 0; k < labels.size(); ++k) {
+    SCOPED_TRACE(::testing::Message() << "render time " << labels[k].t_s);
+    const Eigen::Isometry3d truth = labels[k].truth.cam_from_ring;
+    leo::sim::Joints q;
+    for (int j = 0; j < 6; ++j) q[j] = joints[k]["joints"][static_cast<size_t>(j)].get<double>();
+    EXPECT_EQ(joints[k]["names"][0].get<std::string>(), "shoulder_pan_joint");
+    EXPECT_LT((s.bench.camFromRing(q).matrix() - truth.matrix()).cwiseAbs().maxCoeff(), kPoseTolerance);
+    std::map<std::string, Eigen::Isometry3d> parent_from_child;
+    for (const auto& t : tfs[k]["tf"]) parent_from_child[t[1].get<std::string>()] = isometry(t);
+    ASSERT_EQ(parent_from_child.size(), 5u);
+    const Eigen::Isometry3d chain = parent_from_child["camera"].inverse() * parent_from_child["base"] * parent_from_child["tool0"] *
+                                    parent_from_child["mockup"] * parent_from_child["ring"];
+    EXPECT_LT((chain.matrix() - truth.matrix()).cwiseAbs().maxCoeff(), kPoseTolerance);
+    EXPECT_LT((leo::sim::Ur5e::baseFromFlange(q).matrix() - parent_from_child["tool0"].matrix()).cwiseAbs().maxCoeff(), kPoseTolerance);
+    const Eigen::Quaterniond q_truth(truth.linear());
+    const auto& g = truths[k]["truth"];
+    constexpr double kRoundTrip = 1e-12;  // labels.csv's quaternion made a matrix and back
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(g[static_cast<size_t>(c)].get<double>(), truth.translation()[c], kRoundTrip);
+    EXPECT_NEAR(std::abs(g[3].get<double>() * q_truth.w() + g[4].get<double>() * q_truth.x() + g[5].get<double>() * q_truth.y() +
+                         g[6].get<double>() * q_truth.z()),
+                1.0, kRoundTrip);
+    EXPECT_EQ(truths[k]["visible"].get<bool>(), labels[k].truth.visible);
+    EXPECT_EQ(joints[k]["stamp"].get<std::int64_t>(), leo::secondsToNs(labels[k].t_s));
+  }
+  ASSERT_TRUE(camera_info.contains("camera_info"));
+  EXPECT_EQ(camera_info["width"], 346);
+  EXPECT_EQ(camera_info["D"].size(), 5u);
 }
 
 }  // namespace

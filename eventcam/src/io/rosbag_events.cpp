@@ -1,8 +1,8 @@
 // ROS 1 bags (format 2.0) through ROS's own bag library (librosbag-storage-dev): events on
 // /dvs/events as dvs_msgs/EventArray, the DAVIS ROS driver's message, so that a bag leosim writes
 // replays into the bench's ROS pipelines, and a bag the bench recorded reads as any event file.
-// Written by ROS's library rather than by hand: it is what rosbag, rqt_bag and the bench's scripts
-// read, chunks, indexes and compression included.
+// Written by ROS's library rather than by hand (bench_bag.cpp): it is what rosbag, rqt_bag and the
+// bench's scripts read, chunks, indexes and compression included.
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
@@ -19,58 +19,15 @@
 #include "leo/core/atomic_file.h"
 #include "leo/core/error.h"
 #include "isolated_reader.h"
+#include "leo/eventcam/io/bench_bag.h"
 #include "leo/eventcam/io/event_files.h"
 
 namespace leo::eventcam {
-namespace {
-
-ros::Time rosTime(std::int64_t t_ns) {
-  ros::Time t;
-  t.fromNSec(static_cast<std::uint64_t>(t_ns));
-  return t;
-}
-
-dvs_msgs::EventArray eventArray(const EventStream& events, size_t begin, size_t end, const EventFileInfo& info, std::uint32_t seq) {
-  dvs_msgs::EventArray msg;
-  msg.header.seq = seq;
-  msg.header.frame_id = kBagCameraFrame;
-  msg.height = static_cast<std::uint32_t>(info.height);
-  msg.width = static_cast<std::uint32_t>(info.width);
-  msg.events.resize(end - begin);
-  for (size_t i = begin; i < end; ++i) {
-    dvs_msgs::Event& e = msg.events[i - begin];
-    e.x = events[i].x, e.y = events[i].y, e.ts = rosTime(events[i].t_ns), e.polarity = events[i].polarity > 0;
-  }
-  msg.header.stamp = msg.events.back().ts;  // the driver stamps an array with its last event
-  return msg;
-}
-
-}  // namespace
 
 void writeEventsBag(const std::filesystem::path& path, const EventStream& events, const EventFileInfo& info) {
-  for (const Event& e : events)
-    if (e.t_ns < 0) throw InputError(fmt::format("{}: event at t = {} ns: a bag holds no time before 0", path.string(), e.t_ns));
-  const std::filesystem::path temporary = temporaryPathFor(path);
-  try {
-    rosbag::Bag bag(temporary.string(), rosbag::bagmode::Write);
-    bag.setCompression(rosbag::compression::LZ4);
-    std::uint32_t seq = 0;
-    for (size_t begin = 0; begin < events.size();) {
-      const std::int64_t slice = events[begin].t_ns / kBagEventSliceNs;
-      size_t end = begin;
-      while (end < events.size() && events[end].t_ns / kBagEventSliceNs == slice) ++end;
-      const dvs_msgs::EventArray msg = eventArray(events, begin, end, info, seq++);
-      // A bag's record times start after ros::TIME_MIN; the stamps inside may be 0.
-      bag.write(kBagEventTopic, std::max(msg.header.stamp, ros::TIME_MIN), msg);
-      begin = end;
-    }
-    bag.close();
-  } catch (const rosbag::BagException& e) {
-    std::error_code ec;
-    std::filesystem::remove(temporary, ec);
-    throw InputError(fmt::format("{}: cannot write the bag: {}", path.string(), e.what()));
-  }
-  std::filesystem::rename(temporary, path);
+  BenchBagWriter bag(path);
+  bag.events(events, info);
+  bag.close();
 }
 
 namespace {

@@ -112,7 +112,7 @@ RunSummary runScenario(const Scenario& s, const RunOptions& o, const fs::path& o
 
   const run_steps::RunRecord record = run_steps::assembleSegments(checkpoint, static_cast<int>(plan.segment_ends_ns.size()));
   const render::CameraModel camera(s.bench.camera);
-  nlohmann::json outputs = run_steps::writeRunFiles(o, out, record, camera, s.aps_enabled);
+  nlohmann::json outputs = run_steps::writeRunFiles(s, o, out, record, camera, s.aps_enabled);
   // Detection on the event stream, scored against the ground truth at each window's mid time.
   run_steps::DetectionOutcome detection;
   if (filter) detection = run_steps::detectAndScore(s, *filter, camera, record, out, outputs);

@@ -9,6 +9,7 @@
 #include "leo/eventcam/io/event_files.h"
 #include "leo/eventcam/io/frame_sequence.h"
 #include "leo/sim/run/render_quality.h"
+#include "leo/sim/run/run_bag.h"
 #include "leo/sim/run/run_plots.h"
 #include "run_steps.h"
 
@@ -36,16 +37,22 @@ RunRecord assembleSegments(const RunCheckpoint& checkpoint, int segments) {
   return record;
 }
 
-nlohmann::json writeRunFiles(const RunOptions& o, const fs::path& out, const RunRecord& record, const render::CameraModel& camera,
-                             bool aps) {
+nlohmann::json writeRunFiles(const Scenario& s, const RunOptions& o, const fs::path& out, const RunRecord& record,
+                             const render::CameraModel& camera, bool aps) {
   const eventcam::EventFileInfo size{camera.width(), camera.height()};
   nlohmann::json outputs = {{"events", {"events.h5"}}, {"labels", "labels.csv"}, {"summary", "summary.json"}};
   eventcam::writeEvents(out / "events.h5", record.events, size);
+  writeLabelsCsv(out / "labels.csv", record.labels);
   for (const auto& format : o.event_formats) {
-    eventcam::writeEvents(out / ("events." + format), record.events, size);
+    // The bag is the bench's recording: events with the APS frames, calibration, joints, transforms
+    // and ground truth; the other formats hold the events alone.
+    if (format == "bag")
+      writeRunBag(out / "events.bag", s, o.bag_frames, record.events, record.labels, aps ? record.saturation : std::vector<SaturationRow>{},
+                  out / "aps", camera);
+    else
+      eventcam::writeEvents(out / ("events." + format), record.events, size);
     outputs["events"].push_back("events." + format);
   }
-  writeLabelsCsv(out / "labels.csv", record.labels);
   if (aps) {
     writeSaturationCsv(out / "saturation.csv", record.saturation);
     plotSaturation(out / "plots" / "saturation.png", record.saturation);

@@ -2,12 +2,26 @@
 // and the plots.
 #include <fmt/format.h>
 
+#include <iterator>
 #include <string>
+#include <utility>
 
 #include "leo/core/error.h"
 #include "leo/sim/run/run.h"
 
 namespace leo::sim {
+
+void BagFrameNames::check() const {
+  const std::pair<const char*, const std::string*> names[] = {{"world", &world},   {"base", &base}, {"tool", &tool},
+                                                              {"mockup", &mockup}, {"ring", &ring}, {"camera", &camera}};
+  for (size_t i = 0; i < std::size(names); ++i) {
+    if (names[i].second->empty()) throw OptionError(names[i].first, "a frame name", "''");
+    for (size_t j = 0; j < i; ++j)
+      if (*names[i].second == *names[j].second)
+        throw OptionError(names[i].first, fmt::format("a name other than {}'s (each frame its own)", names[j].first),
+                          "'" + *names[i].second + "'");
+  }
+}
 
 void RunOptions::check() const {
   sampling.check();
@@ -29,6 +43,7 @@ void RunOptions::check() const {
   for (const auto& f : event_formats)
     if (f != "txt" && f != "npy" && f != "aedat4" && f != "bag")
       throw OptionError("event_formats", "a list of txt, npy, aedat4, bag (events.h5 is always written)", "'" + f + "'");
+  bag_frames.check();
 }
 
 }  // namespace leo::sim

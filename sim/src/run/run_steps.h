@@ -53,7 +53,7 @@ struct RunRecord {
 RunRecord assembleSegments(const RunCheckpoint& checkpoint, int segments);
 
 // The event files, labels, saturation and frame index; returns the manifest's `outputs`.
-nlohmann::json writeRunFiles(const RunOptions& o, const std::filesystem::path& out, const RunRecord& record,
+nlohmann::json writeRunFiles(const Scenario& s, const RunOptions& o, const std::filesystem::path& out, const RunRecord& record,
                              const render::CameraModel& camera, bool aps);
 
 // Detection on the events, scored against the labels, with its files and plots (into outputs).

@@ -14,6 +14,9 @@ namespace leo {
 void writeFileAtomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write);
 void writeFileAtomically(const std::filesystem::path& path, std::string_view contents);
 
+// For writers that fill a temporary themselves (a library that opens the file by name): flushes it
+// to disk and renames it to path.
+void commitTemporaryFile(const std::filesystem::path& temporary, const std::filesystem::path& path);
 // The temporary name used for path (exposed so tests and cleanup can recognise leftovers).
 std::filesystem::path temporaryPathFor(const std::filesystem::path& path);
 

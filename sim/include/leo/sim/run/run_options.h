@@ -47,6 +47,22 @@ inline TimeSamplingOptions runTimeSampling() {
 // states them), whose events of two render seeds agree per pixel at 0.97 on the bench; the
 // quality shipped before it is configs/presets/quality/legacy_4spp.yaml.
 
+// The frames a run's bag names in its /tf and message headers (base -> tool0 -> mock-up -> ring, and
+// the camera in the world), as the bench's recordings name them unless a user's pipeline says otherwise.
+struct BagFrameNames {
+  std::string world = "world", base = "base", tool = "tool0", mockup = "mockup", ring = "ring", camera = "camera";
+  void check() const;  // OptionError: an empty or repeated name
+  template <class Archive>
+  void visit(Archive& a) {
+    a("world", world, "the bench's world frame (the camera's and the robot base's parent)");
+    a("base", base, "the UR5e's base");
+    a("tool", tool, "its flange (tool0, as the UR ROS driver names it)");
+    a("mockup", mockup, "the mock-up, mounted on the flange");
+    a("ring", ring, "the docking ring on the mock-up");
+    a("camera", camera, "the DAVIS (also the frame of /dvs/events, /dvs/image_raw, /dvs/camera_info)");
+  }
+};
+
 struct RunOptions {
   double start_s = 0.0;
   double end_s = -1.0;  // < 0: the trajectory's end
@@ -64,8 +80,9 @@ struct RunOptions {
   double diffuse_filter_path_share = 0.25;
   bool write_frames = false;               // frames/NNNNNN.exr
   std::vector<std::string> event_formats;  // besides events.h5: any of txt, npy, aedat4, bag
-  bool write_animation = true;             // plots/event_frames.avi
-  double segment_s = 0.25;                 // checkpoint interval (rounded to whole APS frames)
+  BagFrameNames bag_frames;
+  bool write_animation = true;  // plots/event_frames.avi
+  double segment_s = 0.25;      // checkpoint interval (rounded to whole APS frames)
   // The path tracer's seed; 0: the scenario's. Two render seeds sensed by one DVS (same sensor
   // seed) measure how much of a run's events is render noise (`leosim study convergence`).
   std::uint64_t render_seed = 0;
@@ -103,7 +120,9 @@ struct RunOptions {
     a("diffuse_filter_path_share", diffuse_filter_path_share,
       "the share of the filtered surface's samples that trace its light from other surfaces, each weighted by the inverse (the filter averages the rest)");
     a("write_frames", write_frames, "`frames/NNNNNN.exr` with every AOV, and `frames/timestamps.csv`");
-    a("event_formats", event_formats, "event files besides `events.h5`: any of `txt`, `npy`, `aedat4`, `bag` (ROS 1, /dvs/events)");
+    a("event_formats", event_formats,
+      "event files besides `events.h5`: any of `txt`, `npy`, `aedat4`, `bag` (ROS 1: the bench's topics, docs/outputs.md)");
+    a.section("bag_frames", bag_frames, "the frame names of `events.bag`'s /tf and headers");
     a("write_animation", write_animation, "`plots/event_frames.avi`");
     a("segment_s", segment_s, "checkpoint interval for resuming (whole APS frames)");
     a("render_seed", render_seed, "the path tracer's seed; 0: the scenario's `seed` (which the sensor's noise keeps either way)");
