@@ -43,6 +43,7 @@ add_library(leo_sim
   src/report/run_page.cpp
   # robot/: the UR5e and its trajectories
   src/robot/joint_trajectory.cpp
+  src/robot/recorded_trajectory.cpp
   src/robot/trajectory_spec.cpp
   src/robot/ur5e.cpp
   # run/: `leosim run` and `leosim events`: schedule, render, sensor chain, checkpoints, outputs
@@ -70,6 +71,7 @@ add_library(leo_sim
   # truth/: ring ground truth, labels.csv, scoring
   src/truth/evaluation.cpp
   src/truth/labels_csv.cpp
+  src/truth/recorded_truth.cpp
   src/truth/ring_truth.cpp
 )
 target_include_directories(leo_sim PUBLIC include)

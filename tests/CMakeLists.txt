@@ -75,6 +75,7 @@ leo_add_test_suite(leo_sim_tests
   sim/bench_scene_test.cpp
   sim/config_test.cpp
   sim/option_archive_test.cpp
+  sim/recorded_trajectory_test.cpp
   sim/option_defaults_rule_test.cpp
   sim/convergence_study_test.cpp
   sim/dataset_draws_test.cpp

@@ -114,7 +114,8 @@ TEST(RosBagCli, ARunsBagHoldsTheBenchTopicsAsTheRunsOwnFilesSay) {
   const std::string src = LEOSIM_SOURCE_DIR;
   const fs::path scenario = dir.write("short.yaml", "extends: [" + src + "/configs/scenarios/default.yaml, " + src +
                                                         "/configs/presets/quality/legacy_4spp.yaml]\n"
-                                                        "run: {end_s: 0.2, samples_per_pixel: 1, max_depth: 2, event_formats: [bag]}\n");
+                                                        "run: {end_s: 0.2, samples_per_pixel: 1, max_depth: 2, event_formats: [bag]}\n"
+                                                        "detect: {events_per_window: 1000}\n");
   const fs::path out = dir.path() / "run";
   ASSERT_EQ(runLeosim({"-q", "run", scenario.string(), "--out", out.string()}, dir.path() / "run.log"), 0)
       << readFile(dir.path() / "run.log");
@@ -189,6 +190,61 @@ TEST(RosBagCli, ARunsBagHoldsTheBenchTopicsAsTheRunsOwnFilesSay) {
   ASSERT_TRUE(camera_info.contains("camera_info"));
   EXPECT_EQ(camera_info["width"], 346);
   EXPECT_EQ(camera_info["D"].size(), 5u);
+
+  // The recording scored as a real one: the truth from its joint states, and from its /tf, through
+  // the scenario's bench, is the run's own truth, and the scores are the run's.
+  const fs::path found = dir.path() / "found.csv";
+  ASSERT_EQ(runLeosim({"-q", "detect", "--events", (out / "events.bag").string(), "--scenario", scenario.string(), "--out", found.string()},
+                      dir.path() / "detect.log"),
+            0)
+      << readFile(dir.path() / "detect.log");
+  const auto run_summary = nlohmann::json::parse(readFile(out / "summary.json"));
+  ASSERT_GE(run_summary["detection"]["windows"].get<int>(), 2);
+  for (const char* source : {"joint_states", "tf"}) {
+    SCOPED_TRACE(source);
+    const fs::path eval = dir.path() / (std::string("eval_") + source);
+    ASSERT_EQ(runLeosim({"-q", "eval", "--detections", found.string(), "--bag", (out / "events.bag").string(), "--scenario",
+                         scenario.string(), "--truth-from", source, "--out", eval.string()},
+                        dir.path() / "eval.log"),
+              0)
+        << readFile(dir.path() / "eval.log");
+    const auto implied = leo::sim::readLabelsCsv(eval / "labels.csv");
+    ASSERT_EQ(implied.size(), labels.size());
+    for (size_t k = 0; k < labels.size(); ++k) {
+      EXPECT_NEAR(implied[k].t_s, labels[k].t_s, 1e-9);
+      EXPECT_LT((implied[k].truth.cam_from_ring.matrix() - labels[k].truth.cam_from_ring.matrix()).cwiseAbs().maxCoeff(), kPoseTolerance);
+      EXPECT_EQ(implied[k].truth.visible, labels[k].truth.visible);
+    }
+    const auto scored = nlohmann::json::parse(readFile(eval / "evaluation.json"));
+    for (const char* key : {"windows", "visible_windows", "true_positives", "false_positives_visible", "false_positives_not_visible"})
+      EXPECT_EQ(scored[key], run_summary["detection"][key]) << key;
+  }
+
+  // The bag's APS frames as `leosim events` input: one frame per image, sensed into events.
+  const fs::path from_frames = dir.path() / "from_frames.h5";
+  ASSERT_EQ(runLeosim({"-q", "events", "-i", (out / "events.bag").string(), "--sensor", src + "/configs/sensors/davis346.yaml", "--out",
+                       from_frames.string(), "--cd-m2-per-count", "0.01"},
+                      dir.path() / "frames.log"),
+            0)
+      << readFile(dir.path() / "frames.log");
+  EXPECT_GT(leo::eventcam::readEvents(from_frames).size(), 0u);
+
+  // The twin run of the recording: its joint states as the trajectory reproduce the recorded poses
+  // (at the render times both runs share: the adaptive schedule follows the motion between them).
+  const fs::path twin = dir.path() / "twin";
+  ASSERT_EQ(runLeosim({"-q", "run", scenario.string(), "--trajectory-from", (out / "events.bag").string(), "--out", twin.string()},
+                      dir.path() / "twin.log"),
+            0)
+      << readFile(dir.path() / "twin.log");
+  const auto twin_labels = leo::sim::readLabelsCsv(twin / "labels.csv");
+  size_t shared = 0;
+  for (const auto& a : labels)
+    for (const auto& b : twin_labels)
+      if (a.t_s == b.t_s) {
+        ++shared;
+        EXPECT_LT((a.truth.cam_from_ring.matrix() - b.truth.cam_from_ring.matrix()).cwiseAbs().maxCoeff(), 1e-6) << a.t_s;
+      }
+  EXPECT_GE(shared, labels.size() / 3) << "too few render times in common to compare";
 }
 
 }  // namespace

@@ -199,7 +199,8 @@ TEST(FrameSource, UnreadableInputsNameThePath) {
             std::string::npos);
   const auto text = dir.write("frames.txt", "x");
   EXPECT_EQ(leo::testing::inputErrorOf([&] { openFrameSource(text, sensor()); }),
-            text.string() + ": expected a folder of frames or a video (.mp4 .avi .mov .mkv .webm .m4v .mpg), got a '.txt' file");
+            text.string() +
+                ": expected a folder of frames, a video (.mp4 .avi .mov .mkv .webm .m4v .mpg) or a ROS bag (.bag), got a '.txt' file");
   EXPECT_EQ(leo::testing::inputErrorOf([&] { openFrameSource(dir.path() / "none", sensor()); }),
             (dir.path() / "none").string() + ": no such folder or video file");
   const auto bad_png = dir.write("f/a.png", "not a png");

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "leo/sim/truth/recorded_truth.h"
 #include "leo/core/output_folder.h"
 #include "leo/sim/run/expectations.h"
 #include "leo/core/atomic_file.h"
@@ -87,7 +88,7 @@ void addEvalCommand(CLI::App& app, Action& action) {
       "Score detections against ground truth (centre errors by both definitions, detection and false-positive rates, pose "
       "errors), or check a run's summary.json against regression thresholds (--expect; exit 3 when one fails)");
   struct Args {
-    std::string detections, labels, summary, out, expect;
+    std::string detections, labels, summary, out, expect, bag, scenario, truth_from = "joint_states";
     sim::EvaluationOptions scoring;
   };
   auto a = std::make_shared<Args>();
@@ -95,6 +96,9 @@ void addEvalCommand(CLI::App& app, Action& action) {
   cmd->add_option("--min-ellipse-iou", a->scoring.min_ellipse_iou,
                   "A detection is the ring when its ellipse and the true one overlap by at least this intersection over union");
   cmd->add_option("--labels", a->labels, "labels.csv");
+  cmd->add_option("--bag", a->bag, "A bench recording whose robot poses give the truth (instead of --labels), with --scenario");
+  cmd->add_option("--scenario", a->scenario, "With --bag: the bench (hand-eye transform, mock-up mount, port) the recording was made on");
+  cmd->add_option("--truth-from", a->truth_from, "With --bag: joint_states (the UR5e's kinematics) or tf (the /tf chain base -> tool0)");
   cmd->add_option("--summary", a->summary, "A run's summary.json, instead of --detections and --labels");
   cmd->add_option("-o,--out", a->out, "Folder for evaluation.json and centre_error.png");
   cmd->add_option("--expect", a->expect, "YAML thresholds on summary keys (expect: {key: {min, max}})");
@@ -113,16 +117,25 @@ void addEvalCommand(CLI::App& app, Action& action) {
         doc = nlohmann::json::parse(in, nullptr, false);
         if (doc.is_discarded() || !doc.is_object()) throw InputError(a->summary + ": not a JSON summary");
       } else {
-        if (a->detections.empty() || a->labels.empty())
-          throw InputError("--detections and --labels: both needed (or --summary with --expect)");
-        const std::vector<sim::LabelRow> labels = sim::readLabelsCsv(a->labels);
-        if (labels.empty()) throw InputError(a->labels + ": no ground-truth rows to evaluate against");
+        if (!a->bag.empty() && !a->labels.empty()) throw InputError("--bag: give either --bag (with --scenario) or --labels, not both");
+        if (!a->bag.empty() && a->scenario.empty()) throw InputError("--bag: needs --scenario (the bench the recording was made on)");
+        if (a->truth_from != "joint_states" && a->truth_from != "tf")
+          throw InputError("--truth-from: expected joint_states or tf, got '" + a->truth_from + "'");
+        if (a->detections.empty() || (a->labels.empty() && a->bag.empty()))
+          throw InputError("--detections and --labels (or --bag with --scenario): both needed (or --summary with --expect)");
+        const std::vector<sim::LabelRow> labels =
+            a->bag.empty()
+                ? sim::readLabelsCsv(a->labels)
+                : sim::truthFromBag(a->bag, sim::loadScenario(a->scenario),
+                                    a->truth_from == "tf" ? sim::RecordedTruthSource::kTf : sim::RecordedTruthSource::kJointStates);
+        if (labels.empty()) throw InputError((a->bag.empty() ? a->labels : a->bag) + ": no ground-truth rows to evaluate against");
         const sim::Evaluation ev = sim::evaluateDetections(detect::readDetectionsCsv(a->detections), labels, a->scoring);
         if (!a->out.empty()) prepareOutputFolder(a->out);
         doc = {{"detection", ev.json()}};
         if (!a->out.empty()) {
           const std::filesystem::path out(a->out);
           writeFileAtomically(out / "evaluation.json", ev.json().dump(2) + "\n");
+          if (!a->bag.empty()) sim::writeLabelsCsv(out / "labels.csv", labels);  // the truth the bag implied
           sim::plotCentreErrors(out / "centre_error.png", ev);
         }
         if (a->expect.empty()) fmt::print("{}\n", ev.json().dump(2));

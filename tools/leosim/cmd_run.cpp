@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "leo/core/error.h"
+#include "leo/sim/robot/recorded_trajectory.h"
 #include "leo/sim/run/expectations.h"
 #include "leo/sim/run/run.h"
 #include "leo/sim/run/run_figures.h"
@@ -14,13 +15,14 @@ namespace leo::cli {
 namespace {
 
 struct RunArgs {
-  std::string scenario, out, expect;
+  std::string scenario, out, expect, trajectory_from, joint_topic = leo::eventcam::kBagJointStatesTopic;
   int threads = 0;
   bool force = false, replace = false;
 };
 
 int runRun(const RunArgs& a) {
-  const sim::Scenario s = sim::loadScenario(a.scenario);
+  sim::Scenario s = sim::loadScenario(a.scenario);
+  if (!a.trajectory_from.empty()) sim::useRecordedTrajectory(s, a.trajectory_from, a.joint_topic);
   // Read before the run: a bad thresholds file fails then, not after it.
   const std::vector<sim::Expectation> expectations = a.expect.empty() ? std::vector<sim::Expectation>{} : sim::loadExpectations(a.expect);
   if (a.threads < 0) throw InputError("--threads: expected an integer >= 0 (0: all cores), got " + std::to_string(a.threads));
@@ -57,6 +59,10 @@ void addRunCommand(CLI::App& app, Action& action) {
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)");
   cmd->add_flag("--force", a->force, "Run even past the size bound (100,000 rendered frames)");
   cmd->add_flag("--replace", a->replace, "Remove a run of other settings in OUT (finished or not) and run this one");
+  cmd->add_option("--trajectory-from", a->trajectory_from,
+                  "A ROS bag whose joint states (sensor_msgs/JointState, the UR driver's names) become the trajectory: each a waypoint "
+                  "at its stamp, counted from the first");
+  cmd->add_option("--joint-topic", a->joint_topic, "The bag's topic of joint states");
   cmd->add_option("--expect", a->expect, "YAML regression thresholds on summary.json keys; exit 3 when one is not met");
   cmd->callback([&action, a] { action = [a] { return runRun(*a); }; });
 }

@@ -102,11 +102,13 @@ std::unique_ptr<FrameSource> openFrameSource(const fs::path& path, const FrameSo
   }
   if (!fs::exists(path, ec)) throw InputError(path.string() + ": no such folder or video file");
   const std::string ext = lower(path.extension().string());
+  if (ext == ".bag") return openBagFrameSource(path, "/dvs/image_raw", o);
   if (videoExtensions().count(ext)) {
     if (!mediaCodecs().open_video) throw MediaCodecsMissing(path.string());
     return mediaCodecs().open_video(path, o);
   }
-  throw InputError(path.string() + ": expected a folder of frames or a video (.mp4 .avi .mov .mkv .webm .m4v .mpg), got a '" + ext +
+  throw InputError(path.string() +
+                   ": expected a folder of frames, a video (.mp4 .avi .mov .mkv .webm .m4v .mpg) or a ROS bag (.bag), got a '" + ext +
                    "' file");
 }
 

@@ -72,6 +72,38 @@ void TrajectoryTiming::check() const {
   if (!(min_segment_s > 0.0)) throw OptionError("min_segment_s", "a number > 0", fmt::format("{}", min_segment_s));
 }
 
+JointTrajectory JointTrajectory::throughSamples(const std::vector<JointWaypoint>& samples, const Ur5eLimits& limits) {
+  limits.check();
+  if (samples.size() < 2) throw OptionError("samples", "at least two timed samples", std::to_string(samples.size()));
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const JointWaypoint& w = samples[i];
+    if (!w.time_s) throw OptionError(w.label, "a timed sample", "no time");
+    if (i > 0 && !(*w.time_s > *samples[i - 1].time_s))
+      throw OptionError(w.label, fmt::format("a time after the previous sample's {:.9g} s", *samples[i - 1].time_s),
+                        fmt::format("{:.9g} s", *w.time_s));
+    for (int j = 0; j < 6; ++j)
+      if (std::abs(w.q[j]) > limits.position_rad + 1e-12)
+        throw OptionError(w.label,
+                          fmt::format("joint {} ({}) within ±{:.6g} deg", j + 1, Ur5e::jointNames()[static_cast<size_t>(j)],
+                                      degreesFromRadians(limits.position_rad)),
+                          fmt::format("{:.6g} deg", degreesFromRadians(w.q[j])));
+  }
+  JointTrajectory traj;
+  traj.hold_q_ = samples.front().q;
+  traj.hold_time_ = *samples.front().time_s;
+  const size_t n = samples.size();
+  std::vector<Joints> v(n);
+  auto slope = [&](size_t a, size_t b) { return Joints((samples[b].q - samples[a].q) / (*samples[b].time_s - *samples[a].time_s)); };
+  v.front() = slope(0, 1), v.back() = slope(n - 2, n - 1);
+  for (size_t i = 1; i + 1 < n; ++i) {
+    const double h0 = *samples[i].time_s - *samples[i - 1].time_s, h1 = *samples[i + 1].time_s - *samples[i].time_s;
+    v[i] = (slope(i - 1, i) * h1 + slope(i, i + 1) * h0) / (h0 + h1);
+  }
+  for (size_t k = 0; k + 1 < n; ++k)
+    traj.segments_.push_back({*samples[k].time_s, *samples[k + 1].time_s, samples[k].q, samples[k + 1].q, v[k], v[k + 1]});
+  return traj;
+}
+
 JointTrajectory JointTrajectory::fromWaypoints(const std::vector<JointWaypoint>& waypoints, const Ur5eLimits& limits,
                                                const TrajectoryTiming& timing) {
   limits.check();

@@ -1,5 +1,5 @@
 #pragma once
-// Two kinds of failure (DESIGN.md): bad user input is an InputError, printed as one line by the CLI
+// Two kinds of failure (docs/bad-input.md): bad user input is an InputError, printed as one line by the CLI
 // with exit code 2; a broken internal invariant is an assertion or any other exception (exit 1).
 #include <stdexcept>
 #include <string>

@@ -75,4 +75,26 @@ class BenchBagWriter {
   std::unique_ptr<Impl> impl_;
 };
 
+// A recorded robot state: the joints by name, positions in rad, as sensor_msgs/JointState has them.
+struct BagJointState {
+  std::int64_t t_ns = 0;  // the header's stamp
+  std::vector<std::string> names;
+  std::vector<double> position_rad;
+};
+
+// Every message on the topic, in bag order; InputError for a bag that is not one, a topic with no
+// messages or of another type, a message whose positions do not match its names, or stamps that go
+// back. Read in a child process, as the events are (a corrupt bag can only kill the child).
+std::vector<BagJointState> readJointStatesBag(const std::filesystem::path& path, const std::string& topic = kBagJointStatesTopic);
+
+// One tf2_msgs/TFMessage: its transforms (each stamped in its own header; t_ns is the first's).
+struct BagTransformMessage {
+  std::int64_t t_ns = 0;
+  std::vector<BagTransform> transforms;
+};
+
+// Every message on the topic, in bag order; InputError as for the joint states (a bag that is not
+// one, no messages, another type, stamps that go back).
+std::vector<BagTransformMessage> readTransformsBag(const std::filesystem::path& path, const std::string& topic = kBagTfTopic);
+
 }  // namespace leo::eventcam

@@ -60,9 +60,14 @@ class FrameSource {
   virtual std::string description() const = 0;
 };
 
-// A folder (with or without timestamps.csv) or a video file (.mp4, .avi, .mov, .mkv, .webm,
-// .m4v, .mpg). Throws InputError naming the path for anything it cannot read.
+// A folder (with or without timestamps.csv), a video file (.mp4, .avi, .mov, .mkv, .webm, .m4v,
+// .mpg) or a ROS bag (.bag: its /dvs/image_raw). Throws InputError naming the path for anything it
+// cannot read.
 std::unique_ptr<FrameSource> openFrameSource(const std::filesystem::path& path, const FrameSourceOptions& options);
+// A bag's sensor_msgs/Image frames on topic, timed from the first one's stamp; their pixels are
+// linear counts (the APS's raw values), cd_m2_per_count cd/m² each.
+std::unique_ptr<FrameSource> openBagFrameSource(const std::filesystem::path& path, const std::string& topic,
+                                                const FrameSourceOptions& options);
 
 // One image file as a frame (exposed for tests and for callers holding their own file lists).
 DecodedFrame decodeImageFile(const std::filesystem::path& file, const FrameSourceOptions& options);

@@ -36,6 +36,13 @@ class JointTrajectory {
   static JointTrajectory fromWaypoints(const std::vector<JointWaypoint>& waypoints, const Ur5eLimits& limits,
                                        const TrajectoryTiming& timing = {});
 
+  // Through recorded samples (every one timed): the same quintic segments, each sample's velocity
+  // estimated from its neighbours (three-point, for uneven spacing; one-sided at the ends), so the
+  // motion between samples is smooth and passes every sample exactly. Only the position limit is
+  // checked: the robot kept its own speed and acceleration limits, and a derivative of measured
+  // joints would fail them on the measurement's noise alone.
+  static JointTrajectory throughSamples(const std::vector<JointWaypoint>& samples, const Ur5eLimits& limits);
+
   double startTime() const { return segments_.empty() ? hold_time_ : segments_.front().t0; }
   double endTime() const { return segments_.empty() ? hold_time_ : segments_.back().t1; }
   double duration() const { return endTime() - startTime(); }

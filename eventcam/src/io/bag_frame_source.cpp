@@ -1,0 +1,162 @@
+// A bag's APS images (/dvs/image_raw, sensor_msgs/Image) as a frame source for `leosim events`: the
+// images read by ROS's library in a child process (isolated_reader.h), decoded in the parent.
+// Their pixels are the sensor's raw counts, linear whatever their depth (the driver publishes the
+// ADC's values, not a display encoding); one count is cd_m2_per_count cd/m², as for 16-bit files.
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/Image.h>
+
+#include <fmt/format.h>
+
+#include <cstring>
+#include <new>
+
+#include "frame_pixels.h"
+#include "isolated_reader.h"
+#include "leo/core/error.h"
+#include "leo/core/time.h"
+#include "leo/eventcam/io/bench_bag.h"
+#include "leo/eventcam/io/frame_source.h"
+
+namespace leo::eventcam {
+namespace {
+
+struct BagImage {
+  std::int64_t t_ns = 0;
+  int width = 0, height = 0, channels = 1, bytes_per_channel = 1;
+  std::string data;  // row-major, little-endian
+};
+
+// Encodings the DAVIS driver and image pipelines write; anything else is refused by name.
+bool layoutOf(const std::string& encoding, int& channels, int& bytes) {
+  if (encoding == "mono8") return channels = 1, bytes = 1, true;
+  if (encoding == "mono16") return channels = 1, bytes = 2, true;
+  if (encoding == "rgb8" || encoding == "bgr8") return channels = 3, bytes = 1, true;
+  if (encoding == "rgb16" || encoding == "bgr16") return channels = 3, bytes = 2, true;
+  return false;
+}
+
+std::string readImagesHere(const std::filesystem::path& path, const std::string& topic) {
+  std::string out;
+  try {
+    rosbag::Bag bag(path.string(), rosbag::bagmode::Read);
+    rosbag::View view(bag, rosbag::TopicQuery(topic));
+    if (view.size() == 0)
+      throw InputError(fmt::format("{}: no messages on topic '{}' (expected sensor_msgs/Image APS frames there)", path.string(), topic));
+    std::int64_t last_ns = -1, k = 0;
+    for (const rosbag::MessageInstance& m : view) {
+      heartbeat();
+      const sensor_msgs::Image::ConstPtr msg = m.instantiate<sensor_msgs::Image>();
+      if (!msg)
+        throw InputError(fmt::format("{}: topic '{}' holds {} [{}]: expected sensor_msgs/Image [{}]", path.string(), topic, m.getDataType(),
+                                     m.getMD5Sum(), ros::message_traits::MD5Sum<sensor_msgs::Image>::value()));
+      int channels = 0, bytes = 0;
+      const std::string where = fmt::format("{}: {}[{}]", path.string(), topic, k);
+      if (!layoutOf(msg->encoding, channels, bytes))
+        throw InputError(fmt::format("{}: encoding '{}' (expected mono8, mono16, rgb8, bgr8, rgb16 or bgr16)", where, msg->encoding));
+      const std::size_t row = static_cast<std::size_t>(msg->width) * static_cast<std::size_t>(channels * bytes);
+      if (msg->width == 0 || msg->height == 0 || msg->step < row || msg->data.size() < static_cast<std::size_t>(msg->step) * msg->height)
+        throw InputError(fmt::format("{}: {} × {} {} needs {} bytes a row, the message has step {} and {} bytes", where, msg->width,
+                                     msg->height, msg->encoding, row, msg->step, msg->data.size()));
+      if (bytes == 2 && msg->is_bigendian) throw InputError(where + ": big-endian 16-bit pixels (expected little-endian)");
+      const auto t_ns = static_cast<std::int64_t>(msg->header.stamp.toNSec());
+      if (t_ns <= last_ns) throw InputError(fmt::format("{}: stamp {} ns is not after the previous frame's {} ns", where, t_ns, last_ns));
+      last_ns = t_ns;
+      const std::int32_t header[5] = {static_cast<std::int32_t>(msg->width), static_cast<std::int32_t>(msg->height), channels, bytes,
+                                      msg->encoding[0] == 'b' ? 1 : 0};
+      out.append(reinterpret_cast<const char*>(&t_ns), sizeof t_ns);
+      out.append(reinterpret_cast<const char*>(header), sizeof header);
+      for (std::uint32_t y = 0; y < msg->height; ++y)
+        out.append(reinterpret_cast<const char*>(msg->data.data()) + static_cast<std::size_t>(y) * msg->step, row);
+      ++k;
+    }
+  } catch (const rosbag::BagException& e) {
+    throw InputError(fmt::format("{}: not a readable ROS bag: {}", path.string(), e.what()));
+  } catch (const ros::Exception& e) {
+    throw InputError(fmt::format("{}: a message on '{}' does not decode: {}", path.string(), topic, e.what()));
+  } catch (const std::length_error& e) {
+    throw InputError(fmt::format("{}: a record's length is past what the file holds ({})", path.string(), e.what()));
+  } catch (const std::bad_alloc&) {
+    throw InputError(fmt::format("{}: a record asks for more memory than the file could fill", path.string()));
+  }
+  return out;
+}
+
+DecodedFrame decodeBagImage(const BagImage& im, bool bgr, const FrameSourceOptions& o, const std::string& what) {
+  const std::size_t n = static_cast<std::size_t>(im.width) * static_cast<std::size_t>(im.height);
+  auto count = [&](std::size_t i) -> float {
+    if (im.bytes_per_channel == 1) return static_cast<float>(static_cast<unsigned char>(im.data[i]));
+    return static_cast<float>(static_cast<unsigned char>(im.data[2 * i]) | (static_cast<unsigned char>(im.data[2 * i + 1]) << 8));
+  };
+  const auto scale = static_cast<float>(o.cd_m2_per_count);
+  DecodedFrame f;
+  f.luminance_cd_m2.resize(n);
+  if (o.colour) f.rgb.resize(3 * n);
+  for (std::size_t p = 0; p < n; ++p) {
+    float r = 0, g = 0, b = 0;
+    if (im.channels == 1) {
+      r = g = b = count(p) * scale;
+    } else {
+      r = count(3 * p + (bgr ? 2 : 0)) * scale, g = count(3 * p + 1) * scale, b = count(3 * p + (bgr ? 0 : 2)) * scale;
+    }
+    f.luminance_cd_m2[p] = im.channels == 1 ? r : luminanceOfLinearRgb(r, g, b);
+    if (o.colour) f.rgb[3 * p] = r, f.rgb[3 * p + 1] = g, f.rgb[3 * p + 2] = b;
+  }
+  return fitToSensor(std::move(f), im.width, im.height, o, what);
+}
+
+class BagFrameSource : public FrameSource {
+ public:
+  BagFrameSource(const std::filesystem::path& path, const std::string& topic, const FrameSourceOptions& o) : path_(path), o_(o) {
+    IsolationLimits limits;
+    std::error_code ec;
+    const auto file_bytes = static_cast<std::size_t>(std::filesystem::file_size(path, ec));
+    limits.memory_bytes = (std::size_t{512} << 20) + (ec ? 0 : 8 * file_bytes);
+    const std::string reply = runIsolated([&] { return readImagesHere(path, topic); }, limits, path.string()).returned;
+    for (std::size_t at = 0; at < reply.size();) {
+      BagImage im;
+      std::int32_t header[5];
+      std::memcpy(&im.t_ns, reply.data() + at, sizeof im.t_ns);
+      std::memcpy(header, reply.data() + at + sizeof im.t_ns, sizeof header);
+      at += sizeof im.t_ns + sizeof header;
+      im.width = header[0], im.height = header[1], im.channels = header[2], im.bytes_per_channel = header[3];
+      const std::size_t size = static_cast<std::size_t>(im.width) * static_cast<std::size_t>(im.height) *
+                               static_cast<std::size_t>(im.channels * im.bytes_per_channel);
+      im.data = reply.substr(at, size);
+      at += size;
+      bgr_.push_back(header[4] == 1);
+      images_.push_back(std::move(im));
+    }
+    description_ = fmt::format("{} APS frames from {}:{}", images_.size(), path.string(), topic);
+  }
+
+  std::optional<PendingFrame> next() override {
+    if (next_ >= images_.size()) return std::nullopt;
+    const std::size_t k = next_++;
+    PendingFrame f;
+    f.index = k;
+    // Counted from the first frame: a recording's stamps are wall-clock times.
+    f.t_s = nsToSeconds(images_[k].t_ns - images_.front().t_ns) / o_.slowmotion_factor;
+    f.name = fmt::format("{} image {}", path_.string(), k);
+    f.decode = [this, k, name = f.name] { return decodeBagImage(images_[k], bgr_[k], o_, name); };
+    return f;
+  }
+  std::size_t expectedFrames() const override { return images_.size(); }
+  std::string description() const override { return description_; }
+
+ private:
+  std::filesystem::path path_;
+  FrameSourceOptions o_;
+  std::vector<BagImage> images_;
+  std::vector<bool> bgr_;
+  std::size_t next_ = 0;
+  std::string description_;
+};
+
+}  // namespace
+
+std::unique_ptr<FrameSource> openBagFrameSource(const std::filesystem::path& path, const std::string& topic, const FrameSourceOptions& o) {
+  return std::make_unique<BagFrameSource>(path, topic, o);
+}
+
+}  // namespace leo::eventcam
