@@ -104,6 +104,7 @@ leo_add_test_suite(leo_cli_tests
   cli/resume_test.cpp
   cli/shipped_resume_test.cpp
   cli/rosbag_cli_test.cpp
+  cli/bench_recording_test.cpp
 )
 add_dependencies(leo_cli_tests leosim)
 target_link_libraries(leo_cli_tests PRIVATE leo_core leo_render leo_eventcam leo_sim nlohmann_json::nlohmann_json)

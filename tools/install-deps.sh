@@ -21,6 +21,8 @@ packages=(
   # and its Python reader for the tests that check leosim's bags with an independent implementation)
   libhdf5-dev zlib1g-dev libflatbuffers-dev flatbuffers-compiler liblz4-dev
   librosbag-storage-dev libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev libtf2-msgs-dev python3-gencpp python3-rosbag
+  # the messages' Python classes and ROS's Python generator, for the test that writes a bag the bench's way
+  python3-sensor-msgs python3-geometry-msgs python3-tf2-msgs python3-genpy
   # `leosim report`'s pages inline Chart.js; their test loads them in headless Chromium
   libjs-chart.js chromium
   # tests and benchmarks; slurm-wlm and munge for the single-host cluster of tests/slurm/ and `leosim slurm --submit`
