@@ -2,17 +2,14 @@
 // images read by ROS's library in a child process (isolated_reader.h), decoded in the parent.
 // Their pixels are the sensor's raw counts, linear whatever their depth (the driver publishes the
 // ADC's values, not a display encoding); one count is cd_m2_per_count cd/m², as for 16-bit files.
-#include <rosbag/bag.h>
-#include <rosbag/view.h>
 #include <sensor_msgs/Image.h>
 
 #include <fmt/format.h>
 
 #include <cstring>
-#include <new>
 
 #include "frame_pixels.h"
-#include "isolated_reader.h"
+#include "bag_messages.h"
 #include "leo/core/error.h"
 #include "leo/core/time.h"
 #include "leo/eventcam/io/bench_bag.h"
@@ -38,47 +35,24 @@ bool layoutOf(const std::string& encoding, int& channels, int& bytes) {
 
 std::string readImagesHere(const std::filesystem::path& path, const std::string& topic) {
   std::string out;
-  try {
-    rosbag::Bag bag(path.string(), rosbag::bagmode::Read);
-    rosbag::View view(bag, rosbag::TopicQuery(topic));
-    if (view.size() == 0)
-      throw InputError(fmt::format("{}: no messages on topic '{}' (expected sensor_msgs/Image APS frames there)", path.string(), topic));
-    std::int64_t last_ns = -1, k = 0;
-    for (const rosbag::MessageInstance& m : view) {
-      heartbeat();
-      const sensor_msgs::Image::ConstPtr msg = m.instantiate<sensor_msgs::Image>();
-      if (!msg)
-        throw InputError(fmt::format("{}: topic '{}' holds {} [{}]: expected sensor_msgs/Image [{}]", path.string(), topic, m.getDataType(),
-                                     m.getMD5Sum(), ros::message_traits::MD5Sum<sensor_msgs::Image>::value()));
-      int channels = 0, bytes = 0;
-      const std::string where = fmt::format("{}: {}[{}]", path.string(), topic, k);
-      if (!layoutOf(msg->encoding, channels, bytes))
-        throw InputError(fmt::format("{}: encoding '{}' (expected mono8, mono16, rgb8, bgr8, rgb16 or bgr16)", where, msg->encoding));
-      const std::size_t row = static_cast<std::size_t>(msg->width) * static_cast<std::size_t>(channels * bytes);
-      if (msg->width == 0 || msg->height == 0 || msg->step < row || msg->data.size() < static_cast<std::size_t>(msg->step) * msg->height)
-        throw InputError(fmt::format("{}: {} × {} {} needs {} bytes a row, the message has step {} and {} bytes", where, msg->width,
-                                     msg->height, msg->encoding, row, msg->step, msg->data.size()));
-      if (bytes == 2 && msg->is_bigendian) throw InputError(where + ": big-endian 16-bit pixels (expected little-endian)");
-      const auto t_ns = static_cast<std::int64_t>(msg->header.stamp.toNSec());
-      if (t_ns <= last_ns) throw InputError(fmt::format("{}: stamp {} ns is not after the previous frame's {} ns", where, t_ns, last_ns));
-      last_ns = t_ns;
-      const std::int32_t header[5] = {static_cast<std::int32_t>(msg->width), static_cast<std::int32_t>(msg->height), channels, bytes,
-                                      msg->encoding[0] == 'b' ? 1 : 0};
-      out.append(reinterpret_cast<const char*>(&t_ns), sizeof t_ns);
-      out.append(reinterpret_cast<const char*>(header), sizeof header);
-      for (std::uint32_t y = 0; y < msg->height; ++y)
-        out.append(reinterpret_cast<const char*>(msg->data.data()) + static_cast<std::size_t>(y) * msg->step, row);
-      ++k;
-    }
-  } catch (const rosbag::BagException& e) {
-    throw InputError(fmt::format("{}: not a readable ROS bag: {}", path.string(), e.what()));
-  } catch (const ros::Exception& e) {
-    throw InputError(fmt::format("{}: a message on '{}' does not decode: {}", path.string(), topic, e.what()));
-  } catch (const std::length_error& e) {
-    throw InputError(fmt::format("{}: a record's length is past what the file holds ({})", path.string(), e.what()));
-  } catch (const std::bad_alloc&) {
-    throw InputError(fmt::format("{}: a record asks for more memory than the file could fill", path.string()));
-  }
+  forEachBagMessage<sensor_msgs::Image>(path, topic, "sensor_msgs/Image", [&out](const sensor_msgs::Image& msg, const std::string& where) {
+    int channels = 0, bytes = 0;
+    if (!layoutOf(msg.encoding, channels, bytes))
+      throw InputError(fmt::format("{}: encoding '{}' (expected mono8, mono16, rgb8, bgr8, rgb16 or bgr16)", where, msg.encoding));
+    const std::size_t row = static_cast<std::size_t>(msg.width) * static_cast<std::size_t>(channels * bytes);
+    if (msg.width == 0 || msg.height == 0 || msg.step < row || msg.data.size() < static_cast<std::size_t>(msg.step) * msg.height)
+      throw InputError(fmt::format("{}: {} × {} {} needs {} bytes a row, the message has step {} and {} bytes", where, msg.width,
+                                   msg.height, msg.encoding, row, msg.step, msg.data.size()));
+    if (bytes == 2 && msg.is_bigendian) throw InputError(where + ": big-endian 16-bit pixels (expected little-endian)");
+    const auto t_ns = static_cast<std::int64_t>(msg.header.stamp.toNSec());
+    const std::int32_t header[5] = {static_cast<std::int32_t>(msg.width), static_cast<std::int32_t>(msg.height), channels, bytes,
+                                    msg.encoding[0] == 'b' ? 1 : 0};
+    out.append(reinterpret_cast<const char*>(&t_ns), sizeof t_ns);
+    out.append(reinterpret_cast<const char*>(header), sizeof header);
+    for (std::uint32_t y = 0; y < msg.height; ++y)
+      out.append(reinterpret_cast<const char*>(msg.data.data()) + static_cast<std::size_t>(y) * msg.step, row);
+    return t_ns;
+  });
   return out;
 }
 
@@ -108,11 +82,7 @@ DecodedFrame decodeBagImage(const BagImage& im, bool bgr, const FrameSourceOptio
 class BagFrameSource : public FrameSource {
  public:
   BagFrameSource(const std::filesystem::path& path, const std::string& topic, const FrameSourceOptions& o) : path_(path), o_(o) {
-    IsolationLimits limits;
-    std::error_code ec;
-    const auto file_bytes = static_cast<std::size_t>(std::filesystem::file_size(path, ec));
-    limits.memory_bytes = (std::size_t{512} << 20) + (ec ? 0 : 8 * file_bytes);
-    const std::string reply = runIsolated([&] { return readImagesHere(path, topic); }, limits, path.string()).returned;
+    const std::string reply = readBagIsolated(path, [&] { return readImagesHere(path, topic); });
     for (std::size_t at = 0; at < reply.size();) {
       BagImage im;
       std::int32_t header[5];

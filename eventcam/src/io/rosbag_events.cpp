@@ -18,6 +18,7 @@
 #include "dvs_msgs/EventArray.h"
 #include "leo/core/atomic_file.h"
 #include "leo/core/error.h"
+#include "bag_messages.h"
 #include "isolated_reader.h"
 #include "leo/eventcam/io/bench_bag.h"
 #include "leo/eventcam/io/event_files.h"
@@ -37,7 +38,7 @@ namespace {
 // bag can only kill the child.
 EventFileInfo readEventsBagInThisProcess(const std::filesystem::path& path, const std::string& topic) {
   EventFileInfo size{0, 0};
-  try {
+  translatingBagErrors(path, topic, [&] {
     rosbag::Bag bag(path.string(), rosbag::bagmode::Read);
     rosbag::View view(bag, rosbag::TopicQuery(topic));
     if (view.size() == 0)
@@ -62,15 +63,7 @@ EventFileInfo readEventsBagInThisProcess(const std::filesystem::path& path, cons
       }
       if (!batch.empty()) sendToParent(batch.data(), batch.size() * sizeof(Event));
     }
-  } catch (const rosbag::BagException& e) {
-    throw InputError(fmt::format("{}: not a readable ROS bag: {}", path.string(), e.what()));
-  } catch (const ros::Exception& e) {
-    throw InputError(fmt::format("{}: a message on '{}' does not decode: {}", path.string(), topic, e.what()));
-  } catch (const std::length_error& e) {
-    throw InputError(fmt::format("{}: a record's length is past what the file holds ({})", path.string(), e.what()));
-  } catch (const std::bad_alloc&) {
-    throw InputError(fmt::format("{}: a record asks for more memory than the file could fill", path.string()));
-  }
+  });
   return size;
 }
 

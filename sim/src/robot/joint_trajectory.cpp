@@ -72,6 +72,20 @@ void TrajectoryTiming::check() const {
   if (!(min_segment_s > 0.0)) throw OptionError("min_segment_s", "a number > 0", fmt::format("{}", min_segment_s));
 }
 
+namespace {
+
+// OptionError naming the waypoint when a joint is past the arm's range.
+void checkJointRange(const JointWaypoint& w, const Ur5eLimits& limits) {
+  for (int j = 0; j < 6; ++j)
+    if (std::abs(w.q[j]) > limits.position_rad + 1e-12)
+      throw OptionError(w.label,
+                        fmt::format("joint {} ({}) within ±{:.6g} deg", j + 1, Ur5e::jointNames()[static_cast<size_t>(j)],
+                                    degreesFromRadians(limits.position_rad)),
+                        fmt::format("{:.6g} deg", degreesFromRadians(w.q[j])));
+}
+
+}  // namespace
+
 JointTrajectory JointTrajectory::throughSamples(const std::vector<JointWaypoint>& samples, const Ur5eLimits& limits) {
   limits.check();
   if (samples.size() < 2) throw OptionError("samples", "at least two timed samples", std::to_string(samples.size()));
@@ -81,12 +95,7 @@ JointTrajectory JointTrajectory::throughSamples(const std::vector<JointWaypoint>
     if (i > 0 && !(*w.time_s > *samples[i - 1].time_s))
       throw OptionError(w.label, fmt::format("a time after the previous sample's {:.9g} s", *samples[i - 1].time_s),
                         fmt::format("{:.9g} s", *w.time_s));
-    for (int j = 0; j < 6; ++j)
-      if (std::abs(w.q[j]) > limits.position_rad + 1e-12)
-        throw OptionError(w.label,
-                          fmt::format("joint {} ({}) within ±{:.6g} deg", j + 1, Ur5e::jointNames()[static_cast<size_t>(j)],
-                                      degreesFromRadians(limits.position_rad)),
-                          fmt::format("{:.6g} deg", degreesFromRadians(w.q[j])));
+    checkJointRange(w, limits);
   }
   JointTrajectory traj;
   traj.hold_q_ = samples.front().q;
@@ -118,12 +127,7 @@ JointTrajectory JointTrajectory::fromWaypoints(const std::vector<JointWaypoint>&
   for (size_t i = 0; i < waypoints.size(); ++i) {
     const JointWaypoint& w = waypoints[i];
     if (!(w.pause_s >= 0.0)) throw OptionError(w.label + ".pause_s", "a number >= 0", fmt::format("{}", w.pause_s));
-    for (int j = 0; j < 6; ++j)
-      if (std::abs(w.q[j]) > limits.position_rad + 1e-12)
-        throw OptionError(w.label,
-                          fmt::format("joint {} ({}) within ±{:.6g} deg", j + 1, Ur5e::jointNames()[static_cast<size_t>(j)],
-                                      degreesFromRadians(limits.position_rad)),
-                          fmt::format("{:.6g} deg", degreesFromRadians(w.q[j])));
+    checkJointRange(w, limits);
     if (i > 0) {
       const double derived = t + restToRestDuration(w.q - knots.back().q, limits, timing);
       if (w.time_s && !(*w.time_s > t))
