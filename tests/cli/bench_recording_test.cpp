@@ -13,6 +13,7 @@
 #include "leo/sim/config/scenario.h"
 #include "leo/sim/robot/ur5e.h"
 #include "leo/sim/truth/labels_csv.h"
+#include "bag_run.h"
 #include "leosim_process.h"
 #include "system_python.h"
 #include "temp_dir.h"
@@ -88,13 +89,10 @@ with rosbag.Bag(src) as bag_in, rosbag.Bag(dst, "w") as out:
 TEST(BenchRecording, APythonWrittenBenchBagIsDetectedAndScoredByTheTruthItsJointsImply) {
   TempDir dir;
   const std::string src = LEOSIM_SOURCE_DIR;
-  const fs::path scenario = dir.write("short.yaml", "extends: [" + src + "/configs/scenarios/default.yaml, " + src +
-                                                        "/configs/presets/quality/legacy_4spp.yaml]\n"
-                                                        "run: {end_s: 0.2, samples_per_pixel: 1, max_depth: 2, event_formats: [bag]}\n"
-                                                        "detect: {events_per_window: 1000}\n");
-  const fs::path run = dir.path() / "run";
-  ASSERT_EQ(runLeosim({"-q", "run", scenario.string(), "--out", run.string()}, dir.path() / "run.log"), 0)
-      << readFile(dir.path() / "run.log");
+  const leo::testing::BagRun bag_run = leo::testing::runShortBagScenario(dir);
+  ASSERT_FALSE(bag_run.out.empty());
+  const fs::path& scenario = bag_run.scenario;
+  const fs::path& run = bag_run.out;
   const fs::path recording = dir.path() / "bench.bag";
   const std::string written = leo::testing::runSystemPython(
       dir, kWriteBenchBag,

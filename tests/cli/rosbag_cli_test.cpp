@@ -19,6 +19,7 @@
 #include "leo/sim/robot/ur5e.h"
 #include "leo/sim/run/saturation_csv.h"
 #include "leo/sim/truth/labels_csv.h"
+#include "bag_run.h"
 #include "leosim_process.h"
 #include "system_python.h"
 #include "temp_dir.h"
@@ -112,13 +113,10 @@ Eigen::Isometry3d isometry(const nlohmann::json& t) {  // [parent, child, tx, ty
 TEST(RosBagCli, ARunsBagHoldsTheBenchTopicsAsTheRunsOwnFilesSay) {
   TempDir dir;
   const std::string src = LEOSIM_SOURCE_DIR;
-  const fs::path scenario = dir.write("short.yaml", "extends: [" + src + "/configs/scenarios/default.yaml, " + src +
-                                                        "/configs/presets/quality/legacy_4spp.yaml]\n"
-                                                        "run: {end_s: 0.2, samples_per_pixel: 1, max_depth: 2, event_formats: [bag]}\n"
-                                                        "detect: {events_per_window: 1000}\n");
-  const fs::path out = dir.path() / "run";
-  ASSERT_EQ(runLeosim({"-q", "run", scenario.string(), "--out", out.string()}, dir.path() / "run.log"), 0)
-      << readFile(dir.path() / "run.log");
+  const leo::testing::BagRun bag_run = leo::testing::runShortBagScenario(dir);
+  ASSERT_FALSE(bag_run.out.empty());
+  const fs::path& scenario = bag_run.scenario;
+  const fs::path& out = bag_run.out;
   const std::string dump = leo::testing::runSystemPython(dir, kDumpBag, (out / "events.bag").string() + " " + dir.path().string());
   std::vector<nlohmann::json> images, joints, tfs, truths;
   nlohmann::json topics, camera_info;
