@@ -24,13 +24,7 @@ std::vector<WindowScore> pooledWindows(const fs::path& scores) {
     if (e.path().extension() == ".json") files.push_back(e.path());
   std::sort(files.begin(), files.end());
   for (const auto& f : files) {
-    std::ifstream in(f);
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(f.string() + ": not a JSON document (" + e.what() + ")");
-    }
+    const nlohmann::json j = readJsonFile(f);
     if (j.contains("windows"))
       for (const auto& w : j.at("windows")) windows.push_back(windowScoreFromJson(w));
   }

@@ -74,4 +74,13 @@ CsvTable readCsvTable(const std::filesystem::path& file) {
   return t;
 }
 
+nlohmann::json readJsonFile(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file.string() + ": not a JSON document (" + e.what() + ")");
+  }
+}
+
 }  // namespace leo::sim

@@ -12,9 +12,11 @@
 #include "leo/core/time.h"
 #include "leo/detect/detections_csv.h"
 #include "leo/eventcam/io/event_files.h"
+#include "leo/sim/report/csv_table.h"
 #include "leo/sim/report/html_report.h"
 #include "leo/sim/report/report.h"
 #include "leo/sim/report/report_images.h"
+#include "leo/sim/run/run_figures.h"
 #include "leo/sim/run/saturation_csv.h"
 #include "leo/sim/truth/evaluation.h"
 #include "leo/sim/truth/labels_csv.h"
@@ -28,46 +30,37 @@ namespace {
 constexpr double kFrameS = 0.01;
 constexpr std::size_t kMaxViewerFrames = 600;
 
-nlohmann::json readJsonFile(const fs::path& file) {
-  std::ifstream in(file);
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file.string() + ": not a JSON document (" + e.what() + ")");
-  }
-}
-
-std::optional<double> jsonNumber(const nlohmann::json& j, const std::vector<std::string>& path) {
-  const nlohmann::json* at = &j;
-  for (const auto& key : path) {
-    if (!at->is_object() || !at->contains(key)) return std::nullopt;
-    at = &(*at)[key];
-  }
-  return at->is_number() ? std::optional<double>(at->get<double>()) : std::nullopt;
-}
-
-void summaryTable(HtmlReport& page, const nlohmann::json& summary) {
-  std::vector<std::vector<std::string>> rows;
-  auto row = [&](const std::string& what, std::vector<std::string> path, int digits = 4, double scale = 1.0) {
-    const auto v = jsonNumber(summary, path);
-    rows.push_back({what, reportCell(v ? std::optional<double>(*v * scale) : std::nullopt, digits)});
+// The figures as the run's own summary reader gives them (run_figures.h), the ON share from the
+// events, and the detection's from the page's own scoring of the windows.
+void summaryTable(HtmlReport& page, const RunFigures& f, const eventcam::EventStream& events, const Evaluation* ev) {
+  std::size_t on = 0;
+  for (const auto& e : events) on += e.polarity > 0;
+  const auto share = [](std::size_t part, std::size_t whole) {
+    return whole ? std::optional<double>(static_cast<double>(part) / static_cast<double>(whole)) : std::nullopt;
   };
-  row("simulated (s)", {"simulated_s"});
-  row("events", {"events", "count"}, 8);
-  row("event rate (events/s)", {"events", "rate_hz"});
-  row("ON share", {"events", "on_fraction"}, 3);
-  row("noise share (leak, shot, hot)", {"events", "noise_fraction"}, 3);
-  row("rendered frames", {"render", "frames"}, 8);
-  row("APS frames", {"saturation", "frames"}, 8);
-  row("APS mock-up saturation, mean (%)", {"saturation", "rgb_roi_percent", "mean"}, 3);
-  row("APS mock-up saturation, max (%)", {"saturation", "rgb_roi_percent", "max"}, 3);
-  row("detection windows", {"detection", "windows"}, 8);
-  row("ring found (of windows with it visible)", {"detection", "rate_visible"}, 3);
-  row("false rings (of windows without it)", {"detection", "false_positive_rate"}, 3);
-  row("centre error median (px)", {"detection", "centre_error_px", "median"}, 3);
-  row("position error median (cm)", {"detection", "position_error_m", "median"}, 3, 100.0);
-  row("normal error median (deg)", {"detection", "normal_error_deg", "median"}, 3);
-  row("roll error median (deg)", {"detection", "roll_error_deg", "median"}, 3);
+  std::vector<std::vector<std::string>> rows = {{"simulated (s)", reportCell(f.simulated_s)},
+                                                {"events", std::to_string(f.events)},
+                                                {"event rate (events/s)", reportCell(f.event_rate_hz)},
+                                                {"ON share", reportCell(share(on, events.size()), 3)},
+                                                {"noise share (leak, shot, hot)", reportCell(f.noise_fraction, 3)},
+                                                {"rendered frames", std::to_string(f.frames)}};
+  if (f.saturation) {
+    rows.push_back({"APS frames", std::to_string(f.saturation->frames)});
+    rows.push_back({"APS mock-up saturation, mean (%)", reportCell(f.saturation->roi_mean_percent, 3)});
+    rows.push_back({"APS mock-up saturation, max (%)", reportCell(f.saturation->roi_max_percent, 3)});
+  }
+  if (ev) {
+    const auto median = [](const ErrorStats& e, double scale = 1.0) {
+      return e.count ? std::optional<double>(scale * e.median) : std::nullopt;
+    };
+    rows.push_back({"detection windows", std::to_string(ev->windows.size())});
+    rows.push_back({"ring found (of windows with it visible)", reportCell(share(ev->true_positives, ev->visible), 3)});
+    rows.push_back({"false rings (of windows without it)", reportCell(share(ev->false_positives_not_visible, ev->not_visible), 3)});
+    rows.push_back({"centre error median (px)", reportCell(median(ev->centre_px), 3)});
+    rows.push_back({"position error median (cm)", reportCell(median(ev->position_m, 100.0), 3)});
+    rows.push_back({"normal error median (deg)", reportCell(median(ev->normal_deg), 3)});
+    rows.push_back({"roll error median (deg)", reportCell(median(ev->roll_deg), 3)});
+  }
   page.table({"", "value"}, rows);
 }
 
@@ -183,6 +176,7 @@ void eventViewer(HtmlReport& page, const fs::path& dir, const eventcam::EventStr
 
 void writeRunPage(const fs::path& dir, const fs::path& out) {
   const nlohmann::json summary = readJsonFile(dir / "summary.json");
+  const RunFigures figures = runFigures(summary);
   const std::vector<LabelRow> labels = readLabelsCsv(dir / "labels.csv");
   const std::vector<SaturationRow> saturation =
       fs::exists(dir / "saturation.csv") ? readSaturationCsv(dir / "saturation.csv") : std::vector<SaturationRow>{};
@@ -191,35 +185,37 @@ void writeRunPage(const fs::path& dir, const fs::path& out) {
       detected ? detect::readDetectionsCsv(dir / "detections.csv") : std::vector<detect::WindowDetection>{};
   eventcam::EventFileInfo info;
   const eventcam::EventStream events = eventcam::readEvents(dir / "events.h5", &info);
-
-  // Named by its scenario, not its folder: a run's files do not depend on where it was written.
-  const std::string scenario =
-      summary.contains("scenario") && summary["scenario"].is_string() ? summary["scenario"].get<std::string>() : "?";
-  HtmlReport page("leosim run of scenario '" + scenario + "'",
-                  fmt::format("{} events over {:.3g} s; the run folder's files are the data.", events.size(),
-                              jsonNumber(summary, {"simulated_s"}).value_or(0.0)));
-  page.heading("Summary");
-  summaryTable(page, summary);
-  page.heading("APS saturation");
-  if (saturation.empty())
-    page.paragraph("The run has no APS frames (aps.enabled: false).");
-  else
-    saturationChart(page, saturation);
-  page.heading("Detection against the ground truth");
-  if (!detected) {
-    page.paragraph("The run did not detect (its scenario names no detect.model).");
-  } else {
+  std::optional<Evaluation> ev;
+  if (detected) {
     // Scored by the rule the run was scored by (summary.json says it as "ellipse IoU >= X").
     EvaluationOptions scoring;
     if (summary.contains("detection") && summary["detection"].is_object() && summary["detection"].contains("match")) {
       const std::string rule = summary["detection"]["match"].is_string() ? summary["detection"]["match"].get<std::string>() : "";
       if (const size_t at = rule.find(">= "); at != std::string::npos) scoring.min_ellipse_iou = std::atof(rule.c_str() + at + 3);
     }
-    const Evaluation ev = evaluateDetections(detections, labels, scoring);
+    ev = evaluateDetections(detections, labels, scoring);
+  }
+
+  // Named by its scenario, not its folder: a run's files do not depend on where it was written.
+  const std::string scenario =
+      summary.contains("scenario") && summary["scenario"].is_string() ? summary["scenario"].get<std::string>() : "?";
+  HtmlReport page("leosim run of scenario '" + scenario + "'",
+                  fmt::format("{} events over {:.3g} s; the run folder's files are the data.", events.size(), figures.simulated_s));
+  page.heading("Summary");
+  summaryTable(page, figures, events, ev ? &*ev : nullptr);
+  page.heading("APS saturation");
+  if (saturation.empty())
+    page.paragraph("The run has no APS frames (aps.enabled: false).");
+  else
+    saturationChart(page, saturation);
+  page.heading("Detection against the ground truth");
+  if (!ev) {
+    page.paragraph("The run did not detect (its scenario names no detect.model).");
+  } else {
     page.paragraph(fmt::format("{} windows, {} with the ring in view; found in {}, {} false rings. Errors over the true positives.",
-                               ev.windows.size(), ev.visible, ev.true_positives,
-                               ev.false_positives_visible + ev.false_positives_not_visible));
-    if (!ev.windows.empty()) errorCharts(page, ev);
+                               ev->windows.size(), ev->visible, ev->true_positives,
+                               ev->false_positives_visible + ev->false_positives_not_visible));
+    if (!ev->windows.empty()) errorCharts(page, *ev);
   }
   page.heading("Event frames");
   eventViewer(page, dir, events, info, labels, detections, saturation);

@@ -1,7 +1,9 @@
 #pragma once
-// A CSV file leosim wrote, read whole for a report: the header, and cells as text (double-quoted
-// cells may hold commas, as convergence.csv's quality descriptions do).
+// The files leosim wrote, read for a report. A CSV whole: the header, and cells as text
+// (double-quoted cells may hold commas, as convergence.csv's quality descriptions do); a JSON
+// document.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +21,7 @@ struct CsvTable {
   std::filesystem::path file;
 };
 
-CsvTable readCsvTable(const std::filesystem::path& file);  // InputError on a missing file or a ragged row
+CsvTable readCsvTable(const std::filesystem::path& file);        // InputError on a missing file or a ragged row
+nlohmann::json readJsonFile(const std::filesystem::path& file);  // InputError naming the file when it is not JSON
 
 }  // namespace leo::sim
