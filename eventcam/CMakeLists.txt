@@ -28,6 +28,7 @@ add_library(leo_eventcam
   src/io/bench_bag.cpp
   src/io/bench_bag_reader.cpp
   src/io/bag_frame_source.cpp
+  src/io/bag_images_reader.cpp
   src/io/event_files.cpp
   src/io/frame_channel_pick.cpp
   src/io/frame_exr_file.cpp

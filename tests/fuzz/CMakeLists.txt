@@ -56,11 +56,13 @@ leo_fuzz_target(fuzz_labels_csv SOURCES ${CORE_SOURCES} ${LEO}/sim/src/truth/lab
 leo_fuzz_target(fuzz_detections_csv SOURCES ${CORE_SOURCES} ${LEO}/detect/src/detections_csv.cpp)
 
 # The event readers once, as a shared library of their own: instrumented like the targets, and a
-# module apart from the target and libhdf5, so that the .h5 target can tell where its server died.
+# module apart from the target and the libraries they trust (libhdf5, ROS's bag library), so that
+# the .h5 and .bag targets can tell where their server died.
 add_library(leo_fuzz_event_readers SHARED ${CORE_SOURCES} ${LEO}/eventcam/src/io/event_files.cpp ${LEO}/eventcam/src/io/hdf5_events.cpp
     ${LEO}/eventcam/src/io/hdf5_file_within_bounds.cpp ${LEO}/eventcam/src/io/isolated_reader.cpp ${LEO}/eventcam/src/io/text_events.cpp
     ${LEO}/eventcam/src/io/npy_events.cpp ${LEO}/eventcam/src/io/aedat4_events.cpp ${LEO}/eventcam/src/io/rosbag_events.cpp
-    ${LEO}/eventcam/src/io/bench_bag.cpp ${AEDAT4_GENERATED}
+    ${LEO}/eventcam/src/io/bench_bag.cpp ${LEO}/eventcam/src/io/bench_bag_reader.cpp ${LEO}/eventcam/src/io/bag_images_reader.cpp
+    ${AEDAT4_GENERATED}
     ${DVS_MSGS_GENERATED} reader_coverage_counters.cpp)
 target_compile_options(leo_fuzz_event_readers PRIVATE ${SANITIZE} -fsanitize=fuzzer-no-link)
 target_include_directories(leo_fuzz_event_readers PRIVATE ${INCLUDES})

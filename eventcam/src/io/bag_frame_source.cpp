@@ -1,15 +1,14 @@
 // A bag's APS images (/dvs/image_raw, sensor_msgs/Image) as a frame source for `leosim events`: the
-// images read by ROS's library in a child process (isolated_reader.h), decoded in the parent.
+// images read by ROS's library in a child process (bag_images_reader.cpp), decoded in the parent.
 // Their pixels are the sensor's raw counts, linear whatever their depth (the driver publishes the
 // ADC's values, not a display encoding); one count is cd_m2_per_count cd/m², as for 16-bit files.
-#include <sensor_msgs/Image.h>
-
 #include <fmt/format.h>
 
 #include <cstring>
 
-#include "frame_pixels.h"
 #include "bag_messages.h"
+#include "bag_readers_in_process.h"
+#include "frame_pixels.h"
 #include "leo/core/error.h"
 #include "leo/core/time.h"
 #include "leo/eventcam/io/bench_bag.h"
@@ -23,38 +22,6 @@ struct BagImage {
   int width = 0, height = 0, channels = 1, bytes_per_channel = 1;
   std::string data;  // row-major, little-endian
 };
-
-// Encodings the DAVIS driver and image pipelines write; anything else is refused by name.
-bool layoutOf(const std::string& encoding, int& channels, int& bytes) {
-  if (encoding == "mono8") return channels = 1, bytes = 1, true;
-  if (encoding == "mono16") return channels = 1, bytes = 2, true;
-  if (encoding == "rgb8" || encoding == "bgr8") return channels = 3, bytes = 1, true;
-  if (encoding == "rgb16" || encoding == "bgr16") return channels = 3, bytes = 2, true;
-  return false;
-}
-
-std::string readImagesHere(const std::filesystem::path& path, const std::string& topic) {
-  std::string out;
-  forEachBagMessage<sensor_msgs::Image>(path, topic, "sensor_msgs/Image", [&out](const sensor_msgs::Image& msg, const std::string& where) {
-    int channels = 0, bytes = 0;
-    if (!layoutOf(msg.encoding, channels, bytes))
-      throw InputError(fmt::format("{}: encoding '{}' (expected mono8, mono16, rgb8, bgr8, rgb16 or bgr16)", where, msg.encoding));
-    const std::size_t row = static_cast<std::size_t>(msg.width) * static_cast<std::size_t>(channels * bytes);
-    if (msg.width == 0 || msg.height == 0 || msg.step < row || msg.data.size() < static_cast<std::size_t>(msg.step) * msg.height)
-      throw InputError(fmt::format("{}: {} × {} {} needs {} bytes a row, the message has step {} and {} bytes", where, msg.width,
-                                   msg.height, msg.encoding, row, msg.step, msg.data.size()));
-    if (bytes == 2 && msg.is_bigendian) throw InputError(where + ": big-endian 16-bit pixels (expected little-endian)");
-    const auto t_ns = static_cast<std::int64_t>(msg.header.stamp.toNSec());
-    const std::int32_t header[5] = {static_cast<std::int32_t>(msg.width), static_cast<std::int32_t>(msg.height), channels, bytes,
-                                    msg.encoding[0] == 'b' ? 1 : 0};
-    out.append(reinterpret_cast<const char*>(&t_ns), sizeof t_ns);
-    out.append(reinterpret_cast<const char*>(header), sizeof header);
-    for (std::uint32_t y = 0; y < msg.height; ++y)
-      out.append(reinterpret_cast<const char*>(msg.data.data()) + static_cast<std::size_t>(y) * msg.step, row);
-    return t_ns;
-  });
-  return out;
-}
 
 DecodedFrame decodeBagImage(const BagImage& im, bool bgr, const FrameSourceOptions& o, const std::string& what) {
   const std::size_t n = static_cast<std::size_t>(im.width) * static_cast<std::size_t>(im.height);
@@ -82,7 +49,7 @@ DecodedFrame decodeBagImage(const BagImage& im, bool bgr, const FrameSourceOptio
 class BagFrameSource : public FrameSource {
  public:
   BagFrameSource(const std::filesystem::path& path, const std::string& topic, const FrameSourceOptions& o) : path_(path), o_(o) {
-    const std::string reply = readBagIsolated(path, [&] { return readImagesHere(path, topic); });
+    const std::string reply = readBagIsolated(path, [&] { return readImagesBagInThisProcess(path, topic); });
     for (std::size_t at = 0; at < reply.size();) {
       BagImage im;
       std::int32_t header[5];

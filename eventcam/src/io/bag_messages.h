@@ -36,6 +36,17 @@ auto translatingBagErrors(const std::filesystem::path& path, const std::string& 
   }
 }
 
+// A record whose stated length is not its message's: ROS's library deserialises from the record's
+// start within the length the record claims, so a corrupt length reads past the message (and
+// its chunk) into whatever follows.
+template <class Message>
+void checkRecordLength(const rosbag::MessageInstance& m, const Message& msg, const std::string& where) {
+  const std::uint32_t message_bytes = ros::serialization::serializationLength(msg);
+  if (m.size() != message_bytes)
+    throw InputError(fmt::format("{}: the record says {} bytes, its {} message is {} bytes (a corrupt record length)", where, m.size(),
+                                 m.getDataType(), message_bytes));
+}
+
 // Every message of type Message on the topic, in bag order, handed to each(msg, where) (where:
 // "FILE: TOPIC[k]", for its errors), which returns the message's stamp: stamps must increase.
 // InputError for no messages on the topic, or a message of another type (named with its MD5).
@@ -54,6 +65,7 @@ void forEachBagMessage(const std::filesystem::path& path, const std::string& top
         throw InputError(fmt::format("{}: topic '{}' holds {} [{}]: expected {} [{}]", path.string(), topic, m.getDataType(), m.getMD5Sum(),
                                      type, ros::message_traits::MD5Sum<Message>::value()));
       const std::string where = fmt::format("{}: {}[{}]", path.string(), topic, k);
+      checkRecordLength(m, *msg, where);
       const std::int64_t t_ns = each(*msg, where);
       if (t_ns <= last_ns) throw InputError(fmt::format("{}: stamp {} ns is not after the previous message's {} ns", where, t_ns, last_ns));
       last_ns = t_ns;
@@ -62,14 +74,21 @@ void forEachBagMessage(const std::filesystem::path& path, const std::string& top
   });
 }
 
-// read() in a child with room for the bag's chunks (LZ4 packs 8-fold); what it returns comes back.
-inline std::string readBagIsolated(const std::filesystem::path& path, const std::function<std::string()>& read) {
+// A reading child's limits: room for one message and the bag's chunks (LZ4 packs 8-fold).
+inline IsolationLimits bagReadingLimits(const std::filesystem::path& path) {
+  if (std::filesystem::is_directory(path)) throw InputError(path.string() + ": a folder, not a bag");
   if (!std::filesystem::is_regular_file(path)) throw InputError(path.string() + ": no such bag");
   IsolationLimits limits;
   std::error_code ec;
   const auto file_bytes = static_cast<std::size_t>(std::filesystem::file_size(path, ec));
   limits.memory_bytes = (std::size_t{512} << 20) + (ec ? 0 : 8 * file_bytes);
-  return runIsolated(read, limits, path.string()).returned;
+  limits.library = "ROS's bag library";
+  return limits;
+}
+
+// read() in a child (bagReadingLimits); what it returns comes back.
+inline std::string readBagIsolated(const std::filesystem::path& path, const std::function<std::string()>& read) {
+  return runIsolated(read, bagReadingLimits(path), path.string()).returned;
 }
 
 }  // namespace leo::eventcam

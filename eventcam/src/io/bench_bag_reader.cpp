@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "bag_messages.h"
+#include "bag_readers_in_process.h"
 #include "leo/core/error.h"
 #include "leo/eventcam/io/bench_bag.h"
 
@@ -46,22 +47,42 @@ std::string takeString(const std::string& in, size_t& at) {
 
 }  // namespace
 
+std::string readJointStatesBagInThisProcess(const std::filesystem::path& path, const std::string& topic) {
+  std::string out;
+  forEachBagMessage<sensor_msgs::JointState>(
+      path, topic, "sensor_msgs/JointState", [&out](const sensor_msgs::JointState& msg, const std::string& where) {
+        const auto t_ns = static_cast<std::int64_t>(msg.header.stamp.toNSec());
+        if (msg.position.size() != msg.name.size())
+          throw InputError(fmt::format("{} at {} ns: {} positions for {} joint names", where, t_ns, msg.position.size(), msg.name.size()));
+        put(out, t_ns);
+        put(out, static_cast<std::uint32_t>(msg.name.size()));
+        for (size_t j = 0; j < msg.name.size(); ++j) putString(out, msg.name[j]), put(out, msg.position[j]);
+        return t_ns;
+      });
+  return out;
+}
+
+std::string readTransformsBagInThisProcess(const std::filesystem::path& path, const std::string& topic) {
+  std::string out;
+  forEachBagMessage<tf2_msgs::TFMessage>(path, topic, "tf2_msgs/TFMessage",
+                                         [&out](const tf2_msgs::TFMessage& msg, const std::string& where) {
+                                           if (msg.transforms.empty()) throw InputError(where + ": a TFMessage without transforms");
+                                           const auto t_ns = static_cast<std::int64_t>(msg.transforms.front().header.stamp.toNSec());
+                                           put(out, t_ns);
+                                           put(out, static_cast<std::uint32_t>(msg.transforms.size()));
+                                           for (const auto& t : msg.transforms) {
+                                             putString(out, t.header.frame_id), putString(out, t.child_frame_id);
+                                             const auto& p = t.transform.translation;
+                                             const auto& q = t.transform.rotation;
+                                             for (const double v : {p.x, p.y, p.z, q.w, q.x, q.y, q.z}) put(out, v);
+                                           }
+                                           return t_ns;
+                                         });
+  return out;
+}
+
 std::vector<BagJointState> readJointStatesBag(const std::filesystem::path& path, const std::string& topic) {
-  const std::string reply = readBagIsolated(path, [&] {
-    std::string out;
-    forEachBagMessage<sensor_msgs::JointState>(
-        path, topic, "sensor_msgs/JointState", [&out](const sensor_msgs::JointState& msg, const std::string& where) {
-          const auto t_ns = static_cast<std::int64_t>(msg.header.stamp.toNSec());
-          if (msg.position.size() != msg.name.size())
-            throw InputError(
-                fmt::format("{} at {} ns: {} positions for {} joint names", where, t_ns, msg.position.size(), msg.name.size()));
-          put(out, t_ns);
-          put(out, static_cast<std::uint32_t>(msg.name.size()));
-          for (size_t j = 0; j < msg.name.size(); ++j) putString(out, msg.name[j]), put(out, msg.position[j]);
-          return t_ns;
-        });
-    return out;
-  });
+  const std::string reply = readBagIsolated(path, [&] { return readJointStatesBagInThisProcess(path, topic); });
   std::vector<BagJointState> states;
   for (size_t at = 0; at < reply.size();) {
     BagJointState s;
@@ -74,24 +95,7 @@ std::vector<BagJointState> readJointStatesBag(const std::filesystem::path& path,
 }
 
 std::vector<BagTransformMessage> readTransformsBag(const std::filesystem::path& path, const std::string& topic) {
-  const std::string reply = readBagIsolated(path, [&] {
-    std::string out;
-    forEachBagMessage<tf2_msgs::TFMessage>(path, topic, "tf2_msgs/TFMessage",
-                                           [&out](const tf2_msgs::TFMessage& msg, const std::string& where) {
-                                             if (msg.transforms.empty()) throw InputError(where + ": a TFMessage without transforms");
-                                             const auto t_ns = static_cast<std::int64_t>(msg.transforms.front().header.stamp.toNSec());
-                                             put(out, t_ns);
-                                             put(out, static_cast<std::uint32_t>(msg.transforms.size()));
-                                             for (const auto& t : msg.transforms) {
-                                               putString(out, t.header.frame_id), putString(out, t.child_frame_id);
-                                               const auto& p = t.transform.translation;
-                                               const auto& q = t.transform.rotation;
-                                               for (const double v : {p.x, p.y, p.z, q.w, q.x, q.y, q.z}) put(out, v);
-                                             }
-                                             return t_ns;
-                                           });
-    return out;
-  });
+  const std::string reply = readBagIsolated(path, [&] { return readTransformsBagInThisProcess(path, topic); });
   std::vector<BagTransformMessage> messages;
   for (size_t at = 0; at < reply.size();) {
     BagTransformMessage m;

@@ -97,10 +97,10 @@ ReadStatus readExactly(int fd, void* data, std::size_t n, double silence_s) {
   return ReadStatus::kOk;
 }
 
-std::string describe(int status) {
-  if (WIFSIGNALED(status)) return fmt::format("the HDF5 library failed on it (signal {}: corrupt)", WTERMSIG(status));
-  if (WIFEXITED(status)) return fmt::format("the HDF5 library failed on it (exit {}: corrupt)", WEXITSTATUS(status));
-  return "the HDF5 library failed on it (corrupt)";
+std::string describe(int status, const std::string& library) {
+  if (WIFSIGNALED(status)) return fmt::format("{} failed on it (signal {}: corrupt)", library, WTERMSIG(status));
+  if (WIFEXITED(status)) return fmt::format("{} failed on it (exit {}: corrupt)", library, WEXITSTATUS(status));
+  return library + " failed on it (corrupt)";
 }
 
 }  // namespace
@@ -160,7 +160,7 @@ IsolatedResult runIsolated(const std::function<std::string()>& work, const Isola
     }
     if (st == ReadStatus::kSilent) {
       ::kill(pid, SIGKILL);
-      failure = fmt::format("the HDF5 library made no progress on it for {:g} s (corrupt: stopped)", limits.silence_s);
+      failure = fmt::format("{} made no progress on it for {:g} s (corrupt: stopped)", limits.library, limits.silence_s);
     }
     if (st != ReadStatus::kOk) break;
     if (kind != kHeartbeat && kind != kData) {
@@ -179,7 +179,7 @@ IsolatedResult runIsolated(const std::function<std::string()>& work, const Isola
   }
   if (complete && kind == kInputError) throw InputError(payload);
   if (complete && kind == kOtherError) throw InputError(what + ": " + payload);
-  throw InputError(what + ": " + describe(status));
+  throw InputError(what + ": " + describe(status, limits.library));
 }
 
 EventStream readEventsIsolated(const std::function<EventFileInfo()>& read, const IsolationLimits& limits, const std::string& what,

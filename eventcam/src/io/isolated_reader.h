@@ -1,5 +1,6 @@
 #pragma once
-// Runs a file reader in a child process, for libraries that cannot be trusted with a corrupt file.
+// Runs a file reader in a child process, for libraries that cannot be trusted with a corrupt file
+// (libhdf5; ROS's bag library, which trusts a file's lengths and offsets).
 //
 // libhdf5 1.10.8 (Debian 12) has failures no check before it can rule out: fuzzing found it copying
 // from NULL after a failed allocation (twice, in two places), and looping without end on a cycle in
@@ -22,6 +23,7 @@ namespace leo::eventcam {
 struct IsolationLimits {
   std::size_t memory_bytes = std::size_t{4} << 30;  // the child's address space beyond what it inherits (not under ASan)
   double silence_s = 30.0;                          // the longest the child may run without a heartbeat
+  std::string library = "the HDF5 library";         // who read the file, for the messages of a child that failed
 };
 
 // Inside the work: progress made, and bytes for the parent, streamed as they are read so that the

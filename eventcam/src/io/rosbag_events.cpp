@@ -19,6 +19,7 @@
 #include "leo/core/atomic_file.h"
 #include "leo/core/error.h"
 #include "bag_messages.h"
+#include "bag_readers_in_process.h"
 #include "isolated_reader.h"
 #include "leo/eventcam/io/bench_bag.h"
 #include "leo/eventcam/io/event_files.h"
@@ -31,11 +32,9 @@ void writeEventsBag(const std::filesystem::path& path, const EventStream& events
   bag.close();
 }
 
-namespace {
-
-// In the reading child: every event streamed to the parent, a heartbeat a message; returns the
-// sensor size. ROS's bag library trusts a file's lengths and offsets, so it runs where a corrupt
-// bag can only kill the child.
+// In the reading child (or the fuzz target's server): every event streamed to the parent, a
+// heartbeat a message; returns the sensor size. ROS's bag library trusts a file's lengths and
+// offsets, so it runs where a corrupt bag can only kill the child.
 EventFileInfo readEventsBagInThisProcess(const std::filesystem::path& path, const std::string& topic) {
   EventFileInfo size{0, 0};
   translatingBagErrors(path, topic, [&] {
@@ -44,12 +43,14 @@ EventFileInfo readEventsBagInThisProcess(const std::filesystem::path& path, cons
     if (view.size() == 0)
       throw InputError(fmt::format("{}: no messages on topic '{}' (expected dvs_msgs/EventArray events there)", path.string(), topic));
     std::vector<Event> batch;
+    std::uint64_t k = 0;
     for (const rosbag::MessageInstance& m : view) {
       heartbeat();
       const dvs_msgs::EventArray::ConstPtr msg = m.instantiate<dvs_msgs::EventArray>();
       if (!msg)
         throw InputError(fmt::format("{}: topic '{}' holds {} [{}]: expected dvs_msgs/EventArray [{}]", path.string(), topic,
                                      m.getDataType(), m.getMD5Sum(), ros::message_traits::MD5Sum<dvs_msgs::EventArray>::value()));
+      checkRecordLength(m, *msg, fmt::format("{}: {}[{}]", path.string(), topic, k++));
       if (size.width == 0) size = {static_cast<int>(msg->width), static_cast<int>(msg->height)};
       batch.clear();
       for (const dvs_msgs::Event& e : msg->events) {
@@ -67,15 +68,9 @@ EventFileInfo readEventsBagInThisProcess(const std::filesystem::path& path, cons
   return size;
 }
 
-}  // namespace
-
 EventStream readEventsBag(const std::filesystem::path& path, EventFileInfo* info, const std::string& topic) {
-  IsolationLimits limits;
-  std::error_code ec;
-  const auto file_bytes = static_cast<std::size_t>(std::filesystem::file_size(path, ec));
-  // The child holds one message's events and a chunk at a time: room for chunks LZ4 packed 8-fold.
-  limits.memory_bytes = (std::size_t{512} << 20) + (ec ? 0 : 8 * file_bytes);
-  return readEventsIsolated([&] { return readEventsBagInThisProcess(path, topic); }, limits, path.string(), info);
+  // The child holds one message's events and a chunk at a time.
+  return readEventsIsolated([&] { return readEventsBagInThisProcess(path, topic); }, bagReadingLimits(path), path.string(), info);
 }
 
 }  // namespace leo::eventcam
