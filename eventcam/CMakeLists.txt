@@ -20,6 +20,7 @@ leo_generate_dvs_msgs(${CMAKE_CURRENT_BINARY_DIR}/generated DVS_MSGS_GENERATED)
 add_library(leo_eventcam
   src/aps.cpp
   src/dvs.cpp
+  src/characterisation/dvs_characterisation.cpp
   src/dvs_presets.cpp
   src/dvs_quiet_pixels.cpp
   src/event_sort.cpp

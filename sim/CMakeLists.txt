@@ -68,6 +68,7 @@ add_library(leo_sim
   src/studies/convergence_report.cpp
   src/studies/convergence_study.cpp
   src/studies/lighting_study.cpp
+  src/studies/sensor_characterisation.cpp
   # truth/: ring ground truth, labels.csv, scoring
   src/truth/evaluation.cpp
   src/truth/labels_csv.cpp

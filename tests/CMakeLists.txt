@@ -43,6 +43,7 @@ target_include_directories(leo_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/render
 leo_add_test_suite(leo_eventcam_tests
   eventcam/aps_test.cpp
   eventcam/dvs_kernels_test.cpp
+  eventcam/dvs_characterisation_test.cpp
   eventcam/dvs_test.cpp
   eventcam/event_files_test.cpp
   eventcam/event_sort_test.cpp
@@ -81,6 +82,7 @@ leo_add_test_suite(leo_sim_tests
   sim/dataset_draws_test.cpp
   sim/dataset_test.cpp
   sim/documented_keys_test.cpp
+  sim/shipped_sensors_test.cpp
   sim/detection_benchmark_test.cpp
   sim/evaluation_test.cpp
   sim/expectations_test.cpp

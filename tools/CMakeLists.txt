@@ -10,6 +10,7 @@ add_executable(leosim_full
   leosim/main.cpp
   leosim/cmd_assets.cpp
   leosim/cmd_benchmark.cpp
+  leosim/cmd_characterise.cpp
   leosim/cmd_check.cpp
   leosim/cmd_config_reference.cpp
   leosim/cmd_dataset.cpp

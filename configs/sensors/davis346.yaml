@@ -14,8 +14,10 @@ sensor:
     lowpass_order: 1               # 2: two equal stages in cascade (a slower, smoother photoreceptor)
     cutoff_hz: 300                 # v2e CLI default at full intensity
     min_cutoff_hz: 1.0
-    reference_illuminance_lux: 1000   # assumption: sensor-plane lux at which the photoreceptor is fastest
-    dark_illuminance_lux: 0.05        # assumption: dark-current equivalent of the photodiode
+    photodiode_area_um2: 75.295    # assumption: the APS's fill factor, 0.22 of the 18.5 µm pixel (the DVS shares the photodiode)
+    quantum_efficiency: 0.3        # assumption, at 555 nm (the photometric conversion, eventcam/photodiode.h): 14.8 fA per lux
+    reference_photocurrent_fa: 14804   # assumption: 1000 sensor-plane lux, where the photoreceptor is fastest
+    dark_current_fa: 0.74          # assumption: 0.05 lux's photocurrent; the response is linear below, log above
     leak_rate_hz: 0.01             # v2e default, log-normal per pixel
     leak_rate_sigma: 0.5
     shot_noise_rate_hz: 0.001      # v2e default order of magnitude, in the dark

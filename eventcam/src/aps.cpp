@@ -10,6 +10,7 @@
 
 #include "leo/core/binary_state.h"
 #include "leo/core/error.h"
+#include "leo/eventcam/photodiode.h"
 #include "leo/core/rng.h"
 #include "leo/core/time.h"
 
@@ -17,9 +18,6 @@ namespace leo::eventcam {
 namespace {
 
 std::string num(double v) { return fmt::format("{}", v); }
-
-// 1 lx = 1/683 W/m² at 555 nm, where a photon carries h c / λ.
-constexpr double kPhotonsPerLumenSecond = 1.0 / (683.0 * 6.62607015e-34 * 299792458.0 / 555e-9);
 
 }  // namespace
 

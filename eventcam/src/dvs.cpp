@@ -40,8 +40,11 @@ void DvsOptions::check() const {
   if (!(cutoff_hz > 0.0)) throw OptionError("cutoff_hz", "a number > 0", num(cutoff_hz));
   if (!(min_cutoff_hz > 0.0 && min_cutoff_hz <= cutoff_hz))
     throw OptionError("min_cutoff_hz", "a number in (0, cutoff_hz]", num(min_cutoff_hz));
-  if (!(reference_illuminance_lux > 0.0)) throw OptionError("reference_illuminance_lux", "a number > 0", num(reference_illuminance_lux));
-  if (!(dark_illuminance_lux > 0.0)) throw OptionError("dark_illuminance_lux", "a number > 0", num(dark_illuminance_lux));
+  if (!(photodiode_area_um2 > 0.0)) throw OptionError("photodiode_area_um2", "a number > 0", num(photodiode_area_um2));
+  if (!(quantum_efficiency > 0.0 && quantum_efficiency <= 1.0))
+    throw OptionError("quantum_efficiency", "a number in (0, 1]", num(quantum_efficiency));
+  if (!(reference_photocurrent_fa > 0.0)) throw OptionError("reference_photocurrent_fa", "a number > 0", num(reference_photocurrent_fa));
+  if (!(dark_current_fa > 0.0)) throw OptionError("dark_current_fa", "a number > 0", num(dark_current_fa));
   if (!(leak_rate_hz >= 0.0)) throw OptionError("leak_rate_hz", "a number >= 0", num(leak_rate_hz));
   if (!(leak_rate_sigma >= 0.0)) throw OptionError("leak_rate_sigma", "a number >= 0", num(leak_rate_sigma));
   if (!(shot_noise_rate_hz >= 0.0)) throw OptionError("shot_noise_rate_hz", "a number >= 0", num(shot_noise_rate_hz));
@@ -65,20 +68,20 @@ double photoreceptorLog(double e, double dark) {
 }
 
 double lowpassCutoffHz(double e, const DvsOptions& o) {
-  return std::clamp(o.cutoff_hz * e / o.reference_illuminance_lux, o.min_cutoff_hz, o.cutoff_hz);
+  return std::clamp(o.cutoff_hz * e / o.referenceIlluminanceLux(), o.min_cutoff_hz, o.cutoff_hz);
 }
 
 double shotNoiseRateHz(double e, const DvsOptions& o) {
-  return o.shot_noise_rate_hz * o.reference_illuminance_lux / (std::max(e, 0.0) + o.reference_illuminance_lux);
+  return o.shot_noise_rate_hz * o.referenceIlluminanceLux() / (std::max(e, 0.0) + o.referenceIlluminanceLux());
 }
 
 DvsEmulator::DvsEmulator(const DvsOptions& options) : options_(options) {
   options_.check();
-  log_reference_ = std::log(options_.reference_illuminance_lux);
-  log_dark_ = std::log(options_.dark_illuminance_lux);
+  log_reference_ = std::log(options_.referenceIlluminanceLux());
+  log_dark_ = std::log(options_.darkIlluminanceLux());
   fast_tau_s_ = 1.0 / (2.0 * M_PI * options_.cutoff_hz);
   log_slowest_ =
-      photoreceptorLog(options_.reference_illuminance_lux * options_.min_cutoff_hz / options_.cutoff_hz, options_.dark_illuminance_lux);
+      photoreceptorLog(options_.referenceIlluminanceLux() * options_.min_cutoff_hz / options_.cutoff_hz, options_.darkIlluminanceLux());
   const size_t n = static_cast<size_t>(options_.width) * static_cast<size_t>(options_.height);
   pixels_.resize(n);
   for (auto* v : {&ref_, &ref_time_ns_, &due_ns_}) v->assign(n, 0.0);
@@ -205,7 +208,7 @@ void DvsEmulator::advanceFirstOrderPixel(PixelSpan& s, RandomSequence& rng, std:
       const double x_mid = 0.5 * (piece.x_start + piece.x_end);
       piece.tau_s = x_mid >= log_reference_
                         ? fast_tau_s_
-                        : 1.0 / (2.0 * M_PI * lowpassCutoffHz(inversePhotoreceptor(x_mid, o.dark_illuminance_lux, log_dark_), o));
+                        : 1.0 / (2.0 * M_PI * lowpassCutoffHz(inversePhotoreceptor(x_mid, o.darkIlluminanceLux(), log_dark_), o));
     }
     advanceFirstOrder(piece, threshold_on, threshold_off, o.refractory_s, st, [&](double u_s, int polarity) {
       // One Box–Muller pair serves the event's jitter and its reset noise when both are on.
@@ -293,7 +296,7 @@ double DvsEmulator::secondOrderPhotoreceptor(PixelState& p, double xa, double xb
     tau = fast_tau_s_;
     decay = fast_decay;
   } else {
-    tau = 1.0 / (2.0 * M_PI * lowpassCutoffHz(inversePhotoreceptor(x_mid, options_.dark_illuminance_lux, log_dark_), options_));
+    tau = 1.0 / (2.0 * M_PI * lowpassCutoffHz(inversePhotoreceptor(x_mid, options_.darkIlluminanceLux(), log_dark_), options_));
     decay = std::exp(-h / tau);
   }
   const double slope = (xb - xa) / h;
@@ -386,7 +389,7 @@ void DvsEmulator::emitScheduledNoise(size_t i, double e0, double e1, std::int64_
 void DvsEmulator::initialiseFromFirstFrame(const std::vector<float>& lux, std::int64_t t_ns) {
   for (size_t i = 0; i < pixels_.size(); ++i) {
     PixelState& p = pixels_[i];
-    x_[i] = y_[i] = photoreceptorLogFloat(lux[i], static_cast<float>(options_.dark_illuminance_lux), static_cast<float>(log_dark_));
+    x_[i] = y_[i] = photoreceptorLogFloat(lux[i], static_cast<float>(options_.darkIlluminanceLux()), static_cast<float>(log_dark_));
     p.y1 = y_[i];
     // A random initial leak phase: the reference sits anywhere in the leak cycle.
     RandomSequence rng(options_.seed, RngStream::kDvsPixelParams, i, 1);
@@ -480,10 +483,10 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
   QuietFrame frame;
   frame.t0_ns = static_cast<double>(last_t_ns_);
   frame.t1_ns = static_cast<double>(t_ns);
-  frame.dark_lux = static_cast<float>(options_.dark_illuminance_lux);
+  frame.dark_lux = static_cast<float>(options_.darkIlluminanceLux());
   frame.log_dark = static_cast<float>(log_dark_);
   frame.lowpass = options_.lowpass;
-  frame.rate_per_lux = static_cast<float>(2.0 * M_PI * options_.cutoff_hz / options_.reference_illuminance_lux);
+  frame.rate_per_lux = static_cast<float>(2.0 * M_PI * options_.cutoff_hz / options_.referenceIlluminanceLux());
   frame.min_rate = static_cast<float>(2.0 * M_PI * options_.min_cutoff_hz);
   frame.max_rate = static_cast<float>(2.0 * M_PI * options_.cutoff_hz);
   for (auto* v : {&flagged_, &noisy_}) v->resize(pixels_.size());

@@ -72,10 +72,19 @@ template <bool kLowpass, bool kResets>
     const float e_linear = c.dark * (1.0f + 0.5f * (x0 + x1) - c.log_dark), e_log = std::sqrt(e0 * e1);
     const float e_mid = e1 < c.dark ? e_linear : e_log;
     rate = lesser(greater(c.rate_per_lux * e_mid, c.min_rate), c.max_rate);
-    const float decay = fast_math::exp(greater(-c.h_s * rate, -80.0f));
-    reach = lesser(1.0f, c.h_s * rate);
-    slope_tau = (x1 - x0) / (c.h_s * rate);
-    y1 = x1 - slope_tau + (y0 - x0 + slope_tau) * decay;
+    const float a = c.h_s * rate;  // the interval in time constants
+    const float decay = fast_math::exp(greater(-a, -80.0f));
+    reach = lesser(1.0f, a);
+    slope_tau = (x1 - x0) / a;
+    // y1 = x1 - slope_tau + (y0 - x0 + slope_tau) decay, written as y0 + g (x0 - y0) + (x1 - x0) k with
+    // g = 1 - e^-a and k = 1 - g / a: the first form cancels two terms of size slope_tau, so that in
+    // single precision an interval of a few ns (a ~ 1e-7, decay == 1.0f) passed a step straight to the
+    // output and one of a ~ 1e-3 missed its time constant by several per cent. Below a = 0.1 both from
+    // their series (error < a^5 / 120).
+    const bool short_interval = a < 0.1f;
+    const float g = short_interval ? a * (1.0f - a * (0.5f - a * (1.0f / 6.0f - a * (1.0f / 24.0f)))) : 1.0f - decay;
+    const float k = short_interval ? a * (0.5f - a * (1.0f / 6.0f - a * (1.0f / 24.0f - a * (1.0f / 120.0f)))) : 1.0f - g / a;
+    y1 = y0 + g * (x0 - y0) + (x1 - x0) * k;
   }
   const bool refractory_throughout = kResets && ready_ns > c.t1_ns;
   const bool resets = kResets & (ready_ns > c.t0_ns) & (ready_ns <= c.t1_ns);

@@ -22,7 +22,7 @@ namespace {
 template <typename OnEvent>
 void exactFrame(const DvsOptions& o, double t0_ns, double frame_s, double x0, double x1, double theta, double refractory_s,
                 DetectorState& st, OnEvent&& on_event) {
-  const double log_dark = std::log(o.dark_illuminance_lux);
+  const double log_dark = std::log(o.darkIlluminanceLux());
   const int pieces = static_cast<int>(std::max(1.0, std::ceil(std::abs(x1 - x0) / 0.25)));
   for (int k = 0; k < pieces; ++k) {
     FirstOrderInterval in;
@@ -30,7 +30,7 @@ void exactFrame(const DvsOptions& o, double t0_ns, double frame_s, double x0, do
     in.duration_s = frame_s / pieces;
     in.x_start = x0 + (x1 - x0) * k / pieces, in.x_end = x0 + (x1 - x0) * (k + 1) / pieces;
     const double x_mid = (in.x_start + in.x_end) / 2;
-    const double e_mid = x_mid >= log_dark ? std::exp(x_mid) : o.dark_illuminance_lux * (1.0 + x_mid - log_dark);
+    const double e_mid = x_mid >= log_dark ? std::exp(x_mid) : o.darkIlluminanceLux() * (1.0 + x_mid - log_dark);
     in.tau_s = 1.0 / (2.0 * M_PI * lowpassCutoffHz(e_mid, o));
     advanceFirstOrder(in, theta, theta, refractory_s, st,
                       [&](double u, int polarity) { return on_event(in.start_ns * leo::kSecondsPerNs + u, polarity); });
@@ -147,7 +147,7 @@ TEST(DvsFastPath, QuietPixelsMatchTheExactPathTheyStandIn) {
   const size_t width = 80, n = width * 8;
   std::vector<float> frame(n);
   std::vector<double> y(n), x(n);
-  const double log_dark = std::log(o.dark_illuminance_lux);
+  const double log_dark = std::log(o.darkIlluminanceLux());
   for (int f = 0; f < 60; ++f) {
     // Each run of 32 pixels changes in one frame of twenty and repeats its values in between but for
     // one pixel now and then, so that the bright runs settle and take the fast path's shortcuts for
@@ -162,7 +162,7 @@ TEST(DvsFastPath, QuietPixelsMatchTheExactPathTheyStandIn) {
     const std::int64_t t_ns = 1'000'000LL * f;
     dvs.addFrame(frame, t_ns);
     for (size_t i = 0; i < n; ++i) {
-      const double x1 = photoreceptorLogFloat(frame[i], static_cast<float>(o.dark_illuminance_lux), static_cast<float>(log_dark));
+      const double x1 = photoreceptorLogFloat(frame[i], static_cast<float>(o.darkIlluminanceLux()), static_cast<float>(log_dark));
       if (f > 0) {
         DetectorState st{y[i], y[i], false, 0};
         exactFrame(o, 0.0, 1e-3, x[i], x1, 50.0, 0.0, st, [](double, int) { return 0.0; });
@@ -191,7 +191,7 @@ TEST(DvsFastPath, FiringPixelsGiveTheExactSolversEvents) {
   o.refractory_s = refractory_s;
   DvsEmulator dvs(o);
   const size_t width = 80, n = width * 4;
-  const double log_dark = std::log(o.dark_illuminance_lux);
+  const double log_dark = std::log(o.darkIlluminanceLux());
   struct Reference {
     DetectorState st;
     double x = 0.0;
@@ -212,7 +212,7 @@ TEST(DvsFastPath, FiringPixelsGiveTheExactSolversEvents) {
       emulated[static_cast<size_t>(e.y) * width + e.x].push_back({static_cast<double>(e.t_ns) * leo::kSecondsPerNs, e.polarity});
     for (size_t i = 0; i < n; ++i) {
       Reference& r = reference[i];
-      const double x1 = photoreceptorLogFloat(frame[i], static_cast<float>(o.dark_illuminance_lux), static_cast<float>(log_dark));
+      const double x1 = photoreceptorLogFloat(frame[i], static_cast<float>(o.darkIlluminanceLux()), static_cast<float>(log_dark));
       if (f == 0) {
         r.st = {x1, x1, false, 0};
       } else {

@@ -10,7 +10,7 @@ namespace {
 
 TEST(DvsPresets, V2eSetsOverrideNoiseAndKeepTheRest) {
   DvsOptions mine;
-  mine.dark_illuminance_lux = 0.2;
+  mine.dark_current_fa = 3.0;
   mine.hot_pixel_fraction = 0.01;
   const DvsOptions clean = withDvsPreset(mine, "v2e-clean");
   EXPECT_EQ(clean.threshold_sigma, 0.02);
@@ -18,7 +18,7 @@ TEST(DvsPresets, V2eSetsOverrideNoiseAndKeepTheRest) {
   EXPECT_EQ(clean.shot_noise_rate_hz, 0.0);
   EXPECT_EQ(clean.leak_rate_hz, 0.0);
   EXPECT_EQ(clean.refractory_s, 0.0);
-  EXPECT_EQ(clean.dark_illuminance_lux, 0.2);  // not v2e's to set
+  EXPECT_EQ(clean.dark_current_fa, 3.0);  // not v2e's to set
   const DvsOptions noisy = withDvsPreset(mine, "v2e-noisy");
   EXPECT_EQ(noisy.threshold_sigma, 0.05);
   EXPECT_TRUE(noisy.lowpass);

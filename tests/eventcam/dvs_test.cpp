@@ -124,7 +124,7 @@ TEST(Dvs, LeakAndShotRatesOnALongStaticSequenceMatchTheConfiguredHz) {
   o.shot_noise_rate_hz = 2.0;
   o.refractory_s = 0.0;
   DvsEmulator dvs(o);
-  const double e = o.reference_illuminance_lux;  // shot rate is half its dark value here
+  const double e = o.referenceIlluminanceLux();  // shot rate is half its dark value here
   const int seconds = 100;
   for (int s = 0; s <= seconds; s += 10) dvs.addFrame(uniform(o, e), s * kSecond);
   std::map<EventLabel, double> count;

@@ -32,6 +32,7 @@ void addBenchmarkCommand(CLI::App& app, Action& action);
 void addSlurmCommand(CLI::App& app, Action& action);
 void addConfigReferenceCommand(CLI::App& app, Action& action);
 void addReportCommand(CLI::App& app, Action& action);
+void addCharacteriseCommand(CLI::App& app, Action& action);
 
 // The command-line flag that sets an option struct's field: "--" and the field with dashes, or the
 // flag renames gives it (a field named unlike its flag).

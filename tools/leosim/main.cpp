@@ -21,5 +21,6 @@ int main(int argc, char** argv) {
     leo::cli::addSlurmCommand(app, action);
     leo::cli::addConfigReferenceCommand(app, action);
     leo::cli::addReportCommand(app, action);
+    leo::cli::addCharacteriseCommand(app, action);
   });
 }

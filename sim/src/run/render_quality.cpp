@@ -6,7 +6,7 @@ namespace leo::sim {
 
 double dvsLogFloorCdM2(const Scenario& s) {
   const double lux_per_cd_m2 = eventcam::sensorIlluminanceLux(1.0, s.optics.f_number, s.optics.transmission, 1.0);
-  return s.dvs.dark_illuminance_lux / lux_per_cd_m2;
+  return s.dvs.darkIlluminanceLux() / lux_per_cd_m2;
 }
 
 render::RenderOptions renderOptionsFor(const Scenario& s, const RunOptions& o) {

@@ -107,7 +107,7 @@ void recordApsFrames(const Simulation& sim, const render::Frame& frame, const st
 double predictedLogRatePerS(const Simulation& sim, const LoopState& loop, const render::Frame& frame, const std::vector<float>& lux,
                             std::int64_t t_ns) {
   const auto& sampling = sim.o.sampling;
-  const double dark = sim.s.dvs.dark_illuminance_lux;
+  const double dark = sim.s.dvs.darkIlluminanceLux();
   const double from_motion =
       motionLogChangeRatePerS(lux, frame.motion_px_s, sim.camera.width(), sim.camera.height(), dark, sampling.quantile);
   return pacingLogRatePerS(from_motion, loop.frames > 0 ? &loop.lux : nullptr, lux, nsToSeconds(t_ns - loop.t_ns), dark, sampling.quantile);

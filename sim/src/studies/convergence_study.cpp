@@ -218,7 +218,7 @@ QualityFrames renderQuality(const Scenario& s, const render::Scene& scene, const
         std::vector<float> lux = f.luminance;
         eventcam::applyOptics(lux, cosines, s.optics);
         motion_rate =
-            motionLogChangeRatePerS(lux, f.motion_px_s, camera.width(), camera.height(), s.dvs.dark_illuminance_lux, run.sampling.quantile);
+            motionLogChangeRatePerS(lux, f.motion_px_s, camera.width(), camera.height(), s.dvs.darkIlluminanceLux(), run.sampling.quantile);
       }
       frame = CachedFrame{std::move(f.luminance), std::move(f.samples), render_s, motion_rate};
       writeCachedFrame(file, key, *frame);
@@ -238,7 +238,7 @@ QualityFrames renderQuality(const Scenario& s, const render::Scene& scene, const
       progress.advance(static_cast<std::uint64_t>(std::llround(nsToSeconds(t_ns - last_ns) * 1e3)));
       const size_t n = out.lux.size();
       const double rate = pacingLogRatePerS(frame->motion_log_rate_per_s, n > 1 ? &out.lux[n - 2] : nullptr, out.lux[n - 1],
-                                            nsToSeconds(t_ns - last_ns), s.dvs.dark_illuminance_lux, run.sampling.quantile);
+                                            nsToSeconds(t_ns - last_ns), s.dvs.darkIlluminanceLux(), run.sampling.quantile);
       RenderReason why;
       if (!schedule->next(t_ns, rate, next_ns, why)) break;
     }
@@ -368,7 +368,7 @@ std::vector<ConvergenceRow> runConvergenceStudy(const Scenario& s, const Converg
     r.count_correlation_4x4_10ms = pearsonCorrelation(countsWhereAndWhen(events), ref_counts_timed);
     // Frame against frame needs the same times; a paced quality's frames fall elsewhere.
     r.log_error_measured = frames.times_ns == ref_frames.times_ns;
-    if (r.log_error_measured) r.log_error = logInputError(frames.lux, ref_frames.lux, s.dvs.dark_illuminance_lux, 0.5 * threshold);
+    if (r.log_error_measured) r.log_error = logInputError(frames.lux, ref_frames.lux, s.dvs.darkIlluminanceLux(), 0.5 * threshold);
     rows.push_back(r);
   }
   writeConvergenceReport(out, rows, o);

@@ -23,6 +23,7 @@
 
 #include "leo/eventcam/event.h"
 #include "leo/eventcam/event_sort.h"
+#include "leo/eventcam/photodiode.h"
 
 namespace leo {
 class RandomSequence;
@@ -39,13 +40,17 @@ struct DvsOptions {
   double reset_noise_sigma = 0.0;                  // added to the reference at each event
   double refractory_s = 0.5e-3;
   bool lowpass = true;
-  int lowpass_order = 1;                              // 2: two equal first-order stages in cascade
-  double cutoff_hz = 300.0;                           // at and above reference_illuminance_lux
-  double min_cutoff_hz = 1.0;                         // the photoreceptor never freezes completely
-  double reference_illuminance_lux = 1000.0;          // sensor-plane lux at which the cutoff saturates
-  double dark_illuminance_lux = 0.05;                 // linear below, log above (dark-current equivalent)
-  double leak_rate_hz = 0.01, leak_rate_sigma = 0.5;  // log-normal per pixel, mean leak_rate_hz
-  double shot_noise_rate_hz = 0.001;                  // per pixel in the dark; falls as E_ref / (E + E_ref)
+  int lowpass_order = 1;       // 2: two equal first-order stages in cascade
+  double cutoff_hz = 300.0;    // at and above reference_photocurrent_fa
+  double min_cutoff_hz = 1.0;  // the photoreceptor never freezes completely
+  // The photodiode (photodiode.h): the DAVIS's DVS and APS share it, so the APS's fill factor
+  // (0.22 of an 18.5 µm pixel) and its 555 nm quantum efficiency; 14.8 fA per sensor-plane lux.
+  double photodiode_area_um2 = 0.22 * 18.5 * 18.5;
+  double quantum_efficiency = 0.3;
+  double reference_photocurrent_fa = 1000.0 * photocurrentPerLuxFa(0.22 * 18.5 * 18.5, 0.3);  // the cutoff saturates here
+  double dark_current_fa = 0.05 * photocurrentPerLuxFa(0.22 * 18.5 * 18.5, 0.3);              // linear response below, log above
+  double leak_rate_hz = 0.01, leak_rate_sigma = 0.5;                                          // log-normal per pixel, mean leak_rate_hz
+  double shot_noise_rate_hz = 0.001;  // per pixel in the dark; falls as I_ref / (I + I_ref)
   double hot_pixel_fraction = 0.0, hot_pixel_rate_hz = 200.0;
   double dead_pixel_fraction = 0.0;
   double latency_s = 0.0, jitter_s = 0.0;
@@ -53,6 +58,12 @@ struct DvsOptions {
   std::uint64_t seed = 1;
   int threads = 0;  // 0: all cores
   void check() const;
+
+  // The photocurrent one sensor-plane lux makes, and the stated currents as the illuminances that
+  // make them: the emulator runs on sensor-plane lux, the photocurrent's measure.
+  double photocurrentPerLux_fa() const { return photocurrentPerLuxFa(photodiode_area_um2, quantum_efficiency); }
+  double darkIlluminanceLux() const { return dark_current_fa / photocurrentPerLux_fa(); }
+  double referenceIlluminanceLux() const { return reference_photocurrent_fa / photocurrentPerLux_fa(); }
 
   // The sensor size (the camera's), the seed (the scenario's) and the threads (the run's) are not
   // keys of their own.
@@ -65,13 +76,18 @@ struct DvsOptions {
     a("refractory_s", refractory_s, "a pixel cannot fire again for this long after an event");
     a("lowpass", lowpass, "the photoreceptor's illuminance-dependent low-pass");
     a("lowpass_order", lowpass_order, "1, or 2: two equal first-order stages in cascade");
-    a("cutoff_hz", cutoff_hz, "the low-pass cutoff at and above `reference_illuminance_lux`, falling in proportion below");
+    a("cutoff_hz", cutoff_hz, "the low-pass cutoff at and above `reference_photocurrent_fa`, falling with the photocurrent below");
     a("min_cutoff_hz", min_cutoff_hz, "the cutoff never falls below this (the photoreceptor never freezes)");
-    a("reference_illuminance_lux", reference_illuminance_lux, "sensor-plane illuminance at which the cutoff saturates");
-    a("dark_illuminance_lux", dark_illuminance_lux, "dark-current equivalent: the response is linear below, log above");
+    a("photodiode_area_um2", photodiode_area_um2, "the photodiode's light-collecting area (the DVS shares the APS's)");
+    a("quantum_efficiency", quantum_efficiency, "electrons per photon, at 555 nm (the photometric conversion, photodiode.h)");
+    a("reference_photocurrent_fa", reference_photocurrent_fa, "photocurrent at which the cutoff (and the shot-noise fall) saturates");
+    a("dark_current_fa", dark_current_fa, "the photodiode's dark current: the response is linear below, log above");
+    a.formerly("reference_illuminance_lux", reference_photocurrent_fa, photocurrentPerLux_fa(), "reference_photocurrent_fa");
+    a.formerly("dark_illuminance_lux", dark_current_fa, photocurrentPerLux_fa(), "dark_current_fa");
     a("leak_rate_hz", leak_rate_hz, "mean leak (ON) event rate per pixel");
     a("leak_rate_sigma", leak_rate_sigma, "log-normal spread of the per-pixel leak rate");
-    a("shot_noise_rate_hz", shot_noise_rate_hz, "shot-noise events per pixel in the dark, falling as E_ref / (E + E_ref)");
+    a("shot_noise_rate_hz", shot_noise_rate_hz,
+      "shot-noise events per pixel in the dark, falling as I_ref / (I + I_ref) with the photocurrent I");
     a("hot_pixel_fraction", hot_pixel_fraction, "share of pixels that fire on their own");
     a("hot_pixel_rate_hz", hot_pixel_rate_hz, "their rate");
     a("dead_pixel_fraction", dead_pixel_fraction, "share of pixels that never fire");
