@@ -20,6 +20,10 @@
 namespace leo::eventcam {
 namespace {
 
+// A saved state's held-back events (takeEvents) per pixel at most: far past what 2 · kJitterSigmas
+// jitters at any rate a pixel fires at, and a bound on what a corrupt state can make us allocate.
+constexpr std::uint64_t kMaxHeldEventsPerPixel = 64;
+
 std::string num(double v) { return fmt::format("{}", v); }
 
 double inversePhotoreceptor(double x, double dark, double log_dark) {  // E from the lin-log response
@@ -357,7 +361,8 @@ void DvsEmulator::emit(size_t i, double t_ns, int polarity, EventLabel label, Ra
                        double unit_jitter) const {
   const DvsOptions& o = options_;
   double t = t_ns + o.latency_s * kNsPerSecond;
-  if (o.jitter_s > 0.0) t += (std::isnan(unit_jitter) ? rng.normal() : unit_jitter) * o.jitter_s * kNsPerSecond;
+  if (o.jitter_s > 0.0)
+    t += std::clamp(std::isnan(unit_jitter) ? rng.normal() : unit_jitter, -kJitterSigmas, kJitterSigmas) * o.jitter_s * kNsPerSecond;
   out.push_back({std::max<std::int64_t>(0, std::llround(t)), static_cast<std::uint16_t>(i % static_cast<size_t>(o.width)),
                  static_cast<std::uint16_t>(i / static_cast<size_t>(o.width)), static_cast<std::int8_t>(polarity), label});
 }
@@ -374,13 +379,16 @@ void DvsEmulator::emitScheduledNoise(size_t i, double e0, double e1, std::int64_
     RandomSequence draw(o.seed, RngStream::kDvsNoise, i, (std::uint64_t{1} << 62) + p.shot_draws++);
     const double f = std::clamp(static_cast<double>(p.next_shot_ns - t0_ns) / span_ns, 0.0, 1.0);
     const double e = e0 + f * (e1 - e0);
+    // No timing jitter on a Poisson process's events (shifted by independent jitter it is the same
+    // Poisson process): at a measured DAVIS346's 10 Hz per pixel that normal draw was a fifth of
+    // the emulator's time on the default run.
     if (p.next_shot_ns > t0_ns && draw.uniform() * rate_max < shotNoiseRateHz(e, o))
-      emit(i, static_cast<double>(p.next_shot_ns), draw.uniform() < 0.5 ? 1 : -1, EventLabel::kShot, rng, out);
+      emit(i, static_cast<double>(p.next_shot_ns), draw.uniform() < 0.5 ? 1 : -1, EventLabel::kShot, rng, out, 0.0);
     p.next_shot_ns += std::max<std::int64_t>(1, secondsToNs(draw.exponential(rate_max)));
   }
   while (p.hot && o.hot_pixel_rate_hz > 0.0 && p.next_hot_ns <= t1_ns) {
     RandomSequence draw(o.seed, RngStream::kDvsNoise, i, (std::uint64_t{1} << 63) + p.hot_draws++);
-    if (p.next_hot_ns > t0_ns) emit(i, static_cast<double>(p.next_hot_ns), 1, EventLabel::kHot, rng, out);
+    if (p.next_hot_ns > t0_ns) emit(i, static_cast<double>(p.next_hot_ns), 1, EventLabel::kHot, rng, out, 0.0);
     p.next_hot_ns += std::max<std::int64_t>(1, secondsToNs(draw.exponential(o.hot_pixel_rate_hz)));
   }
   due_ns_[i] = dueNs(i);
@@ -513,13 +521,12 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
 }
 
 void DvsEmulator::writeState(std::ostream& out) const {
-  if (!pending_.empty()) throw std::logic_error("DvsEmulator::writeState with events not yet taken");
   StateWriter w(out);
   // Everything a step reads, the fast path's bounds and input logs too: derived anew they are not
   // the same bits (x_ from the vector clone's log, not the scalar one; a block with unknown bounds
   // takes the resting test where a known one skips it), and a resumed run would drift from an
   // uninterrupted one by a few nanoseconds in a few events.
-  w.tag("LEODVS07");
+  w.tag("LEODVS08");
   w.value(initialised_);
   w.value(last_t_ns_);
   w.value(interval_);
@@ -529,11 +536,13 @@ void DvsEmulator::writeState(std::ostream& out) const {
   w.vector(y_);
   for (const auto* v : {&ref_, &ref_time_ns_, &ready_ns_, &settled_until_ns_, &block_settled_until_ns_, &block_due_ns_}) w.vector(*v);
   w.vector(block_bounds_known_);
+  w.value(static_cast<std::uint64_t>(pending_.size()));  // the events takeEvents held back
+  w.vector(pending_);
 }
 
 void DvsEmulator::readState(std::istream& in, const std::string& what) {
   StateReader r(in, what);
-  r.tag("LEODVS07");
+  r.tag("LEODVS08");
   initialised_ = r.value<bool>();
   last_t_ns_ = r.value<std::int64_t>();
   interval_ = r.value<std::uint64_t>();
@@ -547,10 +556,28 @@ void DvsEmulator::readState(std::istream& in, const std::string& what) {
   block_bounds_known_ = r.vector<std::uint8_t>(blocks);
   for (size_t i = 0; i < pixels_.size(); ++i) due_ns_[i] = dueNs(i);  // a function of the pixel state
   flagBlocksWithResetsPending();
-  pending_.clear();
+  const auto held = r.value<std::uint64_t>();
+  if (held > pixels_.size() * kMaxHeldEventsPerPixel) throw InputError(what + ": a DVS state holding " + std::to_string(held) + " events");
+  pending_ = r.vector<Event>(static_cast<std::size_t>(held));
 }
 
 EventStream DvsEmulator::takeEvents() {
+  EventStream out;
+  if (options_.jitter_s <= 0.0) {
+    out.swap(pending_);
+    return out;
+  }
+  // Jitter moves an event up to kJitterSigmas σ either way, so the next frame's events (their
+  // crossings after last_t_ns_) may land before this frame's latest: those stay until they cannot.
+  const std::int64_t horizon_ns = last_t_ns_ + secondsToNs(options_.latency_s - kJitterSigmas * options_.jitter_s);
+  const auto final_end =
+      std::partition_point(pending_.begin(), pending_.end(), [horizon_ns](const Event& e) { return e.t_ns < horizon_ns; });
+  out.assign(pending_.begin(), final_end);
+  pending_.erase(pending_.begin(), final_end);
+  return out;
+}
+
+EventStream DvsEmulator::flushEvents() {
   EventStream out;
   out.swap(pending_);
   return out;

@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
+#include <memory>
 #include <numeric>
+#include <sstream>
 
 namespace leo::eventcam {
 namespace {
@@ -94,6 +97,59 @@ TEST(DvsCharacterisation, EventProbabilityFollowsTheThresholdMismatch) {
     const double p = modelEventProbability(o, contrast);
     EXPECT_NEAR(r.probability(), p, 4.0 * std::sqrt(p * (1.0 - p) / r.pixels) + 1e-3) << contrast;
   }
+}
+
+// With a leak the S-curve softens: a pixel at rest sits anywhere in its leak cycle, so a step fires
+// it from the share of the cycle within the step of the threshold (the window adds 1 % of a cycle).
+TEST(DvsCharacterisation, EventProbabilityWithALeakIsTheShareOfItsCycleTheStepReaches) {
+  DvsOptions o = noisySensor();
+  o.shot_noise_rate_hz = 0.0;
+  for (const double contrast : {0.05, 0.1, 0.15, 0.2, 0.25}) {
+    const StepResponse r = measureStep(o, 1000.0, contrast, {});
+    const double p = modelEventProbability(o, contrast);
+    EXPECT_NEAR(r.probability(), p, 4.0 * std::sqrt(p * (1.0 - p) / r.pixels) + 0.015) << contrast;
+  }
+}
+
+// Jitter moves events across frame boundaries: what takeEvents hands over is still in time order,
+// the events held back come with a resumed state, and none is lost (the crossings are jitter's to
+// move, not to add or drop).
+TEST(DvsCharacterisation, JitteredEventsLeaveInTimeOrderWhateverTheFramesAndResume) {
+  DvsOptions o = noisySensor();
+  o.width = o.height = 16;
+  o.jitter_s = 50e-6, o.latency_s = 20e-6;
+  o.lowpass = false;  // every step of the light fires at once, in the frame it falls in
+  DvsOptions still = o;
+  still.jitter_s = 0.0;
+  auto flicker = [&](int k) {  // 100 µs frames, the light doubling or halving every fifth: 3 events a pixel each time
+    return std::vector<float>(static_cast<std::size_t>(o.width * o.height), static_cast<float>((k / 5) % 2 ? 200.0 : 100.0));
+  };
+  auto run = [&](const DvsOptions& options, int frames, bool resume_half_way) {
+    auto dvs = std::make_unique<DvsEmulator>(options);
+    EventStream all;
+    for (int k = 0; k < frames; ++k) {
+      if (resume_half_way && k == frames / 2) {
+        std::stringstream state;
+        dvs->writeState(state);
+        dvs = std::make_unique<DvsEmulator>(options);
+        dvs->readState(state, "state");
+      }
+      dvs->addFrame(flicker(k), 100'000LL * k);
+      const EventStream batch = dvs->takeEvents();
+      all.insert(all.end(), batch.begin(), batch.end());
+    }
+    const EventStream held = dvs->flushEvents();
+    all.insert(all.end(), held.begin(), held.end());
+    return all;
+  };
+  const EventStream jittered = run(o, 400, false);
+  ASSERT_GT(jittered.size(), 1000u);
+  EXPECT_TRUE(std::is_sorted(jittered.begin(), jittered.end(), [](const Event& a, const Event& b) { return a.t_ns < b.t_ns; }));
+  EXPECT_EQ(jittered.size(), run(still, 400, false).size());
+  const EventStream resumed = run(o, 400, true);
+  ASSERT_EQ(resumed.size(), jittered.size());
+  for (std::size_t i = 0; i < resumed.size(); ++i)
+    ASSERT_TRUE(resumed[i].t_ns == jittered[i].t_ns && resumed[i].x == jittered[i].x && resumed[i].polarity == jittered[i].polarity) << i;
 }
 
 TEST(DvsCharacterisation, SameEventsForOneAndTwoThreads) {

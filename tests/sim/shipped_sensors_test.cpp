@@ -10,6 +10,7 @@
 #include "leo/eventcam/dvs_characterisation.h"
 #include "leo/sim/config/config_reader.h"
 #include "leo/sim/config/scenario.h"
+#include "leo/sim/studies/sensor_characterisation.h"
 #include "temp_dir.h"
 
 namespace leo::sim {
@@ -32,6 +33,27 @@ TEST(ShippedSensors, AStillBenchGivesTheIdealSensorNoEvents) {
   }
   EXPECT_EQ(events, 0u);
   for (const double lux : {0.01, 1.0, 100.0, 10000.0}) EXPECT_EQ(eventcam::measureBackgroundActivity(o, lux, {}).events, 0u) << lux;
+}
+
+// The shipped camera, characterised, is the measured one it cites (configs/sensors/davis346_measured.csv):
+// background activity in low light within ±30 %, the leak within ±30 %, the step latency at the cited
+// light within ±20 %.
+TEST(ShippedSensors, TheShippedCameraMeasuresAsTheOneItCites) {
+  const eventcam::DvsOptions o = loadScenario(source("configs/sensors/davis346.yaml")).dvs;
+  auto cited = [](const std::string& quantity) {
+    for (const auto& p : readPublishedPoints(source("configs/sensors/davis346_measured.csv")))
+      if (p.quantity == quantity) return p;
+    ADD_FAILURE() << "no published " << quantity;
+    return PublishedPoint{};
+  };
+  const PublishedPoint ba = cited("background_activity_hz"), leak = cited("leak_rate_hz"), latency = cited("latency_s");
+  eventcam::StillLight still;
+  still.duration_s = 20.0;
+  EXPECT_NEAR(eventcam::measureBackgroundActivity(o, ba.illuminance_lux, still).rateHz() / ba.value, 1.0, 0.3);
+  const eventcam::BackgroundActivity bright = eventcam::measureBackgroundActivity(o, leak.illuminance_lux, still);
+  EXPECT_NEAR(static_cast<double>(bright.leak_events) / bright.pixel_seconds / leak.value, 1.0, 0.3);
+  EXPECT_NEAR(eventcam::measureStep(o, latency.illuminance_lux, SensorCharacterisationOptions{}.step_contrast, {}).median_s / latency.value,
+              1.0, 0.2);
 }
 
 // A sensor file written before the photodiode's keys keeps its meaning: the lux keys are read as the

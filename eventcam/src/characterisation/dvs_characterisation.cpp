@@ -49,9 +49,9 @@ BackgroundActivity measureBackgroundActivity(const DvsOptions& sensor, double il
   a.illuminance_lux = illuminance_lux;
   a.pixels_per_group = light.width * light.height / light.groups;
   a.shot_events_per_group.assign(static_cast<std::size_t>(light.groups), 0);
-  for (std::int64_t k = 0; k <= frames; ++k) {
-    dvs.addFrame(frame, secondsToNs(static_cast<double>(k) * light.frame_interval_s));
-    for (const Event& e : dvs.takeEvents()) {
+  for (std::int64_t k = 0; k <= frames + 1; ++k) {
+    if (k <= frames) dvs.addFrame(frame, secondsToNs(static_cast<double>(k) * light.frame_interval_s));
+    for (const Event& e : k <= frames ? dvs.takeEvents() : dvs.flushEvents()) {
       ++a.events;
       a.on_events += e.polarity > 0;
       switch (e.label) {
@@ -92,17 +92,18 @@ StepResponse measureStep(const DvsOptions& sensor, double illuminance_lux, doubl
   const std::int64_t risen_ns = step_ns + std::max<std::int64_t>(1, secondsToNs(step.ramp_s));
   dvs.addFrame(after, risen_ns);
   std::vector<double> first_on_s(static_cast<std::size_t>(o.width * o.height), std::numeric_limits<double>::infinity());
-  auto collect = [&] {
-    for (const Event& e : dvs.takeEvents()) {
+  auto collect = [&](const EventStream& events) {
+    for (const Event& e : events) {
       double& first = first_on_s[static_cast<std::size_t>(e.y * o.width + e.x)];
       if (e.polarity > 0 && e.label == EventLabel::kSignal) first = std::min(first, nsToSeconds(e.t_ns - step_ns));
     }
   };
-  collect();
+  collect(dvs.takeEvents());
   for (double t = step.frame_interval_s; t <= step.window_s + 1e-12; t += step.frame_interval_s) {
     dvs.addFrame(after, risen_ns + secondsToNs(t));
-    collect();
+    collect(dvs.takeEvents());
   }
+  collect(dvs.flushEvents());
   StepResponse r;
   r.illuminance_lux = illuminance_lux, r.contrast = contrast, r.pixels = o.width * o.height;
   for (const double t : first_on_s)
@@ -116,15 +117,28 @@ StepResponse measureStep(const DvsOptions& sensor, double illuminance_lux, doubl
 double modelStepLatencyS(const DvsOptions& o, double illuminance_lux, double contrast) {
   const double log_step = photoreceptorLog(illuminance_lux * (1.0 + contrast), o.darkIlluminanceLux()) -
                           photoreceptorLog(illuminance_lux, o.darkIlluminanceLux());
-  if (log_step < o.threshold_on) return std::numeric_limits<double>::infinity();
+  // With a leak, a pixel at rest sits anywhere in its leak cycle: its reference is (1 - u) θ below
+  // the ON threshold, u uniform, and the median pixel half a threshold from firing.
+  const double to_threshold = o.leak_rate_hz > 0.0 ? 0.5 * o.threshold_on : o.threshold_on;
+  if (log_step < to_threshold) return std::numeric_limits<double>::infinity();
   const double tau_s = o.lowpass ? 1.0 / (2.0 * M_PI * lowpassCutoffHz(illuminance_lux * (1.0 + contrast), o)) : 0.0;
-  return -tau_s * std::log(1.0 - o.threshold_on / log_step) + o.latency_s;
+  return -tau_s * std::log(1.0 - to_threshold / log_step) + o.latency_s;
 }
 
 double modelEventProbability(const DvsOptions& o, double contrast) {
   const double log_step = std::log1p(contrast);
-  if (o.threshold_sigma <= 0.0) return log_step >= o.threshold_on ? 1.0 : 0.0;
-  return 0.5 * std::erfc(-(log_step - o.threshold_on) / (o.threshold_sigma * std::sqrt(2.0)));
+  // P(fire | θ): without a leak, whether the step reaches θ; with one, the share of the leak cycle
+  // from which it does, min(1, step / θ). Then over θ ~ N(θ_on, σ), clamped as the emulator draws it.
+  auto given = [&](double theta) { return o.leak_rate_hz > 0.0 ? std::min(1.0, log_step / theta) : (log_step >= theta ? 1.0 : 0.0); };
+  if (o.threshold_sigma <= 0.0) return given(o.threshold_on);
+  if (o.leak_rate_hz <= 0.0) return 0.5 * std::erfc(-(log_step - o.threshold_on) / (o.threshold_sigma * std::sqrt(2.0)));
+  constexpr int kNodes = 801;  // ±8 σ
+  double p = 0.0, weight = 0.0;
+  for (int k = 0; k < kNodes; ++k) {
+    const double z = -8.0 + 16.0 * k / (kNodes - 1), w = std::exp(-0.5 * z * z);
+    p += w * given(std::max(0.01, o.threshold_on + o.threshold_sigma * z)), weight += w;
+  }
+  return p / weight;
 }
 
 double measurePhotoreceptorBandwidthHz(const DvsOptions& sensor, double illuminance_lux) {

@@ -84,6 +84,8 @@ FramesToEventsResult framesToEvents(eventcam::FrameSource& source, const Scenari
                     tbb::make_filter<std::shared_ptr<FrameInFlight>, std::shared_ptr<FrameInFlight>>(tbb::filter_mode::parallel, decode) &
                     tbb::make_filter<std::shared_ptr<FrameInFlight>, void>(tbb::filter_mode::serial_in_order, sense));
   });
+  const eventcam::EventStream held = sensor.flushEvents();
+  result.events.insert(result.events.end(), held.begin(), held.end());
   return result;
 }
 

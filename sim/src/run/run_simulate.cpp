@@ -178,6 +178,10 @@ RunSegment simulateSegment(const Simulation& sim, const RunPlan& plan, int seg, 
     killPointAfterFrame();
     if (t_ns == end_ns) break;
   }
+  if (seg + 1 == static_cast<int>(plan.segment_ends_ns.size())) {  // the run's end: nothing later can pass them
+    const eventcam::EventStream held = sensor.flushEvents();
+    segment.events.insert(segment.events.end(), held.begin(), held.end());
+  }
   segment.info = {{"render_s", render_s}, {"sensor_s", sensor_s}, {"mean_spp_sum", mean_spp_sum}, {"frames_by_reason", reasons}};
   return segment;
 }

@@ -20,7 +20,6 @@
 #include "leo/eventcam/dvs.h"
 #include "leo/sim/io/folder_name.h"
 #include "leo/eventcam/io/event_files.h"
-#include "leo/eventcam/optics.h"
 #include "leo/render/path_tracer.h"
 #include "leo/sim/bench/bench_scene.h"
 #include "leo/sim/config/config_reader.h"
@@ -28,6 +27,7 @@
 #include "leo/sim/run/render_quality.h"
 #include "leo/sim/run/render_schedule.h"
 #include "leo/sim/run/run_manifest.h"
+#include "leo/sim/run/sensor_chain.h"
 #include "leo/sim/studies/convergence_report.h"
 
 namespace leo::sim {
@@ -182,8 +182,7 @@ QualityFrames renderQuality(const Scenario& s, const render::Scene& scene, const
   run.threads = threads;
   const render::RenderOptions ro = renderOptionsFor(s, run);
   const render::CameraModel camera(s.bench.camera);
-  const std::vector<float> cosines =
-      eventcam::chiefRayCosines(camera.width(), camera.height(), camera.fx(), camera.principalPoint().x(), camera.principalPoint().y());
+  const SensorChain lens(s, s.dvs, false, std::nullopt);  // the run's lens, for the frames' sensor-plane lux
   nlohmann::json key_json = {{"config", s.resolved ? configToJson(*s.resolved) : nlohmann::json(nullptr)},
                              {"seed", s.seed},
                              {"variant", s.variant},
@@ -216,7 +215,7 @@ QualityFrames renderQuality(const Scenario& s, const render::Scene& scene, const
       double motion_rate = std::numeric_limits<double>::quiet_NaN();
       if (schedule) {
         std::vector<float> lux = f.luminance;
-        eventcam::applyOptics(lux, cosines, s.optics);
+        lens.applyLens(lux);
         motion_rate =
             motionLogChangeRatePerS(lux, f.motion_px_s, camera.width(), camera.height(), s.dvs.darkIlluminanceLux(), run.sampling.quantile);
       }
@@ -225,7 +224,7 @@ QualityFrames renderQuality(const Scenario& s, const render::Scene& scene, const
     }
     out.render_s += frame->render_s;
     spp_sum += render::meanSamplesPerPixel(frame->samples);
-    eventcam::applyOptics(frame->luminance, cosines, s.optics);
+    lens.applyLens(frame->luminance);
     const std::int64_t last_ns = out.times_ns.empty() ? t_ns : out.times_ns.back();
     out.times_ns.push_back(t_ns);
     out.lux.push_back(std::move(frame->luminance));
@@ -252,14 +251,15 @@ QualityFrames renderQuality(const Scenario& s, const render::Scene& scene, const
 eventcam::EventStream sense(const Scenario& s, const QualityFrames& frames, int threads, double& sensor_s) {
   eventcam::DvsOptions o = s.dvs;
   o.threads = threads;
-  eventcam::DvsEmulator dvs(o);
+  SensorChain sensor(s, o, false, std::nullopt);  // the frames are sensor-plane lux already
   eventcam::EventStream events;
   const auto t0 = Clock::now();
   for (size_t k = 0; k < frames.times_ns.size(); ++k) {
-    dvs.addFrame(frames.lux[k], frames.times_ns[k]);
-    const eventcam::EventStream batch = dvs.takeEvents();
+    const eventcam::EventStream batch = sensor.sense(frames.lux[k], {}, frames.times_ns[k]).events;
     events.insert(events.end(), batch.begin(), batch.end());
   }
+  const eventcam::EventStream held = sensor.flushEvents();
+  events.insert(events.end(), held.begin(), held.end());
   sensor_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return events;
 }

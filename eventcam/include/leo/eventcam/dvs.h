@@ -103,6 +103,10 @@ double photoreceptorLog(double illuminance_lux, double dark_illuminance_lux);
 double lowpassCutoffHz(double illuminance_lux, const DvsOptions& o);
 double shotNoiseRateHz(double illuminance_lux, const DvsOptions& o);
 
+// Timing jitter is a normal clipped at this many σ, so that an event's time is final once the
+// frames have passed it by that much (takeEvents).
+inline constexpr double kJitterSigmas = 5.0;
+
 class DvsEmulator {
  public:
   explicit DvsEmulator(const DvsOptions& options);
@@ -110,11 +114,14 @@ class DvsEmulator {
   // Feeds the next frame of sensor-plane illuminance (width × height, lux) at t_ns; the first frame
   // only initialises the pixels. Times must increase.
   void addFrame(const std::vector<float>& illuminance_lux, std::int64_t t_ns);
-  // The events since the last call, sorted by time (then row, column).
+  // The events since the last call, sorted by time (then row, column). With jitter, those a later
+  // frame's jittered events could still precede stay for a later call (up to 2 · kJitterSigmas ·
+  // jitter_s of the latest); flushEvents() hands them over at the end of the stream.
   EventStream takeEvents();
+  EventStream flushEvents();
   // Every pixel's state, for resuming: read back into an emulator made with the same options, the
-  // next frames give exactly the events an uninterrupted emulator would. Pending events must have
-  // been taken.
+  // next frames give exactly the events an uninterrupted emulator would (the events takeEvents
+  // held back are part of it).
   void writeState(std::ostream& out) const;
   void readState(std::istream& in, const std::string& what);
 

@@ -52,12 +52,14 @@ struct LightStep {
   double frame_interval_s = 0.001;
 };
 StepResponse measureStep(const DvsOptions& sensor, double illuminance_lux, double contrast, const LightStep& step);
-// The emulator's first-order photoreceptor after the step: its output reaches the nominal ON
-// threshold after -τ ln(1 - θ / ln(1 + c)), τ = 1 / (2π f_c) at the stepped light; plus the fixed
-// latency. Infinite where the step is below the threshold. Noise-free: the leak's drift of the
-// reference and the jitter are not in it.
+// The emulator's first-order photoreceptor after the step: its output climbs d to the threshold
+// after -τ ln(1 - d / ln(1 + c)), τ = 1 / (2π f_c) at the stepped light, plus the fixed latency;
+// d = θ_on without a leak, and θ_on / 2 for the median pixel with one (a pixel at rest sits anywhere
+// in its leak cycle, its reference uniformly up to θ below the threshold). Infinite where the step
+// falls short. The jitter is not in it.
 double modelStepLatencyS(const DvsOptions& sensor, double illuminance_lux, double contrast);
-// The S-curve the threshold mismatch gives: P(ln(1 + c) ≥ θ_pixel), θ_pixel ~ N(θ_on, σ).
+// The S-curve: without a leak P(ln(1 + c) ≥ θ), θ ~ N(θ_on, σ); with one, E[min(1, ln(1 + c) / θ)]
+// over θ (the share of the leak cycle from which the step fires).
 double modelEventProbability(const DvsOptions& sensor, double contrast);
 
 // The photoreceptor's -3 dB frequency at this light, from its output's response to a 1 % flicker.

@@ -35,6 +35,9 @@ class SensorChain {
   // (ignored otherwise).
   Sensed sense(const std::vector<float>& luminance_lux, const std::vector<float>& rgb_lux, std::int64_t t_ns);
 
+  // At the end of the stream: the events the DVS held back (its jitter may still reorder them).
+  eventcam::EventStream flushEvents() { return dvs_.flushEvents(); }
+
   bool colourAps() const { return with_aps_ && scenario_.aps.colour; }
   // The APS recorder, once it exists (at construction with a start time, else at the first frame).
   const eventcam::ApsRecorder* aps() const { return aps_.get(); }
