@@ -21,6 +21,7 @@ import tempfile
 
 LEOSIM, SOURCE, WORK = sys.argv[1], os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3])
 DEFAULT = os.path.join(SOURCE, "configs/scenarios/default.yaml")
+V2E_SENSOR = os.path.join(SOURCE, "configs", "sensors", "davis346_v2e_defaults.yaml")
 MODEL = os.path.join(SOURCE, "assets/models/ring_filter.pt")
 failures = []
 
@@ -105,8 +106,10 @@ def check(kind, folder, page, expected_charts):
 def main():
     shutil.rmtree(WORK, ignore_errors=True)
     os.makedirs(os.path.join(WORK, "screenshots"))
-    # 0.3 s of the default scenario where the ring is near enough to be found in windows of 8000 events.
-    near = write("near.yaml", f"extends: {DEFAULT}\ndetect: {{events_per_window: 8000}}\n")
+    # 0.3 s of the default scenario where the ring is near enough to be found in windows of 8000 events,
+    # at the near-noiseless sensor the committed model was trained for (at the measured one it finds
+    # no ring, and a page of error charts without errors is not what this test is after).
+    near = write("near.yaml", f"extends: [{DEFAULT}, {V2E_SENSOR}]\ndetect: {{events_per_window: 8000}}\n")
     cut = write("cut.yaml", f"extends: {near}\nrun: {{start_s: 0.8, end_s: 1.1}}\n")
     run = os.path.join(WORK, "run")
     leosim("run", cut, "--out", run)  # a run writes its own report.html
