@@ -9,14 +9,12 @@
 #include <numeric>
 #include <sstream>
 
+#include "chi_square.h"
+
 namespace leo::eventcam {
 namespace {
 
-// P(χ² ≥ chi2) for k degrees of freedom (Wilson–Hilferty).
-double chiSquareTail(double chi2, int k) {
-  const double z = (std::cbrt(chi2 / k) - (1.0 - 2.0 / (9.0 * k))) / std::sqrt(2.0 / (9.0 * k));
-  return 0.5 * std::erfc(z / std::sqrt(2.0));
-}
+using leo::testing::chiSquareTail;
 
 DvsOptions noisySensor() {
   DvsOptions o;

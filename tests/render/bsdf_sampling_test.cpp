@@ -9,6 +9,7 @@
 #include "leo/core/error.h"
 #include "leo/core/rng.h"
 #include "leo/render/materials/material.h"
+#include "chi_square.h"
 #include "option_error.h"
 
 namespace leo::render {
@@ -16,11 +17,7 @@ namespace {
 
 constexpr int kThetaBins = 16, kPhiBins = 32;
 
-// Upper tail of χ² with k dof (Wilson–Hilferty; accurate to ~1e-3 for k > 10).
-double chiSquareTail(double chi2, int k) {
-  const double z = (std::cbrt(chi2 / k) - (1.0 - 2.0 / (9.0 * k))) / std::sqrt(2.0 / (9.0 * k));
-  return 0.5 * std::erfc(z / std::sqrt(2.0));
-}
+using leo::testing::chiSquareTail;
 
 struct ChiSquareResult {
   double p_value;

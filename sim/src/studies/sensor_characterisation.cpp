@@ -32,11 +32,26 @@ PlotSeries series(const std::string& name, const cv::Scalar& bgr, PlotSeries::St
 
 const cv::Scalar kEmulator{180, 90, 30}, kModel{60, 60, 60}, kPublished{30, 30, 220};
 
-// The published values of one quantity, as log10(scale × value).
-void addPublished(PlotPanel& panel, const std::vector<PublishedPoint>& published, const std::string& quantity, double scale) {
-  PlotSeries s = series("published (" + quantity + ")", kPublished, PlotSeries::Style::kCrosses);
+// A point at log10(scale × value) over the light's decade; a value ≤ 0 or infinite (no event, no
+// low-pass) has no place on a log axis and is left out.
+void addDecadePoint(PlotSeries& s, double lux, double value, double scale) {
+  if (value > 0.0 && std::isfinite(value)) s.points.emplace_back(decade(lux), std::log10(scale * value));
+}
+
+// One column of the rows over the decades of light.
+PlotSeries overLight(const std::string& name, const cv::Scalar& bgr, PlotSeries::Style style,
+                     const std::vector<SensorCharacterisationRow>& rows, double SensorCharacterisationRow::*column, double scale = 1.0) {
+  PlotSeries s = series(name, bgr, style);
+  for (const auto& r : rows) addDecadePoint(s, r.illuminance_lux, r.*column, scale);
+  return s;
+}
+
+// The published values of these quantities, as crosses where there are any.
+void addPublished(PlotPanel& panel, const std::vector<PublishedPoint>& published, const std::set<std::string>& quantities,
+                  double scale = 1.0) {
+  PlotSeries s = series("published", kPublished, PlotSeries::Style::kCrosses);
   for (const auto& p : published)
-    if (p.quantity == quantity && p.value > 0.0) s.points.emplace_back(decade(p.illuminance_lux), std::log10(scale * p.value));
+    if (quantities.count(p.quantity)) addDecadePoint(s, p.illuminance_lux, p.value, scale);
   if (!s.points.empty()) panel.series.push_back(std::move(s));
 }
 
@@ -115,52 +130,29 @@ void writeSensorCharacterisation(const std::filesystem::path& dir, const SensorC
                                  const std::vector<PublishedPoint>& published) {
   writeTable(dir / "characterisation.csv", c);
   const std::string x_label = "log10 sensor-plane illuminance (lux)";
+  using Row = SensorCharacterisationRow;
+  const auto dots = PlotSeries::Style::kDots, line = PlotSeries::Style::kLine;
+  constexpr double kMsPerS = 1e3;
   PlotPanel ba{"Background activity, still uniform light", "log10 events per pixel per s", {}, -4.0, 2.0, x_label};
-  PlotSeries measured = series("emulator", kEmulator, PlotSeries::Style::kDots), model = series("model", kModel, PlotSeries::Style::kLine);
-  PlotSeries leak = series("emulator, leak", {40, 160, 40}, PlotSeries::Style::kDots);
-  for (const auto& r : c.rows) {
-    if (r.background_hz > 0.0) measured.points.emplace_back(decade(r.illuminance_lux), std::log10(r.background_hz));
-    if (r.background_model_hz > 0.0) model.points.emplace_back(decade(r.illuminance_lux), std::log10(r.background_model_hz));
-    if (r.leak_hz > 0.0) leak.points.emplace_back(decade(r.illuminance_lux), std::log10(r.leak_hz));
-  }
-  ba.series = {model, measured, leak};
-  PlotSeries published_ba = series("published", kPublished, PlotSeries::Style::kCrosses);
-  for (const auto& p : published)
-    if ((p.quantity == "background_activity_hz" || p.quantity == "leak_rate_hz") && p.value > 0.0)
-      published_ba.points.emplace_back(decade(p.illuminance_lux), std::log10(p.value));
-  if (!published_ba.points.empty()) ba.series.push_back(published_ba);
+  ba.series = {overLight("model", kModel, line, c.rows, &Row::background_model_hz),
+               overLight("emulator", kEmulator, dots, c.rows, &Row::background_hz),
+               overLight("emulator, leak", {40, 160, 40}, dots, c.rows, &Row::leak_hz)};
+  addPublished(ba, published, {"background_activity_hz", "leak_rate_hz"});
   writeTimeSeriesPlot(dir / "background_activity.png", {ba});
 
   PlotPanel latency{"Latency of a step (light doubled)", "log10 latency (ms)", {}, -2.0, 4.0, x_label};
+  latency.series = {overLight("model", kModel, line, c.rows, &Row::latency_model_s, kMsPerS),
+                    overLight("emulator median", kEmulator, dots, c.rows, &Row::latency_median_s, kMsPerS)};
+  addPublished(latency, published, {"latency_s"}, kMsPerS);
   PlotPanel jitter{"Jitter of that step", "log10 sigma (ms)", {}, -3.0, 3.0, x_label};
-  PlotSeries lat = series("emulator median", kEmulator, PlotSeries::Style::kDots),
-             lat_model = series("model", kModel, PlotSeries::Style::kLine);
-  PlotSeries jit = series("emulator", kEmulator, PlotSeries::Style::kDots);
-  for (const auto& r : c.rows) {
-    if (std::isfinite(r.latency_median_s) && r.latency_median_s > 0.0)
-      lat.points.emplace_back(decade(r.illuminance_lux), std::log10(1e3 * r.latency_median_s));
-    if (std::isfinite(r.latency_model_s)) lat_model.points.emplace_back(decade(r.illuminance_lux), std::log10(1e3 * r.latency_model_s));
-    if (r.jitter_s > 0.0) jit.points.emplace_back(decade(r.illuminance_lux), std::log10(1e3 * r.jitter_s));
-  }
-  latency.series = {lat_model, lat};
-  jitter.series = {jit};
-  addPublished(latency, published, "latency_s", 1e3);
-  addPublished(jitter, published, "jitter_s", 1e3);
+  jitter.series = {overLight("emulator", kEmulator, dots, c.rows, &Row::jitter_s, kMsPerS)};
+  addPublished(jitter, published, {"jitter_s"}, kMsPerS);
   writeTimeSeriesPlot(dir / "latency.png", {latency, jitter});
 
   PlotPanel bandwidth{"Photoreceptor bandwidth (-3 dB)", "log10 cutoff (Hz)", {}, -1.0, 4.0, x_label};
-  PlotSeries bw = series("emulator", kEmulator, PlotSeries::Style::kDots), bw_model = series("model", kModel, PlotSeries::Style::kLine);
-  for (const auto& r : c.rows) {
-    if (r.bandwidth_hz > 0.0 && std::isfinite(r.bandwidth_hz))
-      bw.points.emplace_back(decade(r.illuminance_lux), std::log10(r.bandwidth_hz));
-    if (r.bandwidth_model_hz > 0.0 && std::isfinite(r.bandwidth_model_hz))
-      bw_model.points.emplace_back(decade(r.illuminance_lux), std::log10(r.bandwidth_model_hz));
-  }
-  bandwidth.series = {bw_model, bw};
-  PlotSeries published_bw = series("published", kPublished, PlotSeries::Style::kCrosses);
-  for (const auto& p : published)
-    if (p.quantity == "bandwidth_hz" && p.value > 0.0) published_bw.points.emplace_back(decade(p.illuminance_lux), std::log10(p.value));
-  if (!published_bw.points.empty()) bandwidth.series.push_back(published_bw);
+  bandwidth.series = {overLight("model", kModel, line, c.rows, &Row::bandwidth_model_hz),
+                      overLight("emulator", kEmulator, dots, c.rows, &Row::bandwidth_hz)};
+  addPublished(bandwidth, published, {"bandwidth_hz"});
   writeTimeSeriesPlot(dir / "bandwidth.png", {bandwidth});
 
   PlotPanel s_curve{"Probability of an ON event after a step", "probability", {}, 0.0, 1.0, "contrast step dE/E"};
