@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,29 @@ TEST(IsolatedReader, ACrashIsAnErrorNamingTheFile) {
               return "";
             }),
             "f.h5: the HDF5 library failed on it (signal 11: corrupt)");
+}
+
+TEST(IsolatedReader, WhatAFailingLibrarySaidIsFoldedIntoTheOneLine) {
+  EXPECT_EQ(errorOf([]() -> std::string {
+              std::fputs("a warning first\nbuffer.cpp:78: ensureCapacity: Assertion `buffer_' failed.\n", stderr);
+              std::fflush(stderr);
+              std::raise(SIGABRT);
+              return "";
+            }),
+            "f.h5: the HDF5 library failed on it (signal 6: corrupt; it said: buffer.cpp:78: ensureCapacity: Assertion `buffer_' failed.)");
+}
+
+TEST(IsolatedReader, WhatASucceedingLibraryWarnedOfReachesTheUser) {
+  testing::internal::CaptureStderr();
+  const IsolatedResult r = runIsolated(
+      [] {
+        std::fputs("the library's warning\n", stderr);
+        std::fflush(stderr);
+        return std::string("read");
+      },
+      {}, "f.h5");
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "the library's warning\n");
+  EXPECT_EQ(r.returned, "read");
 }
 
 TEST(IsolatedReader, SilenceIsStopped) {

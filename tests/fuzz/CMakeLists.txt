@@ -71,3 +71,4 @@ target_link_libraries(leo_fuzz_event_readers PUBLIC fmt::fmt HDF5::HDF5 ZLIB::ZL
 foreach(format h5 txt npy aedat4 bag)
   leo_fuzz_target(fuzz_events_${format} LIBS leo_fuzz_event_readers)
 endforeach()
+target_include_directories(fuzz_events_bag SYSTEM PRIVATE ${ROSBAG_INCLUDE_DIRS})

@@ -3,8 +3,14 @@
 // library, or in its header code (namespaces rosbag and ros, compiled into whoever includes it), is
 // what production's child turns into an InputError; a fault in leosim's readers is a finding.
 #include <dlfcn.h>
+#include <rosbag/bag.h>
 
+#include <cstdlib>
 #include <cstring>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "fuzz_input_file.h"
 #include "io/bag_readers_in_process.h"
@@ -36,15 +42,57 @@ void readEveryTopic(const std::filesystem::path& input) {
   }
 }
 
+// ROS's own definition of a function this target defines again, in the library it came from.
+template <class Real>
+Real realFunction(const char* mangled_name) {
+  void* real = dlsym(RTLD_NEXT, mangled_name);
+  if (!real) std::abort();
+  return reinterpret_cast<Real>(real);
+}
+
 }  // namespace
+
+namespace ros::package {
+// Every rosbag::Bag's plugin loader asks rospack where its package and its encryptor plugins are,
+// and rospack answers each question by crawling /usr/share (~8,000 stats, ~20 ms under ASan): the
+// same answers for every input. Each asked once, of ROS's own function, and remembered (in the
+// parent, before the first server is forked from it).
+std::string getPath(const std::string& package) {
+  static const auto real =
+      realFunction<std::string (*)(const std::string&)>("_ZN3ros7package7getPathERKNSt7__cxx1112basic_stringIcSt11char_traitsIcESaIcEEE");
+  static std::map<std::string, std::string> answers;
+  auto found = answers.find(package);
+  if (found == answers.end()) found = answers.emplace(package, real(package)).first;
+  return found->second;
+}
+
+void getPlugins(const std::string& package, const std::string& attribute, std::vector<std::string>& plugins, bool force_recrawl) {
+  using Real = void (*)(const std::string&, const std::string&, std::vector<std::string>&, bool);
+  static const auto real =
+      realFunction<Real>("_ZN3ros7package10getPluginsERKNSt7__cxx1112basic_stringIcSt11char_traitsIcESaIcEEES8_RSt6vectorIS6_SaIS6_EEb");
+  static std::map<std::pair<std::string, std::string>, std::vector<std::string>> answers;
+  const auto key = std::make_pair(package, attribute);
+  auto found = answers.find(key);
+  if (found == answers.end()) {
+    std::vector<std::string> paths;
+    real(package, attribute, paths, force_recrawl);
+    found = answers.emplace(key, paths).first;
+  }
+  plugins.insert(plugins.end(), found->second.begin(), found->second.end());
+}
+}  // namespace ros::package
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   initialiseLibraryFaultServer();
   g_fault_server.target = "fuzz_events_bag";
   g_fault_server.isLibraryFrame = isRosFrame;
   g_fault_server.read = readEveryTopic;
-  // Each of the four readers opens the bag, and each rosbag::Bag has rospack look for its package
-  // (~8,000 stats over /usr/share on Debian): ~40 ms an input, ~25 inputs/s.
+  // A bag made here, so that every server forked from this process knows rospack's answers and finds
+  // the encryptor plugins' library loaded (each rosbag::Bag's plugin loader would dlopen and
+  // relocate it again: a fifth of a campaign's time). Production's reading child loads it once too.
+  static rosbag::Bag keeps_the_plugins_loaded;
+  // Four readers open the bag, each a rosbag::Bag: ~15 ms an input under ASan, ~60-75 inputs/s
+  // (~25 when each asked rospack).
   g_fault_server.slow_input_cpu_s = 0.1;
   return 0;
 }

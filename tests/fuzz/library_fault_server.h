@@ -83,8 +83,18 @@ LibraryFaultServer g_fault_server;
 
 enum class Culprit { kLibrary, kReader, kUnknown };
 
+// A standard-library template (a vector's growth, a string's copy), wherever it was instantiated: not
+// the culprit but its caller, as libc's frames are.
+bool isStandardLibraryFrame(const Dl_info& frame) {
+  if (!frame.dli_sname) return false;
+  for (const char* std_namespace : {"_ZNSt", "_ZNKSt", "_ZSt", "_ZN9__gnu_cxx", "_ZNK9__gnu_cxx"})
+    if (std::strncmp(frame.dli_sname, std_namespace, std::strlen(std_namespace)) == 0) return true;
+  return false;
+}
+
 // The innermost frame of this thread's stack that is the library's or in the event readers' library
-// (frames in the target, the sanitizers' runtime, libc and the like are passed over).
+// (frames in the target, the sanitizers' runtime, libc, the standard library's templates and the like
+// are passed over).
 Culprit culpritOnThisStack() {
   void* frames[128];
   const int n = backtrace(frames, 128);
@@ -93,6 +103,7 @@ Culprit culpritOnThisStack() {
   for (int i = 0; i < n; ++i) {
     Dl_info info{};
     if (!dladdr(frames[i], &info) || !info.dli_fname) continue;
+    if (isStandardLibraryFrame(info)) continue;
     if (g_fault_server.isLibraryFrame(info)) return Culprit::kLibrary;
     if (info.dli_fbase == readers.dli_fbase) return Culprit::kReader;
   }

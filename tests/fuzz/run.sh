@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang, ASan + UBSan) and runs each from its seeds:
 #   tests/fuzz/run.sh SECONDS [BUILD_DIR]        each target for SECONDS (CI's smoke: 5)
-#   tests/fuzz/run.sh --runs N [BUILD_DIR]       each target for N executions (the long run: 1000000)
+#   tests/fuzz/run.sh --runs N [BUILD_DIR]       each target for N executions (a campaign's shard)
+# A campaign is sharded: each --runs shard goes on from the corpus the last one left, and appends a
+# line (date, commit, target, executions, outcome) to BUILD_DIR/campaign.tsv; the line printed for
+# a target adds up its shards since the corpus was seeded (the long run: 10^6 a target).
 # Corpora grow in BUILD_DIR/corpus/TARGET (seeded from tests/fuzz/seeds/TARGET), findings land in
 # BUILD_DIR/findings/. FUZZ_TARGETS="config gltf" runs only those. Prints one line per target: executions, and any finding; exit 1 on a finding,
 # 77 (CTest's skip) where clang or libFuzzer is missing.
@@ -42,6 +45,13 @@ for seeds in "$here"/seeds/*/; do
   if "$build/fuzz_$target" "$corpus" "${limit[@]}" -rss_limit_mb=4096 -timeout=600 -print_final_stats=1 \
       -artifact_prefix="$build/findings/$target-" >"$log" 2>&1; then status=ok; else status="FINDING (see $log)"; found=1; fi
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
-  printf '%-16s %10s executions  %s\n' "$target" "$runs" "$status"
+  if [[ ${limit[0]} == -runs=* ]]; then
+    commit=$(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo unknown)
+    printf '%s\t%s\t%s\t%s\t%s\n' "$(date -u +%FT%TZ)" "$commit" "$target" "$runs" "${status%% *}" >>"$build/campaign.tsv"
+    total=$(awk -F'\t' -v t="$target" '$3 == t { n += $4 } END { print n + 0 }' "$build/campaign.tsv")
+    printf '%-16s %10s executions  %s  (campaign: %s)\n' "$target" "$runs" "$status" "$total"
+  else
+    printf '%-16s %10s executions  %s\n' "$target" "$runs" "$status"
+  fi
 done
 exit $found

@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/mman.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -97,10 +98,38 @@ ReadStatus readExactly(int fd, void* data, std::size_t n, double silence_s) {
   return ReadStatus::kOk;
 }
 
-std::string describe(int status, const std::string& library) {
-  if (WIFSIGNALED(status)) return fmt::format("{} failed on it (signal {}: corrupt)", library, WTERMSIG(status));
-  if (WIFEXITED(status)) return fmt::format("{} failed on it (exit {}: corrupt)", library, WEXITSTATUS(status));
-  return library + " failed on it (corrupt)";
+// What the child wrote to its stderr (a library's assertion, its diagnostics), up to 64 KiB.
+std::string childSaid(int said_fd) {
+  std::string said;
+  if (said_fd < 0 || ::lseek(said_fd, 0, SEEK_SET) != 0) return said;
+  char buffer[4096];
+  for (ssize_t r; said.size() < (std::size_t{64} << 10) && (r = ::read(said_fd, buffer, sizeof buffer)) != 0;) {
+    if (r < 0 && errno == EINTR) continue;
+    if (r < 0) break;
+    said.append(buffer, static_cast<std::size_t>(r));
+  }
+  return said;
+}
+
+// The last line a failed child wrote, for its one-line error: what a library asserted is the best
+// clue to what in the file it choked on.
+std::string lastLine(const std::string& said) {
+  const std::size_t end = said.find_last_not_of("\n\r \t");
+  if (end == std::string::npos) return "";
+  const std::size_t begin = said.find_last_of('\n', end) + 1;  // npos + 1 == 0
+  std::string line = said.substr(begin, end + 1 - begin);
+  constexpr std::size_t kLongest = 200;
+  if (line.size() > kLongest) line = line.substr(0, kLongest) + "…";
+  return line;
+}
+
+std::string describe(int status, const std::string& library, const std::string& said) {
+  const std::string why = WIFSIGNALED(status) ? fmt::format("signal {}", WTERMSIG(status))
+                          : WIFEXITED(status) ? fmt::format("exit {}", WEXITSTATUS(status))
+                                              : std::string("stopped");
+  const std::string last = lastLine(said);
+  if (last.empty()) return fmt::format("{} failed on it ({}: corrupt)", library, why);
+  return fmt::format("{} failed on it ({}: corrupt; it said: {})", library, why, last);
 }
 
 }  // namespace
@@ -134,13 +163,18 @@ IsolatedResult runHere(const std::function<std::string()>& work) {
 IsolatedResult runIsolated(const std::function<std::string()>& work, const IsolationLimits& limits, const std::string& what) {
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) return runHere(work);
+  // The child's stderr, kept apart: a library that asserts on a corrupt file would otherwise add its
+  // own lines to leosim's one.
+  const int said_fd = ::memfd_create("leosim-reader-stderr", MFD_CLOEXEC);
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]), ::close(fds[1]);
+    if (said_fd >= 0) ::close(said_fd);
     return runHere(work);
   }
   if (pid == 0) {
     ::close(fds[0]);
+    if (said_fd >= 0) ::dup2(said_fd, STDERR_FILENO);
     runChild(fds[1], work, limits);
   }
   ::close(fds[1]);
@@ -172,14 +206,18 @@ IsolatedResult runIsolated(const std::function<std::string()>& work, const Isola
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  const std::string said = childSaid(said_fd);
+  if (said_fd >= 0) ::close(said_fd);
   if (!failure.empty()) throw InputError(what + ": " + failure);
   if (complete && kind == kResult && WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+    // A reader that succeeded: what the library warned of is the user's to see, as if it ran here.
+    if (!said.empty()) (void)!::write(STDERR_FILENO, said.data(), said.size());
     result.returned = std::move(payload);
     return result;
   }
   if (complete && kind == kInputError) throw InputError(payload);
   if (complete && kind == kOtherError) throw InputError(what + ": " + payload);
-  throw InputError(what + ": " + describe(status, limits.library));
+  throw InputError(what + ": " + describe(status, limits.library, said));
 }
 
 EventStream readEventsIsolated(const std::function<EventFileInfo()>& read, const IsolationLimits& limits, const std::string& what,
