@@ -81,13 +81,16 @@ double shotNoiseRateHz(double e, const DvsOptions& o) {
 
 DvsEmulator::DvsEmulator(const DvsOptions& options) : options_(options) {
   options_.check();
-  log_reference_ = std::log(options_.referenceIlluminanceLux());
+  shot_reference_lux_ = options_.referenceIlluminanceLux();
+  log_reference_ = std::log(shot_reference_lux_);
   log_dark_ = std::log(options_.darkIlluminanceLux());
   fast_tau_s_ = 1.0 / (2.0 * M_PI * options_.cutoff_hz);
   log_slowest_ =
       photoreceptorLog(options_.referenceIlluminanceLux() * options_.min_cutoff_hz / options_.cutoff_hz, options_.darkIlluminanceLux());
   const size_t n = static_cast<size_t>(options_.width) * static_cast<size_t>(options_.height);
   pixels_.resize(n);
+  row_next_shot_ns_.assign(static_cast<size_t>(options_.height), 0);
+  row_shot_draws_.assign(static_cast<size_t>(options_.height), 0);
   for (auto* v : {&ref_, &ref_time_ns_, &due_ns_}) v->assign(n, 0.0);
   ready_ns_.assign(n, kNoReset);
   settled_until_ns_.assign(n, kNotSettled);
@@ -129,7 +132,6 @@ double DvsEmulator::dueNs(size_t i) const {
   const PixelState& p = pixels_[i];
   if (p.dead || (options_.lowpass && options_.lowpass_order == 2)) return kAlwaysExact;
   double due = std::numeric_limits<double>::infinity();
-  if (shotNoiseRateHz(0.0, options_) > 0.0) due = std::min(due, static_cast<double>(p.next_shot_ns));
   if (p.hot && options_.hot_pixel_rate_hz > 0.0) due = std::min(due, static_cast<double>(p.next_hot_ns));
   return due;
 }
@@ -176,7 +178,7 @@ void DvsEmulator::simulatePixel(size_t i, double x0, double x1, double e0, doubl
   ready_ns_[i] = s.reset_pending ? static_cast<double>(s.ready_ns) : kNoReset;
   if (s.reset_pending) block_resets_maybe_pending_[blockOf(i)] = 1;
 
-  emitScheduledNoise(i, e0, e1, t0_ns, t1_ns, rng, out);
+  emitHotPixelEvents(i, t0_ns, t1_ns, out);
 }
 
 void DvsEmulator::advanceFirstOrderPixel(PixelSpan& s, RandomSequence& rng, std::vector<Event>& out) const {
@@ -367,31 +369,43 @@ void DvsEmulator::emit(size_t i, double t_ns, int polarity, EventLabel label, Ra
                  static_cast<std::uint16_t>(i / static_cast<size_t>(o.width)), static_cast<std::int8_t>(polarity), label});
 }
 
-void DvsEmulator::emitScheduledNoise(size_t i, double e0, double e1, std::int64_t t0_ns, std::int64_t t1_ns, RandomSequence& rng,
-                                     std::vector<Event>& out) {
+void DvsEmulator::emitHotPixelEvents(size_t i, std::int64_t t0_ns, std::int64_t t1_ns, std::vector<Event>& out) {
   PixelState& p = pixels_[i];
   const DvsOptions& o = options_;
-  const double span_ns = static_cast<double>(t1_ns - t0_ns);
-  // Shot noise: a Poisson process whose rate depends on illuminance (several events per interval
-  // allowed), drawn by thinning a process at the dark rate; hot pixels fire at their own rate.
-  const double rate_max = shotNoiseRateHz(0.0, o);
-  while (rate_max > 0.0 && p.next_shot_ns <= t1_ns) {
-    RandomSequence draw(o.seed, RngStream::kDvsNoise, i, (std::uint64_t{1} << 62) + p.shot_draws++);
-    const double f = std::clamp(static_cast<double>(p.next_shot_ns - t0_ns) / span_ns, 0.0, 1.0);
-    const double e = e0 + f * (e1 - e0);
-    // No timing jitter on a Poisson process's events (shifted by independent jitter it is the same
-    // Poisson process): at a measured DAVIS346's 10 Hz per pixel that normal draw was a fifth of
-    // the emulator's time on the default run.
-    if (p.next_shot_ns > t0_ns && draw.uniform() * rate_max < shotNoiseRateHz(e, o))
-      emit(i, static_cast<double>(p.next_shot_ns), draw.uniform() < 0.5 ? 1 : -1, EventLabel::kShot, rng, out, 0.0);
-    p.next_shot_ns += std::max<std::int64_t>(1, secondsToNs(draw.exponential(rate_max)));
-  }
   while (p.hot && o.hot_pixel_rate_hz > 0.0 && p.next_hot_ns <= t1_ns) {
     RandomSequence draw(o.seed, RngStream::kDvsNoise, i, (std::uint64_t{1} << 63) + p.hot_draws++);
-    if (p.next_hot_ns > t0_ns) emit(i, static_cast<double>(p.next_hot_ns), 1, EventLabel::kHot, rng, out, 0.0);
+    if (p.next_hot_ns > t0_ns) emit(i, static_cast<double>(p.next_hot_ns), 1, EventLabel::kHot, draw, out, 0.0);
     p.next_hot_ns += std::max<std::int64_t>(1, secondsToNs(draw.exponential(o.hot_pixel_rate_hz)));
   }
   due_ns_[i] = dueNs(i);
+}
+
+void DvsEmulator::emitRowShotNoise(int row, const float* e0, const float* e1, std::int64_t t0_ns, std::int64_t t1_ns,
+                                   std::vector<Event>& out) {
+  const DvsOptions& o = options_;
+  if (!(o.shot_noise_rate_hz > 0.0)) return;
+  const double row_rate = o.shot_noise_rate_hz * o.width;  // at the dark rate: thinned below
+  const double span_ns = static_cast<double>(t1_ns - t0_ns);
+  const bool any_dead = o.dead_pixel_fraction > 0.0;  // else no pixel's state is touched (a cache miss each)
+  std::int64_t& next_ns = row_next_shot_ns_[static_cast<size_t>(row)];
+  std::uint64_t& draws = row_shot_draws_[static_cast<size_t>(row)];
+  const size_t i0 = index(0, row);
+  while (next_ns <= t1_ns) {
+    // One Philox block a draw: the pixel, the thinning, the polarity, the gap to the next. i2 = 1
+    // keeps the rows' streams apart from the pixels'.
+    RandomSequence draw(o.seed, RngStream::kDvsNoise, static_cast<std::uint64_t>(row), draws++, 1);
+    const auto col = static_cast<size_t>(draw.uniformInt(static_cast<std::uint64_t>(o.width)));
+    const double f = std::clamp(static_cast<double>(next_ns - t0_ns) / span_ns, 0.0, 1.0);
+    const double e = std::max(0.0, static_cast<double>(e0[col]) + f * (static_cast<double>(e1[col]) - static_cast<double>(e0[col])));
+    // Kept with probability shotNoiseRateHz(e) / shotNoiseRateHz(0) = I_ref / (e + I_ref).
+    const bool fires = draw.uniform() * (e + shot_reference_lux_) < shot_reference_lux_;
+    const int polarity = draw.uniform() < 0.5 ? 1 : -1;
+    // No timing jitter on a Poisson process's events (shifted by independent jitter it is the same
+    // Poisson process); a dead pixel fires nothing.
+    if (next_ns > t0_ns && fires && !(any_dead && pixels_[i0 + col].dead))
+      emit(i0 + col, static_cast<double>(next_ns), polarity, EventLabel::kShot, draw, out, 0.0);
+    next_ns += std::max<std::int64_t>(1, secondsToNs(draw.exponential(row_rate)));
+  }
 }
 
 void DvsEmulator::initialiseFromFirstFrame(const std::vector<float>& lux, std::int64_t t_ns) {
@@ -404,13 +418,17 @@ void DvsEmulator::initialiseFromFirstFrame(const std::vector<float>& lux, std::i
     const double y0 = y_[i];
     ref_[i] = leak_per_ns_[i] > 0.0f ? y0 - rng.uniform() * static_cast<double>(threshold_on_[i]) : y0;
     // First scheduled noise events, counted from the first frame.
-    const double shot_rate = shotNoiseRateHz(0.0, options_);
-    p.next_shot_ns = shot_rate > 0.0 ? t_ns + std::max<std::int64_t>(1, secondsToNs(rng.exponential(shot_rate))) : t_ns;
     p.next_hot_ns = options_.hot_pixel_rate_hz > 0.0
                         ? t_ns + std::max<std::int64_t>(1, secondsToNs(rng.exponential(options_.hot_pixel_rate_hz)))
                         : t_ns;
     ref_time_ns_[i] = static_cast<double>(t_ns);
     due_ns_[i] = dueNs(i);
+  }
+  const double row_rate = shotNoiseRateHz(0.0, options_) * options_.width;
+  for (int row = 0; row < options_.height; ++row) {
+    RandomSequence rng(options_.seed, RngStream::kDvsPixelParams, static_cast<std::uint64_t>(row), 2, 1);
+    row_next_shot_ns_[static_cast<size_t>(row)] =
+        row_rate > 0.0 ? t_ns + std::max<std::int64_t>(1, secondsToNs(rng.exponential(row_rate))) : t_ns;
   }
   last_frame_ = lux;
   last_t_ns_ = t_ns;
@@ -443,7 +461,6 @@ QuietRun DvsEmulator::quietRunOfRow(int row, const std::vector<float>& lux) {
   run.flagged_e0 = flagged_e0_.data() + i0;
   run.flagged_x0 = flagged_x0_.data() + i0;
   run.noisy = noisy_.data() + i0;
-  run.noisy_e0 = noisy_e0_.data() + i0;
   return run;
 }
 
@@ -452,6 +469,7 @@ void DvsEmulator::simulateRow(int row, const QuietFrame& frame, const std::vecto
   out.clear();
   const size_t i0 = index(0, row);
   QuietRun run = quietRunOfRow(row, lux);
+  emitRowShotNoise(row, run.last_lux, run.lux, last_t_ns_, t_ns, out);  // before the fast path brings last_lux forward
   const int* const flagged = run.flagged;
   const int* const noisy = run.noisy;
   // The kernel also brings the row's last frame and input log forward, spread over the threads.
@@ -471,9 +489,7 @@ void DvsEmulator::simulateRow(int row, const QuietFrame& frame, const std::vecto
     lowerBlockDue(flagged[k]);
   }
   for (int k = 0; k < listed.noisy; ++k) {
-    const size_t pixel = i0 + static_cast<size_t>(noisy[k]);
-    RandomSequence rng(options_.seed, RngStream::kDvsNoise, pixel, interval_);  // as simulatePixel's for a quiet interval
-    emitScheduledNoise(pixel, run.noisy_e0[k], lux[pixel], last_t_ns_, t_ns, rng, out);
+    emitHotPixelEvents(i0 + static_cast<size_t>(noisy[k]), last_t_ns_, t_ns, out);
     lowerBlockDue(noisy[k]);
   }
 }
@@ -498,7 +514,7 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
   frame.min_rate = static_cast<float>(2.0 * M_PI * options_.min_cutoff_hz);
   frame.max_rate = static_cast<float>(2.0 * M_PI * options_.cutoff_hz);
   for (auto* v : {&flagged_, &noisy_}) v->resize(pixels_.size());
-  for (auto* v : {&flagged_e0_, &flagged_x0_, &noisy_e0_}) v->resize(pixels_.size());
+  for (auto* v : {&flagged_e0_, &flagged_x0_}) v->resize(pixels_.size());
   auto work = [&](const tbb::blocked_range<int>& r) {
     for (int row = r.begin(); row < r.end(); ++row) simulateRow(row, frame, lux, t_ns);
   };
@@ -526,12 +542,14 @@ void DvsEmulator::writeState(std::ostream& out) const {
   // the same bits (x_ from the vector clone's log, not the scalar one; a block with unknown bounds
   // takes the resting test where a known one skips it), and a resumed run would drift from an
   // uninterrupted one by a few nanoseconds in a few events.
-  w.tag("LEODVS08");
+  w.tag("LEODVS09");
   w.value(initialised_);
   w.value(last_t_ns_);
   w.value(interval_);
   w.vector(last_frame_);
   w.vector(pixels_);
+  w.vector(row_next_shot_ns_);
+  w.vector(row_shot_draws_);
   w.vector(x_);
   w.vector(y_);
   for (const auto* v : {&ref_, &ref_time_ns_, &ready_ns_, &settled_until_ns_, &block_settled_until_ns_, &block_due_ns_}) w.vector(*v);
@@ -542,12 +560,14 @@ void DvsEmulator::writeState(std::ostream& out) const {
 
 void DvsEmulator::readState(std::istream& in, const std::string& what) {
   StateReader r(in, what);
-  r.tag("LEODVS08");
+  r.tag("LEODVS09");
   initialised_ = r.value<bool>();
   last_t_ns_ = r.value<std::int64_t>();
   interval_ = r.value<std::uint64_t>();
   last_frame_ = r.vector<float>(initialised_ ? pixels_.size() : 0);
   pixels_ = r.vector<PixelState>(pixels_.size());
+  row_next_shot_ns_ = r.vector<std::int64_t>(row_next_shot_ns_.size());
+  row_shot_draws_ = r.vector<std::uint64_t>(row_shot_draws_.size());
   x_ = r.vector<float>(pixels_.size());
   y_ = r.vector<float>(pixels_.size());
   for (auto* v : {&ref_, &ref_time_ns_, &ready_ns_, &settled_until_ns_}) *v = r.vector<double>(pixels_.size());

@@ -195,7 +195,7 @@ struct Kernel {
     return bits;
   }
 
-  // Lists the block's pixels whose bits are set (ascending), with their illuminance and, where asked,
+  // Lists the block's pixels whose bits are set (ascending), with, where asked, their illuminance and
   // input log at t0.
   [[gnu::always_inline]] inline static int list(int j0, std::uint32_t bits, const float* __restrict e0, const float* __restrict x0,
                                                 int* __restrict out, float* __restrict e0_out, float* __restrict x0_out) {
@@ -203,7 +203,7 @@ struct Kernel {
     for (; bits != 0; bits &= bits - 1, ++n) {
       const int k = __builtin_ctz(bits);
       out[n] = j0 + k;
-      e0_out[n] = e0[k];
+      if (e0_out) e0_out[n] = e0[k];
       if (x0_out) x0_out[n] = x0[k];
     }
     return n;
@@ -232,7 +232,7 @@ struct Kernel {
       std::int32_t same = 1;
 #pragma omp simd reduction(& : same)
       for (int k = 0; k < m; ++k) same &= static_cast<std::int32_t>(e1[k] == e0[k]);
-      if (same) return {0, list(j0, dueBits(j0, m, block_due), e0, x0, r.noisy + at.noisy, r.noisy_e0 + at.noisy, nullptr)};
+      if (same) return {0, list(j0, dueBits(j0, m, block_due), e0, x0, r.noisy + at.noisy, nullptr, nullptr)};
     }
 
     float x1[kBlock];
@@ -308,7 +308,7 @@ struct Kernel {
 #pragma omp simd reduction(| : flag_bits)
     for (int k = 0; k < m; ++k) flag_bits |= static_cast<std::uint32_t>(1 - quiet[k]) << k;
     const QuietCounts counts{list(j0, flag_bits, e0, x0, r.flagged + at.flagged, r.flagged_e0 + at.flagged, r.flagged_x0 + at.flagged),
-                             list(j0, dueBits(j0, m, block_due) & ~flag_bits, e0, x0, r.noisy + at.noisy, r.noisy_e0 + at.noisy, nullptr)};
+                             list(j0, dueBits(j0, m, block_due) & ~flag_bits, e0, x0, r.noisy + at.noisy, nullptr, nullptr)};
     // The frame's input becomes the last one, where the block stepped it: every pixel after a full
     // step (which takes the input log afresh from the illuminance, and that may differ in the last bit
     // from the value the emulator started with, photoreceptorLogFloat being outside these clones), the

@@ -6,8 +6,9 @@
 // refractory pixel is quiet until it becomes ready, and where that falls in a quiet interval its
 // reference is re-memorised here. A pixel that might fire or moves by more than a quarter log unit is
 // flagged for the exact per-pixel path instead, which gives the same events for a quiet pixel. A
-// quiet pixel with a shot or hot-pixel event due is listed too: those events move neither its
-// photoreceptor nor its reference, so it needs only the noise schedule, not the exact path. Blocks of
+// quiet hot pixel with an event due is listed too: those events move neither its photoreceptor nor
+// its reference, so it needs only its schedule, not the exact path (shot noise is the emulator's,
+// one process per row, and needs no pixel's schedule). Blocks of
 // pixels whose input repeats the last frame's and whose photoreceptors have settled (a quarter of a
 // bench frame: the black room renders the same values frame after frame) take no log, exp or
 // low-pass step; a settled pixel also keeps a bound on when the leak can next fire it, so that a
@@ -79,13 +80,12 @@ struct QuietRun {
   // are read; the caller lowers it to the new due time of each pixel it runs).
   double* block_due_ns = nullptr;
   // Out: the offsets (from the run's start) of the pixels the exact path must run, in order, with
-  // their illuminance and input log at t0; and of the quiet ones with noise due, with their
-  // illuminance at t0. (Their values at t1 are in lux and x on return.)
+  // their illuminance and input log at t0 (their values at t1 are in lux and x on return); and of
+  // the quiet ones with a hot pixel's event due.
   int* flagged = nullptr;
   float* flagged_e0 = nullptr;
   float* flagged_x0 = nullptr;
   int* noisy = nullptr;
-  float* noisy_e0 = nullptr;
 };
 
 struct QuietCounts {

@@ -135,10 +135,10 @@ class DvsEmulator {
   struct alignas(64) PixelState {  // one cache line: the exact path's first touch is a miss
     double y1 = 0.0;               // first stage of a second-order low-pass (= y for first order)
     bool hot = false, dead = false;
-    // Shot and hot-pixel events are scheduled ahead (shot noise by thinning at its dark rate), so a
-    // quiet pixel costs no random draw per frame and the noise does not depend on frame timing.
-    std::int64_t next_shot_ns = 0, next_hot_ns = 0;
-    std::uint64_t shot_draws = 0, hot_draws = 0;
+    // Hot-pixel events are scheduled ahead, so a quiet pixel costs no random draw per frame and the
+    // noise does not depend on frame timing.
+    std::int64_t next_hot_ns = 0;
+    std::uint64_t hot_draws = 0;
   };
   std::size_t index(int x, int y) const {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(options_.width) + static_cast<std::size_t>(x);
@@ -177,10 +177,16 @@ class DvsEmulator {
   // The change detector over one sub-step: its events, the refractory state; returns the reference
   // at the step's end before the leak's drift over it is taken off.
   double secondOrderCrossings(PixelSpan& s, const SecondOrderStep& step, RandomSequence& rng, std::vector<Event>& out) const;
-  // Pixel i's scheduled shot and hot-pixel events in (t0, t1], and the next ones scheduled. They move
-  // neither the photoreceptor nor the reference, so a quiet pixel with noise due needs only this.
-  void emitScheduledNoise(std::size_t i, double e0, double e1, std::int64_t t0_ns, std::int64_t t1_ns, RandomSequence& rng,
-                          std::vector<Event>& out);
+  // The row's shot-noise events in (t0, t1] (e0: the row's illuminance at t0), and its next one
+  // scheduled. Shot noise moves neither the photoreceptor nor the reference: it is one Poisson
+  // process per row at the row's summed dark rate, each event at a uniformly drawn pixel and thinned
+  // to that pixel's illuminance, the same in distribution as one process per pixel, and a quiet
+  // pixel's schedule is not read every frame (at a DAVIS346's 10 Hz per pixel that was an eighth of
+  // the fast path's bytes).
+  void emitRowShotNoise(int row, const float* e0, const float* e1, std::int64_t t0_ns, std::int64_t t1_ns, std::vector<Event>& out);
+  // Pixel i's scheduled hot-pixel events in (t0, t1], and the next one scheduled. They move neither
+  // the photoreceptor nor the reference, so a quiet pixel with one due needs only this.
+  void emitHotPixelEvents(std::size_t i, std::int64_t t0_ns, std::int64_t t1_ns, std::vector<Event>& out);
   // unit_jitter: a standard normal for the timing jitter (drawn from rng when not given).
   void emit(std::size_t i, double t_ns, int polarity, EventLabel label, RandomSequence& rng, std::vector<Event>& out,
             double unit_jitter = NAN) const;
@@ -197,6 +203,7 @@ class DvsEmulator {
   double log_reference_ = 0.0, fast_tau_s_ = 0.0;  // log E_ref; τ at the maximum cutoff
   double log_slowest_ = 0.0;                       // the input log at and below which the cutoff is at its minimum
   double log_dark_ = 0.0;
+  double shot_reference_lux_ = 0.0;  // the reference illuminance, where shot noise has fallen to half its dark rate
   // Per-pixel state as separate arrays, so the quiet-pixel fast path (dvs_quiet_pixels.h) runs
   // through them in vectors. The leak drifts the reference continuously; ref_ holds its value at
   // ref_time_ns_ and is brought forward when it is needed. x_ is the input log at the last frame (its
@@ -215,6 +222,9 @@ class DvsEmulator {
   std::vector<std::uint8_t> block_resets_maybe_pending_;
   std::vector<float> threshold_on_, threshold_off_, leak_per_ns_;
   std::vector<PixelState> pixels_;
+  // Per row: the next shot-noise event of the row's process, and how many draws it has made.
+  std::vector<std::int64_t> row_next_shot_ns_;
+  std::vector<std::uint64_t> row_shot_draws_;
   std::vector<float> last_frame_;
   std::int64_t last_t_ns_ = 0;
   std::uint64_t interval_ = 0;
@@ -224,7 +234,7 @@ class DvsEmulator {
   // Per frame, reused: per row the pixels the fast path lists for the exact path and for their noise,
   // with their values at the frame's start.
   std::vector<int> flagged_, noisy_;
-  std::vector<float> flagged_e0_, flagged_x0_, noisy_e0_;
+  std::vector<float> flagged_e0_, flagged_x0_;
   EventSorter sorter_;
   std::shared_ptr<tbb::task_arena> arena_;  // when options_.threads > 0; made on first use (copies share it)
 };
