@@ -89,6 +89,7 @@ leo_add_test_suite(leo_sim_tests
   sim/frames_to_events_test.cpp
   sim/joint_trajectory_test.cpp
   sim/labels_csv_test.cpp
+  sim/saturation_csv_test.cpp
   sim/lighting_study_test.cpp
   sim/mockup_asset_test.cpp
   sim/ring_truth_test.cpp

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -122,6 +124,58 @@ TEST(DetectionBenchmark, TwoShardsIntoOneFolderEqualOneRunAndAScoredModelIsNotRu
   o.reuse_runs = false;
   EXPECT_EQ(runDetectionBenchmark(suite, whole, o).scenarios_run, 2);
   EXPECT_NE(fs::last_write_time(whole / "runs/with_port/events.h5"), events_time);
+}
+
+TEST(DetectionBenchmark, AHardCaseIsReportedApartWithItsApsFramesOverTheRing) {
+  TempDir dir;
+  const std::string scenario =
+      dir.write("fly.yaml", "extends: " + kSource + "/configs/scenarios/fly_around.yaml\ndetect: {events_per_window: 200}\n").string();
+  const std::string run =
+      "render_rate_hz: 100, time_sampling: fixed, samples_per_pixel: 1, max_depth: 1, adaptive_sampling: {enabled: false}, "
+      "diffuse_filter_radius_px: 0";
+  const fs::path file = dir.write("suite.yaml", "benchmark:\n  name: tiny\n  model: " + kModel +
+                                                    "\n  scenarios:\n"
+                                                    "    - {name: counted, scenario: " +
+                                                    scenario + ", start_s: 1.0, end_s: 1.04, " + run +
+                                                    "}\n"
+                                                    "    - {name: hard, hard_case: true, scenario: " +
+                                                    scenario + ", start_s: 1.0, end_s: 1.12, " + run + "}\n");
+  const DetectionBenchmarkSuite suite = loadDetectionBenchmarkSuite(file);
+  ASSERT_EQ(suite.scenarios.size(), 2u);
+  EXPECT_FALSE(suite.scenarios[0].hard_case);
+  EXPECT_TRUE(suite.scenarios[1].hard_case);
+  const fs::path out = dir.path() / "out";
+  DetectionBenchmarkOptions o;
+  o.threads = 2;
+  const DetectionBenchmarkResult r = runDetectionBenchmark(suite, out, o);
+  ASSERT_EQ(r.scores.size(), 2u);
+  // Only the hard case has APS frames; their ring column is what its score carries.
+  EXPECT_FALSE(fs::exists(out / "runs/counted/saturation.csv"));
+  const auto rows = readSaturationCsv(out / "runs/hard/saturation.csv");
+  const auto ring = summariseSaturation(rows, &SaturationRow::ring_saturated_percent);
+  ASSERT_TRUE(ring);
+  EXPECT_GE(ring->frames, 2u);
+  EXPECT_FALSE(r.scores[0].aps_ring_saturation);
+  ASSERT_TRUE(r.scores[1].aps_ring_saturation);
+  EXPECT_EQ(r.scores[1].aps_ring_saturation->mean_percent, ring->mean_percent);
+  EXPECT_EQ(r.scores[1].aps_ring_saturation->max_percent, ring->max_percent);
+  // The pooled row is the counted scenario's alone; the hard case follows it, not counted.
+  const std::string csv = leo::testing::readFile(out / "benchmark.csv");
+  std::vector<std::string> lines;
+  for (size_t at = 0, next; (next = csv.find('\n', at)) != std::string::npos; at = next + 1) lines.push_back(csv.substr(at, next - at));
+  ASSERT_EQ(lines.size(), 4u) << csv;
+  EXPECT_EQ(lines[1].substr(0, 8), "counted,");
+  EXPECT_EQ(lines[2].substr(0, 7), "pooled,");
+  EXPECT_EQ(lines[3].substr(0, 5), "hard,");
+  const auto windowsOf = [](const std::string& line) { return std::stoul(line.substr(line.find(',', line.find(',') + 1) + 1)); };
+  EXPECT_EQ(windowsOf(lines[2]), windowsOf(lines[1]));
+  EXPECT_NE(lines[3].find(",no,"), std::string::npos) << lines[3];
+  const std::string md = leo::testing::readFile(out / "benchmark.md");
+  EXPECT_NE(md.find("## Hard cases (reported, not pooled)"), std::string::npos) << md;
+  EXPECT_NE(md.find(fmt::format("{:.2f} / {:.2f}", ring->mean_percent, ring->max_percent)), std::string::npos) << md;
+  // Scored again from its score file alone: the same.
+  EXPECT_EQ(runDetectionBenchmark(suite, out, o).scenarios_run, 0);
+  EXPECT_EQ(leo::testing::readFile(out / "benchmark.md"), md);
 }
 
 std::string suiteError(TempDir& dir, const std::string& body) {

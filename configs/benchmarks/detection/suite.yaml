@@ -4,7 +4,10 @@
 # lights the port, the augmentation panels and gold foil, a 1.5 mm/s drift, the sun's mirror angle,
 # ranges 0.4-1.0 m, and four port-less negatives. Each runs a 1 s window (the two slow drifts 2 s, in 10,000-event windows) at the default run's quality
 # (quality.yaml). The dark preset (no_light) is left out: with every light off only sensor noise
-# fires, far too few events for one 20,000-event window.
+# fires, far too few events for one 20,000-event window. The real bench's two hard cases (Le Gentil
+# et al., ICRA 2025) close the list, reported apart and not pooled (hard_case: true), each with its
+# APS frames' saturation over the ring: the shipped slow_motion.yaml and full_reflect.yaml, the
+# latter over the second in which the glint crosses the port.
 benchmark:
   name: detection_heldout_v1
   model: ../../../assets/models/ring_filter.pt
@@ -31,3 +34,5 @@ benchmark:
     - {name: no_port_mirror_angle, scenario: no_port_mirror_angle.yaml}
     - {name: no_port_gold_foil, scenario: no_port_gold_foil.yaml}
     - {name: no_port_random_close, scenario: no_port_random_close.yaml}
+    - {name: hard_slow_motion, hard_case: true, scenario: ../../scenarios/slow_motion.yaml}
+    - {name: hard_full_reflect, hard_case: true, scenario: ../../scenarios/full_reflect.yaml, start_s: 0.5, end_s: 1.5}

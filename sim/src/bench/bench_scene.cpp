@@ -223,9 +223,10 @@ std::vector<std::uint8_t> objectMask(const render::Frame& frame, std::initialize
 }  // namespace
 
 std::vector<std::uint8_t> mockupMask(const render::Frame& frame) { return objectMask(frame, {kMockupBody, kPortBody, kRing, kMarkers}); }
+std::vector<std::uint8_t> ringMask(const render::Frame& frame) { return objectMask(frame, {kRing}); }
 
 void addBenchMasks(render::Frame& frame) {
-  frame.masks.emplace_back("ring", objectMask(frame, {kRing}));
+  frame.masks.emplace_back("ring", ringMask(frame));
   frame.masks.emplace_back("markers", objectMask(frame, {kMarkers}));
   frame.masks.emplace_back("mockup", mockupMask(frame));
 }

@@ -1,7 +1,9 @@
-// benchmark.csv and benchmark.md of the detection benchmark: one row per scored scenario and the
-// pooled row over all their windows.
+// benchmark.csv and benchmark.md of the detection benchmark: one row per scored scenario, the
+// pooled row over the windows of all but the hard cases, and the hard cases after it (their APS
+// frames' saturation over the ring beside their events' scores).
 #include <fmt/format.h>
 
+#include <optional>
 #include <sstream>
 
 #include "leo/core/atomic_file.h"
@@ -14,6 +16,8 @@ struct ReportRow {
   std::string name, port;
   const Evaluation* ev;
   double detect_s;
+  bool counted = true;
+  std::optional<SaturationSummary> ring;
 };
 
 std::string cell(bool have, double value, const char* format) { return have ? fmt::format(fmt::runtime(format), value) : std::string(); }
@@ -40,7 +44,10 @@ std::vector<std::string> rowCells(const ReportRow& r) {
           cell(e.roll_deg.count > 0, e.roll_deg.median, "{:.2f}"),
           cell(e.tracked_position_m.count > 0, 100.0 * e.tracked_position_m.median, "{:.2f}"),
           cell(e.tracked_normal_deg.count > 0, e.tracked_normal_deg.median, "{:.2f}"),
-          cell(windows > 0, 1e3 * r.detect_s / static_cast<double>(windows), "{:.1f}")};
+          cell(windows > 0, 1e3 * r.detect_s / static_cast<double>(windows), "{:.1f}"),
+          r.counted ? "yes" : "no",
+          cell(r.ring.has_value(), r.ring ? r.ring->mean_percent : 0.0, "{:.2f}"),
+          cell(r.ring.has_value(), r.ring ? r.ring->max_percent : 0.0, "{:.2f}")};
 }
 
 const std::vector<std::string> kColumns = {"scenario",
@@ -62,7 +69,10 @@ const std::vector<std::string> kColumns = {"scenario",
                                            "roll_error_median_deg",
                                            "tracked_position_error_median_cm",
                                            "tracked_normal_error_median_deg",
-                                           "latency_ms_per_window"};
+                                           "latency_ms_per_window",
+                                           "counted",
+                                           "aps_ring_saturation_mean_percent",
+                                           "aps_ring_saturation_max_percent"};
 
 }  // namespace
 
@@ -73,6 +83,7 @@ void writeBenchmarkReport(const std::filesystem::path& out, const std::string& s
   size_t negative_windows = 0, negative_false_positives = 0;
   EvaluationOptions scoring;
   for (const auto& s : scores) {
+    if (s.hard_case) continue;
     all.insert(all.end(), s.evaluation.windows.begin(), s.evaluation.windows.end());
     detect_s += s.detect_s;
     scoring = s.evaluation.options;
@@ -83,8 +94,13 @@ void writeBenchmarkReport(const std::filesystem::path& out, const std::string& s
   }
   const Evaluation pooled = tallyWindows(all, scoring);
   std::vector<ReportRow> rows;
-  for (const auto& s : scores) rows.push_back({s.name, s.port_present ? "present" : "absent", &s.evaluation, s.detect_s});
-  rows.push_back({"pooled", "", &pooled, detect_s});
+  for (const auto& s : scores)
+    if (!s.hard_case) rows.push_back({s.name, s.port_present ? "present" : "absent", &s.evaluation, s.detect_s, true, std::nullopt});
+  rows.push_back({"pooled", "", &pooled, detect_s, true, std::nullopt});
+  const size_t hard_from = rows.size();
+  for (const auto& s : scores)
+    if (s.hard_case)
+      rows.push_back({s.name, s.port_present ? "present" : "absent", &s.evaluation, s.detect_s, false, s.aps_ring_saturation});
 
   std::ostringstream csv;
   for (size_t i = 0; i < kColumns.size(); ++i) csv << (i ? "," : "") << kColumns[i];
@@ -105,12 +121,13 @@ void writeBenchmarkReport(const std::filesystem::path& out, const std::string& s
         " Latency (ms per window) is the only timing column.\n\n";
   md << "| scenario | port | windows | visible | found | missed | false pos. (visible / not) | detection | centre err. px | ellipse centre err. px | position cm | normal ° | roll ° | tracked position cm / normal ° | latency ms |\n";
   md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& r : rows) {
+  auto pair = [](const std::string& a, const std::string& b) { return a.empty() ? std::string("–") : a + " / " + b; };
+  auto rate = [](const ReportRow& r) { return r.ev->visible > 0 ? fmt::format("{:.1f} %", 100.0 * r.ev->detectionRate()) : "–"; };
+  for (size_t k = 0; k < hard_from; ++k) {
+    const ReportRow& r = rows[k];
     const auto c = rowCells(r);
-    auto pair = [](const std::string& a, const std::string& b) { return a.empty() ? std::string("–") : a + " / " + b; };
-    const std::string rate = r.ev->visible > 0 ? fmt::format("{:.1f} %", 100.0 * r.ev->detectionRate()) : "–";
     md << "| " << (r.name == "pooled" ? "**pooled**" : r.name) << " | " << (r.port.empty() ? "" : r.port) << " | " << c[2] << " | " << c[3]
-       << " | " << c[4] << " | " << c[5] << " | " << c[6] << " / " << c[7] << " | " << rate << " | " << pair(c[10], c[11]) << " | "
+       << " | " << c[4] << " | " << c[5] << " | " << c[6] << " / " << c[7] << " | " << rate(r) << " | " << pair(c[10], c[11]) << " | "
        << pair(c[12], c[13]) << " | " << (c[14].empty() ? "–" : c[14]) << " | " << (c[15].empty() ? "–" : c[15]) << " | "
        << (c[16].empty() ? "–" : c[16]) << " | " << pair(c[17], c[18]) << " | " << (c[19].empty() ? "–" : c[19]) << " |\n";
   }
@@ -118,6 +135,19 @@ void writeBenchmarkReport(const std::filesystem::path& out, const std::string& s
   if (negative_windows > 0)
     md << fmt::format(" ({:.2f} %)", 100.0 * static_cast<double>(negative_false_positives) / static_cast<double>(negative_windows));
   md << ".\n";
+  if (rows.size() > hard_from) {
+    md << "\n## Hard cases (reported, not pooled)\n\nCases the real bench fails on, scored as above; the APS column is the share of the ring's "
+          "pixels saturated in the APS frames (mean / max over the frames that see it).\n\n";
+    md << "| scenario | windows | visible | found | false pos. | detection | centre err. px | position cm | normal ° | APS ring saturated % |\n";
+    md << "|---|---|---|---|---|---|---|---|---|---|\n";
+    for (size_t k = hard_from; k < rows.size(); ++k) {
+      const ReportRow& r = rows[k];
+      const auto c = rowCells(r);
+      md << "| " << r.name << " | " << c[2] << " | " << c[3] << " | " << c[4] << " | " << c[6] << " / " << c[7] << " | " << rate(r) << " | "
+         << pair(c[10], c[11]) << " | " << (c[14].empty() ? "–" : c[14]) << " | " << (c[15].empty() ? "–" : c[15]) << " | "
+         << pair(c[21], c[22]) << " |\n";
+    }
+  }
   if (!missing.empty()) {
     md << "\nNot yet scored with this model (" << missing.size() << "): ";
     for (size_t i = 0; i < missing.size(); ++i) md << (i ? ", " : "") << missing[i];

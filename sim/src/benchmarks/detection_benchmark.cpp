@@ -43,6 +43,7 @@ DetectionBenchmarkSuite loadDetectionBenchmarkSuite(const fs::path& file) {
       if (other.name == bs.name) s.fail("name", "a name no other scenario uses");
     bs.scenario = std::make_shared<const Scenario>(loadScenario(s.requiredPath("scenario")));
     bs.run = bs.scenario->run;
+    bs.hard_case = s.boolean("hard_case", bs.hard_case);
     readRunOptions(s, bs.run);
     suite.scenarios.push_back(std::move(bs));
   }
@@ -67,7 +68,8 @@ bool sameTrajectory(const Scenario& a, const Scenario& b) {
 using Clock = std::chrono::steady_clock;
 
 // The run a benchmark scenario's events come from. It has no model (the events do not depend on
-// it, so every model is scored on the same run), no APS frames and no animation.
+// it, so every model is scored on the same run), no animation, and no APS frames but a hard case's
+// (their saturation over the ring is what it reports beside the events).
 std::pair<Scenario, RunOptions> benchmarkRun(const BenchmarkScenario& bs, int threads) {
   Scenario s = *bs.scenario;
   s.model.reset();
@@ -79,7 +81,7 @@ std::pair<Scenario, RunOptions> benchmarkRun(const BenchmarkScenario& bs, int th
     e.erase(std::remove_if(e.begin(), e.end(), [](const ConfigNode::Entry& x) { return x.key == "detect"; }), e.end());
     s.resolved = without_detect;
   }
-  s.aps_enabled = false;
+  s.aps_enabled = bs.hard_case && s.aps_enabled;
   RunOptions o = bs.run;
   o.threads = threads;
   o.replace_other_run = true;  // its own folder: a run of an older build or other settings is remade
@@ -126,11 +128,23 @@ std::optional<BenchmarkScenarioScore> readScore(const fs::path& file, const nloh
   BenchmarkScenarioScore s;
   s.name = j.at("scenario").get<std::string>();
   s.port_present = j.at("port_present").get<bool>();
+  s.hard_case = j.value("hard_case", false);
+  if (const auto ring = j.value("aps_ring_saturation", nlohmann::json()); ring.is_object())
+    s.aps_ring_saturation = SaturationSummary{ring.at("mean_percent").get<double>(), ring.at("max_percent").get<double>(),
+                                              ring.at("frames").get<std::size_t>()};
   s.detect_s = j.at("timing").at("detect_s").get<double>();
   std::vector<WindowScore> windows;
   for (const auto& w : j.at("windows")) windows.push_back(windowScoreFromJson(w));
   s.evaluation = tallyWindows(std::move(windows), scoring);
   return s;
+}
+
+// A run's APS frames' saturation over the ring (null where it has no frames or none saw the ring).
+nlohmann::json apsRingSaturationJson(const fs::path& run_dir, bool aps) {
+  if (!aps || !fs::exists(run_dir / "saturation.csv")) return nullptr;
+  const auto ring = summariseSaturation(readSaturationCsv(run_dir / "saturation.csv"), &SaturationRow::ring_saturated_percent);
+  if (!ring) return nullptr;
+  return {{"mean_percent", ring->mean_percent}, {"max_percent", ring->max_percent}, {"frames", ring->frames}};
 }
 
 }  // namespace
@@ -189,6 +203,8 @@ DetectionBenchmarkResult runDetectionBenchmark(const DetectionBenchmarkSuite& su
     const nlohmann::json score = {{"scenario", bs.name},
                                   {"scenario_file", bs.scenario->source_file.lexically_normal().generic_string()},
                                   {"port_present", s.bench.port.present},
+                                  {"hard_case", bs.hard_case},
+                                  {"aps_ring_saturation", apsRingSaturationJson(run_dir, s.aps_enabled)},
                                   {"model", model.lexically_normal().generic_string()},
                                   {"model_sha1", model_sha1},
                                   {"run_identity", identity},

@@ -66,8 +66,8 @@ FramesToEventsResult framesToEvents(eventcam::FrameSource& source, const Scenari
     result.events.insert(result.events.end(), sensed.events.begin(), sensed.events.end());
     for (const auto& frame : sensed.aps_frames) {
       write_aps_frame(o.aps_out, frame, s.aps.adc_bits);
-      result.saturation.push_back(
-          {frame.index, nsToSeconds(frame.t_start_ns), nsToSeconds(frame.t_end_ns), frame.saturatedPercent(), std::nullopt, 0});
+      result.saturation.push_back({frame.index, nsToSeconds(frame.t_start_ns), nsToSeconds(frame.t_end_ns), frame.saturatedPercent(),
+                                   std::nullopt, 0, std::nullopt, 0});
     }
     ++result.frames;
     if (o.on_frame) o.on_frame();

@@ -111,16 +111,17 @@ nlohmann::json eventsJson(const eventcam::EventStream& events, double span_s) {
           {"noise_fraction", events.empty() ? 0.0 : static_cast<double>(noise) / n}};
 }
 
+nlohmann::json saturationSummaryJson(const std::vector<SaturationRow>& rows, std::optional<double> SaturationRow::*column) {
+  const auto summary = summariseSaturation(rows, column);
+  return summary ? nlohmann::json{{"mean", summary->mean_percent}, {"max", summary->max_percent}} : nlohmann::json(nullptr);
+}
+
 nlohmann::json saturationJson(const Scenario& s, const std::vector<SaturationRow>& saturation) {
-  double mean = 0.0, max = 0.0, whole = 0.0;
-  std::size_t n = 0;
-  for (const auto& r : saturation) {
-    whole += r.saturated_percent;
-    if (!r.roi_saturated_percent) continue;
-    mean += *r.roi_saturated_percent, max = std::max(max, *r.roi_saturated_percent), ++n;
-  }
+  double whole = 0.0;
+  for (const auto& r : saturation) whole += r.saturated_percent;
   return {{"frames", saturation.size()},
-          {"rgb_roi_percent", n ? nlohmann::json{{"mean", mean / static_cast<double>(n)}, {"max", max}} : nlohmann::json(nullptr)},
+          {"rgb_roi_percent", saturationSummaryJson(saturation, &SaturationRow::roi_saturated_percent)},
+          {"rgb_ring_percent", saturationSummaryJson(saturation, &SaturationRow::ring_saturated_percent)},
           {"whole_frame_percent_mean", saturation.empty() ? 0.0 : whole / static_cast<double>(saturation.size())},
           {"exposure_s", s.aps.exposure_s},
           {"colour", s.aps.colour}};

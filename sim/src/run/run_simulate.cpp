@@ -86,19 +86,23 @@ struct Simulation {
   render::RenderOptions render_options;
 };
 
-// The APS frames a sensed frame completed, written, with their saturation over the whole frame and
-// over the mock-up.
+// The APS frames a sensed frame completed, written, with their saturation over the whole frame, over
+// the mock-up and over the ring.
 void recordApsFrames(const Simulation& sim, const render::Frame& frame, const std::vector<eventcam::ApsFrame>& aps_frames,
                      RunSegment& segment) {
   if (aps_frames.empty()) return;
-  const std::vector<std::uint8_t> roi = mockupMask(frame);  // the same for every exposure this frame ends
+  // The same for every exposure this frame ends.
+  const std::vector<std::uint8_t> roi = mockupMask(frame), ring = ringMask(frame);
   const auto roi_pixels = static_cast<std::uint64_t>(std::count(roi.begin(), roi.end(), std::uint8_t{1}));
+  const auto ring_pixels = static_cast<std::uint64_t>(std::count(ring.begin(), ring.end(), std::uint8_t{1}));
   for (const eventcam::ApsFrame& f : aps_frames) {
     const std::uint64_t k = f.index;
     eventcam::writeApsPng(sim.out / "aps" / fmt::format("{:06d}.png", k), f, sim.s.aps.adc_bits);
     eventcam::writeApsExr(sim.out / "aps" / fmt::format("{:06d}.exr", k), f);
-    SaturationRow row{k, nsToSeconds(f.t_start_ns), nsToSeconds(f.t_end_ns), f.saturatedPercent(), std::nullopt, roi_pixels};
+    SaturationRow row{
+        k, nsToSeconds(f.t_start_ns), nsToSeconds(f.t_end_ns), f.saturatedPercent(), std::nullopt, roi_pixels, std::nullopt, ring_pixels};
     if (roi_pixels > 0) row.roi_saturated_percent = f.saturatedPercent(roi);
+    if (ring_pixels > 0) row.ring_saturated_percent = f.saturatedPercent(ring);
     segment.saturation.push_back(row);
   }
 }

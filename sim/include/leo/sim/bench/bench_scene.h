@@ -98,6 +98,8 @@ render::GroupPoses benchGroupPoses(const BenchGeometry& bench, const Joints& q, 
 
 // The mock-up (bus, port, ring, markers) in a rendered frame's object ids: the APS region of interest.
 std::vector<std::uint8_t> mockupMask(const render::Frame& frame);
+// The navigational ring alone: the region the detector needs, for the APS's saturation there.
+std::vector<std::uint8_t> ringMask(const render::Frame& frame);
 // Adds the ring, markers and mock-up masks (from the object ids) to a rendered frame.
 void addBenchMasks(render::Frame& frame);
 

@@ -6,12 +6,15 @@
 // SHA-1, the match rule, the run and the build that scored it, so a new model or detector re-scores
 // in seconds on the same events). The report
 // (benchmark.csv, benchmark.md) pools every scored scenario present, whichever shard scored it.
+// A scenario marked `hard_case: true` (a case the real bench fails on, such as a target barely
+// moving) is reported on its own, not pooled, with its APS frames' saturation over the ring.
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "leo/sim/run/saturation_csv.h"
 #include "leo/sim/truth/evaluation.h"
 #include "leo/sim/config/scenario.h"
 #include "leo/sim/jobs/shard.h"
@@ -22,6 +25,7 @@ struct BenchmarkScenario {
   std::string name;
   std::shared_ptr<const Scenario> scenario;  // loaded (and so checked) with the suite
   RunOptions run;                            // the scenario's run settings, overridden where the suite says
+  bool hard_case = false;                    // reported apart, not pooled; run with its APS frames
 };
 
 struct DetectionBenchmarkSuite {
@@ -51,8 +55,10 @@ struct DetectionBenchmarkOptions {
 struct BenchmarkScenarioScore {
   std::string name;
   bool port_present = true;
+  bool hard_case = false;
   Evaluation evaluation;
-  double detect_s = 0.0;  // wall time of the pipeline over the scenario's windows (a timing field)
+  std::optional<SaturationSummary> aps_ring_saturation;  // hard cases: the APS frames over the ring (empty: no frame saw it)
+  double detect_s = 0.0;                                 // wall time of the pipeline over the scenario's windows (a timing field)
 };
 
 struct DetectionBenchmarkResult {
