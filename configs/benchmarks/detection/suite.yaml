@@ -6,8 +6,8 @@
 # (quality.yaml). The dark preset (no_light) is left out: with every light off only sensor noise
 # fires, far too few events for one 20,000-event window. The real bench's two hard cases (Le Gentil
 # et al., ICRA 2025) close the list, reported apart and not pooled (hard_case: true), each with its
-# APS frames' saturation over the ring: the shipped slow_motion.yaml and full_reflect.yaml, the
-# latter over the second in which the glint crosses the port.
+# APS frames' saturation over the ring: the shipped slow_motion.yaml, and the full reflection along
+# a motion of its own (hard_full_reflect.yaml: the shipped full_reflect.yaml's is in training).
 benchmark:
   name: detection_heldout_v1
   model: ../../../assets/models/ring_filter.pt
@@ -35,4 +35,4 @@ benchmark:
     - {name: no_port_gold_foil, scenario: no_port_gold_foil.yaml}
     - {name: no_port_random_close, scenario: no_port_random_close.yaml}
     - {name: hard_slow_motion, hard_case: true, scenario: ../../scenarios/slow_motion.yaml}
-    - {name: hard_full_reflect, hard_case: true, scenario: ../../scenarios/full_reflect.yaml, start_s: 0.5, end_s: 1.5}
+    - {name: hard_full_reflect, hard_case: true, scenario: hard_full_reflect.yaml}
