@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
@@ -518,19 +519,36 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
   auto work = [&](const tbb::blocked_range<int>& r) {
     for (int row = r.begin(); row < r.end(); ++row) simulateRow(row, frame, lux, t_ns);
   };
+  const size_t first_new = pending_.size();
+  // The frame's events into eventBefore order: the upper and the lower half of the rows sorted side
+  // by side, then merged. No two events equal under that order lie in different rows, so the result
+  // is a single sort's, whatever the threads.
+  auto sortFrameEvents = [&] {
+    size_t frame_events = 0, upper_half_events = 0;
+    for (size_t row = 0; row < row_events_.size(); ++row) {
+      frame_events += row_events_[row].size();
+      if (2 * row < row_events_.size()) upper_half_events += row_events_[row].size();
+    }
+    pending_.reserve(first_new + frame_events);  // one allocation (takeEvents hands the buffer away)
+    for (auto& row : row_events_) pending_.insert(pending_.end(), row.begin(), row.end());
+    Event* const begin = pending_.data() + first_new;
+    Event* const middle = begin + upper_half_events;
+    Event* const end = pending_.data() + pending_.size();
+    tbb::parallel_invoke([&] { sorter_.sort(begin, middle, options_.width, options_.height); },
+                         [&] { lower_half_sorter_.sort(middle, end, options_.width, options_.height); });
+    std::inplace_merge(begin, middle, end, eventBefore);
+  };
   if (options_.threads > 0) {
     // One arena for the emulator's life: making one per frame costs more than a quiet frame.
     if (!arena_) arena_ = std::make_unique<tbb::task_arena>(options_.threads);
-    arena_->execute([&] { tbb::parallel_for(tbb::blocked_range<int>(0, rows, 4), work); });
+    arena_->execute([&] {
+      tbb::parallel_for(tbb::blocked_range<int>(0, rows, 4), work);
+      sortFrameEvents();
+    });
   } else {
     tbb::parallel_for(tbb::blocked_range<int>(0, rows, 4), work);
+    sortFrameEvents();
   }
-  const size_t first_new = pending_.size();
-  size_t frame_events = 0;
-  for (const auto& row : row_events_) frame_events += row.size();
-  pending_.reserve(first_new + frame_events);  // one allocation (takeEvents hands the buffer away)
-  for (auto& row : row_events_) pending_.insert(pending_.end(), row.begin(), row.end());
-  sorter_.sort(pending_.data() + first_new, pending_.data() + pending_.size(), options_.width, options_.height);
   std::inplace_merge(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(first_new), pending_.end(), eventBefore);
   last_t_ns_ = t_ns;
   ++interval_;

@@ -235,7 +235,7 @@ class DvsEmulator {
   // with their values at the frame's start.
   std::vector<int> flagged_, noisy_;
   std::vector<float> flagged_e0_, flagged_x0_;
-  EventSorter sorter_;
+  EventSorter sorter_, lower_half_sorter_;  // the frame's upper and lower rows' events, side by side
   std::shared_ptr<tbb::task_arena> arena_;  // when options_.threads > 0; made on first use (copies share it)
 };
 
