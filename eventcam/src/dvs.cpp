@@ -82,12 +82,11 @@ double shotNoiseRateHz(double e, const DvsOptions& o) {
 
 DvsEmulator::DvsEmulator(const DvsOptions& options) : options_(options) {
   options_.check();
-  shot_reference_lux_ = options_.referenceIlluminanceLux();
-  log_reference_ = std::log(shot_reference_lux_);
+  reference_lux_ = options_.referenceIlluminanceLux();
+  log_reference_ = std::log(reference_lux_);
   log_dark_ = std::log(options_.darkIlluminanceLux());
   fast_tau_s_ = 1.0 / (2.0 * M_PI * options_.cutoff_hz);
-  log_slowest_ =
-      photoreceptorLog(options_.referenceIlluminanceLux() * options_.min_cutoff_hz / options_.cutoff_hz, options_.darkIlluminanceLux());
+  log_slowest_ = photoreceptorLog(reference_lux_ * options_.min_cutoff_hz / options_.cutoff_hz, options_.darkIlluminanceLux());
   const size_t n = static_cast<size_t>(options_.width) * static_cast<size_t>(options_.height);
   pixels_.resize(n);
   row_next_shot_ns_.assign(static_cast<size_t>(options_.height), 0);
@@ -381,11 +380,13 @@ void DvsEmulator::emitHotPixelEvents(size_t i, std::int64_t t0_ns, std::int64_t 
   due_ns_[i] = dueNs(i);
 }
 
+double DvsEmulator::rowShotRateHz() const { return options_.shot_noise_rate_hz * options_.width; }
+
 void DvsEmulator::emitRowShotNoise(int row, const float* e0, const float* e1, std::int64_t t0_ns, std::int64_t t1_ns,
                                    std::vector<Event>& out) {
   const DvsOptions& o = options_;
-  if (!(o.shot_noise_rate_hz > 0.0)) return;
-  const double row_rate = o.shot_noise_rate_hz * o.width;  // at the dark rate: thinned below
+  const double row_rate = rowShotRateHz();
+  if (!(row_rate > 0.0)) return;
   const double span_ns = static_cast<double>(t1_ns - t0_ns);
   const bool any_dead = o.dead_pixel_fraction > 0.0;  // else no pixel's state is touched (a cache miss each)
   std::int64_t& next_ns = row_next_shot_ns_[static_cast<size_t>(row)];
@@ -399,7 +400,7 @@ void DvsEmulator::emitRowShotNoise(int row, const float* e0, const float* e1, st
     const double f = std::clamp(static_cast<double>(next_ns - t0_ns) / span_ns, 0.0, 1.0);
     const double e = std::max(0.0, static_cast<double>(e0[col]) + f * (static_cast<double>(e1[col]) - static_cast<double>(e0[col])));
     // Kept with probability shotNoiseRateHz(e) / shotNoiseRateHz(0) = I_ref / (e + I_ref).
-    const bool fires = draw.uniform() * (e + shot_reference_lux_) < shot_reference_lux_;
+    const bool fires = draw.uniform() * (e + reference_lux_) < reference_lux_;
     const int polarity = draw.uniform() < 0.5 ? 1 : -1;
     // No timing jitter on a Poisson process's events (shifted by independent jitter it is the same
     // Poisson process); a dead pixel fires nothing.
@@ -425,7 +426,7 @@ void DvsEmulator::initialiseFromFirstFrame(const std::vector<float>& lux, std::i
     ref_time_ns_[i] = static_cast<double>(t_ns);
     due_ns_[i] = dueNs(i);
   }
-  const double row_rate = shotNoiseRateHz(0.0, options_) * options_.width;
+  const double row_rate = rowShotRateHz();
   for (int row = 0; row < options_.height; ++row) {
     RandomSequence rng(options_.seed, RngStream::kDvsPixelParams, static_cast<std::uint64_t>(row), 2, 1);
     row_next_shot_ns_[static_cast<size_t>(row)] =
@@ -511,7 +512,7 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
   frame.dark_lux = static_cast<float>(options_.darkIlluminanceLux());
   frame.log_dark = static_cast<float>(log_dark_);
   frame.lowpass = options_.lowpass;
-  frame.rate_per_lux = static_cast<float>(2.0 * M_PI * options_.cutoff_hz / options_.referenceIlluminanceLux());
+  frame.rate_per_lux = static_cast<float>(2.0 * M_PI * options_.cutoff_hz / reference_lux_);
   frame.min_rate = static_cast<float>(2.0 * M_PI * options_.min_cutoff_hz);
   frame.max_rate = static_cast<float>(2.0 * M_PI * options_.cutoff_hz);
   for (auto* v : {&flagged_, &noisy_}) v->resize(pixels_.size());

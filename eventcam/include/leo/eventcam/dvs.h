@@ -183,6 +183,8 @@ class DvsEmulator {
   // to that pixel's illuminance, the same in distribution as one process per pixel, and a quiet
   // pixel's schedule is not read every frame (at a DAVIS346's 10 Hz per pixel that was an eighth of
   // the fast path's bytes).
+  // A row's shot-noise process: every pixel's dark rate summed (thinned per event to its light).
+  double rowShotRateHz() const;
   void emitRowShotNoise(int row, const float* e0, const float* e1, std::int64_t t0_ns, std::int64_t t1_ns, std::vector<Event>& out);
   // Pixel i's scheduled hot-pixel events in (t0, t1], and the next one scheduled. They move neither
   // the photoreceptor nor the reference, so a quiet pixel with one due needs only this.
@@ -203,7 +205,8 @@ class DvsEmulator {
   double log_reference_ = 0.0, fast_tau_s_ = 0.0;  // log E_ref; τ at the maximum cutoff
   double log_slowest_ = 0.0;                       // the input log at and below which the cutoff is at its minimum
   double log_dark_ = 0.0;
-  double shot_reference_lux_ = 0.0;  // the reference illuminance, where shot noise has fallen to half its dark rate
+  // The reference illuminance: where the cutoff saturates and shot noise has fallen to half its dark rate.
+  double reference_lux_ = 0.0;
   // Per-pixel state as separate arrays, so the quiet-pixel fast path (dvs_quiet_pixels.h) runs
   // through them in vectors. The leak drifts the reference continuously; ref_ holds its value at
   // ref_time_ns_ and is brought forward when it is needed. x_ is the input log at the last frame (its
