@@ -4,7 +4,7 @@
 
 #include <fstream>
 
-#include "leo/core/error.h"
+#include "option_error.h"
 #include "temp_dir.h"
 
 namespace leo::sim {
@@ -12,12 +12,7 @@ namespace {
 using leo::testing::TempDir;
 
 std::string errorReading(const std::filesystem::path& file) {
-  try {
-    readSaturationCsv(file);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return leo::testing::inputErrorOf([&] { readSaturationCsv(file); });
 }
 
 TEST(SaturationCsv, RoundTripsExactlyWithTheMockUpAndTheRingOutOfView) {
