@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
@@ -471,11 +470,15 @@ void DvsEmulator::simulateRow(int row, const QuietFrame& frame, const std::vecto
   out.clear();
   const size_t i0 = index(0, row);
   QuietRun run = quietRunOfRow(row, lux);
-  emitRowShotNoise(row, run.last_lux, run.lux, last_t_ns_, t_ns, out);  // before the fast path brings last_lux forward
+  // The kernel brings the row's last frame forward in place, and shot noise wants it at random
+  // columns: drawn before the kernel, each draw missed the cache once or twice (half of shot noise's
+  // time), for lines the kernel then streams in anyway. A sequential copy first, and the draws after.
+  thread_local std::vector<float> last_lux_of_row;
+  last_lux_of_row.assign(run.last_lux, run.last_lux + options_.width);
   const int* const flagged = run.flagged;
   const int* const noisy = run.noisy;
-  // The kernel also brings the row's last frame and input log forward, spread over the threads.
   const QuietCounts listed = advanceQuietPixels(frame, run, options_.width);
+  emitRowShotNoise(row, last_lux_of_row.data(), run.lux, last_t_ns_, t_ns, out);  // first in the row's events, as they were
   // The exact path's first touch of a pixel's PixelState is a cache miss (they are scattered
   // through a 5 MB array); fetching the row's listed ones first overlaps the misses.
   for (int k = 0; k < listed.flagged; ++k) __builtin_prefetch(&pixels_[i0 + static_cast<size_t>(flagged[k])]);
@@ -517,37 +520,36 @@ void DvsEmulator::addFrame(const std::vector<float>& lux, std::int64_t t_ns) {
   frame.max_rate = static_cast<float>(2.0 * M_PI * options_.cutoff_hz);
   for (auto* v : {&flagged_, &noisy_}) v->resize(pixels_.size());
   for (auto* v : {&flagged_e0_, &flagged_x0_}) v->resize(pixels_.size());
-  auto work = [&](const tbb::blocked_range<int>& r) {
-    for (int row = r.begin(); row < r.end(); ++row) simulateRow(row, frame, lux, t_ns);
+  // Chunks of 8 rows, split no further: with the automatic partitioner's smaller pieces the threads
+  // took neighbouring rows, whose per-block bounds and flags share cache lines (at 2 threads the rows
+  // took 12 % longer).
+  auto simulateRows = [&] {
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, rows, 8),
+        [&](const tbb::blocked_range<int>& r) {
+          for (int row = r.begin(); row < r.end(); ++row) simulateRow(row, frame, lux, t_ns);
+        },
+        tbb::simple_partitioner());
   };
   const size_t first_new = pending_.size();
-  // The frame's events into eventBefore order: the upper and the lower half of the rows sorted side
-  // by side, then merged. No two events equal under that order lie in different rows, so the result
-  // is a single sort's, whatever the threads.
+  // The frame's events into eventBefore order: one sort of the rows' events (sorted in parallel
+  // halves and merged, they took longer than this sort alone).
   auto sortFrameEvents = [&] {
-    size_t frame_events = 0, upper_half_events = 0;
-    for (size_t row = 0; row < row_events_.size(); ++row) {
-      frame_events += row_events_[row].size();
-      if (2 * row < row_events_.size()) upper_half_events += row_events_[row].size();
-    }
+    size_t frame_events = 0;
+    for (const auto& row : row_events_) frame_events += row.size();
     pending_.reserve(first_new + frame_events);  // one allocation (takeEvents hands the buffer away)
     for (auto& row : row_events_) pending_.insert(pending_.end(), row.begin(), row.end());
-    Event* const begin = pending_.data() + first_new;
-    Event* const middle = begin + upper_half_events;
-    Event* const end = pending_.data() + pending_.size();
-    tbb::parallel_invoke([&] { sorter_.sort(begin, middle, options_.width, options_.height); },
-                         [&] { lower_half_sorter_.sort(middle, end, options_.width, options_.height); });
-    std::inplace_merge(begin, middle, end, eventBefore);
+    sorter_.sort(pending_.data() + first_new, pending_.data() + pending_.size());
   };
   if (options_.threads > 0) {
     // One arena for the emulator's life: making one per frame costs more than a quiet frame.
     if (!arena_) arena_ = std::make_unique<tbb::task_arena>(options_.threads);
     arena_->execute([&] {
-      tbb::parallel_for(tbb::blocked_range<int>(0, rows, 4), work);
+      simulateRows();
       sortFrameEvents();
     });
   } else {
-    tbb::parallel_for(tbb::blocked_range<int>(0, rows, 4), work);
+    simulateRows();
     sortFrameEvents();
   }
   std::inplace_merge(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(first_new), pending_.end(), eventBefore);

@@ -1,7 +1,7 @@
 #include "leo/eventcam/event_sort.h"
 
 #include <algorithm>
-#include <array>
+#include <limits>
 #include <utility>
 
 namespace leo::eventcam {
@@ -14,53 +14,59 @@ int bitsFor(std::uint64_t v) {
   return bits;
 }
 
+// At most 2048 counters a pass: a frame's span of up to 4 ms (22 bits of ns) in two passes.
+constexpr int kMaxDigitBits = 11;
+// Below this many events a comparison sort is as quick as the passes' counters.
+constexpr std::size_t kComparisonSortMax = 64;
+
+// Events of one nanosecond, rare outside made-up batches, into row, column and polarity order among
+// themselves; the time order around them is already right.
+void orderTies(Event* first, Event* last) {
+  for (Event* i = first; i < last;) {
+    Event* j = i + 1;
+    while (j < last && j->t_ns == i->t_ns) ++j;
+    if (j - i > 1) std::stable_sort(i, j, eventBefore);
+    i = j;
+  }
+}
+
 }  // namespace
 
-void EventSorter::sort(Event* first, Event* last, int width, int height) {
+void EventSorter::sort(Event* first, Event* last) {
   const auto n = static_cast<std::size_t>(last - first);
   if (n < 2) return;
-  const auto [earliest, latest] = std::minmax_element(first, last, [](const Event& a, const Event& b) { return a.t_ns < b.t_ns; });
-  const auto t_min = static_cast<std::uint64_t>(earliest->t_ns);
-  const int x_bits = bitsFor(static_cast<std::uint64_t>(std::max(width - 1, 0)));
-  const int y_bits = bitsFor(static_cast<std::uint64_t>(std::max(height - 1, 0)));
-  const int t_bits = bitsFor(static_cast<std::uint64_t>(latest->t_ns) - t_min);  // two's complement: right for any int64 pair
-  const int key_bits = t_bits + y_bits + x_bits + 1;
-  if (key_bits > 64 || n > UINT32_MAX) {
+  if (n <= kComparisonSortMax || n > std::numeric_limits<std::uint32_t>::max()) {
     std::stable_sort(first, last, eventBefore);
     return;
   }
-  keys_.resize(n);
-  keys_out_.resize(n);
-  events_out_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Event& e = first[i];
-    keys_[i] = (static_cast<std::uint64_t>(e.t_ns) - t_min) << (y_bits + x_bits + 1) | std::uint64_t{e.y} << (x_bits + 1) |
-               std::uint64_t{e.x} << 1 | static_cast<std::uint64_t>(e.polarity > 0);
-  }
-  // Every byte's histogram in one pass; a byte that all keys share needs no pass of its own.
-  const int bytes = (key_bits + 7) / 8;
-  std::array<std::array<std::uint32_t, 256>, 8> count{};
-  for (const std::uint64_t key : keys_)
-    for (int b = 0; b < bytes; ++b) ++count[static_cast<std::size_t>(b)][(key >> (8 * b)) & 0xff];
-  Event* events = first;
-  Event* events_out = events_out_.data();
-  std::uint64_t* keys = keys_.data();
-  std::uint64_t* keys_out = keys_out_.data();
-  for (int b = 0; b < bytes; ++b) {
-    auto& start = count[static_cast<std::size_t>(b)];
-    const int shift = 8 * b;
-    if (start[(keys[0] >> shift) & 0xff] == n) continue;
+  const auto [earliest, latest] = std::minmax_element(first, last, [](const Event& a, const Event& b) { return a.t_ns < b.t_ns; });
+  // Offsets from the earliest in two's complement: right for any int64 pair.
+  const auto t_min = static_cast<std::uint64_t>(earliest->t_ns);
+  const int span_bits = bitsFor(static_cast<std::uint64_t>(latest->t_ns) - t_min);
+  const int passes = (span_bits + kMaxDigitBits - 1) / kMaxDigitBits;
+  const int digit_bits = passes > 0 ? (span_bits + passes - 1) / passes : 0;  // as few counters as the passes allow
+  const std::size_t digits = std::size_t{1} << digit_bits;
+  auto digitOf = [&](const Event& e, int pass) {
+    return static_cast<std::size_t>(((static_cast<std::uint64_t>(e.t_ns) - t_min) >> (digit_bits * pass)) & (digits - 1));
+  };
+  counts_.assign(static_cast<std::size_t>(passes) * digits, 0);
+  for (const Event* e = first; e < last; ++e)
+    for (int p = 0; p < passes; ++p) ++counts_[static_cast<std::size_t>(p) * digits + digitOf(*e, p)];
+  // Least significant digit first, each pass stable, so that events of one time keep the order they
+  // came in. (Scattered straight from the emulator's row buffers, the first pass made the frame 2-3 %
+  // slower than copying the rows together first.)
+  scratch_.resize(n);
+  Event* from = first;
+  Event* to = scratch_.data();
+  for (int p = 0; p < passes; ++p) {
+    std::uint32_t* const start = counts_.data() + static_cast<std::size_t>(p) * digits;
     std::uint32_t offset = 0;
-    for (auto& bucket : start) offset += std::exchange(bucket, offset);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t to = start[(keys[i] >> shift) & 0xff]++;
-      keys_out[to] = keys[i];
-      events_out[to] = events[i];
-    }
-    std::swap(keys, keys_out);
-    std::swap(events, events_out);
+    for (std::size_t d = 0; d < digits; ++d) offset += std::exchange(start[d], offset);
+    for (std::size_t i = 0; i < n; ++i) to[start[digitOf(from[i], p)]++] = from[i];
+    std::swap(from, to);
   }
-  if (events != first) std::copy(events, events + n, first);
+  if (from != first) std::copy(from, from + n, first);
+  orderTies(first, last);
 }
 
 }  // namespace leo::eventcam

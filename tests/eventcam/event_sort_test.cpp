@@ -1,4 +1,4 @@
-// The radix sort of event batches against the definition of the order: std::stable_sort by
+// The event batch sort against the definition of the order: std::stable_sort by
 // eventBefore, event for event, labels included (they tell equal events apart, so the comparison
 // checks stability too).
 #include <gtest/gtest.h>
@@ -26,10 +26,10 @@ std::vector<Event> randomEvents(std::size_t n, std::int64_t t_lo, std::uint64_t 
   return events;
 }
 
-void expectSortedAsStableSort(std::vector<Event> events, int width, int height, EventSorter& sorter) {
+void expectSortedAsStableSort(std::vector<Event> events, EventSorter& sorter) {
   std::vector<Event> want = events;
   std::stable_sort(want.begin(), want.end(), eventBefore);
-  sorter.sort(events.data(), events.data() + events.size(), width, height);
+  sorter.sort(events.data(), events.data() + events.size());
   ASSERT_EQ(events.size(), want.size());
   for (std::size_t i = 0; i < events.size(); ++i) ASSERT_EQ(events[i], want[i]) << "at " << i << " of " << events.size();
 }
@@ -37,28 +37,29 @@ void expectSortedAsStableSort(std::vector<Event> events, int width, int height, 
 TEST(EventSorter, GivesTheStableOrderOfFrameBatches) {
   RandomSequence rng(11, RngStream::kTest);
   EventSorter sorter;  // one sorter throughout: its scratch buffers shrink and grow between batches
-  for (const std::size_t n : {0, 1, 2, 3, 400, 30000, 17}) {
+  for (const std::size_t n : {0, 1, 2, 3, 64, 65, 400, 880, 30000, 17}) {  // either side of the comparison sort's limit
     // A 2.5 ms frame, and a 300 ns one in which most events share their time with others.
-    expectSortedAsStableSort(randomEvents(n, 1'000'000'000, 2'500'000, 346, 260, rng), 346, 260, sorter);
-    expectSortedAsStableSort(randomEvents(n, 5'000, 300, 346, 260, rng), 346, 260, sorter);
+    expectSortedAsStableSort(randomEvents(n, 1'000'000'000, 2'500'000, 346, 260, rng), sorter);
+    expectSortedAsStableSort(randomEvents(n, 5'000, 300, 346, 260, rng), sorter);
   }
   // Ties on time, pixel and polarity alike: only the labels tell the events apart.
-  expectSortedAsStableSort(randomEvents(5000, 0, 3, 2, 2, rng), 2, 2, sorter);
+  expectSortedAsStableSort(randomEvents(5000, 0, 3, 2, 2, rng), sorter);
+  // One instant for the whole batch: no pass at all, the order from the pixels alone.
+  expectSortedAsStableSort(randomEvents(500, 7, 1, 346, 260, rng), sorter);
 }
 
-TEST(EventSorter, HandlesNegativeTimesLargeSensorsAndSpansBeyondTheKey) {
+TEST(EventSorter, HandlesNegativeTimesLargeSensorsAndAnySpan) {
   RandomSequence rng(12, RngStream::kTest);
   EventSorter sorter;
-  expectSortedAsStableSort(randomEvents(3000, -1'000'000, 2'000'000, 346, 260, rng), 346, 260, sorter);
-  // 16 + 16 + 1 key bits for the pixel leave 31 for the time: a 2 s batch still fits.
-  expectSortedAsStableSort(randomEvents(3000, 0, 2'000'000'000, 65535, 65535, rng), 65535, 65535, sorter);
-  // Batches whose span does not fit beside the pixel (hours on a large sensor, the whole int64
-  // range) take the comparison sort, in the same order.
-  expectSortedAsStableSort(randomEvents(3000, 0, std::uint64_t{1} << 40, 65535, 65535, rng), 65535, 65535, sorter);
+  expectSortedAsStableSort(randomEvents(3000, -1'000'000, 2'000'000, 346, 260, rng), sorter);
+  // A 2 s batch on the largest sensor: three passes.
+  expectSortedAsStableSort(randomEvents(3000, 0, 2'000'000'000, 65535, 65535, rng), sorter);
+  // Hours of events, and the whole int64 range: up to six passes.
+  expectSortedAsStableSort(randomEvents(3000, 0, std::uint64_t{1} << 40, 65535, 65535, rng), sorter);
   std::vector<Event> extremes = randomEvents(1000, -(std::int64_t{1} << 62), std::uint64_t{1} << 63, 346, 260, rng);
   extremes[3].t_ns = std::numeric_limits<std::int64_t>::min();
   extremes[7].t_ns = std::numeric_limits<std::int64_t>::max();
-  expectSortedAsStableSort(extremes, 346, 260, sorter);
+  expectSortedAsStableSort(extremes, sorter);
 }
 
 }  // namespace

@@ -238,7 +238,7 @@ class DvsEmulator {
   // with their values at the frame's start.
   std::vector<int> flagged_, noisy_;
   std::vector<float> flagged_e0_, flagged_x0_;
-  EventSorter sorter_, lower_half_sorter_;  // the frame's upper and lower rows' events, side by side
+  EventSorter sorter_;                      // the frame's events, its scratch kept between frames
   std::shared_ptr<tbb::task_arena> arena_;  // when options_.threads > 0; made on first use (copies share it)
 };
 

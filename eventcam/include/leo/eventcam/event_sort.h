@@ -1,10 +1,11 @@
 #pragma once
-// Batches of events into eventBefore order. The order's four keys (time, row, column, polarity) pack
-// into one 64-bit integer whenever the batch spans less than 2^45 ns on a DAVIS-sized sensor, and a
-// least-significant-digit radix sort over the key's significant bytes then takes a few linear passes.
-// A comparison sort of a frame's few hundred events in random time order mispredicts about every
-// other branch: 2.5x slower at 400 events, 4x at 30,000. Neither the standard library nor a Debian
-// package the project already uses has a radix sort.
+// Batches of events into eventBefore order. A least-significant-digit radix sort on the time alone,
+// in 11-bit digits: a frame's span of a few milliseconds takes two passes (the radix sort over the
+// packed time, row, column and polarity key took five byte passes, and a comparison sort of a frame's
+// few hundred events in random time order mispredicts about every other branch). Each pass is stable,
+// so events of one nanosecond come out in the order they went in; those, rare outside made-up batches,
+// are then put in row, column and polarity order among themselves. Neither the standard library nor
+// a Debian package the project uses has a radix sort.
 #include <cstdint>
 #include <vector>
 
@@ -14,13 +15,13 @@ namespace leo::eventcam {
 
 class EventSorter {
  public:
-  // Sorts [first, last) by eventBefore for a width × height sensor; events equal under it (the same
-  // time, pixel and polarity) keep their order. The scratch buffers stay for the next batch.
-  void sort(Event* first, Event* last, int width, int height);
+  // Sorts [first, last) by eventBefore; events equal under it (the same time, pixel and polarity)
+  // keep their order. The scratch buffers stay for the next batch.
+  void sort(Event* first, Event* last);
 
  private:
-  std::vector<std::uint64_t> keys_, keys_out_;
-  std::vector<Event> events_out_;
+  std::vector<std::uint32_t> counts_;
+  std::vector<Event> scratch_;
 };
 
 }  // namespace leo::eventcam
