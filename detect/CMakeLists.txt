@@ -1,5 +1,6 @@
 # leo_detect: events → docking-port ellipse and ring pose. Knows nothing of rendering or robots.
 add_library(leo_detect
+  src/background_activity_filter.cpp
   src/conic.cpp
   src/detections_csv.cpp
   src/ellipse_fit.cpp

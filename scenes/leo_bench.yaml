@@ -75,6 +75,12 @@ lights:
     beam_angle_deg: 60
     cct_k: 5600
 detect:
+  # The measured DAVIS346's background activity is most of the stream in this dark room: a window
+  # passes only events a neighbour fired within 5 ms before (the classic background-activity filter,
+  # as the DAVIS's own software runs it). Chosen on runs of training motions (the default run and
+  # full_reflect.yaml: 12 → 16 rings found, 20 % → 52 % of windows), not on the held-out benchmark
+  # (docs/detection-benchmark.md). The near-noiseless sensor files turn it off.
+  noise_filter: {enabled: true, correlation_s: 0.005, min_neighbours: 1}
   ransac:
     min_axis_ratio: 0.45           # γ_A: the port faces the camera within about ±63° on this bench
   refine:

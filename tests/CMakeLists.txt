@@ -59,6 +59,7 @@ target_include_directories(leo_eventcam_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DI
 target_include_directories(leo_eventcam_tests PRIVATE ${PROJECT_SOURCE_DIR}/eventcam/src)
 
 leo_add_test_suite(leo_detect_tests
+  detect/background_activity_filter_test.cpp
   detect/conic_test.cpp
   detect/ellipse_overlap_test.cpp
   detect/ellipse_ransac_test.cpp

@@ -13,3 +13,7 @@ sensor:
     dead_pixel_fraction: 0.0
     latency_s: 0.0
     jitter_s: 0.0
+detect:
+  # The committed model's results at this sensor were measured without the background-activity
+  # filter, which the measured camera's noise calls for (scenes/leo_bench.yaml).
+  noise_filter: {enabled: false}

@@ -11,3 +11,7 @@ sensor:
     shot_noise_rate_hz: 0.001
     latency_s: 0.0
     jitter_s: 0.0
+detect:
+  # The committed model's results at this sensor were measured without the background-activity
+  # filter, which the measured camera's noise calls for (scenes/leo_bench.yaml).
+  noise_filter: {enabled: false}

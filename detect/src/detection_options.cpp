@@ -21,6 +21,7 @@ void checkWithin(const char* section, const Options& options) {
 }  // namespace
 
 void DetectionOptions::check() const {
+  checkWithin("noise_filter", noise_filter);
   window.check();  // the window's and the skeleton's keys sit in detect: itself
   skeleton.check();
   checkWithin("ransac", ransac);

@@ -123,6 +123,33 @@ TEST(DetectionPipeline, FindsSyntheticRingsAndTimesEveryStage) {
   EXPECT_GE(good, 8);
 }
 
+TEST(DetectionPipeline, CutsItsWindowsFromTheEventsTheNoiseFilterPassed) {
+  // An edge sweeping a 64 × 48 sensor (one column every 100 µs: all but the first column pass) amid
+  // noise events 10 ms and 5 px apart (none does): the windows hold only the edge's events.
+  render::CameraIntrinsics ci;
+  ci.width_px = 64, ci.height_px = 48, ci.focal_length_mm = 1.0;
+  const render::CameraModel camera(ci);
+  eventcam::EventStream events;
+  for (int x = 0; x < 64; ++x)
+    for (int y = 0; y < 48; ++y)
+      events.push_back(
+          {1'000'000 + x * 100'000, static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y), 1, eventcam::EventLabel::kSignal});
+  for (int k = 0; k < 200; ++k)
+    events.push_back({20'000'000 + k * 10'000'000, static_cast<std::uint16_t>(5 * (k % 12)), static_cast<std::uint16_t>(5 * (k / 12 % 9)),
+                      -1, eventcam::EventLabel::kShot});
+  RingFilter filter(RingFilterOptions{4, true, 1}, 3);  // untrained: only the plumbing is under test
+  DetectionOptions o;
+  o.window.events_per_window = 100;
+  o.noise_filter.enabled = true;
+  o.noise_filter.correlation_s = 0.001;
+  o.noise_filter.min_neighbours = 1;
+  const std::vector<WindowDetection> windows = DetectionPipeline(filter, camera, o).run(events);
+  ASSERT_EQ(windows.size(), static_cast<std::size_t>(63 * 48 + 47) / 100);
+  for (const WindowDetection& d : windows) EXPECT_LE(d.window.t_end_ns, 1'000'000 + 63 * 100'000);
+  o.noise_filter.enabled = false;
+  EXPECT_EQ(DetectionPipeline(filter, camera, o).run(events).size(), events.size() / 100);
+}
+
 TEST(DetectionOptions, NestedErrorsNameTheirDottedKey) {
   DetectionOptions o;
   o.ransac.min_inliers = 3;
@@ -133,6 +160,14 @@ TEST(DetectionOptions, NestedErrorsNameTheirDottedKey) {
     EXPECT_EQ(e.field(), "ransac.min_inliers");
     EXPECT_EQ(std::string(e.what()),
               "key 'ransac.min_inliers': expected an integer >= 6 (a conic needs 5 points, a check one more), got 3");
+  }
+  o = DetectionOptions{};
+  o.noise_filter.min_neighbours = 0;
+  try {
+    o.check();
+    FAIL() << "min_neighbours 0 accepted";
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "noise_filter.min_neighbours");
   }
   o = DetectionOptions{};
   o.tracker.gate_position_m = -1.0;

@@ -9,6 +9,7 @@
 #include "leo/sim/run/expectations.h"
 #include "leo/core/atomic_file.h"
 #include "leo/core/error.h"
+#include "leo/detect/background_activity_filter.h"
 #include "leo/detect/detections_csv.h"
 #include "leo/detect/trace_image.h"
 #include "leo/eventcam/io/event_files.h"
@@ -16,6 +17,25 @@
 #include "leo/sim/config/scenario.h"
 
 namespace leo::cli {
+namespace {
+
+// What the background-activity filter kept, by the emulator's labels where the file has them (a
+// recording's events are all "signal").
+std::string describeFiltering(const eventcam::EventStream& events, const render::CameraModel& camera,
+                              const detect::BackgroundActivityFilterOptions& options) {
+  detect::BackgroundActivityFilterCounts c;
+  (void)detect::filterBackgroundActivity(events, camera.width(), camera.height(), options, &c);
+  std::int64_t in = 0, out = 0;
+  for (int k = 0; k < c.kLabels; ++k) in += c.in[k], out += c.out[k];
+  std::string line = fmt::format("background-activity filter: {} of {} events passed", out, in);
+  if (c.in[0] == in) return line;
+  static constexpr const char* kNames[] = {"signal", "leak", "shot", "hot"};
+  for (int k = 0; k < c.kLabels; ++k)
+    if (c.in[k] > 0) line += fmt::format(", {} {:.1f} %", kNames[k], 100.0 * static_cast<double>(c.out[k]) / static_cast<double>(c.in[k]));
+  return line;
+}
+
+}  // namespace
 
 void addDetectCommand(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("detect", "Detect the docking ring in an event file: histogram → CNN → skeleton → RANSAC ellipse → pose");
@@ -72,6 +92,7 @@ void addDetectCommand(CLI::App& app, Action& action) {
         }
         detect::writeTraceImage(std::filesystem::path(a->trace_dir) / fmt::format("window_{:05d}.png", i), traces[i], detections[i], truth);
       }
+      if (o.noise_filter.enabled) fmt::print("{}\n", describeFiltering(events, camera, o.noise_filter));
       std::size_t found = 0;
       double total_ms = 0.0;
       for (const auto& d : detections) found += d.found, total_ms += d.timing.total_ms;

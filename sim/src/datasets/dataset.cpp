@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include "leo/core/time.h"
+#include "leo/detect/background_activity_filter.h"
 #include "leo/detect/event_window.h"
 #include "leo/detect/training_set.h"
 #include "leo/eventcam/io/event_files.h"
@@ -103,8 +104,11 @@ DatasetBuildResult buildDataset(const DatasetConfig& config, const fs::path& out
     o.replace_other_run = true;  // its own folder: a run of an older build or other settings is remade
     o.write_animation = false;
     runScenario(s, o, run_dir);  // resumes an interrupted sequence, returns at once for a finished one
-    const eventcam::EventStream events = eventcam::readEvents(run_dir / "events.h5");
     const render::CameraModel camera(s.bench.camera);
+    // The windows the detector will see: cut from the events its noise filter passes.
+    eventcam::EventStream events = eventcam::readEvents(run_dir / "events.h5");
+    if (s.detection.noise_filter.enabled)
+      events = detect::filterBackgroundActivity(events, camera.width(), camera.height(), s.detection.noise_filter);
     detect::EventWindowOptions wo;
     wo.events_per_window = seq.events_per_window > 0 ? seq.events_per_window : config.events_per_window;
     std::vector<detect::TrainingSampleInfo> infos;

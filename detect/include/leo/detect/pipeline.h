@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 
+#include "leo/detect/background_activity_filter.h"
 #include "leo/detect/ellipse_ransac.h"
 #include "leo/detect/ellipse_refine.h"
 #include "leo/detect/event_window.h"
@@ -18,6 +19,9 @@
 namespace leo::detect {
 
 struct DetectionOptions {
+  // Before the windows are cut: the measured DAVIS346's background activity is most of a stream's
+  // events in a dark room (87 % on the default run), and a window of them spans little signal.
+  BackgroundActivityFilterOptions noise_filter;
   EventWindowOptions window;
   SkeletonOptions skeleton;
   RansacEllipseOptions ransac;
@@ -43,6 +47,7 @@ struct DetectionOptions {
   // the skeleton's keys sit in `detect:` itself.
   template <class Archive>
   void visit(Archive& a) {
+    a.section("noise_filter", noise_filter, "the background-activity filter the events pass before the windows are cut");
     a.inlined(window);
     a.inlined(skeleton);
     a.section("ransac", ransac, "the RANSAC ellipse fit on the skeleton");
