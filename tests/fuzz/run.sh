@@ -39,11 +39,19 @@ for seeds in "$here"/seeds/*/; do
   # input of a few kilobytes (the HDF5 reader's largest, a 2^20-row slab, is 32 MiB). The RSS limit
   # still catches memory really used. libhdf5's own leaks are suppressed (lsan.supp).
   export ASAN_OPTIONS=allocator_may_return_null=1:max_allocation_size_mb=64 LSAN_OPTIONS=suppressions=$here/lsan.supp
+  # A campaign's shards leave ASan's reports unsymbolized: the bag readers' children that a corrupt
+  # bag crashes (one input in 25) each had it start llvm-symbolizer for a report whose last line is
+  # all the parent keeps. A finding's report is made again, symbolized, from its artifact (below).
+  [[ ${limit[0]} == -runs=* ]] && ASAN_OPTIONS+=:symbolize=0
   # -timeout is the clock's, not the CPU's: generous, so that a campaign run at a low priority beside
   # builds is not stopped for waiting (each target bounds its own inputs' CPU time where it can).
   log="$build/findings/$target.log"
   if "$build/fuzz_$target" "$corpus" "${limit[@]}" -rss_limit_mb=4096 -timeout=600 -print_final_stats=1 \
       -artifact_prefix="$build/findings/$target-" >"$log" 2>&1; then status=ok; else status="FINDING (see $log)"; found=1; fi
+  if [[ $status != ok && $ASAN_OPTIONS == *symbolize=0 ]]; then
+    artifact=$(ls -t "$build/findings/$target-"* 2>/dev/null | grep -v '\.log$' | head -1 || true)
+    [[ -n $artifact ]] && { echo "== $artifact again, symbolized"; ASAN_OPTIONS=${ASAN_OPTIONS%:symbolize=0} "$build/fuzz_$target" "$artifact" || true; } >>"$log" 2>&1
+  fi
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
   if [[ ${limit[0]} == -runs=* ]]; then
     commit=$(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo unknown)

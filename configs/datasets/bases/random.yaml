@@ -6,3 +6,7 @@ name: random_base
 trajectory:
   generator: random
   random: {seed: 1}
+detect:
+  # The committed model's windows were cut from every event: the bench's background-activity filter
+  # came after (random_measured_noise.yaml turns it back on).
+  noise_filter: {enabled: false}
