@@ -3,9 +3,8 @@
 # activity drawn log-uniformly a decade either side of the measured camera's (leak 0.2 Hz, shot
 # noise 10 Hz per pixel; docs/sensor-model.md), and other seeds, so that no sequence repeats that
 # set's. Its base turns the bench's background-activity filter on (scenes/leo_bench.yaml), so the
-# windows are cut from the events it passes, as the detector's are. Not yet drawn
-# here: the refractory period, the latency and jitter, and the photoreceptor's bandwidth (the
-# base's measured values throughout). Built in shards into one folder, resumable:
+# windows are cut from the events it passes, as the detector's are. The readout latency is the
+# base's throughout. Built in shards into one folder, resumable:
 #   leosim dataset configs/datasets/measured_noise.yaml --out runs/datasets/measured_noise --shard i/60
 # Training data may not come from the held-out benchmark (checked for every sequence).
 dataset:
@@ -37,6 +36,10 @@ dataset:
     colocated_probability: 0.6
     augmentation: {probability: 0.4, placements: [around_port, replace_mylar]}   # panels: every one the scene describes
     crinkled_mylar: {probability: 0.3, seeds: 16}
-    dvs: {threshold: [0.15, 0.30], leak_rate_hz: [0.02, 2.0], shot_noise_rate_hz: [1.0, 100.0]}   # a decade either side of the measured DAVIS346's 0.2 and 10 Hz
+    # A decade either side of the measured DAVIS346 (configs/sensors/davis346.yaml): leak 0.2 Hz,
+    # shot noise 10 Hz, refractory 50 µs, the photoreceptor's reference photocurrent 10.1 pA (its
+    # bandwidth), jitter 50 µs; all log-uniform.
+    dvs: {threshold: [0.15, 0.30], leak_rate_hz: [0.02, 2.0], shot_noise_rate_hz: [1.0, 100.0], refractory_s: [0.000005, 0.0005],
+          reference_photocurrent_fa: [1010, 101000], jitter_s: [0.000005, 0.0005]}
     events_per_window: [10000, 40000]
     port_absent_fraction: 0.15

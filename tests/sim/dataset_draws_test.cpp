@@ -106,6 +106,43 @@ std::string drawError(TempDir& dir, const std::string& extra) {
   return "no error";
 }
 
+TEST(DatasetDraws, BiasDependentParametersAreDrawnOnlyWhereGivenAndLeaveTheOtherDrawsAlone) {
+  TempDir dir;
+  const DatasetConfig plain = loadDatasetConfig(dir.write("a.yaml", "dataset:\n  held_out: none\n" + randomBlock(24)));
+  const DatasetConfig biased = loadDatasetConfig(dir.write(
+      "b.yaml",
+      "dataset:\n  held_out: none\n" + randomBlock(24,
+                                                   "    dvs: {refractory_s: [0.00001, 0.001], reference_photocurrent_fa: [1000, 100000], "
+                                                   "jitter_s: [0.00001, 0.0001]}\n")));
+  const Scenario base = loadScenario(kSource + "/configs/datasets/bases/random.yaml");
+  int refractory_below_middle = 0;
+  for (int k = 0; k < 24; ++k) {
+    const DatasetSequence plain_k = plain.sequence(k), biased_k = biased.sequence(k);  // they own the scenarios
+    const Scenario& a = *plain_k.scenario;
+    const Scenario& b = *biased_k.scenario;
+    EXPECT_EQ(a.dvs.refractory_s, base.dvs.refractory_s) << k;  // not drawn without a range
+    EXPECT_EQ(a.dvs.jitter_s, base.dvs.jitter_s) << k;
+    // The draws both configs make are the same draws.
+    EXPECT_EQ(a.dvs.threshold_on, b.dvs.threshold_on) << k;
+    EXPECT_EQ(a.dvs.shot_noise_rate_hz, b.dvs.shot_noise_rate_hz) << k;
+    EXPECT_EQ(a.seed, b.seed) << k;
+    EXPECT_GE(b.dvs.refractory_s, 0.00001);
+    EXPECT_LE(b.dvs.refractory_s, 0.001);
+    EXPECT_GE(b.dvs.reference_photocurrent_fa, 1000.0);
+    EXPECT_LE(b.dvs.reference_photocurrent_fa, 100000.0);
+    EXPECT_GE(b.dvs.jitter_s, 0.00001);
+    EXPECT_LE(b.dvs.jitter_s, 0.0001);
+    refractory_below_middle += b.dvs.refractory_s < 0.0001 ? 1 : 0;  // the log-middle of the range
+    EXPECT_NE(b.variant, a.variant) << k;
+  }
+  // Log-uniform: about half below the geometric middle (binomial(24, ½): 5..19 in 99.7 %).
+  EXPECT_GE(refractory_below_middle, 5);
+  EXPECT_LE(refractory_below_middle, 19);
+  EXPECT_NE(drawError(dir, "    dvs: {jitter_s: [0.1, 0.2]}\n")
+                .find("key 'dataset.random_sequences.dvs.jitter_s': expected [lo, hi] with 0 <= lo <= hi <= 0.01"),
+            std::string::npos);
+}
+
 TEST(DatasetDraws, BadRangesAreRefusedWithTheKeyAndWhere) {
   TempDir dir;
   struct Case {

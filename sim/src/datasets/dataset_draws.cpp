@@ -115,6 +115,13 @@ RandomSequencesSpec readRandomSequences(ConfigReader r) {
   spec.threshold = readRange(dvs, "threshold", spec.threshold, 0.01, 2.0, "natural-log contrast, ON and OFF drawn apart");
   spec.leak_rate_hz = readRange(dvs, "leak_rate_hz", spec.leak_rate_hz, 0.0, 100.0, "Hz, log-uniform");
   spec.shot_noise_rate_hz = readRange(dvs, "shot_noise_rate_hz", spec.shot_noise_rate_hz, 0.0, 100.0, "Hz, log-uniform");
+  auto optionalRange = [&dvs](const std::string& key, double min, double max, const std::string& what) -> std::optional<DrawRange> {
+    if (!dvs.has(key)) return std::nullopt;
+    return readRange(dvs, key, {}, min, max, what);
+  };
+  spec.refractory_s = optionalRange("refractory_s", 0.0, 0.1, "s, log-uniform");
+  spec.reference_photocurrent_fa = optionalRange("reference_photocurrent_fa", 1.0, 1e9, "fA, log-uniform: the photoreceptor's bandwidth");
+  spec.jitter_s = optionalRange("jitter_s", 0.0, 0.01, "s, log-uniform");
   spec.events_per_window = readRange(r, "events_per_window", spec.events_per_window, 100, 1e7, "events");
   spec.port_absent_fraction = readProbability(r, "port_absent_fraction", spec.port_absent_fraction);
   return spec;
@@ -213,6 +220,19 @@ DrawnSequence drawSequence(const RandomSequencesSpec& spec, int i) {
   s.dvs.shot_noise_rate_hz = logUniformIn(rng, spec.shot_noise_rate_hz);
   said.push_back(fmt::format("dvs thresholds {:.4g}/{:.4g}, leak {:.4g} Hz, shot {:.4g} Hz", s.dvs.threshold_on, s.dvs.threshold_off,
                              s.dvs.leak_rate_hz, s.dvs.shot_noise_rate_hz));
+  {
+    // Their own stream (index 1 beside the sequence's), so that adding one leaves the rest as drawn.
+    RandomSequence bias(spec.seed, RngStream::kDataset, static_cast<std::uint64_t>(i), 1);
+    const std::pair<const std::optional<DrawRange>*, double*> drawn[] = {
+        {&spec.refractory_s, &s.dvs.refractory_s},
+        {&spec.reference_photocurrent_fa, &s.dvs.reference_photocurrent_fa},
+        {&spec.jitter_s, &s.dvs.jitter_s}};
+    for (const auto& [range, value] : drawn)
+      if (*range) *value = logUniformIn(bias, **range);
+    if (spec.refractory_s || spec.reference_photocurrent_fa || spec.jitter_s)
+      said.push_back(fmt::format("dvs refractory {:.4g} s, reference photocurrent {:.4g} fA, jitter {:.4g} s", s.dvs.refractory_s,
+                                 s.dvs.reference_photocurrent_fa, s.dvs.jitter_s));
+  }
   d.events_per_window = static_cast<int>(std::lround(uniformIn(rng, spec.events_per_window)));
   said.push_back(fmt::format("{} events per window", d.events_per_window));
   // Decided apart from the random stream, so whatever else is drawn stays as it was.

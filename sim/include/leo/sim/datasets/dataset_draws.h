@@ -4,7 +4,8 @@
 // random smooth trajectory inside a box of the camera frame that the arm reaches, a window of it,
 // the sun's direction and illuminance, the Earthshine level, the light beside the camera on or off,
 // an augmentation panel and its placement, a crinkled-Mylar mock-up from one of several seeds, the
-// DVS thresholds and noise rates, and the window size in events; an evenly spread share of the
+// DVS thresholds and noise rates (and, where the config asks, its refractory period, bandwidth and
+// jitter), and the window size in events; an evenly spread share of the
 // sequences has no port. So a build can be sharded and resumed, and a config change that keeps
 // (seed, i) keeps sequence i.
 #include <optional>
@@ -39,6 +40,9 @@ struct RandomSequencesSpec {
   double crinkled_probability = 0.3;  // the generated crinkled-Mylar mock-up instead of the box
   int crinkle_seeds = 16;             // ... from seeds 1001..1000 + crinkle_seeds
   DrawRange threshold{0.15, 0.30}, leak_rate_hz{0.003, 0.05}, shot_noise_rate_hz{0.0003, 0.005};
+  // The other bias-dependent pixel parameters, drawn (log-uniform) only where the config gives a
+  // range, from a stream of their own: a config without them draws exactly what it drew before.
+  std::optional<DrawRange> refractory_s, reference_photocurrent_fa, jitter_s;
   DrawRange events_per_window{10000, 40000};
   double port_absent_fraction = 0.15;  // that share of the sequences, in every shard (drawIsPortAbsent)
 };
