@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "leo/core/rng.h"
+#include "leo/detect/background_activity_filter.h"
 #include "leo/eventcam/dvs.h"
 #include "leo/eventcam/dvs_characterisation.h"
 #include "leo/sim/config/config_reader.h"
@@ -77,6 +78,22 @@ TEST(ShippedSensors, OldIlluminanceKeysReadAsTheirPhotocurrents) {
 TEST(ShippedSensors, APhotodiodeOfTheShippedSizeMakesItsPhotocurrent) {
   const eventcam::DvsOptions o = loadScenario(source("configs/sensors/davis346.yaml")).dvs;
   EXPECT_NEAR(o.photocurrentPerLux_fa(), 4.0905e15 * 75.295e-12 * 0.3 * 1.602176634e-19 / 1e-15, 0.002);
+}
+
+// The README's detector settings as users load them: the bench filters the measured camera's
+// background activity before the windows (5 ms, one neighbour), and the near-noiseless sensor files,
+// extended last for the committed model's original results, turn the filter off again.
+TEST(ShippedSensors, TheBenchFiltersBackgroundActivityAndTheQuietSensorsDoNot) {
+  const detect::BackgroundActivityFilterOptions shipped = loadScenario(source("configs/scenarios/default.yaml")).detection.noise_filter;
+  EXPECT_TRUE(shipped.enabled);
+  EXPECT_EQ(shipped.correlation_s, 0.005);
+  EXPECT_EQ(shipped.min_neighbours, 1);
+  leo::testing::TempDir dir;
+  for (const char* quiet : {"davis346_v2e_defaults.yaml", "davis346_ideal.yaml"}) {
+    const std::string yaml =
+        "extends: [" + source("configs/scenarios/default.yaml").string() + ", " + (source("configs/sensors") / quiet).string() + "]\n";
+    EXPECT_FALSE(loadScenario(dir.write("s.yaml", yaml)).detection.noise_filter.enabled) << quiet;
+  }
 }
 
 }  // namespace

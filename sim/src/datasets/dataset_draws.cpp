@@ -120,7 +120,7 @@ RandomSequencesSpec readRandomSequences(ConfigReader r) {
     return readRange(dvs, key, {}, min, max, what);
   };
   spec.refractory_s = optionalRange("refractory_s", 0.0, 0.1, "s, log-uniform");
-  spec.reference_photocurrent_fa = optionalRange("reference_photocurrent_fa", 1.0, 1e9, "fA, log-uniform: the photoreceptor's bandwidth");
+  spec.reference_photocurrent_fa = optionalRange("reference_photocurrent_fa", 1.0, 1e8, "fA, log-uniform: the photoreceptor's bandwidth");
   spec.jitter_s = optionalRange("jitter_s", 0.0, 0.01, "s, log-uniform");
   spec.events_per_window = readRange(r, "events_per_window", spec.events_per_window, 100, 1e7, "events");
   spec.port_absent_fraction = readProbability(r, "port_absent_fraction", spec.port_absent_fraction);
