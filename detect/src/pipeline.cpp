@@ -204,11 +204,12 @@ WindowDetection DetectionPipeline::detect(const eventcam::EventStream& events, c
 
 std::vector<WindowDetection> DetectionPipeline::run(const eventcam::EventStream& events) const { return run(events, nullptr); }
 
-std::vector<WindowDetection> DetectionPipeline::run(const eventcam::EventStream& all_events, std::vector<DetectionTrace>* traces) const {
+std::vector<WindowDetection> DetectionPipeline::run(const eventcam::EventStream& all_events, std::vector<DetectionTrace>* traces,
+                                                    BackgroundActivityFilterCounts* filtered) const {
   // The windows index the events that passed the filter; their times are the stream's own.
   eventcam::EventStream passed;
   if (options_.noise_filter.enabled)
-    passed = filterBackgroundActivity(all_events, camera_.width(), camera_.height(), options_.noise_filter);
+    passed = filterBackgroundActivity(all_events, camera_.width(), camera_.height(), options_.noise_filter, filtered);
   const eventcam::EventStream& events = options_.noise_filter.enabled ? passed : all_events;
   std::vector<WindowDetection> out;
   // The last detection guides the next window; two misses in a row and the search starts afresh

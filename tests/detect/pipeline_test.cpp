@@ -143,7 +143,11 @@ TEST(DetectionPipeline, CutsItsWindowsFromTheEventsTheNoiseFilterPassed) {
   o.noise_filter.enabled = true;
   o.noise_filter.correlation_s = 0.001;
   o.noise_filter.min_neighbours = 1;
-  const std::vector<WindowDetection> windows = DetectionPipeline(filter, camera, o).run(events);
+  BackgroundActivityFilterCounts filtered;
+  const std::vector<WindowDetection> windows = DetectionPipeline(filter, camera, o).run(events, nullptr, &filtered);
+  EXPECT_EQ(filtered.out[0], 63 * 48 + 47);  // the edge's, the signal label
+  EXPECT_EQ(filtered.in[2], 200);            // the noise's, the shot label, all dropped
+  EXPECT_EQ(filtered.out[2], 0);
   ASSERT_EQ(windows.size(), static_cast<std::size_t>(63 * 48 + 47) / 100);
   for (const WindowDetection& d : windows) EXPECT_LE(d.window.t_end_ns, 1'000'000 + 63 * 100'000);
   o.noise_filter.enabled = false;

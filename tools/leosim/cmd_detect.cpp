@@ -21,10 +21,7 @@ namespace {
 
 // What the background-activity filter kept, by the emulator's labels where the file has them (a
 // recording's events are all "signal").
-std::string describeFiltering(const eventcam::EventStream& events, const render::CameraModel& camera,
-                              const detect::BackgroundActivityFilterOptions& options) {
-  detect::BackgroundActivityFilterCounts c;
-  (void)detect::filterBackgroundActivity(events, camera.width(), camera.height(), options, &c);
+std::string describeFiltering(const detect::BackgroundActivityFilterCounts& c) {
   std::int64_t in = 0, out = 0;
   for (int k = 0; k < c.kLabels; ++k) in += c.in[k], out += c.out[k];
   std::string line = fmt::format("background-activity filter: {} of {} events passed", out, in);
@@ -81,7 +78,8 @@ void addDetectCommand(CLI::App& app, Action& action) {
       if (!a->trace_dir.empty()) prepareOutputFolder(a->trace_dir, "--trace-dir");
       const std::vector<sim::LabelRow> labels = a->labels.empty() ? std::vector<sim::LabelRow>{} : sim::readLabelsCsv(a->labels);
       std::vector<detect::DetectionTrace> traces;
-      const auto detections = detect::DetectionPipeline(filter, camera, o).run(events, a->trace_dir.empty() ? nullptr : &traces);
+      detect::BackgroundActivityFilterCounts filtered;
+      const auto detections = detect::DetectionPipeline(filter, camera, o).run(events, a->trace_dir.empty() ? nullptr : &traces, &filtered);
       detect::writeDetectionsCsv(a->out, detections);
       detect::writeDetectionTimingCsv(detect::detectionTimingPathFor(a->out), detections);
       for (size_t i = 0; i < traces.size(); ++i) {
@@ -92,7 +90,7 @@ void addDetectCommand(CLI::App& app, Action& action) {
         }
         detect::writeTraceImage(std::filesystem::path(a->trace_dir) / fmt::format("window_{:05d}.png", i), traces[i], detections[i], truth);
       }
-      if (o.noise_filter.enabled) fmt::print("{}\n", describeFiltering(events, camera, o.noise_filter));
+      if (o.noise_filter.enabled) fmt::print("{}\n", describeFiltering(filtered));
       std::size_t found = 0;
       double total_ms = 0.0;
       for (const auto& d : detections) found += d.found, total_ms += d.timing.total_ms;

@@ -30,7 +30,7 @@ struct BackgroundActivityFilterOptions {
 
 // How many events of each label (eventcam::EventLabel) went in and came out.
 struct BackgroundActivityFilterCounts {
-  static constexpr int kLabels = 4;
+  static constexpr int kLabels = static_cast<int>(eventcam::EventLabel::kHot) + 1;
   std::int64_t in[kLabels] = {}, out[kLabels] = {};
 };
 

@@ -111,8 +111,10 @@ class DetectionPipeline {
   // trace: when given, filled with the stages' images and points.
   WindowDetection detect(const eventcam::EventStream& events, const EventWindow& window, const WindowDetection* previous,
                          DetectionTrace* trace = nullptr) const;
-  // One trace per window when traces is given.
-  std::vector<WindowDetection> run(const eventcam::EventStream& events, std::vector<DetectionTrace>* traces) const;
+  // One trace per window when traces is given; what the noise filter passed, by label, in
+  // filtered when it is given and the filter is on.
+  std::vector<WindowDetection> run(const eventcam::EventStream& events, std::vector<DetectionTrace>* traces,
+                                   BackgroundActivityFilterCounts* filtered = nullptr) const;
 
  private:
   struct Region {
