@@ -43,3 +43,8 @@ dataset:
           reference_photocurrent_fa: [1010, 101000], jitter_s: [0.000005, 0.0005]}
     events_per_window: [10000, 40000]
     port_absent_fraction: 0.15
+    # The DVS drawn four times over each rendered sequence: the render is over 99.9 % of a
+    # sequence's cost (about 1,100 s against 0.7 s of sensor on 2 cores), and at these noise rates
+    # the sensor decides much of what a window holds, so four draws give about four times the
+    # windows for the same render.
+    sensor_draws: 4

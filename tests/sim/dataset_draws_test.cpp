@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <numeric>
+#include <set>
 
 #include "leo/core/error.h"
 #include "leo/detect/training_set.h"
@@ -97,6 +99,64 @@ TEST(DatasetDraws, ADrawnDatasetBuildsInShardsToTheSameBytesAndDrawsItsWindowSiz
   }
 }
 
+TEST(DatasetDraws, MoreSensorDrawsAddWindowsFromTheSameFramesAndLeaveTheFirstDrawAlone) {
+  TempDir dir;
+  const std::string noise = "    dvs: {shot_noise_rate_hz: [1, 100], jitter_s: [0.00001, 0.0001]}\n";
+  const DatasetConfig one = loadDatasetConfig(dir.write("one.yaml", "dataset:\n  held_out: none\n" + randomBlock(8, noise)));
+  const DatasetConfig three =
+      loadDatasetConfig(dir.write("three.yaml", "dataset:\n  held_out: none\n" + randomBlock(8, noise + "    sensor_draws: 3\n")));
+  for (int k = 0; k < 8; ++k) {
+    const DatasetSequence a = one.sequence(k), b = three.sequence(k);
+    EXPECT_EQ(a.scenario->variant, b.scenario->variant) << k;  // the sequence's own draw is as it was
+    EXPECT_TRUE(a.more_sensor_draws.empty());
+    ASSERT_EQ(b.more_sensor_draws.size(), 2u);
+    std::set<std::uint64_t> seeds{b.scenario->dvs.seed};
+    for (const SensorDraw& d : b.more_sensor_draws) {
+      seeds.insert(d.dvs.seed);
+      EXPECT_GE(d.dvs.threshold_on, 0.15);
+      EXPECT_LE(d.dvs.threshold_off, 0.30);
+      EXPECT_GE(d.dvs.shot_noise_rate_hz, 1.0);
+      EXPECT_LE(d.dvs.shot_noise_rate_hz, 100.0);
+      EXPECT_GE(d.dvs.jitter_s, 0.00001);
+      EXPECT_LE(d.dvs.jitter_s, 0.0001);
+      EXPECT_GE(d.events_per_window, 2000);
+      EXPECT_LE(d.events_per_window, 3000);
+      EXPECT_EQ(d.dvs.width, b.scenario->dvs.width);
+    }
+    EXPECT_EQ(seeds.size(), 3u);
+  }
+  const fs::path single = dir.path() / "single", tripled = dir.path() / "tripled", serial = dir.path() / "serial";
+  const DatasetShard first{0, 8};  // sequence 0 alone
+  const DatasetBuildResult r1 = buildDataset(one, single, 2, first);
+  const DatasetBuildResult r3 = buildDataset(three, tripled, 2, first);
+  EXPECT_FALSE(fs::exists(tripled / "sequences/random_00000/frames"));  // gone once every draw is in
+  // The first draw's windows come first, as the single build's; the others follow, each window holding
+  // its own draw's number of events.
+  const auto a = detect::readTrainingSet(single), b = detect::readTrainingSet(tripled);
+  ASSERT_GT(r1.samples, 0);
+  EXPECT_GT(r3.samples, r1.samples);
+  {
+    const DatasetSequence seq = three.sequence(0);
+    std::vector<double> a_sums, b_sums;
+    for (const auto& s : a)
+      if (s.sequence == seq.name) a_sums.push_back(std::accumulate(s.histogram.begin(), s.histogram.end(), 0.0));
+    for (const auto& s : b)
+      if (s.sequence == seq.name) b_sums.push_back(std::accumulate(s.histogram.begin(), s.histogram.end(), 0.0));
+    ASSERT_GE(b_sums.size(), a_sums.size() + 2);
+    EXPECT_TRUE(std::equal(a_sums.begin(), a_sums.end(), b_sums.begin())) << seq.name;
+    std::set<long> per_window, drawn;
+    for (std::size_t i = a_sums.size(); i < b_sums.size(); ++i) per_window.insert(std::lround(b_sums[i]));
+    for (const SensorDraw& d : seq.more_sensor_draws) drawn.insert(d.events_per_window);
+    EXPECT_EQ(per_window, drawn) << seq.name;
+  }
+  // The same bytes whatever the thread count.
+  buildDataset(three, serial, 1, first);
+  EXPECT_EQ(leo::testing::readFile(serial / "samples.csv"), leo::testing::readFile(tripled / "samples.csv"));
+  int width = 0, height = 0;
+  const std::string last = detect::readTrainingIndex(tripled / "samples.csv", &width, &height).back().file;
+  EXPECT_EQ(leo::testing::readFile(serial / last), leo::testing::readFile(tripled / last));
+}
+
 std::string drawError(TempDir& dir, const std::string& extra) {
   try {
     loadDatasetConfig(dir.write("bad.yaml", "dataset:\n  held_out: none\n" + randomBlock(4, extra)));
@@ -161,6 +221,7 @@ TEST(DatasetDraws, BadRangesAreRefusedWithTheKeyAndWhere) {
         Case{"    crinkled_mylar: {seeds: 0}\n", "key 'dataset.random_sequences.crinkled_mylar.seeds': expected an integer in 1..1000"},
         Case{"    trajectory: {speed_m_s: [0, 0.1]}\n",
              "key 'dataset.random_sequences.trajectory.speed_m_s': expected [lo, hi] with 0.0001 <= lo"},
+        Case{"    sensor_draws: 0\n", "key 'dataset.random_sequences.sensor_draws': expected an integer in 1..16"},
         Case{"    sun: {probablity: 0.5}\n", "key 'dataset.random_sequences.sun.probablity': unknown key"}}) {
     const std::string m = drawError(dir, c.yaml);
     EXPECT_NE(m.find("bad.yaml:"), std::string::npos) << m;

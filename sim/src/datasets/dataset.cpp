@@ -8,11 +8,13 @@
 #include "leo/detect/event_window.h"
 #include "leo/detect/training_set.h"
 #include "leo/eventcam/io/event_files.h"
+#include "leo/eventcam/io/frame_source.h"
 #include "leo/sim/benchmarks/detection_benchmark.h"
 #include "leo/sim/config/augmentation_config.h"
 #include "leo/sim/config/config_reader.h"
 #include "leo/sim/config/run_options_config.h"
 #include "leo/sim/truth/ring_truth.h"
+#include "leo/sim/run/frames_to_events.h"
 #include "leo/sim/run/run.h"
 #include "leo/sim/config/scenario.h"
 
@@ -85,8 +87,58 @@ DatasetSequence DatasetConfig::sequence(int k) const {
       throw InputError(fmt::format(
           "{}: random_sequences drew {} along the trajectory of the held-out benchmark scenario '{}' ({}); change random_sequences.seed",
           source_file.string(), drawn.name, b->name, b->scenario->source_file.string()));
-  return {drawn.name, std::make_shared<const Scenario>(std::move(drawn.scenario)), drawn.run, drawn.events_per_window};
+  return {drawn.name, std::make_shared<const Scenario>(std::move(drawn.scenario)), drawn.run, drawn.events_per_window,
+          std::move(drawn.more_sensor_draws)};
 }
+
+namespace {
+
+// The windows the detector would see in `events` (cut from what its noise filter passes), each
+// written as a sample with its labels and truth, appended to `infos`.
+void appendWindowSamples(const DatasetConfig& config, const fs::path& out, const Scenario& s, const std::string& sequence,
+                         eventcam::EventStream events, int events_per_window, std::vector<detect::TrainingSampleInfo>& infos) {
+  const render::CameraModel camera(s.bench.camera);
+  if (s.detection.noise_filter.enabled)
+    events = detect::filterBackgroundActivity(events, camera.width(), camera.height(), s.detection.noise_filter);
+  detect::EventWindowOptions wo;
+  wo.events_per_window = events_per_window;
+  for (const auto& w : detect::splitIntoWindows(events, wo)) {
+    const double t_mid = 0.5 * nsToSeconds(w.t_start_ns + w.t_end_ns);
+    const Eigen::Isometry3d cam_from_ring = s.camFromRingAt(t_mid);
+    const cv::Mat label = drawRingLabel(camera, cam_from_ring, s.bench.port, config.label_thickness_px);
+    const cv::Mat markers = drawMarkerLabel(camera, cam_from_ring, s.bench.port);
+    detect::TrainingSample sample{
+        camera.width(), camera.height(), detect::eventHistogram(events, w, camera.width(), camera.height()), {}, {}, sequence};
+    sample.label.assign(label.datastart, label.dataend);
+    sample.marker_label.assign(markers.datastart, markers.dataend);
+    for (auto* mask : {&sample.label, &sample.marker_label})
+      for (auto& v : *mask) v = v ? 1 : 0;
+    const std::string file = detect::trainingSampleFile(sequence, static_cast<int>(infos.size()));
+    detect::writeTrainingSample(out, file, sample);
+    const RingTruth truth = computeRingTruth(camera, cam_from_ring, s.bench.port);
+    detect::SampleTruth g;
+    g.visible = truth.visible;
+    g.t_m = cam_from_ring.translation();
+    g.q = Eigen::Quaterniond(cam_from_ring.linear());
+    g.ellipse_valid = truth.ellipse_valid;
+    g.ellipse = truth.ellipse;
+    infos.push_back({file, sequence, nsToSeconds(w.t_start_ns), nsToSeconds(w.t_end_ns), g});
+  }
+}
+
+// The events of another DVS draw over a finished run's frames (bit for bit what the run would have
+// given with that DVS: cli_test's EventsFromARunsOwnFramesEqualTheRunsEvents).
+eventcam::EventStream eventsOfSensorDraw(const fs::path& frames, const Scenario& s, const SensorDraw& draw, int threads) {
+  const render::CameraModel camera(s.bench.camera);
+  eventcam::FrameSourceOptions so;
+  so.width = camera.width(), so.height = camera.height();
+  const auto source = eventcam::openFrameSource(frames, so);
+  FramesToEventsOptions fo;
+  fo.threads = threads;
+  return framesToEvents(*source, s, draw.dvs, fo).events;
+}
+
+}  // namespace
 
 DatasetBuildResult buildDataset(const DatasetConfig& config, const fs::path& out, int threads, const DatasetShard& shard) {
   shard.check();
@@ -103,39 +155,19 @@ DatasetBuildResult buildDataset(const DatasetConfig& config, const fs::path& out
     o.threads = threads;
     o.replace_other_run = true;  // its own folder: a run of an older build or other settings is remade
     o.write_animation = false;
+    o.write_frames = !seq.more_sensor_draws.empty();
     runScenario(s, o, run_dir);  // resumes an interrupted sequence, returns at once for a finished one
-    const render::CameraModel camera(s.bench.camera);
-    // The windows the detector will see: cut from the events its noise filter passes.
-    eventcam::EventStream events = eventcam::readEvents(run_dir / "events.h5");
-    if (s.detection.noise_filter.enabled)
-      events = detect::filterBackgroundActivity(events, camera.width(), camera.height(), s.detection.noise_filter);
-    detect::EventWindowOptions wo;
-    wo.events_per_window = seq.events_per_window > 0 ? seq.events_per_window : config.events_per_window;
     std::vector<detect::TrainingSampleInfo> infos;
-    for (const auto& w : detect::splitIntoWindows(events, wo)) {
-      const double t_mid = 0.5 * nsToSeconds(w.t_start_ns + w.t_end_ns);
-      const Eigen::Isometry3d cam_from_ring = s.camFromRingAt(t_mid);
-      const cv::Mat label = drawRingLabel(camera, cam_from_ring, s.bench.port, config.label_thickness_px);
-      const cv::Mat markers = drawMarkerLabel(camera, cam_from_ring, s.bench.port);
-      detect::TrainingSample sample{
-          camera.width(), camera.height(), detect::eventHistogram(events, w, camera.width(), camera.height()), {}, {}, seq.name};
-      sample.label.assign(label.datastart, label.dataend);
-      sample.marker_label.assign(markers.datastart, markers.dataend);
-      for (auto* mask : {&sample.label, &sample.marker_label})
-        for (auto& v : *mask) v = v ? 1 : 0;
-      const std::string file = detect::trainingSampleFile(seq.name, static_cast<int>(infos.size()));
-      detect::writeTrainingSample(out, file, sample);
-      const RingTruth truth = computeRingTruth(camera, cam_from_ring, s.bench.port);
-      detect::SampleTruth g;
-      g.visible = truth.visible;
-      g.t_m = cam_from_ring.translation();
-      g.q = Eigen::Quaterniond(cam_from_ring.linear());
-      g.ellipse_valid = truth.ellipse_valid;
-      g.ellipse = truth.ellipse;
-      infos.push_back({file, seq.name, nsToSeconds(w.t_start_ns), nsToSeconds(w.t_end_ns), g});
-    }
+    appendWindowSamples(config, out, s, seq.name, eventcam::readEvents(run_dir / "events.h5"),
+                        seq.events_per_window > 0 ? seq.events_per_window : config.events_per_window, infos);
+    for (const SensorDraw& draw : seq.more_sensor_draws)
+      appendWindowSamples(config, out, s, seq.name, eventsOfSensorDraw(run_dir / "frames", s, draw, threads), draw.events_per_window,
+                          infos);
+    const render::CameraModel camera(s.bench.camera);
     // The part file comes last: a sequence counts as done only once all its samples are written.
     detect::writeTrainingIndex(part, infos, camera.width(), camera.height());
+    // Only now: an interrupted build still finds the frames its part needs.
+    if (o.write_frames) fs::remove_all(run_dir / "frames");
     ++result.sequences_built;
   }
   // The index lists every sequence whose part is present, in the config's order, so shards built into

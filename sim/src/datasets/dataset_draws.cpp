@@ -124,6 +124,9 @@ RandomSequencesSpec readRandomSequences(ConfigReader r) {
   spec.jitter_s = optionalRange("jitter_s", 0.0, 0.01, "s, log-uniform");
   spec.events_per_window = readRange(r, "events_per_window", spec.events_per_window, 100, 1e7, "events");
   spec.port_absent_fraction = readProbability(r, "port_absent_fraction", spec.port_absent_fraction);
+  spec.sensor_draws = r.integer("sensor_draws", spec.sensor_draws);
+  if (spec.sensor_draws < 1 || spec.sensor_draws > 16)
+    r.fail("sensor_draws", "an integer in 1..16 (DVS draws over each rendered sequence)");
   return spec;
 }
 
@@ -165,6 +168,41 @@ void drawLighting(const RandomSequencesSpec& spec, RandomSequence& rng, BenchLig
   said.push_back(fmt::format("earthshine x{:.4g}", earthshine));
   if (lighting.colocated && !(rng.uniform() < spec.colocated_probability)) lighting.colocated.reset();
   said.push_back(lighting.colocated ? "colocated on" : "colocated off");
+}
+
+// The DVS's thresholds and noise rates from `rng`; the other bias-dependent parameters, where the
+// config gives their ranges, from `bias`.
+void drawDvs(const RandomSequencesSpec& spec, RandomSequence& rng, RandomSequence& bias, eventcam::DvsOptions& dvs,
+             std::vector<std::string>& said) {
+  dvs.threshold_on = uniformIn(rng, spec.threshold);
+  dvs.threshold_off = uniformIn(rng, spec.threshold);
+  dvs.leak_rate_hz = logUniformIn(rng, spec.leak_rate_hz);
+  dvs.shot_noise_rate_hz = logUniformIn(rng, spec.shot_noise_rate_hz);
+  said.push_back(fmt::format("dvs thresholds {:.4g}/{:.4g}, leak {:.4g} Hz, shot {:.4g} Hz", dvs.threshold_on, dvs.threshold_off,
+                             dvs.leak_rate_hz, dvs.shot_noise_rate_hz));
+  const std::pair<const std::optional<DrawRange>*, double*> drawn[] = {{&spec.refractory_s, &dvs.refractory_s},
+                                                                       {&spec.reference_photocurrent_fa, &dvs.reference_photocurrent_fa},
+                                                                       {&spec.jitter_s, &dvs.jitter_s}};
+  for (const auto& [range, value] : drawn)
+    if (*range) *value = logUniformIn(bias, **range);
+  if (spec.refractory_s || spec.reference_photocurrent_fa || spec.jitter_s)
+    said.push_back(fmt::format("dvs refractory {:.4g} s, reference photocurrent {:.4g} fA, jitter {:.4g} s", dvs.refractory_s,
+                               dvs.reference_photocurrent_fa, dvs.jitter_s));
+}
+
+// Sensor draw j ≥ 1 of sequence i: every DVS draw again, a fresh seed and window size, on a stream
+// of its own (index 2, j), so the sequence's own draws and its other sensor draws stay as they were.
+SensorDraw drawMoreSensor(const RandomSequencesSpec& spec, int i, int j, const eventcam::DvsOptions& first) {
+  RandomSequence rng(spec.seed, RngStream::kDataset, static_cast<std::uint64_t>(i), 2, static_cast<std::uint64_t>(j));
+  SensorDraw d;
+  d.dvs = first;
+  d.dvs.seed = rng.nextU64() >> 1;
+  std::vector<std::string> said{fmt::format("dvs seed {}", d.dvs.seed)};
+  drawDvs(spec, rng, rng, d.dvs, said);
+  d.events_per_window = static_cast<int>(std::lround(uniformIn(rng, spec.events_per_window)));
+  said.push_back(fmt::format("{} events per window", d.events_per_window));
+  d.describe = fmt::format("sensor draw {} of {}: {}", j + 1, spec.sensor_draws, fmt::join(said, "; "));
+  return d;
 }
 
 }  // namespace
@@ -214,24 +252,11 @@ DrawnSequence drawSequence(const RandomSequencesSpec& spec, int i) {
         {"mylar", "mylar"}, {"aluminium", "aluminium"}, {"port_body", "port_body"}, {"retroreflective_tape", "retroreflective_tape"}};
     said.push_back(fmt::format("crinkled Mylar seed {}", crinkle));
   }
-  s.dvs.threshold_on = uniformIn(rng, spec.threshold);
-  s.dvs.threshold_off = uniformIn(rng, spec.threshold);
-  s.dvs.leak_rate_hz = logUniformIn(rng, spec.leak_rate_hz);
-  s.dvs.shot_noise_rate_hz = logUniformIn(rng, spec.shot_noise_rate_hz);
-  said.push_back(fmt::format("dvs thresholds {:.4g}/{:.4g}, leak {:.4g} Hz, shot {:.4g} Hz", s.dvs.threshold_on, s.dvs.threshold_off,
-                             s.dvs.leak_rate_hz, s.dvs.shot_noise_rate_hz));
   {
-    // Their own stream (index 1 beside the sequence's), so that adding one leaves the rest as drawn.
+    // The bias-dependent ones on their own stream (index 1 beside the sequence's), so that adding one
+    // leaves the rest as drawn.
     RandomSequence bias(spec.seed, RngStream::kDataset, static_cast<std::uint64_t>(i), 1);
-    const std::pair<const std::optional<DrawRange>*, double*> drawn[] = {
-        {&spec.refractory_s, &s.dvs.refractory_s},
-        {&spec.reference_photocurrent_fa, &s.dvs.reference_photocurrent_fa},
-        {&spec.jitter_s, &s.dvs.jitter_s}};
-    for (const auto& [range, value] : drawn)
-      if (*range) *value = logUniformIn(bias, **range);
-    if (spec.refractory_s || spec.reference_photocurrent_fa || spec.jitter_s)
-      said.push_back(fmt::format("dvs refractory {:.4g} s, reference photocurrent {:.4g} fA, jitter {:.4g} s", s.dvs.refractory_s,
-                                 s.dvs.reference_photocurrent_fa, s.dvs.jitter_s));
+    drawDvs(spec, rng, bias, s.dvs, said);
   }
   d.events_per_window = static_cast<int>(std::lround(uniformIn(rng, spec.events_per_window)));
   said.push_back(fmt::format("{} events per window", d.events_per_window));
@@ -243,6 +268,7 @@ DrawnSequence drawSequence(const RandomSequencesSpec& spec, int i) {
   d.describe = fmt::format("dataset draw {} of seed {}: {}", i, spec.seed, fmt::join(said, "; "));
   s.variant = d.describe;
   s.name = base.name + "_" + d.name;
+  for (int j = 1; j < spec.sensor_draws; ++j) d.more_sensor_draws.push_back(drawMoreSensor(spec, i, j, s.dvs));
   return d;
 }
 

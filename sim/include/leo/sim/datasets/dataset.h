@@ -2,7 +2,8 @@
 // `leosim dataset`: ring-filter training data made by leosim's own chain. Each sequence (a scenario
 // over a time span) is run (render → lens → DVS); its events are cut into windows of N events; each
 // window gives one sample: the event histogram and the ring label (3 px) at the window's mid time.
-// DIR/sequences/NAME/ keeps each run (events, labels, summary) for inspection.
+// DIR/sequences/NAME/ keeps each run (events, labels, summary) for inspection. A drawn sequence with
+// more sensor draws keeps its frames until they have been through every draw's DVS too.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -17,9 +18,10 @@ namespace leo::sim {
 
 struct DatasetSequence {
   std::string name;
-  std::shared_ptr<const Scenario> scenario;  // loaded (and so checked) with the dataset file
-  RunOptions run;                            // the scenario's own run settings, overridden where the dataset says
-  int events_per_window = 0;                 // 0: the dataset's
+  std::shared_ptr<const Scenario> scenario;   // loaded (and so checked) with the dataset file
+  RunOptions run;                             // the scenario's own run settings, overridden where the dataset says
+  int events_per_window = 0;                  // 0: the dataset's
+  std::vector<SensorDraw> more_sensor_draws;  // windows from these DVS draws over the run's frames too
 };
 
 struct DatasetConfig {

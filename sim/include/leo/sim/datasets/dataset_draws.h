@@ -7,7 +7,10 @@
 // DVS thresholds and noise rates (and, where the config asks, its refractory period, bandwidth and
 // jitter), and the window size in events; an evenly spread share of the
 // sequences has no port. So a build can be sharded and resumed, and a config change that keeps
-// (seed, i) keeps sequence i.
+// (seed, i) keeps sequence i. Where the config asks for several sensor draws, the DVS (its
+// parameters, seed and window size) is drawn again over the same rendered frames: rendering is
+// nearly all of a sequence's cost, and at a real sensor's noise the DVS decides much of what a
+// window holds.
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,17 +48,26 @@ struct RandomSequencesSpec {
   std::optional<DrawRange> refractory_s, reference_photocurrent_fa, jitter_s;
   DrawRange events_per_window{10000, 40000};
   double port_absent_fraction = 0.15;  // that share of the sequences, in every shard (drawIsPortAbsent)
+  int sensor_draws = 1;                // DVS draws over each rendered sequence, the sequence's own first
 };
 
 // Reads `dataset.random_sequences` (ConfigError with file:line:column on a bad value).
 RandomSequencesSpec readRandomSequences(ConfigReader r);
+
+// One more draw of the DVS over a sequence's rendered frames.
+struct SensorDraw {
+  eventcam::DvsOptions dvs;
+  int events_per_window = 20000;
+  std::string describe;
+};
 
 struct DrawnSequence {
   std::string name;  // random_NNNNN
   Scenario scenario;
   RunOptions run;
   int events_per_window = 20000;
-  std::string describe;  // every draw, for the run's manifest and identity
+  std::string describe;                       // every draw, for the run's manifest and identity
+  std::vector<SensorDraw> more_sensor_draws;  // sensor_draws − 1 of them, each from its own stream
 };
 // Sequence i of the spec (throws InputError when no reachable trajectory was drawn in 64 tries).
 DrawnSequence drawSequence(const RandomSequencesSpec& spec, int i);
