@@ -37,6 +37,7 @@ add_library(leo_render
   src/scene_description.cpp
   src/spectra/lamp_spectra.cpp
   src/spectra/photometry.cpp
+  src/spectra/rgb_upsampling.cpp
   src/spectra/spectrum.cpp
   src/spectra/spectrum_csv.cpp
   src/textures/texture_library.cpp

@@ -29,6 +29,7 @@ leo_add_test_suite(leo_render_tests
   render/light_test.cpp
   render/sampling_strategies_test.cpp
   render/spectra_test.cpp
+  render/rgb_upsampling_test.cpp
   render/static_sample_cache_test.cpp
   render/diffuse_filter_test.cpp
   render/path_batch_test.cpp
