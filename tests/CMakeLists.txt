@@ -115,9 +115,10 @@ leo_add_test_suite(leo_cli_tests
   cli/shipped_resume_test.cpp
   cli/rosbag_cli_test.cpp
   cli/bench_recording_test.cpp
+  cli/train_init_test.cpp
 )
 add_dependencies(leo_cli_tests leosim)
-target_link_libraries(leo_cli_tests PRIVATE leo_core leo_render leo_eventcam leo_sim nlohmann_json::nlohmann_json)
+target_link_libraries(leo_cli_tests PRIVATE leo_core leo_render leo_eventcam leo_detect leo_sim nlohmann_json::nlohmann_json)
 
 # One test per case of tests/bad_inputs/*.cases; a changed corpus rebuilds the runner, so that CTest
 # discovers the cases anew.

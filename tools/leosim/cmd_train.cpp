@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include <memory>
+#include <optional>
 
 #include "commands.h"
 #include "leo/core/output_folder.h"
@@ -15,7 +16,7 @@ void addTrainCommand(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("train", "Train the ring-filter CNN on a leosim dataset (BCE + Dice, Adam, 80/20 split by sequence)");
   struct Args {
     std::vector<std::string> datasets;
-    std::string out, checkpoints;
+    std::string out, checkpoints, init;
     detect::TrainingOptions training;
     detect::RingFilterOptions network;
   };
@@ -40,8 +41,21 @@ void addTrainCommand(CLI::App& app, Action& action) {
   cmd->add_flag("--marker-head", a->network.marker_head, "A second output for the three markers, trained on the dataset's marker labels");
   cmd->add_option("--marker-weight", a->training.marker_weight, "The marker head's loss beside the ring's");
   cmd->add_option("--checkpoints", a->checkpoints, "Checkpoint folder (default: OUT.checkpoints); training resumes from it");
-  cmd->callback([&action, a] {
-    action = [a] {
+  cmd->add_option("--init", a->init,
+                  "Start from this trained model (fine-tuning: its weights and architecture; the architecture flags are then left out)");
+  cmd->callback([&action, a, cmd] {
+    action = [a, cmd] {
+      // Fine-tuning starts from a model's weights, so its architecture is the model's: a flag that
+      // would change it is refused rather than silently ignored.
+      std::optional<detect::RingFilter> init;
+      if (!a->init.empty()) {
+        for (const char* flag :
+             {"--base-channels", "--levels", "--convs-per-level", "--bottleneck-convs", "--max-channels", "--marker-head"})
+          if (cmd->count(flag) > 0)
+            throw InputError(fmt::format("{}: the network is --init's ({}); leave the architecture flags out", flag, a->init));
+        init = detect::RingFilter::load(a->init);
+        a->network = init->options();
+      }
       try {
         a->training.check();
         a->network.check();
@@ -52,8 +66,9 @@ void addTrainCommand(CLI::App& app, Action& action) {
       const auto samples = detect::readTrainingSets({a->datasets.begin(), a->datasets.end()});
       prepareOutputFile(a->out);
       prepareOutputFolder(a->checkpoints.empty() ? a->out + ".checkpoints" : a->checkpoints, "--checkpoints");
-      detect::RingFilter filter(a->network, a->training.seed);
-      fmt::print("ring filter: {} parameters; {} samples\n", filter.parameterCount(), samples.size());
+      detect::RingFilter filter = init ? std::move(*init) : detect::RingFilter(a->network, a->training.seed);
+      fmt::print("ring filter: {} parameters{}; {} samples\n", filter.parameterCount(),
+                 a->init.empty() ? "" : fmt::format(" from {}", a->init), samples.size());
       std::fflush(stdout);
       Progress progress("train", static_cast<std::uint64_t>(a->training.epochs), "epochs");
       const std::string ckpt = a->checkpoints.empty() ? a->out + ".checkpoints" : a->checkpoints;
