@@ -49,7 +49,10 @@ Spectrum blueDie() {
 std::vector<std::string> lampSpectrumPresets() { return {"ls1200d", "p60c_blue", "cie_led_b4", "cie_led_b5", "cie_led_rgb1"}; }
 
 Spectrum lampSpectrum(const std::string& preset) {
-  if (preset == "ls1200d") return phosphorWhiteAt(5600.0);
+  if (preset == "ls1200d") {
+    static const Spectrum ls1200d = phosphorWhiteAt(5600.0);  // 60 bisection steps: once a process
+    return ls1200d;
+  }
   if (preset == "p60c_blue") return blueDie();
   if (preset == "cie_led_b4") return table("led_cie_b4.csv");
   if (preset == "cie_led_b5") return table("led_cie_b5.csv");
