@@ -15,6 +15,7 @@ endfunction()
 leo_add_test_suite(leo_core_tests
   core/atomic_file_test.cpp
   core/binary_state_test.cpp
+  core/order_statistics_test.cpp
   core/progress_test.cpp
   core/rng_test.cpp
   core/time_units_test.cpp

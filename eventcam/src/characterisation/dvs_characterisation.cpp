@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "leo/core/error.h"
+#include "leo/core/order_statistics.h"
 #include "leo/core/time.h"
 
 namespace leo::eventcam {
@@ -18,14 +19,6 @@ DvsOptions sized(DvsOptions o, int width, int height) {
 
 std::vector<float> uniform(const DvsOptions& o, double lux) {
   return std::vector<float>(static_cast<std::size_t>(o.width) * static_cast<std::size_t>(o.height), static_cast<float>(lux));
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  if (v.size() % 2 == 1) return *mid;
-  return 0.5 * (*mid + *std::max_element(v.begin(), mid));
 }
 
 double sampleSigma(const std::vector<double>& v) {
@@ -109,7 +102,8 @@ StepResponse measureStep(const DvsOptions& sensor, double illuminance_lux, doubl
   for (const double t : first_on_s)
     if (t <= step.window_s) r.latencies_s.push_back(t);
   r.fired = static_cast<int>(r.latencies_s.size());
-  r.median_s = median(r.latencies_s);
+  std::vector<double> latencies = r.latencies_s;
+  r.median_s = interpolatedQuantile(latencies, 0.5);
   r.sigma_s = sampleSigma(r.latencies_s);
   return r;
 }

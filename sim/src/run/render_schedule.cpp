@@ -7,6 +7,7 @@
 
 #include "leo/core/error.h"
 #include "leo/core/time.h"
+#include "leo/core/order_statistics.h"
 #include "leo/eventcam/dvs.h"
 
 namespace leo::sim {
@@ -20,22 +21,13 @@ void TimeSamplingOptions::check() const {
   if (!(quantile > 0.0 && quantile <= 1.0)) throw OptionError("change_quantile", "a number in (0, 1]", fmt::format("{}", quantile));
 }
 
-namespace {
-double quantileOf(std::vector<float>& v, double q) {
-  if (v.empty()) return 0.0;
-  const auto k = static_cast<std::ptrdiff_t>(std::floor(q * static_cast<double>(v.size() - 1)));
-  std::nth_element(v.begin(), v.begin() + k, v.end());
-  return v[static_cast<size_t>(k)];
-}
-}  // namespace
-
 double logChangeRatePerS(const std::vector<float>& lux0, const std::vector<float>& lux1, double dt_s, double dark_lux, double quantile) {
   if (lux0.size() != lux1.size() || lux0.empty() || !(dt_s > 0.0)) return 0.0;
   std::vector<float> rate(lux0.size());
   for (size_t i = 0; i < rate.size(); ++i)
     rate[i] =
         static_cast<float>(std::abs(eventcam::photoreceptorLog(lux1[i], dark_lux) - eventcam::photoreceptorLog(lux0[i], dark_lux)) / dt_s);
-  return quantileOf(rate, quantile);
+  return lowerQuantile(rate, quantile);
 }
 
 double motionLogChangeRatePerS(const std::vector<float>& lux, const std::vector<float>& motion, int w, int h, double dark_lux,
@@ -53,7 +45,7 @@ double motionLogChangeRatePerS(const std::vector<float>& lux, const std::vector<
       const double gy = 0.5 * static_cast<double>(log_e[i + static_cast<size_t>(w)] - log_e[i - static_cast<size_t>(w)]);
       rate.push_back(static_cast<float>(std::abs(gx * static_cast<double>(motion[2 * i]) + gy * static_cast<double>(motion[2 * i + 1]))));
     }
-  return quantileOf(rate, quantile);
+  return lowerQuantile(rate, quantile);
 }
 
 double pacingLogRatePerS(double from_motion_per_s, const std::vector<float>* last_lux, const std::vector<float>& lux, double dt_s,

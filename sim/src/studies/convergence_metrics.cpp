@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "leo/core/order_statistics.h"
+
 namespace leo::sim {
 
 EventCountStats eventCountStats(const eventcam::EventStream& events, int width, int height) {
@@ -59,13 +61,6 @@ double pearsonCorrelation(const std::vector<double>& a, const std::vector<double
 
 namespace {
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  const auto k = static_cast<size_t>(std::floor(q * static_cast<double>(v.size() - 1)));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
-}
-
 double rms(const std::vector<double>& v) {
   double s = 0.0;
   for (double x : v) s += x * x;
@@ -92,7 +87,7 @@ LogInputError logInputError(const std::vector<std::vector<float>>& lux, const st
   }
   LogInputError out;
   out.rms = rms(errors);
-  out.p99 = percentile(errors, 0.99);
+  out.p99 = errors.empty() ? 0.0 : lowerQuantile(errors, 0.99);
   out.change_rms = rms(changes);
   const auto over = std::count_if(changes.begin(), changes.end(), [&](double c) { return c > change_limit; });
   out.change_over_limit = changes.empty() ? 0.0 : static_cast<double>(over) / static_cast<double>(changes.size());

@@ -10,6 +10,7 @@
 #include "leo/core/time.h"
 #include "leo/detect/ellipse_overlap.h"
 #include "leo/core/angle.h"
+#include "leo/core/order_statistics.h"
 
 namespace leo::sim {
 
@@ -22,19 +23,13 @@ ErrorStats errorStats(std::vector<double> v) {
   ErrorStats s;
   s.count = v.size();
   if (v.empty()) return s;
-  std::sort(v.begin(), v.end());
+  std::sort(v.begin(), v.end());  // the mean summed in ascending order, as it always was
   double sum = 0.0;
   for (double x : v) sum += x;
   s.mean = sum / static_cast<double>(v.size());
-  auto quantile = [&](double q) {
-    const double pos = q * static_cast<double>(v.size() - 1);
-    const auto lo = static_cast<size_t>(std::floor(pos));
-    const size_t hi = std::min(lo + 1, v.size() - 1);
-    return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
-  };
-  s.median = quantile(0.5);
-  s.p95 = quantile(0.95);
   s.max = v.back();
+  s.median = interpolatedQuantile(v, 0.5);
+  s.p95 = interpolatedQuantile(v, 0.95);
   return s;
 }
 
