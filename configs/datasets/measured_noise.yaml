@@ -1,10 +1,10 @@
 # Ring-filter training data at the measured DAVIS346's noise (the detection issue): the randomised
 # set's draws (randomised.yaml, whose comments say what each range is) with the DVS's background
 # activity drawn log-uniformly a decade either side of the measured camera's (leak 0.2 Hz, shot
-# noise 10 Hz per pixel; docs/sensor-model.md), and other seeds, so that no sequence repeats that
-# set's. Its base turns the bench's background-activity filter on (scenes/leo_bench.yaml), so the
-# windows are cut from the events it passes, as the detector's are. The readout latency is the
-# base's throughout. Built in shards into one folder, resumable:
+# noise 10 Hz per pixel; docs/sensor-model.md), every other bias-set pixel parameter drawn about
+# it (below), and other seeds, so that no sequence repeats that set's. Its base turns the bench's
+# background-activity filter on (scenes/leo_bench.yaml), so the windows are cut from the events it
+# passes, as the detector's are. Built in shards into one folder, resumable:
 #   leosim dataset configs/datasets/measured_noise.yaml --out runs/datasets/measured_noise --shard i/60
 # Training data may not come from the held-out benchmark (checked for every sequence).
 dataset:
@@ -38,9 +38,13 @@ dataset:
     crinkled_mylar: {probability: 0.3, seeds: 16}
     # A decade either side of the measured DAVIS346 (configs/sensors/davis346.yaml): leak 0.2 Hz,
     # shot noise 10 Hz, refractory 50 µs, the photoreceptor's reference photocurrent 10.1 pA (its
-    # bandwidth), jitter 50 µs; all log-uniform.
+    # bandwidth), jitter 50 µs; all log-uniform. The other bias-set pixel parameters about it
+    # too, narrower where a decade would leave what a DAVIS346 is biased to: the photoreceptor's
+    # cutoff (300 Hz) 3× either side, the threshold mismatch (0.03) 2×, the readout latency (20 µs)
+    # from a quarter to five times.
     dvs: {threshold: [0.15, 0.30], leak_rate_hz: [0.02, 2.0], shot_noise_rate_hz: [1.0, 100.0], refractory_s: [0.000005, 0.0005],
-          reference_photocurrent_fa: [1010, 101000], jitter_s: [0.000005, 0.0005]}
+          reference_photocurrent_fa: [1010, 101000], jitter_s: [0.000005, 0.0005],
+          cutoff_hz: [100, 900], threshold_sigma: [0.015, 0.06], latency_s: [0.000005, 0.0001]}
     events_per_window: [10000, 40000]
     port_absent_fraction: 0.15
     # The DVS drawn four times over each rendered sequence: the render is over 99.9 % of a

@@ -174,14 +174,33 @@ TEST(DatasetDraws, BiasDependentParametersAreDrawnOnlyWhereGivenAndLeaveTheOther
       "dataset:\n  held_out: none\n" + randomBlock(24,
                                                    "    dvs: {refractory_s: [0.00001, 0.001], reference_photocurrent_fa: [1000, 100000], "
                                                    "jitter_s: [0.00001, 0.0001]}\n")));
+  const DatasetConfig more = loadDatasetConfig(dir.write(
+      "c.yaml",
+      "dataset:\n  held_out: none\n" + randomBlock(24,
+                                                   "    dvs: {refractory_s: [0.00001, 0.001], reference_photocurrent_fa: [1000, 100000], "
+                                                   "jitter_s: [0.00001, 0.0001], cutoff_hz: [100, 1000], threshold_sigma: [0.01, 0.06], "
+                                                   "latency_s: [0.00001, 0.0001]}\n")));
   const Scenario base = loadScenario(kSource + "/configs/datasets/bases/random.yaml");
   int refractory_below_middle = 0;
   for (int k = 0; k < 24; ++k) {
-    const DatasetSequence plain_k = plain.sequence(k), biased_k = biased.sequence(k);  // they own the scenarios
+    const DatasetSequence plain_k = plain.sequence(k), biased_k = biased.sequence(k), more_k = more.sequence(k);  // they own the scenarios
     const Scenario& a = *plain_k.scenario;
     const Scenario& b = *biased_k.scenario;
+    const Scenario& m = *more_k.scenario;
     EXPECT_EQ(a.dvs.refractory_s, base.dvs.refractory_s) << k;  // not drawn without a range
     EXPECT_EQ(a.dvs.jitter_s, base.dvs.jitter_s) << k;
+    EXPECT_EQ(b.dvs.cutoff_hz, base.dvs.cutoff_hz) << k;
+    EXPECT_EQ(b.dvs.latency_s, base.dvs.latency_s) << k;
+    // The later ranges leave the earlier draws as they were, and stay in their own.
+    EXPECT_EQ(m.dvs.refractory_s, b.dvs.refractory_s) << k;
+    EXPECT_EQ(m.dvs.jitter_s, b.dvs.jitter_s) << k;
+    EXPECT_EQ(m.dvs.threshold_on, b.dvs.threshold_on) << k;
+    EXPECT_GE(m.dvs.cutoff_hz, 100.0);
+    EXPECT_LE(m.dvs.cutoff_hz, 1000.0);
+    EXPECT_GE(m.dvs.threshold_sigma, 0.01);
+    EXPECT_LE(m.dvs.threshold_sigma, 0.06);
+    EXPECT_GE(m.dvs.latency_s, 0.00001);
+    EXPECT_LE(m.dvs.latency_s, 0.0001);
     // The draws both configs make are the same draws.
     EXPECT_EQ(a.dvs.threshold_on, b.dvs.threshold_on) << k;
     EXPECT_EQ(a.dvs.shot_noise_rate_hz, b.dvs.shot_noise_rate_hz) << k;
@@ -270,6 +289,33 @@ TEST(DatasetDraws, TheShippedRandomisedDatasetDrawsQuickly) {
   for (int k = 0; k < 20; ++k) absent += c.sequence(k).scenario->bench.port.present ? 0 : 1;
   EXPECT_EQ(absent, 3);  // 20 × 0.15
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 20.0);
+}
+
+// The measured-noise set: every draw, the extra sensor draws too, about the measured DAVIS346.
+TEST(DatasetDraws, TheShippedMeasuredNoiseDatasetDrawsAboutTheMeasuredSensor) {
+  const DatasetConfig c = loadDatasetConfig(kSource + "/configs/datasets/measured_noise.yaml");
+  ASSERT_TRUE(c.random);
+  EXPECT_GE(c.random->sensor_draws, 2);
+  const Scenario measured = loadScenario(kSource + "/configs/sensors/davis346.yaml");
+  for (int k = 0; k < 6; ++k) {
+    const DatasetSequence seq = c.sequence(k);
+    std::vector<eventcam::DvsOptions> draws{seq.scenario->dvs};
+    for (const SensorDraw& d : seq.more_sensor_draws) draws.push_back(d.dvs);
+    ASSERT_EQ(static_cast<int>(draws.size()), c.random->sensor_draws);
+    for (const eventcam::DvsOptions& d : draws) {
+      for (const auto& [drawn, at] : {std::pair{d.shot_noise_rate_hz, measured.dvs.shot_noise_rate_hz},
+                                      {d.leak_rate_hz, measured.dvs.leak_rate_hz},
+                                      {d.refractory_s, measured.dvs.refractory_s},
+                                      {d.jitter_s, measured.dvs.jitter_s},
+                                      {d.reference_photocurrent_fa, measured.dvs.reference_photocurrent_fa}}) {
+        EXPECT_GE(drawn, 0.1 * at * (1 - 1e-9)) << k;  // a decade either side
+        EXPECT_LE(drawn, 10.0 * at * (1 + 1e-9)) << k;
+      }
+      EXPECT_GE(d.cutoff_hz, measured.dvs.cutoff_hz / 3.0 - 1e-9);
+      EXPECT_LE(d.cutoff_hz, measured.dvs.cutoff_hz * 3.0 + 1e-9);
+      EXPECT_NO_THROW(d.check());
+    }
+  }
 }
 
 }  // namespace

@@ -122,6 +122,9 @@ RandomSequencesSpec readRandomSequences(ConfigReader r) {
   spec.refractory_s = optionalRange("refractory_s", 0.0, 0.1, "s, log-uniform");
   spec.reference_photocurrent_fa = optionalRange("reference_photocurrent_fa", 1.0, 1e8, "fA, log-uniform: the photoreceptor's bandwidth");
   spec.jitter_s = optionalRange("jitter_s", 0.0, 0.01, "s, log-uniform");
+  spec.cutoff_hz = optionalRange("cutoff_hz", 1.0, 1e5, "Hz, log-uniform: the photoreceptor's cutoff at full intensity");
+  spec.threshold_sigma = optionalRange("threshold_sigma", 0.0, 1.0, "natural-log contrast, log-uniform: the per-pixel mismatch");
+  spec.latency_s = optionalRange("latency_s", 0.0, 0.01, "s, log-uniform: the readout's latency");
   spec.events_per_window = readRange(r, "events_per_window", spec.events_per_window, 100, 1e7, "events");
   spec.port_absent_fraction = readProbability(r, "port_absent_fraction", spec.port_absent_fraction);
   spec.sensor_draws = r.integer("sensor_draws", spec.sensor_draws);
@@ -188,6 +191,13 @@ void drawDvs(const RandomSequencesSpec& spec, RandomSequence& rng, RandomSequenc
   if (spec.refractory_s || spec.reference_photocurrent_fa || spec.jitter_s)
     said.push_back(fmt::format("dvs refractory {:.4g} s, reference photocurrent {:.4g} fA, jitter {:.4g} s", dvs.refractory_s,
                                dvs.reference_photocurrent_fa, dvs.jitter_s));
+  const std::pair<const std::optional<DrawRange>*, double*> drawn_after[] = {
+      {&spec.cutoff_hz, &dvs.cutoff_hz}, {&spec.threshold_sigma, &dvs.threshold_sigma}, {&spec.latency_s, &dvs.latency_s}};
+  for (const auto& [range, value] : drawn_after)
+    if (*range) *value = logUniformIn(bias, **range);
+  if (spec.cutoff_hz || spec.threshold_sigma || spec.latency_s)
+    said.push_back(fmt::format("dvs cutoff {:.4g} Hz, threshold mismatch {:.4g}, latency {:.4g} s", dvs.cutoff_hz, dvs.threshold_sigma,
+                               dvs.latency_s));
 }
 
 // Sensor draw j ≥ 1 of sequence i: every DVS draw again, a fresh seed and window size, on a stream

@@ -46,6 +46,9 @@ struct RandomSequencesSpec {
   // The other bias-dependent pixel parameters, drawn (log-uniform) only where the config gives a
   // range, from a stream of their own: a config without them draws exactly what it drew before.
   std::optional<DrawRange> refractory_s, reference_photocurrent_fa, jitter_s;
+  // The photoreceptor's bandwidth, the threshold mismatch and the readout latency likewise, drawn
+  // after those (so adding them leaves those as drawn).
+  std::optional<DrawRange> cutoff_hz, threshold_sigma, latency_s;
   DrawRange events_per_window{10000, 40000};
   double port_absent_fraction = 0.15;  // that share of the sequences, in every shard (drawIsPortAbsent)
   int sensor_draws = 1;                // DVS draws over each rendered sequence, the sequence's own first
