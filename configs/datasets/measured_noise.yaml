@@ -52,3 +52,9 @@ dataset:
     # the sensor decides much of what a window holds, so four draws give about four times the
     # windows for the same render.
     sensor_draws: 4
+    # And one draw at the near-noiseless sensor's background activity (randomised.yaml's ranges,
+    # the model's old training noise; the other parameters as above), so that the model that learns
+    # the measured noise keeps what it could do without it: the detection issue allows it one point
+    # of detection at the near-noiseless sensor.
+    more_sensors:
+      - {draws: 1, dvs: {leak_rate_hz: [0.003, 0.05], shot_noise_rate_hz: [0.0003, 0.005]}}

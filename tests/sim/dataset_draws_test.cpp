@@ -125,6 +125,29 @@ TEST(DatasetDraws, MoreSensorDrawsAddWindowsFromTheSameFramesAndLeaveTheFirstDra
     }
     EXPECT_EQ(seeds.size(), 3u);
   }
+  // A quieter set beside them: its draws follow, in its own ranges, and leave the others as drawn.
+  const DatasetConfig quiet = loadDatasetConfig(dir.write(
+      "quiet.yaml",
+      "dataset:\n  held_out: none\n" + randomBlock(8, noise + "    sensor_draws: 3\n    more_sensors:\n"
+                                                              "      - {draws: 2, dvs: {shot_noise_rate_hz: [0.0003, 0.005]}}\n")));
+  EXPECT_EQ(quiet.random->totalSensorDraws(), 5);
+  for (int k = 0; k < 8; ++k) {
+    const DatasetSequence a = three.sequence(k), b = quiet.sequence(k);
+    EXPECT_EQ(a.scenario->variant, b.scenario->variant) << k;
+    ASSERT_EQ(b.more_sensor_draws.size(), 4u);
+    for (int j = 0; j < 2; ++j) {
+      EXPECT_EQ(b.more_sensor_draws[j].dvs.seed, a.more_sensor_draws[j].dvs.seed) << k;
+      EXPECT_EQ(b.more_sensor_draws[j].dvs.shot_noise_rate_hz, a.more_sensor_draws[j].dvs.shot_noise_rate_hz) << k;
+    }
+    for (int j = 2; j < 4; ++j) {
+      const SensorDraw& d = b.more_sensor_draws[static_cast<size_t>(j)];
+      EXPECT_GE(d.dvs.shot_noise_rate_hz, 0.0003);
+      EXPECT_LE(d.dvs.shot_noise_rate_hz, 0.005);
+      EXPECT_GE(d.dvs.jitter_s, 0.00001);  // the main ranges where the set gives none
+      EXPECT_LE(d.dvs.jitter_s, 0.0001);
+      EXPECT_NE(d.describe.find("(more_sensors[0])"), std::string::npos) << d.describe;
+    }
+  }
   const fs::path single = dir.path() / "single", tripled = dir.path() / "tripled", serial = dir.path() / "serial";
   const DatasetShard first{0, 8};  // sequence 0 alone
   const DatasetBuildResult r1 = buildDataset(one, single, 2, first);
@@ -241,6 +264,10 @@ TEST(DatasetDraws, BadRangesAreRefusedWithTheKeyAndWhere) {
         Case{"    trajectory: {speed_m_s: [0, 0.1]}\n",
              "key 'dataset.random_sequences.trajectory.speed_m_s': expected [lo, hi] with 0.0001 <= lo"},
         Case{"    sensor_draws: 0\n", "key 'dataset.random_sequences.sensor_draws': expected an integer in 1..16"},
+        Case{"    sensor_draws: 8\n    more_sensors: [{draws: 9}]\n",
+             "key 'dataset.random_sequences.more_sensors[0].draws': expected at most 16 sensor draws a sequence in all"},
+        Case{"    more_sensors: [{draws: 1, dvs: {leak_rate_hz: [2, 1]}}]\n",
+             "key 'dataset.random_sequences.more_sensors[0].dvs.leak_rate_hz': expected [lo, hi] with 0 <= lo <= hi <= 100"},
         Case{"    sun: {probablity: 0.5}\n", "key 'dataset.random_sequences.sun.probablity': unknown key"}}) {
     const std::string m = drawError(dir, c.yaml);
     EXPECT_NE(m.find("bad.yaml:"), std::string::npos) << m;
@@ -301,7 +328,14 @@ TEST(DatasetDraws, TheShippedMeasuredNoiseDatasetDrawsAboutTheMeasuredSensor) {
     const DatasetSequence seq = c.sequence(k);
     std::vector<eventcam::DvsOptions> draws{seq.scenario->dvs};
     for (const SensorDraw& d : seq.more_sensor_draws) draws.push_back(d.dvs);
-    ASSERT_EQ(static_cast<int>(draws.size()), c.random->sensor_draws);
+    ASSERT_EQ(static_cast<int>(draws.size()), c.random->totalSensorDraws());
+    // The sensor_draws first ones at the measured noise; the quiet set's after them, at the
+    // near-noiseless sensor's (randomised.yaml's ranges), with the other parameters as the first.
+    for (auto q = draws.begin() + c.random->sensor_draws; q != draws.end(); ++q) {
+      EXPECT_LE(q->shot_noise_rate_hz, 0.005) << k;
+      EXPECT_LE(q->leak_rate_hz, 0.05) << k;
+      q->shot_noise_rate_hz = measured.dvs.shot_noise_rate_hz, q->leak_rate_hz = measured.dvs.leak_rate_hz;
+    }
     for (const eventcam::DvsOptions& d : draws) {
       for (const auto& [drawn, at] : {std::pair{d.shot_noise_rate_hz, measured.dvs.shot_noise_rate_hz},
                                       {d.leak_rate_hz, measured.dvs.leak_rate_hz},

@@ -29,6 +29,26 @@ double readProbability(ConfigReader& r, const std::string& key, double fallback)
   return p;
 }
 
+constexpr int kMaxSensorDraws = 16;
+
+// A `dvs` section of ranges over `fallback`'s.
+DvsDrawRanges readDvsRanges(ConfigReader dvs, const DvsDrawRanges& fallback) {
+  DvsDrawRanges d = fallback;
+  d.threshold = readRange(dvs, "threshold", d.threshold, 0.01, 2.0, "natural-log contrast, ON and OFF drawn apart");
+  d.leak_rate_hz = readRange(dvs, "leak_rate_hz", d.leak_rate_hz, 0.0, 100.0, "Hz, log-uniform");
+  d.shot_noise_rate_hz = readRange(dvs, "shot_noise_rate_hz", d.shot_noise_rate_hz, 0.0, 100.0, "Hz, log-uniform");
+  auto optionalRange = [&dvs](const std::string& key, std::optional<DrawRange>& range, double min, double max, const std::string& what) {
+    if (dvs.has(key)) range = readRange(dvs, key, {}, min, max, what);
+  };
+  optionalRange("refractory_s", d.refractory_s, 0.0, 0.1, "s, log-uniform");
+  optionalRange("reference_photocurrent_fa", d.reference_photocurrent_fa, 1.0, 1e8, "fA, log-uniform: the photoreceptor's bandwidth");
+  optionalRange("jitter_s", d.jitter_s, 0.0, 0.01, "s, log-uniform");
+  optionalRange("cutoff_hz", d.cutoff_hz, 1.0, 1e5, "Hz, log-uniform: the photoreceptor's cutoff at full intensity");
+  optionalRange("threshold_sigma", d.threshold_sigma, 0.0, 1.0, "natural-log contrast, log-uniform: the per-pixel mismatch");
+  optionalRange("latency_s", d.latency_s, 0.0, 0.01, "s, log-uniform: the readout's latency");
+  return d;
+}
+
 double uniformIn(RandomSequence& rng, const DrawRange& range) { return rng.uniform(range.lo, range.hi); }
 // Rates spread over decades: uniform in their logarithm.
 double logUniformIn(RandomSequence& rng, const DrawRange& range) {
@@ -111,25 +131,21 @@ RandomSequencesSpec readRandomSequences(ConfigReader r) {
   spec.crinkle_seeds = crinkled.integer("seeds", spec.crinkle_seeds);
   if (spec.crinkle_seeds < 1 || spec.crinkle_seeds > 1000) crinkled.fail("seeds", "an integer in 1..1000 (how many crinkle patterns)");
 
-  ConfigReader dvs = r.section("dvs");
-  spec.threshold = readRange(dvs, "threshold", spec.threshold, 0.01, 2.0, "natural-log contrast, ON and OFF drawn apart");
-  spec.leak_rate_hz = readRange(dvs, "leak_rate_hz", spec.leak_rate_hz, 0.0, 100.0, "Hz, log-uniform");
-  spec.shot_noise_rate_hz = readRange(dvs, "shot_noise_rate_hz", spec.shot_noise_rate_hz, 0.0, 100.0, "Hz, log-uniform");
-  auto optionalRange = [&dvs](const std::string& key, double min, double max, const std::string& what) -> std::optional<DrawRange> {
-    if (!dvs.has(key)) return std::nullopt;
-    return readRange(dvs, key, {}, min, max, what);
-  };
-  spec.refractory_s = optionalRange("refractory_s", 0.0, 0.1, "s, log-uniform");
-  spec.reference_photocurrent_fa = optionalRange("reference_photocurrent_fa", 1.0, 1e8, "fA, log-uniform: the photoreceptor's bandwidth");
-  spec.jitter_s = optionalRange("jitter_s", 0.0, 0.01, "s, log-uniform");
-  spec.cutoff_hz = optionalRange("cutoff_hz", 1.0, 1e5, "Hz, log-uniform: the photoreceptor's cutoff at full intensity");
-  spec.threshold_sigma = optionalRange("threshold_sigma", 0.0, 1.0, "natural-log contrast, log-uniform: the per-pixel mismatch");
-  spec.latency_s = optionalRange("latency_s", 0.0, 0.01, "s, log-uniform: the readout's latency");
+  spec.dvs = readDvsRanges(r.section("dvs"), spec.dvs);
   spec.events_per_window = readRange(r, "events_per_window", spec.events_per_window, 100, 1e7, "events");
   spec.port_absent_fraction = readProbability(r, "port_absent_fraction", spec.port_absent_fraction);
   spec.sensor_draws = r.integer("sensor_draws", spec.sensor_draws);
-  if (spec.sensor_draws < 1 || spec.sensor_draws > 16)
-    r.fail("sensor_draws", "an integer in 1..16 (DVS draws over each rendered sequence)");
+  if (spec.sensor_draws < 1 || spec.sensor_draws > kMaxSensorDraws)
+    r.fail("sensor_draws", fmt::format("an integer in 1..{} (DVS draws over each rendered sequence)", kMaxSensorDraws));
+  for (ConfigReader set : r.sectionList("more_sensors")) {
+    SensorSet m;
+    m.draws = set.integer("draws", m.draws);
+    if (m.draws < 1) set.fail("draws", "an integer >= 1");
+    m.dvs = readDvsRanges(set.section("dvs"), spec.dvs);
+    spec.more_sensors.push_back(m);
+    if (spec.totalSensorDraws() > kMaxSensorDraws)
+      set.fail("draws", fmt::format("at most {} sensor draws a sequence in all, with sensor_draws", kMaxSensorDraws));
+  }
   return spec;
 }
 
@@ -175,7 +191,7 @@ void drawLighting(const RandomSequencesSpec& spec, RandomSequence& rng, BenchLig
 
 // The DVS's thresholds and noise rates from `rng`; the other bias-dependent parameters, where the
 // config gives their ranges, from `bias`.
-void drawDvs(const RandomSequencesSpec& spec, RandomSequence& rng, RandomSequence& bias, eventcam::DvsOptions& dvs,
+void drawDvs(const DvsDrawRanges& spec, RandomSequence& rng, RandomSequence& bias, eventcam::DvsOptions& dvs,
              std::vector<std::string>& said) {
   dvs.threshold_on = uniformIn(rng, spec.threshold);
   dvs.threshold_off = uniformIn(rng, spec.threshold);
@@ -200,22 +216,30 @@ void drawDvs(const RandomSequencesSpec& spec, RandomSequence& rng, RandomSequenc
                                dvs.latency_s));
 }
 
-// Sensor draw j ≥ 1 of sequence i: every DVS draw again, a fresh seed and window size, on a stream
-// of its own (index 2, j), so the sequence's own draws and its other sensor draws stay as they were.
-SensorDraw drawMoreSensor(const RandomSequencesSpec& spec, int i, int j, const eventcam::DvsOptions& first) {
+// Sensor draw j ≥ 1 of sequence i, with `ranges`: every DVS draw again, a fresh seed and window
+// size, on a stream of its own (index 2, j), so the sequence's own draws and its other sensor draws
+// stay as they were.
+SensorDraw drawMoreSensor(const RandomSequencesSpec& spec, const DvsDrawRanges& ranges, const std::string& from, int i, int j,
+                          const eventcam::DvsOptions& first) {
   RandomSequence rng(spec.seed, RngStream::kDataset, static_cast<std::uint64_t>(i), 2, static_cast<std::uint64_t>(j));
   SensorDraw d;
   d.dvs = first;
   d.dvs.seed = rng.nextU64() >> 1;
   std::vector<std::string> said{fmt::format("dvs seed {}", d.dvs.seed)};
-  drawDvs(spec, rng, rng, d.dvs, said);
+  drawDvs(ranges, rng, rng, d.dvs, said);
   d.events_per_window = static_cast<int>(std::lround(uniformIn(rng, spec.events_per_window)));
   said.push_back(fmt::format("{} events per window", d.events_per_window));
-  d.describe = fmt::format("sensor draw {} of {}: {}", j + 1, spec.sensor_draws, fmt::join(said, "; "));
+  d.describe = fmt::format("sensor draw {} of {}{}: {}", j + 1, spec.totalSensorDraws(), from, fmt::join(said, "; "));
   return d;
 }
 
 }  // namespace
+
+int RandomSequencesSpec::totalSensorDraws() const {
+  int n = sensor_draws;
+  for (const SensorSet& m : more_sensors) n += m.draws;
+  return n;
+}
 
 bool drawIsPortAbsent(int i, double fraction) {
   const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
@@ -266,7 +290,7 @@ DrawnSequence drawSequence(const RandomSequencesSpec& spec, int i) {
     // The bias-dependent ones on their own stream (index 1 beside the sequence's), so that adding one
     // leaves the rest as drawn.
     RandomSequence bias(spec.seed, RngStream::kDataset, static_cast<std::uint64_t>(i), 1);
-    drawDvs(spec, rng, bias, s.dvs, said);
+    drawDvs(spec.dvs, rng, bias, s.dvs, said);
   }
   d.events_per_window = static_cast<int>(std::lround(uniformIn(rng, spec.events_per_window)));
   said.push_back(fmt::format("{} events per window", d.events_per_window));
@@ -278,7 +302,11 @@ DrawnSequence drawSequence(const RandomSequencesSpec& spec, int i) {
   d.describe = fmt::format("dataset draw {} of seed {}: {}", i, spec.seed, fmt::join(said, "; "));
   s.variant = d.describe;
   s.name = base.name + "_" + d.name;
-  for (int j = 1; j < spec.sensor_draws; ++j) d.more_sensor_draws.push_back(drawMoreSensor(spec, i, j, s.dvs));
+  int j = 1;
+  for (; j < spec.sensor_draws; ++j) d.more_sensor_draws.push_back(drawMoreSensor(spec, spec.dvs, "", i, j, s.dvs));
+  for (size_t m = 0; m < spec.more_sensors.size(); ++m)
+    for (int k = 0; k < spec.more_sensors[m].draws; ++k, ++j)
+      d.more_sensor_draws.push_back(drawMoreSensor(spec, spec.more_sensors[m].dvs, fmt::format(" (more_sensors[{}])", m), i, j, s.dvs));
   return d;
 }
 

@@ -25,6 +25,23 @@ struct DrawRange {
   double lo = 0.0, hi = 0.0;
 };
 
+// What a DVS draw draws: thresholds and noise rates always; the other bias-set pixel parameters
+// only where a range is given, from a stream of their own (so adding one leaves the rest as drawn).
+struct DvsDrawRanges {
+  DrawRange threshold{0.15, 0.30}, leak_rate_hz{0.003, 0.05}, shot_noise_rate_hz{0.0003, 0.005};
+  std::optional<DrawRange> refractory_s, reference_photocurrent_fa, jitter_s;
+  // The photoreceptor's bandwidth, the threshold mismatch and the readout latency likewise, drawn
+  // after those.
+  std::optional<DrawRange> cutoff_hz, threshold_sigma, latency_s;
+};
+
+// More DVS draws over each render with ranges of their own: a quieter sensor beside a noisy one, so
+// that one model learns both.
+struct SensorSet {
+  int draws = 1;
+  DvsDrawRanges dvs;  // the main ranges wherever the set gives none
+};
+
 struct RandomSequencesSpec {
   int count = 0;
   std::uint64_t seed = 1;
@@ -42,16 +59,12 @@ struct RandomSequencesSpec {
   std::vector<std::string> placements{"around_port", "replace_mylar"};
   double crinkled_probability = 0.3;  // the generated crinkled-Mylar mock-up instead of the box
   int crinkle_seeds = 16;             // ... from seeds 1001..1000 + crinkle_seeds
-  DrawRange threshold{0.15, 0.30}, leak_rate_hz{0.003, 0.05}, shot_noise_rate_hz{0.0003, 0.005};
-  // The other bias-dependent pixel parameters, drawn (log-uniform) only where the config gives a
-  // range, from a stream of their own: a config without them draws exactly what it drew before.
-  std::optional<DrawRange> refractory_s, reference_photocurrent_fa, jitter_s;
-  // The photoreceptor's bandwidth, the threshold mismatch and the readout latency likewise, drawn
-  // after those (so adding them leaves those as drawn).
-  std::optional<DrawRange> cutoff_hz, threshold_sigma, latency_s;
+  DvsDrawRanges dvs;
   DrawRange events_per_window{10000, 40000};
-  double port_absent_fraction = 0.15;  // that share of the sequences, in every shard (drawIsPortAbsent)
-  int sensor_draws = 1;                // DVS draws over each rendered sequence, the sequence's own first
+  double port_absent_fraction = 0.15;   // that share of the sequences, in every shard (drawIsPortAbsent)
+  int sensor_draws = 1;                 // DVS draws over each rendered sequence, the sequence's own first
+  std::vector<SensorSet> more_sensors;  // then these, each set's draws with its own ranges
+  int totalSensorDraws() const;
 };
 
 // Reads `dataset.random_sequences` (ConfigError with file:line:column on a bad value).
