@@ -3,33 +3,20 @@
 // training afresh with the same flags is not.
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "leo/detect/ring_filter.h"
 #include "leo/detect/training_set.h"
+#include "leosim_cli.h"
 #include "temp_dir.h"
 
 namespace {
 namespace fs = std::filesystem;
 using leo::testing::TempDir;
 
-struct Result {
-  int rc;
-  std::string output;
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(LEOSIM_CLI_PATH) + " " + args + " 2>&1";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  return {WEXITSTATUS(status), out};
-}
+using Result = leo::testing::CliResult;
+Result run(const std::string& args) { return leo::testing::runLeosim(args); }
 
 constexpr int kSide = 32;
 

@@ -20,6 +20,11 @@ using leo::testing::TempDir;
 
 const std::string kSource = LEOSIM_SOURCE_DIR;
 
+void expectWithin(double v, double lo, double hi, const std::string& what) {
+  EXPECT_GE(v, lo) << what;
+  EXPECT_LE(v, hi) << what;
+}
+
 std::string randomBlock(int count, const std::string& extra = "") {
   return "  random_sequences:\n    count: " + std::to_string(count) + "\n    seed: 5\n    scenario: " + kSource +
          "/configs/datasets/bases/random.yaml\n    duration_s: 0.04\n    time_sampling: fixed\n    render_rate_hz: 100\n"
@@ -113,14 +118,11 @@ TEST(DatasetDraws, MoreSensorDrawsAddWindowsFromTheSameFramesAndLeaveTheFirstDra
     std::set<std::uint64_t> seeds{b.scenario->dvs.seed};
     for (const SensorDraw& d : b.more_sensor_draws) {
       seeds.insert(d.dvs.seed);
-      EXPECT_GE(d.dvs.threshold_on, 0.15);
-      EXPECT_LE(d.dvs.threshold_off, 0.30);
-      EXPECT_GE(d.dvs.shot_noise_rate_hz, 1.0);
-      EXPECT_LE(d.dvs.shot_noise_rate_hz, 100.0);
-      EXPECT_GE(d.dvs.jitter_s, 0.00001);
-      EXPECT_LE(d.dvs.jitter_s, 0.0001);
-      EXPECT_GE(d.events_per_window, 2000);
-      EXPECT_LE(d.events_per_window, 3000);
+      expectWithin(d.dvs.threshold_on, 0.15, 0.30, "threshold_on");
+      expectWithin(d.dvs.threshold_off, 0.15, 0.30, "threshold_off");
+      expectWithin(d.dvs.shot_noise_rate_hz, 1.0, 100.0, "shot_noise_rate_hz");
+      expectWithin(d.dvs.jitter_s, 0.00001, 0.0001, "jitter_s");
+      expectWithin(d.events_per_window, 2000, 3000, "events_per_window");
       EXPECT_EQ(d.dvs.width, b.scenario->dvs.width);
     }
     EXPECT_EQ(seeds.size(), 3u);
@@ -141,10 +143,8 @@ TEST(DatasetDraws, MoreSensorDrawsAddWindowsFromTheSameFramesAndLeaveTheFirstDra
     }
     for (int j = 2; j < 4; ++j) {
       const SensorDraw& d = b.more_sensor_draws[static_cast<size_t>(j)];
-      EXPECT_GE(d.dvs.shot_noise_rate_hz, 0.0003);
-      EXPECT_LE(d.dvs.shot_noise_rate_hz, 0.005);
-      EXPECT_GE(d.dvs.jitter_s, 0.00001);  // the main ranges where the set gives none
-      EXPECT_LE(d.dvs.jitter_s, 0.0001);
+      expectWithin(d.dvs.shot_noise_rate_hz, 0.0003, 0.005, "quiet shot_noise_rate_hz");
+      expectWithin(d.dvs.jitter_s, 0.00001, 0.0001, "jitter_s, the main range where the set gives none");
       EXPECT_NE(d.describe.find("(more_sensors[0])"), std::string::npos) << d.describe;
     }
   }
@@ -218,12 +218,9 @@ TEST(DatasetDraws, BiasDependentParametersAreDrawnOnlyWhereGivenAndLeaveTheOther
     EXPECT_EQ(m.dvs.refractory_s, b.dvs.refractory_s) << k;
     EXPECT_EQ(m.dvs.jitter_s, b.dvs.jitter_s) << k;
     EXPECT_EQ(m.dvs.threshold_on, b.dvs.threshold_on) << k;
-    EXPECT_GE(m.dvs.cutoff_hz, 100.0);
-    EXPECT_LE(m.dvs.cutoff_hz, 1000.0);
-    EXPECT_GE(m.dvs.threshold_sigma, 0.01);
-    EXPECT_LE(m.dvs.threshold_sigma, 0.06);
-    EXPECT_GE(m.dvs.latency_s, 0.00001);
-    EXPECT_LE(m.dvs.latency_s, 0.0001);
+    expectWithin(m.dvs.cutoff_hz, 100.0, 1000.0, "cutoff_hz");
+    expectWithin(m.dvs.threshold_sigma, 0.01, 0.06, "threshold_sigma");
+    expectWithin(m.dvs.latency_s, 0.00001, 0.0001, "latency_s");
     // The draws both configs make are the same draws.
     EXPECT_EQ(a.dvs.threshold_on, b.dvs.threshold_on) << k;
     EXPECT_EQ(a.dvs.shot_noise_rate_hz, b.dvs.shot_noise_rate_hz) << k;
